@@ -1,0 +1,29 @@
+// `npm test`: installs dev dependencies if missing, then runs every unit test and every browser
+// test in one `node --test` run. Flags: --unit or --e2e to run one half only.
+import { readdirSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { ensureDeps } from './ensure-deps.js';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const args = process.argv.slice(2);
+const want = args.includes('--unit') ? ['unit'] : args.includes('--e2e') ? ['e2e'] : ['unit', 'e2e'];
+
+function testFiles(dir) {
+  const out = [];
+  for (const name of readdirSync(dir).sort()) {
+    const path = join(dir, name);
+    if (statSync(path).isDirectory()) out.push(...testFiles(path));
+    else if (name.endsWith('.test.js')) out.push(path);
+  }
+  return out;
+}
+
+if (want.includes('e2e')) ensureDeps();
+const files = want.flatMap((part) => testFiles(join(root, 'tests', part)));
+// Browser tests each start Chromium; two cores do not run more than one well at a time.
+const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files], {
+  cwd: root, stdio: 'inherit',
+});
+process.exit(result.status ?? 1);

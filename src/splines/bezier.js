@@ -1,0 +1,60 @@
+// Every basis reaches the screen, SVG and the other measures by exact conversion to cubic Bezier
+// form: G_bezier = M_bezier^-1 · M_from · G_from, one segment at a time.
+import { BASES, changeOfBasis } from './bases.js';
+import { structure, geometry } from './segments.js';
+
+const toBezierMatrix = new Map();
+function matrixFrom(basis) {
+  let m = toBezierMatrix.get(basis);
+  if (!m) toBezierMatrix.set(basis, m = changeOfBasis(basis, BASES.bezier));
+  return m;
+}
+
+/** Bezier control points [p0, p1, p2, p3] of segment i. Bezier curves return their keys as they are. */
+export function segmentBezier(curve, i) {
+  const G = geometry(curve, i);
+  if (curve.type === 'bezier') return [G[0].slice(), G[1].slice(), G[2].slice(), G[3].slice()];
+  if (curve.type === 'hermite') {
+    // Exact closed form of M_bezier^-1 · M_hermite: B = P0 + R0/3, C = P1 - R1/3.
+    return [G[0].slice(), [G[0][0] + G[2][0] / 3, G[0][1] + G[2][1] / 3],
+      [G[1][0] - G[3][0] / 3, G[1][1] - G[3][1] / 3], G[1].slice()];
+  }
+  const m = matrixFrom(structure(curve).basis);
+  const out = [];
+  for (let r = 0; r < 4; r++) {
+    let x = 0, y = 0;
+    for (let k = 0; k < 4; k++) { x += m[4 * r + k] * G[k][0]; y += m[4 * r + k] * G[k][1]; }
+    out.push([x, y]);
+  }
+  return out;
+}
+
+/** The exact cubic Bezier form of every segment, in order: [[p0, p1, p2, p3], ...]. */
+export function toBeziers(curve) {
+  const { count } = structure(curve);
+  const out = new Array(count);
+  for (let i = 0; i < count; i++) out[i] = segmentBezier(curve, i);
+  return out;
+}
+
+const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
+
+/**
+ * de Casteljau at t: the construction of the notes. Returns the points of every level
+ * { level1: [P, Q, R], level2: [S, T], point } and the two halves [left, right].
+ */
+export function deCasteljau([A, B, C, D], t) {
+  const P = lerp(A, B, t), Q = lerp(B, C, t), R = lerp(C, D, t);
+  const S = lerp(P, Q, t), T = lerp(Q, R, t);
+  const X = lerp(S, T, t);
+  return { level1: [P, Q, R], level2: [S, T], point: X, left: [A.slice(), P, S, X], right: [X.slice(), T, R, D.slice()] };
+}
+
+/** Exact sub-segment of a cubic Bezier over [t0, t1]. */
+export function bezierPart(bez, t0, t1) {
+  if (t0 === 0 && t1 === 1) return bez.map((p) => p.slice());
+  let b = bez;
+  if (t1 < 1) b = deCasteljau(b, t1).left;
+  if (t0 > 0) b = deCasteljau(b, t1 > 0 ? t0 / t1 : 0).right;
+  return b;
+}

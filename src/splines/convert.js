@@ -1,0 +1,113 @@
+// Changing a curve's kind. Every kind converts to Bezier pieces exactly (M_bezier^-1 · M_from);
+// Bezier and Hermite can represent any chain of cubic pieces, so conversion to them is exact and
+// keeps one key per joint. B-spline and Catmull-Rom cannot: each run between corner joints is
+// fitted by least squares (fit.js), which reproduces the shape exactly whenever the target kind can
+// represent it (a round trip bspline -> bezier -> bspline returns the same keys), and `exact` says
+// whether it did (deviation at most 1e-9 of the curve's size).
+import { toBeziers } from './bezier.js';
+import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
+import { fitRun } from './fit.js';
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const same = (a, b) => a[0] === b[0] && a[1] === b[1];
+
+/** Convert `curve` to `type`: { curve, exact }. */
+export function convert(curve, type) {
+  if (!(type in SMOOTH)) throw new Error(`unknown curve type "${type}"`);
+  if (type === curve.type) return { curve, exact: true };
+  const base = { ...curve, type };
+  const keys = curve.keys;
+  if (keys.length < 2) {
+    return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...(HAS_HANDLES(type) ? handles(curve.type, k) : []))) }, exact: true };
+  }
+  if (HAS_HANDLES(curve.type) && HAS_HANDLES(type)) {
+    // Key for key: the handle vectors are the same in both kinds; continuity is kept as chosen.
+    return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...handles(curve.type, k), k.continuity)) }, exact: true };
+  }
+  const pieces = toBeziers(curve);
+  const joints = jointsOf(pieces, curve.closed);
+  if (HAS_HANDLES(type)) return { curve: { ...base, keys: keysFromPieces(type, pieces, joints, curve.closed) }, exact: true };
+  return fitCurve(base, type, pieces, joints, curve.closed);
+}
+
+/** Continuity of the joint before each piece (index j: between piece j-1 and piece j). */
+function jointsOf(pieces, closed) {
+  const m = pieces.length, out = new Array(m + 1).fill('C1');
+  for (let j = closed ? 0 : 1; j < (closed ? m : m); j++) {
+    const prev = pieces[(j - 1 + m) % m], next = pieces[j];
+    out[j] = classify(sub(prev[2], prev[3]), sub(next[1], next[0]));
+  }
+  if (closed) out[m] = out[0];
+  return out;
+}
+
+function keysFromPieces(type, pieces, joints, closed) {
+  const m = pieces.length, n = closed ? m : m + 1, keys = [];
+  for (let j = 0; j < n; j++) {
+    const next = pieces[j % m], prev = pieces[(j - 1 + m) % m];
+    const p = j < m ? next[0] : prev[3];
+    let hIn = closed || j > 0 ? sub(prev[2], p) : null;
+    let hOut = j < m ? sub(next[1], p) : null;
+    // An open curve's first `in` and last `out` are unused: mirror the other handle.
+    if (!hIn) hIn = [-hOut[0], -hOut[1]];
+    if (!hOut) hOut = [-hIn[0], -hIn[1]];
+    keys.push(makeKey(type, p, hIn, hOut, closed || (j > 0 && j < m) ? joints[j] : 'C1'));
+  }
+  return keys;
+}
+
+function fitCurve(base, type, pieces, joints, closed) {
+  const m = pieces.length, smooth = SMOOTH[type];
+  const size = hullSize(pieces) || 1;
+  const tol = 1e-9 * size;
+  const corners = [];
+  // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish
+  // (how a B-spline's tripled key, its own corner, looks in Bezier form).
+  const stalls = (j) => { const a = pieces[(j - 1 + m) % m], c = pieces[j]; return same(a[2], a[3]) && same(c[0], c[1]); };
+  for (let j = 0; j < m; j++) if ((closed || j > 0) && (joints[j] === 'C0' || stalls(j))) corners.push(j);
+  let exact = true;
+  const fit = (chain, cyclic) => {
+    const s = chain.length;
+    // Catmull-Rom: one key per joint. Open B-spline runs: s - 1 keys give s segments (the ends are
+    // tripled), the structure of a B-spline's own Bezier form; if that is not exact, a key per
+    // joint plus two fits shapes with few pieces far better.
+    const tries = cyclic ? [s] : type === 'catmull-rom' ? [s + 1] : [...(s >= 3 ? [s - 1] : []), Math.max(s + 1, 4)];
+    let best = null;
+    for (const n of tries) {
+      const r = fitRun(type, chain, n, cyclic);
+      if (!best || r.deviation < best.deviation) best = r;
+      if (r.deviation <= tol) break;
+    }
+    if (best.deviation > tol) exact = false;
+    return best.points;
+  };
+  let keys;
+  if (closed && corners.length === 0) {
+    keys = fit(pieces, true).map((p) => ({ p, continuity: smooth }));
+  } else {
+    // Runs between corners; a closed curve starts at its first corner.
+    const start = closed ? corners[0] : 0;
+    const order = Array.from({ length: m }, (_, k) => pieces[(start + k) % m]);
+    const isCorner = (k) => corners.includes((start + k) % m);
+    keys = [];
+    let runStart = 0;
+    for (let k = 1; k <= m; k++) {
+      if (k < m && !isCorner(k)) continue;
+      const pts = fit(order.slice(runStart, k), false);
+      const from = keys.length ? 1 : 0;
+      for (let i = from; i < pts.length; i++) keys.push({ p: pts[i], continuity: smooth });
+      if (k < m) keys[keys.length - 1].continuity = 'C0';
+      runStart = k;
+    }
+    if (closed) { keys.pop(); keys[0].continuity = 'C0'; }
+  }
+  return { curve: { ...base, keys }, exact };
+}
+
+function hullSize(pieces) {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const piece of pieces) for (const [x, y] of piece) {
+    if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+  }
+  return Math.hypot(x1 - x0, y1 - y0);
+}

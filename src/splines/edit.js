@@ -1,0 +1,200 @@
+// Edits of one curve, as pure functions curve -> new curve (the argument is never changed).
+// Inserting a key keeps the shape exactly for Bezier and Hermite (de Casteljau subdivision; the
+// Hermite rates scale with the sub-interval: t R on the left, (1 - t) R on the right). The uniform
+// B-spline and Catmull-Rom cannot keep it: Catmull-Rom gets the new key on the curve at u, and the
+// B-spline gets the control point that best fits (least squares) the few segments it changes.
+import { structure, locate, segmentCount } from './segments.js';
+import { segmentBezier, deCasteljau, bezierPart } from './bezier.js';
+import { pointAt } from './evaluate.js';
+import { weights } from './bases.js';
+import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
+import { convert } from './convert.js';
+import { chainPoint } from './fit.js';
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const withKeys = (curve, keys) => ({ ...curve, keys });
+
+/** Insert one key at global parameter u: { curve, exact, index } (index of the new key). */
+export function insertKey(curve, u) {
+  const m = segmentCount(curve);
+  if (m === 0) throw new Error('a curve needs two keys before one can be inserted between them');
+  const [i, t] = locate(m, u);
+  const n = curve.keys.length;
+  if (HAS_HANDLES(curve.type)) {
+    const a = i, b = (i + 1) % n;
+    const { left, right } = deCasteljau(segmentBezier(curve, i), t);
+    const keys = curve.keys.slice();
+    const [aIn] = handles(curve.type, keys[a]);
+    const [, bOut] = handles(curve.type, keys[b]);
+    keys[a] = withHandles(curve.type, keys[a], aIn, sub(left[1], left[0]));
+    keys[b] = withHandles(curve.type, keys[b], sub(right[2], right[3]), bOut);
+    const hIn = sub(left[2], left[3]), hOut = sub(right[1], right[0]);
+    const key = makeKey(curve.type, left[3], hIn, hOut, classify(hIn, hOut) === 'C1' ? 'C1' : 'G1');
+    keys.splice(i + 1, 0, key);
+    return { curve: withKeys(curve, keys), exact: true, index: i + 1 };
+  }
+  if (curve.type === 'catmull-rom') {
+    const keys = curve.keys.slice();
+    keys.splice(i + 1, 0, { p: pointAt(curve, u), continuity: 'C1' });
+    const out = withKeys(curve, keys);
+    return { curve: out, exact: sameShape(curve, out), index: i + 1 };
+  }
+  return insertBSpline(curve, i);
+}
+
+// The B-spline's new control point Q goes between the two middle keys of segment i's window.
+// Only segments whose window holds Q change; Q minimises the squared distance of the new
+// segments to the old ones over that region (one unknown point: a weighted average).
+function insertBSpline(curve, i) {
+  const { refs } = structure(curve);
+  const n = curve.keys.length;
+  const w = [refs[4 * i], refs[4 * i + 1], refs[4 * i + 2], refs[4 * i + 3]];
+  const pairs = [[w[1], w[2]], [w[2], w[3]], [w[0], w[1]]];
+  const [ja] = pairs.find(([x, y]) => x !== y) ?? [w[1]];
+  const index = ja + 1;
+  const keys = curve.keys.slice();
+  keys.splice(index, 0, { p: [0, 0], continuity: 'C2' });
+  const trial = withKeys(curve, keys);
+  const s = structure(trial);
+  const touched = [];
+  for (let k = 0; k < s.count; k++) if ([0, 1, 2, 3].some((l) => s.refs[4 * k + l] === index)) touched.push(k);
+  // On a closed curve the touched run may wrap past the last segment: start it after the gap.
+  const gap = touched.findIndex((k, j) => j > 0 && k !== touched[j - 1] + 1);
+  if (gap > 0) touched.push(...touched.splice(0, gap));
+  // Old region: the same first segment, one segment fewer.
+  const first = touched[0], span = touched.length;
+  const oldPieces = [], m = structure(curve).count;
+  for (let k = 0; k < span - 1; k++) oldPieces.push(segmentBezier(curve, (first + k) % m));
+  let num = [0, 0], den = 0;
+  const GL = [[-0.8611363115940526, 0.3478548451374538], [-0.3399810435848563, 0.6521451548625461],
+    [0.3399810435848563, 0.6521451548625461], [0.8611363115940526, 0.3478548451374538]];
+  const cuts = Array.from({ length: span * (span - 1) + 1 }, (_, k) => k / (span * (span - 1)));
+  for (let c = 0; c + 1 < cuts.length; c++) {
+    const a = cuts[c], h = (cuts[c + 1] - a) / 2;
+    for (const [x, wq] of GL) {
+      const v = a + h * (1 + x);
+      const xs = v * span, k = Math.min(Math.floor(xs), span - 1), t = xs - k, seg = touched[k];
+      const wt = weights(s.basis, t);
+      let phi = 0, rx = 0, ry = 0;
+      for (let l = 0; l < 4; l++) {
+        const j = s.refs[4 * seg + l];
+        if (j === index) phi += wt[l];
+        else { rx += wt[l] * keys[j].p[0]; ry += wt[l] * keys[j].p[1]; }
+      }
+      const S = chainPoint(oldPieces, v);
+      num[0] += h * wq * phi * (S[0] - rx); num[1] += h * wq * phi * (S[1] - ry);
+      den += h * wq * phi * phi;
+    }
+  }
+  keys[index] = { p: [num[0] / den, num[1] / den], continuity: 'C2' };
+  const out = withKeys(curve, keys);
+  return { curve: out, exact: sameShape(curve, out), index };
+}
+
+/** Whether two curves trace the same points at the same u (to 1e-9 of their size). */
+function sameShape(a, b) {
+  let size = 0, dev = 0;
+  for (let k = 0; k <= 64; k++) {
+    const p = pointAt(a, k / 64), q = pointAt(b, k / 64);
+    size = Math.max(size, Math.abs(p[0]), Math.abs(p[1]));
+    dev = Math.max(dev, Math.hypot(p[0] - q[0], p[1] - q[1]));
+  }
+  return dev <= 1e-9 * (size || 1);
+}
+
+/**
+ * Split at u into two open curves covering [0, u] and [u, 1]; on a closed curve the second part
+ * runs on through the closing segment back to the start. Exact for Bezier and Hermite.
+ */
+export function split(curve, u) {
+  const m = segmentCount(curve);
+  if (m === 0) throw new Error('a curve with one key cannot be split');
+  if (!HAS_HANDLES(curve.type)) {
+    const [i, t] = locate(m, u);
+    const pieces = Array.from({ length: m }, (_, k) => segmentBezier(curve, k));
+    const leftPieces = [...pieces.slice(0, i), bezierPart(pieces[i], 0, t)];
+    const rightPieces = [bezierPart(pieces[i], t, 1), ...pieces.slice(i + 1)];
+    const asBezier = (ps) => ({ ...curve, type: 'bezier', closed: false, keys: chainKeys(ps) });
+    return [convert(asBezier(leftPieces), curve.type).curve, { ...convert(asBezier(rightPieces), curve.type).curve, id: `${curve.id}-2` }];
+  }
+  let c = curve, k;
+  const [i, t] = locate(m, u);
+  if (t === 0) k = i;
+  else if (t === 1) k = i + 1;
+  else ({ curve: c, index: k } = insertKey(curve, u));
+  const keys = c.keys;
+  const left = keys.slice(0, k + 1);
+  const right = curve.closed ? [...keys.slice(k), keys[0]] : keys.slice(k);
+  return [{ ...c, closed: false, keys: left }, { ...c, id: `${curve.id}-2`, closed: false, keys: right }];
+}
+
+function chainKeys(pieces) {
+  const keys = [];
+  pieces.forEach((b, j) => {
+    const hIn = j > 0 ? sub(pieces[j - 1][2], b[0]) : sub(b[0], b[1]);
+    keys.push(makeKey('bezier', b[0], hIn, sub(b[1], b[0]), j > 0 ? classify(hIn, sub(b[1], b[0])) : 'C1'));
+  });
+  const last = pieces[pieces.length - 1];
+  keys.push(makeKey('bezier', last[3], sub(last[2], last[3]), sub(last[3], last[2]), 'C1'));
+  return keys;
+}
+
+/** Set the continuity of key `index`, moving its handles the way an editor would. */
+export function setContinuity(curve, index, continuity) {
+  const allowed = curve.type === 'bspline' ? ['C0', 'C2'] : curve.type === 'catmull-rom' ? ['C0', 'C1'] : ['C0', 'G1', 'C1'];
+  if (!allowed.includes(continuity)) throw new Error(`continuity "${continuity}" is not one of ${allowed.join(', ')} for a ${curve.type} curve`);
+  const keys = curve.keys.slice();
+  const key = keys[index];
+  if (HAS_HANDLES(curve.type)) {
+    const [hIn, hOut] = enforce(continuity, ...handles(curve.type, key));
+    keys[index] = { ...withHandles(curve.type, key, hIn, hOut), continuity };
+  } else {
+    keys[index] = { ...key, continuity };
+  }
+  return withKeys(curve, keys);
+}
+
+/** The same curve traced backwards: P_reversed(u) = P(1 - u). A closed curve keeps its first key. */
+export function reverse(curve) {
+  let keys = curve.keys.slice().reverse();
+  if (curve.closed && keys.length) keys = [keys[keys.length - 1], ...keys.slice(0, -1)];
+  if (HAS_HANDLES(curve.type)) keys = keys.map((k) => {
+    const [hIn, hOut] = handles(curve.type, k);
+    return withHandles(curve.type, k, hOut, hIn);
+  });
+  return withKeys(curve, keys);
+}
+
+/** Remove key `index`; the neighbours keep their handles and their continuity. */
+export function deleteKey(curve, index) {
+  return withKeys(curve, curve.keys.filter((_, j) => j !== index));
+}
+
+/** Move key `index` to p; Bezier handles travel with it (Hermite rates are relative already). */
+export function moveKey(curve, index, p) {
+  const keys = curve.keys.slice(), key = keys[index];
+  if (curve.type === 'bezier') {
+    const d = sub(p, key.p);
+    keys[index] = { ...key, p: [p[0], p[1]], in: [key.in[0] + d[0], key.in[1] + d[1]], out: [key.out[0] + d[0], key.out[1] + d[1]] };
+  } else keys[index] = { ...key, p: [p[0], p[1]] };
+  return withKeys(curve, keys);
+}
+
+/**
+ * Move the `side` ('in' | 'out') handle of key `index` so that it sits at world position `pos`;
+ * the partner follows the joint's continuity (C1 mirrored, G1 collinear, C0 free). With
+ * `breakJoint` (Alt-drag) the key becomes a corner first.
+ */
+export function moveHandle(curve, index, side, pos, { breakJoint = false } = {}) {
+  const keys = curve.keys.slice();
+  let key = keys[index];
+  if (breakJoint) key = { ...key, continuity: 'C0' };
+  let [hIn, hOut] = handles(curve.type, key);
+  const h = sub(pos, key.p);
+  if (side === 'in') hIn = h; else hOut = h;
+  [hIn, hOut] = enforce(key.continuity, hIn, hOut, side);
+  keys[index] = withHandles(curve.type, key, hIn, hOut);
+  return withKeys(curve, keys);
+}
+
+export { SMOOTH };

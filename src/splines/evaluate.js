@@ -1,0 +1,74 @@
+// Evaluation over the global parameter u in [0, 1]: with m segments, segment i covers
+// [i/m, (i+1)/m], and u = 1 is the end of the last segment. Derivatives are d/du = m · d/dt.
+import { compile, locate } from './segments.js';
+
+/** P(u) as [x, y]. A curve with a single key is that point. */
+export function pointAt(curve, u) {
+  const { count, coef, first } = compile(curve);
+  if (count === 0) return [first[0], first[1]];
+  const [i, t] = locate(count, u);
+  const o = 8 * i;
+  return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
+    ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];
+}
+
+/** dP/du as [x, y]. At a joint u = i/m this is the derivative of the segment that starts there. */
+export function tangentAt(curve, u) {
+  const { count, coef } = compile(curve);
+  if (count === 0) return [0, 0];
+  const [i, t] = locate(count, u);
+  const o = 8 * i;
+  return [count * ((3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2]),
+    count * ((3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6])];
+}
+
+/** d²P/du² as [x, y]. */
+export function curvatureVectorAt(curve, u) {
+  const { count, coef } = compile(curve);
+  if (count === 0) return [0, 0];
+  const [i, t] = locate(count, u);
+  const o = 8 * i, k = count * count;
+  return [k * (6 * coef[o] * t + 2 * coef[o + 1]), k * (6 * coef[o + 4] * t + 2 * coef[o + 5])];
+}
+
+/** P and its derivatives on segment i at local t (d/dt): { point, d1, d2 }. */
+export function segmentAt(curve, i, t) {
+  const { coef } = compile(curve);
+  const o = 8 * i;
+  return {
+    point: [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
+      ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]],
+    d1: [(3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2], (3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6]],
+    d2: [6 * coef[o] * t + 2 * coef[o + 1], 6 * coef[o + 4] * t + 2 * coef[o + 5]],
+  };
+}
+
+/**
+ * `count` points at uniform u = k / (count - 1), packed x0, y0, x1, y1, ... in a Float64Array.
+ * Segment-major: each segment's points are swept with its coefficients in registers.
+ */
+export function sample(curve, count, out = new Float64Array(2 * count)) {
+  const { count: m, coef, first } = compile(curve);
+  if (count <= 0) return out;
+  if (m === 0 || count === 1) {
+    const p = m === 0 ? first : [coef[3], coef[7]];
+    for (let k = 0; k < count; k++) { out[2 * k] = p[0]; out[2 * k + 1] = p[1]; }
+    return out;
+  }
+  const last = count - 1, scale = m / last;
+  let k = 0;
+  for (let i = 0; i < m && k <= last; i++) {
+    const o = 8 * i;
+    const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], dx = coef[o + 3];
+    const ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6], dy = coef[o + 7];
+    // Points with k * scale < i + 1 belong to segment i; the last segment takes the rest (u = 1).
+    const end = i === m - 1 ? last : Math.min(last, Math.ceil((i + 1) / scale) - 1);
+    for (; k <= end; k++) {
+      let t = k * scale - i;
+      if (t < 0) t = 0;
+      out[2 * k] = ((ax * t + bx) * t + cx) * t + dx;
+      out[2 * k + 1] = ((ay * t + by) * t + cy) * t + dy;
+    }
+  }
+  return out;
+}

@@ -1,0 +1,113 @@
+// Arc length. s is distance along the curve; u is the global parameter; t is local to a segment.
+// The speed |P'(t)| of a cubic is the square root of a quartic: smooth, except near cusps where it
+// touches zero. Each segment is integrated by adaptive Gauss-Kronrod (7, 15) with the QUADPACK
+// error heuristic, so smooth segments take 15 evaluations and cusps are bisected down to rounding.
+import { compile, locate } from './segments.js';
+
+const XK = [0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
+  0.586087235467691130, 0.405845151377397167, 0.207784955007898468, 0];
+const WK = [0.022935322010529225, 0.063092092629978553, 0.104790010322250184, 0.140653259715525919,
+  0.169004726639267903, 0.190350578064785410, 0.204432940075298892, 0.209482141084727828];
+const WG = [0.129484966168869693, 0.279705391489276668, 0.381830050505118945, 0.417959183673469388];
+
+const REL_TOL = 1e-13;
+const MAX_DEPTH = 40;
+
+function speed(coef, o, t) {
+  const dx = (3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2];
+  const dy = (3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6];
+  return Math.sqrt(dx * dx + dy * dy);
+}
+
+// Integral of the speed of the segment at coef[o..] over [t0, t1], to `tol` absolute.
+function integrate(coef, o, t0, t1, tol, depth) {
+  const h = 0.5 * (t1 - t0), c = t0 + h;
+  const fc = speed(coef, o, c);
+  let k = WK[7] * fc, g = WG[3] * fc;
+  for (let j = 0; j < 7; j++) {
+    const dx = h * XK[j];
+    const f = speed(coef, o, c - dx) + speed(coef, o, c + dx);
+    k += WK[j] * f;
+    if (j & 1) g += WG[j >> 1] * f;
+  }
+  k *= h; g *= h;
+  const diff = Math.abs(k - g);
+  // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
+  const err = k > 0 ? k * Math.min(1, Math.pow(200 * diff / k, 1.5)) : diff;
+  if (err <= tol || depth >= MAX_DEPTH || h < 1e-15) return k;
+  return integrate(coef, o, t0, c, tol / 2, depth + 1) + integrate(coef, o, c, t1, tol / 2, depth + 1);
+}
+
+// A scale for the tolerance of one segment: the length of its derivative's control polygon.
+function segmentScale(coef, o) {
+  let s = 0;
+  for (const t of [0, 0.5, 1]) s += speed(coef, o, t);
+  return s / 3 + 1e-300;
+}
+
+/** Length of segment i over local [t0, t1]. */
+export function segmentLength(curve, i, t0 = 0, t1 = 1) {
+  const { coef } = compile(curve);
+  const o = 8 * i;
+  return integrate(coef, o, t0, t1, REL_TOL * segmentScale(coef, o) * (t1 - t0), 0);
+}
+
+/** Total arc length of the curve. */
+export function length(curve) {
+  const { count, coef } = compile(curve);
+  let total = 0;
+  for (let i = 0; i < count; i++) {
+    const o = 8 * i;
+    total += integrate(coef, o, 0, 1, REL_TOL * segmentScale(coef, o), 0);
+  }
+  return total;
+}
+
+const tables = new WeakMap();
+/** Cumulative length at the end of each segment: table[i] = length of segments 0..i-1. */
+export function lengthTable(curve) {
+  let table = tables.get(curve);
+  if (table) return table;
+  const { count } = compile(curve);
+  table = new Float64Array(count + 1);
+  for (let i = 0; i < count; i++) table[i + 1] = table[i] + segmentLength(curve, i);
+  tables.set(curve, table);
+  return table;
+}
+
+/** The global parameter u at which the arc length from the start equals s (clamped to [0, L]). */
+export function uAtLength(curve, s) {
+  const { count, coef } = compile(curve);
+  if (count === 0) return 0;
+  const table = lengthTable(curve);
+  const total = table[count];
+  if (!(s > 0)) return 0;
+  if (s >= total) return 1;
+  let lo = 0, hi = count; // find i with table[i] <= s < table[i+1]
+  while (hi - lo > 1) { const mid = (lo + hi) >> 1; if (table[mid] <= s) lo = mid; else hi = mid; }
+  const i = lo, o = 8 * i, target = s - table[i], segLen = table[i + 1] - table[i];
+  if (segLen <= 0) return i / count;
+  // Safeguarded Newton on F(t) = length(0, t) - target, F' = speed.
+  let a = 0, b = 1, t = target / segLen, Ft = segmentLength(curve, i, 0, t) - target;
+  for (let iter = 0; iter < 60; iter++) {
+    if (Ft > 0) b = t; else a = t;
+    const v = speed(coef, o, t);
+    let next = v > 0 ? t - Ft / v : NaN;
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    const step = next - t;
+    Ft += next > t ? segmentLength(curve, i, t, next) : -segmentLength(curve, i, next, t);
+    t = next;
+    if (Math.abs(step) < 1e-15 || Math.abs(Ft) <= 1e-13 * total) break;
+  }
+  return (i + t) / count;
+}
+
+/** The point at arc length s from the start. */
+export function pointAtLength(curve, s) {
+  const { count, coef, first } = compile(curve);
+  if (count === 0) return [first[0], first[1]];
+  const [i, t] = locate(count, uAtLength(curve, s));
+  const o = 8 * i;
+  return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
+    ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];
+}

@@ -1,0 +1,127 @@
+// From a curve (the plain object of the document) to its segments.
+//   bezier   segment i: G = (keys[i].p, keys[i].out, keys[i+1].in, keys[i+1].p)
+//   hermite  segment i: G = (keys[i].p, keys[i+1].p, keys[i].out, keys[i+1].in)   (rates)
+//   catmull-rom: segment i runs from key i to key i+1 with G = (K[i-1], K[i], K[i+1], K[i+2]);
+//            at an end of an open curve, and at a "C0" key, the missing neighbour is the key itself.
+//   bspline  the control sequence repeats each end key (open curves) and each "C0" key three
+//            times; every window of four consecutive control points is one segment.
+// A closed curve also joins the last key to the first. The compiled form packs the polynomial
+// coefficients of every segment, x then y, highest power first: [ax bx cx dx ay by cy dy] * m,
+// cached by curve identity (documents are immutable, so identity is a safe key).
+import { BASIS_OF_TYPE } from './bases.js';
+
+const structures = new WeakMap();
+const compiled = new WeakMap();
+
+/**
+ * Which keys feed which segment. For bspline and catmull-rom, `refs[4i..4i+3]` are the key
+ * indices of segment i's geometry; bezier and hermite read fields of keys i and i+1.
+ */
+export function structure(curve) {
+  let s = structures.get(curve);
+  if (s) return s;
+  const basis = BASIS_OF_TYPE[curve.type];
+  if (!basis) throw new Error(`unknown curve type "${curve.type}"`);
+  const keys = curve.keys, n = keys.length, closed = !!curve.closed && n >= 2;
+  let refs = null, count;
+  if (curve.type === 'bspline') {
+    const seq = [];
+    for (let j = 0; j < n; j++) {
+      const corner = keys[j].continuity === 'C0' || (!closed && (j === 0 || j === n - 1));
+      seq.push(j);
+      if (corner) seq.push(j, j);
+    }
+    if (n < 2) count = 0;
+    else if (closed) {
+      // Windows start one control point early so that segment 0 is centred on key 0.
+      const L = seq.length;
+      count = L;
+      refs = new Int32Array(4 * count);
+      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[(i - 1 + k + L) % L];
+    } else {
+      count = seq.length - 3;
+      refs = new Int32Array(4 * count);
+      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[i + k];
+    }
+  } else {
+    count = n < 2 ? 0 : closed ? n : n - 1;
+    if (curve.type === 'catmull-rom') {
+      refs = new Int32Array(4 * count);
+      const isEnd = (j) => keys[j].continuity === 'C0' || (!closed && (j === 0 || j === n - 1));
+      for (let i = 0; i < count; i++) {
+        const b = i, c = (i + 1) % n;
+        refs[4 * i] = isEnd(b) ? b : (b - 1 + n) % n;
+        refs[4 * i + 1] = b;
+        refs[4 * i + 2] = c;
+        refs[4 * i + 3] = isEnd(c) ? c : (c + 1) % n;
+      }
+    }
+  }
+  s = { basis, count, closed, refs };
+  structures.set(curve, s);
+  return s;
+}
+
+/** Number of segments. */
+export function segmentCount(curve) {
+  return structure(curve).count;
+}
+
+/** The geometry vector of segment i: four [x, y] points (rates for hermite R0, R1). */
+export function geometry(curve, i) {
+  const { refs } = structure(curve);
+  const keys = curve.keys, n = keys.length;
+  if (refs) return [keys[refs[4 * i]].p, keys[refs[4 * i + 1]].p, keys[refs[4 * i + 2]].p, keys[refs[4 * i + 3]].p];
+  const a = keys[i], b = keys[(i + 1) % n];
+  return curve.type === 'bezier' ? [a.p, a.out, b.in, b.p] : [a.p, b.p, a.out, b.in];
+}
+
+/** The packed coefficients of every segment (see header); cached per curve object. */
+export function compile(curve) {
+  let c = compiled.get(curve);
+  if (c) return c;
+  const { basis, count } = structure(curve);
+  const M = basis.matrix;
+  const coef = new Float64Array(8 * count);
+  for (let i = 0; i < count; i++) {
+    const G = geometry(curve, i);
+    for (let r = 0; r < 4; r++) {
+      const m0 = M[4 * r], m1 = M[4 * r + 1], m2 = M[4 * r + 2], m3 = M[4 * r + 3];
+      coef[8 * i + r] = m0 * G[0][0] + m1 * G[1][0] + m2 * G[2][0] + m3 * G[3][0];
+      coef[8 * i + 4 + r] = m0 * G[0][1] + m1 * G[1][1] + m2 * G[2][1] + m3 * G[3][1];
+    }
+  }
+  c = { count, coef, first: curve.keys.length ? curve.keys[0].p : [0, 0] };
+  compiled.set(curve, c);
+  return c;
+}
+
+/** Segment index and local t for a global u in [0, 1] (u = 1 is t = 1 of the last segment). */
+export function locate(count, u) {
+  if (!(u > 0)) return [0, 0];
+  if (u >= 1) return [count - 1, 1];
+  const x = u * count;
+  const i = Math.min(Math.floor(x), count - 1);
+  return [i, x - i];
+}
+
+/**
+ * The segments whose geometry reads key j: an inclusive range [first, last] of indices, which
+ * wraps past the end on closed curves (first > last). Used for local redraw while dragging.
+ */
+export function segmentsOfKey(curve, j) {
+  const { count, refs, closed } = structure(curve);
+  if (count === 0) return [];
+  const out = [];
+  if (!refs) {
+    const n = curve.keys.length;
+    if (j < count) out.push(j);
+    const prev = closed ? (j - 1 + n) % n : j - 1;
+    if (prev >= 0 && prev < count && prev !== j) out.push(prev);
+  } else {
+    for (let i = 0; i < count; i++) {
+      if (refs[4 * i] === j || refs[4 * i + 1] === j || refs[4 * i + 2] === j || refs[4 * i + 3] === j) out.push(i);
+    }
+  }
+  return out.sort((a, b) => a - b);
+}

@@ -1,0 +1,64 @@
+// Shared setup for browser tests: a system Chromium driven by playwright-core, the app served by
+// scripts/serve.js on a free port, and a page that fails the test on any console or page error.
+import { existsSync } from 'node:fs';
+import { execSync } from 'node:child_process';
+import { chromium } from 'playwright-core';
+import { startServer } from '../../scripts/serve.js';
+
+export const LAUNCH_ARGS = [
+  '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+];
+
+/** CHROMIUM_PATH, else `chromium` on the PATH, else Playwright's own browser if installed. */
+export function findChromium() {
+  const env = process.env.CHROMIUM_PATH;
+  if (env) {
+    if (!existsSync(env)) throw new Error(`CHROMIUM_PATH is set to ${env}, but no file is there.`);
+    return env;
+  }
+  for (const name of ['chromium', 'chromium-browser', 'google-chrome']) {
+    try {
+      const path = execSync(`command -v ${name}`, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+      if (path) return path;
+    } catch { /* not on the PATH */ }
+  }
+  try {
+    const own = chromium.executablePath();
+    if (own && existsSync(own)) return own;
+  } catch { /* no Playwright browser */ }
+  throw new Error('No Chromium found for the browser tests. Install one with ' +
+    '`sudo apt-get install -y chromium` (Debian/Ubuntu), or set CHROMIUM_PATH to a Chrome/Chromium binary.');
+}
+
+export async function launchBrowser() {
+  return chromium.launch({ executablePath: findChromium(), args: LAUNCH_ARGS, headless: true });
+}
+
+/**
+ * Start the server and a browser once per test file. `open()` gives a fresh page (own context,
+ * so storage is empty) that records console and page errors into `page.errors`.
+ */
+export async function setup() {
+  const { server, url } = await startServer(0);
+  const browser = await launchBrowser();
+  const contexts = [];
+  async function open(path = '', { viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, context } = {}) {
+    const ctx = context ?? await browser.newContext({ viewport, deviceScaleFactor, acceptDownloads: true });
+    if (!context) contexts.push(ctx);
+    const page = await ctx.newPage();
+    page.errors = [];
+    page.on('console', (msg) => { if (msg.type() === 'error') page.errors.push(`console: ${msg.text()}`); });
+    page.on('pageerror', (err) => page.errors.push(`pageerror: ${err.message}`));
+    await page.goto(url + path);
+    await page.waitForFunction(() => window.app && window.app.ready === true, null, { timeout: 15000 });
+    return page;
+  }
+  async function close() {
+    for (const ctx of contexts) await ctx.close().catch(() => {});
+    await browser.close();
+    await new Promise((ok) => server.close(ok));
+  }
+  return { url, browser, open, close };
+}
