@@ -1,0 +1,156 @@
+// Edits of the document as pure functions doc -> doc. Unchanged curves are shared with the input
+// document (structural sharing keeps undo cheap); the input is never mutated.
+import {
+  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt,
+} from '../splines/index.js';
+import { makeCurve, newCurveId } from './document.js';
+
+export const curveById = (doc, id) => doc.curves.find((c) => c.id === id) ?? null;
+export const curveIndex = (doc, id) => doc.curves.findIndex((c) => c.id === id);
+
+/** Replace curve `id` by fn(curve); fn returning null removes it. */
+export function updateCurve(doc, id, fn) {
+  const i = curveIndex(doc, id);
+  if (i < 0) return doc;
+  const next = fn(doc.curves[i]);
+  if (next === doc.curves[i]) return doc;
+  const curves = doc.curves.slice();
+  if (next) curves[i] = next; else curves.splice(i, 1);
+  return { ...doc, curves };
+}
+
+export function addCurve(doc, curve, index = doc.curves.length) {
+  const curves = doc.curves.slice();
+  curves.splice(index, 0, curve);
+  return { ...doc, curves };
+}
+
+export const removeCurve = (doc, id) => updateCurve(doc, id, () => null);
+
+/** Move curve `id` to position `to` in the list (drawing order: later is on top). */
+export function reorderCurve(doc, id, to) {
+  const from = curveIndex(doc, id);
+  if (from < 0) return doc;
+  const target = Math.max(0, Math.min(doc.curves.length - 1, to));
+  if (target === from) return doc;
+  const curves = doc.curves.slice();
+  const [c] = curves.splice(from, 1);
+  curves.splice(target, 0, c);
+  return { ...doc, curves };
+}
+
+/** Set top-level properties of a curve: name, hidden, closed, style (merged). */
+export function setCurveProps(doc, id, props) {
+  return updateCurve(doc, id, (c) => {
+    const next = { ...c };
+    if ('name' in props) next.name = String(props.name).slice(0, 200);
+    if ('hidden' in props) next.hidden = !!props.hidden;
+    if ('closed' in props) next.closed = !!props.closed;
+    if (props.style) next.style = { ...c.style, ...props.style };
+    return next;
+  });
+}
+
+/** Change a curve's basis: { doc, exact, deviation } (deviation: how far the shape moved). */
+export function convertCurve(doc, id, type) {
+  const c = curveById(doc, id);
+  if (!c || c.type === type) return { doc, exact: true, deviation: 0 };
+  const { curve, exact } = convert(c, type);
+  let deviation = 0;
+  if (!exact) for (let k = 0; k <= 256; k++) {
+    const a = pointAt(c, k / 256), b = pointAt(curve, k / 256);
+    deviation = Math.max(deviation, Math.hypot(a[0] - b[0], a[1] - b[1]));
+  }
+  return { doc: updateCurve(doc, id, () => curve), exact, deviation };
+}
+
+/** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */
+export function moveKeys(doc, id, indices, [dx, dy]) {
+  return updateCurve(doc, id, (c) => {
+    const keys = c.keys.slice();
+    for (const i of indices) {
+      const k = keys[i];
+      if (!k) continue;
+      keys[i] = c.type === 'bezier'
+        ? { ...k, p: [k.p[0] + dx, k.p[1] + dy], in: [k.in[0] + dx, k.in[1] + dy], out: [k.out[0] + dx, k.out[1] + dy] }
+        : { ...k, p: [k.p[0] + dx, k.p[1] + dy] };
+    }
+    return { ...c, keys };
+  });
+}
+
+/** Move every key of a curve by delta. */
+export const moveCurve = (doc, id, delta) => {
+  const c = curveById(doc, id);
+  return c ? moveKeys(doc, id, c.keys.map((_, i) => i), delta) : doc;
+};
+
+export const setKeyPosition = (doc, id, index, p) => updateCurve(doc, id, (c) => moveKey(c, index, p));
+
+export const setHandle = (doc, id, index, side, pos, opts) =>
+  updateCurve(doc, id, (c) => moveHandle(c, index, side, pos, opts));
+
+/** Set the continuity of several keys of one curve. */
+export function setContinuityOf(doc, id, indices, continuity) {
+  return updateCurve(doc, id, (c) => indices.reduce((cur, i) => (cur.keys[i] ? setContinuity(cur, i, continuity) : cur), c));
+}
+
+/** Insert a key at u: { doc, index, exact }. */
+export function insertKeyAt(doc, id, u) {
+  const c = curveById(doc, id);
+  const r = insertKey(c, u);
+  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact };
+}
+
+/** Add a key at the end (or, with atStart, the start) of a curve: { doc, index }. */
+export function appendKey(doc, id, key, atStart = false) {
+  let index = 0;
+  const next = updateCurve(doc, id, (c) => {
+    index = atStart ? 0 : c.keys.length;
+    return { ...c, keys: atStart ? [key, ...c.keys] : [...c.keys, key] };
+  });
+  return { doc: next, index };
+}
+
+/**
+ * Delete keys of a curve. The neighbours keep their handles and continuity; a curve left with
+ * fewer than two keys is removed. Returns { doc, removedCurve }.
+ */
+export function deleteKeys(doc, id, indices) {
+  const c = curveById(doc, id);
+  if (!c) return { doc, removedCurve: false };
+  const drop = new Set(indices);
+  const keys = c.keys.filter((_, i) => !drop.has(i));
+  if (keys.length < 2) return { doc: removeCurve(doc, id), removedCurve: true };
+  return { doc: updateCurve(doc, id, () => ({ ...c, keys, closed: c.closed && keys.length >= 2 })), removedCurve: false };
+}
+
+export const reverseCurve = (doc, id) => updateCurve(doc, id, (c) => reverse(c));
+
+/** A new curve from scratch (fresh id and name). */
+export function createCurve(doc, spec) {
+  const curve = makeCurve(doc, spec);
+  return { doc: addCurve(doc, curve), id: curve.id };
+}
+
+/** Copy of a curve, offset a little, placed above it: { doc, id }. */
+export function duplicateCurve(doc, id, offset = [10, 10]) {
+  const c = curveById(doc, id);
+  if (!c) return { doc, id: null };
+  const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200) };
+  let next = addCurve(doc, copy, curveIndex(doc, id) + 1);
+  next = moveCurve(next, copy.id, offset);
+  return { doc: next, id: copy.id };
+}
+
+/** Append imported curves, giving fresh ids to any that collide: { doc, ids }. */
+export function appendCurves(doc, curves) {
+  let next = doc;
+  const ids = [];
+  for (const c of curves) {
+    const id = curveById(next, c.id) || !c.id ? newCurveId(next) : c.id;
+    next = addCurve(next, { ...c, id });
+    ids.push(id);
+  }
+  return { doc: next, ids };
+}

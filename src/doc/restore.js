@@ -1,0 +1,375 @@
+// The one gate into the document: every load, paste and import goes through restore(). It checks
+// `format` and `version`, runs the migration chain up to VERSION, then rebuilds every known field
+// from scratch (defaults filled, colours lower-cased, -0 made 0) and drops unknown fields.
+// Conventions (docs/format.md is the full description, docs/schema.json the schema):
+//   - Only own properties are read, and only known ones are copied, so a `__proto__` key made
+//     own by JSON.parse never reaches an output object.
+//   - Only an absent field (undefined) gets its default; null or a wrong type is an error.
+//   - Errors are DocumentError; the message starts with the path of the bad value, e.g.
+//     `curves[2].keys[5].p[0]: expected a finite number`. Inner readers throw with a path
+//     relative to their value and each level prefixes its own part (see `within`), so paths
+//     cost nothing on the success path.
+//   - scene.nodes and animation.tracks belong to the animator; they are kept as sanitised deep
+//     copies of plain JSON so nothing a later version writes is lost.
+
+export const FORMAT = 'spline-studio';
+export const VERSION = 1;
+
+export const LIMITS = Object.freeze({
+  maxInputBytes: 64 * 1024 * 1024, // UTF-8 bytes of a string input
+  maxCurves: 10_000,
+  maxKeys: 200_000, // per curve
+  maxMagnitude: 1e9, // of every coordinate, handle and rate
+  maxIdLength: 64,
+  maxNameLength: 200,
+  maxWidth: 1000,
+  maxDuration: 3600, // seconds
+  minFps: 1,
+  maxFps: 240,
+  maxDepth: 32, // of scene.nodes and animation.tracks; the array itself is level 1
+});
+
+/** Allowed key continuities per curve type; the key order is the order of curve types. */
+export const CONTINUITY = Object.freeze({
+  hermite: Object.freeze(['C0', 'G1', 'C1']),
+  bezier: Object.freeze(['C0', 'G1', 'C1']),
+  bspline: Object.freeze(['C0', 'C2']),
+  'catmull-rom': Object.freeze(['C0', 'C1']),
+});
+export const DEFAULT_CONTINUITY = Object.freeze({ hermite: 'C1', bezier: 'C1', bspline: 'C2', 'catmull-rom': 'C1' });
+export const CURVE_TYPES = Object.freeze(Object.keys(CONTINUITY));
+export const DEFAULT_TYPE = 'bezier';
+export const DEFAULT_STYLE = Object.freeze({ stroke: '#1f2937', fill: 'none', width: 2 });
+export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30 });
+
+/**
+ * Upgrades, keyed by the version they read: MIGRATIONS[n](doc) returns the document as version
+ * n + 1. A migration sees raw, untrusted input (only `format` and `version` are checked): it must
+ * not mutate it, and must build new objects from known fields rather than copy unknown keys.
+ * Its output is validated as the current version afterwards.
+ */
+export const MIGRATIONS = Object.freeze({});
+
+export class DocumentError extends Error {
+  /** kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole. */
+  constructor(reason, { path = '', kind = 'invalid', cause } = {}) {
+    super(path ? `${path}: ${reason}` : reason, cause === undefined ? undefined : { cause });
+    this.name = 'DocumentError';
+    this.path = path;
+    this.kind = kind;
+    this.reason = reason;
+  }
+}
+
+function fail(path, reason) {
+  throw new DocumentError(reason, { path });
+}
+
+function joinPath(prefix, path) {
+  if (!path) return prefix;
+  return path[0] === '[' ? prefix + path : `${prefix}.${path}`;
+}
+
+/** The error to throw for one raised inside the value at `prefix`: same reason, full path. */
+function within(prefix, error) {
+  if (!(error instanceof DocumentError)) return error;
+  return new DocumentError(error.reason, { path: joinPath(prefix, error.path), kind: error.kind });
+}
+
+const hasOwn = Object.hasOwn;
+const own = (o, k) => (hasOwn(o, k) ? o[k] : undefined);
+const isRecord = (v) => typeof v === 'object' && v !== null && !Array.isArray(v);
+
+/**
+ * Parses (if given a string), checks format and version, migrates and rebuilds the document.
+ * Returns a new document sharing nothing with the input; throws DocumentError.
+ */
+export function restore(input) {
+  const raw = typeof input === 'string' ? parse(input) : input;
+  if (!isRecord(raw) || own(raw, 'format') !== FORMAT) {
+    throw new DocumentError('not a Spline Studio document', { kind: 'not-ours' });
+  }
+  const version = own(raw, 'version');
+  if (version === undefined) fail('version', 'missing; expected an integer version number');
+  if (!Number.isInteger(version)) fail('version', 'expected an integer version number');
+  if (version > VERSION) {
+    throw new DocumentError(`made by a newer version of Spline Studio (version ${version}); this app reads up to version ${VERSION}`, { kind: 'newer' });
+  }
+  if (version < 1) fail('version', `expected 1 or more, got ${version}`);
+  return readDocument(migrate(raw));
+}
+
+/** Runs the migration chain from doc.version up to `target`. Exported for tests of the chain. */
+export function migrate(doc, table = MIGRATIONS, target = VERSION) {
+  let out = doc;
+  for (let v = own(doc, 'version'); v < target; v++) {
+    const step = hasOwn(table, v) ? table[v] : undefined;
+    if (typeof step !== 'function') fail('version', `no migration from version ${v} to ${v + 1}`);
+    out = step(out);
+    if (!isRecord(out) || own(out, 'version') !== v + 1) {
+      throw new Error(`migration from version ${v} must return a document of version ${v + 1}`);
+    }
+  }
+  return out;
+}
+
+function parse(text) {
+  if (text.length > LIMITS.maxInputBytes || utf8Length(text) > LIMITS.maxInputBytes) {
+    fail('', `input larger than ${LIMITS.maxInputBytes / 1024 / 1024} MiB`);
+  }
+  try {
+    return JSON.parse(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text);
+  } catch (error) {
+    throw new DocumentError(`not valid JSON: ${error.message}`, { kind: 'syntax', cause: error });
+  }
+}
+
+/** UTF-8 length, computed only when the UTF-16 length alone cannot decide the limit. */
+function utf8Length(text) {
+  if (text.length * 3 <= LIMITS.maxInputBytes) return text.length;
+  let bytes = text.length;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    // A surrogate pair is 2 units and 4 bytes: +1 per unit. Other units above 0x7f: +1 or +2.
+    if (c >= 0x800 && (c < 0xd800 || c > 0xdfff)) bytes += 2;
+    else if (c >= 0x80) bytes += 1;
+  }
+  return bytes;
+}
+
+function readDocument(raw) {
+  const curves = readCurves(own(raw, 'curves'));
+  const scene = readRecord(own(raw, 'scene'), 'scene');
+  const animation = readRecord(own(raw, 'animation'), 'animation');
+  return {
+    format: FORMAT,
+    version: VERSION,
+    curves,
+    scene: { nodes: readJsonArray(own(scene, 'nodes'), 'scene.nodes') },
+    animation: {
+      duration: readDuration(own(animation, 'duration')),
+      fps: readFps(own(animation, 'fps')),
+      tracks: readJsonArray(own(animation, 'tracks'), 'animation.tracks'),
+    },
+  };
+}
+
+function readRecord(v, path) {
+  if (v === undefined) return {};
+  if (!isRecord(v)) fail(path, 'expected an object');
+  return v;
+}
+
+function readCurves(list) {
+  if (list === undefined) return [];
+  if (!Array.isArray(list)) fail('curves', 'expected an array');
+  const n = list.length;
+  if (n > LIMITS.maxCurves) fail('curves', `${n} curves, more than the limit of ${LIMITS.maxCurves}`);
+  // Ids first: a missing id is generated only once every explicit id is known.
+  const ids = new Set();
+  for (let i = 0; i < n; i++) {
+    const c = list[i];
+    if (!isRecord(c)) fail(`curves[${i}]`, 'expected an object');
+    const id = own(c, 'id');
+    if (id === undefined) continue;
+    if (typeof id !== 'string' || id.length === 0) fail(`curves[${i}].id`, 'expected a non-empty string');
+    if (id.length > LIMITS.maxIdLength) fail(`curves[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
+    if (ids.has(id)) fail(`curves[${i}].id`, `duplicate id ${JSON.stringify(id)}`);
+    ids.add(id);
+  }
+  const out = new Array(n);
+  let next = 1;
+  for (let i = 0; i < n; i++) {
+    let id = own(list[i], 'id');
+    if (id === undefined) {
+      while (ids.has(`c${next}`)) next++;
+      ids.add(id = `c${next}`);
+    }
+    try {
+      out[i] = readCurve(list[i], id, i);
+    } catch (error) {
+      throw within(`curves[${i}]`, error);
+    }
+  }
+  return out;
+}
+
+function readCurve(c, id, index) {
+  let type = own(c, 'type');
+  if (type === undefined) type = DEFAULT_TYPE;
+  else if (typeof type !== 'string' || !hasOwn(CONTINUITY, type)) fail('type', `expected one of ${list(CURVE_TYPES)}`);
+  let name = own(c, 'name');
+  if (name === undefined) name = `Curve ${index + 1}`;
+  else if (typeof name !== 'string') fail('name', 'expected a string');
+  else if (name.length > LIMITS.maxNameLength) fail('name', `longer than ${LIMITS.maxNameLength} characters`);
+  return {
+    id,
+    name,
+    type,
+    closed: readBoolean(own(c, 'closed'), 'closed'),
+    hidden: readBoolean(own(c, 'hidden'), 'hidden'),
+    keys: readKeys(own(c, 'keys'), type),
+    style: readStyle(own(c, 'style')),
+  };
+}
+
+function readBoolean(v, path) {
+  if (v === undefined) return false;
+  if (typeof v !== 'boolean') fail(path, 'expected true or false');
+  return v;
+}
+
+function readKeys(keys, type) {
+  if (keys === undefined) fail('keys', 'missing; expected an array of at least 1 key');
+  if (!Array.isArray(keys)) fail('keys', 'expected an array of at least 1 key');
+  const n = keys.length;
+  if (n === 0) fail('keys', 'expected at least 1 key');
+  if (n > LIMITS.maxKeys) fail('keys', `${n} keys, more than the limit of ${LIMITS.maxKeys}`);
+  const allowed = CONTINUITY[type], fallback = DEFAULT_CONTINUITY[type];
+  const handles = type === 'bezier' ? 1 : type === 'hermite' ? 2 : 0;
+  const out = new Array(n);
+  for (let i = 0; i < n; i++) {
+    try {
+      out[i] = readKey(keys[i], type, handles, allowed, fallback);
+    } catch (error) {
+      throw within(`keys[${i}]`, error);
+    }
+  }
+  return out;
+}
+
+/** handles: 0 none (bspline, catmull-rom), 1 absolute positions (bezier), 2 rates (hermite). */
+function readKey(k, type, handles, allowed, fallback) {
+  if (!isRecord(k)) fail('', 'expected an object');
+  const p = readPoint(own(k, 'p'), 'p');
+  let continuity = own(k, 'continuity');
+  if (continuity === undefined) continuity = fallback;
+  else if (!allowed.includes(continuity)) fail('continuity', `expected one of ${list(allowed)} for a ${type} curve`);
+  if (handles === 0) return { p, continuity };
+  const a = own(k, 'in'), b = own(k, 'out');
+  return {
+    p,
+    in: a !== undefined ? readPoint(a, 'in') : handles === 1 ? [p[0], p[1]] : [0, 0],
+    out: b !== undefined ? readPoint(b, 'out') : handles === 1 ? [p[0], p[1]] : [0, 0],
+    continuity,
+  };
+}
+
+function readPoint(v, path) {
+  if (v === undefined) fail(path, 'missing; expected a point [x, y]');
+  if (!Array.isArray(v) || v.length !== 2) fail(path, 'expected a point [x, y] (an array of 2 numbers)');
+  return [readCoordinate(v[0], path, 0), readCoordinate(v[1], path, 1)];
+}
+
+function readCoordinate(v, path, i) {
+  if (typeof v !== 'number' || !Number.isFinite(v)) fail(`${path}[${i}]`, 'expected a finite number');
+  if (v > LIMITS.maxMagnitude || v < -LIMITS.maxMagnitude) fail(`${path}[${i}]`, 'magnitude above 1e9');
+  return v === 0 ? 0 : v;
+}
+
+const HEX_COLOUR = /^#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})$/i;
+
+function readStyle(s) {
+  if (s === undefined) return { ...DEFAULT_STYLE };
+  try {
+    if (!isRecord(s)) fail('', 'expected an object');
+    const width = own(s, 'width');
+    if (width !== undefined && (typeof width !== 'number' || !Number.isFinite(width))) fail('width', 'expected a finite number');
+    if (width !== undefined && (width < 0 || width > LIMITS.maxWidth)) fail('width', `expected a number from 0 to ${LIMITS.maxWidth}`);
+    return {
+      stroke: readColour(own(s, 'stroke'), 'stroke'),
+      fill: readColour(own(s, 'fill'), 'fill'),
+      width: width === undefined ? DEFAULT_STYLE.width : width === 0 ? 0 : width,
+    };
+  } catch (error) {
+    throw within('style', error);
+  }
+}
+
+function readColour(v, field) {
+  if (v === undefined) return DEFAULT_STYLE[field];
+  if (v === 'none' || (typeof v === 'string' && HEX_COLOUR.test(v))) return v.toLowerCase();
+  fail(field, 'expected "none" or a hex colour (#rgb, #rgba, #rrggbb or #rrggbbaa)');
+}
+
+function readDuration(v) {
+  if (v === undefined) return DEFAULT_ANIMATION.duration;
+  if (typeof v !== 'number' || !Number.isFinite(v)) fail('animation.duration', 'expected a finite number');
+  if (!(v > 0 && v <= LIMITS.maxDuration)) fail('animation.duration', `expected seconds above 0 and at most ${LIMITS.maxDuration}`);
+  return v;
+}
+
+function readFps(v) {
+  if (v === undefined) return DEFAULT_ANIMATION.fps;
+  if (!Number.isInteger(v) || v < LIMITS.minFps || v > LIMITS.maxFps) {
+    fail('animation.fps', `expected an integer from ${LIMITS.minFps} to ${LIMITS.maxFps}`);
+  }
+  return v;
+}
+
+// ---- reserved data: plain JSON deep copies ----------------------------------------------------
+
+const DROPPED_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
+
+function readJsonArray(v, path) {
+  if (v === undefined) return [];
+  if (!Array.isArray(v)) fail(path, 'expected an array');
+  try {
+    // Copies are memoised by identity, so a value that shares sub-objects (never the case for
+    // parsed text, possible for a value built in memory) costs its size, not its unfolded size.
+    return copyJson(v, 1, new Map());
+  } catch (error) {
+    throw within(path, error);
+  }
+}
+
+function copyJson(v, depth, seen) {
+  switch (typeof v) {
+    case 'string': case 'boolean': return v;
+    case 'number':
+      if (!Number.isFinite(v)) fail('', 'expected a finite number');
+      return v;
+    case 'object': break;
+    default: fail('', 'expected plain JSON (an object, array, string, boolean, null or finite number)');
+  }
+  if (v === null) return null;
+  const done = seen.get(v);
+  if (done) return done;
+  // A cycle never finishes a copy, so it ends here too.
+  if (depth > LIMITS.maxDepth) fail('', `nested deeper than ${LIMITS.maxDepth} levels`);
+  let out;
+  if (Array.isArray(v)) {
+    out = new Array(v.length);
+    for (let i = 0; i < v.length; i++) {
+      try {
+        out[i] = copyJson(v[i], depth + 1, seen);
+      } catch (error) {
+        throw within(`[${i}]`, error);
+      }
+    }
+  } else {
+    const proto = Object.getPrototypeOf(v);
+    if (proto !== Object.prototype && proto !== null) fail('', 'expected a plain object');
+    out = {};
+    for (const k of Object.keys(v)) {
+      const x = v[k];
+      if (DROPPED_KEYS.has(k) || x === undefined) continue; // undefined: as JSON.stringify does
+      try {
+        out[k] = copyJson(x, depth + 1, seen);
+      } catch (error) {
+        throw within(keyPath(k), error);
+      }
+    }
+  }
+  seen.set(v, out);
+  return out;
+}
+
+function keyPath(k) {
+  if (/^[A-Za-z_$][\w$]*$/.test(k)) return k;
+  return `[${JSON.stringify(k.length > 40 ? `${k.slice(0, 40)}…` : k)}]`;
+}
+
+function list(values) {
+  return values.map((v) => JSON.stringify(v)).join(', ');
+}
