@@ -1,0 +1,146 @@
+// Boot: restore the autosaved document (or show the example), create the editor and its view,
+// wire the panels, shortcuts, files and autosave, and expose `window.app` for tests and scripts.
+import { Editor } from './editor/editor.js';
+import { createView } from './editor/view.js';
+import { installEditActions } from './editor/actions.js';
+import { matchShortcut, SHORTCUTS } from './editor/shortcuts.js';
+import { mountToolbar } from './editor/panels/toolbar.js';
+import { mountInspector } from './editor/panels/inspector.js';
+import { mountCurvesPanel } from './editor/panels/curves.js';
+import { mountMathPanel } from './editor/panels/math.js';
+import { mountToasts, ask, showShortcuts } from './editor/panels/notices.js';
+import { installFiles, download } from './editor/files.js';
+import { createAutosave } from './doc/storage.js';
+import { restore } from './doc/restore.js';
+import { createDocument } from './doc/document.js';
+
+const $ = (sel) => document.querySelector(sel);
+
+async function exampleDocument() {
+  try {
+    const res = await fetch('examples/welcome.json');
+    if (res.ok) return restore(await res.text());
+  } catch { /* offline or missing: start empty */ }
+  return createDocument();
+}
+
+function safeStorage() {
+  try { const s = window.localStorage; s.getItem('x'); return s; } catch { return null; }
+}
+
+async function boot() {
+  const storage = safeStorage();
+  let autosave = null, saveState = 'saved';
+  const editor = new Editor();
+  const toasts = mountToasts($('#toasts'), editor);
+  const status = $('#status');
+  const setStatus = () => {
+    const cam = editor.camera;
+    const state = !autosave ? 'Not saved: browser storage is unavailable' : saveState === 'saved' ? 'Saved in this browser' : saveState === 'pending' ? 'Saving…' : saveState === 'conflict' ? 'Not saved: changed in another tab' : 'Not saved: export now';
+    status.textContent = `${Math.round(cam.zoom * 100)}%  ·  ${state}`;
+  };
+
+  let initial = null;
+  if (storage) {
+    autosave = createAutosave(storage, {
+      hooks: {
+        onSaved: () => { saveState = 'saved'; setStatus(); },
+        onError: (kind) => {
+          saveState = 'error'; setStatus();
+          toasts.show(kind === 'quota'
+            ? 'Browser storage is full: your latest changes are NOT saved here. Export JSON now to keep them.'
+            : 'Your latest changes could not be saved in this browser. Export JSON now to keep them.', 'error',
+          { actions: [['Export JSON', () => editor.run('file.exportJson')]], sticky: true });
+        },
+        onConflict: () => {
+          saveState = 'conflict'; setStatus();
+          toasts.show('This drawing was changed in another tab. Saving here is paused so that neither tab overwrites the other.', 'warn', {
+            sticky: true,
+            actions: [
+              ['Load the other tab’s version', () => { const doc = autosave.resolve('theirs'); if (doc) { editor.load(doc, 'Load from other tab'); } saveState = 'saved'; setStatus(); }],
+              ['Keep mine', () => { autosave.resolve('mine'); }],
+            ],
+          });
+        },
+      },
+    });
+    const saved = autosave.load();
+    if (saved.doc) initial = saved.doc;
+    else if (saved.error) {
+      toasts.show(`The drawing saved in this browser could not be read (${saved.error.message}). It was kept aside; the example is shown instead.`, 'error', {
+        sticky: true,
+        actions: saved.raw ? [['Download the damaged data', () => download(new Blob([saved.raw], { type: 'text/plain' }), 'damaged-autosave.txt')]] : [],
+      });
+    }
+  }
+  editor.load(initial ?? await exampleDocument(), 'Open', { resetHistory: true });
+
+  const view = createView(editor, { scene: $('#scene'), overlay: $('#overlay'), container: $('#stage') });
+  installEditActions(editor);
+  mountToolbar(document.body, editor);
+  mountInspector($('#inspector'), editor);
+  mountCurvesPanel($('#curves-panel'), editor);
+  mountMathPanel($('#math-panel'), editor);
+  const dialog = $('#dialog');
+  installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q) });
+  editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
+  editor.fitAll();
+
+  // Autosave every committed change; flush when the page is hidden, closed or loses focus.
+  editor.on((what) => {
+    if (what.camera) setStatus();
+    if (!autosave || !what.doc || what.preview) return;
+    if (editor.doc === lastSaved) return;
+    lastSaved = editor.doc;
+    saveState = autosave.conflict ? 'conflict' : 'pending';
+    autosave.schedule(editor.doc);
+    setStatus();
+  });
+  let lastSaved = editor.doc;
+  const flush = () => autosave?.flush();
+  document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+  window.addEventListener('pagehide', flush);
+  window.addEventListener('blur', flush);
+  window.addEventListener('storage', (e) => { if (e.key && e.key.startsWith('spline-studio:autosave')) autosave?.externalChange(); });
+  window.addEventListener('beforeunload', (e) => {
+    if (autosave && !autosave.flush()) { e.preventDefault(); e.returnValue = ''; }
+  });
+  navigator.storage?.persist?.().catch(() => {});
+
+  // Keyboard: tools first (Esc, Enter), then the shortcut table. Typing in a field is left alone.
+  const typing = (t) => t instanceof HTMLElement && (t.isContentEditable || t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'range', 'color'].includes(t.type)) || t.tagName === 'SELECT');
+  window.addEventListener('keydown', (e) => {
+    if (dialog.open || typing(e.target)) return;
+    if (e.key === ' ' || e.code === 'Space') {
+      if (!editor.spaceHeld) { editor.spaceHeld = true; $('#stage').classList.add('panning'); }
+      e.preventDefault();
+      return;
+    }
+    if (editor.toolKey(e)) { e.preventDefault(); return; }
+    const s = matchShortcut(e);
+    if (s) { e.preventDefault(); editor.run(s.action, ...(s.args ?? [])); }
+  });
+  window.addEventListener('keyup', (e) => {
+    if (e.key === ' ' || e.code === 'Space') { editor.spaceHeld = false; $('#stage').classList.remove('panning'); }
+  });
+  window.addEventListener('blur', () => { editor.spaceHeld = false; $('#stage').classList.remove('panning'); });
+
+  setStatus();
+  window.app = {
+    ready: true,
+    editor, view,
+    getDocument: () => structuredClone(editor.doc),
+    loadDocument: (doc) => { const d = editor.load(doc, 'Load document'); editor.fitAll(); return structuredClone(d); },
+    worldToScreen: (p) => view.worldToPage(p),
+    screenToWorld: (p) => view.pageToWorld(p),
+    getSelection: () => editor.copySelection(),
+    toolPath: () => editor.toolPath(),
+    flushAutosave: () => autosave?.flush() ?? false,
+  };
+}
+
+boot().catch((err) => {
+  console.error(err);
+  document.body.insertAdjacentHTML('beforeend', '<p style="position:fixed;top:60px;left:20px;color:#b91c1c"></p>');
+  document.body.lastElementChild.textContent = `Spline Studio could not start: ${err.message}`;
+});

@@ -1,0 +1,41 @@
+// The editor's actions by name (shortcuts, buttons and scripts call the same ones).
+import { deleteSelectedKeys } from './tools/delete.js';
+import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
+
+export function installEditActions(ed) {
+  for (const id of ['select', 'pen', 'delete', 'hand']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
+  ed.defineAction('undo', () => ed.undo());
+  ed.defineAction('redo', () => ed.redo());
+  ed.defineAction('delete', () => {
+    if (deleteSelectedKeys(ed)) return;
+    const c = ed.selectedCurve();
+    if (c) { ed.apply(removeCurve(ed.doc, c.id), 'Delete curve'); ed.select(null); }
+  });
+  ed.defineAction('duplicate', () => {
+    const c = ed.selectedCurve();
+    if (!c) return;
+    const { doc, id } = duplicateCurve(ed.doc, c.id);
+    ed.apply(doc, 'Duplicate curve');
+    ed.select(id, []);
+  });
+  ed.defineAction('selectAll', () => {
+    const c = ed.selectedCurve() ?? ed.doc.curves.find((x) => !x.hidden);
+    if (c) ed.select(c.id, c.keys.map((_, i) => i));
+  });
+  ed.defineAction('nudge', (dx, dy) => {
+    const c = ed.selectedCurve();
+    if (!c) return;
+    const keys = ed.selection.keys.length ? ed.selection.keys : c.keys.map((_, i) => i);
+    ed.apply(moveKeys(ed.doc, c.id, keys, [dx, dy]), 'Nudge');
+  });
+  ed.defineAction('fit.all', () => ed.fitAll());
+  ed.defineAction('fit.selection', () => ed.fitSelection());
+  ed.defineAction('zoom.in', () => ed.zoomAt(1.25));
+  ed.defineAction('zoom.out', () => ed.zoomAt(0.8));
+  ed.defineAction('zoom.reset', () => ed.zoomAt(1 / ed.camera.zoom));
+  ed.defineAction('toggle.math', () => ed.setOption('math', !ed.options.math));
+  ed.defineAction('toggle.grid', () => ed.setOption('grid', !ed.options.grid));
+  ed.defineAction('toggle.polygons', () => ed.setOption('polygons', !ed.options.polygons));
+  ed.defineAction('toggle.snap', () => ed.setOption('snap', !ed.options.snap));
+  ed.defineAction('select.curve', (id) => { if (curveById(ed.doc, id)) ed.select(id, []); });
+}

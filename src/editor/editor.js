@@ -1,0 +1,195 @@
+// The editor's state and its one way of changing the document. No DOM: the view feeds it pointer
+// and key events in canvas coordinates and redraws when it emits. Edits are commands doc -> doc
+// pushed on the undo history; a drag is a transaction: begin() takes the snapshot, preview()
+// shows the document recomputed from that snapshot on every move, commit() adds one undo entry,
+// cancel() restores the snapshot (Esc).
+import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
+import { restore } from '../doc/restore.js';
+import { bounds } from '../splines/index.js';
+import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
+import { createMachine } from './tools/machine.js';
+import { selectTool } from './tools/select.js';
+import { penTool } from './tools/pen.js';
+import { deleteTool } from './tools/delete.js';
+import { handTool } from './tools/hand.js';
+
+export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, hand: handTool };
+
+export class Editor {
+  constructor({ doc, width = 800, height = 600 } = {}) {
+    this.history = createHistory(restore(doc ?? { format: 'spline-studio', version: 1, curves: [] }));
+    this.draft = null;
+    this.tx = null;
+    this.selection = { curveId: null, keys: [] };
+    this.camera = createCamera();
+    this.viewport = { width, height };
+    this.options = { grid: true, snap: false, gridSize: 10, polygons: false, math: false, newType: 'bezier' };
+    this.mathT = 0.5;
+    this.hover = null;
+    this.pointer = null;
+    this.listeners = new Set();
+    this.actions = new Map();
+    this.machines = Object.fromEntries(Object.entries(TOOLS).map(([id, t]) => [id, createMachine(t, this)]));
+    this.tool = 'select';
+    this.spaceHeld = false;
+  }
+
+  // --- document -----------------------------------------------------------------------------
+  get doc() { return this.draft ?? this.history.present; }
+
+  /** Apply a new document: previewed inside a transaction, else one undo entry. */
+  apply(doc, label = 'edit') {
+    if (doc === this.doc) return;
+    if (this.tx) { this.draft = doc; this.emit({ doc: true, preview: true }); return; }
+    this.history = push(this.history, doc, label);
+    this.fixSelection();
+    this.emit({ doc: true });
+  }
+
+  begin(label) {
+    if (this.tx) this.commit();
+    this.tx = { base: this.history.present, label, selection: this.copySelection() };
+    return this.tx.base;
+  }
+
+  commit() {
+    const tx = this.tx;
+    if (!tx) return;
+    this.tx = null;
+    const doc = this.draft;
+    this.draft = null;
+    if (doc && doc !== tx.base) this.history = push(this.history, doc, tx.label);
+    this.fixSelection();
+    this.emit({ doc: true, committed: true });
+  }
+
+  cancel() {
+    const tx = this.tx;
+    if (!tx) return;
+    this.tx = null;
+    this.draft = null;
+    this.selection = tx.selection;
+    this.emit({ doc: true, selection: true, cancelled: true });
+  }
+
+  get inTransaction() { return !!this.tx; }
+
+  undo() { this.cancel(); if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  redo() { this.cancel(); if (canRedo(this.history)) { this.history = redo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  get canUndo() { return canUndo(this.history); }
+  get canRedo() { return canRedo(this.history); }
+  get undoLabel() { return undoLabel(this.history); }
+  get redoLabel() { return redoLabel(this.history); }
+
+  /** Replace the document (validated by restore); undoable. Throws DocumentError, changing nothing. */
+  load(input, label = 'Open document', { resetHistory = false } = {}) {
+    const doc = restore(input);
+    this.cancel();
+    if (resetHistory) this.history = createHistory(doc);
+    else this.history = push(this.history, doc, label);
+    this.selection = { curveId: null, keys: [] };
+    this.emit({ doc: true, selection: true });
+    return doc;
+  }
+
+  // --- selection ------------------------------------------------------------------------------
+  copySelection() { return { curveId: this.selection.curveId, keys: this.selection.keys.slice() }; }
+
+  select(curveId, keys = []) {
+    this.selection = { curveId, keys: [...new Set(keys)].sort((a, b) => a - b) };
+    this.emit({ selection: true });
+  }
+
+  selectedCurve() {
+    const id = this.selection.curveId;
+    return id ? this.doc.curves.find((c) => c.id === id) ?? null : null;
+  }
+
+  /** Drop selected keys or curves that no longer exist (after undo, delete, load). */
+  fixSelection() {
+    const c = this.selectedCurve();
+    if (!c) { if (this.selection.curveId) this.selection = { curveId: null, keys: [] }; return; }
+    const keys = this.selection.keys.filter((i) => i < c.keys.length);
+    if (keys.length !== this.selection.keys.length) this.selection = { curveId: c.id, keys };
+  }
+
+  // --- view -----------------------------------------------------------------------------------
+  setViewport(width, height) { this.viewport = { width, height }; this.emit({ camera: true }); }
+  setCamera(camera) { this.camera = camera; this.emit({ camera: true }); }
+  zoomAt(factor, at = [this.viewport.width / 2, this.viewport.height / 2]) { this.setCamera(zoomAt(this.camera, factor, at)); }
+  panBy(delta) { this.setCamera(panBy(this.camera, delta)); }
+
+  /** Bounds of the given curves (default: all visible), or null if there is nothing. */
+  boundsOf(curves = this.doc.curves.filter((c) => !c.hidden)) {
+    let box = null;
+    for (const c of curves) {
+      if (!c.keys.length) continue;
+      const b = bounds(c);
+      box = box ? { min: [Math.min(box.min[0], b.min[0]), Math.min(box.min[1], b.min[1])], max: [Math.max(box.max[0], b.max[0]), Math.max(box.max[1], b.max[1])] } : b;
+    }
+    return box;
+  }
+
+  fitAll() {
+    const box = this.boundsOf();
+    this.setCamera(box ? fitBox(box, this.viewport.width, this.viewport.height) : createCamera(-this.viewport.width / 2, -this.viewport.height / 2, 1));
+  }
+
+  fitSelection() {
+    const c = this.selectedCurve();
+    if (!c) return this.fitAll();
+    let box;
+    if (this.selection.keys.length) {
+      const ps = this.selection.keys.map((i) => c.keys[i].p);
+      box = { min: [Math.min(...ps.map((p) => p[0])), Math.min(...ps.map((p) => p[1]))], max: [Math.max(...ps.map((p) => p[0])), Math.max(...ps.map((p) => p[1]))] };
+      const pad = 50 / this.camera.zoom;
+      box = { min: [box.min[0] - pad, box.min[1] - pad], max: [box.max[0] + pad, box.max[1] + pad] };
+    } else box = this.boundsOf([c]);
+    this.setCamera(fitBox(box, this.viewport.width, this.viewport.height));
+  }
+
+  setOption(name, value) { this.options = { ...this.options, [name]: value }; this.emit({ options: true }); }
+
+  // --- tools and input ------------------------------------------------------------------------
+  setTool(id) {
+    if (!TOOLS[id] || id === this.tool) return;
+    this.machines[this.tool].send('leave', {});
+    this.tool = id;
+    this.emit({ tool: true });
+  }
+
+  /** The active tool's state path, e.g. "select.dragging". */
+  toolPath() { return `${this.tool}.${this.machines[this.tool].state}`; }
+
+  /** The tool that receives pointer input: Space or the middle button borrow the hand. */
+  activeMachine(e) {
+    const hand = this.machines.hand;
+    if (hand.state !== 'idle') return hand;
+    if (e && (e.button === 1 || (this.spaceHeld && e.type === 'down'))) return hand;
+    return this.machines[this.tool];
+  }
+
+  /** Pointer input: type 'down' | 'move' | 'up' | 'cancel', e = { screen, world, button, shiftKey, altKey, ... }. */
+  pointerEvent(type, e) {
+    const ev = { ...e, type };
+    this.pointer = ev;
+    this.activeMachine(ev).send(type, ev);
+  }
+
+  /** Key input for the tools (Escape, Enter); shortcuts are handled by shortcuts.js. */
+  toolKey(e) { return this.activeMachine(null).send('key', e); }
+
+  // --- actions and events ---------------------------------------------------------------------
+  defineAction(name, fn) { this.actions.set(name, fn); }
+  run(name, ...args) {
+    const fn = this.actions.get(name);
+    if (!fn) return false;
+    fn(...args);
+    return true;
+  }
+
+  notify(text, level = 'info') { this.emit({ message: { text, level } }); }
+
+  on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
+  emit(what) { for (const fn of this.listeners) fn(what, this); }
+}

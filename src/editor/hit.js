@@ -1,0 +1,104 @@
+// Hit testing in screen space: tolerances are CSS pixels, the same for hover and for grab.
+// Order of precedence: handles of the selected curve, its keys, then any visible curve's stroke
+// (top-most first), then the inside of filled closed curves.
+import { nearest, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
+import { worldToScreen, screenToWorld } from './camera.js';
+
+export const KEY_RADIUS = 8;
+export const CURVE_TOLERANCE = 6;
+
+/** Keys whose handles are shown: the selected keys and their neighbours. */
+export function handleKeys(curve, selected) {
+  if (!curve || !HAS_HANDLES(curve.type)) return [];
+  const n = curve.keys.length, out = new Set();
+  for (const i of selected) {
+    out.add(i);
+    if (i > 0 || curve.closed) out.add((i - 1 + n) % n);
+    if (i < n - 1 || curve.closed) out.add((i + 1) % n);
+  }
+  return [...out].filter((i) => i >= 0 && i < n).sort((a, b) => a - b);
+}
+
+/** Which handle sides of key i are meaningful (an open curve's outer ends have none). */
+export function handleSides(curve, i) {
+  const n = curve.keys.length, sides = [];
+  if (curve.closed || i > 0) sides.push('in');
+  if (curve.closed || i < n - 1) sides.push('out');
+  return sides;
+}
+
+function dist2(a, b) { const dx = a[0] - b[0], dy = a[1] - b[1]; return dx * dx + dy * dy; }
+
+/**
+ * What is under screen point s: { kind: 'handle', curveId, index, side } | { kind: 'key', curveId,
+ * index } | { kind: 'segment', curveId, u, point } | { kind: 'fill', curveId } | null.
+ */
+export function hitTest(doc, selection, camera, s, { keys = true } = {}) {
+  const curve = selection.curveId ? doc.curves.find((c) => c.id === selection.curveId) : null;
+  const r2 = KEY_RADIUS * KEY_RADIUS;
+  if (curve && !curve.hidden && keys) {
+    let best = null, bestD = r2;
+    for (const i of handleKeys(curve, selection.keys)) {
+      const [hin, hout] = handlePositions(curve.type, curve.keys[i]);
+      for (const side of handleSides(curve, i)) {
+        const d = dist2(worldToScreen(camera, side === 'in' ? hin : hout), s);
+        if (d <= bestD) { bestD = d; best = { kind: 'handle', curveId: curve.id, index: i, side }; }
+      }
+    }
+    // Keys win over handles lying at the key itself (a handle with zero length).
+    const key = nearestKey(curve, camera, s, r2);
+    if (key && (!best || key.d <= bestD)) return { kind: 'key', curveId: curve.id, index: key.index };
+    if (best) return best;
+  }
+  const tol = CURVE_TOLERANCE / camera.zoom;
+  const w = screenToWorld(camera, s);
+  for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
+    const c = doc.curves[ci];
+    if (c.hidden || segmentCount(c) === 0) continue;
+    const n = nearest(c, w);
+    if (n.distance <= tol + (c.style.width / 2)) return { kind: 'segment', curveId: c.id, u: n.u, point: n.point };
+  }
+  for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
+    const c = doc.curves[ci];
+    if (!c.hidden && c.closed && c.style.fill !== 'none' && insideCurve(c, w)) return { kind: 'fill', curveId: c.id };
+  }
+  return null;
+}
+
+/** The key of `curve` nearest to screen point s within r2 (squared px): { index, d } or null. */
+export function nearestKey(curve, camera, s, r2 = KEY_RADIUS * KEY_RADIUS) {
+  let best = null, bestD = r2;
+  const keys = curve.keys, z = camera.zoom, cx = camera.x, cy = camera.y;
+  for (let i = 0; i < keys.length; i++) {
+    const p = keys[i].p, dx = (p[0] - cx) * z - s[0], dy = (p[1] - cy) * z - s[1];
+    const d = dx * dx + dy * dy;
+    if (d <= bestD) { bestD = d; best = { index: i, d }; }
+  }
+  return best;
+}
+
+/** Keys of `curve` inside the world-space box [x0, y0, x1, y1]. */
+export function keysInBox(curve, [x0, y0, x1, y1]) {
+  const lo = [Math.min(x0, x1), Math.min(y0, y1)], hi = [Math.max(x0, x1), Math.max(y0, y1)];
+  const out = [];
+  curve.keys.forEach((k, i) => {
+    if (k.p[0] >= lo[0] && k.p[0] <= hi[0] && k.p[1] >= lo[1] && k.p[1] <= hi[1]) out.push(i);
+  });
+  return out;
+}
+
+const polygons = new WeakMap();
+/** Non-zero winding test against a dense polygon of the curve (cached per curve). */
+export function insideCurve(curve, [x, y]) {
+  let poly = polygons.get(curve);
+  if (!poly) polygons.set(curve, poly = sample(curve, Math.min(200_000, segmentCount(curve) * 16 + 1)));
+  let winding = 0;
+  const n = poly.length / 2;
+  for (let i = 0; i < n; i++) {
+    const x0 = poly[2 * i], y0 = poly[2 * i + 1], j = (i + 1) % n, x1 = poly[2 * j], y1 = poly[2 * j + 1];
+    if (y0 <= y) {
+      if (y1 > y && (x1 - x0) * (y - y0) - (x - x0) * (y1 - y0) > 0) winding++;
+    } else if (y1 <= y && (x1 - x0) * (y - y0) - (x - x0) * (y1 - y0) < 0) winding--;
+  }
+  return winding !== 0;
+}

@@ -1,0 +1,90 @@
+// The toolbar: tools, undo/redo, the curve's type, its joints' continuity, open/closed, view toggles
+// and file commands. Controls reflect the editor state on every change; each one runs an action
+// or a command, so the keyboard and scripts reach the same code.
+import { convertCurve, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
+import { BASIS_OF_TYPE } from '../../splines/index.js';
+
+export const CONTINUITY_LABELS = {
+  C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)',
+};
+export function continuityOptions(type) {
+  if (type === 'bspline') return [['C0', 'Corner (C0)'], ['C2', 'Smooth (C2)']];
+  if (type === 'catmull-rom') return [['C0', 'Corner (C0)'], ['C1', 'Smooth (C1)']];
+  return [['C0', CONTINUITY_LABELS.C0], ['G1', CONTINUITY_LABELS.G1], ['C1', CONTINUITY_LABELS.C1]];
+}
+
+const TYPE_LABEL = (t) => BASIS_OF_TYPE[t].label;
+
+export function mountToolbar(root, ed) {
+  const $ = (sel) => root.querySelector(sel);
+  const typeSelect = $('#curve-type'), contSelect = $('#continuity'), closedBox = $('#closed');
+
+  root.addEventListener('click', (e) => {
+    const b = e.target.closest('button');
+    if (!b || b.disabled) return;
+    if (b.dataset.tool) ed.run(`tool.${b.dataset.tool}`);
+    else if (b.dataset.toggle) ed.run(`toggle.${b.dataset.toggle}`);
+    else if (b.dataset.action) ed.run(b.dataset.action);
+  });
+
+  typeSelect.addEventListener('change', () => {
+    const type = typeSelect.value, c = ed.selectedCurve();
+    if (!c) { ed.setOption('newType', type); return; }
+    const { doc, exact, deviation } = convertCurve(ed.doc, c.id, type);
+    ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`);
+    ed.select(c.id, []);
+    if (exact) ed.notify(`Converted "${c.name}" to ${TYPE_LABEL(type)} exactly.`);
+    else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn');
+  });
+
+  contSelect.addEventListener('change', () => {
+    const c = ed.selectedCurve();
+    if (!c || !ed.selection.keys.length || contSelect.value === 'mixed') return;
+    const keys = ed.selection.keys;
+    ed.apply(setContinuityOf(ed.doc, c.id, keys, contSelect.value), 'Set continuity');
+    ed.select(c.id, keys);
+  });
+
+  closedBox.addEventListener('change', () => {
+    const c = ed.selectedCurve();
+    if (c) ed.apply(setCurveProps(ed.doc, c.id, { closed: closedBox.checked }), closedBox.checked ? 'Close curve' : 'Open curve');
+  });
+
+  ed.defineAction('reverse', () => {
+    const c = ed.selectedCurve();
+    if (!c) return;
+    const n = c.keys.length;
+    ed.apply(reverseCurve(ed.doc, c.id), 'Reverse curve');
+    // Keep the same keys selected in their new positions.
+    ed.select(c.id, ed.selection.keys.map((i) => (c.closed ? (n - i) % n : n - 1 - i)));
+  });
+
+  function sync() {
+    for (const b of root.querySelectorAll('[data-tool]')) b.setAttribute('aria-pressed', String(b.dataset.tool === ed.tool));
+    for (const b of root.querySelectorAll('[data-toggle]')) b.setAttribute('aria-pressed', String(!!ed.options[b.dataset.toggle]));
+    $('[data-action="undo"]').disabled = !ed.canUndo;
+    $('[data-action="redo"]').disabled = !ed.canRedo;
+    $('[data-action="undo"]').title = ed.canUndo ? `Undo ${ed.undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
+    $('[data-action="redo"]').title = ed.canRedo ? `Redo ${ed.redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z, Ctrl+Y)';
+    const c = ed.selectedCurve();
+    typeSelect.value = c ? c.type : ed.options.newType;
+    typeSelect.title = c ? `Basis of "${c.name}" (changing it converts the curve)` : 'Basis of new curves';
+    closedBox.disabled = !c;
+    closedBox.checked = !!c?.closed;
+    $('[data-action="reverse"]').disabled = !c;
+    const opts = continuityOptions(c?.type ?? ed.options.newType);
+    const values = c ? [...new Set(ed.selection.keys.map((i) => c.keys[i]?.continuity))] : [];
+    const sig = opts.map((o) => o[0]).join() + (values.length > 1 ? '+mixed' : '');
+    if (contSelect.dataset.sig !== sig) {
+      contSelect.replaceChildren(...opts.map(([v, label]) => new Option(label, v)));
+      if (values.length > 1) { const o = new Option('Mixed', 'mixed'); o.disabled = true; contSelect.add(o, 0); }
+      contSelect.dataset.sig = sig;
+    }
+    contSelect.disabled = !c || !ed.selection.keys.length;
+    contSelect.value = values.length === 1 ? values[0] : values.length > 1 ? 'mixed' : opts[opts.length - 1][0];
+    document.querySelector('#stage').dataset.tool = ed.tool;
+  }
+  ed.on((what) => { if (!what.preview) sync(); });
+  sync();
+  return { sync };
+}

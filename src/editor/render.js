@@ -1,0 +1,285 @@
+// Drawing the editor into Canvas2D contexts. Two layers: the scene (grid and curves; redrawn when
+// the document or the view changes, cached during drags) and the overlay (keys, handles, hover,
+// selection box, math construction; redrawn on pointer moves). Curves draw through the path
+// protocol (drawCurve) in world coordinates; markers are placed in screen pixels so they stay
+// crisp and the same size at any zoom.
+import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentBezier, deCasteljau, segmentCount, structure } from '../splines/index.js';
+import { worldToScreen, gridStep } from './camera.js';
+import { handleKeys, handleSides } from './hit.js';
+import { continuation } from './tools/pen.js';
+
+export const COLORS = {
+  background: '#ffffff', grid: '#eef0f3', gridMajor: '#dde1e7', axis: '#c7cdd6',
+  accent: '#2563eb', accentSoft: 'rgba(37, 99, 235, 0.25)', handle: '#64748b', rate: '#c2410c',
+  key: '#ffffff', polygon: '#94a3b8', blue: '#2563eb', violet: '#7c3aed', red: '#dc2626', hover: 'rgba(37, 99, 235, 0.5)',
+};
+
+/** Transform the context so that paths are given in world coordinates. */
+function worldTransform(ctx, cam, dpr) {
+  ctx.setTransform(dpr * cam.zoom, 0, 0, dpr * cam.zoom, -cam.x * cam.zoom * dpr, -cam.y * cam.zoom * dpr);
+}
+
+export function drawGrid(ctx, ed, dpr) {
+  const { width, height } = ed.viewport, cam = ed.camera;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.fillStyle = COLORS.background;
+  ctx.fillRect(0, 0, width, height);
+  if (!ed.options.grid) return;
+  const step = gridStep(cam.zoom);
+  const x0 = Math.floor(cam.x / step) * step, y0 = Math.floor(cam.y / step) * step;
+  const x1 = cam.x + width / cam.zoom, y1 = cam.y + height / cam.zoom;
+  ctx.lineWidth = 1;
+  for (const major of [false, true]) {
+    ctx.beginPath();
+    for (let x = x0; x <= x1; x += step) {
+      if ((Math.round(x / step) % 5 === 0) !== major) continue;
+      const sx = Math.round((x - cam.x) * cam.zoom) + 0.5;
+      ctx.moveTo(sx, 0); ctx.lineTo(sx, height);
+    }
+    for (let y = y0; y <= y1; y += step) {
+      if ((Math.round(y / step) % 5 === 0) !== major) continue;
+      const sy = Math.round((y - cam.y) * cam.zoom) + 0.5;
+      ctx.moveTo(0, sy); ctx.lineTo(width, sy);
+    }
+    ctx.strokeStyle = major ? COLORS.gridMajor : COLORS.grid;
+    ctx.stroke();
+  }
+  const [ax, ay] = worldToScreen(cam, [0, 0]);
+  ctx.beginPath();
+  ctx.moveTo(Math.round(ax) + 0.5, 0); ctx.lineTo(Math.round(ax) + 0.5, height);
+  ctx.moveTo(0, Math.round(ay) + 0.5); ctx.lineTo(width, Math.round(ay) + 0.5);
+  ctx.strokeStyle = COLORS.axis;
+  ctx.stroke();
+}
+
+/** Fill and stroke one curve in world coordinates; `skip` is a Set of segments left out of the stroke. */
+export function drawCurveShape(ctx, curve, skip = null) {
+  const { fill, stroke, width } = curve.style;
+  if (fill !== 'none' && curve.closed && !skip) {
+    ctx.beginPath(); drawCurve(ctx, curve);
+    ctx.fillStyle = fill; ctx.fill('nonzero');
+  }
+  if (stroke === 'none' || width <= 0) return;
+  ctx.beginPath();
+  if (!skip) drawCurve(ctx, curve);
+  else {
+    const m = segmentCount(curve);
+    let i = 0;
+    while (i < m) {
+      if (skip.has(i)) { i++; continue; }
+      let j = i;
+      while (j + 1 < m && !skip.has(j + 1)) j++;
+      drawSegments(ctx, curve, i, j);
+      i = j + 1;
+    }
+  }
+  ctx.strokeStyle = stroke; ctx.lineWidth = width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
+  ctx.stroke();
+}
+
+/**
+ * The scene layer: grid and every visible curve. `dynamic` = { curveId, segments: Set } leaves
+ * those segments (and, for filled curves, the whole curve) to the overlay during a drag.
+ */
+export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
+  drawGrid(ctx, ed, dpr);
+  worldTransform(ctx, ed.camera, dpr);
+  for (const c of doc.curves) {
+    if (c.hidden) continue;
+    if (dynamic && c.id === dynamic.curveId) {
+      if (c.style.fill !== 'none' && c.closed) continue;
+      drawCurveShape(ctx, c, dynamic.segments);
+    } else drawCurveShape(ctx, c);
+  }
+  if (dynamic?.keys) drawKeyMarkers(ctx, ed, doc.curves.find((c) => c.id === dynamic.curveId), dpr, { skip: dynamic.keys });
+}
+
+/** Key markers: the shape tells the joint's continuity (square corner, diamond aligned, circle smooth). */
+export function drawKeyMarkers(ctx, ed, curve, dpr, { skip = null, only = null } = {}) {
+  if (!curve || curve.hidden) return;
+  const cam = ed.camera, { width, height } = ed.viewport;
+  const selected = new Set(ed.selection.curveId === curve.id ? ed.selection.keys : []);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.lineWidth = 1.5;
+  const groups = [[false, COLORS.key], [true, COLORS.accent]];
+  const indices = only ?? curve.keys.map((_, i) => i);
+  for (const [isSel, fill] of groups) {
+    ctx.beginPath();
+    for (const i of indices) {
+      if (skip?.has(i) || selected.has(i) !== isSel) continue;
+      const k = curve.keys[i];
+      const [x, y] = worldToScreen(cam, k.p);
+      if (x < -10 || y < -10 || x > width + 10 || y > height + 10) continue;
+      markerPath(ctx, x, y, k.continuity, isSel ? 5 : 4);
+    }
+    ctx.fillStyle = fill; ctx.fill();
+    ctx.strokeStyle = COLORS.accent; ctx.stroke();
+  }
+}
+
+function markerPath(ctx, x, y, continuity, r) {
+  if (continuity === 'C0') { ctx.moveTo(x - r, y - r); ctx.rect(x - r, y - r, 2 * r, 2 * r); }
+  else if (continuity === 'G1') {
+    const d = r * 1.35;
+    ctx.moveTo(x, y - d); ctx.lineTo(x + d, y); ctx.lineTo(x, y + d); ctx.lineTo(x - d, y); ctx.closePath();
+  } else { ctx.moveTo(x + r, y); ctx.arc(x, y, r, 0, 2 * Math.PI); }
+}
+
+/** Handles (Bezier) or rate arrows (Hermite) of the keys around the selection. */
+export function drawHandles(ctx, ed, curve, dpr) {
+  if (!curve || !HAS_HANDLES(curve.type) || curve.hidden) return;
+  const cam = ed.camera, isRate = curve.type === 'hermite';
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const color = isRate ? COLORS.rate : COLORS.handle;
+  for (const i of handleKeys(curve, ed.selection.keys)) {
+    const k = curve.keys[i], [hin, hout] = handlePositions(curve.type, k);
+    const p = worldToScreen(cam, k.p);
+    for (const side of handleSides(curve, i)) {
+      const h = worldToScreen(cam, side === 'in' ? hin : hout);
+      ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(h[0], h[1]);
+      ctx.strokeStyle = color; ctx.lineWidth = 1; ctx.stroke();
+      if (isRate) arrowHead(ctx, side === 'out' ? p : h, side === 'out' ? h : p, color);
+      ctx.beginPath(); ctx.arc(h[0], h[1], 3.5, 0, 2 * Math.PI);
+      ctx.fillStyle = '#fff'; ctx.fill(); ctx.strokeStyle = color; ctx.lineWidth = 1.5; ctx.stroke();
+    }
+  }
+}
+
+// Rates point along the direction of travel: the in-rate arrives at the key, the out-rate leaves.
+function arrowHead(ctx, from, to, color) {
+  const dx = to[0] - from[0], dy = to[1] - from[1], L = Math.hypot(dx, dy);
+  if (L < 12) return;
+  const ux = dx / L, uy = dy / L, mx = from[0] + dx * 0.6, my = from[1] + dy * 0.6;
+  ctx.beginPath();
+  ctx.moveTo(mx + ux * 5, my + uy * 5);
+  ctx.lineTo(mx - ux * 4 - uy * 4, my - uy * 4 + ux * 4);
+  ctx.lineTo(mx - ux * 4 + uy * 4, my - uy * 4 - ux * 4);
+  ctx.closePath(); ctx.fillStyle = color; ctx.fill();
+}
+
+/** Control polygon: keys for B-spline and Catmull-Rom, the Bezier control points otherwise. */
+export function drawPolygon(ctx, ed, curve, dpr) {
+  worldTransform(ctx, ed.camera, dpr);
+  ctx.beginPath();
+  if (HAS_HANDLES(curve.type)) {
+    for (const [a, b, c, d] of toBeziers(curve)) { ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.lineTo(c[0], c[1]); ctx.lineTo(d[0], d[1]); }
+  } else {
+    curve.keys.forEach((k, i) => (i ? ctx.lineTo(k.p[0], k.p[1]) : ctx.moveTo(k.p[0], k.p[1])));
+    if (curve.closed) ctx.closePath();
+  }
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.setLineDash([4, 3]); ctx.strokeStyle = COLORS.polygon; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
+}
+
+/** The segment the math panel explains: the clicked one, else the one after the first selected key. */
+export function mathSegment(ed) {
+  const c = ed.selectedCurve();
+  if (!c) return null;
+  const m = segmentCount(c);
+  if (m === 0) return null;
+  let i = ed.selection.keys.length ? ed.selection.keys[0] : ed.mathSegment ?? 0;
+  if (c.type === 'bspline' || c.type === 'catmull-rom') {
+    // For these kinds the segment "after key j" is the one whose window starts nearest to j.
+    if (ed.selection.keys.length) {
+      const { refs } = structure(c);
+      for (let s = 0; s < m; s++) if (refs[4 * s + 1] === i) { i = s; break; }
+    }
+  }
+  return { curve: c, index: Math.max(0, Math.min(m - 1, i)) };
+}
+
+/** de Casteljau construction of the notes at t on the math segment (its Bezier form). */
+export function drawConstruction(ctx, ed, dpr) {
+  const seg = mathSegment(ed);
+  if (!seg) return;
+  const cam = ed.camera, t = ed.mathT;
+  const bez = segmentBezier(seg.curve, seg.index);
+  const { level1, level2, point } = deCasteljau(bez, t);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const S = (p) => worldToScreen(cam, p);
+  const line = (pts, color, w = 1) => {
+    ctx.beginPath(); pts.forEach((p, k) => { const [x, y] = S(p); k ? ctx.lineTo(x, y) : ctx.moveTo(x, y); });
+    ctx.strokeStyle = color; ctx.lineWidth = w; ctx.stroke();
+  };
+  const dot = (p, color, r) => { const [x, y] = S(p); ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fillStyle = color; ctx.fill(); };
+  // Highlight the segment itself.
+  worldTransform(ctx, cam, dpr);
+  ctx.beginPath(); drawSegments(ctx, seg.curve, seg.index, seg.index);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 6; ctx.stroke();
+  line(bez, COLORS.polygon);
+  line(level1, COLORS.blue); line(level2, COLORS.violet);
+  for (const p of bez) dot(p, COLORS.polygon, 3);
+  for (const p of level1) dot(p, COLORS.blue, 4);
+  for (const p of level2) dot(p, COLORS.violet, 4);
+  dot(point, COLORS.red, 5);
+}
+
+/** The overlay layer. `dynamic` (during drags) adds the moving segments and keys. */
+export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
+  const { width, height } = ed.viewport;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, width, height);
+  const doc = ed.doc, curve = ed.selectedCurve();
+  if (dynamic) {
+    const c = doc.curves.find((x) => x.id === dynamic.curveId);
+    if (c && !c.hidden) {
+      worldTransform(ctx, ed.camera, dpr);
+      if (c.style.fill !== 'none' && c.closed) drawCurveShape(ctx, c);
+      else if (c.style.stroke !== 'none') {
+        ctx.beginPath();
+        for (const i of dynamic.segments) drawSegments(ctx, c, i, i);
+        ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.style.width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
+        ctx.stroke();
+      }
+    }
+  }
+  const hover = ed.hover;
+  if (hover && (hover.kind === 'segment' || hover.kind === 'fill') && hover.curveId !== curve?.id) {
+    const c = doc.curves.find((x) => x.id === hover.curveId);
+    if (c) { worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
+  }
+  if (curve && !curve.hidden) {
+    if (!dynamic) {
+      // The selected curve, outlined thinly so it reads as selected whatever its own style.
+      worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, curve);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
+    }
+    if (ed.options.polygons) drawPolygon(ctx, ed, curve, dpr);
+    drawHandles(ctx, ed, curve, dpr);
+    if (dynamic?.keys) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });
+    else drawKeyMarkers(ctx, ed, curve, dpr);
+    if (ed.options.math) drawConstruction(ctx, ed, dpr);
+  } else if (ed.options.polygons) {
+    for (const c of doc.curves) if (!c.hidden) drawPolygon(ctx, ed, c, dpr);
+  }
+  if (hover?.kind === 'key' || hover?.kind === 'handle') {
+    const c = doc.curves.find((x) => x.id === hover.curveId);
+    const k = c?.keys[hover.index];
+    if (k) {
+      const pos = hover.kind === 'key' ? k.p : handlePositions(c.type, k)[hover.side === 'in' ? 0 : 1];
+      const [x, y] = worldToScreen(ed.camera, pos);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      ctx.beginPath(); ctx.arc(x, y, 8, 0, 2 * Math.PI); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke();
+    }
+  }
+  drawPenPreview(ctx, ed, dpr);
+  if (box) {
+    const a = worldToScreen(ed.camera, box[0]), b = worldToScreen(ed.camera, box[1]);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = 'rgba(37, 99, 235, 0.08)'; ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1;
+    ctx.fillRect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
+    ctx.strokeRect(Math.min(a[0], b[0]) + 0.5, Math.min(a[1], b[1]) + 0.5, Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
+  }
+}
+
+function drawPenPreview(ctx, ed, dpr) {
+  if (ed.tool !== 'pen' || ed.machines.pen.state !== 'idle' || !ed.pointer || ed.hover) return;
+  const cont = continuation(ed);
+  if (!cont) return;
+  const k = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1];
+  const a = worldToScreen(ed.camera, k.p), b = ed.pointer.screen;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]);
+  ctx.setLineDash([5, 4]); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
+}

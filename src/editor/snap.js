@@ -1,0 +1,27 @@
+// Constraints on dragged positions: grid snapping and Shift's 15-degree steps.
+const STEP = Math.PI / 12;
+
+/** p rounded to the grid when snapping is on. */
+export function snapToGrid(options, p) {
+  if (!options.snap) return p;
+  const g = options.gridSize || 10;
+  return [Math.round(p[0] / g) * g, Math.round(p[1] / g) * g];
+}
+
+/** p moved onto the nearest ray from `origin` at a multiple of 15 degrees (same distance). */
+export function constrainAngle(origin, p) {
+  const dx = p[0] - origin[0], dy = p[1] - origin[1];
+  const r = Math.hypot(dx, dy);
+  if (r === 0) return p;
+  const a = Math.round(Math.atan2(dy, dx) / STEP) * STEP;
+  return [origin[0] + r * Math.cos(a), origin[1] + r * Math.sin(a)];
+}
+
+/** The position a drag from `origin` to `p` lands on, with Shift (angle) and grid snapping. */
+export function dragTarget(editor, origin, p, shiftKey) {
+  const q = shiftKey ? constrainAngle(origin, p) : p;
+  return shiftKey ? q : snapToGrid(editor.options, q);
+}
+
+export const DRAG_THRESHOLD = 3;
+export const movedBeyond = (a, b, px = DRAG_THRESHOLD) => Math.hypot(a[0] - b[0], a[1] - b[1]) > px;

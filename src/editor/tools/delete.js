@@ -1,0 +1,34 @@
+// Delete point tool: click a key of the selected curve to remove it; click a curve to select it
+// (and see its keys). The curve stays valid: one left with fewer than two keys is removed.
+import { hitTest } from '../hit.js';
+import { deleteKeys } from '../../doc/commands.js';
+import { hover } from './select.js';
+
+export function deleteSelectedKeys(ed) {
+  const c = ed.selectedCurve();
+  if (!c) return false;
+  if (!ed.selection.keys.length) return false;
+  const { doc, removedCurve } = deleteKeys(ed.doc, c.id, ed.selection.keys);
+  ed.apply(doc, ed.selection.keys.length > 1 ? 'Delete keys' : 'Delete key');
+  ed.select(removedCurve ? null : c.id, []);
+  if (removedCurve) ed.notify(`"${c.name}" had too few keys left and was removed (Undo brings it back).`);
+  return true;
+}
+
+export const deleteTool = {
+  id: 'delete', initial: 'idle',
+  states: {
+    idle: {
+      move: hover,
+      down(ed, e) {
+        if (e.button !== 0) return;
+        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        if (hit?.kind === 'key') {
+          ed.select(hit.curveId, [hit.index]);
+          deleteSelectedKeys(ed);
+        } else if (hit) ed.select(hit.curveId, []);
+        else ed.select(null);
+      },
+    },
+  },
+};

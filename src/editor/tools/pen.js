@@ -1,0 +1,113 @@
+// Add point tool (P). Click on empty canvas appends a key to the selected open curve (or prepends,
+// when its first key is the one selected) or starts a new curve of the chosen type; press and drag
+// pulls out the tangent (Bezier handles, Hermite rates) as a pen tool does; click on a curve
+// inserts a key there keeping the shape; click on the first key closes the curve; Enter or Esc ends
+// it. Adding a key and pulling its tangent is one undo entry.
+//   idle -> pulling -> idle
+import { hitTest } from '../hit.js';
+import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve } from '../../doc/commands.js';
+import { makeKey, HAS_HANDLES } from '../../splines/index.js';
+import { snapToGrid, constrainAngle, movedBeyond } from '../snap.js';
+import { hover } from './select.js';
+
+/** The open curve the pen continues, and at which end: { curve, atStart } or null. */
+export function continuation(ed) {
+  const c = ed.selectedCurve();
+  if (!c || c.closed || c.hidden) return null;
+  const keys = ed.selection.keys;
+  const atStart = keys.length === 1 && keys[0] === 0 && c.keys.length > 1;
+  return { curve: c, atStart };
+}
+
+function finish(ed) {
+  const c = ed.selectedCurve();
+  if (c && c.keys.length < 2) {
+    ed.apply(removeCurve(ed.doc, c.id), 'Remove unfinished curve');
+    ed.select(null);
+  } else if (c) ed.select(c.id, []);
+}
+
+export const penTool = {
+  id: 'pen', initial: 'idle',
+  states: {
+    idle: {
+      move: hover,
+      down(ed, e, m) {
+        if (e.button !== 0) return;
+        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        const cont = continuation(ed);
+        if (hit?.kind === 'key' && cont && hit.curveId === cont.curve.id) {
+          const last = cont.curve.keys.length - 1;
+          const closes = cont.curve.keys.length >= 2 && (cont.atStart ? hit.index === last : hit.index === 0);
+          if (closes) {
+            ed.apply(setCurveProps(ed.doc, cont.curve.id, { closed: true }), 'Close curve');
+            ed.select(cont.curve.id, []);
+            return;
+          }
+          ed.select(hit.curveId, [hit.index]);
+          return;
+        }
+        if (hit?.kind === 'segment') {
+          const r = insertKeyAt(ed.doc, hit.curveId, hit.u);
+          ed.apply(r.doc, 'Insert key');
+          ed.select(hit.curveId, [r.index]);
+          if (!r.exact) ed.notify('Key inserted by closest fit: a uniform B-spline or Catmull-Rom curve cannot keep its shape exactly.');
+          return;
+        }
+        // Append or start a new curve, inside one transaction with the tangent pull that may follow.
+        const base = ed.begin('Add key');
+        let p = snapToGrid(ed.options, e.world);
+        let doc, id, index;
+        if (cont) {
+          const ref = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1].p;
+          if (e.shiftKey) p = constrainAngle(ref, e.world);
+          id = cont.curve.id;
+          ({ doc, index } = appendKey(base, id, makeKey(cont.curve.type, p), cont.atStart));
+        } else {
+          ({ doc, id } = createCurve(base, { type: ed.options.newType, keys: [{ p }] }));
+          index = 0;
+        }
+        m.doc = doc; m.id = id; m.index = index; m.p = p; m.start = e;
+        m.side = cont?.atStart ? 'in' : 'out';
+        ed.apply(doc);
+        ed.select(id, [index]);
+        return 'pulling';
+      },
+      key(ed, e) {
+        if (e.key !== 'Enter' && e.key !== 'Escape') return false;
+        finish(ed);
+      },
+      leave(ed) { finish(ed); },
+    },
+    pulling: {
+      move(ed, e, m) {
+        if (!m.pulled && !movedBeyond(e.screen, m.start.screen)) return;
+        m.pulled = true;
+        const c = curveById(m.doc, m.id);
+        const q = e.shiftKey ? constrainAngle(m.p, e.world) : e.world;
+        if (HAS_HANDLES(c.type)) {
+          // Dragging sets the direction of travel: the out handle (the in handle when prepending).
+          const h = m.side === 'out' ? q : [2 * m.p[0] - q[0], 2 * m.p[1] - q[1]];
+          ed.apply(setHandle(m.doc, m.id, m.index, 'out', h));
+        } else {
+          ed.apply(setKeyPosition(m.doc, m.id, m.index, snapToGrid(ed.options, q)));
+        }
+      },
+      up(ed, e, m) {
+        // A click without a pull makes a corner, as a pen tool does; a pull makes a smooth key.
+        if (!m.pulled && HAS_HANDLES(curveById(m.doc, m.id).type)) ed.apply(setContinuityOf(m.doc, m.id, [m.index], 'C0'));
+        ed.commit();
+        ed.select(m.id, [m.index]);
+        m.pulled = false;
+        return 'idle';
+      },
+      cancel(ed, e, m) { ed.cancel(); m.pulled = false; return 'idle'; },
+      key(ed, e, m) {
+        if (e.key !== 'Escape') return false;
+        ed.cancel(); m.pulled = false;
+        return 'idle';
+      },
+      leave(ed, e, m) { ed.commit(); m.pulled = false; return 'idle'; },
+    },
+  },
+};

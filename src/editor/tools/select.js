@@ -1,0 +1,136 @@
+// Select tool (V): click keys, handles and curves; Shift-click toggles keys; drag moves keys,
+// handles or a whole curve as one transaction; drag on empty canvas draws a selection box.
+//   idle -> pointing -> dragging | draggingHandle | brushing -> idle
+import { hitTest, keysInBox } from '../hit.js';
+import { moveKeys, setHandle, curveById } from '../../doc/commands.js';
+import { dragTarget, movedBeyond } from '../snap.js';
+import { segmentCount } from '../../splines/index.js';
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
+
+export function hover(ed, e) {
+  const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+  const key = JSON.stringify(hit && { ...hit, point: undefined, u: undefined });
+  if (key !== ed.hoverKey) { ed.hover = hit; ed.hoverKey = key; ed.emit({ overlay: true }); }
+}
+
+function escape(ed, e) {
+  if (e.key !== 'Escape') return false;
+  ed.cancel();
+  return 'idle';
+}
+
+export const selectTool = {
+  id: 'select', initial: 'idle',
+  states: {
+    idle: {
+      move: hover,
+      down(ed, e, m) {
+        if (e.button !== 0) return;
+        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        m.start = e; m.hit = hit; m.wasSelected = false;
+        if (!hit) { if (!e.shiftKey) ed.select(null); return 'pointing'; }
+        if (hit.kind === 'key') {
+          const keys = ed.selection.keys;
+          m.wasSelected = keys.includes(hit.index);
+          if (e.shiftKey) ed.select(hit.curveId, m.wasSelected ? keys.filter((i) => i !== hit.index) : [...keys, hit.index]);
+          else if (!m.wasSelected) ed.select(hit.curveId, [hit.index]);
+        } else if (hit.kind === 'segment' || hit.kind === 'fill') {
+          if (hit.kind === 'segment') ed.mathSegment = segmentIndex(ed, hit);
+          if (ed.selection.curveId !== hit.curveId) ed.select(hit.curveId, []);
+          else ed.emit({ selection: true });
+        }
+        return 'pointing';
+      },
+      key(ed, e) {
+        if (e.key === 'Escape' && (ed.selection.curveId || ed.selection.keys.length)) {
+          ed.select(ed.selection.keys.length ? ed.selection.curveId : null, []);
+          return;
+        }
+        return false;
+      },
+    },
+    pointing: {
+      move(ed, e, m) {
+        if (!movedBeyond(e.screen, m.start.screen)) return;
+        const hit = m.hit;
+        if (!hit) return 'brushing';
+        if (hit.kind === 'handle') return 'draggingHandle';
+        if (hit.kind === 'key' && e.shiftKey && !ed.selection.keys.includes(hit.index)) return 'idle';
+        return 'dragging';
+      },
+      up(ed, e, m) {
+        // A plain click on one key of a multiple selection selects just that key.
+        if (m.hit?.kind === 'key' && !e.shiftKey && m.wasSelected) ed.select(m.hit.curveId, [m.hit.index]);
+        return 'idle';
+      },
+      cancel: () => 'idle',
+      key: (ed, e) => (e.key === 'Escape' ? 'idle' : false),
+    },
+    dragging: {
+      enter(ed, e, m) {
+        const hit = m.hit;
+        m.curveId = hit.curveId;
+        const curve = curveById(ed.doc, hit.curveId);
+        m.indices = hit.kind === 'key' ? ed.selection.keys.slice() : curve.keys.map((_, i) => i);
+        m.anchor = hit.kind === 'key' ? curve.keys[hit.index].p : hit.point ?? m.start.world;
+        m.base = ed.begin(hit.kind === 'key' ? (m.indices.length > 1 ? 'Move keys' : 'Move key') : 'Move curve');
+        selectTool.states.dragging.move(ed, e, m);
+      },
+      move(ed, e, m) {
+        const target = dragTarget(ed, m.anchor, add(m.anchor, sub(e.world, m.start.world)), e.shiftKey);
+        ed.apply(moveKeys(m.base, m.curveId, m.indices, sub(target, m.anchor)));
+      },
+      up(ed) { ed.commit(); return 'idle'; },
+      cancel(ed) { ed.cancel(); return 'idle'; },
+      key: escape,
+      leave(ed) { ed.cancel(); return 'idle'; },
+    },
+    draggingHandle: {
+      enter(ed, e, m) {
+        m.base = ed.begin('Move handle');
+        selectTool.states.draggingHandle.move(ed, e, m);
+      },
+      move(ed, e, m) {
+        const { curveId, index, side } = m.hit;
+        const key = curveById(m.base, curveId).keys[index];
+        const pos = dragTarget(ed, key.p, e.world, e.shiftKey);
+        ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: !!e.altKey }));
+      },
+      up(ed) { ed.commit(); return 'idle'; },
+      cancel(ed) { ed.cancel(); return 'idle'; },
+      key: escape,
+      leave(ed) { ed.cancel(); return 'idle'; },
+    },
+    brushing: {
+      enter(ed, e, m) { m.box = [m.start.world, e.world]; ed.emit({ overlay: true }); },
+      move(ed, e, m) { m.box = [m.start.world, e.world]; ed.emit({ overlay: true }); },
+      up(ed, e, m) {
+        const box = [...m.box[0], ...m.box[1]];
+        m.box = null;
+        const selected = ed.selectedCurve();
+        const order = [selected, ...[...ed.doc.curves].reverse().filter((c) => c !== selected)].filter((c) => c && !c.hidden);
+        for (const c of order) {
+          const keys = keysInBox(c, box);
+          if (!keys.length) continue;
+          const extra = e.shiftKey && c === selected ? ed.selection.keys : [];
+          ed.select(c.id, [...extra, ...keys]);
+          return 'idle';
+        }
+        if (!e.shiftKey) ed.select(null);
+        return 'idle';
+      },
+      cancel(ed, e, m) { m.box = null; return 'idle'; },
+      key(ed, e, m) { if (e.key !== 'Escape') return false; m.box = null; return 'idle'; },
+      leave(ed, e, m) { m.box = null; return 'idle'; },
+    },
+  },
+};
+
+/** The segment index under a segment hit (for the math panel). */
+export function segmentIndex(ed, hit) {
+  const c = curveById(ed.doc, hit.curveId);
+  const m = segmentCount(c);
+  return Math.min(m - 1, Math.floor(hit.u * m));
+}

@@ -1,0 +1,142 @@
+// The DOM side of the canvas: two stacked canvases (scene and overlay), sized to CSS pixels x
+// devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel; wheel
+// and pinch zoom; one requestAnimationFrame per frame for all redraw requests. During a drag the
+// scene is rendered once without the segments being edited, and only those are drawn per frame.
+import { drawScene, drawOverlay } from './render.js';
+import { segmentsOfKey } from '../splines/index.js';
+import { worldToScreen, screenToWorld } from './camera.js';
+
+export function createView(editor, { scene, overlay, container }) {
+  const sctx = scene.getContext('2d'), octx = overlay.getContext('2d');
+  let dpr = window.devicePixelRatio || 1;
+  let sceneDirty = true, overlayDirty = true, frame = 0;
+  let cache = null; // { tx, dynamic } while a drag's scene is cached
+  const stats = { frames: 0, sceneRenders: 0 };
+
+  function request(sceneToo) {
+    if (sceneToo) sceneDirty = true;
+    overlayDirty = true;
+    if (!frame) frame = requestAnimationFrame(render);
+  }
+
+  function resize() {
+    const rect = container.getBoundingClientRect();
+    dpr = window.devicePixelRatio || 1;
+    for (const c of [scene, overlay]) {
+      c.width = Math.max(1, Math.round(rect.width * dpr));
+      c.height = Math.max(1, Math.round(rect.height * dpr));
+    }
+    editor.setViewport(rect.width, rect.height);
+    request(true);
+  }
+
+  // Which segments and keys of one curve a transaction changes (null: redraw everything).
+  function dynamicOf(base, draft) {
+    if (!draft || base.curves.length !== draft.curves.length) return null;
+    let found = null;
+    for (let i = 0; i < base.curves.length; i++) {
+      if (base.curves[i] === draft.curves[i]) continue;
+      if (found || base.curves[i].id !== draft.curves[i].id) return null;
+      found = [base.curves[i], draft.curves[i]];
+    }
+    if (!found) return { curveId: null, segments: new Set(), keys: new Set() };
+    const [a, b] = found;
+    if (a.keys.length !== b.keys.length || a.closed !== b.closed || a.type !== b.type) return null;
+    const keys = new Set();
+    for (let j = 0; j < b.keys.length; j++) {
+      if (a.keys[j] === b.keys[j]) continue;
+      if (a.keys[j].continuity !== b.keys[j].continuity && !(b.type === 'bezier' || b.type === 'hermite')) return null;
+      keys.add(j);
+    }
+    if (keys.size > 2000) return null;
+    const segments = new Set();
+    for (const j of keys) for (const s of segmentsOfKey(b, j)) segments.add(s);
+    return { curveId: b.id, segments, keys };
+  }
+
+  function render() {
+    frame = 0;
+    stats.frames++;
+    const tx = editor.tx;
+    let dynamic = null;
+    if (tx && editor.draft) {
+      const d = dynamicOf(tx.base, editor.draft);
+      if (d && cache && cache.tx === tx && [...d.keys].every((k) => cache.dynamic.keys.has(k))) dynamic = cache.dynamic;
+      else if (d) {
+        cache = { tx, dynamic: d };
+        dynamic = d;
+        drawScene(sctx, editor, dpr, { doc: tx.base, dynamic: d });
+        stats.sceneRenders++;
+        sceneDirty = false;
+      } else cache = null;
+    } else if (cache) { cache = null; sceneDirty = true; }
+    if (sceneDirty && !dynamic) { drawScene(sctx, editor, dpr); stats.sceneRenders++; }
+    sceneDirty = false;
+    if (overlayDirty) drawOverlay(octx, editor, dpr, { dynamic, box: editor.machines.select.memory.box ?? null });
+    overlayDirty = false;
+  }
+
+  editor.on((what) => {
+    if (what.doc || what.camera || what.options || what.cancelled || what.committed) request(true);
+    else request(false);
+  });
+
+  // --- pointer input --------------------------------------------------------------------------
+  const local = (e) => {
+    const r = overlay.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  const payload = (e) => {
+    const screen = local(e);
+    return {
+      screen, world: screenToWorld(editor.camera, screen), button: e.button, buttons: e.buttons,
+      shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
+    };
+  };
+  let activePointer = null;
+  overlay.addEventListener('pointerdown', (e) => {
+    if (activePointer !== null && activePointer !== e.pointerId) return; // one pointer at a time
+    activePointer = e.pointerId;
+    overlay.setPointerCapture(e.pointerId);
+    container.focus({ preventScroll: true });
+    e.preventDefault();
+    editor.pointerEvent('down', payload(e));
+  });
+  overlay.addEventListener('pointermove', (e) => {
+    if (activePointer !== null && e.pointerId !== activePointer) return;
+    editor.pointerEvent('move', payload(e));
+  });
+  const end = (type) => (e) => {
+    if (e.pointerId !== activePointer) return;
+    activePointer = null;
+    editor.pointerEvent(type, payload(e));
+  };
+  overlay.addEventListener('pointerup', end('up'));
+  overlay.addEventListener('pointercancel', end('cancel'));
+  overlay.addEventListener('lostpointercapture', (e) => { if (e.pointerId === activePointer) end('cancel')(e); });
+  overlay.addEventListener('pointerleave', () => { if (activePointer === null && editor.hover) { editor.hover = null; editor.hoverKey = null; request(false); } });
+  overlay.addEventListener('contextmenu', (e) => e.preventDefault());
+  overlay.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const at = local(e);
+    const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+    // Pinch on a trackpad arrives as ctrl+wheel: zoom around the cursor, never the page.
+    if (e.ctrlKey || e.metaKey) editor.zoomAt(Math.exp(-e.deltaY * unit * 0.01), at);
+    else editor.panBy([-e.deltaX * unit, -e.deltaY * unit]);
+  }, { passive: false });
+
+  new ResizeObserver(resize).observe(container);
+  // A change of devicePixelRatio (browser zoom, moving to another screen) re-sizes the backing store.
+  const watchDpr = () => matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => { resize(); watchDpr(); }, { once: true });
+  watchDpr();
+  resize();
+
+  return {
+    stats, request, resize,
+    /** Page CSS pixels of a world point, and back. */
+    worldToPage(p) { const r = overlay.getBoundingClientRect(); const s = worldToScreen(editor.camera, p); return [s[0] + r.left, s[1] + r.top]; },
+    pageToWorld([x, y]) { const r = overlay.getBoundingClientRect(); return screenToWorld(editor.camera, [x - r.left, y - r.top]); },
+    renderNow() { if (frame) cancelAnimationFrame(frame); render(); },
+    canvases: { scene, overlay },
+  };
+}

@@ -1,0 +1,63 @@
+// The app opens on the example document, draws it, and reports no errors.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+test('the page served by npm start loads without console or page errors', async () => {
+  const page = await env.open();
+  await page.waitForTimeout(300);
+  assert.deepEqual(page.errors, []);
+  assert.equal(await page.title(), 'Spline Studio');
+});
+
+test('first open shows the example document, drawn on the canvas', async () => {
+  const page = await env.open();
+  const doc = await page.evaluate(() => window.app.getDocument());
+  assert.equal(doc.format, 'spline-studio');
+  assert.ok(doc.curves.length >= 3, 'the example has several curves');
+  assert.deepEqual(new Set(doc.curves.map((c) => c.type)), new Set(['bezier', 'hermite', 'bspline', 'catmull-rom']));
+  // Read pixels of the scene canvas at points of every curve: each must be painted in its stroke.
+  const painted = await page.evaluate(async () => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const { pointAt } = await import('/src/splines/index.js');
+    const canvas = document.querySelector('#scene');
+    const ctx = canvas.getContext('2d');
+    const rect = canvas.getBoundingClientRect(), dpr = canvas.width / rect.width;
+    return window.app.getDocument().curves.map((c) => {
+      const [x, y] = window.app.worldToScreen(pointAt(c, 0.37));
+      const px = ctx.getImageData(Math.round((x - rect.left) * dpr) - 1, Math.round((y - rect.top) * dpr) - 1, 3, 3).data;
+      const hex = c.style.stroke;
+      const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      let best = Infinity;
+      for (let i = 0; i < px.length; i += 4) best = Math.min(best, Math.abs(px[i] - want[0]) + Math.abs(px[i + 1] - want[1]) + Math.abs(px[i + 2] - want[2]));
+      return { name: c.name, best };
+    });
+  });
+  for (const { name, best } of painted) assert.ok(best < 60, `${name} is drawn in its stroke colour (distance ${best})`);
+  assert.deepEqual(page.errors, []);
+});
+
+test('window.app maps world to page coordinates and back', async () => {
+  const page = await env.open();
+  const r = await page.evaluate(() => {
+    const p = [123.5, -45.25];
+    return window.app.screenToWorld(window.app.worldToScreen(p));
+  });
+  assert.ok(Math.abs(r[0] - 123.5) < 1e-9 && Math.abs(r[1] + 45.25) < 1e-9);
+});
+
+test('the controls other code relies on have their accessible names', async () => {
+  const page = await env.open();
+  for (const name of ['Select', 'Add point', 'Delete point', 'Undo', 'Redo', 'Show math', 'Export JSON', 'Import', 'Export SVG', 'Export PNG', 'New']) {
+    assert.equal(await page.getByRole('button', { name, exact: true }).count(), 1, `button "${name}"`);
+  }
+  assert.equal(await page.getByRole('combobox', { name: 'Curve type', exact: true }).count(), 1);
+  assert.equal(await page.getByRole('combobox', { name: 'Continuity', exact: true }).count(), 1);
+  assert.equal(await page.getByRole('checkbox', { name: 'Closed', exact: true }).count(), 1);
+  const options = await page.locator('#curve-type option').allTextContents();
+  assert.deepEqual(options, ['Hermite', 'Bezier', 'B-spline', 'Catmull-Rom']);
+});

@@ -1,0 +1,47 @@
+// Helpers for browser tests: act with the real mouse and keyboard at document coordinates, then
+// read the model through window.app.
+export const getDoc = (page) => page.evaluate(() => window.app.getDocument());
+export const toPage = (page, p) => page.evaluate((q) => window.app.worldToScreen(q), p);
+
+export async function clickWorld(page, p, { modifiers = [] } = {}) {
+  const [x, y] = await toPage(page, p);
+  for (const m of modifiers) await page.keyboard.down(m);
+  await page.mouse.click(x, y);
+  for (const m of modifiers) await page.keyboard.up(m);
+}
+
+/** Press at `from`, move in steps to `to` (world coordinates), optionally release. */
+export async function dragWorld(page, from, to, { steps = 8, modifiers = [], release = true } = {}) {
+  const [x0, y0] = await toPage(page, from);
+  const [x1, y1] = await toPage(page, to);
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  for (const m of modifiers) await page.keyboard.down(m);
+  for (let i = 1; i <= steps; i++) await page.mouse.move(x0 + ((x1 - x0) * i) / steps, y0 + ((y1 - y0) * i) / steps);
+  if (release) await page.mouse.up();
+  for (const m of modifiers) await page.keyboard.up(m);
+}
+
+/** Load a document made of the given curves and fit it to the view. */
+export async function loadCurves(page, curves) {
+  await page.evaluate((cs) => window.app.loadDocument({ format: 'spline-studio', version: 1, curves: cs }), curves);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+}
+
+export const bezierKey = (p, hin, hout, continuity = 'C1') => ({ p, in: hin, out: hout, continuity });
+
+/** One-sided derivatives d/du at each joint of a curve: [{ left, right }], computed in the page by the core. */
+export function jointDerivatives(page, curveIndex = 0) {
+  return page.evaluate(async (ci) => {
+    const S = await import('/src/splines/index.js');
+    const c = window.app.getDocument().curves[ci];
+    const m = S.segmentCount(c), out = [];
+    for (let j = 1; j < (c.closed ? m + 1 : m); j++) {
+      const l = S.segmentAt(c, (j - 1) % m, 1).d1, r = S.segmentAt(c, j % m, 0).d1;
+      out.push({ left: l.map((v) => v * m), right: r.map((v) => v * m) });
+    }
+    return out;
+  }, curveIndex);
+}
+
+export async function toolPath(page) { return page.evaluate(() => window.app.toolPath()); }
