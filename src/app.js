@@ -75,7 +75,7 @@ async function boot() {
   }
   editor.load(initial ?? await exampleDocument(), 'Open', { resetHistory: true });
 
-  const view = createView(editor, { scene: $('#scene'), overlay: $('#overlay'), container: $('#stage') });
+  const view = createView(editor, { scene: $('#scene'), keys: $('#keys'), overlay: $('#overlay'), container: $('#stage') });
   installEditActions(editor);
   mountToolbar(document.body, editor);
   mountInspector($('#inspector'), editor);

@@ -31,12 +31,12 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
   function load() {
     let raw = null;
     try {
-      const got = read();
-      if (!got) return { doc: null };
-      raw = got.raw;
-      const doc = restore(got.record?.doc);
-      rev = Number.isInteger(got.record.rev) ? got.record.rev : 0;
-      return { doc, rev, savedAt: got.record.savedAt ?? null };
+      raw = storage.getItem(AUTOSAVE_KEY);
+      if (raw == null) return { doc: null };
+      const record = JSON.parse(raw);
+      const doc = restore(record?.doc);
+      rev = Number.isInteger(record.rev) ? record.rev : 0;
+      return { doc, rev, savedAt: record.savedAt ?? null };
     } catch (error) {
       const backupKey = `${BACKUP_PREFIX}${now()}`;
       let kept = false;

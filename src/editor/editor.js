@@ -74,8 +74,14 @@ export class Editor {
 
   get inTransaction() { return !!this.tx; }
 
-  undo() { this.cancel(); if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
-  redo() { this.cancel(); if (canRedo(this.history)) { this.history = redo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  /** End whatever a tool is in the middle of (a drag, a pull): its transaction is cancelled. */
+  interrupt() {
+    for (const m of Object.values(this.machines)) if (m.state !== m.tool.initial) m.send('cancel', {});
+    this.cancel();
+  }
+
+  undo() { this.interrupt(); if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  redo() { this.interrupt(); if (canRedo(this.history)) { this.history = redo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
   get canUndo() { return canUndo(this.history); }
   get canRedo() { return canRedo(this.history); }
   get undoLabel() { return undoLabel(this.history); }
@@ -84,7 +90,7 @@ export class Editor {
   /** Replace the document (validated by restore); undoable. Throws DocumentError, changing nothing. */
   load(input, label = 'Open document', { resetHistory = false } = {}) {
     const doc = restore(input);
-    this.cancel();
+    this.interrupt();
     if (resetHistory) this.history = createHistory(doc);
     else this.history = push(this.history, doc, label);
     this.selection = { curveId: null, keys: [] };

@@ -91,7 +91,6 @@ export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
       drawCurveShape(ctx, c, dynamic.segments);
     } else drawCurveShape(ctx, c);
   }
-  if (dynamic?.keys) drawKeyMarkers(ctx, ed, doc.curves.find((c) => c.id === dynamic.curveId), dpr, { skip: dynamic.keys });
 }
 
 /** Key markers: the shape tells the joint's continuity (square corner, diamond aligned, circle smooth). */
@@ -101,18 +100,26 @@ export function drawKeyMarkers(ctx, ed, curve, dpr, { skip = null, only = null }
   const selected = new Set(ed.selection.curveId === curve.id ? ed.selection.keys : []);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.lineWidth = 1.5;
-  const groups = [[false, COLORS.key], [true, COLORS.accent]];
-  const indices = only ?? curve.keys.map((_, i) => i);
-  for (const [isSel, fill] of groups) {
+  const n = only ? only.length : curve.keys.length;
+  const visible = [];
+  for (let j = 0; j < n; j++) {
+    const i = only ? only[j] : j;
+    if (skip?.has(i)) continue;
+    const [x, y] = worldToScreen(cam, curve.keys[i].p);
+    if (x >= -10 && y >= -10 && x <= width + 10 && y <= height + 10) visible.push(i, x, y);
+  }
+  // Thousands of keys on screen at once: plain dots, or the shapes would hide the curve.
+  const dense = visible.length / 3 > 1500;
+  for (const isSel of [false, true]) {
     ctx.beginPath();
-    for (const i of indices) {
-      if (skip?.has(i) || selected.has(i) !== isSel) continue;
-      const k = curve.keys[i];
-      const [x, y] = worldToScreen(cam, k.p);
-      if (x < -10 || y < -10 || x > width + 10 || y > height + 10) continue;
-      markerPath(ctx, x, y, k.continuity, isSel ? 5 : 4);
+    for (let v = 0; v < visible.length; v += 3) {
+      const i = visible[v];
+      if (selected.has(i) !== isSel) continue;
+      if (dense && !isSel) ctx.rect(visible[v + 1] - 1.5, visible[v + 2] - 1.5, 3, 3);
+      else markerPath(ctx, visible[v + 1], visible[v + 2], curve.keys[i].continuity, isSel ? 5 : 4);
     }
-    ctx.fillStyle = fill; ctx.fill();
+    if (dense && !isSel) { ctx.fillStyle = COLORS.accent; ctx.fill(); continue; }
+    ctx.fillStyle = isSel ? COLORS.accent : COLORS.key; ctx.fill();
     ctx.strokeStyle = COLORS.accent; ctx.stroke();
   }
 }
@@ -215,7 +222,31 @@ export function drawConstruction(ctx, ed, dpr) {
   dot(point, COLORS.red, 5);
 }
 
-/** The overlay layer. `dynamic` (during drags) adds the moving segments and keys. */
+/**
+ * The keys layer: the selected curve's outline, control polygons and key markers. It changes with
+ * the document and the selection, not on hover; during a drag it is drawn once without the
+ * moving keys, which the overlay draws.
+ */
+export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
+  const { width, height } = ed.viewport;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, width, height);
+  const id = ed.selection.curveId;
+  const curve = id ? doc.curves.find((c) => c.id === id) : null;
+  if (curve && !curve.hidden) {
+    if (!dynamic) {
+      // The selected curve, outlined thinly so it reads as selected whatever its own style.
+      worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, curve);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
+      if (ed.options.polygons) drawPolygon(ctx, ed, curve, dpr);
+    }
+    drawKeyMarkers(ctx, ed, curve, dpr, { skip: dynamic?.keys ?? null });
+  } else if (ed.options.polygons) {
+    for (const c of doc.curves) if (!c.hidden) drawPolygon(ctx, ed, c, dpr);
+  }
+}
+
+/** The overlay layer: hover, handles, the math construction, the selection box, and during a drag the moving segments and keys. */
 export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   const { width, height } = ed.viewport;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -232,6 +263,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
         ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.style.width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
         ctx.stroke();
       }
+      if (ed.options.polygons && c.id === curve?.id) drawPolygon(ctx, ed, c, dpr);
     }
   }
   const hover = ed.hover;
@@ -240,18 +272,9 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     if (c) { worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
   }
   if (curve && !curve.hidden) {
-    if (!dynamic) {
-      // The selected curve, outlined thinly so it reads as selected whatever its own style.
-      worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, curve);
-      ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
-    }
-    if (ed.options.polygons) drawPolygon(ctx, ed, curve, dpr);
     drawHandles(ctx, ed, curve, dpr);
-    if (dynamic?.keys) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });
-    else drawKeyMarkers(ctx, ed, curve, dpr);
+    if (dynamic?.keys?.size) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });
     if (ed.options.math) drawConstruction(ctx, ed, dpr);
-  } else if (ed.options.polygons) {
-    for (const c of doc.curves) if (!c.hidden) drawPolygon(ctx, ed, c, dpr);
   }
   if (hover?.kind === 'key' || hover?.kind === 'handle') {
     const c = doc.curves.find((x) => x.id === hover.curveId);

@@ -2,19 +2,21 @@
 // devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel; wheel
 // and pinch zoom; one requestAnimationFrame per frame for all redraw requests. During a drag the
 // scene is rendered once without the segments being edited, and only those are drawn per frame.
-import { drawScene, drawOverlay } from './render.js';
+import { drawScene, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
 import { worldToScreen, screenToWorld } from './camera.js';
 
-export function createView(editor, { scene, overlay, container }) {
-  const sctx = scene.getContext('2d'), octx = overlay.getContext('2d');
+export function createView(editor, { scene, keys, overlay, container }) {
+  const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
   let dpr = window.devicePixelRatio || 1;
-  let sceneDirty = true, overlayDirty = true, frame = 0;
+  let sceneDirty = true, keysDirty = true, overlayDirty = true, frame = 0;
   let cache = null; // { tx, dynamic } while a drag's scene is cached
-  const stats = { frames: 0, sceneRenders: 0 };
+  const stats = { frames: 0, sceneRenders: 0, record: false, frameTimes: [], inputMs: 0 };
+  const options = { cacheDrags: true };
 
-  function request(sceneToo) {
+  function request(sceneToo, keysToo = sceneToo) {
     if (sceneToo) sceneDirty = true;
+    if (keysToo) keysDirty = true;
     overlayDirty = true;
     if (!frame) frame = requestAnimationFrame(render);
   }
@@ -22,7 +24,7 @@ export function createView(editor, { scene, overlay, container }) {
   function resize() {
     const rect = container.getBoundingClientRect();
     dpr = window.devicePixelRatio || 1;
-    for (const c of [scene, overlay]) {
+    for (const c of [scene, keys, overlay]) {
       c.width = Math.max(1, Math.round(rect.width * dpr));
       c.height = Math.max(1, Math.round(rect.height * dpr));
     }
@@ -57,28 +59,37 @@ export function createView(editor, { scene, overlay, container }) {
   function render() {
     frame = 0;
     stats.frames++;
+    const t0 = performance.now();
     const tx = editor.tx;
     let dynamic = null;
-    if (tx && editor.draft) {
+    if (tx && editor.draft && options.cacheDrags) {
       const d = dynamicOf(tx.base, editor.draft);
       if (d && cache && cache.tx === tx && [...d.keys].every((k) => cache.dynamic.keys.has(k))) dynamic = cache.dynamic;
       else if (d) {
         cache = { tx, dynamic: d };
         dynamic = d;
         drawScene(sctx, editor, dpr, { doc: tx.base, dynamic: d });
+        drawKeysLayer(kctx, editor, dpr, { doc: tx.base, dynamic: d });
         stats.sceneRenders++;
-        sceneDirty = false;
       } else cache = null;
-    } else if (cache) { cache = null; sceneDirty = true; }
-    if (sceneDirty && !dynamic) { drawScene(sctx, editor, dpr); stats.sceneRenders++; }
-    sceneDirty = false;
+    } else if (cache) { cache = null; sceneDirty = keysDirty = true; }
+    if (!dynamic) {
+      if (sceneDirty) { drawScene(sctx, editor, dpr); stats.sceneRenders++; }
+      if (keysDirty) drawKeysLayer(kctx, editor, dpr);
+    }
+    sceneDirty = keysDirty = false;
     if (overlayDirty) drawOverlay(octx, editor, dpr, { dynamic, box: editor.machines.select.memory.box ?? null });
     overlayDirty = false;
+    if (stats.record) {
+      // Work per frame: handling the input events since the last frame, plus drawing.
+      stats.frameTimes.push(stats.inputMs + performance.now() - t0);
+      stats.inputMs = 0;
+    }
   }
 
   editor.on((what) => {
     if (what.doc || what.camera || what.options || what.cancelled || what.committed) request(true);
-    else request(false);
+    else request(false, !!what.selection);
   });
 
   // --- pointer input --------------------------------------------------------------------------
@@ -104,7 +115,9 @@ export function createView(editor, { scene, overlay, container }) {
   });
   overlay.addEventListener('pointermove', (e) => {
     if (activePointer !== null && e.pointerId !== activePointer) return;
+    const t0 = performance.now();
     editor.pointerEvent('move', payload(e));
+    if (stats.record) stats.inputMs += performance.now() - t0;
   });
   const end = (type) => (e) => {
     if (e.pointerId !== activePointer) return;
@@ -132,11 +145,11 @@ export function createView(editor, { scene, overlay, container }) {
   resize();
 
   return {
-    stats, request, resize,
+    stats, options, request, resize,
     /** Page CSS pixels of a world point, and back. */
     worldToPage(p) { const r = overlay.getBoundingClientRect(); const s = worldToScreen(editor.camera, p); return [s[0] + r.left, s[1] + r.top]; },
     pageToWorld([x, y]) { const r = overlay.getBoundingClientRect(); return screenToWorld(editor.camera, [x - r.left, y - r.top]); },
     renderNow() { if (frame) cancelAnimationFrame(frame); render(); },
-    canvases: { scene, overlay },
+    canvases: { scene, keys, overlay },
   };
 }

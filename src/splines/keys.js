@@ -24,7 +24,8 @@ export function handles(type, key) {
 export function makeKey(type, p, hIn = [0, 0], hOut = [0, 0], continuity = SMOOTH[type]) {
   const P = [p[0], p[1]];
   if (type === 'bezier') return { p: P, in: add(P, hIn), out: add(P, hOut), continuity };
-  if (type === 'hermite') return { p: P, in: scale(hIn, -3), out: scale(hOut, 3), continuity };
+  // (+ 0 turns -0 into 0, so keys stay in the document's normal form.)
+  if (type === 'hermite') return { p: P, in: [hIn[0] * -3 + 0, hIn[1] * -3 + 0], out: [hOut[0] * 3 + 0, hOut[1] * 3 + 0], continuity };
   return { p: P, continuity };
 }
 
@@ -50,10 +51,12 @@ export function enforce(continuity, hIn, hOut, keep = null) {
   if (keep === 'out') dir = lo > 0 ? scale(hOut, 1 / lo) : null;
   else if (keep === 'in') dir = li > 0 ? scale(hIn, -1 / li) : null;
   else {
+    // Handles pointing the same way (a cusp) have no mean direction: take the out handle's.
     const d = sub(hOut, hIn), ld = norm(d);
-    dir = ld > 0 ? scale(d, 1 / ld) : null;
+    dir = ld > 0 ? scale(d, 1 / ld) : lo > 0 ? scale(hOut, 1 / lo) : null;
   }
-  if (!dir) return [hIn, hOut];
+  // A retracted kept handle: its C1 mirror is retracted too; G1 has no direction to align to.
+  if (!dir) return continuity === 'C1' && keep ? [[0, 0], [0, 0]] : [hIn, hOut];
   if (continuity === 'C1') {
     const L = keep === 'out' ? lo : keep === 'in' ? li : (li + lo) / 2;
     return [scale(dir, -L), scale(dir, L)];

@@ -7,8 +7,7 @@ import { startServer } from '../../scripts/serve.js';
 
 export const LAUNCH_ARGS = [
   '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-  '--disable-sync', '--no-first-run', '--disable-quic', '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
+  '--disable-sync', '--no-first-run', '--disable-quic',
 ];
 
 /** CHROMIUM_PATH, else `chromium` on the PATH, else Playwright's own browser if installed. */

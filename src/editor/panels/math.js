@@ -124,8 +124,8 @@ function drawPlot(canvas, basis, t) {
   ctx.fillText('0', L - 4, Y(0)); ctx.fillText('1', L - 4, Y(1));
   ctx.textAlign = 'center'; ctx.textBaseline = 'top';
   ctx.fillText('0', X(0), T + hgt + 3); ctx.fillText('0.5', X(0.5), T + hgt + 3); ctx.fillText('1', X(1), T + hgt + 3);
-  ctx.textAlign = 'left';
-  ctx.fillText('t', L + w - 14, T + hgt + 3);
+  ctx.font = 'italic 11px Georgia, "Times New Roman", serif';
+  ctx.fillText('t', X(0.75), T + hgt + 2);
   // The basis functions.
   ctx.lineWidth = 1.75; ctx.lineJoin = 'round';
   values.forEach((vals, k) => {
@@ -169,8 +169,15 @@ export function mountMathPanel(root, ed) {
 
   // Geometry and coefficients: one table, roles then coefficients.
   const valuesTable = h('table', { className: 'math-values' });
-  const gCells = [], coefCells = [], gRoleCells = [];
-  const poly = [h('div', { className: 'math-poly' }), h('div', { className: 'math-poly' })];
+  const gCells = [], coefCells = [];
+  // x(t) = a t³ + b t² + c t + d, one span per term so that lines wrap between terms.
+  const poly = ['x', 'y'].map((axis) => {
+    const terms = [0, 1, 2, 3].map(() => h('span', { className: 'math-term' }));
+    const el = h('div', { className: 'math-poly' }, h('span', { className: 'math-term', textContent: `${axis}(t) =` }));
+    for (const term of terms) el.append(' ', term);
+    el.dataset.axis = axis;
+    return { el, terms };
+  });
 
   // The plot, its legend (role and weight at t) and P(t).
   const canvas = h('canvas', { className: 'math-plot' });
@@ -215,7 +222,7 @@ export function mountMathPanel(root, ed) {
     castList.append(row);
     return { row, value };
   };
-  const bezForm = ['A', 'B', 'C', 'D'].map((n, k) => castRow(n, k === 0 ? 'Bezier form' : '', COLORS.polygon, 0));
+  const bezForm = ['A', 'B', 'C', 'D'].map((n) => castRow(n, '', COLORS.polygon, 0));
   const level1 = [['P', '(1−t)A + tB'], ['Q', '(1−t)B + tC'], ['R', '(1−t)C + tD']].map(([n, f]) => castRow(n, f, COLORS.blue, 1));
   const level2 = [['S', '(1−t)P + tQ'], ['T', '(1−t)Q + tR']].map(([n, f]) => castRow(n, f, COLORS.violet, 2));
   const red = castRow('P(t)', '(1−t)S + tT', COLORS.red, 3);
@@ -224,7 +231,7 @@ export function mountMathPanel(root, ed) {
   body.append(
     title, curveName, keysLine, keysNote,
     block('math-eq', matrixCaption, matrixTable),
-    block('math-gc', valuesTable, ...poly),
+    block('math-gc', valuesTable, ...poly.map((p) => p.el)),
     block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), canvas, legend, pointLine),
     block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), tRow, castNote, castList),
   );
@@ -262,13 +269,13 @@ export function mountMathPanel(root, ed) {
     if (factor) matrixTable.dataset.factor = factor; else delete matrixTable.dataset.factor;
 
     // Values: G (role, x, y) then the coefficients (a..d, x, y).
-    gCells.length = 0; coefCells.length = 0; gRoleCells.length = 0;
+    gCells.length = 0; coefCells.length = 0;
     const head = h('thead', {}, h('tr', {}, h('th', { className: 'math-group', textContent: 'G', scope: 'col' }), h('th', { textContent: 'x', scope: 'col' }), h('th', { textContent: 'y', scope: 'col' })));
     const gBody = h('tbody', { className: 'math-g' });
     for (let k = 0; k < n; k++) {
       const th = h('th', { scope: 'row' }, roleNode(roles[k], ROLE_COLORS[k]));
       const x = h('td', { className: 'math-num' }), y = h('td', { className: 'math-num' });
-      gRoleCells.push(th); gCells.push([x, y]);
+      gCells.push([x, y]);
       gBody.append(h('tr', {}, th, x, y));
     }
     const cHead = h('tr', { className: 'math-subhead' }, h('th', { className: 'math-group', textContent: 'M · G', scope: 'col', colSpan: 3 }));
@@ -326,7 +333,8 @@ export function mountMathPanel(root, ed) {
     if (curve === last.curve && index === last.index && t === last.t) return;
     const st = structure(curve), basis = st.basis;
     const G = geometry(curve, index);
-    const head = `${curve.name}\u0000${st.count}\u0000${index}\u0000${curve.closed}\u0000${curve.keys.length}`;
+    const refs = st.refs ? st.refs.subarray(4 * index, 4 * index + 4).join(',') : '';
+    const head = `${curve.name}\u0000${st.count}\u0000${index}\u0000${curve.closed}\u0000${curve.keys.length}\u0000${refs}`;
     const geomChanged = !(basis === last.basis && sameGeometry(G, last.g));
     const tChanged = t !== last.t;
     const headChanged = head !== last.head || basis !== last.basis;
@@ -344,8 +352,7 @@ export function mountMathPanel(root, ed) {
         setText(coefCells[r][0], fmt(cx[r])); setText(coefCells[r][1], fmt(cy[r]));
         coefCells[r][0].dataset.value = String(cx[r]); coefCells[r][1].dataset.value = String(cy[r]);
       }
-      setText(poly[0], polynomial('x', cx));
-      setText(poly[1], polynomial('y', cy));
+      [cx, cy].forEach((c, a) => polynomial(c).forEach((text, k) => setText(poly[a].terms[k], text)));
     }
 
     // Weights at t and P(t).
@@ -367,7 +374,8 @@ export function mountMathPanel(root, ed) {
 
     // de Casteljau on the Bezier form.
     const isBezier = curve.type === 'bezier';
-    setText(castNote, isBezier ? 'The construction of the notes, as drawn on the canvas:' : 'de Casteljau on the segment\'s Bezier form (exact), as drawn on the canvas:');
+    setText(castNote, isBezier ? 'The construction of the notes, as drawn on the canvas:'
+      : 'de Casteljau on the segment\'s Bezier form (exact; A B C D here are its Bezier control points), as drawn on the canvas:');
     const bez = segmentBezier(curve, index);
     const dc = deCasteljau(bez, t);
     bezForm.forEach((r, k) => { r.row.hidden = isBezier; if (!isBezier) setText(r.value, pair(bez[k])); });
@@ -390,7 +398,7 @@ export function mountMathPanel(root, ed) {
     keysLine.replaceChildren(h('span', { className: 'math-muted', textContent: 'From ' }));
     roles.forEach((role, k) => {
       if (k) keysLine.append(h('span', { className: 'math-muted', textContent: ' · ' }));
-      keysLine.append(roleNode(role, ROLE_COLORS[k]), ` ${feeds[k]}`);
+      keysLine.append(h('span', { className: 'math-feed' }, roleNode(role, ROLE_COLORS[k]), ` ${feeds[k]}`));
     });
     if (refs) keysLine.dataset.keys = refs.join(','); else delete keysLine.dataset.keys;
     const repeats = refs && new Set(refs).size < refs.length;
@@ -400,15 +408,14 @@ export function mountMathPanel(root, ed) {
       : 'At an end or a corner (C0) key, the missing neighbour is the key itself.');
   }
 
-  function polynomial(axis, c) {
-    const pw = ['t³', 't²', 't', ''].slice(4 - c.length);
-    let s = `${axis}(t) = `;
-    c.forEach((v, k) => {
+  /** The terms of a t³ + b t² + c t + d with numbers: ['7.7 t³', '− 11.7 t²', '+ 5 t', '− 0.6']. */
+  function polynomial(c) {
+    const pw = ['t³', 't²', 't', ''];
+    return c.map((v, k) => {
       const f = fmt(v), neg = f.startsWith(MINUS), mag = neg ? f.slice(1) : f;
       const term = pw[k] ? `${mag} ${pw[k]}` : mag;
-      s += k === 0 ? (neg ? MINUS : '') + term : ` ${neg ? MINUS : '+'} ${term}`;
+      return k === 0 ? (neg ? MINUS : '') + term : `${neg ? MINUS : '+'} ${term}`;
     });
-    return s;
   }
 
   ed.on(() => update());

@@ -10,21 +10,30 @@ import { makeKey, HAS_HANDLES } from '../../splines/index.js';
 import { snapToGrid, constrainAngle, movedBeyond } from '../snap.js';
 import { hover } from './select.js';
 
-/** The open curve the pen continues, and at which end: { curve, atStart } or null. */
+/**
+ * The open curve the pen continues, and at which end: { curve, atStart } or null. It is the
+ * curve being drawn, or any open curve whose first or last key is the one selected.
+ */
 export function continuation(ed) {
   const c = ed.selectedCurve();
   if (!c || c.closed || c.hidden) return null;
-  const keys = ed.selection.keys;
-  const atStart = keys.length === 1 && keys[0] === 0 && c.keys.length > 1;
+  const keys = ed.selection.keys, last = c.keys.length - 1;
+  const drawing = ed.machines.pen.memory.drawingId === c.id;
+  const atStart = keys.length === 1 && keys[0] === 0 && last > 0;
+  if (!drawing && !(keys.length === 1 && (keys[0] === last || atStart))) return null;
   return { curve: c, atStart };
 }
 
-function finish(ed) {
-  const c = ed.selectedCurve();
-  if (c && c.keys.length < 2) {
+// End the curve being drawn; one the pen started that still has a single key is removed.
+function finish(ed, m) {
+  const c = m.drawingId ? ed.doc.curves.find((x) => x.id === m.drawingId) : null;
+  m.drawingId = null;
+  if (!c) return false;
+  if (c.keys.length < 2) {
     ed.apply(removeCurve(ed.doc, c.id), 'Remove unfinished curve');
     ed.select(null);
-  } else if (c) ed.select(c.id, []);
+  } else ed.select(c.id, []);
+  return true;
 }
 
 export const penTool = {
@@ -42,6 +51,7 @@ export const penTool = {
           if (closes) {
             ed.apply(setCurveProps(ed.doc, cont.curve.id, { closed: true }), 'Close curve');
             ed.select(cont.curve.id, []);
+            m.drawingId = null;
             return;
           }
           ed.select(hit.curveId, [hit.index]);
@@ -73,11 +83,13 @@ export const penTool = {
         ed.select(id, [index]);
         return 'pulling';
       },
-      key(ed, e) {
+      key(ed, e, m) {
         if (e.key !== 'Enter' && e.key !== 'Escape') return false;
-        finish(ed);
+        if (finish(ed, m)) return;
+        if (e.key === 'Escape' && ed.selection.curveId) { ed.select(null); return; }
+        return false;
       },
-      leave(ed) { finish(ed); },
+      leave(ed, e, m) { finish(ed, m); },
     },
     pulling: {
       move(ed, e, m) {
@@ -98,6 +110,7 @@ export const penTool = {
         if (!m.pulled && HAS_HANDLES(curveById(m.doc, m.id).type)) ed.apply(setContinuityOf(m.doc, m.id, [m.index], 'C0'));
         ed.commit();
         ed.select(m.id, [m.index]);
+        m.drawingId = m.id;
         m.pulled = false;
         return 'idle';
       },
@@ -105,6 +118,7 @@ export const penTool = {
       key(ed, e, m) {
         if (e.key !== 'Escape') return false;
         ed.cancel(); m.pulled = false;
+        if (!ed.doc.curves.some((c) => c.id === m.drawingId)) m.drawingId = null;
         return 'idle';
       },
       leave(ed, e, m) { ed.commit(); m.pulled = false; return 'idle'; },

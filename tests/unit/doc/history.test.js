@@ -1,0 +1,182 @@
+// Undo as a stack of earlier documents: { past, present, future } of immutable documents, bounded
+// by entry count and by the keys it holds; and the editor's use of it (one entry per edit, a
+// transaction is one entry, undo cancels a transaction in progress).
+import { test, describe } from 'node:test';
+import assert from 'node:assert/strict';
+import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../../../src/doc/history.js';
+import { Editor } from '../../../src/editor/editor.js';
+import { installEditActions } from '../../../src/editor/actions.js';
+import { deepFreeze, makeCurve } from '../helpers.js';
+
+/** A stand-in document: history only reads curves[].keys.length. */
+const fake = (name, keys = 1) => ({ name, curves: [{ keys: new Array(keys) }] });
+
+describe('history: the stack', () => {
+  test('a new history has nothing to undo or redo', () => {
+    const h = createHistory(fake('a'));
+    assert.equal(canUndo(h), false);
+    assert.equal(canRedo(h), false);
+    assert.equal(undoLabel(h), null);
+    assert.equal(redoLabel(h), null);
+    assert.equal(undo(h), h);
+    assert.equal(redo(h), h);
+  });
+
+  test('undo/redo chain: push a, b, c; undo twice; redo twice', () => {
+    const [a, b, c] = ['a', 'b', 'c'].map((n) => fake(n));
+    let h = createHistory(a);
+    h = push(h, b, 'to b');
+    h = push(h, c, 'to c');
+    assert.equal(h.present, c);
+    assert.equal(undoLabel(h), 'to c');
+    h = undo(h);
+    assert.equal(h.present, b);
+    assert.equal(undoLabel(h), 'to b');
+    assert.equal(redoLabel(h), 'to c');
+    h = undo(h);
+    assert.equal(h.present, a);
+    assert.equal(canUndo(h), false);
+    h = redo(h);
+    assert.equal(h.present, b);
+    h = redo(h);
+    assert.equal(h.present, c);
+    assert.equal(canRedo(h), false);
+    assert.equal(undoLabel(h), 'to c');
+  });
+
+  test('a new edit after undo drops the redo future', () => {
+    const [a, b, c, d] = ['a', 'b', 'c', 'd'].map((n) => fake(n));
+    let h = push(push(createHistory(a), b), c);
+    h = push(undo(h), d, 'to d');
+    assert.equal(h.present, d);
+    assert.equal(canRedo(h), false);
+    assert.equal(undo(h).present, b);
+  });
+
+  test('pushing the present document again adds no entry', () => {
+    const a = fake('a');
+    const h = createHistory(a);
+    assert.equal(push(h, a), h);
+  });
+
+  test('histories are values: push, undo and redo never change their argument', () => {
+    const [a, b, c] = ['a', 'b', 'c'].map((n) => fake(n));
+    const h0 = deepFreeze(push(push(createHistory(a), b, 'b'), c, 'c'));
+    const h1 = undo(h0);
+    deepFreeze(h1);
+    redo(h1);
+    push(h1, fake('d'));
+    assert.equal(h0.present, c);
+    assert.equal(h0.past.length, 2);
+    assert.equal(h1.future.length, 1);
+  });
+
+  test('bounded by count: after 250 pushes the 200 most recent entries remain, oldest first dropped', () => {
+    const docs = Array.from({ length: 251 }, (_, i) => fake(`d${i}`));
+    let h = createHistory(docs[0]);
+    for (let i = 1; i <= 250; i++) h = push(h, docs[i], `edit ${i}`);
+    assert.equal(h.past.length, 200);
+    assert.equal(h.labels.past.length, 200);
+    assert.equal(h.past[0], docs[50]);
+    assert.equal(h.labels.past[0], 'edit 51', 'labels stay with their entries');
+    let steps = 0;
+    while (canUndo(h)) { h = undo(h); steps++; }
+    assert.equal(steps, 200);
+    assert.equal(h.present, docs[50]);
+  });
+
+  test('bounded by keys held: documents of 600,000 keys keep only as many entries as fit in 2,000,000', () => {
+    let h = createHistory(fake('d0', 600_000));
+    for (let i = 1; i <= 10; i++) h = push(h, fake(`d${i}`, 600_000));
+    // present 600k + two past entries 1.2M = 1.8M; a third would pass 2M.
+    assert.equal(h.past.length, 2);
+    assert.deepEqual(h.past.map((d) => d.name), ['d8', 'd9']);
+  });
+
+  test('even a document larger than the whole budget can be undone one step', () => {
+    let h = createHistory(fake('small'));
+    h = push(h, fake('huge', 3_000_000));
+    h = push(h, fake('huger', 3_000_000));
+    assert.equal(h.past.length, 1);
+    assert.equal(undo(h).present.name, 'huge');
+  });
+});
+
+describe('history: in the editor', () => {
+  const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
+  const setup = () => {
+    const ed = new Editor({ doc: docOf(makeCurve('catmull-rom', [{ p: [0, 0] }, { p: [100, 0] }, { p: [200, 50] }])) });
+    installEditActions(ed);
+    ed.select('c1', [0]);
+    return ed;
+  };
+
+  test('each edit is one entry; undo and redo walk the same documents back and forth', () => {
+    const ed = setup();
+    const docs = [ed.doc];
+    for (let i = 0; i < 5; i++) { ed.run('nudge', 1, 0); docs.push(ed.doc); }
+    for (let i = 4; i >= 0; i--) { ed.undo(); assert.equal(ed.doc, docs[i]); }
+    assert.equal(ed.canUndo, false);
+    for (let i = 1; i <= 5; i++) { ed.redo(); assert.equal(ed.doc, docs[i]); }
+    assert.equal(ed.canRedo, false);
+  });
+
+  test('a transaction is one entry however many previews it shows', () => {
+    const ed = setup();
+    const before = ed.doc;
+    ed.begin('Many moves');
+    for (let i = 1; i <= 30; i++) ed.apply({ ...before, curves: before.curves.map((c) => ({ ...c, name: `n${i}` })) });
+    assert.equal(ed.history.past.length, 0, 'nothing is pushed during the transaction');
+    ed.commit();
+    assert.equal(ed.history.past.length, 1);
+    assert.equal(ed.doc.curves[0].name, 'n30');
+    assert.equal(ed.undoLabel, 'Many moves');
+    ed.undo();
+    assert.equal(ed.doc, before);
+  });
+
+  test('a transaction that changed nothing adds no entry', () => {
+    const ed = setup();
+    ed.begin('Nothing');
+    ed.commit();
+    assert.equal(ed.canUndo, false);
+  });
+
+  test('undo during a transaction cancels it first', () => {
+    const ed = setup();
+    ed.run('nudge', 5, 0);
+    const nudged = ed.doc;
+    ed.begin('Drag');
+    ed.apply({ ...nudged, curves: [] });
+    ed.undo();
+    assert.equal(ed.inTransaction, false);
+    assert.notEqual(ed.doc, nudged);
+    assert.deepEqual(ed.doc.curves[0].keys[0].p, [0, 0]);
+    ed.redo();
+    assert.equal(ed.doc, nudged, 'the cancelled preview never entered the history');
+  });
+
+  test('undo drops selected keys that no longer exist', () => {
+    const ed = setup();
+    ed.setTool('pen');
+    ed.select('c1', [2]);
+    const w = [300, 50];
+    ed.pointerEvent('down', { screen: w, world: w, button: 0 });
+    ed.pointerEvent('up', { screen: w, world: w, button: 0 });
+    assert.deepEqual(ed.selection, { curveId: 'c1', keys: [3] });
+    ed.undo();
+    assert.equal(ed.doc.curves[0].keys.length, 3);
+    assert.deepEqual(ed.selection, { curveId: 'c1', keys: [] });
+  });
+
+  test('load() is undoable; with resetHistory it starts a fresh history', () => {
+    const ed = setup();
+    const before = ed.doc;
+    ed.load(docOf(makeCurve('bspline', [{ p: [1, 1] }, { p: [2, 2] }])));
+    assert.equal(ed.doc.curves[0].type, 'bspline');
+    ed.undo();
+    assert.equal(ed.doc, before);
+    ed.load(docOf(), 'New', { resetHistory: true });
+    assert.equal(ed.canUndo, false);
+  });
+});
