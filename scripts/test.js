@@ -23,7 +23,7 @@ function testFiles(dir) {
 if (want.includes('e2e')) ensureDeps();
 const files = want.flatMap((part) => testFiles(join(root, 'tests', part)));
 // Browser tests each start Chromium; two cores do not run more than one well at a time.
-const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', ...files], {
+const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', '--test-reporter=spec', ...files], {
   cwd: root, stdio: 'inherit',
 });
 process.exit(result.status ?? 1);

@@ -4,7 +4,7 @@
 // scene is rendered once without the segments being edited, and only those are drawn per frame.
 import { drawScene, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
-import { worldToScreen, screenToWorld } from './camera.js';
+import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
 
 export function createView(editor, { scene, keys, overlay, container }) {
   const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
@@ -43,6 +43,7 @@ export function createView(editor, { scene, keys, overlay, container }) {
     }
     if (!found) return { curveId: null, segments: new Set(), keys: new Set() };
     const [a, b] = found;
+    if (a.style !== b.style || a.hidden !== b.hidden) return null;
     if (a.keys.length !== b.keys.length || a.closed !== b.closed || a.type !== b.type) return null;
     const keys = new Set();
     for (let j = 0; j < b.keys.length; j++) {
@@ -105,7 +106,25 @@ export function createView(editor, { scene, keys, overlay, container }) {
     };
   };
   let activePointer = null;
+  // Two fingers on a touch screen pinch and pan the view; the first finger's edit is cancelled.
+  const touches = new Map();
+  let gesture = null;
+  const pinchState = () => {
+    const [a, b] = [...touches.values()];
+    return { mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], dist: Math.hypot(a[0] - b[0], a[1] - b[1]) || 1 };
+  };
   overlay.addEventListener('pointerdown', (e) => {
+    if (e.pointerType === 'touch') {
+      touches.set(e.pointerId, local(e));
+      overlay.setPointerCapture(e.pointerId);
+      if (touches.size === 2) {
+        editor.interrupt();
+        activePointer = null;
+        gesture = { ...pinchState(), camera: editor.camera };
+        return;
+      }
+      if (gesture) return;
+    }
     if (activePointer !== null && activePointer !== e.pointerId) return; // one pointer at a time
     activePointer = e.pointerId;
     overlay.setPointerCapture(e.pointerId);
@@ -114,12 +133,25 @@ export function createView(editor, { scene, keys, overlay, container }) {
     editor.pointerEvent('down', payload(e));
   });
   overlay.addEventListener('pointermove', (e) => {
+    if (touches.has(e.pointerId)) touches.set(e.pointerId, local(e));
+    if (gesture) {
+      if (touches.size < 2) return;
+      const now = pinchState();
+      // Zoom about the starting midpoint, then move it to where the fingers are now.
+      const cam = zoomAt(gesture.camera, now.dist / gesture.dist, gesture.mid);
+      editor.setCamera(panBy(cam, [now.mid[0] - gesture.mid[0], now.mid[1] - gesture.mid[1]]));
+      return;
+    }
     if (activePointer !== null && e.pointerId !== activePointer) return;
     const t0 = performance.now();
     editor.pointerEvent('move', payload(e));
     if (stats.record) stats.inputMs += performance.now() - t0;
   });
   const end = (type) => (e) => {
+    if (touches.delete(e.pointerId) && gesture) {
+      if (touches.size === 0) gesture = null;
+      return;
+    }
     if (e.pointerId !== activePointer) return;
     activePointer = null;
     editor.pointerEvent(type, payload(e));

@@ -171,3 +171,27 @@ test('autosave: a corrupt saved state does not stop the app; the data is kept as
   assert.equal(backups.length, 1);
   assert.equal(page.errors.length, 0);
 });
+
+test('Export PNG downloads an image of the drawing', async () => {
+  const page = await env.open();
+  const { path, name } = await download(page, 'Export PNG');
+  assert.match(name, /\.png$/);
+  const bytes = await readFile(path);
+  assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'PNG signature');
+  // Decode it in the page and check that the curves' colours are in it.
+  const stats = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let painted = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 240 || d[i + 1] < 240 || d[i + 2] < 240) painted++;
+    return { w: img.width, h: img.height, painted: painted / (d.length / 4) };
+  }, bytes.toString('base64'));
+  assert.ok(stats.w > 100 && stats.h > 100, `size ${stats.w}x${stats.h}`);
+  assert.ok(stats.painted > 0.02, `the drawing is in the image (${(stats.painted * 100).toFixed(1)}% painted)`);
+});

@@ -1,0 +1,120 @@
+// The view: pan, zoom around the cursor, pinch, fit, resize and crisp canvases at any pixel ratio.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+import { toPage } from './util.js';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+const camera = (page) => page.evaluate(() => ({ ...window.app.editor.camera }));
+const stageCentre = async (page) => {
+  const box = await page.locator('#overlay').boundingBox();
+  return [box.x + box.width / 2, box.y + box.height / 2];
+};
+
+test('Ctrl+wheel zooms around the cursor: the point under it stays put', async () => {
+  const page = await env.open();
+  const [x, y] = await stageCentre(page);
+  const at = [x + 120, y - 80];
+  const world = await page.evaluate((p) => window.app.screenToWorld(p), at);
+  const z0 = (await camera(page)).zoom;
+  await page.mouse.move(...at);
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, -200);
+  await page.keyboard.up('Control');
+  await page.waitForFunction((z) => window.app.editor.camera.zoom > z, z0);
+  const back = await toPage(page, world);
+  assert.ok(Math.hypot(back[0] - at[0], back[1] - at[1]) < 1e-6, `the world point stays under the cursor (${back} vs ${at})`);
+  assert.equal(await page.evaluate(() => window.visualViewport.scale), 1, 'the page itself did not zoom');
+});
+
+test('the wheel, Space+drag and a middle-button drag pan the view', async () => {
+  const page = await env.open();
+  const [x, y] = await stageCentre(page);
+  let c0 = await camera(page);
+  await page.mouse.move(x, y);
+  await page.mouse.wheel(0, 100);
+  await page.waitForFunction((cy) => window.app.editor.camera.y !== cy, c0.y);
+  let c1 = await camera(page);
+  assert.ok(Math.abs((c1.y - c0.y) * c1.zoom - 100) < 1e-6, 'wheel pans by its delta');
+
+  const before = await page.evaluate(() => window.app.getDocument());
+  c0 = await camera(page);
+  await page.keyboard.down(' ');
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 50, y + 30, { steps: 5 });
+  await page.mouse.up();
+  await page.keyboard.up(' ');
+  c1 = await camera(page);
+  assert.ok(Math.abs((c0.x - c1.x) * c1.zoom - 50) < 1e-6 && Math.abs((c0.y - c1.y) * c1.zoom - 30) < 1e-6, 'Space+drag pans');
+
+  c0 = c1;
+  await page.mouse.move(x, y);
+  await page.mouse.down({ button: 'middle' });
+  await page.mouse.move(x - 40, y + 20, { steps: 4 });
+  await page.mouse.up({ button: 'middle' });
+  c1 = await camera(page);
+  assert.ok(Math.abs((c1.x - c0.x) * c1.zoom - 40) < 1e-6, 'middle drag pans');
+  assert.deepEqual(await page.evaluate(() => window.app.getDocument()), before, 'panning never edits');
+});
+
+test('+ and - zoom, Shift+1 fits everything, Shift+2 fits the selection', async () => {
+  const page = await env.open();
+  const z0 = (await camera(page)).zoom;
+  await page.locator('#stage').focus();
+  await page.keyboard.press('+');
+  assert.ok(Math.abs((await camera(page)).zoom / z0 - 1.25) < 1e-9);
+  await page.keyboard.press('-');
+  await page.keyboard.press('-');
+  await page.keyboard.press('Shift+1');
+  const inView = await page.evaluate(async () => {
+    const S = await import('/src/splines/index.js');
+    const r = document.querySelector('#overlay').getBoundingClientRect();
+    return window.app.getDocument().curves.every((c) => {
+      const b = S.bounds(c);
+      return [b.min, b.max].every((p) => { const [x, y] = window.app.worldToScreen(p); return x >= r.left && x <= r.right && y >= r.top && y <= r.bottom; });
+    });
+  });
+  assert.ok(inView, 'every curve is inside the canvas after Shift+1');
+  const id = await page.evaluate(() => window.app.getDocument().curves[0].id);
+  await page.evaluate((cid) => window.app.editor.select(cid, []), id);
+  const zAll = (await camera(page)).zoom;
+  await page.keyboard.press('Shift+2');
+  assert.ok((await camera(page)).zoom >= zAll, 'fitting one curve zooms in at least as far as fitting all');
+});
+
+test('two-finger pinch on a touch screen zooms, and cancels the first finger\'s edit', async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+  const page = await env.open('', { context: ctx });
+  const before = await page.evaluate(() => window.app.getDocument());
+  const z0 = (await camera(page)).zoom;
+  const [x, y] = await stageCentre(page);
+  const cdp = await ctx.newCDPSession(page);
+  const touch = (type, pts) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([px, py], id) => ({ x: px, y: py, id })) });
+  await touch('touchStart', [[x - 30, y]]);
+  await touch('touchStart', [[x - 30, y], [x + 30, y]]);
+  for (let k = 1; k <= 5; k++) await touch('touchMove', [[x - 30 - 10 * k, y], [x + 30 + 10 * k, y]]);
+  await touch('touchEnd', []);
+  const z1 = (await camera(page)).zoom;
+  assert.ok(Math.abs(z1 / z0 - 160 / 60) < 0.02, `pinch zoom follows the fingers (${z1 / z0})`);
+  assert.deepEqual(await page.evaluate(() => window.app.getDocument()), before, 'a pinch never edits the document');
+  await ctx.close();
+});
+
+test('canvases are backed at devicePixelRatio and follow the window size', async () => {
+  const page = await env.open('', { deviceScaleFactor: 2 });
+  const sizes = () => page.evaluate(() => [...document.querySelectorAll('.stage canvas')].map((c) => {
+    const r = c.getBoundingClientRect();
+    return [c.width, c.height, r.width, r.height];
+  }));
+  for (const [w, h, cw, ch] of await sizes()) assert.ok(w === Math.round(cw * 2) && h === Math.round(ch * 2), `backing ${w}x${h} for css ${cw}x${ch}`);
+  await page.setViewportSize({ width: 1000, height: 700 });
+  await page.waitForFunction(() => { const c = document.querySelector('#scene'); return c.width === Math.round(c.getBoundingClientRect().width * 2); });
+  const [[w, , cw]] = await sizes();
+  assert.equal(w, Math.round(cw * 2));
+  assert.equal(await page.evaluate(() => window.app.editor.viewport.width), cw);
+  assert.deepEqual(page.errors, []);
+});
