@@ -20,10 +20,17 @@ function testFiles(dir) {
   return out;
 }
 
-if (want.includes('e2e')) ensureDeps();
-const files = want.flatMap((part) => testFiles(join(root, 'tests', part)));
+let parts = want, missingBrowser = null;
+if (want.includes('e2e')) {
+  ensureDeps();
+  // Say once, up front, how to get a browser, instead of failing every browser test file.
+  const { findChromium } = await import('../tests/e2e/harness.js');
+  try { findChromium(); } catch (err) { missingBrowser = err.message; parts = want.filter((p) => p !== 'e2e'); }
+}
+if (missingBrowser) console.error(`\nBrowser tests cannot run: ${missingBrowser}\nRunning the unit tests only; npm test fails until a browser is installed.\n`);
+const files = parts.flatMap((part) => testFiles(join(root, 'tests', part)));
 // Browser tests each start Chromium; two cores do not run more than one well at a time.
 const result = spawnSync(process.execPath, ['--test', '--test-concurrency=1', '--test-reporter=spec', ...files], {
   cwd: root, stdio: 'inherit',
 });
-process.exit(result.status ?? 1);
+process.exit(missingBrowser ? 1 : result.status ?? 1);
