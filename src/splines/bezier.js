@@ -19,6 +19,13 @@ export function segmentBezier(curve, i) {
     return [G[0].slice(), [G[0][0] + G[2][0] / 3, G[0][1] + G[2][1] / 3],
       [G[1][0] - G[3][0] / 3, G[1][1] - G[3][1] / 3], G[1].slice()];
   }
+  if (curve.type === 'bspline') {
+    // M_bezier^-1 · M_bspline = [1 4 1 0; 0 4 2 0; 0 2 4 0; 0 1 4 1] / 6, written as offsets from
+    // the middle points so that repeated control points (a tripled key) give exactly equal points.
+    const [B0, B1, B2, B3] = G, xy = (f) => [f(0), f(1)];
+    return [xy((k) => B1[k] + (B0[k] - B1[k] + (B2[k] - B1[k])) / 6), xy((k) => B1[k] + (B2[k] - B1[k]) / 3),
+      xy((k) => B2[k] + (B1[k] - B2[k]) / 3), xy((k) => B2[k] + (B1[k] - B2[k] + (B3[k] - B2[k])) / 6)];
+  }
   const m = matrixFrom(structure(curve).basis);
   const out = [];
   for (let r = 0; r < 4; r++) {

@@ -30,12 +30,19 @@ export function convert(curve, type) {
   return fitCurve(base, type, pieces, joints, curve.closed);
 }
 
+// Both one-sided derivatives vanish at the joint before piece j: how a B-spline's tripled key, its
+// own corner, looks in Bezier form (toBeziers makes its points exactly equal).
+function stalls(pieces, j) {
+  const m = pieces.length, a = pieces[(j - 1 + m) % m], c = pieces[j];
+  return same(a[2], a[3]) && same(c[0], c[1]);
+}
+
 /** Continuity of the joint before each piece (index j: between piece j-1 and piece j). */
 function jointsOf(pieces, closed) {
   const m = pieces.length, out = new Array(m + 1).fill('C1');
-  for (let j = closed ? 0 : 1; j < (closed ? m : m); j++) {
+  for (let j = closed ? 0 : 1; j < m; j++) {
     const prev = pieces[(j - 1 + m) % m], next = pieces[j];
-    out[j] = classify(sub(prev[2], prev[3]), sub(next[1], next[0]));
+    out[j] = stalls(pieces, j) ? 'C0' : classify(sub(prev[2], prev[3]), sub(next[1], next[0]));
   }
   if (closed) out[m] = out[0];
   return out;
@@ -61,10 +68,8 @@ function fitCurve(base, type, pieces, joints, closed) {
   const size = hullSize(pieces) || 1;
   const tol = 1e-9 * size;
   const corners = [];
-  // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish
-  // (how a B-spline's tripled key, its own corner, looks in Bezier form).
-  const stalls = (j) => { const a = pieces[(j - 1 + m) % m], c = pieces[j]; return same(a[2], a[3]) && same(c[0], c[1]); };
-  for (let j = 0; j < m; j++) if ((closed || j > 0) && (joints[j] === 'C0' || stalls(j))) corners.push(j);
+  // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish.
+  for (let j = 0; j < m; j++) if ((closed || j > 0) && joints[j] === 'C0') corners.push(j);
   let exact = true;
   const fit = (chain, cyclic) => {
     const s = chain.length;
@@ -99,9 +104,25 @@ function fitCurve(base, type, pieces, joints, closed) {
       if (k < m) keys[keys.length - 1].continuity = 'C0';
       runStart = k;
     }
-    if (closed) { keys.pop(); keys[0].continuity = 'C0'; }
+    if (closed) { keys.pop(); keys[0].continuity = 'C0'; keys = realign(keys, type, start, m); }
   }
   return { curve: { ...base, keys }, exact };
+}
+
+// The keys of a closed curve with corners were built from its first corner, piece `start`, on:
+// rotate them so that segment 0 is piece 0 again (the same P(u)), or as near as the structure
+// allows. Rotated to key r, segment i is piece start + r + i (catmull-rom), or for a B-spline
+// piece start + c - 1 + i, where c is the control-sequence index of key r's (middle) copy.
+function realign(keys, type, start, m) {
+  let best = 0, bestGap = Infinity, seq = 0;
+  for (let r = 0; r < keys.length; r++) {
+    const tripled = type === 'bspline' && keys[r].continuity === 'C0';
+    const shift = type === 'bspline' ? seq + (tripled ? 1 : 0) - 1 : r;
+    const gap = (((start + shift) % m) + m) % m, d = Math.min(gap, m - gap);
+    if (d < bestGap) { bestGap = d; best = r; }
+    seq += tripled ? 3 : 1;
+  }
+  return [...keys.slice(best), ...keys.slice(0, best)];
 }
 
 function hullSize(pieces) {

@@ -61,10 +61,15 @@ function insertBSpline(curve, i) {
   // On a closed curve the touched run may wrap past the last segment: start it after the gap.
   const gap = touched.findIndex((k, j) => j > 0 && k !== touched[j - 1] + 1);
   if (gap > 0) touched.push(...touched.splice(0, gap));
-  // Old region: the same first segment, one segment fewer.
+  // Old region: one segment fewer, from the old segment with the first touched window, the key
+  // after Q in Q's place. That is segment `first` again, or first - 1 where the run wraps past the
+  // seam of a closed curve (the new segments there are numbered one higher).
   const first = touched[0], span = touched.length;
-  const oldPieces = [], m = structure(curve).count;
-  for (let k = 0; k < span - 1; k++) oldPieces.push(segmentBezier(curve, (first + k) % m));
+  const oldPieces = [], { count: m, refs: oldRefs } = structure(curve);
+  const toOld = (j) => (j === index ? index % n : j > index ? j - 1 : j);
+  const same = (j) => [0, 1, 2, 3].every((l) => oldRefs[4 * j + l] === toOld(s.refs[4 * first + l]));
+  const oldFirst = [first % m, (first - 1 + m) % m].find(same) ?? first % m;
+  for (let k = 0; k < span - 1; k++) oldPieces.push(segmentBezier(curve, (oldFirst + k) % m));
   let num = [0, 0], den = 0;
   const GL = [[-0.8611363115940526, 0.3478548451374538], [-0.3399810435848563, 0.6521451548625461],
     [0.3399810435848563, 0.6521451548625461], [0.8611363115940526, 0.3478548451374538]];
@@ -123,7 +128,8 @@ export function split(curve, u) {
   else if (t === 1) k = i + 1;
   else ({ curve: c, index: k } = insertKey(curve, u));
   const keys = c.keys;
-  const left = keys.slice(0, k + 1);
+  // On a closed curve, k = n (u = 1) is key 0 again, at the end of the closing segment.
+  const left = curve.closed && k === keys.length ? [...keys, keys[0]] : keys.slice(0, k + 1);
   const right = curve.closed ? [...keys.slice(k), keys[0]] : keys.slice(k);
   return [{ ...c, closed: false, keys: left }, { ...c, id: `${curve.id}-2`, closed: false, keys: right }];
 }

@@ -1,8 +1,11 @@
 // Arc length. s is distance along the curve; u is the global parameter; t is local to a segment.
 // The speed |P'(t)| of a cubic is the square root of a quartic: smooth, except near cusps where it
 // touches zero. Each segment is integrated by adaptive Gauss-Kronrod (7, 15) with the QUADPACK
-// error heuristic, so smooth segments take 15 evaluations and cusps are bisected down to rounding.
+// error heuristic, so smooth segments take 15 evaluations. A cusp (speed 0) is a kink, and a
+// near-cusp a sharp valley, that the nodes of one rule can straddle unseen, fooling its error
+// estimate: so each segment is first split at the local minima of its speed.
 import { compile, locate } from './segments.js';
+import { quadraticRoots01 } from './bounds.js';
 
 const XK = [0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
   0.586087235467691130, 0.405845151377397167, 0.207784955007898468, 0];
@@ -45,11 +48,50 @@ function segmentScale(coef, o) {
   return s / 3 + 1e-300;
 }
 
+// Local minima of the speed inside (t0, t1): where g = P' · P'' (a cubic, half the derivative of
+// |P'|^2) turns from - to +. g is monotone between the roots of g'; each bracket is refined by
+// safeguarded Newton.
+function speedMinima(coef, o, t0, t1) {
+  const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6];
+  const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
+  const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
+  const g = (t) => ((g3 * t + g2) * t + g1) * t + g0;
+  const cuts = [t0, ...quadraticRoots01(3 * g3, 2 * g2, g1).filter((r) => r > t0 && r < t1).sort((a, b) => a - b), t1];
+  const out = [];
+  for (let k = 0; k + 1 < cuts.length; k++) {
+    let a = cuts[k], b = cuts[k + 1];
+    if (!(g(a) < 0 && g(b) > 0)) continue;
+    let t = 0.5 * (a + b);
+    for (let iter = 0; iter < 100; iter++) {
+      const v = g(t);
+      if (v < 0) a = t; else if (v > 0) b = t; else break;
+      const d = (3 * g3 * t + 2 * g2) * t + g1;
+      let next = d > 0 ? t - v / d : NaN;
+      if (!(next > a && next < b)) next = 0.5 * (a + b);
+      if (next === t) break;
+      t = next;
+    }
+    out.push(t);
+  }
+  return out;
+}
+
+// Integral of the speed over [t0, t1], split at the speed's minima, to `tol` absolute.
+function piecewise(coef, o, t0, t1, tol) {
+  if (!(t1 > t0)) return 0;
+  let total = 0, a = t0;
+  for (const b of [...speedMinima(coef, o, t0, t1), t1]) {
+    total += integrate(coef, o, a, b, tol * (b - a) / (t1 - t0), 0);
+    a = b;
+  }
+  return total;
+}
+
 /** Length of segment i over local [t0, t1]. */
 export function segmentLength(curve, i, t0 = 0, t1 = 1) {
   const { coef } = compile(curve);
   const o = 8 * i;
-  return integrate(coef, o, t0, t1, REL_TOL * segmentScale(coef, o) * (t1 - t0), 0);
+  return piecewise(coef, o, t0, t1, REL_TOL * segmentScale(coef, o) * (t1 - t0));
 }
 
 /** Total arc length of the curve. */
@@ -58,7 +100,7 @@ export function length(curve) {
   let total = 0;
   for (let i = 0; i < count; i++) {
     const o = 8 * i;
-    total += integrate(coef, o, 0, 1, REL_TOL * segmentScale(coef, o), 0);
+    total += piecewise(coef, o, 0, 1, REL_TOL * segmentScale(coef, o));
   }
   return total;
 }

@@ -2,7 +2,8 @@
 // along their parameter, so ranges of segments make tight boxes) is built once per curve and cached;
 // a query descends nearest-box-first and prunes boxes farther than the best distance found.
 // On one segment the squared distance has its minima where f(t) = (P(t) - q) · P'(t) changes sign
-// from - to +; f is sampled on a grid, each bracket refined by safeguarded Newton, ends checked.
+// from - to +; the roots of f are isolated in Bernstein form, refined by safeguarded Newton, and
+// the ends are checked.
 import { compile } from './segments.js';
 import { segmentBezier } from './bezier.js';
 
@@ -53,9 +54,15 @@ function boxDist2(b, x, y, o = 0) {
   return dx * dx + dy * dy;
 }
 
-const GRID = 12;
+const MAX_DEPTH = 40;
 
-/** Closest local t on segment at coef[o..] to (x, y): [t, squared distance]. */
+/**
+ * Closest local t on segment at coef[o..] to (x, y): [t, squared distance]. The minima of the
+ * squared distance are where the quintic f(t) = (P - q) · P' turns from - to +. Its roots are
+ * isolated in Bernstein form: no sign change among the coefficients means no root on the interval,
+ * exactly one means exactly one root (refined by safeguarded Newton); otherwise halve by
+ * de Casteljau. (A fixed grid of f misses two roots that share a cell, as near tight turns.)
+ */
 export function nearestOnSegment(coef, o, x, y) {
   const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], dx = coef[o + 3] - x;
   const ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6], dy = coef[o + 7] - y;
@@ -72,28 +79,53 @@ export function nearestOnSegment(coef, o, x, y) {
     return vx * vx + vy * vy + px * (6 * ax * t + 2 * bx) + py * (6 * ay * t + 2 * by);
   };
   let bestT = 0, best = d2(0);
-  const end = d2(1);
-  if (end < best) { best = end; bestT = 1; }
-  let t0 = 0, f0 = f(0);
-  for (let k = 1; k <= GRID; k++) {
-    const t1 = k / GRID, f1 = f(t1);
-    if (f0 < 0 && f1 >= 0) {
-      // Safeguarded Newton inside the bracket [a, b] where f goes from - to +.
-      let a = t0, b = t1, t = t0 - f0 * (t1 - t0) / (f1 - f0);
-      for (let iter = 0; iter < 50; iter++) {
-        const ft = f(t);
-        if (ft < 0) a = t; else b = t;
-        const g = df(t);
-        let next = g > 0 ? t - ft / g : NaN;
-        if (!(next > a && next < b)) next = 0.5 * (a + b);
-        if (Math.abs(next - t) < 1e-16) { t = next; break; }
-        t = next;
-      }
-      const v = d2(t);
-      if (v < best) { best = v; bestT = t; }
+  const consider = (t) => { const v = d2(t); if (v < best) { best = v; bestT = t; } };
+  consider(1);
+  // Safeguarded Newton inside [a, b], where f has one root and goes from - to +.
+  // (Start in the middle: f may be lost in rounding near an end, as at a B-spline's stalled corner.)
+  const refine = (a, b) => {
+    let t = 0.5 * (a + b);
+    for (let iter = 0; iter < 60; iter++) {
+      const ft = f(t);
+      if (ft < 0) a = t; else b = t;
+      const g = df(t);
+      let next = g > 0 ? t - ft / g : NaN;
+      if (!(next > a && next < b)) next = 0.5 * (a + b);
+      if (Math.abs(next - t) < 1e-16) { t = next; break; }
+      t = next;
     }
-    t0 = t1; f0 = f1;
-  }
+    consider(t);
+  };
+  // The Bernstein coefficients b0..b5 of f on [lo, hi].
+  const isolate = (b0, b1, b2, b3, b4, b5, lo, hi, depth) => {
+    let changes = 0, first = 0, prev = 0;
+    for (const v of [b0, b1, b2, b3, b4, b5]) {
+      if (v === 0) continue;
+      if (first === 0) first = v;
+      else if ((v > 0) !== (prev > 0)) changes++;
+      prev = v;
+    }
+    if (changes === 0) return;
+    if (changes === 1) { if (first < 0) refine(lo, hi); return; }
+    const mid = 0.5 * (lo + hi);
+    consider(mid); // a root exactly at a split point is seen here
+    if (depth >= MAX_DEPTH) return;
+    // de Casteljau at 1/2: the left half's coefficients run down the left edge, the right's up the right.
+    const q0 = 0.5 * (b0 + b1), q1 = 0.5 * (b1 + b2), q2 = 0.5 * (b2 + b3), q3 = 0.5 * (b3 + b4), q4 = 0.5 * (b4 + b5);
+    const r0 = 0.5 * (q0 + q1), r1 = 0.5 * (q1 + q2), r2 = 0.5 * (q2 + q3), r3 = 0.5 * (q3 + q4);
+    const s0 = 0.5 * (r0 + r1), s1 = 0.5 * (r1 + r2), s2 = 0.5 * (r2 + r3);
+    const u0 = 0.5 * (s0 + s1), u1 = 0.5 * (s1 + s2);
+    const v0 = 0.5 * (u0 + u1);
+    isolate(b0, q0, r0, s0, u0, v0, lo, mid, depth + 1);
+    isolate(v0, u1, s2, r3, q4, b5, mid, hi, depth + 1);
+  };
+  // Power coefficients of f (t^0 first), then its Bernstein coefficients on [0, 1]:
+  // b_i = sum_j C(i, j) / C(5, j) p_j.
+  const p0 = cx * dx + cy * dy, p1 = cx * cx + cy * cy + 2 * (bx * dx + by * dy);
+  const p2 = 3 * (bx * cx + by * cy) + 3 * (ax * dx + ay * dy), p3 = 4 * (ax * cx + ay * cy) + 2 * (bx * bx + by * by);
+  const p4 = 5 * (ax * bx + ay * by), p5 = 3 * (ax * ax + ay * ay);
+  isolate(p0, p0 + p1 / 5, p0 + (2 * p1) / 5 + p2 / 10, p0 + (3 * p1) / 5 + (3 * p2) / 10 + p3 / 10,
+    p0 + (4 * p1) / 5 + (6 * p2) / 10 + (4 * p3) / 10 + p4 / 5, p0 + p1 + p2 + p3 + p4 + p5, 0, 1, 0);
   return [bestT, best];
 }
 

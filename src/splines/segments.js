@@ -33,11 +33,12 @@ export function structure(curve) {
     }
     if (n < 2) count = 0;
     else if (closed) {
-      // Windows start one control point early so that segment 0 is centred on key 0.
-      const L = seq.length;
+      // Windows start one control point before key 0 (before the middle copy of a tripled key 0),
+      // so that segment 0 starts near key 0 (on it, if it is a corner) and reversal is symmetric.
+      const L = seq.length, start = keys[0].continuity === 'C0' ? 0 : -1;
       count = L;
       refs = new Int32Array(4 * count);
-      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[(i - 1 + k + L) % L];
+      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[(i + start + k + L) % L];
     } else {
       count = seq.length - 3;
       refs = new Int32Array(4 * count);

@@ -1,0 +1,193 @@
+// Changing a curve's kind: exact wherever the target can represent the shape (and `exact` says
+// so), otherwise the least-squares closest fit (and `exact: false`).
+import { test, describe } from 'node:test';
+import assert from 'node:assert/strict';
+import { convert } from '../../../src/splines/convert.js';
+import { toBeziers } from '../../../src/splines/bezier.js';
+import { pointAt } from '../../../src/splines/evaluate.js';
+import { segmentCount } from '../../../src/splines/segments.js';
+import { nearest } from '../../../src/splines/nearest.js';
+import { approx, rng, makeCurve, randomCurve, sizeOf, dist, between, CASES, TYPES } from '../helpers.js';
+
+const positions = (c) => c.keys.map((k) => k.p);
+/** Continuity labels of the joints (an open curve's end keys have no joint: their label is moot). */
+const labels = (c) => c.keys.map((k) => k.continuity).filter((_, j, all) => c.closed || (j > 0 && j < all.length - 1));
+/** The curve traced at n uniform u, flattened: for comparing shapes point by point. */
+const trace = (c, n = 97) => Array.from({ length: n }, (_, k) => pointAt(c, k / (n - 1)));
+
+/**
+ * Squared L2 distance between two curves over their own uniform parameters, ∫ |A(v) - B(v)|^2 dv
+ * (the quantity the fit minimises), by Gauss-Legendre on the merged segment breakpoints.
+ */
+function l2(a, b) {
+  const x = [-0.9061798459386640, -0.5384693101056831, 0, 0.5384693101056831, 0.9061798459386640];
+  const w = [0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891];
+  const ma = segmentCount(a), mb = segmentCount(b), cuts = new Set([0, 1]);
+  for (let k = 1; k < ma; k++) cuts.add(k / ma);
+  for (let k = 1; k < mb; k++) cuts.add(k / mb);
+  const v = [...cuts].sort((p, q) => p - q);
+  let s = 0;
+  for (let k = 0; k + 1 < v.length; k++) {
+    const h = (v[k + 1] - v[k]) / 2;
+    x.forEach((xi, q) => { const t = v[k] + h * (1 + xi); s += h * w[q] * dist(pointAt(a, t), pointAt(b, t)) ** 2; });
+  }
+  return s;
+}
+
+describe('convert: exact changes of basis', () => {
+  test('converting to the same type returns the curve itself, exactly', () => {
+    const c = randomCurve(rng(91), 'bspline', { n: 4 });
+    assert.deepEqual(convert(c, 'bspline'), { curve: c, exact: true });
+  });
+  test('bezier <-> hermite key for key: the same curve, the same continuity labels, and back again', () => {
+    const rand = rng(92);
+    for (const [from, to] of [['bezier', 'hermite'], ['hermite', 'bezier']]) for (const closed of [false, true]) {
+      const c = randomCurve(rand, from, { n: 6, closed });
+      const r = convert(c, to);
+      assert.equal(r.exact, true);
+      assert.equal(r.curve.type, to);
+      assert.deepEqual(labels(r.curve), labels(c));
+      approx(trace(r.curve), trace(c), 1e-12, `${from} -> ${to}`);
+      const back = convert(r.curve, from).curve;
+      approx(back.keys.map((k) => [k.p, k.in, k.out]), c.keys.map((k) => [k.p, k.in, k.out]), 1e-12, `${from} -> ${to} -> ${from}`);
+    }
+  });
+  test('every type converts exactly to bezier and to hermite: the curve is the same at every u', () => {
+    const rand = rng(93);
+    for (const { type, closed, label } of CASES) for (const to of ['bezier', 'hermite']) {
+      const c = randomCurve(rand, type, { n: 5, closed }), r = convert(c, to);
+      assert.equal(r.exact, true, `${label} -> ${to}`);
+      approx(trace(r.curve), trace(c), { abs: 1e-12 * sizeOf(c) }, `${label} -> ${to}`);
+      approx(toBeziers(r.curve), toBeziers(c), { abs: 1e-12 * sizeOf(c) }, `${label} -> ${to}: the same Bezier pieces`);
+    }
+  });
+  test('bspline -> bezier -> bspline gives the same keys back to 1e-12, exact: true, open and closed, corners too', () => {
+    const rand = rng(94);
+    for (const closed of [false, true]) for (let trial = 0; trial < 8; trial++) {
+      const c = randomCurve(rand, 'bspline', { n: 3 + trial, closed });
+      const bez = convert(c, 'bezier').curve, back = convert(bez, 'bspline');
+      assert.equal(back.exact, true, `closed=${closed} #${trial}`);
+      approx(positions(back.curve), positions(c), { abs: 1e-12 * sizeOf(c) }, `closed=${closed} #${trial} keys`);
+      assert.deepEqual(labels(back.curve), labels(c), `closed=${closed} #${trial} labels`);
+    }
+  });
+  test('catmull-rom -> hermite -> catmull-rom gives the same keys back, exact: true, open and closed, corners too', () => {
+    const rand = rng(95);
+    for (const closed of [false, true]) for (let trial = 0; trial < 8; trial++) {
+      const c = randomCurve(rand, 'catmull-rom', { n: 3 + trial, closed });
+      const back = convert(convert(c, 'hermite').curve, 'catmull-rom');
+      assert.equal(back.exact, true, `closed=${closed} #${trial}`);
+      approx(positions(back.curve), positions(c), { abs: 1e-12 * sizeOf(c) }, `closed=${closed} #${trial} keys`);
+      assert.deepEqual(labels(back.curve), labels(c), `closed=${closed} #${trial} labels`);
+    }
+  });
+  test('a one-key curve converts exactly to every type', () => {
+    for (const from of TYPES) for (const to of TYPES) {
+      const r = convert(randomCurve(rng(96), from, { n: 1 }), to);
+      assert.equal(r.exact, true);
+      assert.equal(r.curve.type, to);
+      assert.equal(r.curve.keys.length, 1);
+    }
+  });
+  test('an unknown target type is an error', () => {
+    assert.throws(() => convert(randomCurve(rng(97), 'bezier', { n: 2 }), 'nurbs'), /unknown curve type "nurbs"/);
+  });
+});
+
+describe('convert: closest fits where the target cannot be exact', () => {
+  const cases = [['bezier', 'bspline'], ['bezier', 'catmull-rom'], ['catmull-rom', 'bspline'], ['bspline', 'catmull-rom'], ['hermite', 'catmull-rom']];
+  // The fit minimises the distance at equal parameter (v uniform over the segments of each curve),
+  // not the distance between the shapes: on these scribbles (a few keys spread over the whole box)
+  // the shapes differ by up to about a tenth of the size. The bound is that measured quality.
+  test('report exact: false, stay near the source, and beat the naive keys (the source\'s own points)', () => {
+    const rand = rng(98);
+    for (const [from, to] of cases) for (const closed of [false, true]) for (let trial = 0; trial < 3; trial++) {
+      const c = randomCurve(rand, from, { n: 6, closed, continuity: 'smooth' });
+      const r = convert(c, to), label = `${from} -> ${to} ${closed ? 'closed' : 'open'} #${trial}`;
+      assert.equal(r.exact, false, label);
+      assert.equal(r.curve.type, to);
+      const size = sizeOf(c);
+      for (const p of trace(r.curve)) assert.ok(nearest(c, p).distance <= 0.15 * size, `${label}: strays ${nearest(c, p).distance}`);
+      // The naive choice with the same number of keys: the source's key points.
+      if (r.curve.keys.length === c.keys.length) {
+        const naive = { ...r.curve, keys: c.keys.map((k) => ({ p: k.p, continuity: r.curve.keys[0].continuity })) };
+        assert.ok(l2(r.curve, c) <= l2(naive, c), `${label}: fit ${l2(r.curve, c)} vs naive ${l2(naive, c)}`);
+      }
+    }
+  });
+  test('the fit is a least-squares optimum: moving any free key makes the L2 error larger', () => {
+    const rand = rng(99);
+    for (const [from, to] of cases) for (const closed of [false, true]) {
+      const c = randomCurve(rand, from, { n: 5, closed, continuity: 'smooth' });
+      const { curve: fit } = convert(c, to), base = l2(fit, c), n = fit.keys.length;
+      for (let k = 0; k < 6; k++) {
+        // Open runs fix their end keys at the source's ends; every other key is free.
+        const j = closed ? Math.floor(rand() * n) : 1 + Math.floor(rand() * (n - 2));
+        const d = [between(rand, -1, 1), between(rand, -1, 1)];
+        const moved = { ...fit, keys: fit.keys.map((key, i) => (i === j ? { ...key, p: [key.p[0] + d[0], key.p[1] + d[1]] } : key)) };
+        assert.ok(l2(moved, c) >= base * (1 - 1e-12), `${from} -> ${to} ${closed}: key ${j} moved lowers ${base} to ${l2(moved, c)}`);
+      }
+    }
+  });
+  test('a single Bezier segment as a B-spline: 4 keys, better than the Bezier control polygon as control points', () => {
+    const [A, B, C, D] = [[0, 0], [10, 30], [40, 30], [50, 0]];
+    const c = makeCurve('bezier', [{ p: A, in: A, out: B, continuity: 'C1' }, { p: D, in: C, out: D, continuity: 'C1' }]);
+    const r = convert(c, 'bspline');
+    assert.equal(r.exact, false);
+    assert.equal(r.curve.keys.length, 4);
+    approx(pointAt(r.curve, 0), A, 1e-12, 'starts at A');
+    approx(pointAt(r.curve, 1), D, 1e-12, 'ends at D');
+    const naive = { ...r.curve, keys: [A, B, C, D].map((p) => ({ p, continuity: 'C2' })) };
+    assert.ok(l2(r.curve, c) < l2(naive, c));
+    for (let k = 0; k <= 20; k++) assert.ok(nearest(c, pointAt(r.curve, k / 20)).distance < 0.1 * sizeOf(c), `v=${k / 20}`);
+  });
+});
+
+describe('convert: corners survive', () => {
+  const corner = () => makeCurve('bezier', [
+    { p: [0, 0], in: [0, 0], out: [10, 10], continuity: 'C1' },
+    { p: [40, 0], in: [30, 10], out: [50, 10], continuity: 'C0' },
+    { p: [80, 0], in: [70, 10], out: [80, 0], continuity: 'C1' }]);
+  test('a bezier corner becomes a C0 key exactly at the corner, in every type', () => {
+    for (const to of ['bspline', 'catmull-rom', 'hermite']) {
+      const r = convert(corner(), to).curve;
+      const at = r.keys.findIndex((k) => k.continuity === 'C0');
+      assert.ok(at > 0, `${to}: has a C0 key`);
+      approx(r.keys[at].p, [40, 0], 1e-12, `${to}: at the corner`);
+      approx(nearest(r, [40, 0]).distance, 0, 1e-9, `${to}: passes through the corner`);
+    }
+  });
+  test('regression: a B-spline or Catmull-Rom C0 key is a C0 key of the bezier and hermite it converts to', () => {
+    const rand = rng(100);
+    for (const from of ['bspline', 'catmull-rom']) for (const to of ['bezier', 'hermite']) for (const closed of [false, true]) {
+      const c = randomCurve(rand, from, { n: 6, closed, continuity: 'smooth' });
+      const keys = c.keys.map((k, j) => (j === 2 ? { ...k, continuity: 'C0' } : k));
+      const r = convert({ ...c, keys }, to).curve;
+      const at = r.keys.findIndex((k) => dist(k.p, keys[2].p) < 1e-9 * sizeOf(c));
+      assert.ok(at >= 0, `${from} -> ${to} ${closed}: a key at the corner`);
+      assert.equal(r.keys[at].continuity, 'C0', `${from} -> ${to} ${closed}: the corner is labelled C0`);
+    }
+  });
+  test('corners survive a round trip through bezier, and the smooth keys stay smooth', () => {
+    const rand = rng(101);
+    for (const type of ['bspline', 'catmull-rom']) for (const closed of [false, true]) {
+      const c = randomCurve(rand, type, { n: 7, closed });
+      const back = convert(convert(c, 'bezier').curve, type).curve;
+      assert.deepEqual(labels(back), labels(c), `${type} ${closed}`);
+    }
+  });
+});
+
+describe('convert: closed curves keep their start', () => {
+  test('regression: a closed curve converted with corners keeps key 0 first (not rotated to its first corner)', () => {
+    const rand = rng(102);
+    for (const type of ['bspline', 'catmull-rom']) {
+      const c = randomCurve(rand, type, { n: 6, closed: true, continuity: 'smooth' });
+      const keys = c.keys.map((k, j) => (j === 3 ? { ...k, continuity: 'C0' } : k));
+      const curve = { ...c, keys };
+      const back = convert(convert(curve, 'bezier').curve, type).curve;
+      approx(positions(back), positions(curve), { abs: 1e-12 * sizeOf(c) }, type);
+      approx(trace(back), trace(curve), { abs: 1e-12 * sizeOf(c) }, `${type}: the same P(u)`);
+    }
+  });
+});
