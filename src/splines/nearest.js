@@ -1,51 +1,69 @@
-// Nearest point on a curve. A bounding-volume tree over consecutive segments (curves are coherent
-// along their parameter, so ranges of segments make tight boxes) is built once per curve and cached;
-// a query descends nearest-box-first and prunes boxes farther than the best distance found.
+// Nearest point on a curve. A bounding-volume tree over the segments' exact bounding boxes is
+// built once per curve and cached (split at the median of the box centres along the longer axis,
+// so it stays tight when a curve crosses itself or doubles back). A query descends nearest box
+// first; at a leaf the ends and middles of its segments give candidate distances at once, which
+// prune most boxes before any segment is solved exactly.
 // On one segment the squared distance has its minima where f(t) = (P(t) - q) · P'(t) changes sign
 // from - to +; the roots of f are isolated in Bernstein form, refined by safeguarded Newton, and
 // the ends are checked.
 import { compile } from './segments.js';
-import { segmentBezier } from './bezier.js';
+import { segmentBounds } from './bounds.js';
 
 const trees = new WeakMap();
 const LEAF = 4;
 
-// Tree nodes in flat arrays: box [x0 y0 x1 y1] per node; children are implicit (heap order
-// over a balanced split of [lo, hi)).
 function build(curve) {
   const { count } = compile(curve);
-  const boxes = new Float64Array(4 * count);
+  const seg = new Float64Array(4 * count);
   for (let i = 0; i < count; i++) {
-    // The convex hull property: the Bezier control points bound the segment.
-    const b = segmentBezier(curve, i);
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-    for (const [x, y] of b) { if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y; }
-    boxes.set([x0, y0, x1, y1], 4 * i);
+    const b = segmentBounds(curve, i);
+    seg[4 * i] = b.min[0]; seg[4 * i + 1] = b.min[1]; seg[4 * i + 2] = b.max[0]; seg[4 * i + 3] = b.max[1];
   }
-  const nodes = [];
-  const make = (lo, hi) => {
-    const id = nodes.length;
-    const node = { lo, hi, box: [Infinity, Infinity, -Infinity, -Infinity], left: null, right: null };
-    nodes.push(node);
-    if (hi - lo <= LEAF) {
-      for (let i = lo; i < hi; i++) grow(node.box, boxes, i);
-    } else {
-      const mid = (lo + hi) >> 1;
-      node.left = make(lo, mid);
-      node.right = make(mid, hi);
-      for (const c of [node.left, node.right]) {
-        node.box[0] = Math.min(node.box[0], c.box[0]); node.box[1] = Math.min(node.box[1], c.box[1]);
-        node.box[2] = Math.max(node.box[2], c.box[2]); node.box[3] = Math.max(node.box[3], c.box[3]);
-      }
+  const order = new Int32Array(count).map((_, i) => i);
+  // Nodes in flat arrays: box, and either children (left, right) or a leaf range of `order`.
+  const cap = 2 * count + 1; // a median split can leave leaves of 2: up to 2 count - 1 nodes
+  const box = new Float64Array(4 * cap), left = new Int32Array(cap), right = new Int32Array(cap);
+  const lo = new Int32Array(cap), hi = new Int32Array(cap);
+  let nodes = 0;
+  const make = (a, b) => {
+    const id = nodes++;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    let cx0 = Infinity, cy0 = Infinity, cx1 = -Infinity, cy1 = -Infinity;
+    for (let k = a; k < b; k++) {
+      const o = 4 * order[k];
+      if (seg[o] < x0) x0 = seg[o]; if (seg[o + 1] < y0) y0 = seg[o + 1];
+      if (seg[o + 2] > x1) x1 = seg[o + 2]; if (seg[o + 3] > y1) y1 = seg[o + 3];
+      const cx = seg[o] + seg[o + 2], cy = seg[o + 1] + seg[o + 3];
+      if (cx < cx0) cx0 = cx; if (cx > cx1) cx1 = cx; if (cy < cy0) cy0 = cy; if (cy > cy1) cy1 = cy;
     }
-    return node;
+    box[4 * id] = x0; box[4 * id + 1] = y0; box[4 * id + 2] = x1; box[4 * id + 3] = y1;
+    lo[id] = a; hi[id] = b; left[id] = -1;
+    if (b - a <= LEAF) return id;
+    const axis = cx1 - cx0 >= cy1 - cy0 ? 0 : 1;
+    const mid = (a + b) >> 1;
+    select(order, seg, axis, a, b - 1, mid);
+    const l = make(a, mid), r = make(mid, b);
+    left[id] = l; right[id] = r;
+    return id;
   };
-  return { root: count ? make(0, count) : null, boxes };
+  if (count) make(0, count);
+  return { box, left, right, lo, hi, order, seg, stack: new Int32Array(64 + 2 * Math.ceil(Math.log2(cap + 1))) };
 }
 
-function grow(box, boxes, i) {
-  box[0] = Math.min(box[0], boxes[4 * i]); box[1] = Math.min(box[1], boxes[4 * i + 1]);
-  box[2] = Math.max(box[2], boxes[4 * i + 2]); box[3] = Math.max(box[3], boxes[4 * i + 3]);
+// Quickselect: reorder order[a..b] so that order[k] has the k-th smallest box centre on `axis`,
+// smaller ones before it and larger ones after (Hoare partition with a middle pivot).
+function select(order, seg, axis, a, b, k) {
+  const key = (i) => seg[4 * i + axis] + seg[4 * i + axis + 2];
+  while (b > a) {
+    const pivot = key(order[(a + b) >> 1]);
+    let i = a, j = b;
+    while (i <= j) {
+      while (key(order[i]) < pivot) i++;
+      while (key(order[j]) > pivot) j--;
+      if (i <= j) { const t = order[i]; order[i] = order[j]; order[j] = t; i++; j--; }
+    }
+    if (k <= j) b = j; else if (k >= i) a = i; else return;
+  }
 }
 
 function boxDist2(b, x, y, o = 0) {
@@ -135,22 +153,35 @@ export function nearest(curve, [x, y]) {
   if (count === 0) return { u: 0, point: [first[0], first[1]], distance: Math.hypot(first[0] - x, first[1] - y) };
   let tree = trees.get(curve);
   if (!tree) trees.set(curve, tree = build(curve));
+  const { box, left, right, lo, hi, order, seg, stack } = tree;
   let best = Infinity, bestI = 0, bestT = 0;
-  const stack = [tree.root];
-  while (stack.length) {
-    const node = stack.pop();
-    if (boxDist2(node.box, x, y) >= best) continue;
-    if (!node.left) {
-      for (let i = node.lo; i < node.hi; i++) {
-        if (boxDist2(tree.boxes, x, y, 4 * i) >= best) continue;
+  const candidate = (i, t) => {
+    const o = 8 * i;
+    const px = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3] - x;
+    const py = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7] - y;
+    const d = px * px + py * py;
+    if (d < best) { best = d; bestI = i; bestT = t; }
+  };
+  let top = 0;
+  stack[top++] = 0;
+  while (top) {
+    const n = stack[--top];
+    if (boxDist2(box, x, y, 4 * n) >= best) continue;
+    if (left[n] < 0) {
+      // Cheap candidates first (points of the curve), then exact solves where a box can still win.
+      for (let k = lo[n]; k < hi[n]; k++) { const i = order[k]; candidate(i, 0); candidate(i, 0.5); candidate(i, 1); }
+      for (let k = lo[n]; k < hi[n]; k++) {
+        const i = order[k];
+        if (boxDist2(seg, x, y, 4 * i) >= best) continue;
         const [t, d] = nearestOnSegment(coef, 8 * i, x, y);
         if (d < best) { best = d; bestI = i; bestT = t; }
       }
       continue;
     }
     // Push the farther child first so the nearer one is searched first.
-    const dl = boxDist2(node.left.box, x, y), dr = boxDist2(node.right.box, x, y);
-    if (dl < dr) stack.push(node.right, node.left); else stack.push(node.left, node.right);
+    const l = left[n], r = right[n];
+    if (boxDist2(box, x, y, 4 * l) < boxDist2(box, x, y, 4 * r)) { stack[top++] = r; stack[top++] = l; }
+    else { stack[top++] = l; stack[top++] = r; }
   }
   const o = 8 * bestI, t = bestT;
   const point = [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
