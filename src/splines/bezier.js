@@ -12,13 +12,14 @@ function matrixFrom(basis) {
 
 /** Bezier control points [p0, p1, p2, p3] of segment i. Bezier curves return their keys as they are. */
 export function segmentBezier(curve, i) {
-  const G = geometry(curve, i);
-  if (curve.type === 'bezier') return [G[0].slice(), G[1].slice(), G[2].slice(), G[3].slice()];
-  if (curve.type === 'hermite') {
+  if (curve.type === 'bezier' || curve.type === 'hermite') {
+    // Read the keys directly: segment i joins key i to key i + 1 (the first key on a closed curve).
+    const keys = curve.keys, a = keys[i], b = keys[i + 1 === keys.length ? 0 : i + 1];
+    if (curve.type === 'bezier') return [a.p.slice(), a.out.slice(), b.in.slice(), b.p.slice()];
     // Exact closed form of M_bezier^-1 · M_hermite: B = P0 + R0/3, C = P1 - R1/3.
-    return [G[0].slice(), [G[0][0] + G[2][0] / 3, G[0][1] + G[2][1] / 3],
-      [G[1][0] - G[3][0] / 3, G[1][1] - G[3][1] / 3], G[1].slice()];
+    return [a.p.slice(), [a.p[0] + a.out[0] / 3, a.p[1] + a.out[1] / 3], [b.p[0] - b.in[0] / 3, b.p[1] - b.in[1] / 3], b.p.slice()];
   }
+  const G = geometry(curve, i);
   if (curve.type === 'bspline') {
     // M_bezier^-1 · M_bspline = [1 4 1 0; 0 4 2 0; 0 2 4 0; 0 1 4 1] / 6, written as offsets from
     // the middle points so that repeated control points (a tripled key) give exactly equal points.

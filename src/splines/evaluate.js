@@ -4,9 +4,16 @@ import { compile, locate } from './segments.js';
 
 /** P(u) as [x, y]. A curve with a single key is that point. */
 export function pointAt(curve, u) {
-  const { count, coef, first } = compile(curve);
-  if (count === 0) return [first[0], first[1]];
-  const [i, t] = locate(count, u);
+  const c = compile(curve), count = c.count, coef = c.coef;
+  if (count === 0) return [c.first[0], c.first[1]];
+  // locate(), inlined: this is the per-point hot path.
+  let i = 0, t = 0;
+  if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
+    const x = u * count;
+    i = Math.floor(x);
+    if (i > count - 1) i = count - 1;
+    t = x - i;
+  }
   const o = 8 * i;
   return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
     ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];

@@ -11,7 +11,7 @@ export const HAS_HANDLES = (type) => type === 'bezier' || type === 'hermite';
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 const scale = (a, k) => [a[0] * k, a[1] * k];
-const norm = (a) => Math.hypot(a[0], a[1]);
+const norm = (a) => Math.sqrt(a[0] * a[0] + a[1] * a[1]);
 
 /** The handle vectors [hIn, hOut] of a key of a curve of `type`. */
 export function handles(type, key) {

@@ -4,7 +4,7 @@
 // error heuristic, so smooth segments take 15 evaluations. A cusp (speed 0) is a kink, and a
 // near-cusp a sharp valley, that the nodes of one rule can straddle unseen, fooling its error
 // estimate: so each segment is first split at the local minima of its speed.
-import { compile, locate } from './segments.js';
+import { compile, locate, derived } from './segments.js';
 import { quadraticRoots01 } from './bounds.js';
 
 const XK = [0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
@@ -105,15 +105,15 @@ export function length(curve) {
   return total;
 }
 
-const tables = new WeakMap();
 /** Cumulative length at the end of each segment: table[i] = length of segments 0..i-1. */
 export function lengthTable(curve) {
-  let table = tables.get(curve);
+  const record = derived(curve);
+  let table = record.lengths;
   if (table) return table;
   const { count } = compile(curve);
   table = new Float64Array(count + 1);
   for (let i = 0; i < count; i++) table[i + 1] = table[i] + segmentLength(curve, i);
-  tables.set(curve, table);
+  record.lengths = table;
   return table;
 }
 

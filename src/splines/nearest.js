@@ -6,10 +6,9 @@
 // On one segment the squared distance has its minima where f(t) = (P(t) - q) · P'(t) changes sign
 // from - to +; the roots of f are isolated in Bernstein form, refined by safeguarded Newton, and
 // the ends are checked.
-import { compile } from './segments.js';
+import { compile, derived } from './segments.js';
 import { segmentBounds } from './bounds.js';
 
-const trees = new WeakMap();
 const LEAF = 4;
 
 function build(curve) {
@@ -80,79 +79,88 @@ const MAX_DEPTH = 40;
  * isolated in Bernstein form: no sign change among the coefficients means no root on the interval,
  * exactly one means exactly one root (refined by safeguarded Newton); otherwise halve by
  * de Casteljau. (A fixed grid of f misses two roots that share a cell, as near tight turns.)
+ * Written without closures: this runs for every candidate segment of every query.
  */
 export function nearestOnSegment(coef, o, x, y) {
+  const q = { coef, o, x, y, t: 0, d: dist2(coef, o, x, y, 0) };
+  consider(q, 1);
   const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], dx = coef[o + 3] - x;
   const ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6], dy = coef[o + 7] - y;
-  const d2 = (t) => { const px = ((ax * t + bx) * t + cx) * t + dx, py = ((ay * t + by) * t + cy) * t + dy; return px * px + py * py; };
-  // f = (P - q) · P' and f' = P'·P' + (P - q)·P''.
-  const f = (t) => {
-    const px = ((ax * t + bx) * t + cx) * t + dx, py = ((ay * t + by) * t + cy) * t + dy;
-    const vx = (3 * ax * t + 2 * bx) * t + cx, vy = (3 * ay * t + 2 * by) * t + cy;
-    return px * vx + py * vy;
-  };
-  const df = (t) => {
-    const px = ((ax * t + bx) * t + cx) * t + dx, py = ((ay * t + by) * t + cy) * t + dy;
-    const vx = (3 * ax * t + 2 * bx) * t + cx, vy = (3 * ay * t + 2 * by) * t + cy;
-    return vx * vx + vy * vy + px * (6 * ax * t + 2 * bx) + py * (6 * ay * t + 2 * by);
-  };
-  let bestT = 0, best = d2(0);
-  const consider = (t) => { const v = d2(t); if (v < best) { best = v; bestT = t; } };
-  consider(1);
-  // Safeguarded Newton inside [a, b], where f has one root and goes from - to +.
-  // (Start in the middle: f may be lost in rounding near an end, as at a B-spline's stalled corner.)
-  const refine = (a, b) => {
-    let t = 0.5 * (a + b);
-    for (let iter = 0; iter < 60; iter++) {
-      const ft = f(t);
-      if (ft < 0) a = t; else b = t;
-      const g = df(t);
-      let next = g > 0 ? t - ft / g : NaN;
-      if (!(next > a && next < b)) next = 0.5 * (a + b);
-      if (Math.abs(next - t) < 1e-16) { t = next; break; }
-      t = next;
-    }
-    consider(t);
-  };
-  // The Bernstein coefficients b0..b5 of f on [lo, hi].
-  const isolate = (b0, b1, b2, b3, b4, b5, lo, hi, depth) => {
-    let changes = 0, first = 0, prev = 0;
-    for (const v of [b0, b1, b2, b3, b4, b5]) {
-      if (v === 0) continue;
-      if (first === 0) first = v;
-      else if ((v > 0) !== (prev > 0)) changes++;
-      prev = v;
-    }
-    if (changes === 0) return;
-    if (changes === 1) { if (first < 0) refine(lo, hi); return; }
-    const mid = 0.5 * (lo + hi);
-    consider(mid); // a root exactly at a split point is seen here
-    if (depth >= MAX_DEPTH) return;
-    // de Casteljau at 1/2: the left half's coefficients run down the left edge, the right's up the right.
-    const q0 = 0.5 * (b0 + b1), q1 = 0.5 * (b1 + b2), q2 = 0.5 * (b2 + b3), q3 = 0.5 * (b3 + b4), q4 = 0.5 * (b4 + b5);
-    const r0 = 0.5 * (q0 + q1), r1 = 0.5 * (q1 + q2), r2 = 0.5 * (q2 + q3), r3 = 0.5 * (q3 + q4);
-    const s0 = 0.5 * (r0 + r1), s1 = 0.5 * (r1 + r2), s2 = 0.5 * (r2 + r3);
-    const u0 = 0.5 * (s0 + s1), u1 = 0.5 * (s1 + s2);
-    const v0 = 0.5 * (u0 + u1);
-    isolate(b0, q0, r0, s0, u0, v0, lo, mid, depth + 1);
-    isolate(v0, u1, s2, r3, q4, b5, mid, hi, depth + 1);
-  };
   // Power coefficients of f (t^0 first), then its Bernstein coefficients on [0, 1]:
   // b_i = sum_j C(i, j) / C(5, j) p_j.
   const p0 = cx * dx + cy * dy, p1 = cx * cx + cy * cy + 2 * (bx * dx + by * dy);
   const p2 = 3 * (bx * cx + by * cy) + 3 * (ax * dx + ay * dy), p3 = 4 * (ax * cx + ay * cy) + 2 * (bx * bx + by * by);
   const p4 = 5 * (ax * bx + ay * by), p5 = 3 * (ax * ax + ay * ay);
-  isolate(p0, p0 + p1 / 5, p0 + (2 * p1) / 5 + p2 / 10, p0 + (3 * p1) / 5 + (3 * p2) / 10 + p3 / 10,
+  isolate(q, p0, p0 + p1 / 5, p0 + (2 * p1) / 5 + p2 / 10, p0 + (3 * p1) / 5 + (3 * p2) / 10 + p3 / 10,
     p0 + (4 * p1) / 5 + (6 * p2) / 10 + (4 * p3) / 10 + p4 / 5, p0 + p1 + p2 + p3 + p4 + p5, 0, 1, 0);
-  return [bestT, best];
+  return [q.t, q.d];
+}
+
+function dist2(c, o, x, y, t) {
+  const px = ((c[o] * t + c[o + 1]) * t + c[o + 2]) * t + c[o + 3] - x;
+  const py = ((c[o + 4] * t + c[o + 5]) * t + c[o + 6]) * t + c[o + 7] - y;
+  return px * px + py * py;
+}
+
+function consider(q, t) {
+  const v = dist2(q.coef, q.o, q.x, q.y, t);
+  if (v < q.d) { q.d = v; q.t = t; }
+}
+
+// Safeguarded Newton on f inside [a, b], where f has one root and goes from - to +. It starts in
+// the middle (f may be lost in rounding near an end, as at a B-spline's stalled corner) and stops
+// when the step is below 1e-13: the distance is stationary there, so it is exact to rounding.
+function refine(q, a, b) {
+  const c = q.coef, o = q.o;
+  const ax = c[o], bx = c[o + 1], cx = c[o + 2], dx = c[o + 3] - q.x;
+  const ay = c[o + 4], by = c[o + 5], cy = c[o + 6], dy = c[o + 7] - q.y;
+  let t = 0.5 * (a + b);
+  for (let iter = 0; iter < 60; iter++) {
+    const px = ((ax * t + bx) * t + cx) * t + dx, py = ((ay * t + by) * t + cy) * t + dy;
+    const vx = (3 * ax * t + 2 * bx) * t + cx, vy = (3 * ay * t + 2 * by) * t + cy;
+    const ft = px * vx + py * vy;
+    if (ft < 0) a = t; else b = t;
+    const g = vx * vx + vy * vy + px * (6 * ax * t + 2 * bx) + py * (6 * ay * t + 2 * by);
+    let next = g > 0 ? t - ft / g : NaN;
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    const step = Math.abs(next - t);
+    t = next;
+    if (step < 1e-13) break;
+  }
+  consider(q, t);
+}
+
+// Root isolation on [lo, hi] given the Bernstein coefficients b0..b5 of f there.
+function isolate(q, b0, b1, b2, b3, b4, b5, lo, hi, depth) {
+  let changes = 0, first = 0, prev = 0;
+  // Count sign changes, skipping zeros (unrolled: this is the hot loop of every query).
+  if (b0 !== 0) { first = b0; prev = b0; }
+  if (b1 !== 0) { if (first === 0) first = b1; else if ((b1 > 0) !== (prev > 0)) changes++; prev = b1; }
+  if (b2 !== 0) { if (first === 0) first = b2; else if ((b2 > 0) !== (prev > 0)) changes++; prev = b2; }
+  if (b3 !== 0) { if (first === 0) first = b3; else if ((b3 > 0) !== (prev > 0)) changes++; prev = b3; }
+  if (b4 !== 0) { if (first === 0) first = b4; else if ((b4 > 0) !== (prev > 0)) changes++; prev = b4; }
+  if (b5 !== 0) { if (first === 0) first = b5; else if ((b5 > 0) !== (prev > 0)) changes++; prev = b5; }
+  if (changes === 0) return;
+  if (changes === 1) { if (first < 0) refine(q, lo, hi); return; }
+  const mid = 0.5 * (lo + hi);
+  consider(q, mid); // a root exactly at a split point is seen here
+  if (depth >= MAX_DEPTH) return;
+  // de Casteljau at 1/2: the left half's coefficients run down the left edge, the right's up the right.
+  const q0 = 0.5 * (b0 + b1), q1 = 0.5 * (b1 + b2), q2 = 0.5 * (b2 + b3), q3 = 0.5 * (b3 + b4), q4 = 0.5 * (b4 + b5);
+  const r0 = 0.5 * (q0 + q1), r1 = 0.5 * (q1 + q2), r2 = 0.5 * (q2 + q3), r3 = 0.5 * (q3 + q4);
+  const s0 = 0.5 * (r0 + r1), s1 = 0.5 * (r1 + r2), s2 = 0.5 * (r2 + r3);
+  const u0 = 0.5 * (s0 + s1), u1 = 0.5 * (s1 + s2);
+  const v0 = 0.5 * (u0 + u1);
+  isolate(q, b0, q0, r0, s0, u0, v0, lo, mid, depth + 1);
+  isolate(q, v0, u1, s2, r3, q4, b5, mid, hi, depth + 1);
 }
 
 /** Closest point of the curve to q: { u, point, distance }. */
 export function nearest(curve, [x, y]) {
   const { count, coef, first } = compile(curve);
   if (count === 0) return { u: 0, point: [first[0], first[1]], distance: Math.hypot(first[0] - x, first[1] - y) };
-  let tree = trees.get(curve);
-  if (!tree) trees.set(curve, tree = build(curve));
+  const record = derived(curve);
+  const tree = record.tree ??= build(curve);
   const { box, left, right, lo, hi, order, seg, stack } = tree;
   let best = Infinity, bestI = 0, bestT = 0;
   const candidate = (i, t) => {

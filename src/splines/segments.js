@@ -10,15 +10,28 @@
 // cached by curve identity (documents are immutable, so identity is a safe key).
 import { BASIS_OF_TYPE } from './bases.js';
 
-const structures = new WeakMap();
-const compiled = new WeakMap();
+// Everything derived from a curve lives in one record per curve object (structure, coefficients,
+// the nearest-point tree, the arc-length table), found through one WeakMap; the last curve asked
+// about is remembered too, since callers usually ask about the same curve many times in a row.
+const records = new WeakMap();
+let lastCurve = null, lastRecord = null;
+
+/** The record of derived data of a curve object (modules add their own fields to it). */
+export function derived(curve) {
+  if (curve === lastCurve) return lastRecord;
+  let r = records.get(curve);
+  if (!r) { r = { structure: null, compiled: null }; records.set(curve, r); }
+  lastCurve = curve; lastRecord = r;
+  return r;
+}
 
 /**
  * Which keys feed which segment. For bspline and catmull-rom, `refs[4i..4i+3]` are the key
  * indices of segment i's geometry; bezier and hermite read fields of keys i and i+1.
  */
 export function structure(curve) {
-  let s = structures.get(curve);
+  const record = derived(curve);
+  let s = record.structure;
   if (s) return s;
   const basis = BASIS_OF_TYPE[curve.type];
   if (!basis) throw new Error(`unknown curve type "${curve.type}"`);
@@ -59,12 +72,16 @@ export function structure(curve) {
     }
   }
   s = { basis, count, closed, refs };
-  structures.set(curve, s);
+  record.structure = s;
   return s;
 }
 
 /** Number of segments. */
 export function segmentCount(curve) {
+  if (curve.type === 'bezier' || curve.type === 'hermite') {
+    const n = curve.keys.length;
+    return n < 2 ? 0 : curve.closed ? n : n - 1;
+  }
   return structure(curve).count;
 }
 
@@ -79,7 +96,8 @@ export function geometry(curve, i) {
 
 /** The packed coefficients of every segment (see header); cached per curve object. */
 export function compile(curve) {
-  let c = compiled.get(curve);
+  const record = derived(curve);
+  let c = record.compiled;
   if (c) return c;
   const { basis, count } = structure(curve);
   const M = basis.matrix;
@@ -93,7 +111,7 @@ export function compile(curve) {
     }
   }
   c = { count, coef, first: curve.keys.length ? curve.keys[0].p : [0, 0] };
-  compiled.set(curve, c);
+  record.compiled = c;
   return c;
 }
 
