@@ -108,9 +108,13 @@ async function boot() {
   navigator.storage?.persist?.().catch(() => {});
 
   // Keyboard: tools first (Esc, Enter), then the shortcut table. Typing in a field is left alone.
-  const typing = (t) => t instanceof HTMLElement && (t.isContentEditable || t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'range', 'color'].includes(t.type)) || t.tagName === 'SELECT');
+  // Typing in a field keeps its keys; a focused dropdown keeps plain keys (they choose options) but
+  // lets Ctrl/Cmd shortcuts through, so Ctrl+Z works right after choosing a curve type.
+  const typing = (t, e) => t instanceof HTMLElement && (t.isContentEditable || t.tagName === 'TEXTAREA'
+    || (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'range', 'color'].includes(t.type))
+    || (t.tagName === 'SELECT' && !(e.ctrlKey || e.metaKey)));
   window.addEventListener('keydown', (e) => {
-    if (dialog.open || typing(e.target)) return;
+    if (dialog.open || typing(e.target, e)) return;
     if (e.key === ' ' || e.code === 'Space') {
       if (!editor.spaceHeld) { editor.spaceHeld = true; $('#stage').classList.add('panning'); }
       e.preventDefault();

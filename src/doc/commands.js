@@ -1,9 +1,10 @@
 // Edits of the document as pure functions doc -> doc. Unchanged curves are shared with the input
 // document (structural sharing keeps undo cheap); the input is never mutated.
 import {
-  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt,
+  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt, nearest,
 } from '../splines/index.js';
 import { makeCurve, newCurveId } from './document.js';
+import { restore, FORMAT, VERSION } from './restore.js';
 
 export const curveById = (doc, id) => doc.curves.find((c) => c.id === id) ?? null;
 export const curveIndex = (doc, id) => doc.curves.findIndex((c) => c.id === id);
@@ -51,17 +52,23 @@ export function setCurveProps(doc, id, props) {
   });
 }
 
-/** Change a curve's basis: { doc, exact, deviation } (deviation: how far the shape moved). */
+/**
+ * Change a curve's basis: { doc, exact, deviation }. deviation is how far the shape moved: the
+ * largest distance from a point of either curve to the other (a sampled Hausdorff distance).
+ */
 export function convertCurve(doc, id, type) {
   const c = curveById(doc, id);
   if (!c || c.type === type) return { doc, exact: true, deviation: 0 };
   const { curve, exact } = convert(c, type);
-  let deviation = 0;
-  if (!exact) for (let k = 0; k <= 256; k++) {
-    const a = pointAt(c, k / 256), b = pointAt(curve, k / 256);
-    deviation = Math.max(deviation, Math.hypot(a[0] - b[0], a[1] - b[1]));
+  return { doc: updateCurve(doc, id, () => curve), exact, deviation: exact ? 0 : shapeDistance(c, curve) };
+}
+
+export function shapeDistance(a, b, samples = 256) {
+  let d = 0;
+  for (let k = 0; k <= samples; k++) {
+    d = Math.max(d, nearest(b, pointAt(a, k / samples)).distance, nearest(a, pointAt(b, k / samples)).distance);
   }
-  return { doc: updateCurve(doc, id, () => curve), exact, deviation };
+  return d;
 }
 
 /** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */
@@ -145,12 +152,25 @@ export function duplicateCurve(doc, id, offset = [10, 10]) {
 
 /** Append imported curves, giving fresh ids to any that collide: { doc, ids }. */
 export function appendCurves(doc, curves) {
+  // Imported curves pass through restore() like any input, so they get every field in normal form.
+  const normal = restore({ format: FORMAT, version: VERSION, curves: curves.map(({ id, ...rest }) => rest) }).curves;
   let next = doc;
   const ids = [];
-  for (const c of curves) {
-    const id = curveById(next, c.id) || !c.id ? newCurveId(next) : c.id;
-    next = addCurve(next, { ...c, id });
+  normal.forEach((c, k) => {
+    const wanted = curves[k].id;
+    const id = !wanted || curveById(next, wanted) ? newCurveId(next) : wanted;
+    next = addCurve(next, { ...c, id, name: uniqueName(next, c.name) });
     ids.push(id);
-  }
+  });
   return { doc: next, ids };
+}
+
+/** `name`, or the same name with the next free number ("Path 3") if a curve has it already. */
+export function uniqueName(doc, name) {
+  const used = new Set(doc.curves.map((c) => c.name));
+  if (!used.has(name)) return name;
+  const m = /^(.*?)(?: (\d+))?$/.exec(name);
+  let n = Number(m[2] ?? 1);
+  while (used.has(`${m[1]} ${n}`)) n++;
+  return `${m[1]} ${n}`;
 }

@@ -80,7 +80,21 @@ export class Editor {
     this.cancel();
   }
 
-  undo() { this.interrupt(); if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  /** Undo; during a drag it only cancels the drag (the edit in progress is what Ctrl+Z takes back). */
+  undo() {
+    if (this.tx) { this.interrupt(); return; }
+    this.interrupt();
+    if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); }
+  }
+  /** Undo the last edit and forget it (no redo): for an edit that turned out to be void. */
+  undoDiscarding() {
+    if (!canUndo(this.history)) return;
+    const h = undo(this.history);
+    this.history = { ...h, future: h.future.slice(1), labels: { ...h.labels, future: h.labels.future.slice(1) } };
+    this.fixSelection();
+    this.emit({ doc: true });
+  }
+
   redo() { this.interrupt(); if (canRedo(this.history)) { this.history = redo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
   get canUndo() { return canUndo(this.history); }
   get canRedo() { return canRedo(this.history); }
@@ -120,7 +134,13 @@ export class Editor {
   }
 
   // --- view -----------------------------------------------------------------------------------
-  setViewport(width, height) { this.viewport = { width, height }; this.emit({ camera: true }); }
+  /** A new canvas size; the world point at the centre of the view stays at the centre. */
+  setViewport(width, height) {
+    const { width: w0, height: h0 } = this.viewport, z = this.camera.zoom;
+    this.camera = { ...this.camera, x: this.camera.x + (w0 - width) / 2 / z, y: this.camera.y + (h0 - height) / 2 / z };
+    this.viewport = { width, height };
+    this.emit({ camera: true });
+  }
   setCamera(camera) { this.camera = camera; this.emit({ camera: true }); }
   zoomAt(factor, at = [this.viewport.width / 2, this.viewport.height / 2]) { this.setCamera(zoomAt(this.camera, factor, at)); }
   panBy(delta) { this.setCamera(panBy(this.camera, delta)); }

@@ -3,12 +3,14 @@
 // an SVG made by this app) replaces the current document, undoably; a foreign SVG or bare path
 // data adds its paths as new curves. Bad input gets a message and changes nothing.
 import { restore, LIMITS } from '../doc/restore.js';
-import { appendCurves } from '../doc/commands.js';
+import { appendCurves, moveCurve } from '../doc/commands.js';
 import { parsePathData, curveToPathData, bounds } from '../splines/index.js';
 import { drawCurveShape } from './render.js';
 import { svgToPathData, transformCurve } from './svgimport.js';
 
 export const MIME = 'application/vnd.spline-studio+json';
+
+const offsetCurve = (c, delta) => moveCurve({ curves: [c] }, c.id, delta).curves[0];
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
 /** Bounds of all visible curves, padded; a default box for an empty document. */
@@ -64,9 +66,14 @@ export function parseImport(text, name = 'the file') {
     if (embedded != null) return { kind: 'document', doc: restore(embedded) };
     const curves = [];
     const errors = [];
-    for (const { d, matrix, name } of paths) {
+    for (const { d, matrix, name, style } of paths) {
       const r = parsePathData(d);
-      r.curves.forEach((c, i) => curves.push(transformCurve({ ...c, name: name ? (r.curves.length > 1 ? `${name} ${i + 1}` : name) : c.name }, matrix)));
+      r.curves.forEach((c, i) => {
+        // An open path is only seen by its stroke here: without one, it is stroked in its fill colour.
+        const stroke = style.stroke === 'none' && !c.closed ? (style.fill === 'none' ? '#1f2937' : style.fill) : style.stroke;
+        const named = name ? (r.curves.length > 1 ? `${name} ${i + 1}` : name) : 'Path';
+        curves.push(transformCurve({ ...c, name: named, style: { ...style, stroke } }, matrix));
+      });
       if (r.error) errors.push(r.error);
     }
     if (!curves.length) throw new Error(errors.length ? `${name}: no usable path (${errors[0]}).` : `${name} has no paths or shapes to import.`);
@@ -165,11 +172,14 @@ export function installFiles(ed, { fileInput, dropTarget, ask }) {
     // A pasted document adds its curves; it does not replace the drawing.
     try {
       const r = parseImport(text, 'the pasted text');
-      const curves = r.kind === 'document' ? r.doc.curves : r.curves;
+      let curves = r.kind === 'document' ? r.doc.curves : r.curves;
       if (!curves.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
+      // Pasting a copy of curves that are here already: offset it so it does not hide under them.
+      if (curves.some((c) => ed.doc.curves.some((x) => x.id === c.id))) curves = curves.map((c) => offsetCurve(c, [10, 10]));
       const { doc, ids } = appendCurves(ed.doc, curves);
       ed.apply(doc, 'Paste');
       ed.select(ids[ids.length - 1], []);
+      ed.notify(`Pasted ${ids.length} curve${ids.length === 1 ? '' : 's'}.`);
     } catch (err) {
       ed.notify(`Could not paste: ${err.message}\nThe current document is unchanged.`, 'error');
     }

@@ -1,7 +1,7 @@
 // Hit testing in screen space: tolerances are CSS pixels, the same for hover and for grab.
 // Order of precedence: handles of the selected curve, its keys, then any visible curve's stroke
 // (top-most first), then the inside of filled closed curves.
-import { nearest, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
+import { nearest, handles, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
 import { worldToScreen, screenToWorld } from './camera.js';
 
 export const KEY_RADIUS = 8;
@@ -19,11 +19,15 @@ export function handleKeys(curve, selected) {
   return [...out].filter((i) => i >= 0 && i < n).sort((a, b) => a - b);
 }
 
-/** Which handle sides of key i are meaningful (an open curve's outer ends have none). */
+/**
+ * Which handle sides of key i are shown and grabbable: not an open curve's outer ends, and not a
+ * handle of zero length (it would sit on the key; Alt-drag on the key pulls handles out).
+ */
 export function handleSides(curve, i) {
   const n = curve.keys.length, sides = [];
-  if (curve.closed || i > 0) sides.push('in');
-  if (curve.closed || i < n - 1) sides.push('out');
+  const [hIn, hOut] = handles(curve.type, curve.keys[i]);
+  if ((curve.closed || i > 0) && (hIn[0] !== 0 || hIn[1] !== 0)) sides.push('in');
+  if ((curve.closed || i < n - 1) && (hOut[0] !== 0 || hOut[1] !== 0)) sides.push('out');
   return sides;
 }
 

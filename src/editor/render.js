@@ -238,7 +238,8 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
       // The selected curve, outlined thinly so it reads as selected whatever its own style.
       worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, curve);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
-      if (ed.options.polygons) drawPolygon(ctx, ed, curve, dpr);
+      // A B-spline's keys are off the curve: its control polygon is always shown when selected.
+      if (ed.options.polygons || curve.type === 'bspline') drawPolygon(ctx, ed, curve, dpr);
     }
     drawKeyMarkers(ctx, ed, curve, dpr, { skip: dynamic?.keys ?? null });
   } else if (ed.options.polygons) {
@@ -263,7 +264,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
         ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.style.width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
         ctx.stroke();
       }
-      if (ed.options.polygons && c.id === curve?.id) drawPolygon(ctx, ed, c, dpr);
+      if ((ed.options.polygons || c.type === 'bspline') && c.id === curve?.id) drawPolygon(ctx, ed, c, dpr);
     }
   }
   const hover = ed.hover;

@@ -17,16 +17,48 @@ export function svgToPathData(text) {
   const meta = [...dom.getElementsByTagName('metadata')].find((m) => m.getAttribute('data-format') === 'spline-studio' || m.id === 'spline-studio');
   if (meta) return { embedded: meta.textContent, paths: [] };
   const paths = [];
-  const walk = (el, parent) => {
+  const walk = (el, parent, inherited) => {
     if (SKIP.has(el.localName)) return;
     const m = multiply(parent, parseTransform(el.getAttribute('transform') || ''));
+    const paint = paintOf(el, inherited);
     const d = shapeToPath(el);
     const title = [...el.children].find((c) => c.localName === 'title')?.textContent.trim();
-    if (d) paths.push({ d, matrix: m, name: (title || el.getAttribute('id') || '').slice(0, 200) || null });
-    for (const child of el.children) walk(child, m);
+    if (d) {
+      const scale = Math.sqrt(Math.abs(m[0] * m[3] - m[1] * m[2])) || 1;
+      paths.push({ d, matrix: m, name: (title || el.getAttribute('id') || '').slice(0, 200) || null, style: { ...paint, width: Math.min(1000, paint.width * scale) } });
+    }
+    for (const child of el.children) walk(child, m, paint);
   };
-  walk(root, [1, 0, 0, 1, 0, 0]);
+  // SVG's own defaults: filled black, no stroke, width 1.
+  walk(root, [1, 0, 0, 1, 0, 0], { fill: '#000000', stroke: 'none', width: 1 });
   return { embedded: null, paths };
+}
+
+const NAMED = { black: '#000000', white: '#ffffff', red: '#ff0000', green: '#008000', blue: '#0000ff', gray: '#808080', grey: '#808080', yellow: '#ffff00', orange: '#ffa500', purple: '#800080', currentcolor: '#000000' };
+
+/** A colour as the document stores it (#rrggbb, #rgb or none), or undefined if not understood. */
+export function parseColor(text) {
+  const t = String(text).trim().toLowerCase();
+  if (t === 'none' || t === 'transparent') return 'none';
+  if (/^#([0-9a-f]{3}|[0-9a-f]{4}|[0-9a-f]{6}|[0-9a-f]{8})$/.test(t)) return t;
+  if (NAMED[t]) return NAMED[t];
+  const m = /^rgba?\(\s*(\d+)\s*,\s*(\d+)\s*,\s*(\d+)/.exec(t);
+  if (m) return `#${[m[1], m[2], m[3]].map((v) => Math.min(255, +v).toString(16).padStart(2, '0')).join('')}`;
+  return undefined;
+}
+
+// Fill, stroke and stroke width from attributes and the style attribute, inherited downwards.
+function paintOf(el, inherited) {
+  const style = Object.fromEntries((el.getAttribute('style') || '').split(';').map((d) => d.split(':').map((x) => x.trim())).filter((d) => d.length === 2));
+  const get = (name) => style[name] ?? el.getAttribute(name);
+  const fill = get('fill') != null ? parseColor(get('fill')) : undefined;
+  const stroke = get('stroke') != null ? parseColor(get('stroke')) : undefined;
+  const width = parseFloat(get('stroke-width'));
+  return {
+    fill: fill ?? inherited.fill,
+    stroke: stroke ?? inherited.stroke,
+    width: Number.isFinite(width) && width >= 0 ? width : inherited.width,
+  };
 }
 
 function shapeToPath(el) {

@@ -98,10 +98,18 @@ export function createView(editor, { scene, keys, overlay, container }) {
     const r = overlay.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top];
   };
+  // World positions are rounded to a hundredth of a screen pixel (a power of ten in world units),
+  // so dragged keys get readable numbers (100.25, not 100.2499998) without any visible effect.
+  const roundWorld = ([x, y]) => {
+    const step = Math.pow(10, Math.floor(Math.log10(0.01 / editor.camera.zoom)));
+    const r = (v) => Math.round(v / step) * step;
+    const digits = Math.max(0, -Math.floor(Math.log10(step)));
+    return [+r(x).toFixed(digits), +r(y).toFixed(digits)];
+  };
   const payload = (e) => {
     const screen = local(e);
     return {
-      screen, world: screenToWorld(editor.camera, screen), button: e.button, buttons: e.buttons,
+      screen, world: roundWorld(screenToWorld(editor.camera, screen)), button: e.button, buttons: e.buttons,
       shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
     };
   };
@@ -166,8 +174,11 @@ export function createView(editor, { scene, keys, overlay, container }) {
     const at = local(e);
     const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
     // Pinch on a trackpad arrives as ctrl+wheel: zoom around the cursor, never the page.
-    if (e.ctrlKey || e.metaKey) editor.zoomAt(Math.exp(-e.deltaY * unit * 0.01), at);
-    else editor.panBy([-e.deltaX * unit, -e.deltaY * unit]);
+    const dy = e.deltaY * unit;
+    // A mouse wheel notch (about 100) zooms by 1.22; the small steady deltas of a pinch, faster.
+    if (e.ctrlKey || e.metaKey) editor.zoomAt(Math.exp(-dy * (Math.abs(dy) >= 50 ? 0.002 : 0.01)), at);
+    else if (e.shiftKey && !e.deltaX) editor.panBy([-dy, 0]);
+    else editor.panBy([-e.deltaX * unit, -dy]);
   }, { passive: false });
 
   new ResizeObserver(resize).observe(container);

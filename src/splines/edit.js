@@ -152,12 +152,35 @@ export function setContinuity(curve, index, continuity) {
   const keys = curve.keys.slice();
   const key = keys[index];
   if (HAS_HANDLES(curve.type)) {
-    const [hIn, hOut] = enforce(continuity, ...handles(curve.type, key));
+    let [hIn, hOut] = handles(curve.type, key);
+    if (continuity !== 'C0' && (isZero(hIn) || isZero(hOut))) [hIn, hOut] = smoothHandles(curve, index, hIn, hOut);
+    [hIn, hOut] = enforce(continuity, hIn, hOut);
     keys[index] = { ...withHandles(curve.type, key, hIn, hOut), continuity };
   } else {
     keys[index] = { ...key, continuity };
   }
   return withKeys(curve, keys);
+}
+
+const isZero = (h) => h[0] === 0 && h[1] === 0;
+
+/**
+ * Handles for smoothing a key that lacks one or both (a corner made by a click): a missing handle
+ * points along the existing one, else along the line from the previous key to the next (the
+ * Catmull-Rom tangent), a third of the way to that neighbour, as "make smooth" does in Inkscape.
+ */
+function smoothHandles(curve, index, hIn, hOut) {
+  const keys = curve.keys, n = keys.length, p = keys[index].p;
+  const prev = index > 0 || curve.closed ? keys[(index - 1 + n) % n].p : null;
+  const next = index < n - 1 || curve.closed ? keys[(index + 1) % n].p : null;
+  const toPrev = prev ? Math.hypot(prev[0] - p[0], prev[1] - p[1]) : 0;
+  const toNext = next ? Math.hypot(next[0] - p[0], next[1] - p[1]) : 0;
+  let dir = !isZero(hOut) ? hOut : !isZero(hIn) ? [-hIn[0], -hIn[1]]
+    : prev && next ? sub(next, prev) : next ? sub(next, p) : prev ? sub(p, prev) : [1, 0];
+  const L = Math.hypot(dir[0], dir[1]) || 1;
+  dir = [dir[0] / L, dir[1] / L];
+  const lin = (toPrev || toNext) / 3, lout = (toNext || toPrev) / 3;
+  return [isZero(hIn) ? [-dir[0] * lin, -dir[1] * lin] : hIn, isZero(hOut) ? [dir[0] * lout, dir[1] * lout] : hOut];
 }
 
 /** The same curve traced backwards: P_reversed(u) = P(1 - u). A closed curve keeps its first key. */

@@ -76,12 +76,16 @@ test('a foreign SVG adds its paths and shapes as curves, with transforms applied
   const page = await env.open();
   await loadCurves(page, []);
   const path = join(dir, 'foreign.svg');
-  await writeFile(path, `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><g transform="translate(10 20)"><path d="M0 0 L10 0 L10 10 Z"/><circle cx="50" cy="50" r="10"/></g><script>alert(1)</script></svg>`);
+  await writeFile(path, `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><g transform="translate(10 20)" fill="#ff0000" stroke="blue" stroke-width="2"><path d="M0 0 L10 0 L10 10 Z"/><circle cx="50" cy="50" r="10" style="fill: rgb(0, 128, 0)"/></g><script>alert(1)</script></svg>`);
   await importFile(page, path);
   await page.waitForFunction(() => window.app.getDocument().curves.length === 2);
   const doc = await getDoc(page);
   assert.deepEqual(doc.curves[0].keys.map((k) => k.p), [[10, 20], [20, 20], [20, 30]]);
   assert.equal(doc.curves[0].closed, true);
+  assert.deepEqual(doc.curves[0].style, { stroke: '#0000ff', fill: '#ff0000', width: 2 }, 'paint is inherited from the group');
+  assert.equal(doc.curves[1].style.fill, '#008000', 'the style attribute wins');
+  assert.ok(doc.curves.every((c) => c.hidden === false), 'imported curves are in normal form');
+  assert.notEqual(doc.curves[0].name, doc.curves[1].name, 'each imported curve has its own name');
   const r = await page.evaluate(async () => {
     const S = await import('/src/splines/index.js');
     const c = window.app.getDocument().curves[1];

@@ -32,7 +32,8 @@ export function mountInspector(root, ed) {
   function render() {
     const c = ed.selectedCurve();
     const keys = ed.selection.keys;
-    const nextSig = c && keys.length === 1 ? `${c.id}:${keys[0]}:${JSON.stringify(c.keys[keys[0]])}:${c.type}` : `${c?.id}:${keys.length}`;
+    const nextSig = c && keys.length === 1 ? `${c.id}:${keys[0]}:${JSON.stringify(c.keys[keys[0]])}:${c.type}:${c.keys.length}`
+      : `${c?.id}:${keys.length}:${c?.name}:${c?.keys.length}`;
     if (nextSig === sig) return;
     sig = nextSig;
     const section = h('section', { className: 'inspector' }, h('h2', { textContent: 'Key' }));

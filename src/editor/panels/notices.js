@@ -2,27 +2,32 @@
 // questions. All text goes in through textContent, never as HTML.
 export function mountToasts(root, ed) {
   function show(text, level = 'info', { actions = [], timeout = level === 'error' ? 12000 : 5000, sticky = false } = {}) {
+    // A new information replaces the previous one; warnings and errors stay until dismissed or timed out.
+    if (level === 'info') for (const old of root.querySelectorAll('.toast.info')) old.remove();
     const el = document.createElement('div');
-    el.className = `toast ${level}`;
+    el.className = `toast ${level}${actions.length ? ' with-actions' : ''}`;
     el.setAttribute('role', level === 'error' ? 'alert' : 'status');
     const msg = document.createElement('span');
     msg.className = 'msg';
     msg.textContent = text;
     el.append(msg);
     const close = () => el.remove();
+    const row = document.createElement('div');
+    row.className = 'actions';
     for (const [label, fn] of actions) {
       const b = document.createElement('button');
       b.type = 'button';
       b.textContent = label;
       b.addEventListener('click', () => { close(); fn(); });
-      el.append(b);
+      row.append(b);
     }
     const x = document.createElement('button');
     x.type = 'button'; x.textContent = '×'; x.setAttribute('aria-label', 'Dismiss');
     x.addEventListener('click', close);
     el.append(x);
+    if (actions.length) el.append(row);
     root.append(el);
-    while (root.children.length > 4) root.firstElementChild.remove();
+    while (root.children.length > 3) root.firstElementChild.remove();
     if (!sticky) setTimeout(close, timeout);
     return close;
   }

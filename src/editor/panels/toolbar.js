@@ -18,6 +18,7 @@ const TYPE_LABEL = (t) => BASIS_OF_TYPE[t].label;
 export function mountToolbar(root, ed) {
   const $ = (sel) => root.querySelector(sel);
   const typeSelect = $('#curve-type'), contSelect = $('#continuity'), closedBox = $('#closed');
+  const typeLabel = typeSelect.parentElement.querySelector('span');
 
   root.addEventListener('click', (e) => {
     const b = e.target.closest('button');
@@ -27,9 +28,15 @@ export function mountToolbar(root, ed) {
     else if (b.dataset.action) ed.run(b.dataset.action);
   });
 
+  // After a choice in a dropdown the keyboard goes back to the canvas (V, P, arrows, Delete...).
+  const giveBackKeys = () => document.querySelector('#stage')?.focus({ preventScroll: true });
+
   typeSelect.addEventListener('change', () => {
     const type = typeSelect.value, c = ed.selectedCurve();
-    if (!c) { ed.setOption('newType', type); return; }
+    // The choice is also the type of the next new curve, so what the control shows is what you get.
+    ed.setOption('newType', type);
+    giveBackKeys();
+    if (!c) return;
     const { doc, exact, deviation } = convertCurve(ed.doc, c.id, type);
     ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`);
     ed.select(c.id, []);
@@ -43,6 +50,7 @@ export function mountToolbar(root, ed) {
     const keys = ed.selection.keys;
     ed.apply(setContinuityOf(ed.doc, c.id, keys, contSelect.value), 'Set continuity');
     ed.select(c.id, keys);
+    giveBackKeys();
   });
 
   closedBox.addEventListener('change', () => {
@@ -69,19 +77,23 @@ export function mountToolbar(root, ed) {
     const c = ed.selectedCurve();
     typeSelect.value = c ? c.type : ed.options.newType;
     typeSelect.title = c ? `Basis of "${c.name}" (changing it converts the curve)` : 'Basis of new curves';
+    typeLabel.textContent = c ? 'Type' : 'New';
+    typeLabel.parentElement.title = c ? 'The spline basis of the selected curve: changing it converts the curve' : 'The spline basis of the next curve you draw';
     closedBox.disabled = !c;
     closedBox.checked = !!c?.closed;
     $('[data-action="reverse"]').disabled = !c;
     const opts = continuityOptions(c?.type ?? ed.options.newType);
     const values = c ? [...new Set(ed.selection.keys.map((i) => c.keys[i]?.continuity))] : [];
-    const sig = opts.map((o) => o[0]).join() + (values.length > 1 ? '+mixed' : '');
+    const none = values.length === 0;
+    const sig = opts.map((o) => o[0]).join() + (values.length > 1 ? '+mixed' : none ? '+none' : '');
     if (contSelect.dataset.sig !== sig) {
       contSelect.replaceChildren(...opts.map(([v, label]) => new Option(label, v)));
       if (values.length > 1) { const o = new Option('Mixed', 'mixed'); o.disabled = true; contSelect.add(o, 0); }
+      if (none) { const o = new Option('Select keys', 'none'); o.disabled = true; contSelect.add(o, 0); }
       contSelect.dataset.sig = sig;
     }
-    contSelect.disabled = !c || !ed.selection.keys.length;
-    contSelect.value = values.length === 1 ? values[0] : values.length > 1 ? 'mixed' : opts[opts.length - 1][0];
+    contSelect.disabled = none;
+    contSelect.value = values.length === 1 ? values[0] : values.length > 1 ? 'mixed' : 'none';
     document.querySelector('#stage').dataset.tool = ed.tool;
   }
   ed.on((what) => { if (!what.preview) sync(); });

@@ -30,9 +30,14 @@ function finish(ed, m) {
   m.drawingId = null;
   if (!c) return false;
   if (c.keys.length < 2) {
-    ed.apply(removeCurve(ed.doc, c.id), 'Remove unfinished curve');
-    ed.select(null);
-  } else ed.select(c.id, []);
+    // A curve of one key is taken back: by undoing its creation when that was the last edit, so
+    // that no undo step can bring back a curve with a single key.
+    const before = ed.history.past[ed.history.past.length - 1];
+    if (ed.doc === ed.history.present && before && !before.curves.some((x) => x.id === c.id)) ed.undoDiscarding();
+    else ed.apply(removeCurve(ed.doc, c.id), 'Remove unfinished curve');
+  }
+  // Deselect: the curve is done, and the toolbar's Type now means the type of the next curve.
+  ed.select(null);
   return true;
 }
 

@@ -2,9 +2,14 @@
 // handles or a whole curve as one transaction; drag on empty canvas draws a selection box.
 //   idle -> pointing -> dragging | draggingHandle | brushing -> idle
 import { hitTest, keysInBox } from '../hit.js';
-import { moveKeys, setHandle, curveById } from '../../doc/commands.js';
+import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
 import { dragTarget, movedBeyond } from '../snap.js';
-import { segmentCount } from '../../splines/index.js';
+import { segmentCount, HAS_HANDLES } from '../../splines/index.js';
+
+/** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
+const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
+  ...c, keys: c.keys.map((k, i) => (i === index ? { ...k, continuity } : k)),
+}));
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
@@ -57,6 +62,11 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
+        // Alt-drag on a Bezier or Hermite key pulls its handles out (smooth, mirrored), as from a corner.
+        if (hit.kind === 'key' && e.altKey && HAS_HANDLES(curveById(ed.doc, hit.curveId).type)) {
+          m.hit = { kind: 'handle', curveId: hit.curveId, index: hit.index, side: 'out', pull: true };
+          return 'draggingHandle';
+        }
         if (hit.kind === 'key' && e.shiftKey && !ed.selection.keys.includes(hit.index)) return 'idle';
         return 'dragging';
       },
@@ -89,14 +99,15 @@ export const selectTool = {
     },
     draggingHandle: {
       enter(ed, e, m) {
-        m.base = ed.begin('Move handle');
+        m.base = ed.begin(m.hit.pull ? 'Pull handles' : 'Move handle');
+        if (m.hit.pull) m.base = setContinuityFlag(m.base, m.hit.curveId, m.hit.index, 'C1');
         selectTool.states.draggingHandle.move(ed, e, m);
       },
       move(ed, e, m) {
-        const { curveId, index, side } = m.hit;
+        const { curveId, index, side, pull } = m.hit;
         const key = curveById(m.base, curveId).keys[index];
         const pos = dragTarget(ed, key.p, e.world, e.shiftKey);
-        ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: !!e.altKey }));
+        ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: !pull && !!e.altKey }));
       },
       up(ed) { ed.commit(); return 'idle'; },
       cancel(ed) { ed.cancel(); return 'idle'; },
@@ -109,16 +120,21 @@ export const selectTool = {
       up(ed, e, m) {
         const box = [...m.box[0], ...m.box[1]];
         m.box = null;
+        // Keys are selected in one curve at a time: the selected curve if the box holds any of its
+        // keys, else the curve with the most keys in the box (the top-most of equals).
         const selected = ed.selectedCurve();
-        const order = [selected, ...[...ed.doc.curves].reverse().filter((c) => c !== selected)].filter((c) => c && !c.hidden);
-        for (const c of order) {
-          const keys = keysInBox(c, box);
-          if (!keys.length) continue;
-          const extra = e.shiftKey && c === selected ? ed.selection.keys : [];
-          ed.select(c.id, [...extra, ...keys]);
-          return 'idle';
+        let best = null;
+        if (selected && !selected.hidden) {
+          const keys = keysInBox(selected, box);
+          if (keys.length) best = { c: selected, keys };
         }
-        if (!e.shiftKey) ed.select(null);
+        if (!best) for (const c of [...ed.doc.curves].reverse()) {
+          if (c.hidden) continue;
+          const keys = keysInBox(c, box);
+          if (keys.length > (best?.keys.length ?? 0)) best = { c, keys };
+        }
+        if (best) ed.select(best.c.id, [...(e.shiftKey && best.c === selected ? ed.selection.keys : []), ...best.keys]);
+        else if (!e.shiftKey) ed.select(null);
         return 'idle';
       },
       cancel(ed, e, m) { m.box = null; return 'idle'; },

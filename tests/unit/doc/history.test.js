@@ -142,7 +142,7 @@ describe('history: in the editor', () => {
     assert.equal(ed.canUndo, false);
   });
 
-  test('undo during a transaction cancels it first', () => {
+  test('undo during a transaction only cancels it (the edit in progress is what it takes back)', () => {
     const ed = setup();
     ed.run('nudge', 5, 0);
     const nudged = ed.doc;
@@ -150,7 +150,8 @@ describe('history: in the editor', () => {
     ed.apply({ ...nudged, curves: [] });
     ed.undo();
     assert.equal(ed.inTransaction, false);
-    assert.notEqual(ed.doc, nudged);
+    assert.equal(ed.doc, nudged, 'the drag is gone, the nudge before it stays');
+    ed.undo();
     assert.deepEqual(ed.doc.curves[0].keys[0].p, [0, 0]);
     ed.redo();
     assert.equal(ed.doc, nudged, 'the cancelled preview never entered the history');

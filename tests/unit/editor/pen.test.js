@@ -269,8 +269,9 @@ describe('pen: ending and closing', () => {
       ed.toolKey({ key });
       assert.equal(ed.doc.curves.length, 0);
       assert.deepEqual(ed.selection, { curveId: null, keys: [] });
+      assert.equal(ed.canRedo, false);
       ed.undo();
-      assert.equal(ed.doc.curves.length, 1, 'undo brings the unfinished curve back');
+      assert.equal(ed.doc.curves.length, 0, 'no undo step brings back a curve of one key');
     });
   }
 
