@@ -250,3 +250,31 @@ test('Curve type converts exactly where possible and says when it is a closest f
   doc = await getDoc(page);
   assert.equal(doc.curves[0].type, 'catmull-rom');
 });
+
+test('regression: Ctrl+Z works right after choosing a curve type in the dropdown', async () => {
+  const page = await freshPage();
+  await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys: [bezierKey([-100, 0], [-150, 50], [-50, -50]), bezierKey([100, 0], [50, 50], [150, -50])] }]);
+  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await clickWorld(page, [0, 0]);
+  await page.getByRole('combobox', { name: 'Curve type' }).selectOption({ label: 'Hermite' });
+  assert.equal((await getDoc(page)).curves[0].type, 'hermite');
+  await page.keyboard.press('Control+z');
+  assert.equal((await getDoc(page)).curves[0].type, 'bezier');
+  await page.keyboard.press('v'); // plain shortcuts reach the canvas again too
+  assert.equal(await page.evaluate(() => window.app.editor.tool), 'select');
+});
+
+test('Alt-drag on a corner key pulls out mirrored handles', async () => {
+  const page = await freshPage();
+  const keys = [bezierKey([-200, 0], [-200, 0], [-200, 0], 'C0'), bezierKey([0, 0], [0, 0], [0, 0], 'C0'), bezierKey([200, 0], [200, 0], [200, 0], 'C0')];
+  await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys }]);
+  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await clickWorld(page, [100, 0]);
+  await dragWorld(page, [0, 0], [60, -40], { modifiers: ['Alt'] });
+  const k = (await getDoc(page)).curves[0].keys[1];
+  assert.equal(k.continuity, 'C1');
+  assert.deepEqual(k.p, [0, 0], 'the key stays put');
+  assert.ok(nearPt(k.out, [60, -40]) && nearPt(k.in, [-60, 40]), JSON.stringify(k));
+  const d = (await jointDerivatives(page))[0];
+  assert.ok(nearPt(d.left, d.right, 1e-12));
+});
