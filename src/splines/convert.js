@@ -5,10 +5,13 @@
 // represent it (a round trip bspline -> bezier -> bspline returns the same keys), and `exact` says
 // whether it did (deviation at most 1e-9 of the curve's size).
 import { toBeziers } from './bezier.js';
+import { length, pointAtLength } from './measure.js';
+import { fitShape } from './fitshape.js';
 import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 import { fitRun } from './fit.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const GOOD_FIT = 0.01; // a fit within 1% of the curve's size is good enough to stop adding keys
 const same = (a, b) => a[0] === b[0] && a[1] === b[1];
 
 /** Convert `curve` to `type`: { curve, exact }. */
@@ -73,15 +76,23 @@ function fitCurve(base, type, pieces, joints, closed) {
   let exact = true;
   const fit = (chain, cyclic) => {
     const s = chain.length;
-    // Catmull-Rom: one key per joint. Open B-spline runs: s - 1 keys give s segments (the ends are
-    // tripled), the structure of a B-spline's own Bezier form; if that is not exact, a key per
-    // joint plus two fits shapes with few pieces far better.
-    const tries = cyclic ? [s] : type === 'catmull-rom' ? [s + 1] : [...(s >= 3 ? [s - 1] : []), Math.max(s + 1, 4)];
+    // First the structure that reproduces the target kind's own Bezier form exactly (Catmull-Rom:
+    // one key per joint; open B-spline runs: s - 1 keys give s segments, the ends being tripled).
+    // If that is not exact, more keys until the fit is within 1% of the size (a few tries; long
+    // curves get fewer, since each try solves a system as large as the curve).
+    // (An open B-spline starts and ends with a straight stretch, its tripled end key: bends near
+    // its ends need keys close together, so short runs get more tries.)
+    const base = cyclic ? [s, 2 * s, 4 * s] : type === 'catmull-rom' ? [s + 1, 2 * s + 1, 4 * s + 1]
+      : [...(s >= 3 ? [s - 1] : []), Math.max(s + 1, 4), 2 * s + 2, 4 * s + 2, ...(s <= 8 ? [8 * s + 4] : [])];
+    const tries = s > 500 ? base.slice(0, 2) : base;
     let best = null;
     for (const n of tries) {
-      const r = fitRun(type, chain, n, cyclic);
+      // The first try fits at equal parameter, which reproduces an exact case exactly; the others
+      // fit the shape (fitshape.js), matching points by where they are rather than by parameter.
+      const r = n === tries[0] ? fitRun(type, chain, n, cyclic) : fitShape(type, samplesOf(chain, cyclic, 8 * n + 16), n, cyclic);
       if (!best || r.deviation < best.deviation) best = r;
       if (r.deviation <= tol) break;
+      if (n !== tries[0] && r.deviation <= GOOD_FIT * size) break;
     }
     if (best.deviation > tol) exact = false;
     return best.points;
@@ -123,6 +134,17 @@ function realign(keys, type, start, m) {
     seq += tripled ? 3 : 1;
   }
   return [...keys.slice(best), ...keys.slice(0, best)];
+}
+
+/** `count` points evenly spaced by arc length along a chain of Bezier pieces (ends included when open). */
+function samplesOf(chain, closed, count) {
+  const curve = { type: 'bezier', closed: false, keys: chain.map((b, j) => ({ p: b[0], in: j ? chain[j - 1][2] : b[0], out: b[1], continuity: 'C0' })) };
+  const last = chain[chain.length - 1];
+  curve.keys.push({ p: last[3], in: last[2], out: last[3], continuity: 'C0' });
+  const total = length(curve);
+  const out = [];
+  for (let k = 0; k < count; k++) out.push(pointAtLength(curve, (total * k) / (closed ? count : count - 1)));
+  return out;
 }
 
 function hullSize(pieces) {

@@ -3,6 +3,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { convert } from '../../../src/splines/convert.js';
+import { fitRun } from '../../../src/splines/fit.js';
 import { toBeziers } from '../../../src/splines/bezier.js';
 import { pointAt } from '../../../src/splines/evaluate.js';
 import { segmentCount } from '../../../src/splines/segments.js';
@@ -115,11 +116,14 @@ describe('convert: closest fits where the target cannot be exact', () => {
       }
     }
   });
-  test('the fit is a least-squares optimum: moving any free key makes the L2 error larger', () => {
+  test('the fit at equal parameter is a least-squares optimum: moving any free key makes the L2 error larger', () => {
     const rand = rng(99);
     for (const [from, to] of cases) for (const closed of [false, true]) {
       const c = randomCurve(rand, from, { n: 5, closed, continuity: 'smooth' });
-      const { curve: fit } = convert(c, to), base = l2(fit, c), n = fit.keys.length;
+      // fitRun is the first try of convert(): keys as many as the target's own structure needs.
+      const m = segmentCount(c), n = closed ? m : to === 'catmull-rom' ? m + 1 : m - 1;
+      const fit = { type: to, closed, keys: fitRun(to, toBeziers(c), n, closed).points.map((p) => ({ p, continuity: to === 'bspline' ? 'C2' : 'C1' })) };
+      const base = l2(fit, c);
       for (let k = 0; k < 6; k++) {
         // Open runs fix their end keys at the source's ends; every other key is free.
         const j = closed ? Math.floor(rand() * n) : 1 + Math.floor(rand() * (n - 2));
@@ -129,17 +133,27 @@ describe('convert: closest fits where the target cannot be exact', () => {
       }
     }
   });
-  test('a single Bezier segment as a B-spline: 4 keys, better than the Bezier control polygon as control points', () => {
+  test('a single Bezier arch as a B-spline: the shape is kept within 1% of its size, ends exact', () => {
     const [A, B, C, D] = [[0, 0], [10, 30], [40, 30], [50, 0]];
     const c = makeCurve('bezier', [{ p: A, in: A, out: B, continuity: 'C1' }, { p: D, in: C, out: D, continuity: 'C1' }]);
     const r = convert(c, 'bspline');
     assert.equal(r.exact, false);
-    assert.equal(r.curve.keys.length, 4);
     approx(pointAt(r.curve, 0), A, 1e-12, 'starts at A');
     approx(pointAt(r.curve, 1), D, 1e-12, 'ends at D');
-    const naive = { ...r.curve, keys: [A, B, C, D].map((p) => ({ p, continuity: 'C2' })) };
-    assert.ok(l2(r.curve, c) < l2(naive, c));
-    for (let k = 0; k <= 20; k++) assert.ok(nearest(c, pointAt(r.curve, k / 20)).distance < 0.1 * sizeOf(c), `v=${k / 20}`);
+    for (let k = 0; k <= 100; k++) {
+      assert.ok(nearest(c, pointAt(r.curve, k / 100)).distance < 0.01 * sizeOf(c), `fit to source at v=${k / 100}`);
+      assert.ok(nearest(r.curve, pointAt(c, k / 100)).distance < 0.01 * sizeOf(c), `source to fit at u=${k / 100}`);
+    }
+    assert.ok(r.curve.keys.length <= 12, `a modest number of keys (${r.curve.keys.length})`);
+  });
+
+  test('regression: a Hermite S-curve converted to B-spline keeps its shape (it once moved by a fifth of its size)', () => {
+    const keys = [[[0, 0], [300, 0]], [[100, 100], [0, 300]], [[200, 200], [300, 0]], [[300, 300], [0, 0]]].map(([p, r]) => ({ p, in: r, out: r, continuity: 'C1' }));
+    const c = makeCurve('hermite', keys);
+    const r = convert(c, 'bspline').curve;
+    let worst = 0;
+    for (let k = 0; k <= 200; k++) worst = Math.max(worst, nearest(r, pointAt(c, k / 200)).distance, nearest(c, pointAt(r, k / 200)).distance);
+    assert.ok(worst < 0.015 * sizeOf(c), `shape distance ${worst} of size ${sizeOf(c)}`);
   });
 });
 
