@@ -68,8 +68,9 @@ function speedMinima(coef, o, t0, t1) {
       const d = (3 * g3 * t + 2 * g2) * t + g1;
       let next = d > 0 ? t - v / d : NaN;
       if (!(next > a && next < b)) next = 0.5 * (a + b);
-      if (next === t) break;
+      const step = Math.abs(next - t);
       t = next;
+      if (step < 1e-14) break;
     }
     out.push(t);
   }
@@ -95,12 +96,17 @@ export function segmentLength(curve, i, t0 = 0, t1 = 1) {
 }
 
 /** Total arc length of the curve. */
-export function length(curve) {
+/**
+ * Total arc length of the curve. By default exact to about 1e-13 of each segment's size (the
+ * tested promise is 1e-10 relative, even near cusps); `tolerance` trades accuracy for speed when
+ * a rough length will do (e.g. 1e-6 for level of detail).
+ */
+export function length(curve, { tolerance = REL_TOL } = {}) {
   const { count, coef } = compile(curve);
   let total = 0;
   for (let i = 0; i < count; i++) {
     const o = 8 * i;
-    total += piecewise(coef, o, 0, 1, REL_TOL * segmentScale(coef, o));
+    total += piecewise(coef, o, 0, 1, tolerance * segmentScale(coef, o));
   }
   return total;
 }
