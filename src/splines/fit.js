@@ -54,34 +54,9 @@ export function fitRun(type, pieces, n, closed) {
     fixed.set(0, pieces[0][0]);
     fixed.set(n - 1, pieces[mS - 1][3]);
   }
-  const rows = Array.from({ length: n }, () => new Map());
-  const bx = new Float64Array(n), by = new Float64Array(n);
-  for (const { sg, t, v, w } of nodes(mT, mS)) {
-    const wt = weights(basis, t);
-    const S = chainPoint(pieces, v);
-    // Gather weights per distinct key (a key may fill several slots of a window).
-    const phi = new Map();
-    for (let l = 0; l < 4; l++) { const j = refs[4 * sg + l]; phi.set(j, (phi.get(j) ?? 0) + wt[l]); }
-    for (const [j, pj] of phi) {
-      bx[j] += w * pj * S[0]; by[j] += w * pj * S[1];
-      for (const [k, pk] of phi) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
-    }
-  }
-  const free = [];
-  for (let j = 0; j < n; j++) if (!fixed.has(j)) free.push(j);
-  const index = new Map(free.map((j, i) => [j, i]));
-  const A = free.map((j) => {
-    const row = [];
-    for (const [k, val] of rows[j]) {
-      if (index.has(k)) row.push([index.get(k), val]);
-      else { const f = fixed.get(k); bx[j] -= val * f[0]; by[j] -= val * f[1]; }
-    }
-    return row;
-  });
-  const solX = cg(A, free.map((j) => bx[j])), solY = cg(A, free.map((j) => by[j]));
-  const points = new Array(n);
-  for (const [j, p] of fixed) points[j] = [p[0], p[1]];
-  free.forEach((j, i) => { points[j] = [solX[i], solY[i]]; });
+  const normal = createNormalEquations(n);
+  for (const { sg, t, v, w } of nodes(mT, mS)) normal.add(basis, refs, sg, t, chainPoint(pieces, v), w);
+  const points = normal.solve(fixed);
   // Deviation of the fit from the chain, at the quadrature nodes and the breakpoints.
   const fitted = { type, closed, keys: points.map((p) => ({ p, continuity: keys[0].continuity })) };
   let deviation = 0;
@@ -103,6 +78,48 @@ function evalSeg(curve, sg, t, basis) {
 function evalV(curve, basis, v, mT) {
   const x = v * mT, sg = Math.min(Math.floor(x), mT - 1);
   return evalSeg(curve, sg, x - sg, basis);
+}
+
+/**
+ * Normal equations of a least-squares fit of n keys: add(basis, refs, segment, t, S, w) adds the
+ * condition "the fit at (segment, t) is S" with weight w; solve(fixed) moves the fixed keys
+ * (Map of index -> point) to the right-hand side and returns every key's point.
+ */
+export function createNormalEquations(n) {
+  const rows = Array.from({ length: n }, () => new Map());
+  const bx = new Float64Array(n), by = new Float64Array(n);
+  return {
+    add(basis, refs, sg, t, S, w = 1) {
+      const wt = weights(basis, t);
+      // Gather weights per distinct key (a key may fill several slots of a window).
+      const phi = new Map();
+      for (let l = 0; l < 4; l++) { const j = refs[4 * sg + l]; phi.set(j, (phi.get(j) ?? 0) + wt[l]); }
+      for (const [j, pj] of phi) {
+        bx[j] += w * pj * S[0]; by[j] += w * pj * S[1];
+        for (const [k, pk] of phi) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
+      }
+    },
+    solve(fixed = new Map()) {
+      // A key no condition reaches would make the system singular: hold it weakly at the origin.
+      for (let j = 0; j < n; j++) if (!((rows[j].get(j) ?? 0) > 1e-12)) rows[j].set(j, (rows[j].get(j) ?? 0) + 1e-9);
+      const free = [];
+      for (let j = 0; j < n; j++) if (!fixed.has(j)) free.push(j);
+      const index = new Map(free.map((j, i) => [j, i]));
+      const A = free.map((j) => {
+        const row = [];
+        for (const [k, val] of rows[j]) {
+          if (index.has(k)) row.push([index.get(k), val]);
+          else { const f = fixed.get(k); bx[j] -= val * f[0]; by[j] -= val * f[1]; }
+        }
+        return row;
+      });
+      const sx = cg(A, free.map((j) => bx[j])), sy = cg(A, free.map((j) => by[j]));
+      const points = new Array(n);
+      for (const [j, p] of fixed) points[j] = [p[0], p[1]];
+      free.forEach((j, i) => { points[j] = [sx[i], sy[i]]; });
+      return points;
+    },
+  };
 }
 
 /** Jacobi-preconditioned conjugate gradients for a sparse SPD matrix given as rows of [col, val]. */

@@ -6,8 +6,7 @@
 // follows the source's shape even where its own parameter runs unevenly (which a fit at equal
 // parameter cannot); the deviation reported is the largest distance from a sample to the fit.
 import { structure, compile } from './segments.js';
-import { weights } from './bases.js';
-import { cg } from './fit.js';
+import { createNormalEquations } from './fit.js';
 import { nearest } from './nearest.js';
 
 /**
@@ -41,36 +40,12 @@ const seg = (v, m) => {
 const at = (c, o, t) => [((c[o] * t + c[o + 1]) * t + c[o + 2]) * t + c[o + 3], ((c[o + 4] * t + c[o + 5]) * t + c[o + 6]) * t + c[o + 7]];
 
 function solve(basis, refs, m, n, samples, v, fixed) {
-  const rows = Array.from({ length: n }, () => new Map());
-  const bx = new Float64Array(n), by = new Float64Array(n);
+  const normal = createNormalEquations(n);
   for (let i = 0; i < samples.length; i++) {
     const [sg, t] = seg(v[i], m);
-    const w = weights(basis, t);
-    const phi = new Map();
-    for (let l = 0; l < 4; l++) { const j = refs[4 * sg + l]; phi.set(j, (phi.get(j) ?? 0) + w[l]); }
-    for (const [j, pj] of phi) {
-      bx[j] += pj * samples[i][0]; by[j] += pj * samples[i][1];
-      for (const [k, pk] of phi) rows[j].set(k, (rows[j].get(k) ?? 0) + pj * pk);
-    }
+    normal.add(basis, refs, sg, t, samples[i]);
   }
-  // A key that no sample reaches would make the system singular: tie it weakly to its neighbours.
-  for (let j = 0; j < n; j++) if (!rows[j].size || (rows[j].get(j) ?? 0) < 1e-12) rows[j].set(j, (rows[j].get(j) ?? 0) + 1e-9);
-  const free = [];
-  for (let j = 0; j < n; j++) if (!fixed?.has(j)) free.push(j);
-  const index = new Map(free.map((j, i) => [j, i]));
-  const A = free.map((j) => {
-    const row = [];
-    for (const [k, val] of rows[j]) {
-      if (index.has(k)) row.push([index.get(k), val]);
-      else { const f = fixed.get(k); bx[j] -= val * f[0]; by[j] -= val * f[1]; }
-    }
-    return row;
-  });
-  const sx = cg(A, free.map((j) => bx[j])), sy = cg(A, free.map((j) => by[j]));
-  const points = new Array(n);
-  if (fixed) for (const [j, p] of fixed) points[j] = [p[0], p[1]];
-  free.forEach((j, i) => { points[j] = [sx[i], sy[i]]; });
-  return points;
+  return normal.solve(fixed ?? undefined);
 }
 
 // One Newton step per sample on f(v) = (T(v) - S) · T'(v), towards the nearest point of the fit.
