@@ -37,7 +37,7 @@ function dist2(a, b) { const dx = a[0] - b[0], dy = a[1] - b[1]; return dx * dx 
  * What is under screen point s: { kind: 'handle', curveId, index, side } | { kind: 'key', curveId,
  * index } | { kind: 'segment', curveId, u, point } | { kind: 'fill', curveId } | null.
  */
-export function hitTest(doc, selection, camera, s, { keys = true } = {}) {
+export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = false } = {}) {
   const curve = selection.curveId ? doc.curves.find((c) => c.id === selection.curveId) : null;
   const r2 = KEY_RADIUS * KEY_RADIUS;
   if (curve && !curve.hidden && keys) {
@@ -53,6 +53,13 @@ export function hitTest(doc, selection, camera, s, { keys = true } = {}) {
     const key = nearestKey(curve, camera, s, r2);
     if (key && (!best || key.d <= bestD)) return { kind: 'key', curveId: curve.id, index: key.index };
     if (best) return best;
+  }
+  // Tools about keys (Delete point) reach the keys of every visible curve, top-most first.
+  if (anyKeys) for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
+    const c = doc.curves[ci];
+    if (c.hidden || c === curve) continue;
+    const key = nearestKey(c, camera, s, r2);
+    if (key) return { kind: 'key', curveId: c.id, index: key.index };
   }
   const tol = CURVE_TOLERANCE / camera.zoom;
   const w = screenToWorld(camera, s);

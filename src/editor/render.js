@@ -272,6 +272,9 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     const c = doc.curves.find((x) => x.id === hover.curveId);
     if (c) { worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
   }
+  if (ed.tool === 'delete' && hover?.curveId && hover.curveId !== curve?.id) {
+    drawKeyMarkers(ctx, ed, doc.curves.find((x) => x.id === hover.curveId), dpr);
+  }
   if (curve && !curve.hidden) {
     drawHandles(ctx, ed, curve, dpr);
     if (dynamic?.keys?.size) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });

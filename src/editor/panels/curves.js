@@ -135,6 +135,8 @@ export function mountCurvesPanel(root, ed) {
     else if (act === 'visibility') {
       const c = curveOf(id);
       ed.apply(setCurveProps(ed.doc, id, { hidden: !c.hidden }), c.hidden ? 'Show curve' : 'Hide curve');
+      // A hidden curve cannot be edited on the canvas, so it stops being the selection.
+      if (!c.hidden && ed.selection.curveId === id) ed.select(null);
     } else if (act === 'up') move(id, +1);
     else if (act === 'down') move(id, -1);
     else if (act === 'delete') {

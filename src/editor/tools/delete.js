@@ -1,5 +1,5 @@
-// Delete point tool: click a key of the selected curve to remove it; click a curve to select it
-// (and see its keys). The curve stays valid: one left with fewer than two keys is removed.
+// Delete point tool: click a key to remove it (hovering a curve shows its keys); click a curve to
+// select it. The curve stays valid: one left with fewer than two keys is removed.
 import { hitTest } from '../hit.js';
 import { deleteKeys } from '../../doc/commands.js';
 import { hover } from './select.js';
@@ -19,10 +19,11 @@ export const deleteTool = {
   id: 'delete', initial: 'idle',
   states: {
     idle: {
-      move: hover,
+      // Keys of any curve can be deleted with one click: hovering a curve shows its keys.
+      move: (ed, e) => hover(ed, e, { anyKeys: true }),
       down(ed, e) {
         if (e.button !== 0) return;
-        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen, { anyKeys: true });
         if (hit?.kind === 'key') {
           ed.select(hit.curveId, [hit.index]);
           deleteSelectedKeys(ed);

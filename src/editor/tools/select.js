@@ -14,8 +14,8 @@ const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 
-export function hover(ed, e) {
-  const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+export function hover(ed, e, options) {
+  const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen, options);
   const key = JSON.stringify(hit && { ...hit, point: undefined, u: undefined });
   if (key !== ed.hoverKey) { ed.hover = hit; ed.hoverKey = key; ed.emit({ overlay: true }); }
 }

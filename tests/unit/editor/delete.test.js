@@ -44,12 +44,9 @@ const mixed = () => docOf(makeCurve('bezier', [
 const keysOf = (n) => Array.from({ length: n }, (_, i) => ({ p: [100 + 100 * i, 100 + (i % 2) * 60] }));
 
 describe('delete tool', () => {
-  test('clicking a curve selects it; clicking one of its keys then removes that key', () => {
+  test('one click on a key of any visible curve removes that key (no need to select the curve first)', () => {
     const { ed, trace } = setup(mixed());
-    const before = ed.doc.curves[0];
-    click(ed, [300, 100]);
-    assert.deepEqual(ed.selection, { curveId: 'c1', keys: [] }, 'the first click selects the curve');
-    assert.equal(ed.doc.curves[0], before, 'and changes nothing');
+    assert.equal(ed.selection.curveId, null);
     click(ed, [300, 100]);
     const c = ed.doc.curves[0];
     assert.deepEqual(c.keys.map((k) => k.p), [[100, 100], [200, 100], [400, 100]]);
@@ -111,12 +108,12 @@ describe('delete tool', () => {
     assert.equal(ed.doc.curves[0].keys.length, 3);
   });
 
-  test('keys of a curve that is not selected cannot be deleted by accident', () => {
+  test('clicking a curve away from its keys selects it and changes nothing', () => {
     const doc = docOf(makeCurve('bezier', keysOf(3)), makeCurve('bezier', keysOf(3).map((k) => ({ p: [k.p[0], k.p[1] + 300] })), { id: 'c2' }));
     const { ed } = setup(doc);
     ed.select('c1', []);
     const before = ed.doc;
-    click(ed, [200, 460]);
+    click(ed, [150, 430]); // the middle of c2's first (straight) segment
     assert.equal(ed.doc, before);
     assert.deepEqual(ed.selection, { curveId: 'c2', keys: [] });
   });
