@@ -1,6 +1,6 @@
 // Exact axis-aligned bounds: on each segment a coordinate a t^3 + b t^2 + c t + d has its extremes
 // at t = 0, t = 1 and the roots of 3a t^2 + 2b t + c in (0, 1).
-import { compile } from './segments.js';
+import { compile, coefficientsOf } from './segments.js';
 
 /** Roots of A t^2 + B t + C = 0 inside (0, 1), numerically stable form. */
 export function quadraticRoots01(A, B, C) {
@@ -41,7 +41,7 @@ export function segmentBounds(curve, i) {
 
 /** Exact bounds of the whole curve: { min: [x, y], max: [x, y] }. */
 export function bounds(curve) {
-  const { count, coef, first } = compile(curve);
+  const { count, coef, first } = coefficientsOf(curve);
   if (count === 0) return { min: [first[0], first[1]], max: [first[0], first[1]] };
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (let i = 0; i < count; i++) {

@@ -115,6 +115,36 @@ export function compile(curve) {
   return c;
 }
 
+/**
+ * The packed coefficients for a one-off question: the cached form when there is one; for a small
+ * Bezier or Hermite curve not seen before, computed on the spot without caching (a WeakMap entry
+ * costs more than the few multiplications it would save).
+ */
+export function coefficientsOf(curve) {
+  const record = curve === lastCurve ? lastRecord : records.get(curve);
+  if (record?.compiled) return record.compiled;
+  const n = curve.keys.length;
+  if (n > 8 || (curve.type !== 'bezier' && curve.type !== 'hermite')) return compile(curve);
+  const count = n < 2 ? 0 : curve.closed ? n : n - 1;
+  const coef = new Float64Array(8 * count);
+  const hermite = curve.type === 'hermite';
+  for (let i = 0; i < count; i++) {
+    const a = curve.keys[i], b = curve.keys[(i + 1) % n];
+    for (let k = 0; k < 2; k++) {
+      const o = 8 * i + 4 * k;
+      if (hermite) {
+        // M_hermite · (P0, P1, R0, R1), the same sums as compile().
+        const P0 = a.p[k], P1 = b.p[k], R0 = a.out[k], R1 = b.in[k];
+        coef[o] = 2 * P0 - 2 * P1 + R0 + R1; coef[o + 1] = -3 * P0 + 3 * P1 - 2 * R0 - R1; coef[o + 2] = R0; coef[o + 3] = P0;
+      } else {
+        const A = a.p[k], B = a.out[k], C = b.in[k], D = b.p[k];
+        coef[o] = -A + 3 * B - 3 * C + D; coef[o + 1] = 3 * A - 6 * B + 3 * C; coef[o + 2] = -3 * A + 3 * B; coef[o + 3] = A;
+      }
+    }
+  }
+  return { count, coef, first: n ? curve.keys[0].p : [0, 0] };
+}
+
 /** Segment index and local t for a global u in [0, 1] (u = 1 is t = 1 of the last segment). */
 export function locate(count, u) {
   if (!(u > 0)) return [0, 0];
