@@ -84,6 +84,22 @@ async function boot() {
   const dialog = $('#dialog');
   installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q) });
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
+  // Examples open like a file: undoable, the current drawing one Ctrl+Z away.
+  const examples = $('#examples');
+  examples.addEventListener('change', async () => {
+    const name = examples.value;
+    examples.value = '';
+    $('#stage').focus({ preventScroll: true });
+    try {
+      const res = await fetch(`examples/${name}.json`);
+      if (!res.ok) throw new Error(`the server answered ${res.status}`);
+      editor.load(await res.text(), `Open example "${name}"`);
+      editor.fitAll();
+      toasts.show('Example opened. Undo (Ctrl+Z) returns to your drawing.');
+    } catch (err) {
+      toasts.show(`The example could not be opened: ${err.message}`, 'error');
+    }
+  });
   editor.fitAll();
 
   // Autosave every committed change; flush when the page is hidden, closed or loses focus.

@@ -61,3 +61,20 @@ test('the controls other code relies on have their accessible names', async () =
   const options = await page.locator('#curve-type option').allTextContents();
   assert.deepEqual(options, ['Hermite', 'Bezier', 'B-spline', 'Catmull-Rom']);
 });
+
+test('every example opens from the Examples menu, and Undo returns to the drawing before it', async () => {
+  const page = await env.open();
+  const mine = await page.evaluate(() => window.app.getDocument());
+  for (const [value, file] of [['letters', 'letters'], ['bases', 'bases'], ['welcome', 'welcome']]) {
+    await page.getByRole('combobox', { name: 'Open an example' }).selectOption(value);
+    await page.waitForFunction((f) => window.app.editor.undoLabel === `Open example "${f}"`, file);
+    const expected = await page.evaluate(async (f) => {
+      const { restore } = await import('/src/doc/restore.js');
+      return restore(await (await fetch(`/examples/${f}.json`)).text());
+    }, file);
+    assert.deepEqual(await page.evaluate(() => window.app.getDocument()), expected, `${file} is shown as it is`);
+  }
+  for (let k = 0; k < 3; k++) await page.keyboard.press('Control+z');
+  assert.deepEqual(await page.evaluate(() => window.app.getDocument()), mine);
+  assert.deepEqual(page.errors, []);
+});
