@@ -3,21 +3,14 @@
 // selection box, math construction; redrawn on pointer moves). Curves draw through the path
 // protocol (drawCurve) in world coordinates; markers are placed in screen pixels so they stay
 // crisp and the same size at any zoom.
-import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentBezier, deCasteljau, segmentCount, structure } from '../splines/index.js';
+import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount } from '../splines/index.js';
+import { COLORS, worldTransform } from './canvas.js';
 import { worldToScreen, gridStep } from './camera.js';
 import { handleKeys, handleSides } from './hit.js';
 import { continuation } from './tools/pen.js';
+import { drawConstruction } from './construction.js';
 
-export const COLORS = {
-  background: '#ffffff', grid: '#eef0f3', gridMajor: '#dde1e7', axis: '#c7cdd6',
-  accent: '#2563eb', accentSoft: 'rgba(37, 99, 235, 0.25)', handle: '#64748b', rate: '#c2410c',
-  key: '#ffffff', polygon: '#94a3b8', blue: '#2563eb', violet: '#7c3aed', red: '#dc2626', hover: 'rgba(37, 99, 235, 0.5)',
-};
 
-/** Transform the context so that paths are given in world coordinates. */
-function worldTransform(ctx, cam, dpr) {
-  ctx.setTransform(dpr * cam.zoom, 0, 0, dpr * cam.zoom, -cam.x * cam.zoom * dpr, -cam.y * cam.zoom * dpr);
-}
 
 export function drawGrid(ctx, ed, dpr) {
   const { width, height } = ed.viewport, cam = ed.camera;
@@ -176,50 +169,6 @@ export function drawPolygon(ctx, ed, curve, dpr) {
   }
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.setLineDash([4, 3]); ctx.strokeStyle = COLORS.polygon; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
-}
-
-/** The segment the math panel explains: the clicked one, else the one after the first selected key. */
-export function mathSegment(ed) {
-  const c = ed.selectedCurve();
-  if (!c) return null;
-  const m = segmentCount(c);
-  if (m === 0) return null;
-  let i = ed.selection.keys.length ? ed.selection.keys[0] : ed.mathSegment ?? 0;
-  if (c.type === 'bspline' || c.type === 'catmull-rom') {
-    // For these kinds the segment "after key j" is the one whose window starts nearest to j.
-    if (ed.selection.keys.length) {
-      const { refs } = structure(c);
-      for (let s = 0; s < m; s++) if (refs[4 * s + 1] === i) { i = s; break; }
-    }
-  }
-  return { curve: c, index: Math.max(0, Math.min(m - 1, i)) };
-}
-
-/** de Casteljau construction of the notes at t on the math segment (its Bezier form). */
-export function drawConstruction(ctx, ed, dpr) {
-  const seg = mathSegment(ed);
-  if (!seg) return;
-  const cam = ed.camera, t = ed.mathT;
-  const bez = segmentBezier(seg.curve, seg.index);
-  const { level1, level2, point } = deCasteljau(bez, t);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  const S = (p) => worldToScreen(cam, p);
-  const line = (pts, color, w = 1) => {
-    ctx.beginPath(); pts.forEach((p, k) => { const [x, y] = S(p); k ? ctx.lineTo(x, y) : ctx.moveTo(x, y); });
-    ctx.strokeStyle = color; ctx.lineWidth = w; ctx.stroke();
-  };
-  const dot = (p, color, r) => { const [x, y] = S(p); ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fillStyle = color; ctx.fill(); };
-  // Highlight the segment itself.
-  worldTransform(ctx, cam, dpr);
-  ctx.beginPath(); drawSegments(ctx, seg.curve, seg.index, seg.index);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 6; ctx.stroke();
-  line(bez, COLORS.polygon);
-  line(level1, COLORS.blue); line(level2, COLORS.violet);
-  for (const p of bez) dot(p, COLORS.polygon, 3);
-  for (const p of level1) dot(p, COLORS.blue, 4);
-  for (const p of level2) dot(p, COLORS.violet, 4);
-  dot(point, COLORS.red, 5);
 }
 
 /**

@@ -1,5 +1,5 @@
 // The "Show math" panel: the class notes' math for the one segment that the canvas construction
-// explains (mathSegment in render.js). It shows the basis, its characteristic matrix M, the
+// explains (mathSegment in construction.js). It shows the basis, its characteristic matrix M, the
 // geometry vector G, the coefficients [a b c d]^T = M · G for x and y, the cubic written out, a
 // plot of the four basis functions (the weights of G) with a marker at t, the t slider, and the
 // de Casteljau points at t on the segment's Bezier form, in the canvas' colours.
@@ -7,7 +7,8 @@
 // text nodes whose value changed and redraws the small plot when t or the basis changed, so it
 // stays cheap during drags. All text goes through textContent (curve names are user data).
 import { coefficients, weights, geometry, structure, segmentBezier, deCasteljau } from '../../splines/index.js';
-import { mathSegment, COLORS } from '../render.js';
+import { COLORS } from '../canvas.js';
+import { mathSegment } from '../construction.js';
 
 const MINUS = '\u2212';
 /** Colours of the four basis functions (and of their roles in G), distinct from the construction's. */

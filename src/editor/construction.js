@@ -1,0 +1,50 @@
+// The math made visible on the canvas: the segment the "Show math" panel explains, and the
+// de Casteljau construction of the notes on its Bezier form at the panel's t (level 1 in blue,
+// level 2 in violet, the point of the curve in red).
+import { drawSegments, segmentBezier, deCasteljau, segmentCount, structure } from '../splines/index.js';
+import { worldToScreen } from './camera.js';
+import { COLORS, worldTransform } from './canvas.js';
+
+/** The segment the math panel explains: the clicked one, else the one after the first selected key. */
+export function mathSegment(ed) {
+  const c = ed.selectedCurve();
+  if (!c) return null;
+  const m = segmentCount(c);
+  if (m === 0) return null;
+  let i = ed.selection.keys.length ? ed.selection.keys[0] : ed.mathSegment ?? 0;
+  if (c.type === 'bspline' || c.type === 'catmull-rom') {
+    // For these kinds the segment "after key j" is the one whose window starts nearest to j.
+    if (ed.selection.keys.length) {
+      const { refs } = structure(c);
+      for (let s = 0; s < m; s++) if (refs[4 * s + 1] === i) { i = s; break; }
+    }
+  }
+  return { curve: c, index: Math.max(0, Math.min(m - 1, i)) };
+}
+
+/** de Casteljau construction of the notes at t on the math segment (its Bezier form). */
+export function drawConstruction(ctx, ed, dpr) {
+  const seg = mathSegment(ed);
+  if (!seg) return;
+  const cam = ed.camera, t = ed.mathT;
+  const bez = segmentBezier(seg.curve, seg.index);
+  const { level1, level2, point } = deCasteljau(bez, t);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const S = (p) => worldToScreen(cam, p);
+  const line = (pts, color, w = 1) => {
+    ctx.beginPath(); pts.forEach((p, k) => { const [x, y] = S(p); k ? ctx.lineTo(x, y) : ctx.moveTo(x, y); });
+    ctx.strokeStyle = color; ctx.lineWidth = w; ctx.stroke();
+  };
+  const dot = (p, color, r) => { const [x, y] = S(p); ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fillStyle = color; ctx.fill(); };
+  // Highlight the segment itself.
+  worldTransform(ctx, cam, dpr);
+  ctx.beginPath(); drawSegments(ctx, seg.curve, seg.index, seg.index);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 6; ctx.stroke();
+  line(bez, COLORS.polygon);
+  line(level1, COLORS.blue); line(level2, COLORS.violet);
+  for (const p of bez) dot(p, COLORS.polygon, 3);
+  for (const p of level1) dot(p, COLORS.blue, 4);
+  for (const p of level2) dot(p, COLORS.violet, 4);
+  dot(point, COLORS.red, 5);
+}
