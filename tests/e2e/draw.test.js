@@ -278,3 +278,24 @@ test('Alt-drag on a corner key pulls out mirrored handles', async () => {
   const d = (await jointDerivatives(page))[0];
   assert.ok(nearPt(d.left, d.right, 1e-12));
 });
+
+test('Closed and Reverse act on the selected curve; Ctrl+O opens the file picker', async () => {
+  const page = await freshPage();
+  await loadCurves(page, [{ id: 'a', name: 'A', type: 'catmull-rom', keys: [[-100, 0], [0, -80], [100, 0]].map((p) => ({ p })) }]);
+  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  const p = await page.evaluate(async () => (await import('/src/splines/index.js')).pointAt(window.app.getDocument().curves[0], 0.3));
+  await clickWorld(page, p);
+  await page.getByRole('checkbox', { name: 'Closed', exact: true }).check();
+  assert.equal((await getDoc(page)).curves[0].closed, true);
+  const samples = () => page.evaluate(async () => Array.from((await import('/src/splines/index.js')).sample(window.app.getDocument().curves[0], 33)));
+  const before = await samples();
+  await page.getByRole('button', { name: 'Reverse', exact: true }).click();
+  const after = await samples();
+  // P_reversed(u) = P(1 - u): the samples come back in the opposite order.
+  for (let k = 0; k < 33; k++) {
+    assert.ok(Math.abs(after[2 * k] - before[2 * (32 - k)]) < 1e-9 && Math.abs(after[2 * k + 1] - before[2 * (32 - k) + 1]) < 1e-9, `sample ${k}`);
+  }
+  await page.locator('#stage').focus();
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Control+o')]);
+  assert.ok(chooser, 'Ctrl+O opens the file picker');
+});
