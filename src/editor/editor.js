@@ -15,6 +15,9 @@ import { handTool } from './tools/hand.js';
 
 export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, hand: handTool };
 
+/** Ids of the curves of a document that have a single key, but for the one the pen is drawing. */
+const stubs = (doc, drawing) => doc.curves.filter((c) => c.keys.length < 2 && c.id !== drawing).map((c) => c.id);
+
 export class Editor {
   constructor({ doc, width = 800, height = 600 } = {}) {
     this.history = createHistory(restore(doc ?? { format: 'spline-studio', version: 1, curves: [] }));
@@ -84,7 +87,15 @@ export class Editor {
   undo() {
     if (this.tx) { this.interrupt(); return; }
     this.interrupt();
-    if (canUndo(this.history)) { this.history = undo(this.history); this.fixSelection(); this.emit({ doc: true }); }
+    if (!canUndo(this.history)) return;
+    const from = this.history.present;
+    this.history = undo(this.history);
+    // A curve's first key alone is not a state worth returning to: undoing its second key undoes
+    // the first too, so no undo step leaves a curve of one key behind.
+    const grown = (id) => from.curves.some((c) => c.id === id && c.keys.length >= 2);
+    if (stubs(this.history.present, this.machines.pen.memory.drawingId).some(grown) && canUndo(this.history)) this.history = undo(this.history);
+    this.fixSelection();
+    this.emit({ doc: true });
   }
   /** Undo the last edit and forget it (no redo): for an edit that turned out to be void. */
   undoDiscarding() {
@@ -95,7 +106,17 @@ export class Editor {
     this.emit({ doc: true });
   }
 
-  redo() { this.interrupt(); if (canRedo(this.history)) { this.history = redo(this.history); this.fixSelection(); this.emit({ doc: true }); } }
+  redo() {
+    this.interrupt();
+    if (!canRedo(this.history)) return;
+    const from = this.history.present;
+    this.history = redo(this.history);
+    // The mirror of undo: a redo that brings a curve back with one key goes on to its second.
+    const fresh = (id) => !from.curves.some((c) => c.id === id);
+    if (stubs(this.history.present, this.machines.pen.memory.drawingId).some(fresh) && canRedo(this.history)) this.history = redo(this.history);
+    this.fixSelection();
+    this.emit({ doc: true });
+  }
   get canUndo() { return canUndo(this.history); }
   get canRedo() { return canRedo(this.history); }
   get undoLabel() { return undoLabel(this.history); }
@@ -214,7 +235,8 @@ export class Editor {
     return true;
   }
 
-  notify(text, level = 'info') { this.emit({ message: { text, level } }); }
+  /** A message for the person; options.key replaces an earlier message with the same key. */
+  notify(text, level = 'info', options = {}) { this.emit({ message: { text, level, options } }); }
 
   on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
   emit(what) { for (const fn of this.listeners) fn(what, this); }

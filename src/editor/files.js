@@ -174,12 +174,17 @@ export function installFiles(ed, { fileInput, dropTarget, ask }) {
       const r = parseImport(text, 'the pasted text');
       let curves = r.kind === 'document' ? r.doc.curves : r.curves;
       if (!curves.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
-      // Pasting a copy of curves that are here already: offset it so it does not hide under them.
-      if (curves.some((c) => ed.doc.curves.some((x) => x.id === c.id))) curves = curves.map((c) => offsetCurve(c, [10, 10]));
+      // Pasting curves that are here already: offset the copy (further for each earlier copy) so
+      // that it does not hide under them.
+      let shift = 0;
+      const lands = (k) => curves.some((c) => ed.doc.curves.some((x) => x.keys.length === c.keys.length && x.keys[0].p[0] === c.keys[0].p[0] + k && x.keys[0].p[1] === c.keys[0].p[1] + k));
+      while (lands(shift) && shift < 10_000) shift += 10;
+      if (shift) curves = curves.map((c) => offsetCurve(c, [shift, shift]));
       const { doc, ids } = appendCurves(ed.doc, curves);
       ed.apply(doc, 'Paste');
       ed.select(ids[ids.length - 1], []);
-      ed.notify(`Pasted ${ids.length} curve${ids.length === 1 ? '' : 's'}.`);
+      const n = `${ids.length} curve${ids.length === 1 ? '' : 's'}`;
+      ed.notify(shift ? `Pasted ${n}, offset by ${shift} so the copy does not hide the original.` : `Pasted ${n}.`);
     } catch (err) {
       ed.notify(`Could not paste: ${err.message}\nThe current document is unchanged.`, 'error');
     }

@@ -99,6 +99,11 @@ export function createNormalEquations(n) {
         for (const [k, pk] of phi) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
       }
     },
+    /** Penalise the second difference K[a] - 2 K[b] + K[c] with weight w (a smoothness term). */
+    smooth(a, b, c, w) {
+      const d = [[a, 1], [b, -2], [c, 1]];
+      for (const [j, pj] of d) for (const [k, pk] of d) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
+    },
     solve(fixed = new Map()) {
       // A key no condition reaches would make the system singular: hold it weakly at the origin.
       for (let j = 0; j < n; j++) if (!((rows[j].get(j) ?? 0) > 1e-12)) rows[j].set(j, (rows[j].get(j) ?? 0) + 1e-9);

@@ -23,7 +23,7 @@ export function fitShape(type, samples, n, closed, { iterations = 12 } = {}) {
   const fixed = closed ? null : new Map([[0, samples[0]], [n - 1, samples[N - 1]]]);
   let points = null, curve = null;
   for (let iter = 0; iter <= iterations; iter++) {
-    points = solve(basis, refs, m, n, samples, v, fixed);
+    points = solve(basis, refs, m, n, samples, v, fixed, closed);
     curve = { type, closed, keys: points.map((p) => ({ p, continuity })) };
     if (iter < iterations) { correct(curve, m, samples, v, closed); correct(curve, m, samples, v, closed); }
   }
@@ -39,14 +39,20 @@ const seg = (v, m) => {
 };
 const at = (c, o, t) => [((c[o] * t + c[o + 1]) * t + c[o + 2]) * t + c[o + 3], ((c[o + 4] * t + c[o + 5]) * t + c[o + 6]) * t + c[o + 7]];
 
-function solve(basis, refs, m, n, samples, v, fixed) {
+function solve(basis, refs, m, n, samples, v, fixed, closed) {
   const normal = createNormalEquations(n);
   for (let i = 0; i < samples.length; i++) {
     const [sg, t] = seg(v[i], m);
     normal.add(basis, refs, sg, t, samples[i]);
   }
+  // A light smoothness term on the keys' second differences keeps a fit with many keys from
+  // rippling between the samples; its weight is small next to the samples each key sees.
+  const w = SMOOTHING * samples.length / n;
+  for (let j = closed ? 0 : 1; j < (closed ? n : n - 1); j++) normal.smooth((j - 1 + n) % n, j, (j + 1) % n, w);
   return normal.solve(fixed ?? undefined);
 }
+
+const SMOOTHING = 0.01;
 
 // One Newton step per sample on f(v) = (T(v) - S) · T'(v), towards the nearest point of the fit.
 function correct(curve, m, samples, v, closed) {

@@ -1,10 +1,14 @@
 // Toasts for messages (info, warn, error) with optional action buttons, and a modal dialog for
 // questions. All text goes in through textContent, never as HTML.
 export function mountToasts(root, ed) {
-  function show(text, level = 'info', { actions = [], timeout = level === 'error' ? 12000 : 5000, sticky = false } = {}) {
-    // A new information replaces the previous one; warnings and errors stay until dismissed or timed out.
-    if (level === 'info') for (const old of root.querySelectorAll('.toast.info')) old.remove();
+  function show(text, level = 'info', { actions = [], timeout = level === 'error' ? 12000 : 5000, sticky = false, key = null } = {}) {
+    // A new information replaces the previous one, and a message replaces an earlier one about the
+    // same thing (key); other warnings and errors stay until dismissed or timed out.
+    for (const old of root.querySelectorAll('.toast')) {
+      if ((level === 'info' && old.classList.contains('info')) || (key && old.dataset.key === key)) old.remove();
+    }
     const el = document.createElement('div');
+    if (key) el.dataset.key = key;
     el.className = `toast ${level}${actions.length ? ' with-actions' : ''}`;
     el.setAttribute('role', level === 'error' ? 'alert' : 'status');
     const msg = document.createElement('span');
@@ -64,7 +68,7 @@ export function showShortcuts(dialog, shortcuts) {
     tr.insertCell().append(k);
     tr.insertCell().textContent = s.label;
   }
-  const extra = [['Space + drag', 'Pan'], ['Ctrl + wheel, pinch', 'Zoom around the cursor'], ['Shift while dragging', '15° steps'], ['Alt + drag a handle', 'Break the joint (corner)'], ['Enter / Esc', 'End the curve being drawn; Esc cancels a drag']];
+  const extra = [['Space + drag', 'Pan'], ['Ctrl + wheel, pinch', 'Zoom around the cursor'], ['Shift while dragging', '15° steps'], ['Alt + drag a handle', 'Break the joint (corner)'], ['Alt + drag a corner key', 'Pull out smooth handles'], ['Enter / Esc', 'End the curve being drawn; Esc cancels a drag']];
   for (const [k, v] of extra) { const tr = table.insertRow(); const kb = document.createElement('kbd'); kb.textContent = k; tr.insertCell().append(kb); tr.insertCell().textContent = v; }
   const row = document.createElement('div'); row.className = 'buttons';
   const b = document.createElement('button'); b.type = 'button'; b.textContent = 'Close'; b.className = 'primary';

@@ -40,8 +40,8 @@ export function mountToolbar(root, ed) {
     const { doc, exact, deviation } = convertCurve(ed.doc, c.id, type);
     ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`);
     ed.select(c.id, []);
-    if (exact) ed.notify(`Converted "${c.name}" to ${TYPE_LABEL(type)} exactly.`);
-    else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn');
+    if (exact) ed.notify(`Converted "${c.name}" to ${TYPE_LABEL(type)} exactly.`, 'info', { key: 'convert' });
+    else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn', { key: 'convert' });
   });
 
   contSelect.addEventListener('change', () => {

@@ -55,7 +55,8 @@ export const penTool = {
           const closes = cont.curve.keys.length >= 2 && (cont.atStart ? hit.index === last : hit.index === 0);
           if (closes) {
             ed.apply(setCurveProps(ed.doc, cont.curve.id, { closed: true }), 'Close curve');
-            ed.select(cont.curve.id, []);
+            // Done, as after Enter: deselect, so the toolbar's Type sets the next curve's type.
+            ed.select(null);
             m.drawingId = null;
             return;
           }

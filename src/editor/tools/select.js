@@ -4,7 +4,7 @@
 import { hitTest, keysInBox } from '../hit.js';
 import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
 import { dragTarget, movedBeyond } from '../snap.js';
-import { segmentCount, HAS_HANDLES } from '../../splines/index.js';
+import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
 const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
@@ -62,8 +62,10 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
-        // Alt-drag on a Bezier or Hermite key pulls its handles out (smooth, mirrored), as from a corner.
-        if (hit.kind === 'key' && e.altKey && HAS_HANDLES(curveById(ed.doc, hit.curveId).type)) {
+        // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
+        // smooth and mirrored; a key that has handles keeps them (Alt-drag its handle to break it).
+        const c = hit.kind === 'key' ? curveById(ed.doc, hit.curveId) : null;
+        if (c && e.altKey && HAS_HANDLES(c.type) && handles(c.type, c.keys[hit.index]).every((h) => h[0] === 0 && h[1] === 0)) {
           m.hit = { kind: 'handle', curveId: hit.curveId, index: hit.index, side: 'out', pull: true };
           return 'draggingHandle';
         }

@@ -441,3 +441,14 @@ describe('pen: inserting on a segment', () => {
     approx(ed.doc.curves[0].keys[2].p, w, { abs: 1e-6 });
   });
 });
+
+test('regression: after a curve is finished, undo never leaves it with one key (undo skips that state)', () => {
+  const { ed } = setup();
+  click(ed, [100, 100]);
+  click(ed, [200, 100]);
+  ed.toolKey({ key: 'Enter' });
+  ed.undo();
+  assert.equal(ed.doc.curves.length, 0, 'the second and the first key go together');
+  ed.redo();
+  assert.equal(ed.doc.curves[0].keys.length, 2, 'and come back together');
+});
