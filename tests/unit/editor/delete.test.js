@@ -3,28 +3,13 @@
 // a curve left with fewer than two keys is removed, undoably.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { Editor } from '../../../src/editor/editor.js';
-import { installEditActions } from '../../../src/editor/actions.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
 import { restore } from '../../../src/doc/restore.js';
+import { editorWith, docOf } from './env.js';
 import { makeCurve, TYPES } from '../helpers.js';
 
-const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
 
-function setup(doc, camera = { x: 0, y: 0, zoom: 1 }) {
-  const ed = new Editor({ doc, width: 800, height: 600 });
-  ed.setCamera(camera);
-  installEditActions(ed);
-  ed.setTool('delete');
-  const trace = [ed.toolPath()];
-  const messages = [];
-  ed.on((what) => {
-    const p = ed.toolPath();
-    if (p !== trace[trace.length - 1]) trace.push(p);
-    if (what.message) messages.push(what.message);
-  });
-  return { ed, trace, messages };
-}
+const setup = (doc, camera) => editorWith('delete', doc, camera);
 
 function click(ed, w, mods = {}) {
   const e = { screen: worldToScreen(ed.camera, w), world: w, button: 0, shiftKey: false, altKey: false, ...mods };

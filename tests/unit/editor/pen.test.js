@@ -3,30 +3,15 @@
 // keys (bernstein() in the helpers), independently of the code under test.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { Editor } from '../../../src/editor/editor.js';
-import { installEditActions } from '../../../src/editor/actions.js';
 import { worldToScreen, screenToWorld } from '../../../src/editor/camera.js';
 import { restore } from '../../../src/doc/restore.js';
 import { segmentAt, pointAt, segmentCount } from '../../../src/splines/index.js';
+import { editorWith, docOf } from './env.js';
 import { approx, makeCurve, TYPES, bernstein, sizeOf } from '../helpers.js';
 
-const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
 const EMPTY = docOf();
 
-function setup(doc = EMPTY, camera = { x: 0, y: 0, zoom: 1 }) {
-  const ed = new Editor({ doc, width: 800, height: 600 });
-  ed.setCamera(camera);
-  installEditActions(ed);
-  ed.setTool('pen');
-  const trace = [ed.toolPath()];
-  const messages = [];
-  ed.on((what) => {
-    const p = ed.toolPath();
-    if (p !== trace[trace.length - 1]) trace.push(p);
-    if (what.message) messages.push(what.message);
-  });
-  return { ed, trace, messages };
-}
+const setup = (doc = EMPTY, camera) => editorWith('pen', doc, camera);
 
 function at(ed, type, w, mods = {}) {
   ed.pointerEvent(type, { screen: worldToScreen(ed.camera, w), world: w, button: 0, shiftKey: false, altKey: false, ...mods });
