@@ -22,23 +22,38 @@ function speed(coef, o, t) {
   return Math.sqrt(dx * dx + dy * dy);
 }
 
-// Integral of the speed of the segment at coef[o..] over [t0, t1], to `tol` absolute.
-function integrate(coef, o, t0, t1, tol, depth) {
-  const h = 0.5 * (t1 - t0), c = t0 + h;
-  const fc = speed(coef, o, c);
-  let k = WK[7] * fc, g = WG[3] * fc;
-  for (let j = 0; j < 7; j++) {
-    const dx = h * XK[j];
-    const f = speed(coef, o, c - dx) + speed(coef, o, c + dx);
-    k += WK[j] * f;
-    if (j & 1) g += WG[j >> 1] * f;
+// Integral of the speed of the segment at coef[o..] over [t0, t1], to `tol` absolute. Adaptive:
+// an interval whose Kronrod estimate is not good enough is halved, each half getting half the
+// tolerance. Iterative with the derivative's coefficients in locals: this is the hot loop.
+function integrate(coef, o, t0, t1, tol) {
+  const ax = 3 * coef[o], bx = 2 * coef[o + 1], cx = coef[o + 2];
+  const ay = 3 * coef[o + 4], by = 2 * coef[o + 5], cy = coef[o + 6];
+  let total = 0;
+  const stack = [t0, t1, tol, 0];
+  while (stack.length) {
+    const depth = stack.pop(), tl = stack.pop(), hi = stack.pop(), lo = stack.pop();
+    const h = 0.5 * (hi - lo), c = lo + h;
+    let dx = (ax * c + bx) * c + cx, dy = (ay * c + by) * c + cy;
+    const fc = Math.sqrt(dx * dx + dy * dy);
+    let k = WK[7] * fc, g = WG[3] * fc;
+    for (let j = 0; j < 7; j++) {
+      const tm = c - h * XK[j], tp = c + h * XK[j];
+      dx = (ax * tm + bx) * tm + cx; dy = (ay * tm + by) * tm + cy;
+      let f = Math.sqrt(dx * dx + dy * dy);
+      dx = (ax * tp + bx) * tp + cx; dy = (ay * tp + by) * tp + cy;
+      f += Math.sqrt(dx * dx + dy * dy);
+      k += WK[j] * f;
+      if (j & 1) g += WG[j >> 1] * f;
+    }
+    k *= h; g *= h;
+    const diff = Math.abs(k - g);
+    // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
+    let err = diff;
+    if (k > 0) { const r = Math.min(1, 200 * diff / k); err = k * r * Math.sqrt(r); }
+    if (err <= tl || depth >= MAX_DEPTH || h < 1e-15) total += k;
+    else stack.push(c, hi, tl / 2, depth + 1, lo, c, tl / 2, depth + 1);
   }
-  k *= h; g *= h;
-  const diff = Math.abs(k - g);
-  // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
-  const err = k > 0 ? k * Math.min(1, Math.pow(200 * diff / k, 1.5)) : diff;
-  if (err <= tol || depth >= MAX_DEPTH || h < 1e-15) return k;
-  return integrate(coef, o, t0, c, tol / 2, depth + 1) + integrate(coef, o, c, t1, tol / 2, depth + 1);
+  return total;
 }
 
 // A scale for the tolerance of one segment: the length of its derivative's control polygon.
@@ -55,19 +70,24 @@ function speedMinima(coef, o, t0, t1) {
   const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6];
   const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
   const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
-  const g = (t) => ((g3 * t + g2) * t + g1) * t + g0;
-  const cuts = [t0, ...quadraticRoots01(3 * g3, 2 * g2, g1).filter((r) => r > t0 && r < t1).sort((a, b) => a - b), t1];
   const out = [];
-  for (let k = 0; k + 1 < cuts.length; k++) {
-    let a = cuts[k], b = cuts[k + 1];
-    if (!(g(a) < 0 && g(b) > 0)) continue;
-    let t = 0.5 * (a + b);
+  // Brackets between t0, the roots of g' inside (t0, t1) in order, and t1.
+  const roots = quadraticRoots01(3 * g3, 2 * g2, g1);
+  let r0 = roots.length > 0 ? roots[0] : NaN, r1 = roots.length > 1 ? roots[1] : NaN;
+  if (r1 < r0) { const x = r0; r0 = r1; r1 = x; }
+  let a = t0;
+  for (const cut of [r0, r1, t1]) {
+    if (!(cut > a && cut <= t1)) continue;
+    let lo = a, hi = cut;
+    a = cut;
+    if (!(((g3 * lo + g2) * lo + g1) * lo + g0 < 0 && ((g3 * hi + g2) * hi + g1) * hi + g0 > 0)) continue;
+    let t = 0.5 * (lo + hi);
     for (let iter = 0; iter < 100; iter++) {
-      const v = g(t);
-      if (v < 0) a = t; else if (v > 0) b = t; else break;
+      const v = ((g3 * t + g2) * t + g1) * t + g0;
+      if (v < 0) lo = t; else if (v > 0) hi = t; else break;
       const d = (3 * g3 * t + 2 * g2) * t + g1;
       let next = d > 0 ? t - v / d : NaN;
-      if (!(next > a && next < b)) next = 0.5 * (a + b);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       const step = Math.abs(next - t);
       t = next;
       if (step < 1e-14) break;
@@ -81,8 +101,10 @@ function speedMinima(coef, o, t0, t1) {
 function piecewise(coef, o, t0, t1, tol) {
   if (!(t1 > t0)) return 0;
   let total = 0, a = t0;
-  for (const b of [...speedMinima(coef, o, t0, t1), t1]) {
-    total += integrate(coef, o, a, b, tol * (b - a) / (t1 - t0), 0);
+  const minima = speedMinima(coef, o, t0, t1);
+  for (let k = 0; k <= minima.length; k++) {
+    const b = k < minima.length ? minima[k] : t1;
+    total += integrate(coef, o, a, b, tol * (b - a) / (t1 - t0));
     a = b;
   }
   return total;
