@@ -129,7 +129,7 @@ export function deleteKeys(doc, id, indices) {
   const drop = new Set(indices);
   const keys = c.keys.filter((_, i) => !drop.has(i));
   if (keys.length < 2) return { doc: removeCurve(doc, id), removedCurve: true };
-  return { doc: updateCurve(doc, id, () => ({ ...c, keys, closed: c.closed && keys.length >= 2 })), removedCurve: false };
+  return { doc: updateCurve(doc, id, () => ({ ...c, keys })), removedCurve: false };
 }
 
 export const reverseCurve = (doc, id) => updateCurve(doc, id, (c) => reverse(c));
@@ -153,12 +153,15 @@ export function duplicateCurve(doc, id, offset = [10, 10]) {
 /** Append imported curves, giving fresh ids to any that collide: { doc, ids }. */
 export function appendCurves(doc, curves) {
   // Imported curves pass through restore() like any input, so they get every field in normal form.
-  const normal = restore({ format: FORMAT, version: VERSION, curves: curves.map(({ id, ...rest }) => rest) }).curves;
+  // (Ids are given afresh where they would collide, so they are left out of that check.)
+  const withoutId = (c) => { if (c === null || typeof c !== 'object' || Array.isArray(c)) return c; const { id, ...rest } = c; return rest; };
+  const normal = restore({ format: FORMAT, version: VERSION, curves: curves.map(withoutId) }).curves;
   let next = doc;
   const ids = [];
   normal.forEach((c, k) => {
     const wanted = curves[k].id;
-    const id = !wanted || curveById(next, wanted) ? newCurveId(next) : wanted;
+    const usable = typeof wanted === 'string' && wanted.length > 0 && wanted.length <= 64 && !curveById(next, wanted);
+    const id = usable ? wanted : newCurveId(next);
     next = addCurve(next, { ...c, id, name: uniqueName(next, c.name) });
     ids.push(id);
   });
@@ -171,6 +174,8 @@ export function uniqueName(doc, name) {
   if (!used.has(name)) return name;
   const m = /^(.*?)(?: (\d+))?$/.exec(name);
   let n = Number(m[2] ?? 1);
-  while (used.has(`${m[1]} ${n}`)) n++;
-  return `${m[1]} ${n}`;
+  // Names are at most 200 characters: the base gives way to the number.
+  const named = (k) => `${m[1].slice(0, 199 - String(k).length)} ${k}`;
+  while (used.has(named(n))) n++;
+  return named(n);
 }

@@ -20,6 +20,8 @@ const randomId = () => Math.random().toString(36).slice(2, 10);
 export function createAutosave(storage, { delay = 300, hooks = {}, now = () => Date.now(), setTimer = setTimeout, clearTimer = clearTimeout } = {}) {
   const tab = randomId();
   let rev = 0, pending = null, timer = null, conflict = false, lastError = null;
+  let last = null; // the last document scheduled, to write again when "keep mine" resolves a conflict
+  let unreadable = false; // the stored record could not be read: it may be overwritten
 
   function read() {
     const raw = storage.getItem(AUTOSAVE_KEY);
@@ -36,8 +38,10 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
       const record = JSON.parse(raw);
       const doc = restore(record?.doc);
       rev = Number.isInteger(record.rev) ? record.rev : 0;
+      last = doc;
       return { doc, rev, savedAt: record.savedAt ?? null };
     } catch (error) {
+      unreadable = true;
       const backupKey = `${BACKUP_PREFIX}${now()}`;
       let kept = false;
       try { if (raw != null) { storage.setItem(backupKey, raw); kept = true; } } catch { /* no room for a backup */ }
@@ -52,11 +56,12 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
     if (!pending) return true;
     let stored = null;
     try { stored = read()?.record ?? null; } catch { stored = null; }
-    if (stored && stored.tab !== tab && Number(stored.rev) > rev) {
+    if (!unreadable && stored && stored.tab !== tab && Number(stored.rev) > rev) {
       conflict = true;
       hooks.onConflict?.({ theirs: stored });
       return false;
     }
+    if (unreadable) rev = Math.max(rev, Number(stored?.rev) || 0);
     const record = { rev: rev + 1, tab, savedAt: now(), doc: pending };
     try {
       storage.setItem(AUTOSAVE_KEY, JSON.stringify(record));
@@ -67,6 +72,7 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
     }
     rev = record.rev;
     pending = null;
+    unreadable = false;
     lastError = null;
     conflict = false;
     hooks.onSaved?.({ rev, savedAt: record.savedAt });
@@ -76,6 +82,7 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
   /** Note a new document; it is written `delay` ms after the last call. */
   function schedule(doc) {
     pending = doc;
+    last = doc;
     if (conflict) return;
     if (timer) clearTimer(timer);
     timer = setTimer(flush, delay);
@@ -101,6 +108,8 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
       return stored ? restore(stored.doc) : null;
     }
     rev = Math.max(rev, Number(stored?.rev) || 0);
+    // Keep mine: write this tab's document even if it had nothing new since its last save.
+    pending ??= last;
     flush();
     return null;
   }

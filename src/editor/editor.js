@@ -44,9 +44,28 @@ export class Editor {
   apply(doc, label = 'edit') {
     if (doc === this.doc) return;
     if (this.tx) { this.draft = doc; this.emit({ doc: true, preview: true }); return; }
+    if (!this.valid(doc, this.history.present)) return;
     this.history = push(this.history, doc, label);
     this.fixSelection();
     this.emit({ doc: true });
+  }
+
+  /**
+   * Whether an edit leaves a document restore() accepts: the changed curves are checked (not the
+   * whole document, so a large drawing stays quick to edit). An edit that fails, say a handle
+   * pushed past 1e9, is refused with a message and changes nothing.
+   */
+  valid(doc, before) {
+    const old = new Set(before.curves);
+    const changed = doc.curves.filter((c) => !old.has(c));
+    if (!changed.length) return true;
+    try {
+      restore({ format: 'spline-studio', version: 1, curves: changed });
+      return true;
+    } catch (err) {
+      this.notify(`That edit was not made: ${err.reason ?? err.message}.`, 'error');
+      return false;
+    }
   }
 
   begin(label) {
@@ -61,7 +80,10 @@ export class Editor {
     this.tx = null;
     const doc = this.draft;
     this.draft = null;
-    if (doc && doc !== tx.base) this.history = push(this.history, doc, tx.label);
+    if (doc && doc !== tx.base) {
+      if (this.valid(doc, tx.base)) this.history = push(this.history, doc, tx.label);
+      else this.selection = tx.selection;
+    }
     this.fixSelection();
     this.emit({ doc: true, committed: true });
   }
@@ -126,6 +148,7 @@ export class Editor {
   load(input, label = 'Open document', { resetHistory = false } = {}) {
     const doc = restore(input);
     this.interrupt();
+    this.machines.pen.memory.drawingId = null; // a curve of the old document is not being drawn
     if (resetHistory) this.history = createHistory(doc);
     else this.history = push(this.history, doc, label);
     this.selection = { curveId: null, keys: [] };
@@ -231,6 +254,9 @@ export class Editor {
   run(name, ...args) {
     const fn = this.actions.get(name);
     if (!fn) return false;
+    // An edit in the middle of a drag would be lost when the drag recomputes from its start: the
+    // drag is cancelled first. Looking around (zoom, fit, toggles, help) leaves it alone.
+    if (this.tx && !/^(zoom\.|fit\.|toggle\.|help$)/.test(name)) this.interrupt();
     fn(...args);
     return true;
   }

@@ -71,7 +71,7 @@ export function parseImport(text, name = 'the file') {
       r.curves.forEach((c, i) => {
         // An open path is only seen by its stroke here: without one, it is stroked in its fill colour.
         const stroke = style.stroke === 'none' && !c.closed ? (style.fill === 'none' ? '#1f2937' : style.fill) : style.stroke;
-        const named = name ? (r.curves.length > 1 ? `${name} ${i + 1}` : name) : 'Path';
+        const named = name ? (r.curves.length > 1 ? `${name.slice(0, 190)} ${i + 1}` : name) : 'Path';
         curves.push(transformCurve({ ...c, name: named, style: { ...style, stroke } }, matrix));
       });
       if (r.error) errors.push(r.error);
@@ -99,9 +99,10 @@ export function download(blob, filename) {
 
 export function installFiles(ed, { fileInput, dropTarget, ask }) {
   function importText(text, name) {
-    let result;
+    let result, appended = null;
     try {
       result = parseImport(text, name);
+      if (result.kind === 'curves') appended = appendCurves(ed.doc, result.curves);
     } catch (err) {
       ed.notify(`Could not import ${name}: ${err.message}\nThe current document is unchanged.`, 'error');
       return false;
@@ -111,7 +112,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask }) {
       ed.fitAll();
       ed.notify(`Opened ${name}. Undo (Ctrl+Z) returns to the previous document.`);
     } else {
-      const { doc, ids } = appendCurves(ed.doc, result.curves);
+      const { doc, ids } = appended;
       ed.apply(doc, `Import ${name}`);
       ed.select(ids[ids.length - 1], []);
       ed.fitAll();
@@ -125,7 +126,12 @@ export function installFiles(ed, { fileInput, dropTarget, ask }) {
       ed.notify(`Could not import ${file.name}: it is larger than ${LIMITS.maxInputBytes / 1048576} MiB.\nThe current document is unchanged.`, 'error');
       return false;
     }
-    return importText(await file.text(), file.name);
+    let text;
+    try { text = await file.text(); } catch (err) {
+      ed.notify(`Could not read ${file.name}: ${err.message}\nThe current document is unchanged.`, 'error');
+      return false;
+    }
+    return importText(text, file.name);
   }
 
   ed.defineAction('file.import', () => { fileInput.value = ''; fileInput.click(); });

@@ -1,7 +1,7 @@
 // Hit testing in screen space: tolerances are CSS pixels, the same for hover and for grab.
 // Order of precedence: handles of the selected curve, its keys, then any visible curve's stroke
 // (top-most first), then the inside of filled closed curves.
-import { nearest, handles, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
+import { nearest, boxOf, handles, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
 import { worldToScreen, screenToWorld } from './camera.js';
 
 export const KEY_RADIUS = 8;
@@ -101,6 +101,8 @@ export function keysInBox(curve, [x0, y0, x1, y1]) {
 const polygons = new WeakMap();
 /** Non-zero winding test against a dense polygon of the curve (cached per curve). */
 export function insideCurve(curve, [x, y]) {
+  const [x0, y0, x1, y1] = boxOf(curve);
+  if (x < x0 || x > x1 || y < y0 || y > y1) return false;
   let poly = polygons.get(curve);
   if (!poly) polygons.set(curve, poly = sample(curve, Math.min(200_000, segmentCount(curve) * 16 + 1)));
   let winding = 0;

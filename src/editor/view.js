@@ -89,6 +89,7 @@ export function createView(editor, { scene, keys, overlay, container }) {
   }
 
   editor.on((what) => {
+    if (what.camera || what.options) cache = null; // the drag's cached scene was drawn for the old view
     if (what.doc || what.camera || what.options || what.cancelled || what.committed) request(true);
     else request(false, !!what.selection);
   });

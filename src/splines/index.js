@@ -5,7 +5,7 @@ export { pointAt, tangentAt, curvatureVectorAt, segmentAt, sample } from './eval
 export { toBeziers, segmentBezier, deCasteljau, bezierPart } from './bezier.js';
 export { convert } from './convert.js';
 export { length, segmentLength, lengthTable, pointAtLength, uAtLength } from './measure.js';
-export { nearest } from './nearest.js';
+export { nearest, boxOf } from './nearest.js';
 export { bounds, segmentBounds } from './bounds.js';
 export { insertKey, split, setContinuity, reverse, deleteKey, moveKey, moveHandle } from './edit.js';
 export { handles, handlePositions, makeKey, enforce, classify, SMOOTH, HAS_HANDLES } from './keys.js';

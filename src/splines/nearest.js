@@ -155,6 +155,14 @@ function isolate(q, b0, b1, b2, b3, b4, b5, lo, hi, depth) {
   isolate(q, v0, u1, s2, r3, q4, b5, mid, hi, depth + 1);
 }
 
+/** The bounding box [x0, y0, x1, y1] of the whole curve, from its (cached) tree. */
+export function boxOf(curve) {
+  const { count, first } = compile(curve);
+  if (count === 0) return [first[0], first[1], first[0], first[1]];
+  const { box } = derived(curve).tree ??= build(curve);
+  return [box[0], box[1], box[2], box[3]];
+}
+
 /** Closest point of the curve to q: { u, point, distance }. */
 export function nearest(curve, [x, y]) {
   const { count, coef, first } = compile(curve);

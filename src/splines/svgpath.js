@@ -57,7 +57,9 @@ function readNumber(s) {
   const m = NUMBER.exec(s.d);
   if (!m) throw unexpected(s);
   const x = Number(m[0]);
-  if (!Number.isFinite(x)) throw new PathSyntaxError(`number out of range at character ${s.i}`);
+  // Beyond 1e15 no drawing makes sense and sums of coordinates start to overflow or lose all
+  // precision (1e308 - -1e308 is Infinity): such numbers are an error, not a curve.
+  if (!Number.isFinite(x) || Math.abs(x) > MAX_NUMBER) throw new PathSyntaxError(`number out of range at character ${s.i}`);
   s.i += m[0].length;
   return x;
 }
@@ -82,6 +84,7 @@ function readArgs(s, upper) {
 // ---------------------------------------------------------------- geometry
 
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
+const MAX_NUMBER = 1e15;
 const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
 const reflect = (ctrl, p) => [2 * p[0] - ctrl[0], 2 * p[1] - ctrl[1]];
 
@@ -97,6 +100,10 @@ export function arcToCubics(p0, rx, ry, angleDeg, largeArc, sweep, p1) {
   if (rx === 0 || ry === 0) return [[lerp(p0, p1, 1 / 3), lerp(p0, p1, 2 / 3), p1.slice()]];
   const phi = (angleDeg % 360) * Math.PI / 180, cos = Math.cos(phi), sin = Math.sin(phi);
   const hx = (p0[0] - p1[0]) / 2, hy = (p0[1] - p1[1]) / 2;
+  // Radii far larger than the chord make an arc that is a straight line to rounding, and squaring
+  // them would overflow: draw the line.
+  const half = Math.hypot(hx, hy);
+  if (Math.min(rx, ry) > 1e12 * half) return [[lerp(p0, p1, 1 / 3), lerp(p0, p1, 2 / 3), p1.slice()]];
   const x1 = cos * hx + sin * hy, y1 = -sin * hx + cos * hy;
   const lambda = (x1 * x1) / (rx * rx) + (y1 * y1) / (ry * ry);
   if (lambda > 1) { rx *= Math.sqrt(lambda); ry *= Math.sqrt(lambda); }
@@ -121,6 +128,9 @@ export function arcToCubics(p0, rx, ry, angleDeg, largeArc, sweep, p1) {
     pieces.push([[a[0] + k * da[0], a[1] + k * da[1]], [d[0] - k * db[0], d[1] - k * db[1]], d]);
     a = d;
   }
+  // A radius so small that its square underflows leaves no usable centre; the SVG rules scale it
+  // up to a half ellipse flat to rounding, which is the line.
+  if (!pieces.length || !pieces.every((q) => q.every((p) => Number.isFinite(p[0]) && Number.isFinite(p[1])))) return [[lerp(p0, p1, 1 / 3), lerp(p0, p1, 2 / 3), p1.slice()]];
   return pieces;
 }
 

@@ -45,7 +45,10 @@ export const penTool = {
   id: 'pen', initial: 'idle',
   states: {
     idle: {
-      move: hover,
+      move(ed, e) {
+        hover(ed, e);
+        if (continuation(ed)) ed.emit({ overlay: true }); // the dashed preview follows the pointer
+      },
       down(ed, e, m) {
         if (e.button !== 0) return;
         const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);

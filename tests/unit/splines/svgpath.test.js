@@ -377,3 +377,14 @@ describe('svgpath: export', () => {
     });
   }
 });
+
+test('regression: absurd arc radii and coordinates give a line or an error, never NaN or nothing', () => {
+  const flat = parsePathData('M0 0 A1 1e-200 0 0 1 10 0');
+  assert.equal(flat.error, null);
+  assert.deepEqual(flat.curves[0].keys.map((k) => k.p), [[0, 0], [10, 0]]);
+  for (const d of ['M0 0 A1e200 1e200 0 0 1 10 0', 'M0 0 L1e308 0 L-1e308 0']) {
+    const r = parsePathData(d);
+    assert.match(r.error, /number out of range/);
+    for (const c of r.curves) for (const k of c.keys) for (const v of [...k.p, ...k.in, ...k.out]) assert.ok(Number.isFinite(v));
+  }
+});
