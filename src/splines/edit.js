@@ -2,14 +2,14 @@
 // Inserting a key keeps the shape exactly for Bezier and Hermite (de Casteljau subdivision; the
 // Hermite rates scale with the sub-interval: t R on the left, (1 - t) R on the right). The uniform
 // B-spline and Catmull-Rom cannot keep it: Catmull-Rom gets the new key on the curve at u, and the
-// B-spline gets the control point that best fits (least squares) the few segments it changes.
+// B-spline gets a new control point and re-fits it with its two neighbours (least squares on the
+// few segments they shape; ends and corners stay), so the change is small and local.
 import { structure, locate, segmentCount } from './segments.js';
 import { segmentBezier, deCasteljau, bezierPart } from './bezier.js';
 import { pointAt } from './evaluate.js';
-import { weights } from './bases.js';
 import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
 import { convert } from './convert.js';
-import { chainPoint } from './fit.js';
+import { chainPoint, createNormalEquations } from './fit.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const withKeys = (curve, keys) => ({ ...curve, keys });
@@ -43,8 +43,8 @@ export function insertKey(curve, u) {
 }
 
 // The B-spline's new control point Q goes between the two middle keys of segment i's window.
-// Only segments whose window holds Q change; Q minimises the squared distance of the new
-// segments to the old ones over that region (one unknown point: a weighted average).
+// Q and its neighbours minimise the squared distance of the segments they shape to the old
+// curve over that region (a small least-squares problem); every other key stays where it was.
 function insertBSpline(curve, i) {
   const { refs } = structure(curve);
   const n = curve.keys.length;
@@ -53,11 +53,20 @@ function insertBSpline(curve, i) {
   const [ja] = pairs.find(([x, y]) => x !== y) ?? [w[1]];
   const index = ja + 1;
   const keys = curve.keys.slice();
-  keys.splice(index, 0, { p: [0, 0], continuity: 'C2' });
+  keys.splice(index, 0, { p: pointAt(curve, (i + 0.5) / structure(curve).count), continuity: 'C2' });
   const trial = withKeys(curve, keys);
   const s = structure(trial);
+  const N = keys.length;
+  // Free: Q and its two neighbours, unless a neighbour is an end of an open curve or a corner
+  // (those the curve passes through, so they stay). The rest of the curve is untouched.
+  const free = new Set([index]);
+  for (const j of [index - 1, index + 1]) {
+    const jj = curve.closed ? (j + N) % N : j;
+    if (jj < 0 || jj >= N || (!curve.closed && (jj === 0 || jj === N - 1)) || keys[jj].continuity === 'C0') continue;
+    free.add(jj);
+  }
   const touched = [];
-  for (let k = 0; k < s.count; k++) if ([0, 1, 2, 3].some((l) => s.refs[4 * k + l] === index)) touched.push(k);
+  for (let k = 0; k < s.count; k++) if ([0, 1, 2, 3].some((l) => free.has(s.refs[4 * k + l]))) touched.push(k);
   // On a closed curve the touched run may wrap past the last segment: start it after the gap.
   const gap = touched.findIndex((k, j) => j > 0 && k !== touched[j - 1] + 1);
   if (gap > 0) touched.push(...touched.splice(0, gap));
@@ -70,7 +79,9 @@ function insertBSpline(curve, i) {
   const same = (j) => [0, 1, 2, 3].every((l) => oldRefs[4 * j + l] === toOld(s.refs[4 * first + l]));
   const oldFirst = [first % m, (first - 1 + m) % m].find(same) ?? first % m;
   for (let k = 0; k < span - 1; k++) oldPieces.push(segmentBezier(curve, (oldFirst + k) % m));
-  let num = [0, 0], den = 0;
+  // Least squares of the new segments of the region against the old ones (Gauss-Legendre on cuts
+  // that hold both partitions' breakpoints), the keys outside `free` fixed.
+  const normal = createNormalEquations(N);
   const GL = [[-0.8611363115940526, 0.3478548451374538], [-0.3399810435848563, 0.6521451548625461],
     [0.3399810435848563, 0.6521451548625461], [0.8611363115940526, 0.3478548451374538]];
   const cuts = Array.from({ length: span * (span - 1) + 1 }, (_, k) => k / (span * (span - 1)));
@@ -78,20 +89,14 @@ function insertBSpline(curve, i) {
     const a = cuts[c], h = (cuts[c + 1] - a) / 2;
     for (const [x, wq] of GL) {
       const v = a + h * (1 + x);
-      const xs = v * span, k = Math.min(Math.floor(xs), span - 1), t = xs - k, seg = touched[k];
-      const wt = weights(s.basis, t);
-      let phi = 0, rx = 0, ry = 0;
-      for (let l = 0; l < 4; l++) {
-        const j = s.refs[4 * seg + l];
-        if (j === index) phi += wt[l];
-        else { rx += wt[l] * keys[j].p[0]; ry += wt[l] * keys[j].p[1]; }
-      }
-      const S = chainPoint(oldPieces, v);
-      num[0] += h * wq * phi * (S[0] - rx); num[1] += h * wq * phi * (S[1] - ry);
-      den += h * wq * phi * phi;
+      const xs = v * span, k = Math.min(Math.floor(xs), span - 1);
+      normal.add(s.basis, s.refs, touched[k], xs - k, chainPoint(oldPieces, v), h * wq);
     }
   }
-  keys[index] = { p: [num[0] / den, num[1] / den], continuity: 'C2' };
+  const fixed = new Map();
+  keys.forEach((key, j) => { if (!free.has(j)) fixed.set(j, key.p); });
+  const points = normal.solve(fixed);
+  for (const j of free) keys[j] = { ...keys[j], p: points[j] };
   const out = withKeys(curve, keys);
   return { curve: out, exact: sameShape(curve, out), index };
 }

@@ -304,3 +304,35 @@ test('Closed and Reverse act on the selected curve; Ctrl+O opens the file picker
   }
   assert.ok(chooser, 'Ctrl+O opens the file picker');
 });
+
+test('Add point on a segment: exact for Hermite; for B-spline and Catmull-Rom a close local fit, and the app says so', async () => {
+  const page = await freshPage();
+  const cases = [
+    ['hermite', [{ p: [-200, 0], in: [0, 0], out: [300, -300], continuity: 'C1' }, { p: [200, 0], in: [300, 300], out: [0, 0], continuity: 'C1' }]],
+    ['bspline', [[-300, 0], [-150, -120], [0, 80], [150, -120], [300, 0]].map((p) => ({ p }))],
+    ['catmull-rom', [[-300, 0], [-150, -120], [0, 80], [150, -120], [300, 0]].map((p) => ({ p }))],
+  ];
+  for (const [type, keys] of cases) {
+    await loadCurves(page, [{ id: 'a', name: 'A', type, keys }]);
+    await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+    const before = (await getDoc(page)).curves[0];
+    const target = await page.evaluate(async (c) => (await import('/src/splines/index.js')).pointAt(c, 0.4), before);
+    await page.keyboard.press('p');
+    await clickWorld(page, target);
+    const r = await page.evaluate(async (old) => {
+      const S = await import('/src/splines/index.js');
+      const now = window.app.getDocument().curves[0];
+      let worst = 0;
+      for (let k = 0; k <= 200; k++) worst = Math.max(worst, S.nearest(now, S.pointAt(old, k / 200)).distance, S.nearest(old, S.pointAt(now, k / 200)).distance);
+      return { worst, keys: now.keys.length };
+    }, before);
+    assert.equal(r.keys, keys.length + 1, `${type}: one more key`);
+    if (type === 'hermite') assert.ok(r.worst < 1e-9, `hermite keeps the shape exactly (${r.worst})`);
+    else {
+      assert.ok(r.worst < 15, `${type}: the shape moves a little (${r.worst})`);
+      await page.getByText(/closest fit/).first().waitFor();
+    }
+    await page.keyboard.press('Escape');
+    await page.keyboard.press('v');
+  }
+});

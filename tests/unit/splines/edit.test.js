@@ -89,9 +89,12 @@ describe('edit: insertKey', () => {
       const c = randomCurve(rand, type, { n: 8, closed: true, continuity: 'smooth' }), shift = 3;
       const rotated = { ...c, keys: [...c.keys.slice(shift), ...c.keys.slice(0, shift)] };
       const a = insertKey(c, u).curve, b = insertKey(rotated, (u * 8 - shift + 8) % 8 / 8).curve;
-      const at = b.keys.findIndex((k) => k === rotated.keys[8 - shift]); // where c's key 0 went
-      const unrotated = [...b.keys.slice(at), ...b.keys.slice(0, at)];
-      approx(unrotated.map((k) => k.p), a.keys.map((k) => k.p), 1e-12, `${type} u=${u}`);
+      // Undo the rotation: of the 9 rotations of b's keys, one must equal a's keys (insertion may
+      // move the neighbours of the new key, so keys are matched by position, not identity).
+      const rotations = b.keys.map((_, at) => [...b.keys.slice(at), ...b.keys.slice(0, at)]);
+      const gap = (ks) => Math.max(...ks.map((k, j) => Math.hypot(k.p[0] - a.keys[j].p[0], k.p[1] - a.keys[j].p[1])));
+      const best = rotations.reduce((x, y) => (gap(y) < gap(x) ? y : x));
+      approx(best.map((k) => k.p), a.keys.map((k) => k.p), 1e-12, `${type} u=${u}`);
     }
   });
   test('catmull-rom: the inserted key is on the old curve at u', () => {
