@@ -2,7 +2,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup } from './harness.js';
-import { getDoc, clickWorld, dragWorld, loadCurves, bezierKey, jointDerivatives } from './util.js';
+import { getDoc, clickWorld, dragWorld, loadCurves, bezierKey, jointDerivatives, shapeGap, centreView } from './util.js';
 
 let env;
 before(async () => { env = await setup(); });
@@ -15,7 +15,7 @@ async function freshPage() {
   const page = await env.open();
   await loadCurves(page, []);
   // A fixed view: world (0, 0) at the canvas centre, zoom 1, so clicks land on round numbers.
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   return page;
 }
 
@@ -92,19 +92,12 @@ for (const [type, label] of [['hermite', 'Hermite'], ['bspline', 'B-spline'], ['
 test('Add point on a segment inserts a key without moving the shape (Bezier)', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys: [bezierKey([-200, 0], [-250, 50], [-150, -150]), bezierKey([200, 0], [150, 150], [250, -50])] }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   const before = (await getDoc(page)).curves[0];
   const target = await page.evaluate(async (c) => (await import('/src/splines/index.js')).pointAt(c, 0.3), before);
   await page.keyboard.press('p');
   await clickWorld(page, target);
-  const dev = await page.evaluate(async (old) => {
-    const S = await import('/src/splines/index.js');
-    const now = window.app.getDocument().curves[0];
-    let worst = 0;
-    for (let k = 0; k <= 200; k++) worst = Math.max(worst, S.nearest(now, S.pointAt(old, k / 200)).distance);
-    for (let k = 0; k <= 200; k++) worst = Math.max(worst, S.nearest(old, S.pointAt(now, k / 200)).distance);
-    return { worst, keys: now.keys.length };
-  }, before);
+  const dev = await shapeGap(page, before);
   assert.equal(dev.keys, 3);
   assert.ok(dev.worst < 1e-9, `shape unchanged (max distance ${dev.worst})`);
 });
@@ -112,7 +105,7 @@ test('Add point on a segment inserts a key without moving the shape (Bezier)', a
 test('Select: dragging a key moves it; Escape during a drag restores the start', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'catmull-rom', keys: [[-200, 0], [0, -100], [200, 0]].map((p) => ({ p })) }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await page.keyboard.press('v');
   await clickWorld(page, [0, -50]); // select the curve so its keys can be grabbed
   const before = await getDoc(page);
@@ -132,7 +125,7 @@ test('handles: C1 mirrors the partner, G1 keeps it aligned, Alt-drag breaks the 
   const page = await freshPage();
   const keys = [bezierKey([-200, 0], [-250, 0], [-150, -80], 'C0'), bezierKey([0, 0], [-60, 0], [60, 0], 'C1'), bezierKey([200, 0], [150, -80], [250, 0], 'C0')];
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await page.keyboard.press('v');
   await clickWorld(page, [0, 0]); // selects the curve, then the key
   await clickWorld(page, [0, 0]);
@@ -160,7 +153,7 @@ test('handles: C1 mirrors the partner, G1 keeps it aligned, Alt-drag breaks the 
 test('box select and drag moves many keys together; Delete removes them; undo restores', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bspline', keys: [[-300, 0], [-150, -100], [0, 100], [150, -100], [300, 0]].map((p) => ({ p })) }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await page.keyboard.press('v');
   await dragWorld(page, [-200, -200], [50, 150]); // box around keys 1 and 2
   assert.deepEqual(await page.evaluate(() => window.app.getSelection()), { curveId: 'a', keys: [1, 2] });
@@ -182,7 +175,7 @@ test('the Delete point tool removes the clicked key and keeps the neighbours\' c
   const page = await freshPage();
   const keys = [bezierKey([-200, 0], [-250, 0], [-150, -80], 'C0'), bezierKey([-60, 0], [-100, 40], [-20, -40], 'G1'), bezierKey([60, 0], [20, 40], [100, -40], 'C1'), bezierKey([200, 0], [150, -80], [250, 0], 'C0')];
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await clickWorld(page, [-200, 0]);
   await page.getByRole('button', { name: 'Delete point', exact: true }).click();
   await clickWorld(page, [-60, 0]);
@@ -196,7 +189,7 @@ test('continuity modes from the Continuity control, checked numerically at the j
   const keys = [bezierKey([-200, 0], [-250, 0], [-150, -80], 'C0'), bezierKey([0, 0], [-30, 40], [80, -10], 'C0'), bezierKey([200, 0], [150, -80], [250, 0], 'C0')];
   for (const type of ['bezier', 'hermite']) {
     await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys }]);
-    await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+    await centreView(page);
     await clickWorld(page, [0, 0]);
     if (type === 'hermite') await page.getByRole('combobox', { name: 'Curve type' }).selectOption({ label: 'Hermite' });
     await clickWorld(page, [0, 0]);
@@ -213,7 +206,7 @@ test('continuity modes from the Continuity control, checked numerically at the j
   // Catmull-Rom and B-spline: Corner and Smooth.
   for (const [type, smooth] of [['catmull-rom', 'C1'], ['bspline', 'C2']]) {
     await loadCurves(page, [{ id: 'b', name: 'B', type, keys: [[-200, 0], [-100, -80], [0, 60], [100, -80], [200, 0]].map((p) => ({ p })) }]);
-    await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+    await centreView(page);
     await page.keyboard.press('Control+a');
     const options = await page.locator('#continuity option').allTextContents();
     assert.deepEqual(options, ['Corner (C0)', `Smooth (${smooth})`]);
@@ -232,7 +225,7 @@ test('continuity modes from the Continuity control, checked numerically at the j
 test('Curve type converts exactly where possible and says when it is a closest fit', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'Wave', type: 'bspline', keys: [[-300, 0], [-150, -100], [0, 100], [150, -100], [300, 0]].map((p) => ({ p })) }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   const p = await page.evaluate(async () => (await import('/src/splines/index.js')).pointAt(window.app.getDocument().curves[0], 0.5));
   await clickWorld(page, p);
   const sampleOf = () => page.evaluate(async () => Array.from((await import('/src/splines/index.js')).sample(window.app.getDocument().curves[0], 41)));
@@ -254,7 +247,7 @@ test('Curve type converts exactly where possible and says when it is a closest f
 test('regression: Ctrl+Z works right after choosing a curve type in the dropdown', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys: [bezierKey([-100, 0], [-150, 50], [-50, -50]), bezierKey([100, 0], [50, 50], [150, -50])] }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await clickWorld(page, [0, 0]);
   await page.getByRole('combobox', { name: 'Curve type' }).selectOption({ label: 'Hermite' });
   assert.equal((await getDoc(page)).curves[0].type, 'hermite');
@@ -268,7 +261,7 @@ test('Alt-drag on a corner key pulls out mirrored handles', async () => {
   const page = await freshPage();
   const keys = [bezierKey([-200, 0], [-200, 0], [-200, 0], 'C0'), bezierKey([0, 0], [0, 0], [0, 0], 'C0'), bezierKey([200, 0], [200, 0], [200, 0], 'C0')];
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'bezier', keys }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   await clickWorld(page, [100, 0]);
   await dragWorld(page, [0, 0], [60, -40], { modifiers: ['Alt'] });
   const k = (await getDoc(page)).curves[0].keys[1];
@@ -282,7 +275,7 @@ test('Alt-drag on a corner key pulls out mirrored handles', async () => {
 test('Closed and Reverse act on the selected curve; Ctrl+O opens the file picker', async () => {
   const page = await freshPage();
   await loadCurves(page, [{ id: 'a', name: 'A', type: 'catmull-rom', keys: [[-100, 0], [0, -80], [100, 0]].map((p) => ({ p })) }]);
-  await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+  await centreView(page);
   const p = await page.evaluate(async () => (await import('/src/splines/index.js')).pointAt(window.app.getDocument().curves[0], 0.3));
   await clickWorld(page, p);
   await page.getByRole('checkbox', { name: 'Closed', exact: true }).check();
@@ -314,18 +307,12 @@ test('Add point on a segment: exact for Hermite; for B-spline and Catmull-Rom a 
   ];
   for (const [type, keys] of cases) {
     await loadCurves(page, [{ id: 'a', name: 'A', type, keys }]);
-    await page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+    await centreView(page);
     const before = (await getDoc(page)).curves[0];
     const target = await page.evaluate(async (c) => (await import('/src/splines/index.js')).pointAt(c, 0.4), before);
     await page.keyboard.press('p');
     await clickWorld(page, target);
-    const r = await page.evaluate(async (old) => {
-      const S = await import('/src/splines/index.js');
-      const now = window.app.getDocument().curves[0];
-      let worst = 0;
-      for (let k = 0; k <= 200; k++) worst = Math.max(worst, S.nearest(now, S.pointAt(old, k / 200)).distance, S.nearest(old, S.pointAt(now, k / 200)).distance);
-      return { worst, keys: now.keys.length };
-    }, before);
+    const r = await shapeGap(page, before);
     assert.equal(r.keys, keys.length + 1, `${type}: one more key`);
     if (type === 'hermite') assert.ok(r.worst < 1e-9, `hermite keeps the shape exactly (${r.worst})`);
     else {

@@ -44,4 +44,21 @@ export function jointDerivatives(page, curveIndex = 0) {
   }, curveIndex);
 }
 
+/**
+ * How far the first curve of the document now is from `old` as a shape (the largest distance from
+ * a sample of either to the other), and how many keys it has.
+ */
+export function shapeGap(page, old) {
+  return page.evaluate(async (was) => {
+    const S = await import('/src/splines/index.js');
+    const now = window.app.getDocument().curves[0];
+    let worst = 0;
+    for (let k = 0; k <= 200; k++) worst = Math.max(worst, S.nearest(now, S.pointAt(was, k / 200)).distance, S.nearest(was, S.pointAt(now, k / 200)).distance);
+    return { worst, keys: now.keys.length };
+  }, old);
+}
+
+/** The camera that puts world (0, 0) at the canvas centre at zoom 1. */
+export const centreView = (page) => page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+
 export async function toolPath(page) { return page.evaluate(() => window.app.toolPath()); }
