@@ -27,8 +27,10 @@ export class Editor {
     this.camera = createCamera();
     this.viewport = { width, height };
     this.options = { grid: true, snap: false, gridSize: 10, polygons: false, math: false, newType: 'bezier' };
-    this.mathT = 0.5;
-    this.hover = null;
+    this.mathT = 0.5; // the t of the "Show math" construction
+    this.mathSegment = null; // the segment last clicked, which the math panel explains
+    this.hover = null; // what is under the pointer (a hit), and a key to notice when it changes
+    this.hoverKey = null;
     this.pointer = null;
     this.listeners = new Set();
     this.actions = new Map();
@@ -119,6 +121,7 @@ export class Editor {
     this.fixSelection();
     this.emit({ doc: true });
   }
+
   /** Undo the last edit and forget it (no redo): for an edit that turned out to be void. */
   undoDiscarding() {
     if (!canUndo(this.history)) return;
