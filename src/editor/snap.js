@@ -17,10 +17,22 @@ export function constrainAngle(origin, p) {
   return [origin[0] + r * Math.cos(a), origin[1] + r * Math.sin(a)];
 }
 
-/** The position a drag from `origin` to `p` lands on, with Shift (angle) and grid snapping. */
+/**
+ * p rounded to a hundredth of a screen pixel at `zoom` (a power of ten in world units), so that
+ * positions made with the mouse read well (100.25, not 100.2499998) with no visible effect.
+ */
+export function roundToView(p, zoom) {
+  const step = Math.pow(10, Math.floor(Math.log10(0.01 / zoom)));
+  const digits = Math.max(0, -Math.floor(Math.log10(step)));
+  return [+(Math.round(p[0] / step) * step).toFixed(digits), +(Math.round(p[1] / step) * step).toFixed(digits)];
+}
+
+/**
+ * The position a drag from `origin` to `p` lands on, with Shift (angle) and grid snapping. A
+ * constrained position is left unrounded: its angle is exactly a multiple of 15 degrees.
+ */
 export function dragTarget(editor, origin, p, shiftKey) {
-  const q = shiftKey ? constrainAngle(origin, p) : p;
-  return shiftKey ? q : snapToGrid(editor.options, q);
+  return shiftKey ? constrainAngle(origin, p) : snapToGrid(editor.options, p);
 }
 
 export const DRAG_THRESHOLD = 3;

@@ -5,6 +5,7 @@
 import { drawScene, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
+import { roundToView } from './snap.js';
 
 export function createView(editor, { scene, keys, overlay, container }) {
   const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
@@ -99,18 +100,10 @@ export function createView(editor, { scene, keys, overlay, container }) {
     const r = overlay.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top];
   };
-  // World positions are rounded to a hundredth of a screen pixel (a power of ten in world units),
-  // so dragged keys get readable numbers (100.25, not 100.2499998) without any visible effect.
-  const roundWorld = ([x, y]) => {
-    const step = Math.pow(10, Math.floor(Math.log10(0.01 / editor.camera.zoom)));
-    const r = (v) => Math.round(v / step) * step;
-    const digits = Math.max(0, -Math.floor(Math.log10(step)));
-    return [+r(x).toFixed(digits), +r(y).toFixed(digits)];
-  };
   const payload = (e) => {
     const screen = local(e);
     return {
-      screen, world: roundWorld(screenToWorld(editor.camera, screen)), button: e.button, buttons: e.buttons,
+      screen, world: roundToView(screenToWorld(editor.camera, screen), editor.camera.zoom), button: e.button, buttons: e.buttons,
       shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
     };
   };
