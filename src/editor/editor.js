@@ -213,8 +213,13 @@ export class Editor {
     if (!c) return this.fitAll();
     let box;
     if (this.selection.keys.length) {
-      const ps = this.selection.keys.map((i) => c.keys[i].p);
-      box = { min: [Math.min(...ps.map((p) => p[0])), Math.min(...ps.map((p) => p[1]))], max: [Math.max(...ps.map((p) => p[0])), Math.max(...ps.map((p) => p[1]))] };
+      // A loop, not Math.min(...keys): spreading 200,000 arguments overflows the stack.
+      box = { min: [Infinity, Infinity], max: [-Infinity, -Infinity] };
+      for (const i of this.selection.keys) {
+        const [x, y] = c.keys[i].p;
+        box.min = [Math.min(box.min[0], x), Math.min(box.min[1], y)];
+        box.max = [Math.max(box.max[0], x), Math.max(box.max[1], y)];
+      }
       const pad = 50 / this.camera.zoom;
       box = { min: [box.min[0] - pad, box.min[1] - pad], max: [box.max[0] + pad, box.max[1] + pad] };
     } else box = this.boundsOf([c]);

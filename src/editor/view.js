@@ -42,7 +42,7 @@ export function createView(editor, { scene, keys, overlay, container }) {
       if (found || base.curves[i].id !== draft.curves[i].id) return null;
       found = [base.curves[i], draft.curves[i]];
     }
-    if (!found) return { curveId: null, segments: new Set(), keys: new Set() };
+    if (!found) return { curveId: null, curve: null, segments: new Set(), keys: new Set() };
     const [a, b] = found;
     if (a.style !== b.style || a.hidden !== b.hidden) return null;
     if (a.keys.length !== b.keys.length || a.closed !== b.closed || a.type !== b.type) return null;
@@ -53,9 +53,16 @@ export function createView(editor, { scene, keys, overlay, container }) {
       keys.add(j);
     }
     if (keys.size > 2000) return null;
-    const segments = new Set();
-    for (const j of keys) for (const s of segmentsOfKey(b, j)) segments.add(s);
-    return { curveId: b.id, segments, keys };
+    return { curveId: b.id, curve: b, segments: null, keys };
+  }
+
+  // The segments those keys shape: found once per cached drag, not on every frame.
+  function withSegments(d) {
+    if (!d.segments) {
+      d.segments = new Set();
+      for (const j of d.keys) for (const s of segmentsOfKey(d.curve, j)) d.segments.add(s);
+    }
+    return d;
   }
 
   function render() {
@@ -68,7 +75,7 @@ export function createView(editor, { scene, keys, overlay, container }) {
       const d = dynamicOf(tx.base, editor.draft);
       if (d && cache && cache.tx === tx && [...d.keys].every((k) => cache.dynamic.keys.has(k))) dynamic = cache.dynamic;
       else if (d) {
-        cache = { tx, dynamic: d };
+        cache = { tx, dynamic: withSegments(d) };
         dynamic = d;
         drawScene(sctx, editor, dpr, { doc: tx.base, dynamic: d });
         drawKeysLayer(kctx, editor, dpr, { doc: tx.base, dynamic: d });

@@ -96,7 +96,8 @@ export function mountToolbar(root, ed) {
     contSelect.value = values.length === 1 ? values[0] : values.length > 1 ? 'mixed' : 'none';
     document.querySelector('#stage').dataset.tool = ed.tool;
   }
-  ed.on((what) => { if (!what.preview) sync(); });
+  // Not on previews, hover or camera moves: only what the controls show can change them.
+  ed.on((what) => { if (!what.preview && (what.doc || what.selection || what.tool || what.options || what.committed || what.cancelled)) sync(); });
   sync();
   return { sync };
 }
