@@ -18,9 +18,15 @@ export function push(h, doc, label = 'edit') {
   return { past, present: doc, future: [], labels: { past: pastLabels, future: [] } };
 }
 
+// Key counts per document, remembered: every push looks at every stored document.
+const counts = new WeakMap();
 function keysIn(doc) {
-  let n = 0;
-  for (const c of doc.curves) n += c.keys.length;
+  let n = counts.get(doc);
+  if (n === undefined) {
+    n = 0;
+    for (const c of doc.curves) n += c.keys.length;
+    counts.set(doc, n);
+  }
   return n;
 }
 
