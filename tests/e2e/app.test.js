@@ -45,9 +45,19 @@ test('window.app maps world to page coordinates and back', async () => {
   const page = await env.open();
   const r = await page.evaluate(() => {
     const p = [123.5, -45.25];
-    return window.app.screenToWorld(window.app.worldToScreen(p));
+    const box = document.querySelector('#overlay').getBoundingClientRect();
+    const cam = window.app.editor.camera;
+    return {
+      back: window.app.screenToWorld(window.app.worldToScreen(p)),
+      corner: window.app.worldToScreen([cam.x, cam.y]), // the view's top-left world point
+      left: box.left, top: box.top,
+      centre: window.app.screenToWorld([box.left + box.width / 2, box.top + box.height / 2]),
+      expectCentre: [cam.x + box.width / 2 / cam.zoom, cam.y + box.height / 2 / cam.zoom],
+    };
   });
-  assert.ok(Math.abs(r[0] - 123.5) < 1e-9 && Math.abs(r[1] + 45.25) < 1e-9);
+  assert.ok(Math.abs(r.back[0] - 123.5) < 1e-9 && Math.abs(r.back[1] + 45.25) < 1e-9, 'round trip');
+  assert.ok(Math.abs(r.corner[0] - r.left) < 1e-9 && Math.abs(r.corner[1] - r.top) < 1e-9, 'page pixels of the canvas corner');
+  assert.ok(Math.abs(r.centre[0] - r.expectCentre[0]) < 1e-9 && Math.abs(r.centre[1] - r.expectCentre[1]) < 1e-9, 'the canvas centre');
 });
 
 test('the controls other code relies on have their accessible names', async () => {
