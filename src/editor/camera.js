@@ -1,22 +1,37 @@
 // The view transform. World coordinates are the document's (y down, as in SVG); screen
-// coordinates are CSS pixels of the canvas:  screen = (world - [x, y]) * zoom.
+// coordinates are CSS pixels of the canvas:  screen = (world - [x, y]) * [zoom, zoomY].
+// zoomY is optional (absent: equal to zoom): the graph editor plots 5 s against 360 degrees, so
+// its camera scales x and y independently. The curve editor keeps them equal.
 export const MIN_ZOOM = 0.01;
 export const MAX_ZOOM = 1000;
 
-export const createCamera = (x = 0, y = 0, zoom = 1) => ({ x, y, zoom });
+export const createCamera = (x = 0, y = 0, zoom = 1, zoomY = zoom) => (zoomY === zoom ? { x, y, zoom } : { x, y, zoom, zoomY });
 
-export const worldToScreen = (cam, [wx, wy]) => [(wx - cam.x) * cam.zoom, (wy - cam.y) * cam.zoom];
-export const screenToWorld = (cam, [sx, sy]) => [sx / cam.zoom + cam.x, sy / cam.zoom + cam.y];
+/** The vertical scale of a camera. */
+export const zoomYOf = (cam) => cam.zoomY ?? cam.zoom;
 
-/** Zoom by `factor` keeping the world point under screen point `at` fixed. */
+export const worldToScreen = (cam, [wx, wy]) => [(wx - cam.x) * cam.zoom, (wy - cam.y) * (cam.zoomY ?? cam.zoom)];
+export const screenToWorld = (cam, [sx, sy]) => [sx / cam.zoom + cam.x, sy / (cam.zoomY ?? cam.zoom) + cam.y];
+
+/** The camera as an affine matrix [a, b, c, d, e, f] (Canvas2D order): world -> screen. */
+export const cameraMatrix = (cam) => {
+  const zy = cam.zoomY ?? cam.zoom;
+  return [cam.zoom, 0, 0, zy, -cam.x * cam.zoom, -cam.y * zy];
+};
+
+/** Zoom by `factor` (both axes; [fx, fy] for each) keeping the world point under screen point `at` fixed. */
 export function zoomAt(cam, factor, at) {
-  const zoom = Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, cam.zoom * factor));
+  const [fx, fy] = Array.isArray(factor) ? factor : [factor, factor];
+  const clamp = (z) => Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, z));
+  const zoom = clamp(cam.zoom * fx);
   const [wx, wy] = screenToWorld(cam, at);
-  return { x: wx - at[0] / zoom, y: wy - at[1] / zoom, zoom };
+  if (cam.zoomY === undefined && fx === fy) return { x: wx - at[0] / zoom, y: wy - at[1] / zoom, zoom };
+  const zoomY = clamp(zoomYOf(cam) * fy);
+  return { x: wx - at[0] / zoom, y: wy - at[1] / zoomY, zoom, zoomY };
 }
 
 /** Pan by a screen-space delta. */
-export const panBy = (cam, [dx, dy]) => ({ ...cam, x: cam.x - dx / cam.zoom, y: cam.y - dy / cam.zoom });
+export const panBy = (cam, [dx, dy]) => ({ ...cam, x: cam.x - dx / cam.zoom, y: cam.y - dy / (cam.zoomY ?? cam.zoom) });
 
 /** The camera that shows box { min, max } centred in a viewport of width x height with a margin. */
 export function fitBox(box, width, height, margin = 60) {

@@ -7,7 +7,9 @@ export const COLORS = {
   key: '#ffffff', polygon: '#94a3b8', blue: '#2563eb', violet: '#7c3aed', red: '#dc2626', hover: 'rgba(37, 99, 235, 0.5)',
 };
 
-/** Transform the context so that paths are given in world coordinates. */
-export function worldTransform(ctx, cam, dpr) {
-  ctx.setTransform(dpr * cam.zoom, 0, 0, dpr * cam.zoom, -cam.x * cam.zoom * dpr, -cam.y * cam.zoom * dpr);
+/** Transform the context so that paths are given in world coordinates (or, with a node's world matrix m, in its local ones). */
+export function worldTransform(ctx, cam, dpr, m = null) {
+  const zy = cam.zoomY ?? cam.zoom;
+  ctx.setTransform(dpr * cam.zoom, 0, 0, dpr * zy, -cam.x * cam.zoom * dpr, -cam.y * zy * dpr);
+  if (m) ctx.transform(m[0], m[1], m[2], m[3], m[4], m[5]);
 }

@@ -2,7 +2,7 @@
 // de Casteljau construction of the notes on its Bezier form at the panel's t (level 1 in blue,
 // level 2 in violet, the point of the curve in red).
 import { drawSegments, segmentBezier, deCasteljau, segmentCount, structure } from '../splines/index.js';
-import { worldToScreen } from './camera.js';
+import { spaceOf } from './hit.js';
 import { COLORS, worldTransform } from './canvas.js';
 
 /** The segment the math panel explains: the clicked one, else the one after the first selected key. */
@@ -30,14 +30,15 @@ export function drawConstruction(ctx, ed, dpr) {
   const bez = segmentBezier(seg.curve, seg.index);
   const { level1, level2, point } = deCasteljau(bez, t);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  const S = (p) => worldToScreen(cam, p);
+  const m = ed.matrixOf?.(seg.curve.id) ?? null;
+  const S = spaceOf(cam, m).toScreen;
   const line = (pts, color, w = 1) => {
     ctx.beginPath(); pts.forEach((p, k) => { const [x, y] = S(p); k ? ctx.lineTo(x, y) : ctx.moveTo(x, y); });
     ctx.strokeStyle = color; ctx.lineWidth = w; ctx.stroke();
   };
   const dot = (p, color, r) => { const [x, y] = S(p); ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fillStyle = color; ctx.fill(); };
   // Highlight the segment itself.
-  worldTransform(ctx, cam, dpr);
+  worldTransform(ctx, cam, dpr, m);
   ctx.beginPath(); drawSegments(ctx, seg.curve, seg.index, seg.index);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 6; ctx.stroke();

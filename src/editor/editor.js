@@ -3,10 +3,15 @@
 // pushed on the undo history; a drag is a transaction: begin() takes the snapshot, preview()
 // shows the document recomputed from that snapshot on every move, commit() adds one undo entry,
 // cancel() restores the snapshot (Esc).
+// The document and its history live in a Store shared with every other editor (the timeline, the
+// graph editor): `history`, `draft` and `tx` below are the store's.
 import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
 import { restore } from '../doc/restore.js';
-import { bounds } from '../splines/index.js';
+import { Store } from '../doc/store.js';
+import { bounds, applyAffine } from '../splines/index.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
+import { hitTest, spaceOf } from './hit.js';
+import { roundToView } from './snap.js';
 import { createMachine } from './tools/machine.js';
 import { selectTool } from './tools/select.js';
 import { penTool } from './tools/pen.js';
@@ -18,11 +23,26 @@ export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, han
 /** Ids of the curves of a document that have a single key, but for the one the pen is drawing. */
 const stubs = (doc, drawing) => doc.curves.filter((c) => c.keys.length < 2 && c.id !== drawing).map((c) => c.id);
 
+/** curveId -> node, per scene object (documents are immutable, so identity is a safe key). */
+const nodeMaps = new WeakMap();
+function nodeOfCurveMap(doc) {
+  const scene = doc.scene;
+  if (!scene?.nodes) return null;
+  let map = nodeMaps.get(scene);
+  if (!map) {
+    map = new Map();
+    for (const n of scene.nodes) for (const id of n.shape?.curves ?? []) map.set(id, n);
+    nodeMaps.set(scene, map);
+  }
+  return map;
+}
+
 export class Editor {
-  constructor({ doc, width = 800, height = 600 } = {}) {
-    this.history = createHistory(restore(doc ?? { format: 'spline-studio', version: 1, curves: [] }));
-    this.draft = null;
-    this.tx = null;
+  constructor({ doc, store, width = 800, height = 600, validate = null } = {}) {
+    this.store = store ?? new Store(doc);
+    this.validateAnimation = validate; // (doc) => throws DocumentError when scene/animation is invalid
+    this.pose = null; // { [nodeId]: { matrix, ... } } at the playhead, set by the animator
+    this.selectedNodeId = null;
     this.selection = { curveId: null, keys: [] };
     this.camera = createCamera();
     this.viewport = { width, height };
@@ -37,6 +57,50 @@ export class Editor {
     this.machines = Object.fromEntries(Object.entries(TOOLS).map(([id, t]) => [id, createMachine(t, this)]));
     this.tool = 'select';
     this.spaceHeld = false;
+    // Changes made through the store by another editor reach this one's listeners too.
+    this.store.on((what, source) => { if (source !== this) { this.fixSelection(); this.emit({ ...what, external: true }); } });
+  }
+
+  get history() { return this.store.history; }
+  set history(h) { this.store.history = h; }
+  get draft() { return this.store.draft; }
+  set draft(d) { this.store.draft = d; }
+  get tx() { return this.store.tx; }
+  set tx(t) { this.store.tx = t; }
+
+  // --- scene nodes ------------------------------------------------------------------------------
+  /** The node that holds a curve, or null. */
+  nodeOfCurve(curveId, doc = this.doc) { return nodeOfCurveMap(doc)?.get(curveId) ?? null; }
+
+  /** The world matrix of a curve (its node's at the playhead), or null for a free curve. */
+  matrixOf(curveId) {
+    const n = this.nodeOfCurve(curveId);
+    return (n && this.pose?.[n.id]?.matrix) || null;
+  }
+
+  /** The pose at the playhead changed: redraw. */
+  setPose(pose) { this.pose = pose; this.emit({ pose: true }); }
+
+  selectNode(id) {
+    if (id === this.selectedNodeId) return;
+    this.selectedNodeId = id;
+    this.emit({ selection: true, node: true });
+  }
+
+  selectedNode() {
+    const id = this.selectedNodeId;
+    return id ? this.doc.scene?.nodes?.find((n) => n.id === id) ?? null : null;
+  }
+
+  /** What is under a screen point, with every curve in its node's space. */
+  hitTest(screen, options = {}) {
+    return hitTest(this.doc, this.selection, this.camera, screen, { ...options, matrixOf: (c) => this.matrixOf(c.id) });
+  }
+
+  /** A screen point in the space of a curve (its node's local coordinates), rounded for reading. */
+  localAt(curveId, screen) {
+    const sp = spaceOf(this.camera, curveId ? this.matrixOf(curveId) : null);
+    return roundToView(sp.toLocal(screen), sp.scale);
   }
 
   // --- document -----------------------------------------------------------------------------
@@ -60,9 +124,12 @@ export class Editor {
   valid(doc, before) {
     const old = new Set(before.curves);
     const changed = doc.curves.filter((c) => !old.has(c));
-    if (!changed.length) return true;
+    // Nodes and tracks refer to curves by id: check them when they or the set of curves changed.
+    const refs = doc.scene !== before.scene || doc.animation !== before.animation || doc.curves.length !== before.curves.length;
+    if (!changed.length && !refs) return true;
     try {
-      restore({ format: 'spline-studio', version: 1, curves: changed });
+      if (changed.length) restore({ format: 'spline-studio', version: 1, curves: changed });
+      if (refs && this.validateAnimation) this.validateAnimation(doc);
       return true;
     } catch (err) {
       this.notify(`That edit was not made: ${err.reason ?? err.message}.`, 'error');
@@ -197,7 +264,13 @@ export class Editor {
     let box = null;
     for (const c of curves) {
       if (!c.keys.length) continue;
-      const b = bounds(c);
+      let b = bounds(c);
+      const m = this.matrixOf(c.id);
+      if (m) {
+        // The box of the transformed corners holds the transformed curve.
+        const pts = [[b.min[0], b.min[1]], [b.max[0], b.min[1]], [b.min[0], b.max[1]], [b.max[0], b.max[1]]].map((p) => applyAffine(m, p));
+        b = { min: [Math.min(...pts.map((p) => p[0])), Math.min(...pts.map((p) => p[1]))], max: [Math.max(...pts.map((p) => p[0])), Math.max(...pts.map((p) => p[1]))] };
+      }
       box = box ? { min: [Math.min(box.min[0], b.min[0]), Math.min(box.min[1], b.min[1])], max: [Math.max(box.max[0], b.max[0]), Math.max(box.max[1], b.max[1])] } : b;
     }
     return box;
@@ -215,8 +288,9 @@ export class Editor {
     if (this.selection.keys.length) {
       // A loop, not Math.min(...keys): spreading 200,000 arguments overflows the stack.
       box = { min: [Infinity, Infinity], max: [-Infinity, -Infinity] };
+      const m = this.matrixOf(c.id);
       for (const i of this.selection.keys) {
-        const [x, y] = c.keys[i].p;
+        const [x, y] = m ? applyAffine(m, c.keys[i].p) : c.keys[i].p;
         box.min = [Math.min(box.min[0], x), Math.min(box.min[1], y)];
         box.max = [Math.max(box.max[0], x), Math.max(box.max[1], y)];
       }
@@ -250,6 +324,9 @@ export class Editor {
   /** Pointer input: type 'down' | 'move' | 'up' | 'cancel', e = { screen, world, button, shiftKey, altKey, ... }. */
   pointerEvent(type, e) {
     const ev = { ...e, type };
+    // Tools read e.world in the space of the selected curve: its node's own coordinates.
+    const id = this.selection.curveId;
+    if (id && this.matrixOf(id) && e.screen) ev.world = this.localAt(id, e.screen);
     this.pointer = ev;
     this.activeMachine(ev).send(type, ev);
   }
@@ -273,5 +350,8 @@ export class Editor {
   notify(text, level = 'info', options = {}) { this.emit({ message: { text, level, options } }); }
 
   on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
-  emit(what) { for (const fn of this.listeners) fn(what, this); }
+  emit(what) {
+    for (const fn of this.listeners) fn(what, this);
+    if (what.doc && !what.external) this.store.changed(what, this);
+  }
 }

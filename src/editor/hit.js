@@ -1,8 +1,10 @@
 // Hit testing in screen space: tolerances are CSS pixels, the same for hover and for grab.
 // Order of precedence: handles of the selected curve, its keys, then any visible curve's stroke
 // (top-most first), then the inside of filled closed curves.
-import { nearest, boxOf, handles, handlePositions, HAS_HANDLES, sample, segmentCount } from '../splines/index.js';
-import { worldToScreen, screenToWorld } from './camera.js';
+// A curve of a scene node lives in the node's own space: `matrixOf(curve)` gives its world matrix
+// (null: none), and positions go local -> world -> screen through `spaceOf`.
+import { nearest, boxOf, handles, handlePositions, HAS_HANDLES, sample, segmentCount, multiplyAffine, invertAffine, applyAffine, affineScale } from '../splines/index.js';
+import { worldToScreen, screenToWorld, cameraMatrix } from './camera.js';
 
 export const KEY_RADIUS = 8;
 export const CURVE_TOLERANCE = 6;
@@ -31,26 +33,46 @@ export function handleSides(curve, i) {
   return sides;
 }
 
+/**
+ * The screen mapping of a curve's space: toScreen(p), toLocal(s), and `scale`, screen pixels per
+ * local unit (the mean of the axes). Without a matrix this is the camera itself.
+ */
+export function spaceOf(camera, m) {
+  if (!m) {
+    const zy = camera.zoomY ?? camera.zoom;
+    return { toScreen: (p) => worldToScreen(camera, p), toLocal: (q) => screenToWorld(camera, q), scale: Math.sqrt(camera.zoom * zy), matrix: null };
+  }
+  const A = multiplyAffine(cameraMatrix(camera), m), inv = invertAffine(A);
+  return {
+    toScreen: (p) => applyAffine(A, p),
+    toLocal: (q) => (inv ? applyAffine(inv, q) : [NaN, NaN]),
+    scale: affineScale(A), matrix: A,
+  };
+}
+
+const noMatrix = () => null;
+
 function dist2(a, b) { const dx = a[0] - b[0], dy = a[1] - b[1]; return dx * dx + dy * dy; }
 
 /**
  * What is under screen point s: { kind: 'handle', curveId, index, side } | { kind: 'key', curveId,
  * index } | { kind: 'segment', curveId, u, point } | { kind: 'fill', curveId } | null.
  */
-export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = false } = {}) {
+export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = false, matrixOf = noMatrix } = {}) {
   const curve = selection.curveId ? doc.curves.find((c) => c.id === selection.curveId) : null;
   const r2 = KEY_RADIUS * KEY_RADIUS;
   if (curve && !curve.hidden && keys) {
+    const space = spaceOf(camera, matrixOf(curve));
     let best = null, bestD = r2;
     for (const i of handleKeys(curve, selection.keys)) {
       const [hin, hout] = handlePositions(curve.type, curve.keys[i]);
       for (const side of handleSides(curve, i)) {
-        const d = dist2(worldToScreen(camera, side === 'in' ? hin : hout), s);
+        const d = dist2(space.toScreen(side === 'in' ? hin : hout), s);
         if (d <= bestD) { bestD = d; best = { kind: 'handle', curveId: curve.id, index: i, side }; }
       }
     }
     // Keys win over handles lying at the key itself (a handle with zero length).
-    const key = nearestKey(curve, camera, s, r2);
+    const key = nearestKey(curve, camera, s, r2, matrixOf(curve));
     if (key && (!best || key.d <= bestD)) return { kind: 'key', curveId: curve.id, index: key.index };
     if (best) return best;
   }
@@ -58,42 +80,54 @@ export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = fals
   if (anyKeys) for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
     if (c.hidden || c === curve) continue;
-    const key = nearestKey(c, camera, s, r2);
+    const key = nearestKey(c, camera, s, r2, matrixOf(c));
     if (key) return { kind: 'key', curveId: c.id, index: key.index };
   }
-  const tol = CURVE_TOLERANCE / camera.zoom;
-  const w = screenToWorld(camera, s);
+  // Curves of one space share its mapping: free curves are all in world space.
+  const world = spaceOf(camera, null);
+  const spaces = new Map();
+  const spaceFor = (c) => {
+    const m = matrixOf(c);
+    if (!m) return world;
+    let sp = spaces.get(m);
+    if (!sp) spaces.set(m, sp = spaceOf(camera, m));
+    return sp;
+  };
   for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
     if (c.hidden || segmentCount(c) === 0) continue;
-    const n = nearest(c, w);
-    if (n.distance <= tol + (c.style.width / 2)) return { kind: 'segment', curveId: c.id, u: n.u, point: n.point };
+    const sp = spaceFor(c);
+    const n = nearest(c, sp.toLocal(s));
+    if (n.distance <= CURVE_TOLERANCE / sp.scale + (c.style.width / 2)) return { kind: 'segment', curveId: c.id, u: n.u, point: n.point };
   }
   for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
-    if (!c.hidden && c.closed && c.style.fill !== 'none' && insideCurve(c, w)) return { kind: 'fill', curveId: c.id };
+    if (!c.hidden && c.closed && c.style.fill !== 'none' && insideCurve(c, spaceFor(c).toLocal(s))) return { kind: 'fill', curveId: c.id };
   }
   return null;
 }
 
 /** The key of `curve` nearest to screen point s within r2 (squared px): { index, d } or null. */
-export function nearestKey(curve, camera, s, r2 = KEY_RADIUS * KEY_RADIUS) {
+export function nearestKey(curve, camera, s, r2 = KEY_RADIUS * KEY_RADIUS, m = null) {
   let best = null, bestD = r2;
-  const keys = curve.keys, z = camera.zoom, cx = camera.x, cy = camera.y;
+  // local -> screen as one affine map, inlined: this loop runs over every key of huge curves.
+  const [a, b, c, d, e, f] = m ? multiplyAffine(cameraMatrix(camera), m) : cameraMatrix(camera);
+  const keys = curve.keys;
   for (let i = 0; i < keys.length; i++) {
-    const p = keys[i].p, dx = (p[0] - cx) * z - s[0], dy = (p[1] - cy) * z - s[1];
-    const d = dx * dx + dy * dy;
-    if (d <= bestD) { bestD = d; best = { index: i, d }; }
+    const p = keys[i].p, dx = a * p[0] + c * p[1] + e - s[0], dy = b * p[0] + d * p[1] + f - s[1];
+    const dd = dx * dx + dy * dy;
+    if (dd <= bestD) { bestD = dd; best = { index: i, d: dd }; }
   }
   return best;
 }
 
-/** Keys of `curve` inside the world-space box [x0, y0, x1, y1]. */
-export function keysInBox(curve, [x0, y0, x1, y1]) {
+/** Keys of `curve` inside the world-space box [x0, y0, x1, y1] (m: the curve's world matrix). */
+export function keysInBox(curve, [x0, y0, x1, y1], m = null) {
   const lo = [Math.min(x0, x1), Math.min(y0, y1)], hi = [Math.max(x0, x1), Math.max(y0, y1)];
   const out = [];
   curve.keys.forEach((k, i) => {
-    if (k.p[0] >= lo[0] && k.p[0] <= hi[0] && k.p[1] >= lo[1] && k.p[1] <= hi[1]) out.push(i);
+    const p = m ? applyAffine(m, k.p) : k.p;
+    if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1]) out.push(i);
   });
   return out;
 }

@@ -6,7 +6,7 @@
 import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount } from '../splines/index.js';
 import { COLORS, worldTransform } from './canvas.js';
 import { worldToScreen, gridStep } from './camera.js';
-import { handleKeys, handleSides } from './hit.js';
+import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { continuation } from './tools/pen.js';
 import { drawConstruction } from './construction.js';
 
@@ -89,7 +89,8 @@ export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
 /** Key markers: the shape tells the joint's continuity (square corner, diamond aligned, circle smooth). */
 export function drawKeyMarkers(ctx, ed, curve, dpr, { skip = null, only = null } = {}) {
   if (!curve || curve.hidden) return;
-  const cam = ed.camera, { width, height } = ed.viewport;
+  const { width, height } = ed.viewport;
+  const toScreen = spaceOf(ed.camera, ed.matrixOf?.(curve.id) ?? null).toScreen;
   const selected = new Set(ed.selection.curveId === curve.id ? ed.selection.keys : []);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.lineWidth = 1.5;
@@ -98,7 +99,7 @@ export function drawKeyMarkers(ctx, ed, curve, dpr, { skip = null, only = null }
   for (let j = 0; j < n; j++) {
     const i = only ? only[j] : j;
     if (skip?.has(i)) continue;
-    const [x, y] = worldToScreen(cam, curve.keys[i].p);
+    const [x, y] = toScreen(curve.keys[i].p);
     if (x >= -10 && y >= -10 && x <= width + 10 && y <= height + 10) visible.push(i, x, y);
   }
   // Thousands of keys on screen at once: plain dots, or the shapes would hide the curve.
@@ -128,14 +129,15 @@ function markerPath(ctx, x, y, continuity, r) {
 /** Handles (Bezier) or rate arrows (Hermite) of the keys around the selection. */
 export function drawHandles(ctx, ed, curve, dpr) {
   if (!curve || !HAS_HANDLES(curve.type) || curve.hidden) return;
-  const cam = ed.camera, isRate = curve.type === 'hermite';
+  const isRate = curve.type === 'hermite';
+  const toScreen = spaceOf(ed.camera, ed.matrixOf?.(curve.id) ?? null).toScreen;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   const color = isRate ? COLORS.rate : COLORS.handle;
   for (const i of handleKeys(curve, ed.selection.keys)) {
     const k = curve.keys[i], [hin, hout] = handlePositions(curve.type, k);
-    const p = worldToScreen(cam, k.p);
+    const p = toScreen(k.p);
     for (const side of handleSides(curve, i)) {
-      const h = worldToScreen(cam, side === 'in' ? hin : hout);
+      const h = toScreen(side === 'in' ? hin : hout);
       ctx.beginPath(); ctx.moveTo(p[0], p[1]); ctx.lineTo(h[0], h[1]);
       ctx.strokeStyle = color; ctx.lineWidth = 1; ctx.stroke();
       if (isRate) arrowHead(ctx, side === 'out' ? p : h, side === 'out' ? h : p, color);
@@ -159,7 +161,7 @@ function arrowHead(ctx, from, to, color) {
 
 /** Control polygon: keys for B-spline and Catmull-Rom, the Bezier control points otherwise. */
 export function drawPolygon(ctx, ed, curve, dpr) {
-  worldTransform(ctx, ed.camera, dpr);
+  worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(curve.id));
   ctx.beginPath();
   if (HAS_HANDLES(curve.type)) {
     for (const [a, b, c, d] of toBeziers(curve)) { ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.lineTo(c[0], c[1]); ctx.lineTo(d[0], d[1]); }
@@ -185,7 +187,7 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
   if (curve && !curve.hidden) {
     if (!dynamic) {
       // The selected curve, outlined thinly so it reads as selected whatever its own style.
-      worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, curve);
+      worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(curve.id)); ctx.beginPath(); drawCurve(ctx, curve);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
       // A B-spline's keys are off the curve: its control polygon is always shown when selected.
       if (ed.options.polygons || curve.type === 'bspline') drawPolygon(ctx, ed, curve, dpr);
@@ -205,7 +207,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   if (dynamic) {
     const c = doc.curves.find((x) => x.id === dynamic.curveId);
     if (c && !c.hidden) {
-      worldTransform(ctx, ed.camera, dpr);
+      worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id));
       if (c.style.fill !== 'none' && c.closed) drawCurveShape(ctx, c);
       else if (c.style.stroke !== 'none') {
         ctx.beginPath();
@@ -219,7 +221,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   const hover = ed.hover;
   if (hover && (hover.kind === 'segment' || hover.kind === 'fill') && hover.curveId !== curve?.id) {
     const c = doc.curves.find((x) => x.id === hover.curveId);
-    if (c) { worldTransform(ctx, ed.camera, dpr); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
+    if (c) { worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id)); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
   }
   if (ed.tool === 'delete' && hover?.curveId && hover.curveId !== curve?.id) {
     drawKeyMarkers(ctx, ed, doc.curves.find((x) => x.id === hover.curveId), dpr);
@@ -234,7 +236,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     const k = c?.keys[hover.index];
     if (k) {
       const pos = hover.kind === 'key' ? k.p : handlePositions(c.type, k)[hover.side === 'in' ? 0 : 1];
-      const [x, y] = worldToScreen(ed.camera, pos);
+      const [x, y] = spaceOf(ed.camera, ed.matrixOf?.(c.id) ?? null).toScreen(pos);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.beginPath(); ctx.arc(x, y, 8, 0, 2 * Math.PI); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke();
     }
@@ -254,7 +256,7 @@ function drawPenPreview(ctx, ed, dpr) {
   const cont = continuation(ed);
   if (!cont) return;
   const k = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1];
-  const a = worldToScreen(ed.camera, k.p), b = ed.pointer.screen;
+  const a = spaceOf(ed.camera, ed.matrixOf?.(cont.curve.id) ?? null).toScreen(k.p), b = ed.pointer.screen;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]);
   ctx.setLineDash([5, 4]); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);

@@ -1,6 +1,5 @@
 // Delete point tool: click a key to remove it (hovering a curve shows its keys); click a curve to
 // select it. The curve stays valid: one left with fewer than two keys is removed.
-import { hitTest } from '../hit.js';
 import { deleteKeys } from '../../doc/commands.js';
 import { hover } from './select.js';
 
@@ -23,7 +22,7 @@ export const deleteTool = {
       move: (ed, e) => hover(ed, e, { anyKeys: true }),
       down(ed, e) {
         if (e.button !== 0) return;
-        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen, { anyKeys: true });
+        const hit = ed.hitTest(e.screen, { anyKeys: true });
         if (hit?.kind === 'key') {
           ed.select(hit.curveId, [hit.index]);
           deleteSelectedKeys(ed);

@@ -4,7 +4,6 @@
 // inserts a key there keeping the shape; click on the first key closes the curve; Enter or Esc ends
 // it. Adding a key and pulling its tangent is one undo entry.
 //   idle -> pulling -> idle
-import { hitTest } from '../hit.js';
 import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve } from '../../doc/commands.js';
 import { makeKey, HAS_HANDLES } from '../../splines/index.js';
 import { snapToGrid, constrainAngle, movedBeyond } from '../snap.js';
@@ -51,7 +50,7 @@ export const penTool = {
       },
       down(ed, e, m) {
         if (e.button !== 0) return;
-        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        const hit = ed.hitTest(e.screen);
         const cont = continuation(ed);
         if (hit?.kind === 'key' && cont && hit.curveId === cont.curve.id) {
           const last = cont.curve.keys.length - 1;
@@ -75,7 +74,8 @@ export const penTool = {
         }
         // Append or start a new curve, inside one transaction with the tangent pull that may follow.
         const base = ed.begin('Add key');
-        let p = snapToGrid(ed.options, e.world);
+        // A new curve is free, in world coordinates, whatever node's curve was selected.
+        let p = snapToGrid(ed.options, cont ? e.world : ed.localAt(null, e.screen));
         let doc, id, index;
         if (cont) {
           const ref = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1].p;

@@ -1,7 +1,8 @@
 // Select tool (V): click keys, handles and curves; Shift-click toggles keys; drag moves keys,
 // handles or a whole curve as one transaction; drag on empty canvas draws a selection box.
 //   idle -> pointing -> dragging | draggingHandle | brushing -> idle
-import { hitTest, keysInBox } from '../hit.js';
+import { keysInBox } from '../hit.js';
+import { screenToWorld } from '../camera.js';
 import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
 import { dragTarget, movedBeyond } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
@@ -15,7 +16,7 @@ const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 
 export function hover(ed, e, options) {
-  const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen, options);
+  const hit = ed.hitTest(e.screen, options);
   const key = JSON.stringify(hit && { ...hit, point: undefined, u: undefined });
   if (key !== ed.hoverKey) { ed.hover = hit; ed.hoverKey = key; ed.emit({ overlay: true }); }
 }
@@ -33,7 +34,7 @@ export const selectTool = {
       move: hover,
       down(ed, e, m) {
         if (e.button !== 0) return;
-        const hit = hitTest(ed.doc, ed.selection, ed.camera, e.screen);
+        const hit = ed.hitTest(e.screen);
         m.start = e; m.hit = hit; m.wasSelected = false;
         if (!hit) { if (!e.shiftKey) ed.select(null); return 'pointing'; }
         if (hit.kind === 'key') {
@@ -84,6 +85,8 @@ export const selectTool = {
       enter(ed, e, m) {
         const hit = m.hit;
         m.curveId = hit.curveId;
+        // The press may have selected this curve: its position is read again in the curve's space.
+        m.start = { ...m.start, world: ed.localAt(hit.curveId, m.start.screen) };
         const curve = curveById(ed.doc, hit.curveId);
         m.indices = hit.kind === 'key' ? ed.selection.keys.slice() : curve.keys.map((_, i) => i);
         m.anchor = hit.kind === 'key' ? curve.keys[hit.index].p : hit.point ?? m.start.world;
@@ -116,9 +119,10 @@ export const selectTool = {
       key: escape,
       leave(ed) { ed.cancel(); return 'idle'; },
     },
+    // The box is in world coordinates; keys of a node's curves are compared where they are drawn.
     brushing: {
-      enter(ed, e, m) { m.box = [m.start.world, e.world]; ed.emit({ overlay: true }); },
-      move(ed, e, m) { m.box = [m.start.world, e.world]; ed.emit({ overlay: true }); },
+      enter(ed, e, m) { m.box = [screenToWorld(ed.camera, m.start.screen), screenToWorld(ed.camera, e.screen)]; ed.emit({ overlay: true }); },
+      move(ed, e, m) { m.box = [screenToWorld(ed.camera, m.start.screen), screenToWorld(ed.camera, e.screen)]; ed.emit({ overlay: true }); },
       up(ed, e, m) {
         const box = [...m.box[0], ...m.box[1]];
         m.box = null;
@@ -127,12 +131,12 @@ export const selectTool = {
         const selected = ed.selectedCurve();
         let best = null;
         if (selected && !selected.hidden) {
-          const keys = keysInBox(selected, box);
+          const keys = keysInBox(selected, box, ed.matrixOf(selected.id));
           if (keys.length) best = { c: selected, keys };
         }
         if (!best) for (const c of [...ed.doc.curves].reverse()) {
           if (c.hidden) continue;
-          const keys = keysInBox(c, box);
+          const keys = keysInBox(c, box, ed.matrixOf(c.id));
           if (keys.length > (best?.keys.length ?? 0)) best = { c, keys };
         }
         if (best) ed.select(best.c.id, [...(e.shiftKey && best.c === selected ? ed.selection.keys : []), ...best.keys]);

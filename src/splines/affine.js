@@ -1,0 +1,31 @@
+// 2-D affine matrices [a, b, c, d, e, f] in Canvas2D setTransform order:
+//   x' = a x + c y + e,   y' = b x + d y + f.
+// multiplyAffine(A, B) applies B first, then A. Pure: new arrays out.
+
+export const IDENTITY = Object.freeze([1, 0, 0, 1, 0, 0]);
+
+export function multiplyAffine(A, B) {
+  return [
+    A[0] * B[0] + A[2] * B[1], A[1] * B[0] + A[3] * B[1],
+    A[0] * B[2] + A[2] * B[3], A[1] * B[2] + A[3] * B[3],
+    A[0] * B[4] + A[2] * B[5] + A[4], A[1] * B[4] + A[3] * B[5] + A[5],
+  ];
+}
+
+/** The inverse of m, or null when m is singular (a scale of 0). */
+export function invertAffine(m) {
+  const det = m[0] * m[3] - m[1] * m[2];
+  if (!det || !Number.isFinite(det)) return null;
+  const a = m[3] / det, b = -m[1] / det, c = -m[2] / det, d = m[0] / det;
+  return [a, b, c, d, -(a * m[4] + c * m[5]), -(b * m[4] + d * m[5])];
+}
+
+export const applyAffine = (m, [x, y]) => [m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5]];
+
+/** A vector (no translation), e.g. a Hermite rate. */
+export const applyLinear = (m, [x, y]) => [m[0] * x + m[2] * y, m[1] * x + m[3] * y];
+
+/** The mean length scale of m: sqrt(|det|), for tolerances given in the other space. */
+export const affineScale = (m) => Math.sqrt(Math.abs(m[0] * m[3] - m[1] * m[2]));
+
+export const isIdentity = (m) => !m || (m[0] === 1 && m[1] === 0 && m[2] === 0 && m[3] === 1 && m[4] === 0 && m[5] === 0);
