@@ -1,0 +1,79 @@
+// The Canvas2D back end: one cached Path2D per curve (and per compound fill), then for every
+// item setTransform(dpr · view · matrix), fill, stroke. Widths are in the item's local units, so
+// the context's transform scales them as SVG does (non-uniform scales make elliptic pens).
+//
+// Paint order of an item (the same in every back end):
+//   fillRule null: curve by curve, each closed curve's fill (nonzero) and then its stroke;
+//   fillRule set:  the compound fill of the item's closed curves (first filled curve's colour),
+//                  then every curve's stroke in order.
+// Alpha is per paint (globalAlpha), not a group layer: where an item's stroke overlaps its own
+// fill, the fill shows through a translucent stroke.
+import { curvePath, skipPath, compoundPath, compoundColor } from './paths.js';
+import { paints } from './color.js';
+
+export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('Canvas2D is not available on this canvas');
+  let dpr = 1;
+  const backend = {
+    backend: 'canvas2d', canvas,
+    info: { renderer: 'Canvas2D', software: null, reason },
+    resize(widthCss, heightCss, ratio = 1) {
+      dpr = ratio;
+      const w = Math.max(1, Math.round(widthCss * ratio)), h = Math.max(1, Math.round(heightCss * ratio));
+      if (canvas.width !== w) canvas.width = w;
+      if (canvas.height !== h) canvas.height = h;
+      if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
+    },
+    draw(frame) { drawFrame(ctx, frame, dpr); },
+    readPixels(x, y, w, h) { return ctx.getImageData(x, y, w, h).data; },
+    dispose() {},
+  };
+  return backend;
+}
+
+/** Draw a frame into any Canvas2D context whose canvas is in device pixels. */
+export function drawFrame(ctx, frame, dpr = 1) {
+  const { width, height } = ctx.canvas;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 1;
+  ctx.globalCompositeOperation = 'source-over';
+  if (frame.background) { ctx.fillStyle = frame.background; ctx.fillRect(0, 0, width, height); }
+  else ctx.clearRect(0, 0, width, height);
+  ctx.lineJoin = 'round'; ctx.lineCap = 'round';
+  const v = frame.view ?? [1, 0, 0, 1, 0, 0];
+  // dpr · view, once per frame.
+  const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4], V5 = dpr * v[5];
+  for (const item of frame.items) {
+    const alpha = item.alpha ?? 1;
+    if (!(alpha > 0)) continue;
+    const m = item.matrix;
+    if (m) {
+      ctx.setTransform(V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3],
+        V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5);
+    } else ctx.setTransform(V0, V1, V2, V3, V4, V5);
+    ctx.globalAlpha = alpha > 1 ? 1 : alpha;
+    const skip = item.skip ?? null, curves = item.curves;
+    if (item.fillRule) {
+      const path = compoundPath(curves, skip);
+      if (path) { ctx.fillStyle = compoundColor(curves); ctx.fill(path, item.fillRule); }
+      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip);
+    } else {
+      for (let i = 0; i < curves.length; i++) {
+        const c = curves[i];
+        if (c.hidden) continue;
+        const fill = c.style.fill;
+        if (c.closed && fill !== 'none' && !skip?.has(c.id)) { ctx.fillStyle = fill; ctx.fill(curvePath(c)); }
+        strokeCurve(ctx, c, skip);
+      }
+    }
+  }
+}
+
+function strokeCurve(ctx, c, skip) {
+  const { stroke, width } = c.style;
+  if (c.hidden || stroke === 'none' || !(width > 0) || !paints(stroke)) return;
+  const s = skip?.get(c.id);
+  ctx.strokeStyle = stroke; ctx.lineWidth = width;
+  ctx.stroke(s ? skipPath(c, s) : curvePath(c));
+}

@@ -1,0 +1,66 @@
+// Path2D objects for the Canvas2D back end, cached by curve identity (curves are immutable).
+// Compound fills are cached on their first curve, checked against the whole list of curves.
+import { drawCurve, drawSegments, segmentCount } from '../../splines/index.js';
+
+const paths = new WeakMap(), skips = new WeakMap(), compounds = new WeakMap();
+
+/** The whole curve as a Path2D (closed curves closed). */
+export function curvePath(curve) {
+  let p = paths.get(curve);
+  if (!p) { p = new Path2D(); drawCurve(p, curve); paths.set(curve, p); }
+  return p;
+}
+
+/** The curve without the segments in `skip` (a Set of indices), as separate open runs. */
+export function skipPath(curve, skip) {
+  const last = skips.get(curve);
+  if (last && last.skip === skip) return last.path;
+  const p = new Path2D(), m = segmentCount(curve);
+  for (const [i, j] of runsWithout(m, skip)) drawSegments(p, curve, i, j);
+  skips.set(curve, { skip, path: p });
+  return p;
+}
+
+/** Runs [first, last] of segment indices 0..m-1 not in skip. */
+export function runsWithout(m, skip) {
+  const out = [];
+  let i = 0;
+  while (i < m) {
+    if (skip.has(i)) { i++; continue; }
+    let j = i;
+    while (j + 1 < m && !skip.has(j + 1)) j++;
+    out.push([i, j]);
+    i = j + 1;
+  }
+  return out;
+}
+
+/** The closed, visible curves of a compound fill (all of them: a counter may have fill 'none'). */
+export function compoundCurves(curves, skip = null) {
+  const out = [];
+  for (const c of curves) {
+    if (c.hidden || !c.closed || c.keys.length < 2) continue;
+    if (skip?.has(c.id)) return null; // a curve being dragged: the compound is left to the overlay
+    out.push(c);
+  }
+  return out;
+}
+
+/** The compound's colour: the first filled closed curve's fill, or null. */
+export function compoundColor(curves) {
+  for (const c of curves) if (!c.hidden && c.closed && c.style.fill !== 'none') return c.style.fill;
+  return null;
+}
+
+/** One Path2D of every closed curve, or null when nothing fills. */
+export function compoundPath(curves, skip = null) {
+  if (!compoundColor(curves)) return null;
+  const list = compoundCurves(curves, skip);
+  if (!list || !list.length) return null;
+  const rec = compounds.get(list[0]);
+  if (rec && rec.list.length === list.length && rec.list.every((c, i) => c === list[i])) return rec.path;
+  const p = new Path2D();
+  for (const c of list) p.addPath(curvePath(c));
+  compounds.set(list[0], { list, path: p });
+  return p;
+}
