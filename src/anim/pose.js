@@ -1,0 +1,205 @@
+// The scene at a time: every node's channel values and world matrix. Pure: documents in, new
+// objects out, no clock. A channel without a track (or whose track has no keys) takes the node's
+// stored value. World matrix = parent · T(translate) · T(pivot) · R(rotate) · S(scale) · T(-pivot).
+// A path track's value is the fraction of its curve's arc length travelled (clamped to [0, 1] on
+// an open curve, wrapped on a closed one); the curve is in the parent's space, so translate
+// becomes point - pivot (the pivot rides the path) and overrides the translate tracks; with
+// `orient`, the tangent's angle (degrees, atan2 with y down) is added to rotate.
+// Opacity is clamped to [0, 1]; alpha multiplies down the hierarchy; a hidden node hides its
+// subtree. Nodes may come in any order; a missing parent, or a parent cycle, makes a root.
+// Indexes of the document's arrays (nodes, tracks, curves) are cached by array identity.
+import { valueAt } from './tracks.js';
+import { compose, multiply, apply } from './matrix.js';
+import { compile, lengthTable, uAtLength, pointAt, tangentAt } from '../splines/index.js';
+
+export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
+const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
+const PATH = SLOT.path;
+
+const sceneCache = new WeakMap(), trackCache = new WeakMap(), curveCache = new WeakMap();
+const EMPTY = Object.freeze([]);
+
+// Nodes: id -> index, parent index (-1 for a root) and an order with parents before children.
+function sceneOf(doc) {
+  const nodes = doc?.scene?.nodes ?? EMPTY;
+  let s = sceneCache.get(nodes);
+  if (s) return s;
+  const n = nodes.length, byId = new Map();
+  for (let k = 0; k < n; k++) if (!byId.has(nodes[k].id)) byId.set(nodes[k].id, k);
+  const parent = new Int32Array(n).fill(-1);
+  for (let k = 0; k < n; k++) {
+    const p = nodes[k].parent == null ? undefined : byId.get(nodes[k].parent);
+    if (p !== undefined && p !== k) parent[k] = p;
+  }
+  // Depth-first along parent links: 0 unseen, 1 on the current walk, 2 done. A walk that meets
+  // itself has found a cycle: every node of the cycle becomes a root.
+  const state = new Uint8Array(n), order = new Int32Array(n), walk = [];
+  let count = 0;
+  for (let k = 0; k < n; k++) {
+    let j = k;
+    while (j >= 0 && state[j] === 0) { state[j] = 1; walk.push(j); j = parent[j]; }
+    if (j >= 0 && state[j] === 1) {
+      for (let q = walk.length - 1; ; q--) { parent[walk[q]] = -1; if (walk[q] === j) break; }
+    }
+    while (walk.length) { const q = walk.pop(); state[q] = 2; order[count++] = q; }
+  }
+  s = { nodes, byId, parent, order };
+  sceneCache.set(nodes, s);
+  return s;
+}
+
+// Tracks: node id -> an array of tracks by channel slot (the first track of a channel wins).
+function tracksOf(doc) {
+  const tracks = doc?.animation?.tracks ?? EMPTY;
+  let t = trackCache.get(tracks);
+  if (t) return t;
+  t = new Map();
+  for (const track of tracks) {
+    const slot = SLOT[track.channel];
+    if (slot === undefined) continue;
+    let slots = t.get(track.node);
+    if (!slots) { slots = new Array(CHANNELS.length).fill(null); t.set(track.node, slots); }
+    if (!slots[slot]) slots[slot] = track;
+  }
+  trackCache.set(tracks, t);
+  return t;
+}
+
+function curveOf(doc, id) {
+  const curves = doc?.curves ?? EMPTY;
+  let m = curveCache.get(curves);
+  if (!m) { m = new Map(); for (const c of curves) if (!m.has(c.id)) m.set(c.id, c); curveCache.set(curves, m); }
+  return m.get(id);
+}
+
+/** The track of a node's channel, or null. */
+export function trackFor(doc, nodeId, channel) {
+  const slot = SLOT[channel];
+  return slot === undefined ? null : tracksOf(doc).get(nodeId)?.[slot] ?? null;
+}
+
+const stored = (node, slot) => {
+  switch (slot) {
+    case 0: return node.translate?.[0] ?? 0;
+    case 1: return node.translate?.[1] ?? 0;
+    case 2: return node.rotate ?? 0;
+    case 3: return node.scale?.[0] ?? 1;
+    case 4: return node.scale?.[1] ?? 1;
+    case 5: return node.opacity ?? 1;
+    default: return null;
+  }
+};
+
+const animated = (track) => track !== null && track.keys.length > 0;
+const value = (node, slots, slot, time) => (slots && animated(slots[slot]) ? valueAt(slots[slot], time) : stored(node, slot));
+
+/**
+ * A channel's value at `time`: its track's value, else the node's stored value (raw: opacity is
+ * not clamped here). null for an unknown node or channel, and for `path` without a track.
+ */
+export function channelValue(doc, nodeId, channel, time) {
+  const slot = SLOT[channel], scene = sceneOf(doc), k = scene.byId.get(nodeId);
+  if (slot === undefined || k === undefined) return null;
+  return value(scene.nodes[k], tracksOf(doc).get(nodeId), slot, time);
+}
+
+/** Sorted unique times of the keys of all of a node's tracks. */
+export function keyTimes(doc, nodeId) {
+  const slots = tracksOf(doc).get(nodeId);
+  if (!slots) return [];
+  const times = [];
+  for (const t of slots) if (t) for (const k of t.keys) times.push(k.time);
+  times.sort((a, b) => a - b);
+  return times.filter((t, i) => i === 0 || t !== times[i - 1]);
+}
+
+/**
+ * The point at a fraction of a curve's arc length and the tangent's angle there in degrees.
+ * A zero tangent (a Bezier handle on its key) takes its direction from a short chord instead.
+ */
+export function pathPoint(curve, fraction) {
+  const { count } = compile(curve);
+  let f = fraction;
+  if (curve.closed && count > 0) { if (f < 0 || f > 1) f -= Math.floor(f); } else f = f < 0 ? 0 : f > 1 ? 1 : f;
+  if (!(f === f)) f = 0;
+  const u = count === 0 ? 0 : uAtLength(curve, f * lengthTable(curve)[count]);
+  const point = pointAt(curve, u);
+  let [dx, dy] = tangentAt(curve, u);
+  if (dx * dx + dy * dy < 1e-24 && count > 0) {
+    const h = 1e-6 / count, a = pointAt(curve, Math.max(0, u - h)), b = pointAt(curve, Math.min(1, u + h));
+    dx = b[0] - a[0]; dy = b[1] - a[1];
+  }
+  return { point, angle: (Math.atan2(dy, dx) * 180) / Math.PI };
+}
+
+// A node's own pose: channel values and local matrix.
+function localPose(doc, node, slots, time) {
+  const pivot = node.pivot ?? [0, 0];
+  const translate = [value(node, slots, 0, time), value(node, slots, 1, time)];
+  let rotate = value(node, slots, 2, time);
+  const scale = [value(node, slots, 3, time), value(node, slots, 4, time)];
+  const o = value(node, slots, 5, time), opacity = o < 0 ? 0 : o > 1 ? 1 : o;
+  const path = slots && animated(slots[PATH]) ? slots[PATH] : null;
+  const curve = path && curveOf(doc, path.curve);
+  if (curve && curve.keys?.length) {
+    const { point, angle } = pathPoint(curve, valueAt(path, time));
+    translate[0] = point[0] - pivot[0];
+    translate[1] = point[1] - pivot[1];
+    if (path.orient) rotate += angle;
+  }
+  return { translate, rotate, scale, opacity, local: compose(translate, rotate, scale, pivot) };
+}
+
+function put(out, id, entry) {
+  if (id === '__proto__') Object.defineProperty(out, id, { value: entry, enumerable: true, writable: true, configurable: true });
+  else out[id] = entry;
+}
+
+/**
+ * Every node at `time`: { [nodeId]: { translate: [x, y], rotate, scale: [sx, sy], opacity,
+ * matrix, alpha, visible } }, `matrix` the world matrix [a, b, c, d, e, f].
+ */
+export function poseAt(doc, time) {
+  const { nodes, parent, order } = sceneOf(doc), tracks = tracksOf(doc);
+  const n = nodes.length, world = new Array(n), out = {};
+  for (let q = 0; q < n; q++) {
+    const k = order[q], node = nodes[k], p = parent[k];
+    const { translate, rotate, scale, opacity, local } = localPose(doc, node, tracks.get(node.id), time);
+    const up = p >= 0 ? world[p] : null;
+    const entry = {
+      translate, rotate, scale, opacity,
+      matrix: up ? multiply(up.matrix, local) : local,
+      alpha: up ? up.alpha * opacity : opacity,
+      visible: up ? up.visible && !node.hidden : !node.hidden,
+    };
+    world[k] = entry;
+    put(out, node.id, entry);
+  }
+  return out;
+}
+
+/** The world matrix of one node at `time` (its ancestors only are evaluated), or null. */
+export function worldMatrix(doc, nodeId, time) {
+  const { nodes, byId, parent } = sceneOf(doc), tracks = tracksOf(doc);
+  let k = byId.get(nodeId);
+  if (k === undefined) return null;
+  const chain = [];
+  for (; k >= 0; k = parent[k]) chain.push(nodes[k]);
+  let m = null;
+  for (let q = chain.length - 1; q >= 0; q--) {
+    const { local } = localPose(doc, chain[q], tracks.get(chain[q].id), time);
+    m = m ? multiply(m, local) : local;
+  }
+  return m;
+}
+
+/** World positions [x, y] of a node's pivot at every frame time i / fps, i = 0..round(duration fps). */
+export function motionPath(doc, nodeId) {
+  const { nodes, byId } = sceneOf(doc), k = byId.get(nodeId);
+  if (k === undefined) return [];
+  const pivot = nodes[k].pivot ?? [0, 0];
+  const fps = doc.animation?.fps ?? 30, frames = Math.round((doc.animation?.duration ?? 0) * fps);
+  const out = new Array(frames + 1);
+  for (let i = 0; i <= frames; i++) out[i] = apply(worldMatrix(doc, nodeId, i / fps), pivot);
+  return out;
+}
