@@ -13,6 +13,17 @@ import { installFiles, download } from './editor/files.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
+import { Store } from './doc/store.js';
+import { checkAnimation } from './doc/scene.js';
+import { Animator } from './anim/animator.js';
+import { installAnimActions } from './anim/actions.js';
+import { frameOf } from './anim/frame.js';
+import { createTrailDrawer } from './anim/trail.js';
+import { createStageRenderer } from './anim/render/index.js';
+import { mountTimeline } from './anim/ui/timeline.js';
+import { mountNodesPanel } from './anim/ui/nodes.js';
+import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
+import { cameraMatrix } from './editor/camera.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -31,7 +42,8 @@ function safeStorage() {
 async function boot() {
   const storage = safeStorage();
   let autosave = null, saveState = 'saved';
-  const editor = new Editor();
+  const store = new Store();
+  const editor = new Editor({ store, validate: checkAnimation });
   const toasts = mountToasts($('#toasts'), editor);
   const status = $('#status');
   const setStatus = () => {
@@ -75,12 +87,41 @@ async function boot() {
   }
   editor.load(initial ?? await exampleDocument(), 'Open', { resetHistory: true });
 
-  const view = createView(editor, { scene: $('#scene'), keys: $('#keys'), overlay: $('#overlay'), container: $('#stage') });
+  // The animator: the playhead and playback beside the document, its gizmo tool and motion path.
+  const animator = new Animator(editor);
+  editor.addTool(createTransformTool(animator));
+  editor.overlays.push(createTrailDrawer(animator), drawGizmo);
+
+  // The scene is drawn by the animator's renderer (WebGL2 on a hardware GPU, else Canvas2D; the
+  // setting `?renderer=webgl2|canvas2d|auto` or localStorage 'spline-studio:renderer' overrides).
+  const setting = new URLSearchParams(location.search).get('renderer') ?? storage?.getItem('spline-studio:renderer') ?? 'auto';
+  const renderer = createStageRenderer($('#render-host'), { backend: ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto' });
+  const sceneRenderer = {
+    resize: (w, h, dpr) => renderer.resize(w, h, dpr),
+    draw(doc, { dynamic }) {
+      // During a drag the moving segments are drawn by the overlay; a filled curve moves whole.
+      const c = dynamic?.curve;
+      const skip = dynamic?.curveId ? { curveId: dynamic.curveId, segments: c && c.closed && c.style.fill !== 'none' ? null : dynamic.segments } : null;
+      renderer.draw(frameOf(doc, editor.pose, cameraMatrix(editor.camera), { skip }));
+    },
+  };
+  let view = null;
+  const onFrame = () => {
+    const moved = animator.tick();
+    if (animator.playing) view?.keepRunning();
+    return moved;
+  };
+  view = createView(editor, { scene: $('#scene'), keys: $('#keys'), overlay: $('#overlay'), container: $('#stage'), sceneRenderer, onFrame });
+  renderer.on(() => view.request(true));
+  animator.on((what) => { if (what.playing && animator.playing) view.keepRunning(); });
   installEditActions(editor);
+  installAnimActions(editor, animator);
   mountToolbar(document.body, editor);
   mountInspector($('#inspector'), editor);
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
+  mountNodesPanel($('#nodes-panel'), { editor, animator });
+  mountTimeline($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
   installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q) });
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
@@ -132,7 +173,9 @@ async function boot() {
   window.addEventListener('keydown', (e) => {
     if (dialog.open || typing(e.target, e)) return;
     if (e.key === ' ' || e.code === 'Space') {
-      if (!editor.spaceHeld) { editor.spaceHeld = true; $('#stage').classList.add('panning'); }
+      // A tap of Space plays or pauses (as in Blender and After Effects); held while dragging, it pans.
+      if (e.target instanceof HTMLElement && e.target.matches('button, [role="button"], input[type="checkbox"], summary')) return;
+      if (!editor.spaceHeld) { editor.spaceHeld = true; spacePanned = false; $('#stage').classList.add('panning'); }
       e.preventDefault();
       return;
     }
@@ -140,8 +183,14 @@ async function boot() {
     const s = matchShortcut(e);
     if (s) { e.preventDefault(); editor.run(s.action, ...(s.args ?? [])); }
   });
+  let spacePanned = false;
+  editor.on((what) => { if (what.camera && editor.spaceHeld) spacePanned = true; });
   window.addEventListener('keyup', (e) => {
-    if (e.key === ' ' || e.code === 'Space') { editor.spaceHeld = false; $('#stage').classList.remove('panning'); }
+    if (e.key === ' ' || e.code === 'Space') {
+      const tap = editor.spaceHeld && !spacePanned;
+      editor.spaceHeld = false; $('#stage').classList.remove('panning');
+      if (tap && !dialog.open && !typing(e.target, e)) animator.toggle();
+    }
   });
   window.addEventListener('blur', () => { editor.spaceHeld = false; $('#stage').classList.remove('panning'); });
 
@@ -156,6 +205,14 @@ async function boot() {
     getSelection: () => editor.copySelection(),
     toolPath: () => editor.toolPath(),
     flushAutosave: () => autosave?.flush() ?? false,
+    animator, renderer,
+    getTime: () => animator.time,
+    setTime: (seconds) => { animator.setTime(seconds); view.renderNow(); return animator.time; },
+    play: () => animator.play(),
+    pause: () => animator.pause(),
+    isPlaying: () => animator.isPlaying(),
+    getPose: () => structuredClone(editor.pose),
+    rendererBackend: () => renderer.backend,
   };
 }
 

@@ -54,7 +54,9 @@ export class Editor {
     this.pointer = null;
     this.listeners = new Set();
     this.actions = new Map();
+    this.tools = { ...TOOLS };
     this.machines = Object.fromEntries(Object.entries(TOOLS).map(([id, t]) => [id, createMachine(t, this)]));
+    this.overlays = []; // extra overlay drawers fn(ctx, editor, dpr), e.g. the animator's gizmo and motion path
     this.tool = 'select';
     this.spaceHeld = false;
     // Changes made through the store by another editor reach this one's listeners too.
@@ -231,6 +233,9 @@ export class Editor {
 
   select(curveId, keys = []) {
     this.selection = { curveId, keys: [...new Set(keys)].sort((a, b) => a - b) };
+    // Selecting a node's curve selects the node too (the Nodes list, the timeline and the gizmo follow).
+    const node = curveId ? this.nodeOfCurve(curveId) : null;
+    if (node) this.selectedNodeId = node.id;
     this.emit({ selection: true });
   }
 
@@ -303,8 +308,14 @@ export class Editor {
   setOption(name, value) { this.options = { ...this.options, [name]: value }; this.emit({ options: true }); }
 
   // --- tools and input ------------------------------------------------------------------------
+  /** A tool from outside the editor (the animator's transform gizmo). */
+  addTool(tool) {
+    this.tools[tool.id] = tool;
+    this.machines[tool.id] = createMachine(tool, this);
+  }
+
   setTool(id) {
-    if (!TOOLS[id] || id === this.tool) return;
+    if (!this.tools[id] || id === this.tool) return;
     this.machines[this.tool].send('leave', {});
     this.tool = id;
     this.emit({ tool: true });

@@ -12,11 +12,13 @@ import { drawConstruction } from './construction.js';
 
 
 
-export function drawGrid(ctx, ed, dpr) {
+/** The page under the grid: background, the artboard (the scene's rectangle, its colour) and the grid. */
+export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
   const { width, height } = ed.viewport, cam = ed.camera;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.fillStyle = COLORS.background;
   ctx.fillRect(0, 0, width, height);
+  drawArtboard(ctx, ed, dpr, doc);
   if (!ed.options.grid) return;
   const step = gridStep(cam.zoom);
   const x0 = Math.floor(cam.x / step) * step, y0 = Math.floor(cam.y / step) * step;
@@ -43,6 +45,17 @@ export function drawGrid(ctx, ed, dpr) {
   ctx.moveTo(0, Math.round(ay) + 0.5); ctx.lineTo(width, Math.round(ay) + 0.5);
   ctx.strokeStyle = COLORS.axis;
   ctx.stroke();
+}
+
+/** The scene's page (0, 0)-(width, height) in its background colour, with a thin frame. */
+function drawArtboard(ctx, ed, dpr, doc) {
+  const sc = doc?.scene;
+  if (!sc?.width || !sc?.height || !(doc.scene.nodes?.length)) return;
+  const a = worldToScreen(ed.camera, [0, 0]), b = worldToScreen(ed.camera, [sc.width, sc.height]);
+  const x = Math.round(Math.min(a[0], b[0])), y = Math.round(Math.min(a[1], b[1]));
+  const w = Math.round(Math.abs(b[0] - a[0])), h = Math.round(Math.abs(b[1] - a[1]));
+  if (sc.background && sc.background.toLowerCase() !== '#ffffff') { ctx.fillStyle = sc.background; ctx.fillRect(x, y, w, h); }
+  ctx.strokeStyle = COLORS.axis; ctx.lineWidth = 1; ctx.strokeRect(x + 0.5, y + 0.5, w, h);
 }
 
 /** Fill and stroke one curve in world coordinates; `skip` is a Set of segments left out of the stroke. */
@@ -242,6 +255,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     }
   }
   drawPenPreview(ctx, ed, dpr);
+  for (const draw of ed.overlays ?? []) { ctx.save(); draw(ctx, ed, dpr); ctx.restore(); }
   if (box) {
     const a = worldToScreen(ed.camera, box[0]), b = worldToScreen(ed.camera, box[1]);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

@@ -4,7 +4,12 @@ export const SHORTCUTS = [
   { combo: 'V', action: 'tool.select', label: 'Select tool' },
   { combo: 'P', action: 'tool.pen', label: 'Add point tool' },
   { combo: 'X', action: 'tool.delete', label: 'Delete point tool' },
-  { combo: 'H', action: 'tool.hand', label: 'Hand tool (or hold Space, or middle-drag)' },
+  { combo: 'H', action: 'tool.hand', label: 'Hand tool (or hold Space and drag, or middle-drag)' },
+  { combo: 'T', action: 'tool.transform', label: 'Transform tool: move, rotate, scale the selected node' },
+  { combo: 'Mod+G', action: 'node.make', label: 'Make node from the selected curve' },
+  { combo: 'K', action: 'anim.addKey', label: 'Add key: key the selected node at the playhead' },
+  { combo: 'Home', action: 'anim.home', label: 'Playhead to the start' },
+  { combo: 'End', action: 'anim.end', label: 'Playhead to the end' },
   { combo: 'Mod+Z', action: 'undo', label: 'Undo' },
   { combo: 'Mod+Shift+Z', action: 'redo', label: 'Redo' },
   { combo: 'Mod+Y', action: 'redo', label: 'Redo' },
@@ -34,6 +39,8 @@ export const SHORTCUTS = [
   { combo: 'M', action: 'toggle.math', label: 'Show math' },
   { combo: 'G', action: 'toggle.grid', label: 'Show grid' },
   { combo: '?', action: 'help', label: 'List shortcuts' },
+  // Space: a tap plays or pauses; held while dragging it pans (handled by the app, listed here).
+  { combo: 'Space', action: 'anim.toggle', label: 'Play / pause (tap); hold and drag to pan' },
 ];
 
 const CODE_KEYS = { Equal: '=', Minus: '-', Slash: '/', BracketLeft: '[', BracketRight: ']' };

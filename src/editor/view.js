@@ -1,13 +1,16 @@
-// The DOM side of the canvas: two stacked canvases (scene and overlay), sized to CSS pixels x
-// devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel; wheel
-// and pinch zoom; one requestAnimationFrame per frame for all redraw requests. During a drag the
-// scene is rendered once without the segments being edited, and only those are drawn per frame.
-import { drawScene, drawKeysLayer, drawOverlay } from './render.js';
+// The DOM side of the canvas: stacked layers (the grid, the scene drawn by the injected
+// `sceneRenderer` — the animator's renderer — or by Canvas2D here, keys, overlay), sized to CSS
+// pixels x devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel;
+// wheel and pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first
+// calls the `onFrame` hook (the animator's clock). During a drag the scene is rendered once
+// without the segments being edited, and only those are drawn per frame.
+//   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }) }
+import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
 import { roundToView } from './snap.js';
 
-export function createView(editor, { scene, keys, overlay, container }) {
+export function createView(editor, { scene, keys, overlay, container, sceneRenderer = null, onFrame = null }) {
   const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
   let dpr = window.devicePixelRatio || 1;
   let sceneDirty = true, keysDirty = true, overlayDirty = true, frame = 0;
@@ -22,6 +25,13 @@ export function createView(editor, { scene, keys, overlay, container }) {
     if (!frame) frame = requestAnimationFrame(render);
   }
 
+  // The scene layer: the grid on the 2D canvas, the shapes through the renderer when there is one.
+  function paintScene(opts = {}) {
+    if (!sceneRenderer) { drawScene(sctx, editor, dpr, opts); return; }
+    drawGrid(sctx, editor, dpr, opts.doc ?? editor.doc);
+    sceneRenderer.draw(opts.doc ?? editor.doc, { dynamic: opts.dynamic ?? null });
+  }
+
   function resize() {
     const rect = container.getBoundingClientRect();
     dpr = window.devicePixelRatio || 1;
@@ -29,6 +39,7 @@ export function createView(editor, { scene, keys, overlay, container }) {
       c.width = Math.max(1, Math.round(rect.width * dpr));
       c.height = Math.max(1, Math.round(rect.height * dpr));
     }
+    sceneRenderer?.resize(rect.width, rect.height, dpr);
     editor.setViewport(rect.width, rect.height);
     request(true);
   }
@@ -36,6 +47,8 @@ export function createView(editor, { scene, keys, overlay, container }) {
   // Which segments and keys of one curve a transaction changes (null: redraw everything).
   function dynamicOf(base, draft) {
     if (!draft || base.curves.length !== draft.curves.length) return null;
+    // A node moved or a track changed: the whole scene moves, nothing to cache.
+    if (base.scene !== draft.scene || base.animation !== draft.animation) return null;
     let found = null;
     for (let i = 0; i < base.curves.length; i++) {
       if (base.curves[i] === draft.curves[i]) continue;
@@ -65,8 +78,10 @@ export function createView(editor, { scene, keys, overlay, container }) {
     return d;
   }
 
-  function render() {
+  function render(now) {
     frame = 0;
+    // The frame hook runs first: a playing animation moves the playhead once per frame.
+    if (onFrame && onFrame(now)) { sceneDirty = keysDirty = true; }
     stats.frames++;
     const t0 = performance.now();
     const tx = editor.tx;
@@ -77,13 +92,13 @@ export function createView(editor, { scene, keys, overlay, container }) {
       else if (d) {
         cache = { tx, dynamic: withSegments(d) };
         dynamic = d;
-        drawScene(sctx, editor, dpr, { doc: tx.base, dynamic: d });
+        paintScene({ doc: tx.base, dynamic: d });
         drawKeysLayer(kctx, editor, dpr, { doc: tx.base, dynamic: d });
         stats.sceneRenders++;
       } else cache = null;
     } else if (cache) { cache = null; sceneDirty = keysDirty = true; }
     if (!dynamic) {
-      if (sceneDirty) { drawScene(sctx, editor, dpr); stats.sceneRenders++; }
+      if (sceneDirty) { paintScene(); stats.sceneRenders++; }
       if (keysDirty) drawKeysLayer(kctx, editor, dpr);
     }
     sceneDirty = keysDirty = false;
@@ -97,8 +112,8 @@ export function createView(editor, { scene, keys, overlay, container }) {
   }
 
   editor.on((what) => {
-    if (what.camera || what.options) cache = null; // the drag's cached scene was drawn for the old view
-    if (what.doc || what.camera || what.options || what.cancelled || what.committed) request(true);
+    if (what.camera || what.options || what.pose) cache = null; // the drag's cached scene was drawn for the old view or pose
+    if (what.doc || what.camera || what.options || what.cancelled || what.committed || what.pose) request(true);
     else request(false, !!what.selection);
   });
 
@@ -193,7 +208,9 @@ export function createView(editor, { scene, keys, overlay, container }) {
     /** Page CSS pixels of a world point, and back. */
     worldToPage(p) { const r = overlay.getBoundingClientRect(); const s = worldToScreen(editor.camera, p); return [s[0] + r.left, s[1] + r.top]; },
     pageToWorld([x, y]) { const r = overlay.getBoundingClientRect(); return screenToWorld(editor.camera, [x - r.left, y - r.top]); },
-    renderNow() { if (frame) cancelAnimationFrame(frame); render(); },
+    renderNow() { if (frame) cancelAnimationFrame(frame); render(performance.now()); },
+    /** Keep frames coming (while playing); each runs the frame hook. */
+    keepRunning() { if (!frame) frame = requestAnimationFrame(render); },
     canvases: { scene, keys, overlay },
   };
 }

@@ -6,6 +6,8 @@ import assert from 'node:assert/strict';
 import { matchShortcut, SHORTCUTS } from '../../../src/editor/shortcuts.js';
 import { Editor } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
+import { installAnimActions } from '../../../src/anim/actions.js';
+import { Animator } from '../../../src/anim/animator.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
 import { makeCurve } from '../helpers.js';
 
@@ -70,9 +72,10 @@ describe('matchShortcut', () => {
     assert.deepEqual(combos.filter((c, i) => combos.indexOf(c) !== i), []);
   });
 
-  test('every shortcut runs an action the editor defines (file.* and help belong to the app)', () => {
+  test('every shortcut runs an action the editor defines (file.* and help belong to the app; the animator installs its own beside the editor)', () => {
     const ed = new Editor({});
     installEditActions(ed);
+    installAnimActions(ed, new Animator(ed, { clock: () => 0 }));
     for (const s of SHORTCUTS) {
       if (s.action.startsWith('file.') || s.action === 'help') continue;
       assert.ok(ed.actions.has(s.action), `${s.combo} -> ${s.action}`);

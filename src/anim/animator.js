@@ -1,0 +1,178 @@
+// The animator's state beside the document: the playhead, playback, the selected keys, Auto-key.
+// DOM-free: the clock is injected (seconds, monotonic) and the app calls tick() once a frame.
+// Time is evaluated, never stepped: while playing, time = start + (clock - clockStart) * speed,
+// then quantised to the frame that would play (floor(time * fps) / fps), so scrubbing to a frame
+// and playing through it show the same picture. Past the end it wraps when the document loops,
+// else it stops on the last frame.
+import { poseAt, trackFor } from './index.js';
+import { writeChannels, keyAll } from './keying.js';
+import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../doc/tracks.js';
+
+export const defaultClock = () => performance.now() / 1000;
+
+export class Animator {
+  /** editor: the curve editor (its store is the document; its pose is set from here). */
+  constructor(editor, { clock = defaultClock } = {}) {
+    this.editor = editor;
+    this.clock = clock;
+    this.time = 0;
+    this.playing = false;
+    this.speed = 1;
+    this.autoKey = false;
+    this.keySelection = []; // [{ trackId, index }]
+    this.clipboard = null;
+    this.listeners = new Set();
+    this.start = null; // { clock, time } while playing
+    this.lastDoc = null;
+    editor.on((what) => {
+      if (what.doc) {
+        this.fixKeySelection();
+        if (this.time > this.duration) this.time = this.duration;
+        this.updatePose();
+      }
+    });
+    this.updatePose();
+  }
+
+  get doc() { return this.editor.doc; }
+  get duration() { return this.doc.animation.duration; }
+  get fps() { return this.doc.animation.fps; }
+  get loop() { return this.doc.animation.loop !== false; }
+  get frame() { return Math.round(this.time * this.fps); }
+  get frameCount() { return Math.floor(this.duration * this.fps + 1e-9) + 1; }
+
+  /** The time of frame i. */
+  timeOfFrame(i) { return Math.max(0, Math.min(this.frameCount - 1, i)) / this.fps; }
+
+  setTime(t) {
+    if (!Number.isFinite(t)) return;
+    const time = Math.max(0, Math.min(this.duration, t));
+    if (this.playing) this.start = { clock: this.clock(), time };
+    if (time === this.time) return;
+    this.time = time;
+    this.updatePose();
+    this.emit({ time: true });
+  }
+
+  /** Scrub to the frame nearest to t (what the Time slider and the ruler do). */
+  scrub(t) { this.setTime(this.timeOfFrame(Math.round(t * this.fps))); }
+  stepFrames(n) { this.setTime(this.timeOfFrame(Math.round(this.time * this.fps) + n)); }
+  home() { this.setTime(0); }
+  end() { this.setTime(this.timeOfFrame(this.frameCount - 1)); }
+
+  play() {
+    if (this.playing) return;
+    // Play from the start again once the end was reached without looping.
+    if (!this.loop && this.time >= this.timeOfFrame(this.frameCount - 1)) this.setTime(0);
+    this.playing = true;
+    this.start = { clock: this.clock(), time: this.time };
+    this.emit({ playing: true });
+  }
+
+  pause() {
+    if (!this.playing) return;
+    this.playing = false;
+    this.start = null;
+    this.emit({ playing: true });
+  }
+
+  toggle() { if (this.playing) this.pause(); else this.play(); }
+  isPlaying() { return this.playing; }
+
+  setSpeed(s) {
+    if (!(s > 0) || !Number.isFinite(s)) return;
+    if (this.playing) this.start = { clock: this.clock(), time: this.time };
+    this.speed = s;
+    this.emit({ speed: true });
+  }
+
+  /** The frame hook: read the clock once and move the playhead. Returns whether time changed. */
+  tick(now = this.clock()) {
+    if (!this.playing || !this.start) return false;
+    const d = this.duration, fps = this.fps;
+    let t = this.start.time + (now - this.start.clock) * this.speed;
+    if (t > d) {
+      if (this.loop) t %= d;
+      else { t = d; this.playing = false; this.start = null; this.emit({ playing: true }); }
+    }
+    const time = Math.min(d, Math.floor(t * fps + 1e-9) / fps);
+    if (time === this.time) return false;
+    this.time = time;
+    this.updatePose();
+    this.emit({ time: true });
+    return true;
+  }
+
+  /** The pose of a document at the playhead. */
+  poseAt(doc = this.doc) { return poseAt(doc, this.time); }
+
+  updatePose() {
+    const doc = this.doc;
+    this.editor.setPose(poseAt(doc, this.time));
+  }
+
+  // --- editing at the playhead ------------------------------------------------------------------
+  /** Write channel values of a node at the playhead (Auto-key decides keys or offsets). */
+  channelsDoc(base, nodeId, values) {
+    return writeChannels(base, nodeId, values, { time: this.time, autoKey: this.autoKey });
+  }
+
+  setChannels(nodeId, values, label = 'Transform node') {
+    this.editor.apply(this.channelsDoc(this.doc, nodeId, values), label);
+  }
+
+  /** K: key the selected node's transform channels at the playhead. */
+  addKey() {
+    const node = this.editor.selectedNode();
+    if (!node) { this.editor.notify('Select a node to key (Make node with Ctrl+G turns selected curves into one).'); return false; }
+    this.editor.apply(keyAll(this.doc, node.id, this.time), 'Add key');
+    return true;
+  }
+
+  setAutoKey(on) { this.autoKey = !!on; this.emit({ autoKey: true }); }
+
+  setLoop(on) { this.editor.apply(setAnimationProps(this.doc, { loop: !!on }), on ? 'Loop on' : 'Loop off'); }
+
+  // --- keys -------------------------------------------------------------------------------------
+  selectKeys(refs) {
+    const seen = new Set();
+    this.keySelection = refs.filter((r) => { const k = `${r.trackId}#${r.index}`; if (seen.has(k)) return false; seen.add(k); return true; });
+    this.emit({ keys: true });
+  }
+
+  fixKeySelection() {
+    const tracks = new Map(this.doc.animation.tracks.map((t) => [t.id, t]));
+    const ok = this.keySelection.filter((r) => tracks.get(r.trackId)?.keys.length > r.index);
+    if (ok.length !== this.keySelection.length) { this.keySelection = ok; this.emit({ keys: true }); }
+  }
+
+  deleteKeys() {
+    if (!this.keySelection.length) return false;
+    const n = this.keySelection.length;
+    this.editor.apply(removeKeys(this.doc, this.keySelection), n > 1 ? 'Delete keys' : 'Delete key');
+    this.selectKeys([]);
+    return true;
+  }
+
+  /** Move the selected keys by dt seconds from `base` (a drag previews from its snapshot). */
+  shiftedDoc(base, refs, dt) { return shiftKeys(base, refs, dt); }
+
+  copyKeys() {
+    if (!this.keySelection.length) return false;
+    this.clipboard = copyKeys(this.doc, this.keySelection);
+    this.editor.notify(`${this.keySelection.length} key${this.keySelection.length > 1 ? 's' : ''} copied.`);
+    return true;
+  }
+
+  pasteKeys() {
+    if (!this.clipboard) return false;
+    const node = this.editor.selectedNode();
+    this.editor.apply(pasteKeys(this.doc, this.clipboard, this.time, node ? { node: node.id } : {}), 'Paste keys');
+    return true;
+  }
+
+  trackFor(nodeId, channel) { return trackFor(this.doc, nodeId, channel); }
+
+  on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
+  emit(what) { for (const fn of this.listeners) fn(what, this); }
+}

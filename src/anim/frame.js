@@ -1,0 +1,42 @@
+// What the renderer draws for a document at a pose: one item per visible node (its curves, fill
+// rule, world matrix and alpha) and one per free curve, in the document's curve order (a node is
+// drawn where its first curve stands, so the Curves list's order stays the drawing order).
+// Pure: the stage, the exporters and the player build their frames here.
+//   frameOf(doc, pose, view, { background, skip }) -> { view, background, items }
+// `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
+// out (null: the whole curve), and drawn by the overlay instead.
+import { segmentCount } from '../splines/index.js';
+
+const IDENTITY = [1, 0, 0, 1, 0, 0];
+
+export function frameOf(doc, pose, view, { background = null, skip = null } = {}) {
+  const nodeOf = new Map();
+  for (const n of doc.scene?.nodes ?? []) for (const id of n.shape.curves) nodeOf.set(id, n);
+  const byId = new Map(doc.curves.map((c) => [c.id, c]));
+  const items = [], placed = new Set();
+  for (const c of doc.curves) {
+    const node = nodeOf.get(c.id);
+    if (!node) {
+      if (c.hidden) continue;
+      items.push(withSkip({ id: c.id, curves: [c], fillRule: null, matrix: IDENTITY, alpha: 1 }, skip));
+      continue;
+    }
+    if (placed.has(node.id)) continue;
+    placed.add(node.id);
+    const p = pose?.[node.id];
+    if (p && (!p.visible || p.alpha <= 0)) continue;
+    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden);
+    if (!curves.length) continue;
+    items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY, alpha: p?.alpha ?? 1 }, skip));
+  }
+  return { view, background, items };
+}
+
+function withSkip(item, skip) {
+  if (!skip || !item.curves.some((c) => c.id === skip.curveId)) return item;
+  const c = item.curves.find((x) => x.id === skip.curveId);
+  // The whole curve: every segment (a closed filled curve is drawn by the overlay as a whole).
+  const all = new Set();
+  if (!skip.segments) for (let i = 0; i < segmentCount(c); i++) all.add(i);
+  return { ...item, skip: new Map([[skip.curveId, skip.segments ?? all]]) };
+}
