@@ -9,7 +9,7 @@ import {
 } from './restore.js';
 
 /**
- * A valid document holding `curves` (each may be partial: missing ids, names, styles and key
+ * A valid version-2 document holding `curves`, an empty scene and no tracks (each may be partial: missing ids, names, styles and key
  * fields are filled as restore() fills them). Throws DocumentError for curves restore() rejects.
  */
 export function createDocument(curves = []) {
@@ -17,8 +17,8 @@ export function createDocument(curves = []) {
     format: FORMAT,
     version: VERSION,
     curves,
-    scene: { nodes: [] },
-    animation: { duration: DEFAULT_ANIMATION.duration, fps: DEFAULT_ANIMATION.fps, tracks: [] },
+    scene: { nodes: [] }, // width, height and background get their defaults
+    animation: { duration: DEFAULT_ANIMATION.duration, fps: DEFAULT_ANIMATION.fps, loop: DEFAULT_ANIMATION.loop, tracks: [] },
   });
 }
 

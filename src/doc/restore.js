@@ -9,24 +9,29 @@
 //     `curves[2].keys[5].p[0]: expected a finite number`. Inner readers throw with a path
 //     relative to their value and each level prefixes its own part (see `within`), so paths
 //     cost nothing on the success path.
-//   - scene.nodes and animation.tracks belong to the animator; they are kept as sanitised deep
-//     copies of plain JSON so nothing a later version writes is lost.
+//   - scene and animation (nodes and tracks, version 2) are read by scene.js, which shares these
+//     helpers; the two modules import each other, so neither may use the other's exports while
+//     it is being evaluated (only inside functions).
 
 export const FORMAT = 'spline-studio';
-export const VERSION = 1;
+import { readSceneAndAnimation } from './scene.js';
+
+export const VERSION = 2;
 
 export const LIMITS = Object.freeze({
   maxInputBytes: 64 * 1024 * 1024, // UTF-8 bytes of a string input
   maxCurves: 10_000,
-  maxKeys: 200_000, // per curve
+  maxKeys: 200_000, // per curve and per track
+  maxNodes: 10_000,
+  maxTracks: 70_000, // at most one per (node, channel): 7 channels of every node
+  maxSceneSize: 16_384, // scene.width and scene.height, integers from 1
   maxMagnitude: 1e9, // of every coordinate, handle and rate
   maxIdLength: 64,
   maxNameLength: 200,
   maxWidth: 1000,
-  maxDuration: 3600, // seconds
+  maxDuration: 3600, // seconds; also the largest magnitude of a key time
   minFps: 1,
   maxFps: 240,
-  maxDepth: 32, // of scene.nodes and animation.tracks; the array itself is level 1
 });
 
 /** Allowed key continuities per curve type; the key order is the order of curve types. */
@@ -40,7 +45,7 @@ export const DEFAULT_CONTINUITY = Object.freeze({ hermite: 'C1', bezier: 'C1', b
 export const CURVE_TYPES = Object.freeze(Object.keys(CONTINUITY));
 export const DEFAULT_TYPE = 'bezier';
 export const DEFAULT_STYLE = Object.freeze({ stroke: '#1f2937', fill: 'none', width: 2 });
-export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30 });
+export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 
 /**
  * Upgrades, keyed by the version they read: MIGRATIONS[n](doc) returns the document as version
@@ -48,7 +53,23 @@ export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30 });
  * not mutate it, and must build new objects from known fields rather than copy unknown keys.
  * Its output is validated as the current version afterwards.
  */
-export const MIGRATIONS = Object.freeze({});
+export const MIGRATIONS = Object.freeze({ 1: fromVersion1 });
+
+/**
+ * Version 1 reserved scene.nodes and animation.tracks as plain JSON with no defined meaning:
+ * they become empty lists. duration and fps keep their meaning (checked as version 2); a scene or
+ * animation that is not an object is passed on, so it is still an error.
+ */
+function fromVersion1(raw) {
+  const scene = own(raw, 'scene'), animation = own(raw, 'animation');
+  return {
+    format: FORMAT,
+    version: 2,
+    curves: own(raw, 'curves'),
+    scene: isRecord(scene) ? { nodes: [] } : scene,
+    animation: isRecord(animation) ? { duration: own(animation, 'duration'), fps: own(animation, 'fps'), tracks: [] } : animation,
+  };
+}
 
 export class DocumentError extends Error {
   /** kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole. */
@@ -61,7 +82,8 @@ export class DocumentError extends Error {
   }
 }
 
-function fail(path, reason) {
+/** Throws DocumentError at `path` (relative to the value being read; see `within`). */
+export function fail(path, reason) {
   throw new DocumentError(reason, { path });
 }
 
@@ -71,14 +93,14 @@ function joinPath(prefix, path) {
 }
 
 /** The error to throw for one raised inside the value at `prefix`: same reason, full path. */
-function within(prefix, error) {
+export function within(prefix, error) {
   if (!(error instanceof DocumentError)) return error;
   return new DocumentError(error.reason, { path: joinPath(prefix, error.path), kind: error.kind });
 }
 
-const hasOwn = Object.hasOwn;
-const own = (o, k) => (hasOwn(o, k) ? o[k] : undefined);
-const isRecord = (v) => typeof v === 'object' && v !== null && !Array.isArray(v);
+export const hasOwn = Object.hasOwn;
+export const own = (o, k) => (hasOwn(o, k) ? o[k] : undefined);
+export const isRecord = (v) => typeof v === 'object' && v !== null && !Array.isArray(v);
 
 /**
  * Parses (if given a string), checks format and version, migrates and rebuilds the document.
@@ -139,25 +161,10 @@ function utf8Length(text) {
 
 function readDocument(raw) {
   const curves = readCurves(own(raw, 'curves'));
-  const scene = readRecord(own(raw, 'scene'), 'scene');
-  const animation = readRecord(own(raw, 'animation'), 'animation');
-  return {
-    format: FORMAT,
-    version: VERSION,
-    curves,
-    scene: { nodes: readJsonArray(own(scene, 'nodes'), 'scene.nodes') },
-    animation: {
-      duration: readDuration(own(animation, 'duration')),
-      fps: readFps(own(animation, 'fps')),
-      tracks: readJsonArray(own(animation, 'tracks'), 'animation.tracks'),
-    },
-  };
-}
-
-function readRecord(v, path) {
-  if (v === undefined) return {};
-  if (!isRecord(v)) fail(path, 'expected an object');
-  return v;
+  const curveIds = new Set();
+  for (const c of curves) curveIds.add(c.id);
+  const { scene, animation } = readSceneAndAnimation(own(raw, 'scene'), own(raw, 'animation'), curveIds);
+  return { format: FORMAT, version: VERSION, curves, scene, animation };
 }
 
 function readCurves(list) {
@@ -198,13 +205,9 @@ function readCurve(c, id, index) {
   let type = own(c, 'type');
   if (type === undefined) type = DEFAULT_TYPE;
   else if (typeof type !== 'string' || !hasOwn(CONTINUITY, type)) fail('type', `expected one of ${list(CURVE_TYPES)}`);
-  let name = own(c, 'name');
-  if (name === undefined) name = `Curve ${index + 1}`;
-  else if (typeof name !== 'string') fail('name', 'expected a string');
-  else if (name.length > LIMITS.maxNameLength) fail('name', `longer than ${LIMITS.maxNameLength} characters`);
   return {
     id,
-    name,
+    name: readName(own(c, 'name'), `Curve ${index + 1}`),
     type,
     closed: readBoolean(own(c, 'closed'), 'closed'),
     hidden: readBoolean(own(c, 'hidden'), 'hidden'),
@@ -213,8 +216,15 @@ function readCurve(c, id, index) {
   };
 }
 
-function readBoolean(v, path) {
-  if (v === undefined) return false;
+export function readName(v, fallback) {
+  if (v === undefined) return fallback;
+  if (typeof v !== 'string') fail('name', 'expected a string');
+  if (v.length > LIMITS.maxNameLength) fail('name', `longer than ${LIMITS.maxNameLength} characters`);
+  return v;
+}
+
+export function readBoolean(v, path, fallback = false) {
+  if (v === undefined) return fallback;
   if (typeof v !== 'boolean') fail(path, 'expected true or false');
   return v;
 }
@@ -255,7 +265,7 @@ function readKey(k, type, handles, allowed, fallback) {
   };
 }
 
-function readPoint(v, path) {
+export function readPoint(v, path) {
   if (v === undefined) fail(path, 'missing; expected a point [x, y]');
   if (!Array.isArray(v) || v.length !== 2) fail(path, 'expected a point [x, y] (an array of 2 numbers)');
   return [readCoordinate(v[0], path, 0), readCoordinate(v[1], path, 1)];
@@ -264,6 +274,13 @@ function readPoint(v, path) {
 function readCoordinate(v, path, i) {
   if (typeof v !== 'number' || !Number.isFinite(v)) fail(`${path}[${i}]`, 'expected a finite number');
   if (v > LIMITS.maxMagnitude || v < -LIMITS.maxMagnitude) fail(`${path}[${i}]`, 'magnitude above 1e9');
+  return v === 0 ? 0 : v;
+}
+
+/** A finite number of magnitude at most 1e9 (-0 made 0). */
+export function readNumber(v, path) {
+  if (typeof v !== 'number' || !Number.isFinite(v)) fail(path, 'expected a finite number');
+  if (v > LIMITS.maxMagnitude || v < -LIMITS.maxMagnitude) fail(path, 'magnitude above 1e9');
   return v === 0 ? 0 : v;
 }
 
@@ -287,89 +304,15 @@ function readStyle(s) {
 }
 
 function readColour(v, field) {
-  if (v === undefined) return DEFAULT_STYLE[field];
+  return v === undefined ? DEFAULT_STYLE[field] : readColourValue(v, field);
+}
+
+/** "none" or a hex colour, lower-cased. */
+export function readColourValue(v, path) {
   if (v === 'none' || (typeof v === 'string' && HEX_COLOUR.test(v))) return v.toLowerCase();
-  fail(field, 'expected "none" or a hex colour (#rgb, #rgba, #rrggbb or #rrggbbaa)');
+  fail(path, 'expected "none" or a hex colour (#rgb, #rgba, #rrggbb or #rrggbbaa)');
 }
 
-function readDuration(v) {
-  if (v === undefined) return DEFAULT_ANIMATION.duration;
-  if (typeof v !== 'number' || !Number.isFinite(v)) fail('animation.duration', 'expected a finite number');
-  if (!(v > 0 && v <= LIMITS.maxDuration)) fail('animation.duration', `expected seconds above 0 and at most ${LIMITS.maxDuration}`);
-  return v;
-}
-
-function readFps(v) {
-  if (v === undefined) return DEFAULT_ANIMATION.fps;
-  if (!Number.isInteger(v) || v < LIMITS.minFps || v > LIMITS.maxFps) {
-    fail('animation.fps', `expected an integer from ${LIMITS.minFps} to ${LIMITS.maxFps}`);
-  }
-  return v;
-}
-
-// ---- reserved data: plain JSON deep copies ----------------------------------------------------
-
-const DROPPED_KEYS = new Set(['__proto__', 'constructor', 'prototype']);
-
-function readJsonArray(v, path) {
-  if (v === undefined) return [];
-  if (!Array.isArray(v)) fail(path, 'expected an array');
-  try {
-    // Copies are memoised by identity, so a value that shares sub-objects (never the case for
-    // parsed text, possible for a value built in memory) costs its size, not its unfolded size.
-    return copyJson(v, 1, new Map());
-  } catch (error) {
-    throw within(path, error);
-  }
-}
-
-function copyJson(v, depth, seen) {
-  switch (typeof v) {
-    case 'string': case 'boolean': return v;
-    case 'number':
-      if (!Number.isFinite(v)) fail('', 'expected a finite number');
-      return v;
-    case 'object': break;
-    default: fail('', 'expected plain JSON (an object, array, string, boolean, null or finite number)');
-  }
-  if (v === null) return null;
-  const done = seen.get(v);
-  if (done) return done;
-  // A cycle never finishes a copy, so it ends here too.
-  if (depth > LIMITS.maxDepth) fail('', `nested deeper than ${LIMITS.maxDepth} levels`);
-  let out;
-  if (Array.isArray(v)) {
-    out = new Array(v.length);
-    for (let i = 0; i < v.length; i++) {
-      try {
-        out[i] = copyJson(v[i], depth + 1, seen);
-      } catch (error) {
-        throw within(`[${i}]`, error);
-      }
-    }
-  } else {
-    const proto = Object.getPrototypeOf(v);
-    if (proto !== Object.prototype && proto !== null) fail('', 'expected a plain object');
-    out = {};
-    for (const k of Object.keys(v)) {
-      const x = v[k];
-      if (DROPPED_KEYS.has(k) || x === undefined) continue; // undefined: as JSON.stringify does
-      try {
-        out[k] = copyJson(x, depth + 1, seen);
-      } catch (error) {
-        throw within(keyPath(k), error);
-      }
-    }
-  }
-  seen.set(v, out);
-  return out;
-}
-
-function keyPath(k) {
-  if (/^[A-Za-z_$][\w$]*$/.test(k)) return k;
-  return `[${JSON.stringify(k.length > 40 ? `${k.slice(0, 40)}…` : k)}]`;
-}
-
-function list(values) {
+export function list(values) {
   return values.map((v) => JSON.stringify(v)).join(', ');
 }

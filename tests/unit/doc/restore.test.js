@@ -1,7 +1,8 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync, readdirSync } from 'node:fs';
 import {
-  restore, migrate, DocumentError, FORMAT, VERSION, LIMITS, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES,
+  restore, migrate, DocumentError, FORMAT, VERSION, LIMITS, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES, MIGRATIONS,
 } from '../../../src/doc/restore.js';
 import { createDocument, defaultStyle, newCurveId, makeKey, makeCurve } from '../../../src/doc/document.js';
 import { CURVE_TYPES as BASIS_TYPES } from '../../../src/splines/bases.js';
@@ -37,8 +38,9 @@ function rejects(input, { message, path, kind = 'invalid' }) {
 describe('restore: defaults', () => {
   test('a bare document gets empty curves, scene and default animation', () => {
     assert.deepEqual(restore(doc()), {
-      format: 'spline-studio', version: 1, curves: [],
-      scene: { nodes: [] }, animation: { duration: 5, fps: 30, tracks: [] },
+      format: 'spline-studio', version: 2, curves: [],
+      scene: { width: 1280, height: 720, background: '#ffffff', nodes: [] },
+      animation: { duration: 5, fps: 30, loop: true, tracks: [] },
     });
   });
 
@@ -96,27 +98,18 @@ describe('restore: defaults', () => {
       extra: 1,
       curves: [{ keys: [{ p: [0, 0], weight: 2 }], tag: 'x', style: { dash: [1, 2] } }],
       scene: { nodes: [], camera: {} },
-      animation: { loop: true },
+      animation: { loop: false, speed: 2 },
     }));
     assert.deepEqual(Object.keys(out), ['format', 'version', 'curves', 'scene', 'animation']);
     assert.deepEqual(Object.keys(out.curves[0]), ['id', 'name', 'type', 'closed', 'hidden', 'keys', 'style']);
     assert.deepEqual(Object.keys(out.curves[0].keys[0]), ['p', 'in', 'out', 'continuity']);
     assert.deepEqual(Object.keys(out.curves[0].style), ['stroke', 'fill', 'width']);
-    assert.deepEqual(out.scene, { nodes: [] });
-    assert.deepEqual(out.animation, { duration: 5, fps: 30, tracks: [] });
-  });
-
-  test('reserved nodes and tracks are kept as deep copies of their JSON', () => {
-    const nodes = [{ id: 'n1', children: [{ id: 'n2', t: [1, 2.5, -3], on: true, note: null }] }];
-    const tracks = [{ target: 'c1', keys: [{ time: 0, value: 1 }], 'odd key': { 'x-y': 'z' } }];
-    const input = doc({ scene: { nodes }, animation: { duration: 12.5, fps: 60, tracks } });
-    const out = restore(input);
-    assert.deepEqual(out.scene.nodes, nodes);
-    assert.deepEqual(out.animation, { duration: 12.5, fps: 60, tracks });
+    assert.deepEqual(out.scene, { width: 1280, height: 720, background: '#ffffff', nodes: [] });
+    assert.deepEqual(out.animation, { duration: 5, fps: 30, loop: false, tracks: [] });
   });
 
   test('a BOM before the JSON text is ignored', () => {
-    assert.equal(restore(`\uFEFF${JSON.stringify(doc())}`).version, 1);
+    assert.equal(restore(`\uFEFF${JSON.stringify(doc())}`).version, 2);
   });
 });
 
@@ -176,38 +169,12 @@ const BAD = [
   ['fps 0', doc({ animation: { fps: 0 } }), 'animation.fps', 'expected an integer from 1 to 240'],
   ['fps 241', doc({ animation: { fps: 241 } }), 'animation.fps', 'expected an integer from 1 to 240'],
   ['tracks not an array', doc({ animation: { tracks: 'none' } }), 'animation.tracks', 'expected an array'],
-  ['NaN in a track', doc({ animation: { tracks: [{ keys: [{ value: NaN }] }] } }), 'animation.tracks[0].keys[0].value', 'expected a finite number'],
-  ['function in a node', doc({ scene: { nodes: [{ 'on load': () => 1 }] } }), 'scene.nodes[0]["on load"]', 'expected plain JSON (an object, array, string, boolean, null or finite number)'],
-  ['Date in a node', doc({ scene: { nodes: [new Date(0)] } }), 'scene.nodes[0]', 'expected a plain object'],
 ];
 
 describe('restore: bad values are rejected with the path', () => {
   for (const [what, input, path, reason] of BAD) {
     test(`${what}: "${path}: ${reason}"`, () => rejects(input, { path, message: `${path}: ${reason}` }));
   }
-
-  test('nesting in reserved data deeper than 32 levels', () => {
-    let deep = 0;
-    for (let i = 0; i < 32; i++) deep = [deep];
-    assert.equal(restore(doc({ scene: { nodes: deep } })).scene.nodes.flat(Infinity)[0], 0, '32 levels are fine');
-    rejects(doc({ scene: { nodes: [deep] } }), {
-      path: `scene.nodes${'[0]'.repeat(32)}`, message: `scene.nodes${'[0]'.repeat(32)}: nested deeper than 32 levels`,
-    });
-  });
-
-  test('a cycle in reserved data is an error, not a hang', () => {
-    const node = { id: 'n' };
-    node.self = node;
-    rejects(doc({ scene: { nodes: [node] } }), { kind: 'invalid' });
-  });
-
-  test('shared sub-objects in reserved data are copied once, not unfolded', () => {
-    let v = [1];
-    for (let i = 0; i < 30; i++) v = [v, v]; // 2^30 leaves if unfolded
-    const out = restore(doc({ animation: { tracks: [v] } })).animation.tracks[0];
-    assert.notEqual(out, v);
-    assert.equal(out[0], out[1]);
-  });
 
   test('too many curves', () => {
     const curves = new Array(LIMITS.maxCurves + 1).fill(bezier());
@@ -258,9 +225,9 @@ describe('restore: not ours and newer are distinct kinds', () => {
   }
 
   test('a newer version is kind newer and says which version', () => {
-    rejects({ format: V, version: 2, curves: 'whatever version 2 means' }, {
+    rejects({ format: V, version: 3, curves: 'whatever version 3 means' }, {
       kind: 'newer', path: '',
-      message: 'made by a newer version of Spline Studio (version 2); this app reads up to version 1',
+      message: 'made by a newer version of Spline Studio (version 3); this app reads up to version 2',
     });
   });
 
@@ -299,14 +266,17 @@ describe('restore: continuity per type', () => {
 
 describe('restore: __proto__ and other hostile keys', () => {
   const PROTO = '{"__proto__": {"polluted": 1}, "constructor": {"prototype": {"polluted": 1}}, "prototype": 1}';
+  const NODE = `{"id":"n1","__proto__":{"parent":"n1","polluted":1},"shape":{"__proto__":{"curves":["x"]},"curves":[]},"constructor":2}`;
+  const TRACK = `{"node":"n1","channel":"rotate","__proto__":{"type":"step"},"keys":[{"time":0,"value":1,"__proto__":{"in":[9,9],"polluted":1}}]}`;
   const texts = {
-    'top level': `{"format":"spline-studio","version":1, "__proto__": {"polluted": 1}, "curves":[]}`,
-    'a curve': `{"format":"spline-studio","version":1,"curves":[{"__proto__":{"id":"evil","polluted":1},"keys":[{"p":[0,0]}]}]}`,
-    'a key': `{"format":"spline-studio","version":1,"curves":[{"keys":[{"p":[0,0],"__proto__":{"in":[9,9],"polluted":1}}]}]}`,
-    'a style': `{"format":"spline-studio","version":1,"curves":[{"keys":[{"p":[0,0]}],"style":{"__proto__":{"stroke":"#fff"}}}]}`,
-    'scene and animation': `{"format":"spline-studio","version":1,"scene":${PROTO},"animation":${PROTO}}`,
-    'scene nodes': `{"format":"spline-studio","version":1,"scene":{"nodes":[${PROTO}, {"a": [${PROTO}]}]}}`,
-    'animation tracks': `{"format":"spline-studio","version":1,"animation":{"tracks":[{"keys":${PROTO}}]}}`,
+    'top level': `{"format":"spline-studio","version":2, "__proto__": {"polluted": 1}, "curves":[]}`,
+    'a curve': `{"format":"spline-studio","version":2,"curves":[{"__proto__":{"id":"evil","polluted":1},"keys":[{"p":[0,0]}]}]}`,
+    'a key': `{"format":"spline-studio","version":2,"curves":[{"keys":[{"p":[0,0],"__proto__":{"in":[9,9],"polluted":1}}]}]}`,
+    'a style': `{"format":"spline-studio","version":2,"curves":[{"keys":[{"p":[0,0]}],"style":{"__proto__":{"stroke":"#fff"}}}]}`,
+    'scene and animation': `{"format":"spline-studio","version":2,"scene":${PROTO},"animation":${PROTO}}`,
+    'scene nodes': `{"format":"spline-studio","version":2,"scene":{"nodes":[${NODE}]}}`,
+    'animation tracks': `{"format":"spline-studio","version":2,"scene":{"nodes":[${NODE}]},"animation":{"tracks":[${TRACK}]}}`,
+    'version 1 reserved data': `{"format":"spline-studio","version":1,"scene":{"nodes":[${PROTO}]},"animation":{"tracks":[{"keys":${PROTO}}]}}`,
   };
 
   for (const [where, text] of Object.entries(texts)) {
@@ -332,9 +302,12 @@ describe('restore: __proto__ and other hostile keys', () => {
     assert.equal(restore(texts['a style']).curves[0].style.stroke, '#1f2937');
   });
 
-  test('reserved data keeps its other keys around the dropped ones', () => {
-    const out = restore(`{"format":"spline-studio","version":1,"scene":{"nodes":[{"__proto__":{"x":1},"name":"n","constructor":2}]}}`);
-    assert.deepEqual(out.scene.nodes, [{ name: 'n' }]);
+  test('fields inherited through __proto__ are not read as a node\'s, track\'s or key\'s own', () => {
+    const out = restore(texts['animation tracks']);
+    assert.equal(out.scene.nodes[0].parent, null);
+    assert.deepEqual(out.scene.nodes[0].shape.curves, []);
+    assert.equal(out.animation.tracks[0].type, 'bezier');
+    assert.deepEqual(out.animation.tracks[0].keys[0].in, [0, 1]);
   });
 });
 
@@ -346,8 +319,14 @@ describe('restore: purity', () => {
       { type: 'bspline', closed: true, keys: [{ p: [0, 0] }, { p: [1, 0], continuity: 'C0', in: [1, 1] }, { p: [1, 1] }] },
       { type: 'catmull-rom', hidden: true, name: 'cr', keys: [{ p: [2, 2] }] },
     ],
-    scene: { nodes: [{ id: 'n', children: [{ id: 'm' }], extra: { list: [1, 'two', null, false] } }] },
-    animation: { duration: 2, fps: 24, tracks: [{ target: 'a', keys: [{ time: 0, value: [1, 2] }] }] },
+    scene: { nodes: [{ id: 'n', shape: { curves: ['a'] }, extra: { list: [1, 'two', null, false] } }, { id: 'm', parent: 'n', pivot: [1, 2] }] },
+    animation: {
+      duration: 2, fps: 24,
+      tracks: [
+        { node: 'n', channel: 'rotate', keys: [{ time: 0, value: 1, out: [0.5, 2] }, { time: 1, value: 3 }] },
+        { node: 'm', channel: 'path', curve: 'a', type: 'hermite', keys: [{ time: 0, value: 0, out: 2 }] },
+      ],
+    },
   });
 
   test('a deep-frozen input restores, and is left deep-equal to a copy of it', () => {
@@ -391,6 +370,51 @@ describe('restore: migrations', () => {
   test('the current version needs no step', () => {
     const input = doc();
     assert.equal(migrate(input), input);
+  });
+
+  test('MIGRATIONS has exactly the step from version 1', () => {
+    assert.equal(VERSION, 2);
+    assert.deepEqual(Object.keys(MIGRATIONS), ['1']);
+  });
+
+  test('version 1: reserved nodes and tracks become empty lists; duration, fps and curves are kept', () => {
+    const v1 = deepFreeze({
+      format: V, version: 1,
+      curves: [bezier({ id: 'k', name: 'Kept' })],
+      scene: { nodes: [{ id: 'n1', children: [{ id: 'n2' }] }], width: 99 },
+      animation: { duration: 12.5, fps: 60, tracks: [{ target: 'k', keys: [{ time: 0, value: [1, 2] }] }], loop: false },
+    });
+    const out = restore(v1);
+    assert.equal(out.version, 2);
+    assert.deepEqual(out.curves, restore(doc({ curves: [bezier({ id: 'k', name: 'Kept' })] })).curves);
+    assert.deepEqual(out.scene, { width: 1280, height: 720, background: '#ffffff', nodes: [] }, 'width was not a version-1 field');
+    assert.deepEqual(out.animation, { duration: 12.5, fps: 60, loop: true, tracks: [] }, 'loop was not a version-1 field');
+  });
+
+  test('version 1: what version 1 refused in its reserved data no longer matters; other errors stay', () => {
+    const bad = { format: V, version: 1, scene: { nodes: { not: 'a list' } }, animation: { tracks: [{ keys: [{ value: NaN }] }] } };
+    assert.deepEqual(restore(bad).animation.tracks, []);
+    rejects({ format: V, version: 1, scene: [] }, { path: 'scene', message: 'scene: expected an object' });
+    rejects({ format: V, version: 1, animation: { fps: 0 } }, { path: 'animation.fps', message: 'animation.fps: expected an integer from 1 to 240' });
+    rejects({ format: V, version: 1, curves: [{ keys: [] }] }, { path: 'curves[0].keys' });
+  });
+
+  test('version 1: a minimal document and text with a BOM migrate', () => {
+    assert.deepEqual(restore({ format: V, version: 1 }), restore(doc()));
+    assert.deepEqual(restore(`\uFEFF{"format":"spline-studio","version":1,"curves":[]}`), restore(doc()));
+  });
+
+  test('the examples in examples/ open (version 1 and 2 files)', () => {
+    const dir = new URL('../../../examples/', import.meta.url);
+    const files = readdirSync(dir).filter((f) => f.endsWith('.json'));
+    assert.ok(files.length >= 3);
+    for (const f of files) {
+      const text = readFileSync(new URL(f, dir), 'utf8');
+      const out = restore(text);
+      assert.equal(out.version, 2, f);
+      assert.equal(out.curves.length, JSON.parse(text).curves.length, f);
+      assert.deepEqual(restore(out), out, f);
+    }
   });
 });
 
