@@ -1,23 +1,27 @@
 // Edits of the document as pure functions doc -> doc. Unchanged curves are shared with the input
-// document (structural sharing keeps undo cheap); the input is never mutated.
+// document (structural sharing keeps undo cheap); the input is never mutated. Scene nodes and path
+// tracks refer to curves by id: removing a curve takes it out of its node and removes the path
+// tracks that follow it (nodes.js detachCurves), so every output stays a valid document.
 import {
   insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt, nearest,
 } from '../splines/index.js';
 import { makeCurve, newCurveId } from './document.js';
 import { restore, FORMAT, VERSION } from './restore.js';
+import { detachCurves, nodeOfCurve } from './nodes.js';
 
 export const curveById = (doc, id) => doc.curves.find((c) => c.id === id) ?? null;
 export const curveIndex = (doc, id) => doc.curves.findIndex((c) => c.id === id);
 
-/** Replace curve `id` by fn(curve); fn returning null removes it. */
+/** Replace curve `id` by fn(curve) (same id); fn returning null removes it and its references. */
 export function updateCurve(doc, id, fn) {
   const i = curveIndex(doc, id);
   if (i < 0) return doc;
   const next = fn(doc.curves[i]);
   if (next === doc.curves[i]) return doc;
   const curves = doc.curves.slice();
-  if (next) curves[i] = next; else curves.splice(i, 1);
-  return { ...doc, curves };
+  if (next) { curves[i] = next; return { ...doc, curves }; }
+  curves.splice(i, 1);
+  return detachCurves({ ...doc, curves }, [id]);
 }
 
 export function addCurve(doc, curve, index = doc.curves.length) {
@@ -140,13 +144,23 @@ export function createCurve(doc, spec) {
   return { doc: addCurve(doc, curve), id: curve.id };
 }
 
-/** Copy of a curve, offset a little, placed above it: { doc, id }. */
+/**
+ * Copy of a curve, offset a little, placed above it: { doc, id }. The copy of a node's curve goes
+ * into the same node, right after the original.
+ */
 export function duplicateCurve(doc, id, offset = [10, 10]) {
   const c = curveById(doc, id);
   if (!c) return { doc, id: null };
   const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200) };
   let next = addCurve(doc, copy, curveIndex(doc, id) + 1);
   next = moveCurve(next, copy.id, offset);
+  const node = nodeOfCurve(doc, id);
+  if (node) {
+    const curves = node.shape.curves.slice();
+    curves.splice(curves.indexOf(id) + 1, 0, copy.id);
+    const nodes = next.scene.nodes.map((n) => (n === node ? { ...n, shape: { ...n.shape, curves } } : n));
+    next = { ...next, scene: { ...next.scene, nodes } };
+  }
   return { doc: next, id: copy.id };
 }
 
