@@ -1,0 +1,82 @@
+// The WebGL2 back end's vertex data for a frame's items, built when the items' shapes change
+// (not when they move). Three regions in one buffer, each in paint order: the fill fans (for the
+// stencil), the cover quads (a box over each fill), the stroke triangles. Every vertex is
+// (x, y, paint) in the item's local space; a paint's matrix, colour and depth are per frame data.
+// A layer is what must be drawn in order: one fill and the strokes on it. Consecutive layers
+// whose screen boxes do not overlap are drawn together (see webgl2.js).
+import { curveGeometry, skippedStroke, unionBox } from './geometry.js';
+import { compoundCurves, compoundColor } from './paths.js';
+import { parseColor } from './color.js';
+
+/** Layers of one item: [{ fills: [fan], fillBox, fillColor, rule, strokes: [{ tris, color }], box }]. */
+export function layersOf(item, level, tolPx) {
+  const curves = item.curves, skip = item.skip ?? null, out = [];
+  const strokeOf = (c) => {
+    const s = skip?.get(c.id), g = curveGeometry(c, level, tolPx);
+    const tris = s ? skippedStroke(c, level, tolPx, s) : g.stroke;
+    return tris && tris.length ? { tris, color: parseColor(c.style.stroke), box: g.strokeBox } : null;
+  };
+  if (item.fillRule) {
+    const color = compoundColor(curves), list = color ? compoundCurves(curves, skip) : null;
+    const geos = (list ?? []).map((c) => curveGeometry(c, level, tolPx)).filter((g) => g.fan);
+    const strokes = curves.filter((c) => !c.hidden).map(strokeOf).filter(Boolean);
+    const fillBox = unionBox(geos.map((g) => g.fillBox));
+    out.push({ fills: geos.map((g) => g.fan), fillBox, fillColor: parseColor(color), rule: item.fillRule, strokes,
+      box: unionBox([fillBox, ...strokes.map((s) => s.box)]) });
+  } else {
+    for (const c of curves) {
+      if (c.hidden) continue;
+      const g = curveGeometry(c, level, tolPx);
+      const filled = c.closed && c.style.fill !== 'none' && g.fan && !skip?.has(c.id);
+      const s = strokeOf(c);
+      if (!filled && !s) continue;
+      out.push({ fills: filled ? [g.fan] : [], fillBox: filled ? g.fillBox : null, fillColor: filled ? parseColor(c.style.fill) : null,
+        rule: 'nonzero', strokes: s ? [s] : [], box: unionBox([filled ? g.fillBox : null, s?.box]) });
+    }
+  }
+  return out;
+}
+
+/**
+ * Pack items (with their levels) into { verts: Float32Array, layers, paints, regions }.
+ * layers[k] = { item, rule, fan: [first, count], cover: [first, count], stroke: [first, count], box };
+ * paints[p] = { item, color } in draw order (a layer's fill, then its strokes).
+ */
+export function buildPack(items, levels, tolPx) {
+  const layers = [], paints = [];
+  let fanN = 0, coverN = 0, strokeN = 0;
+  const all = [];
+  items.forEach((item, i) => {
+    for (const L of layersOf(item, levels[i], tolPx)) {
+      let fn = 0;
+      for (const f of L.fills) fn += f.length / 2;
+      const hasFill = fn > 0 && L.fillColor;
+      let sn = 0;
+      for (const s of L.strokes) sn += s.tris.length / 2;
+      if (!hasFill && !sn) continue;
+      const rec = { item: i, rule: L.rule, fan: [fanN, hasFill ? fn : 0], cover: [coverN, hasFill ? 6 : 0], stroke: [strokeN, sn], box: L.box };
+      if (hasFill) { fanN += fn; coverN += 6; }
+      strokeN += sn;
+      layers.push(rec); all.push({ L, hasFill });
+    }
+  });
+  const verts = new Float32Array(3 * (fanN + coverN + strokeN));
+  const put = (tris, at, paint) => {
+    for (let i = 0, k = 3 * at; i < tris.length; i += 2) { verts[k++] = tris[i]; verts[k++] = tris[i + 1]; verts[k++] = paint; }
+  };
+  const coverBase = fanN, strokeBase = fanN + coverN;
+  all.forEach(({ L, hasFill }, k) => {
+    const rec = layers[k];
+    if (hasFill) {
+      const p = paints.length;
+      paints.push({ item: rec.item, color: L.fillColor });
+      let at = rec.fan[0];
+      for (const f of L.fills) { put(f, at, p); at += f.length / 2; }
+      const [x0, y0, x1, y1] = L.fillBox;
+      put([x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1], coverBase + rec.cover[0], p);
+    }
+    let at = strokeBase + rec.stroke[0];
+    for (const s of L.strokes) { put(s.tris, at, paints.length); paints.push({ item: rec.item, color: s.color }); at += s.tris.length / 2; }
+  });
+  return { verts, layers, paints, regions: { fan: 0, cover: coverBase, stroke: strokeBase } };
+}

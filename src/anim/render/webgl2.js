@@ -1,0 +1,202 @@
+// The WebGL2 back end. Shapes are tessellated once per shape change (pack.js); a frame uploads
+// only the paint table (matrices, colours · alpha, depths) and draws runs of layers:
+//   fills:   stencil-then-cover: the fans add +1 / -1 (front / back faces) to the stencil, so it
+//            holds the winding number; the cover box paints where it is nonzero (or odd) and
+//            zeroes the stencil as it goes.
+//   strokes: triangles at the paint's own depth with depth test LESS, so a stroke's overlapping
+//            pieces (joins) paint a pixel once, and later paints (nearer) still paint over it.
+// A run is consecutive layers whose screen boxes are disjoint: their order cannot matter, so a
+// run costs three draw calls whatever its length. Colours are premultiplied (blend ONE,
+// ONE_MINUS_SRC_ALPHA), as Canvas2D composites. It draws into its own framebuffer (multisampled
+// when MSAA is on, resolved into a plain one) so readPixels works at any time.
+import { compileProgram, PAINTS_PER_ROW } from './shaders.js';
+import { buildPack } from './pack.js';
+import { levelFor, levelFits } from './geometry.js';
+import { parseColor } from './color.js';
+import { probeWebGL2, describe } from './choose.js';
+import { Runs } from './runs.js';
+
+const TOL_PX = 0.3;
+
+export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) {
+  const gl = canvas.getContext('webgl2', { alpha: true, premultipliedAlpha: true, antialias: false, depth: false, stencil: false, preserveDrawingBuffer: false });
+  if (!gl || gl.isContextLost()) throw new Error('WebGL2 is not available');
+  const probe = probeWebGL2().available ? probeWebGL2() : describe(gl);
+  const samples = msaa === 'auto' ? (probe.software ? 0 : Math.min(4, gl.getParameter(gl.MAX_SAMPLES))) : Math.min(msaa | 0, gl.getParameter(gl.MAX_SAMPLES));
+  const prog = compileProgram(gl);
+  const vao = gl.createVertexArray(), vbo = gl.createBuffer(), tex = gl.createTexture();
+  gl.bindVertexArray(vao);
+  gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
+  gl.enableVertexAttribArray(0); gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 12, 0);
+  gl.enableVertexAttribArray(1); gl.vertexAttribPointer(1, 1, gl.FLOAT, false, 12, 8);
+  gl.bindTexture(gl.TEXTURE_2D, tex);
+  for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER]) gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
+  let dpr = 1, W = 0, H = 0, fbo = null, pack = null, sig = null, levels = [], table = null, rows = 0;
+  const runs = new Runs();
+
+  function targets(w, h) {
+    if (fbo) for (const x of fbo.objects) (x instanceof WebGLFramebuffer ? gl.deleteFramebuffer(x) : gl.deleteRenderbuffer(x));
+    const rb = (format, n) => {
+      const r = gl.createRenderbuffer(); gl.bindRenderbuffer(gl.RENDERBUFFER, r);
+      if (n) gl.renderbufferStorageMultisample(gl.RENDERBUFFER, n, format, w, h); else gl.renderbufferStorage(gl.RENDERBUFFER, format, w, h);
+      return r;
+    };
+    const fb = (color, depth) => {
+      const f = gl.createFramebuffer(); gl.bindFramebuffer(gl.FRAMEBUFFER, f);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+      if (depth) gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, depth);
+      return f;
+    };
+    const c0 = rb(gl.RGBA8, samples), d0 = rb(gl.DEPTH24_STENCIL8, samples), draw = fb(c0, d0);
+    let resolve = draw, objects = [c0, d0, draw];
+    if (samples) { const c1 = rb(gl.RGBA8, 0); resolve = fb(c1, null); objects.push(c1, resolve); }
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    fbo = { draw, resolve, objects };
+  }
+
+  // Same shapes as the packed ones (curve identities, rules, skips) and levels that still fit?
+  function packFits(items, scales) {
+    if (!pack || !sig || sig.length !== items.length) return false;
+    for (let i = 0; i < items.length; i++) {
+      const it = items[i], s = sig[i];
+      if (it.fillRule !== s.rule || (it.skip ?? null) !== s.skip || !levelFits(levels[i], scales[i])) return false;
+      if (it.curves !== s.ref) {
+        const c = it.curves;
+        if (c.length !== s.list.length) return false;
+        for (let k = 0; k < c.length; k++) if (c[k] !== s.list[k]) return false;
+        s.ref = c;
+      }
+    }
+    return true;
+  }
+
+  function repack(items, scales) {
+    levels = items.map((it, i) => (sig && sig[i] && levelFits(levels[i], scales[i]) ? levels[i] : levelFor(scales[i])));
+    pack = buildPack(items, levels, TOL_PX);
+    sig = items.map((it) => ({ ref: it.curves, list: it.curves.slice(), rule: it.fillRule, skip: it.skip ?? null }));
+    gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
+    gl.bufferData(gl.ARRAY_BUFFER, pack.verts, gl.STATIC_DRAW);
+    rows = Math.max(1, Math.ceil(pack.paints.length / PAINTS_PER_ROW));
+    table = new Float32Array(rows * PAINTS_PER_ROW * 16);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, PAINTS_PER_ROW * 4, rows, 0, gl.RGBA, gl.FLOAT, null);
+  }
+
+  const backend = {
+    backend: 'webgl2', canvas, samples,
+    info: { renderer: probe.renderer, software: probe.software, reason, msaa: samples },
+    resize(widthCss, heightCss, ratio = 1) {
+      dpr = ratio;
+      const w = Math.max(1, Math.round(widthCss * ratio)), h = Math.max(1, Math.round(heightCss * ratio));
+      if (canvas.width !== w) canvas.width = w;
+      if (canvas.height !== h) canvas.height = h;
+      if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
+      if (w !== W || h !== H || !fbo) { W = w; H = h; targets(w, h); }
+    },
+    draw(frame) {
+      if (gl.isContextLost()) return;
+      if (!fbo) backend.resize(canvas.width, canvas.height, 1);
+      const items = frame.items, n = items.length, v = frame.view ?? [1, 0, 0, 1, 0, 0];
+      // dpr · view · matrix per item, and its largest stretch (for the level of detail).
+      const mats = new Float64Array(6 * n), scales = new Float64Array(n);
+      const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4], V5 = dpr * v[5];
+      for (let i = 0; i < n; i++) {
+        const m = items[i].matrix ?? [1, 0, 0, 1, 0, 0], k = 6 * i;
+        const a = V0 * m[0] + V2 * m[1], b = V1 * m[0] + V3 * m[1], c = V0 * m[2] + V2 * m[3], d = V1 * m[2] + V3 * m[3];
+        mats[k] = a; mats[k + 1] = b; mats[k + 2] = c; mats[k + 3] = d;
+        mats[k + 4] = V0 * m[4] + V2 * m[5] + V4; mats[k + 5] = V1 * m[4] + V3 * m[5] + V5;
+        const T = a * a + b * b + c * c + d * d, D = a * d - b * c;
+        scales[i] = Math.sqrt((T + Math.sqrt(Math.max(0, T * T - 4 * D * D))) / 2);
+      }
+      if (!packFits(items, scales)) repack(items, scales);
+      // The paint table.
+      const P = pack.paints.length, depthStep = 1 / 2 ** 21;
+      for (let p = 0; p < P; p++) {
+        const { item, color } = pack.paints[p], k = 6 * item, o = 16 * p;
+        const al = items[item].alpha ?? 1, a = color ? color[3] * Math.max(0, Math.min(1, al)) : 0;
+        table[o] = mats[k]; table[o + 1] = mats[k + 1]; table[o + 2] = mats[k + 2]; table[o + 3] = mats[k + 3];
+        table[o + 4] = mats[k + 4]; table[o + 5] = mats[k + 5]; table[o + 6] = 2 * (1 - (p + 1) * depthStep) - 1;
+        table[o + 8] = color ? color[0] * a : 0; table[o + 9] = color ? color[1] * a : 0; table[o + 10] = color ? color[2] * a : 0; table[o + 11] = a;
+      }
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, PAINTS_PER_ROW * 4, rows, gl.RGBA, gl.FLOAT, table);
+
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo.draw);
+      gl.viewport(0, 0, W, H);
+      const bg = frame.background ? parseColor(frame.background) : null;
+      gl.colorMask(true, true, true, true); gl.depthMask(true); gl.stencilMask(0xff);
+      gl.clearColor(bg ? bg[0] : 0, bg ? bg[1] : 0, bg ? bg[2] : 0, bg ? 1 : 0);
+      gl.clearDepth(1); gl.clearStencil(0);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+      gl.useProgram(prog.program);
+      gl.uniform2f(prog.size, W, H);
+      gl.uniform1i(prog.paints, 0);
+      gl.activeTexture(gl.TEXTURE0); gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.bindVertexArray(vao);
+      gl.enable(gl.BLEND); gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.disable(gl.CULL_FACE); gl.disable(gl.SCISSOR_TEST);
+      gl.depthFunc(gl.LESS);
+      const { layers, regions } = pack;
+      for (const [i, j] of runs.split(layers, mats, W, H)) drawRun(layers, regions, i, j);
+      gl.disable(gl.STENCIL_TEST); gl.disable(gl.DEPTH_TEST);
+      if (samples) {
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.draw); gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, fbo.resolve);
+        gl.blitFramebuffer(0, 0, W, H, 0, 0, W, H, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      }
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.resolve); gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.blitFramebuffer(0, 0, W, H, 0, 0, W, H, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    },
+    readPixels(x, y, w, h) {
+      const out = new Uint8ClampedArray(4 * w * h);
+      if (gl.isContextLost() || !fbo) return out;
+      const raw = new Uint8Array(4 * w * h);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.resolve);
+      gl.readPixels(x, H - y - h, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      // Bottom-up rows to top-down; premultiplied to straight (as getImageData gives).
+      for (let r = 0; r < h; r++) {
+        const src = 4 * w * (h - 1 - r), dst = 4 * w * r;
+        for (let k = 0; k < 4 * w; k += 4) {
+          const a = raw[src + k + 3];
+          if (a === 255 || a === 0) { out[dst + k] = raw[src + k]; out[dst + k + 1] = raw[src + k + 1]; out[dst + k + 2] = raw[src + k + 2]; }
+          else for (let c = 0; c < 3; c++) out[dst + k + c] = Math.round((raw[src + k + c] * 255) / a);
+          out[dst + k + 3] = a;
+        }
+      }
+      return out;
+    },
+    dispose() {
+      if (gl.isContextLost()) return;
+      if (fbo) for (const x of fbo.objects) (x instanceof WebGLFramebuffer ? gl.deleteFramebuffer(x) : gl.deleteRenderbuffer(x));
+      gl.deleteBuffer(vbo); gl.deleteTexture(tex); gl.deleteVertexArray(vao); gl.deleteProgram(prog.program);
+      fbo = null; pack = null;
+    },
+  };
+
+  function drawRun(layers, regions, i, j) {
+    const a = layers[i], b = layers[j - 1];
+    const fanFirst = a.fan[0], fanCount = b.fan[0] + b.fan[1] - fanFirst;
+    if (fanCount > 0) {
+      gl.disable(gl.DEPTH_TEST);
+      gl.enable(gl.STENCIL_TEST);
+      gl.colorMask(false, false, false, false);
+      gl.stencilFunc(gl.ALWAYS, 0, 0xff);
+      gl.stencilOpSeparate(gl.FRONT, gl.KEEP, gl.KEEP, gl.INCR_WRAP);
+      gl.stencilOpSeparate(gl.BACK, gl.KEEP, gl.KEEP, gl.DECR_WRAP);
+      gl.drawArrays(gl.TRIANGLES, regions.fan + fanFirst, fanCount);
+      gl.colorMask(true, true, true, true);
+      gl.stencilFunc(gl.NOTEQUAL, 0, a.rule === 'evenodd' ? 1 : 0xff);
+      gl.stencilOp(gl.ZERO, gl.ZERO, gl.ZERO);
+      gl.drawArrays(gl.TRIANGLES, regions.cover + a.cover[0], b.cover[0] + b.cover[1] - a.cover[0]);
+      gl.disable(gl.STENCIL_TEST);
+    }
+    const sFirst = a.stroke[0], sCount = b.stroke[0] + b.stroke[1] - sFirst;
+    if (sCount > 0) {
+      gl.enable(gl.DEPTH_TEST);
+      gl.drawArrays(gl.TRIANGLES, regions.stroke + sFirst, sCount);
+    }
+  }
+
+  return backend;
+}
