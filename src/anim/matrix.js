@@ -29,7 +29,7 @@ export const scale = (sx, sy = sx) => [sx, 0, 0, sy, 0, 0];
  */
 export function cosSin(deg) {
   const r = deg % 360;
-  if (r % 90 === 0) {
+  if (Number.isInteger(r) && r % 90 === 0) {
     const q = ((r / 90) + 4) % 4;
     return q === 0 ? [1, 0] : q === 1 ? [0, 1] : q === 2 ? [-1, 0] : [0, -1];
   }
@@ -47,7 +47,7 @@ export function rotate(deg) {
  * R · S, and the translation moves the pivot to pivot + translate.
  */
 export function compose(translate, rotate, scale, pivot = [0, 0]) {
-  const [c, s] = cosSin(rotate);
+  const [c, s] = rotate === 0 ? [1, 0] : cosSin(rotate);
   const a = c * scale[0], b = s * scale[0], cc = -s * scale[1] + 0, d = c * scale[1];
   const px = pivot[0], py = pivot[1];
   return [a, b, cc, d, translate[0] + px - (a * px + cc * py), translate[1] + py - (b * px + d * py)];

@@ -8,7 +8,7 @@
 // Opacity is clamped to [0, 1]; alpha multiplies down the hierarchy; a hidden node hides its
 // subtree. Nodes may come in any order; a missing parent, or a parent cycle, makes a root.
 // Indexes of the document's arrays (nodes, tracks, curves) are cached by array identity.
-import { valueAt } from './tracks.js';
+import { valueAt, compiled, evaluateAt } from './tracks.js';
 import { compose, multiply, apply } from './matrix.js';
 import { compile, lengthTable, uAtLength, pointAt, tangentAt } from '../splines/index.js';
 
@@ -16,8 +16,8 @@ export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', '
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
 const PATH = SLOT.path;
 
-const sceneCache = new WeakMap(), trackCache = new WeakMap(), curveCache = new WeakMap();
-const EMPTY = Object.freeze([]);
+const sceneCache = new WeakMap(), trackCache = new WeakMap(), curveCache = new WeakMap(), bindCache = new WeakMap();
+const EMPTY = Object.freeze([]), ORIGIN = Object.freeze([0, 0]);
 
 // Nodes: id -> index, parent index (-1 for a root) and an order with parents before children.
 function sceneOf(doc) {
@@ -65,6 +65,24 @@ function tracksOf(doc) {
   return t;
 }
 
+// Each node's animated channels, by node index: null, or one entry per channel slot (null, or
+// { track, c: compiled keys, mode }). Rebuilt when the tracks or the nodes array changes; keys
+// compile once per keys array, so a drag recompiles only the track it edits.
+function bindingsOf(doc, scene) {
+  const tracks = doc?.animation?.tracks ?? EMPTY;
+  const last = bindCache.get(tracks);
+  if (last && last.nodes === scene.nodes) return last.bind;
+  const index = tracksOf(doc), bind = new Array(scene.nodes.length).fill(null);
+  for (let k = 0; k < bind.length; k++) {
+    const slots = index.get(scene.nodes[k].id);
+    if (slots && scene.byId.get(scene.nodes[k].id) === k) {
+      bind[k] = slots.map((t) => (t && t.keys.length ? { track: t, c: compiled(t), mode: t.extrapolate } : null));
+    }
+  }
+  bindCache.set(tracks, { nodes: scene.nodes, bind });
+  return bind;
+}
+
 function curveOf(doc, id) {
   const curves = doc?.curves ?? EMPTY;
   let m = curveCache.get(curves);
@@ -90,8 +108,11 @@ const stored = (node, slot) => {
   }
 };
 
-const animated = (track) => track !== null && track.keys.length > 0;
-const value = (node, slots, slot, time) => (slots && animated(slots[slot]) ? valueAt(slots[slot], time) : stored(node, slot));
+// A channel's value from a node's binding (see bindingsOf).
+function value(node, bound, slot, time) {
+  const b = bound === null ? null : bound[slot];
+  return b === null ? stored(node, slot) : evaluateAt(b.c, time, b.mode);
+}
 
 /**
  * A channel's value at `time`: its track's value, else the node's stored value (raw: opacity is
@@ -100,7 +121,8 @@ const value = (node, slots, slot, time) => (slots && animated(slots[slot]) ? val
 export function channelValue(doc, nodeId, channel, time) {
   const slot = SLOT[channel], scene = sceneOf(doc), k = scene.byId.get(nodeId);
   if (slot === undefined || k === undefined) return null;
-  return value(scene.nodes[k], tracksOf(doc).get(nodeId), slot, time);
+  const track = tracksOf(doc).get(nodeId)?.[slot];
+  return track && track.keys.length ? valueAt(track, time) : stored(scene.nodes[k], slot);
 }
 
 /** Sorted unique times of the keys of all of a node's tracks. */
@@ -132,22 +154,23 @@ export function pathPoint(curve, fraction) {
   return { point, angle: (Math.atan2(dy, dx) * 180) / Math.PI };
 }
 
-// A node's own pose: channel values and local matrix.
-function localPose(doc, node, slots, time) {
-  const pivot = node.pivot ?? [0, 0];
-  const translate = [value(node, slots, 0, time), value(node, slots, 1, time)];
-  let rotate = value(node, slots, 2, time);
-  const scale = [value(node, slots, 3, time), value(node, slots, 4, time)];
-  const o = value(node, slots, 5, time), opacity = o < 0 ? 0 : o > 1 ? 1 : o;
-  const path = slots && animated(slots[PATH]) ? slots[PATH] : null;
-  const curve = path && curveOf(doc, path.curve);
+// A node's own channel values at `time` (path applied), as the entry poseAt returns, with its
+// local matrix where the world matrix goes.
+function localPose(doc, node, bound, time) {
+  const pivot = node.pivot ?? ORIGIN;
+  const translate = [value(node, bound, 0, time), value(node, bound, 1, time)];
+  let rotate = value(node, bound, 2, time);
+  const scale = [value(node, bound, 3, time), value(node, bound, 4, time)];
+  const o = value(node, bound, 5, time), opacity = o < 0 ? 0 : o > 1 ? 1 : o;
+  const path = bound === null ? null : bound[PATH];
+  const curve = path === null ? undefined : curveOf(doc, path.track.curve);
   if (curve && curve.keys?.length) {
-    const { point, angle } = pathPoint(curve, valueAt(path, time));
+    const { point, angle } = pathPoint(curve, evaluateAt(path.c, time, path.mode));
     translate[0] = point[0] - pivot[0];
     translate[1] = point[1] - pivot[1];
-    if (path.orient) rotate += angle;
+    if (path.track.orient) rotate += angle;
   }
-  return { translate, rotate, scale, opacity, local: compose(translate, rotate, scale, pivot) };
+  return { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };
 }
 
 function put(out, id, entry) {
@@ -160,18 +183,17 @@ function put(out, id, entry) {
  * matrix, alpha, visible } }, `matrix` the world matrix [a, b, c, d, e, f].
  */
 export function poseAt(doc, time) {
-  const { nodes, parent, order } = sceneOf(doc), tracks = tracksOf(doc);
+  const scene = sceneOf(doc), { nodes, parent, order } = scene, bind = bindingsOf(doc, scene);
   const n = nodes.length, world = new Array(n), out = {};
   for (let q = 0; q < n; q++) {
     const k = order[q], node = nodes[k], p = parent[k];
-    const { translate, rotate, scale, opacity, local } = localPose(doc, node, tracks.get(node.id), time);
-    const up = p >= 0 ? world[p] : null;
-    const entry = {
-      translate, rotate, scale, opacity,
-      matrix: up ? multiply(up.matrix, local) : local,
-      alpha: up ? up.alpha * opacity : opacity,
-      visible: up ? up.visible && !node.hidden : !node.hidden,
-    };
+    const entry = localPose(doc, node, bind[k], time);
+    if (p >= 0) {
+      const up = world[p];
+      entry.matrix = multiply(up.matrix, entry.matrix);
+      entry.alpha *= up.alpha;
+      entry.visible = entry.visible && up.visible;
+    }
     world[k] = entry;
     put(out, node.id, entry);
   }
@@ -180,15 +202,15 @@ export function poseAt(doc, time) {
 
 /** The world matrix of one node at `time` (its ancestors only are evaluated), or null. */
 export function worldMatrix(doc, nodeId, time) {
-  const { nodes, byId, parent } = sceneOf(doc), tracks = tracksOf(doc);
+  const scene = sceneOf(doc), { nodes, byId, parent } = scene, bind = bindingsOf(doc, scene);
   let k = byId.get(nodeId);
   if (k === undefined) return null;
   const chain = [];
-  for (; k >= 0; k = parent[k]) chain.push(nodes[k]);
+  for (; k >= 0; k = parent[k]) chain.push(k);
   let m = null;
   for (let q = chain.length - 1; q >= 0; q--) {
-    const { local } = localPose(doc, chain[q], tracks.get(chain[q].id), time);
-    m = m ? multiply(m, local) : local;
+    const { matrix } = localPose(doc, nodes[chain[q]], bind[chain[q]], time);
+    m = m ? multiply(m, matrix) : matrix;
   }
   return m;
 }
@@ -197,7 +219,7 @@ export function worldMatrix(doc, nodeId, time) {
 export function motionPath(doc, nodeId) {
   const { nodes, byId } = sceneOf(doc), k = byId.get(nodeId);
   if (k === undefined) return [];
-  const pivot = nodes[k].pivot ?? [0, 0];
+  const pivot = nodes[k].pivot ?? ORIGIN;
   const fps = doc.animation?.fps ?? 30, frames = Math.round((doc.animation?.duration ?? 0) * fps);
   const out = new Array(frames + 1);
   for (let i = 0; i <= frames; i++) out[i] = apply(worldMatrix(doc, nodeId, i / fps), pivot);

@@ -178,11 +178,19 @@ function evaluate(c, time) {
   }
 }
 
+/**
+ * The value of a compiled track (see `compiled`) at `time` with extrapolation `mode`: the hot
+ * path for callers that keep the compiled form (poseAt binds it to each node once per document).
+ */
+export function evaluateAt(c, time, mode) {
+  const times = c.times, n = times.length;
+  if (n < 2) return n === 1 ? c.values[0] : NaN;
+  return evaluate(c, extrapolateTime(time, times[0], times[n - 1], mode));
+}
+
 /** The track's value at `time` (seconds), extrapolation applied. NaN for a track without keys. */
 export function valueAt(track, time) {
   const keys = track.keys, n = keys.length;
-  if (n === 0) return NaN;
-  if (n === 1) return keys[0].value;
-  const c = compiled(track);
-  return evaluate(c, extrapolateTime(time, c.times[0], c.times[n - 1], track.extrapolate));
+  if (n < 2) return n === 1 ? keys[0].value : NaN;
+  return evaluateAt(compiled(track), time, track.extrapolate);
 }
