@@ -1,10 +1,13 @@
 // Builds the example documents: node examples/make-examples.js
 // The JSON files it writes are what the app loads; this script only records how they were made.
 // Every document goes through restore() before it is written, so each file is in normal form.
-import { writeFileSync } from 'node:fs';
+// The animated ones (welcome, fish, ball, word) are built in make-animations.js.
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { convert, fromPathData, toBeziers, reverse } from '../src/splines/index.js';
-import { restore } from '../src/doc/restore.js';
+import assert from 'node:assert/strict';
+import { restore, VERSION } from '../src/doc/restore.js';
+import { fish, ball, word, welcomeAnimated } from './make-animations.js';
 
 const here = (name) => fileURLToPath(new URL(name, import.meta.url));
 
@@ -55,9 +58,25 @@ function documentOf(curves) {
   return restore({ format: 'spline-studio', version: 1, curves, scene: { nodes: [] }, animation: { duration: 5, fps: 30, tracks: [] } });
 }
 
+/** Equal documents, numbers to within rounding noise (1e-9 relative). */
+function same(a, b) {
+  if (typeof a === 'number' && typeof b === 'number') return Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return a === b;
+  if (Array.isArray(a) !== Array.isArray(b)) return false;
+  const ka = Object.keys(a), kb = Object.keys(b);
+  return ka.length === kb.length && ka.every((k) => Object.hasOwn(b, k) && same(a[k], b[k]));
+}
+
+/** Leaves a file alone when what it holds already reads as `doc` (no churn from noise or a version). */
+function unchanged(name, doc) {
+  if (!existsSync(here(name))) return false;
+  try { return same(restore(readFileSync(here(name), 'utf8')), restore(doc)); } catch { return false; }
+}
+
 function write(name, doc) {
   const text = JSON.stringify(doc, null, 1) + '\n';
   restore(text); // must be accepted as written
+  if (unchanged(name, doc)) { console.log(`${name}: unchanged`); return; }
   writeFileSync(here(name), text);
   console.log(`${name}: ${doc.curves.length} curves, ${doc.curves.reduce((n, c) => n + c.keys.length, 0)} keys`);
 }
@@ -377,6 +396,25 @@ function bases() {
     polygon(240, 'polygon-c', 'Control points of the Catmull-Rom'), catmull, hermite, joints]);
 }
 
-write('welcome.json', welcome());
-write('letters.json', letters());
+const lettersDoc = letters();
+write('letters.json', lettersDoc);
 write('bases.json', bases());
+
+// The animated examples (document version 2): make-animations.js builds them in normal form.
+function writeAnimated(name, doc) {
+  const text = JSON.stringify(doc, null, 1) + '\n';
+  if (VERSION >= doc.version) {
+    // restore() must accept the file as written and give back exactly what it says.
+    assert.deepStrictEqual(restore(text), JSON.parse(text), `${name} is not in normal form`);
+  } else {
+    console.warn(`${name}: not checked, restore() reads up to version ${VERSION}`);
+  }
+  if (unchanged(name, doc)) { console.log(`${name}: unchanged`); return; }
+  writeFileSync(here(name), text);
+  const { nodes } = doc.scene, { tracks, duration } = doc.animation;
+  console.log(`${name}: ${doc.curves.length} curves, ${nodes.length} nodes, ${tracks.length} tracks, ${duration} s`);
+}
+writeAnimated('welcome.json', welcomeAnimated(welcome()));
+writeAnimated('fish.json', fish());
+writeAnimated('ball.json', ball());
+writeAnimated('word.json', word(lettersDoc));
