@@ -78,8 +78,9 @@ function compileKeys(keys, type) {
 }
 
 // A Bezier handle as [time, value] with its time normalised to the segment (0 at key i, 1 at key
-// i+1). A handle reaching past the segment's span is shortened along itself to the span's edge
-// (its slope is kept, as Blender does); one pointing backwards in time is made vertical.
+// i+1). restore() keeps handles within their spans; should one reach past it anyway, it is
+// shortened along itself to the span's edge (keeping its slope), and one pointing backwards in
+// time is made vertical, so that x(t) stays monotone.
 function handle(h, time, value, span) {
   if (!Array.isArray(h) || !(span !== 0)) return [span > 0 ? 0 : 1, value];
   let dx = h[0] - time, dy = h[1] - value;
