@@ -98,6 +98,13 @@ describe('pose: world matrices of a hierarchy', () => {
     approx(pose.d.matrix, T(3, 4), 0);
     approx(pose.e.matrix, T(5, 5), 0);
   });
+  test('a channel whose track has no keys keeps the node\'s value; a node id "__proto__" is an own key', () => {
+    const doc = docOf([node('__proto__', { rotate: 30 })], [{ ...linear('t1', '__proto__', 'rotate', []), keys: [] }]);
+    const pose = poseAt(doc, 1);
+    assert.ok(Object.hasOwn(pose, '__proto__'));
+    assert.equal(pose.__proto__.rotate, 30);
+    assert.equal(Object.getPrototypeOf(pose), Object.prototype);
+  });
   test('a long chain listed backwards is evaluated parents first', () => {
     const nodes = Array.from({ length: 500 }, (_, k) => node(`n${k}`, { parent: k ? `n${k - 1}` : null, translate: [1, 0] })).reverse();
     const pose = poseAt(docOf(nodes), 0);
