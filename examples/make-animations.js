@@ -278,32 +278,34 @@ export function ball() {
   const halves = [13, 9, 6, 4]; // frames of each later half arc (up = down)
   const contact = 2; // frames on the floor at each impact (squash)
 
-  // The timeline: t = 0 at the top of the first fall.
-  const yKeys = [], sx = [], sy = [], impacts = [];
+  // The timeline, counted in frames: frame 0 is the top of the first fall. Each half arc is an
+  // exact parabola (a cubic Bezier with handles a third of the way along, at the top's height and
+  // at two thirds of it); each impact is `contact` frames flat on the floor.
+  const yKeys = [], sx = [], sy = [];
   const squash = (rel) => [1 + 0.34 * rel, 1 - 0.4 * rel]; // [scale.x, scale.y] at the deepest squash
   const stretch = (rel) => [1 - 0.1 * rel, 1 + 0.2 * rel];
-  let t = 0, T = fall * F, h = h0;
-  yKeys.push(bk(0, -h, null, [T / 3, -h])); // at the top: level (the ball arrives flying level)
+  // Times are stored to 1e-4 s: the start of a contact rounds down and its end up, so that the
+  // frames at both ends (i / fps) fall inside the contact and show the ball on the floor.
+  const down = (f) => Math.floor((f / FPS) * 1e4) / 1e4, up = (f) => Math.ceil((f / FPS) * 1e4) / 1e4;
+  let top = 0, n = fall, h = h0;
+  yKeys.push(bk(0, -h, null, [(n * F) / 3, -h])); // at the top: level (it arrives flying level)
   sx.push(hk(0, 1)); sy.push(hk(0, 1));
-  const vMax = g * T;
   for (let k = 0; k <= halves.length; k++) {
-    const tc = t + T; // touches the floor
-    const rel = (g * T) / vMax; // impact speed relative to the first
-    const next = k < halves.length ? halves[k] * F : 0, hn = (g * next * next) / 2;
-    const tl = tc + contact * F; // leaves the floor
+    const fc = top + n, fl = fc + contact, tc = down(fc), tl = up(fl), T = n * F;
+    const rel = n / fall; // impact speed relative to the first (g T)
+    const m = halves[k] ?? 0, Tn = m * F, hn = (g * Tn * Tn) / 2;
     yKeys.push(bk(tc, 0, [tc - T / 3, -(2 * h) / 3], [tc + (contact * F) / 3, 0], 'C0'));
-    yKeys.push(bk(tl, 0, [tl - (contact * F) / 3, 0], next ? [tl + next / 3, -(2 * hn) / 3] : null, 'C0'));
-    impacts.push({ from: tc, to: tl });
+    yKeys.push(bk(tl, 0, [tl - (contact * F) / 3, 0], m ? [tl + Tn / 3, -(2 * hn) / 3] : null, 'C0'));
     const [ax, ay] = stretch(rel), [qx, qy] = squash(rel);
-    sx.push(hk(tc - F, ax), hk(tc + F, qx)); sy.push(hk(tc - F, ay), hk(tc + F, qy));
-    if (next) {
-      const relUp = (g * next) / vMax, [bx, by] = stretch(relUp), top = tl + next;
-      sx.push(hk(tl + F, bx)); sy.push(hk(tl + F, by));
-      yKeys.push(bk(top, -hn, [top - next / 3, -hn], [top + next / 3, -hn], 'C1'));
-      sx.push(hk(top, 1)); sy.push(hk(top, 1));
-      t = top; T = next; h = hn;
+    sx.push(hk((fc - 1) / FPS, ax), hk((fc + 1) / FPS, qx)); sy.push(hk((fc - 1) / FPS, ay), hk((fc + 1) / FPS, qy));
+    if (m) {
+      const [bx, by] = stretch(m / fall), tt = (fl + m) / FPS;
+      sx.push(hk((fl + 1) / FPS, bx)); sy.push(hk((fl + 1) / FPS, by));
+      yKeys.push(bk(tt, -hn, [tt - Tn / 3, -hn], [tt + Tn / 3, -hn], 'C1'));
+      sx.push(hk(tt, 1)); sy.push(hk(tt, 1));
+      top = fl + m; n = m; h = hn;
     } else {
-      sx.push(hk(tl + F, 1)); sy.push(hk(tl + F, 1));
+      sx.push(hk((fl + 1) / FPS, 1)); sy.push(hk((fl + 1) / FPS, 1));
     }
   }
   const travel = [lk(0, x0), lk(duration, x1)];
@@ -356,9 +358,7 @@ export function ball() {
     track('shadow-scale-y', 'shadow', 'scale.y', 'bezier', shadowScale),
     track('shadow-fade', 'shadow', 'opacity', 'bezier', shadowOpacity),
   ];
-  const doc = animatedDocument({ curves, background: '#fef3c7', nodes, duration, tracks });
-  Object.defineProperty(doc, 'impacts', { value: impacts, enumerable: false }); // for the tests' reference
-  return doc;
+  return animatedDocument({ curves, background: '#fef3c7', nodes, duration, tracks });
 }
 
 // ---------------------------------------------------------------- word.json
