@@ -337,8 +337,9 @@ export function ball() {
       bez([cx, cy + R], 180, k, 0, 0.5522847498 * d, 'C0'), bez([cx + d, cy], 270, k),
     ], style('#7f1d1d', '#60a5fa', 2)),
   ];
-  const shine = outline(`M${cx - 34} ${cy - 14} C${cx - 33} ${cy - 30} ${cx - 22} ${cy - 40} ${cx - 8} ${cy - 43} C${cx - 20} ${cy - 34} ${cx - 26} ${cy - 25} ${cx - 34} ${cy - 14} Z`,
-    'ball-shine', 'Shine', style('none', '#ffffffb3', 0));
+  // A highlight at the upper left: a crescent hugging the outline, on a node that does not spin.
+  const shine = outline(`M${cx - 46} ${cy - 8} C${cx - 46} ${cy - 30} ${cx - 30} ${cy - 46} ${cx - 10} ${cy - 50} C${cx - 24} ${cy - 40} ${cx - 34} ${cy - 26} ${cx - 46} ${cy - 8} Z`,
+    'ball-shine', 'Shine', style('none', '#ffffffd9', 0));
   curves.push(...ballCurves, shine);
 
   const nodes = [
@@ -431,12 +432,12 @@ export function word(letters) {
     landings.push({ time: land, right: bx1 });
   });
 
-  // The caret: a bar at the start of the word; it jumps (step) past each letter as it lands,
+  // The caret: a bar just left of the word; it jumps (step) past each letter as it lands,
   // and blinks (step, loop) all along.
-  const firstLeft = place([x0, 0])[0] - 28, top = place([0, 140])[1], bottom = baseline;
-  curves.push(curve('caret', 'Caret', 'catmull-rom', true, [[firstLeft - 4, top], [firstLeft + 4, top], [firstLeft + 4, bottom], [firstLeft - 4, bottom]].map((p) => pt(p, 'C0')), style('none', ink, 0)));
+  const firstLeft = place([x0, 0])[0] - 14, top = place([0, 140])[1], bottom = baseline;
+  curves.push(curve('caret', 'Caret', 'catmull-rom', true, [[firstLeft - 3, top], [firstLeft + 3, top], [firstLeft + 3, bottom], [firstLeft - 3, bottom]].map((p) => pt(p, 'C0')), style('none', ink, 0)));
   nodes.push(node('caret', 'Caret', ['caret'], { parent: 'word' }));
-  tracks.push(track('caret-x', 'caret', 'translate.x', 'step', [lk(0, 0), ...landings.map((l) => lk(l.time, l.right + 24 - firstLeft))]));
+  tracks.push(track('caret-x', 'caret', 'translate.x', 'step', [lk(0, 0), ...landings.map((l) => lk(l.time, l.right + 14 - firstLeft))]));
   tracks.push(track('caret-blink', 'caret', 'opacity', 'step', [lk(0, 1), lk(0.4, 0), lk(0.8, 1)], 'loop'));
   // The word holds, then fades out before the loop starts again.
   tracks.push(track('word-fade', 'word', 'opacity', 'linear', [lk(3.7, 1), lk(4.3, 0)]));
