@@ -1,0 +1,165 @@
+// The timeline's header: transport (Home, step back, Play / Pause, step forward, End), Loop,
+// playback speed, the current time, Add key, Auto-key, the duration and fps of the animation,
+// and the type and easing of the selected track. sync(what) updates only what changed.
+import { setAnimationProps, setTrackType, setEasing } from '../../doc/tracks.js';
+import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
+import { formatTime } from './timemap.js';
+
+const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
+export const TRACK_TYPES = [['hermite', 'Hermite'], ['bezier', 'Bezier'], ['catmull-rom', 'Catmull-Rom'], ['bspline', 'B-spline'], ['linear', 'Linear'], ['step', 'Step']];
+export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
+
+const group = (label, ...children) => {
+  const g = h('div', { className: 'tl-group' }, ...children);
+  g.setAttribute('role', 'group');
+  g.setAttribute('aria-label', label);
+  return g;
+};
+
+function select(label, options, title) {
+  const s = h('select', { className: 'tl-select', title });
+  s.setAttribute('aria-label', label);
+  for (const [value, text] of options) s.append(h('option', { value, textContent: text }));
+  return s;
+}
+
+/**
+ * ctx: { editor, animator, selectedTrack(): track | null, easingTargets(): Map trackId -> indices }
+ * Returns { el, sync(what) }.
+ */
+export function buildHeader(ctx) {
+  const { editor, animator } = ctx;
+  const home = iconButton('Go to start', 'home', { title: 'Go to start (Home)' });
+  const back = iconButton('Previous frame', 'back', { title: 'Previous frame (Left)' });
+  const play = iconButton('Play', 'play', { className: 'play', title: 'Play (Space)' });
+  const fwd = iconButton('Next frame', 'fwd', { title: 'Next frame (Right)' });
+  const end = iconButton('Go to end', 'end', { title: 'Go to end (End)' });
+  const loop = iconButton('Loop', 'loop', { title: 'Loop playback at the end' });
+  const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
+  const time = h('span', { className: 'tl-time', title: 'Current time' });
+  const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s transform at the playhead (K)' });
+  const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key: changes to a node make keys at the playhead' });
+  const duration = numberField('Duration', 's', 'Length of the animation in seconds');
+  const fps = numberField('Frames per second', 'fps', 'Frames per second (1 to 240)');
+  const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
+  const type = select('Track type', [['', 'Track type'], ...TRACK_TYPES], 'Interpolation of the selected track');
+  type.options[0].disabled = true;
+  const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
+  easing.options[0].disabled = true;
+
+  const el = h('div', { className: 'tl-header' },
+    group('Playback', home, back, play, fwd, end, loop, speed),
+    time,
+    group('Keys', addKey, autoKey),
+    group('Animation', durationText, duration.label, fps.label),
+    h('span', { className: 'tl-spacer' }),
+    group('Selected track', type, easing));
+
+  home.addEventListener('click', () => animator.home());
+  back.addEventListener('click', () => animator.stepFrames(-1));
+  fwd.addEventListener('click', () => animator.stepFrames(1));
+  end.addEventListener('click', () => animator.end());
+  play.addEventListener('click', () => animator.toggle());
+  loop.addEventListener('click', () => animator.setLoop(!animator.loop));
+  speed.addEventListener('change', () => animator.setSpeed(Number(speed.value)));
+  addKey.addEventListener('click', () => animator.addKey());
+  autoKey.addEventListener('click', () => animator.setAutoKey(!animator.autoKey));
+
+  duration.onCommit = (v) => {
+    if (!(v > 0 && v <= MAX_DURATION)) return `Duration must be a number of seconds above 0 and at most ${MAX_DURATION}`;
+    applyCommand(editor, (d) => setAnimationProps(d, { duration: v }), 'Set duration');
+    return null;
+  };
+  fps.onCommit = (v) => {
+    if (!Number.isInteger(v) || v < MIN_FPS || v > MAX_FPS) return `Frames per second must be a whole number from ${MIN_FPS} to ${MAX_FPS}`;
+    applyCommand(editor, (d) => setAnimationProps(d, { fps: v }), 'Set frame rate');
+    return null;
+  };
+  duration.read = () => formatNumber(animator.duration, 3);
+  fps.read = () => String(animator.fps);
+
+  type.addEventListener('change', () => {
+    const t = ctx.selectedTrack();
+    if (t) applyCommand(editor, (d) => setTrackType(d, t.id, type.value), 'Set track type');
+    sync({ doc: true });
+  });
+  easing.addEventListener('change', () => {
+    const preset = easing.value;
+    easing.value = '';
+    const targets = ctx.easingTargets();
+    if (!preset || !targets.size) return;
+    const label = EASINGS.find(([v]) => v === preset)[1];
+    applyCommand(editor, (d) => {
+      for (const [trackId, indices] of targets) d = setEasing(d, trackId, indices, preset);
+      return d;
+    }, `Easing: ${label}`);
+  });
+
+  let lastTime = null;
+  function sync(what = {}) {
+    const all = !Object.keys(what).length;
+    if (all || what.time || what.doc) {
+      const s = formatTime(animator.time, animator.fps);
+      if (s !== lastTime) { time.textContent = s; lastTime = s; }
+    }
+    if (all || what.playing) {
+      const on = animator.playing;
+      play.setAttribute('aria-label', on ? 'Pause' : 'Play');
+      play.title = on ? 'Pause (Space)' : 'Play (Space)';
+      play.classList.toggle('on', on);
+      setIcon(play, on ? 'pause' : 'play');
+    }
+    if (all || what.speed) speed.value = String(animator.speed);
+    if (all || what.autoKey) {
+      autoKey.setAttribute('aria-pressed', String(animator.autoKey));
+      el.closest('.timeline')?.classList.toggle('recording', animator.autoKey);
+    }
+    if (all || what.doc) {
+      loop.setAttribute('aria-pressed', String(animator.loop));
+      duration.show();
+      fps.show();
+    }
+    if (all || what.doc || what.keys || what.selection || what.track) {
+      const t = ctx.selectedTrack();
+      type.disabled = !t;
+      type.title = t ? 'Interpolation of the selected track' : 'Select a track row (open a node with its arrow) to set its type';
+      type.value = t ? t.type : '';
+      const targets = ctx.easingTargets();
+      easing.disabled = !targets.size;
+      easing.title = targets.size ? 'Ease the segments that start at the selected keys'
+        : 'Easing presets apply to keys of a Bezier track: select keys (not the last) of one';
+    }
+  }
+  return { el, sync };
+}
+
+/** A text field for a number with a unit; Enter or blur commits, Esc restores, bad input is refused. */
+function numberField(name, unit, title) {
+  const input = h('input', { type: 'text', className: 'tl-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off', title });
+  input.setAttribute('aria-label', name);
+  const label = h('label', { className: 'tl-field', title }, input, h('span', { className: 'unit', textContent: unit }));
+  const f = { label, input, onCommit: null, read: () => '', show: null, editor: null };
+  f.show = () => { if (document.activeElement !== input) input.value = f.read(); };
+  const commit = () => {
+    if (input.value.trim() === f.read()) { input.removeAttribute('aria-invalid'); return; }
+    const v = parseNumber(input.value);
+    const error = Number.isNaN(v) ? `${name}: "${input.value.trim().slice(0, 20)}" is not a number` : f.onCommit(v);
+    if (error) {
+      input.setAttribute('aria-invalid', 'true');
+      input.dispatchEvent(new CustomEvent('tl-refused', { bubbles: true, detail: error }));
+      input.value = f.read();
+      input.select();
+      return;
+    }
+    input.removeAttribute('aria-invalid');
+    input.value = f.read();
+  };
+  input.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') { e.preventDefault(); commit(); }
+    else if (e.key === 'Escape') { e.preventDefault(); input.value = f.read(); input.removeAttribute('aria-invalid'); input.blur(); }
+  });
+  input.addEventListener('blur', () => { commit(); input.removeAttribute('aria-invalid'); });
+  return f;
+}
+
+export { icon };

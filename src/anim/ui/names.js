@@ -1,0 +1,91 @@
+// The timeline's left column: one row per node (indented by depth, with an arrow that shows or
+// hides its tracks) and one per open track (its channel and type). Rows are keyed by id and only
+// touched when what they show changed, so focus survives a re-render. Names via textContent.
+import { h, icon } from './dom.js';
+import { CHANNEL_LABELS } from './model.js';
+import { TRACK_TYPES } from './header.js';
+
+const TYPE_LABEL = Object.fromEntries(TRACK_TYPES);
+
+/**
+ * ctx: { onSelectNode(id), onSelectTrack(track), onToggle(nodeId) }.
+ * Returns { el, render(rows, { selectedNodeId, selectedTrackId }) }.
+ */
+export function buildNames(ctx) {
+  const el = h('div', { className: 'tl-names' });
+  el.setAttribute('role', 'list');
+  el.setAttribute('aria-label', 'Nodes and tracks');
+  const rows = new Map(); // key -> { li, sig, ... }
+
+  el.addEventListener('click', (e) => {
+    const li = e.target.closest('.tl-name');
+    if (!li) return;
+    const row = rows.get(li.dataset.key)?.row;
+    if (!row) return;
+    if (e.target.closest('.tl-disclose')) ctx.onToggle(row.id);
+    else if (row.kind === 'node') ctx.onSelectNode(row.id);
+    else ctx.onSelectTrack(row.track);
+  });
+
+  function make(row) {
+    const li = h('div', { className: `tl-name ${row.kind}` });
+    li.setAttribute('role', 'listitem');
+    const label = h('button', { type: 'button', className: 'tl-label' });
+    if (row.kind === 'node') {
+      const disclose = h('button', { type: 'button', className: 'tl-disclose' });
+      disclose.append(icon('chevron', 12));
+      li.append(disclose, label);
+      return { li, label, disclose, sig: '' };
+    }
+    const type = h('span', { className: 'tl-type' });
+    li.append(label, type);
+    return { li, label, type, sig: '' };
+  }
+
+  function update(r, row, sel) {
+    const { li, label } = r;
+    li.style.setProperty('--depth', String(row.depth));
+    li.classList.toggle('selected', sel);
+    if (sel) label.setAttribute('aria-current', 'true'); else label.removeAttribute('aria-current');
+    if (row.kind === 'node') {
+      label.textContent = row.node.name;
+      label.title = `${row.node.name}: click to select${row.node.hidden ? ' (hidden)' : ''}`;
+      li.classList.toggle('is-hidden', !!row.node.hidden);
+      r.disclose.hidden = !row.tracks.length;
+      r.disclose.setAttribute('aria-expanded', String(row.open));
+      r.disclose.setAttribute('aria-label', `${row.open ? 'Hide' : 'Show'} tracks of ${row.node.name}`);
+      r.disclose.title = r.disclose.getAttribute('aria-label');
+      r.disclose.tabIndex = row.tracks.length ? 0 : -1;
+    } else {
+      const name = CHANNEL_LABELS[row.track.channel] ?? row.track.channel;
+      label.textContent = name;
+      label.title = `${row.node.name} · ${name}: click to select the track`;
+      label.setAttribute('aria-label', `${name} track of ${row.node.name}`);
+      r.type.textContent = TYPE_LABEL[row.track.type] ?? row.track.type;
+    }
+  }
+
+  function render(list, { selectedNodeId, selectedTrackId }) {
+    const focused = el.contains(document.activeElement) ? document.activeElement : null;
+    const seen = new Set();
+    let at = el.firstElementChild;
+    for (const row of list) {
+      const key = `${row.kind}:${row.id}`;
+      seen.add(key);
+      let r = rows.get(key);
+      if (!r) { r = make(row); r.li.dataset.key = key; rows.set(key, r); }
+      r.row = row;
+      const sel = row.kind === 'node' ? row.id === selectedNodeId && !selectedTrackId : row.id === selectedTrackId;
+      const sig = row.kind === 'node'
+        ? JSON.stringify([row.node.name, row.node.hidden, row.depth, row.open, row.tracks.length, sel])
+        : JSON.stringify([row.track.channel, row.track.type, row.node.name, row.depth, sel]);
+      if (sig !== r.sig) { r.sig = sig; update(r, row, sel); }
+      if (r.li === at) at = at.nextElementSibling;
+      else el.insertBefore(r.li, at);
+    }
+    for (const [key, r] of rows) if (!seen.has(key)) { r.li.remove(); rows.delete(key); }
+    if (focused && !el.contains(document.activeElement) && focused.isConnected) focused.focus({ preventScroll: true });
+  }
+
+  return { el, render };
+}

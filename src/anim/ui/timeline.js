@@ -1,0 +1,248 @@
+// The timeline panel: a header of controls, a ruler with the Time slider over it, one row per
+// node and per open track with key diamonds, and the playhead across them. Cheap to update:
+// during playback only the slider, the time readout and the playhead element move; the lanes
+// canvas is redrawn on changes of the document, the selection, the keys or the view.
+import { h, isTextField } from './dom.js';
+import { buildHeader } from './header.js';
+import { buildNames } from './names.js';
+import { installKeyInput } from './keyinput.js';
+import { drawRuler, drawLanes, ROW_H, RULER_H } from './draw.js';
+import { timelineRows } from './model.js';
+import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
+
+const THUMB = 12; // px, width of the Time slider's thumb (timeline.css)
+
+export function mountTimeline(root, { editor, animator }) {
+  const state = {
+    view: { t0: 0, scale: 100, x0: 14 }, fit: true, width: 0, height: 0, dpr: 1, scrollTop: 0,
+    rows: [], items: [], selected: new Set(), box: null, majorTicks: [],
+    selectedTrackId: null, open: new Set(), closed: new Set(),
+  };
+  const ctx = {
+    editor, animator,
+    selectedTrack: () => state.rows.find((r) => r.kind === 'track' && r.id === state.selectedTrackId)?.track
+      ?? editor.doc.animation.tracks.find((t) => t.id === state.selectedTrackId) ?? null,
+    easingTargets() {
+      const by = new Map();
+      const tracks = new Map(editor.doc.animation.tracks.map((t) => [t.id, t]));
+      for (const r of animator.keySelection) {
+        const t = tracks.get(r.trackId);
+        if (!t || t.type !== 'bezier' || r.index >= t.keys.length - 1) continue;
+        if (!by.has(t.id)) by.set(t.id, []);
+        by.get(t.id).push(r.index);
+      }
+      return by;
+    },
+  };
+
+  // --- structure ------------------------------------------------------------------------------
+  const header = buildHeader(ctx);
+  const names = buildNames({
+    onSelectNode: (id) => selectRow({ kind: 'node', id }),
+    onSelectTrack: (track) => selectRow({ kind: 'track', id: track.id, track }),
+    onToggle: (id) => toggleOpen(id),
+  });
+  const corner = h('div', { className: 'tl-corner', textContent: 'Nodes' });
+  const slider = h('input', { type: 'range', className: 'tl-slider', min: '0', step: 'any' });
+  slider.setAttribute('aria-label', 'Time');
+  const rulerCanvas = h('canvas', { className: 'tl-ruler-canvas' });
+  rulerCanvas.setAttribute('aria-hidden', 'true');
+  const ruler = h('div', { className: 'tl-ruler' }, rulerCanvas, slider);
+  const lanesCanvas = h('canvas', { className: 'tl-lanes-canvas' });
+  lanesCanvas.setAttribute('aria-hidden', 'true');
+  const tip = h('div', { className: 'tl-tip', hidden: true });
+  const lanes = h('div', { className: 'tl-lanes', tabIndex: 0 }, lanesCanvas, tip);
+  lanes.setAttribute('role', 'application');
+  lanes.setAttribute('aria-label', 'Keys: click or box-select keys, drag to move them; Delete, Ctrl+C, Ctrl+V, Left and Right');
+  const grid = h('div', { className: 'tl-grid' }, names.el, lanes);
+  const scroller = h('div', { className: 'tl-scroll' }, grid);
+  const playhead = h('div', { className: 'tl-playhead' });
+  playhead.setAttribute('aria-hidden', 'true');
+  const empty = h('div', { className: 'tl-empty' },
+    h('strong', { textContent: 'Nothing to animate yet.' }),
+    h('span', { textContent: ' Select curves and press Ctrl+G (Make node) to animate them.' }));
+  const body = h('div', { className: 'tl-body' }, corner, ruler, scroller, playhead, empty);
+  root.classList.add('tl');
+  root.replaceChildren(header.el, body);
+
+  // --- layout and drawing ---------------------------------------------------------------------
+  let lanesDirty = true, rulerDirty = true, frameRequested = false;
+  const schedule = () => { if (!frameRequested) { frameRequested = true; requestAnimationFrame(flush); } };
+  const redraw = () => { lanesDirty = true; schedule(); };
+  const redrawAll = () => { lanesDirty = true; rulerDirty = true; schedule(); };
+
+  function flush() {
+    frameRequested = false;
+    if (rulerDirty) {
+      rulerDirty = false;
+      state.majorTicks = drawRuler(rulerCanvas, { ...state, fps: animator.fps, duration: animator.duration });
+      placeSlider();
+    }
+    if (lanesDirty) {
+      lanesDirty = false;
+      state.items = drawLanes(lanesCanvas, { ...state, fps: animator.fps, duration: animator.duration, selectedNodeId: editor.selectedNodeId });
+    }
+    placePlayhead();
+  }
+
+  function measure() {
+    const w = lanes.clientWidth, hh = scroller.clientHeight;
+    const dpr = window.devicePixelRatio || 1;
+    if (w === state.width && hh === state.height && dpr === state.dpr) return;
+    state.width = w; state.height = hh; state.dpr = dpr;
+    if (state.fit) state.view = fitView(animator.duration, w);
+    sizeLanes();
+    redrawAll();
+  }
+  function sizeLanes() {
+    const content = state.rows.length * ROW_H;
+    grid.style.height = `${Math.max(content, state.height)}px`;
+    lanesCanvas.style.height = `${state.height}px`;
+  }
+
+  // The slider spans exactly [x(0), x(duration)] of the ruler, so its thumb sits on the playhead.
+  function placeSlider() {
+    const x0 = timeToX(state.view, 0), x1 = timeToX(state.view, animator.duration);
+    slider.style.left = `${x0 - THUMB / 2}px`;
+    slider.style.width = `${Math.max(THUMB + 1, x1 - x0 + THUMB)}px`;
+    slider.max = String(animator.duration);
+    slider.step = String(1 / animator.fps);
+  }
+  let lastX = null;
+  function placePlayhead() {
+    const x = timeToX(state.view, animator.time);
+    const value = String(animator.time);
+    if (slider.value !== value) slider.value = value;
+    if (x === lastX) return;
+    lastX = x;
+    const visible = x >= -1 && x <= state.width + 1;
+    playhead.style.transform = `translateX(${x}px)`;
+    playhead.hidden = !visible;
+  }
+
+  // --- model ----------------------------------------------------------------------------------
+  let lastDoc = null, lastNode;
+  function rebuild() {
+    const doc = editor.doc, sel = editor.selectedNodeId;
+    if (doc === lastDoc && sel === lastNode) return;
+    lastDoc = doc; lastNode = sel;
+    const open = new Set(state.open);
+    if (sel && !state.closed.has(sel)) open.add(sel);
+    state.rows = timelineRows(doc, open);
+    if (state.selectedTrackId && !doc.animation.tracks.some((t) => t.id === state.selectedTrackId)) state.selectedTrackId = null;
+    const none = !doc.scene.nodes.length;
+    empty.hidden = !none;
+    body.classList.toggle('is-empty', none);
+    names.render(state.rows, { selectedNodeId: sel, selectedTrackId: state.selectedTrackId });
+    sizeLanes();
+    redraw();
+  }
+  const forceRebuild = () => { lastDoc = null; rebuild(); header.sync({ track: true }); };
+
+  function toggleOpen(id) {
+    const isOpen = state.rows.find((r) => r.kind === 'node' && r.id === id)?.open;
+    if (isOpen) { state.open.delete(id); state.closed.add(id); } else { state.open.add(id); state.closed.delete(id); }
+    forceRebuild();
+  }
+
+  /** Select a row's node (and its track for a track row); keys are deselected unless keepKeys. */
+  function selectRow(row, { keepKeys = false } = {}) {
+    const nodeId = row.kind === 'node' ? row.id : row.track.node;
+    const trackId = row.kind === 'track' ? row.id : null;
+    if (!keepKeys && trackId !== state.selectedTrackId) animator.selectKeys([]);
+    state.selectedTrackId = trackId;
+    editor.selectNode(nodeId);
+    forceRebuild();
+  }
+
+  // --- input ----------------------------------------------------------------------------------
+  const keys = installKeyInput(lanes, {
+    editor, animator, state, redraw, selectRow,
+    rowAt: (y) => state.rows[Math.floor(y / ROW_H)] ?? null,
+    zoom(factor, x) { state.fit = false; state.view = zoomView(state.view, factor, x, limits()); redrawAll(); },
+    pan(dx) { state.fit = false; state.view = panView(state.view, dx, limits()); redrawAll(); },
+    tip(text, x, y) {
+      tip.hidden = !text;
+      if (text) { tip.textContent = text; tip.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(Math.max(0, y - 26))}px)`; }
+    },
+  });
+  const limits = () => ({ duration: animator.duration, fps: animator.fps, width: state.width });
+
+  scroller.addEventListener('scroll', () => { state.scrollTop = scroller.scrollTop; redraw(); }, { passive: true });
+  slider.addEventListener('input', () => animator.scrub(Number(slider.value)));
+  // The ruler outside the slider (before 0, after the end) scrubs too.
+  ruler.addEventListener('pointerdown', (e) => {
+    if (e.target === slider || e.button !== 0) return;
+    const r = ruler.getBoundingClientRect();
+    animator.scrub(xToTime(state.view, e.clientX - r.left));
+  });
+  ruler.addEventListener('wheel', (e) => {
+    if (!(e.ctrlKey || e.metaKey || e.altKey)) return;
+    e.preventDefault();
+    const r = ruler.getBoundingClientRect();
+    state.fit = false;
+    state.view = zoomView(state.view, Math.exp(-e.deltaY * 0.0025), e.clientX - r.left, limits());
+    redrawAll();
+  }, { passive: false });
+  ruler.addEventListener('dblclick', (e) => { if (e.target !== slider) { state.fit = true; state.view = fitView(animator.duration, state.width); redrawAll(); } });
+  root.addEventListener('tl-refused', (e) => editor.notify(e.detail, 'error', { key: 'timeline-field' }));
+
+  // Keys with the timeline focused. Text fields keep theirs; buttons keep Enter and Space; the
+  // rest of the app's shortcuts (Space to play, Ctrl+Z) pass through.
+  root.addEventListener('keydown', (e) => {
+    const t = e.target;
+    if (isTextField(t)) { e.stopPropagation(); return; }
+    const mod = e.ctrlKey || e.metaKey;
+    if (t.tagName === 'SELECT' && !mod) { e.stopPropagation(); return; }
+    if ((e.key === 'Enter' || e.key === ' ') && t.closest('button')) { e.stopPropagation(); return; }
+    const k = e.key, code = e.code;
+    let done = true;
+    if (k === 'ArrowLeft' && !mod) animator.stepFrames(e.shiftKey ? -10 : -1);
+    else if (k === 'ArrowRight' && !mod) animator.stepFrames(e.shiftKey ? 10 : 1);
+    else if (k === 'Home') animator.home();
+    else if (k === 'End') animator.end();
+    else if ((k === 'Delete' || k === 'Backspace') && !mod) animator.deleteKeys();
+    else if (mod && !e.shiftKey && (k === 'c' || k === 'C' || code === 'KeyC')) animator.copyKeys();
+    else if (mod && !e.shiftKey && (k === 'v' || k === 'V' || code === 'KeyV')) animator.pasteKeys();
+    else if (mod && !e.shiftKey && (k === 'a' || k === 'A' || code === 'KeyA') && t === lanes) selectAllKeys();
+    else if (k === 'Escape' && keys.cancel()) { /* cancelled a drag or a box */ }
+    else done = false;
+    if (done) { e.preventDefault(); e.stopPropagation(); }
+  });
+
+  function selectAllKeys() {
+    const refs = [];
+    for (const row of state.rows) if (row.kind === 'track') row.track.keys.forEach((_, index) => refs.push({ trackId: row.id, index }));
+    animator.selectKeys(refs);
+  }
+
+  // --- events ---------------------------------------------------------------------------------
+  editor.on((what) => {
+    if (what.doc || what.selection) {
+      const durationChanged = lastDoc && editor.doc.animation.duration !== lastDoc.animation.duration;
+      rebuild();
+      if (durationChanged || what.doc) {
+        if (state.fit) state.view = fitView(animator.duration, state.width);
+        rulerDirty = true;
+      }
+      header.sync({ doc: !!what.doc, selection: !!what.selection });
+      schedule();
+    }
+  });
+  animator.on((what) => {
+    if (what.keys) {
+      state.selected = new Set(animator.keySelection.map((r) => `${r.trackId}#${r.index}`));
+      redraw();
+    }
+    header.sync(what);
+    if (what.time) schedule();
+  });
+
+  new ResizeObserver(() => measure()).observe(body);
+  matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener?.('change', () => measure());
+  rebuild();
+  header.sync();
+  measure();
+  schedule();
+  return { redraw: redrawAll, state };
+}
