@@ -1,0 +1,195 @@
+// The selected node's fields in the Nodes panel: Parent, Position x/y, Rotation, Scale x/y,
+// Opacity, Pivot x/y and Fill rule. Channel fields show the value at the playhead and write
+// through animator.setChannels (Auto-key decides: a key at the playhead, or an offset of the
+// track / the stored value). An animated channel's diamond is filled when a key sits exactly at
+// the playhead; clicking it adds or removes that key. Built once: a field being typed in is never
+// rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
+import { setNodeProps, setParent } from '../../doc/nodes.js';
+import { setKey, removeKeys } from '../../doc/tracks.js';
+import { channelValue } from '../index.js';
+import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
+import { nodeTree, canParent, CHANNEL_LABELS } from './model.js';
+
+const SAME_TIME = 1e-9;
+// [label, kind, key, component, step]
+const FIELDS = [
+  ['Position x', 'channel', 'translate.x', -1, 1], ['Position y', 'channel', 'translate.y', -1, 1],
+  ['Rotation (°)', 'channel', 'rotate', -1, 1],
+  ['Scale x', 'channel', 'scale.x', -1, 0.05], ['Scale y', 'channel', 'scale.y', -1, 0.05],
+  ['Opacity', 'channel', 'opacity', -1, 0.05],
+  ['Pivot x', 'pivot', 'pivot', 0, 1], ['Pivot y', 'pivot', 'pivot', 1, 1],
+];
+const ROWS = [['Position', [0, 1]], ['Rotation', [2]], ['Scale', [3, 4]], ['Opacity', [5]], ['Pivot', [6, 7]]];
+
+export function buildNodeProps({ editor, animator }) {
+  const title = h('h2', { textContent: 'Node' });
+  const none = h('p', { className: 'hint', textContent: 'Select a node to edit its position, rotation, scale and opacity.' });
+  const parent = h('select', { className: 'np-select', title: 'The node this one moves with' });
+  parent.setAttribute('aria-label', 'Parent');
+  const fill = h('select', { className: 'np-select', title: 'How the node’s closed curves fill together' });
+  fill.setAttribute('aria-label', 'Fill rule');
+  for (const [v, t] of [['', 'None'], ['nonzero', 'Nonzero'], ['evenodd', 'Even-odd']]) fill.append(h('option', { value: v, textContent: t }));
+
+  const fields = FIELDS.map(([label, kind, key, component, step]) => makeField(label, kind, key, component, step));
+  const grid = h('div', { className: 'np-grid' },
+    h('span', { className: 'np-label', textContent: 'Parent' }), h('div', { className: 'np-wide' }, parent));
+  for (const [label, idx] of ROWS) {
+    const cells = idx.map((i) => fields[i].cell);
+    grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...cells));
+  }
+  grid.append(h('span', { className: 'np-label', textContent: 'Fill rule' }), h('div', { className: 'np-wide' }, fill));
+  const el = h('section', { className: 'node-props' }, title, none, grid);
+  el.setAttribute('aria-label', 'Selected node');
+
+  const node = () => editor.selectedNode();
+
+  function makeField(label, kind, key, component, step) {
+    const input = h('input', { type: 'text', className: 'np-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off' });
+    const name = label.replace(' (°)', '');
+    input.setAttribute('aria-label', name);
+    const short = name.endsWith(' x') ? 'x' : name.endsWith(' y') ? 'y' : label.includes('°') ? '°' : '';
+    const parts = [];
+    if (short) parts.push(h('span', { className: 'np-axis', textContent: short }));
+    parts.push(input);
+    let key$ = null;
+    if (kind === 'channel') {
+      key$ = h('button', { type: 'button', className: 'np-key' });
+      key$.setAttribute('aria-label', `Key ${name}`);
+      parts.push(key$);
+    }
+    const cell = h('label', { className: 'np-cell' }, ...parts);
+    const f = { label: name, kind, key, component, step, input, keyButton: key$, cell, shown: '' };
+    input.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') { e.preventDefault(); commit(f); input.select(); }
+      else if (e.key === 'Escape') { e.preventDefault(); show(f, true); input.select(); }
+      else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
+        e.preventDefault();
+        const v = parseNumber(input.value);
+        const base = Number.isNaN(v) ? current(f) : v;
+        const k = (e.shiftKey ? 10 : e.altKey ? 0.1 : 1) * f.step * (e.key === 'ArrowUp' ? 1 : -1);
+        input.value = formatNumber(base + k, 4);
+        commit(f);
+      }
+    });
+    input.addEventListener('blur', () => commit(f));
+    key$?.addEventListener('click', () => toggleKey(f));
+    return f;
+  }
+
+  /** The field's value now: the channel at the playhead, or the stored pivot. */
+  function current(f) {
+    const n = node();
+    if (!n) return NaN;
+    if (f.kind === 'pivot') return n.pivot[f.component];
+    return channelValue(editor.doc, n.id, f.key, animator.time);
+  }
+
+  function commit(f) {
+    const n = node();
+    if (!n) return;
+    const text = f.input.value;
+    if (text.trim() === f.shown) return;
+    let v = parseNumber(text);
+    if (Number.isNaN(v) || Math.abs(v) > 1e9) {
+      editor.notify(`${f.label}: “${text.trim().slice(0, 24)}” is not a number; the value was kept.`, 'error', { key: 'node-field' });
+      f.input.setAttribute('aria-invalid', 'true');
+      show(f, true);
+      return;
+    }
+    f.input.removeAttribute('aria-invalid');
+    if (f.key === 'opacity') v = Math.min(1, Math.max(0, v));
+    if (f.kind === 'pivot') {
+      const pivot = n.pivot.slice();
+      pivot[f.component] = v;
+      applyCommand(editor, (d) => setNodeProps(d, n.id, { pivot }), 'Move pivot');
+    } else {
+      try { animator.setChannels(n.id, { [f.key]: v }, `Set ${f.label}`); } catch (err) {
+        editor.notify(`${f.label} was not set: ${err.message}.`, 'error', { key: 'node-field' });
+      }
+    }
+    show(f, true);
+  }
+
+  function keyAtPlayhead(track) {
+    if (!track) return -1;
+    return track.keys.findIndex((k) => Math.abs(k.time - animator.time) <= SAME_TIME);
+  }
+
+  function toggleKey(f) {
+    const n = node();
+    if (!n) return;
+    const track = animator.trackFor(n.id, f.key);
+    const at = keyAtPlayhead(track);
+    if (at >= 0) applyCommand(editor, (d) => removeKeys(d, [{ trackId: track.id, index: at }]), `Remove ${f.label} key`);
+    else applyCommand(editor, (d) => setKey(d, n.id, f.key, animator.time, channelValue(d, n.id, f.key, animator.time)), `Key ${f.label}`);
+  }
+
+  /** Show a field's value unless it is being typed in (force: also then, after a commit or Esc). */
+  function show(f, force = false) {
+    const n = node();
+    if (!n) return;
+    if (force || document.activeElement !== f.input) {
+      const s = formatNumber(current(f), 3);
+      f.shown = s;
+      if (f.input.value !== s) f.input.value = s;
+      if (!force) f.input.removeAttribute('aria-invalid');
+    }
+    if (!f.keyButton) return;
+    const track = animator.trackFor(n.id, f.key);
+    const animated = !!track && track.keys.length > 0;
+    const on = keyAtPlayhead(track) >= 0;
+    f.cell.classList.toggle('animated', animated);
+    f.keyButton.classList.toggle('on', on);
+    f.keyButton.setAttribute('aria-pressed', String(on));
+    f.keyButton.title = on ? `Remove the key of ${f.label} at the playhead`
+      : animated ? `Add a key of ${f.label} at the playhead` : `Animate ${f.label}: add a key at the playhead`;
+  }
+
+  function fillParents(n) {
+    const doc = editor.doc;
+    const options = [['', 'None']];
+    for (const { node: m, depth } of nodeTree(doc)) {
+      if (m.id !== n.id && canParent(doc, n.id, m.id)) options.push([m.id, `${'  '.repeat(depth)}${m.name}`]);
+    }
+    const sig = JSON.stringify(options);
+    if (parent.dataset.sig !== sig) {
+      parent.replaceChildren(...options.map(([v, t]) => h('option', { value: v, textContent: t })));
+      parent.dataset.sig = sig;
+    }
+    parent.value = n.parent ?? '';
+  }
+
+  parent.addEventListener('change', () => {
+    const n = node();
+    if (!n) return;
+    const to = parent.value || null;
+    applyCommand(editor, (d) => setParent(d, n.id, to), to ? 'Set parent' : 'Clear parent');
+    sync({ doc: true });
+  });
+  fill.addEventListener('change', () => {
+    const n = node();
+    if (n) applyCommand(editor, (d) => setNodeProps(d, n.id, { fillRule: fill.value || null }), 'Set fill rule');
+  });
+
+  let lastId;
+  function sync(what = {}) {
+    if (!(what.doc || what.selection || what.time || what.node)) return;
+    const n = node();
+    const changed = (n?.id ?? null) !== lastId;
+    lastId = n?.id ?? null;
+    none.hidden = !!n;
+    grid.hidden = !n;
+    title.textContent = n ? 'Node' : 'Node';
+    if (!n) return;
+    if (changed) for (const f of fields) f.input.removeAttribute('aria-invalid');
+    for (const f of fields) show(f, changed && document.activeElement !== f.input);
+    if (what.doc || what.selection || changed) {
+      fillParents(n);
+      fill.value = n.shape.fillRule ?? '';
+    }
+  }
+
+  return { el, sync };
+}
+
+export { CHANNEL_LABELS };

@@ -1,0 +1,218 @@
+// The Nodes panel (left sidebar, under Curves): the scene's nodes as a hierarchy, with Make node
+// (Ctrl+G), select, rename (double-click or F2), hide, delete, parent by dragging a row onto
+// another (onto empty space: top level), and below it the selected node's fields (nodeprops.js).
+// Rows are keyed by id and touched only when what they show changed; names via textContent.
+import { setNodeProps, removeNode, setParent } from '../../doc/nodes.js';
+import { h, iconButton, applyCommand } from './dom.js';
+import { nodeTree, canParent } from './model.js';
+import { buildNodeProps } from './nodeprops.js';
+
+const MAX_NAME = 200;
+
+export function mountNodesPanel(root, { editor, animator }) {
+  const count = h('span', { className: 'nodes-count' });
+  const make = h('button', { type: 'button', className: 'small nodes-make', textContent: 'Make node', title: 'Make a node of the selected curves (Ctrl+G)' });
+  make.setAttribute('aria-label', 'Make node');
+  const head = h('div', { className: 'nodes-head' }, h('h2', { textContent: 'Nodes' }), count, make);
+  const list = h('ul', { className: 'nodes-list' });
+  list.setAttribute('role', 'list');
+  list.setAttribute('aria-label', 'Nodes');
+  const empty = h('p', { className: 'hint nodes-empty', textContent: 'No nodes yet: select curves and choose Make node (Ctrl+G) to move, turn and animate them together.' });
+  const dropHint = h('p', { className: 'hint nodes-drop', hidden: true, textContent: 'Drop on a node to put it inside; on empty space for the top level.' });
+  const section = h('section', { className: 'nodes' }, head, list, dropHint, empty);
+  section.setAttribute('aria-label', 'Nodes');
+  section.tabIndex = -1;
+  const props = buildNodeProps({ editor, animator });
+  root.classList.add('nodes-panel');
+  root.replaceChildren(section, props.el);
+
+  make.addEventListener('click', () => editor.run('node.make'));
+  // Enter and Space belong to the focused control, not to the canvas or playback.
+  root.addEventListener('keydown', (e) => {
+    if ((e.key === 'Enter' || e.key === ' ') && e.target.closest('button, input, select')) e.stopPropagation();
+  });
+
+  const rows = new Map(); // id -> { li, name, vis, del, sig }
+  let editing = null;
+  const nodeOf = (id) => editor.doc.scene.nodes.find((n) => n.id === id) ?? null;
+
+  function makeRow(id) {
+    const li = h('li', { className: 'node-row' });
+    li.dataset.id = id;
+    const name = h('button', { type: 'button', className: 'name' });
+    name.dataset.act = 'select';
+    const vis = iconButton('Hide', 'eye', { className: 'icon vis' });
+    vis.dataset.act = 'visibility';
+    const del = iconButton('Delete node', 'trash', { className: 'icon danger', title: 'Delete the node and its curves (Ctrl+Z brings them back)' });
+    del.dataset.act = 'delete';
+    li.append(name, vis, del);
+    return { li, name, vis, del, sig: '' };
+  }
+
+  function updateRow(r, n, depth, selected, keyed) {
+    r.li.style.setProperty('--depth', String(depth));
+    r.li.classList.toggle('selected', selected);
+    r.li.classList.toggle('is-hidden', n.hidden);
+    r.li.setAttribute('aria-label', n.name);
+    if (selected) r.name.setAttribute('aria-current', 'true'); else r.name.removeAttribute('aria-current');
+    r.name.textContent = n.name;
+    r.name.title = `${n.name}${keyed ? ' (animated)' : ''}\nClick to select, double-click (or F2) to rename, drag onto another node to parent`;
+    r.name.classList.toggle('keyed', keyed);
+    r.vis.setAttribute('aria-label', n.hidden ? 'Show' : 'Hide');
+    r.vis.setAttribute('aria-pressed', String(n.hidden));
+    r.vis.title = n.hidden ? 'Show node' : 'Hide node';
+  }
+
+  let lastNodes = null, lastTracks = null, lastSel;
+  function render() {
+    const doc = editor.doc, sel = editor.selectedNodeId;
+    if (doc.scene.nodes === lastNodes && doc.animation.tracks === lastTracks && sel === lastSel) return;
+    lastNodes = doc.scene.nodes; lastTracks = doc.animation.tracks; lastSel = sel;
+    const tree = nodeTree(doc);
+    count.textContent = tree.length ? String(tree.length) : '';
+    empty.hidden = tree.length > 0;
+    list.hidden = tree.length === 0;
+    const keyed = new Set(doc.animation.tracks.filter((t) => t.keys.length).map((t) => t.node));
+    const focused = root.contains(document.activeElement) ? document.activeElement : null;
+    const seen = new Set();
+    let at = list.firstElementChild;
+    for (const { node: n, depth } of tree) {
+      seen.add(n.id);
+      let r = rows.get(n.id);
+      if (!r) { r = makeRow(n.id); rows.set(n.id, r); }
+      const sig = JSON.stringify([n.name, n.hidden, depth, n.id === sel, keyed.has(n.id)]);
+      if (sig !== r.sig) { r.sig = sig; updateRow(r, n, depth, n.id === sel, keyed.has(n.id)); }
+      if (r.li === at) at = at.nextElementSibling;
+      else list.insertBefore(r.li, at);
+    }
+    for (const [id, r] of rows) if (!seen.has(id)) { r.li.remove(); rows.delete(id); if (editing?.id === id) editing = null; }
+    if (focused && !root.contains(document.activeElement)) {
+      if (focused.isConnected) focused.focus({ preventScroll: true }); else section.focus({ preventScroll: true });
+    }
+    if (sel) rows.get(sel)?.li.scrollIntoView?.({ block: 'nearest' });
+  }
+
+  // --- row actions ----------------------------------------------------------------------------
+  let suppressClick = false;
+  list.addEventListener('click', (e) => {
+    if (suppressClick) { suppressClick = false; return; }
+    const id = e.target.closest('.node-row')?.dataset.id;
+    const n = id && nodeOf(id);
+    if (!n) return;
+    const act = e.target.closest('button')?.dataset.act ?? (e.target.closest('input') ? 'none' : 'select');
+    if (act === 'select') editor.selectNode(id);
+    else if (act === 'visibility') applyCommand(editor, (d) => setNodeProps(d, id, { hidden: !n.hidden }), n.hidden ? 'Show node' : 'Hide node');
+    else if (act === 'delete') {
+      if (applyCommand(editor, (d) => removeNode(d, id), 'Delete node') && editor.selectedNodeId === id) editor.selectNode(null);
+    }
+  });
+  list.addEventListener('dblclick', (e) => {
+    const name = e.target.closest('.name');
+    if (name) startRename(name.closest('.node-row').dataset.id);
+  });
+  list.addEventListener('keydown', (e) => {
+    const name = e.target.closest('.name');
+    if (name && e.key === 'F2') { e.preventDefault(); e.stopPropagation(); startRename(name.closest('.node-row').dataset.id); }
+  });
+
+  function startRename(id) {
+    const r = rows.get(id), n = nodeOf(id);
+    if (!r || !n) return;
+    if (editing) { if (editing.id === id) { editing.input.focus(); return; } editing.done(false); }
+    const input = h('input', { type: 'text', className: 'rename', value: n.name, maxLength: MAX_NAME, spellcheck: false });
+    input.setAttribute('aria-label', 'Node name');
+    const st = { id, input, finished: false };
+    st.done = (save) => {
+      if (st.finished) return true;
+      const value = input.value.trim().slice(0, MAX_NAME);
+      if (save && !value) { input.setAttribute('aria-invalid', 'true'); input.title = 'A node needs a name'; return false; }
+      st.finished = true;
+      if (editing === st) editing = null;
+      const hadFocus = document.activeElement === input;
+      input.remove();
+      r.name.hidden = false;
+      if (hadFocus) r.name.focus({ preventScroll: true });
+      const cur = nodeOf(id);
+      if (save && cur && value !== cur.name) applyCommand(editor, (d) => setNodeProps(d, id, { name: value }), 'Rename node');
+      return true;
+    };
+    editing = st;
+    input.addEventListener('keydown', (e) => {
+      e.stopPropagation();
+      if (e.key === 'Enter') { e.preventDefault(); st.done(true); } else if (e.key === 'Escape') { e.preventDefault(); st.done(false); }
+    });
+    input.addEventListener('input', () => { if (input.value.trim()) { input.removeAttribute('aria-invalid'); input.title = ''; } });
+    input.addEventListener('blur', () => { if (!st.done(true)) st.done(false); });
+    r.name.hidden = true;
+    r.name.after(input);
+    input.focus();
+    input.select();
+  }
+
+  // --- parent by dragging a row onto another ---------------------------------------------------
+  let drag = null;
+  list.addEventListener('pointerdown', (e) => {
+    const name = e.target.closest('.name');
+    if (!name || e.button !== 0 || editing) return;
+    drag = { id: name.closest('.node-row').dataset.id, x: e.clientX, y: e.clientY, pointer: e.pointerId, active: false, target: undefined };
+  });
+  window.addEventListener('pointermove', (e) => {
+    if (!drag || e.pointerId !== drag.pointer) return;
+    if (!drag.active) {
+      if (Math.hypot(e.clientX - drag.x, e.clientY - drag.y) < 5) return;
+      drag.active = true;
+      rows.get(drag.id)?.li.classList.add('dragging');
+      root.classList.add('parenting');
+      dropHint.hidden = false;
+    }
+    setTarget(targetAt(e.clientX, e.clientY));
+  });
+  window.addEventListener('pointerup', (e) => {
+    if (!drag || e.pointerId !== drag.pointer) return;
+    const d = drag;
+    endDrag();
+    if (!d.active) return;
+    suppressClick = true;
+    setTimeout(() => { suppressClick = false; }, 0);
+    if (d.target === undefined) return;
+    const n = nodeOf(d.id);
+    if (!n || n.parent === d.target) return;
+    const label = d.target ? `Put “${n.name}” inside “${nodeOf(d.target)?.name}”` : `Move “${n.name}” to the top level`;
+    applyCommand(editor, (doc) => setParent(doc, d.id, d.target), label);
+  });
+  window.addEventListener('pointercancel', () => endDrag());
+  window.addEventListener('keydown', (e) => { if (drag?.active && e.key === 'Escape') { e.stopPropagation(); endDrag(); } }, true);
+
+  /** The parent a drop at (x, y) would set: a node id, null (top level), or undefined (none). */
+  function targetAt(x, y) {
+    const el = document.elementFromPoint(x, y);
+    const row = el?.closest?.('.node-row');
+    if (row && list.contains(row)) return row.dataset.id === drag.id ? undefined : row.dataset.id;
+    if (el && section.contains(el)) return null;
+    return undefined;
+  }
+  function setTarget(t) {
+    if (t === drag.target) return;
+    for (const r of rows.values()) r.li.classList.remove('drop-target', 'drop-invalid');
+    list.classList.toggle('drop-root', t === null);
+    drag.target = t;
+    if (t) rows.get(t)?.li.classList.add(canParent(editor.doc, drag.id, t) ? 'drop-target' : 'drop-invalid');
+  }
+  function endDrag() {
+    if (!drag) return;
+    for (const r of rows.values()) r.li.classList.remove('drop-target', 'drop-invalid', 'dragging');
+    list.classList.remove('drop-root');
+    root.classList.remove('parenting');
+    dropHint.hidden = true;
+    drag = null;
+  }
+
+  editor.on((what) => {
+    if (what.doc || what.selection) render();
+    props.sync(what);
+  });
+  animator.on((what) => props.sync(what));
+  render();
+  props.sync({ doc: true, selection: true });
+  return { render };
+}
