@@ -7,8 +7,10 @@
 //            pieces (joins) paint a pixel once, and later paints (nearer) still paint over it.
 // A run is consecutive layers whose screen boxes are disjoint: their order cannot matter, so a
 // run costs three draw calls whatever its length. Colours are premultiplied (blend ONE,
-// ONE_MINUS_SRC_ALPHA), as Canvas2D composites. It draws into its own framebuffer (multisampled
-// when MSAA is on, resolved into a plain one) so readPixels works at any time.
+// ONE_MINUS_SRC_ALPHA), as Canvas2D composites. It draws straight into the canvas's own buffer
+// (multisampled when MSAA is on), kept between frames (preserveDrawingBuffer) so that readPixels
+// works at any time: on SwiftShader a blit from a framebuffer of our own to the canvas costs
+// ~17 ms a 1280 x 720 frame, keeping the buffer ~1 ms.
 import { compileProgram, PAINTS_PER_ROW } from './shaders.js';
 import { buildPack } from './pack.js';
 import { levelFor, levelFits } from './geometry.js';
@@ -16,13 +18,19 @@ import { parseColor } from './color.js';
 import { probeWebGL2, describe } from './choose.js';
 import { Runs } from './runs.js';
 
-const TOL_PX = 0.3;
+// Flattening tolerance in device pixels: finer with MSAA (edges show sub-pixel error), coarser
+// without (every triangle is paid for on a CPU rasteriser, and aliased edges hide 1/2 px).
+const TOL_MSAA = 0.25, TOL_ALIASED = 0.5;
 
 export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) {
-  const gl = canvas.getContext('webgl2', { alpha: true, premultipliedAlpha: true, antialias: false, depth: false, stencil: false, preserveDrawingBuffer: false });
+  const probed = probeWebGL2();
+  const antialias = msaa === 'auto' ? !probed.software : msaa > 0;
+  const gl = canvas.getContext('webgl2', { alpha: true, premultipliedAlpha: true, antialias, depth: true, stencil: true, preserveDrawingBuffer: true });
   if (!gl || gl.isContextLost()) throw new Error('WebGL2 is not available');
-  const probe = probeWebGL2().available ? probeWebGL2() : describe(gl);
-  const samples = msaa === 'auto' ? (probe.software ? 0 : Math.min(4, gl.getParameter(gl.MAX_SAMPLES))) : Math.min(msaa | 0, gl.getParameter(gl.MAX_SAMPLES));
+  const probe = probed.available ? probed : describe(gl);
+  const samples = gl.getContextAttributes().antialias ? gl.getParameter(gl.SAMPLES) : 0;
+  if (!gl.getContextAttributes().stencil) throw new Error('WebGL2 without a stencil buffer');
+  const tolPx = samples ? TOL_MSAA : TOL_ALIASED;
   const prog = compileProgram(gl);
   const vao = gl.createVertexArray(), vbo = gl.createBuffer(), tex = gl.createTexture();
   gl.bindVertexArray(vao);
@@ -31,28 +39,8 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
   gl.enableVertexAttribArray(1); gl.vertexAttribPointer(1, 1, gl.FLOAT, false, 12, 8);
   gl.bindTexture(gl.TEXTURE_2D, tex);
   for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER]) gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
-  let dpr = 1, W = 0, H = 0, fbo = null, pack = null, sig = null, levels = [], table = null, rows = 0;
+  let dpr = 1, W = canvas.width, H = canvas.height, pack = null, sig = null, levels = [], table = null, rows = 0;
   const runs = new Runs();
-
-  function targets(w, h) {
-    if (fbo) for (const x of fbo.objects) (x instanceof WebGLFramebuffer ? gl.deleteFramebuffer(x) : gl.deleteRenderbuffer(x));
-    const rb = (format, n) => {
-      const r = gl.createRenderbuffer(); gl.bindRenderbuffer(gl.RENDERBUFFER, r);
-      if (n) gl.renderbufferStorageMultisample(gl.RENDERBUFFER, n, format, w, h); else gl.renderbufferStorage(gl.RENDERBUFFER, format, w, h);
-      return r;
-    };
-    const fb = (color, depth) => {
-      const f = gl.createFramebuffer(); gl.bindFramebuffer(gl.FRAMEBUFFER, f);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
-      if (depth) gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, depth);
-      return f;
-    };
-    const c0 = rb(gl.RGBA8, samples), d0 = rb(gl.DEPTH24_STENCIL8, samples), draw = fb(c0, d0);
-    let resolve = draw, objects = [c0, d0, draw];
-    if (samples) { const c1 = rb(gl.RGBA8, 0); resolve = fb(c1, null); objects.push(c1, resolve); }
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    fbo = { draw, resolve, objects };
-  }
 
   // Same shapes as the packed ones (curve identities, rules, skips) and levels that still fit?
   function packFits(items, scales) {
@@ -72,7 +60,7 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
 
   function repack(items, scales) {
     levels = items.map((it, i) => (sig && sig[i] && levelFits(levels[i], scales[i]) ? levels[i] : levelFor(scales[i])));
-    pack = buildPack(items, levels, TOL_PX);
+    pack = buildPack(items, levels, tolPx);
     sig = items.map((it) => ({ ref: it.curves, list: it.curves.slice(), rule: it.fillRule, skip: it.skip ?? null }));
     gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
     gl.bufferData(gl.ARRAY_BUFFER, pack.verts, gl.STATIC_DRAW);
@@ -91,11 +79,10 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
       if (canvas.width !== w) canvas.width = w;
       if (canvas.height !== h) canvas.height = h;
       if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
-      if (w !== W || h !== H || !fbo) { W = w; H = h; targets(w, h); }
+      W = w; H = h;
     },
     draw(frame) {
       if (gl.isContextLost()) return;
-      if (!fbo) backend.resize(canvas.width, canvas.height, 1);
       const items = frame.items, n = items.length, v = frame.view ?? [1, 0, 0, 1, 0, 0];
       // dpr · view · matrix per item, and its largest stretch (for the level of detail).
       const mats = new Float64Array(6 * n), scales = new Float64Array(n);
@@ -121,7 +108,8 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
       gl.bindTexture(gl.TEXTURE_2D, tex);
       gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, PAINTS_PER_ROW * 4, rows, gl.RGBA, gl.FLOAT, table);
 
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo.draw);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      W = canvas.width; H = canvas.height;
       gl.viewport(0, 0, W, H);
       const bg = frame.background ? parseColor(frame.background) : null;
       gl.colorMask(true, true, true, true); gl.depthMask(true); gl.stencilMask(0xff);
@@ -139,21 +127,13 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
       const { layers, regions } = pack;
       for (const [i, j] of runs.split(layers, mats, W, H)) drawRun(layers, regions, i, j);
       gl.disable(gl.STENCIL_TEST); gl.disable(gl.DEPTH_TEST);
-      if (samples) {
-        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.draw); gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, fbo.resolve);
-        gl.blitFramebuffer(0, 0, W, H, 0, 0, W, H, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-      }
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.resolve); gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
-      gl.blitFramebuffer(0, 0, W, H, 0, 0, W, H, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     },
     readPixels(x, y, w, h) {
       const out = new Uint8ClampedArray(4 * w * h);
-      if (gl.isContextLost() || !fbo) return out;
+      if (gl.isContextLost()) return out;
       const raw = new Uint8Array(4 * w * h);
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fbo.resolve);
-      gl.readPixels(x, H - y - h, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
-      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.readPixels(x, canvas.height - y - h, w, h, gl.RGBA, gl.UNSIGNED_BYTE, raw);
       // Bottom-up rows to top-down; premultiplied to straight (as getImageData gives).
       for (let r = 0; r < h; r++) {
         const src = 4 * w * (h - 1 - r), dst = 4 * w * r;
@@ -168,9 +148,8 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
     },
     dispose() {
       if (gl.isContextLost()) return;
-      if (fbo) for (const x of fbo.objects) (x instanceof WebGLFramebuffer ? gl.deleteFramebuffer(x) : gl.deleteRenderbuffer(x));
       gl.deleteBuffer(vbo); gl.deleteTexture(tex); gl.deleteVertexArray(vao); gl.deleteProgram(prog.program);
-      fbo = null; pack = null;
+      pack = null;
     },
   };
 
