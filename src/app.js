@@ -134,9 +134,12 @@ async function boot() {
     try {
       const res = await fetch(`examples/${name}.json`);
       if (!res.ok) throw new Error(`the server answered ${res.status}`);
-      editor.load(await res.text(), `Open example "${name}"`);
+      const doc = editor.load(await res.text(), `Open example "${name}"`);
       editor.fitAll();
-      toasts.show('Example opened. Undo (Ctrl+Z) returns to your drawing.');
+      // An animation is shown moving: it plays at once (Space pauses).
+      const moving = doc.animation.tracks.length > 0;
+      if (moving) animator.play();
+      toasts.show(`Example opened${moving ? ' and playing (Space pauses)' : ''}. Undo (Ctrl+Z) returns to your drawing.`);
     } catch (err) {
       toasts.show(`The example could not be opened: ${err.message}`, 'error');
     }

@@ -13,7 +13,7 @@ export function installAnimActions(editor, animator) {
     editor.apply(r.doc, 'Make node');
     editor.selectNode(r.id);
     editor.setTool('transform');
-    editor.notify(`${taken ? 'The curve moved to a new node' : 'Node made'}: drag to move it, a corner scales, the round handle rotates, the red cross is the pivot. V edits its curves.`, 'info', { key: 'node' });
+    editor.notify(`${taken ? 'The curve moved to a new node' : 'Node made'}: drag to move it, a corner scales, the round handle rotates, Alt-drag the red cross moves the pivot. V edits its curves.`, 'info', { key: 'node' });
   });
   editor.defineAction('anim.addKey', () => animator.addKey());
   editor.defineAction('anim.toggle', () => animator.toggle());

@@ -25,6 +25,7 @@ export class Animator {
     this.start = null; // { clock, time } while playing
     this.lastDoc = null;
     editor.on((what) => {
+      if (what.loaded) { this.pause(); this.time = 0; this.keySelection = []; this.emit({ time: true, keys: true }); }
       if (what.doc) {
         this.fixKeySelection();
         if (this.time > this.duration) this.time = this.duration;

@@ -413,12 +413,18 @@ function isSmooth(keys, i) {
 
 /** Bezier keys whose handles are null get flat ones at a third of their spans (in place). */
 function flatHandles(keys) {
+  const fresh = keys.map((k) => k.in === null);
+  const still = (k, h) => h[0] === k.time && h[1] === k.value;
   for (let i = 0; i < keys.length; i++) {
+    if (!fresh[i]) continue;
     const k = keys[i];
-    if (k.in !== null) continue;
     const prev = keys[i - 1], next = keys[i + 1];
     k.in = prev ? [k.time - (k.time - prev.time) / 3, k.value] : [k.time, k.value];
     k.out = next ? [k.time + (next.time - k.time) / 3, k.value] : [k.time, k.value];
+    // A neighbour keyed while it was alone has no handle on this side yet: it gets a flat one too,
+    // so two keys made one after the other ease in and out alike (copies: inputs are not mutated).
+    if (prev && !fresh[i - 1] && still(prev, prev.out)) keys[i - 1] = { ...prev, out: [prev.time + (k.time - prev.time) / 3, prev.value] };
+    if (next && !fresh[i + 1] && still(next, next.in)) keys[i + 1] = { ...next, in: [next.time - (next.time - k.time) / 3, next.value] };
   }
   return keys;
 }

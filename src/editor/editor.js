@@ -224,7 +224,8 @@ export class Editor {
     if (resetHistory) this.history = createHistory(doc);
     else this.history = push(this.history, doc, label);
     this.selection = { curveId: null, keys: [] };
-    this.emit({ doc: true, selection: true });
+    this.selectedNodeId = null;
+    this.emit({ doc: true, selection: true, loaded: true });
     return doc;
   }
 
@@ -282,7 +283,12 @@ export class Editor {
   }
 
   fitAll() {
-    const box = this.boundsOf();
+    let box = this.boundsOf();
+    // An animation is framed by its scene (the page it plays on), with whatever lies outside.
+    const sc = this.doc.scene;
+    if (sc?.nodes?.length && sc.width && sc.height) {
+      box = box ? { min: [Math.min(0, box.min[0]), Math.min(0, box.min[1])], max: [Math.max(sc.width, box.max[0]), Math.max(sc.height, box.max[1])] } : { min: [0, 0], max: [sc.width, sc.height] };
+    }
     this.setCamera(box ? fitBox(box, this.viewport.width, this.viewport.height) : createCamera(-this.viewport.width / 2, -this.viewport.height / 2, 1));
   }
 

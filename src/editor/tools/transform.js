@@ -2,7 +2,7 @@
 // the editor does not import it: it supplies poseAt(doc) at the playhead and channelsDoc().
 // On the selected node: on the selected node, drag its body to move, a corner
 // to scale (Shift: uniform), an edge to scale one axis, the round handle to rotate (Shift: 15°
-// steps), the crosshair to move the pivot. Every drag is one transaction; the channels are
+// steps), Alt-drag the crosshair to move the pivot. Every drag is one transaction; the channels are
 // written at the playhead through the animator (Auto-key decides keys or offsets).
 // The math, with P the parent's world matrix and L = T(t)·T(p)·R(r)·S(s)·T(-p):
 //   move:   t += inv(P)·Δworld (linear part);
@@ -70,11 +70,15 @@ function insideQuad(q, [x, y]) {
   return true;
 }
 
-/** What part of the gizmo is under a screen point: 'pivot' | 'rotate' | { scale handle } | 'move' | null. */
-export function gizmoHit(g, s) {
+/**
+ * What part of the gizmo is under a screen point: 'pivot' | 'rotate' | { scale handle } | 'move'
+ * | null. The pivot usually sits in the middle, where a person grabs a shape to move it, so it is
+ * taken only with Alt held (as After Effects keeps the anchor point to a tool of its own).
+ */
+export function gizmoHit(g, s, { altKey = false } = {}) {
   if (!g) return null;
   const near = (p) => Math.hypot(p[0] - s[0], p[1] - s[1]) <= HANDLE_PX;
-  if (near(g.pivot)) return { kind: 'pivot' };
+  if (altKey && near(g.pivot)) return { kind: 'pivot' };
   if (near(g.rotate.s)) return { kind: 'rotate' };
   for (const h of g.handles) if (near(h.s)) return h;
   if (insideQuad(g.corners, s)) return { kind: 'move' };
@@ -135,13 +139,13 @@ export function createTransformTool(animator) {
     states: {
       idle: {
         move(ed, e, m) {
-          const hit = gizmoHit(gizmoOf(ed), e.screen);
+          const hit = gizmoHit(gizmoOf(ed), e.screen, e);
           const key = hit ? hit.kind + (hit.c ? hit.c.join() : '') : null;
           if (key !== m.hoverKey) { m.hoverKey = key; m.hover = hit; ed.emit({ overlay: true }); }
         },
         down(ed, e, m) {
           if (e.button !== 0) return;
-          let hit = gizmoHit(gizmoOf(ed), e.screen);
+          let hit = gizmoHit(gizmoOf(ed), e.screen, e);
           if (!hit) {
             // Pick the node under the pointer (its curves or its box), else deselect.
             const h = ed.hitTest(e.screen, { keys: false });

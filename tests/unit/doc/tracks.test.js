@@ -63,6 +63,16 @@ describe('setKey', () => {
     approx(slope(b.in, [4, 10]), slope([1, 4], [4, 10]), 1e-12, 'same slope');
   });
 
+  test('a key made alone gets its flat handle when a neighbour is keyed: two keys in a row ease in and out alike', () => {
+    const d = fixture();
+    const one = run((x) => setKey(x, 'a', 'translate.x', 0, 0), d);
+    const two = run((x) => setKey(x, 'a', 'translate.x', 1, 150), one);
+    const [a, b] = trackOf(two, 'a', 'translate.x').keys;
+    assert.deepEqual(a.out, [1 / 3, 0]);
+    approx(b.in, [2 / 3, 150], 1e-15);
+    assert.deepEqual(trackOf(one, 'a', 'translate.x').keys[0].out, [0, 0], 'the input is not changed');
+  });
+
   test('the key at that time (within 1e-9) gets the value; handles move with it; a hermite key keeps its slopes', () => {
     const d = withT1([{ time: 0, value: 0, out: [0.3, 1] }, { time: 1, value: 2, in: [0.7, 2.5] }]);
     const out = run((x) => setKey(x, 'a', 'rotate', 1 + 5e-10, 3), d);

@@ -37,13 +37,13 @@ const screenOf = (ed, local) => {
   return [(w[0] - ed.camera.x) * ed.camera.zoom, (w[1] - ed.camera.y) * ed.camera.zoom];
 };
 
-function drag(ed, from, to) {
-  ed.pointerEvent('down', { screen: from, world: from, button: 0 });
+function drag(ed, from, to, { altKey = false } = {}) {
+  ed.pointerEvent('down', { screen: from, world: from, button: 0, altKey });
   for (let i = 1; i <= 4; i++) {
     const p = [from[0] + ((to[0] - from[0]) * i) / 4, from[1] + ((to[1] - from[1]) * i) / 4];
-    ed.pointerEvent('move', { screen: p, world: p, button: 0 });
+    ed.pointerEvent('move', { screen: p, world: p, button: 0, altKey });
   }
-  ed.pointerEvent('up', { screen: to, world: to, button: 0 });
+  ed.pointerEvent('up', { screen: to, world: to, button: 0, altKey });
 }
 
 describe('transform gizmo', () => {
@@ -86,11 +86,18 @@ describe('transform gizmo', () => {
     approx(v.values['scale.x'], v.values['scale.y'], 1e-12);
   });
 
-  test('moving the pivot leaves the picture in place', () => {
+  test('a plain drag on the pivot moves the node (the middle is where shapes are grabbed)', () => {
+    const { ed } = setup();
+    const g = gizmoOf(ed);
+    assert.equal(gizmoHit(g, g.pivot).kind, 'move');
+    assert.equal(gizmoHit(g, g.pivot, { altKey: true }).kind, 'pivot');
+  });
+
+  test('Alt-dragging the pivot leaves the picture in place', () => {
     const { ed } = setup({ rotate: 35, scale: [1.5, 0.5] });
     const before = [[0, 0], [100, 0], [100, 100]].map((p) => screenOf(ed, p));
     const g = gizmoOf(ed);
-    drag(ed, g.pivot, [g.pivot[0] + 60, g.pivot[1] - 30]);
+    drag(ed, g.pivot, [g.pivot[0] + 60, g.pivot[1] - 30], { altKey: true });
     const node = ed.doc.scene.nodes[0];
     assert.notDeepEqual(node.pivot, [50, 50]);
     approx([[0, 0], [100, 0], [100, 100]].map((p) => screenOf(ed, p)), before, 1e-9);
