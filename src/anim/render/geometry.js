@@ -3,7 +3,7 @@
 // back end picks L from the largest stretch of the item's device matrix, with some slack so that
 // a scale animation does not re-tessellate every frame).
 import { flattenCurve, boxOf } from './flatten.js';
-import { fanTriangles, strokeTriangles, dedupe } from './tessellate.js';
+import { fanTriangles, directFan, strokeTriangles, dedupe } from './tessellate.js';
 import { runsWithout } from './paths.js';
 import { paints } from './color.js';
 
@@ -17,9 +17,10 @@ export const levelFor = (s) => Math.max(-24, Math.min(24, Math.ceil(Math.log2(s 
 export const levelFits = (level, s) => s <= 1.5 * 2 ** level && s >= 2 ** level / 4;
 
 /**
- * { contour, fan, fillBox, stroke, strokeBox } of a curve at a level. contour: the closed
- * polyline (closed curves only); fan: its fan triangles; stroke: stroke triangles (null when
- * the curve has no visible stroke).
+ * { contour, fan, direct, fillBox, stroke, strokeBox } of a curve at a level. contour: the
+ * closed polyline (closed curves only); fan: its fan triangles (for the stencil); direct: a
+ * tiling of it when there is one (drawn without the stencil); stroke: stroke triangles (null
+ * when the curve has no visible stroke).
  */
 export function curveGeometry(curve, level, tolPx) {
   let levels = cache.get(curve);
@@ -27,10 +28,11 @@ export function curveGeometry(curve, level, tolPx) {
   let g = levels.get(level);
   if (g) return g;
   const tol = tolPx / 2 ** level, flat = flattenCurve(curve, tol);
-  g = { flat, tol, contour: null, fan: null, fillBox: null, stroke: null, strokeBox: null, skipped: null };
+  g = { flat, tol, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeBox: null, skipped: null };
   if (curve.closed && flat.count >= 3) {
     g.contour = dedupe(flat.points, 0, flat.count - 1, true);
     g.fan = fanTriangles([g.contour]);
+    g.direct = directFan(g.contour);
     g.fillBox = boxOf(g.contour);
   }
   const { stroke, width } = curve.style;

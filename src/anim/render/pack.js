@@ -2,13 +2,15 @@
 // (not when they move). Three regions in one buffer, each in paint order: the fill fans (for the
 // stencil), the cover quads (a box over each fill), the stroke triangles. Every vertex is
 // (x, y, paint) in the item's local space; a paint's matrix, colour and depth are per frame data.
+// A fill whose contour tiles by a fan from its centroid (geometry.js `direct`) skips the stencil:
+// its triangles go with the strokes, before them.
 // A layer is what must be drawn in order: one fill and the strokes on it. Consecutive layers
 // whose screen boxes do not overlap are drawn together (see webgl2.js).
 import { curveGeometry, skippedStroke, unionBox } from './geometry.js';
 import { compoundCurves, compoundColor } from './paths.js';
 import { parseColor } from './color.js';
 
-/** Layers of one item: [{ fills: [fan], fillBox, fillColor, rule, strokes: [{ tris, color }], box }]. */
+/** Layers of one item: [{ fills: [fan], direct, fillBox, fillColor, rule, strokes: [{ tris, color }], box }]. */
 export function layersOf(item, level, tolPx) {
   const curves = item.curves, skip = item.skip ?? null, out = [];
   const strokeOf = (c) => {
@@ -21,7 +23,8 @@ export function layersOf(item, level, tolPx) {
     const geos = (list ?? []).map((c) => curveGeometry(c, level, tolPx)).filter((g) => g.fan);
     const strokes = curves.filter((c) => !c.hidden).map(strokeOf).filter(Boolean);
     const fillBox = unionBox(geos.map((g) => g.fillBox));
-    out.push({ fills: geos.map((g) => g.fan), fillBox, fillColor: parseColor(color), rule: item.fillRule, strokes,
+    const direct = geos.length === 1 ? geos[0].direct : null;
+    out.push({ fills: direct ? [] : geos.map((g) => g.fan), direct, fillBox, fillColor: parseColor(color), rule: item.fillRule, strokes,
       box: unionBox([fillBox, ...strokes.map((s) => s.box)]) });
   } else {
     for (const c of curves) {
@@ -30,7 +33,8 @@ export function layersOf(item, level, tolPx) {
       const filled = c.closed && c.style.fill !== 'none' && g.fan && !skip?.has(c.id);
       const s = strokeOf(c);
       if (!filled && !s) continue;
-      out.push({ fills: filled ? [g.fan] : [], fillBox: filled ? g.fillBox : null, fillColor: filled ? parseColor(c.style.fill) : null,
+      const direct = filled ? g.direct : null;
+      out.push({ fills: filled && !direct ? [g.fan] : [], direct, fillBox: filled ? g.fillBox : null, fillColor: filled ? parseColor(c.style.fill) : null,
         rule: 'nonzero', strokes: s ? [s] : [], box: unionBox([filled ? g.fillBox : null, s?.box]) });
     }
   }
@@ -50,14 +54,14 @@ export function buildPack(items, levels, tolPx) {
     for (const L of layersOf(item, levels[i], tolPx)) {
       let fn = 0;
       for (const f of L.fills) fn += f.length / 2;
-      const hasFill = fn > 0 && L.fillColor;
-      let sn = 0;
+      const hasFill = fn > 0 && L.fillColor, direct = L.direct && L.fillColor ? L.direct : null;
+      let sn = direct ? direct.length / 2 : 0;
       for (const s of L.strokes) sn += s.tris.length / 2;
       if (!hasFill && !sn) continue;
       const rec = { item: i, rule: L.rule, fan: [fanN, hasFill ? fn : 0], cover: [coverN, hasFill ? 6 : 0], stroke: [strokeN, sn], box: L.box };
       if (hasFill) { fanN += fn; coverN += 6; }
       strokeN += sn;
-      layers.push(rec); all.push({ L, hasFill });
+      layers.push(rec); all.push({ L, hasFill, direct });
     }
   });
   const verts = new Float32Array(3 * (fanN + coverN + strokeN));
@@ -65,7 +69,7 @@ export function buildPack(items, levels, tolPx) {
     for (let i = 0, k = 3 * at; i < tris.length; i += 2) { verts[k++] = tris[i]; verts[k++] = tris[i + 1]; verts[k++] = paint; }
   };
   const coverBase = fanN, strokeBase = fanN + coverN;
-  all.forEach(({ L, hasFill }, k) => {
+  all.forEach(({ L, hasFill, direct }, k) => {
     const rec = layers[k];
     if (hasFill) {
       const p = paints.length;
@@ -76,6 +80,8 @@ export function buildPack(items, levels, tolPx) {
       put([x0, y0, x1, y0, x0, y1, x0, y1, x1, y0, x1, y1], coverBase + rec.cover[0], p);
     }
     let at = strokeBase + rec.stroke[0];
+    // A fill that tiles without overlaps is drawn with the strokes (at its own depth), no stencil.
+    if (direct) { put(direct, at, paints.length); paints.push({ item: rec.item, color: L.fillColor }); at += direct.length / 2; }
     for (const s of L.strokes) { put(s.tris, at, paints.length); paints.push({ item: rec.item, color: s.color }); at += s.tris.length / 2; }
   });
   return { verts, layers, paints, regions: { fan: 0, cover: coverBase, stroke: strokeBase } };

@@ -25,6 +25,33 @@ export function fanTriangles(contours) {
   return out;
 }
 
+/**
+ * Triangles that tile a contour exactly (no overlaps, no signs), or null: a fan from the
+ * contour's centroid when every triangle turns the same way and the fan goes round once, which
+ * holds for convex and star-shaped contours (most shapes drawn). Inside, the winding is then 1 and
+ * outside 0, so both fill rules are the fan itself and the stencil passes are not needed.
+ */
+export function directFan(c) {
+  const m = c.length / 2, A = signedArea(c);
+  if (m < 3 || !(Math.abs(A) > 0)) return null;
+  let cx = 0, cy = 0;
+  for (let i = 0, j = m - 1; i < m; j = i++) {
+    const f = c[2 * j] * c[2 * i + 1] - c[2 * i] * c[2 * j + 1];
+    cx += (c[2 * j] + c[2 * i]) * f; cy += (c[2 * j + 1] + c[2 * i + 1]) * f;
+  }
+  cx /= 6 * A; cy /= 6 * A;
+  const out = new Float32Array(6 * m), sign = Math.sign(A);
+  let turn = 0;
+  for (let i = 0; i < m; i++) {
+    const j = (i + 1) % m, ax = c[2 * i] - cx, ay = c[2 * i + 1] - cy, bx = c[2 * j] - cx, by = c[2 * j + 1] - cy;
+    const cross = ax * by - ay * bx;
+    if (cross * sign < 0) return null;
+    turn += Math.atan2(cross, ax * bx + ay * by);
+    out.set([cx, cy, c[2 * i], c[2 * i + 1], c[2 * j], c[2 * j + 1]], 6 * i);
+  }
+  return Math.abs(Math.abs(turn) - 2 * Math.PI) < 1e-6 ? out : null;
+}
+
 /** Signed area of a contour (positive when it turns clockwise on screen, y down). */
 export function signedArea(c) {
   let a = 0;

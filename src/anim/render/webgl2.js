@@ -165,7 +165,9 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
       gl.stencilOpSeparate(gl.BACK, gl.KEEP, gl.KEEP, gl.DECR_WRAP);
       gl.drawArrays(gl.TRIANGLES, regions.fan + fanFirst, fanCount);
       gl.colorMask(true, true, true, true);
-      gl.stencilFunc(gl.NOTEQUAL, 0, a.rule === 'evenodd' ? 1 : 0xff);
+      let k = i;
+      while (layers[k].fan[1] === 0) k++; // the run's fill rule is its stencil-filled layers' (runs.js keeps it one)
+      gl.stencilFunc(gl.NOTEQUAL, 0, layers[k].rule === 'evenodd' ? 1 : 0xff);
       gl.stencilOp(gl.ZERO, gl.ZERO, gl.ZERO);
       gl.drawArrays(gl.TRIANGLES, regions.cover + a.cover[0], b.cover[0] + b.cover[1] - a.cover[0]);
       gl.disable(gl.STENCIL_TEST);

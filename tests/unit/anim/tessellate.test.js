@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { rng, randomCurve, bernstein, makeCurve, TYPES } from '../helpers.js';
 import { toBeziers } from '../../../src/splines/index.js';
 import { flattenCurve, stepsFor } from '../../../src/anim/render/flatten.js';
-import { fanTriangles, strokeTriangles, dedupe, signedArea, arcStep } from '../../../src/anim/render/tessellate.js';
+import { fanTriangles, directFan, strokeTriangles, dedupe, signedArea, arcStep } from '../../../src/anim/render/tessellate.js';
 import { levelFor, levelFits, curveGeometry } from '../../../src/anim/render/geometry.js';
 
 const distToSegment = (p, a, b) => {
@@ -100,6 +100,23 @@ test('fan: winding is the contours\' sum, so a reversed inner contour is a hole 
   const fan = fanTriangles([L]);
   assert.equal(Math.abs(winding(fan, [20, 80])), 1);
   assert.equal(winding(fan, [70, 70]), 0);
+});
+
+test('direct fill: a convex or star-shaped contour tiles by a fan from its centroid (winding 1 inside, 0 outside); others do not', () => {
+  const star = [];
+  for (let i = 0; i < 20; i++) { const r = i % 2 ? 40 : 100, a = (i / 20) * 2 * Math.PI; star.push(r * Math.cos(a), r * Math.sin(a)); }
+  const tiles = directFan(star), area = (t) => { let s = 0; for (let i = 0; i < t.length; i += 6) s += signedArea(Array.from(t.slice(i, i + 6))); return s; };
+  assert.equal(tiles.length / 6, 20);
+  assert.ok(Math.abs(area(tiles) - signedArea(star)) < 1e-6 * Math.abs(signedArea(star)));
+  for (const p of [[10, 3], [-20, 15], [30, -10]]) assert.equal(Math.abs(winding(tiles, p)), 1);
+  assert.equal(winding(tiles, [90, 30]), 0); // between two points of the star
+  const twice = [];
+  for (let i = 0; i < 24; i++) twice.push(Math.cos((i / 12) * 2 * Math.PI), Math.sin((i / 12) * 2 * Math.PI));
+  assert.equal(directFan(twice), null, 'a contour that goes round twice');
+  const crescent = [];
+  for (let i = 0; i <= 16; i++) crescent.push(100 * Math.cos((i / 16) * 1.8 * Math.PI), 100 * Math.sin((i / 16) * 1.8 * Math.PI));
+  for (let i = 16; i >= 0; i--) crescent.push(90 * Math.cos((i / 16) * 1.8 * Math.PI), 90 * Math.sin((i / 16) * 1.8 * Math.PI));
+  assert.equal(directFan(crescent), null, 'a thin crescent is not star-shaped from its centroid');
 });
 
 test('stroke: a straight open line is two quads and two round caps', () => {
