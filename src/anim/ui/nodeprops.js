@@ -112,7 +112,11 @@ export function buildNodeProps({ editor, animator }) {
 
   function keyAtPlayhead(track) {
     if (!track) return -1;
-    return track.keys.findIndex((k) => Math.abs(k.time - animator.time) <= SAME_TIME);
+    // Binary search: this runs for every channel on every frame of playback.
+    const keys = track.keys, t = animator.time;
+    let lo = 0, hi = keys.length;
+    while (lo < hi) { const mid = (lo + hi) >> 1; if (keys[mid].time < t - SAME_TIME) lo = mid + 1; else hi = mid; }
+    return lo < keys.length && Math.abs(keys[lo].time - t) <= SAME_TIME ? lo : -1;
   }
 
   function toggleKey(f) {
@@ -149,7 +153,7 @@ export function buildNodeProps({ editor, animator }) {
     const doc = editor.doc;
     const options = [['', 'None']];
     for (const { node: m, depth } of nodeTree(doc)) {
-      if (m.id !== n.id && canParent(doc, n.id, m.id)) options.push([m.id, `${'  '.repeat(depth)}${m.name}`]);
+      if (m.id !== n.id && canParent(doc, n.id, m.id)) options.push([m.id, `${'\u00a0\u00a0\u00a0'.repeat(depth)}${m.name}`]);
     }
     const sig = JSON.stringify(options);
     if (parent.dataset.sig !== sig) {

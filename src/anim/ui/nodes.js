@@ -45,8 +45,10 @@ export function mountNodesPanel(root, { editor, animator }) {
     vis.dataset.act = 'visibility';
     const del = iconButton('Delete node', 'trash', { className: 'icon danger', title: 'Delete the node and its curves (Ctrl+Z brings them back)' });
     del.dataset.act = 'delete';
-    li.append(name, vis, del);
-    return { li, name, vis, del, sig: '' };
+    const mark = h('span', { className: 'keyed-mark', textContent: '◆', title: 'Animated' });
+    mark.setAttribute('aria-hidden', 'true');
+    li.append(name, mark, vis, del);
+    return { li, name, mark, vis, del, sig: '' };
   }
 
   function updateRow(r, n, depth, selected, keyed) {
@@ -57,7 +59,7 @@ export function mountNodesPanel(root, { editor, animator }) {
     if (selected) r.name.setAttribute('aria-current', 'true'); else r.name.removeAttribute('aria-current');
     r.name.textContent = n.name;
     r.name.title = `${n.name}${keyed ? ' (animated)' : ''}\nClick to select, double-click (or F2) to rename, drag onto another node to parent`;
-    r.name.classList.toggle('keyed', keyed);
+    r.mark.hidden = !keyed;
     r.vis.setAttribute('aria-label', n.hidden ? 'Show' : 'Hide');
     r.vis.setAttribute('aria-pressed', String(n.hidden));
     r.vis.title = n.hidden ? 'Show node' : 'Hide node';
@@ -100,7 +102,7 @@ export function mountNodesPanel(root, { editor, animator }) {
     const n = id && nodeOf(id);
     if (!n) return;
     const act = e.target.closest('button')?.dataset.act ?? (e.target.closest('input') ? 'none' : 'select');
-    if (act === 'select') editor.selectNode(id);
+    if (act === 'select') { editor.selectNode(id); props.el.scrollIntoView?.({ block: 'nearest' }); }
     else if (act === 'visibility') applyCommand(editor, (d) => setNodeProps(d, id, { hidden: !n.hidden }), n.hidden ? 'Show node' : 'Hide node');
     else if (act === 'delete') {
       if (applyCommand(editor, (d) => removeNode(d, id), 'Delete node') && editor.selectedNodeId === id) editor.selectNode(null);
@@ -112,7 +114,15 @@ export function mountNodesPanel(root, { editor, animator }) {
   });
   list.addEventListener('keydown', (e) => {
     const name = e.target.closest('.name');
-    if (name && e.key === 'F2') { e.preventDefault(); e.stopPropagation(); startRename(name.closest('.node-row').dataset.id); }
+    if (!name) return;
+    const id = name.closest('.node-row').dataset.id;
+    if (e.key === 'F2') { e.preventDefault(); e.stopPropagation(); startRename(id); }
+    else if ((e.key === 'Delete' || e.key === 'Backspace') && !(e.ctrlKey || e.metaKey)) {
+      // Delete on a focused row deletes that node (not the canvas selection).
+      e.preventDefault();
+      e.stopPropagation();
+      if (applyCommand(editor, (d) => removeNode(d, id), 'Delete node') && editor.selectedNodeId === id) editor.selectNode(null);
+    }
   });
 
   function startRename(id) {
@@ -152,9 +162,9 @@ export function mountNodesPanel(root, { editor, animator }) {
   // --- parent by dragging a row onto another ---------------------------------------------------
   let drag = null;
   list.addEventListener('pointerdown', (e) => {
-    const name = e.target.closest('.name');
-    if (!name || e.button !== 0 || editing) return;
-    drag = { id: name.closest('.node-row').dataset.id, x: e.clientX, y: e.clientY, pointer: e.pointerId, active: false, target: undefined };
+    const row = e.target.closest('.node-row');
+    if (!row || e.button !== 0 || editing || e.target.closest('button:not(.name), input')) return;
+    drag = { id: row.dataset.id, x: e.clientX, y: e.clientY, pointer: e.pointerId, active: false, target: undefined };
   });
   window.addEventListener('pointermove', (e) => {
     if (!drag || e.pointerId !== drag.pointer) return;

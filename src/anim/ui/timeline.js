@@ -129,7 +129,11 @@ export function mountTimeline(root, { editor, animator }) {
     const open = new Set(state.open);
     if (sel && !state.closed.has(sel)) open.add(sel);
     state.rows = timelineRows(doc, open);
-    if (state.selectedTrackId && !doc.animation.tracks.some((t) => t.id === state.selectedTrackId)) state.selectedTrackId = null;
+    // The selected track goes when it does, or when another node is selected (on the canvas, in the Nodes panel).
+    if (state.selectedTrackId) {
+      const t = doc.animation.tracks.find((q) => q.id === state.selectedTrackId);
+      if (!t || t.node !== sel) state.selectedTrackId = null;
+    }
     const none = !doc.scene.nodes.length;
     empty.hidden = !none;
     body.classList.toggle('is-empty', none);
