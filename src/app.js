@@ -19,7 +19,7 @@ import { Animator } from './anim/animator.js';
 import { installAnimActions } from './anim/actions.js';
 import { frameOf } from './anim/frame.js';
 import { createTrailDrawer } from './anim/trail.js';
-import { createStageRenderer } from './anim/render/index.js';
+import { createStageRenderer, createBackend } from './anim/render/index.js';
 import { mountTimeline } from './anim/ui/timeline.js';
 import { mountNodesPanel } from './anim/ui/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
@@ -123,7 +123,14 @@ async function boot() {
   mountNodesPanel($('#nodes-panel'), { editor, animator });
   mountTimeline($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
-  installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q) });
+  // PNG export draws the scene at the playhead through the renderer's Canvas2D back end.
+  const renderPng = (canvas, view, doc) => {
+    const b = createBackend('canvas2d', canvas);
+    b.resize(canvas.width, canvas.height, 1);
+    const bg = doc.scene.background === 'none' ? null : doc.scene.background || '#ffffff';
+    b.draw(frameOf(doc, editor.pose, view, { background: bg }));
+  };
+  installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q), render: renderPng });
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
   // Examples open like a file: undoable, the current drawing one Ctrl+Z away.
   const examples = $('#examples');

@@ -96,7 +96,11 @@ export class Editor {
 
   /** What is under a screen point, with every curve in its node's space. */
   hitTest(screen, options = {}) {
-    return hitTest(this.doc, this.selection, this.camera, screen, { ...options, matrixOf: (c) => this.matrixOf(c.id) });
+    const unseen = (c) => {
+      const n = this.nodeOfCurve(c.id), p = n && this.pose?.[n.id];
+      return !!p && (!p.visible || p.alpha <= 0);
+    };
+    return hitTest(this.doc, this.selection, this.camera, screen, { ...options, matrixOf: (c) => this.matrixOf(c.id), unseen });
   }
 
   /** A screen point in the space of a curve (its node's local coordinates), rounded for reading. */

@@ -13,8 +13,13 @@ export const MIME = 'application/vnd.spline-studio+json';
 const offsetCurve = (c, delta) => moveCurve({ curves: [c] }, c.id, delta).curves[0];
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
-/** Bounds of all visible curves, padded; a default box for an empty document. */
+/**
+ * The page of an export: the scene's rectangle for an animation (what plays is what is exported),
+ * else the bounds of all visible curves, padded; a default box for an empty document.
+ */
 function pageBox(doc, pad = 10) {
+  const sc = doc.scene;
+  if (sc?.nodes?.length && sc.width && sc.height) return { x: 0, y: 0, w: sc.width, h: sc.height };
   let box = null;
   for (const c of doc.curves) {
     if (c.hidden || !c.keys.length) continue;
@@ -26,26 +31,59 @@ function pageBox(doc, pad = 10) {
   return { x: box.min[0] - pad, y: box.min[1] - pad, w: box.max[0] - box.min[0] + 2 * pad, h: box.max[1] - box.min[1] + 2 * pad };
 }
 
-/** The SVG text of a document: one path per visible curve, the document itself in <metadata>. */
-export function documentToSvg(doc) {
+/**
+ * The SVG text of a document: one path per visible curve, the document itself in <metadata>.
+ * With a pose (the animator's, at the playhead), a node's curves go in a group with its world
+ * matrix and alpha, and a node with a fill rule fills its curves as one compound path.
+ */
+export function documentToSvg(doc, pose = null) {
   const { x, y, w, h } = pageBox(doc);
   const n = (v) => String(+v.toFixed(6));
-  const paths = doc.curves.filter((c) => !c.hidden && c.keys.length > 1).map((c) =>
-    `  <path id="${xml(c.id)}" d="${curveToPathData(c)}" fill="${c.closed ? xml(c.style.fill) : 'none'}" stroke="${xml(c.style.stroke)}" stroke-width="${n(c.style.width)}" stroke-linejoin="round" stroke-linecap="round"><title>${xml(c.name)}</title></path>`);
+  const path = (c, fill = c.closed ? c.style.fill : 'none') =>
+    `<path id="${xml(c.id)}" d="${curveToPathData(c)}" fill="${xml(fill)}" stroke="${xml(c.style.stroke)}" stroke-width="${n(c.style.width)}" stroke-linejoin="round" stroke-linecap="round"><title>${xml(c.name)}</title></path>`;
+  const nodeOf = new Map();
+  for (const node of doc.scene?.nodes ?? []) for (const id of node.shape.curves) nodeOf.set(id, node);
+  const drawn = (c) => !c.hidden && c.keys.length > 1;
+  const out = [], placed = new Set();
+  for (const c of doc.curves) {
+    const node = nodeOf.get(c.id);
+    if (!node) { if (drawn(c)) out.push(`  ${path(c)}`); continue; }
+    if (placed.has(node.id)) continue;
+    placed.add(node.id);
+    const p = pose?.[node.id];
+    if (p && (!p.visible || p.alpha <= 0)) continue;
+    const curves = doc.curves.filter((k) => nodeOf.get(k.id) === node && drawn(k));
+    if (!curves.length) continue;
+    const m = p?.matrix ?? [1, 0, 0, 1, 0, 0];
+    const body = [];
+    const filled = curves.filter((k) => k.closed && k.style.fill !== 'none');
+    if (node.shape.fillRule && filled.length) {
+      body.push(`<path d="${filled.map((k) => curveToPathData(k)).join(' ')}" fill="${xml(filled[0].style.fill)}" fill-rule="${node.shape.fillRule}" stroke="none"/>`);
+      for (const k of curves) body.push(path(k, 'none'));
+    } else for (const k of curves) body.push(path(k));
+    out.push(`  <g data-node="${xml(node.id)}" transform="matrix(${m.map(n).join(' ')})"${p && p.alpha < 1 ? ` opacity="${n(p.alpha)}"` : ''}><title>${xml(node.name)}</title>${body.join('')}</g>`);
+  }
+  const bg = doc.scene?.nodes?.length && doc.scene.background && doc.scene.background !== 'none'
+    ? `  <rect x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
   return `<?xml version="1.0" encoding="UTF-8"?>
 <svg xmlns="http://www.w3.org/2000/svg" viewBox="${n(x)} ${n(y)} ${n(w)} ${n(h)}" width="${n(w)}" height="${n(h)}">
   <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>
-${paths.join('\n')}
+${bg}${out.join('\n')}
 </svg>
 `;
 }
 
-/** Draw the document on a new canvas at `scale` pixels per unit, for PNG export. */
-export function documentToCanvas(doc, scale = 2) {
+/**
+ * Draw the document on a new canvas at `scale` pixels per unit, for PNG export. `render(canvas,
+ * view, doc)` (the animator's renderer, injected by the app) draws the scene at the playhead;
+ * without it, the curves are drawn as they are.
+ */
+export function documentToCanvas(doc, scale = 2, render = null) {
   const { x, y, w, h } = pageBox(doc);
   const s = Math.min(scale, 8192 / Math.max(w, h));
   const canvas = document.createElement('canvas');
   canvas.width = Math.max(1, Math.ceil(w * s)); canvas.height = Math.max(1, Math.ceil(h * s));
+  if (render) { render(canvas, [s, 0, 0, s, -x * s, -y * s], doc); return canvas; }
   const ctx = canvas.getContext('2d');
   ctx.fillStyle = '#ffffff'; ctx.fillRect(0, 0, canvas.width, canvas.height);
   ctx.setTransform(s, 0, 0, s, -x * s, -y * s);
@@ -97,7 +135,7 @@ export function download(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-export function installFiles(ed, { fileInput, dropTarget, ask }) {
+export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) {
   function importText(text, name) {
     let result, appended = null;
     try {
@@ -137,8 +175,8 @@ export function installFiles(ed, { fileInput, dropTarget, ask }) {
   ed.defineAction('file.import', () => { fileInput.value = ''; fileInput.click(); });
   fileInput.addEventListener('change', () => { const f = fileInput.files?.[0]; if (f) importFile(f); });
   ed.defineAction('file.exportJson', () => download(new Blob([JSON.stringify(ed.doc, null, 2) + '\n'], { type: MIME }), 'drawing.spline.json'));
-  ed.defineAction('file.exportSvg', () => download(new Blob([documentToSvg(ed.doc)], { type: 'image/svg+xml' }), 'drawing.svg'));
-  ed.defineAction('file.exportPng', () => documentToCanvas(ed.doc).toBlob((b) => (b ? download(b, 'drawing.png') : ed.notify('The PNG could not be made (the drawing may be too large).', 'error')), 'image/png'));
+  ed.defineAction('file.exportSvg', () => download(new Blob([documentToSvg(ed.doc, ed.pose)], { type: 'image/svg+xml' }), 'drawing.svg'));
+  ed.defineAction('file.exportPng', () => documentToCanvas(ed.doc, 2, render).toBlob((b) => (b ? download(b, 'drawing.png') : ed.notify('The PNG could not be made (the drawing may be too large).', 'error')), 'image/png'));
   ed.defineAction('file.new', async () => {
     const hasWork = ed.doc.curves.length > 0;
     if (hasWork) {

@@ -58,10 +58,12 @@ function dist2(a, b) { const dx = a[0] - b[0], dy = a[1] - b[1]; return dx * dx 
  * What is under screen point s: { kind: 'handle', curveId, index, side } | { kind: 'key', curveId,
  * index } | { kind: 'segment', curveId, u, point } | { kind: 'fill', curveId } | null.
  */
-export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = false, matrixOf = noMatrix } = {}) {
+export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = false, matrixOf = noMatrix, unseen = null } = {}) {
+  // unseen(curve): true for curves that are not drawn now (in a hidden or transparent node).
+  const gone = (c) => c.hidden || (unseen !== null && unseen(c));
   const curve = selection.curveId ? doc.curves.find((c) => c.id === selection.curveId) : null;
   const r2 = KEY_RADIUS * KEY_RADIUS;
-  if (curve && !curve.hidden && keys) {
+  if (curve && !gone(curve) && keys) {
     const space = spaceOf(camera, matrixOf(curve));
     let best = null, bestD = r2;
     for (const i of handleKeys(curve, selection.keys)) {
@@ -79,7 +81,7 @@ export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = fals
   // Tools about keys (Delete point) reach the keys of every visible curve, top-most first.
   if (anyKeys) for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
-    if (c.hidden || c === curve) continue;
+    if (gone(c) || c === curve) continue;
     const key = nearestKey(c, camera, s, r2, matrixOf(c));
     if (key) return { kind: 'key', curveId: c.id, index: key.index };
   }
@@ -95,14 +97,14 @@ export function hitTest(doc, selection, camera, s, { keys = true, anyKeys = fals
   };
   for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
-    if (c.hidden || segmentCount(c) === 0) continue;
+    if (gone(c) || segmentCount(c) === 0) continue;
     const sp = spaceFor(c);
     const n = nearest(c, sp.toLocal(s));
     if (n.distance <= CURVE_TOLERANCE / sp.scale + (c.style.width / 2)) return { kind: 'segment', curveId: c.id, u: n.u, point: n.point };
   }
   for (let ci = doc.curves.length - 1; ci >= 0; ci--) {
     const c = doc.curves[ci];
-    if (!c.hidden && c.closed && c.style.fill !== 'none' && insideCurve(c, spaceFor(c).toLocal(s))) return { kind: 'fill', curveId: c.id };
+    if (!gone(c) && c.closed && c.style.fill !== 'none' && insideCurve(c, spaceFor(c).toLocal(s))) return { kind: 'fill', curveId: c.id };
   }
   return null;
 }

@@ -12,13 +12,19 @@ import { drawConstruction } from './construction.js';
 
 
 
-/** The page under the grid: background, the artboard (the scene's rectangle, its colour) and the grid. */
+/** The page: background, grid, then the artboard (the scene rectangle: its colour and a thin frame). */
 export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
   const { width, height } = ed.viewport, cam = ed.camera;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.fillStyle = COLORS.background;
   ctx.fillRect(0, 0, width, height);
+  drawGridLines(ctx, ed);
+  // A coloured page covers the grid (as in Figma): the animation is seen as it will play.
   drawArtboard(ctx, ed, dpr, doc);
+}
+
+function drawGridLines(ctx, ed) {
+  const { width, height } = ed.viewport, cam = ed.camera;
   if (!ed.options.grid) return;
   const step = gridStep(cam.zoom);
   const x0 = Math.floor(cam.x / step) * step, y0 = Math.floor(cam.y / step) * step;

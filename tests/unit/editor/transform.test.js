@@ -116,3 +116,15 @@ describe('editing a node curve in its own space', () => {
     approx(screenOf(ed, k), to, 1e-4, "within rounding to a hundredth of a pixel");
   });
 });
+
+describe('hit testing nodes', () => {
+  test('a curve is hit where its node draws it, and not at all while the node is hidden', () => {
+    const { ed } = setup({ rotate: 90 });
+    const onEdge = screenOf(ed, [50, 0]);
+    assert.equal(ed.hitTest(onEdge, { keys: false })?.curveId, 'c1');
+    assert.equal(ed.hitTest([(50 + 100) * 2, (0 + 50) * 2], { keys: false }), null, 'not where the untransformed curve would be');
+    const doc = { ...ed.doc, scene: { ...ed.doc.scene, nodes: [{ ...ed.doc.scene.nodes[0], hidden: true }] } };
+    ed.apply(doc, 'Hide');
+    assert.equal(ed.hitTest(onEdge, { keys: false }), null);
+  });
+});
