@@ -41,7 +41,7 @@ function safeStorage() {
 
 async function boot() {
   const storage = safeStorage();
-  let autosave = null, saveState = 'saved';
+  let autosave = null, saveState = 'saved', renderer = null;
   const store = new Store();
   const editor = new Editor({ store, validate: checkAnimation });
   const toasts = mountToasts($('#toasts'), editor);
@@ -49,7 +49,8 @@ async function boot() {
   const setStatus = () => {
     const cam = editor.camera;
     const state = !autosave ? 'Not saved: browser storage is unavailable' : saveState === 'saved' ? 'Saved in this browser' : saveState === 'pending' ? 'Saving…' : saveState === 'conflict' ? 'Not saved: changed in another tab' : 'Not saved: export now';
-    status.textContent = `${Math.round(cam.zoom * 100)}%  ·  ${state}`;
+    const backend = renderer ? `  ·  ${renderer.backend === 'webgl2' ? 'WebGL2' : 'Canvas2D'}` : '';
+    status.textContent = `${Math.round(cam.zoom * 100)}%  ·  ${state}${backend}`;
   };
 
   let initial = null;
@@ -95,7 +96,7 @@ async function boot() {
   // The scene is drawn by the animator's renderer (WebGL2 on a hardware GPU, else Canvas2D; the
   // setting `?renderer=webgl2|canvas2d|auto` or localStorage 'spline-studio:renderer' overrides).
   const setting = new URLSearchParams(location.search).get('renderer') ?? storage?.getItem('spline-studio:renderer') ?? 'auto';
-  const renderer = createStageRenderer($('#render-host'), { backend: ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto' });
+  renderer = createStageRenderer($('#render-host'), { backend: ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto' });
   const sceneRenderer = {
     resize: (w, h, dpr) => renderer.resize(w, h, dpr),
     draw(doc, { dynamic }) {
@@ -112,7 +113,21 @@ async function boot() {
     return moved;
   };
   view = createView(editor, { scene: $('#scene'), keys: $('#keys'), overlay: $('#overlay'), container: $('#stage'), sceneRenderer, onFrame });
-  renderer.on(() => view.request(true));
+  // The renderer setting: Auto, or a back end forced; kept in this browser.
+  const pick = $('#renderer');
+  pick.value = ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto';
+  pick.addEventListener('change', () => {
+    renderer.setBackend(pick.value);
+    try { storage?.setItem('spline-studio:renderer', pick.value); } catch { /* full storage: the choice lasts this session */ }
+    setStatus();
+    view.request(true);
+    $('#stage').focus({ preventScroll: true });
+  });
+  renderer.on((e) => {
+    view.request(true);
+    setStatus();
+    if (e.reason) toasts.show(`Drawing with ${e.backend === 'webgl2' ? 'WebGL2' : 'Canvas2D'}: ${e.reason}.`, 'info', { key: 'renderer' });
+  });
   animator.on((what) => { if (what.playing && animator.playing) view.keepRunning(); });
   installEditActions(editor);
   installAnimActions(editor, animator);

@@ -1,6 +1,7 @@
 // The animator's actions by name (shortcuts, buttons and scripts call the same ones): make node,
 // keys, playback, the transform tool.
-import { makeNode } from '../doc/nodes.js';
+import { makeNode, nodeById } from '../doc/nodes.js';
+import { invertAffine, transformCurve } from '../splines/index.js';
 
 export function installAnimActions(editor, animator) {
   editor.defineAction('tool.transform', () => editor.setTool('transform'));
@@ -14,6 +15,19 @@ export function installAnimActions(editor, animator) {
     editor.selectNode(r.id);
     editor.setTool('transform');
     editor.notify(`${taken ? 'The curve moved to a new node' : 'Node made'}: drag to move it, a corner scales, the round handle rotates, Alt-drag the red cross moves the pivot. V edits its curves.`, 'info', { key: 'node' });
+  });
+  // Put the selected free curve into the selected node, where it is on screen now: its keys are
+  // mapped into the node's space by the inverse of the node's world matrix at the playhead.
+  editor.defineAction('node.addCurve', () => {
+    const node = editor.selectedNode(), curve = editor.selectedCurve();
+    if (!node || !curve) { editor.notify('Select a node, then a curve to add to it.'); return; }
+    if (editor.nodeOfCurve(curve.id)) { editor.notify(`"${curve.name}" is already in a node.`); return; }
+    const inv = invertAffine(editor.pose?.[node.id]?.matrix ?? [1, 0, 0, 1, 0, 0]);
+    if (!inv) { editor.notify('That node is scaled to nothing at this time: a curve cannot be placed in it.', 'error'); return; }
+    const doc = editor.doc, moved = transformCurve(curve, inv);
+    const nodes = doc.scene.nodes.map((n) => (n.id !== node.id ? n : { ...n, shape: { ...n.shape, curves: [...n.shape.curves, curve.id] } }));
+    editor.apply({ ...doc, curves: doc.curves.map((c) => (c.id === curve.id ? moved : c)), scene: { ...doc.scene, nodes } }, `Add "${curve.name}" to node`);
+    editor.selectNode(nodeById(editor.doc, node.id)?.id ?? null);
   });
   editor.defineAction('anim.addKey', () => animator.addKey());
   editor.defineAction('anim.toggle', () => animator.toggle());

@@ -29,3 +29,19 @@ export const applyLinear = (m, [x, y]) => [m[0] * x + m[2] * y, m[1] * x + m[3] 
 export const affineScale = (m) => Math.sqrt(Math.abs(m[0] * m[3] - m[1] * m[2]));
 
 export const isIdentity = (m) => !m || (m[0] === 1 && m[1] === 0 && m[2] === 0 && m[3] === 1 && m[4] === 0 && m[5] === 0);
+
+/**
+ * The curve mapped by m, exactly: every basis here is affine-invariant (the point bases' rows sum
+ * to [0, 0, 0, 1]), so mapping the keys maps the curve. Bezier handles are points; Hermite rates
+ * are vectors (linear part only).
+ */
+export function transformCurve(curve, m) {
+  if (isIdentity(m)) return curve;
+  const keys = curve.keys.map((k) => {
+    const p = applyAffine(m, k.p);
+    if (curve.type === 'bezier') return { ...k, p, in: applyAffine(m, k.in), out: applyAffine(m, k.out) };
+    if (curve.type === 'hermite') return { ...k, p, in: applyLinear(m, k.in), out: applyLinear(m, k.out) };
+    return { ...k, p };
+  });
+  return { ...curve, keys };
+}

@@ -128,3 +128,22 @@ describe('hit testing nodes', () => {
     assert.equal(ed.hitTest(onEdge, { keys: false }), null);
   });
 });
+
+describe('adding a curve to a node', () => {
+  test('the curve stays where it is on screen: its keys go into the node space', async () => {
+    const { installAnimActions } = await import('../../../src/anim/actions.js');
+    const { ed, animator } = setup({ rotate: 30, scale: [2, 1] });
+    installAnimActions(ed, animator);
+    const free = { id: 'c2', type: 'hermite', keys: [{ p: [400, 400], in: [10, 0], out: [10, 0] }, { p: [500, 450], in: [0, 20], out: [0, 20] }] };
+    ed.apply({ ...ed.doc, curves: [...ed.doc.curves, restore({ format: 'spline-studio', version: 2, curves: [free] }).curves[0]] }, 'Add');
+    const { pointAt } = await import('../../../src/splines/index.js');
+    const before = [0, 0.3, 0.7, 1].map((u) => pointAt(ed.doc.curves[1], u));
+    ed.selectNode('n1');
+    ed.select('c2', []);
+    ed.selectNode('n1');
+    ed.run('node.addCurve');
+    assert.deepEqual(ed.doc.scene.nodes[0].shape.curves, ['c1', 'c2']);
+    const m = ed.pose.n1.matrix;
+    approx([0, 0.3, 0.7, 1].map((u) => apply(m, pointAt(ed.doc.curves[1], u))), before, 1e-9);
+  });
+});
