@@ -1,6 +1,9 @@
-// Runs of layers that can be drawn together: consecutive layers whose device boxes do not
-// overlap (so their order cannot show), with one fill rule. Overlap is tested on a coarse grid of
-// screen cells stamped with the run number: conservative (boxes in one cell count as overlapping),
+// Runs of layers that can be drawn together. A run draws its stencil fills first (all of them),
+// then everything else (strokes and fills that need no stencil) in layer order, in one call: GL
+// blends the primitives of one call in order, so only a stencil fill can come out of order, and
+// it joins a run only if its device box overlaps no layer already in it (nor does its stencil
+// then mix with another's). One fill rule a run. Overlap is tested on a coarse grid of screen
+// cells stamped with the run number: conservative (boxes in one cell count as overlapping),
 // linear in the number of cells the boxes cover. Layers off screen overlap nothing.
 const CELL = 32;
 
@@ -31,7 +34,7 @@ export class Runs {
       const r0 = Math.max(0, Math.floor((Math.min(...ys) - 1) / CELL)), r1 = Math.min(rows - 1, Math.floor((Math.max(...ys) + 1) / CELL));
       if (c0 > c1 || r0 > r1) continue;
       let hit = false;
-      for (let r = r0; r <= r1 && !hit; r++) for (let q = c0; q <= c1; q++) if (stamps[r * cols + q] === run) { hit = true; break; }
+      if (filled) for (let r = r0; r <= r1 && !hit; r++) for (let q = c0; q <= c1; q++) if (stamps[r * cols + q] === run) { hit = true; break; }
       if (hit) { out.push([start, k]); start = k; rule = null; run = ++this.#run; }
       for (let r = r0; r <= r1; r++) stamps.fill(run, r * cols + c0, r * cols + c1 + 1);
       if (filled) rule = L.rule;
