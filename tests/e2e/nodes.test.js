@@ -120,7 +120,7 @@ test('parent by dragging a row onto another; onto empty space is the top level; 
   // Body into Hand (its grandchild) is a cycle: refused with a message, nothing changes.
   const before = await getDoc(page);
   await drag(rowName(page, 'Body'), rowName(page, 'Hand'));
-  await page.locator('.toast', { hasText: 'inside' }).waitFor();
+  await page.locator('.toast', { hasText: 'Not parented' }).waitFor();
   assert.deepEqual((await getDoc(page)).scene, before.scene);
 
   // Ball onto the empty space under the list: back to the top level.

@@ -67,8 +67,19 @@ const onFrame = (t, fps = 30) => Math.abs(t * fps - Math.round(t * fps)) < 1e-6;
 
 test('Play and Pause by button and by Space; the time advances while playing', async () => {
   const page = await openAnim();
+  // Count redraws of the key lanes: playback moves only the playhead.
+  await page.evaluate(() => {
+    window.lanesDraws = 0;
+    const ctx = document.querySelector('#timeline .tl-lanes-canvas').getContext('2d');
+    const clear = ctx.clearRect;
+    ctx.clearRect = function (...args) { window.lanesDraws++; return clear.apply(this, args); };
+  });
   await page.getByRole('button', { name: 'Play', exact: true }).click();
-  await page.waitForFunction(() => window.app.isPlaying() && window.app.getTime() > 0.1);
+  await page.waitForFunction(() => window.app.isPlaying() && window.app.getTime() > 0.3);
+  const x0 = (await page.locator('#timeline .tl-playhead').boundingBox()).x;
+  await page.waitForFunction(() => window.app.getTime() > 0.5);
+  assert.ok((await page.locator('#timeline .tl-playhead').boundingBox()).x > x0, 'the playhead moves');
+  assert.equal(await page.evaluate(() => window.lanesDraws), 0, 'the lanes were not redrawn during playback');
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   assert.equal(await page.evaluate(() => window.app.isPlaying()), false);
   const t = await page.evaluate(() => window.app.getTime());

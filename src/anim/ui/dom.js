@@ -62,10 +62,10 @@ export function iconButton(label, iconName, { className = '', title = label, tex
  * Apply `make()` (a doc -> doc command that may throw RangeError) as one undo entry; a refusal
  * is told to the person and changes nothing. Returns whether the document changed.
  */
-export function applyCommand(editor, make, label) {
+export function applyCommand(editor, make, label, refused = `${label} was not done`) {
   let doc;
   try { doc = make(editor.doc); } catch (err) {
-    editor.notify(`${label} was not done: ${err.message}.`, 'error', { key: 'anim-ui' });
+    editor.notify(`${refused}: ${err.message}.`, 'error', { key: 'anim-ui' });
     return false;
   }
   if (!doc || doc === editor.doc) return false;

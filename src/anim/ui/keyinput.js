@@ -89,13 +89,14 @@ export function installKeyInput(lanes, ctx) {
     lanes.classList.remove('dragging');
     if (lanes.hasPointerCapture?.(done.id)) lanes.releasePointerCapture(done.id);
     if (done.kind === 'drag') {
+      // The drag's transaction may have been ended by someone else (an action, Ctrl+Z).
       const mine = editor.tx?.base === done.base;
-      if (cancelled || !done.dt) {
-        if (mine) editor.cancel();
-        animator.selectKeys(done.refs);
-      } else if (mine) {
+      if (mine && !cancelled && done.dt) {
         editor.commit();
         animator.selectKeys(movedRefs(done.base, editor.doc, done.refs, done.dt));
+      } else {
+        if (mine) editor.cancel();
+        animator.selectKeys(done.refs);
       }
     } else if (done.kind === 'box') {
       state.box = null;

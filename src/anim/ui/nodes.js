@@ -117,6 +117,14 @@ export function mountNodesPanel(root, { editor, animator }) {
     if (!name) return;
     const id = name.closest('.node-row').dataset.id;
     if (e.key === 'F2') { e.preventDefault(); e.stopPropagation(); startRename(id); }
+    else if ((e.key === 'ArrowUp' || e.key === 'ArrowDown') && !(e.ctrlKey || e.metaKey || e.altKey)) {
+      // Up and Down move between rows (and do not nudge the canvas selection).
+      e.preventDefault();
+      e.stopPropagation();
+      const li = name.closest('.node-row');
+      const next = e.key === 'ArrowUp' ? li.previousElementSibling : li.nextElementSibling;
+      next?.querySelector('.name:not([hidden])')?.focus();
+    }
     else if ((e.key === 'Delete' || e.key === 'Backspace') && !(e.ctrlKey || e.metaKey)) {
       // Delete on a focused row deletes that node (not the canvas selection).
       e.preventDefault();
@@ -188,7 +196,7 @@ export function mountNodesPanel(root, { editor, animator }) {
     const n = nodeOf(d.id);
     if (!n || n.parent === d.target) return;
     const label = d.target ? `Put “${n.name}” inside “${nodeOf(d.target)?.name}”` : `Move “${n.name}” to the top level`;
-    applyCommand(editor, (doc) => setParent(doc, d.id, d.target), label);
+    applyCommand(editor, (doc) => setParent(doc, d.id, d.target), label, 'Not parented');
   });
   window.addEventListener('pointercancel', () => endDrag());
   window.addEventListener('keydown', (e) => { if (drag?.active && e.key === 'Escape') { e.stopPropagation(); endDrag(); } }, true);
