@@ -180,15 +180,16 @@ export function mountTimeline(root, { editor, animator }) {
     const r = ruler.getBoundingClientRect();
     animator.scrub(xToTime(state.view, e.clientX - r.left));
   });
+  // The wheel over the ruler zooms time (over the rows: Ctrl+wheel zooms, Shift+wheel pans).
   ruler.addEventListener('wheel', (e) => {
-    if (!(e.ctrlKey || e.metaKey || e.altKey)) return;
     e.preventDefault();
     const r = ruler.getBoundingClientRect();
     state.fit = false;
     state.view = zoomView(state.view, Math.exp(-e.deltaY * 0.0025), e.clientX - r.left, limits());
     redrawAll();
   }, { passive: false });
-  ruler.addEventListener('dblclick', (e) => { if (e.target !== slider) { state.fit = true; state.view = fitView(animator.duration, state.width); redrawAll(); } });
+  ruler.addEventListener('dblclick', () => { state.fit = true; state.view = fitView(animator.duration, state.width); redrawAll(); });
+  slider.title = 'Time: click or drag to move the playhead (Left / Right: a frame). Wheel here zooms, double-click fits';
   root.addEventListener('tl-refused', (e) => editor.notify(e.detail, 'error', { key: 'timeline-field' }));
 
   // Keys with the timeline focused. Text fields keep theirs; buttons keep Enter and Space; the

@@ -39,14 +39,12 @@ export function clampView(view, { duration, width }) {
   return { ...view, t0: Math.min(hi, Math.max(lo, view.t0)) };
 }
 
-/** Candidate tick steps in frames: frame counts below a second, then seconds. */
+/** Candidate tick steps in frames: divisors of a second (so labels stay on whole seconds), then seconds. */
 function steps(fps) {
-  const out = new Set([1, 2, 5, 10]);
-  for (const s of [0.25, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1200]) {
-    const f = s * fps;
-    if (Number.isInteger(f) && f >= 1) out.add(f);
-  }
-  return [...out].filter((f) => f < fps || f % fps === 0 || f === fps / 2 || f === fps / 4).sort((a, b) => a - b);
+  const out = [];
+  for (let f = 1; f < fps; f++) if (fps % f === 0) out.push(f);
+  for (const s of [1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1200]) out.push(s * fps);
+  return out;
 }
 
 /** A frame's ruler label: whole seconds as "2s", others as seconds:frames, "1:15". */

@@ -44,6 +44,12 @@ test('ruler ticks adapt to the zoom: labels apart, minor ticks divide the major 
   assert.equal(close.majorStep, 1, 'zoomed in: a label on every frame');
   const wide = rulerTicks({ t0: 0, scale: 10, x0: 0 }, 1000, { fps: 30, duration: 90 });
   assert.equal(wide.majorStep % 30, 0, 'zoomed out: whole seconds');
+  for (const fps of [24, 25, 30, 60]) {
+    for (const scale of [20, 90, 300, 1200]) {
+      const { majorStep } = rulerTicks({ t0: 0, scale, x0: 0 }, 1000, { fps, duration: 20 });
+      assert.ok(fps % majorStep === 0 || majorStep % fps === 0, `${fps} fps: a step of ${majorStep} frames divides or spans whole seconds`);
+    }
+  }
   const clipped = rulerTicks({ t0: 0, scale: 100, x0: 0 }, 1000, { fps: 30, duration: 2 });
   assert.ok(clipped.major.every((m) => m.frame <= 60), 'no ticks past the end');
 });
