@@ -14,7 +14,7 @@ const SIZES = [100, 1000, 5000];
 const FRAMES = { 100: 120, 1000: 40, 5000: 12 }; // per side, split over ROUNDS
 const ROUNDS = Number(process.env.BENCH_ROUNDS) || 4;
 const SIDES = ['canvas2d', 'webgl2', 'naive'];
-const HEADLESS = process.env.BENCH_HEADLESS ?? 'shell'; // 'new' for a headless Chrome with its GPU
+const GPU = !!process.env.BENCH_GPU; // ask headless Chrome for the machine's GPU (else it uses SwiftShader)
 
 function documentOf(n, seed = 7) {
   const rand = rng(seed), curves = [], nodes = [], tracks = [];
@@ -47,7 +47,7 @@ const ms = (x) => x.toFixed(1).padStart(6);
 async function main() {
   const start = Date.now();
   const { server, url } = await startServer(0);
-  const browser = await chromium.launch({ executablePath: findChromium(), args: [...LAUNCH_ARGS, ...(HEADLESS === 'new' ? ['--headless=new', '--enable-gpu', '--ignore-gpu-blocklist'] : [])], headless: true });
+  const browser = await chromium.launch({ executablePath: findChromium(), args: [...LAUNCH_ARGS, ...(GPU ? ['--headless=new', '--enable-gpu', '--ignore-gpu-blocklist'] : [])], headless: true });
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   page.on('pageerror', (e) => console.error('page error:', e.message));
   await page.goto(url + 'bench/anim.html');
@@ -73,7 +73,7 @@ async function main() {
   }
   await browser.close();
   server.close();
-  console.log(`Renderer benchmark: 1280 x 720, nodes = filled + stroked 16-key closed curves with 3 tracks each; headless Chromium ${HEADLESS}.`);
+  console.log(`Renderer benchmark: 1280 x 720, nodes = filled + stroked 16-key closed curves with 3 tracks each; headless Chromium${GPU ? ' with --enable-gpu' : ''}.`);
   console.log(`WebGL2: ${env.gl.renderer || 'none'} (${env.gl.software ? 'software' : 'hardware'}; 'auto' picks ${env.auto.kind}); ours WebGL2 as built: ${infos.webgl2}.`);
   console.log('Frame work = poseAt + draw + 1-pixel read-back, in ms (median / 95th percentile).\n');
   console.log('| nodes | Canvas2D median | Canvas2D p95 | WebGL2 median | WebGL2 p95 | naive Canvas2D median | naive p95 | Canvas2D / naive | WebGL2 / Canvas2D |');
