@@ -17,7 +17,7 @@ export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
   let dpr = 1;
   const backend = {
     backend: 'canvas2d', canvas,
-    info: { renderer: 'Canvas2D', software: null, reason },
+    info: { renderer: 'Canvas2D', software: false, reason }, // software: about GL; Canvas2D may rasterise on the CPU either way
     resize(widthCss, heightCss, ratio = 1) {
       dpr = ratio;
       const w = Math.max(1, Math.round(widthCss * ratio)), h = Math.max(1, Math.round(heightCss * ratio));
