@@ -457,7 +457,8 @@ export function welcomeAnimated(cat) {
     format: 'spline-studio',
     version: 2,
     curves: cat.curves,
-    scene: { width: SCENE.width, height: SCENE.height, background: '#ffffff', nodes: [
+    // The page fits the drawing (x 40-760, y 54-446): the cat is framed as it was before it moved.
+    scene: { width: 800, height: 500, background: '#ffffff', nodes: [
       node('tail', 'Tail', ['tail'], { pivot: [262, 420] }),
     ] },
     animation: { duration, fps: FPS, loop: true, tracks: [] },

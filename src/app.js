@@ -238,6 +238,15 @@ async function boot() {
     isPlaying: () => animator.isPlaying(),
     getPose: () => structuredClone(editor.pose),
     rendererBackend: () => renderer.backend,
+    /** RGBA of the stage as seen (the grid layer under the scene), device pixels of the canvas. */
+    stagePixels: (x, y, w = 1, h = 1) => {
+      view.renderNow();
+      const c = document.createElement('canvas');
+      c.width = w; c.height = h;
+      const ctx = c.getContext('2d');
+      for (const layer of [$('#scene'), renderer.canvas]) ctx.drawImage(layer, x, y, w, h, 0, 0, w, h);
+      return ctx.getImageData(0, 0, w, h).data;
+    },
   };
 }
 

@@ -25,11 +25,14 @@ test('first open shows the example document, drawn on the canvas', async () => {
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const { pointAt } = await import('/src/splines/index.js');
     const canvas = document.querySelector('#scene');
-    const ctx = canvas.getContext('2d');
     const rect = canvas.getBoundingClientRect(), dpr = canvas.width / rect.width;
-    return window.app.getDocument().curves.map((c) => {
-      const [x, y] = window.app.worldToScreen(pointAt(c, 0.37));
-      const px = ctx.getImageData(Math.round((x - rect.left) * dpr) - 1, Math.round((y - rect.top) * dpr) - 1, 3, 3).data;
+    const doc = window.app.getDocument(), pose = window.app.getPose();
+    // A node's curves are drawn through its world matrix at the playhead (the cat's tail swishes).
+    const matrixOf = (c) => pose[doc.scene.nodes.find((n) => n.shape.curves.includes(c.id))?.id]?.matrix ?? [1, 0, 0, 1, 0, 0];
+    return doc.curves.map((c) => {
+      const [px0, py0] = pointAt(c, 0.37), m = matrixOf(c);
+      const [x, y] = window.app.worldToScreen([m[0] * px0 + m[2] * py0 + m[4], m[1] * px0 + m[3] * py0 + m[5]]);
+      const px = window.app.stagePixels(Math.round((x - rect.left) * dpr) - 1, Math.round((y - rect.top) * dpr) - 1, 3, 3);
       const hex = c.style.stroke;
       const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
       let best = Infinity;

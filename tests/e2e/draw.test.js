@@ -73,13 +73,13 @@ for (const [type, label] of [['hermite', 'Hermite'], ['bspline', 'B-spline'], ['
     const dark = await page.evaluate(async () => {
       const { pointAt } = await import('/src/splines/index.js');
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-      const canvas = document.querySelector('#scene'), ctx = canvas.getContext('2d');
+      const canvas = document.querySelector('#scene');
       const rect = canvas.getBoundingClientRect(), dpr = canvas.width / rect.width;
       const cur = window.app.getDocument().curves[0];
       let hits = 0;
       for (let k = 1; k < 10; k++) {
         const [x, y] = window.app.worldToScreen(pointAt(cur, k / 10));
-        const d = ctx.getImageData(Math.round((x - rect.left) * dpr) - 1, Math.round((y - rect.top) * dpr) - 1, 3, 3).data;
+        const d = window.app.stagePixels(Math.round((x - rect.left) * dpr) - 1, Math.round((y - rect.top) * dpr) - 1, 3, 3);
         let min = 255; for (let i = 0; i < d.length; i += 4) min = Math.min(min, d[i]);
         if (min < 100) hits++;
       }

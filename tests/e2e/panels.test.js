@@ -63,7 +63,7 @@ test('style: stroke and fill colours and width, with one undo entry per change',
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const canvas = document.querySelector('#scene'), rect = canvas.getBoundingClientRect(), dpr = canvas.width / rect.width;
     const [x, y] = window.app.worldToScreen([50, 30]);
-    return Array.from(canvas.getContext('2d').getImageData(Math.round((x - rect.left) * dpr), Math.round((y - rect.top) * dpr), 1, 1).data);
+    return Array.from(window.app.stagePixels(Math.round((x - rect.left) * dpr), Math.round((y - rect.top) * dpr), 1, 1));
   });
   assert.deepEqual(px.slice(0, 3), [0, 255, 0]);
 });

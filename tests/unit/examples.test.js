@@ -41,13 +41,14 @@ function boxOfCurve(c) {
 
 const inScene = (b, doc, slack = 0) => b.x0 >= -slack && b.y0 >= -slack && b.x1 <= doc.scene.width + slack && b.y1 <= doc.scene.height + slack;
 
-test('each example is a version 2 document in normal form, 1280 x 720 at 30 fps, 2 to 6 s', () => {
+test('each example is a version 2 document in normal form, 1280 x 720 (the cat: 800 x 500, its drawing) at 30 fps, 2 to 6 s', () => {
   for (const name of NAMES) {
     const text = read(name), doc = docs[name];
     assert.deepStrictEqual(doc, JSON.parse(text), `${name}.json: restore() changes it`);
     assert.equal(doc.version, 2, name);
-    assert.equal(doc.scene.width, 1280, name);
-    assert.equal(doc.scene.height, 720, name);
+    const [w, h] = name === 'welcome' ? [800, 500] : [1280, 720];
+    assert.equal(doc.scene.width, w, name);
+    assert.equal(doc.scene.height, h, name);
     assert.equal(doc.animation.fps, 30, name);
     assert.ok(doc.animation.duration >= 2 && doc.animation.duration <= 6, `${name}: duration ${doc.animation.duration}`);
     assert.ok(doc.scene.nodes.length > 0 && doc.animation.tracks.length > 0, `${name}: animated`);
