@@ -135,7 +135,7 @@ async function boot() {
   mountInspector($('#inspector'), editor);
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
-  mountNodesPanel($('#nodes-panel'), { editor, animator });
+  mountNodesPanel($('#nodes-panel'), { editor, animator, propsRoot: $('#node-inspector') });
   mountTimeline($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
   // PNG export draws the scene at the playhead through the renderer's Canvas2D back end.

@@ -119,7 +119,12 @@ export class Animator {
   }
 
   setChannels(nodeId, values, label = 'Transform node') {
-    this.editor.apply(this.channelsDoc(this.doc, nodeId, values), label);
+    let doc;
+    try { doc = this.channelsDoc(this.doc, nodeId, values); } catch (err) {
+      this.editor.notify(`That change was not made: ${err.message}.`, 'error');
+      return;
+    }
+    this.editor.apply(doc, label);
   }
 
   /** K: key the selected node's transform channels at the playhead. */
@@ -168,7 +173,20 @@ export class Animator {
   pasteKeys() {
     if (!this.clipboard) return false;
     const node = this.editor.selectedNode();
-    this.editor.apply(pasteKeys(this.doc, this.clipboard, this.time, node ? { node: node.id } : {}), 'Paste keys');
+    let doc;
+    try { doc = pasteKeys(this.doc, this.clipboard, this.time, node ? { node: node.id } : {}); } catch (err) {
+      this.editor.notify(`The keys were not pasted: ${err.message}.`, 'error');
+      return false;
+    }
+    this.editor.apply(doc, 'Paste keys');
+    // The pasted keys become the selection, as in Blender and After Effects.
+    const refs = [];
+    for (const e of this.clipboard.keys) {
+      const t = trackFor(this.doc, node?.id ?? e.node, e.channel);
+      const i = t ? t.keys.findIndex((k) => Math.abs(k.time - (this.time + e.dt)) <= 1e-9) : -1;
+      if (i >= 0) refs.push({ trackId: t.id, index: i });
+    }
+    this.selectKeys(refs);
     return true;
   }
 

@@ -42,7 +42,8 @@ async function openNodes() {
   await page.locator('#nodes-panel .node-row').first().waitFor();
   return page;
 }
-const panel = (page) => page.locator('#nodes-panel');
+// The Nodes list in the sidebar, and the selected node's fields in the inspector.
+const panel = (page) => page.locator('#nodes-panel, #node-inspector');
 const rowName = (page, name) => panel(page).locator('.node-row', { has: page.getByRole('button', { name, exact: true }) }).locator('.name');
 const nodeOf = (doc, id) => doc.scene.nodes.find((n) => n.id === id);
 const selected = (page) => page.evaluate(() => window.app.editor.selectedNodeId);
@@ -184,7 +185,7 @@ test('channel fields: a static value with Auto-key off, a key at the playhead wi
   assert.equal(await diamond.getAttribute('aria-pressed'), 'true', 'filled: a key sits at the playhead');
   // Elsewhere in time the diamond is hollow; clicking it adds a key there, clicking again removes it.
   await page.evaluate(() => window.app.setTime(2));
-  await page.waitForFunction(() => document.querySelector('#nodes-panel [aria-label="Key Rotation"]').getAttribute('aria-pressed') === 'false');
+  await page.waitForFunction(() => document.querySelector('#node-inspector [aria-label="Key Rotation"]').getAttribute('aria-pressed') === 'false');
   await diamond.click();
   assert.deepEqual((await getDoc(page)).animation.tracks.find((q) => q.node === 'n4' && q.channel === 'rotate').keys.map((k) => k.time), [1, 2]);
   assert.equal(await diamond.getAttribute('aria-pressed'), 'true');
@@ -198,7 +199,7 @@ test('fields show the value at the playhead and keep focus while typing; pivot a
   const rot = panel(page).getByRole('textbox', { name: 'Rotation' });
   assert.equal(await rot.inputValue(), '0');
   await page.evaluate(() => window.app.setTime(1));
-  await page.waitForFunction(() => document.querySelector('#nodes-panel [aria-label="Rotation"]').value === '45');
+  await page.waitForFunction(() => document.querySelector('#node-inspector [aria-label="Rotation"]').value === '45');
   assert.ok(await panel(page).locator('.np-cell.animated [aria-label="Rotation"]').count(), 'marked as animated');
   // Typing is not overwritten when the playhead moves.
   await rot.click();

@@ -21,7 +21,7 @@ const FIELDS = [
 ];
 const ROWS = [['Position', [0, 1]], ['Rotation', [2]], ['Scale', [3, 4]], ['Opacity', [5]], ['Pivot', [6, 7]]];
 
-export function buildNodeProps({ editor, animator }) {
+export function buildNodeProps({ editor, animator, inspector = false }) {
   const title = h('h2', { textContent: 'Node' });
   const none = h('p', { className: 'hint', textContent: 'Select a node to edit its position, rotation, scale and opacity.' });
   const parent = h('select', { className: 'np-select', title: 'The node this one moves with' });
@@ -38,8 +38,13 @@ export function buildNodeProps({ editor, animator }) {
     grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...cells));
   }
   grid.append(h('span', { className: 'np-label', textContent: 'Fill rule' }), h('div', { className: 'np-wide' }, fill));
-  const el = h('section', { className: 'node-props' }, title, none, grid);
+  // A free curve selected beside the node can join it (a letter's counter, a second part).
+  const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curve into this node, where it is on screen' });
+  addCurve.setAttribute('aria-label', 'Add selected curve to node');
+  addCurve.addEventListener('click', () => editor.run('node.addCurve'));
+  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve);
   el.setAttribute('aria-label', 'Selected node');
+  if (inspector) el.hidden = !editor.selectedNode();
 
   const node = () => editor.selectedNode();
 
@@ -183,7 +188,11 @@ export function buildNodeProps({ editor, animator }) {
     lastId = n?.id ?? null;
     none.hidden = !!n;
     grid.hidden = !n;
+    // In the inspector the section shows only for a selected node (the Curve section follows it).
+    if (inspector) el.hidden = !n;
     title.textContent = n ? 'Node' : 'Node';
+    const c = editor.selectedCurve();
+    addCurve.hidden = !n || !c || !!editor.nodeOfCurve(c.id);
     if (!n) return;
     if (changed) for (const f of fields) f.input.removeAttribute('aria-invalid');
     for (const f of fields) show(f, changed && document.activeElement !== f.input);

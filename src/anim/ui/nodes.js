@@ -1,6 +1,7 @@
 // The Nodes panel (left sidebar, under Curves): the scene's nodes as a hierarchy, with Make node
 // (Ctrl+G), select, rename (double-click or F2), hide, delete, parent by dragging a row onto
-// another (onto empty space: top level), and below it the selected node's fields (nodeprops.js).
+// another (onto empty space: top level); the selected node's fields (nodeprops.js) go in the
+// inspector (propsRoot), or below the list.
 // Rows are keyed by id and touched only when what they show changed; names via textContent.
 import { setNodeProps, removeNode, setParent } from '../../doc/nodes.js';
 import { h, iconButton, applyCommand } from './dom.js';
@@ -9,7 +10,8 @@ import { buildNodeProps } from './nodeprops.js';
 
 const MAX_NAME = 200;
 
-export function mountNodesPanel(root, { editor, animator }) {
+/** propsRoot: where the selected node's fields go (the inspector); default, under the list. */
+export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
   const count = h('span', { className: 'nodes-count' });
   const make = h('button', { type: 'button', className: 'small nodes-make', textContent: 'Make node', title: 'Make a node of the selected curves (Ctrl+G)' });
   make.setAttribute('aria-label', 'Make node');
@@ -22,9 +24,9 @@ export function mountNodesPanel(root, { editor, animator }) {
   const section = h('section', { className: 'nodes' }, head, list, dropHint, empty);
   section.setAttribute('aria-label', 'Nodes');
   section.tabIndex = -1;
-  const props = buildNodeProps({ editor, animator });
+  const props = buildNodeProps({ editor, animator, inspector: !!propsRoot });
   root.classList.add('nodes-panel');
-  root.replaceChildren(section, props.el);
+  if (propsRoot) { root.replaceChildren(section); propsRoot.replaceChildren(props.el); } else root.replaceChildren(section, props.el);
 
   make.addEventListener('click', () => editor.run('node.make'));
   // Enter and Space belong to the focused control, not to the canvas or playback.

@@ -142,6 +142,21 @@ describe('animator: writing channels at the playhead', () => {
   });
 });
 
+describe('animator: copy and paste keys', () => {
+  test('pasted keys land at the playhead and become the selection', () => {
+    const { animator, editor } = setup();
+    const t1 = editor.doc.animation.tracks[0];
+    animator.selectKeys([{ trackId: t1.id, index: 1 }]);
+    assert.equal(animator.copyKeys(), true);
+    animator.setTime(1);
+    editor.selectNode('n1');
+    assert.equal(animator.pasteKeys(), true);
+    const keys = editor.doc.animation.tracks[0].keys;
+    assert.deepEqual(keys.map((k) => [k.time, k.value]), [[0, 0], [1, 200], [2, 200]]);
+    assert.deepEqual(animator.keySelection, [{ trackId: t1.id, index: 1 }]);
+  });
+});
+
 describe('store: one history for every editor', () => {
   test('an edit made in one editor is seen, and undone, in another', () => {
     const store = new Store(animated());
