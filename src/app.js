@@ -8,6 +8,7 @@ import { mountToolbar } from './editor/panels/toolbar.js';
 import { mountInspector } from './editor/panels/inspector.js';
 import { mountCurvesPanel } from './editor/panels/curves.js';
 import { mountMathPanel } from './editor/panels/math.js';
+import { mountMenu } from './editor/panels/menu.js';
 import { mountToasts, ask, showShortcuts } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
 import { createAutosave } from './doc/storage.js';
@@ -136,6 +137,9 @@ async function boot() {
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
   mountNodesPanel($('#nodes-panel'), { editor, animator, propsRoot: $('#node-inspector') });
+  mountMenu($('#export-menu'), editor);
+  // --- exports of the animation (issue 8): each exporter installs its editor actions here ---
+  // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
   // PNG export draws the scene at the playhead through the renderer's Canvas2D back end.
