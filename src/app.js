@@ -20,6 +20,7 @@ import { Animator } from './anim/animator.js';
 import { installAnimActions } from './anim/actions.js';
 import { frameOf } from './anim/frame.js';
 import { createTrailDrawer } from './anim/trail.js';
+import { createOnionDrawer } from './anim/onion.js';
 import { createStageRenderer, createBackend } from './anim/render/index.js';
 import { mountTimeline } from './anim/ui/timeline.js';
 import { mountNodesPanel } from './anim/ui/nodes.js';
@@ -98,8 +99,10 @@ async function boot() {
   // setting `?renderer=webgl2|canvas2d|auto` or localStorage 'spline-studio:renderer' overrides).
   const setting = new URLSearchParams(location.search).get('renderer') ?? storage?.getItem('spline-studio:renderer') ?? 'auto';
   renderer = createStageRenderer($('#render-host'), { backend: ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto' });
+  const drawOnion = createOnionDrawer(animator, editor);
   const sceneRenderer = {
     resize: (w, h, dpr) => renderer.resize(w, h, dpr),
+    ghosts: (ctx, doc, dpr) => drawOnion(ctx, doc, cameraMatrix(editor.camera), editor.viewport.width, editor.viewport.height, dpr),
     draw(doc, { dynamic }) {
       // During a drag the moving segments are drawn by the overlay; a filled curve moves whole.
       const c = dynamic?.curve;
@@ -129,7 +132,10 @@ async function boot() {
     setStatus();
     if (e.reason) toasts.show(`Drawing with ${e.backend === 'webgl2' ? 'WebGL2' : 'Canvas2D'}: ${e.reason}.`, 'info', { key: 'renderer' });
   });
-  animator.on((what) => { if (what.playing && animator.playing) view.keepRunning(); });
+  animator.on((what) => {
+    if (what.playing && animator.playing) view.keepRunning();
+    if (what.onion) view.request(true);
+  });
   installEditActions(editor);
   installAnimActions(editor, animator);
   mountToolbar(document.body, editor);

@@ -30,6 +30,9 @@ export function installAnimActions(editor, animator) {
     editor.selectNode(nodeById(editor.doc, node.id)?.id ?? null);
   });
   editor.defineAction('anim.addKey', () => animator.addKey());
+  editor.defineAction('anim.prevKey', () => animator.prevKey());
+  editor.defineAction('anim.nextKey', () => animator.nextKey());
+  editor.defineAction('anim.onion', () => animator.setOnion({ on: !animator.onion.on }));
   editor.defineAction('anim.toggle', () => animator.toggle());
   editor.defineAction('anim.home', () => animator.home());
   editor.defineAction('anim.end', () => animator.end());

@@ -4,7 +4,7 @@
 // then quantised to the frame that would play (floor(time * fps) / fps), so scrubbing to a frame
 // and playing through it show the same picture. Past the end it wraps when the document loops,
 // else it stops on the last frame.
-import { poseAt, trackFor } from './index.js';
+import { poseAt, trackFor, keyTimes } from './index.js';
 import { writeChannels, keyAll } from './keying.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../doc/tracks.js';
 
@@ -23,6 +23,7 @@ export class Animator {
     this.clipboard = null;
     this.listeners = new Set();
     this.start = null; // { clock, time } while playing
+    this.onion = { on: false, before: 3, after: 3, step: 1 }; // ghost frames around the playhead
     this.lastDoc = null;
     editor.on((what) => {
       if (what.loaded) { this.pause(); this.time = 0; this.keySelection = []; this.emit({ time: true, keys: true }); }
@@ -60,6 +61,46 @@ export class Animator {
   stepFrames(n) { this.setTime(this.timeOfFrame(Math.round(this.time * this.fps) + n)); }
   home() { this.setTime(0); }
   end() { this.setTime(this.timeOfFrame(this.frameCount - 1)); }
+
+  /** Key times to step between: the selected node's, else every track's. */
+  keyTimesNow() {
+    const node = this.editor.selectedNode();
+    if (node) return keyTimes(this.doc, node.id);
+    const all = new Set();
+    for (const t of this.doc.animation.tracks) for (const k of t.keys) all.add(k.time);
+    return [...all].sort((a, b) => a - b);
+  }
+
+  /** The playhead to the previous / next key (on frames: a key between frames goes to its frame). */
+  prevKey() {
+    const fps = this.fps, now = Math.round(this.time * fps);
+    const t = this.keyTimesNow().map((x) => Math.round(x * fps)).filter((f) => f < now).pop();
+    if (t !== undefined) this.setTime(this.timeOfFrame(t));
+  }
+
+  nextKey() {
+    const fps = this.fps, now = Math.round(this.time * fps);
+    const t = this.keyTimesNow().map((x) => Math.round(x * fps)).find((f) => f > now);
+    if (t !== undefined) this.setTime(this.timeOfFrame(t));
+  }
+
+  /** Onion skin: { on, before, after, step } (frames). */
+  setOnion(opts) {
+    this.onion = { ...this.onion, ...opts };
+    this.emit({ onion: true });
+  }
+
+  /** The times of the ghost frames around the playhead: [{ time, side: -1 | 1, k }] nearest first. */
+  onionTimes() {
+    const { on, before, after, step } = this.onion;
+    if (!on) return [];
+    const out = [], f = Math.round(this.time * this.fps), last = this.frameCount - 1;
+    for (let k = 1; k <= Math.max(before, after); k++) {
+      if (k <= before && f - k * step >= 0) out.push({ time: (f - k * step) / this.fps, side: -1, k });
+      if (k <= after && f + k * step <= last) out.push({ time: (f + k * step) / this.fps, side: 1, k });
+    }
+    return out;
+  }
 
   play() {
     if (this.playing) return;

@@ -4,7 +4,8 @@
 // wheel and pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first
 // calls the `onFrame` hook (the animator's clock). During a drag the scene is rendered once
 // without the segments being edited, and only those are drawn per frame.
-//   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }) }
+//   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }), ghosts?(ctx, doc, dpr) }
+//   (`ghosts` draws over the scene, under the key markers: the animator's onion skin)
 import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
@@ -99,7 +100,11 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     } else if (cache) { cache = null; sceneDirty = keysDirty = true; }
     if (!dynamic) {
       if (sceneDirty) { paintScene(); stats.sceneRenders++; }
-      if (keysDirty) drawKeysLayer(kctx, editor, dpr);
+      if (keysDirty) {
+        drawKeysLayer(kctx, editor, dpr);
+        // Behind what the keys layer holds (markers, outlines), over the scene below it.
+        if (sceneRenderer?.ghosts) { kctx.save(); kctx.globalCompositeOperation = 'destination-over'; sceneRenderer.ghosts(kctx, editor.doc, dpr); kctx.restore(); }
+      }
     }
     sceneDirty = keysDirty = false;
     if (overlayDirty) drawOverlay(octx, editor, dpr, { dynamic, box: editor.machines.select.memory.box ?? null });

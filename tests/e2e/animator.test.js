@@ -112,3 +112,45 @@ for (const name of ['fish', 'ball', 'word', 'welcome']) {
     assert.deepEqual(page.errors, []);
   });
 }
+
+test('Onion skin shows tinted ghosts of earlier and later frames; [ and ] step between keys', async () => {
+  const page = await env.open();
+  await page.getByRole('combobox', { name: 'Open an example' }).selectOption('ball');
+  await page.waitForFunction(() => window.app.isPlaying());
+  await page.evaluate(() => { window.app.pause(); window.app.setTime(0.5); });
+  // Ghosts are drawn over the scene on the keys layer: count red- and green-tinted pixels there.
+  const tints = () => page.evaluate(() => {
+    window.app.view.renderNow();
+    const c = document.querySelector('#keys'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let red = 0, green = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] > d[i + 1] + 60 && d[i] > d[i + 2] + 60) red++;
+      if (d[i + 1] > d[i] + 30 && d[i + 1] > d[i + 2] + 30) green++;
+    }
+    return { red, green };
+  });
+  const off = await tints();
+  await page.getByRole('button', { name: 'Onion skin' }).click();
+  assert.equal(await page.getByRole('button', { name: 'Onion skin' }).getAttribute('aria-pressed'), 'true');
+  const on = await tints();
+  assert.ok(on.red > off.red + 200 && on.green > off.green + 200, `ghosts: ${JSON.stringify({ off, on })}`);
+  await page.locator('#stage').focus();
+  await page.keyboard.press('o');
+  assert.deepEqual(await tints(), off, 'O turns the ghosts off');
+
+  await page.evaluate(() => window.app.editor.selectNode('ball'));
+  const times = await page.evaluate(async () => {
+    const A = await import('/src/anim/index.js');
+    return A.keyTimes(window.app.getDocument(), 'ball');
+  });
+  const fps = 30, at = (t) => Math.round(t * fps);
+  const after = times.map(at).find((f) => f > at(0.5));
+  await page.keyboard.press(']');
+  assert.equal(at(await page.evaluate(() => window.app.getTime())), after);
+  await page.keyboard.press('[');
+  const before = times.map(at).filter((f) => f < after).pop();
+  assert.equal(at(await page.evaluate(() => window.app.getTime())), before);
+  await page.getByRole('button', { name: 'Next key' }).click();
+  assert.equal(at(await page.evaluate(() => window.app.getTime())), after);
+  assert.deepEqual(page.errors, []);
+});

@@ -1,4 +1,5 @@
-// The timeline's header: transport (Home, step back, Play / Pause, step forward, End), Loop,
+// The timeline's header: transport (Home, previous key, step back, Play / Pause, step forward,
+// next key, End), Loop, Onion skin,
 // playback speed, the current time, Add key, Auto-key, the duration and fps of the animation,
 // and the type and easing of the selected track. sync(what) updates only what changed.
 import { setAnimationProps, setTrackType, setEasing } from '../../doc/tracks.js';
@@ -35,6 +36,9 @@ export function buildHeader(ctx) {
   const fwd = iconButton('Next frame', 'fwd', { title: 'Next frame (Right)' });
   const end = iconButton('Go to end', 'end', { title: 'Go to end (End)' });
   const loop = iconButton('Loop', 'loop', { title: 'Loop playback at the end' });
+  const prevKey = iconButton('Previous key', 'prevKey', { title: 'Previous key of the selected node ([)' });
+  const nextKey = iconButton('Next key', 'nextKey', { title: 'Next key of the selected node (])' });
+  const onion = iconButton('Onion skin', 'onion', { title: 'Onion skin: ghosts of earlier (red) and later (green) frames (O)' });
   const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s transform at the playhead (K)' });
@@ -48,9 +52,9 @@ export function buildHeader(ctx) {
   easing.options[0].disabled = true;
 
   const el = h('div', { className: 'tl-header' },
-    group('Playback', home, back, play, fwd, end, loop, speed),
+    group('Playback', home, prevKey, back, play, fwd, nextKey, end, loop, speed),
     time,
-    group('Keys', addKey, autoKey),
+    group('Keys', addKey, autoKey, onion),
     group('Animation', durationText, duration.label, fps.label),
     h('span', { className: 'tl-spacer' }),
     group('Selected track', type, easing));
@@ -61,6 +65,9 @@ export function buildHeader(ctx) {
   end.addEventListener('click', () => animator.end());
   play.addEventListener('click', () => animator.toggle());
   loop.addEventListener('click', () => animator.setLoop(!animator.loop));
+  prevKey.addEventListener('click', () => animator.prevKey());
+  nextKey.addEventListener('click', () => animator.nextKey());
+  onion.addEventListener('click', () => animator.setOnion({ on: !animator.onion.on }));
   speed.addEventListener('change', () => animator.setSpeed(Number(speed.value)));
   addKey.addEventListener('click', () => animator.addKey());
   autoKey.addEventListener('click', () => animator.setAutoKey(!animator.autoKey));
@@ -110,6 +117,7 @@ export function buildHeader(ctx) {
       setIcon(play, on ? 'pause' : 'play');
     }
     if (all || what.speed) speed.value = String(animator.speed);
+    if (all || what.onion) onion.setAttribute('aria-pressed', String(animator.onion.on));
     if (all || what.autoKey) {
       autoKey.setAttribute('aria-pressed', String(animator.autoKey));
       el.closest('.timeline')?.classList.toggle('recording', animator.autoKey);
