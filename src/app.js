@@ -26,6 +26,7 @@ import { mountTimeline } from './anim/ui/timeline.js';
 import { mountNodesPanel } from './anim/ui/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
 import { cameraMatrix } from './editor/camera.js';
+import { installVideoExports } from './anim/export/install.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -145,6 +146,7 @@ async function boot() {
   mountNodesPanel($('#nodes-panel'), { editor, animator, propsRoot: $('#node-inspector') });
   mountMenu($('#export-menu'), editor);
   // --- exports of the animation (issue 8): each exporter installs its editor actions here ---
+  installVideoExports(editor, { animator, toasts, renderer });
   // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
