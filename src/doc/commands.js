@@ -106,11 +106,15 @@ export function setContinuityOf(doc, id, indices, continuity) {
   return updateCurve(doc, id, (c) => indices.reduce((cur, i) => (cur.keys[i] ? setContinuity(cur, i, continuity) : cur), c));
 }
 
-/** Insert a key at u: { doc, index, exact }. */
+/**
+ * Insert a key at u: { doc, index, exact, refused }. At an existing key (a click on a key or past
+ * a curve's end) nothing is inserted: the same document, `refused: true`, `index` that key.
+ */
 export function insertKeyAt(doc, id, u) {
   const c = curveById(doc, id);
   const r = insertKey(c, u);
-  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact };
+  if (r.refused) return { doc, index: r.index, exact: true, refused: true };
+  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact, refused: false };
 }
 
 /** Add a key at the end (or, with atStart, the start) of a curve: { doc, index }. */

@@ -3,12 +3,14 @@
 // keeps one key per joint. B-spline and Catmull-Rom cannot: each run between corner joints is
 // fitted by least squares (fit.js), which reproduces the shape exactly whenever the target kind can
 // represent it (a round trip bspline -> bezier -> bspline returns the same keys), and `exact` says
-// whether it did (deviation at most 1e-9 of the curve's size).
+// whether it did (deviation within tolerance.js's "the same": 1e-9 of the curve's size, plus
+// rounding at the magnitude of its coordinates).
 import { toBeziers } from './bezier.js';
 import { length, pointAtLength } from './measure.js';
 import { fitShape } from './fitshape.js';
 import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 import { fitRun } from './fit.js';
+import { extentOfPieces, toleranceOf, roundingOf } from './tolerance.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const GOOD_FIT = 0.01; // a fit within 1% of the curve's size is good enough to stop adding keys
@@ -43,9 +45,10 @@ function stalls(pieces, j) {
 /** Continuity of the joint before each piece (index j: between piece j-1 and piece j). */
 function jointsOf(pieces, closed) {
   const m = pieces.length, out = new Array(m + 1).fill('C1');
+  const abs = roundingOf(extentOfPieces(pieces).magnitude);
   for (let j = closed ? 0 : 1; j < m; j++) {
     const prev = pieces[(j - 1 + m) % m], next = pieces[j];
-    out[j] = stalls(pieces, j) ? 'C0' : classify(sub(prev[2], prev[3]), sub(next[1], next[0]));
+    out[j] = stalls(pieces, j) ? 'C0' : classify(sub(prev[2], prev[3]), sub(next[1], next[0]), 1e-9, abs);
   }
   if (closed) out[m] = out[0];
   return out;
@@ -68,8 +71,8 @@ function keysFromPieces(type, pieces, joints, closed) {
 
 function fitCurve(base, type, pieces, joints, closed) {
   const m = pieces.length, smooth = SMOOTH[type];
-  const size = hullSize(pieces) || 1;
-  const tol = 1e-9 * size;
+  const extent = extentOfPieces(pieces), size = extent.size || 1;
+  const tol = toleranceOf(extent);
   const corners = [];
   // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish.
   for (let j = 0; j < m; j++) if ((closed || j > 0) && joints[j] === 'C0') corners.push(j);
@@ -145,12 +148,4 @@ function samplesOf(chain, closed, count) {
   const out = [];
   for (let k = 0; k < count; k++) out.push(pointAtLength(curve, (total * k) / (closed ? count : count - 1)));
   return out;
-}
-
-function hullSize(pieces) {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  for (const piece of pieces) for (const [x, y] of piece) {
-    if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
-  }
-  return Math.hypot(x1 - x0, y1 - y0);
 }

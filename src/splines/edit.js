@@ -10,16 +10,24 @@ import { pointAt } from './evaluate.js';
 import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
 import { convert } from './convert.js';
 import { chainPoint, createNormalEquations } from './fit.js';
+import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const withKeys = (curve, keys) => ({ ...curve, keys });
 
-/** Insert one key at global parameter u: { curve, exact, index } (index of the new key). */
+/**
+ * Insert one key at global parameter u: { curve, exact, index } (index of the new key). At an
+ * existing key (u at a joint, or P(u) within tolerance.js's "the same" of the joint's point, as a
+ * pen click past a curve's end or on a key gives) nothing is inserted: the same curve comes back
+ * with `refused: true` and `index` the key that is already there.
+ */
 export function insertKey(curve, u) {
   const m = segmentCount(curve);
   if (m === 0) throw new Error('a curve needs two keys before one can be inserted between them');
   const [i, t] = locate(m, u);
   const n = curve.keys.length;
+  const existing = keyAtJoint(curve, m, i, t);
+  if (existing !== null) return { curve, exact: true, index: existing, refused: true };
   if (HAS_HANDLES(curve.type)) {
     const a = i, b = (i + 1) % n;
     const { left, right } = deCasteljau(segmentBezier(curve, i), t);
@@ -29,7 +37,8 @@ export function insertKey(curve, u) {
     keys[a] = withHandles(curve.type, keys[a], aIn, sub(left[1], left[0]));
     keys[b] = withHandles(curve.type, keys[b], sub(right[2], right[3]), bOut);
     const hIn = sub(left[2], left[3]), hOut = sub(right[1], right[0]);
-    const key = makeKey(curve.type, left[3], hIn, hOut, classify(hIn, hOut) === 'C1' ? 'C1' : 'G1');
+    const abs = roundingOf(Math.max(Math.abs(left[3][0]), Math.abs(left[3][1])));
+    const key = makeKey(curve.type, left[3], hIn, hOut, classify(hIn, hOut, 1e-9, abs) === 'C1' ? 'C1' : 'G1');
     keys.splice(i + 1, 0, key);
     return { curve: withKeys(curve, keys), exact: true, index: i + 1 };
   }
@@ -101,15 +110,37 @@ function insertBSpline(curve, i) {
   return { curve: out, exact: sameShape(curve, out), index };
 }
 
-/** Whether two curves trace the same points at the same u (to 1e-9 of their size). */
+/** Whether two curves trace the same points at the same u (tolerance.js: to 1e-9 of a's size). */
 function sameShape(a, b) {
-  let size = 0, dev = 0;
+  const tol = toleranceOf(extentOfCurve(a));
+  let dev = 0;
   for (let k = 0; k <= 64; k++) {
     const p = pointAt(a, k / 64), q = pointAt(b, k / 64);
-    size = Math.max(size, Math.abs(p[0]), Math.abs(p[1]));
     dev = Math.max(dev, Math.hypot(p[0] - q[0], p[1] - q[1]));
   }
-  return dev <= 1e-9 * (size || 1);
+  return dev <= tol;
+}
+
+/**
+ * The key already at the point of (segment i, t), or null: where t is 0 or 1, or P is within
+ * "the same" of the segment's end point. For a B-spline (whose keys are off the curve) the key
+ * nearest that point among the segment's window.
+ */
+function keyAtJoint(curve, m, i, t) {
+  const bez = segmentBezier(curve, i), p = pointAt(curve, (i + t) / m);
+  const tol = toleranceOf(extentOfCurve(curve));
+  const atStart = t <= 0 || Math.hypot(p[0] - bez[0][0], p[1] - bez[0][1]) <= tol;
+  const atEnd = t >= 1 || Math.hypot(p[0] - bez[3][0], p[1] - bez[3][1]) <= tol;
+  if (!atStart && !atEnd) return null;
+  const n = curve.keys.length, end = atStart ? bez[0] : bez[3];
+  if (curve.type !== 'bspline') return atStart ? i : (i + 1) % n;
+  const { refs } = structure(curve);
+  let best = refs[4 * i], bestD = Infinity;
+  for (let l = 0; l < 4; l++) {
+    const j = refs[4 * i + l], q = curve.keys[j].p, d = Math.hypot(q[0] - end[0], q[1] - end[1]);
+    if (d < bestD) { bestD = d; best = j; }
+  }
+  return best;
 }
 
 /**
@@ -131,7 +162,12 @@ export function split(curve, u) {
   const [i, t] = locate(m, u);
   if (t === 0) k = i;
   else if (t === 1) k = i + 1;
-  else ({ curve: c, index: k } = insertKey(curve, u));
+  else {
+    const r = insertKey(curve, u);
+    c = r.curve;
+    // Refused: u is at a key already; at the end of a closed curve's last segment that is key 0.
+    k = r.refused && r.index === 0 && i > 0 ? c.keys.length : r.index;
+  }
   const keys = c.keys;
   // On a closed curve, k = n (u = 1) is key 0 again, at the end of the closing segment.
   const left = curve.closed && k === keys.length ? [...keys, keys[0]] : keys.slice(0, k + 1);

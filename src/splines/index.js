@@ -11,4 +11,5 @@ export { insertKey, split, setContinuity, reverse, deleteKey, moveKey, moveHandl
 export { handles, handlePositions, makeKey, enforce, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 export { drawCurve, drawSegments, PathRecorder } from './path.js';
 export { fromPathData, toPathData, parsePathData, curveToPathData } from './svgpath.js';
+export { EXACT, ROUNDING, extentOfCurve, extentOfPoints, toleranceOf, roundingOf } from './tolerance.js';
 export { IDENTITY, multiplyAffine, invertAffine, applyAffine, applyLinear, affineScale, isIdentity, transformCurve } from './affine.js';

@@ -64,12 +64,16 @@ export function enforce(continuity, hIn, hOut, keep = null) {
   return [scale(dir, -li), scale(dir, lo)]; // G1
 }
 
-/** How smooth a joint is, from its handle vectors: 'C1', 'G1' or 'C0'. */
-export function classify(hIn, hOut, tol = 1e-9) {
+/**
+ * How smooth a joint is, from its handle vectors: 'C1', 'G1' or 'C0'. `tol` is relative to the
+ * handles' lengths; `abs` is the rounding allowance of their coordinates (tolerance.js roundingOf
+ * the key's magnitude: handle vectors near 1e9 carry errors of ~1e-7 whatever their length).
+ */
+export function classify(hIn, hOut, tol = 1e-9, abs = 0) {
   const li = norm(hIn), lo = norm(hOut), size = Math.max(li, lo);
-  if (size === 0) return 'C1';
-  if (norm(add(hIn, hOut)) <= tol * size) return 'C1';
-  if (li === 0 || lo === 0) return 'C0';
+  if (size <= abs) return 'C1';
+  if (norm(add(hIn, hOut)) <= tol * size + abs) return 'C1';
+  if (li <= abs || lo <= abs) return 'C0';
   const cross = hIn[0] * hOut[1] - hIn[1] * hOut[0], dot = hIn[0] * hOut[0] + hIn[1] * hOut[1];
-  return Math.abs(cross) <= tol * li * lo && dot < 0 ? 'G1' : 'C0';
+  return Math.abs(cross) <= tol * li * lo + abs * (li + lo) && dot < 0 ? 'G1' : 'C0';
 }

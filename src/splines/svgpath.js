@@ -25,6 +25,8 @@
 // 1e6) command instances, or a number that overflows, is such an error; a non-string throws.
 // Export: absolute M/C/Z, fixed precision, no exponents, never -0.
 import { toBeziers } from './bezier.js';
+import { classify } from './keys.js';
+import { roundingOf } from './tolerance.js';
 
 const NUMBER = /[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/y;
 const COMMAND = /^[MLHVCSQTAZ]$/i;
@@ -188,12 +190,8 @@ function quadTo(st, q, D) {
 
 /** "C1", "G1" or "C0" from the handles of one key (see header). */
 export function classifyContinuity(key) {
-  const u = [key.p[0] - key.in[0], key.p[1] - key.in[1]], v = [key.out[0] - key.p[0], key.out[1] - key.p[1]];
-  const lu = Math.hypot(u[0], u[1]), lv = Math.hypot(v[0], v[1]);
-  if (Math.hypot(u[0] - v[0], u[1] - v[1]) <= 1e-9 * Math.max(lu, lv)) return 'C1';
-  if (lu === 0 || lv === 0) return 'C0';
-  const cross = u[0] * v[1] - u[1] * v[0], dot = u[0] * v[0] + u[1] * v[1];
-  return Math.abs(cross) <= 1e-9 * lu * lv && dot > 0 ? 'G1' : 'C0';
+  const hIn = [key.in[0] - key.p[0], key.in[1] - key.p[1]], hOut = [key.out[0] - key.p[0], key.out[1] - key.p[1]];
+  return classify(hIn, hOut, 1e-9, roundingOf(Math.max(Math.abs(key.p[0]), Math.abs(key.p[1]))));
 }
 
 function subpathKeys({ segs, closed }) {

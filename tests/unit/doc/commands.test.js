@@ -188,6 +188,17 @@ describe('commands: what they do', () => {
     }
   });
 
+  test('regression: insertKeyAt on a key or past the end inserts no duplicate: the same document, refused, the key\'s index', () => {
+    const doc = frozenDoc();
+    for (const [id, u, want] of [['c1', 1, 4], ['c1', 0, 0], ['c2', 0.5, 2], ['c4', 0.75 + 1e-16, 3]]) {
+      const r = insertKeyAt(doc, id, u);
+      assert.equal(r.refused, true, `${id} u=${u}`);
+      assert.equal(r.doc, doc, `${id} u=${u}: nothing changed`);
+      assert.equal(r.index, want, `${id} u=${u}`);
+    }
+    assert.equal(insertKeyAt(doc, 'c1', 0.6).refused, false);
+  });
+
   test('convertCurve: Bezier <-> Hermite is exact with deviation 0; an inexact change reports how far it moved', () => {
     const doc = frozenDoc();
     const h = convertCurve(doc, 'c1', 'hermite');
