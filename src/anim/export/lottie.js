@@ -1,0 +1,246 @@
+// Export to Lottie (bodymovin JSON, version 5): one shape layer per drawn node (and per run of
+// free curves), a null layer per node that only carries children, a background layer. Pure:
+//   exportLottie(doc) -> { json (an object, JSON.stringify it), notes: [string] }
+//
+// Transforms. A Lottie layer's matrix is T(p) · R(r) · S(s / 100) · T(-a) (anchor a, position p,
+// scale in percent, rotation in degrees, clockwise on screen with y down, as ours), and a child
+// layer's is its parent layer's times its own. Our node's local matrix is
+// T(translate) · T(pivot) · R(rotate) · S(scale) · T(-pivot), so a = pivot, p = translate + pivot,
+// r = rotate, s = 100 scale, and "parent" is the parent node's layer: the world matrices are equal.
+// Position has separate dimensions (p.s: true) because our channels have their own tracks; the
+// two scale channels share keyframe times in Lottie, so both are cut at the union of their key
+// times (exact: de Casteljau). Lottie layers do not inherit opacity, and ours is per paint (a
+// translucent stroke shows the fill under it), so the layer's opacity stays 100 and every fill and
+// stroke carries the node's alpha (the product of its and its ancestors' opacities: exact when
+// one of them is animated, baked otherwise) times its colour's alpha. (This also keeps clear of
+// lottie-web 5.13's canvas renderer, which sets globalAlpha to a paint's opacity alone, dropping
+// the layer's, when both are below 100.)
+//
+// Keyframes. A Lottie segment eases the normalised value by a cubic-bezier of normalised time,
+// which is exactly our pieces (timeline-segments.js): bezier tracks keep their handles, hermite,
+// catmull-rom, bspline and linear tracks are cubics in linear time (time controls at thirds), step
+// tracks are hold keyframes ("h": 1). A piece that comes back to its start value is cut at its
+// turning point (Lottie could not scale its easing). What Lottie cannot express is baked to one
+// linear keyframe per frame and listed in `notes`: path tracks (position, and rotation with
+// orient), opacities of several animated ancestors, opacity overshooting 0..1 (clamped by us).
+// Loop and pingpong extrapolation are unrolled into copies of the keys (exact), also listed.
+//
+// Shapes. Each curve is one Lottie path of its exact Bezier form (toBeziers): vertices v, tangents
+// i and o relative to their vertex, closed c. Paint order as the renderer's: a curve's fill, then
+// its stroke; with a fill rule, the compound fill of the closed curves ("r": 1 nonzero, 2 even-odd)
+// and then every stroke. Lottie draws the first item of a list on top, so lists are reversed.
+import { toBeziers } from '../../splines/index.js';
+import { plan, paintsOf, rgba } from './scene-plan.js';
+import { easingOf, normalisable, splitPieceAtTime } from './timeline-segments.js';
+
+const round = (x) => (Math.abs(x) < 1e-300 ? 0 : x);
+
+/** A Lottie path (sh) of a curve: { c, v, i, o }. */
+export function lottiePath(curve) {
+  const segs = toBeziers(curve), n = segs.length;
+  if (!n) return null;
+  const v = [], i = [], o = [];
+  const closed = !!curve.closed;
+  const count = closed ? n : n + 1;
+  for (let k = 0; k < count; k++) {
+    const p = k < n ? segs[k][0] : segs[n - 1][3];
+    v.push([p[0], p[1]]);
+    const out = k < n ? segs[k][1] : p;
+    const prev = k > 0 ? segs[k - 1] : closed ? segs[n - 1] : null;
+    const inn = prev ? prev[2] : p;
+    o.push([round(out[0] - p[0]), round(out[1] - p[1])]);
+    i.push([round(inn[0] - p[0]), round(inn[1] - p[1])]);
+  }
+  return { c: closed, v, i, o };
+}
+
+const still = (k) => ({ a: 0, k });
+const TRANSFORM = () => ({ ty: 'tr', p: still([0, 0]), a: still([0, 0]), s: still([100, 100]), r: still(0), o: still(100), sk: still(0), sa: still(0), nm: 'Transform' });
+
+// `opacity(a)`: the paint's opacity property for a colour of alpha a (the node's alpha times a).
+const STILL_OPACITY = (a) => still(a * 100);
+function fillOf(color, rule, opacity = STILL_OPACITY) {
+  const [r, g, b, a] = rgba(color);
+  return { ty: 'fl', nm: 'Fill', c: still([r, g, b, 1]), o: opacity(a), r: rule === 'evenodd' ? 2 : 1 };
+}
+function strokeOf(style, opacity = STILL_OPACITY) {
+  const [r, g, b, a] = rgba(style.stroke);
+  return { ty: 'st', nm: 'Stroke', c: still([r, g, b, 1]), o: opacity(a), w: still(style.width), lc: 2, lj: 2, ml: 4 };
+}
+const shapeOf = (curve) => ({ ty: 'sh', nm: curve.name, ks: still(lottiePath(curve)) });
+
+/** The shape items of a drawn item, top first. */
+function shapesOf(item, opacity = STILL_OPACITY) {
+  const groups = [];
+  for (const paint of paintsOf(item)) {
+    if (paint.fill) {
+      const paths = paint.fill.curves.filter((c) => toBeziers(c).length).map(shapeOf);
+      if (paths.length) groups.push({ ty: 'gr', nm: paint.fill.curves.length > 1 ? 'Compound fill' : `${paint.fill.curves[0].name} fill`, it: [...paths, fillOf(paint.fill.color, paint.fill.rule, opacity), TRANSFORM()] });
+    } else {
+      const c = paint.stroke.curve;
+      if (toBeziers(c).length) groups.push({ ty: 'gr', nm: `${c.name} stroke`, it: [shapeOf(c), strokeOf(c.style, opacity), TRANSFORM()] });
+    }
+  }
+  return groups.reverse();
+}
+
+// ------------------------------------------------------------------ keyframes
+
+const LINEAR_EASE = [1 / 3, 1 / 3, 2 / 3, 2 / 3];
+
+/** Pieces of a baked channel: linear between the samples at frames i / fps. */
+function bakedPieces(samples, fps) {
+  const out = [];
+  for (let i = 0; i + 1 < samples.length; i++) {
+    const t0 = i / fps, t1 = (i + 1) / fps, v0 = samples[i], v1 = samples[i + 1];
+    out.push({ t0, t1, v0, v1, x1: t0 + (t1 - t0) / 3, y1: v0 + (v1 - v0) / 3, x2: t1 - (t1 - t0) / 3, y2: v1 - (v1 - v0) / 3, linear: true });
+  }
+  if (samples.length === 1) out.push({ t0: 0, t1: 0, v0: samples[0], v1: samples[0], x1: 0, y1: samples[0], x2: 0, y2: samples[0], linear: true });
+  return out;
+}
+
+/**
+ * Keyframes from aligned piece lists (one per dimension, equal times): each keyframe holds the
+ * start values s and the easing (o, i) of its piece, per dimension; the last one the end values.
+ * A jump between pieces (loop seams, step keys) is a hold keyframe followed by one at the same
+ * time. map(v, dim) turns a piece value into the property's value.
+ */
+function keyframes(dims, fps, map) {
+  const n = dims[0].length, out = [];
+  const at = (t) => t * fps;
+  for (let j = 0; j < n; j++) {
+    const ps = dims.map((d) => d[j]);
+    const p = ps[0];
+    const kf = { t: at(p.t0), s: ps.map((q, d) => map(q.v0, d)) };
+    if (ps.some((q) => q.hold)) kf.h = 1;
+    else {
+      const e = ps.map((q) => (q.linear ? LINEAR_EASE : easingOf(q)));
+      kf.o = { x: e.map((x) => x[0]), y: e.map((x) => x[1]) };
+      kf.i = { x: e.map((x) => x[2]), y: e.map((x) => x[3]) };
+    }
+    out.push(kf);
+    const next = j + 1 < n ? dims.map((d) => d[j + 1]) : null;
+    const ends = ps.map((q, d) => map(q.hold ? q.v0 : q.v1, d));
+    if (!next) { out.push({ t: at(p.t1), s: ps.map((q, d) => map(q.v1, d)) }); break; }
+    const jump = ps.some((q, d) => Math.abs((q.hold ? q.v0 : q.v1) - next[d].v0) > 1e-12 * Math.max(1, Math.abs(next[d].v0)));
+    if (jump && !kf.h) out.push({ t: at(p.t1), s: ends, h: 1 });
+  }
+  return out;
+}
+
+// Cut piece lists at the union of their times, so that every list has the same boundaries.
+function align(lists) {
+  const times = [...new Set(lists.flatMap((l) => l.flatMap((p) => [p.t0, p.t1])))].sort((a, b) => a - b);
+  const merged = [];
+  for (const t of times) if (!merged.length || t - merged[merged.length - 1] > 1e-9) merged.push(t);
+  return lists.map((l) => {
+    const out = [];
+    for (let p of l) {
+      for (const t of merged) {
+        if (t > p.t0 + 1e-9 && t < p.t1 - 1e-9) { const [a, b] = splitPieceAtTime(p, t); out.push(a); p = b; }
+      }
+      out.push(p);
+    }
+    return out;
+  });
+}
+
+const constantPieces = (value, duration) => [{ t0: 0, t1: duration, v0: value, v1: value, x1: duration / 3, y1: value, x2: 2 * duration / 3, y2: value }];
+
+// A 1-D property: static, exact keyframes or baked keyframes.
+function property1(ch, fps, map) {
+  if (ch.kind === 'static') return still(map(ch.value));
+  const pieces = ch.kind === 'baked' ? bakedPieces(ch.samples, fps) : normalisable(ch.pieces);
+  const f = ch.kind === 'pieces' ? (v) => map(ch.factor * v + ch.offset) : map;
+  return { a: 1, k: keyframes([pieces], fps, (v) => f(v)).map((kf) => ({ ...kf, s: kf.s })) };
+}
+
+// ------------------------------------------------------------------ export
+
+export function exportLottie(doc) {
+  const P = plan(doc, { holdEnds: false });
+  const { fps, duration } = P;
+  const w = doc.scene?.width ?? 1280, h = doc.scene?.height ?? 720;
+  const op = duration * fps;
+  const notes = P.notes;
+  const layers = [];
+  let nextInd = 1;
+  const indOf = new Map();
+  for (const node of P.nodes) indOf.set(node.id, nextInd++);
+
+  const scaleProp = (node) => {
+    const sx = P.channel(node, 'sx'), sy = P.channel(node, 'sy');
+    if (sx.kind === 'static' && sy.kind === 'static') return still([100 * sx.value, 100 * sy.value, 100]);
+    const asPieces = (ch) => (ch.kind === 'static' ? constantPieces(ch.value, duration)
+      : ch.kind === 'baked' ? bakedPieces(ch.samples, fps) : normalisable(ch.pieces));
+    let lists = [sx, sy].map(asPieces);
+    // Both dimensions share keyframes: cut at the union of their times. Hold tracks without
+    // padding may start and end at other times than each other: pad both over [0, duration].
+    lists = lists.map((l) => pad(l, duration));
+    lists = align(lists);
+    const mixed = lists[0].length !== lists[1].length || lists[0].some((p, j) => !!p.hold !== !!lists[1][j].hold);
+    if (mixed) {
+      notes.push(`${node.name}: scale baked to ${P.frames + 1} keyframes (one scale channel steps, the other does not; Lottie’s two scale dimensions share their keyframes)`);
+      const s = (k) => Array.from({ length: P.frames + 1 }, (_, i) => P.pose(i)[node.id].scale[k]);
+      lists = [bakedPieces(s(0), fps), bakedPieces(s(1), fps)];
+    } else lists = lists.map((l) => l.map((p) => p)); // aligned
+    const k = keyframes(lists, fps, (v) => 100 * v).map((kf) => ({ ...kf, s: [...kf.s, 100], ...(kf.o ? { o: { x: [...kf.o.x, 1 / 3], y: [...kf.o.y, 1 / 3] }, i: { x: [...kf.i.x, 2 / 3], y: [...kf.i.y, 2 / 3] } } : {}) }));
+    return { a: 1, k };
+  };
+
+  const transformOf = (node) => {
+    const [px, py] = node.pivot;
+    return {
+      o: still(100),
+      r: property1(P.channel(node, 'rotate'), fps, (v) => v),
+      p: { s: true, x: property1(P.channel(node, 'x'), fps, (v) => v + px), y: property1(P.channel(node, 'y'), fps, (v) => v + py) },
+      a: still([px, py, 0]),
+      s: scaleProp(node),
+    };
+  };
+
+  const layer = (ind, ty, nm, ks, extra = {}) => ({ ddd: 0, ind, ty, nm, sr: 1, ks, ao: 0, ip: 0, op: op + 1, st: 0, bm: 0, ...extra });
+  const STILL_KS = () => ({ o: still(100), r: still(0), p: still([0, 0, 0]), a: still([0, 0, 0]), s: still([100, 100, 100]) });
+
+  const drawn = new Set();
+  const painted = []; // bottom first
+  for (const item of P.items) {
+    if (item.kind === 'free') {
+      const shapes = shapesOf(item);
+      if (shapes.length) painted.push(layer(nextInd++, 4, item.curves.length > 1 ? 'Free curves' : item.curves[0].name, STILL_KS(), { shapes }));
+      continue;
+    }
+    const node = item.node, parent = P.parentOf(node);
+    const alpha = P.channel(node, 'alpha');
+    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v));
+    drawn.add(node.id);
+    painted.push(layer(indOf.get(node.id), 4, node.name, transformOf(node), { shapes, ...(parent ? { parent: indOf.get(parent.id) } : {}) }));
+  }
+  layers.push(...painted.reverse());
+  // Nodes that draw nothing themselves still carry their children's transforms.
+  for (const node of P.nodes) {
+    if (drawn.has(node.id)) continue;
+    const parent = P.parentOf(node);
+    layers.push(layer(indOf.get(node.id), 3, node.name, transformOf(node), parent ? { parent: indOf.get(parent.id) } : {}));
+  }
+  const bg = doc.scene?.background;
+  if (bg && bg !== 'none' && rgba(bg)) {
+    const rect = { c: true, v: [[0, 0], [w, 0], [w, h], [0, h]], i: [[0, 0], [0, 0], [0, 0], [0, 0]], o: [[0, 0], [0, 0], [0, 0], [0, 0]] };
+    layers.push(layer(nextInd++, 4, 'Background', STILL_KS(), { shapes: [{ ty: 'gr', nm: 'Background', it: [{ ty: 'sh', nm: 'Stage', ks: still(rect) }, fillOf(bg, 'nonzero'), TRANSFORM()] }] }));
+  }
+  const json = { v: '5.7.4', fr: fps, ip: 0, op, w, h, nm: 'Spline Studio animation', ddd: 0, assets: [], layers, markers: [] };
+  return { json, notes };
+}
+
+// Pieces padded with constants to cover [0, duration] (a hold track's pieces may start later and
+// end earlier); the value held is the end's.
+function pad(list, duration) {
+  const out = list.slice();
+  const first = out[0], last = out[out.length - 1];
+  if (first.t0 > 0) out.unshift(constantPieces(first.v0, first.t0)[0]);
+  if (last.t1 < duration) {
+    const v = last.v1, t0 = last.t1, h = duration - t0;
+    out.push({ t0, t1: duration, v0: v, v1: v, x1: t0 + h / 3, y1: v, x2: t0 + 2 * h / 3, y2: v });
+  }
+  return out;
+}

@@ -1,0 +1,74 @@
+// The Lottie export played by the real player: lottie-web's canvas renderer in Chromium draws the
+// exported fish, ball and word at several frames, and its pixels are compared with our renderer's
+// frame at the same time (Canvas2D back end, same size). Antialiasing differs between the two, so
+// the test asks 97% of all pixels within 32/255 and, well inside shapes (7 x 7 neighbourhoods of
+// one colour in our frame), all but a few pixels within 8/255.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { fileURLToPath } from 'node:url';
+import { setup } from './harness.js';
+import { installCompare } from './anim-compare.js';
+
+const LOTTIE = fileURLToPath(new URL('../../node_modules/lottie-web/build/player/lottie.min.js', import.meta.url));
+let env, page;
+before(async () => {
+  env = await setup();
+  page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
+  await page.goto(env.url + 'bench/anim.html');
+  await page.addScriptTag({ path: LOTTIE });
+  await installCompare(page);
+});
+after(async () => { await page?.close(); await env?.close(); });
+
+// Each example at frames spread over its duration (the first, a few inside, the last).
+async function check(name, frames) {
+  const results = await page.evaluate(async ({ name, frames }) => {
+    const { exportLottie } = await import('/src/anim/export/lottie.js');
+    const doc = await window.__anim.doc(name);
+    const { json, notes } = exportLottie(doc);
+    const w = doc.scene.width, h = doc.scene.height;
+    const host = document.createElement('div');
+    host.style.cssText = `position:absolute;left:0;top:0;width:${w}px;height:${h}px`;
+    document.body.append(host);
+    // Through JSON text, as a file would be read.
+    const anim = window.lottie.loadAnimation({ container: host, renderer: 'canvas', loop: false, autoplay: false,
+      animationData: JSON.parse(JSON.stringify(json)), rendererSettings: { clearCanvas: true } });
+    await new Promise((ok) => (anim.isLoaded ? ok() : anim.addEventListener('DOMLoaded', ok)));
+    const canvas = host.querySelector('canvas'), ctx = canvas.getContext('2d');
+    const out = [];
+    for (const f of frames) {
+      anim.goToAndStop(f, true);
+      const theirs = ctx.getImageData(0, 0, w, h).data;
+      const ours = window.__anim.ours(doc, f / doc.animation.fps, w, h);
+      out.push({ frame: f, ...window.__anim.compare(ours, theirs, w, h) });
+    }
+    anim.destroy();
+    host.remove();
+    return { out, notes, size: [canvas.width, canvas.height] };
+  }, { name, frames });
+  console.log(name, JSON.stringify(results.out.map((r) => [r.frame, +(100 * r.close).toFixed(2), r.insideWorst, r.insideBad, r.inside])));
+  for (const r of results.out) {
+    assert.ok(r.close >= 0.97, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255`);
+    assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
+    assert.ok(r.insideBad <= 0.001 * r.inside, `${name} frame ${r.frame}: ${r.insideBad} pixels well inside shapes differ by more than 8/255 (worst ${r.insideWorst})`);
+  }
+  assert.deepEqual(page.errors, []);
+  return results;
+}
+
+test('fish: the koi on its path (baked), the wagging tail (pingpong unrolled), drifting pads', async () => {
+  const r = await check('fish', [0, 17, 45, 90, 133, 179]);
+  assert.ok(r.notes.some((n) => /Koi: path track baked/.test(n)));
+});
+
+test('ball: bezier height, hermite squash about the pivot, the spinning child', async () => {
+  await check('ball', [0, 12, 25, 40, 67, 100, 134]);
+});
+
+test('word: letters flying in (overshooting bezier, catmull-rom scale, even-odd counters), the step caret', async () => {
+  const r = await check('word', [0, 10, 22, 37, 51, 80, 120, 134]);
+  assert.ok(r.notes.some((n) => /opacity baked/.test(n)));
+});
