@@ -5,6 +5,11 @@
 // cancel() restores the snapshot (Esc).
 // The document and its history live in a Store shared with every other editor (the timeline, the
 // graph editor): `history`, `draft` and `tx` below are the store's.
+// A *document view* lets an editor edit something derived from the store's document: with
+// `docView = { get(doc) -> edited doc, put(doc, edited) -> doc }`, `editor.doc` is get() of the
+// store's document (cached by its identity), begin() returns the view of the transaction's base,
+// and apply(edited) stores put(base, edited), the base being the transaction's or the present
+// document. The graph editor edits animation tracks this way, seen as curves over (time, value).
 import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
 import { restore } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
@@ -38,8 +43,10 @@ function nodeOfCurveMap(doc) {
 }
 
 export class Editor {
-  constructor({ doc, store, width = 800, height = 600, validate = null } = {}) {
+  constructor({ doc, store, width = 800, height = 600, validate = null, docView = null } = {}) {
     this.store = store ?? new Store(doc);
+    this.docView = docView;
+    this.views = new WeakMap(); // store document -> docView.get of it
     this.validateAnimation = validate; // (doc) => throws DocumentError when scene/animation is invalid
     this.pose = null; // { [nodeId]: { matrix, ... } } at the playhead, set by the animator
     this.selectedNodeId = null;
@@ -110,11 +117,34 @@ export class Editor {
   }
 
   // --- document -----------------------------------------------------------------------------
-  get doc() { return this.draft ?? this.history.present; }
+  get doc() { return this.viewOf(this.draft ?? this.history.present); }
+
+  /** What this editor edits of a store document: the document itself, or its docView projection. */
+  viewOf(doc) {
+    if (!this.docView) return doc;
+    let v = this.views.get(doc);
+    if (!v) { v = this.docView.get(doc); this.views.set(doc, v); }
+    return v;
+  }
+
+  /** The docView projects differently now (it shows other things): project again and redraw. */
+  refreshView() {
+    this.views = new WeakMap();
+    this.fixSelection();
+    this.emit({ doc: true, selection: true, view: true, external: true });
+  }
 
   /** Apply a new document: previewed inside a transaction, else one undo entry. */
   apply(doc, label = 'edit') {
     if (doc === this.doc) return;
+    if (this.docView) {
+      const base = this.tx ? this.tx.base : this.history.present;
+      try { doc = this.docView.put(base, doc); } catch (err) {
+        this.notify(`That edit was not made: ${err.reason ?? err.message}.`, 'error');
+        return;
+      }
+      if (doc === (this.draft ?? this.history.present)) return;
+    }
     if (this.tx) { this.draft = doc; this.emit({ doc: true, preview: true }); return; }
     if (!this.valid(doc, this.history.present)) return;
     this.history = push(this.history, doc, label);
@@ -146,7 +176,7 @@ export class Editor {
   begin(label) {
     if (this.tx) this.commit();
     this.tx = { base: this.history.present, label, selection: this.copySelection() };
-    return this.tx.base;
+    return this.viewOf(this.tx.base);
   }
 
   commit() {
@@ -260,8 +290,8 @@ export class Editor {
   // --- view -----------------------------------------------------------------------------------
   /** A new canvas size; the world point at the centre of the view stays at the centre. */
   setViewport(width, height) {
-    const { width: w0, height: h0 } = this.viewport, z = this.camera.zoom;
-    this.camera = { ...this.camera, x: this.camera.x + (w0 - width) / 2 / z, y: this.camera.y + (h0 - height) / 2 / z };
+    const { width: w0, height: h0 } = this.viewport, z = this.camera.zoom, zy = this.camera.zoomY ?? z;
+    this.camera = { ...this.camera, x: this.camera.x + (w0 - width) / 2 / z, y: this.camera.y + (h0 - height) / 2 / zy };
     this.viewport = { width, height };
     this.emit({ camera: true });
   }
