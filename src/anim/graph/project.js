@@ -1,0 +1,248 @@
+// Tracks seen as curves over (time, value): the graph editor's document view (docs/architecture.md,
+// "For the graph editor"). Pure, no DOM.
+//   get: doc -> { format, version, curves }, one curve per shown track (id = track id):
+//     bezier track      bezier curve, keys { p: [time, value], in, out, continuity } (handles are
+//                       already absolute (time, value) points)
+//     hermite track     hermite curve whose rates are [dt, slope * dt], dt the time span of the
+//                       segment on that side; then x(s) = time is linear in s and the curve is
+//                       exactly the track's function
+//     catmull-rom,      curves of points: catmull-rom or bspline with the track's continuity;
+//     bspline,          linear and step tracks as catmull-rom curves of corners ("C0", straight
+//     linear, step      segments). The graph draws their real functions by sampling valueAt.
+//   put: (doc, edited) -> doc, the edited curves written back into their tracks:
+//     - a key that moved in time lands on the nearest frame when `snap` is on (its handles go
+//       with it), and never passes a neighbour: keys that moved together by one dt are stopped a
+//       little before the first unmoved key in their way (as Blender clamps a drag); other edits
+//       are sorted by time;
+//     - Bezier handles are brought back into their segment's time span, shortened along
+//       themselves (the slope is kept);
+//     - Hermite rates become slopes again, value / time of the rate (a rate pointing back in time
+//       counts as a very steep one);
+//     - continuity the track type does not allow becomes its default; a curve left without keys
+//       removes its track.
+// Unchanged tracks, keys and curves are shared both ways, so a round trip get -> put gives back
+// the very same document.
+import { TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY } from '../../doc/scene.js';
+
+const M = 1e9, MAX_TIME = 3600;
+const FORMAT = 'spline-studio', VERSION = 2;
+
+/** A colour per channel (x red, y green, as in Blender). */
+export const CHANNEL_COLORS = Object.freeze({
+  'translate.x': '#dc2626', 'translate.y': '#16a34a', rotate: '#2563eb', 'scale.x': '#ea580c',
+  'scale.y': '#0d9488', opacity: '#7c3aed', path: '#b45309',
+});
+export const SPEED_COLOR = '#db2777';
+
+/** The spline type a track of `type` is edited as. */
+export const CURVE_TYPE = Object.freeze({
+  bezier: 'bezier', hermite: 'hermite', 'catmull-rom': 'catmull-rom', bspline: 'bspline', linear: 'catmull-rom', step: 'catmull-rom',
+});
+
+// track -> its curve (tracks are immutable, so identity is a safe key), and curve -> track.
+const curves = new WeakMap(), tracks = new WeakMap();
+
+/** The track a projected curve came from (null for a curve made elsewhere). */
+export const trackOfCurve = (curve) => tracks.get(curve) ?? null;
+
+const span = (keys, i, side) => {
+  const n = keys.length;
+  const d = side === 'in' ? (i > 0 ? keys[i].time - keys[i - 1].time : 0) : (i < n - 1 ? keys[i + 1].time - keys[i].time : 0);
+  if (d > 0) return d;
+  // An end key: the span of its other side (a one-key track: a second).
+  const o = side === 'in' ? (i < n - 1 ? keys[i + 1].time - keys[i].time : 0) : (i > 0 ? keys[i].time - keys[i - 1].time : 0);
+  return o > 0 ? o : 1;
+};
+
+function curveKey(type, keys, i) {
+  const k = keys[i], p = [k.time, k.value];
+  if (type === 'bezier') return { p, in: [k.in[0], k.in[1]], out: [k.out[0], k.out[1]], continuity: k.continuity };
+  if (type === 'hermite') {
+    const a = span(keys, i, 'in'), b = span(keys, i, 'out');
+    return { p, in: [a, k.in * a + 0], out: [b, k.out * b + 0], continuity: k.continuity };
+  }
+  return { p, continuity: type === 'linear' || type === 'step' ? 'C0' : k.continuity };
+}
+
+/** The curve of a track (cached per track object). `name` and `color` label it. */
+export function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.channel] ?? '#334155' } = {}) {
+  let c = curves.get(track);
+  if (c && c.name === name && c.style.stroke === color) return c;
+  c = {
+    id: track.id, name, type: CURVE_TYPE[track.type], closed: false, hidden: false,
+    keys: track.keys.map((_, i) => curveKey(track.type, track.keys, i)),
+    style: { stroke: color, fill: 'none', width: 2 },
+  };
+  curves.set(track, c);
+  tracks.set(c, track);
+  return c;
+}
+
+/**
+ * The document view of the tracks `ids` (in that order; ids of no track are skipped):
+ * { format, version, curves }. `label(track)` names each curve.
+ */
+export function projectTracks(doc, ids, { label } = {}) {
+  const byId = new Map((doc.animation?.tracks ?? []).map((t) => [t.id, t]));
+  const out = [];
+  for (const id of ids) {
+    const t = byId.get(id);
+    if (t && t.keys.length) out.push(trackCurve(t, label ? { name: label(t) } : {}));
+  }
+  return { format: FORMAT, version: VERSION, curves: out };
+}
+
+// --- put ----------------------------------------------------------------------------------------
+
+const slopeOf = (rate, fallback) => {
+  let [dt, dv] = rate;
+  if (!(dt > 1e-9)) {
+    if (dv === 0) return 0;
+    dt = 1e-9; // pointing straight up, or back in time: as steep as a slope may be
+  }
+  const s = dv / dt;
+  return Number.isFinite(s) ? Math.max(-M, Math.min(M, s)) + 0 : fallback;
+};
+
+/** A bezier key's handle within [lo, hi] in time (and 1e9 in value), shortened along itself. */
+function clampHandle(k, h, lo, hi) {
+  if (h[0] >= lo && h[0] <= hi && Math.abs(h[1]) <= M) return h;
+  const dt = h[0] - k.time, dv = h[1] - k.value;
+  let s = 1, t = h[0];
+  if (h[0] > hi) { s = dt > 0 ? (hi - k.time) / dt : 0; t = hi; } else if (h[0] < lo) { s = dt < 0 ? (lo - k.time) / dt : 0; t = lo; }
+  let v = k.value + s * dv;
+  if (Math.abs(v) > M) { const lim = Math.sign(v) * M; s = (lim - k.value) / dv; v = lim; t = Math.min(hi, Math.max(lo, k.time + s * dt)); }
+  return [t + 0, v + 0];
+}
+
+/** Every bezier handle within its span; keys that need nothing are kept (the array too). */
+export function clampHandles(keys) {
+  const n = keys.length;
+  let out = keys;
+  for (let i = 0; i < n; i++) {
+    const k = keys[i];
+    const a = clampHandle(k, k.in, i > 0 ? keys[i - 1].time : -Infinity, k.time);
+    const b = clampHandle(k, k.out, k.time, i < n - 1 ? keys[i + 1].time : Infinity);
+    if (a === k.in && b === k.out) continue;
+    if (out === keys) out = keys.slice();
+    out[i] = { ...k, in: a, out: b };
+  }
+  return out;
+}
+
+const snapTime = (t, fps) => Math.round(t * fps) / fps + 0;
+const clampTime = (t) => Math.max(-MAX_TIME, Math.min(MAX_TIME, t)) + 0;
+
+/**
+ * New times for edited keys: `times` as edited, `before` the times they had (same length, or
+ * null when keys were added or removed). Returns times in strictly increasing order.
+ */
+export function orderTimes(times, before, { snap = false, fps = 30 } = {}) {
+  const n = times.length;
+  let t = times.map(clampTime);
+  const moved = before ? t.map((x, i) => x !== before[i]) : t.map(() => true);
+  if (snap) t = t.map((x, i) => (moved[i] ? clampTime(snapTime(x, fps)) : x));
+  const increasing = (a) => a.every((x, i) => i === 0 || x > a[i - 1]);
+  if (increasing(t)) return t;
+  const gapWanted = snap ? 1 / fps : 1e-4;
+  if (before) {
+    // Keys moved together by one dt: limit that dt so that none passes an unmoved neighbour.
+    const idx = [...t.keys()].filter((i) => moved[i]);
+    const dts = idx.map((i) => t[i] - before[i]);
+    if (idx.length && dts.every((d) => Math.abs(d - dts[0]) <= 1e-9 * Math.max(1, Math.abs(d)))) {
+      let lo = -Infinity, hi = Infinity;
+      for (const i of idx) {
+        let j = i - 1; while (j >= 0 && moved[j]) j--;
+        let k = i + 1; while (k < n && moved[k]) k++;
+        if (j >= 0) lo = Math.max(lo, before[j] - before[i] + Math.min(gapWanted, before[i] - before[j]));
+        if (k < n) hi = Math.min(hi, before[k] - before[i] - Math.min(gapWanted, before[k] - before[i]));
+      }
+      const dt = Math.min(hi, Math.max(lo, dts[0]));
+      const out = before.map((x, i) => (moved[i] ? clampTime(x + dt) : x));
+      if (increasing(out)) return out;
+    }
+  }
+  // Anything else: sorted, and keys at one time pushed apart.
+  const out = t.slice().sort((a, b) => a - b);
+  for (let i = 1; i < n; i++) if (!(out[i] > out[i - 1])) out[i] = out[i - 1] + 1e-6;
+  return out;
+}
+
+const samePoint = (a, b) => a === b || (!!a && !!b && a[0] === b[0] && a[1] === b[1]);
+/** Whether two curve keys hold the same numbers. */
+const sameKey = (a, b) => a === b || (samePoint(a.p, b.p) && samePoint(a.in, b.in) && samePoint(a.out, b.out) && a.continuity === b.continuity);
+
+/**
+ * The track `t` with the keys of the edited curve `c` (`c0`: the curve the edit started from, the
+ * projection of `t`). Returns `t` itself when nothing changed.
+ */
+export function trackFromCurve(t, c, c0, opts = {}) {
+  if (c === c0) return t;
+  const same = c.keys.length === c0.keys.length;
+  const order = same ? c.keys.map((_, i) => i) : c.keys.map((_, i) => i).sort((a, b) => c.keys[a].p[0] - c.keys[b].p[0]);
+  const ck = order.map((i) => c.keys[i]);
+  const times = orderTimes(ck.map((k) => k.p[0]), same ? c0.keys.map((k) => k.p[0]) : null, opts);
+  const allowed = TRACK_CONTINUITY[t.type];
+  let changed = !same;
+  const keys = ck.map((k, i) => {
+    const old = same ? t.keys[i] : null, o = same ? c0.keys[i] : null;
+    if (old && times[i] === old.time && sameKey(k, o)) return old;
+    changed = true;
+    const time = times[i], value = Math.max(-M, Math.min(M, k.p[1])) + 0;
+    const continuity = allowed.includes(k.continuity) ? k.continuity : DEFAULT_TRACK_CONTINUITY[t.type];
+    if (t.type === 'bezier') {
+      const shift = time - k.p[0]; // a snapped or stopped key takes its handles along
+      const hin = k.in ?? k.p, hout = k.out ?? k.p;
+      return { time, value, in: [hin[0] + shift, hin[1]], out: [hout[0] + shift, hout[1]], continuity };
+    }
+    if (t.type === 'hermite') {
+      const same2 = (a, b) => a && b && a[0] === b[0] && a[1] === b[1];
+      const slopeIn = old && same2(k.in, o.in) ? old.in : slopeOf(k.in ?? [1, 0], old?.in ?? 0);
+      const slopeOut = old && same2(k.out, o.out) ? old.out : slopeOf(k.out ?? [1, 0], old?.out ?? 0);
+      return { time, value, in: slopeIn, out: slopeOut, continuity };
+    }
+    return { time, value, continuity };
+  });
+  if (!changed) return t;
+  return { ...t, keys: t.type === 'bezier' ? clampHandles(keys) : keys };
+}
+
+/**
+ * The document with the edited curves of `edited` written back into their tracks. `from` is
+ * the projection the edit started from (default: get(doc)); a curve of `from` missing from
+ * `edited` removes its track.
+ */
+export function putTracks(doc, edited, from, opts = {}) {
+  const tracksNow = doc.animation.tracks;
+  const index = new Map(tracksNow.map((t, i) => [t.id, i]));
+  const before = new Map(from.curves.map((c) => [c.id, c]));
+  let out = null;
+  const seen = new Set();
+  for (const c of edited.curves) {
+    seen.add(c.id);
+    const i = index.get(c.id);
+    if (i === undefined) continue;
+    const t = tracksNow[i];
+    const c0 = before.get(c.id) ?? trackCurve(t);
+    if (c === c0) continue;
+    const next = c.keys.length ? trackFromCurve(t, c, c0, opts) : null;
+    if (next === t) continue;
+    out ??= tracksNow.slice();
+    out[i] = next;
+  }
+  for (const c of from.curves) if (!seen.has(c.id) && index.has(c.id)) { out ??= tracksNow.slice(); out[index.get(c.id)] = null; }
+  if (!out) return doc;
+  return { ...doc, animation: { ...doc.animation, tracks: out.filter(Boolean) } };
+}
+
+/**
+ * A docView for the Editor: `ids(doc)` says which tracks are shown, `options()` gives
+ * { snap, fps } at the time of the edit, `label(track)` names the curves.
+ */
+export function createDocView({ ids, options = () => ({}), label } = {}) {
+  const get = (doc) => projectTracks(doc, ids(doc), { label });
+  return {
+    get,
+    put: (doc, edited) => putTracks(doc, edited, get(doc), { fps: doc.animation.fps, ...options() }),
+  };
+}
