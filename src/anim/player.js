@@ -100,7 +100,8 @@ export function createPlayer(target, source, options = {}) {
   // --- the drawing surface --------------------------------------------------------------------
   // Element target: a wrapper over the scene's visible rectangle holds the stage renderer (which
   // swaps its canvas when WebGL is lost). Canvas target: a back end straight on that canvas.
-  const saved = { position: null, aspectRatio: null, width: el.style?.width, height: el.style?.height, clipPath: el.style?.clipPath };
+  const saved = { position: null, aspectRatio: null, width: el.style?.width, height: el.style?.height, clipPath: el.style?.clipPath,
+    bitmap: isCanvas ? [el.width, el.height] : null };
   let surface = null, stage = null, wrapper = null, pinned = { width: null, height: null };
   if (isCanvas) {
     pinned = pinIntrinsic(el, win);
@@ -334,25 +335,6 @@ export function createPlayer(target, source, options = {}) {
 
   function loadText(text) { accept(restore(text)); }
 
-  let settle;
-  const ready = new Promise((ok, no) => { settle = { ok, no }; });
-  ready.catch(() => {}); // handled: the 'error' event is the main report; awaiting `ready` still throws
-  const isUrl = source instanceof URL || (typeof source === 'string' && !/^\s*[{[]/.test(source));
-  if (isUrl) {
-    const url = String(source);
-    win.fetch(url).then(async (res) => {
-      if (!res.ok) throw new Error(`Could not load ${url}: the server answered ${res.status}`);
-      return res.text();
-    }, (err) => { throw new Error(`Could not load ${url}: ${err.message}`); })
-      .then(loadText)
-      .then(() => settle.ok(player), (err) => { fail(err); settle.no(error); });
-  } else {
-    try {
-      if (typeof source === 'string') loadText(source); else accept(restore(source));
-      settle.ok(player);
-    } catch (err) { fail(err); settle.no(error); }
-  }
-
   // --- the player -------------------------------------------------------------------------------
   const player = {
     play, pause, seek,
@@ -395,6 +377,7 @@ export function createPlayer(target, source, options = {}) {
         clear();
         surface.dispose();
         el.style.width = saved.width; el.style.height = saved.height; el.style.clipPath = saved.clipPath;
+        [el.width, el.height] = saved.bitmap;
       } else {
         stage.dispose();
         wrapper.remove();
@@ -403,6 +386,25 @@ export function createPlayer(target, source, options = {}) {
       }
     },
   };
+  let settle;
+  const ready = new Promise((ok, no) => { settle = { ok, no }; });
+  ready.catch(() => {}); // handled: the 'error' event is the main report; awaiting `ready` still throws
+  const isUrl = source instanceof URL || (typeof source === 'string' && !/^\s*[{[]/.test(source));
+  if (isUrl) {
+    const url = new URL(String(source), page.baseURI).href;
+    win.fetch(url).then(async (res) => {
+      if (!res.ok) throw new Error(`Could not load ${url}: the server answered ${res.status}`);
+      return res.text();
+    }, (err) => { throw new Error(`Could not load ${url}: ${err.message}`); })
+      .then(loadText)
+      .then(() => settle.ok(player), (err) => { fail(err); settle.no(error); });
+  } else {
+    try {
+      if (typeof source === 'string') loadText(source); else accept(restore(source));
+      settle.ok(player);
+    } catch (err) { fail(err); settle.no(error); }
+  }
+
   return player;
 }
 
