@@ -62,10 +62,10 @@ export async function encodeVideo(doc, { width, height, backend = 'canvas2d', si
   aborted.catch(() => {});
   let failure = null, encoded = 0;
   const encoder = new VideoEncoder({
-    output(chunk) {
+    output(chunk, metadata) {
       const data = new Uint8Array(chunk.byteLength);
       chunk.copyTo(data);
-      try { mux.add({ data, timestamp: chunk.timestamp, keyframe: chunk.type === 'key' }); } catch (err) { failure ??= err; }
+      try { mux.add({ data, timestamp: chunk.timestamp, keyframe: chunk.type === 'key' }, metadata); } catch (err) { failure ??= err; }
       encoded++;
       onProgress?.(encoded, count);
     },

@@ -6,13 +6,17 @@
 //   Segment
 //     SeekHead   where Info, Tracks and Cues are (8-byte positions, so its size never changes)
 //     Info       TimecodeScale 1,000,000 ns (timecodes are milliseconds), Duration, apps
-//     Tracks     TrackEntry 1: video, CodecID, DefaultDuration = 1/fps, PixelWidth / Height
+//     Tracks     TrackEntry 1: video, CodecID, DefaultDuration = 1/fps, PixelWidth / Height,
+//                Colour (matrix, range, transfer, primaries) when the encoder says which: Chrome's
+//                encoder turns canvas RGB into *full-range* BT.709 YUV and the VP9 bitstream does
+//                not say so, so without Colour players read it as limited range (dark reds clip)
 //     Cluster*   Timecode + SimpleBlocks (track 1, 16-bit timecode relative to the cluster,
 //                flags 0x80 on keyframes); a cluster starts at every keyframe (and before the
 //                relative timecode would overflow), so each one decodes by itself
 //     Cues       one CuePoint per cluster: its time and position in the Segment
 // Positions in SeekHead and Cues count from the first byte of the Segment's data.
-//   createWebmMuxer({ codec, width, height, fps, codecPrivate }) -> { add(chunk), finish(duration) }
+//   createWebmMuxer({ codec, width, height, fps, codecPrivate, colorSpace })
+//     -> { add(chunk, metadata?), finish(duration) }   (chunk and metadata as WebCodecs gives them)
 import { master, uint, float, string, binary, parts, idBytes, sizeOf, encodeChunks } from './ebml.js';
 
 export const ID = Object.freeze({
@@ -24,10 +28,27 @@ export const ID = Object.freeze({
   Tracks: 0x1654AE6B, TrackEntry: 0xAE, TrackNumber: 0xD7, TrackUID: 0x73C5, TrackType: 0x83,
   FlagLacing: 0x9C, CodecID: 0x86, CodecPrivate: 0x63A2, DefaultDuration: 0x23E383,
   Video: 0xE0, PixelWidth: 0xB0, PixelHeight: 0xBA,
+  Colour: 0x55B0, MatrixCoefficients: 0x55B1, Range: 0x55B9, TransferCharacteristics: 0x55BA, Primaries: 0x55BB,
   Cluster: 0x1F43B675, Timecode: 0xE7, SimpleBlock: 0xA3,
   Cues: 0x1C53BB6B, CuePoint: 0xBB, CueTime: 0xB3, CueTrackPositions: 0xB7, CueTrack: 0xF7,
   CueClusterPosition: 0xF1,
 });
+
+// WebCodecs' VideoColorSpace names -> the code points of ITU-T H.273, which Matroska's Colour uses.
+const MATRIX = { rgb: 0, bt709: 1, bt470bg: 5, smpte170m: 6, 'bt2020-ncl': 9 };
+const PRIMARIES = { bt709: 1, bt470bg: 5, smpte170m: 6, bt2020: 9, smpte432: 12 };
+const TRANSFER = { bt709: 1, smpte170m: 6, linear: 8, 'iec61966-2-1': 13, pq: 16, hlg: 18 };
+
+/** The Colour element of a VideoColorSpaceInit, or null when it says nothing. */
+export function colourElement(cs) {
+  if (!cs) return null;
+  const kids = [];
+  if (cs.matrix in MATRIX) kids.push(uint(ID.MatrixCoefficients, MATRIX[cs.matrix]));
+  if (cs.fullRange === true || cs.fullRange === false) kids.push(uint(ID.Range, cs.fullRange ? 2 : 1));
+  if (cs.transfer in TRANSFER) kids.push(uint(ID.TransferCharacteristics, TRANSFER[cs.transfer]));
+  if (cs.primaries in PRIMARIES) kids.push(uint(ID.Primaries, PRIMARIES[cs.primaries]));
+  return kids.length ? master(ID.Colour, kids) : null;
+}
 
 export const CODEC_IDS = Object.freeze({ vp9: 'V_VP9', vp8: 'V_VP8' });
 const APP = 'Spline Studio';
@@ -42,7 +63,7 @@ export function simpleBlockHeader(relativeMs, keyframe) {
   return h;
 }
 
-export function createWebmMuxer({ codec = 'V_VP9', width, height, fps, codecPrivate = null }) {
+export function createWebmMuxer({ codec = 'V_VP9', width, height, fps, codecPrivate = null, colorSpace = null }) {
   if (!Object.values(CODEC_IDS).includes(codec)) throw new Error(`WebM holds VP8 or VP9 here, not "${codec}"`);
   if (!(width > 0 && height > 0 && Number.isInteger(width) && Number.isInteger(height))) throw new Error(`bad video size ${width} x ${height}`);
   if (!(fps > 0)) throw new Error(`bad frame rate ${fps}`);
@@ -52,7 +73,12 @@ export function createWebmMuxer({ codec = 'V_VP9', width, height, fps, codecPriv
   return {
     get count() { return frames.length; },
     /** One encoded frame: timestamp in microseconds (as WebCodecs gives it). */
-    add({ data, timestamp, keyframe }) {
+    add({ data, timestamp, keyframe }, metadata = null) {
+      // The encoder's first output describes the stream (colour space, codec description).
+      const config = metadata?.decoderConfig;
+      if (config?.colorSpace) colorSpace = config.colorSpace;
+      const d = config?.description;
+      if (d) codecPrivate = ArrayBuffer.isView(d) ? new Uint8Array(d.buffer, d.byteOffset, d.byteLength).slice() : new Uint8Array(d).slice();
       const ms = Math.round(timestamp / 1000);
       if (!frames.length && !keyframe) throw new Error('the first frame of a WebM file must be a keyframe');
       if (!(ms > lastMs)) throw new Error(`frame timestamps must increase (${ms} ms after ${lastMs} ms)`);
@@ -76,7 +102,8 @@ export function createWebmMuxer({ codec = 'V_VP9', width, height, fps, codecPriv
         string(ID.CodecID, codec), uint(ID.DefaultDuration, Math.round(1e9 / fps)),
       ];
       if (codecPrivate?.length) track.push(binary(ID.CodecPrivate, codecPrivate));
-      track.push(master(ID.Video, [uint(ID.PixelWidth, width), uint(ID.PixelHeight, height)]));
+      const colour = colourElement(colorSpace);
+      track.push(master(ID.Video, [uint(ID.PixelWidth, width), uint(ID.PixelHeight, height), ...(colour ? [colour] : [])]));
       const tracks = master(ID.Tracks, [master(ID.TrackEntry, track)]);
 
       const clusters = [];

@@ -5,7 +5,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { vint, uint, float, string, master, parts, idBytes, sizeOf, encodeChunks, concat, readElements, readVint } from '../../../src/anim/export/ebml.js';
-import { createWebmMuxer, ID } from '../../../src/anim/export/webm.js';
+import { createWebmMuxer, colourElement, ID } from '../../../src/anim/export/webm.js';
 
 const hex = (u8) => Array.from(u8, (b) => b.toString(16).padStart(2, '0')).join(' ');
 
@@ -17,7 +17,7 @@ function vintAt(b, p, id = false) {
   for (let i = 1; i < len; i++) v = v * 256 + b[p + i];
   return [v, len];
 }
-const MASTERS = new Set([ID.EBML, ID.Segment, ID.SeekHead, ID.Seek, ID.Info, ID.Tracks, ID.TrackEntry, ID.Video, ID.Cluster, ID.Cues, ID.CuePoint, ID.CueTrackPositions]);
+const MASTERS = new Set([ID.EBML, ID.Segment, ID.SeekHead, ID.Seek, ID.Info, ID.Tracks, ID.TrackEntry, ID.Video, ID.Colour, ID.Cluster, ID.Cues, ID.CuePoint, ID.CueTrackPositions]);
 function parse(b, start = 0, end = b.length) {
   const out = [];
   for (let p = start; p < end;) {
@@ -139,6 +139,22 @@ describe('WebM muxer', () => {
       assert.equal(uintOf(file, kid(cp, ID.CueTime)), uintOf(file, kid(clusters[k], ID.Timecode)));
       assert.equal(uintOf(file, kid(kid(cp, ID.CueTrackPositions), ID.CueTrack)), 1);
     });
+  });
+  test("the encoder's colour space becomes Video > Colour (H.273 code points): Chrome's full-range BT.709", () => {
+    const m = createWebmMuxer({ codec: 'V_VP9', width: 4, height: 4, fps: 30 });
+    const colorSpace = { fullRange: true, matrix: 'bt709', primaries: 'bt709', transfer: 'iec61966-2-1' };
+    m.add({ data: Uint8Array.of(1), timestamp: 0, keyframe: true }, { decoderConfig: { codec: 'vp09.00.10.08', colorSpace } });
+    const f = concat(m.finish());
+    const video = kid(kid(kid(parse(f)[1], ID.Tracks), ID.TrackEntry), ID.Video);
+    const colour = kid(video, ID.Colour);
+    assert.ok(colour, 'a Colour element');
+    assert.equal(uintOf(f, kid(colour, ID.MatrixCoefficients)), 1);
+    assert.equal(uintOf(f, kid(colour, ID.Range)), 2, 'full range');
+    assert.equal(uintOf(f, kid(colour, ID.TransferCharacteristics)), 13, 'sRGB');
+    assert.equal(uintOf(f, kid(colour, ID.Primaries)), 1);
+    assert.equal(colourElement(null), null);
+    assert.equal(colourElement({ matrix: 'nonsense' }), null, 'nothing known: no element');
+    assert.equal(kid(kid(kid(kid(top[1], ID.Tracks), ID.TrackEntry), ID.Video), ID.Colour), undefined, 'no colour space given: none written');
   });
   test('a long run without keyframes opens a new cluster before the 16-bit timecode overflows', () => {
     const m = createWebmMuxer({ codec: 'V_VP8', width: 2, height: 2, fps: 1 });
