@@ -23,6 +23,7 @@ import { createTrailDrawer } from './anim/trail.js';
 import { createOnionDrawer } from './anim/onion.js';
 import { createStageRenderer, createBackend } from './anim/render/index.js';
 import { mountTimeline } from './anim/ui/timeline.js';
+import { mountGraph } from './anim/graph/graph.js';
 import { mountNodesPanel } from './anim/ui/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
 import { cameraMatrix } from './editor/camera.js';
@@ -149,6 +150,7 @@ async function boot() {
   installVideoExports(editor, { animator, toasts, renderer });
   // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
+  mountGraph($('#timeline'), { editor, animator });
   const dialog = $('#dialog');
   // PNG export draws the scene at the playhead through the renderer's Canvas2D back end.
   const renderPng = (canvas, view, doc) => {

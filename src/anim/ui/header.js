@@ -50,6 +50,10 @@ export function buildHeader(ctx) {
   type.options[0].disabled = true;
   const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
   easing.options[0].disabled = true;
+  // Graph: the graph editor (src/anim/graph) in place of the key rows; ctx.toggleGraph switches it.
+  const graph = h('button', { type: 'button', className: 'ui-btn graph-toggle', textContent: 'Graph', title: 'Graph editor: the selected tracks as curves of value over time' });
+  graph.setAttribute('aria-label', 'Graph');
+  graph.setAttribute('aria-pressed', 'false');
 
   const el = h('div', { className: 'tl-header' },
     group('Playback', home, prevKey, back, play, fwd, nextKey, end, loop, speed),
@@ -57,7 +61,8 @@ export function buildHeader(ctx) {
     group('Keys', addKey, autoKey, onion),
     group('Animation', durationText, duration.label, fps.label),
     h('span', { className: 'tl-spacer' }),
-    group('Selected track', type, easing));
+    group('Selected track', type, easing),
+    group('View', graph));
 
   home.addEventListener('click', () => animator.home());
   back.addEventListener('click', () => animator.stepFrames(-1));
@@ -71,6 +76,7 @@ export function buildHeader(ctx) {
   speed.addEventListener('change', () => animator.setSpeed(Number(speed.value)));
   addKey.addEventListener('click', () => animator.addKey());
   autoKey.addEventListener('click', () => animator.setAutoKey(!animator.autoKey));
+  graph.addEventListener('click', () => ctx.toggleGraph?.());
 
   duration.onCommit = (v) => {
     if (!(v > 0 && v <= MAX_DURATION)) return `Duration must be a number of seconds above 0 and at most ${MAX_DURATION}`;
@@ -117,6 +123,7 @@ export function buildHeader(ctx) {
       setIcon(play, on ? 'pause' : 'play');
     }
     if (all || what.speed) speed.value = String(animator.speed);
+    if (all || what.graph) graph.setAttribute('aria-pressed', String(!!ctx.graphOn?.()));
     if (all || what.onion) onion.setAttribute('aria-pressed', String(animator.onion.on));
     if (all || what.autoKey) {
       autoKey.setAttribute('aria-pressed', String(animator.autoKey));

@@ -12,14 +12,22 @@ import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
 
 const THUMB = 12; // px, width of the Time slider's thumb (timeline.css)
 
+// The mounted timelines, for the graph editor (src/anim/graph), which lives in `graphHost` over
+// the key rows: { state, graphHost, setGraph(on) }. The root hears 'tl-graph' (detail { on }) when
+// the Graph button toggles it and 'tl-track' when the selected track row changes.
+const mounted = new WeakMap();
+export const timelineOf = (root) => mounted.get(root) ?? null;
+
 export function mountTimeline(root, { editor, animator }) {
   const state = {
     view: { t0: 0, scale: 100, x0: 14 }, fit: true, width: 0, height: 0, dpr: 1, scrollTop: 0,
     rows: [], items: [], selected: new Set(), box: null, majorTicks: [],
-    selectedTrackId: null, open: new Set(), closed: new Set(),
+    selectedTrackId: null, open: new Set(), closed: new Set(), graph: false,
   };
   const ctx = {
     editor, animator,
+    graphOn: () => state.graph,
+    toggleGraph: () => setGraph(!state.graph),
     selectedTrack: () => state.rows.find((r) => r.kind === 'track' && r.id === state.selectedTrackId)?.track
       ?? editor.doc.animation.tracks.find((t) => t.id === state.selectedTrackId) ?? null,
     easingTargets() {
@@ -61,7 +69,9 @@ export function mountTimeline(root, { editor, animator }) {
   const empty = h('div', { className: 'tl-empty' },
     h('strong', { textContent: 'Nothing to animate yet.' }),
     h('span', { textContent: ' Select curves and press Ctrl+G (Make node) to animate them.' }));
-  const body = h('div', { className: 'tl-body' }, corner, ruler, scroller, playhead, empty);
+  // The graph editor's place: over the ruler and the key rows, beside the names.
+  const graphHost = h('div', { className: 'tl-graph-host', hidden: true });
+  const body = h('div', { className: 'tl-body' }, corner, ruler, scroller, playhead, graphHost, empty);
   root.classList.add('tl');
   root.replaceChildren(header.el, body);
 
@@ -141,7 +151,19 @@ export function mountTimeline(root, { editor, animator }) {
     sizeLanes();
     redraw();
   }
-  const forceRebuild = () => { lastDoc = null; rebuild(); header.sync({ track: true }); };
+  let trackSent = null;
+  const forceRebuild = () => {
+    lastDoc = null; rebuild(); header.sync({ track: true });
+    if (state.selectedTrackId !== trackSent) { trackSent = state.selectedTrackId; root.dispatchEvent(new CustomEvent('tl-track', { detail: { trackId: trackSent } })); }
+  };
+
+  function setGraph(on) {
+    state.graph = !!on;
+    graphHost.hidden = !state.graph;
+    root.classList.toggle('graph-on', state.graph);
+    header.sync({ graph: true });
+    root.dispatchEvent(new CustomEvent('tl-graph', { detail: { on: state.graph } }));
+  }
 
   function toggleOpen(id) {
     const isOpen = state.rows.find((r) => r.kind === 'node' && r.id === id)?.open;
@@ -249,5 +271,7 @@ export function mountTimeline(root, { editor, animator }) {
   header.sync();
   measure();
   schedule();
-  return { redraw: redrawAll, state };
+  const api = { redraw: redrawAll, state, graphHost, setGraph };
+  mounted.set(root, api);
+  return api;
 }

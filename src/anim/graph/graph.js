@@ -1,0 +1,431 @@
+// The graph editor: a region named "Graph" in the timeline, in place of the key rows, toggled by
+// the timeline header's "Graph" button. It plots the value over time of the selected tracks (the
+// selected track row, else every track of the selected node), each in its channel's colour, and
+// edits them with the curve editor's own code: a second Editor (editor.js here) on the app's Store
+// whose document view (project.js) shows the tracks as curves over (time, value). So keys,
+// Bezier handles, Hermite slopes (as rates), continuity, box select, Shift-click, drag
+// transactions (Esc cancels, Alt breaks a joint), undo and frame snapping are the editor's.
+//
+// View, as in Blender's graph editor:
+//   wheel                 zoom time about the pointer (over the value ruler: zoom values)
+//   Shift + wheel         zoom values about the pointer
+//   Ctrl/Cmd + wheel      zoom both axes (a trackpad pinch)
+//   Alt + wheel           pan values; a horizontal wheel or trackpad swipe pans time
+//   middle drag           pan (in the speed view, a plain drag too)
+//   Ctrl + middle drag    zoom each axis by the drag (right: time in, up: values in)
+//   Frame all, Frame selected (buttons; Home and F with the graph focused)
+// Keys with the graph focused: Delete removes the selected keys; arrows nudge them (Left and
+// Right a frame, Up and Down a tenth of the value grid; Shift: ten times), or without selected
+// keys step the playhead; Ctrl+A selects every key of the curve; Esc cancels a drag; Ctrl+Z undo.
+// Clicking or dragging the time ruler moves the playhead.
+// "Speed" shows instead how fast the selected node moves, |d position / d time| in units per
+// second (After Effects' speed graph), read-only. "Snap" puts dragged keys on whole frames.
+import { h } from '../ui/dom.js';
+import { timelineOf } from '../ui/timeline.js';
+import { TRACK_TYPES } from '../ui/header.js';
+import { tracksOfNode, CHANNEL_LABELS } from '../ui/model.js';
+import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../doc/commands.js';
+import { setTrackType, trackById } from '../../doc/tracks.js';
+import { TRACK_CONTINUITY } from '../../doc/scene.js';
+import { screenToWorld } from '../../editor/camera.js';
+import { conversionMessage } from './conversion.js';
+import { GraphEditor, MARGINS } from './editor.js';
+import { createDocView, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve } from './project.js';
+import { drawBase, drawOver, valueStep } from './draw.js';
+import { hasMotion, speedSamples } from './speed.js';
+
+const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
+const SMOOTH_NAME = { 'catmull-rom': { C1: 'Smooth' }, bspline: { C2: 'Smooth' } };
+const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
+
+const graphs = new WeakMap();
+/** The graph mounted in a timeline root: { editor, state, region, frameAll(), ... } (for tests and scripts). */
+export const graphOf = (root) => graphs.get(root) ?? null;
+
+function button(label, text, title, pressed = null) {
+  const b = h('button', { type: 'button', className: 'ui-btn gr-btn', textContent: text, title });
+  b.setAttribute('aria-label', label);
+  if (pressed !== null) b.setAttribute('aria-pressed', String(pressed));
+  return b;
+}
+
+function selectEl(label, title) {
+  const s = h('select', { className: 'tl-select gr-select', title });
+  s.setAttribute('aria-label', label);
+  return s;
+}
+
+/** A number field: Enter or blur commits, Esc restores. onCommit(v) returns an error or null. */
+function numberField(label, caption, unit, title) {
+  const input = h('input', { type: 'text', className: 'tl-num gr-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off', title });
+  input.setAttribute('aria-label', label);
+  const el = h('label', { className: 'tl-field gr-field', title }, h('span', { className: 'gr-caption', textContent: caption }), input);
+  if (unit) el.append(h('span', { className: 'unit', textContent: unit }));
+  const f = { el, input, read: () => '', onCommit: () => null };
+  f.show = () => { if (document.activeElement !== input) input.value = f.read(); };
+  const commit = () => {
+    if (input.disabled || input.value.trim() === f.read()) return;
+    const v = Number(input.value.trim().replace(',', '.'));
+    const error = input.value.trim() === '' || !Number.isFinite(v) ? `${label}: "${input.value.trim().slice(0, 20)}" is not a number` : f.onCommit(v);
+    if (error) input.dispatchEvent(new CustomEvent('tl-refused', { bubbles: true, detail: error }));
+    input.value = f.read();
+  };
+  input.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') { e.preventDefault(); commit(); }
+    else if (e.key === 'Escape') { e.preventDefault(); input.value = f.read(); input.blur(); }
+  });
+  input.addEventListener('blur', commit);
+  return f;
+}
+
+const fmt = (v, digits) => { const r = Number(v.toFixed(digits)); return String(r === 0 ? 0 : r); };
+
+export function mountGraph(root, { editor, animator }) {
+  const tl = timelineOf(root);
+  if (!tl) return null;
+  const state = { on: false, speed: false, snap: true, nodeId: null, trackId: null, width: 0, height: 0, dpr: 1, framed: false, valueCamera: null, speedCache: null };
+
+  /** The ids of the tracks shown: the selected track row, else the selected node's tracks. */
+  function shownIds(doc) {
+    if (state.speed) return [];
+    const t = state.trackId ? trackById(doc, state.trackId) : null;
+    if (t) return [t.id];
+    return state.nodeId ? tracksOfNode(doc, state.nodeId).map((x) => x.id) : [];
+  }
+  const docView = createDocView({ ids: shownIds, options: () => ({ snap: state.snap }), label: (t) => CHANNEL_LABELS[t.channel] ?? t.channel });
+  const ged = new GraphEditor({ store: editor.store, docView, validate: editor.validateAnimation, host: editor });
+  const fps = () => editor.doc.animation.fps;
+
+  // --- structure ------------------------------------------------------------------------------
+  const frameAll = button('Frame all', 'Frame all', 'Fit every shown curve (Home)');
+  const frameSel = button('Frame selected', 'Frame selected', 'Fit the selected keys, or the selected curve (F)');
+  const speedBtn = button('Speed', 'Speed', 'Speed graph: how fast the selected node moves, in units per second', false);
+  const snapBtn = button('Snap to frames', 'Snap', 'Dragged keys land on whole frames', true);
+  const interp = selectEl('Interpolation', 'Interpolation of the selected curve’s track');
+  interp.append(h('option', { value: '', textContent: 'Interpolation', disabled: true }));
+  for (const [value, text] of TRACK_TYPES) interp.append(h('option', { value, textContent: text }));
+  const cont = selectEl('Key continuity', 'What the two sides of the selected keys share');
+  const timeField = numberField('Key time', 'Time', 's', 'Time of the selected key, in seconds (select one key)');
+  const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)');
+  const sep = () => h('span', { className: 'gr-sep' });
+  const bar = h('div', { className: 'gr-bar' },
+    frameAll, frameSel, sep(), speedBtn, snapBtn, sep(), interp, cont, sep(), timeField.el, valueField.el);
+  const base = h('canvas', { className: 'gr-base' });
+  base.setAttribute('aria-hidden', 'true');
+  const over = h('canvas', { className: 'gr-over' });
+  over.setAttribute('aria-hidden', 'true');
+  const legend = h('div', { className: 'gr-legend' });
+  const empty = h('div', { className: 'gr-empty', hidden: true });
+  const plot = h('div', { className: 'gr-plot', tabIndex: 0 }, base, over, legend, empty);
+  plot.setAttribute('role', 'application');
+  plot.setAttribute('aria-label', 'Graph curves: drag keys and handles, box-select; wheel zooms time, Shift+wheel zooms values, middle-drag pans; Delete, arrows, Ctrl+Z');
+  const region = h('section', { className: 'graph' }, bar, plot);
+  region.setAttribute('role', 'region');
+  region.setAttribute('aria-label', 'Graph');
+  tl.graphHost.append(region);
+
+  // --- drawing --------------------------------------------------------------------------------
+  let baseDirty = true, overDirty = true, frame = 0;
+  function request(baseToo = false) {
+    if (baseToo) baseDirty = true;
+    overDirty = true;
+    if (!frame && state.on) frame = requestAnimationFrame(flush);
+  }
+  function speedPoints() {
+    const doc = editor.doc, cam = ged.camera;
+    const t0 = screenToWorld(cam, [MARGINS.left, 0])[0], t1 = screenToWorld(cam, [state.width, 0])[0];
+    const n = Math.max(10, Math.min(1500, Math.ceil((state.width - MARGINS.left) / 2)));
+    const c = state.speedCache;
+    if (c && c.doc === doc && c.node === state.nodeId && c.t0 === t0 && c.t1 === t1 && c.n === n) return c.points;
+    const points = speedSamples(doc, state.nodeId, t0, t1, n);
+    state.speedCache = { doc, node: state.nodeId, t0, t1, n, points };
+    return points;
+  }
+  function unit() {
+    if (state.speed) return 'units/s';
+    const cs = ged.doc.curves, c = ged.selectedCurve() ?? (cs.length === 1 ? cs[0] : null);
+    const t = c && trackOfCurve(c);
+    const u = t ? UNITS[t.channel] : null;
+    return u && u.length <= 7 ? u : '';
+  }
+  function flush() {
+    frame = 0;
+    if (!state.on || !state.width || !state.height) return;
+    const common = { width: state.width, height: state.height, dpr: state.dpr, speed: state.speed ? { points: speedPoints() } : null };
+    if (baseDirty) {
+      drawBase(base, ged, { ...common, fps: fps(), duration: animator.duration, curves: ged.doc.curves, selectedId: ged.selection.curveId, unit: unit() });
+    }
+    if (overDirty || baseDirty) drawOver(over, ged, { ...common, time: animator.time });
+    baseDirty = overDirty = false;
+  }
+
+  function measure() {
+    const r = plot.getBoundingClientRect();
+    const w = Math.round(r.width), hh = Math.round(r.height), dpr = window.devicePixelRatio || 1;
+    if (w === state.width && hh === state.height && dpr === state.dpr) return;
+    state.width = w; state.height = hh; state.dpr = dpr;
+    if (!w || !hh) return;
+    ged.setViewport(w, hh);
+    if (!state.framed && state.on) { state.framed = true; fit(); }
+    request(true);
+  }
+
+  // --- what is shown --------------------------------------------------------------------------
+  function updateShown({ frameNew = true } = {}) {
+    const nodeId = editor.selectedNodeId, trackId = tl.state.selectedTrackId;
+    if (nodeId === state.nodeId && trackId === state.trackId) return;
+    const nodeChanged = nodeId !== state.nodeId;
+    state.nodeId = nodeId; state.trackId = trackId;
+    if (state.speed && (!nodeId || !hasMotion(editor.doc, nodeId))) setSpeed(false);
+    ged.refreshView();
+    // New curves are framed when they come into view (as they would open in a new graph).
+    if (frameNew && state.on && state.width) fit();
+    else if (nodeChanged || trackId) state.framed = false;
+  }
+
+  function fit() {
+    if (state.speed) return frameSpeed();
+    ged.fitAll();
+  }
+  function frameSpeed() {
+    const d = animator.duration, pts = speedSamples(editor.doc, state.nodeId, 0, d, 300);
+    let max = 0;
+    for (let i = 1; i < pts.length; i += 2) max = Math.max(max, pts[i]);
+    ged.frame({ min: [0, 0], max: [d, max > 0 ? max * 1.05 : 1] });
+  }
+
+  function setSpeed(on) {
+    if (on === state.speed) return;
+    if (on) state.valueCamera = ged.camera;
+    state.speed = on;
+    state.speedCache = null;
+    ged.refreshView();
+    if (on) frameSpeed(); else if (state.valueCamera) ged.setCamera(state.valueCamera);
+    sync();
+  }
+
+  // --- the bar --------------------------------------------------------------------------------
+  /** The track that Interpolation sets: the selected curve's, else the only one shown. */
+  function targetCurve() {
+    const cs = ged.doc.curves;
+    return ged.selectedCurve() ?? (cs.length === 1 ? cs[0] : null);
+  }
+  function selectedKey() {
+    const c = ged.selectedCurve();
+    return c && ged.selection.keys.length === 1 ? { c, i: ged.selection.keys[0], k: c.keys[ged.selection.keys[0]] } : null;
+  }
+
+  function sync() {
+    const doc = editor.doc, curves = ged.doc.curves;
+    frameAll.disabled = !state.speed && !curves.length;
+    frameSel.disabled = !state.speed && !curves.length;
+    const motion = !!state.nodeId && hasMotion(doc, state.nodeId);
+    speedBtn.disabled = !motion && !state.speed;
+    speedBtn.setAttribute('aria-pressed', String(state.speed));
+    speedBtn.title = motion ? 'Speed graph: how fast the selected node moves, in units per second' : 'Speed graph: select a node that moves (a position or path track)';
+    snapBtn.setAttribute('aria-pressed', String(state.snap));
+    const c = targetCurve(), t = c && trackOfCurve(c);
+    interp.disabled = !t;
+    interp.value = t ? t.type : '';
+    // Continuity: the options of the track's type, the value shared by the selected keys.
+    const sel = ged.selectedCurve(), st = sel && trackOfCurve(sel);
+    const allowed = st ? TRACK_CONTINUITY[st.type] : [];
+    const keys = sel ? ged.selection.keys : [];
+    const names = allowed.map((v) => [v, SMOOTH_NAME[st?.type]?.[v] ?? CONTINUITY_NAMES[v]]);
+    const sig = names.map((n) => n.join(':')).join(',');
+    if (cont.dataset.sig !== sig) {
+      cont.dataset.sig = sig;
+      cont.replaceChildren(h('option', { value: '', textContent: 'Continuity', disabled: true }), ...names.map(([v, text]) => h('option', { value: v, textContent: text })));
+    }
+    cont.disabled = !keys.length || allowed.length < 2;
+    const common = keys.length ? sel.keys[keys[0]]?.continuity : null;
+    cont.value = common && keys.every((i) => sel.keys[i]?.continuity === common) && allowed.includes(common) ? common : '';
+    const one = selectedKey();
+    for (const f of [timeField, valueField]) f.input.disabled = !one;
+    timeField.read = () => (selectedKey() ? fmt(selectedKey().k.p[0], 4) : '');
+    valueField.read = () => (selectedKey() ? fmt(selectedKey().k.p[1], 4) : '');
+    timeField.show(); valueField.show();
+    // Legend and the empty state.
+    legend.replaceChildren(...(state.speed
+      ? [legendItem({ id: null, name: 'Speed (units per second)', style: { stroke: SPEED_COLOR } })]
+      : curves.map(legendItem)));
+    empty.hidden = state.speed || curves.length > 0;
+    empty.textContent = state.nodeId ? 'This node has no tracks yet: key it (K) to animate it.' : 'Select a node, or one of its track rows, to see its curves.';
+    plot.classList.toggle('speed', state.speed);
+  }
+  function legendItem(c) {
+    const b = h('button', { type: 'button', className: 'gr-chip', title: c.id ? `${c.name}: ${trackOfCurve(c)?.type ?? ''} track; click to select its curve` : c.name },
+      h('span', { className: 'gr-swatch' }), h('span', { textContent: c.name }));
+    b.querySelector('.gr-swatch').style.background = c.style.stroke;
+    if (c.id) {
+      b.setAttribute('aria-pressed', String(ged.selection.curveId === c.id));
+      b.addEventListener('click', () => { ged.select(c.id, []); plot.focus({ preventScroll: true }); });
+    } else b.disabled = true;
+    return b;
+  }
+
+  frameAll.addEventListener('click', () => fit());
+  frameSel.addEventListener('click', () => (state.speed ? frameSpeed() : ged.fitSelection()));
+  speedBtn.addEventListener('click', () => setSpeed(!state.speed));
+  snapBtn.addEventListener('click', () => { state.snap = !state.snap; sync(); });
+  interp.addEventListener('change', () => {
+    const c = targetCurve(), t = c && trackOfCurve(c);
+    const type = interp.value;
+    if (!t || !type) return;
+    let next;
+    try { next = setTrackType(editor.doc, t.id, type); } catch (err) { editor.notify(`The type was not changed: ${err.message}.`, 'error'); sync(); return; }
+    const label = TRACK_TYPES.find(([v]) => v === type)?.[1] ?? type;
+    editor.apply(next, `Track type: ${label}`);
+    const after = trackById(editor.doc, t.id);
+    if (after && after.type === type) ged.notify(conversionMessage(c.name, t, after, label), 'info', { key: 'graph-type' });
+    sync();
+  });
+  cont.addEventListener('change', () => {
+    const c = ged.selectedCurve();
+    if (!c || !cont.value) return;
+    try { ged.apply(setContinuityOf(ged.doc, c.id, ged.selection.keys, cont.value), `Continuity: ${CONTINUITY_NAMES[cont.value] ?? cont.value}`); } catch (err) {
+      ged.notify(`The continuity was not changed: ${err.message}.`, 'error');
+    }
+    sync();
+  });
+  timeField.onCommit = (v) => {
+    const s = selectedKey();
+    if (!s) return null;
+    if (Math.abs(v) > 3600) return 'Key time: expected seconds from -3600 to 3600';
+    ged.apply(setKeyPosition(ged.doc, s.c.id, s.i, [v, s.k.p[1]]), 'Set key time');
+    return null;
+  };
+  valueField.onCommit = (v) => {
+    const s = selectedKey();
+    if (!s) return null;
+    if (Math.abs(v) > 1e9) return 'Key value: expected a magnitude of at most 1e9';
+    ged.apply(setKeyPosition(ged.doc, s.c.id, s.i, [s.k.p[0], v]), 'Set key value');
+    return null;
+  };
+
+  // --- pointer --------------------------------------------------------------------------------
+  const local = (e) => { const r = over.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+  const payload = (e) => {
+    const screen = local(e);
+    return {
+      screen, world: ged.worldAt(screen), button: state.speed && e.button === 0 ? 1 : e.button, buttons: e.buttons,
+      shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
+    };
+  };
+  let drag = null; // { id, kind: 'scrub' | 'zoom' | 'edit', ... }
+  const scrub = (x) => animator.scrub(Math.max(0, Math.min(animator.duration, screenToWorld(ged.camera, [x, 0])[0])));
+  over.addEventListener('pointerdown', (e) => {
+    if (drag) return;
+    plot.focus({ preventScroll: true });
+    e.preventDefault();
+    over.setPointerCapture(e.pointerId);
+    const [x, y] = local(e);
+    if (e.button === 0 && y < MARGINS.top) { drag = { id: e.pointerId, kind: 'scrub' }; scrub(x); return; }
+    if (e.button === 1 && (e.ctrlKey || e.metaKey)) { drag = { id: e.pointerId, kind: 'zoom', last: [x, y], at: [x, y] }; return; }
+    drag = { id: e.pointerId, kind: 'edit' };
+    ged.pointerEvent('down', payload(e));
+  });
+  over.addEventListener('pointermove', (e) => {
+    if (!drag) { if (!state.speed) ged.pointerEvent('move', payload(e)); return; }
+    if (e.pointerId !== drag.id) return;
+    const [x, y] = local(e);
+    if (drag.kind === 'scrub') scrub(x);
+    else if (drag.kind === 'zoom') {
+      ged.zoomAt([Math.exp((x - drag.last[0]) * 0.01), Math.exp(-(y - drag.last[1]) * 0.01)], drag.at);
+      drag.last = [x, y];
+    } else ged.pointerEvent('move', payload(e));
+  });
+  const end = (type) => (e) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    const d = drag;
+    drag = null;
+    if (d.kind === 'edit') ged.pointerEvent(type, payload(e));
+  };
+  over.addEventListener('pointerup', end('up'));
+  over.addEventListener('pointercancel', end('cancel'));
+  over.addEventListener('lostpointercapture', end('cancel'));
+  over.addEventListener('pointerleave', () => { if (!drag && ged.hover) { ged.hover = null; ged.hoverKey = null; request(false); } });
+  over.addEventListener('contextmenu', (e) => e.preventDefault());
+  over.addEventListener('auxclick', (e) => e.preventDefault());
+  over.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const at = local(e);
+    const unitPx = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+    const dy = (e.shiftKey ? (e.deltaY || e.deltaX) : e.deltaY) * unitPx;
+    const f = Math.exp(-dy * (Math.abs(dy) >= 50 ? 0.0015 : 0.01));
+    if (e.ctrlKey || e.metaKey) ged.zoomAt([f, f], at);
+    else if (e.shiftKey || at[0] < MARGINS.left) ged.zoomAt([1, f], at);
+    else if (e.altKey) ged.panBy([0, -dy]);
+    else if (Math.abs(e.deltaX) > Math.abs(e.deltaY)) ged.panBy([-e.deltaX * unitPx, 0]);
+    else ged.zoomAt([f, 1], at);
+  }, { passive: false });
+
+  // --- keys -----------------------------------------------------------------------------------
+  function nudge(frames, steps) {
+    const c = ged.selectedCurve();
+    if (!c || !ged.selection.keys.length) return false;
+    ged.apply(moveKeys(ged.doc, c.id, ged.selection.keys, [frames / fps(), (steps * valueStep(ged.camera)) / 10]), 'Nudge keys');
+    return true;
+  }
+  function deleteKeys() {
+    const c = ged.selectedCurve();
+    if (!c || !ged.selection.keys.length) return;
+    const drop = new Set(ged.selection.keys), n = drop.size;
+    const doc = updateCurve(ged.doc, c.id, (cur) => ({ ...cur, keys: cur.keys.filter((_, i) => !drop.has(i)) }));
+    ged.select(c.id, []);
+    ged.apply(doc, n > 1 ? 'Delete keys' : 'Delete key');
+  }
+  plot.addEventListener('keydown', (e) => {
+    if (e.target !== plot) return;
+    const mod = e.ctrlKey || e.metaKey, k = e.key, code = e.code;
+    let done = true;
+    if ((k === 'Escape' || k === 'Enter') && ged.toolKey(e)) { /* the tool took it */ }
+    else if (mod && (k === 'z' || k === 'Z' || code === 'KeyZ')) { if (e.shiftKey) ged.redo(); else ged.undo(); }
+    else if (mod && (k === 'y' || k === 'Y' || code === 'KeyY')) ged.redo();
+    else if (mod && (k === 'a' || k === 'A' || code === 'KeyA')) {
+      const c = ged.selectedCurve() ?? ged.doc.curves[0];
+      if (c) ged.select(c.id, c.keys.map((_, i) => i));
+    } else if ((k === 'Delete' || k === 'Backspace') && !mod) deleteKeys();
+    else if (k === 'Home' && !mod) fit();
+    else if ((k === 'f' || k === 'F') && !mod) (state.speed ? frameSpeed() : ged.fitSelection());
+    else if (k.startsWith('Arrow') && !mod && !e.altKey) {
+      const big = e.shiftKey ? 10 : 1;
+      const [df, dv] = { ArrowLeft: [-big, 0], ArrowRight: [big, 0], ArrowUp: [0, big], ArrowDown: [0, -big] }[k] ?? [0, 0];
+      done = nudge(df, dv);
+    } else done = false;
+    if (done) { e.preventDefault(); e.stopPropagation(); }
+  });
+
+  // --- events ---------------------------------------------------------------------------------
+  ged.on((what) => {
+    if (what.message) return;
+    if (what.doc || what.camera || what.view || what.selection) request(true);
+    else request(false);
+    if (what.doc || what.selection || what.view) {
+      sync();
+      // The graph's selected keys are the animator's too (the timeline's Easing acts on them).
+      if (what.selection && !what.external) {
+        const id = ged.selection.curveId;
+        animator.selectKeys(id ? ged.selection.keys.map((index) => ({ trackId: id, index })) : []);
+      }
+    }
+  });
+  editor.on((what) => { if (what.selection || what.doc || what.node) updateShown(); });
+  animator.on((what) => { if (what.time) request(false); if (what.time && state.speed) request(false); });
+  root.addEventListener('tl-track', () => updateShown());
+  root.addEventListener('tl-graph', (e) => {
+    state.on = e.detail.on;
+    if (state.on) {
+      updateShown({ frameNew: false });
+      state.width = 0; // measured again once laid out
+      requestAnimationFrame(() => { measure(); if (!state.framed && state.width) { state.framed = true; fit(); } request(true); });
+    } else if (ged.inTransaction) ged.interrupt();
+  });
+  new ResizeObserver(() => { if (state.on) measure(); }).observe(plot);
+
+  updateShown({ frameNew: false });
+  sync();
+  const api = { editor: ged, state, region, plot, frameAll: fit, setSpeed, request, flush: () => { if (frame) cancelAnimationFrame(frame); frame = 0; baseDirty = overDirty = true; flush(); } };
+  graphs.set(root, api);
+  return api;
+}
