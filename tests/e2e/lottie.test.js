@@ -1,7 +1,7 @@
 // The Lottie export played by the real player: lottie-web's canvas renderer in Chromium draws the
 // exported fish, ball and word at several frames, and its pixels are compared with our renderer's
 // frame at the same time (Canvas2D back end, same size). Antialiasing differs between the two, so
-// the test asks 97% of all pixels within 32/255 and, well inside shapes (7 x 7 neighbourhoods of
+// the test asks 99.5% of all pixels (measured: 99.99% and more) within 32/255 and, well inside shapes (7 x 7 neighbourhoods of
 // one colour in our frame), all but a few pixels within 8/255.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -51,7 +51,7 @@ async function check(name, frames) {
   }, { name, frames });
   console.log(name, JSON.stringify(results.out.map((r) => [r.frame, +(100 * r.close).toFixed(2), r.insideWorst, r.insideBad, r.inside])));
   for (const r of results.out) {
-    assert.ok(r.close >= 0.97, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255`);
+    assert.ok(r.close >= 0.995, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255 (99.5% asked)`);
     assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
     assert.ok(r.insideBad <= 0.001 * r.inside, `${name} frame ${r.frame}: ${r.insideBad} pixels well inside shapes differ by more than 8/255 (worst ${r.insideWorst})`);
   }

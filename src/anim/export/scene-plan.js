@@ -37,7 +37,7 @@ export function paintOrder(doc) {
   return items;
 }
 
-const inRange = (pieces) => pieces.every((p) => [p.v0, p.v1, p.y1 ?? p.v0, p.y2 ?? p.v0].every((v) => v >= 0 && v <= 1));
+const inRange = (pieces) => pieces.every((p) => [p.v0, p.v1, p.y1 ?? p.v0, p.y2 ?? p.v0].every((v) => v >= -1e-12 && v <= 1 + 1e-12));
 
 export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
   const fps = doc.animation?.fps ?? 30, duration = doc.animation?.duration ?? 5;

@@ -1,0 +1,194 @@
+// Export to one self-contained animated SVG (SMIL: <animateTransform> and <animate> with keyTimes
+// and keySplines), which plays by itself in a browser. Pure:
+//   exportAnimatedSvg(doc) -> { svg (text), notes: [string] }
+//
+// Hierarchy. Each drawn node is a chain of nested <g>, one run per node from the root down, so the
+// paint order stays the renderer's (a node is drawn where its first curve stands, which nested
+// subtrees could not keep). A node's run is its world formula read left to right:
+// translate(translate.x + pivot.x, 0) translate(0, translate.y + pivot.y) rotate(r) scale(sx, 1)
+// scale(1, sy) translate(-pivot): static factors go into a group's transform attribute, each
+// animated one into an <animateTransform additive="sum"> of its own group (post-multiplied onto
+// that group's static transform, which holds the factors before it). Each channel thus has its own
+// keyTimes, as our tracks do.
+//
+// Timing. An animation runs over [0, duration] (repeatCount "indefinite" when the document loops,
+// else it freezes at the end). Its values come from exact pieces of the track (see
+// timeline-segments.js): keyTimes are the pieces' times / duration, keySplines their normalised
+// easing. SMIL requires keySplines within [0, 1], also in value, so pieces are cut at their
+// turning points (each is monotone) and halved until their controls lie in the unit square; a
+// step is two values at the same key time. Loop and pingpong tracks are unrolled (exact); path
+// tracks and multiplied opacities are baked to one value per frame (linear between) and listed.
+//
+// Opacity is per paint as in the renderer: fill-opacity and stroke-opacity of each path carry the
+// node's alpha (its and its ancestors' opacities multiplied) times the colour's alpha.
+import { curveToPathData } from '../../splines/index.js';
+import { plan, paintsOf, rgba } from './scene-plan.js';
+import { monotonePieces, splitPieceAt, easingOf, clip } from './timeline-segments.js';
+
+const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+const num = (v, digits = 6) => {
+  if (!Number.isFinite(v)) return '0';
+  let s = v.toFixed(digits);
+  if (s.includes('.')) s = s.replace(/\.?0+$/, '');
+  return s === '-0' ? '0' : s;
+};
+const hex = (c) => `#${c.slice(0, 3).map((x) => Math.round(x * 255).toString(16).padStart(2, '0')).join('')}`;
+
+/** Pieces whose normalised easing lies in the unit square (SMIL's rule), cut as needed. */
+export function smilPieces(pieces) {
+  const out = [];
+  const fits = (p) => {
+    const e = easingOf(p);
+    return !e || (p.v1 === p.v0 ? Math.max(Math.abs(p.y1 - p.v0), Math.abs(p.y2 - p.v0)) === 0 : e.every((v) => v >= -1e-9 && v <= 1 + 1e-9));
+  };
+  const push = (p, depth) => {
+    if (p.t1 - p.t0 <= 0 && !p.hold) return;
+    if (fits(p) || depth >= 12) { out.push(p); return; }
+    const [a, b] = splitPieceAt(p, 0.5);
+    push(a, depth + 1); push(b, depth + 1);
+  };
+  for (const p of monotonePieces(pieces)) push(p, 0);
+  return out;
+}
+
+const clamp01 = (v) => (v < 0 ? 0 : v > 1 ? 1 : v);
+
+/**
+ * The SMIL attributes of pieces covering [0, duration]: { values: [...], keyTimes, keySplines }.
+ * map(v) turns a piece value into the animated value.
+ */
+export function smilTimeline(pieces, duration, map) {
+  const times = [], values = [], splines = [];
+  const point = (t, v) => { times.push(t); values.push(v); };
+  const LINEAR = '0 0 1 1';
+  for (let j = 0; j < pieces.length; j++) {
+    const p = pieces[j];
+    if (j === 0) point(p.t0, map(p.v0));
+    const e = easingOf(p);
+    splines.push(e ? e.map((v) => num(clamp01(v), 6)).join(' ') : LINEAR);
+    const end = p.hold ? p.v0 : p.v1;
+    point(p.t1, map(end));
+    const next = pieces[j + 1];
+    const to = next ? next.v0 : p.hold ? p.v1 : null;
+    if (to !== null && Math.abs(to - end) > 1e-12 * Math.max(1, Math.abs(to)) && (next || p.t1 < duration)) {
+      // A jump: a second value at the same time.
+      splines.push(LINEAR);
+      point(p.t1, map(to));
+    }
+  }
+  if (!times.length) return null;
+  const keyTimes = times.map((t) => clamp01(t / duration));
+  keyTimes[0] = 0; keyTimes[keyTimes.length - 1] = 1;
+  return { values, keyTimes, keySplines: splines };
+}
+
+// Baked samples at frames i / fps as linear pieces over [0, duration].
+function bakedPieces(samples, fps, duration) {
+  const out = [];
+  for (let i = 0; i + 1 < samples.length; i++) {
+    const t0 = i / fps, t1 = (i + 1) / fps, v0 = samples[i], v1 = samples[i + 1];
+    out.push({ t0, t1, v0, v1, x1: t0 + (t1 - t0) / 3, y1: v0 + (v1 - v0) / 3, x2: t1 - (t1 - t0) / 3, y2: v1 - (v1 - v0) / 3 });
+  }
+  return clip(out, 0, duration);
+}
+
+export function exportAnimatedSvg(doc) {
+  const P = plan(doc, { holdEnds: true });
+  const { fps, duration } = P;
+  const loop = doc.animation?.loop !== false;
+  const w = doc.scene?.width ?? 1280, h = doc.scene?.height ?? 720;
+  const timing = `begin="0s" dur="${num(duration, 9)}s" ${loop ? 'repeatCount="indefinite"' : 'fill="freeze"'}`;
+
+  const piecesOf = (ch) => (ch.kind === 'baked' ? bakedPieces(ch.samples, fps, duration) : smilPieces(ch.pieces));
+  const timeline = (ch, map) => {
+    const pieces = piecesOf(ch);
+    const f = ch.kind === 'pieces' ? (v) => map(ch.factor * v + ch.offset) : map;
+    return smilTimeline(pieces, duration, f);
+  };
+  const smilAttrs = (tl, format) => {
+    // calcMode spline needs a keySpline per interval.
+    return `values="${tl.values.map(format).join(';')}" keyTimes="${tl.keyTimes.map((t) => num(t, 10)).join(';')}" calcMode="spline" keySplines="${tl.keySplines.join(';')}"`;
+  };
+
+  // The groups of one node, outermost first, as [open tags]; the caller closes them.
+  const groupsOf = (node) => {
+    const [px, py] = node.pivot;
+    const factors = [
+      { ch: P.channel(node, 'x'), type: 'translate', fmt: (v) => `${num(v + px)} 0` },
+      { ch: P.channel(node, 'y'), type: 'translate', fmt: (v) => `0 ${num(v + py)}` },
+      { ch: P.channel(node, 'rotate'), type: 'rotate', fmt: (v) => num(v) },
+      { ch: P.channel(node, 'sx'), type: 'scale', fmt: (v) => `${num(v, 9)} 1` },
+      { ch: P.channel(node, 'sy'), type: 'scale', fmt: (v) => `1 ${num(v, 9)}` },
+    ];
+    const open = [];
+    let prefix = [];
+    for (const f of factors) {
+      if (f.ch.kind === 'static') {
+        const s = f.fmt(f.ch.value);
+        if (!((f.type === 'translate' && s === '0 0') || (f.type === 'rotate' && s === '0') || (f.type === 'scale' && (s === '1 1')))) prefix.push(`${f.type}(${s})`);
+        continue;
+      }
+      const tl = timeline(f.ch, (v) => v);
+      open.push(`<g${prefix.length ? ` transform="${prefix.join(' ')}"` : ''}><animateTransform attributeName="transform" type="${f.type}" additive="sum" ${smilAttrs(tl, f.fmt)} ${timing}/>`);
+      prefix = [];
+    }
+    if (px !== 0 || py !== 0) prefix.push(`translate(${num(-px)} ${num(-py)})`);
+    if (prefix.length) open.push(`<g transform="${prefix.join(' ')}">`);
+    return open;
+  };
+
+  const chainOf = (node) => {
+    const out = [];
+    for (let n = node; n; n = P.parentOf(n)) out.unshift(n);
+    return out;
+  };
+
+  // A paint's opacity: a static attribute, or an <animate> child.
+  const opacity = (alpha, a, attr) => {
+    if (alpha.kind === 'static') return { attr: a * alpha.value < 1 ? ` ${attr}="${num(a * alpha.value)}"` : '', child: '' };
+    const tl = timeline(alpha, (v) => a * v);
+    return { attr: '', child: `<animate attributeName="${attr}" ${smilAttrs(tl, (v) => num(clamp01(v)))} ${timing}/>` };
+  };
+
+  const pathsOf = (item, alpha) => {
+    const out = [];
+    for (const paint of paintsOf(item)) {
+      if (paint.fill) {
+        const d = paint.fill.curves.map((c) => curveToPathData(c)).filter(Boolean).join(' ');
+        if (!d) continue;
+        const c = rgba(paint.fill.color), o = opacity(alpha, c[3], 'fill-opacity');
+        const rule = paint.fill.curves.length > 1 || item.kind === 'node' && item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
+        out.push(`<path d="${d}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${o.child}</path>`);
+      } else {
+        const cv = paint.stroke.curve, d = curveToPathData(cv);
+        if (!d) continue;
+        const c = rgba(cv.style.stroke), o = opacity(alpha, c[3], 'stroke-opacity');
+        out.push(`<path d="${d}" fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(cv.style.width)}" stroke-linejoin="round" stroke-linecap="round">${o.child}</path>`);
+      }
+    }
+    return out;
+  };
+
+  const body = [];
+  const bg = doc.scene?.background;
+  if (bg && bg !== 'none' && rgba(bg)) {
+    const c = rgba(bg);
+    body.push(`<rect x="0" y="0" width="${w}" height="${h}" fill="${hex(c)}"${c[3] < 1 ? ` fill-opacity="${num(c[3])}"` : ''}/>`);
+  }
+  const STATIC = { kind: 'static', value: 1 };
+  for (const item of P.items) {
+    if (item.kind === 'free') { body.push(...pathsOf(item, STATIC)); continue; }
+    const open = chainOf(item.node).flatMap(groupsOf);
+    const paths = pathsOf(item, P.channel(item.node, 'alpha'));
+    if (!paths.length) continue;
+    const title = `<title>${xml(item.node.name)}</title>`;
+    body.push(`<g data-node="${xml(item.node.id)}">${title}${open.join('')}${paths.join('')}${'</g>'.repeat(open.length)}</g>`);
+  }
+  const svg = `<?xml version="1.0" encoding="UTF-8"?>
+<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${w} ${h}" width="${w}" height="${h}">
+<desc>Made by Spline Studio: an animation of ${num(duration, 9)} s${loop ? ', looping' : ''} (SMIL).</desc>
+${body.join('\n')}
+</svg>
+`;
+  return { svg, notes: P.notes };
+}

@@ -1,0 +1,80 @@
+// The animated SVG export played by Chromium's own SMIL engine: the exported fish, ball and word
+// are put inline in the page, paused and sought to several times (pauseAnimations +
+// setCurrentTime), and the page's pixels there are compared with our renderer's frame at the same
+// time (Canvas2D back end, same size): 99.5% of all pixels within 32/255 and, well inside shapes
+// (7 x 7 neighbourhoods of one colour in our frame), all but a few pixels within 8/255.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+import { installCompare } from './anim-compare.js';
+
+let env, page;
+before(async () => {
+  env = await setup();
+  page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
+  await page.goto(env.url + 'bench/anim.html');
+  await installCompare(page);
+});
+after(async () => { await page?.close(); await env?.close(); });
+
+async function check(name, frames) {
+  const info = await page.evaluate(async (name) => {
+    const { exportAnimatedSvg } = await import('/src/anim/export/svganim.js');
+    const doc = await window.__anim.doc(name);
+    const { svg, notes } = exportAnimatedSvg(doc);
+    const host = document.createElement('div');
+    host.id = 'svg-host';
+    host.style.cssText = `position:fixed;left:0;top:0;z-index:10;width:${doc.scene.width}px;height:${doc.scene.height}px;background:#fff`;
+    host.innerHTML = svg.replace(/^<\?xml[^>]*>\s*/, '');
+    document.body.append(host);
+    const el = host.querySelector('svg');
+    el.pauseAnimations();
+    window.__svgDoc = doc;
+    return { notes, w: doc.scene.width, h: doc.scene.height, fps: doc.animation.fps, animations: host.querySelectorAll('animate, animateTransform').length };
+  }, name);
+  const out = [];
+  for (const f of frames) {
+    await page.evaluate((t) => {
+      document.querySelector('#svg-host svg').setCurrentTime(t);
+      return new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+    }, f / info.fps);
+    const png = await page.screenshot({ clip: { x: 0, y: 0, width: info.w, height: info.h } });
+    const r = await page.evaluate(async ({ b64, t, w, h }) => {
+      const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+      const c = document.createElement('canvas');
+      c.width = w; c.height = h;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(bitmap, 0, 0);
+      const theirs = ctx.getImageData(0, 0, w, h).data;
+      const ours = window.__anim.ours(window.__svgDoc, t, w, h);
+      return window.__anim.compare(ours, theirs, w, h);
+    }, { b64: png.toString('base64'), t: f / info.fps, w: info.w, h: info.h });
+    out.push({ frame: f, ...r });
+  }
+  await page.evaluate(() => document.querySelector('#svg-host').remove());
+  console.log(name, info.animations, JSON.stringify(out.map((r) => [r.frame, +(100 * r.close).toFixed(3), r.insideWorst, r.insideBad, r.inside])));
+  for (const r of out) {
+    assert.ok(r.close >= 0.995, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255 (99.5% asked)`);
+    assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
+    assert.ok(r.insideBad <= 0.001 * r.inside, `${name} frame ${r.frame}: ${r.insideBad} pixels well inside shapes differ by more than 8/255 (worst ${r.insideWorst})`);
+  }
+  assert.deepEqual(page.errors, []);
+  return info;
+}
+
+test('fish: the koi on its path (baked), the wagging tail (pingpong unrolled), drifting pads', async () => {
+  const info = await check('fish', [0, 17, 45, 90, 133, 179]);
+  assert.ok(info.notes.some((n) => /Koi: path track baked/.test(n)));
+});
+
+test('ball: bezier height, hermite squash about the pivot, the spinning child', async () => {
+  await check('ball', [0, 12, 25, 40, 67, 100, 134]);
+});
+
+test('word: letters flying in (overshoots cut into the unit square), even-odd counters, the step caret', async () => {
+  await check('word', [0, 10, 22, 37, 51, 80, 120, 134]);
+});
