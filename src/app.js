@@ -28,6 +28,7 @@ import { mountNodesPanel } from './anim/ui/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
 import { cameraMatrix } from './editor/camera.js';
 import { installVideoExports } from './anim/export/install.js';
+import { installLottieExports } from './anim/export/install-lottie.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -148,6 +149,7 @@ async function boot() {
   mountMenu($('#export-menu'), editor);
   // --- exports of the animation (issue 8): each exporter installs its editor actions here ---
   installVideoExports(editor, { animator, toasts, renderer });
+  installLottieExports(editor, { toasts });
   // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
   mountGraph($('#timeline'), { editor, animator });

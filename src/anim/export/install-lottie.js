@@ -1,0 +1,36 @@
+// The editor actions of the Lottie and animated-SVG exports (the Export animation menu):
+//   'export.lottie': download <name>.lottie.json; 'export.svg': download <name>.animated.svg.
+// After the download a message lists what the format could not hold as it is (what was baked into
+// keyframes or unrolled), or says that everything was exported exactly.
+import { download } from '../../editor/files.js';
+import { exportLottie } from './lottie.js';
+import { exportAnimatedSvg } from './svganim.js';
+
+// The document has no name of its own; the other exports call it "drawing".
+const baseName = () => 'drawing';
+
+function report(toasts, what, file, notes) {
+  if (!notes.length) { toasts.show(`Exported ${file}: every curve, transform and key exactly as ${what} holds them.`); return; }
+  const list = notes.map((n) => `• ${n}`).join('\n');
+  toasts.show(`Exported ${file}. ${what} cannot hold ${notes.length === 1 ? 'one thing' : `${notes.length} things`} as they are:\n${list}`, 'warn', { timeout: 20000 });
+}
+
+export function installLottieExports(editor, { toasts }) {
+  const run = (what, make, file, type) => () => {
+    let out;
+    try { out = make(editor.doc); } catch (err) {
+      toasts.show(`The ${what} export failed: ${err.message}`, 'error');
+      return;
+    }
+    download(new Blob([out.text], { type }), file);
+    report(toasts, what, file, out.notes);
+  };
+  editor.defineAction('export.lottie', run('Lottie', (doc) => {
+    const { json, notes } = exportLottie(doc);
+    return { text: JSON.stringify(json), notes };
+  }, `${baseName()}.lottie.json`, 'application/json'));
+  editor.defineAction('export.svg', run('Animated SVG', (doc) => {
+    const { svg, notes } = exportAnimatedSvg(doc);
+    return { text: svg, notes };
+  }, `${baseName()}.animated.svg`, 'image/svg+xml'));
+}
