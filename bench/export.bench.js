@@ -1,0 +1,216 @@
+// Export and player benchmark (node bench/export.bench.js; chained into npm run bench:anim), in
+// headless Chromium at 1280 x 720, served from the checkout and run in bench/anim.html:
+// (a) Export speed for the fish example: frames per second of "Export frames" (encodeFrames:
+//     PNGs in a zip) and "Export video" (encodeVideo: WebCodecs VP9/VP8 in WebM), each a whole
+//     export as the app runs it (src/anim/export/), beside drawing the same frames with no
+//     encoding (renderFrames + a 1-pixel read-back per frame): the limit. Per frame: the interval
+//     between onProgress calls (exports) or the work of one frame (drawing); whole-run frame rate.
+// (b) The peer: our player (src/anim/player.js, backend 'auto') against lottie-web's canvas
+//     renderer playing our own Lottie export of the same document (exportLottie), for fish and
+//     word. A frame's work, timed inside requestAnimationFrame, is evaluate + draw + a 1-pixel
+//     read-back: player.seek(i / fps) + readPixels, against anim.goToAndStop(i, true) +
+//     getImageData. Every frame of the animation in order, the two sides interleaved in rounds.
+// Medians and 95th percentiles in ms; ratios of medians. A program, not a test: nothing asserts.
+import { fileURLToPath } from 'node:url';
+import { existsSync } from 'node:fs';
+import { startServer } from '../scripts/serve.js';
+import { chromium } from 'playwright-core';
+import { findChromium, LAUNCH_ARGS } from '../tests/e2e/harness.js';
+
+const ROUNDS = Number(process.env.BENCH_ROUNDS) || 3;
+const GPU = !!process.env.BENCH_GPU;
+const W = 1280, H = 720;
+const LOTTIE = ['lottie.min.js']
+  .map((f) => fileURLToPath(new URL(`../node_modules/lottie-web/build/player/${f}`, import.meta.url))).find(existsSync);
+
+// The in-page half, a module added to the bench page: window.exportBench.
+const PAGE = `
+import { restore } from '/src/doc/restore.js';
+import { createPlayer } from '/src/anim/player.js';
+import { poseAt } from '/src/anim/index.js';
+import { frameOf } from '/src/anim/frame.js';
+import { createBackend } from '/src/anim/render/index.js';
+const { renderFrames, frameCount } = await import('/src/anim/export/frames.js');
+const { encodeFrames } = await import('/src/anim/export/sequence.js');
+const { encodeVideo, chooseCodec, hasVideoEncoder } = await import('/src/anim/export/video.js');
+const { exportLottie } = await import('/src/anim/export/lottie.js');
+const W = ${W}, H = ${H};
+const docs = {};
+const doc = async (name) => (docs[name] ??= restore(await (await fetch('/examples/' + name + '.json')).text()));
+const raf = () => new Promise((ok) => requestAnimationFrame(ok));
+let sink = 0;
+const host = () => {
+  const d = document.createElement('div');
+  d.style.cssText = 'position:absolute;left:0;top:0;width:' + W + 'px;height:' + H + 'px';
+  document.body.append(d);
+  return d;
+};
+const sides = {};
+window.exportBench = {
+  async env() {
+    const d = await doc('fish');
+    const codec = hasVideoEncoder() ? await chooseCodec(W, H, d.animation.fps) : null;
+    return { frames: frameCount(d.animation), codec: codec?.name ?? null, video: !!codec };
+  },
+  // (a) whole exports: per-frame intervals and the total.
+  async drawFrames(name) {
+    // The same frames as an export, timed one by one: draw + 1-pixel read-back.
+    const d = await doc(name), times = [];
+    const it = renderFrames(d, { width: W, height: H });
+    const t0 = performance.now();
+    for (;;) {
+      const t = performance.now();
+      const { value, done } = await it.next();
+      if (done) break;
+      sink += value.canvas.getContext('2d').getImageData(0, 0, 1, 1).data[0];
+      times.push(performance.now() - t);
+    }
+    return { total: performance.now() - t0, times, count: times.length };
+  },
+  async exportRun(kind, name) {
+    const d = await doc(name), stamps = [];
+    const onProgress = () => stamps.push(performance.now());
+    const t0 = performance.now();
+    const r = kind === 'video' ? await encodeVideo(d, { width: W, height: H, onProgress }) : await encodeFrames(d, { width: W, height: H, onProgress });
+    const total = performance.now() - t0;
+    // Progress comes in bursts (the encoder's output, PNGs settling 3 at a time): per frame is
+    // the time over each 10 consecutive reports / 10.
+    const times = [];
+    for (let i = 10; i < stamps.length; i++) times.push((stamps[i] - stamps[i - 10]) / 10);
+    return { total, times, count: r.frames, bytes: r.blob.size, codec: r.codec ?? 'PNG' };
+  },
+  // (b) player against lottie-web.
+  async open(name) {
+    for (const s of Object.values(sides)) s.dispose();
+    for (const k of Object.keys(sides)) delete sides[k];
+    const d = await doc(name);
+    const h1 = host(), player = createPlayer(h1, d, { autoplay: false });
+    await player.ready;
+    sides.ours = {
+      frame(i) { player.seek(i / d.animation.fps); return player.readPixels(0, 0, 1, 1)[3]; },
+      info: player.backend,
+      dispose() { player.destroy(); h1.remove(); },
+    };
+    // The floor: our back end drawing frames built beforehand (no evaluation) + the read-back.
+    const fps = d.animation.fps, n = Math.floor(d.animation.duration * fps + 1e-9) + 1, bg = d.scene.background === 'none' ? null : d.scene.background;
+    const built = Array.from({ length: n }, (_, i) => frameOf(d, poseAt(d, i / fps), [W / d.scene.width, 0, 0, H / d.scene.height, 0, 0], { background: bg }));
+    const h3 = host(), c3 = document.createElement('canvas');
+    h3.append(c3);
+    const b3 = createBackend(player.backend, c3);
+    b3.resize(W, H, 1);
+    sides.floor = {
+      frame(i) { b3.draw(built[i]); return b3.readPixels(0, 0, 1, 1)[3]; },
+      dispose() { b3.dispose(); h3.remove(); },
+    };
+    // Our evaluation alone (poseAt + frameOf), over every frame 20 times: under the timer's 0.1 ms.
+    const e0 = performance.now();
+    for (let r = 0; r < 20; r++) for (let i = 0; i < n; i++) sink += frameOf(d, poseAt(d, i / fps), [1, 0, 0, 1, 0, 0], { background: bg }).items.length;
+    const evalMs = (performance.now() - e0) / (20 * n);
+    const { json, notes } = exportLottie(d);
+    const h2 = host();
+    const anim = window.lottie.loadAnimation({ container: h2, renderer: 'canvas', loop: false, autoplay: false,
+      animationData: JSON.parse(JSON.stringify(json)), rendererSettings: { clearCanvas: true } });
+    await new Promise((ok) => (anim.isLoaded ? ok() : anim.addEventListener('DOMLoaded', ok)));
+    const ctx = h2.querySelector('canvas').getContext('2d');
+    sides.lottie = {
+      frame(i) { anim.goToAndStop(i, true); return ctx.getImageData(0, 0, 1, 1).data[3]; },
+      info: 'lottie-web ' + (window.lottie.version ?? '') + ' canvas',
+      dispose() { anim.destroy(); h2.remove(); },
+    };
+    return { frames: Math.floor(d.animation.duration * d.animation.fps + 1e-9) + 1, ours: sides.ours.info, lottie: sides.lottie.info,
+      size: [h1.querySelector('canvas').width, h1.querySelector('canvas').height, h2.querySelector('canvas').width, h2.querySelector('canvas').height],
+      notes: notes.length, evalMs };
+  },
+  async run(side, from, to) {
+    const s = sides[side], times = [];
+    for (let i = from; i < to; i++) {
+      await raf();
+      const t0 = performance.now();
+      sink += s.frame(i);
+      times.push(performance.now() - t0);
+    }
+    return times;
+  },
+  sink: () => sink,
+};
+window.exportBenchReady = true;
+`;
+
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b), n = s.length; return n % 2 ? s[(n - 1) >> 1] : (s[n / 2 - 1] + s[n / 2]) / 2; };
+const pct = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
+const ms = (x) => x.toFixed(1).padStart(6);
+const fpsOf = (r) => (1000 * r.count) / r.total;
+
+async function main() {
+  const start = Date.now();
+  const { server, url } = await startServer(0);
+  const browser = await chromium.launch({ executablePath: findChromium(), args: [...LAUNCH_ARGS, ...(GPU ? ['--headless=new', '--enable-gpu', '--ignore-gpu-blocklist'] : [])], headless: true });
+  const page = await browser.newPage({ viewport: { width: W, height: H } });
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  page.on('console', (m) => { if (m.type() === 'error') console.error('console:', m.text()); });
+  await page.goto(url + 'bench/anim.html');
+  if (!LOTTIE) throw new Error('lottie-web is not installed (npm install): it is the peer of part (b)');
+  await page.addScriptTag({ path: LOTTIE });
+  await page.addScriptTag({ type: 'module', content: PAGE });
+  await page.waitForFunction(() => window.exportBenchReady, null, { timeout: 30000 });
+  const env = await page.evaluate(() => window.exportBench.env());
+  const ua = await page.evaluate(() => navigator.userAgent);
+
+  // (a) Export speed: rounds of draw-only, frames, video (interleaved so all see the same load).
+  const runs = { draw: [], frames: [], video: [] };
+  await page.evaluate(() => window.exportBench.drawFrames('fish')); // warm-up: paths, caches
+  for (let r = 0; r < ROUNDS; r++) {
+    runs.draw.push(await page.evaluate(() => window.exportBench.drawFrames('fish')));
+    runs.frames.push(await page.evaluate(() => window.exportBench.exportRun('frames', 'fish')));
+    if (env.video) runs.video.push(await page.evaluate(() => window.exportBench.exportRun('video', 'fish')));
+    console.error(`  export round ${r + 1}/${ROUNDS} done (${((Date.now() - start) / 1000).toFixed(0)} s)`);
+  }
+
+  // (b) The peer, fish and word: every frame, the sides interleaved in ROUNDS slices.
+  const peer = [];
+  for (const name of ['fish', 'word']) {
+    const info = await page.evaluate((n) => window.exportBench.open(n), name);
+    const times = { ours: [], lottie: [], floor: [] };
+    for (const s of ['ours', 'lottie', 'floor']) await page.evaluate(([x]) => window.exportBench.run(x, 0, 10), [s]); // warm-up
+    const slice = Math.ceil(info.frames / ROUNDS);
+    for (let r = 0; r < ROUNDS; r++) {
+      const from = r * slice, to = Math.min(info.frames, from + slice);
+      for (const s of (r % 2 ? ['lottie', 'floor', 'ours'] : ['ours', 'floor', 'lottie'])) times[s].push(...(await page.evaluate(([x, a, b]) => window.exportBench.run(x, a, b), [s, from, to])));
+    }
+    peer.push({ name, info, times });
+    console.error(`  peer ${name} done (${((Date.now() - start) / 1000).toFixed(0)} s)`);
+  }
+  await page.evaluate(() => window.exportBench.sink());
+  await browser.close();
+  server.close();
+
+  const chrome = /Chrome\/([\d.]+)/.exec(ua)?.[1] ?? '?';
+  console.log(`Export and player benchmark: 1280 x 720, headless Chromium ${chrome}${GPU ? ' with --enable-gpu' : ''}, ${ROUNDS} rounds.`);
+  console.log(`\n(a) Export speed, fish (${env.frames} frames, Canvas2D back end as the app's 'auto' picks without a GPU). Per frame in ms (median / p95): drawing = draw + 1-pixel read-back of each frame; exports = the interval between progress reports. fps = frames / whole run (median over rounds).\n`);
+  console.log('| what | fps | per frame median | per frame p95 | per frame / drawing | encoding alone / drawing | output |');
+  console.log('|---|---|---|---|---|---|---|');
+  const drawFps = median(runs.draw.map(fpsOf));
+  const row = (label, rs, extra) => {
+    const t = rs.flatMap((r) => r.times), f = median(rs.map(fpsOf)), per = 1000 / f, drawPer = 1000 / drawFps;
+    console.log(`| ${label} | ${f.toFixed(1)} | ${ms(median(t))} | ${ms(pct(t, 0.95))} | ${(per / drawPer).toFixed(2)}x | ${label.startsWith('Draw') ? '—' : `${((per - drawPer) / drawPer).toFixed(2)}x`} | ${extra} |`);
+  };
+  row('Drawing the frames, no encoding (the limit)', runs.draw, 'none');
+  row('Export frames (PNG zip)', runs.frames, `${(runs.frames[0].bytes / 1048576).toFixed(1)} MiB zip`);
+  if (env.video) row(`Export video (${runs.video[0].codec} WebM)`, runs.video, `${(runs.video[0].bytes / 1048576).toFixed(1)} MiB WebM`);
+  else console.log('| Export video | n/a: no VideoEncoder for VP9/VP8 here | | | | | |');
+  console.log(`\nTarget: encoding at most 2x the drawing time per frame ("encoding alone" = export per frame - drawing per frame, over drawing per frame; "per frame / drawing" is the whole export's).`);
+
+  console.log(`\n(b) The peer: our player against lottie-web's canvas renderer playing our Lottie export. Frame work = evaluate + draw + 1-pixel read-back, in ms; every frame of the animation.\n`);
+  console.log('| example | frames | ours median | ours p95 | lottie-web median | lottie-web p95 | lottie / ours (median) | lottie / ours (p95) | target ≥ 2x | floor median (draw + read-back only) | ours above floor | lottie above floor | our evaluation |');
+  console.log('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
+  for (const { name, info, times } of peer) {
+    const o = { med: median(times.ours), p95: pct(times.ours, 0.95) }, l = { med: median(times.lottie), p95: pct(times.lottie, 0.95) }, f = median(times.floor);
+    console.log(`| ${name} | ${info.frames} | ${ms(o.med)} | ${ms(o.p95)} | ${ms(l.med)} | ${ms(l.p95)} | ${(l.med / o.med).toFixed(2)}x | ${(l.p95 / o.p95).toFixed(2)}x | ${l.med / o.med >= 2 ? 'met' : '**no**'} | ${ms(f)} | ${ms(o.med - f)} | ${ms(l.med - f)} | ${info.evalMs.toFixed(3)} |`);
+  }
+  console.log(`\nFloor: our back end drawing frames built beforehand, + the read-back (rasterising 1280 x 720; what any Canvas2D player pays). Our evaluation: poseAt + frameOf per frame, mean of 20 passes (performance.now() is coarsened to 0.1 ms here).`);
+  const i0 = peer[0].info;
+  console.log(`\nOurs: player backend ${i0.ours}, canvas ${i0.size[0]} x ${i0.size[1]}; peer: ${i0.lottie}, canvas ${i0.size[2]} x ${i0.size[3]}.`);
+  console.log(`Total run time ${((Date.now() - start) / 1000).toFixed(0)} s.`);
+}
+
+main().catch((err) => { console.error(err); process.exit(1); });
