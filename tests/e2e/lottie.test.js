@@ -6,6 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { fileURLToPath } from 'node:url';
+import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
 import { installCompare } from './anim-compare.js';
 
@@ -49,7 +50,7 @@ async function check(name, frames) {
     host.remove();
     return { out, notes, size: [canvas.width, canvas.height] };
   }, { name, frames });
-  console.log(name, JSON.stringify(results.out.map((r) => [r.frame, +(100 * r.close).toFixed(2), r.insideWorst, r.insideBad, r.inside])));
+  console.log(name, JSON.stringify(results.out.map((r) => [r.frame, +(100 * r.close).toFixed(4), r.insideWorst, r.insideBad, r.inside])));
   for (const r of results.out) {
     assert.ok(r.close >= 0.995, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255 (99.5% asked)`);
     assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
@@ -71,4 +72,27 @@ test('ball: bezier height, hermite squash about the pivot, the spinning child', 
 test('word: letters flying in (overshooting bezier, catmull-rom scale, even-odd counters), the step caret', async () => {
   const r = await check('word', [0, 10, 22, 37, 51, 80, 120, 134]);
   assert.ok(r.notes.some((n) => /opacity baked/.test(n)));
+});
+
+test('the Export animation menu: Export Lottie downloads the file and lists what was baked', async () => {
+  const app = await env.open();
+  await app.evaluate(async () => {
+    const doc = await (await fetch('/examples/word.json')).text();
+    window.app.loadDocument(JSON.parse(doc));
+  });
+  await app.click('#export-menu .menu-button');
+  const item = app.getByRole('menuitem', { name: 'Export Lottie' });
+  assert.equal(await item.isDisabled(), false, 'the item is enabled once the action is installed');
+  const [download] = await Promise.all([app.waitForEvent('download'), item.click()]);
+  assert.equal(download.suggestedFilename(), 'drawing.lottie.json');
+  const json = JSON.parse(await readFile(await download.path(), 'utf8'));
+  assert.equal(json.fr, 30);
+  assert.ok(json.layers.some((l) => l.nm === 'Letter S'));
+  const toast = app.locator('.toast').last();
+  await toast.waitFor();
+  const text = await toast.textContent();
+  assert.match(text, /Exported drawing\.lottie\.json\. Lottie cannot hold 7 things as they are:/);
+  assert.match(text, /Letter S: opacity baked to 136 keyframes/);
+  assert.deepEqual(app.errors, []);
+  await app.close();
 });

@@ -5,6 +5,7 @@
 // (7 x 7 neighbourhoods of one colour in our frame), all but a few pixels within 8/255.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
 import { installCompare } from './anim-compare.js';
 
@@ -77,4 +78,21 @@ test('ball: bezier height, hermite squash about the pivot, the spinning child', 
 
 test('word: letters flying in (overshoots cut into the unit square), even-odd counters, the step caret', async () => {
   await check('word', [0, 10, 22, 37, 51, 80, 120, 134]);
+});
+
+test('the Export animation menu: Export animated SVG downloads one SVG and lists what was baked', async () => {
+  const app = await env.open();
+  await app.evaluate(async () => window.app.loadDocument(JSON.parse(await (await fetch('/examples/fish.json')).text())));
+  await app.click('#export-menu .menu-button');
+  const item = app.getByRole('menuitem', { name: 'Export animated SVG' });
+  const [download] = await Promise.all([app.waitForEvent('download'), item.click()]);
+  assert.equal(download.suggestedFilename(), 'drawing.animated.svg');
+  const svg = await readFile(await download.path(), 'utf8');
+  assert.match(svg, /^<\?xml[^>]*>\s*<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+  assert.match(svg, /<animateTransform /);
+  const text = await app.locator('.toast').last().textContent();
+  assert.match(text, /Exported drawing\.animated\.svg\. Animated SVG cannot hold 2 things as they are:/);
+  assert.match(text, /Koi: path track baked to 181 keyframes of position and rotation/);
+  assert.deepEqual(app.errors, []);
+  await app.close();
 });

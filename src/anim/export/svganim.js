@@ -65,7 +65,7 @@ export function smilTimeline(pieces, duration, map) {
     const p = pieces[j];
     if (j === 0) point(p.t0, map(p.v0));
     const e = easingOf(p);
-    splines.push(e ? e.map((v) => num(clamp01(v), 6)).join(' ') : LINEAR);
+    splines.push(e ? e.map((v) => num(clamp01(v), 9)).join(' ') : LINEAR);
     const end = p.hold ? p.v0 : p.v1;
     point(p.t1, map(end));
     const next = pieces[j + 1];
