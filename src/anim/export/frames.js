@@ -1,7 +1,7 @@
 // The frames of an export, drawn offline at time = i / fps exactly (never the wall clock), through
 // the renderer's own back end and frame builder: what the stage shows after scrubbing to frame i.
 //
-// How many frames (docs/animation.md, "Export"):
+// How many frames (the exporters' rule; the playhead wraps and stops the same way):
 //   looping:     n = max(1, round(duration · fps)), frames 0 .. n-1. The end pose is the start
 //                pose again, so leaving it out makes a file that loops without a doubled frame;
 //                a video of n frames lasts n / fps = duration.
