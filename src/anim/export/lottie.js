@@ -152,7 +152,7 @@ function property1(ch, fps, map) {
   if (ch.kind === 'static') return still(map(ch.value));
   const pieces = ch.kind === 'baked' ? bakedPieces(ch.samples, fps) : normalisable(ch.pieces);
   const f = ch.kind === 'pieces' ? (v) => map(ch.factor * v + ch.offset) : map;
-  return { a: 1, k: keyframes([pieces], fps, (v) => f(v)).map((kf) => ({ ...kf, s: kf.s })) };
+  return { a: 1, k: keyframes([pieces], fps, f) };
 }
 
 // ------------------------------------------------------------------ export
@@ -183,7 +183,7 @@ export function exportLottie(doc) {
       notes.push(`${node.name}: scale baked to ${P.frames + 1} keyframes (one scale channel steps, the other does not; Lottie’s two scale dimensions share their keyframes)`);
       const s = (k) => Array.from({ length: P.frames + 1 }, (_, i) => P.pose(i)[node.id].scale[k]);
       lists = [bakedPieces(s(0), fps), bakedPieces(s(1), fps)];
-    } else lists = lists.map((l) => l.map((p) => p)); // aligned
+    }
     const k = keyframes(lists, fps, (v) => 100 * v).map((kf) => ({ ...kf, s: [...kf.s, 100], ...(kf.o ? { o: { x: [...kf.o.x, 1 / 3], y: [...kf.o.y, 1 / 3] }, i: { x: [...kf.i.x, 2 / 3], y: [...kf.i.y, 2 / 3] } } : {}) }));
     return { a: 1, k };
   };

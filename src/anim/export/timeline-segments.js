@@ -31,11 +31,10 @@ export function trackPieces(track) {
     const k = c.coef;
     if (track.type === 'bezier') {
       // Normalised x(u) = ((a u + b) u + c) u; value y(u) = ((A u + B) u + C) u + D (power form).
-      const o = 7 * i, a = k[o], b = k[o + 1], cc = k[o + 2], A = k[o + 3], B = k[o + 4], C = k[o + 5], D = k[o + 6];
-      void a;
+      // Bezier control points from the power form: P1 = d + c/3, P2 = d + (2c + b)/3.
+      const o = 7 * i, b = k[o + 1], cc = k[o + 2], B = k[o + 4], C = k[o + 5], D = k[o + 6];
       const nx1 = cc / 3, nx2 = (b + 2 * cc) / 3;
       out.push({ t0, t1, v0: D, v1: c.ends[i], x1: t0 + h * nx1, y1: D + C / 3, x2: t0 + h * nx2, y2: D + (2 * C + B) / 3 });
-      void A;
       continue;
     }
     // hermite, catmull-rom, bspline: v(s) = ((a s + b) s + c) s + d.
@@ -138,7 +137,7 @@ export function cover(track, from, to, { holdEnds = true, maxPieces = Infinity }
     laid = base.slice();
     if (holdEnds) {
       if (from < first) laid.unshift(constant(from, first, base[0].v0));
-      if (to > last) laid.push(constant(last, to, base[base.length - 1].hold ? base[base.length - 1].v1 : base[base.length - 1].v1));
+      if (to > last) laid.push(constant(last, to, base[base.length - 1].v1));
     }
   } else {
     const k0 = Math.floor((from - first) / period), k1 = Math.ceil((to - first) / period) - 1;
