@@ -6,8 +6,7 @@
 // whether it did (deviation within tolerance.js's "the same": 1e-9 of the curve's size, plus
 // rounding at the magnitude of its coordinates).
 import { toBeziers } from './bezier.js';
-import { length, pointAtLength } from './measure.js';
-import { fitShape } from './fitshape.js';
+import { fitChain } from './fitshape.js';
 import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 import { fitRun } from './fit.js';
 import { extentOfPieces, toleranceOf, roundingOf } from './tolerance.js';
@@ -32,7 +31,7 @@ export function convert(curve, type) {
   const pieces = toBeziers(curve);
   const joints = jointsOf(pieces, curve.closed);
   if (HAS_HANDLES(type)) return { curve: { ...base, keys: keysFromPieces(type, pieces, joints, curve.closed) }, exact: true };
-  return fitCurve(base, type, pieces, joints, curve.closed);
+  return fitCurve(base, type, pieces, joints, curve.closed, curve.type);
 }
 
 // Both one-sided derivatives vanish at the joint before piece j: how a B-spline's tripled key, its
@@ -69,7 +68,7 @@ function keysFromPieces(type, pieces, joints, closed) {
   return keys;
 }
 
-function fitCurve(base, type, pieces, joints, closed) {
+function fitCurve(base, type, pieces, joints, closed, from) {
   const m = pieces.length, smooth = SMOOTH[type];
   const extent = extentOfPieces(pieces), size = extent.size || 1;
   const tol = toleranceOf(extent);
@@ -79,26 +78,27 @@ function fitCurve(base, type, pieces, joints, closed) {
   let exact = true;
   const fit = (chain, cyclic) => {
     const s = chain.length;
-    // First the structure that reproduces the target kind's own Bezier form exactly (Catmull-Rom:
-    // one key per joint; open B-spline runs: s - 1 keys give s segments, the ends being tripled).
-    // If that is not exact, more keys until the fit is within 1% of the size (a few tries; long
-    // curves get fewer, since each try solves a system as large as the curve).
-    // (An open B-spline starts and ends with a straight stretch, its tripled end key: bends near
-    // its ends need keys close together, so short runs get more tries.)
-    const base = cyclic ? [s, 2 * s, 4 * s] : type === 'catmull-rom' ? [s + 1, 2 * s + 1, 4 * s + 1]
-      : [...(s >= 3 ? [s - 1] : []), Math.max(s + 1, 4), 2 * s + 2, 4 * s + 2, ...(s <= 8 ? [8 * s + 4] : [])];
-    const tries = s > 500 ? base.slice(0, 2) : base;
-    let best = null;
-    for (const n of tries) {
-      // The first try fits at equal parameter, which reproduces an exact case exactly; the others
-      // fit the shape (fitshape.js), matching points by where they are rather than by parameter.
-      const r = n === tries[0] ? fitRun(type, chain, n, cyclic) : fitShape(type, samplesOf(chain, cyclic, 8 * n + 16), n, cyclic);
-      if (!best || r.deviation < best.deviation) best = r;
-      if (r.deviation <= tol) break;
-      if (n !== tries[0] && r.deviation <= GOOD_FIT * size) break;
+    // First the structure that reproduces the target kind's own Bezier form exactly, at equal
+    // parameter (Catmull-Rom: one key per joint; open B-spline runs: s - 1 keys give s segments,
+    // the ends being tripled): a round trip through Bezier returns the same keys.
+    const natural = cyclic ? s : type === 'catmull-rom' ? s + 1 : s - 1;
+    if (natural >= (cyclic ? 3 : 2)) {
+      const r = fitRun(type, chain, natural, cyclic);
+      if (r.deviation <= tol) return r.points;
     }
-    if (best.deviation > tol) exact = false;
-    return best.points;
+    exact = false;
+    // Else the shape (fitshape.js), with as many keys as the source has here, so that converting
+    // back and forth does not grow the curve. From Bezier or Hermite joints the target's own
+    // count first, if it fits (a B-spline run: s - 1 keys, which give s + 1 joints back). Keys are
+    // added only where the fit strays more than half of GOOD_FIT (a fit to the 1% promise at
+    // every step would let alternating conversions walk away from the shape a step at a time).
+    const own = cyclic ? s : from === 'bspline' ? s - 1 : s + 1;
+    const target = (GOOD_FIT / 2) * size;
+    if (HAS_HANDLES(from) && natural < own && natural >= 2) {
+      const r = fitChain(type, chain, natural, cyclic, target, { rounds: 0 });
+      if (r.deviation <= target) return r.points;
+    }
+    return fitChain(type, chain, Math.max(own, cyclic ? 3 : 2), cyclic, target).points;
   };
   let keys;
   if (closed && corners.length === 0) {
@@ -137,15 +137,4 @@ function realign(keys, type, start, m) {
     seq += tripled ? 3 : 1;
   }
   return [...keys.slice(best), ...keys.slice(0, best)];
-}
-
-/** `count` points evenly spaced by arc length along a chain of Bezier pieces (ends included when open). */
-function samplesOf(chain, closed, count) {
-  const curve = { type: 'bezier', closed: false, keys: chain.map((b, j) => ({ p: b[0], in: j ? chain[j - 1][2] : b[0], out: b[1], continuity: 'C0' })) };
-  const last = chain[chain.length - 1];
-  curve.keys.push({ p: last[3], in: last[2], out: last[3], continuity: 'C0' });
-  const total = length(curve);
-  const out = [];
-  for (let k = 0; k < count; k++) out.push(pointAtLength(curve, (total * k) / (closed ? count : count - 1)));
-  return out;
 }

@@ -8,18 +8,20 @@
 import { structure, compile } from './segments.js';
 import { createNormalEquations } from './fit.js';
 import { nearest } from './nearest.js';
+import { deCasteljau } from './bezier.js';
 
 /**
  * Fit `n` keys of `type` ('bspline' | 'catmull-rom') to `samples` ([x, y] in order along the
  * source; for an open fit the first and last are the ends, which the fit keeps exactly).
+ * `params`: the samples' starting parameters on the fit (default: evenly spread).
  * Returns { points, deviation }.
  */
-export function fitShape(type, samples, n, closed, { iterations = 12 } = {}) {
+export function fitShape(type, samples, n, closed, { iterations = 12, params = null } = {}) {
   const continuity = type === 'bspline' ? 'C2' : 'C1';
   const proto = { type, closed, keys: Array.from({ length: n }, () => ({ p: [0, 0], continuity })) };
   const { basis, count: m, refs } = structure(proto);
   const N = samples.length;
-  const v = Float64Array.from({ length: N }, (_, i) => (closed ? i / N : i / (N - 1)));
+  const v = params ? Float64Array.from(params) : Float64Array.from({ length: N }, (_, i) => (closed ? i / N : i / (N - 1)));
   const fixed = closed ? null : new Map([[0, samples[0]], [n - 1, samples[N - 1]]]);
   let points = null, curve = null;
   for (let iter = 0; iter <= iterations; iter++) {
@@ -52,7 +54,7 @@ function solve(basis, refs, m, n, samples, v, fixed, closed) {
   return normal.solve(fixed ?? undefined);
 }
 
-const SMOOTHING = 0.01;
+const SMOOTHING = 0.001;
 
 // One Newton step per sample on f(v) = (T(v) - S) · T'(v), towards the nearest point of the fit.
 function correct(curve, m, samples, v, closed) {
@@ -74,4 +76,100 @@ function correct(curve, m, samples, v, closed) {
     const lo = v[i - 1], hi = i < last ? v[i + 1] : 1;
     v[i] = Math.min(Math.max(next, lo), hi);
   }
+}
+
+const PER_PIECE = 8;
+
+/**
+ * Fit a chain of Bezier pieces ([[A, B, C, D], ...], in order; `closed`: cyclic) with `n` keys of
+ * `type`, adding keys only where the fit strays more than `target` from the chain. The samples
+ * are taken at the chain's own parameter (PER_PIECE a piece, its joints among them) and the fit
+ * starts there, so that with as many keys as the source has, key j starts at the source's joint j.
+ * Where the fit strays (either way: a sample far from the fit, or a point of the fit far from
+ * the chain), those pieces are halved, which gives them more of the fit's parameter, and one key
+ * is added for each; `rounds` times at most. Returns { points, deviation }, deviation the larger
+ * of the two sampled one-sided distances (a sampled Hausdorff distance).
+ */
+export function fitChain(type, chain, n, closed, target, { rounds = chain.length <= 8 ? 8 : 4 } = {}) {
+  let pieces = chain, best = null;
+  const step = Math.ceil(chain.length / 4);
+  for (let round = 0; ; round++) {
+    // At least PER_PIECE samples for every piece of the chain and every segment of the fit.
+    const per = Math.max(PER_PIECE, Math.ceil((PER_PIECE * (n + 2)) / pieces.length));
+    const { samples, params, pieceOf } = sampleChain(pieces, closed, per);
+    // Long chains: fewer parameter corrections (each is a solve as large as the curve).
+    const iterations = n > 2000 ? 3 : n > 300 ? 6 : 12;
+    const { points } = fitShape(type, samples, n, closed, { params, iterations });
+    const { deviation, error } = strays(type, points, closed, pieces, samples, pieceOf);
+    if (!best || deviation < best.deviation) best = { points, deviation };
+    if (deviation <= target || round >= rounds) return best;
+    // Halve the worst pieces, a quarter of the chain's at most a round, so keys go where needed.
+    const worst = [...error.keys()].filter((j) => error[j] > target).sort((a, b) => error[b] - error[a]);
+    const split = new Set(worst.slice(0, step));
+    pieces = pieces.flatMap((b, j) => (split.has(j) ? halves(b) : [b]));
+    n += split.size;
+  }
+}
+
+function halves(b) {
+  const { left, right } = deCasteljau(b, 0.5);
+  return [left, right];
+}
+
+// `per` samples a piece, evenly spaced by arc length within the piece (a polyline of 32 chords
+// measures it), each at parameter (j + its fraction of the piece's length) / s on the fit.
+function sampleChain(pieces, closed, per) {
+  const s = pieces.length, samples = [], params = [], pieceOf = [], cum = new Float64Array(33);
+  for (let j = 0; j < s; j++) {
+    let prev = pieces[j][0];
+    for (let k = 1; k <= 32; k++) {
+      const p = bezierPoint(pieces[j], k / 32);
+      cum[k] = cum[k - 1] + Math.hypot(p[0] - prev[0], p[1] - prev[1]);
+      prev = p;
+    }
+    const L = cum[32];
+    let c = 0;
+    for (let k = 0; k < per; k++) {
+      const want = (L * k) / per;
+      while (c < 31 && cum[c + 1] < want) c++;
+      const f = L > 0 ? (k === 0 ? 0 : (c + (want - cum[c]) / (cum[c + 1] - cum[c] || 1)) / 32) : k / per;
+      samples.push(bezierPoint(pieces[j], f)); params.push((j + k / per) / s); pieceOf.push(j);
+    }
+  }
+  if (!closed) { samples.push(pieces[s - 1][3].slice()); params.push(1); pieceOf.push(s - 1); }
+  return { samples, params, pieceOf };
+}
+
+// Both one-sided distances between the fit and the chain, sampled: the largest, and the largest
+// seen on each piece of the chain.
+function strays(type, points, closed, pieces, samples, pieceOf) {
+  const continuity = type === 'bspline' ? 'C2' : 'C1';
+  const fit = { type, closed, keys: points.map((p) => ({ p, continuity })) };
+  const chain = chainCurve(pieces, closed), s = pieces.length;
+  const error = new Float64Array(s);
+  for (let i = 0; i < samples.length; i++) {
+    const d = nearest(fit, samples[i]).distance, j = pieceOf[i];
+    if (d > error[j]) error[j] = d;
+  }
+  const { count, coef } = compile(fit);
+  for (let sg = 0; sg < count; sg++) for (let k = 0; k < PER_PIECE; k++) {
+    const q = nearest(chain, at(coef, 8 * sg, (k + 0.5) / PER_PIECE)), j = Math.min(Math.floor(q.u * s), s - 1);
+    if (q.distance > error[j]) error[j] = q.distance;
+  }
+  let deviation = 0;
+  for (let j = 0; j < s; j++) if (error[j] > deviation) deviation = error[j];
+  return { deviation, error };
+}
+
+/** A Bezier curve object of a chain of pieces (every joint C0: the pieces as they are). */
+export function chainCurve(pieces, closed = false) {
+  const s = pieces.length;
+  const keys = pieces.map((b, j) => ({ p: b[0], in: j ? pieces[j - 1][2] : closed ? pieces[s - 1][2] : b[0], out: b[1], continuity: 'C0' }));
+  if (!closed) keys.push({ p: pieces[s - 1][3], in: pieces[s - 1][2], out: pieces[s - 1][3], continuity: 'C0' });
+  return { type: 'bezier', closed, keys };
+}
+
+function bezierPoint([A, B, C, D], t) {
+  const s = 1 - t, a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
+  return [a * A[0] + b * B[0] + c * C[0] + d * D[0], a * A[1] + b * B[1] + c * C[1] + d * D[1]];
 }

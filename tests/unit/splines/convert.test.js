@@ -205,3 +205,47 @@ describe('convert: closed curves keep their start', () => {
     }
   });
 });
+
+describe('convert: repeated conversions do not grow the curve', () => {
+  // The cat of examples/welcome.json (16 Bezier keys, closed, 7 corners), as it was when this was measured.
+  const CAT = [[[248,92],[242.87,106.095],[258.324,106.745],"C0"],[[298,142],[288.101,132.101],[307.903,140.608],"C0"],[[330,136],[316,136],[344,136],"C1"],[[362,142],[352.097,140.608],[371.899,132.101],"C0"],[[412,92],[401.676,106.745],[417.13,106.095],"C0"],[[424,160],[419.341,142.613],[429.694,181.25],"G1"],[[438,228],[438,208],[438,248],"C1"],[[396,276],[414.126,267.548],[408.679,303.189],"C0"],[[440,378],[440,333],[440,423],"C1"],[[398,440],[428,440],[376,440],"G1"],[[330,435],[345.455,439.141],[314.545,439.141],"C0"],[[262,440],[284,440],[232,440],"G1"],[[220,378],[220,423],[220,333],"C1"],[[264,276],[251.321,303.189],[245.874,267.548],"C0"],[[222,228],[222,248],[222,208],"C1"],[[236,160],[230.306,181.25],[240.659,142.613],"G1"]];
+  const cat = () => makeCurve('bezier', CAT.map(([p, i, o, continuity]) => ({ p, in: i, out: o, continuity })), { closed: true });
+  /** Sampled Hausdorff distance between two curves. */
+  const moved = (a, b, n = 400) => {
+    let e = 0;
+    for (let k = 0; k <= n; k++) e = Math.max(e, nearest(b, pointAt(a, k / n)).distance, nearest(a, pointAt(b, k / n)).distance);
+    return e;
+  };
+  test('regression: ten conversions alternating B-spline and Catmull-Rom keep the cat under 2x its keys, and stop changing (16 -> 612 before)', () => {
+    for (const order of [['bspline', 'catmull-rom'], ['catmull-rom', 'bspline']]) {
+      const start = cat(), counts = [];
+      let c = start;
+      for (let k = 0; k < 10; k++) { c = convert(c, order[k % 2]).curve; counts.push(c.keys.length); }
+      assert.ok(Math.max(...counts) <= 2 * start.keys.length, `${order}: ${counts}`);
+      assert.ok(counts.slice(4).every((n) => n === counts[4]), `${order}: settled after four: ${counts}`);
+      // The 1% promise holds for each step; ten steps drift to a little more (measured 1.1% and 1.4%).
+      assert.ok(moved(start, c) <= 0.015 * sizeOf(start), `${order}: moved ${moved(start, c)} of ${sizeOf(start)}`);
+    }
+  });
+  test('regression: the first B-spline fit of the cat keeps within 2x its keys (it had 45 for 16) and within 1% of its size', () => {
+    const start = cat(), r = convert(start, 'bspline');
+    assert.ok(r.curve.keys.length <= 32, `${r.curve.keys.length} keys`);
+    assert.ok(moved(start, r.curve) <= 0.01 * sizeOf(start), `moved ${moved(start, r.curve)}`);
+  });
+  test('Bezier -> Catmull-Rom -> Bezier: one key per joint back, nothing doubled (it doubled), the shape within 1%', () => {
+    const start = cat(), cr = convert(start, 'catmull-rom').curve, back = convert(cr, 'bezier');
+    assert.equal(back.exact, true);
+    assert.equal(back.curve.keys.length, cr.keys.length);
+    assert.ok(cr.keys.length <= 1.25 * start.keys.length, `${cr.keys.length} keys`);
+    assert.ok(moved(start, cr) <= 0.01 * sizeOf(start));
+  });
+  test('on seeded smooth curves, ten alternating conversions never grow past 1.5x the count after the first two', () => {
+    const rand = rng(110);
+    for (const [a, b] of [['catmull-rom', 'bspline'], ['bezier', 'catmull-rom'], ['bspline', 'catmull-rom']]) for (const closed of [false, true]) {
+      const c0 = randomCurve(rand, a, { n: 6, closed, continuity: 'smooth' }), counts = [];
+      let c = c0;
+      for (let k = 0; k < 10; k++) { c = convert(c, k % 2 ? a : b).curve; counts.push(c.keys.length); }
+      assert.ok(Math.max(...counts) <= 1.5 * Math.max(counts[0], counts[1]), `${a} <-> ${b} ${closed}: ${counts}`);
+    }
+  });
+});
