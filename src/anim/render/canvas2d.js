@@ -38,8 +38,9 @@ export function drawFrame(ctx, frame, dpr = 1) {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
   ctx.globalCompositeOperation = 'source-over';
+  // Cleared first: a translucent background (#rrggbbaa) must not pile up over the last frame.
+  ctx.clearRect(0, 0, width, height);
   if (frame.background) { ctx.fillStyle = frame.background; ctx.fillRect(0, 0, width, height); }
-  else ctx.clearRect(0, 0, width, height);
   ctx.lineJoin = 'round'; ctx.lineCap = 'round';
   const v = frame.view ?? [1, 0, 0, 1, 0, 0];
   // dpr · view, once per frame.
