@@ -22,7 +22,8 @@ export const cameraMatrix = (cam) => {
 /** Zoom by `factor` (both axes; [fx, fy] for each) keeping the world point under screen point `at` fixed. */
 export function zoomAt(cam, factor, at) {
   const [fx, fy] = Array.isArray(factor) ? factor : [factor, factor];
-  const clamp = (z) => Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, z));
+  // The magnitude is clamped; a negative zoomY (values growing upwards, as a graph) keeps its sign.
+  const clamp = (z) => Math.sign(z || 1) * Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, Math.abs(z)));
   const zoom = clamp(cam.zoom * fx);
   const [wx, wy] = screenToWorld(cam, at);
   if (cam.zoomY === undefined && fx === fy) return { x: wx - at[0] / zoom, y: wy - at[1] / zoom, zoom };

@@ -40,7 +40,7 @@ export function handleSides(curve, i) {
 export function spaceOf(camera, m) {
   if (!m) {
     const zy = camera.zoomY ?? camera.zoom;
-    return { toScreen: (p) => worldToScreen(camera, p), toLocal: (q) => screenToWorld(camera, q), scale: Math.sqrt(camera.zoom * zy), matrix: null };
+    return { toScreen: (p) => worldToScreen(camera, p), toLocal: (q) => screenToWorld(camera, q), scale: Math.sqrt(Math.abs(camera.zoom * zy)), matrix: null };
   }
   const A = multiplyAffine(cameraMatrix(camera), m), inv = invertAffine(A);
   return {
