@@ -212,6 +212,18 @@ async function boot() {
     || (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'range', 'color'].includes(t.type))
     || (t.tagName === 'SELECT' && !(e.ctrlKey || e.metaKey)));
   window.addEventListener('keydown', (e) => {
+    // A field that shows the document as it is (nothing typed since): Ctrl+Z / Ctrl+Y undo and
+    // redo the document, as in Figma. The field is left first, so it shows the result.
+    const t = e.target;
+    if (!dialog.open && t instanceof HTMLInputElement && t.dataset.clean === 'true' && (e.ctrlKey || e.metaKey) && !e.altKey) {
+      const k = e.key.toLowerCase();
+      if (k === 'z' || k === 'y') {
+        e.preventDefault();
+        t.blur();
+        editor.run(k === 'y' || e.shiftKey ? 'redo' : 'undo');
+        return;
+      }
+    }
     if (dialog.open || typing(e.target, e)) return;
     if (e.key === ' ' || e.code === 'Space') {
       // A tap of Space plays or pauses (as in Blender and After Effects); held while dragging, it pans.

@@ -1,6 +1,6 @@
 // The animator's actions by name (shortcuts, buttons and scripts call the same ones): make node,
 // keys, playback, the transform tool.
-import { makeNode, nodeById } from '../doc/nodes.js';
+import { makeNode, nodeById, removeNode } from '../doc/nodes.js';
 import { invertAffine, transformCurve } from '../splines/index.js';
 
 export function installAnimActions(editor, animator) {
@@ -28,6 +28,19 @@ export function installAnimActions(editor, animator) {
     const nodes = doc.scene.nodes.map((n) => (n.id !== node.id ? n : { ...n, shape: { ...n.shape, curves: [...n.shape.curves, curve.id] } }));
     editor.apply({ ...doc, curves: doc.curves.map((c) => (c.id === curve.id ? moved : c)), scene: { ...doc.scene, nodes } }, `Add "${curve.name}" to node`);
     editor.selectNode(nodeById(editor.doc, node.id)?.id ?? null);
+  });
+  // Delete with the Transform tool, or with a node selected and no curve: the node goes (with its
+  // curves and tracks; its children move up to its parent), as deleting a layer does.
+  const deleteCurveOrKeys = editor.actions.get('delete');
+  editor.defineAction('delete', () => {
+    const node = editor.selectedNode();
+    if (node && (editor.tool === 'transform' || !editor.selection.curveId)) {
+      editor.apply(removeNode(editor.doc, node.id), `Delete node "${node.name}"`);
+      editor.selectNode(null);
+      editor.select(null);
+      return;
+    }
+    deleteCurveOrKeys?.();
   });
   editor.defineAction('anim.addKey', () => animator.addKey());
   editor.defineAction('anim.prevKey', () => animator.prevKey());

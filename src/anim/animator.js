@@ -156,6 +156,13 @@ export class Animator {
   // --- editing at the playhead ------------------------------------------------------------------
   /** Write channel values of a node at the playhead (Auto-key decides keys or offsets). */
   channelsDoc(base, nodeId, values) {
+    // A node riding a path track has its position from the path: translate edits would change
+    // nothing on screen (and leave stored values that match nothing), so they are refused.
+    if (('translate.x' in values || 'translate.y' in values) && trackFor(base, nodeId, 'path')) {
+      const { 'translate.x': _x, 'translate.y': _y, ...rest } = values;
+      this.editor.notify('This node follows a path track: its position comes from the path (edit the path curve, or its track in the timeline).', 'info', { key: 'path-driven' });
+      values = rest;
+    }
     return writeChannels(base, nodeId, values, { time: this.time, autoKey: this.autoKey });
   }
 

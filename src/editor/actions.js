@@ -1,6 +1,7 @@
 // The editor's actions by name (shortcuts, buttons and scripts call the same ones).
 import { deleteSelectedKeys } from './tools/delete.js';
 import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
+import { invertAffine, applyLinear } from '../splines/index.js';
 
 export function installEditActions(ed) {
   for (const id of ['select', 'pen', 'delete', 'hand']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
@@ -26,7 +27,11 @@ export function installEditActions(ed) {
     const c = ed.selectedCurve();
     if (!c) return;
     const keys = ed.selection.keys.length ? ed.selection.keys : c.keys.map((_, i) => i);
-    ed.apply(moveKeys(ed.doc, c.id, keys, [dx, dy]), 'Nudge');
+    // Arrows move along the screen's axes: in a turned or scaled node, the step is mapped back
+    // into the node's own space.
+    const inv = ed.matrixOf(c.id) ? invertAffine(ed.matrixOf(c.id)) : null;
+    const d = inv ? applyLinear(inv, [dx, dy]) : [dx, dy];
+    ed.apply(moveKeys(ed.doc, c.id, keys, d), 'Nudge');
   });
   ed.defineAction('fit.all', () => ed.fitAll());
   ed.defineAction('fit.selection', () => ed.fitSelection());

@@ -87,6 +87,12 @@ export class Editor {
     return (n && this.pose?.[n.id]?.matrix) || null;
   }
 
+  /** Whether a curve is drawn now: false inside a hidden or fully transparent node. */
+  curveShown(curveId) {
+    const n = this.nodeOfCurve(curveId), p = n && this.pose?.[n.id];
+    return !p || (p.visible && p.alpha > 0);
+  }
+
   /** The pose at the playhead changed: redraw. */
   setPose(pose) { this.pose = pose; this.emit({ pose: true }); }
 
@@ -103,10 +109,7 @@ export class Editor {
 
   /** What is under a screen point, with every curve in its node's space. */
   hitTest(screen, options = {}) {
-    const unseen = (c) => {
-      const n = this.nodeOfCurve(c.id), p = n && this.pose?.[n.id];
-      return !!p && (!p.visible || p.alpha <= 0);
-    };
+    const unseen = (c) => !this.curveShown(c.id);
     return hitTest(this.doc, this.selection, this.camera, screen, { ...options, matrixOf: (c) => this.matrixOf(c.id), unseen });
   }
 

@@ -203,7 +203,7 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
   ctx.clearRect(0, 0, width, height);
   const id = ed.selection.curveId;
   const curve = id ? doc.curves.find((c) => c.id === id) : null;
-  if (curve && !curve.hidden) {
+  if (curve && !curve.hidden && ed.curveShown?.(curve.id) !== false) {
     if (!dynamic) {
       // The selected curve, outlined thinly so it reads as selected whatever its own style.
       worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(curve.id)); ctx.beginPath(); drawCurve(ctx, curve);

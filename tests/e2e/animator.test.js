@@ -154,3 +154,21 @@ test('Onion skin shows tinted ghosts of earlier and later frames; [ and ] step b
   assert.equal(at(await page.evaluate(() => window.app.getTime())), after);
   assert.deepEqual(page.errors, []);
 });
+
+test('Ctrl+Z right after committing a field undoes the document (the field shows the result, no stray edit on leaving)', async () => {
+  const page = await env.open();
+  await page.getByRole('combobox', { name: 'Open an example' }).selectOption('welcome');
+  await page.waitForFunction(() => window.app.isPlaying());
+  await page.evaluate(() => { window.app.pause(); window.app.setTime(0); window.app.editor.selectNode('tail'); });
+  const before = await getDoc(page);
+  const field = page.locator('#node-inspector').getByRole('textbox', { name: 'Pivot x' });
+  await field.fill('300');
+  await field.press('Enter');
+  assert.equal((await getDoc(page)).scene.nodes[0].pivot[0], 300);
+  await field.press('Control+z');
+  assert.deepEqual((await getDoc(page)).scene, before.scene);
+  assert.equal(await field.inputValue(), String(before.scene.nodes[0].pivot[0]));
+  await page.keyboard.press('Tab');
+  assert.deepEqual((await getDoc(page)).scene, before.scene, 'leaving the field makes no edit');
+  assert.deepEqual(page.errors, []);
+});

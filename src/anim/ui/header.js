@@ -103,7 +103,10 @@ export function buildHeader(ctx) {
     if (!preset || !targets.size) return;
     const label = EASINGS.find(([v]) => v === preset)[1];
     applyCommand(editor, (d) => {
-      for (const [trackId, indices] of targets) d = setEasing(d, trackId, indices, preset);
+      for (const [trackId, indices] of targets) {
+        if (d.animation.tracks.find((t) => t.id === trackId)?.type !== 'bezier') d = setTrackType(d, trackId, 'bezier');
+        d = setEasing(d, trackId, indices, preset);
+      }
       return d;
     }, `Easing: ${label}`);
   });
@@ -141,8 +144,8 @@ export function buildHeader(ctx) {
       type.value = t ? t.type : '';
       const targets = ctx.easingTargets();
       easing.disabled = !targets.size;
-      easing.title = targets.size ? 'Ease the segments that start at the selected keys'
-        : 'Easing presets apply to keys of a Bezier track: select keys (not the last) of one';
+      easing.title = targets.size ? 'Ease the segments that start at the selected keys (a track that is not Bezier becomes Bezier)'
+        : 'Select keys to ease the segments that start at them (the last key of a track starts none)';
     }
   }
   return { el, sync };
@@ -154,7 +157,10 @@ function numberField(name, unit, title) {
   input.setAttribute('aria-label', name);
   const label = h('label', { className: 'tl-field', title }, input, h('span', { className: 'unit', textContent: unit }));
   const f = { label, input, onCommit: null, read: () => '', show: null, editor: null };
-  f.show = () => { if (document.activeElement !== input) input.value = f.read(); };
+  // data-clean: the field shows the document (Ctrl+Z there is the app's undo, not the text's).
+  const clean = () => { input.dataset.clean = 'true'; };
+  input.addEventListener('input', () => { delete input.dataset.clean; });
+  f.show = () => { if (document.activeElement !== input) { input.value = f.read(); clean(); } };
   const commit = () => {
     if (input.value.trim() === f.read()) { input.removeAttribute('aria-invalid'); return; }
     const v = parseNumber(input.value);
@@ -168,6 +174,7 @@ function numberField(name, unit, title) {
     }
     input.removeAttribute('aria-invalid');
     input.value = f.read();
+    clean();
   };
   input.addEventListener('keydown', (e) => {
     if (e.key === 'Enter') { e.preventDefault(); commit(); }

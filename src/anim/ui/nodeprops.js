@@ -77,6 +77,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       }
     });
     input.addEventListener('blur', () => commit(f));
+    input.addEventListener('input', () => { delete input.dataset.clean; });
     key$?.addEventListener('click', () => toggleKey(f));
     return f;
   }
@@ -141,6 +142,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       const s = formatNumber(current(f), 3);
       f.shown = s;
       if (f.input.value !== s) f.input.value = s;
+      f.input.dataset.clean = 'true'; // shows the document: Ctrl+Z here is the app's undo
       if (!force) f.input.removeAttribute('aria-invalid');
     }
     if (!f.keyButton) return;

@@ -35,7 +35,8 @@ export function mountTimeline(root, { editor, animator }) {
       const tracks = new Map(editor.doc.animation.tracks.map((t) => [t.id, t]));
       for (const r of animator.keySelection) {
         const t = tracks.get(r.trackId);
-        if (!t || t.type !== 'bezier' || r.index >= t.keys.length - 1) continue;
+        // Any track: one that is not Bezier becomes Bezier first, as After Effects' Easy Ease does.
+        if (!t || r.index >= t.keys.length - 1) continue;
         if (!by.has(t.id)) by.set(t.id, []);
         by.get(t.id).push(r.index);
       }

@@ -38,7 +38,7 @@ export function nodeBox(doc, node) {
 export function gizmoOf(ed) {
   const node = ed.selectedNode();
   const pose = node && ed.pose?.[node.id];
-  if (!node || !pose) return null;
+  if (!node || !pose || !pose.visible) return null;
   const box = nodeBox(ed.doc, node);
   const S = multiplyAffine(cameraMatrix(ed.camera), pose.matrix);
   const at = (x, y) => applyAffine(S, [x, y]);
@@ -142,6 +142,18 @@ export function createTransformTool(animator) {
           const hit = gizmoHit(gizmoOf(ed), e.screen, e);
           const key = hit ? hit.kind + (hit.c ? hit.c.join() : '') : null;
           if (key !== m.hoverKey) { m.hoverKey = key; m.hover = hit; ed.emit({ overlay: true }); }
+        },
+        // Arrows move the selected node by 1 (Shift: 10) along the screen's axes.
+        key(ed, e) {
+          const step = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] }[e.key];
+          const node = ed.selectedNode(), pose = node && ed.pose?.[node.id];
+          if (!step || !pose || e.ctrlKey || e.metaKey || e.altKey) return false;
+          const k = e.shiftKey ? 10 : 1;
+          const inv = invertAffine(parentMatrixOf(ed.pose, node));
+          if (!inv) return false;
+          const d = applyLinear(inv, [step[0] * k, step[1] * k]);
+          ed.apply(animator.channelsDoc(ed.doc, node.id, { 'translate.x': pose.translate[0] + d[0], 'translate.y': pose.translate[1] + d[1] }), 'Nudge node');
+          return undefined;
         },
         down(ed, e, m) {
           if (e.button !== 0) return;

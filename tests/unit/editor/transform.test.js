@@ -147,3 +147,40 @@ describe('adding a curve to a node', () => {
     approx([0, 0.3, 0.7, 1].map((u) => apply(m, pointAt(ed.doc.curves[1], u))), before, 1e-9);
   });
 });
+
+describe('review fixes', () => {
+  test('arrows nudge a node curve\'s keys along the screen axes, however the node is turned', () => {
+    const { ed } = setup({ rotate: 30, scale: [1.5, 0.8] });
+    ed.setTool('select');
+    ed.select('c1', [2]);
+    const before = screenOf(ed, ed.doc.curves[0].keys[2].p);
+    ed.run('nudge', 1, 0);
+    const after = screenOf(ed, ed.doc.curves[0].keys[2].p);
+    approx([after[0] - before[0], after[1] - before[1]], [2, 0], 1e-9, 'one unit right is zoom 2 pixels right');
+  });
+
+  test('with the Transform tool, arrows move the selected node; Delete removes the node', async () => {
+    const { installAnimActions } = await import('../../../src/anim/actions.js');
+    const { ed, animator } = setup({ parent: true });
+    installAnimActions(ed, animator);
+    const pivot = gizmoOf(ed).pivot;
+    assert.notEqual(ed.toolKey({ key: 'ArrowRight', shiftKey: true }), false);
+    approx(gizmoOf(ed).pivot, [pivot[0] + 20, pivot[1]], 1e-9, '10 world units right at zoom 2');
+    ed.run('delete');
+    assert.deepEqual(ed.doc.scene.nodes.map((n) => n.id), ['p']);
+    assert.equal(ed.doc.curves.length, 0, 'its curve went with it');
+  });
+
+  test('a node on a path track refuses position edits with a message', () => {
+    const { ed, animator } = setup();
+    const messages = [];
+    ed.on((w) => { if (w.message) messages.push(w.message.text); });
+    const path = { id: 'path', type: 'bezier', keys: [{ p: [0, 0], in: [0, 0], out: [0, 0] }, { p: [300, 0], in: [300, 0], out: [300, 0] }] };
+    const doc = restore({ ...ed.doc, curves: [...ed.doc.curves, path], animation: { ...ed.doc.animation, tracks: [{ id: 't1', node: 'n1', channel: 'path', type: 'linear', curve: 'path', keys: [{ time: 0, value: 0 }, { time: 1, value: 1 }] }] } });
+    ed.apply(doc, 'Path');
+    const before = ed.doc;
+    animator.setChannels('n1', { 'translate.x': 500 });
+    assert.equal(ed.doc, before);
+    assert.match(messages.at(-1), /follows a path/);
+  });
+});
