@@ -1,10 +1,9 @@
 // PNG-sequence export: every frame of frames.js (time = i / fps) as a PNG, frame-0000.png ...,
-// stored in one zip (zip.js). The canvas's PNG encoder copies the picture when it is called, so
-// a few encodings run while the next frames are drawn; entries are still added in frame order.
+// stored in one zip (zip.js). One frame at a time: drawing the next frame while the canvas's PNG
+// encoder still holds the last picture makes the browser copy the canvas, and was slower (fish,
+// 1280 x 720, Canvas2D: 3 frames in flight 5.9 s, one at a time 2.5 s).
 import { createZipWriter } from './zip.js';
 import { renderFrames, frameCount, abortError, nextTask } from './frames.js';
-
-const IN_FLIGHT = 3;
 
 export const frameName = (i, count) => `frame-${String(i).padStart(Math.max(4, String(count - 1).length), '0')}.png`;
 
@@ -17,25 +16,15 @@ function pngOf(canvas) {
 export async function encodeFrames(doc, { width, height, backend = 'canvas2d', signal = null, onProgress = null, date = new Date() } = {}) {
   const count = frameCount(doc.animation);
   const zip = createZipWriter({ date });
-  const chunks = [], pending = [];
+  const chunks = [];
   let done = 0;
-  const settle = async () => {
-    const { index, png } = pending.shift();
-    const bytes = new Uint8Array(await (await png).arrayBuffer());
+  for await (const { index, canvas } of renderFrames(doc, { width, height, backend, signal })) {
+    const bytes = new Uint8Array(await (await pngOf(canvas)).arrayBuffer());
     if (signal?.aborted) throw abortError(signal);
     chunks.push(...zip.add(frameName(index, count), bytes));
     onProgress?.(++done, count);
-  };
-  try {
-    for await (const { index, canvas } of renderFrames(doc, { width, height, backend, signal })) {
-      const png = pngOf(canvas);
-      png.catch(() => {}); // awaited in order below; an early rejection must not go unhandled
-      pending.push({ index, png });
-      if (pending.length >= IN_FLIGHT) await settle();
-      await nextTask();
-    }
-    while (pending.length) await settle();
-  } finally { pending.length = 0; }
+    await nextTask();
+  }
   chunks.push(...zip.finish());
   return { blob: new Blob(chunks, { type: 'application/zip' }), frames: count };
 }

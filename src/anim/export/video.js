@@ -78,8 +78,9 @@ export async function encodeVideo(doc, { width, height, backend = 'canvas2d', si
     for await (const { index, canvas } of renderFrames(doc, { width, height, backend, signal })) {
       const frame = new VideoFrame(canvas, { timestamp: Math.round((index * 1e6) / fps), duration: Math.round(1e6 / fps) });
       try { encoder.encode(frame, { keyFrame: index % keyEvery === 0 }); } finally { frame.close(); }
-      // A few frames in flight keep the encoder busy while the next one is drawn.
-      while (encoder.encodeQueueSize > 2 && !failure) {
+      // Draw the next frame once the encoder has taken this one (it still encodes while we draw).
+      // Queuing more was slower (fish, 720p: 2 queued 58 fps, none 64 to 84 fps).
+      while (encoder.encodeQueueSize > 0 && !failure) {
         await Promise.race([new Promise((r) => encoder.addEventListener('dequeue', r, { once: true })), aborted]);
       }
       fail();
