@@ -286,10 +286,19 @@ test('Track type and Easing act on the selected track and keys', async () => {
   await page.keyboard.press('Control+z');
   assert.equal(track(await getDoc(page), 't3').type, 'linear');
 
-  // Easing applies to keys of a Bezier track; disabled for the selected linear keys.
+  // Easing applies to any track's keys: a linear track becomes Bezier first (as Easy Ease does).
   const yScale = await rowY(page, 'Scale x track of Arm');
   await page.mouse.click(await timeX(page, 1), yScale);
-  assert.equal(await easing.isDisabled(), true);
+  const scaleTrack = (d) => d.animation.tracks.find((t) => t.channel === 'scale.x');
+  const wasLinear = scaleTrack(await getDoc(page)).type;
+  const lastKey = await page.evaluate(() => { const r = window.app.animator.keySelection[0]; const t = window.app.getDocument().animation.tracks.find((x) => x.id === r.trackId); return r.index === t.keys.length - 1; });
+  assert.equal(await easing.isDisabled(), lastKey, 'disabled only for a track\'s last key, which starts no segment');
+  if (!lastKey) {
+    await easing.selectOption('ease-in-out');
+    assert.equal(scaleTrack(await getDoc(page)).type, 'bezier');
+    await page.keyboard.press('Control+z');
+    assert.equal(scaleTrack(await getDoc(page)).type, wasLinear);
+  }
   const yRot = await rowY(page, 'Rotation track of Arm');
   await page.mouse.click(await timeX(page, 0.5), yRot);
   assert.equal(await easing.isDisabled(), false);

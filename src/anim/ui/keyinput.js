@@ -94,6 +94,10 @@ export function installKeyInput(lanes, ctx) {
       if (mine && !cancelled && done.dt) {
         editor.commit();
         animator.selectKeys(movedRefs(done.base, editor.doc, done.refs, done.dt));
+        // Keys dropped on other keys' frames replace them (as in After Effects): say so.
+        const count = (d) => d.animation.tracks.reduce((n, t) => n + t.keys.length, 0);
+        const lost = count(done.base) - count(editor.doc);
+        if (lost > 0) editor.notify(`${lost} key${lost > 1 ? 's were' : ' was'} replaced by the keys dropped on ${lost > 1 ? 'their frames' : 'its frame'} (Undo brings ${lost > 1 ? 'them' : 'it'} back).`, 'warn', { key: 'keys-replaced' });
       } else {
         if (mine) editor.cancel();
         animator.selectKeys(done.refs);
