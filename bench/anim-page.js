@@ -63,6 +63,10 @@ function ours(kind) {
   };
 }
 
+// 'poses': poseAt alone, the evaluation's share of a frame.
+const posesOnly = () => ({ draw() {}, read: () => 0, info: 'poseAt only', dispose() {} });
+const make = (side) => (side === 'naive' ? naive() : side === 'poses' ? posesOnly() : ours(side));
+
 window.animBench = {
   load(json) {
     for (const s of Object.values(sides)) s.dispose();
@@ -71,9 +75,9 @@ window.animBench = {
     curveOf = new Map(doc.curves.map((c) => [c.id, c]));
     return { nodes: doc.scene.nodes.length, tracks: doc.animation.tracks.length };
   },
-  info(side) { sides[side] ??= side === 'naive' ? naive() : ours(side); return sides[side].info; },
+  info(side) { sides[side] ??= make(side); return sides[side].info; },
   async run(side, frames) {
-    const s = (sides[side] ??= side === 'naive' ? naive() : ours(side));
+    const s = (sides[side] ??= make(side));
     const times = [];
     let sink = 0;
     for (let f = 0; f < frames; f++) {

@@ -1,7 +1,7 @@
 // Renderer benchmark (npm run bench:anim): 100, 1,000 and 5,000 nodes in headless Chromium at
 // 1280 x 720, each node a filled and stroked 16-key closed curve with 3 tracks (translate.x,
 // rotate, scale.x). Per renderer the work of a frame, measured in the page: poseAt + draw + a
-// 1-pixel read-back, median and 95th percentile. Sides: our Canvas2D and WebGL2 back ends
+// 1-pixel read-back, median and 95th percentile, and poseAt alone. Sides: our Canvas2D and WebGL2 back ends
 // (forced, whatever 'auto' would pick) and a naive hand-written Canvas2D loop over the same
 // cached paths, the practical limit for Canvas2D. Sides are interleaved in rounds so that they
 // see the same machine load. A program, not a test: nothing asserts a timing.
@@ -13,7 +13,7 @@ import { rng } from './harness.js';
 const SIZES = [100, 1000, 5000];
 const FRAMES = { 100: 120, 1000: 40, 5000: 12 }; // per side, split over ROUNDS
 const ROUNDS = Number(process.env.BENCH_ROUNDS) || 4;
-const SIDES = ['canvas2d', 'webgl2', 'naive'];
+const SIDES = ['canvas2d', 'webgl2', 'naive', 'poses'];
 const GPU = !!process.env.BENCH_GPU; // ask headless Chrome for the machine's GPU (else it uses SwiftShader)
 
 function documentOf(n, seed = 7) {
@@ -76,11 +76,12 @@ async function main() {
   console.log(`Renderer benchmark: 1280 x 720, nodes = filled + stroked 16-key closed curves with 3 tracks each; headless Chromium${GPU ? ' with --enable-gpu' : ''}.`);
   console.log(`WebGL2: ${env.gl.renderer || 'none'} (${env.gl.software ? 'software' : 'hardware'}; 'auto' picks ${env.auto.kind}); ours WebGL2 as built: ${infos.webgl2}.`);
   console.log('Frame work = poseAt + draw + 1-pixel read-back, in ms (median / 95th percentile).\n');
-  console.log('| nodes | Canvas2D median | Canvas2D p95 | WebGL2 median | WebGL2 p95 | naive Canvas2D median | naive p95 | Canvas2D / naive | WebGL2 / Canvas2D |');
-  console.log('|---|---|---|---|---|---|---|---|---|');
+  console.log('| nodes | Canvas2D median | Canvas2D p95 | WebGL2 median | WebGL2 p95 | naive Canvas2D median | naive p95 | Canvas2D / naive | WebGL2 / Canvas2D | poseAt alone median | poseAt p95 |');
+  console.log('|---|---|---|---|---|---|---|---|---|---|---|');
+  const ms2 = (x) => x.toFixed(2).padStart(6);
   for (const { n, st } of rows) {
-    const c = st.canvas2d, g = st.webgl2, v = st.naive;
-    console.log(`| ${n.toLocaleString('en')} | ${ms(c.med)} | ${ms(c.p95)} | ${ms(g.med)} | ${ms(g.p95)} | ${ms(v.med)} | ${ms(v.p95)} | ${(c.med / v.med).toFixed(2)}x | ${(g.med / c.med).toFixed(2)}x |`);
+    const c = st.canvas2d, g = st.webgl2, v = st.naive, p = st.poses;
+    console.log(`| ${n.toLocaleString('en')} | ${ms(c.med)} | ${ms(c.p95)} | ${ms(g.med)} | ${ms(g.p95)} | ${ms(v.med)} | ${ms(v.p95)} | ${(c.med / v.med).toFixed(2)}x | ${(g.med / c.med).toFixed(2)}x | ${ms2(p.med)} | ${ms2(p.p95)} |`);
   }
   console.log(`\nTotal run time ${((Date.now() - start) / 1000).toFixed(0)} s.`);
 }
