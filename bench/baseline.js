@@ -53,3 +53,31 @@ export function pointAt(coef, m, u) {
   return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
     ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];
 }
+
+/** (c) The same lookup writing into `out` (no allocation): the limit for `pointAt(curve, u, out)`. */
+export function pointInto(coef, m, u, out) {
+  let i = 0, t = 0;
+  if (u >= 1) { i = m - 1; t = 1; } else if (u > 0) {
+    const x = u * m;
+    i = Math.floor(x);
+    t = x - i;
+  }
+  const o = 8 * i;
+  out[0] = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3];
+  out[1] = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7];
+  return out;
+}
+
+/** (d) dP/du written into `out`: the limit for `tangentAt(curve, u, out)`. */
+export function tangentInto(coef, m, u, out) {
+  let i = 0, t = 0;
+  if (u >= 1) { i = m - 1; t = 1; } else if (u > 0) {
+    const x = u * m;
+    i = Math.floor(x);
+    t = x - i;
+  }
+  const o = 8 * i;
+  out[0] = m * ((3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2]);
+  out[1] = m * ((3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6]);
+  return out;
+}

@@ -6,7 +6,7 @@
 // table (ratios: our speed / theirs, higher is better) and an accuracy table. See bench/README.md.
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { Bezier } from 'bezier-js';
-import { sample, pointAt, toBeziers, nearest, bounds } from '../src/splines/index.js';
+import { sample, pointAt, tangentAt, toBeziers, nearest, bounds } from '../src/splines/index.js';
 import * as base from './baseline.js';
 import { REPS, compare, timeOnce, rng, sink, sinkReport, table, fmtRate, fmtTime, fmtErr } from './harness.js';
 import { randomSegments, nearCuspSegments, segmentCurve, walkKeys, catmullRomCurve } from './cases.js';
@@ -63,6 +63,38 @@ const rPb = pa.base / pa.ours, rPt = pa.three / pa.ours;
 rows.push(['pointAt: random u, 1,000-segment catmull-rom', fmtRate(pa.ours), `${fmtRate(pa.base)} (baseline per-point)`, ratio(rPb), '≥ 0.5x (within 2x)', yes(rPb >= 0.5)]);
 rows.push(['pointAt: the same', fmtRate(pa.ours), `${fmtRate(pa.three)} (three.js getPoint)`, ratio(rPt), '≥ 5x', yes(rPt >= 5)]);
 
+// Into a given array: pointAt(curve, u, out) and tangentAt(curve, u, out) against the baseline
+// writing into `out` and three.js getPoint(u, target) / getTangent(u, target) with a reused target,
+// on the open curve and on a closed one (the same walk, closed: segment M joins the last key to the first).
+const closedCurve = { ...curve, id: 'walk-closed', closed: true }, closedCoef = base.packBeziers(toBeziers(closedCurve));
+const threeClosed = new CatmullRomCurve3(walk.map(([x, y]) => new Vector3(x, y, 0)), true, 'catmullrom', 0.5);
+{
+  let e = 0;
+  for (let k = 0; k < 4096; k++) {
+    const u = k / 4095, p = pointAt(closedCurve, u), q = threeClosed.getPoint(u);
+    e = Math.max(e, Math.hypot(p[0] - q.x, p[1] - q.y));
+  }
+  checks.push(`closed: pointAt vs three.js getPoint (closed, same basis) max distance ${fmtErr(e)}`);
+}
+for (const [label, c, cf, th, m] of [['1,000-segment catmull-rom', curve, coef, three, M], ['the same closed (1,001 segments)', closedCurve, closedCoef, threeClosed, M + 1]]) {
+  const out = [0, 0], outB = [0, 0], target = new Vector3();
+  const into = compare({
+    ours: { run: () => { let s = 0; for (let k = 0; k < LOOP; k++) { pointAt(c, US[k & MASK], out); s += out[0] + out[1]; } sink(s); return LOOP; } },
+    base: { run: () => { let s = 0; for (let k = 0; k < LOOP; k++) { base.pointInto(cf, m, US[k & MASK], outB); s += outB[0] + outB[1]; } sink(s); return LOOP; } },
+    three: { run: () => { let s = 0; for (let k = 0; k < LOOP >> 2; k++) { th.getPoint(US[k & MASK], target); s += target.x + target.y; } sink(s); return LOOP >> 2; } },
+  });
+  const tan = compare({
+    ours: { run: () => { let s = 0; for (let k = 0; k < LOOP; k++) { tangentAt(c, US[k & MASK], out); s += out[0] + out[1]; } sink(s); return LOOP; } },
+    base: { run: () => { let s = 0; for (let k = 0; k < LOOP; k++) { base.tangentInto(cf, m, US[k & MASK], outB); s += outB[0] + outB[1]; } sink(s); return LOOP; } },
+    three: { run: () => { let s = 0; for (let k = 0; k < LOOP >> 2; k++) { th.getTangent(US[k & MASK], target); s += target.x + target.y; } sink(s); return LOOP >> 2; } },
+  });
+  const rb = into.base / into.ours, rt = into.three / into.ours, tb = tan.base / tan.ours, tt = tan.three / tan.ours;
+  rows.push([`pointAt(curve, u, out): random u, ${label}`, fmtRate(into.ours), `${fmtRate(into.base)} (baseline into out)`, ratio(rb), '≥ 0.67x (within 1.5x)', yes(rb >= 1 / 1.5)]);
+  rows.push([`  the same`, fmtRate(into.ours), `${fmtRate(into.three)} (three.js getPoint(u, target))`, ratio(rt), '≥ 5x', yes(rt >= 5)]);
+  rows.push([`tangentAt(curve, u, out): random u, ${label}`, fmtRate(tan.ours), `${fmtRate(tan.base)} (baseline into out)`, ratio(tb), '≥ 0.67x (within 1.5x)', yes(tb >= 1 / 1.5)]);
+  rows.push([`  the same`, fmtRate(tan.ours), `${fmtRate(tan.three)} (three.js getTangent(u, target))`, ratio(tt), 'info', '']);
+}
+
 { // One cubic Bezier segment per curve object, all already compiled; random t.
   const segs = randomSegments(1000, 5), curves = segs.map((b) => segmentCurve(b)), bzs = segs.map(([A, B, C, D]) => new Bezier(A[0], A[1], B[0], B[1], C[0], C[1], D[0], D[1]));
   const L = curves.length, loops = 1 << 16;
@@ -74,18 +106,22 @@ rows.push(['pointAt: the same', fmtRate(pa.ours), `${fmtRate(pa.three)} (three.j
 }
 
 // ---- Single cubic Bezier segments against bezier-js ----------------------------------------
-const SPEC = { length: 1e-10, nearest: 1e-9, bounds: 1e-12, split: 1e-12 };
-const PEER = { length: 'length()', nearest: 'project(q)', bounds: 'bbox()', split: 'split(t)' };
+const SPEC = { length: 1e-10, lengthRough: 1e-3, nearest: 1e-9, bounds: 1e-12, split: 1e-12 };
+const PEER = { length: 'length()', lengthRough: 'length()', nearest: 'project(q)', bounds: 'bbox()', split: 'split(t)' };
+const NAME = { lengthRough: 'length(c, { tolerance: 1e-3 })' };
+const TARGET = { split: 8 };
 const opRows = {};
 for (const [set, segs, seed] of [['random', randomSegments(1000, 11), 12], ['near-cusp', nearCuspSegments(1000, 21), 22]]) {
   log(`segments (${set}) ...`);
   const tm = timeSegmentOps(segs, seed), acc = segmentAccuracy(segs, seed);
   for (const op of Object.keys(PEER)) {
-    const [eo, ep] = acc[op], accOk = eo <= Math.max(ep, SPEC[op]);
-    const r = tm[op].peer / tm[op].ours, w = tm[`${op}Warm`];
-    (opRows[op] ??= []).push([`${op}: 1,000 ${set} segments, fresh objects`, `${fmtTime(tm[op].ours)} / call`, `${fmtTime(tm[op].peer)} (bezier-js ${PEER[op]})`, ratio(r), '≥ 5x, accuracy ≥ peer', yes(r >= 5 && accOk)],
-      [`  ${op}, ${set}, warm objects (caches built)`, `${fmtTime(w.ours)} / call`, `${fmtTime(w.peer)}`, ratio(w.peer / w.ours), 'info', '']);
-    accuracy.push([op, set, fmtErr(eo), fmtErr(ep), fmtErr(SPEC[op]), yes(accOk)]);
+    // "Equal or better": at most the peer's error, or at most the tolerance asked for when both are
+    // at rounding level; for the rough length, at most the peer's error AND the tolerance.
+    const [eo, ep] = acc[op], accOk = op === 'lengthRough' ? eo <= Math.min(ep, SPEC[op]) : eo <= Math.max(ep, SPEC[op]);
+    const r = tm[op].peer / tm[op].ours, w = tm[`${op}Warm`], goal = TARGET[op] ?? 5, name = NAME[op] ?? op;
+    (opRows[op] ??= []).push([`${name}: 1,000 ${set} segments, fresh objects`, `${fmtTime(tm[op].ours)} / call`, `${fmtTime(tm[op].peer)} (bezier-js ${PEER[op]})`, ratio(r), `≥ ${goal}x, accuracy ≥ peer`, yes(r >= goal && accOk)],
+      [`  ${name}, ${set}, warm objects (caches built)`, `${fmtTime(w.ours)} / call`, `${fmtTime(w.peer)}`, ratio(w.peer / w.ours), 'info', '']);
+    accuracy.push([name, set, fmtErr(eo), fmtErr(ep), fmtErr(SPEC[op]), yes(accOk)]);
   }
 }
 for (const op of Object.keys(PEER)) rows.push(...opRows[op]);

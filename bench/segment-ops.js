@@ -1,4 +1,4 @@
-// length, nearest, bounds and split of single cubic Bezier segments: the core against bezier-js,
+// length (exact, and with { tolerance: 1e-3 }), nearest, bounds and split of single cubic Bezier segments: the core against bezier-js,
 // on the same seeded segments, timed and checked for accuracy against bench/reference.js.
 //
 // Fairness: both sides' objects are built outside the timed loop. The core caches derived data
@@ -29,9 +29,14 @@ function inputs(segs, seed) {
 }
 
 // The timed bodies, one per operation and side; `objs` are fresh objects for this repetition.
+const ROUGH = { tolerance: 1e-3 };
 const OPS = {
   length: {
     ours: (objs) => { for (const c of objs) sink(length(c)); },
+    peer: (objs) => { for (const z of objs) sink(z.length()); },
+  },
+  lengthRough: {
+    ours: (objs) => { for (const c of objs) sink(length(c, ROUGH)); },
     peer: (objs) => { for (const z of objs) sink(z.length()); },
   },
   nearest: {
@@ -82,13 +87,15 @@ export function timeSegmentOps(segs, seed) {
  */
 export function segmentAccuracy(segs, seed) {
   const ins = inputs(segs, seed);
-  const err = { length: [0, 0], nearest: [0, 0], bounds: [0, 0], split: [0, 0] };
+  const err = { length: [0, 0], lengthRough: [0, 0], nearest: [0, 0], bounds: [0, 0], split: [0, 0] };
   const up = (key, side, e) => { if (!(e <= err[key][side])) err[key][side] = e; }; // NaN sticks
   for (let k = 0; k < ins.length; k++) {
     const { b, q, qo, t, size: L } = ins[k], curve = segmentCurve(b), z = toBezier(b);
     const len = refLength(b);
     up('length', 0, Math.abs(length(curve) - len) / len);
     up('length', 1, Math.abs(z.length() - len) / len);
+    up('lengthRough', 0, Math.abs(length(curve, ROUGH) - len) / len);
+    up('lengthRough', 1, Math.abs(z.length() - len) / len);
     const d = refDistance(b, q);
     up('nearest', 0, (nearest(curve, q).distance - d) / L);
     up('nearest', 1, (z.project(qo).d - d) / L);

@@ -26,6 +26,7 @@ export function insertKey(curve, u) {
   if (m === 0) throw new Error('a curve needs two keys before one can be inserted between them');
   const [i, t] = locate(m, u);
   const n = curve.keys.length;
+  if (curve.type === 'bezier') return insertBezier(curve, i, t);
   const existing = keyAtJoint(curve, m, i, t);
   if (existing !== null) return { curve, exact: true, index: existing, refused: true };
   if (HAS_HANDLES(curve.type)) {
@@ -49,6 +50,29 @@ export function insertKey(curve, u) {
     return { curve: out, exact: sameShape(curve, out), index: i + 1 };
   }
   return insertBSpline(curve, i);
+}
+
+// de Casteljau at t on segment i of a Bezier curve, in scalars (split and the pen call this):
+// P, Q, R on the control polygon, S, T between them, X on the curve. The neighbours' inner
+// handles become P and R; the new key is X with handles S and T (collinear: C1 or G1).
+function insertBezier(curve, i, t) {
+  const keys = curve.keys, n = keys.length, b = i + 1 === n ? 0 : i + 1;
+  const ka = keys[i], kb = keys[b], A = ka.p, B = ka.out, C = kb.in, D = kb.p;
+  const s = 1 - t;
+  const Px = s * A[0] + t * B[0], Py = s * A[1] + t * B[1], Qx = s * B[0] + t * C[0], Qy = s * B[1] + t * C[1];
+  const Rx = s * C[0] + t * D[0], Ry = s * C[1] + t * D[1];
+  const Sx = s * Px + t * Qx, Sy = s * Py + t * Qy, Tx = s * Qx + t * Rx, Ty = s * Qy + t * Ry;
+  const Xx = s * Sx + t * Tx, Xy = s * Sy + t * Ty;
+  const { size, magnitude } = extentOfCurve(curve), tol = toleranceOf({ size, magnitude });
+  if (!(t > 0) || Math.hypot(Xx - A[0], Xy - A[1]) <= tol) return { curve, exact: true, index: i, refused: true };
+  if (!(t < 1) || Math.hypot(Xx - D[0], Xy - D[1]) <= tol) return { curve, exact: true, index: b, refused: true };
+  const li = Math.hypot(Sx - Xx, Sy - Xy), lo = Math.hypot(Tx - Xx, Ty - Xy);
+  const c1 = Math.hypot(Sx + Tx - 2 * Xx, Sy + Ty - 2 * Xy) <= 1e-9 * Math.max(li, lo) + roundingOf(magnitude);
+  const out = keys.slice();
+  out[i] = { p: A, in: ka.in, out: [Px, Py], continuity: ka.continuity };
+  out[b] = { p: D, in: [Rx, Ry], out: kb.out, continuity: kb.continuity };
+  out.splice(i + 1, 0, { p: [Xx, Xy], in: [Sx, Sy], out: [Tx, Ty], continuity: c1 ? 'C1' : 'G1' });
+  return { curve: withKeys(curve, out), exact: true, index: i + 1 };
 }
 
 // The B-spline's new control point Q goes between the two middle keys of segment i's window.

@@ -2,10 +2,19 @@
 // [i/m, (i+1)/m], and u = 1 is the end of the last segment. Derivatives are d/du = m · d/dt.
 import { compile, locate } from './segments.js';
 
-/** P(u) as [x, y]. A curve with a single key is that point. */
-export function pointAt(curve, u) {
-  const c = compile(curve), count = c.count, coef = c.coef;
-  if (count === 0) return [c.first[0], c.first[1]];
+// The compiled form of the curve asked about last, for the per-point hot paths (callers ask about
+// one curve many times in a row; compile() would find it too, through two more calls).
+let lastCurve = null, lastCompiled = null, lastCount = 0, lastCoef = null;
+function remember(curve) {
+  lastCompiled = compile(curve); lastCount = lastCompiled.count; lastCoef = lastCompiled.coef; lastCurve = curve;
+}
+
+/** P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point. */
+export function pointAt(curve, u, out) {
+  if (curve !== lastCurve) remember(curve);
+  const count = lastCount, coef = lastCoef;
+  if (out === undefined) out = [0, 0];
+  if (count === 0) { out[0] = lastCompiled.first[0]; out[1] = lastCompiled.first[1]; return out; }
   // locate(), inlined: this is the per-point hot path.
   let i = 0, t = 0;
   if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
@@ -15,18 +24,31 @@ export function pointAt(curve, u) {
     t = x - i;
   }
   const o = 8 * i;
-  return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3],
-    ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];
+  out[0] = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3];
+  out[1] = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7];
+  return out;
 }
 
-/** dP/du as [x, y]. At a joint u = i/m this is the derivative of the segment that starts there. */
-export function tangentAt(curve, u) {
-  const { count, coef } = compile(curve);
-  if (count === 0) return [0, 0];
-  const [i, t] = locate(count, u);
+/**
+ * dP/du as [x, y], written into `out` when given. At a joint u = i/m this is the derivative of
+ * the segment that starts there.
+ */
+export function tangentAt(curve, u, out) {
+  if (curve !== lastCurve) remember(curve);
+  const count = lastCount, coef = lastCoef;
+  if (out === undefined) out = [0, 0];
+  if (count === 0) { out[0] = 0; out[1] = 0; return out; }
+  let i = 0, t = 0;
+  if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
+    const x = u * count;
+    i = Math.floor(x);
+    if (i > count - 1) i = count - 1;
+    t = x - i;
+  }
   const o = 8 * i;
-  return [count * ((3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2]),
-    count * ((3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6])];
+  out[0] = count * ((3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2]);
+  out[1] = count * ((3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6]);
+  return out;
 }
 
 /** d²P/du² as [x, y]. */

@@ -4,7 +4,7 @@
 // error heuristic, so smooth segments take 15 evaluations. A cusp (speed 0) is a kink, and a
 // near-cusp a sharp valley, that the nodes of one rule can straddle unseen, fooling its error
 // estimate: so each segment is first split at the local minima of its speed.
-import { compile, locate, derived } from './segments.js';
+import { compile, coefficientsOf, locate, derived } from './segments.js';
 import { quadraticRoots01 } from './bounds.js';
 
 const XK = [0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
@@ -28,6 +28,9 @@ function speed(coef, o, t) {
 function integrate(coef, o, t0, t1, tol) {
   const ax = 3 * coef[o], bx = 2 * coef[o + 1], cx = coef[o + 2];
   const ay = 3 * coef[o + 4], by = 2 * coef[o + 5], cy = coef[o + 6];
+  // The whole interval first, without the stack: a rough tolerance is usually met at once.
+  const whole = kronrod(ax, bx, cx, ay, by, cy, t0, t1, tol);
+  if (whole === whole) return whole;
   let total = 0;
   const stack = [t0, t1, tol, 0];
   while (stack.length) {
@@ -56,18 +59,43 @@ function integrate(coef, o, t0, t1, tol) {
   return total;
 }
 
-// A scale for the tolerance of one segment: the length of its derivative's control polygon.
+// One Gauss-Kronrod (7, 15) estimate over [lo, hi] of the speed with derivative coefficients
+// (ax t + bx) t + cx, (ay t + by) t + cy: the integral if its error estimate is within tl, else NaN.
+function kronrod(ax, bx, cx, ay, by, cy, lo, hi, tl) {
+  const h = 0.5 * (hi - lo), c = lo + h;
+  let dx = (ax * c + bx) * c + cx, dy = (ay * c + by) * c + cy;
+  const fc = Math.sqrt(dx * dx + dy * dy);
+  let k = WK[7] * fc, g = WG[3] * fc;
+  for (let j = 0; j < 7; j++) {
+    const tm = c - h * XK[j], tp = c + h * XK[j];
+    dx = (ax * tm + bx) * tm + cx; dy = (ay * tm + by) * tm + cy;
+    let f = Math.sqrt(dx * dx + dy * dy);
+    dx = (ax * tp + bx) * tp + cx; dy = (ay * tp + by) * tp + cy;
+    f += Math.sqrt(dx * dx + dy * dy);
+    k += WK[j] * f;
+    if (j & 1) g += WG[j >> 1] * f;
+  }
+  k *= h; g *= h;
+  const diff = Math.abs(k - g);
+  let err = diff;
+  if (k > 0) { const r = Math.min(1, 200 * diff / k); err = k * r * Math.sqrt(r); }
+  return err <= tl || h < 1e-15 ? k : NaN;
+}
+
+// A scale for the tolerance of one segment: the mean speed at t = 0, 1/2 and 1.
 function segmentScale(coef, o) {
-  let s = 0;
-  for (const t of [0, 0.5, 1]) s += speed(coef, o, t);
-  return s / 3 + 1e-300;
+  return (speed(coef, o, 0) + speed(coef, o, 0.5) + speed(coef, o, 1)) / 3 + 1e-300;
 }
 
 // Local minima of the speed inside (t0, t1): where g = P' · P'' (a cubic, half the derivative of
 // |P'|^2) turns from - to +. g is monotone between the roots of g'; each bracket is refined by
 // safeguarded Newton.
 function speedMinima(coef, o, t0, t1) {
-  const ax = coef[o], bx = coef[o + 1], cx = coef[o + 2], ay = coef[o + 4], by = coef[o + 5], cy = coef[o + 6];
+  return speedMinimaOf(coef[o], coef[o + 1], coef[o + 2], coef[o + 4], coef[o + 5], coef[o + 6], t0, t1, 1e-14);
+}
+
+// The same from the cubic's coefficients (t^3, t^2, t of x, then of y), Newton to `stepTol`.
+function speedMinimaOf(ax, bx, cx, ay, by, cy, t0, t1, stepTol) {
   const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
   const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
   const out = [];
@@ -90,7 +118,7 @@ function speedMinima(coef, o, t0, t1) {
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       const step = Math.abs(next - t);
       t = next;
-      if (step < 1e-14) break;
+      if (step < stepTol) break;
     }
     out.push(t);
   }
@@ -117,20 +145,115 @@ export function segmentLength(curve, i, t0 = 0, t1 = 1) {
   return piecewise(coef, o, t0, t1, REL_TOL * segmentScale(coef, o) * (t1 - t0));
 }
 
-/** Total arc length of the curve. */
 /**
  * Total arc length of the curve. By default exact to about 1e-13 of each segment's size (the
  * tested promise is 1e-10 relative, even near cusps); `tolerance` trades accuracy for speed when
- * a rough length will do (e.g. 1e-6 for level of detail).
+ * a rough length will do (e.g. 1e-6 for level of detail). From 1e-3 on, the length is one
+ * 6-point Gauss-Legendre rule on each piece between the speed's minima, without error control:
+ * its largest relative error over 1,000 random and 1,000 near-cusp segments is 6.9e-4 and 4.9e-4
+ * (bench/core.bench.js measures it every run; bezier-js's 24-point rule: 2.5e-3 and 3.7e-3).
  */
 export function length(curve, { tolerance = REL_TOL } = {}) {
-  const { count, coef } = compile(curve);
+  if (tolerance >= ROUGH) return roughLength(curve);
+  // coefficientsOf: a one-off question about a small Bezier curve does not cache its coefficients.
+  const { count, coef } = coefficientsOf(curve);
   let total = 0;
   for (let i = 0; i < count; i++) {
     const o = 8 * i;
     total += piecewise(coef, o, 0, 1, tolerance * segmentScale(coef, o));
   }
   return total;
+}
+
+const ROUGH = 1e-3;
+const GL6_X = [0.2386191860831969, 0.6612093864662645, 0.9324695142031521];
+const GL6_W = [0.4679139345726910, 0.3607615730481386, 0.1713244923791704];
+
+// The rough length: Bezier and Hermite segments straight from their keys (no coefficients are
+// compiled or cached for a one-off question), the others from the compiled form.
+function roughLength(curve) {
+  const keys = curve.keys, n = keys.length, type = curve.type;
+  if (type !== 'bezier' && type !== 'hermite') {
+    const { count, coef } = compile(curve);
+    let total = 0;
+    for (let i = 0; i < count; i++) {
+      const o = 8 * i;
+      total += roughSegment(coef[o], coef[o + 1], coef[o + 2], coef[o + 4], coef[o + 5], coef[o + 6]);
+    }
+    return total;
+  }
+  const count = n < 2 ? 0 : curve.closed ? n : n - 1;
+  let total = 0;
+  for (let i = 0; i < count; i++) {
+    const ka = keys[i], kb = keys[i + 1 === n ? 0 : i + 1];
+    let ax, bx, cx, ay, by, cy;
+    if (type === 'bezier') {
+      const A = ka.p, B = ka.out, C = kb.in, D = kb.p;
+      ax = -A[0] + 3 * B[0] - 3 * C[0] + D[0]; bx = 3 * A[0] - 6 * B[0] + 3 * C[0]; cx = 3 * (B[0] - A[0]);
+      ay = -A[1] + 3 * B[1] - 3 * C[1] + D[1]; by = 3 * A[1] - 6 * B[1] + 3 * C[1]; cy = 3 * (B[1] - A[1]);
+    } else {
+      const P0 = ka.p, P1 = kb.p, R0 = ka.out, R1 = kb.in;
+      ax = 2 * P0[0] - 2 * P1[0] + R0[0] + R1[0]; bx = -3 * P0[0] + 3 * P1[0] - 2 * R0[0] - R1[0]; cx = R0[0];
+      ay = 2 * P0[1] - 2 * P1[1] + R0[1] + R1[1]; by = -3 * P0[1] + 3 * P1[1] - 2 * R0[1] - R1[1]; cy = R0[1];
+    }
+    total += roughSegment(ax, bx, cx, ay, by, cy);
+  }
+  return total;
+}
+
+// One segment, from its cubic's coefficients: Gauss-Legendre 6 on each piece between the speed's
+// minima (found as in speedMinima, written out without arrays: this is the whole cost of a call).
+function roughSegment(ax, bx, cx, ay, by, cy) {
+  const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
+  const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
+  // Roots of g' = 3 g3 t^2 + 2 g2 t + g1 in (0, 1), in order: the brackets' ends.
+  let r0 = NaN, r1 = NaN;
+  const A = 3 * g3, B = 2 * g2, disc = B * B - 4 * A * g1;
+  if (Math.abs(A) > 1e-14 * Math.max(Math.abs(B), Math.abs(g1))) {
+    if (disc >= 0) {
+      const q = -0.5 * (B + Math.sign(B || 1) * Math.sqrt(disc));
+      r0 = q / A; r1 = q !== 0 ? g1 / q : r0;
+      if (r1 < r0) { const x = r0; r0 = r1; r1 = x; }
+    }
+  } else if (B !== 0) r0 = -g1 / B;
+  const dax = 3 * ax, dbx = 2 * bx, day = 3 * ay, dby = 2 * by;
+  let total = 0, a = 0, from = 0;
+  for (let k = 0; k < 3; k++) {
+    const cut = k === 0 ? r0 : k === 1 ? r1 : 1;
+    if (!(cut > a && cut <= 1)) continue;
+    let lo = a, hi = cut;
+    a = cut;
+    if (!(((g3 * lo + g2) * lo + g1) * lo + g0 < 0 && ((g3 * hi + g2) * hi + g1) * hi + g0 > 0)) continue;
+    let t = 0.5 * (lo + hi);
+    for (let iter = 0; iter < 60; iter++) {
+      const v = ((g3 * t + g2) * t + g1) * t + g0;
+      if (v < 0) lo = t; else if (v > 0) hi = t; else break;
+      const d = (3 * g3 * t + 2 * g2) * t + g1;
+      let next = d > 0 ? t - v / d : NaN;
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const step = Math.abs(next - t);
+      t = next;
+      if (step < 1e-9) break;
+    }
+    total += gl6(dax, dbx, cx, day, dby, cy, from, t);
+    from = t;
+  }
+  return total + gl6(dax, dbx, cx, day, dby, cy, from, 1);
+}
+
+// 6-point Gauss-Legendre of the speed over [a, b], the derivative (dax t + dbx) t + cx, ....
+function gl6(dax, dbx, cx, day, dby, cy, a, b) {
+  const h = 0.5 * (b - a), c = a + h;
+  let sum = 0;
+  for (let j = 0; j < 3; j++) {
+    const tm = c - h * GL6_X[j], tp = c + h * GL6_X[j];
+    let dx = (dax * tm + dbx) * tm + cx, dy = (day * tm + dby) * tm + cy;
+    let f = Math.sqrt(dx * dx + dy * dy);
+    dx = (dax * tp + dbx) * tp + cx; dy = (day * tp + dby) * tp + cy;
+    f += Math.sqrt(dx * dx + dy * dy);
+    sum += GL6_W[j] * f;
+  }
+  return h * sum;
 }
 
 /** Cumulative length at the end of each segment: table[i] = length of segments 0..i-1. */

@@ -26,12 +26,18 @@ export function extentOfPoints(points) {
 
 /** The extent of a curve's control points (keys, and Bezier handles, which bound the curve). */
 export function extentOfCurve(curve) {
-  const pts = [];
-  for (const k of curve.keys) {
-    pts.push(k.p);
-    if (curve.type === 'bezier') pts.push(k.in, k.out);
+  // Without building a list of points: split and insertKey ask this on every call.
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  const keys = curve.keys, bezier = curve.type === 'bezier';
+  for (let j = 0; j < keys.length; j++) {
+    const k = keys[j];
+    for (let r = 0; r < (bezier ? 3 : 1); r++) {
+      const q = r === 0 ? k.p : r === 1 ? k.in : k.out, x = q[0], y = q[1];
+      if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+    }
   }
-  return extentOfPoints(pts);
+  if (!(x1 >= x0)) return { size: 0, magnitude: 0 };
+  return { size: Math.hypot(x1 - x0, y1 - y0), magnitude: Math.max(-x0, x1, -y0, y1, 0) };
 }
 
 /** The extent of a chain of Bezier pieces [[A, B, C, D], ...]. */

@@ -199,3 +199,28 @@ describe('evaluate: continuity at every kind of joint', () => {
     assert.ok(dist(segmentAt(c, 0, 1).d1, segmentAt(c, 1, 0).d1) > 1);
   });
 });
+
+describe('evaluate: into a given array', () => {
+  test('pointAt(curve, u, out) and tangentAt(curve, u, out) write P(u) and dP/du into out and return it, every type, open and closed', () => {
+    const rand = rng(401);
+    for (const { type, closed, label } of CASES) {
+      const c = randomCurve(rand, type, { n: 5, closed }), other = randomCurve(rand, type, { n: 4, closed });
+      const out = [7, 7], tan = [7, 7];
+      for (let k = 0; k <= 20; k++) {
+        const u = k / 20;
+        assert.equal(pointAt(c, u, out), out, `${label}: returns out`);
+        assert.deepEqual(out, pointAt(c, u), `${label} P(${u})`);
+        assert.equal(tangentAt(c, u, tan), tan);
+        assert.deepEqual(tan, tangentAt(c, u), `${label} P'(${u})`);
+        // Alternating curves: the remembered compiled form is the asked curve's.
+        assert.deepEqual(pointAt(other, u, out), pointAt(other, u), `${label}: another curve between`);
+      }
+      assert.notEqual(pointAt(c, 0.5), pointAt(c, 0.5), 'without out: a new array each call');
+    }
+  });
+  test('a one-key curve writes its point (and a zero tangent) into out', () => {
+    const c = makeCurve('catmull-rom', [{ p: [3, 4], continuity: 'C1' }]);
+    assert.deepEqual(pointAt(c, 0.3, [0, 0]), [3, 4]);
+    assert.deepEqual(tangentAt(c, 0.3, [9, 9]), [0, 0]);
+  });
+});

@@ -219,3 +219,21 @@ describe('measure: additivity', () => {
     }
   });
 });
+
+describe('measure: a rough length on request', () => {
+  test('length(curve, { tolerance: 1e-3 }) is within 1e-3 of the exact length, loops and near-cusps too', () => {
+    const rand = rng(402);
+    let worst = 0;
+    for (const { type, closed } of CASES) for (let trial = 0; trial < 25; trial++) {
+      const c = randomCurve(rand, type, { n: 2 + (trial % 4), closed });
+      const L = length(c);
+      if (L === 0) continue;
+      worst = Math.max(worst, Math.abs(length(c, { tolerance: 1e-3 }) - L) / L);
+    }
+    // A near-cusp: |P'(1/2)| = 1e-6 of the size.
+    const cusp = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [100, 100], continuity: 'C0' }, { p: [0, 1e-4 / 0.75], in: [100, 100], out: [0, 0], continuity: 'C0' }]);
+    worst = Math.max(worst, Math.abs(length(cusp, { tolerance: 1e-3 }) - length(cusp)) / length(cusp));
+    assert.ok(worst <= 1e-3, `worst ${worst}`);
+    assert.ok(worst > 0, 'a rough rule, not the exact one');
+  });
+});
