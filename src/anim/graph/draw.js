@@ -15,6 +15,7 @@ import { valueAt } from '../tracks.js';
 import { rulerTicks } from '../ui/timemap.js';
 import { trackOfCurve, SPEED_COLOR } from './project.js';
 import { MARGINS } from './editor.js';
+import { prepare } from '../ui/draw.js';
 
 const C = {
   page: '#ffffff', outside: 'rgba(15, 23, 42, 0.04)', grid: '#eef0f3', gridMajor: '#e2e6eb', zero: '#c7cdd6',
@@ -22,17 +23,8 @@ const C = {
 };
 const FONT = '10.5px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
 
-/** Size a canvas to CSS size x dpr; its context set to CSS pixels and cleared. */
-export function prepare(canvas, width, height, dpr) {
-  const w = Math.max(1, Math.round(width * dpr)), hh = Math.max(1, Math.round(height * dpr));
-  if (canvas.width !== w || canvas.height !== hh) { canvas.width = w; canvas.height = hh; }
-  canvas.style.width = `${width}px`;
-  canvas.style.height = `${height}px`;
-  const ctx = canvas.getContext('2d');
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.clearRect(0, 0, width, height);
-  return ctx;
-}
+// prepare(canvas, w, h, dpr): the timeline's, sizing a canvas to CSS size x dpr.
+export { prepare };
 
 const crisp = (v) => Math.round(v) + 0.5;
 const tView = (cam) => ({ t0: cam.x, scale: cam.zoom, x0: 0 });
