@@ -9,6 +9,7 @@ import { mountInspector } from './editor/panels/inspector.js';
 import { mountCurvesPanel } from './editor/panels/curves.js';
 import { mountMathPanel } from './editor/panels/math.js';
 import { mountMenu } from './editor/panels/menu.js';
+import { mountLayout } from './editor/panels/layout.js';
 import { mountToasts, ask, showShortcuts } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
 import { createAutosave } from './doc/storage.js';
@@ -141,6 +142,7 @@ async function boot() {
   });
   installEditActions(editor);
   installAnimActions(editor, animator);
+  mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);
   mountInspector($('#inspector'), editor);
   mountCurvesPanel($('#curves-panel'), editor);
