@@ -1,5 +1,8 @@
-// Constraints on dragged positions: grid snapping and Shift's 15-degree steps.
-const STEP = Math.PI / 12;
+// Constraints on dragged positions: grid snapping and Shift's angle steps: 45 degrees for keys
+// (moved along the axes and diagonals, as in Figma, Illustrator and Inkscape), 15 degrees for a
+// handle's angle (finer, as Inkscape's default rotation snap).
+export const KEY_STEP = Math.PI / 4;
+export const HANDLE_STEP = Math.PI / 12;
 
 /** p rounded to the grid when snapping is on. */
 export function snapToGrid(options, p) {
@@ -8,12 +11,12 @@ export function snapToGrid(options, p) {
   return [Math.round(p[0] / g) * g, Math.round(p[1] / g) * g];
 }
 
-/** p moved onto the nearest ray from `origin` at a multiple of 15 degrees (same distance). */
-export function constrainAngle(origin, p) {
+/** p moved onto the nearest ray from `origin` at a multiple of `step` (same distance). */
+export function constrainAngle(origin, p, step = KEY_STEP) {
   const dx = p[0] - origin[0], dy = p[1] - origin[1];
   const r = Math.hypot(dx, dy);
   if (r === 0) return p;
-  const a = Math.round(Math.atan2(dy, dx) / STEP) * STEP;
+  const a = Math.round(Math.atan2(dy, dx) / step) * step;
   return [origin[0] + r * Math.cos(a), origin[1] + r * Math.sin(a)];
 }
 
@@ -28,11 +31,11 @@ export function roundToView(p, zoom) {
 }
 
 /**
- * The position a drag from `origin` to `p` lands on, with Shift (angle) and grid snapping. A
- * constrained position is left unrounded: its angle is exactly a multiple of 15 degrees.
+ * The position a drag from `origin` to `p` lands on, with Shift (angle, in steps of `step`) and
+ * grid snapping. A constrained position is left unrounded: its angle is exactly a multiple of step.
  */
-export function dragTarget(editor, origin, p, shiftKey) {
-  return shiftKey ? constrainAngle(origin, p) : snapToGrid(editor.options, p);
+export function dragTarget(editor, origin, p, shiftKey, step = KEY_STEP) {
+  return shiftKey ? constrainAngle(origin, p, step) : snapToGrid(editor.options, p);
 }
 
 export const DRAG_THRESHOLD = 3;

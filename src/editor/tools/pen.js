@@ -4,22 +4,30 @@
 // inserts a key there keeping the shape; click on the first key closes the curve; Enter or Esc ends
 // it. Adding a key and pulling its tangent is one undo entry.
 //   idle -> pulling -> idle
-import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve } from '../../doc/commands.js';
+import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve, updateCurve } from '../../doc/commands.js';
 import { makeKey, HAS_HANDLES } from '../../splines/index.js';
-import { snapToGrid, constrainAngle, movedBeyond } from '../snap.js';
+import { snapToGrid, constrainAngle, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { hover } from './select.js';
+
+/** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
+const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
+  ...c, keys: c.keys.map((k, i) => (i === index ? { ...k, continuity } : k)),
+}));
 
 /**
  * The open curve the pen continues, and at which end: { curve, atStart } or null. It is the
  * curve being drawn, or any open curve whose first or last key is the one selected.
  */
 export function continuation(ed) {
+  // While a curve is being drawn every click continues it, whatever else is selected or hit.
+  const m = ed.machines.pen.memory;
+  const drawn = m.drawingId ? ed.doc.curves.find((x) => x.id === m.drawingId) : null;
+  if (drawn && !drawn.closed) return { curve: drawn, atStart: !!m.drawingAtStart && drawn.keys.length > 1 };
   const c = ed.selectedCurve();
   if (!c || c.closed || c.hidden) return null;
   const keys = ed.selection.keys, last = c.keys.length - 1;
-  const drawing = ed.machines.pen.memory.drawingId === c.id;
   const atStart = keys.length === 1 && keys[0] === 0 && last > 0;
-  if (!drawing && !(keys.length === 1 && (keys[0] === last || atStart))) return null;
+  if (!(keys.length === 1 && (keys[0] === last || atStart))) return null;
   return { curve: c, atStart };
 }
 
@@ -27,6 +35,7 @@ export function continuation(ed) {
 function finish(ed, m) {
   const c = m.drawingId ? ed.doc.curves.find((x) => x.id === m.drawingId) : null;
   m.drawingId = null;
+  m.drawingAtStart = false;
   if (!c) return false;
   if (c.keys.length < 2) {
     // A curve of one key is taken back: by undoing its creation when that was the last edit, so
@@ -52,22 +61,28 @@ export const penTool = {
         if (e.button !== 0) return;
         const hit = ed.hitTest(e.screen);
         const cont = continuation(ed);
+        const drawing = !!cont && cont.curve.id === m.drawingId;
         if (hit?.kind === 'key' && cont && hit.curveId === cont.curve.id) {
           const last = cont.curve.keys.length - 1;
-          const closes = cont.curve.keys.length >= 2 && (cont.atStart ? hit.index === last : hit.index === 0);
-          if (closes) {
-            ed.apply(setCurveProps(ed.doc, cont.curve.id, { closed: true }), 'Close curve');
-            // Done, as after Enter: deselect, so the toolbar's Type sets the next curve's type.
-            ed.select(null);
-            m.drawingId = null;
-            return;
+          const end = cont.atStart ? 0 : last, other = cont.atStart ? last : 0;
+          if (cont.curve.keys.length >= 2 && hit.index === other) {
+            // Closing: a press on the other end key closes the curve; a drag from it shapes the
+            // closing tangent there (one undo entry with the close).
+            const base = ed.begin('Close curve');
+            const doc = setCurveProps(base, cont.curve.id, { closed: true });
+            m.doc = doc; m.id = cont.curve.id; m.index = hit.index; m.p = cont.curve.keys[hit.index].p; m.start = e;
+            m.side = cont.atStart ? 'in' : 'out'; m.closing = true;
+            ed.apply(doc);
+            return 'pulling';
           }
-          ed.select(hit.curveId, [hit.index]);
-          return;
+          // A second click on the key just placed (a double-click) ends the curve, as Enter does.
+          if (m.drawingId === cont.curve.id && hit.index === end) { finish(ed, m); return; }
+          if (m.drawingId !== cont.curve.id) { ed.select(hit.curveId, [hit.index]); return; }
         }
-        if (hit?.kind === 'segment') {
+        if (hit?.kind === 'segment' && !drawing) {
           const r = insertKeyAt(ed.doc, hit.curveId, hit.u);
-          ed.apply(r.doc, 'Insert key');
+          if (r.refused) { ed.select(hit.curveId, [r.index]); return; }
+          if (ed.apply(r.doc, 'Insert key') === false) return;
           ed.select(hit.curveId, [r.index]);
           if (!r.exact) ed.notify('Key inserted by closest fit: a uniform B-spline or Catmull-Rom curve cannot keep its shape exactly.');
           return;
@@ -105,32 +120,48 @@ export const penTool = {
         if (!m.pulled && !movedBeyond(e.screen, m.start.screen)) return;
         m.pulled = true;
         const c = curveById(m.doc, m.id);
-        const q = e.shiftKey ? constrainAngle(m.p, e.world) : e.world;
+        const q = e.shiftKey ? constrainAngle(m.p, e.world, HANDLE_STEP) : e.world;
         if (HAS_HANDLES(c.type)) {
           // Dragging sets the direction of travel: the out handle (the in handle when prepending).
           const h = m.side === 'out' ? q : [2 * m.p[0] - q[0], 2 * m.p[1] - q[1]];
-          ed.apply(setHandle(m.doc, m.id, m.index, 'out', h));
-        } else {
+          // Closing with a drag makes the key where the curve closes smooth, so the pull shapes
+          // the closing segment too (its in handle mirrors the out one), as Illustrator's pen does.
+          const doc = m.closing ? setContinuityFlag(m.doc, m.id, m.index, 'C1') : m.doc;
+          ed.apply(setHandle(doc, m.id, m.index, 'out', h));
+        } else if (!m.closing) {
           ed.apply(setKeyPosition(m.doc, m.id, m.index, snapToGrid(ed.options, q)));
         }
       },
       up(ed, e, m) {
+        if (m.closing) {
+          ed.commit();
+          // Done, as after Enter: deselect, so the toolbar's Type sets the next curve's type.
+          ed.select(null);
+          m.drawingId = null; m.drawingAtStart = false; m.closing = false; m.pulled = false;
+          return 'idle';
+        }
         // A click without a pull makes a corner, as a pen tool does; a pull makes a smooth key.
         if (!m.pulled && HAS_HANDLES(curveById(m.doc, m.id).type)) ed.apply(setContinuityOf(m.doc, m.id, [m.index], 'C0'));
         ed.commit();
         ed.select(m.id, [m.index]);
         m.drawingId = m.id;
+        m.drawingAtStart = m.side === 'in';
         m.pulled = false;
         return 'idle';
       },
-      cancel(ed, e, m) { ed.cancel(); m.pulled = false; return 'idle'; },
+      cancel(ed, e, m) { ed.cancel(); m.pulled = false; m.closing = false; return 'idle'; },
       key(ed, e, m) {
         if (e.key !== 'Escape') return false;
-        ed.cancel(); m.pulled = false;
+        ed.cancel(); m.pulled = false; m.closing = false;
         if (!ed.doc.curves.some((c) => c.id === m.drawingId)) m.drawingId = null;
         return 'idle';
       },
-      leave(ed, e, m) { ed.commit(); m.pulled = false; return 'idle'; },
+      leave(ed, e, m) {
+        const closing = m.closing;
+        ed.commit(); m.pulled = false; m.closing = false;
+        if (closing) { m.drawingId = null; ed.select(null); } else { m.drawingId = m.id; finish(ed, m); }
+        return 'idle';
+      },
     },
   },
 };

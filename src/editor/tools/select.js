@@ -4,7 +4,7 @@
 import { keysInBox } from '../hit.js';
 import { screenToWorld } from '../camera.js';
 import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
-import { dragTarget, movedBeyond } from '../snap.js';
+import { dragTarget, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
@@ -40,7 +40,9 @@ export const selectTool = {
         if (hit.kind === 'key') {
           const keys = ed.selection.keys;
           m.wasSelected = keys.includes(hit.index);
-          if (e.shiftKey) ed.select(hit.curveId, m.wasSelected ? keys.filter((i) => i !== hit.index) : [...keys, hit.index]);
+          // Shift on a selected key takes it out of the selection on release, not on press: a
+          // Shift-drag from it moves the selection constrained (Figma, Illustrator).
+          if (e.shiftKey && !m.wasSelected) ed.select(hit.curveId, [...keys, hit.index]);
           else if (!m.wasSelected) ed.select(hit.curveId, [hit.index]);
         } else if (hit.kind === 'segment' || hit.kind === 'fill') {
           if (hit.kind === 'segment') ed.mathSegment = segmentIndex(ed, hit);
@@ -70,12 +72,15 @@ export const selectTool = {
           m.hit = { kind: 'handle', curveId: hit.curveId, index: hit.index, side: 'out', pull: true };
           return 'draggingHandle';
         }
-        if (hit.kind === 'key' && e.shiftKey && !ed.selection.keys.includes(hit.index)) return 'idle';
         return 'dragging';
       },
       up(ed, e, m) {
-        // A plain click on one key of a multiple selection selects just that key.
-        if (m.hit?.kind === 'key' && !e.shiftKey && m.wasSelected) ed.select(m.hit.curveId, [m.hit.index]);
+        // A plain click on one key of a multiple selection selects just that key; a Shift-click
+        // on a selected key deselects it.
+        if (m.hit?.kind === 'key' && m.wasSelected) {
+          if (m.start.shiftKey) ed.select(m.hit.curveId, ed.selection.keys.filter((i) => i !== m.hit.index));
+          else ed.select(m.hit.curveId, [m.hit.index]);
+        }
         return 'idle';
       },
       cancel: () => 'idle',
@@ -111,7 +116,7 @@ export const selectTool = {
       move(ed, e, m) {
         const { curveId, index, side, pull } = m.hit;
         const key = curveById(m.base, curveId).keys[index];
-        const pos = dragTarget(ed, key.p, e.world, e.shiftKey);
+        const pos = dragTarget(ed, key.p, e.world, e.shiftKey, HANDLE_STEP);
         ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: !pull && !!e.altKey }));
       },
       up(ed) { ed.commit(); return 'idle'; },

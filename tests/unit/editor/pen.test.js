@@ -133,13 +133,13 @@ describe('pen: drawing', () => {
     });
   }
 
-  test('Shift constrains a new key to 15 degree steps from the previous key', () => {
+  test('Shift constrains a new key to 45 degree steps from the previous key', () => {
     const { ed } = setup();
     click(ed, [100, 100]);
-    click(ed, [200, 127], { shiftKey: true });
+    click(ed, [200, 160], { shiftKey: true });
     const d = sub(ed.doc.curves[0].keys[1].p, [100, 100]);
-    approx(norm(d), Math.hypot(100, 27), 1e-12);
-    approx(Math.atan2(d[1], d[0]), Math.PI / 12, 1e-12);
+    approx(norm(d), Math.hypot(100, 60), 1e-12);
+    approx(Math.atan2(d[1], d[0]), Math.PI / 4, 1e-12);
   });
 
   test('with grid snapping on, new keys land on the grid', () => {
@@ -270,14 +270,17 @@ describe('pen: ending and closing', () => {
     assert.equal(ed.doc.curves[0].keys.length, 2, 'the ended curve is unchanged');
   });
 
-  test('clicking the last key again adds no key, it only selects it', () => {
+  test('clicking the last key again (a double-click) adds no key and ends the curve, as Enter does', () => {
     const { ed } = setup();
     click(ed, [100, 100]);
     click(ed, [200, 100]);
     const before = ed.doc;
     click(ed, [200, 100]);
     assert.equal(ed.doc, before);
-    assert.deepEqual(ed.selection, { curveId: 'c1', keys: [1] });
+    assert.deepEqual(ed.selection, { curveId: null, keys: [] });
+    assert.equal(ed.machines.pen.memory.drawingId, null);
+    click(ed, [300, 300]);
+    assert.equal(ed.doc.curves.length, 2, 'the next click starts a new curve');
   });
 
   test('when drawing from the first key backwards, clicking the last key closes the curve', () => {

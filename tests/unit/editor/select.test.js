@@ -156,6 +156,18 @@ describe('select: dragging keys', () => {
     assert.equal(undoDepth(ed), 0);
   });
 
+  test('regression: Shift pressed before a drag on a selected key constrains the drag, it does not deselect the key', () => {
+    const { ed } = setup(bezierDoc());
+    ed.select('c1', [1, 2]);
+    drag(ed, [200, 100], [260, 108], { shiftKey: true });
+    const c = ed.doc.curves[0];
+    approx(c.keys[1].p, [200 + Math.hypot(60, 8), 100], 1e-9, 'moved along the 0 degree ray');
+    approx(c.keys[2].p[1], 100, 1e-9, 'the other selected key moved with it');
+    assert.deepEqual(ed.selection.keys, [1, 2]);
+    click(ed, c.keys[1].p, { shiftKey: true });
+    assert.deepEqual(ed.selection.keys, [2], 'a Shift-click without a drag still deselects');
+  });
+
   test('a plain click on one key of a multiple selection selects just that key', () => {
     const { ed } = setup(bezierDoc());
     ed.select('c1', [0, 1, 2]);
@@ -177,14 +189,14 @@ describe('select: dragging keys', () => {
     assert.equal(undoDepth(ed), 1);
   });
 
-  test('Shift constrains a key drag to 15 degree steps at the full distance', () => {
+  test('Shift constrains a key drag to 45 degree steps at the full distance', () => {
     const { ed } = setup(bezierDoc());
     ed.select('c1', []);
-    drag(ed, [200, 100], [250, 113], { shiftKey: true });
+    drag(ed, [200, 100], [250, 130], { shiftKey: true });
     const d = sub(ed.doc.curves[0].keys[1].p, [200, 100]);
-    approx(norm(d), Math.hypot(50, 13), 1e-12, 'distance kept');
-    approx(Math.atan2(d[1], d[0]), Math.PI / 12, 1e-12, 'angle rounded to 15 degrees');
-    for (const [to, deg] of [[[200, 160], 90], [[140, 95], 180], [[230, 130], 45], [[252, 70], -30]]) {
+    approx(norm(d), Math.hypot(50, 30), 1e-12, 'distance kept');
+    approx(Math.atan2(d[1], d[0]), Math.PI / 4, 1e-12, 'angle rounded to 45 degrees');
+    for (const [to, deg] of [[[200, 160], 90], [[140, 95], 180], [[230, 130], 45], [[252, 70], -45], [[250, 113], 0]]) {
       const t = setup(bezierDoc()).ed;
       t.select('c1', []);
       drag(t, [200, 100], to, { shiftKey: true });

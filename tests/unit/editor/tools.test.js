@@ -116,11 +116,25 @@ describe('switching tools', () => {
     const ed = setup(docOf());
     ed.setTool('pen');
     atWorld(ed, 'down', [100, 100]);
-    atWorld(ed, 'move', [150, 120]);
+    atWorld(ed, 'up', [100, 100]);
+    atWorld(ed, 'down', [200, 100]);
+    atWorld(ed, 'move', [250, 120]);
     ed.setTool('select');
     assert.equal(ed.machines.pen.state, 'idle');
     assert.equal(ed.inTransaction, false);
-    assert.equal(ed.history.past.length, 1);
+    assert.equal(ed.history.past.length, 2);
+    assert.equal(ed.doc.curves[0].keys.length, 2);
+  });
+
+  test('regression: switching away while the pen pulls the first key of a curve leaves no one-key curve', () => {
+    const ed = setup(docOf());
+    ed.setTool('pen');
+    atWorld(ed, 'down', [100, 100]);
+    atWorld(ed, 'move', [150, 120]);
+    ed.setTool('select');
+    assert.equal(ed.inTransaction, false);
+    assert.deepEqual(ed.doc.curves, []);
+    assert.equal(ed.history.past.length, 0);
   });
 });
 
