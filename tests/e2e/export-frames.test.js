@@ -16,6 +16,13 @@ let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
+/** A fresh page, closed when the test ends (pages left open keep drawing on a 2-core machine). */
+async function openPage(t) {
+  const page = await env.open();
+  t.after(() => page.close().catch(() => {}));
+  return page;
+}
+
 const FPS = 30, FRAMES = 180;
 
 async function openFish(page) {
@@ -57,8 +64,8 @@ function readZip(buf) {
   return entries;
 }
 
-test('Export frames: a zip of PNGs that unzip accepts, and frame k is the stage at k / fps', async () => {
-  const page = await env.open();
+test('Export frames: a zip of PNGs that unzip accepts, and frame k is the stage at k / fps', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   const dialog = await openExport(page);
   const text = await dialog.innerText();
@@ -145,8 +152,8 @@ test('Export frames: a zip of PNGs that unzip accepts, and frame k is the stage 
   assert.deepEqual(page.errors, []);
 });
 
-test('Export frames at 0.5x: half-size PNGs; Cancel stops the PNG encoding at once and writes nothing', async () => {
-  const page = await env.open();
+test('Export frames at 0.5x: half-size PNGs; Cancel stops the PNG encoding at once and writes nothing', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   await page.evaluate(() => {
     window.pngs = 0;

@@ -14,6 +14,13 @@ let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
+/** A fresh page, closed when the test ends (pages left open keep drawing on a 2-core machine). */
+async function openPage(t) {
+  const page = await env.open();
+  t.after(() => page.close().catch(() => {}));
+  return page;
+}
+
 const FPS = 30, FRAMES = 180, DURATION = 6; // examples/fish.json: 6 s at 30 fps, looping
 
 async function openFish(page) {
@@ -36,8 +43,8 @@ async function downloaded(download) {
   return (await readFile(path)).toString('base64');
 }
 
-test('Export video: the menu, the dialog and its progress, then a WebM that plays frame-exact', async () => {
-  const page = await env.open();
+test('Export video: the menu, the dialog and its progress, then a WebM that plays frame-exact', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   const before = await page.evaluate(() => JSON.stringify(window.app.getDocument()));
   const dialog = await openExport(page);
@@ -144,8 +151,8 @@ test('Export video: the menu, the dialog and its progress, then a WebM that play
   assert.deepEqual(page.errors, []);
 });
 
-test('Cancel stops the encoder at once: no download, a message, the document unchanged', async () => {
-  const page = await env.open();
+test('Cancel stops the encoder at once: no download, a message, the document unchanged', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   await page.evaluate(() => {
     window.encodes = 0;
@@ -173,8 +180,8 @@ test('Cancel stops the encoder at once: no download, a message, the document unc
   assert.deepEqual(page.errors, []);
 });
 
-test('the keyboard alone: menu, Export (focused), Esc cancels; keys in the dialog do not reach the editor', async () => {
-  const page = await env.open();
+test('the keyboard alone: menu, Export (focused), Esc cancels; keys in the dialog do not reach the editor', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   const before = await page.evaluate(() => JSON.stringify(window.app.getDocument()));
   let downloads = 0;
@@ -201,8 +208,8 @@ test('the keyboard alone: menu, Export (focused), Esc cancels; keys in the dialo
   assert.deepEqual(page.errors, []);
 });
 
-test('an encoder that refuses the size: a clear message, no file, the document unchanged', async () => {
-  const page = await env.open();
+test('an encoder that refuses the size: a clear message, no file, the document unchanged', async (t) => {
+  const page = await openPage(t);
   await openFish(page);
   await page.evaluate(() => { VideoEncoder.isConfigSupported = async (config) => ({ supported: false, config }); });
   const before = await page.evaluate(() => JSON.stringify(window.app.getDocument()));
@@ -217,8 +224,8 @@ test('an encoder that refuses the size: a clear message, no file, the document u
   assert.equal(await page.evaluate(() => JSON.stringify(window.app.getDocument())), before);
 });
 
-test('without VideoEncoder: MediaRecorder records in real time, with a warning, and the file plays', async () => {
-  const page = await env.open();
+test('without VideoEncoder: MediaRecorder records in real time, with a warning, and the file plays', async (t) => {
+  const page = await openPage(t);
   await page.evaluate(() => { delete window.VideoEncoder; });
   await openFish(page);
   const dialog = await openExport(page);

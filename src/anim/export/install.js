@@ -59,6 +59,7 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
     if (video && !encoderOk) notes.push({ level: 'warn', text: 'This browser has no WebCodecs encoder: the video is recorded in real time, so frames may drop and the file may not seek.' });
     if (video && scene.background === 'none') notes.push({ level: 'info', text: 'The scene has no background: video has no transparency, so it shows black there. PNG frames keep it transparent.' });
     if (!anim.tracks.length) notes.push({ level: 'info', text: 'Nothing is animated: every frame is the same picture.' });
+    running = { kind, controller: null }; // one export (or its settings) at a time
     const choice = await ui.ask({
       title: video ? 'Export video' : 'Export frames',
       scales, scale: scales.some((s) => s.scale === scale) ? scale : scales[0].scale,
@@ -71,7 +72,7 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
       notes,
       action: video ? 'Export video' : 'Export frames',
     });
-    if (!choice) return;
+    if (!choice) { running = null; return; }
     scale = choice.scale;
     const { width, height } = sizeAt(scale);
     const controller = new AbortController();
