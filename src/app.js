@@ -234,6 +234,9 @@ async function boot() {
       e.preventDefault();
       return;
     }
+    // Enter on a focused control is that control's (a button presses even while a curve is drawn).
+    if (e.key === 'Enter' && e.target instanceof HTMLElement && e.target !== $('#stage')
+      && e.target.matches('button, [role="button"], [role="menuitem"], [role="tab"], a[href], summary, input[type="checkbox"], input[type="radio"]')) return;
     if (editor.toolKey(e)) { e.preventDefault(); return; }
     const s = matchShortcut(e);
     if (s) { e.preventDefault(); editor.run(s.action, ...(s.args ?? [])); }
