@@ -71,6 +71,8 @@ function buildRowTemplate() {
     iconButton('Rename', 'rename', 'rename'), iconButton('Move up', 'up', 'up'),
     iconButton('Move down', 'down', 'down'), iconButton('Delete curve', 'trash', 'delete', 'danger'));
   li.append(swatch, name, vis, meta, actions);
+  // The list is one tab stop (roving tabindex): only the current control has tabindex 0.
+  for (const b of li.querySelectorAll('button')) b.tabIndex = -1;
   return li;
 }
 
@@ -151,7 +153,41 @@ export function mountCurvesPanel(root, ed) {
   });
   list.addEventListener('keydown', (e) => {
     const name = e.target.closest('.name');
-    if (name && e.key === 'F2') { e.preventDefault(); startRename(name.closest('.curve-row').dataset.id); }
+    if (name && e.key === 'F2') { e.preventDefault(); startRename(name.closest('.curve-row').dataset.id); return; }
+    const b = e.target.closest('button'), li = b?.closest('.curve-row');
+    if (!b || !li || e.ctrlKey || e.metaKey || e.altKey) return;
+    // Arrow keys inside the list: Up/Down (Home/End) go from row to row in the same column and
+    // select that curve; Left/Right go along the controls of a row.
+    const cols = rowControls(li), col = Math.max(0, cols.indexOf(b));
+    let row = null, target = null;
+    if (e.key === 'ArrowDown') row = li.nextElementSibling;
+    else if (e.key === 'ArrowUp') row = li.previousElementSibling;
+    else if (e.key === 'Home') row = list.firstElementChild;
+    else if (e.key === 'End') row = list.lastElementChild;
+    else if (e.key === 'ArrowRight') target = cols[Math.min(col + 1, cols.length - 1)];
+    else if (e.key === 'ArrowLeft') target = cols[Math.max(col - 1, 0)];
+    else return;
+    e.preventDefault();
+    e.stopPropagation();
+    if (row) {
+      const rc = rowControls(row);
+      target = rc[Math.min(col, rc.length - 1)];
+      if (row.dataset.id && ed.selection.curveId !== row.dataset.id) ed.select(row.dataset.id, []);
+    }
+    if (target) { setCurrent(target); target.focus(); target.scrollIntoView?.({ block: 'nearest' }); }
+  });
+  // The controls of a row in order, for the arrow keys (a name hidden by a rename is skipped).
+  const rowControls = (li) => [...li.querySelectorAll('button')].filter((x) => !x.hidden);
+  let current = null;
+  function setCurrent(el) {
+    if (current === el) return;
+    if (current) current.tabIndex = -1;
+    current = el;
+    if (el) el.tabIndex = 0;
+  }
+  list.addEventListener('focusin', (e) => {
+    const b = e.target.closest('button');
+    if (b && b.closest('.curve-row')) setCurrent(b);
   });
 
   const curveOf = (id) => ed.doc.curves.find((c) => c.id === id) ?? null;
@@ -241,6 +277,12 @@ export function mountCurvesPanel(root, ed) {
       }
     }
     if (selectionMoved && selected) rows.get(selected)?.li.scrollIntoView?.({ block: 'nearest' });
+    // The one tab stop: the selected row's name (unless the keyboard is in the list), else the first row's.
+    const inList = list.contains(document.activeElement);
+    if (!current || !current.isConnected || current.hidden || (selectionMoved && !inList)) {
+      const row = (selected && rows.get(selected)) || null;
+      setCurrent((row ? row.name : list.firstElementChild?.querySelector('.name')) ?? null);
+    }
   }
 
   // O(1) per curve: the key count is keys.length, never a walk over the keys.

@@ -1,0 +1,156 @@
+// Keyboard-only use: Space and Enter belong to a focused control, the inspector keeps its field
+// and arrow keys step it, a live region announces the selection, the Curves list is one tab stop
+// with arrow keys inside, and the selected row is always scrolled into view.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+import { loadCurves, bezierKey, clickWorld, getDoc } from './util.js';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+const S_CURVE = {
+  id: 'c1', name: 'S', type: 'bezier', closed: false, hidden: false, style: { stroke: '#1f2937', fill: 'none', width: 2 },
+  keys: [bezierKey([0, 0], [-30, 0], [30, 0], 'C0'), bezierKey([100, 50], [70, 50], [130, 50], 'G1'), bezierKey([200, 0], [170, 0], [230, 0], 'C1')],
+};
+const active = (page) => page.evaluate(() => { const a = document.activeElement; return a?.getAttribute('aria-label') || a?.id || a?.tagName; });
+
+test('Space on a focused checkbox or button activates it and does not play; on the canvas it plays', async () => {
+  const page = await env.open();
+  await loadCurves(page, [S_CURVE]);
+  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.getByRole('checkbox', { name: 'Closed' }).focus();
+  await page.keyboard.press(' ');
+  assert.equal((await getDoc(page)).curves[0].closed, true, 'Space ticks the focused checkbox');
+  assert.equal(await page.evaluate(() => window.app.isPlaying()), false);
+  const grid = page.getByRole('button', { name: 'Grid', exact: true });
+  const g0 = await page.evaluate(() => window.app.editor.options.grid);
+  await grid.focus();
+  await page.keyboard.press(' ');
+  assert.equal(await page.evaluate(() => window.app.editor.options.grid), !g0, 'Space presses the focused button');
+  assert.equal(await page.evaluate(() => window.app.isPlaying()), false, 'and does not play');
+  await page.locator('#stage').focus();
+  await page.keyboard.press(' ');
+  assert.equal(await page.evaluate(() => window.app.isPlaying()), true, 'a tap of Space on the canvas plays');
+  assert.deepEqual(page.errors, []);
+});
+
+test('Enter on a focused button activates it while a curve is being drawn', async () => {
+  const page = await env.open();
+  await loadCurves(page, []);
+  await page.locator('#stage').focus();
+  await page.keyboard.press('p');
+  await clickWorld(page, [0, 0]);
+  await clickWorld(page, [80, 40]);
+  const g0 = await page.evaluate(() => window.app.editor.options.grid);
+  await page.getByRole('button', { name: 'Grid', exact: true }).focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await page.evaluate(() => window.app.editor.options.grid), !g0, 'Enter pressed the button');
+  assert.deepEqual(page.errors, []);
+});
+
+test('the inspector keeps focus in the field being edited; arrow keys step the field, not the key', async () => {
+  const page = await env.open();
+  await loadCurves(page, [S_CURVE]);
+  await page.evaluate(() => window.app.editor.select('c1', [1]));
+  const x = page.getByRole('spinbutton', { name: 'Key x' });
+  await x.click();
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('Shift+ArrowUp');
+  let k = (await getDoc(page)).curves[0].keys[1];
+  assert.deepEqual(k.p, [112, 50], 'x stepped by 1, 1 and 10; y untouched');
+  assert.equal(await active(page), 'Key x', 'focus stays in the field');
+  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [1]);
+  await page.keyboard.press('ArrowDown');
+  assert.deepEqual((await getDoc(page)).curves[0].keys[1].p, [111, 50]);
+  // Typing a value and Enter: applied, the field keeps the focus; Tab goes on to y.
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('150');
+  await page.keyboard.press('Enter');
+  assert.deepEqual((await getDoc(page)).curves[0].keys[1].p, [150, 50]);
+  assert.equal(await active(page), 'Key x');
+  await page.keyboard.press('Tab');
+  assert.equal(await active(page), 'Key y');
+  await page.keyboard.type('-20');
+  await page.keyboard.press('Tab');
+  k = (await getDoc(page)).curves[0].keys[1];
+  assert.deepEqual(k.p, [150, -20]);
+  assert.equal(await active(page), 'Handle in x', 'Tab after an edit goes to the next field, not back to the page');
+  assert.deepEqual(page.errors, []);
+});
+
+test('a live region announces the selection', async () => {
+  const page = await env.open();
+  await loadCurves(page, [S_CURVE]);
+  await page.locator('#stage').focus();
+  await page.keyboard.press('v');
+  await clickWorld(page, [100, 50]); // selects the curve
+  await page.waitForFunction(() => /^Curve "S", Bezier, 3 keys$/.test(document.querySelector('#announce')?.textContent ?? ''));
+  await clickWorld(page, [100, 50]); // then its key
+  await page.waitForFunction(() => /key 2 of 3/i.test(document.querySelector('#announce')?.textContent ?? ''));
+  assert.equal(await page.locator('#announce').textContent(), 'Key 2 of 3, Bezier, Aligned');
+  assert.equal(await page.locator('#announce').getAttribute('aria-live'), 'polite');
+  await page.evaluate(() => window.app.editor.select('c1', [0, 2]));
+  await page.waitForFunction(() => /2 keys/.test(document.querySelector('#announce').textContent));
+  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.waitForFunction(() => /^Curve "S"/.test(document.querySelector('#announce').textContent));
+  assert.deepEqual(page.errors, []);
+});
+
+const many = (n) => Array.from({ length: n }, (_, i) => ({ ...S_CURVE, id: `c${i}`, name: `Curve ${i}`,
+  keys: S_CURVE.keys.map((k) => ({ ...k, p: [k.p[0], k.p[1] + i * 10], in: [k.in[0], k.in[1] + i * 10], out: [k.out[0], k.out[1] + i * 10] })) }));
+
+test('the Curves list is one tab stop; arrow keys move inside it and select', async () => {
+  const page = await env.open();
+  await loadCurves(page, many(4));
+  await page.getByRole('button', { name: 'Redo', exact: true }).focus(); // a control before the panel in tab order
+  // Tab into the list lands on one row; the next Tab leaves the list.
+  let inList = false;
+  for (let i = 0; i < 40 && !inList; i++) {
+    await page.keyboard.press('Tab');
+    inList = await page.evaluate(() => !!document.activeElement.closest('.curves-list'));
+  }
+  assert.ok(inList, 'Tab reaches the list');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row').dataset.id), 'c3', 'the top row');
+  await page.keyboard.press('ArrowDown');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row').dataset.id), 'c2');
+  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c2', 'the focused row is selected');
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await active(page), 'Hide', 'Right goes along the row');
+  await page.keyboard.press('End');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row').dataset.id), 'c0');
+  const doc0 = await getDoc(page);
+  await page.keyboard.press('Tab');
+  assert.equal(await page.evaluate(() => !!document.activeElement.closest('.curves-list')), false, 'one Tab leaves the list');
+  await page.keyboard.press('Shift+Tab');
+  assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row')?.dataset.id), 'c0', 'Shift+Tab comes back to the same row');
+  assert.deepEqual(await getDoc(page), doc0, 'arrow keys in the list never nudged keys');
+  assert.deepEqual(page.errors, []);
+});
+
+test('the selected curve\'s row is scrolled into view, whichever way it was selected', async () => {
+  const page = await env.open('', { viewport: { width: 1280, height: 700 } });
+  await loadCurves(page, many(80));
+  const list = page.locator('.curves-list');
+  const inView = (id) => page.evaluate((cid) => {
+    const l = document.querySelector('.curves-list').getBoundingClientRect();
+    const r = document.querySelector(`.curve-row[data-id="${cid}"]`).getBoundingClientRect();
+    return r.top >= l.top - 0.5 && r.bottom <= l.bottom + 0.5;
+  }, id);
+  for (const id of ['c0', 'c79', 'c40', 'c3']) {
+    await page.evaluate((cid) => window.app.editor.select(cid, []), id);
+    await page.waitForFunction((cid) => document.querySelector(`.curve-row[data-id="${cid}"]`)?.classList.contains('selected'), id);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    assert.ok(await inView(id), `row ${id} is in view`);
+  }
+  // Clicking the curve on the canvas selects it: its row comes into view too.
+  await clickWorld(page, [100, 50 + 5 * 10]);
+  const sel = await page.evaluate(() => window.app.editor.selection.curveId);
+  assert.ok(sel);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.ok(await inView(sel), `row ${sel} is in view`);
+  assert.ok(await list.isVisible());
+  assert.deepEqual(page.errors, []);
+});
