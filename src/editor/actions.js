@@ -10,14 +10,13 @@ export function installEditActions(ed) {
   ed.defineAction('delete', () => {
     if (deleteSelectedKeys(ed)) return;
     const c = ed.selectedCurve();
-    if (c) { ed.apply(removeCurve(ed.doc, c.id), 'Delete curve'); ed.select(null); }
+    if (c && ed.apply(removeCurve(ed.doc, c.id), 'Delete curve')) ed.select(null);
   });
   ed.defineAction('duplicate', () => {
     const c = ed.selectedCurve();
     if (!c) return;
     const { doc, id } = duplicateCurve(ed.doc, c.id);
-    ed.apply(doc, 'Duplicate curve');
-    ed.select(id, []);
+    if (ed.apply(doc, 'Duplicate curve')) ed.select(id, []);
   });
   ed.defineAction('selectAll', () => {
     const c = ed.selectedCurve() ?? ed.doc.curves.find((x) => !x.hidden);

@@ -11,7 +11,7 @@
 // and apply(edited) stores put(base, edited), the base being the transaction's or the present
 // document. The graph editor edits animation tracks this way, seen as curves over (time, value).
 import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
-import { restore } from '../doc/restore.js';
+import { restore, LIMITS } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
 import { bounds, applyAffine } from '../splines/index.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
@@ -27,6 +27,25 @@ export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, han
 
 /** Ids of the curves of a document that have a single key, but for the one the pen is drawing. */
 const stubs = (doc, drawing) => doc.curves.filter((c) => c.keys.length < 2 && c.id !== drawing).map((c) => c.id);
+
+/**
+ * What of curve `c` needs checking, given the curve it replaced: the whole curve when it is new or
+ * its fields other than the keys changed; else the curve with only its new key objects (restore's
+ * checks of a key do not depend on the other keys), or its first key when none is new.
+ */
+function changedPart(c, was) {
+  if (!was || !Array.isArray(c.keys) || !c.keys.length || c.keys.length > LIMITS.maxKeys) return c;
+  for (const f of Object.keys(c)) if (f !== 'keys' && c[f] !== was[f]) return c;
+  if (Object.keys(was).length !== Object.keys(c).length) return c;
+  const fresh = [];
+  if (c.keys.length === was.keys.length) {
+    for (let i = 0; i < c.keys.length; i++) if (c.keys[i] !== was.keys[i]) fresh.push(c.keys[i]);
+  } else {
+    const kept = new Set(was.keys);
+    for (const k of c.keys) if (!kept.has(k)) fresh.push(k);
+  }
+  return { ...c, keys: fresh.length ? fresh : [c.keys[0]] };
+}
 
 /** curveId -> node, per scene object (documents are immutable, so identity is a safe key). */
 const nodeMaps = new WeakMap();
@@ -137,28 +156,35 @@ export class Editor {
     this.emit({ doc: true, selection: true, view: true, external: true });
   }
 
-  /** Apply a new document: previewed inside a transaction, else one undo entry. */
+  /**
+   * Apply a new document: previewed inside a transaction, else one undo entry. Returns false when
+   * the edit was refused (a message says why; nothing changed), true otherwise, so a caller never
+   * reports an edit that did not happen.
+   */
   apply(doc, label = 'edit') {
-    if (doc === this.doc) return;
+    if (doc === this.doc) return true;
     if (this.docView) {
       const base = this.tx ? this.tx.base : this.history.present;
       try { doc = this.docView.put(base, doc); } catch (err) {
         this.notify(`That edit was not made: ${err.reason ?? err.message}.`, 'error');
-        return;
+        return false;
       }
-      if (doc === (this.draft ?? this.history.present)) return;
+      if (doc === (this.draft ?? this.history.present)) return true;
     }
-    if (this.tx) { this.draft = doc; this.emit({ doc: true, preview: true }); return; }
-    if (!this.valid(doc, this.history.present)) return;
+    if (this.tx) { this.draft = doc; this.emit({ doc: true, preview: true }); return true; }
+    if (!this.valid(doc, this.history.present)) return false;
     this.history = push(this.history, doc, label);
     this.fixSelection();
     this.emit({ doc: true });
+    return true;
   }
 
   /**
-   * Whether an edit leaves a document restore() accepts: the changed curves are checked (not the
-   * whole document, so a large drawing stays quick to edit). An edit that fails, say a handle
-   * pushed past 1e9, is refused with a message and changes nothing.
+   * Whether an edit leaves a document restore() accepts: only what changed is checked (not the
+   * whole document, so a large drawing stays quick to edit). A curve that keeps its id and its
+   * other fields is checked on the keys that are new objects (commands share unchanged keys), so
+   * nudging 10 keys of a 200,000-key curve checks 10 keys. An edit that fails, say a handle pushed
+   * past 1e9, is refused with a message and changes nothing.
    */
   valid(doc, before) {
     const old = new Set(before.curves);
@@ -167,7 +193,10 @@ export class Editor {
     const refs = doc.scene !== before.scene || doc.animation !== before.animation || doc.curves.length !== before.curves.length;
     if (!changed.length && !refs) return true;
     try {
-      if (changed.length) restore({ format: 'spline-studio', version: 1, curves: changed });
+      if (changed.length) {
+        const prior = new Map(before.curves.map((c) => [c.id, c]));
+        restore({ format: 'spline-studio', version: 1, curves: changed.map((c) => changedPart(c, prior.get(c.id))) });
+      }
       if (refs && this.validateAnimation) this.validateAnimation(doc);
       return true;
     } catch (err) {

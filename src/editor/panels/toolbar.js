@@ -38,7 +38,8 @@ export function mountToolbar(root, ed) {
     giveBackKeys();
     if (!c) return;
     const { doc, exact, deviation } = convertCurve(ed.doc, c.id, type);
-    ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`);
+    // A refused conversion (say a fit past the 1e9 limit) says so itself and changes nothing.
+    if (!ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`)) return;
     ed.select(c.id, []);
     if (exact) ed.notify(`Converted "${c.name}" to ${TYPE_LABEL(type)} exactly.`, 'info', { key: 'convert' });
     else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn', { key: 'convert' });

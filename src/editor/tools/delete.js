@@ -8,7 +8,7 @@ export function deleteSelectedKeys(ed) {
   if (!c) return false;
   if (!ed.selection.keys.length) return false;
   const { doc, removedCurve } = deleteKeys(ed.doc, c.id, ed.selection.keys);
-  ed.apply(doc, ed.selection.keys.length > 1 ? 'Delete keys' : 'Delete key');
+  if (!ed.apply(doc, ed.selection.keys.length > 1 ? 'Delete keys' : 'Delete key')) return true; // refused: said so
   ed.select(removedCurve ? null : c.id, []);
   if (removedCurve) ed.notify(`"${c.name}" had too few keys left and was removed (Undo brings it back).`);
   return true;
