@@ -154,3 +154,27 @@ test('the selected curve\'s row is scrolled into view, whichever way it was sele
   assert.ok(await list.isVisible());
   assert.deepEqual(page.errors, []);
 });
+
+test('the help lists every shortcut of the table and closes on a click on the backdrop', async () => {
+  const page = await env.open();
+  await page.locator('#stage').focus();
+  await page.keyboard.press('?');
+  const dialog = page.locator('dialog[open]');
+  await dialog.waitFor();
+  const text = (await dialog.locator('table').innerText()).replace(/\s+/g, ' ');
+  const combos = await page.evaluate(async () => (await import('/src/editor/shortcuts.js')).SHORTCUTS.map((s) => s.combo));
+  for (const c of combos) {
+    const shown = c.replace(/Mod/g, 'Ctrl').replace(/\+(?=.)/g, ' + ');
+    assert.ok(text.includes(shown), `"${shown}" is listed`);
+  }
+  const box = await dialog.boundingBox();
+  await page.mouse.click(Math.max(4, box.x - 20), box.y + 10);
+  await page.locator('dialog[open]').waitFor({ state: 'detached' });
+  // A click inside it does not close it.
+  await page.keyboard.press('?');
+  await dialog.waitFor();
+  await page.locator('dialog[open] table td').first().click();
+  assert.equal(await page.locator('dialog[open]').count(), 1);
+  await page.keyboard.press('Escape');
+  assert.deepEqual(page.errors, []);
+});

@@ -58,23 +58,62 @@ export function ask(dialog, { title, text, buttons }) {
   });
 }
 
-/** Show the shortcut table. */
+/** Show the shortcut table: every combination of the table, grouped by what it does. */
 export function showShortcuts(dialog, shortcuts) {
+  const mac = /Mac|iPhone|iPad/.test(navigator.platform);
+  const keyText = (combo) => combo.replace(/Mod/g, mac ? '⌘' : 'Ctrl').replace(/\+(?=.)/g, ' + ');
   const h2 = document.createElement('h2'); h2.textContent = 'Keyboard shortcuts';
   const table = document.createElement('table');
-  for (const s of shortcuts.filter((x) => x.label)) {
-    const tr = table.insertRow();
-    const k = document.createElement('kbd'); k.textContent = s.combo.replace('Mod', navigator.platform.includes('Mac') ? '⌘' : 'Ctrl');
-    tr.insertCell().append(k);
-    tr.insertCell().textContent = s.label;
+  // One row per action and arguments (Delete and Backspace, Ctrl+Shift+Z and Ctrl+Y share a row);
+  // a row takes the first label given, so combinations listed without one are shown too.
+  const rows = new Map();
+  for (const s of shortcuts) {
+    const id = `${s.action}:${JSON.stringify(s.args ?? [])}`;
+    let r = rows.get(id);
+    if (!r) { r = { combos: [], label: '' }; rows.set(id, r); }
+    r.combos.push(s.combo);
+    if (!r.label && s.label) r.label = s.label;
   }
-  const extra = [['Space + drag', 'Pan'], ['Ctrl + wheel, pinch', 'Zoom around the cursor'], ['Shift while dragging', '15° steps'], ['Alt + drag a handle', 'Break the joint (corner)'], ['Alt + drag a corner key', 'Pull out smooth handles'], ['Enter / Esc', 'End the curve being drawn; Esc cancels a drag']];
-  for (const [k, v] of extra) { const tr = table.insertRow(); const kb = document.createElement('kbd'); kb.textContent = k; tr.insertCell().append(kb); tr.insertCell().textContent = v; }
+  const nudgeWord = (args) => `Nudge ${args[0] < 0 ? 'left' : args[0] > 0 ? 'right' : args[1] < 0 ? 'up' : 'down'} by ${Math.abs(args[0] || args[1])}`;
+  const addRow = (keys, text) => {
+    const tr = table.insertRow();
+    const cell = tr.insertCell();
+    keys.forEach((k, i) => {
+      if (i) cell.append(' ');
+      const kb = document.createElement('kbd'); kb.textContent = k; cell.append(kb);
+    });
+    tr.insertCell().textContent = text;
+  };
+  for (const [id, r] of rows) {
+    const args = JSON.parse(id.slice(id.indexOf(':') + 1));
+    const label = r.label || (r.combos.some((c) => c.includes('Arrow')) ? nudgeWord(args) : id.slice(0, id.indexOf(':')));
+    addRow(r.combos.map(keyText), label);
+  }
+  const extra = [
+    [['Space + drag'], 'Pan'], [['Ctrl + wheel', 'pinch'], 'Zoom around the cursor'], [['Wheel'], 'Pan'],
+    [['Shift while dragging'], 'Constrain: 45° steps for keys, 15° for handles'],
+    [['Alt + drag a handle'], 'Break the joint (corner)'], [['Alt + drag a corner key'], 'Pull out smooth handles'],
+    [['Enter', 'Esc'], 'End the curve being drawn; Esc cancels a drag'],
+    [['Arrow keys in a number field'], 'Step the value (Shift: 10, Alt: 0.1)'],
+    [['Arrow keys in the Curves list'], 'Move between curves (select) and along a row'],
+    [['F2', 'double-click'], 'Rename the curve of the focused row'],
+    [['Tab', 'Shift + Tab'], 'Move between controls; Space or Enter presses the focused one'],
+  ];
+  for (const [k, v] of extra) addRow(k, v);
+  const hint = document.createElement('p'); hint.className = 'hint'; hint.textContent = 'Esc or a click outside closes this list.';
   const row = document.createElement('div'); row.className = 'buttons';
   const b = document.createElement('button'); b.type = 'button'; b.textContent = 'Close'; b.className = 'primary';
   b.addEventListener('click', () => dialog.close());
   row.append(b);
-  dialog.replaceChildren(h2, table, row);
-  dialog.onclose = null;
+  dialog.replaceChildren(h2, table, hint, row);
+  dialog.classList.add('shortcuts');
+  // A click on the backdrop (outside the dialog's box) closes it, as in Figma.
+  const onBackdrop = (e) => {
+    const r = dialog.getBoundingClientRect();
+    if (e.target === dialog && (e.clientX < r.left || e.clientX > r.right || e.clientY < r.top || e.clientY > r.bottom)) dialog.close();
+  };
+  dialog.addEventListener('click', onBackdrop);
+  dialog.onclose = () => { dialog.removeEventListener('click', onBackdrop); dialog.classList.remove('shortcuts'); dialog.onclose = null; };
   dialog.showModal();
+  b.focus();
 }
