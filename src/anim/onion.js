@@ -49,7 +49,6 @@ export function createOnionDrawer(animator, editor) {
       sctx.fillStyle = TINT[g.side];
       sctx.fillRect(0, 0, w, h);
       sctx.restore();
-      backend.invalidate?.(); // the tint drew over the frame: the next one is painted whole
       const reach = g.side < 0 ? animator.onion.before : animator.onion.after;
       ctx.save();
       ctx.setTransform(1, 0, 0, 1, 0, 0);

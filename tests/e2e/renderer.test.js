@@ -194,33 +194,3 @@ test("'auto' picks WebGL2 only on hardware GL; readPixels is device pixels, top-
     assert.deepEqual(k.below, [0, 0, 0, 0], `${kind}: transparent background below it`);
   }
 });
-
-test('Canvas2D redraws only what changed (damage), and every frame equals a full redraw pixel for pixel', async () => {
-  const r = await page.evaluate(async (sceneBody) => {
-    const R = await import('/src/anim/render/index.js');
-    const base = new Function(sceneBody)();
-    const make = () => { const c = document.createElement('canvas'); const b = R.createBackend('canvas2d', c); b.resize(400, 300, 2); return b; };
-    const live = make(), fresh = make();
-    let worst = 0, differing = 0, frames = 0;
-    // Items move, turn and fade one at a time, then several at once; some frames change nothing.
-    for (let f = 0; f < 24; f++) {
-      const items = base.items.map((it, i) => {
-        if (i !== f % base.items.length && f < 16) return it;
-        const [a, b, c, d, e, g] = it.matrix, th = 0.07 * f, co = Math.cos(th), si = Math.sin(th);
-        return { ...it, matrix: [a * co - b * si, a * si + b * co, c * co - d * si, c * si + d * co, e + 3.3 * f, g + 1.7 * f], alpha: f % 5 === 0 ? 0.4 : it.alpha };
-      });
-      const frame = { ...base, items: f % 7 === 6 ? base.items : items };
-      live.draw(frame);
-      const once = make();
-      once.draw(frame);
-      const a = live.readPixels(0, 0, 800, 600), b = once.readPixels(0, 0, 800, 600);
-      for (let i = 0; i < a.length; i++) { const dd = Math.abs(a[i] - b[i]); if (dd) { differing++; if (dd > worst) worst = dd; } }
-      frames++;
-      fresh.draw(frame);
-    }
-    return { worst, differing, frames };
-  }, SCENE);
-  assert.equal(r.frames, 24);
-  assert.equal(r.differing, 0, `pixels differing from a full redraw (worst ${r.worst})`);
-  assert.deepEqual(page.errors, []);
-});

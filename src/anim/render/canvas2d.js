@@ -8,15 +8,13 @@
 //                  then every curve's stroke in order.
 // Alpha is per paint (globalAlpha), not a group layer: where an item's stroke overlaps its own
 // fill, the fill shows through a translucent stroke.
-// Frames after the first redraw only their damage (damage.js): what changed since the last one.
 import { curvePath, skipPath, compoundPath, compoundColor } from './paths.js';
 import { paints } from './color.js';
-import { damage, meets } from './damage.js';
 
 export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('Canvas2D is not available on this canvas');
-  let dpr = 1, last = null;
+  let dpr = 1;
   const backend = {
     backend: 'canvas2d', canvas,
     info: { renderer: 'Canvas2D', software: false, reason }, // software: about GL; Canvas2D may rasterise on the CPU either way
@@ -26,82 +24,30 @@ export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
       if (canvas.width !== w) canvas.width = w;
       if (canvas.height !== h) canvas.height = h;
       if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
-      last = null;
     },
-    draw(frame) {
-      const v = frame.view ?? [1, 0, 0, 1, 0, 0];
-      const D = [dpr * v[0], dpr * v[1], dpr * v[2], dpr * v[3], dpr * v[4], dpr * v[5]];
-      const { state, clip } = damage(last, frame, D, canvas.width, canvas.height);
-      last = state;
-      if (clip && !clip.length) return; // nothing changed
-      drawFrame(ctx, frame, dpr, clip ? { clip, boxes: state.boxes } : null);
-    },
-    /** Forget the last frame: the next draw paints everything (the canvas was drawn on elsewhere). */
-    invalidate() { last = null; },
+    draw(frame) { drawFrame(ctx, frame, dpr); },
     readPixels(x, y, w, h) { return ctx.getImageData(x, y, w, h).data; },
     dispose() {},
   };
   return backend;
 }
 
-/**
- * Draw a frame into any Canvas2D context whose canvas is in device pixels; `part` = { clip, boxes }
- * limits it to whole-pixel rectangles (the damage). The items meeting a rectangle are drawn whole,
- * unclipped, into a scratch canvas like the target (so every coverage value is the one a full
- * redraw gives: a clip changes Skia's antialiasing at edges), then the rectangle is copied over.
- */
-export function drawFrame(ctx, frame, dpr = 1, part = null) {
+/** Draw a frame into any Canvas2D context whose canvas is in device pixels. */
+export function drawFrame(ctx, frame, dpr = 1) {
   const { width, height } = ctx.canvas;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
   ctx.globalCompositeOperation = 'source-over';
-  if (part) { drawPart(ctx, frame, dpr, part); return; }
   // Cleared first: a translucent background (#rrggbbaa) must not pile up over the last frame.
   ctx.clearRect(0, 0, width, height);
   if (frame.background) { ctx.fillStyle = frame.background; ctx.fillRect(0, 0, width, height); }
-  drawItems(ctx, frame, dpr, null, 0, 0);
-}
-
-// The scratch canvas has the size and kind of the target: Chrome rasterises small canvases on the
-// CPU and large ones on the GPU (here SwiftShader), whose antialiasing differs.
-const scratches = new WeakMap(); // target canvas -> scratch
-const MARGIN = 8; // device pixels drawn around a rectangle and not copied
-function drawPart(ctx, frame, dpr, part) {
-  const target = ctx.canvas;
-  let scratch = scratches.get(target);
-  if (!scratch || scratch.width !== target.width || scratch.height !== target.height) {
-    scratch = typeof HTMLCanvasElement !== 'undefined' && target instanceof HTMLCanvasElement
-      ? target.ownerDocument.createElement('canvas') : new OffscreenCanvas(target.width, target.height);
-    scratch.width = target.width; scratch.height = target.height;
-    scratches.set(target, scratch);
-  }
-  const sctx = scratch.getContext('2d');
-  for (const rect of part.clip) {
-    const [x, y, w, h] = rect, X = x - MARGIN, Y = y - MARGIN, W = w + 2 * MARGIN, H = h + 2 * MARGIN;
-    sctx.setTransform(1, 0, 0, 1, 0, 0);
-    sctx.globalAlpha = 1;
-    sctx.globalCompositeOperation = 'source-over';
-    sctx.clearRect(X, Y, W, H);
-    if (frame.background) { sctx.fillStyle = frame.background; sctx.fillRect(X, Y, W, H); }
-    drawItems(sctx, frame, dpr, { boxes: part.boxes, clip: [[X, Y, W, H]] }, 0, 0);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.globalAlpha = 1;
-    ctx.clearRect(x, y, w, h);
-    ctx.drawImage(scratch, x, y, w, h, x, y, w, h);
-  }
-}
-
-function drawItems(ctx, frame, dpr, part, ox, oy) {
   ctx.lineJoin = 'round'; ctx.lineCap = 'round';
   const v = frame.view ?? [1, 0, 0, 1, 0, 0];
   // dpr · view, once per frame.
-  const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4] - ox, V5 = dpr * v[5] - oy;
-  const items = frame.items;
-  for (let n = 0; n < items.length; n++) {
-    const item = items[n];
+  const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4], V5 = dpr * v[5];
+  for (const item of frame.items) {
     const alpha = item.alpha ?? 1;
     if (!(alpha > 0)) continue;
-    if (part && !meets(part.boxes[n], part.clip)) continue;
     const m = item.matrix;
     if (m) {
       ctx.setTransform(V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3],
