@@ -19,6 +19,8 @@ import { findChromium, LAUNCH_ARGS } from '../tests/e2e/harness.js';
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS) || 3;
 const GPU = !!process.env.BENCH_GPU;
+// BENCH_PARTS=peer (or export) runs one half: the export rounds take minutes on a loaded machine.
+const PARTS = new Set((process.env.BENCH_PARTS || 'export,peer').split(','));
 const W = 1280, H = 720;
 const LOTTIE = ['lottie.min.js']
   .map((f) => fileURLToPath(new URL(`../node_modules/lottie-web/build/player/${f}`, import.meta.url))).find(existsSync);
@@ -159,7 +161,7 @@ async function main() {
   // (a) Export speed: rounds of draw-only, frames, video (interleaved so all see the same load).
   const runs = { draw: [], frames: [], video: [] };
   await page.evaluate(() => window.exportBench.drawFrames('fish')); // warm-up: paths, caches
-  for (let r = 0; r < ROUNDS; r++) {
+  for (let r = 0; r < (PARTS.has('export') ? ROUNDS : 0); r++) {
     runs.draw.push(await page.evaluate(() => window.exportBench.drawFrames('fish')));
     runs.frames.push(await page.evaluate(() => window.exportBench.exportRun('frames', 'fish')));
     if (env.video) runs.video.push(await page.evaluate(() => window.exportBench.exportRun('video', 'fish')));
@@ -168,7 +170,7 @@ async function main() {
 
   // (b) The peer, fish and word: every frame, the sides interleaved in ROUNDS slices.
   const peer = [];
-  for (const name of ['fish', 'word']) {
+  for (const name of PARTS.has('peer') ? ['fish', 'word'] : []) {
     const info = await page.evaluate((n) => window.exportBench.open(n), name);
     const times = { ours: [], lottie: [], floor: [] };
     for (const s of ['ours', 'lottie', 'floor']) await page.evaluate(([x]) => window.exportBench.run(x, 0, 10), [s]); // warm-up
@@ -186,30 +188,33 @@ async function main() {
 
   const chrome = /Chrome\/([\d.]+)/.exec(ua)?.[1] ?? '?';
   console.log(`Export and player benchmark: 1280 x 720, headless Chromium ${chrome}${GPU ? ' with --enable-gpu' : ''}, ${ROUNDS} rounds.`);
-  console.log(`\n(a) Export speed, fish (${env.frames} frames, Canvas2D back end as the app's 'auto' picks without a GPU). Per frame in ms (median / p95): drawing = draw + 1-pixel read-back of each frame; exports = the interval between progress reports. fps = frames / whole run (median over rounds).\n`);
-  console.log('| what | fps | per frame median | per frame p95 | per frame / drawing | encoding alone / drawing | output |');
-  console.log('|---|---|---|---|---|---|---|');
-  const drawFps = median(runs.draw.map(fpsOf));
-  const row = (label, rs, extra) => {
-    const t = rs.flatMap((r) => r.times), f = median(rs.map(fpsOf)), per = 1000 / f, drawPer = 1000 / drawFps;
-    console.log(`| ${label} | ${f.toFixed(1)} | ${ms(median(t))} | ${ms(pct(t, 0.95))} | ${(per / drawPer).toFixed(2)}x | ${label.startsWith('Draw') ? '—' : `${((per - drawPer) / drawPer).toFixed(2)}x`} | ${extra} |`);
-  };
-  row('Drawing the frames, no encoding (the limit)', runs.draw, 'none');
-  row('Export frames (PNG zip)', runs.frames, `${(runs.frames[0].bytes / 1048576).toFixed(1)} MiB zip`);
-  if (env.video) row(`Export video (${runs.video[0].codec} WebM)`, runs.video, `${(runs.video[0].bytes / 1048576).toFixed(1)} MiB WebM`);
-  else console.log('| Export video | n/a: no VideoEncoder for VP9/VP8 here | | | | | |');
-  console.log(`\nTarget: encoding at most 2x the drawing time per frame ("encoding alone" = export per frame - drawing per frame, over drawing per frame; "per frame / drawing" is the whole export's).`);
-
-  console.log(`\n(b) The peer: our player against lottie-web's canvas renderer playing our Lottie export. Frame work = evaluate + draw + 1-pixel read-back, in ms; every frame of the animation.\n`);
-  console.log('| example | frames | ours median | ours p95 | lottie-web median | lottie-web p95 | lottie / ours (median) | lottie / ours (p95) | target ≥ 2x | floor median (draw + read-back only) | ours above floor | lottie above floor | our evaluation |');
-  console.log('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
-  for (const { name, info, times } of peer) {
-    const o = { med: median(times.ours), p95: pct(times.ours, 0.95) }, l = { med: median(times.lottie), p95: pct(times.lottie, 0.95) }, f = median(times.floor);
-    console.log(`| ${name} | ${info.frames} | ${ms(o.med)} | ${ms(o.p95)} | ${ms(l.med)} | ${ms(l.p95)} | ${(l.med / o.med).toFixed(2)}x | ${(l.p95 / o.p95).toFixed(2)}x | ${l.med / o.med >= 2 ? 'met' : '**no**'} | ${ms(f)} | ${ms(o.med - f)} | ${ms(l.med - f)} | ${info.evalMs.toFixed(3)} |`);
+  if (PARTS.has('export')) {
+    console.log(`\n(a) Export speed, fish (${env.frames} frames, Canvas2D back end as the app's 'auto' picks without a GPU). Per frame in ms (median / p95): drawing = draw + 1-pixel read-back of each frame; exports = the interval between progress reports. fps = frames / whole run (median over rounds).\n`);
+    console.log('| what | fps | per frame median | per frame p95 | per frame / drawing | encoding alone / drawing | output |');
+    console.log('|---|---|---|---|---|---|---|');
+    const drawFps = median(runs.draw.map(fpsOf));
+    const row = (label, rs, extra) => {
+      const t = rs.flatMap((r) => r.times), f = median(rs.map(fpsOf)), per = 1000 / f, drawPer = 1000 / drawFps;
+      console.log(`| ${label} | ${f.toFixed(1)} | ${ms(median(t))} | ${ms(pct(t, 0.95))} | ${(per / drawPer).toFixed(2)}x | ${label.startsWith('Draw') ? '—' : `${((per - drawPer) / drawPer).toFixed(2)}x`} | ${extra} |`);
+    };
+    row('Drawing the frames, no encoding (the limit)', runs.draw, 'none');
+    row('Export frames (PNG zip)', runs.frames, `${(runs.frames[0].bytes / 1048576).toFixed(1)} MiB zip`);
+    if (env.video) row(`Export video (${runs.video[0].codec} WebM)`, runs.video, `${(runs.video[0].bytes / 1048576).toFixed(1)} MiB WebM`);
+    else console.log('| Export video | n/a: no VideoEncoder for VP9/VP8 here | | | | | |');
+    console.log(`\nTarget: encoding at most 2x the drawing time per frame ("encoding alone" = export per frame - drawing per frame, over drawing per frame; "per frame / drawing" is the whole export's).`);
   }
-  console.log(`\nFloor: our back end drawing frames built beforehand, + the read-back (rasterising 1280 x 720; what any Canvas2D player pays). Our evaluation: poseAt + frameOf per frame, mean of 20 passes (performance.now() is coarsened to 0.1 ms here).`);
-  const i0 = peer[0].info;
-  console.log(`\nOurs: player backend ${i0.ours}, canvas ${i0.size[0]} x ${i0.size[1]}; peer: ${i0.lottie}, canvas ${i0.size[2]} x ${i0.size[3]}.`);
+  if (PARTS.has('peer')) {
+    console.log(`\n(b) The peer: our player against lottie-web's canvas renderer playing our Lottie export. Frame work = evaluate + draw + 1-pixel read-back, in ms; every frame of the animation.\n`);
+    console.log('| example | frames | ours median | ours p95 | lottie-web median | lottie-web p95 | lottie / ours (median) | lottie / ours (p95) | target ≥ 2x | floor median (draw + read-back only) | ours above floor | lottie above floor | our evaluation |');
+    console.log('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
+    for (const { name, info, times } of peer) {
+      const o = { med: median(times.ours), p95: pct(times.ours, 0.95) }, l = { med: median(times.lottie), p95: pct(times.lottie, 0.95) }, f = median(times.floor);
+      console.log(`| ${name} | ${info.frames} | ${ms(o.med)} | ${ms(o.p95)} | ${ms(l.med)} | ${ms(l.p95)} | ${(l.med / o.med).toFixed(2)}x | ${(l.p95 / o.p95).toFixed(2)}x | ${l.med / o.med >= 2 ? 'met' : '**no**'} | ${ms(f)} | ${ms(o.med - f)} | ${ms(l.med - f)} | ${info.evalMs.toFixed(3)} |`);
+    }
+    console.log(`\nFloor: our back end drawing frames built beforehand, + the read-back (rasterising 1280 x 720; what any Canvas2D player pays). Our evaluation: poseAt + frameOf per frame, mean of 20 passes (performance.now() is coarsened to 0.1 ms here).`);
+    const i0 = peer[0].info;
+    console.log(`\nOurs: player backend ${i0.ours}, canvas ${i0.size[0]} x ${i0.size[1]}; peer: ${i0.lottie}, canvas ${i0.size[2]} x ${i0.size[3]}.`);
+  }
   console.log(`Total run time ${((Date.now() - start) / 1000).toFixed(0)} s.`);
 }
 
