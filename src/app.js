@@ -45,6 +45,35 @@ function safeStorage() {
   try { const s = window.localStorage; s.getItem('x'); return s; } catch { return null; }
 }
 
+// The view (zoom, the world point at the canvas centre, grid, snap, polygons) survives a reload:
+// kept in this browser, for any document.
+const VIEW_KEY = 'spline-studio:view';
+function restoreView(editor, storage) {
+  if (!storage) return;
+  try {
+    const v = JSON.parse(storage.getItem(VIEW_KEY) ?? 'null');
+    const ok = (n) => typeof n === 'number' && Number.isFinite(n);
+    if (v && ok(v.cx) && ok(v.cy) && ok(v.zoom) && v.zoom > 0 && v.zoom <= 1000 && (v.zoomY === undefined || (ok(v.zoomY) && v.zoomY !== 0))) {
+      const zy = v.zoomY ?? v.zoom, { width, height } = editor.viewport;
+      const cam = { x: v.cx - width / 2 / v.zoom, y: v.cy - height / 2 / zy, zoom: v.zoom };
+      if (v.zoomY !== undefined && v.zoomY !== v.zoom) cam.zoomY = v.zoomY;
+      editor.setCamera(cam);
+    }
+    for (const name of ['grid', 'snap', 'polygons']) if (typeof v?.[name] === 'boolean' && editor.options[name] !== v[name]) editor.setOption(name, v[name]);
+  } catch { /* nothing kept, or unreadable: the fitted view */ }
+  let timer = 0;
+  const save = () => {
+    timer = 0;
+    const c = editor.camera, zy = c.zoomY ?? c.zoom, { width, height } = editor.viewport;
+    const o = editor.options;
+    const v = { cx: c.x + width / 2 / c.zoom, cy: c.y + height / 2 / zy, zoom: c.zoom, grid: !!o.grid, snap: !!o.snap, polygons: !!o.polygons };
+    if (zy !== c.zoom) v.zoomY = zy;
+    try { storage.setItem(VIEW_KEY, JSON.stringify(v)); } catch { /* full storage: the view lasts this session */ }
+  };
+  editor.on((what) => { if ((what.camera || what.options) && !timer) timer = setTimeout(save, 150); });
+  window.addEventListener('pagehide', () => { if (timer) { clearTimeout(timer); save(); } });
+}
+
 async function boot() {
   const storage = safeStorage();
   let autosave = null, saveState = 'saved', renderer = null;
@@ -185,6 +214,7 @@ async function boot() {
     }
   });
   editor.fitAll();
+  restoreView(editor, storage);
 
   // Autosave every committed change; flush when the page is hidden, closed or loses focus.
   editor.on((what) => {

@@ -118,3 +118,29 @@ test('canvases are backed at devicePixelRatio and follow the window size', async
   assert.equal(await page.evaluate(() => window.app.editor.viewport.width), cw);
   assert.deepEqual(page.errors, []);
 });
+
+test('the view (zoom, pan, grid, snap) survives a reload', async () => {
+  const page = await env.open();
+  const [x, y] = await stageCentre(page);
+  await page.mouse.move(x, y);
+  await page.keyboard.down('Control');
+  await page.mouse.wheel(0, -300);
+  await page.keyboard.up('Control');
+  await page.mouse.wheel(0, 120);
+  await page.getByRole('button', { name: 'Grid', exact: true }).click();
+  await page.getByRole('button', { name: 'Snap to grid', exact: true }).click();
+  const centre = await page.evaluate((p) => window.app.screenToWorld(p), [x, y]);
+  const c0 = await camera(page);
+  const o0 = await page.evaluate(() => ({ grid: window.app.editor.options.grid, snap: window.app.editor.options.snap }));
+  await page.waitForFunction(() => !!localStorage.getItem('spline-studio:view'));
+  await page.waitForTimeout(300); // the last change is written 150 ms after it (or on pagehide)
+  await page.reload();
+  await page.waitForFunction(() => window.app && window.app.ready === true);
+  const c1 = await camera(page);
+  assert.ok(Math.abs(c1.zoom - c0.zoom) < 1e-9, `zoom ${c1.zoom} vs ${c0.zoom}`);
+  const back = await page.evaluate((p) => window.app.screenToWorld(p), [x, y]);
+  assert.ok(Math.hypot(back[0] - centre[0], back[1] - centre[1]) < 1e-6, 'the same world point at the centre');
+  assert.deepEqual(await page.evaluate(() => ({ grid: window.app.editor.options.grid, snap: window.app.editor.options.snap })), o0);
+  assert.equal(await page.getByRole('button', { name: 'Snap to grid', exact: true }).getAttribute('aria-pressed'), String(o0.snap));
+  assert.deepEqual(page.errors, []);
+});
