@@ -282,6 +282,32 @@ async function boot() {
   });
   window.addEventListener('blur', () => { editor.spaceHeld = false; $('#stage').classList.remove('panning'); });
 
+  // Cursors: what is under the pointer (#stage[data-hover]) and whether a button is down
+  // (#stage[data-pressing]); the stylesheet turns them into move, pen, delete, grab and grabbing.
+  const stageEl = $('#stage'), overlayEl = $('#overlay');
+  let hoverAt = null, hoverFrame = 0;
+  const setHover = () => {
+    hoverFrame = 0;
+    if (!hoverAt || stageEl.dataset.pressing) return;
+    const tool = editor.tool;
+    let kind = '';
+    if (tool === 'select' || tool === 'transform') kind = editor.hover?.kind ?? '';
+    else if (tool === 'pen' || tool === 'delete') kind = editor.hitTest(hoverAt)?.kind ?? '';
+    if (tool === 'transform' && !editor.hover) kind = '';
+    if (kind) stageEl.dataset.hover = kind; else delete stageEl.dataset.hover;
+  };
+  overlayEl.addEventListener('pointermove', (e) => {
+    if (e.pointerType === 'touch') return;
+    const r = overlayEl.getBoundingClientRect();
+    hoverAt = [e.clientX - r.left, e.clientY - r.top];
+    if (!hoverFrame) hoverFrame = requestAnimationFrame(setHover);
+  });
+  overlayEl.addEventListener('pointerleave', () => { hoverAt = null; delete stageEl.dataset.hover; });
+  overlayEl.addEventListener('pointerdown', (e) => { stageEl.dataset.pressing = e.button === 1 ? 'middle' : 'true'; });
+  const released = () => { delete stageEl.dataset.pressing; };
+  window.addEventListener('pointerup', released);
+  window.addEventListener('pointercancel', released);
+
   setStatus();
   window.app = {
     ready: true,

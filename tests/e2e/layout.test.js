@@ -136,3 +136,40 @@ test('390 x 844 with touch: the canvas keeps the screen, the toolbar is all on i
   assert.deepEqual(page.errors, []);
   await ctx.close();
 });
+
+test('cursors show what a press will do: move over a key, pen, pen over a curve, delete over a key, grab and grabbing', async () => {
+  const { ctx, page } = await openAt(1400, 900);
+  await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 1, curves: [{ id: 'c1', name: 'S', type: 'bezier', closed: false, hidden: false,
+    style: { stroke: '#1f2937', fill: 'none', width: 2 }, keys: [{ p: [0, 0], in: [-30, 0], out: [30, 0], continuity: 'C0' }, { p: [200, 0], in: [170, 0], out: [230, 0], continuity: 'C0' }] }] }));
+  const cursor = () => page.evaluate(() => getComputedStyle(document.querySelector('#overlay')).cursor);
+  const to = async (w) => { const [x, y] = await page.evaluate((p) => window.app.worldToScreen(p), w); await page.mouse.move(x + 0.5, y + 0.5, { steps: 2 }); await page.mouse.move(x, y); };
+  const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.locator('#stage').focus();
+  await page.evaluate(() => window.app.editor.select('c1', []));
+  await to([0, 0]); await settle();
+  assert.equal(await cursor(), 'move', 'select tool over a key: move');
+  await to([100, 120]); await settle();
+  assert.equal(await cursor(), 'default', 'over nothing: the arrow');
+  await page.keyboard.press('p');
+  await settle();
+  assert.match(await cursor(), /^url\(.*crosshair$/, 'pen: a pen (crosshair fallback)');
+  const pen = await cursor();
+  await to([100, 0]); await settle();
+  assert.notEqual(await cursor(), pen, 'pen over a curve: the insert pen');
+  await page.keyboard.press('x');
+  await to([200, 0]); await settle();
+  assert.match(await cursor(), /pointer$/, 'delete over a key');
+  await to([100, 120]); await settle();
+  assert.equal(await cursor(), 'default', 'delete over nothing: no promise of deleting');
+  await page.keyboard.press('h');
+  const sb = await stageBox(page);
+  await page.mouse.move(sb.x + sb.width / 2, sb.y + sb.height / 2);
+  await settle();
+  assert.equal(await cursor(), 'grab');
+  await page.mouse.down();
+  assert.equal(await cursor(), 'grabbing');
+  await page.mouse.up();
+  assert.equal(await cursor(), 'grab');
+  assert.deepEqual(page.errors, []);
+  await ctx.close();
+});
