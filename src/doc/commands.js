@@ -52,8 +52,33 @@ export function setCurveProps(doc, id, props) {
     if ('hidden' in props) next.hidden = !!props.hidden;
     if ('closed' in props) next.closed = !!props.closed;
     if (props.style) next.style = { ...c.style, ...props.style };
+    if (next.closed && !c.closed && c.type === 'hermite') next.keys = closingRates(c.keys);
     return next;
   });
+}
+
+/**
+ * Closing an open Hermite curve uses two rates the open curve ignored: the first key's in rate and
+ * the last key's out rate. A smooth key gets the rate its label says (C1/C2: equal to its other
+ * rate; G1: along it, keeping its own length when it has one), or, with no rate at all, the
+ * Catmull-Rom rate of its neighbours, so no cusp sits under a smooth marker. Corners keep theirs.
+ */
+function closingRates(keys) {
+  const n = keys.length;
+  if (n < 2) return keys;
+  const fix = (k, side, other, prev, next) => {
+    if (k.continuity === 'C0') return k;
+    let r = k[other];
+    if (!r[0] && !r[1]) r = [(next.p[0] - prev.p[0]) / 2, (next.p[1] - prev.p[1]) / 2];
+    let v = r;
+    const own = Math.hypot(k[side][0], k[side][1]), len = Math.hypot(r[0], r[1]);
+    if (k.continuity === 'G1' && own > 0 && len > 0) v = [r[0] * own / len, r[1] * own / len];
+    return { ...k, [side]: [v[0] + 0, v[1] + 0], [other]: [r[0] + 0, r[1] + 0] };
+  };
+  const out = keys.slice();
+  out[0] = fix(keys[0], 'in', 'out', keys[n - 1], keys[1]);
+  out[n - 1] = fix(out[n - 1], 'out', 'in', out[n - 2], out[0]);
+  return out;
 }
 
 /**
@@ -101,9 +126,29 @@ export const setKeyPosition = (doc, id, index, p) => updateCurve(doc, id, (c) =>
 export const setHandle = (doc, id, index, side, pos, opts) =>
   updateCurve(doc, id, (c) => moveHandle(c, index, side, pos, opts));
 
-/** Set the continuity of several keys of one curve. */
+/**
+ * Set the continuity of several keys of one curve. Handles that the change leaves where they were
+ * but for rounding (a Hermite rate taken through Bezier form and back) keep their old value, and
+ * new values within a few ulps of a 12-digit decimal are that decimal: the file stores 60, not
+ * 59.99999999999999 (the shape moves by less than 1e-15 of its size).
+ */
 export function setContinuityOf(doc, id, indices, continuity) {
-  return updateCurve(doc, id, (c) => indices.reduce((cur, i) => (cur.keys[i] ? setContinuity(cur, i, continuity) : cur), c));
+  return updateCurve(doc, id, (c) => {
+    const next = indices.reduce((cur, i) => (cur.keys[i] ? setContinuity(cur, i, continuity) : cur), c);
+    if (next === c || next.keys.length !== c.keys.length) return next;
+    const keys = next.keys.map((k, i) => (k === c.keys[i] || !k.in ? k : { ...k, in: denoise(k.in, c.keys[i].in), out: denoise(k.out, c.keys[i].out) }));
+    return { ...next, keys };
+  });
+}
+
+const ULPS = 8 * Number.EPSILON;
+function denoise(v, was) {
+  const clean = (x, w) => {
+    if (w !== undefined && Math.abs(x - w) <= ULPS * Math.abs(x)) return w;
+    const r = +x.toPrecision(12);
+    return Math.abs(x - r) <= ULPS * Math.abs(x) ? r : x;
+  };
+  return [clean(v[0], was?.[0]), clean(v[1], was?.[1])];
 }
 
 /**

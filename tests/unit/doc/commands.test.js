@@ -261,3 +261,49 @@ describe('commands: what they do', () => {
     approx(m.out, [120, -30], 1e-12, 'C1 mirrors');
   });
 });
+
+describe('commands: issue 7 small items', () => {
+  test('regression: a continuity change stores no float noise (60, not 59.99999999999999)', () => {
+    // A Hermite key set to C0 went through Bezier form and back: in [118, 135] came back as
+    // [117.99999999999999, 135].
+    const doc = docOf(makeCurve('hermite', [
+      { p: [0, 0], in: [10, 0], out: [10, 0], continuity: 'C1' },
+      { p: [82, 100], in: [118, 135], out: [153, 118], continuity: 'C1' },
+      { p: [200, 0], in: [10, 0], out: [10, 0], continuity: 'C1' },
+    ]));
+    const k = setContinuityOf(doc, 'c1', [1], 'C0').curves[0].keys[1];
+    assert.deepEqual([k.in, k.out], [[118, 135], [153, 118]]);
+    const rand = rng(7);
+    for (let s = 0; s < 200; s++) {
+      const keys = [0, 1, 2].map(() => ({ p: [Math.round(rand() * 400), Math.round(rand() * 400)], in: [Math.round(rand() * 90), Math.round(rand() * 90)], out: [Math.round(rand() * 90), Math.round(rand() * 90)], continuity: 'C0' }));
+      for (const cont of ['C0', 'G1', 'C1']) {
+        const c = setContinuityOf(docOf(makeCurve('hermite', keys)), 'c1', [1], cont).curves[0];
+        for (const v of [...c.keys[1].in, ...c.keys[1].out]) {
+          const r = +v.toPrecision(12);
+          assert.ok(v === r || Math.abs(v - r) > 8 * Number.EPSILON * Math.abs(v), `${cont}: ${v} is noise around ${r}`);
+        }
+      }
+    }
+  });
+
+  test('regression: closing an open Hermite curve gives its smooth first key a real in rate (no cusp)', () => {
+    const doc = docOf(makeCurve('hermite', [
+      { p: [0, 0], in: [0, 0], out: [90, 30], continuity: 'C1' },
+      { p: [100, 0], in: [60, 0], out: [60, 0], continuity: 'C1' },
+      { p: [100, 100], in: [-30, 60], out: [0, 0], continuity: 'G1' },
+      { p: [0, 100], in: [-60, 0], out: [-60, 0], continuity: 'C0' },
+    ]));
+    const closed = setCurveProps(doc, 'c1', { closed: true }), c = closed.curves[0];
+    assert.deepEqual(c.keys[0].in, [90, 30], 'C1: in rate = out rate');
+    const open = setCurveProps(docOf(makeCurve('hermite', [
+      { p: [0, 0], in: [0, 0], out: [0, 0], continuity: 'C1' },
+      { p: [100, 0], in: [60, 0], out: [60, 0], continuity: 'C1' },
+      { p: [50, 80], in: [-30, 60], out: [0, 0], continuity: 'C1' },
+    ])), 'c1', { closed: true }).curves[0];
+    assert.deepEqual(open.keys[0].in, [25, -40], 'no rate: the Catmull-Rom rate of its neighbours');
+    assert.deepEqual(open.keys[0].out, [25, -40]);
+    assert.deepEqual(open.keys[2].out, [-30, 60], 'the last key: out rate = in rate');
+    assert.deepEqual(c.keys[3], doc.curves[0].keys[3], 'a corner keeps its rates');
+    assert.equal(setCurveProps(closed, 'c1', { closed: true }).curves[0].keys, c.keys, 'already closed: rates untouched');
+  });
+});
