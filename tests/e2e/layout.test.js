@@ -173,3 +173,25 @@ test('cursors show what a press will do: move over a key, pen, pen over a curve,
   assert.deepEqual(page.errors, []);
   await ctx.close();
 });
+
+test('1400 x 900: with Show math on and a key selected, the t slider is in view without scrolling', async () => {
+  const { ctx, page } = await openAt(1400, 900);
+  const id = await page.evaluate(() => window.app.getDocument().curves.find((c) => c.type === 'bezier').id);
+  await page.evaluate((cid) => window.app.editor.select(cid, [0]), id);
+  await page.getByRole('button', { name: 'Show math', exact: true }).click();
+  const slider = page.getByRole('slider', { name: 't', exact: true });
+  await slider.waitFor();
+  const inView = () => page.evaluate(() => {
+    const s = document.querySelector('.math-slider').getBoundingClientRect(), p = document.querySelector('.panel.right').getBoundingClientRect();
+    return s.height > 0 && s.top >= p.top && s.bottom <= p.bottom && s.bottom <= innerHeight;
+  });
+  assert.ok(await inView(), 'in view as the panel opens');
+  await page.locator('.panel.right').evaluate((el) => { el.scrollTop = el.scrollHeight; });
+  assert.ok(await inView(), 'and after scrolling the panel to the end');
+  const bb = await slider.boundingBox();
+  await page.mouse.click(bb.x + bb.width * 0.25, bb.y + bb.height / 2);
+  assert.ok(Math.abs(await page.evaluate(() => window.app.editor.mathT) - 0.25) < 0.05);
+  await page.screenshot({ path: `${SHOTS}/layout-1400x900-math.png` });
+  assert.deepEqual(page.errors, []);
+  await ctx.close();
+});

@@ -231,10 +231,12 @@ export function mountMathPanel(root, ed) {
   const block = (cls, ...children) => h('div', { className: `math-block ${cls}` }, ...children);
   body.append(
     title, curveName, keysLine, keysNote,
+    // t first, and pinned to the panel's edge while the rest scrolls: always in reach.
+    block('math-t-block', tRow),
     block('math-eq', matrixCaption, matrixTable),
     block('math-gc', valuesTable, ...poly.map((p) => p.el)),
     block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), canvas, legend, pointLine),
-    block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), tRow, castNote, castList),
+    block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), castNote, castList),
   );
 
   // --- per-basis structure (rebuilt only when the basis changes) ------------------------------
