@@ -66,11 +66,16 @@ export const selectTool = {
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
         // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
-        // smooth and mirrored; a key that has handles keeps them (Alt-drag its handle to break it).
+        // smooth and mirrored; on a key with one collapsed handle it pulls out that one, the key a
+        // corner (its other handle stays); a key with both keeps them (Alt-drag a handle to break it).
         const c = hit.kind === 'key' ? curveById(ed.doc, hit.curveId) : null;
-        if (c && e.altKey && HAS_HANDLES(c.type) && handles(c.type, c.keys[hit.index]).every((h) => h[0] === 0 && h[1] === 0)) {
-          m.hit = { kind: 'handle', curveId: hit.curveId, index: hit.index, side: 'out', pull: true };
-          return 'draggingHandle';
+        if (c && e.altKey && HAS_HANDLES(c.type)) {
+          const collapsed = handles(c.type, c.keys[hit.index]).map((h) => h[0] === 0 && h[1] === 0);
+          if (collapsed[0] || collapsed[1]) {
+            const one = collapsed[0] !== collapsed[1];
+            m.hit = { kind: 'handle', curveId: hit.curveId, index: hit.index, side: collapsed[1] ? 'out' : 'in', pull: !one, pullOne: one };
+            return 'draggingHandle';
+          }
         }
         return 'dragging';
       },
@@ -109,15 +114,15 @@ export const selectTool = {
     },
     draggingHandle: {
       enter(ed, e, m) {
-        m.base = ed.begin(m.hit.pull ? 'Pull handles' : 'Move handle');
+        m.base = ed.begin(m.hit.pull ? 'Pull handles' : m.hit.pullOne ? 'Pull handle' : 'Move handle');
         if (m.hit.pull) m.base = setContinuityFlag(m.base, m.hit.curveId, m.hit.index, 'C1');
         selectTool.states.draggingHandle.move(ed, e, m);
       },
       move(ed, e, m) {
-        const { curveId, index, side, pull } = m.hit;
+        const { curveId, index, side, pull, pullOne } = m.hit;
         const key = curveById(m.base, curveId).keys[index];
         const pos = dragTarget(ed, key.p, e.world, e.shiftKey, HANDLE_STEP);
-        ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: !pull && !!e.altKey }));
+        ed.apply(setHandle(m.base, curveId, index, side, pos, { breakJoint: pullOne || (!pull && !!e.altKey) }));
       },
       up(ed) { ed.commit(); return 'idle'; },
       cancel(ed) { ed.cancel(); return 'idle'; },

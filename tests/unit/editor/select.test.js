@@ -391,6 +391,23 @@ describe('select: handles and continuity', () => {
     assert.deepEqual(k.out, [260, 100]);
   });
 
+  test('regression: Alt-drag on a key with one collapsed handle pulls out that handle; the other stays', () => {
+    const doc = docOf(makeCurve('bezier', [
+      { p: [100, 100], in: [100, 100], out: [130, 60], continuity: 'C0' },
+      { p: [200, 100], in: [170, 60], out: [200, 100], continuity: 'C0' },
+      { p: [300, 100], in: [270, 140], out: [300, 100], continuity: 'C0' },
+    ]));
+    const { ed } = setup(doc);
+    ed.select('c1', [1]);
+    drag(ed, [200, 100], [240, 130], { altKey: true });
+    const k = ed.doc.curves[0].keys[1];
+    assert.deepEqual(k.p, [200, 100], 'the key does not move');
+    assert.deepEqual(k.out, [240, 130], 'the collapsed out handle follows the pointer');
+    assert.deepEqual(k.in, [170, 60], 'the in handle stays');
+    assert.equal(k.continuity, 'C0');
+    assert.equal(ed.undoLabel, 'Pull handle');
+  });
+
   test('Escape during a handle drag restores the document (same object)', () => {
     const { ed } = setup(bezierDoc('C1'));
     ed.select('c1', [1]);
