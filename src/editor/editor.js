@@ -11,9 +11,9 @@
 // and apply(edited) stores put(base, edited), the base being the transaction's or the present
 // document. The graph editor edits animation tracks this way, seen as curves over (time, value).
 import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
-import { restore, LIMITS } from '../doc/restore.js';
+import { restore, LIMITS, CONTINUITY } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
-import { bounds, applyAffine } from '../splines/index.js';
+import { bounds, applyAffine, HAS_HANDLES } from '../splines/index.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
 import { hitTest, spaceOf } from './hit.js';
 import { roundToView } from './snap.js';
@@ -46,6 +46,14 @@ function changedPart(c, was) {
   }
   return { ...c, keys: fresh.length ? fresh : [c.keys[0]] };
 }
+
+/** Whether a key is one restore() accepts as it is, checked without copying (false: ask restore). */
+function plainKeyValid(k, type) {
+  if (k === null || typeof k !== 'object' || !CONTINUITY[type]?.includes(k.continuity) || !plainPoint(k.p)) return false;
+  return !HAS_HANDLES(type) || (plainPoint(k.in) && plainPoint(k.out));
+}
+const plainNumber = (x) => typeof x === 'number' && Math.abs(x) <= LIMITS.maxMagnitude; // NaN fails too
+const plainPoint = (v) => Array.isArray(v) && v.length === 2 && plainNumber(v[0]) && plainNumber(v[1]);
 
 /** curveId -> node, per scene object (documents are immutable, so identity is a safe key). */
 const nodeMaps = new WeakMap();
@@ -195,7 +203,11 @@ export class Editor {
     try {
       if (changed.length) {
         const prior = new Map(before.curves.map((c) => [c.id, c]));
-        restore({ format: 'spline-studio', version: 1, curves: changed.map((c) => changedPart(c, prior.get(c.id))) });
+        const parts = changed.map((c) => changedPart(c, prior.get(c.id)));
+        // Keys of a curve whose other fields are unchanged pass a check that copies nothing (a drag
+        // of 10,000 keys); restore() runs where that check fails, for its message, and on whole curves.
+        const rest = parts.filter((part, i) => part === changed[i] || !part.keys.every((k) => plainKeyValid(k, part.type)));
+        if (rest.length) restore({ format: 'spline-studio', version: 1, curves: rest });
       }
       if (refs && this.validateAnimation) this.validateAnimation(doc);
       return true;

@@ -67,6 +67,10 @@ describe('Editor.valid: only what an edit changed is checked', () => {
     const bad = { p: [NaN, 0], in: [0, 0], out: [0, 0], continuity: 'C0' };
     assert.equal(ed.apply({ ...ed.doc, curves: [{ ...c, keys: [...c.keys.slice(0, 2), bad, c.keys[2]] }] }), false);
     assert.equal(ed.apply({ ...ed.doc, curves: [{ ...c, keys: [c.keys[0], bad, c.keys[2]] }] }), false);
+    for (const p of [['1', 0], [Infinity, 0], [0, -1.5e9], [0]]) {
+      assert.equal(ed.apply({ ...ed.doc, curves: [{ ...c, keys: [c.keys[0], { ...c.keys[1], p }, c.keys[2]] }] }), false, `p = ${p}`);
+    }
+    assert.equal(ed.apply({ ...ed.doc, curves: [{ ...c, keys: [c.keys[0], { ...c.keys[1], continuity: 'C2' }, c.keys[2]] }] }), false, 'C2 on a Bezier key');
     assert.equal(ed.doc.curves[0], c);
   });
 });
