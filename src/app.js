@@ -264,6 +264,16 @@ async function boot() {
       e.preventDefault();
       return;
     }
+    // Tab / Shift+Tab with the canvas focused step through the keys of the selected curve
+    // (Inkscape); past the last (or first) key, Tab leaves the canvas as usual.
+    if (e.key === 'Tab' && e.target === $('#stage') && !e.ctrlKey && !e.metaKey && !e.altKey && editor.tool === 'select') {
+      const c = editor.selectedCurve(), keys = editor.selection.keys;
+      if (c && c.keys.length) {
+        const step = e.shiftKey ? -1 : 1, n = c.keys.length;
+        const next = keys.length ? keys[keys.length - 1] + step : (e.shiftKey ? n - 1 : 0);
+        if (next >= 0 && next < n) { e.preventDefault(); editor.select(c.id, [next]); return; }
+      }
+    }
     // Enter on a focused control is that control's (a button presses even while a curve is drawn).
     if (e.key === 'Enter' && e.target instanceof HTMLElement && e.target !== $('#stage')
       && e.target.matches('button, [role="button"], [role="menuitem"], [role="tab"], a[href], summary, input[type="checkbox"], input[type="radio"]')) return;

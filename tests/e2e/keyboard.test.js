@@ -178,3 +178,26 @@ test('the help lists every shortcut of the table and closes on a click on the ba
   await page.keyboard.press('Escape');
   assert.deepEqual(page.errors, []);
 });
+
+test('Tab and Shift+Tab with the canvas focused step through the keys of the selected curve, then leave', async () => {
+  const page = await env.open();
+  await loadCurves(page, [S_CURVE]);
+  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.locator('#stage').focus();
+  const keys = () => page.evaluate(() => window.app.editor.selection.keys);
+  await page.keyboard.press('Tab');
+  assert.deepEqual(await keys(), [0]);
+  await page.keyboard.press('Tab');
+  assert.deepEqual(await keys(), [1]);
+  assert.equal(await page.locator('#announce').textContent(), 'Key 2 of 3, Bezier, Aligned');
+  await page.keyboard.press('Shift+Tab');
+  assert.deepEqual(await keys(), [0]);
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  assert.deepEqual(await keys(), [2]);
+  assert.equal(await active(page), 'Drawing canvas');
+  await page.keyboard.press('Tab');
+  assert.notEqual(await active(page), 'Drawing canvas', 'past the last key Tab leaves the canvas');
+  assert.deepEqual(await keys(), [2]);
+  assert.deepEqual(page.errors, []);
+});
