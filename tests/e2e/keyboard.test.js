@@ -145,6 +145,15 @@ test('the selected curve\'s row is scrolled into view, whichever way it was sele
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.ok(await inView(id), `row ${id} is in view`);
   }
+  // A reorder moves the selected row to the other end of the list: it is followed.
+  await page.evaluate(async () => {
+    const { reorderCurve } = await import('/src/doc/commands.js');
+    const ed = window.app.editor;
+    ed.select('c79', []);
+    ed.apply(reorderCurve(ed.doc, 'c79', 0), 'Reorder curves');
+  });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  assert.ok(await inView('c79'), 'the moved row is in view');
   // Clicking the curve on the canvas selects it: its row comes into view too.
   await clickWorld(page, [100, 50 + 5 * 10]);
   const sel = await page.evaluate(() => window.app.editor.selection.curveId);

@@ -104,7 +104,7 @@ export function mountCurvesPanel(root, ed) {
   /** id -> { li, swatch, name, vis, tag, keys, rename, up, down, del, sig } */
   const rows = new Map();
   let editing = null; // { id, input, done } while a name is being edited
-  let lastCurves = null, lastSelected;
+  let lastCurves = null, lastSelected, lastSelectedAt = -1;
 
   const style = buildStyleSection();
   root.replaceChildren(listSection, style.section);
@@ -249,7 +249,7 @@ export function mountCurvesPanel(root, ed) {
     const focusedIndex = focusedRow ? [...list.children].indexOf(focusedRow) : -1;
 
     const seen = new Set();
-    let at = list.firstElementChild;
+    let at = list.firstElementChild, selectedAt = -1;
     for (let i = n - 1; i >= 0; i--) {
       const c = curves[i];
       if (seen.has(c.id)) continue; // ids are unique in a restored document; be safe anyway
@@ -258,6 +258,7 @@ export function mountCurvesPanel(root, ed) {
       if (!row) { row = makeRow(c.id); rows.set(c.id, row); }
       const sig = rowSignature(c, c.id === selected, i === n - 1, i === 0);
       if (sig !== row.sig) { row.sig = sig; updateRow(row, c, c.id === selected, i === n - 1, i === 0); }
+      if (c.id === selected) selectedAt = seen.size - 1;
       if (row.li === at) at = at.nextElementSibling;
       else list.insertBefore(row.li, at);
     }
@@ -276,7 +277,10 @@ export function mountCurvesPanel(root, ed) {
         (next?.querySelector('.name') ?? listSection).focus({ preventScroll: true });
       }
     }
-    if (selectionMoved && selected) rows.get(selected)?.li.scrollIntoView?.({ block: 'nearest' });
+    // The selected row stays in view: when the selection changes, and when its row moves
+    // (reordered, curves added or removed above it).
+    if (selected && (selectionMoved || selectedAt !== lastSelectedAt)) rows.get(selected)?.li.scrollIntoView?.({ block: 'nearest' });
+    lastSelectedAt = selectedAt;
     // The one tab stop: the selected row's name (unless the keyboard is in the list), else the first row's.
     const inList = list.contains(document.activeElement);
     if (!current || !current.isConnected || current.hidden || (selectionMoved && !inList)) {
