@@ -9,9 +9,16 @@ import { worldToScreen, screenToWorld, cameraMatrix } from './camera.js';
 export const KEY_RADIUS = 8;
 export const CURVE_TOLERANCE = 6;
 
-/** Keys whose handles are shown: the selected keys and their neighbours. */
+/**
+ * Above this many selected keys no handles are shown or grabbed: 10,000 selected Bezier keys drew
+ * 20,000 handles on every change (0.4 s for Ctrl+A, 1.2 s a nudge) as a carpet too dense to grab.
+ * A selection this large is moved, not shaped; select fewer keys to see their handles.
+ */
+export const MAX_HANDLE_KEYS = 500;
+
+/** Keys whose handles are shown: the selected keys and their neighbours (none past MAX_HANDLE_KEYS). */
 export function handleKeys(curve, selected) {
-  if (!curve || !HAS_HANDLES(curve.type)) return [];
+  if (!curve || !HAS_HANDLES(curve.type) || selected.length > MAX_HANDLE_KEYS) return [];
   const n = curve.keys.length, out = new Set();
   for (const i of selected) {
     out.add(i);

@@ -4,7 +4,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  hitTest, handleKeys, handleSides, nearestKey, keysInBox, insideCurve, KEY_RADIUS, CURVE_TOLERANCE,
+  hitTest, handleKeys, handleSides, nearestKey, keysInBox, insideCurve, KEY_RADIUS, CURVE_TOLERANCE, MAX_HANDLE_KEYS,
 } from '../../../src/editor/hit.js';
 import { worldToScreen, createCamera } from '../../../src/editor/camera.js';
 import { restore } from '../../../src/doc/restore.js';
@@ -82,6 +82,14 @@ describe('hit: keys and handles', () => {
     assert.deepEqual(handleKeys(open, [5]), [4, 5]);
     assert.deepEqual(handleKeys({ ...open, closed: true }, [0]), [0, 1, 5]);
     assert.deepEqual(handleKeys(makeCurve('bspline', [{ p: [0, 0] }, { p: [1, 1] }]), [0]), [], 'no handles on a B-spline');
+  });
+
+  test('regression: handleKeys shows no handles past MAX_HANDLE_KEYS selected keys (Ctrl+A on 10,000 Bezier keys drew 20,000)', () => {
+    const keys = Array.from({ length: 2 * MAX_HANDLE_KEYS }, (_, i) => ({ p: [i, 0], in: [i - 0.3, 1], out: [i + 0.3, -1], continuity: 'C1' }));
+    const c = makeCurve('bezier', keys);
+    const some = Array.from({ length: MAX_HANDLE_KEYS }, (_, i) => i);
+    assert.equal(handleKeys(c, some).length, MAX_HANDLE_KEYS + 1, 'up to the limit: the keys and a neighbour');
+    assert.deepEqual(handleKeys(c, keys.map((_, i) => i)), []);
   });
 
   test('handleSides: the ends of an open curve have only their inner handle', () => {
