@@ -97,7 +97,7 @@ export function showShortcuts(dialog, shortcuts) {
     [['Arrow keys in a number field'], 'Step the value (Shift: 10, Alt: 0.1)'],
     [['Arrow keys in the Curves list'], 'Move between curves (select) and along a row'],
     [['F2', 'double-click'], 'Rename the curve of the focused row'],
-    [['Tab', 'Shift + Tab'], 'Move between controls; Space or Enter presses the focused one'],
+    [['Tab', 'Shift + Tab'], 'On the canvas: the next / previous key of the selected curve; elsewhere: the next control (Space or Enter presses it)'],
   ];
   for (const [k, v] of extra) addRow(k, v);
   const hint = document.createElement('p'); hint.className = 'hint'; hint.textContent = 'Esc or a click outside closes this list.';
@@ -115,5 +115,6 @@ export function showShortcuts(dialog, shortcuts) {
   dialog.addEventListener('click', onBackdrop);
   dialog.onclose = () => { dialog.removeEventListener('click', onBackdrop); dialog.classList.remove('shortcuts'); dialog.onclose = null; };
   dialog.showModal();
-  b.focus();
+  b.focus({ preventScroll: true });
+  dialog.scrollTop = 0; // the list opens at its title
 }
