@@ -53,13 +53,19 @@ export const penTool = {
   id: 'pen', initial: 'idle',
   states: {
     idle: {
-      move(ed, e) {
+      move(ed, e, m) {
+        if (m.justClosed && movedBeyond(e.screen, m.justClosed.screen, 8)) m.justClosed = null;
         hover(ed, e);
         if (continuation(ed)) ed.emit({ overlay: true }); // the dashed preview follows the pointer
       },
       down(ed, e, m) {
         if (e.button !== 0) return;
         const hit = ed.hitTest(e.screen);
+        // The second click of a double-click that closed the curve on its first key is part of
+        // the close: it does not start a new curve there.
+        const closedNow = m.justClosed;
+        m.justClosed = null;
+        if (closedNow && hit && hit.curveId === closedNow.id && !movedBeyond(e.screen, closedNow.screen, 8)) return;
         const cont = continuation(ed);
         const drawing = !!cont && cont.curve.id === m.drawingId;
         if (hit?.kind === 'key' && cont && hit.curveId === cont.curve.id) {
@@ -135,6 +141,7 @@ export const penTool = {
       up(ed, e, m) {
         if (m.closing) {
           ed.commit();
+          m.justClosed = { id: m.id, screen: e.screen };
           // Done, as after Enter: deselect, so the toolbar's Type sets the next curve's type.
           ed.select(null);
           m.drawingId = null; m.drawingAtStart = false; m.closing = false; m.pulled = false;

@@ -103,6 +103,34 @@ describe('pen: closing on the first key', () => {
   });
 });
 
+describe('pen: double-click', () => {
+  test('regression: a double-click on the first key closes the curve and starts no new one', () => {
+    const { ed } = editorWith('pen');
+    click(ed, [100, 100]);
+    click(ed, [200, 100]);
+    click(ed, [200, 200]);
+    click(ed, [100, 100]);
+    click(ed, [100, 100]);
+    assert.equal(ed.doc.curves.length, 1);
+    assert.equal(ed.doc.curves[0].closed, true);
+    assert.equal(ed.machines.pen.memory.drawingId, null);
+    assert.deepEqual(ed.selection, { curveId: null, keys: [] }, 'done, as after Enter');
+    at(ed, 'move', [300, 300]);
+    click(ed, [300, 300]);
+    assert.equal(ed.doc.curves.length, 2, 'a later click starts a new curve');
+  });
+
+  test('a double-click on the last key placed ends the curve and starts no new one', () => {
+    const { ed } = editorWith('pen');
+    click(ed, [100, 100]);
+    click(ed, [200, 100]);
+    click(ed, [200, 100]);
+    assert.equal(ed.doc.curves.length, 1);
+    assert.equal(ed.doc.curves[0].keys.length, 2);
+    assert.equal(ed.selection.curveId, null);
+  });
+});
+
 describe('pen: Shift', () => {
   test('Shift puts a new key on a 45 degree ray from the last key', () => {
     const { ed } = editorWith('pen');
