@@ -1,8 +1,8 @@
 // The editor's state and its one way of changing the document. No DOM: the view feeds it pointer
 // and key events in canvas coordinates and redraws when it emits. Edits are commands doc -> doc
-// pushed on the undo history; a drag is a transaction: begin() takes the snapshot, preview()
-// shows the document recomputed from that snapshot on every move, commit() adds one undo entry,
-// cancel() restores the snapshot (Esc).
+// pushed on the undo history; a drag is a transaction: begin() takes the snapshot, apply() inside
+// it shows the document recomputed from that snapshot on every move, commit() adds one undo entry,
+// cancel() restores the snapshot (Esc). apply() returns false when it refuses an edit.
 // The document and its history live in a Store shared with every other editor (the timeline, the
 // graph editor): `history`, `draft` and `tx` below are the store's.
 // A *document view* lets an editor edit something derived from the store's document: with

@@ -1,8 +1,11 @@
 // Add point tool (P). Click on empty canvas appends a key to the selected open curve (or prepends,
 // when its first key is the one selected) or starts a new curve of the chosen type; press and drag
-// pulls out the tangent (Bezier handles, Hermite rates) as a pen tool does; click on a curve
-// inserts a key there keeping the shape; click on the first key closes the curve; Enter or Esc ends
-// it. Adding a key and pulling its tangent is one undo entry.
+// pulls out the tangent (Bezier handles, Hermite rates) as a pen tool does. While a curve is being
+// drawn every click continues it, on another curve too; otherwise a click on a curve inserts a key
+// there keeping the shape. A press on the first key closes the curve (a drag from it shapes the
+// closing tangent); a second click on the key just placed (a double-click), Enter or Esc ends it.
+// A curve the pen leaves with one key is removed. Adding a key and pulling its tangent is one undo
+// entry.
 //   idle -> pulling -> idle
 import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve, updateCurve } from '../../doc/commands.js';
 import { makeKey, HAS_HANDLES } from '../../splines/index.js';
