@@ -41,7 +41,11 @@ export function drawConstruction(ctx, ed, dpr) {
   worldTransform(ctx, cam, dpr, m);
   ctx.beginPath(); drawSegments(ctx, seg.curve, seg.index, seg.index);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 6; ctx.stroke();
+  // A wide soft band with the accent line along it: the explained segment reads at a glance.
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = COLORS.accentSoft; ctx.lineWidth = 10; ctx.stroke();
+  ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 2; ctx.stroke();
+  ctx.lineCap = 'butt';
   line(bez, COLORS.polygon);
   line(level1, COLORS.blue); line(level2, COLORS.violet);
   for (const p of bez) dot(p, COLORS.polygon, 3);
