@@ -6,12 +6,12 @@
 // `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
 // out (null: the whole curve), and drawn by the overlay instead.
 import { segmentCount } from '../splines/index.js';
+import { nodesByCurve } from '../doc/nodes.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
 
 export function frameOf(doc, pose, view, { background = null, skip = null } = {}) {
-  const nodeOf = new Map();
-  for (const n of doc.scene?.nodes ?? []) for (const id of n.shape.curves) nodeOf.set(id, n);
+  const nodeOf = nodesByCurve(doc);
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
   const items = [], placed = new Set();
   for (const c of doc.curves) {

@@ -11,8 +11,22 @@ export const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === 
 
 /** The node whose shape holds curve `curveId`, or null for a free curve. */
 export function nodeOfCurve(doc, curveId) {
-  for (const n of doc.scene?.nodes ?? []) if (n.shape.curves.includes(curveId)) return n;
-  return null;
+  return nodesByCurve(doc).get(curveId) ?? null;
+}
+
+// curveId -> node, one Map per nodes array (documents are immutable: identity is a safe key). The
+// stage asks every frame, the editor on every pointer move.
+const byCurve = new WeakMap();
+const NO_NODES = [];
+export function nodesByCurve(doc) {
+  const nodes = doc.scene?.nodes ?? NO_NODES;
+  let map = byCurve.get(nodes);
+  if (!map) {
+    map = new Map();
+    for (const n of nodes) for (const id of n.shape?.curves ?? []) map.set(id, n);
+    byCurve.set(nodes, map);
+  }
+  return map;
 }
 
 /** The first of n1, n2, ... that no node of `doc` uses. */

@@ -13,6 +13,7 @@
 import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
 import { restore, LIMITS, CONTINUITY } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
+import { nodesByCurve } from '../doc/nodes.js';
 import { bounds, applyAffine, HAS_HANDLES } from '../splines/index.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
 import { hitTest, spaceOf } from './hit.js';
@@ -55,20 +56,6 @@ function plainKeyValid(k, type) {
 const plainNumber = (x) => typeof x === 'number' && Math.abs(x) <= LIMITS.maxMagnitude; // NaN fails too
 const plainPoint = (v) => Array.isArray(v) && v.length === 2 && plainNumber(v[0]) && plainNumber(v[1]);
 
-/** curveId -> node, per scene object (documents are immutable, so identity is a safe key). */
-const nodeMaps = new WeakMap();
-function nodeOfCurveMap(doc) {
-  const scene = doc.scene;
-  if (!scene?.nodes) return null;
-  let map = nodeMaps.get(scene);
-  if (!map) {
-    map = new Map();
-    for (const n of scene.nodes) for (const id of n.shape?.curves ?? []) map.set(id, n);
-    nodeMaps.set(scene, map);
-  }
-  return map;
-}
-
 export class Editor {
   constructor({ doc, store, width = 800, height = 600, validate = null, docView = null } = {}) {
     this.store = store ?? new Store(doc);
@@ -106,7 +93,7 @@ export class Editor {
 
   // --- scene nodes ------------------------------------------------------------------------------
   /** The node that holds a curve, or null. */
-  nodeOfCurve(curveId, doc = this.doc) { return nodeOfCurveMap(doc)?.get(curveId) ?? null; }
+  nodeOfCurve(curveId, doc = this.doc) { return nodesByCurve(doc).get(curveId) ?? null; }
 
   /** The world matrix of a curve (its node's at the playhead), or null for a free curve. */
   matrixOf(curveId) {

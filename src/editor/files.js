@@ -4,6 +4,7 @@
 // data adds its paths as new curves. Bad input gets a message and changes nothing.
 import { restore, LIMITS } from '../doc/restore.js';
 import { appendCurves, moveCurve } from '../doc/commands.js';
+import { nodesByCurve } from '../doc/nodes.js';
 import { parsePathData, curveToPathData, bounds } from '../splines/index.js';
 import { drawCurveShape } from './render.js';
 import { svgToPathData, transformCurve } from './svgimport.js';
@@ -41,8 +42,7 @@ export function documentToSvg(doc, pose = null) {
   const n = (v) => String(+v.toFixed(6));
   const path = (c, fill = c.closed ? c.style.fill : 'none') =>
     `<path id="${xml(c.id)}" d="${curveToPathData(c)}" fill="${xml(fill)}" stroke="${xml(c.style.stroke)}" stroke-width="${n(c.style.width)}" stroke-linejoin="round" stroke-linecap="round"><title>${xml(c.name)}</title></path>`;
-  const nodeOf = new Map();
-  for (const node of doc.scene?.nodes ?? []) for (const id of node.shape.curves) nodeOf.set(id, node);
+  const nodeOf = nodesByCurve(doc);
   const drawn = (c) => !c.hidden && c.keys.length > 1;
   const out = [], placed = new Set();
   for (const c of doc.curves) {

@@ -11,13 +11,13 @@
 // factor * piece value + offset) | { kind: 'baked', samples (one per frame), reason }.
 import { poseAt } from '../pose.js';
 import { cover } from './timeline-segments.js';
+import { nodesByCurve } from '../../doc/nodes.js';
 
 const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y' };
 
 /** Paint order of the document at any time: [{ kind: 'node', node, curves } | { kind: 'free', curves }]. */
 export function paintOrder(doc) {
-  const nodeOf = new Map();
-  for (const n of doc.scene?.nodes ?? []) for (const id of n.shape.curves) nodeOf.set(id, n);
+  const nodeOf = nodesByCurve(doc);
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
   const items = [], placed = new Set();
   for (const c of doc.curves) {
