@@ -10,6 +10,7 @@
 // fill, the fill shows through a translucent stroke.
 import { curvePath, skipPath, compoundPath, compoundColor } from './paths.js';
 import { paints } from './color.js';
+import { sizeCanvas } from './size.js';
 
 export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
   const ctx = canvas.getContext('2d');
@@ -20,10 +21,7 @@ export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
     info: { renderer: 'Canvas2D', software: false, reason }, // software: about GL; Canvas2D may rasterise on the CPU either way
     resize(widthCss, heightCss, ratio = 1) {
       dpr = ratio;
-      const w = Math.max(1, Math.round(widthCss * ratio)), h = Math.max(1, Math.round(heightCss * ratio));
-      if (canvas.width !== w) canvas.width = w;
-      if (canvas.height !== h) canvas.height = h;
-      if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
+      sizeCanvas(canvas, widthCss, heightCss, ratio);
     },
     draw(frame) { drawFrame(ctx, frame, dpr); },
     readPixels(x, y, w, h) { return ctx.getImageData(x, y, w, h).data; },

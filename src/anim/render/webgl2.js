@@ -17,6 +17,7 @@ import { levelFor, levelFits } from './geometry.js';
 import { parseColor } from './color.js';
 import { probeWebGL2, describe } from './choose.js';
 import { Runs } from './runs.js';
+import { sizeCanvas } from './size.js';
 
 // Flattening tolerance in device pixels: finer with MSAA (edges show sub-pixel error), coarser
 // without (every triangle is paid for on a CPU rasteriser, and aliased edges hide 1/2 px).
@@ -75,10 +76,7 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
     info: { renderer: probe.renderer, software: probe.software, reason, msaa: samples },
     resize(widthCss, heightCss, ratio = 1) {
       dpr = ratio;
-      const w = Math.max(1, Math.round(widthCss * ratio)), h = Math.max(1, Math.round(heightCss * ratio));
-      if (canvas.width !== w) canvas.width = w;
-      if (canvas.height !== h) canvas.height = h;
-      if (canvas.style) { canvas.style.width = `${widthCss}px`; canvas.style.height = `${heightCss}px`; }
+      const [w, h] = sizeCanvas(canvas, widthCss, heightCss, ratio);
       W = w; H = h;
     },
     draw(frame) {
