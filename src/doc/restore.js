@@ -32,6 +32,8 @@ export const LIMITS = Object.freeze({
   maxDuration: 3600, // seconds; also the largest magnitude of a key time
   minFps: 1,
   maxFps: 240,
+  maxDashes: 64, // entries of style.dash
+  maxReferenceChars: 3 * 1024 * 1024, // the reference image's data URL
 });
 
 /** Allowed key continuities per curve type; the key order is the order of curve types. */
@@ -45,6 +47,15 @@ export const DEFAULT_CONTINUITY = Object.freeze({ hermite: 'C1', bezier: 'C1', b
 export const CURVE_TYPES = Object.freeze(Object.keys(CONTINUITY));
 export const DEFAULT_TYPE = 'bezier';
 export const DEFAULT_STYLE = Object.freeze({ stroke: '#1f2937', fill: 'none', width: 2 });
+/**
+ * Optional paint fields of a style and their defaults. restore() keeps a field only when it
+ * differs from its default, so documents that never use them are unchanged (and SVG-like: an
+ * absent field means the default). Caps and joins default to round, as the editor always drew.
+ */
+export const STYLE_DEFAULTS = Object.freeze({ opacity: 1, fillOpacity: 1, strokeOpacity: 1, linecap: 'round', linejoin: 'round', dash: Object.freeze([]), dashOffset: 0 });
+export const LINECAPS = Object.freeze(['butt', 'round', 'square']);
+export const LINEJOINS = Object.freeze(['miter', 'round', 'bevel']);
+export const DEFAULT_REFERENCE = Object.freeze({ x: 0, y: 0, opacity: 0.5, locked: false, hidden: false });
 export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 
 /**
@@ -118,7 +129,13 @@ export function restore(input) {
     throw new DocumentError(`made by a newer version of Spline Studio (version ${version}); this app reads up to version ${VERSION}`, { kind: 'newer' });
   }
   if (version < 1) fail('version', `expected 1 or more, got ${version}`);
-  return readDocument(migrate(raw));
+  try {
+    return readDocument(migrate(raw));
+  } catch (error) {
+    // A getter that throws, a proxy, a structure too deep for the stack: still a DocumentError.
+    if (error instanceof DocumentError) throw error;
+    throw new DocumentError(`could not be read (${error?.message ?? error})`, { cause: error });
+  }
 }
 
 /** Runs the migration chain from doc.version up to `target`. Exported for tests of the chain. */
@@ -164,7 +181,49 @@ function readDocument(raw) {
   const curveIds = new Set();
   for (const c of curves) curveIds.add(c.id);
   const { scene, animation } = readSceneAndAnimation(own(raw, 'scene'), own(raw, 'animation'), curveIds);
-  return { format: FORMAT, version: VERSION, curves, scene, animation };
+  const doc = { format: FORMAT, version: VERSION, curves, scene, animation };
+  const reference = own(raw, 'reference');
+  if (reference !== undefined && reference !== null) doc.reference = readReference(reference);
+  return doc;
+}
+
+const DATA_IMAGE = /^data:image\/(?:png|jpeg|gif|webp);base64,[A-Za-z0-9+/]*={0,2}$/;
+
+/**
+ * The reference image traced over (an editor aid: drawn under the curves, never exported):
+ * { src: a base64 data URL of a PNG, JPEG, GIF or WebP image, x, y (top-left), width, height
+ * (document units, > 0), opacity 0..1, locked, hidden }. Absent or null: no image.
+ */
+function readReference(r) {
+  try {
+    if (!isRecord(r)) fail('', 'expected an object or null');
+    const src = own(r, 'src');
+    if (typeof src !== 'string') fail('src', 'expected a data URL string (data:image/...;base64,...)');
+    if (src.length > LIMITS.maxReferenceChars) fail('src', `image of ${(src.length / 1048576).toFixed(1)} MiB as a data URL, more than the limit of ${LIMITS.maxReferenceChars / 1048576} MiB`);
+    if (!DATA_IMAGE.test(src)) fail('src', 'expected a base64 data URL of a PNG, JPEG, GIF or WebP image');
+    const num = (k, fallback) => (own(r, k) === undefined ? fallback : readNumber(own(r, k), k));
+    const size = (k) => {
+      const v = own(r, k);
+      if (v === undefined) fail(k, 'missing; expected a positive number');
+      const n = readNumber(v, k);
+      if (!(n > 0)) fail(k, 'expected a positive number');
+      return n;
+    };
+    const opacity = num('opacity', DEFAULT_REFERENCE.opacity);
+    if (opacity < 0 || opacity > 1) fail('opacity', 'expected a number from 0 to 1');
+    return {
+      src,
+      x: num('x', DEFAULT_REFERENCE.x),
+      y: num('y', DEFAULT_REFERENCE.y),
+      width: size('width'),
+      height: size('height'),
+      opacity,
+      locked: readBoolean(own(r, 'locked'), 'locked'),
+      hidden: readBoolean(own(r, 'hidden'), 'hidden'),
+    };
+  } catch (error) {
+    throw within('reference', error);
+  }
 }
 
 function readCurves(list) {
@@ -293,13 +352,50 @@ function readStyle(s) {
     const width = own(s, 'width');
     if (width !== undefined && (typeof width !== 'number' || !Number.isFinite(width))) fail('width', 'expected a finite number');
     if (width !== undefined && (width < 0 || width > LIMITS.maxWidth)) fail('width', `expected a number from 0 to ${LIMITS.maxWidth}`);
-    return {
+    const out = {
       stroke: readColour(own(s, 'stroke'), 'stroke'),
       fill: readColour(own(s, 'fill'), 'fill'),
       width: width === undefined ? DEFAULT_STYLE.width : width === 0 ? 0 : width,
     };
+    readPaint(s, out);
+    return out;
   } catch (error) {
     throw within('style', error);
+  }
+}
+
+/** The optional paint fields (STYLE_DEFAULTS) into `out`, each only when not its default. */
+function readPaint(s, out) {
+  for (const k of ['opacity', 'fillOpacity', 'strokeOpacity']) {
+    const v = own(s, k);
+    if (v === undefined) continue;
+    if (typeof v !== 'number' || !Number.isFinite(v) || v < 0 || v > 1) fail(k, 'expected a number from 0 to 1');
+    if (v !== 1) out[k] = v === 0 ? 0 : v;
+  }
+  const cap = own(s, 'linecap');
+  if (cap !== undefined && !LINECAPS.includes(cap)) fail('linecap', `expected one of ${list(LINECAPS)}`);
+  if (cap !== undefined && cap !== STYLE_DEFAULTS.linecap) out.linecap = cap;
+  const join = own(s, 'linejoin');
+  if (join !== undefined && !LINEJOINS.includes(join)) fail('linejoin', `expected one of ${list(LINEJOINS)}`);
+  if (join !== undefined && join !== STYLE_DEFAULTS.linejoin) out.linejoin = join;
+  const dash = own(s, 'dash');
+  if (dash !== undefined) {
+    if (!Array.isArray(dash)) fail('dash', 'expected an array of dash and gap lengths');
+    if (dash.length > LIMITS.maxDashes) fail('dash', `${dash.length} entries, more than the limit of ${LIMITS.maxDashes}`);
+    const d = new Array(dash.length);
+    let sum = 0;
+    for (let i = 0; i < dash.length; i++) {
+      const v = dash[i];
+      if (typeof v !== 'number' || !Number.isFinite(v) || v < 0 || v > LIMITS.maxMagnitude) fail(`dash[${i}]`, 'expected a length from 0 to 1e9');
+      sum += d[i] = v === 0 ? 0 : v;
+    }
+    // As in SVG: an all-zero list draws solid; an odd list is repeated to make it even.
+    if (sum > 0) out.dash = d.length % 2 ? d.concat(d) : d;
+  }
+  const offset = own(s, 'dashOffset');
+  if (offset !== undefined) {
+    const v = readNumber(offset, 'dashOffset');
+    if (out.dash && v !== 0) out.dashOffset = v;
   }
 }
 

@@ -96,7 +96,7 @@ describe('restore: defaults', () => {
   test('unknown fields are dropped at every level', () => {
     const out = restore(doc({
       extra: 1,
-      curves: [{ keys: [{ p: [0, 0], weight: 2 }], tag: 'x', style: { dash: [1, 2] } }],
+      curves: [{ keys: [{ p: [0, 0], weight: 2 }], tag: 'x', style: { pattern: [1, 2] } }],
       scene: { nodes: [], camera: {} },
       animation: { loop: false, speed: 2 },
     }));
