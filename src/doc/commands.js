@@ -5,7 +5,9 @@
 import {
   insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt, nearest,
 } from '../splines/index.js';
-import { makeCurve, newCurveId } from './document.js';
+import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
+
+export { LimitError, curvesOver, keysOver, nodesOver, tracksOver, limitProblem } from './document.js';
 import { restore, FORMAT, VERSION } from './restore.js';
 import { detachCurves, nodeOfCurve } from './nodes.js';
 
@@ -193,16 +195,28 @@ export function createCurve(doc, spec) {
   return { doc: addCurve(doc, curve), id: curve.id };
 }
 
+/** Throws LimitError when a document of `n` curves would be over the limit. */
+function roomForCurves(n) {
+  const over = curvesOver(n);
+  if (over) throw new LimitError(over);
+}
+
 /**
  * Copy of a curve, offset a little, placed above it: { doc, id }. The copy of a node's curve goes
- * into the same node, right after the original.
+ * into the same node, right after the original. Throws LimitError on a document already holding
+ * the most curves it may.
  */
 export function duplicateCurve(doc, id, offset = [10, 10]) {
-  const c = curveById(doc, id);
-  if (!c) return { doc, id: null };
-  const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200) };
-  let next = addCurve(doc, copy, curveIndex(doc, id) + 1);
-  next = moveCurve(next, copy.id, offset);
+  const i = curveIndex(doc, id);
+  if (i < 0) return { doc, id: null };
+  roomForCurves(doc.curves.length + 1);
+  const c = doc.curves[i];
+  const [dx, dy] = offset;
+  const keys = c.keys.map((k) => (c.type === 'bezier'
+    ? { ...k, p: [k.p[0] + dx, k.p[1] + dy], in: [k.in[0] + dx, k.in[1] + dy], out: [k.out[0] + dx, k.out[1] + dy] }
+    : { ...k, p: [k.p[0] + dx, k.p[1] + dy] }));
+  const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200), keys };
+  let next = addCurve(doc, copy, i + 1);
   const node = nodeOfCurve(doc, id);
   if (node) {
     const curves = node.shape.curves.slice();
@@ -213,32 +227,61 @@ export function duplicateCurve(doc, id, offset = [10, 10]) {
   return { doc: next, id: copy.id };
 }
 
-/** Append imported curves, giving fresh ids to any that collide: { doc, ids }. */
+/**
+ * Append imported curves, giving fresh ids to any that collide and numbered names to names in
+ * use: { doc, ids }. Linear in the curves of both: ids and names are looked up in sets built once.
+ * Throws LimitError when the document would hold more than LIMITS.maxCurves curves (nothing is
+ * appended), DocumentError for a curve restore() rejects.
+ */
 export function appendCurves(doc, curves) {
+  roomForCurves(doc.curves.length + curves.length);
   // Imported curves pass through restore() like any input, so they get every field in normal form.
   // (Ids are given afresh where they would collide, so they are left out of that check.)
   const withoutId = (c) => { if (c === null || typeof c !== 'object' || Array.isArray(c)) return c; const { id, ...rest } = c; return rest; };
   const normal = restore({ format: FORMAT, version: VERSION, curves: curves.map(withoutId) }).curves;
-  let next = doc;
-  const ids = [];
+  const ids = new Set(), used = new Set();
+  for (const c of doc.curves) { ids.add(c.id); used.add(c.name); }
+  const name = namer(used);
+  let fresh = 1;
+  const out = doc.curves.slice();
+  const added = [];
   normal.forEach((c, k) => {
     const wanted = curves[k].id;
-    const usable = typeof wanted === 'string' && wanted.length > 0 && wanted.length <= 64 && !curveById(next, wanted);
-    const id = usable ? wanted : newCurveId(next);
-    next = addCurve(next, { ...c, id, name: uniqueName(next, c.name) });
-    ids.push(id);
+    let id = wanted;
+    if (!(typeof wanted === 'string' && wanted.length > 0 && wanted.length <= 64 && !ids.has(wanted))) {
+      while (ids.has(`c${fresh}`)) fresh++;
+      id = `c${fresh}`;
+    }
+    ids.add(id);
+    out.push({ ...c, id, name: name(c.name) });
+    added.push(id);
   });
-  return { doc: next, ids };
+  return { doc: { ...doc, curves: out }, ids: added };
 }
 
 /** `name`, or the same name with the next free number ("Path 3") if a curve has it already. */
 export function uniqueName(doc, name) {
-  const used = new Set(doc.curves.map((c) => c.name));
-  if (!used.has(name)) return name;
-  const m = /^(.*?)(?: (\d+))?$/.exec(name);
-  let n = Number(m[2] ?? 1);
-  // Names are at most 200 characters: the base gives way to the number.
-  const named = (k) => `${m[1].slice(0, 199 - String(k).length)} ${k}`;
-  while (used.has(named(n))) n++;
-  return named(n);
+  return namer(new Set(doc.curves.map((c) => c.name)))(name);
+}
+
+/**
+ * A function giving names unique within `used` (which it extends with every name it gives).
+ * Where the search for a free number of a base stopped is remembered: the numbers below it are
+ * taken and stay taken, so n names "Path" cost O(n), not O(n^2).
+ */
+function namer(used) {
+  const from = new Map();
+  return (name) => {
+    if (!used.has(name)) { used.add(name); return name; }
+    const m = /^(.*?)(?: (\d+))?$/.exec(name);
+    const start = Number(m[2] ?? 1), slot = `${start} ${m[1]}`;
+    let n = Math.max(start, from.get(slot) ?? start);
+    // Names are at most 200 characters: the base gives way to the number.
+    const named = (k) => `${m[1].slice(0, 199 - String(k).length)} ${k}`;
+    while (used.has(named(n))) n++;
+    from.set(slot, n + 1);
+    const out = named(n);
+    used.add(out);
+    return out;
+  };
 }

@@ -5,7 +5,7 @@
 //   hermite key:     { p, in, out, continuity }   in/out are rates (derivatives)
 //   bspline, catmull-rom key: { p, continuity }
 import {
-  FORMAT, VERSION, CONTINUITY, DEFAULT_CONTINUITY, DEFAULT_TYPE, DEFAULT_STYLE, DEFAULT_ANIMATION, restore,
+  FORMAT, VERSION, CONTINUITY, DEFAULT_CONTINUITY, DEFAULT_TYPE, DEFAULT_STYLE, DEFAULT_ANIMATION, LIMITS, restore,
 } from './restore.js';
 
 /**
@@ -85,4 +85,46 @@ function defaultName(doc) {
   let n = curves.length + 1;
   while (used.has(`Curve ${n}`)) n++;
   return `Curve ${n}`;
+}
+
+// ---- limits ------------------------------------------------------------------------------
+
+/**
+ * An edit that would take the document past one of restore()'s LIMITS (docs/format.md): it is
+ * refused before any work is done, so the document stays one that can be saved and opened again.
+ * `reason` reads inside a sentence ("That edit was not made: this would make ..."), `message`
+ * alone ("This would make 10,020 curves; a document holds at most 10,000.").
+ */
+export class LimitError extends RangeError {
+  constructor(reason) {
+    super(`${reason[0].toUpperCase()}${reason.slice(1)}.`);
+    this.name = 'LimitError';
+    this.reason = reason;
+  }
+}
+
+const count = (n) => n.toLocaleString('en-US');
+const plural = (n, one, many = `${one}s`) => `${count(n)} ${n === 1 ? one : many}`;
+
+/** The reason a document with `n` curves would be refused, or null. */
+export const curvesOver = (n) => (n > LIMITS.maxCurves ? `this would make ${plural(n, 'curve')}; a document holds at most ${count(LIMITS.maxCurves)}` : null);
+/** `what` is 'curve' or 'track', `name` the curve's name or the track's channel. */
+export const keysOver = (n, name, what = 'curve') => (n > LIMITS.maxKeys ? `this would make ${plural(n, 'key')} in ${what} ${JSON.stringify(String(name).slice(0, 40))}; a ${what} holds at most ${count(LIMITS.maxKeys)}` : null);
+export const nodesOver = (n) => (n > LIMITS.maxNodes ? `this would make ${plural(n, 'node')}; a scene holds at most ${count(LIMITS.maxNodes)}` : null);
+export const tracksOver = (n) => (n > LIMITS.maxTracks ? `this would make ${plural(n, 'track')}; an animation holds at most ${count(LIMITS.maxTracks)}` : null);
+
+/**
+ * Why `doc` is over a count limit (curves, nodes, tracks; the keys of the curves in `curves`,
+ * default none), or null. Counts only: O(1) plus the curves named, never a restore().
+ */
+export function limitProblem(doc, curves = []) {
+  const problem = curvesOver(doc.curves.length)
+    ?? nodesOver(doc.scene?.nodes?.length ?? 0)
+    ?? tracksOver(doc.animation?.tracks?.length ?? 0);
+  if (problem) return problem;
+  for (const c of curves) {
+    const over = keysOver(c.keys?.length ?? 0, c.name);
+    if (over) return over;
+  }
+  return null;
 }

@@ -5,6 +5,7 @@
 import { bounds } from '../splines/index.js';
 import { LIMITS } from './restore.js';
 import { FILL_RULES } from './scene.js';
+import { nodesOver } from './document.js';
 
 export const nodeById = (doc, id) => doc.scene.nodes.find((n) => n.id === id) ?? null;
 export const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === id);
@@ -46,6 +47,8 @@ const withTracks = (doc, tracks) => ({ ...doc, animation: { ...doc.animation, tr
  * The curves keep their coordinates, now in the new node's space.
  */
 export function makeNode(doc, curveIds, { name, parent = null } = {}) {
+  const over = nodesOver(doc.scene.nodes.length + 1);
+  if (over) throw new RangeError(over);
   const wanted = new Set(curveIds);
   const known = new Set(doc.curves.map((c) => c.id));
   for (const id of wanted) if (!known.has(id)) throw new RangeError(`unknown curve ${JSON.stringify(id)}`);

@@ -8,6 +8,7 @@
 import { LIMITS } from './restore.js';
 import { CHANNELS, TRACK_TYPES, TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY, DEFAULT_TRACK_TYPE, EXTRAPOLATIONS } from './scene.js';
 import { nodeById, number } from './nodes.js';
+import { keysOver, tracksOver } from './document.js';
 
 export { setSceneProps } from './nodes.js';
 
@@ -52,6 +53,11 @@ function requireNode(doc, nodeId) {
   if (!nodeById(doc, nodeId)) throw new RangeError(`unknown node ${JSON.stringify(nodeId)}`);
 }
 
+function roomForTrack(n) {
+  const over = tracksOver(n);
+  if (over) throw new RangeError(over);
+}
+
 /** A key of `type` at (time, value); bezier handles are left null, to be made flat by merge. */
 function plainKey(type, time, value, continuity) {
   const c = continuity !== undefined && TRACK_CONTINUITY[type].includes(continuity) ? continuity : DEFAULT_TRACK_CONTINUITY[type];
@@ -65,7 +71,7 @@ function plainKey(type, time, value, continuity) {
  * replaced by it. Bezier keys without handles get flat ones at a third of their spans, then every
  * handle is clamped into its span.
  */
-function mergeKeys(type, keys, added) {
+function mergeKeys(type, keys, added, channel = '') {
   const out = [];
   let i = 0;
   for (const k of added) {
@@ -75,7 +81,7 @@ function mergeKeys(type, keys, added) {
     out.push(k);
   }
   while (i < keys.length) out.push(keys[i++]);
-  if (out.length > LIMITS.maxKeys) throw new RangeError(`a track holds at most ${LIMITS.maxKeys} keys`);
+  if (out.length > LIMITS.maxKeys) throw new RangeError(keysOver(out.length, channel, 'track'));
   return type === 'bezier' ? clampHandles(flatHandles(out)) : out;
 }
 
@@ -96,11 +102,12 @@ export function setKey(doc, nodeId, channel, time, value, { type } = {}) {
     if (channel === 'path') throw new RangeError('a path track follows a curve: make it with addPathTrack');
     const t = type ?? DEFAULT_TRACK_TYPE;
     if (!TRACK_TYPES.includes(t)) throw new RangeError(`unknown track type ${JSON.stringify(t)}`);
-    const key = mergeKeys(t, [], [plainKey(t, time, value)]);
+    roomForTrack(doc.animation.tracks.length + 1);
+    const key = mergeKeys(t, [], [plainKey(t, time, value)], channel);
     return withTracks(doc, [...doc.animation.tracks, { id: newTrackId(doc), node: nodeId, channel, type: t, extrapolate: 'hold', keys: key }]);
   }
   const at = track.keys.findIndex((k) => Math.abs(k.time - time) <= SAME_TIME);
-  if (at < 0) return putTrack(doc, track.id, { ...track, keys: mergeKeys(track.type, track.keys, [plainKey(track.type, time, value)]) });
+  if (at < 0) return putTrack(doc, track.id, { ...track, keys: mergeKeys(track.type, track.keys, [plainKey(track.type, time, value)], channel) });
   const old = track.keys[at];
   if (old.value === value) return doc;
   const dv = value - old.value;
@@ -115,8 +122,9 @@ export function setKey(doc, nodeId, channel, time, value, { type } = {}) {
 /** refs [{ trackId, index }] grouped: Map trackId -> Set of valid indices. */
 function group(doc, refs) {
   const by = new Map();
+  const tracks = new Map(doc.animation.tracks.map((t) => [t.id, t])); // one lookup per ref, not a scan
   for (const { trackId, index } of refs) {
-    const t = trackById(doc, trackId);
+    const t = tracks.get(trackId);
     if (!t || !Number.isInteger(index) || index < 0 || index >= t.keys.length) continue;
     if (!by.has(trackId)) by.set(trackId, new Set());
     by.get(trackId).add(index);
@@ -160,7 +168,7 @@ export function shiftKeys(doc, refs, dt) {
         ? { ...k, time, in: [k.in[0] + dt, k.in[1]], out: [k.out[0] + dt, k.out[1]] }
         : { ...k, time });
     });
-    out = putTrack(out, id, { ...t, keys: mergeKeys(t.type, kept, moved) });
+    out = putTrack(out, id, { ...t, keys: mergeKeys(t.type, kept, moved, t.channel) });
   }
   return out;
 }
@@ -282,35 +290,48 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
   time = checkTime(time);
   if (node !== undefined) requireNode(doc, node);
   if (!Array.isArray(clip?.keys)) throw new RangeError('not a clipboard of keys (expected { keys: [...] })');
+  // Sets and maps built once: linear in the clipboard and the document, however many of each.
+  const nodeIds = new Set(doc.scene.nodes.map((n) => n.id));
+  const curveIds = new Set(doc.curves.map((c) => c.id));
+  const slotOf = (nodeId, channel) => `${nodeId}\n${channel}`;
+  const existing = new Map(doc.animation.tracks.map((t) => [slotOf(t.node, t.channel), t]));
   const groups = new Map(); // node + channel -> { track, node, channel, type, curve, added }
   for (const e of clip.keys) {
     const nodeId = node ?? e?.node;
-    requireNode(doc, nodeId);
+    if (!nodeIds.has(nodeId)) throw new RangeError(`unknown node ${JSON.stringify(nodeId)}`);
     checkChannel(e.channel);
     const at = checkTime(time + number(e.dt, 'dt'), 'time of a pasted key');
-    const slot = `${nodeId}\n${e.channel}`;
+    const slot = slotOf(nodeId, e.channel);
     let g = groups.get(slot);
     if (!g) {
-      const track = trackOf(doc, nodeId, e.channel);
-      if (!track && e.channel === 'path' && !doc.curves.some((c) => c.id === e.curve)) continue;
+      const track = existing.get(slot) ?? null;
+      if (!track && e.channel === 'path' && !curveIds.has(e.curve)) continue;
       const type = track?.type ?? (TRACK_TYPES.includes(e.type) ? e.type : DEFAULT_TRACK_TYPE);
       groups.set(slot, g = { track, node: nodeId, channel: e.channel, type, curve: e.curve, added: [] });
     }
     g.added.push(pastedKey(e, g.type, at));
   }
-  let out = doc;
+  const replaced = new Map(), made = [];
+  const used = new Set(doc.animation.tracks.map((t) => t.id));
+  let k = 1;
   for (const g of groups.values()) {
     g.added.sort((a, b) => a.time - b.time);
     if (g.track) {
-      out = putTrack(out, g.track.id, { ...g.track, keys: mergeKeys(g.type, g.track.keys, g.added) });
+      replaced.set(g.track.id, { ...g.track, keys: mergeKeys(g.type, g.track.keys, g.added, g.channel) });
       continue;
     }
-    const track = { id: newTrackId(out), node: g.node, channel: g.channel, type: g.type, extrapolate: 'hold' };
+    while (used.has(`t${k}`)) k++;
+    used.add(`t${k}`);
+    const track = { id: `t${k}`, node: g.node, channel: g.channel, type: g.type, extrapolate: 'hold' };
     if (g.channel === 'path') Object.assign(track, { curve: g.curve, orient: false });
-    track.keys = mergeKeys(g.type, [], g.added);
-    out = withTracks(out, [...out.animation.tracks, track]);
+    track.keys = mergeKeys(g.type, [], g.added, g.channel);
+    made.push(track);
   }
-  return out;
+  if (!replaced.size && !made.length) return doc;
+  roomForTrack(doc.animation.tracks.length + made.length);
+  const tracks = doc.animation.tracks.map((t) => replaced.get(t.id) ?? t);
+  for (const t of made) tracks.push(t);
+  return withTracks(doc, tracks);
 }
 
 /** The key of clipboard entry `e` as a key of `type` at time `at`. */
@@ -343,6 +364,7 @@ export function addPathTrack(doc, nodeId, curveId, { orient = false } = {}) {
     curve: curveId, orient: !!orient,
     keys: [{ time: 0, value: 0, continuity: 'C0' }, { time: doc.animation.duration, value: 1, continuity: 'C0' }],
   };
+  if (!old) roomForTrack(doc.animation.tracks.length + 1);
   return old ? putTrack(doc, old.id, track) : withTracks(doc, [...doc.animation.tracks, track]);
 }
 

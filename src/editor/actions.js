@@ -15,8 +15,12 @@ export function installEditActions(ed) {
   ed.defineAction('duplicate', () => {
     const c = ed.selectedCurve();
     if (!c) return;
-    const { doc, id } = duplicateCurve(ed.doc, c.id);
-    if (ed.apply(doc, 'Duplicate curve')) ed.select(id, []);
+    let r;
+    try { r = duplicateCurve(ed.doc, c.id); } catch (err) {
+      ed.notify(`That edit was not made: ${err.reason ?? err.message}.`, 'error');
+      return;
+    }
+    if (ed.apply(r.doc, 'Duplicate curve')) ed.select(r.id, []);
   });
   ed.defineAction('selectAll', () => {
     const c = ed.selectedCurve() ?? ed.doc.curves.find((x) => !x.hidden);

@@ -14,6 +14,7 @@ import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel
 import { restore, LIMITS, CONTINUITY } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
 import { nodesByCurve } from '../doc/nodes.js';
+import { limitProblem } from '../doc/commands.js';
 import { bounds, applyAffine, HAS_HANDLES } from '../splines/index.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
 import { hitTest, spaceOf } from './hit.js';
@@ -187,6 +188,9 @@ export class Editor {
     // Nodes and tracks refer to curves by id: check them when they or the set of curves changed.
     const refs = doc.scene !== before.scene || doc.animation !== before.animation || doc.curves.length !== before.curves.length;
     if (!changed.length && !refs) return true;
+    // Counts first (cheap): a document over restore()'s limits could not be opened again.
+    const over = limitProblem(doc, changed);
+    if (over) { this.notify(`That edit was not made: ${over}.`, 'error'); return false; }
     try {
       if (changed.length) {
         const prior = new Map(before.curves.map((c) => [c.id, c]));
