@@ -9,6 +9,8 @@ import { worldToScreen, gridStep } from './camera.js';
 import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { continuation } from './tools/pen.js';
 import { drawConstruction } from './construction.js';
+import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../doc/style.js';
+import { nodesByCurve } from '../doc/nodes.js';
 
 
 
@@ -64,29 +66,47 @@ function drawArtboard(ctx, ed, dpr, doc) {
   ctx.strokeStyle = COLORS.axis; ctx.lineWidth = 1; ctx.strokeRect(x + 0.5, y + 0.5, w, h);
 }
 
-/** Fill and stroke one curve in world coordinates; `skip` is a Set of segments left out of the stroke. */
-export function drawCurveShape(ctx, curve, skip = null) {
-  const { fill, stroke, width } = curve.style;
-  if (fill !== 'none' && curve.closed && !skip) {
-    ctx.beginPath(); drawCurve(ctx, curve);
-    ctx.fillStyle = fill; ctx.fill('nonzero');
+/**
+ * Fill and stroke one curve in world coordinates; `skip` is a Set of segments left out of the
+ * stroke (and, with it, the fill). Paint as the animator's renderer draws it (src/anim/render/
+ * canvas2d.js): an open curve's fill is closed implicitly (SVG), alpha per paint (item alpha ·
+ * opacity · fill or stroke opacity), the curve's cap, join (miter limit 4) and dash. The context's
+ * alpha, dash and pen are put back afterwards.
+ */
+export function drawCurveShape(ctx, curve, skip = null, alpha = 1) {
+  const { style } = curve, { fill } = style;
+  ctx.save();
+  if (fill !== 'none' && curve.keys.length >= 2 && !skip) {
+    const k = alpha * fillAlpha(style);
+    if (k > 0) { ctx.beginPath(); drawCurve(ctx, curve); ctx.globalAlpha = k; ctx.fillStyle = fill; ctx.fill('nonzero'); }
   }
-  if (stroke === 'none' || width <= 0) return;
-  ctx.beginPath();
-  if (!skip) drawCurve(ctx, curve);
-  else {
-    const m = segmentCount(curve);
-    let i = 0;
-    while (i < m) {
-      if (skip.has(i)) { i++; continue; }
-      let j = i;
-      while (j + 1 < m && !skip.has(j + 1)) j++;
-      drawSegments(ctx, curve, i, j);
-      i = j + 1;
-    }
-  }
-  ctx.strokeStyle = stroke; ctx.lineWidth = width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
+  if (skip) { ctx.beginPath(); drawRuns(ctx, curve, (i) => !skip.has(i)); strokePath(ctx, style, alpha); }
+  else { ctx.beginPath(); drawCurve(ctx, curve); strokePath(ctx, style, alpha); }
+  ctx.restore();
+}
+
+/** Stroke the context's current path with a curve style's stroke paint and pen. */
+function strokePath(ctx, style, alpha = 1) {
+  const k = alpha * strokeAlpha(style);
+  if (style.stroke === 'none' || !(style.width > 0) || !(k > 0)) return;
+  const dash = dashOf(style);
+  ctx.globalAlpha = k; ctx.strokeStyle = style.stroke; ctx.lineWidth = style.width;
+  ctx.lineCap = capOf(style); ctx.lineJoin = joinOf(style); ctx.miterLimit = MITER_LIMIT;
+  ctx.setLineDash(dash ?? []); ctx.lineDashOffset = dash ? dashOffsetOf(style) : 0;
   ctx.stroke();
+}
+
+// Consecutive runs of the segments for which keep(i) holds, each as one open subpath.
+function drawRuns(ctx, curve, keep) {
+  const m = segmentCount(curve);
+  let i = 0;
+  while (i < m) {
+    if (!keep(i)) { i++; continue; }
+    let j = i;
+    while (j + 1 < m && keep(j + 1)) j++;
+    drawSegments(ctx, curve, i, j);
+    i = j + 1;
+  }
 }
 
 /**
@@ -99,7 +119,7 @@ export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
   for (const c of doc.curves) {
     if (c.hidden) continue;
     if (dynamic && c.id === dynamic.curveId) {
-      if (c.style.fill !== 'none' && c.closed) continue;
+      if (movesWhole(c)) continue;
       drawCurveShape(ctx, c, dynamic.segments);
     } else drawCurveShape(ctx, c);
   }
@@ -227,13 +247,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     const c = doc.curves.find((x) => x.id === dynamic.curveId);
     if (c && !c.hidden) {
       worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id));
-      if (c.style.fill !== 'none' && c.closed) drawCurveShape(ctx, c);
-      else if (c.style.stroke !== 'none') {
-        ctx.beginPath();
-        for (const i of dynamic.segments) drawSegments(ctx, c, i, i);
-        ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.style.width; ctx.lineJoin = 'round'; ctx.lineCap = 'round';
-        ctx.stroke();
-      }
+      drawDynamic(ctx, ed, doc, c, dynamic.segments);
       if ((ed.options.polygons || c.type === 'bspline') && c.id === curve?.id) drawPolygon(ctx, ed, c, dpr);
     }
   }
@@ -269,6 +283,37 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     ctx.fillRect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
     ctx.strokeRect(Math.min(a[0], b[0]) + 0.5, Math.min(a[1], b[1]) + 0.5, Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
   }
+}
+
+/**
+ * The curve being dragged, over the scene that was drawn without it: whole when it moves whole
+ * (a fill or a dash: style.js movesWhole), else only its moving segments. In a node with a fill
+ * rule the scene leaves out the node's compound fill during the drag, so it is drawn here (from
+ * the node's curves as they are now) under the curve's stroke. Alpha: the node's at the playhead.
+ */
+function drawDynamic(ctx, ed, doc, c, segments) {
+  const node = nodesByCurve(doc).get(c.id) ?? null, p = node && ed.pose?.[node.id];
+  const alpha = p ? Math.max(0, Math.min(1, p.alpha ?? 1)) : 1;
+  if (node?.shape.fillRule) {
+    const byId = new Map(doc.curves.map((x) => [x.id, x]));
+    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden && x.keys.length >= 2);
+    const by = curves.find((x) => x.style.fill !== 'none');
+    const k = by ? alpha * fillAlpha(by.style) : 0;
+    if (k > 0) {
+      ctx.save(); ctx.beginPath();
+      for (const x of curves) drawCurve(ctx, x);
+      ctx.globalAlpha = k; ctx.fillStyle = by.style.fill; ctx.fill(node.shape.fillRule);
+      ctx.restore();
+    }
+    ctx.save(); ctx.beginPath();
+    if (movesWhole(c)) drawCurve(ctx, c); else drawRuns(ctx, c, (i) => segments.has(i));
+    strokePath(ctx, c.style, alpha); ctx.restore();
+    return;
+  }
+  if (movesWhole(c)) { drawCurveShape(ctx, c, null, alpha); return; }
+  ctx.save(); ctx.beginPath();
+  drawRuns(ctx, c, (i) => segments.has(i));
+  strokePath(ctx, c.style, alpha); ctx.restore();
 }
 
 function drawPenPreview(ctx, ed, dpr) {

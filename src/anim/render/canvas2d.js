@@ -1,14 +1,19 @@
 // The Canvas2D back end: one cached Path2D per curve (and per compound fill), then for every
-// item setTransform(dpr · view · matrix), fill, stroke. Widths are in the item's local units, so
-// the context's transform scales them as SVG does (non-uniform scales make elliptic pens).
+// item setTransform(dpr · view · matrix), fill, stroke. Widths and dash lengths are in the item's
+// local units, so the context's transform scales them as SVG does (non-uniform scales make
+// elliptic pens).
 //
 // Paint order of an item (the same in every back end):
-//   fillRule null: curve by curve, each closed curve's fill (nonzero) and then its stroke;
-//   fillRule set:  the compound fill of the item's closed curves (first filled curve's colour),
-//                  then every curve's stroke in order.
-// Alpha is per paint (globalAlpha), not a group layer: where an item's stroke overlaps its own
-// fill, the fill shows through a translucent stroke.
-import { curvePath, skipPath, compoundPath, compoundColor } from './paths.js';
+//   fillRule null: curve by curve, each filled curve's fill (nonzero; an open curve is closed
+//                  implicitly for its fill, as in SVG) and then its stroke;
+//   fillRule set:  the compound fill of the item's curves (the first filled curve's colour and
+//                  fill opacity), then every curve's stroke in order.
+// Alpha is per paint (globalAlpha = item alpha · opacity · fillOpacity or strokeOpacity), not a
+// group layer: where an item's stroke overlaps its own fill, the fill shows through a translucent
+// stroke (src/doc/style.js says why; the WebGL2 back end and the exports do the same).
+// Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own.
+import { curvePath, skipPath, compoundPath, compoundPaint } from './paths.js';
+import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../../doc/style.js';
 import { paints } from './color.js';
 import { sizeCanvas } from './size.js';
 
@@ -38,8 +43,9 @@ export function drawFrame(ctx, frame, dpr = 1) {
   ctx.globalCompositeOperation = 'source-over';
   // Cleared first: a translucent background (#rrggbbaa) must not pile up over the last frame.
   ctx.clearRect(0, 0, width, height);
+  ctx.setLineDash([]); dashed.delete(ctx);
   if (frame.background) { ctx.fillStyle = frame.background; ctx.fillRect(0, 0, width, height); }
-  ctx.lineJoin = 'round'; ctx.lineCap = 'round';
+  ctx.miterLimit = MITER_LIMIT;
   const v = frame.view ?? [1, 0, 0, 1, 0, 0];
   // dpr · view, once per frame.
   const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4], V5 = dpr * v[5];
@@ -51,28 +57,49 @@ export function drawFrame(ctx, frame, dpr = 1) {
       ctx.setTransform(V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3],
         V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5);
     } else ctx.setTransform(V0, V1, V2, V3, V4, V5);
-    ctx.globalAlpha = alpha > 1 ? 1 : alpha;
+    const a = alpha > 1 ? 1 : alpha;
     const skip = item.skip ?? null, curves = item.curves;
     if (item.fillRule) {
-      const path = compoundPath(curves, skip);
-      if (path) { ctx.fillStyle = compoundColor(curves); ctx.fill(path, item.fillRule); }
-      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip);
+      const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
+      if (by) fillWith(ctx, path, by.style, a, item.fillRule);
+      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip, a);
     } else {
       for (let i = 0; i < curves.length; i++) {
         const c = curves[i];
         if (c.hidden) continue;
-        const fill = c.style.fill;
-        if (c.closed && fill !== 'none' && !skip?.has(c.id)) { ctx.fillStyle = fill; ctx.fill(curvePath(c)); }
-        strokeCurve(ctx, c, skip);
+        if (c.style.fill !== 'none' && c.keys.length >= 2 && !skip?.has(c.id)) fillWith(ctx, curvePath(c), c.style, a, 'nonzero');
+        strokeCurve(ctx, c, skip, a);
       }
     }
   }
+  ctx.globalAlpha = 1;
+  ctx.setLineDash([]); dashed.delete(ctx);
 }
 
-function strokeCurve(ctx, c, skip) {
-  const { stroke, width } = c.style;
+function fillWith(ctx, path, style, alpha, rule) {
+  const k = alpha * fillAlpha(style);
+  if (!(k > 0)) return;
+  ctx.globalAlpha = k; ctx.fillStyle = style.fill;
+  ctx.fill(path, rule);
+}
+
+const dashed = new WeakSet(); // contexts whose line dash is set (so solid strokes reset it only then)
+
+/** Set a context's pen from a style: width, cap, join, dash (lengths in the context's current units). */
+export function setPen(ctx, style) {
+  ctx.lineWidth = style.width; ctx.lineCap = capOf(style); ctx.lineJoin = joinOf(style); ctx.miterLimit = MITER_LIMIT;
+  const dash = dashOf(style);
+  if (dash) { ctx.setLineDash(dash); ctx.lineDashOffset = dashOffsetOf(style); dashed.add(ctx); }
+  else if (dashed.has(ctx)) { ctx.setLineDash([]); ctx.lineDashOffset = 0; dashed.delete(ctx); }
+}
+
+function strokeCurve(ctx, c, skip, alpha) {
+  const { style } = c, { stroke, width } = style;
   if (c.hidden || stroke === 'none' || !(width > 0) || !paints(stroke)) return;
   const s = skip?.get(c.id);
-  ctx.strokeStyle = stroke; ctx.lineWidth = width;
+  if (s && movesWhole(c)) return; // drawn whole by the overlay during the drag
+  const k = alpha * strokeAlpha(style);
+  if (!(k > 0)) return;
+  ctx.globalAlpha = k; ctx.strokeStyle = stroke; setPen(ctx, style);
   ctx.stroke(s ? skipPath(c, s) : curvePath(c));
 }

@@ -3,12 +3,17 @@
 // back end picks L from the largest stretch of the item's device matrix, with some slack so that
 // a scale animation does not re-tessellate every frame).
 import { flattenCurve, boxOf } from './flatten.js';
-import { fanTriangles, directFan, strokeTriangles, dedupe } from './tessellate.js';
+import { fanTriangles, directFan, strokeTriangles, dotTriangles, dedupeFlags } from './tessellate.js';
+import { arcLengths, cornersOf, dashPieces } from './dash.js';
 import { runsWithout } from './paths.js';
 import { paints } from './color.js';
+import { capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 
 const cache = new WeakMap();
 const KEEP_LEVELS = 3;
+// A dashed stroke of more dashes than this is drawn solid (a pattern far finer than the curve
+// is long: Canvas2D would draw every dash; here it would be millions of triangles).
+export const MAX_DASHES = 100000;
 
 /** The level of detail for a largest device stretch s. */
 export const levelFor = (s) => Math.max(-24, Math.min(24, Math.ceil(Math.log2(s > 0 ? s : 1))));
@@ -17,10 +22,11 @@ export const levelFor = (s) => Math.max(-24, Math.min(24, Math.ceil(Math.log2(s 
 export const levelFits = (level, s) => s <= 1.5 * 2 ** level && s >= 2 ** level / 4;
 
 /**
- * { contour, fan, direct, fillBox, stroke, strokeBox } of a curve at a level. contour: the
- * closed polyline (closed curves only); fan: its fan triangles (for the stencil); direct: a
- * tiling of it when there is one (drawn without the stencil); stroke: stroke triangles (null
- * when the curve has no visible stroke).
+ * { stroke, strokeBox, flat, tol } of a curve at a level, and through fillOf() its fill:
+ * { contour, fan, direct, fillBox }. contour: the closed polyline (an open curve is closed
+ * implicitly, as SVG fills it); fan: its fan triangles (for the stencil); direct: a tiling of it
+ * when there is one (drawn without the stencil); stroke: stroke triangles with the curve's cap,
+ * join and dash (null when the curve has no visible stroke).
  */
 export function curveGeometry(curve, level, tolPx) {
   let levels = cache.get(curve);
@@ -28,22 +34,53 @@ export function curveGeometry(curve, level, tolPx) {
   let g = levels.get(level);
   if (g) return g;
   const tol = tolPx / 2 ** level, flat = flattenCurve(curve, tol);
-  g = { flat, tol, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeBox: null, skipped: null };
-  if (curve.closed && flat.count >= 3) {
-    g.contour = dedupe(flat.points, 0, flat.count - 1, true);
-    g.fan = fanTriangles([g.contour]);
-    g.direct = directFan(g.contour);
-    g.fillBox = boxOf(g.contour);
-  }
-  const { stroke, width } = curve.style;
+  g = { flat, tol, filled: false, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeBox: null, skipped: null, corners: null };
+  const { style } = curve, { stroke, width } = style;
   if (stroke !== 'none' && width > 0 && paints(stroke) && flat.count >= 2) {
-    const pts = dedupe(flat.points, 0, flat.count - 1, curve.closed);
-    g.stroke = new Float32Array(strokeTriangles(pts, curve.closed && pts.length >= 6, width / 2, tol));
-    g.strokeBox = pad(boxOf(flat.points), width / 2);
+    g.corners = cornersOf(curve, flat);
+    g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol));
+    const cap = capOf(style), join = joinOf(style);
+    g.strokeBox = pad(boxOf(flat.points), (width / 2) * (join === 'miter' ? 4 : cap === 'square' ? Math.SQRT2 : 1));
   }
   if (levels.size >= KEEP_LEVELS) levels.delete(levels.keys().next().value);
   levels.set(level, g);
   return g;
+}
+
+/** The curve's geometry with its fill fields made (once): contour, fan, direct, fillBox (null without area). */
+export function fillOf(curve, level, tolPx) {
+  const g = curveGeometry(curve, level, tolPx);
+  if (g.filled) return g;
+  g.filled = true;
+  const { flat } = g;
+  if (flat.count >= 3) {
+    const contour = dedupeFlags(flat.points, 0, flat.count - 1, true, null).pts;
+    if (contour.length >= 6) {
+      g.contour = contour;
+      g.fan = fanTriangles([contour]);
+      g.direct = directFan(contour);
+      g.fillBox = boxOf(contour);
+    }
+  }
+  return g;
+}
+
+// The whole stroke: solid (closed curves closed), or dash by dash, each an open piece with caps.
+function strokeOf(curve, flat, corners, h, tol) {
+  const { style } = curve, pen = { cap: capOf(style), join: joinOf(style), corners: null }, out = [];
+  const dash = dashOf(style);
+  const pieces = dash ? dashPieces(flat.points, arcLengths(curve, flat), corners, curve.closed, dash, dashOffsetOf(style), MAX_DASHES) : null;
+  if (!pieces) {
+    const { pts, flags } = dedupeFlags(flat.points, 0, flat.count - 1, curve.closed, corners);
+    pen.corners = flags;
+    return strokeTriangles(pts, curve.closed && pts.length >= 6, h, tol, out, pen);
+  }
+  for (const p of pieces) {
+    const { pts, flags } = dedupeFlags(p.pts, 0, p.pts.length / 2 - 1, false, p.corners);
+    if (pts.length === 2) dotTriangles(pts[0], pts[1], p.dir[0], p.dir[1], h, tol, pen.cap, out);
+    else { pen.corners = flags; strokeTriangles(pts, false, h, tol, out, pen); }
+  }
+  return out;
 }
 
 /** Stroke triangles of the curve without the segments in skip (open runs with caps); the last one is cached. */
@@ -51,9 +88,12 @@ export function skippedStroke(curve, level, tolPx, skip) {
   const g = curveGeometry(curve, level, tolPx);
   if (!g.stroke) return null;
   if (g.skipped?.skip === skip) return g.skipped.tris;
-  const { points, starts } = g.flat, out = [];
+  const { points, starts } = g.flat, out = [], { style } = curve;
+  const pen = { cap: capOf(style), join: joinOf(style), corners: null };
   for (const [i, j] of runsWithout(starts.length - 1, skip)) {
-    strokeTriangles(dedupe(points, starts[i], starts[j + 1], false), false, curve.style.width / 2, g.tol, out);
+    const { pts, flags } = dedupeFlags(points, starts[i], starts[j + 1], false, g.corners);
+    pen.corners = flags;
+    strokeTriangles(pts, false, style.width / 2, g.tol, out, pen);
   }
   const tris = new Float32Array(out);
   g.skipped = { skip, tris };

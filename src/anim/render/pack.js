@@ -1,40 +1,49 @@
 // The WebGL2 back end's vertex data for a frame's items, built when the items' shapes change
 // (not when they move). Three regions in one buffer, each in paint order: the fill fans (for the
-// stencil), the cover quads (a box over each fill), the stroke triangles. Every vertex is
+// stencil), the cover quads (a box over each fill), the stroke triangles (caps, joins and dashes:
+// stroke.js, dash.js). Every vertex is
 // (x, y, paint) in the item's local space; a paint's matrix, colour and depth are per frame data.
 // A fill whose contour tiles by a fan from its centroid (geometry.js `direct`) skips the stencil:
 // its triangles go with the strokes, before them.
 // A layer is what must be drawn in order: one fill and the strokes on it. Consecutive layers
 // whose screen boxes do not overlap are drawn together (see webgl2.js).
-import { curveGeometry, skippedStroke, unionBox } from './geometry.js';
-import { compoundCurves, compoundColor } from './paths.js';
+import { curveGeometry, fillOf, skippedStroke, unionBox } from './geometry.js';
+import { compoundCurves, compoundPaint } from './paths.js';
 import { parseColor } from './color.js';
+import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/style.js';
+
+// A paint's colour with the style's opacity multiplied into its alpha (per paint: src/doc/style.js).
+const faded = (colour, k) => (colour && k < 1 ? [colour[0], colour[1], colour[2], colour[3] * k] : colour);
 
 /** Layers of one item: [{ fills: [fan], direct, fillBox, fillColor, rule, strokes: [{ tris, color }], box }]. */
 export function layersOf(item, level, tolPx) {
   const curves = item.curves, skip = item.skip ?? null, out = [];
   const strokeOf = (c) => {
-    const s = skip?.get(c.id), g = curveGeometry(c, level, tolPx);
+    const s = skip?.get(c.id);
+    if (s && movesWhole(c)) return null; // drawn whole by the editor's overlay during a drag
+    const g = curveGeometry(c, level, tolPx);
     const tris = s ? skippedStroke(c, level, tolPx, s) : g.stroke;
-    return tris && tris.length ? { tris, color: parseColor(c.style.stroke), box: g.strokeBox } : null;
+    const k = strokeAlpha(c.style);
+    return tris && tris.length && k > 0 ? { tris, color: faded(parseColor(c.style.stroke), k), box: g.strokeBox } : null;
   };
   if (item.fillRule) {
-    const color = compoundColor(curves), list = color ? compoundCurves(curves, skip) : null;
-    const geos = (list ?? []).map((c) => curveGeometry(c, level, tolPx)).filter((g) => g.fan);
+    const by = compoundPaint(curves), k = by ? fillAlpha(by.style) : 0, list = k > 0 ? compoundCurves(curves, skip) : null;
+    const geos = (list ?? []).map((c) => fillOf(c, level, tolPx)).filter((g) => g.fan);
     const strokes = curves.filter((c) => !c.hidden).map(strokeOf).filter(Boolean);
     const fillBox = unionBox(geos.map((g) => g.fillBox));
     const direct = geos.length === 1 ? geos[0].direct : null;
-    out.push({ fills: direct ? [] : geos.map((g) => g.fan), direct, fillBox, fillColor: parseColor(color), rule: item.fillRule, strokes,
+    out.push({ fills: direct ? [] : geos.map((g) => g.fan), direct, fillBox, fillColor: geos.length ? faded(parseColor(by.style.fill), k) : null, rule: item.fillRule, strokes,
       box: unionBox([fillBox, ...strokes.map((s) => s.box)]) });
   } else {
     for (const c of curves) {
       if (c.hidden) continue;
-      const g = curveGeometry(c, level, tolPx);
-      const filled = c.closed && c.style.fill !== 'none' && g.fan && !skip?.has(c.id);
+      const k = c.style.fill !== 'none' && !skip?.has(c.id) ? fillAlpha(c.style) : 0;
+      const g = k > 0 ? fillOf(c, level, tolPx) : null;
+      const filled = !!g?.fan;
       const s = strokeOf(c);
       if (!filled && !s) continue;
       const direct = filled ? g.direct : null;
-      out.push({ fills: filled && !direct ? [g.fan] : [], direct, fillBox: filled ? g.fillBox : null, fillColor: filled ? parseColor(c.style.fill) : null,
+      out.push({ fills: filled && !direct ? [g.fan] : [], direct, fillBox: filled ? g.fillBox : null, fillColor: filled ? faded(parseColor(c.style.fill), k) : null,
         rule: 'nonzero', strokes: s ? [s] : [], box: unionBox([filled ? g.fillBox : null, s?.box]) });
     }
   }

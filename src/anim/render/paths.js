@@ -35,24 +35,30 @@ export function runsWithout(m, skip) {
   return out;
 }
 
-/** The closed, visible curves of a compound fill (all of them: a counter may have fill 'none'). */
+/**
+ * The visible curves of a compound fill (all of them: a counter may have fill 'none'). Open
+ * curves take part as in SVG: each is closed implicitly for the fill (its stroke stays open).
+ */
 export function compoundCurves(curves, skip = null) {
   const out = [];
   for (const c of curves) {
-    if (c.hidden || !c.closed || c.keys.length < 2) continue;
+    if (c.hidden || c.keys.length < 2) continue;
     if (skip?.has(c.id)) return null; // a curve being dragged: the compound is left to the overlay
     out.push(c);
   }
   return out;
 }
 
-/** The compound's colour: the first filled closed curve's fill, or null. */
-export function compoundColor(curves) {
-  for (const c of curves) if (!c.hidden && c.closed && c.style.fill !== 'none') return c.style.fill;
+/** The curve whose paint the compound fills with: the first visible filled one (open or closed), or null. */
+export function compoundPaint(curves) {
+  for (const c of curves) if (!c.hidden && c.keys.length >= 2 && c.style.fill !== 'none') return c;
   return null;
 }
 
-/** One Path2D of every closed curve, or null when nothing fills. */
+/** The compound's colour: the first filled curve's fill, or null. */
+export const compoundColor = (curves) => compoundPaint(curves)?.style.fill ?? null;
+
+/** One Path2D of every curve of a compound (open ones closed implicitly by the fill), or null when nothing fills. */
 export function compoundPath(curves, skip = null) {
   if (!compoundColor(curves)) return null;
   const list = compoundCurves(curves, skip);

@@ -7,7 +7,7 @@ import { rng, randomCurve, bernstein, makeCurve, TYPES } from '../helpers.js';
 import { toBeziers } from '../../../src/splines/index.js';
 import { flattenCurve, stepsFor } from '../../../src/anim/render/flatten.js';
 import { fanTriangles, directFan, strokeTriangles, dedupe, signedArea, arcStep } from '../../../src/anim/render/tessellate.js';
-import { levelFor, levelFits, curveGeometry } from '../../../src/anim/render/geometry.js';
+import { levelFor, levelFits, curveGeometry, fillOf } from '../../../src/anim/render/geometry.js';
 
 const distToSegment = (p, a, b) => {
   const dx = b[0] - a[0], dy = b[1] - a[1], L2 = dx * dx + dy * dy;
@@ -174,8 +174,9 @@ test('levels of detail: level L is right up to a stretch of 2^L, and kept while 
 test('curve geometry is cached by curve identity and level; the fill box holds the contour', () => {
   const c = makeCurve('catmull-rom', [[0, 0], [10, 0], [10, 10], [0, 10]].map((p) => ({ p, continuity: 'C1' })), { closed: true });
   c.style = { stroke: '#000', fill: '#f00', width: 2 };
-  const g = curveGeometry(c, 0, 0.25);
+  const g = fillOf(c, 0, 0.25);
   assert.equal(curveGeometry(c, 0, 0.25), g);
+  assert.equal(fillOf(c, 0, 0.25), g);
   assert.notEqual(curveGeometry(c, 3, 0.25), g);
   assert.ok(g.fan.length > 0 && g.stroke.length > 0);
   for (const [x, y] of pointsOf(g.contour)) assert.ok(x >= g.fillBox[0] && x <= g.fillBox[2] && y >= g.fillBox[1] && y <= g.fillBox[3]);
