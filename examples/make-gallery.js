@@ -197,9 +197,167 @@ function cat() {
   return documentOf({ background: '#fef9ef', curves, nodes, tracks });
 }
 
+// ---------------------------------------------------------------- rabbit
+
+function rabbit() {
+  const ink = '#57462f', fur = '#d8c3a5', shade = '#bfa582', pink = '#f9c6d0';
+  const curves = [];
+  curves.push(shadow('rabbit-shadow', 400, 486, 190));
+  // The far ear, behind the head: a Hermite leaf, corners at the base.
+  const farEar = curve('rabbit-far-ear', 'Far ear', 'hermite', true, [
+    [338, 214, 'c'], [352, 140, 'g'], [392, 74, 'g'], [404, 100, 'g'], [372, 222, 'c'],
+  ], style(ink, shade, 3));
+  // The tail: a white B-spline puff behind the rump.
+  const tail = curve('rabbit-tail', 'Tail', 'bspline', true, ellipse(556, 376, 36, 34, 7), style(ink, '#ffffff', 3));
+  // Head, body, haunch and feet: one B-spline around its control polygon. Heel, toes and the
+  // front paw are C0 (the curve passes through them with a corner); the rest is C2.
+  const body = curve('rabbit-body', 'Body', 'bspline', true, [
+    [236, 256], [246, 212], [290, 188], [340, 200], [356, 246], [410, 262], [490, 270], [548, 318],
+    [560, 404], [540, 462], [524, 486, 'c'], [380, 486, 'c'], [392, 462], [350, 448], [334, 470],
+    [314, 486, 'c'], [276, 486, 'c'], [284, 450], [258, 400], [258, 330], [246, 304], [230, 286],
+  ].map(([x, y, j = 's']) => [x, y, j]), style(ink, fur, 3));
+  // The haunch line over the hind leg: an open Catmull-Rom.
+  const haunch = curve('rabbit-haunch', 'Haunch', 'catmull-rom', false, [
+    [506, 304, 'c'], [450, 324, 'g'], [420, 384, 'g'], [428, 436, 'g'], [452, 462, 'c'],
+  ], style(ink, 'none', 2.5));
+  // The near ear: a Bezier leaf (corners at the base, smooth round tip) with a pink inside.
+  const ear = curve('rabbit-ear', 'Ear', 'bezier', true, [
+    [296, 212, 'c'], [292, 130, 'g'], [320, 58, 'g'], [346, 118, 'g'], [336, 214, 'c'],
+  ], style(ink, fur, 3));
+  const earIn = curve('rabbit-ear-inside', 'Inside of the ear', 'catmull-rom', true, [
+    [306, 196, 'c'], [306, 130, 'g'], [320, 84, 'g'], [334, 128, 'g'], [326, 198, 'c'],
+  ], style('none', pink, 0));
+  const eye = curve('rabbit-eye', 'Eye', 'bezier', true, ellipse(282, 238, 9, 10, 4, 's'), style(ink, '#3b2f2f', 1.5), 1.17);
+  const glint = curve('rabbit-glint', 'Eye glint', 'bezier', true, ellipse(279, 234, 2.5, 2.5, 4, 's'), style('none', '#ffffff', 0), 1.17);
+  const nose = curve('rabbit-nose', 'Nose', 'catmull-rom', true, [[238, 258, 'c'], [247, 254, 'g'], [246, 265, 'c']], style('#be185d', '#f472b6', 1.5));
+  const whiskers = curve('rabbit-whiskers', 'Whiskers', 'catmull-rom', false, [
+    [196, 250, 'c'], [220, 258, 'g'], [246, 268, 'c'], [220, 276, 'g'], [194, 288, 'c'],
+  ], style('#78716c', 'none', 1.5));
+  curves.push(farEar, ear, earIn, tail, body, haunch, eye, glint, nose, whiskers);
+  const nodes = [
+    node('rabbit', 'Rabbit', [tail, body, haunch, eye, glint, nose, whiskers]),
+    node('rabbit-far-ear', 'Far ear', [farEar], { parent: 'rabbit', pivot: [355, 218] }),
+    node('rabbit-ear', 'Ear', [ear, earIn], { parent: 'rabbit', pivot: [316, 214] }),
+  ];
+  // Ear twitch: mostly still, a quick flick, then still again.
+  const tracks = [
+    swing('rabbit-ear-twitch', 'rabbit-ear', 'rotate', [0, 0, 0, -7, 3, 0, 0, 0, 0], 4),
+    swing('rabbit-far-ear-twitch', 'rabbit-far-ear', 'rotate', [0, 0, 0, 0, -6, 4, 0, 0, 0], 4),
+  ];
+  return documentOf({ background: '#f0fdf4', curves, nodes, tracks });
+}
+
+// ---------------------------------------------------------------- elephant
+
+function elephant() {
+  const ink = '#3f4a5a', skin = '#a8b3c4', far = '#8c98aa', earFill = '#98a5b9';
+  const curves = [];
+  curves.push(shadow('elephant-shadow', 420, 488, 240));
+  // The far legs, behind the body: B-splines, corners at the feet.
+  const legOf = (id, name, x0, x1) => curve(id, name, 'bspline', true, [
+    [x0, 340, 's'], [x1, 340, 's'], [x1 - 2, 430, 's'], [x1, 486, 'c'], [x0, 486, 'c'], [x0 - 2, 430, 's'],
+  ], style(ink, far, 3));
+  const farFront = legOf('elephant-far-front', 'Far front leg', 388, 438);
+  const farHind = legOf('elephant-far-hind', 'Far hind leg', 494, 546);
+  // The tail: an open Catmull-Rom with a corner where it leaves the rump.
+  const tail = curve('elephant-tail', 'Tail', 'catmull-rom', false, [
+    [624, 236, 'c'], [644, 270, 'g'], [650, 316, 'g'], [646, 350, 'c'],
+  ], style(ink, 'none', 4));
+  const tuft = curve('elephant-tuft', 'Tail tuft', 'catmull-rom', true, [
+    [646, 344, 'c'], [656, 364, 'g'], [646, 380, 'c'], [636, 364, 'g'],
+  ], style(ink, ink, 1));
+  // Head, trunk, body and the near legs: one Hermite outline. Feet, the trunk tip and the corner
+  // of the mouth are C0; the dome and the back are C1; the rest G1.
+  const body = curve('elephant-body', 'Body', 'hermite', true, [
+    [252, 138, 's'], [312, 132, 's'], [362, 152, 'g'], [450, 138, 's'], [560, 156, 's'], [620, 208, 'g'],
+    [634, 290, 's'], [614, 360, 'g'], [600, 420, 'g'], [604, 476, 'g'], [610, 486, 'c'], [548, 486, 'c'],
+    [546, 430, 'g'], [536, 384, 'c'], [450, 394, 's'], [376, 384, 'c'], [368, 440, 'g'], [372, 486, 'c'],
+    [306, 486, 'c'], [310, 430, 'g'], [300, 352, 'g'], [272, 306, 'g'], [244, 300, 'c'],
+    [232, 350, 'g'], [226, 404, 'g'], [204, 440, 'c', { aIn: 130, aOut: 200 }], [172, 432, 'c', { aIn: 200, aOut: -70 }],
+    [186, 404, 'g'], [194, 340, 'g'], [196, 262, 'g'], [210, 196, 'g'],
+  ], style(ink, skin, 3));
+  const ear = curve('elephant-ear', 'Ear', 'catmull-rom', true, [
+    [304, 166, 'c'], [360, 160, 'g'], [398, 196, 'g'], [402, 262, 'g'], [378, 318, 'g'], [336, 342, 'c'], [314, 300, 'g'], [300, 232, 'g'],
+  ], style(ink, earFill, 3));
+  const eye = curve('elephant-eye', 'Eye', 'catmull-rom', true, [[254, 204, 'c'], [264, 198, 'g'], [274, 204, 'c'], [264, 210, 'g']], style(ink, '#1f2937', 1.5));
+  const tusk = curve('elephant-tusk', 'Tusk', 'bezier', true, [
+    [260, 290, 'c'], [224, 320, 'g'], [194, 334, 'c'], [232, 332, 'g'], [264, 310, 'c'],
+  ], style('#a8a29e', '#fffbeb', 2));
+  const trunkLines = curve('elephant-trunk-lines', 'Trunk wrinkles', 'hermite', false, [
+    [196, 372, 'c'], [210, 377, 'g'], [226, 374, 'c'],
+  ], style(ink, 'none', 2));
+  const trunkLines2 = curve('elephant-trunk-lines-2', 'Trunk wrinkles 2', 'hermite', false, [
+    [192, 396, 'c'], [206, 402, 'g'], [222, 398, 'c'],
+  ], style(ink, 'none', 2));
+  const toes = [318, 340, 362, 556, 578, 600].map((x, i) => curve(`elephant-toe-${i + 1}`, `Toenail ${i + 1}`, 'bezier', true, [
+    [x - 8, 486, 'c', { aIn: 0, aOut: -80 }], [x + 8, 486, 'c', { aIn: 80, aOut: 180 }],
+  ], style(ink, '#e7e5e4', 1.5)));
+  curves.push(tail, tuft, farFront, farHind, body, trunkLines, trunkLines2, ...toes, ear, eye, tusk);
+  const nodes = [
+    node('elephant-tail', 'Elephant tail', [tail, tuft], { parent: 'elephant', pivot: [624, 236] }),
+    node('elephant', 'Elephant', [farFront, farHind, body, trunkLines, trunkLines2, ...toes, eye, tusk]),
+    node('elephant-ear', 'Elephant ear', [ear], { parent: 'elephant', pivot: [306, 170] }),
+  ];
+  const tracks = [
+    swing('elephant-tail-swish', 'elephant-tail', 'rotate', [0, 10, 0, -8, 0], 4),
+    swing('elephant-ear-flap', 'elephant-ear', 'rotate', [0, -4, 0, -4, 0], 4),
+  ];
+  return documentOf({ background: '#fefce8', curves, nodes, tracks });
+}
+
+// ---------------------------------------------------------------- horse
+
+function horse() {
+  const ink = '#4a2c17', coat = '#c8875a', far = '#a86d45', hair = '#3b2314';
+  const curves = [];
+  curves.push(shadow('horse-shadow', 420, 492, 200));
+  // The tail: a flowing Bezier shape, corners where it leaves the croup and at its tip.
+  const tail = curve('horse-tail', 'Tail', 'bezier', true, [
+    [276, 238, 'c'], [236, 266, 'g'], [214, 340, 'g'], [216, 430, 'c'], [240, 370, 'g'], [256, 310, 'g'], [282, 262, 'c'],
+  ], style(hair, hair, 2));
+  // The far legs: Hermite, corners at the hooves.
+  const farFront = curve('horse-far-front', 'Far front leg', 'hermite', true, [
+    [474, 330, 'g'], [490, 380, 'g'], [484, 428, 'g'], [474, 472, 'g'], [478, 490, 'c'], [452, 490, 'c'], [454, 468, 'g'], [462, 424, 'g'], [462, 370, 'g'], [450, 330, 'g'],
+  ], style(ink, far, 2.5));
+  const farHind = curve('horse-far-hind', 'Far hind leg', 'hermite', true, [
+    [356, 330, 'g'], [372, 380, 'g'], [352, 424, 'g'], [356, 472, 'g'], [362, 490, 'c'], [336, 490, 'c'], [334, 466, 'g'], [332, 430, 'g'], [324, 404, 'g'], [320, 340, 'g'],
+  ], style(ink, far, 2.5));
+  // Head, neck, body and the near legs: one Catmull-Rom outline through its keys; ear, muzzle,
+  // jaw, elbow, stifle and hooves are corners (C0), the rest C1.
+  const body = curve('horse-body', 'Body', 'catmull-rom', true, [
+    [270, 236, 'g'], [340, 240, 'g'], [420, 240, 'g'], [482, 226, 'g'], [522, 194, 'g'], [554, 154, 'g'],
+    [578, 124, 'g'], [592, 108, 'c'], [598, 76, 'c'], [612, 100, 'c'], [630, 116, 'g'], [658, 158, 'g'],
+    [680, 198, 'g'], [690, 222, 'c'], [682, 238, 'g'], [664, 240, 'c'], [642, 232, 'g'], [616, 226, 'g'],
+    [598, 210, 'g'], [588, 192, 'c'], [574, 224, 'g'], [560, 262, 'g'], [556, 298, 'g'],
+    [542, 334, 'g'], [532, 378, 'g'], [526, 424, 'g'], [526, 470, 'g'], [532, 490, 'c'], [506, 490, 'c'],
+    [506, 468, 'g'], [504, 424, 'g'], [500, 374, 'c'], [440, 364, 'g'], [370, 358, 'g'], [330, 352, 'c'],
+    [336, 392, 'g'], [316, 430, 'g'], [314, 470, 'g'], [320, 490, 'c'], [294, 490, 'c'], [292, 462, 'g'],
+    [290, 430, 'g'], [282, 408, 'c'], [262, 350, 'g'], [258, 286, 'g'],
+  ], style(ink, coat, 3));
+  // The mane along the crest and the forelock: B-splines around their control polygons.
+  const mane = curve('horse-mane', 'Mane', 'bspline', true, [
+    [596, 102, 'c'], [572, 110], [540, 146], [504, 184], [462, 220], [478, 240], [522, 210], [560, 168], [594, 124],
+  ].map(([x, y, j = 's']) => [x, y, j]), style(hair, hair, 2));
+  const forelock = curve('horse-forelock', 'Forelock', 'bspline', true, [
+    [604, 100, 'c'], [626, 110], [640, 130, 'c'], [618, 122],
+  ].map(([x, y, j = 's']) => [x, y, j]), style(hair, hair, 2));
+  const eye = curve('horse-eye', 'Eye', 'bezier', true, ellipse(630, 144, 6, 7, 4, 's'), style(ink, '#1c1917', 1.5), 1.17);
+  const nostril = curve('horse-nostril', 'Nostril', 'catmull-rom', false, [[676, 208, 'c'], [684, 214, 'g'], [680, 222, 'c']], style(ink, 'none', 2));
+  const hoof = (id, x0, x1) => curve(id, 'Hoof', 'bezier', true, [[x0, 478, 'c'], [x1, 478, 'c'], [x1 + 2, 490, 'c'], [x0 - 2, 490, 'c']], style(ink, hair, 1.5));
+  const hooves = [hoof('horse-hoof-front', 508, 530), hoof('horse-hoof-hind', 296, 318)];
+  const farHooves = [hoof('horse-hoof-far-front', 455, 476), hoof('horse-hoof-far-hind', 338, 360)];
+  curves.push(tail, farFront, farHind, ...farHooves, body, ...hooves, mane, forelock, eye, nostril);
+  const nodes = [
+    node('horse-tail', 'Horse tail', [tail], { parent: 'horse', pivot: [278, 246] }),
+    node('horse', 'Horse', [farFront, farHind, ...farHooves, body, ...hooves, mane, forelock, eye, nostril]),
+  ];
+  const tracks = [swing('horse-tail-swish', 'horse-tail', 'rotate', [0, 5, -3, 4, 0], 4)];
+  return documentOf({ background: '#f0f9ff', curves, nodes, tracks });
+}
+
 // ---------------------------------------------------------------- writing
 
-export const GALLERY = { cat };
+export const GALLERY = { cat, rabbit, elephant, horse };
 
 function write(name, doc) {
   const text = JSON.stringify(doc, null, 1) + '\n';
