@@ -5,14 +5,14 @@
 import { restore, LIMITS } from '../doc/restore.js';
 import { appendCurves, moveCurve } from '../doc/commands.js';
 import { nodesByCurve } from '../doc/nodes.js';
-import { parsePathData, curveToPathData, bounds } from '../splines/index.js';
+import { parsePathData, bounds } from '../splines/index.js';
 import { drawCurveShape } from './render.js';
-import { svgToPathData, transformCurve } from './svgimport.js';
+import { importSvg } from './svgimport.js';
+import { writeSvg } from './svg/write.js';
 
 export const MIME = 'application/vnd.spline-studio+json';
 
 const offsetCurve = (c, delta) => moveCurve({ curves: [c] }, c.id, delta).curves[0];
-const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
 /**
  * The page of an export: the scene's rectangle for an animation (what plays is what is exported),
@@ -33,44 +33,13 @@ function pageBox(doc, pad = 10) {
 }
 
 /**
- * The SVG text of a document: one path per visible curve, the document itself in <metadata>.
- * With a pose (the animator's, at the playhead), a node's curves go in a group with its world
- * matrix and alpha, and a node with a fill rule fills its curves as one compound path.
+ * The SVG text of a document (svg/write.js): free curves as paths, nodes as nested groups with
+ * their matrices, a node with a fill rule as one compound path, the paint fields as attributes,
+ * the document itself in <metadata>. With a pose (the animator's, at the playhead) each node's
+ * matrix and opacity are the ones at that time.
  */
 export function documentToSvg(doc, pose = null) {
-  const { x, y, w, h } = pageBox(doc);
-  const n = (v) => String(+v.toFixed(6));
-  const path = (c, fill = c.closed ? c.style.fill : 'none') =>
-    `<path id="${xml(c.id)}" d="${curveToPathData(c)}" fill="${xml(fill)}" stroke="${xml(c.style.stroke)}" stroke-width="${n(c.style.width)}" stroke-linejoin="round" stroke-linecap="round"><title>${xml(c.name)}</title></path>`;
-  const nodeOf = nodesByCurve(doc);
-  const drawn = (c) => !c.hidden && c.keys.length > 1;
-  const out = [], placed = new Set();
-  for (const c of doc.curves) {
-    const node = nodeOf.get(c.id);
-    if (!node) { if (drawn(c)) out.push(`  ${path(c)}`); continue; }
-    if (placed.has(node.id)) continue;
-    placed.add(node.id);
-    const p = pose?.[node.id];
-    if (p && (!p.visible || p.alpha <= 0)) continue;
-    const curves = doc.curves.filter((k) => nodeOf.get(k.id) === node && drawn(k));
-    if (!curves.length) continue;
-    const m = p?.matrix ?? [1, 0, 0, 1, 0, 0];
-    const body = [];
-    const filled = curves.filter((k) => k.closed && k.style.fill !== 'none');
-    if (node.shape.fillRule && filled.length) {
-      body.push(`<path d="${filled.map((k) => curveToPathData(k)).join(' ')}" fill="${xml(filled[0].style.fill)}" fill-rule="${node.shape.fillRule}" stroke="none"/>`);
-      for (const k of curves) body.push(path(k, 'none'));
-    } else for (const k of curves) body.push(path(k));
-    out.push(`  <g data-node="${xml(node.id)}" transform="matrix(${m.map(n).join(' ')})"${p && p.alpha < 1 ? ` opacity="${n(p.alpha)}"` : ''}><title>${xml(node.name)}</title>${body.join('')}</g>`);
-  }
-  const bg = doc.scene?.nodes?.length && doc.scene.background && doc.scene.background !== 'none'
-    ? `  <rect x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
-  return `<?xml version="1.0" encoding="UTF-8"?>
-<svg xmlns="http://www.w3.org/2000/svg" viewBox="${n(x)} ${n(y)} ${n(w)} ${n(h)}" width="${n(w)}" height="${n(h)}">
-  <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>
-${bg}${out.join('\n')}
-</svg>
-`;
+  return writeSvg(doc, pageBox(doc), pose);
 }
 
 /**
@@ -92,31 +61,15 @@ export function documentToCanvas(doc, scale = 2, render = null) {
 }
 
 /**
- * Interpret imported text: { kind: 'document', doc } | { kind: 'curves', curves } ; throws an
- * Error whose message says what is wrong.
+ * Interpret imported text: { kind: 'document', doc } | { kind: 'curves', curves } | { kind: 'svg',
+ * text } (for importSvg); throws an Error whose message says what is wrong.
  */
 export function parseImport(text, name = 'the file') {
   if (text.length > LIMITS.maxInputBytes) throw new Error(`${name} is larger than ${LIMITS.maxInputBytes / 1048576} MiB.`);
   const t = text.replace(/^\uFEFF/, '').trim();
   if (!t) throw new Error(`${name} is empty.`);
-  if (t.startsWith('<')) {
-    const { embedded, paths } = svgToPathData(t);
-    if (embedded != null) return { kind: 'document', doc: restore(embedded) };
-    const curves = [];
-    const errors = [];
-    for (const { d, matrix, name, style } of paths) {
-      const r = parsePathData(d);
-      r.curves.forEach((c, i) => {
-        // An open path is only seen by its stroke here: without one, it is stroked in its fill colour.
-        const stroke = style.stroke === 'none' && !c.closed ? (style.fill === 'none' ? '#1f2937' : style.fill) : style.stroke;
-        const named = name ? (r.curves.length > 1 ? `${name.slice(0, 190)} ${i + 1}` : name) : 'Path';
-        curves.push(transformCurve({ ...c, name: named, style: { ...style, stroke } }, matrix));
-      });
-      if (r.error) errors.push(r.error);
-    }
-    if (!curves.length) throw new Error(errors.length ? `${name}: no usable path (${errors[0]}).` : `${name} has no paths or shapes to import.`);
-    return { kind: 'curves', curves, warning: errors.length ? `Some path data could not be read (${errors[0]}); the part before the error was kept.` : null };
-  }
+  // SVG is read asynchronously, in slices (importSvg); the caller takes it from here.
+  if (t.startsWith('<')) return { kind: 'svg', text: t };
   if (t.startsWith('{') || t.startsWith('[')) return { kind: 'document', doc: restore(t) };
   if (/^[Mm]/.test(t)) {
     const r = parsePathData(t);
@@ -136,7 +89,51 @@ export function download(blob, filename) {
 }
 
 export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) {
-  function importText(text, name) {
+  let running = null; // the SVG import in progress: one at a time
+
+  // Keep the file's groups as nodes, or flatten them: the person chooses (Enter keeps them).
+  const chooseMode = (groups) => ask({
+    title: 'Import groups as nodes?',
+    text: `The file has ${groups.toLocaleString('en-US')} group${groups === 1 ? '' : 's'} (<g>, <use>, nested <svg>). Keep them as nodes, a hierarchy you can move, turn and animate, or flatten everything into plain curves with the transforms baked in?`,
+    buttons: [{ label: 'Cancel', value: null }, { label: 'Flatten', value: 'flat' }, { label: 'Keep groups', value: 'groups' }],
+  });
+
+  async function importSvgText(text, name, label = `Import ${name}`) {
+    if (running) { ed.notify(`Another SVG import is running; wait for it or cancel it first.`, 'warn'); return false; }
+    const ctrl = new AbortController();
+    running = ctrl;
+    const base = ed.doc;
+    const started = performance.now();
+    const toast = { key: 'svg-import' };
+    // A progress notice with Cancel once the import takes longer than a glance.
+    const progress = (msg) => { if (performance.now() - started > 250) ed.notify(msg, 'info', { ...toast, sticky: true, actions: [['Cancel', () => ctrl.abort()]] }); };
+    try {
+      const r = await importSvg(text, base, { name, signal: ctrl.signal, progress, chooseMode });
+      if (r.kind === 'document') return openDocument(restore(r.text), name);
+      if (ed.doc !== base) throw new Error('the drawing changed while the file was being read; import it again');
+      if (!ed.apply(r.doc, label)) return false;
+      ed.select(r.ids[r.ids.length - 1], []);
+      ed.fitAll();
+      ed.notify(r.message, r.level, { ...toast, timeout: r.level === 'warn' ? 15000 : 6000 });
+      return true;
+    } catch (err) {
+      if (err.cancelled) ed.notify(`Import of ${name} cancelled. The current document is unchanged.`, 'info', toast);
+      else ed.notify(`Could not import ${name}: ${String(err.message).replace(/\.$/, '')}.\nThe current document is unchanged.`, 'error', toast);
+      return false;
+    } finally {
+      running = null;
+    }
+  }
+
+  function openDocument(doc, name) {
+    ed.load(doc, `Open ${name}`);
+    ed.fitAll();
+    ed.notify(`Opened ${name}. Undo (Ctrl+Z) returns to the previous document.`);
+    return true;
+  }
+
+  /** Import text (a file's or pasted): resolves to true when the document changed. */
+  async function importText(text, name) {
     let result, appended = null;
     try {
       result = parseImport(text, name);
@@ -145,17 +142,13 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
       ed.notify(`Could not import ${name}: ${err.message}\nThe current document is unchanged.`, 'error');
       return false;
     }
-    if (result.kind === 'document') {
-      ed.load(result.doc, `Open ${name}`);
-      ed.fitAll();
-      ed.notify(`Opened ${name}. Undo (Ctrl+Z) returns to the previous document.`);
-    } else {
-      const { doc, ids } = appended;
-      ed.apply(doc, `Import ${name}`);
-      ed.select(ids[ids.length - 1], []);
-      ed.fitAll();
-      ed.notify(`Imported ${ids.length} curve${ids.length === 1 ? '' : 's'} from ${name}.${result.warning ? ` ${result.warning}` : ''}`, result.warning ? 'warn' : 'info');
-    }
+    if (result.kind === 'svg') return importSvgText(result.text, name);
+    if (result.kind === 'document') return openDocument(result.doc, name);
+    const { doc, ids } = appended;
+    if (!ed.apply(doc, `Import ${name}`)) return false;
+    ed.select(ids[ids.length - 1], []);
+    ed.fitAll();
+    ed.notify(`Imported ${ids.length} curve${ids.length === 1 ? '' : 's'} from ${name}.${result.warning ? ` ${result.warning}` : ''}`, result.warning ? 'warn' : 'info');
     return true;
   }
 
@@ -216,6 +209,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     // A pasted document adds its curves; it does not replace the drawing.
     try {
       const r = parseImport(text, 'the pasted text');
+      if (r.kind === 'svg') { importSvgText(r.text, 'the pasted SVG', 'Paste'); return; }
       let curves = r.kind === 'document' ? r.doc.curves : r.curves;
       if (!curves.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
       // Pasting curves that are here already: offset the copy (further for each earlier copy) so

@@ -1,0 +1,132 @@
+// The SVG text of a document, written the way the import reads it back: a free curve is a
+// <path>; a node is a <g data-node> with its own (parent-relative) matrix and opacity, nested as
+// the node hierarchy is; a node with a fill rule whose curves share one stroke is ONE <path> of
+// all its curves with that fill-rule (holes stay holes in any SVG reader); the paint fields are
+// attributes (opacity, fill-opacity, stroke-opacity, caps, joins, dashes). The document itself
+// goes in <metadata>, so this app reopens the file losslessly.
+import { curveToPathData } from '../../splines/index.js';
+import { nodesByCurve } from '../../doc/nodes.js';
+
+const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+const n = (v) => String(+(+v).toFixed(6) + 0);
+const IDENTITY = [1, 0, 0, 1, 0, 0];
+
+const mul = ([a1, b1, c1, d1, e1, f1], [a2, b2, c2, d2, e2, f2]) =>
+  [a1 * a2 + c1 * b2, b1 * a2 + d1 * b2, a1 * c2 + c1 * d2, b1 * c2 + d1 * d2, a1 * e2 + c1 * f2 + e1, b1 * e2 + d1 * f2 + f1];
+function invert([a, b, c, d, e, f]) {
+  const det = a * d - b * c;
+  if (!Number.isFinite(det) || Math.abs(det) < 1e-300) return null;
+  return [d / det, -b / det, -c / det, a / det, (c * f - d * e) / det, (b * e - a * f) / det];
+}
+
+/** A node's matrix from its stored channels: T(translate) T(pivot) R(rotate) S(scale) T(-pivot). */
+export function localMatrix(node) {
+  const r = (node.rotate * Math.PI) / 180, c = Math.cos(r), s = Math.sin(r);
+  const [sx, sy] = node.scale, [px, py] = node.pivot, [tx, ty] = node.translate;
+  const A = [c * sx, s * sx, -s * sy, c * sy];
+  return [A[0], A[1], A[2], A[3], tx + px - (A[0] * px + A[2] * py), ty + py - (A[1] * px + A[3] * py)];
+}
+
+/** The paint attributes of a curve style (fill given separately: open curves do not fill here). */
+function paintAttrs(style, fill, { stroke = true } = {}) {
+  const a = [`fill="${xml(fill)}"`];
+  if (fill !== 'none' && style.fillOpacity !== undefined && style.fillOpacity < 1) a.push(`fill-opacity="${n(style.fillOpacity)}"`);
+  if (stroke && style.stroke !== 'none' && style.width > 0) {
+    a.push(`stroke="${xml(style.stroke)}"`, `stroke-width="${n(style.width)}"`, `stroke-linejoin="${style.linejoin ?? 'round'}"`, `stroke-linecap="${style.linecap ?? 'round'}"`);
+    if (style.strokeOpacity !== undefined && style.strokeOpacity < 1) a.push(`stroke-opacity="${n(style.strokeOpacity)}"`);
+    if (style.dash?.length) a.push(`stroke-dasharray="${style.dash.map(n).join(' ')}"`);
+    if (style.dash?.length && style.dashOffset) a.push(`stroke-dashoffset="${n(style.dashOffset)}"`);
+  } else a.push('stroke="none"');
+  if (style.opacity !== undefined && style.opacity < 1) a.push(`opacity="${n(style.opacity)}"`);
+  return a.join(' ');
+}
+
+const curvePath = (c, fill = c.closed ? c.style.fill : 'none') =>
+  `<path id="${xml(c.id)}" d="${curveToPathData(c)}" ${paintAttrs(c.style, fill)}><title>${xml(c.name)}</title></path>`;
+
+const STROKE_KEYS = ['stroke', 'width', 'strokeOpacity', 'linecap', 'linejoin', 'dashOffset', 'opacity'];
+const sameStroke = (a, b) => STROKE_KEYS.every((k) => a[k] === b[k]) && String(a.dash ?? '') === String(b.dash ?? '');
+
+// A compound node's body: one <path> when SVG would draw it the same (every curve closed, or no
+// fill; one stroke style), else the fill as one path and each curve's stroke after it.
+function compoundBody(node, curves) {
+  const filled = curves.find((k) => k.closed && k.style.fill !== 'none');
+  const fill = filled ? filled.style.fill : 'none';
+  const rule = node.shape.fillRule;
+  const one = curves.every((k) => sameStroke(k.style, curves[0].style)) && (!filled || curves.every((k) => k.closed));
+  const title = `<title>${xml(node.name)}</title>`;
+  if (one) {
+    const style = { ...curves[0].style, fillOpacity: filled?.style.fillOpacity, opacity: curves[0].style.opacity };
+    return [`<path d="${curves.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs(style, fill)} data-curves="${xml(curves.map((k) => k.id).join(' '))}">${title}</path>`];
+  }
+  const body = [];
+  const closed = curves.filter((k) => k.closed);
+  if (filled) body.push(`<path d="${closed.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs({ ...filled.style }, fill, { stroke: false })}/>`);
+  for (const k of curves) if (k.style.stroke !== 'none') body.push(curvePath(k, 'none'));
+  return body;
+}
+
+/**
+ * The SVG of `doc` on the page box { x, y, w, h }. pose (the animator's, at the playhead) gives
+ * each node's world matrix, alpha and visibility; without it the stored channels are used.
+ */
+export function writeSvg(doc, { x, y, w, h }, pose = null) {
+  const nodeOf = nodesByCurve(doc);
+  const nodes = doc.scene?.nodes ?? [];
+  const byId = new Map(nodes.map((k) => [k.id, k]));
+  const kids = new Map();
+  for (const k of nodes) { const p = k.parent && byId.has(k.parent) ? k.parent : null; if (!kids.has(p)) kids.set(p, []); kids.get(p).push(k); }
+  const drawn = (c) => !c.hidden && c.keys.length > 1;
+  const curvesOf = new Map();
+  const firstAt = new Map();
+  doc.curves.forEach((c, i) => {
+    const node = nodeOf.get(c.id);
+    if (!node) return;
+    if (!curvesOf.has(node.id)) curvesOf.set(node.id, []);
+    if (drawn(c)) curvesOf.get(node.id).push(c);
+    if (!firstAt.has(node.id)) firstAt.set(node.id, i);
+  });
+  // Where a subtree first draws, so siblings come out in drawing order.
+  const at = new Map();
+  const firstOf = (k) => {
+    if (at.has(k.id)) return at.get(k.id);
+    at.set(k.id, Infinity);
+    let f = firstAt.get(k.id) ?? Infinity;
+    for (const c of kids.get(k.id) ?? []) f = Math.min(f, firstOf(c));
+    at.set(k.id, f);
+    return f;
+  };
+  const world = (k) => pose?.[k.id]?.matrix ?? null;
+  const writeNode = (k, parentWorld, parentAlpha, depth) => {
+    const p = pose?.[k.id];
+    if (k.hidden || (p && !p.visible)) return [];
+    const alpha = p ? p.alpha : parentAlpha * k.opacity;
+    if (!(alpha > 0)) return [];
+    const wm = world(k) ?? mul(parentWorld, localMatrix(k));
+    const inv = invert(parentWorld);
+    if (!inv) return [];
+    const local = mul(inv, wm), localAlpha = parentAlpha > 0 ? alpha / parentAlpha : 0;
+    const curves = curvesOf.get(k.id) ?? [];
+    const body = curves.length ? (k.shape.fillRule ? compoundBody(k, curves) : curves.map((c) => curvePath(c))) : [];
+    const pad = '  '.repeat(depth + 1);
+    const children = (kids.get(k.id) ?? []).slice().sort((a, b) => firstOf(a) - firstOf(b)).flatMap((c) => writeNode(c, wm, alpha, depth + 1));
+    if (!body.length && !children.length) return [];
+    const isId = local.every((v, i) => Math.abs(v - IDENTITY[i]) < 1e-12);
+    return [`${pad}<g data-node="${xml(k.id)}"${isId ? '' : ` transform="matrix(${local.map(n).join(' ')})"`}${localAlpha < 1 ? ` opacity="${n(localAlpha)}"` : ''}><title>${xml(k.name)}</title>${body.join('')}`,
+      ...children, `${pad}</g>`];
+  };
+  // Top level in drawing order: free curves where they stand, root nodes where their subtree first draws.
+  const items = [];
+  doc.curves.forEach((c, i) => { if (!nodeOf.get(c.id) && drawn(c)) items.push([i, () => [`  ${curvePath(c)}`]]); });
+  for (const k of kids.get(null) ?? []) items.push([firstOf(k), () => writeNode(k, IDENTITY, 1, 0)]);
+  items.sort((a, b) => a[0] - b[0]);
+  const out = items.flatMap(([, f]) => f());
+  const bg = nodes.length && doc.scene.background && doc.scene.background !== 'none'
+    ? `  <rect x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
+  return `<?xml version="1.0" encoding="UTF-8"?>
+<svg xmlns="http://www.w3.org/2000/svg" viewBox="${n(x)} ${n(y)} ${n(w)} ${n(h)}" width="${n(w)}" height="${n(h)}">
+  <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>
+${bg}${out.join('\n')}
+</svg>
+`;
+}
