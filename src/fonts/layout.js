@@ -1,0 +1,50 @@
+// Text -> document curves: glyphs side by side by advance width plus pair kerning, scaled by
+// size / unitsPerEm, y flipped to the document's (y down) with the baseline at y; '\n' starts a
+// new line (ascender - descender + lineGap below). Each glyph's curves are closed Bezier curves
+// (outline.js) in document coordinates; fill them together with the nonzero rule so counters
+// are holes.
+import { LIMITS } from '../doc/restore.js';
+import { contoursToCurves } from './outline.js';
+
+/**
+ * [{ char, index, missing, x, y, advance, curves }] for every character of `text` (x, y: the
+ * glyph's origin on the baseline; advance in document units). Whitespace and missing glyphs have
+ * their place (missing ones draw the font's .notdef box, as browsers do, only with
+ * `notdef: true`; otherwise no curves).
+ */
+export function textToGlyphs(font, text, { size = 72, x = 0, y = 0, kerning = true, notdef = false } = {}) {
+  if (!(Number.isFinite(size) && size > 0)) throw new RangeError(`size must be a positive number, not ${size}`);
+  if (!Number.isFinite(x) || !Number.isFinite(y)) throw new RangeError('x and y must be finite numbers');
+  const scale = size / font.unitsPerEm;
+  const lineStep = (font.ascender - font.descender + font.lineGap) * scale;
+  const out = [];
+  let penX = x, penY = y, prev = -1;
+  for (const char of String(text)) {
+    if (char === '\n') { penX = x; penY += lineStep; prev = -1; continue; }
+    if (char === '\r') continue;
+    const index = font.glyphIndex(char);
+    const g = font.glyph(index);
+    if (kerning && prev >= 0) penX += font.kerning(prev, index) * scale;
+    const draw = index !== 0 || notdef;
+    const curves = draw ? contoursToCurves(g.contours, scale, -scale, penX, penY) : [];
+    for (const c of curves) checkMagnitude(c);
+    out.push({ char, index, missing: index === 0 && !/\s/.test(char), x: penX, y: penY, advance: g.advance * scale, curves });
+    penX += g.advance * scale;
+    prev = index;
+  }
+  return out;
+}
+
+/** The curves of textToGlyphs, flat, in text order. */
+export function textToCurves(font, text, options) {
+  return textToGlyphs(font, text, options).flatMap((g) => g.curves);
+}
+
+function checkMagnitude(curve) {
+  const m = LIMITS.maxMagnitude;
+  for (const k of curve.keys) {
+    for (const v of [k.p[0], k.p[1], k.in[0], k.in[1], k.out[0], k.out[1]]) {
+      if (!(v <= m && v >= -m)) throw new RangeError(`the text is too large: a point lies beyond ${m} (use a smaller size or position)`);
+    }
+  }
+}
