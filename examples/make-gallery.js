@@ -355,9 +355,110 @@ function horse() {
   return documentOf({ background: '#f0f9ff', curves, nodes, tracks });
 }
 
+// ---------------------------------------------------------------- bird
+
+function bird() {
+  const ink = '#1e3a8a', blue = '#60a5fa', deep = '#2563eb', breast = '#fb923c';
+  const curves = [];
+  // The branch: a thick open Hermite stroke, with a leaf.
+  const branch = curve('bird-branch', 'Branch', 'hermite', false, [
+    [120, 430, 'c'], [330, 414, 's'], [520, 420, 'g'], [700, 398, 'c'],
+  ], style('#78350f', 'none', 14));
+  const twig = curve('bird-twig', 'Twig', 'hermite', false, [[560, 418, 'c'], [600, 452, 'g'], [640, 462, 'c']], style('#78350f', 'none', 7));
+  const leaf = curve('bird-leaf', 'Leaf', 'bezier', true, [
+    [636, 462, 'c', { aIn: 200, aOut: -35, k: 1.6 }], [706, 466, 'c', { aIn: 25, aOut: 155, k: 1.6 }],
+  ], style('#166534', '#86efac', 2));
+  // The tail feathers: a Hermite fan behind the body, a corner at each end.
+  const tail = curve('bird-tail', 'Tail', 'hermite', true, [
+    [486, 294, 'c'], [552, 318, 'g'], [624, 340, 'c'], [600, 366, 'c'], [618, 398, 'c'], [544, 370, 'g'], [480, 338, 'c'],
+  ], style(ink, deep, 2.5));
+  // The beak, under the face: a Bezier triangle with corners.
+  const beak = curve('bird-beak', 'Beak', 'bezier', true, [
+    [282, 200, 'c', { aIn: 100, aOut: 165 }], [222, 222, 'c', { aIn: 165, aOut: 10 }], [280, 240, 'c', { aIn: -10, aOut: -90 }],
+  ], style('#92400e', '#fbbf24', 2));
+  // Head and body: one Catmull-Rom outline; the beak's base and the root of the tail are corners.
+  const body = curve('bird-body', 'Body', 'catmull-rom', true, [
+    [270, 204, 'c'], [286, 174, 'g'], [322, 160, 'g'], [358, 176, 'g'], [384, 212, 'g'], [430, 244, 'g'],
+    [476, 270, 'g'], [504, 290, 'c'], [496, 334, 'c'], [452, 360, 'g'], [396, 372, 'g'], [336, 352, 'g'],
+    [290, 306, 'g'], [272, 266, 'g'], [268, 238, 'c'],
+  ], style(ink, blue, 3));
+  // The breast: a B-spline patch inside the outline.
+  const chest = curve('bird-breast', 'Breast', 'bspline', true, [
+    [290, 248], [310, 234], [346, 262], [376, 318], [362, 356], [324, 350], [298, 306],
+  ].map(([x, y]) => [x, y, 's']), style('none', breast, 0));
+  // The wing: a Bezier with a pointed tip (C0) and smooth coverts; feather lines in Catmull-Rom.
+  const wing = curve('bird-wing', 'Wing', 'bezier', true, [
+    [352, 226, 'c', { aIn: 120, aOut: -10 }], [440, 246, 's'], [560, 318, 'c', { aIn: 30, aOut: 190 }],
+    [470, 322, 'g'], [396, 306, 'g'], [356, 272, 'g'],
+  ], style(ink, deep, 2.5));
+  const feathers = [[[430, 300, 'c'], [470, 296, 'g'], [512, 306, 'c']], [[404, 276, 'c'], [452, 278, 'g'], [500, 292, 'c']]]
+    .map((pts, i) => curve(`bird-feather-${i + 1}`, `Feather line ${i + 1}`, 'catmull-rom', false, pts, style('#bfdbfe', 'none', 2)));
+  const eye = curve('bird-eye', 'Eye', 'bezier', true, ellipse(312, 206, 8, 8, 4, 's'), style(ink, '#111827', 1.5), 1.17);
+  const glint = curve('bird-glint', 'Eye glint', 'bezier', true, ellipse(309, 203, 2.4, 2.4, 4, 's'), style('none', '#ffffff', 0), 1.17);
+  const legs = [[372, 368], [406, 372]].map(([x, y], i) => curve(`bird-leg-${i + 1}`, `Leg ${i + 1}`, 'catmull-rom', false, [
+    [x, y, 'c'], [x - 4, 404, 'c'], [x - 18, 418, 'c'], [x - 4, 404, 'c'], [x + 10, 418, 'c'],
+  ], style('#92400e', 'none', 3)));
+  curves.push(branch, twig, leaf, tail, beak, ...legs, body, chest, wing, ...feathers, eye, glint);
+  const nodes = [
+    node('bird-tail', 'Bird tail', [tail], { parent: 'bird', pivot: [490, 316] }),
+    node('bird', 'Bird', [beak, ...legs, body, chest, wing, ...feathers, eye, glint]),
+  ];
+  const tracks = [swing('bird-tail-bob', 'bird-tail', 'rotate', [0, -6, 2, -5, 0], 3)];
+  return documentOf({ background: '#ecfeff', curves, nodes, tracks, duration: 3 });
+}
+
+// ---------------------------------------------------------------- turtle
+
+function turtle() {
+  const ink = '#365314', skin = '#a3c45a', far = '#86a84a', shell = '#4d7c0f', scute = '#84cc16', rim = '#d9a441';
+  const curves = [];
+  curves.push(shadow('turtle-shadow', 430, 474, 230));
+  // Legs: B-spline blobs with C0 toes; the far ones darker, behind the shell.
+  const leg = (id, name, x, fill) => curve(id, name, 'bspline', true, [
+    [x - 26, 396, 's'], [x + 26, 396, 's'], [x + 30, 440, 's'], [x + 34, 470, 'c'], [x + 14, 466, 's'], [x + 2, 472, 'c'],
+    [x - 12, 466, 's'], [x - 26, 472, 'c'], [x - 30, 440, 's'],
+  ], style(ink, fill, 2.5));
+  const farFront = leg('turtle-far-front', 'Far front leg', 474, far);
+  const farHind = leg('turtle-far-hind', 'Far hind leg', 338, far);
+  const tail = curve('turtle-tail', 'Tail', 'hermite', true, [[244, 396, 'c'], [204, 420, 'c'], [246, 418, 'c']], style(ink, skin, 2.5));
+  // Head and neck: a Bezier reaching out from under the shell.
+  const head = curve('turtle-head', 'Head', 'bezier', true, [
+    [556, 360, 'c', { aIn: 180, aOut: -15 }], [612, 336, 'g'], [654, 314, 'g'], [694, 322, 's'], [706, 352, 'g'],
+    [676, 374, 'g'], [624, 392, 'g'], [568, 412, 'c', { aIn: 160, aOut: 90 }],
+  ], style(ink, skin, 2.5));
+  const eye = curve('turtle-eye', 'Eye', 'bezier', true, ellipse(676, 336, 6, 6.5, 4, 's'), style(ink, '#1c1917', 1.5), 1.17);
+  const smile = curve('turtle-smile', 'Smile', 'hermite', false, [[704, 354, 'c'], [688, 362, 'g'], [670, 358, 'c']], style(ink, 'none', 2));
+  // The near legs in front of the rim.
+  const front = leg('turtle-front', 'Front leg', 540, skin);
+  const hind = leg('turtle-hind', 'Hind leg', 296, skin);
+  // The shell: a Bezier dome, corners at the rim; the rim a Catmull-Rom band.
+  const dome = curve('turtle-shell', 'Shell', 'bezier', true, [
+    [240, 402, 'c', { aIn: 180, aOut: -78 }], [300, 276, 'g'], [410, 224, 's'], [522, 276, 'g'], [584, 402, 'c', { aIn: 78, aOut: 180 }],
+  ], style(ink, shell, 3));
+  const band = curve('turtle-rim', 'Rim', 'catmull-rom', true, [
+    [222, 402, 'c'], [410, 398, 'g'], [600, 402, 'c'], [584, 426, 'g'], [410, 434, 'g'], [238, 426, 'g'],
+  ], style(ink, rim, 2.5));
+  // The scutes: Catmull-Rom plates with corners (C0) and gently bowed sides.
+  const plate = (id, name, pts) => curve(id, name, 'catmull-rom', true, pts.map(([x, y]) => [x, y, 'c']), style(ink, scute, 2));
+  const scutes = [
+    plate('turtle-scute-1', 'Scute 1', [[372, 262], [448, 262], [474, 318], [446, 366], [374, 366], [346, 318]]),
+    plate('turtle-scute-2', 'Scute 2', [[330, 286], [354, 328], [356, 378], [284, 384], [290, 326]]),
+    plate('turtle-scute-3', 'Scute 3', [[490, 286], [530, 326], [536, 384], [464, 378], [466, 328]]),
+  ];
+  curves.push(head, eye, smile, farFront, farHind, tail, front, hind, dome, band, ...scutes);
+  const nodes = [
+    node('turtle', 'Turtle', [farFront, farHind, tail, front, hind, dome, band, ...scutes]),
+    node('turtle-head', 'Turtle head', [head, eye, smile], { parent: 'turtle', pivot: [560, 386] }),
+  ];
+  // A node is drawn where its first curve is in the list: the head's curves come first, so the
+  // head (a child) is drawn under the shell.
+  const tracks = [swing('turtle-head-nod', 'turtle-head', 'rotate', [0, -6, 0, 3, 0], 4)];
+  return documentOf({ background: '#fffbeb', curves, nodes, tracks });
+}
+
 // ---------------------------------------------------------------- writing
 
-export const GALLERY = { cat, rabbit, elephant, horse };
+export const GALLERY = { cat, rabbit, elephant, horse, bird, turtle };
 
 function write(name, doc) {
   const text = JSON.stringify(doc, null, 1) + '\n';
