@@ -14,6 +14,8 @@ const KEEP_LEVELS = 3;
 // A dashed stroke of more dashes than this is drawn solid (a pattern far finer than the curve
 // is long: Canvas2D would draw every dash; here it would be millions of triangles).
 export const MAX_DASHES = 100000;
+// Dash lengths are measured as Chromium measures them, to 0.5 device pixels (dash.js).
+const MEASURE_PX = 0.5;
 
 /** The level of detail for a largest device stretch s. */
 export const levelFor = (s) => Math.max(-24, Math.min(24, Math.ceil(Math.log2(s > 0 ? s : 1))));
@@ -38,7 +40,7 @@ export function curveGeometry(curve, level, tolPx) {
   const { style } = curve, { stroke, width } = style;
   if (stroke !== 'none' && width > 0 && paints(stroke) && flat.count >= 2) {
     g.corners = cornersOf(curve, flat);
-    g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol));
+    g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol, MEASURE_PX / 2 ** level));
     const cap = capOf(style), join = joinOf(style);
     g.strokeBox = pad(boxOf(flat.points), (width / 2) * (join === 'miter' ? 4 : cap === 'square' ? Math.SQRT2 : 1));
   }
@@ -66,10 +68,10 @@ export function fillOf(curve, level, tolPx) {
 }
 
 // The whole stroke: solid (closed curves closed), or dash by dash, each an open piece with caps.
-function strokeOf(curve, flat, corners, h, tol) {
+function strokeOf(curve, flat, corners, h, tol, measureTol) {
   const { style } = curve, pen = { cap: capOf(style), join: joinOf(style), corners: null }, out = [];
   const dash = dashOf(style);
-  const pieces = dash ? dashPieces(flat.points, arcLengths(curve, flat), corners, curve.closed, dash, dashOffsetOf(style), MAX_DASHES) : null;
+  const pieces = dash ? dashPieces(flat.points, arcLengths(curve, flat, measureTol), corners, curve.closed, dash, dashOffsetOf(style), MAX_DASHES) : null;
   if (!pieces) {
     const { pts, flags } = dedupeFlags(flat.points, 0, flat.count - 1, curve.closed, corners);
     pen.corners = flags;
@@ -77,7 +79,7 @@ function strokeOf(curve, flat, corners, h, tol) {
   }
   for (const p of pieces) {
     const { pts, flags } = dedupeFlags(p.pts, 0, p.pts.length / 2 - 1, false, p.corners);
-    if (pts.length === 2) dotTriangles(pts[0], pts[1], p.dir[0], p.dir[1], h, tol, pen.cap, out);
+    if (pts.length === 2) dotTriangles(pts[0], pts[1], h, tol, pen.cap, out);
     else { pen.corners = flags; strokeTriangles(pts, false, h, tol, out, pen); }
   }
   return out;

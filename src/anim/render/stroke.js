@@ -105,18 +105,14 @@ export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', 
 }
 
 /**
- * The caps of a zero-length piece (a dash of length 0) at (x, y) heading (dx, dy), as SVG draws
- * them: a disc of radius h (round), a square of side 2h turned along the heading (square), nothing (butt).
+ * The caps of a zero-length piece (a dash of length 0) at (x, y), as Chromium draws them (Canvas2D
+ * and SVG alike): a disc of radius h (round), a square of side 2h on the axes (square: Skia does
+ * not turn it along the curve, though SVG 2 says it should), nothing (butt).
  */
-export function dotTriangles(x, y, dx, dy, h, tol, cap, out = []) {
+export function dotTriangles(x, y, h, tol, cap, out = []) {
   if (!(h > 0) || cap === 'butt') return out;
-  if (cap === 'round') {
-    fan(out, x + h, y, x, y, x + h, y, x + h, y, 2 * Math.PI, arcStep(h, tol));
-    return out;
-  }
-  const L = Math.hypot(dx, dy), ux = L > 0 ? dx / L : 1, uy = L > 0 ? dy / L : 0;
-  const ax = (ux - uy) * h, ay = (uy + ux) * h, bx = (ux + uy) * h, by = (uy - ux) * h;
-  quad(out, x + ax, y + ay, x + bx, y + by, x - ax, y - ay, x - bx, y - by);
+  if (cap === 'round') fan(out, x + h, y, x, y, x + h, y, x + h, y, 2 * Math.PI, arcStep(h, tol));
+  else quad(out, x - h, y - h, x + h, y - h, x + h, y + h, x - h, y + h);
   return out;
 }
 

@@ -1,0 +1,162 @@
+// Paint (docs/format.md "Style": opacity, fill and stroke opacity, caps, joins, dashes) and
+// compound fills in Chromium: for a matrix of cases, Canvas2D and WebGL2 draw the same pixels,
+// and both match Chromium's own SVG rendering of the equivalent <path> (an <img> of an SVG string
+// drawn to a canvas). Then the inspector: the paint controls edit the selected curve with the real
+// mouse and keyboard, one undo step each, refuse bad input with a message, and the stage shows it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+
+let env, page;
+before(async () => {
+  env = await setup();
+  page = await env.browser.newPage({ viewport: { width: 800, height: 600 } });
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
+  await page.goto(env.url + 'bench/anim.html');
+});
+after(async () => { await page?.close(); await env?.close(); });
+
+// The cases, built in the page (a function body: no closure over test code). Each is one item.
+const CASES = `
+const poly = (id, pts, style, closed = false) => ({ id, type: 'bezier', closed, hidden: false, style,
+  keys: pts.map((p) => ({ p, in: p, out: p, continuity: 'C0' })) });
+const circle = (id, cx, cy, r, style, reversed = false) => {
+  const k = 0.5523 * r, dirs = [[1, 0], [0, 1], [-1, 0], [0, -1]];
+  const keys = dirs.map(([dx, dy]) => { const p = [cx + dx * r, cy + dy * r], t = [-dy * k, dx * k];
+    return { p, in: [p[0] - t[0], p[1] - t[1]], out: [p[0] + t[0], p[1] + t[1]], continuity: 'C1' }; });
+  if (reversed) { keys.reverse(); for (const q of keys) [q.in, q.out] = [q.out, q.in]; }
+  return { id, type: 'bezier', closed: true, hidden: false, style, keys };
+};
+const wave = (id, style) => ({ id, type: 'catmull-rom', closed: false, hidden: false, style,
+  keys: [[20, 90], [70, 40], [120, 110], [170, 50], [220, 100]].map((p) => ({ p, continuity: 'C1' })) });
+const arc = (id, style) => ({ id, type: 'bezier', closed: false, hidden: false, style, keys: [
+  { p: [40, 140], in: [40, 140], out: [40, 40], continuity: 'C0' }, { p: [200, 140], in: [200, 40], out: [200, 140], continuity: 'C0' }] });
+const zig = [[20, 150], [70, 40], [120, 150], [170, 40], [220, 150]];
+const sharp = [[20, 150], [60, 30], [100, 150], [140, 30], [180, 150]];
+const S = (o) => ({ stroke: '#1f2937', fill: 'none', width: 14, ...o });
+const one = (curves, o = {}) => ({ id: 'it', curves, fillRule: null, matrix: [1, 0, 0, 1, 0, 0], alpha: 1, ...o });
+return [
+  { name: 'butt caps, miter joins', item: one([poly('a', zig, S({ linecap: 'butt', linejoin: 'miter' }))]) },
+  { name: 'square caps, bevel joins', item: one([poly('a', zig, S({ linecap: 'square', linejoin: 'bevel' }))]) },
+  { name: 'round caps and joins (the default)', item: one([poly('a', zig, S({}))]) },
+  { name: 'miter past the limit of 4 falls back to bevel', item: one([poly('a', sharp, S({ linecap: 'butt', linejoin: 'miter', width: 12 }))]) },
+  { name: 'dashed closed circle, butt caps, offset', item: one([circle('a', 120, 95, 70, S({ width: 8, linecap: 'butt', dash: [20, 10], dashOffset: 5 }))]) },
+  { name: 'dashed wave, round caps, negative offset, odd pattern', item: one([wave('a', S({ width: 6, dash: [15, 8, 2, 8], dashOffset: -7 }))]) },
+  { name: 'zero-length dashes with round caps are dots', item: one([poly('a', [[20, 95], [220, 95]], S({ width: 10, dash: [0, 18] }))]) },
+  { name: 'zero-length dashes with square caps are squares along the line', item: one([poly('a', [[20, 40], [220, 150]], S({ width: 10, linecap: 'square', dash: [0, 24] }))]) },
+  { name: 'dashed square from a corner with miter joins, dashes through corners', item: one([poly('a', [[40, 30], [200, 30], [200, 160], [40, 160]], S({ width: 10, linecap: 'butt', linejoin: 'miter', dash: [50, 16] }), true)]) },
+  { name: 'opacity, fill opacity of a #rrggbbaa fill and stroke opacity (per paint)', item: one([circle('a', 120, 95, 60, S({ width: 16, fill: '#2563ebcc', stroke: '#dc2626', opacity: 0.7, fillOpacity: 0.6, strokeOpacity: 0.8 }))], { alpha: 0.9 }) },
+  { name: 'a filled open curve fills implicitly closed, its stroke stays open', item: one([arc('a', S({ width: 8, fill: '#f59e0b', linecap: 'butt' }))]) },
+  { name: 'even-odd compound with an open subpath, dashes scaled by a non-uniform matrix', item: one([
+      circle('o', 0, 0, 60, S({ width: 4, fill: '#16a34a', dash: [12, 6] })),
+      circle('i', 0, 0, 30, S({ width: 4, fill: 'none' })),
+      poly('t', [[-20, -45], [20, -45], [0, -5]], S({ width: 3, fill: 'none', linejoin: 'bevel' }))],
+    { fillRule: 'evenodd', matrix: [1.4, 0, 0.2, 0.9, 120, 95] }) },
+  { name: 'nonzero ring of a reversed inner circle, translucent', item: one([
+      circle('o', 0, 0, 70, S({ width: 0, stroke: 'none', fill: '#7c3aed', fillOpacity: 0.5 })),
+      circle('i', 0, 0, 35, S({ width: 0, stroke: 'none', fill: 'none' }), true)],
+    { fillRule: 'nonzero', matrix: [1, 0, 0, 1, 120, 95] }) },
+];`;
+
+/** Every case drawn by Canvas2D, WebGL2 (MSAA 4x) and Chromium's SVG, with pairwise comparisons. */
+async function runCases() {
+  return page.evaluate(async (CASES) => {
+    const R = await import('/src/anim/render/index.js');
+    const { curveToPathData } = await import('/src/splines/index.js');
+    const { fillAlpha, strokeAlpha, dashOf, dashOffsetOf } = await import('/src/doc/style.js');
+    const W = 240, H = 190;
+    const draw = (kind, frame) => {
+      const c = document.createElement('canvas');
+      const b = R.createBackend(kind, c, kind === 'webgl2' ? { msaa: 4 } : {});
+      b.resize(W, H, 1); b.draw(frame);
+      const px = b.readPixels(0, 0, W, H);
+      b.dispose();
+      return px;
+    };
+    // The equivalent SVG: one <path> a curve (a compound: one <path> of all its curves' data for
+    // the fill, then each stroke), with the per-paint opacities the renderers use.
+    const num = (v) => String(Math.round(v * 1e6) / 1e6);
+    const strokeAttrs = (s) => {
+      const d = dashOf(s);
+      return `stroke="${s.stroke}" stroke-width="${num(s.width)}" stroke-opacity="${num(strokeAlpha(s))}" stroke-linecap="${s.linecap ?? 'round'}" ` +
+        `stroke-linejoin="${s.linejoin ?? 'round'}" stroke-miterlimit="4"${d ? ` stroke-dasharray="${d.map(num).join(' ')}" stroke-dashoffset="${num(dashOffsetOf(s))}"` : ''}`;
+    };
+    const svgOf = (item) => {
+      const m = item.matrix, a = item.alpha;
+      let body = '';
+      if (item.fillRule) {
+        const by = item.curves.find((c) => c.style.fill !== 'none');
+        body += `<path d="${item.curves.map((c) => curveToPathData(c)).join(' ')}" fill="${by.style.fill}" fill-opacity="${num(a * fillAlpha(by.style))}" fill-rule="${item.fillRule}" stroke="none"/>`;
+        for (const c of item.curves) if (c.style.stroke !== 'none' && c.style.width > 0) body += `<path d="${curveToPathData(c)}" fill="none" ${strokeAttrs({ ...c.style, strokeOpacity: a * strokeAlpha(c.style), opacity: 1 })}/>`;
+      } else {
+        for (const c of item.curves) {
+          const s = c.style;
+          body += `<path d="${curveToPathData(c)}" fill="${s.fill}" fill-opacity="${num(a * fillAlpha(s))}" ` +
+            (s.stroke !== 'none' && s.width > 0 ? strokeAttrs({ ...s, strokeOpacity: a * strokeAlpha(s), opacity: 1 }) : 'stroke="none"') + '/>';
+        }
+      }
+      return `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}"><rect width="${W}" height="${H}" fill="#ffffff"/>` +
+        `<g transform="matrix(${m.map(num).join(' ')})">${body}</g></svg>`;
+    };
+    const svgPixels = async (text) => {
+      const img = new Image();
+      img.src = 'data:image/svg+xml;charset=utf-8,' + encodeURIComponent(text);
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = W; c.height = H;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      return ctx.getImageData(0, 0, W, H).data;
+    };
+    // Share of pixels within 24/255; pixels whose 5 x 5 neighbourhood in `a` is one colour (away
+    // from every edge, so antialiasing cannot reach them) that differ by more than 8; pixels drawn.
+    const compare = (a, b) => {
+      let close = 0, interior = 0, bad = 0, gross = 0;
+      const diff = (i) => Math.max(Math.abs(a[i] - b[i]), Math.abs(a[i + 1] - b[i + 1]), Math.abs(a[i + 2] - b[i + 2]), Math.abs(a[i + 3] - b[i + 3]));
+      for (let y = 2; y < H - 2; y++) for (let x = 2; x < W - 2; x++) {
+        const i = 4 * (y * W + x);
+        const d = diff(i);
+        if (d <= 24) close++;
+        if (d > 96) gross++;
+        let flat = true;
+        for (let dy = -2; dy <= 2 && flat; dy++) for (let dx = -2; dx <= 2; dx++) {
+          const j = 4 * ((y + dy) * W + x + dx);
+          if (a[j] !== a[i] || a[j + 1] !== a[i + 1] || a[j + 2] !== a[i + 2]) { flat = false; break; }
+        }
+        if (!flat) continue;
+        interior++;
+        if (diff(i) > 8) bad++;
+      }
+      return { close: close / ((W - 4) * (H - 4)), gross: gross / ((W - 4) * (H - 4)), interior, bad };
+    };
+    const drawn = (a) => { let n = 0; for (let i = 0; i < a.length; i += 4) if (a[i] < 250 || a[i + 1] < 250 || a[i + 2] < 250) n++; return n / (W * H); };
+    const out = [];
+    for (const { name, item } of new Function(CASES)()) {
+      const frame = { view: [1, 0, 0, 1, 0, 0], background: '#ffffff', items: [item] };
+      const c2 = draw('canvas2d', frame), gl = draw('webgl2', frame), svg = await svgPixels(svgOf(item));
+      out.push({ name, drawn: drawn(c2), glVsCanvas: compare(c2, gl), svgVsCanvas: compare(svg, c2), svgVsGl: compare(svg, gl) });
+    }
+    return out;
+  }, CASES);
+}
+
+test('paint matrix: Canvas2D, WebGL2 and Chromium\'s SVG of the same <path> agree (caps, joins, dashes, opacities, compound and open fills)', async (t) => {
+  const results = await runCases();
+  const fails = [];
+  for (const r of results) {
+    const f = (o) => `${(100 * o.close).toFixed(2)}% close, ${(100 * o.gross).toFixed(3)}% far, ${o.bad}/${o.interior} interior off`;
+    t.diagnostic(`${r.name}: drawn ${(100 * r.drawn).toFixed(1)}%; GL/2D ${f(r.glVsCanvas)}; SVG/2D ${f(r.svgVsCanvas)}; SVG/GL ${f(r.svgVsGl)}`);
+    if (!(r.drawn > 0.02)) fails.push(`${r.name}: only ${r.drawn} of the canvas drawn`);
+    for (const [what, o] of [['WebGL2 vs Canvas2D', r.glVsCanvas], ['SVG vs Canvas2D', r.svgVsCanvas], ['SVG vs WebGL2', r.svgVsGl]]) {
+      // Antialiasing (4 samples against exact coverage) moves edge pixels by up to ~1/4 of the
+      // contrast; a wrong cap, join or dash moves whole pixels by all of it.
+      if (o.close < 0.98) fails.push(`${r.name}: ${what}: ${(100 * o.close).toFixed(2)}% of pixels within 24/255 (want 98%)`);
+      if (o.gross > 1e-3) fails.push(`${r.name}: ${what}: ${(100 * o.gross).toFixed(3)}% of pixels off by more than 96/255 (want at most 0.1%)`);
+      if (o.bad > o.interior * 2e-3) fails.push(`${r.name}: ${what}: ${o.bad} of ${o.interior} pixels away from edges differ`);
+    }
+  }
+  assert.deepEqual(fails, []);
+  assert.deepEqual(page.errors, []);
+});
