@@ -12,6 +12,7 @@ import { mountMenu } from './editor/panels/menu.js';
 import { mountLayout } from './editor/panels/layout.js';
 import { mountToasts, ask, showShortcuts } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
+import { mountDrawTool } from './editor/panels/draw-options.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
@@ -170,6 +171,7 @@ async function boot() {
     if (what.onion) view.request(true);
   });
   installEditActions(editor);
+  mountDrawTool($('#stage'), editor, storage);
   installAnimActions(editor, animator);
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);

@@ -4,6 +4,7 @@ export const SHORTCUTS = [
   { combo: 'V', action: 'tool.select', label: 'Select tool' },
   { combo: 'P', action: 'tool.pen', label: 'Add point tool' },
   { combo: 'X', action: 'tool.delete', label: 'Delete point tool' },
+  { combo: 'F', action: 'tool.draw', label: 'Draw tool: sketch freehand, fitted to a Bezier curve' },
   { combo: 'H', action: 'tool.hand', label: 'Hand tool (or hold Space and drag, or middle-drag)' },
   { combo: 'T', action: 'tool.transform', label: 'Transform tool: move, rotate, scale the selected node' },
   { combo: 'Mod+G', action: 'node.make', label: 'Make node from the selected curve' },

@@ -173,7 +173,11 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     }
     if (activePointer !== null && e.pointerId !== activePointer) return;
     const t0 = performance.now();
-    editor.pointerEvent('move', payload(e));
+    const ev = payload(e);
+    // The positions the browser merged into this event (a freehand stroke wants them all).
+    const merged = activePointer !== null && e.getCoalescedEvents ? e.getCoalescedEvents() : [];
+    if (merged.length > 1) ev.coalesced = merged.map(local);
+    editor.pointerEvent('move', ev);
     if (stats.record) stats.inputMs += performance.now() - t0;
   });
   const end = (type) => (e) => {
