@@ -2,20 +2,25 @@
 // they do not change, so an entry costs only what changed. The stack is bounded by count and by
 // an estimate of the keys it holds (a 10,000-key curve dragged 200 times must not fill memory).
 
-const MAX_ENTRIES = 200;
-const MAX_KEYS = 2_000_000;
+/** The bounds of every history unless createHistory is given others. */
+export const HISTORY_LIMITS = Object.freeze({ maxEntries: 200, maxKeys: 2_000_000 });
 
-/** { past, present, future }: past[past.length - 1] is the document before `present`. */
-export function createHistory(present) {
-  return { past: [], present, future: [], labels: { past: [], future: [] } };
+/**
+ * { past, present, future, labels, limits }: past[past.length - 1] is the document before
+ * `present`. limits: { maxEntries, maxKeys } (default HISTORY_LIMITS), kept by every step.
+ */
+export function createHistory(present, limits = HISTORY_LIMITS) {
+  return { past: [], present, future: [], labels: { past: [], future: [] }, limits: { ...HISTORY_LIMITS, ...limits } };
 }
+
+const limitsOf = (h) => h.limits ?? HISTORY_LIMITS;
 
 /** A new history with `doc` as present (no entry if it is the same document). */
 export function push(h, doc, label = 'edit') {
   if (doc === h.present) return h;
   const past = [...h.past, h.present], pastLabels = [...h.labels.past, label];
-  trim(past, pastLabels, doc);
-  return { past, present: doc, future: [], labels: { past: pastLabels, future: [] } };
+  trim(past, pastLabels, doc, limitsOf(h));
+  return { past, present: doc, future: [], labels: { past: pastLabels, future: [] }, limits: limitsOf(h) };
 }
 
 // Key counts per document, remembered: every push looks at every stored document.
@@ -30,13 +35,13 @@ function keysIn(doc) {
   return n;
 }
 
-function trim(past, labels, present) {
+function trim(past, labels, present, { maxEntries, maxKeys }) {
   // Counting keys of every stored document over-estimates shared curves; that is the safe side.
-  let budget = MAX_KEYS - keysIn(present);
+  let budget = maxKeys - keysIn(present);
   let keep = 0;
   for (let i = past.length - 1; i >= 0; i--) {
     budget -= keysIn(past[i]);
-    if (budget < 0 || past.length - i > MAX_ENTRIES) break;
+    if (budget < 0 || past.length - i > maxEntries) break;
     keep++;
   }
   const drop = past.length - Math.max(keep, Math.min(1, past.length));
@@ -51,6 +56,7 @@ export function undo(h) {
   return {
     past: h.past.slice(0, -1), present: h.past[h.past.length - 1], future: [h.present, ...h.future],
     labels: { past: h.labels.past.slice(0, -1), future: [h.labels.past[h.labels.past.length - 1], ...h.labels.future] },
+    limits: limitsOf(h),
   };
 }
 
@@ -59,6 +65,7 @@ export function redo(h) {
   return {
     past: [...h.past, h.present], present: h.future[0], future: h.future.slice(1),
     labels: { past: [...h.labels.past, h.labels.future[0]], future: h.labels.future.slice(1) },
+    limits: limitsOf(h),
   };
 }
 
