@@ -116,3 +116,30 @@ export const formatDash = (dash) => (Array.isArray(dash) && dash.length ? dash.m
 export function setPaint(doc, id, patch) {
   return updateCurve(doc, id, (c) => ({ ...c, style: withPaint(c.style, patch) }));
 }
+
+// --- paint order ----------------------------------------------------------------------------
+
+const visibleColour = (s) => typeof s === 'string' && s !== 'none' && !/^#(?:[0-9a-f]{3}0|[0-9a-f]{6}00)$/i.test(s);
+
+/**
+ * The paints of a group of curves (a node's, or one free curve), bottom first, as every renderer
+ * draws them: [{ fill: { curves, by, rule } } | { stroke: { curve } }]. `by` is the curve whose
+ * fill colour and opacities the fill uses. fillRule null: each filled curve (open ones closed
+ * implicitly) fills by itself, nonzero, under its own stroke; a rule: one compound fill of every
+ * curve in the first filled curve's paint, then every stroke in order. Hidden curves are left out.
+ */
+export function paintsOfCurves(curves, fillRule = null) {
+  const out = [], shown = curves.filter((c) => !c.hidden);
+  const stroked = (c) => visibleColour(c.style.stroke) && c.style.width > 0 && strokeAlpha(c.style) > 0 && c.keys.length >= 2;
+  if (fillRule) {
+    const members = shown.filter((c) => c.keys.length >= 2), by = members.find((c) => c.style.fill !== 'none');
+    if (by && visibleColour(by.style.fill) && fillAlpha(by.style) > 0) out.push({ fill: { curves: members, by, rule: fillRule } });
+    for (const c of shown) if (stroked(c)) out.push({ stroke: { curve: c } });
+    return out;
+  }
+  for (const c of shown) {
+    if (fills(c) && visibleColour(c.style.fill)) out.push({ fill: { curves: [c], by: c, rule: 'nonzero' } });
+    if (stroked(c)) out.push({ stroke: { curve: c } });
+  }
+  return out;
+}

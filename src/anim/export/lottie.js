@@ -30,7 +30,8 @@
 // its stroke; with a fill rule, the compound fill of the closed curves ("r": 1 nonzero, 2 even-odd)
 // and then every stroke. Lottie draws the first item of a list on top, so lists are reversed.
 import { toBeziers } from '../../splines/index.js';
-import { plan, paintsOf, rgba } from './scene-plan.js';
+import { plan, rgba } from './scene-plan.js';
+import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { easingOf, normalisable, splitPieceAtTime } from './timeline-segments.js';
 
 const round = (x) => (Math.abs(x) < 1e-300 ? 0 : x);
@@ -59,23 +60,33 @@ const TRANSFORM = () => ({ ty: 'tr', p: still([0, 0]), a: still([0, 0]), s: stil
 
 // `opacity(a)`: the paint's opacity property for a colour of alpha a (the node's alpha times a).
 const STILL_OPACITY = (a) => still(a * 100);
-function fillOf(color, rule, opacity = STILL_OPACITY) {
-  const [r, g, b, a] = rgba(color);
-  return { ty: 'fl', nm: 'Fill', c: still([r, g, b, 1]), o: opacity(a), r: rule === 'evenodd' ? 2 : 1 };
+// Paint as the renderer draws it (src/doc/style.js): the colour's alpha times the curve's opacity
+// and fill or stroke opacity; caps (lc 1 butt, 2 round, 3 square), joins (lj 1 miter, 2 round,
+// 3 bevel; ml 4, SVG's limit) and dashes (d: dash, gap, ..., offset).
+const CAPS = { butt: 1, round: 2, square: 3 }, JOINS = { miter: 1, round: 2, bevel: 3 };
+function fillOf(style, rule, opacity = STILL_OPACITY) {
+  const [r, g, b, a] = rgba(style.fill);
+  return { ty: 'fl', nm: 'Fill', c: still([r, g, b, 1]), o: opacity(a * fillAlpha(style)), r: rule === 'evenodd' ? 2 : 1 };
 }
 function strokeOf(style, opacity = STILL_OPACITY) {
   const [r, g, b, a] = rgba(style.stroke);
-  return { ty: 'st', nm: 'Stroke', c: still([r, g, b, 1]), o: opacity(a), w: still(style.width), lc: 2, lj: 2, ml: 4 };
+  const out = { ty: 'st', nm: 'Stroke', c: still([r, g, b, 1]), o: opacity(a * strokeAlpha(style)), w: still(style.width), lc: CAPS[capOf(style)], lj: JOINS[joinOf(style)], ml: 4 };
+  const dash = dashOf(style);
+  if (dash) {
+    out.d = dash.map((v, i) => (i % 2 ? { n: 'g', nm: 'gap', v: still(v) } : { n: 'd', nm: 'dash', v: still(v) }));
+    out.d.push({ n: 'o', nm: 'offset', v: still(dashOffsetOf(style)) });
+  }
+  return out;
 }
 const shapeOf = (curve) => ({ ty: 'sh', nm: curve.name, ks: still(lottiePath(curve)) });
 
 /** The shape items of a drawn item, top first. */
 function shapesOf(item, opacity = STILL_OPACITY) {
   const groups = [];
-  for (const paint of paintsOf(item)) {
+  for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
     if (paint.fill) {
       const paths = paint.fill.curves.filter((c) => toBeziers(c).length).map(shapeOf);
-      if (paths.length) groups.push({ ty: 'gr', nm: paint.fill.curves.length > 1 ? 'Compound fill' : `${paint.fill.curves[0].name} fill`, it: [...paths, fillOf(paint.fill.color, paint.fill.rule, opacity), TRANSFORM()] });
+      if (paths.length) groups.push({ ty: 'gr', nm: paint.fill.curves.length > 1 ? 'Compound fill' : `${paint.fill.curves[0].name} fill`, it: [...paths, fillOf(paint.fill.by.style, paint.fill.rule, opacity), TRANSFORM()] });
     } else {
       const c = paint.stroke.curve;
       if (toBeziers(c).length) groups.push({ ty: 'gr', nm: `${c.name} stroke`, it: [shapeOf(c), strokeOf(c.style, opacity), TRANSFORM()] });
@@ -226,7 +237,7 @@ export function exportLottie(doc) {
   const bg = doc.scene?.background;
   if (bg && bg !== 'none' && rgba(bg)) {
     const rect = { c: true, v: [[0, 0], [w, 0], [w, h], [0, h]], i: [[0, 0], [0, 0], [0, 0], [0, 0]], o: [[0, 0], [0, 0], [0, 0], [0, 0]] };
-    layers.push(layer(nextInd++, 4, 'Background', STILL_KS(), { shapes: [{ ty: 'gr', nm: 'Background', it: [{ ty: 'sh', nm: 'Stage', ks: still(rect) }, fillOf(bg, 'nonzero'), TRANSFORM()] }] }));
+    layers.push(layer(nextInd++, 4, 'Background', STILL_KS(), { shapes: [{ ty: 'gr', nm: 'Background', it: [{ ty: 'sh', nm: 'Stage', ks: still(rect) }, fillOf({ fill: bg }, 'nonzero'), TRANSFORM()] }] }));
   }
   const json = { v: '5.7.4', fr: fps, ip: 0, op, w, h, nm: 'Spline Studio animation', ddd: 0, assets: [], layers, markers: [] };
   return { json, notes };

@@ -20,9 +20,13 @@
 // tracks and multiplied opacities are baked to one value per frame (linear between) and listed.
 //
 // Opacity is per paint as in the renderer: fill-opacity and stroke-opacity of each path carry the
-// node's alpha (its and its ancestors' opacities multiplied) times the colour's alpha.
+// node's alpha (its and its ancestors' opacities multiplied) times the colour's alpha times the
+// curve's opacity and fill or stroke opacity (src/doc/style.js); caps, joins (miter limit 4) and
+// dashes are written as SVG's own attributes. A filled open curve is one <path> left open: SVG
+// closes it for the fill only, as the renderer does.
 import { curveToPathData } from '../../splines/index.js';
-import { plan, paintsOf, rgba } from './scene-plan.js';
+import { plan, rgba } from './scene-plan.js';
+import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { monotonePieces, splitPieceAt, easingOf, clip } from './timeline-segments.js';
 
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
@@ -33,6 +37,13 @@ const num = (v, digits = 6) => {
   return s === '-0' ? '0' : s;
 };
 const hex = (c) => `#${c.slice(0, 3).map((x) => Math.round(x * 255).toString(16).padStart(2, '0')).join('')}`;
+
+/** A stroke's cap, join and dash as SVG attributes (the document's miter join has SVG's limit of 4). */
+export function penAttrs(style) {
+  const join = joinOf(style), dash = dashOf(style), off = dashOffsetOf(style);
+  return ` stroke-linejoin="${join}"${join === 'miter' ? ' stroke-miterlimit="4"' : ''} stroke-linecap="${capOf(style)}"` +
+    (dash ? ` stroke-dasharray="${dash.map((v) => num(v)).join(' ')}"${off ? ` stroke-dashoffset="${num(off)}"` : ''}` : '');
+}
 
 /** Pieces whose normalised easing lies in the unit square (SMIL's rule), cut as needed. */
 export function smilPieces(pieces) {
@@ -152,18 +163,18 @@ export function exportAnimatedSvg(doc) {
 
   const pathsOf = (item, alpha) => {
     const out = [];
-    for (const paint of paintsOf(item)) {
+    for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
       if (paint.fill) {
         const d = paint.fill.curves.map((c) => curveToPathData(c)).filter(Boolean).join(' ');
         if (!d) continue;
-        const c = rgba(paint.fill.color), o = opacity(alpha, c[3], 'fill-opacity');
+        const st = paint.fill.by.style, c = rgba(st.fill), o = opacity(alpha, c[3] * fillAlpha(st), 'fill-opacity');
         const rule = paint.fill.curves.length > 1 || item.kind === 'node' && item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
         out.push(`<path d="${d}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${o.child}</path>`);
       } else {
         const cv = paint.stroke.curve, d = curveToPathData(cv);
         if (!d) continue;
-        const c = rgba(cv.style.stroke), o = opacity(alpha, c[3], 'stroke-opacity');
-        out.push(`<path d="${d}" fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(cv.style.width)}" stroke-linejoin="round" stroke-linecap="round">${o.child}</path>`);
+        const st = cv.style, c = rgba(st.stroke), o = opacity(alpha, c[3] * strokeAlpha(st), 'stroke-opacity');
+        out.push(`<path d="${d}" fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(st.width)}"${penAttrs(st)}>${o.child}</path>`);
       }
     }
     return out;
