@@ -253,3 +253,22 @@ test('word: letters fly in one after another, overshoot, and end at rest in thei
   // Faded out before the loop starts again.
   assert.equal(poseAt(doc, doc.animation.duration)['letter-S'].alpha, 0);
 });
+
+test('every document in examples/ opens through restore() (version 2 ones unchanged), and the Examples menu lists exactly these', async () => {
+  const { readdirSync } = await import('node:fs');
+  const folder = new URL('../../examples/', import.meta.url);
+  const files = readdirSync(folder).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();
+  assert.ok(files.length >= 12, `${files.length} example documents`);
+  for (const name of files) {
+    const text = read(name), doc = restore(text);
+    if (JSON.parse(text).version === 2) assert.deepStrictEqual(doc, JSON.parse(text), `${name}.json: restore() changes it`);
+    else assert.deepStrictEqual(restore(doc), doc, `${name}.json: a migrated document is in normal form`);
+    assert.equal(doc.version, 2, name);
+  }
+  // The menu in index.html: one option per document, each naming a file that is there.
+  const html = readFileSync(new URL('../../index.html', import.meta.url), 'utf8');
+  const select = html.match(/<select id="examples"[^>]*>([\s\S]*?)<\/select>/);
+  assert.ok(select, 'index.html has the Examples menu');
+  const options = [...select[1].matchAll(/<option value="([^"]*)"/g)].map((m) => m[1]).filter(Boolean).sort();
+  assert.deepStrictEqual(options, files, 'menu options and example files');
+});
