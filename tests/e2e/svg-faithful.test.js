@@ -1,0 +1,147 @@
+// SVG imported faithfully (issue 9): every file of the corpus in tests/fixtures/svg (real icons
+// and illustrations from five icon sets, plus the new user's icon) is imported through the app's
+// own file input, drawn by the app's renderer (the Canvas2D back end that Export PNG uses), and
+// compared with Chromium's own rendering of the original file (an <img> of it drawn on a canvas
+// of the same size over the same viewport).
+//
+// Tolerance: a pixel "differs" when any channel is off by more than 64 of 255, and at most 2% of
+// the pixels may differ. Both sides anti-alias edges differently (the renderer fills Path2Ds of
+// our exact Bezier conversion, Chromium's image path rasterises the SVG itself), which moves edge
+// pixels by a few levels; a missing shape, a wrong colour, a filled hole or a lost transform
+// changes whole areas (a missing hole of the ring is about 10% of that icon, a wrong colour of
+// one small shape 3% or more), far beyond 2%.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import { setup } from './harness.js';
+
+const ROOT = new URL('../fixtures/svg/', import.meta.url).pathname;
+const files = [];
+(function collect(dir) {
+  for (const name of readdirSync(dir).sort()) {
+    const p = join(dir, name);
+    if (statSync(p).isDirectory()) collect(p);
+    else if (name.endsWith('.svg')) files.push(p);
+  }
+})(ROOT);
+
+let env, page;
+before(async () => { env = await setup(); page = await env.open(); });
+after(async () => { await env?.close(); });
+
+async function importThroughTheApp(path) {
+  // An empty document, and no message left from the file before.
+  await page.evaluate(() => { window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }); for (const t of document.querySelectorAll('.toast')) t.remove(); });
+  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'Import', exact: true }).click()]);
+  await chooser.setFiles(path);
+  // Files with groups ask whether to keep them: keep them (the default), then wait for the message.
+  const keep = page.getByRole('button', { name: 'Keep groups' });
+  const done = page.locator('.toast').filter({ hasText: /Imported|Could not import/ }).first();
+  await Promise.race([keep.waitFor({ timeout: 20000 }).then(() => keep.click()), done.waitFor({ timeout: 20000 })]);
+  await done.waitFor({ timeout: 20000 });
+  return (await done.textContent()).trim();
+}
+
+// Both renderings at `scale` pixels per user unit of the file's viewport; the fraction of pixels
+// that differ by more than 64 in some channel.
+function compare(text, scale) {
+  return page.evaluate(async ({ text, scale }) => {
+    const { readSvg } = await import('/src/editor/svg/read.js');
+    const { poseAt } = await import('/src/anim/pose.js');
+    const { frameOf } = await import('/src/anim/frame.js');
+    const { createBackend } = await import('/src/anim/render/index.js');
+    const [vx, vy, vw, vh] = (await readSvg(text)).viewport;
+    const w = Math.round(vw * scale), h = Math.round(vh * scale);
+    const ref = document.createElement('canvas');
+    ref.width = w; ref.height = h;
+    const rc = ref.getContext('2d');
+    rc.fillStyle = '#ffffff'; rc.fillRect(0, 0, w, h);
+    const url = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
+    const img = new Image();
+    img.src = url;
+    await img.decode();
+    rc.drawImage(img, 0, 0, w, h);
+    URL.revokeObjectURL(url);
+    const ours = document.createElement('canvas');
+    ours.width = w; ours.height = h;
+    const doc = window.app.editor.doc;
+    const b = createBackend('canvas2d', ours);
+    b.resize(w, h, 1);
+    b.draw(frameOf(doc, poseAt(doc, 0), [w / vw, 0, 0, h / vh, -vx * (w / vw), -vy * (h / vh)], { background: '#ffffff' }));
+    const A = rc.getImageData(0, 0, w, h).data, B = ours.getContext('2d').getImageData(0, 0, w, h).data;
+    let differ = 0, inked = 0;
+    for (let i = 0; i < A.length; i += 4) {
+      if (Math.abs(A[i] - B[i]) > 64 || Math.abs(A[i + 1] - B[i + 1]) > 64 || Math.abs(A[i + 2] - B[i + 2]) > 64) differ++;
+      if (A[i] < 200 || A[i + 1] < 200 || A[i + 2] < 200) inked++;
+    }
+    return { differ: differ / (w * h), inked: inked / (w * h), w, h, ref: ref.toDataURL(), ours: ours.toDataURL() };
+  }, { text, scale });
+}
+
+for (const path of files) {
+  const name = relative(ROOT, path);
+  test(`${name}: imported through the app, it draws as Chromium draws the file`, async () => {
+    const message = await importThroughTheApp(path);
+    assert.match(message, /^Imported/, message);
+    const text = readFileSync(path, 'utf8');
+    const r = await compare(text, 256 / Math.max(...(await page.evaluate(async (t) => (await (await import('/src/editor/svg/read.js')).readSvg(t)).viewport.slice(2), text))));
+    if (process.env.SVG_FAITHFUL_OUT) {
+      const { writeFileSync, mkdirSync } = await import('node:fs');
+      mkdirSync(process.env.SVG_FAITHFUL_OUT, { recursive: true });
+      const base = join(process.env.SVG_FAITHFUL_OUT, name.replace(/\W+/g, '_'));
+      writeFileSync(`${base}.ref.png`, Buffer.from(r.ref.split(',')[1], 'base64'));
+      writeFileSync(`${base}.ours.png`, Buffer.from(r.ours.split(',')[1], 'base64'));
+      console.log(`${name}: ${(r.differ * 100).toFixed(2)}% differ`);
+    }
+    assert.ok(r.inked > 0.01, `${name}: the reference shows something (${(r.inked * 100).toFixed(1)}% inked)`);
+    assert.ok(r.differ < 0.02, `${name}: ${(r.differ * 100).toFixed(2)}% of ${r.w}x${r.h} pixels differ by more than 64 (limit 2%). ${message}`);
+    assert.deepEqual(page.errors, []);
+  });
+}
+
+test('the new user\'s icon: every part comes in and the message names what was left out', async () => {
+  const message = await importThroughTheApp(join(ROOT, 'new-user-icon.svg'));
+  assert.match(message, /Imported 5 shapes/);
+  assert.match(message, /1 hidden element/);
+  const doc = await page.evaluate(() => window.app.getDocument());
+  const rules = doc.scene.nodes.map((n) => n.shape.fillRule).filter(Boolean).sort();
+  assert.deepEqual(rules, ['evenodd', 'nonzero'], 'the ring and the square hole are compound nodes with their fill rules');
+  const fills = doc.curves.map((c) => c.style.fill);
+  assert.ok(fills.includes('#000080'), 'navy');
+  assert.ok(fills.includes('#1f7ead'), 'hsl(200, 70%, 40%)');
+  assert.ok(fills.includes('#ffd700'), 'the <use>d star in gold');
+  assert.ok(fills.includes('#f48525'), 'the class-styled path: hsl(28, 90%, 55%) from the <style> sheet');
+  assert.ok(fills.includes('#14a05a'), 'the id-styled circle: rgb(20 160 90)');
+  assert.ok(!fills.includes('#ff0000'), 'the hidden layer stays out');
+  const star = doc.scene.nodes.find((n) => n.name === 'star');
+  assert.ok(star, 'the <use> is a node named after what it uses');
+  assert.deepEqual(star.scale, [2, 2]);
+  assert.equal(doc.scene.nodes.find((n) => n.id === star.parent).name, 'Group 1', 'inside the node of its <g>');
+});
+
+test('Export PNG of the imported icon matches Chromium\'s rendering of the file', async () => {
+  const path = join(ROOT, 'new-user-icon.svg');
+  await importThroughTheApp(path);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export PNG', exact: true }).click()]);
+  const png = readFileSync(await dl.path()).toString('base64');
+  // The export is the scene (the document has nodes) at 2 pixels per unit; the icon's viewport is
+  // 200 x 200 units at the origin.
+  const r = await page.evaluate(async ({ png, text }) => {
+    const load = async (src) => { const i = new Image(); i.src = src; await i.decode(); return i; };
+    const out = await load(`data:image/png;base64,${png}`);
+    const c = document.createElement('canvas');
+    c.width = 400; c.height = 400;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(out, 0, 0);
+    const A = ctx.getImageData(0, 0, 400, 400).data;
+    ctx.fillStyle = '#fff'; ctx.fillRect(0, 0, 400, 400);
+    ctx.drawImage(await load(URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }))), 0, 0, 400, 400);
+    const B = ctx.getImageData(0, 0, 400, 400).data;
+    let differ = 0;
+    for (let i = 0; i < A.length; i += 4) if ([0, 1, 2].some((k) => Math.abs(A[i + k] - B[i + k]) > 64)) differ++;
+    return { differ: differ / (400 * 400), size: [out.width, out.height] };
+  }, { png, text: readFileSync(path, 'utf8') });
+  assert.deepEqual(r.size, [2560, 1440], 'the scene at 2 pixels per unit');
+  assert.ok(r.differ < 0.02, `${(r.differ * 100).toFixed(2)}% of pixels differ`);
+});
