@@ -10,9 +10,10 @@ import { mountCurvesPanel } from './editor/panels/curves.js';
 import { mountMathPanel } from './editor/panels/math.js';
 import { mountMenu } from './editor/panels/menu.js';
 import { mountLayout } from './editor/panels/layout.js';
-import { mountToasts, ask, showShortcuts } from './editor/panels/notices.js';
+import { mountToasts, ask, showShortcuts, mountPersistentWarning } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
 import { mountDrawTool } from './editor/panels/draw-options.js';
+import { mountReferencePanel } from './editor/panels/reference.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
@@ -85,42 +86,54 @@ async function boot() {
   const setStatus = () => {
     const cam = editor.camera;
     const state = !autosave ? 'Not saved: browser storage is unavailable' : saveState === 'saved' ? 'Saved in this browser' : saveState === 'pending' ? 'Saving…' : saveState === 'conflict' ? 'Not saved: changed in another tab' : 'Not saved: export now';
+    status.dataset.state = !autosave || saveState === 'error' || saveState === 'conflict' ? 'unsaved' : saveState;
     const backend = renderer ? `  ·  ${renderer.backend === 'webgl2' ? 'WebGL2' : 'Canvas2D'}` : '';
     status.textContent = `${Math.round(cam.zoom * 100)}%  ·  ${state}${backend}`;
   };
 
+  // Autosave faults (issue 10): a persistent warning while work is not saved, a notice with a
+  // download for every saved state that could not be read, a conflict offer for another tab's work.
+  const saveWarning = mountPersistentWarning($('#stage'));
+  const exportNow = ['Export JSON', () => editor.run('file.exportJson')];
+  let tooLarge = null; // { chars, room } while the document is too large for browser storage
+  const showUnsaved = () => {
+    if (saveState === 'error') saveWarning.show(autosave.lastError && /slot/.test(autosave.lastError.message)
+      ? 'Not saved: browser storage holds only drawings this version cannot read — Export now'
+      : tooLarge ? `Not saved: this drawing is too large for browser storage (${mb(tooLarge.chars)} characters, ${mb(tooLarge.room)} free) — Export now`
+      : 'Not saved: storage is full — Export now', [exportNow]);
+    else if (saveState === 'conflict') saveWarning.show('Not saved: this drawing was changed in another tab. Saving here is paused so that neither tab overwrites the other.', [['Reload the newer version', () => adoptTheirs()], ['Keep mine', () => autosave.resolve('mine')]]);
+    else saveWarning.hide();
+  };
+  const mb = (n) => `${(n / 1e6).toFixed(1)} M`;
+  const adoptTheirs = () => {
+    const doc = autosave.resolve('theirs');
+    if (doc) { editor.load(doc, 'Load from other tab'); lastSaved = editor.doc; }
+    saveState = 'saved'; setStatus(); showUnsaved();
+  };
   let initial = null;
   if (storage) {
     autosave = createAutosave(storage, {
       hooks: {
-        onSaved: () => { saveState = 'saved'; setStatus(); },
-        onError: (kind) => {
-          saveState = 'error'; setStatus();
-          toasts.show(kind === 'quota'
-            ? 'Browser storage is full: your latest changes are NOT saved here. Export JSON now to keep them.'
-            : 'Your latest changes could not be saved in this browser. Export JSON now to keep them.', 'error',
-          { actions: [['Export JSON', () => editor.run('file.exportJson')]], sticky: true });
-        },
-        onConflict: () => {
-          saveState = 'conflict'; setStatus();
-          toasts.show('This drawing was changed in another tab. Saving here is paused so that neither tab overwrites the other.', 'warn', {
-            sticky: true,
-            actions: [
-              ['Load the other tab’s version', () => { const doc = autosave.resolve('theirs'); if (doc) { editor.load(doc, 'Load from other tab'); } saveState = 'saved'; setStatus(); }],
-              ['Keep mine', () => { autosave.resolve('mine'); }],
-            ],
-          });
-        },
+        onSaved: () => { saveState = 'saved'; tooLarge = null; setStatus(); showUnsaved(); },
+        // The persistent warning says it (a toast could be dismissed or pushed out by others).
+        onError: () => { saveState = 'error'; setStatus(); showUnsaved(); },
+        onConflict: () => { saveState = 'conflict'; setStatus(); showUnsaved(); },
       },
     });
     const saved = autosave.load();
     if (saved.doc) initial = saved.doc;
-    else if (saved.error) {
-      toasts.show(`The drawing saved in this browser could not be read (${saved.error.message}). It was kept aside; the example is shown instead.`, 'error', {
-        sticky: true,
-        actions: saved.raw ? [['Download the damaged data', () => download(new Blob([saved.raw], { type: 'text/plain' }), 'damaged-autosave.txt')]] : [],
+    // Every saved state that could not be read in full: what is true about it, and its raw text.
+    saved.kept.forEach((k, i) => {
+      const reason = k.error?.message ?? 'unknown error';
+      const where = k.backedUp ? 'A copy of it is kept in this browser' : 'It is kept and will not be overwritten';
+      const text = k.status === 'partial'
+        ? `Your saved drawing was opened, but ${reason}. The original is kept and will not be overwritten: Download it.`
+        : `Your saved drawing could not be read (${reason}). ${where}: Download it.${saved.doc ? '' : ' The example is shown instead.'}`;
+      toasts.show(text, 'error', {
+        sticky: true, key: `autosave-kept-${i}`,
+        actions: [['Download it', () => download(new Blob([k.raw], { type: 'application/json' }), `spline-studio-saved-drawing${i ? `-${i + 1}` : ''}.json`)]],
       });
-    }
+    });
   }
   editor.load(initial ?? await exampleDocument(), 'Open', { resetHistory: true });
 
@@ -172,6 +185,7 @@ async function boot() {
   });
   installEditActions(editor);
   mountDrawTool($('#stage'), editor, storage);
+  mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });
   installAnimActions(editor, animator);
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);
@@ -219,21 +233,30 @@ async function boot() {
   restoreView(editor, storage);
 
   // Autosave every committed change; flush when the page is hidden, closed or loses focus.
+  // A document too large for browser storage is said to be at once, when it is opened or imported.
+  const checkFits = () => {
+    if (!autosave) return;
+    const f = autosave.fits(editor.doc);
+    tooLarge = f.ok ? null : f;
+    if (!f.ok) toasts.show(`This drawing is too large to be saved in this browser (${mb(f.chars)} characters; browser storage has room for about ${mb(f.room)}). Export JSON to keep it.`, 'warn', { sticky: true, key: 'autosave-too-large', actions: [['Export JSON', () => editor.run('file.exportJson')]] });
+  };
   editor.on((what) => {
     if (what.camera) setStatus();
     if (!autosave || !what.doc || what.preview) return;
     if (editor.doc === lastSaved) return;
     lastSaved = editor.doc;
-    saveState = autosave.conflict ? 'conflict' : 'pending';
+    if (what.loaded) checkFits();
+    if (saveState !== 'error') saveState = autosave.conflict ? 'conflict' : 'pending';
     autosave.schedule(editor.doc);
     setStatus();
   });
   let lastSaved = editor.doc;
+  checkFits();
   const flush = () => autosave?.flush();
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
   window.addEventListener('pagehide', flush);
   window.addEventListener('blur', flush);
-  window.addEventListener('storage', (e) => { if (e.key && e.key.startsWith('spline-studio:autosave')) autosave?.externalChange(); });
+  window.addEventListener('storage', (e) => { if (e.key && e.key.startsWith('spline-studio:autosave')) autosave?.externalChange(e.key); });
   window.addEventListener('beforeunload', (e) => {
     if (autosave && !autosave.flush()) { e.preventDefault(); e.returnValue = ''; }
   });

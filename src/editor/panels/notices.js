@@ -118,3 +118,37 @@ export function showShortcuts(dialog, shortcuts) {
   b.focus({ preventScroll: true });
   dialog.scrollTop = 0; // the list opens at its title
 }
+
+/**
+ * A warning that stays on screen while it holds (not a toast: it cannot be dismissed or pushed
+ * out), e.g. "Not saved: storage is full — Export now". show(text, actions) / hide().
+ */
+export function mountPersistentWarning(host) {
+  const el = document.createElement('div');
+  el.className = 'persistent-warning';
+  el.id = 'save-warning';
+  el.setAttribute('role', 'alert');
+  el.hidden = true;
+  host.append(el);
+  let shown = '';
+  return {
+    show(text, actions = []) {
+      const id = JSON.stringify([text, actions.map((a) => a[0])]);
+      el.hidden = false;
+      if (id === shown) return; // the same warning again: not re-announced
+      shown = id;
+      const msg = document.createElement('span');
+      msg.textContent = text;
+      const buttons = actions.map(([label, fn]) => {
+        const b = document.createElement('button');
+        b.type = 'button'; b.textContent = label;
+        b.addEventListener('click', fn);
+        return b;
+      });
+      el.replaceChildren(msg, ...buttons);
+    },
+    hide() { el.hidden = true; shown = ''; el.replaceChildren(); },
+    get shown() { return !el.hidden; },
+    el,
+  };
+}
