@@ -2,8 +2,15 @@
 // coordinates are CSS pixels of the canvas:  screen = (world - [x, y]) * [zoom, zoomY].
 // zoomY is optional (absent: equal to zoom): the graph editor plots 5 s against 360 degrees, so
 // its camera scales x and y independently. The curve editor keeps them equal.
+// Every camera is finite and drawable: zoom within [MIN_ZOOM, MAX_ZOOM] (its magnitude), the
+// top-left world point within MAX_PAN of the origin (twice the document's coordinate limit of
+// 1e9), so that no input (a wheel delta of 1e308, NaN) makes the grid or the renderer loop or fail.
 export const MIN_ZOOM = 0.01;
 export const MAX_ZOOM = 1000;
+export const MAX_PAN = 2e9;
+
+const clampPan = (v, fallback) => (Number.isNaN(v) ? fallback : Math.min(MAX_PAN, Math.max(-MAX_PAN, v)));
+const clampZoom = (z) => Math.sign(z || 1) * Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, Math.abs(z)));
 
 export const createCamera = (x = 0, y = 0, zoom = 1, zoomY = zoom) => (zoomY === zoom ? { x, y, zoom } : { x, y, zoom, zoomY });
 
@@ -19,20 +26,37 @@ export const cameraMatrix = (cam) => {
   return [cam.zoom, 0, 0, zy, -cam.x * cam.zoom, -cam.y * zy];
 };
 
-/** Zoom by `factor` (both axes; [fx, fy] for each) keeping the world point under screen point `at` fixed. */
+/**
+ * Zoom by `factor` (both axes; [fx, fy] for each) keeping the world point under screen point `at`
+ * fixed. A factor that is NaN or negative, or a point that is not finite, changes nothing; 0 and
+ * Infinity zoom as far as the limits allow.
+ */
 export function zoomAt(cam, factor, at) {
   const [fx, fy] = Array.isArray(factor) ? factor : [factor, factor];
+  if (!(fx >= 0) || !(fy >= 0) || !Number.isFinite(at?.[0]) || !Number.isFinite(at?.[1])) return cam;
   // The magnitude is clamped; a negative zoomY (values growing upwards, as a graph) keeps its sign.
-  const clamp = (z) => Math.sign(z || 1) * Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, Math.abs(z)));
-  const zoom = clamp(cam.zoom * fx);
+  const zoom = clampZoom(cam.zoom * fx || Math.sign(cam.zoom) * MIN_ZOOM);
   const [wx, wy] = screenToWorld(cam, at);
-  if (cam.zoomY === undefined && fx === fy) return { x: wx - at[0] / zoom, y: wy - at[1] / zoom, zoom };
-  const zoomY = clamp(zoomYOf(cam) * fy);
-  return { x: wx - at[0] / zoom, y: wy - at[1] / zoomY, zoom, zoomY };
+  if (cam.zoomY === undefined && fx === fy) return { x: clampPan(wx - at[0] / zoom, cam.x), y: clampPan(wy - at[1] / zoom, cam.y), zoom };
+  const zy = zoomYOf(cam);
+  const zoomY = clampZoom(zy * fy || Math.sign(zy) * MIN_ZOOM);
+  return { x: clampPan(wx - at[0] / zoom, cam.x), y: clampPan(wy - at[1] / zoomY, cam.y), zoom, zoomY };
 }
 
-/** Pan by a screen-space delta. */
-export const panBy = (cam, [dx, dy]) => ({ ...cam, x: cam.x - dx / cam.zoom, y: cam.y - dy / (cam.zoomY ?? cam.zoom) });
+/** Pan by a screen-space delta (a NaN delta changes nothing; a huge one stops at MAX_PAN). */
+export const panBy = (cam, [dx, dy]) => ({
+  ...cam,
+  x: Number.isNaN(dx) ? cam.x : clampPan(cam.x - dx / cam.zoom, cam.x),
+  y: Number.isNaN(dy) ? cam.y : clampPan(cam.y - dy / (cam.zoomY ?? cam.zoom), cam.y),
+});
+
+/** A camera with finite fields, or `fallback` when it has none (NaN, Infinity, zoom 0). */
+export function finiteCamera(cam, fallback) {
+  const ok = (v) => typeof v === 'number' && Number.isFinite(v);
+  if (!cam || !ok(cam.x) || !ok(cam.y) || !ok(cam.zoom) || cam.zoom === 0) return fallback;
+  if (cam.zoomY !== undefined && (!ok(cam.zoomY) || cam.zoomY === 0)) return fallback;
+  return cam;
+}
 
 /** The camera that shows box { min, max } centred in a viewport of width x height with a margin. */
 export function fitBox(box, width, height, margin = 60) {

@@ -25,23 +25,31 @@ export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
   drawArtboard(ctx, ed, dpr, doc);
 }
 
+// The lines are counted by index from the first on screen, never stepped by adding `step` to a
+// world coordinate (at x = 1e18, x + step === x: that loop never ended), and never more of them
+// than the screen has pixels.
 function drawGridLines(ctx, ed) {
   const { width, height } = ed.viewport, cam = ed.camera;
   if (!ed.options.grid) return;
-  const step = gridStep(cam.zoom);
-  const x0 = Math.floor(cam.x / step) * step, y0 = Math.floor(cam.y / step) * step;
-  const x1 = cam.x + width / cam.zoom, y1 = cam.y + height / cam.zoom;
+  const zoom = cam.zoom;
+  if (!(zoom > 0) || !Number.isFinite(cam.x) || !Number.isFinite(cam.y) || !(width > 0) || !(height > 0)) return;
+  const step = gridStep(zoom);
+  const ix0 = Math.floor(cam.x / step), ix1 = Math.floor((cam.x + width / zoom) / step);
+  const iy0 = Math.floor(cam.y / step), iy1 = Math.floor((cam.y + height / zoom) / step);
+  const most = Math.ceil(Math.max(width, height)) + 2;
+  // Beyond 2^53 an index + 1 is the index again: nothing is drawn there (the camera never goes so far).
+  if (![ix0, ix1, iy0, iy1].every(Number.isSafeInteger) || ix1 - ix0 > most || iy1 - iy0 > most) return;
   ctx.lineWidth = 1;
   for (const major of [false, true]) {
     ctx.beginPath();
-    for (let x = x0; x <= x1; x += step) {
-      if ((Math.round(x / step) % 5 === 0) !== major) continue;
-      const sx = Math.round((x - cam.x) * cam.zoom) + 0.5;
+    for (let i = ix0; i <= ix1; i++) {
+      if ((i % 5 === 0) !== major) continue;
+      const sx = Math.round((i * step - cam.x) * zoom) + 0.5;
       ctx.moveTo(sx, 0); ctx.lineTo(sx, height);
     }
-    for (let y = y0; y <= y1; y += step) {
-      if ((Math.round(y / step) % 5 === 0) !== major) continue;
-      const sy = Math.round((y - cam.y) * cam.zoom) + 0.5;
+    for (let i = iy0; i <= iy1; i++) {
+      if ((i % 5 === 0) !== major) continue;
+      const sy = Math.round((i * step - cam.y) * zoom) + 0.5;
       ctx.moveTo(0, sy); ctx.lineTo(width, sy);
     }
     ctx.strokeStyle = major ? COLORS.gridMajor : COLORS.grid;
