@@ -138,6 +138,7 @@ function run(t, start, end, global, local) {
     x = x2 + e; y = y2 + f;
     cur.segs.push([x1, y1, x2, y2, x, y]);
   };
+  const curveAt = (i) => curve(stack[i], stack[i + 1], stack[i + 2], stack[i + 3], stack[i + 4], stack[i + 5]);
   const need = () => { if (!cur) fail('not a valid font: a CFF charstring draws before its first moveto'); };
   // The first stack-clearing operator may carry the advance width first: drop it.
   // `odd`: the operator itself takes an odd number of arguments (hmoveto, vmoveto).
@@ -176,16 +177,16 @@ function run(t, start, end, global, local) {
           for (const v of stack) { if (horizontal) line(v, 0); else line(0, v); horizontal = !horizontal; }
           stack.length = 0; break;
         }
-        case 8: for (let i = 0; i + 5 < stack.length; i += 6) curve(...stack.slice(i, i + 6)); stack.length = 0; break;
+        case 8: for (let i = 0; i + 5 < stack.length; i += 6) curveAt(i); stack.length = 0; break;
         case 24: { // rcurveline
           let i = 0;
-          for (; i + 5 < stack.length - 2; i += 6) curve(...stack.slice(i, i + 6));
+          for (; i + 5 < stack.length - 2; i += 6) curveAt(i);
           pop(2); line(stack[i], stack[i + 1]); stack.length = 0; break;
         }
         case 25: { // rlinecurve
           let i = 0;
           for (; i + 1 < stack.length - 6; i += 2) line(stack[i], stack[i + 1]);
-          pop(6); curve(...stack.slice(i, i + 6)); stack.length = 0; break;
+          pop(6); curveAt(i); stack.length = 0; break;
         }
         case 26: { // vvcurveto
           let i = 0, dx1 = 0;

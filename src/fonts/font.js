@@ -7,15 +7,15 @@
 //
 // font: { unitsPerEm, ascender, descender, lineGap, numGlyphs, familyName, outlines: 'truetype' |
 //         'cff', glyphIndex(char), glyph(index), glyphFor(char), hasChar(char), kerning(a, b) }
-// glyph: { index, advance, curves, contours, missing } in font units, y up: curves are closed
-//         Bezier curves (outline.js), contours the exact segments they come from.
+// glyph: { index, advance, curves, contours, template, missing } in font units, y up: curves are
+//         closed Bezier curves (outline.js), contours the exact segments they come from.
 import { fail, FontError } from './reader.js';
 import { sniff, sfntTables, ttcTables, woffTables } from './sfnt.js';
 import { parseCmap } from './cmap.js';
 import { makeGlyf } from './glyf.js';
 import { parseCff } from './cff.js';
 import { makeKerning } from './kerning.js';
-import { contoursToCurves } from './outline.js';
+import { compileContours, placeTemplate } from './outline.js';
 
 export { FontError };
 
@@ -82,8 +82,10 @@ function build(tables) {
     let out = glyphs.get(g);
     if (!out) {
       if (!(g >= 0 && g < numGlyphs)) throw new RangeError(`no glyph ${g} in this font (it has ${numGlyphs})`);
-      const contours = contoursOf(g);
-      out = { index: g, advance: advanceOf(g), contours, curves: contoursToCurves(contours), missing: g === 0 };
+      const contours = contoursOf(g), template = compileContours(contours);
+      out = { index: g, advance: advanceOf(g), contours, template, missing: g === 0 };
+      let curves = null; // font-unit curves, made when asked for (layout places the template)
+      Object.defineProperty(out, 'curves', { enumerable: true, get: () => (curves ??= placeTemplate(template)) });
       glyphs.set(g, out);
     }
     return out;

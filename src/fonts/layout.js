@@ -4,7 +4,7 @@
 // (outline.js) in document coordinates; fill them together with the nonzero rule so counters
 // are holes.
 import { LIMITS } from '../doc/restore.js';
-import { contoursToCurves } from './outline.js';
+import { placeTemplate } from './outline.js';
 
 /**
  * [{ char, index, missing, x, y, advance, curves }] for every character of `text` (x, y: the
@@ -26,9 +26,12 @@ export function textToGlyphs(font, text, { size = 72, x = 0, y = 0, kerning = tr
     const g = font.glyph(index);
     if (kerning && prev >= 0) penX += font.kerning(prev, index) * scale;
     const draw = index !== 0 || notdef;
-    const curves = draw ? contoursToCurves(g.contours, scale, -scale, penX, penY) : [];
-    for (const c of curves) checkMagnitude(c);
-    out.push({ char, index, missing: index === 0 && !/\s/.test(char), x: penX, y: penY, advance: g.advance * scale, curves });
+    let curves = NONE;
+    if (draw && g.template.contours.length) {
+      checkBounds(g.template, scale, penX, penY);
+      curves = placeTemplate(g.template, scale, -scale, penX, penY);
+    }
+    out.push({ char, index, missing: index === 0 && !isSpace(char), x: penX, y: penY, advance: g.advance * scale, curves });
     penX += g.advance * scale;
     prev = index;
   }
@@ -37,14 +40,19 @@ export function textToGlyphs(font, text, { size = 72, x = 0, y = 0, kerning = tr
 
 /** The curves of textToGlyphs, flat, in text order. */
 export function textToCurves(font, text, options) {
-  return textToGlyphs(font, text, options).flatMap((g) => g.curves);
+  const out = [];
+  for (const g of textToGlyphs(font, text, options)) for (const c of g.curves) out.push(c);
+  return out;
 }
 
-function checkMagnitude(curve) {
+const NONE = Object.freeze([]);
+const isSpace = (char) => /\s/.test(char);
+
+// Every point of a template lies in its bounds, so the bounds decide the 1e9 limit of restore().
+function checkBounds(t, scale, x, y) {
   const m = LIMITS.maxMagnitude;
-  for (const k of curve.keys) {
-    for (const v of [k.p[0], k.p[1], k.in[0], k.in[1], k.out[0], k.out[1]]) {
-      if (!(v <= m && v >= -m)) throw new RangeError(`the text is too large: a point lies beyond ${m} (use a smaller size or position)`);
-    }
+  const xs = [x + t.min[0] * scale, x + t.max[0] * scale], ys = [y - t.min[1] * scale, y - t.max[1] * scale];
+  for (const v of [...xs, ...ys]) {
+    if (!(v <= m && v >= -m)) throw new RangeError(`the text is too large: a point lies beyond ${m} (use a smaller size or position)`);
   }
 }

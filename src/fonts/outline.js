@@ -8,54 +8,89 @@
 // tangents differ, or a handle is collapsed), G1 where the two handles leave the key in opposite
 // directions (within 0.5 degrees; font coordinates are integers, so a smooth point designed in a
 // font editor is collinear only to rounding), C1 where they mirror each other (to rounding), as
-// at every implied on-curve point of a TrueType spline. The shape is
-// exact whichever is chosen: continuity is not applied to the handles here.
+// at every implied on-curve point of a TrueType spline. The shape is exact whichever is chosen:
+// continuity is not applied to the handles here.
+//
+// A glyph's contours are compiled once into a template (flat coordinates, continuities and
+// bounds, font units); placing a glyph is then one pass that allocates only the keys.
 
 const COS_SMOOTH = Math.cos((0.5 * Math.PI) / 180);
 
-/**
- * Bezier curves of `contours` mapped by (x, y) -> [ax + x * sx + 0, ay + y * sy + 0]:
- * sx = 1, sy = 1 keeps font units; sy < 0 flips to y down.
- */
-export function contoursToCurves(contours, sx = 1, sy = 1, ax = 0, ay = 0) {
+/** Template of `contours`: { contours: [{ xy: Float64Array [p, in, out] x n, cont }], min, max }. */
+export function compileContours(contours) {
   const out = [];
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (const c of contours) {
-    const keys = contourKeys(c, sx, sy, ax, ay);
-    if (keys) out.push({ type: 'bezier', closed: true, keys });
+    const t = compileContour(c);
+    if (!t) continue;
+    out.push(t);
+    const xy = t.xy;
+    for (let i = 0; i < xy.length; i += 2) {
+      const x = xy[i], y = xy[i + 1];
+      if (x < x0) x0 = x; if (x > x1) x1 = x; if (y < y0) y0 = y; if (y > y1) y1 = y;
+    }
   }
-  return out;
+  return { contours: out, min: [x0, y0], max: [x1, y1] };
 }
 
-function contourKeys({ start, segs }, sx, sy, ax, ay) {
-  const X = (x) => ax + x * sx + 0, Y = (y) => ay + y * sy + 0;
-  // Segments as [p0, c1, c2, p1] in target space, lines with c1 = p0 and c2 = p1.
-  const parts = [];
+function compileContour({ start, segs }) {
+  // Segments kept: [p0x, p0y, c1x, c1y, c2x, c2y] with p1 the next segment's p0.
+  const kept = [];
   let px = start[0], py = start[1];
   for (const s of segs) {
-    const x = s.length === 2 ? s[0] : s[4], y = s.length === 2 ? s[1] : s[5];
     const line = s.length === 2;
-    if (line && x === px && y === py) continue;
-    if (!line && x === px && y === py && s[0] === px && s[1] === py && s[2] === px && s[3] === py) continue;
-    const p0 = [X(px), Y(py)], p1 = [X(x), Y(y)];
-    parts.push(line ? [p0, p0, p1, p1] : [p0, [X(s[0]), Y(s[1])], [X(s[2]), Y(s[3])], p1]);
+    const x = line ? s[0] : s[4], y = line ? s[1] : s[5];
+    if (x === px && y === py && (line || (s[0] === px && s[1] === py && s[2] === px && s[3] === py))) continue;
+    if (line) kept.push(px, py, px, py, x, y);
+    else kept.push(px, py, s[0], s[1], s[2], s[3]);
     px = x; py = y;
   }
-  if (parts.length < 2) return null;
-  const n = parts.length;
-  const keys = new Array(n);
+  const n = kept.length / 6;
+  if (n < 2) return null;
+  const xy = new Float64Array(6 * n), cont = new Array(n);
   for (let i = 0; i < n; i++) {
-    const seg = parts[i], prev = parts[(i + n - 1) % n];
-    const p = seg[0], outH = seg[1], inH = prev[2];
-    keys[i] = { p, in: [inH[0], inH[1]], out: [outH[0], outH[1]], continuity: joint(p, inH, outH) };
+    const a = 6 * i, prev = 6 * ((i + n - 1) % n);
+    const p0 = kept[a], p1 = kept[a + 1];
+    xy[a] = p0; xy[a + 1] = p1;
+    xy[a + 2] = kept[prev + 4]; xy[a + 3] = kept[prev + 5]; // in: previous segment's c2
+    xy[a + 4] = kept[a + 2]; xy[a + 5] = kept[a + 3]; // out: this segment's c1
+    cont[i] = joint(p0, p1, xy[a + 2], xy[a + 3], xy[a + 4], xy[a + 5]);
   }
-  return keys;
+  return { xy, cont };
 }
 
-function joint(p, a, b) {
-  const ux = p[0] - a[0], uy = p[1] - a[1], vx = b[0] - p[0], vy = b[1] - p[1];
+function joint(px, py, ax, ay, bx, by) {
+  const ux = px - ax, uy = py - ay, vx = bx - px, vy = by - py;
   const lu = Math.hypot(ux, uy), lv = Math.hypot(vx, vy);
   if (lu === 0 || lv === 0) return 'C0';
   if ((ux * vx + uy * vy) / (lu * lv) < COS_SMOOTH) return 'C0';
   const mirrored = Math.abs(lu - lv) <= 1e-9 * Math.max(lu, lv) && Math.abs(ux * vy - uy * vx) <= 1e-9 * lu * lv;
   return mirrored ? 'C1' : 'G1';
+}
+
+/**
+ * Bezier curves of a template, mapped by (x, y) -> [ax + x * sx, ay + y * sy]: sx = sy = 1 keeps
+ * font units; sy < 0 flips to y down.
+ */
+export function placeTemplate(template, sx = 1, sy = 1, ax = 0, ay = 0) {
+  const out = new Array(template.contours.length);
+  for (let c = 0; c < out.length; c++) {
+    const { xy, cont } = template.contours[c];
+    const n = cont.length, keys = new Array(n);
+    for (let i = 0, a = 0; i < n; i++, a += 6) {
+      keys[i] = {
+        p: [ax + xy[a] * sx + 0, ay + xy[a + 1] * sy + 0],
+        in: [ax + xy[a + 2] * sx + 0, ay + xy[a + 3] * sy + 0],
+        out: [ax + xy[a + 4] * sx + 0, ay + xy[a + 5] * sy + 0],
+        continuity: cont[i],
+      };
+    }
+    out[c] = { type: 'bezier', closed: true, keys };
+  }
+  return out;
+}
+
+/** Closed Bezier curves of `contours`, mapped as placeTemplate maps them. */
+export function contoursToCurves(contours, sx = 1, sy = 1, ax = 0, ay = 0) {
+  return placeTemplate(compileContours(contours), sx, sy, ax, ay);
 }
