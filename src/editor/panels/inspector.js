@@ -1,12 +1,15 @@
 // Numeric entry for the selected key: position and handles (Bezier) or rates (Hermite), so every
 // edit can also be made from the keyboard; plus the legend of joint markers, and the live region
-// that announces the selection to screen readers ("Key 3 of 7, Bezier, Aligned").
+// that announces the selection to screen readers ("Key 3 of 7, Bezier, Aligned"); and the paint of
+// the selected curve (opacity, fill and stroke opacity; in "Stroke details": cap, join, dash
+// pattern and offset), each change one undoable edit through src/doc/style.js setPaint.
 //
 // The fields are built once per (curve, key, type) and then only their values change, so the
 // field being edited keeps the focus and the caret; arrow keys step the field (Shift: 10, Alt: 0.1).
 import { setKeyPosition, updateCurve } from '../../doc/commands.js';
 import { HAS_HANDLES, BASIS_OF_TYPE, enforce, handles, makeKey } from '../../splines/index.js';
 import { continuityOptions } from './toolbar.js';
+import { setPaint, parseDash, formatDash, STYLE_DEFAULTS } from '../../doc/style.js';
 
 const h = (tag, props = {}, ...children) => {
   const el = Object.assign(document.createElement(tag), props);
@@ -78,7 +81,107 @@ export function describeSelection(c, keys) {
   return `Curve "${c.name}", ${type}, ${c.keys.length} ${c.keys.length === 1 ? 'key' : 'keys'}${c.closed ? ', closed' : ''}`;
 }
 
+/**
+ * The paint section: { section, sync() }. Fields show the selected curve's values (defaults when
+ * a field is absent); a change applies one edit named for it; bad input keeps the document, shows
+ * the old value again and says why in the section's alert line.
+ */
+function paintSection(ed) {
+  const section = h('section', { className: 'inspector paint', hidden: true }, h('h2', { textContent: 'Paint' }));
+  const message = h('p', { className: 'hint paint-error', role: 'alert' });
+  const fields = [];
+  let shown = null;
+  const get = (k) => { const c = ed.selectedCurve(); return c ? (c.style[k] ?? STYLE_DEFAULTS[k]) : undefined; };
+  const say = (text, input) => {
+    message.textContent = text;
+    if (input) { input.setAttribute('aria-invalid', 'true'); input.addEventListener('input', () => input.removeAttribute('aria-invalid'), { once: true }); }
+  };
+  const apply = (patch, label, input) => {
+    const c = ed.selectedCurve();
+    if (!c) return;
+    let doc;
+    try { doc = setPaint(ed.doc, c.id, patch); } catch (e) { say(e.message, input); sync(true); return; }
+    say('');
+    if (doc === ed.doc || JSON.stringify(doc.curves.find((x) => x.id === c.id).style) === JSON.stringify(c.style)) { sync(true); return; }
+    const sel = ed.copySelection();
+    ed.apply(doc, label);
+    ed.select(sel.curveId, sel.keys);
+  };
+  // A percentage field for an opacity in [0, 1].
+  const percent = (k, label, name) => {
+    const input = h('input', { type: 'number', min: '0', max: '100', step: '1' });
+    input.setAttribute('aria-label', label.replace(' %', ' opacity (%)').replace('Opacity opacity', 'Opacity'));
+    input.show = (force) => {
+      if (!force && document.activeElement === input && input.dataset.clean === 'false') return;
+      const v = get(k);
+      if (v !== undefined) input.value = String(Math.round(v * 1e4) / 100);
+      input.dataset.clean = 'true';
+    };
+    input.addEventListener('input', () => { input.dataset.clean = 'false'; });
+    input.addEventListener('change', () => {
+      const t = input.value.trim(), v = Number(t);
+      if (t === '' || !Number.isFinite(v) || v < 0 || v > 100) { say(`${label.replace(' %', ' opacity')} is a percentage from 0 to 100.`.replace('Opacity opacity', 'Opacity'), input); input.show(true); return; }
+      apply({ [k]: Math.round(v * 100) / 1e4 }, name, input);
+    });
+    fields.push(input);
+    return h('label', { className: 'paint-field' }, h('span', { textContent: label }), input);
+  };
+  const choice = (k, label, options, name) => {
+    const select = h('select');
+    select.setAttribute('aria-label', label);
+    for (const [v, text] of options) select.append(h('option', { value: v, textContent: text }));
+    select.show = () => { const v = get(k); if (v !== undefined && select.value !== v) select.value = v; };
+    select.addEventListener('change', () => apply({ [k]: select.value }, name, select));
+    fields.push(select);
+    return h('label', { className: 'paint-field' }, h('span', { textContent: label }), select);
+  };
+  const dash = h('input', { type: 'text', placeholder: 'solid', spellcheck: false, autocomplete: 'off' });
+  dash.setAttribute('aria-label', 'Dash pattern');
+  dash.title = 'Dash and gap lengths in document units, like "4 2"; empty for a solid line';
+  dash.show = (force) => {
+    if (!force && document.activeElement === dash && dash.dataset.clean === 'false') return;
+    const c = ed.selectedCurve();
+    if (c) dash.value = formatDash(c.style.dash);
+    dash.dataset.clean = 'true';
+  };
+  dash.addEventListener('input', () => { dash.dataset.clean = 'false'; });
+  dash.addEventListener('change', () => {
+    const r = parseDash(dash.value);
+    if (r.error) { say(r.error, dash); dash.show(true); return; }
+    apply({ dash: r.dash }, r.dash.length ? 'Dash stroke' : 'Solid stroke', dash);
+  });
+  dash.addEventListener('keyup', (e) => { if (e.key === 'Escape') { dash.show(true); say(''); } });
+  fields.push(dash);
+  const offset = numberInput('Dash offset', () => get('dashOffset'), (v) => {
+    const c = ed.selectedCurve();
+    if (c && !c.style.dash && v !== 0) { say('Set a dash pattern first: the offset shifts the dashes along the curve.', offset); offset.show(true); return; }
+    apply({ dashOffset: v }, 'Change dash offset', offset);
+  });
+  fields.push(offset);
+
+  const details = h('details', { className: 'stroke-details' }, h('summary', { textContent: 'Stroke details' }),
+    h('div', { className: 'paint-grid' },
+      choice('linecap', 'Cap', [['round', 'Round'], ['butt', 'Butt'], ['square', 'Square']], 'Change line cap'),
+      choice('linejoin', 'Join', [['round', 'Round'], ['miter', 'Miter'], ['bevel', 'Bevel']], 'Change line join'),
+      h('label', { className: 'paint-field' }, h('span', { textContent: 'Dash' }), dash),
+      h('label', { className: 'paint-field' }, h('span', { textContent: 'Offset' }), offset)));
+  section.append(
+    h('div', { className: 'paint-grid three' },
+      percent('opacity', 'Opacity %', 'Change opacity'), percent('fillOpacity', 'Fill %', 'Change fill opacity'), percent('strokeOpacity', 'Stroke %', 'Change stroke opacity')),
+    details, message);
+
+  function sync(force = false) {
+    const c = ed.selectedCurve();
+    section.hidden = !c;
+    if (!c) { shown = null; return; }
+    if (shown !== c.id) { shown = c.id; message.textContent = ''; force = true; }
+    for (const f of fields) f.show(force);
+  }
+  return { section, sync };
+}
+
 export function mountInspector(root, ed, { announcer = document.querySelector('#announce') } = {}) {
+  const paint = paintSection(ed);
   let shape = '', textSig = '', fields = [], hint = null, section = null;
   const legend = h('section', {}, h('h2', { textContent: 'Joints' }));
   const grid = h('div', { className: 'legend' });
@@ -128,7 +231,7 @@ export function mountInspector(root, ed, { announcer = document.querySelector('#
         if (isRate) section.append(h('p', { className: 'hint', textContent: 'Rates are derivatives dP/dt at the key; the arrows show a third of each.' }));
       }
     }
-    root.replaceChildren(section, legend);
+    root.replaceChildren(section, paint.section, legend);
   }
 
   let said = '';
@@ -146,6 +249,7 @@ export function mountInspector(root, ed, { announcer = document.querySelector('#
     if (text !== textSig) { textSig = text; hint.textContent = text; }
     const say = describeSelection(c, keys);
     if (announcer && say !== said) { said = say; announcer.textContent = say; }
+    paint.sync();
   }
   function edit(doc) {
     const sel = ed.copySelection();
