@@ -78,11 +78,13 @@ test('a foreign SVG adds its paths and shapes as curves, with transforms applied
   const path = join(dir, 'foreign.svg');
   await writeFile(path, `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><g transform="translate(10 20)" fill="#ff0000" stroke="blue" stroke-width="2"><path d="M0 0 L10 0 L10 10 Z"/><circle cx="50" cy="50" r="10" style="fill: rgb(0, 128, 0)"/></g><script>alert(1)</script></svg>`);
   await importFile(page, path);
+  // The file has a group: the import asks whether to keep it as a node; flattened, the transform is baked.
+  await page.getByRole('button', { name: 'Flatten' }).click();
   await page.waitForFunction(() => window.app.getDocument().curves.length === 2);
   const doc = await getDoc(page);
   assert.deepEqual(doc.curves[0].keys.map((k) => k.p), [[10, 20], [20, 20], [20, 30]]);
   assert.equal(doc.curves[0].closed, true);
-  assert.deepEqual(doc.curves[0].style, { stroke: '#0000ff', fill: '#ff0000', width: 2 }, 'paint is inherited from the group');
+  assert.deepEqual(doc.curves[0].style, { stroke: '#0000ff', fill: '#ff0000', width: 2, linecap: 'butt', linejoin: 'miter' }, 'paint is inherited from the group (SVG\'s butt caps and miter joins)');
   assert.equal(doc.curves[1].style.fill, '#008000', 'the style attribute wins');
   assert.ok(doc.curves.every((c) => c.hidden === false), 'imported curves are in normal form');
   assert.notEqual(doc.curves[0].name, doc.curves[1].name, 'each imported curve has its own name');
@@ -115,7 +117,7 @@ test('a bad file gets a clear message naming what is wrong, and the document is 
     ['garbage.json', '{ not json', /not valid JSON/],
     ['other.json', '{"format": "something-else"}', /not a Spline Studio document/],
     ['future.json', '{"format": "spline-studio", "version": 99, "curves": []}', /newer version/],
-    ['broken.svg', '<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L', /not a valid SVG|no usable path|no paths/],
+    ['broken.svg', '<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L', /not well-formed XML: the error is at line 1, column \d+/],
   ]) {
     const p = join(dir, name);
     await writeFile(p, content);
