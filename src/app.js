@@ -14,7 +14,6 @@ import { mountToasts, ask, showShortcuts, mountPersistentWarning } from './edito
 import { installFiles, download } from './editor/files.js';
 import { mountDrawTool } from './editor/panels/draw-options.js';
 import { mountReferencePanel } from './editor/panels/reference.js';
-import { mountReferencePanel } from './editor/panels/reference.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
@@ -186,7 +185,6 @@ async function boot() {
   });
   installEditActions(editor);
   mountDrawTool($('#stage'), editor, storage);
-  mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });
   mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });
   installAnimActions(editor, animator);
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
