@@ -141,17 +141,17 @@ class Fitter {
     let b = leastSquares(d, first, last, u, t1, t2, free1, free2);
     let [err, split] = maxError(d, first, last, b, u);
     if (err <= this.tol && this.hugs(d, first, last, b)) return [{ b, range: [first, last] }];
-    // Schneider reparametrises only when the error is small (4 tolerances); trying it always costs
-    // little (20 linear passes) and finds the single cubic of a cleanly drawn arc more often.
-    {
-      for (let it = 0; it < 20; it++) {
-        const u2 = reparametrise(d, first, last, b, u);
-        const b2 = leastSquares(d, first, last, u2, t1, t2, free1, free2);
-        const [e2, s2] = maxError(d, first, last, b2, u2);
-        if (e2 > err && it > 0) break;
-        u = u2; b = b2; err = e2; split = s2;
-        if (err <= this.tol) break;
-      }
+    // Schneider reparametrises only when the error is small (4 tolerances). A few passes beyond
+    // that find the single cubic of a cleanly drawn arc more often; a far miss is split instead.
+    const passes = err <= 4 * this.tol || last - first < 400 ? 20 : 0;
+    for (let it = 0; it < passes; it++) {
+      const u2 = reparametrise(d, first, last, b, u);
+      const b2 = leastSquares(d, first, last, u2, t1, t2, free1, free2);
+      const [e2, s2] = maxError(d, first, last, b2, u2);
+      if (e2 > err && it > 0) break;
+      const gain = err - e2;
+      u = u2; b = b2; err = e2; split = s2;
+      if (err <= this.tol || gain < 1e-3 * err) break;
     }
     // The parametric error only bounds the distance: the exact nearest points may settle it.
     // Newton has brought the parameters near the nearest points, so the parametric error is close
