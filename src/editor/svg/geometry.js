@@ -68,7 +68,7 @@ export function parseViewBox(text) {
 export function viewBoxMatrix(vb, x, y, w, h, par = '') {
   if (!vb) return [1, 0, 0, 1, x, y];
   const [vx, vy, vw, vh] = vb;
-  const [align = 'xMidYMid', meet = 'meet'] = String(par).trim().split(/\s+/);
+  const [align = 'xMidYMid', meet = 'meet'] = String(par).trim().split(/\s+/).filter(Boolean);
   let sx = w / vw, sy = h / vh;
   if (align !== 'none') { const s = meet === 'slice' ? Math.max(sx, sy) : Math.min(sx, sy); sx = sy = s; }
   let tx = x - vx * sx, ty = y - vy * sy;

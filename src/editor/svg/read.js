@@ -31,7 +31,7 @@ export function describeXmlError(message, text) {
   if (!m) return 'it is not well-formed XML';
   const line = +m[1], col = +m[2];
   const src = text.split('\n', line)[line - 1] ?? '';
-  const near = src.slice(Math.max(0, col - 21), col + 20).replace(/\s+/g, ' ').trim();
+  const near = src.slice(Math.max(0, col - 25), col + 15).replace(/\s+/g, ' ').trim();
   return `it is not well-formed XML: the error is at line ${line}, column ${col}${near ? ` (near "${near}")` : ''}`;
 }
 
