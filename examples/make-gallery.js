@@ -309,23 +309,26 @@ function elephant() {
 
 function horse() {
   const ink = '#4a2c17', coat = '#c8875a', far = '#a86d45', hair = '#3b2314';
+  // Long legs: the authored points below the belly are stretched down to the ground at y 542.
+  const L = (y) => (y > 330 ? round(330 + (y - 330) * 1.33) : y);
+  const legs = (pts) => pts.map(([x, y, ...rest]) => [x, L(y), ...rest]);
   const curves = [];
-  curves.push(shadow('horse-shadow', 420, 492, 200));
+  curves.push(shadow('horse-shadow', 420, 544, 200));
   // The tail: a flowing Bezier shape, corners where it leaves the croup and at its tip.
-  const tail = curve('horse-tail', 'Tail', 'bezier', true, [
+  const tail = curve('horse-tail', 'Tail', 'bezier', true, legs([
     [276, 238, 'c'], [236, 266, 'g'], [214, 340, 'g'], [216, 430, 'c'], [240, 370, 'g'], [256, 310, 'g'], [282, 262, 'c'],
-  ], style(hair, hair, 2));
+  ]), style(hair, hair, 2));
   // The far legs: Hermite, corners at the hooves.
-  const farFront = curve('horse-far-front', 'Far front leg', 'hermite', true, [
+  const farFront = curve('horse-far-front', 'Far front leg', 'hermite', true, legs([
     [474, 330, 'g'], [490, 380, 'g'], [484, 428, 'g'], [474, 472, 'g'], [478, 490, 'c'], [452, 490, 'c'], [454, 468, 'g'], [462, 424, 'g'], [462, 370, 'g'], [450, 330, 'g'],
-  ], style(ink, far, 2.5));
-  const farHind = curve('horse-far-hind', 'Far hind leg', 'hermite', true, [
+  ]), style(ink, far, 2.5));
+  const farHind = curve('horse-far-hind', 'Far hind leg', 'hermite', true, legs([
     [356, 330, 'g'], [372, 380, 'g'], [352, 424, 'g'], [356, 472, 'g'], [362, 490, 'c'], [336, 490, 'c'], [334, 466, 'g'], [332, 430, 'g'], [324, 404, 'g'], [320, 340, 'g'],
-  ], style(ink, far, 2.5));
+  ]), style(ink, far, 2.5));
   // Head, neck, body and the near legs: one Catmull-Rom outline through its keys; ear, muzzle,
   // jaw, elbow, stifle and hooves are corners (C0), the rest C1.
-  const body = curve('horse-body', 'Body', 'catmull-rom', true, [
-    [270, 236, 'g'], [340, 240, 'g'], [420, 240, 'g'], [482, 226, 'g'], [522, 194, 'g'], [554, 154, 'g'],
+  const body = curve('horse-body', 'Body', 'catmull-rom', true, legs([
+    [270, 234, 'g'], [330, 242, 'g'], [410, 244, 'g'], [482, 222, 'g'], [522, 194, 'g'], [554, 154, 'g'],
     [578, 124, 'g'], [592, 108, 'c'], [598, 76, 'c'], [612, 100, 'c'], [630, 116, 'g'], [658, 158, 'g'],
     [680, 198, 'g'], [690, 222, 'c'], [682, 238, 'g'], [664, 240, 'c'], [642, 232, 'g'], [616, 226, 'g'],
     [598, 210, 'g'], [588, 192, 'c'], [574, 224, 'g'], [560, 262, 'g'], [556, 298, 'g'],
@@ -333,7 +336,7 @@ function horse() {
     [506, 468, 'g'], [504, 424, 'g'], [500, 374, 'c'], [440, 364, 'g'], [370, 358, 'g'], [330, 352, 'c'],
     [336, 392, 'g'], [316, 430, 'g'], [314, 470, 'g'], [320, 490, 'c'], [294, 490, 'c'], [292, 462, 'g'],
     [290, 430, 'g'], [282, 408, 'c'], [262, 350, 'g'], [258, 286, 'g'],
-  ], style(ink, coat, 3));
+  ]), style(ink, coat, 3));
   // The mane along the crest and the forelock: B-splines around their control polygons.
   const mane = curve('horse-mane', 'Mane', 'bspline', true, [
     [596, 102, 'c'], [572, 110], [540, 146], [504, 184], [462, 220], [478, 240], [522, 210], [560, 168], [594, 124],
@@ -343,7 +346,7 @@ function horse() {
   ].map(([x, y, j = 's']) => [x, y, j]), style(hair, hair, 2));
   const eye = curve('horse-eye', 'Eye', 'bezier', true, ellipse(630, 144, 6, 7, 4, 's'), style(ink, '#1c1917', 1.5), 1.17);
   const nostril = curve('horse-nostril', 'Nostril', 'catmull-rom', false, [[676, 208, 'c'], [684, 214, 'g'], [680, 222, 'c']], style(ink, 'none', 2));
-  const hoof = (id, x0, x1) => curve(id, 'Hoof', 'bezier', true, [[x0, 478, 'c'], [x1, 478, 'c'], [x1 + 2, 490, 'c'], [x0 - 2, 490, 'c']], style(ink, hair, 1.5));
+  const hoof = (id, x0, x1) => curve(id, 'Hoof', 'bezier', true, legs([[x0, 478, 'c'], [x1, 478, 'c'], [x1 + 2, 490, 'c'], [x0 - 2, 490, 'c']]), style(ink, hair, 1.5));
   const hooves = [hoof('horse-hoof-front', 508, 530), hoof('horse-hoof-hind', 296, 318)];
   const farHooves = [hoof('horse-hoof-far-front', 455, 476), hoof('horse-hoof-far-hind', 338, 360)];
   curves.push(tail, farFront, farHind, ...farHooves, body, ...hooves, mane, forelock, eye, nostril);
