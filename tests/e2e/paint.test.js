@@ -160,3 +160,76 @@ test('paint matrix: Canvas2D, WebGL2 and Chromium\'s SVG of the same <path> agre
   assert.deepEqual(fails, []);
   assert.deepEqual(page.errors, []);
 });
+
+// --- the inspector, with the real mouse and keyboard -----------------------------------------
+
+const LINE = { format: 'spline-studio', version: 2, curves: [
+  { id: 'z', name: 'Line', type: 'bezier', closed: false, style: { stroke: '#111827', fill: 'none', width: 12 },
+    keys: [[0, 25], [200, 25], [400, 25]].map((p) => ({ p, in: p, out: p, continuity: 'C0' })) },
+  { id: 'sq', name: 'Square', type: 'bezier', closed: true, style: { stroke: '#111827', fill: '#2563eb', width: 4 },
+    keys: [[0, 60], [100, 60], [100, 160], [0, 160]].map((p) => ({ p, in: p, out: p, continuity: 'C0' })) }] };
+
+const styleOf = (page, id) => page.evaluate((i) => window.app.getDocument().curves.find((c) => c.id === i).style, id);
+const alertText = (page) => page.locator('#inspector .paint-error').textContent();
+
+/** Luminance of the stage at world points (device pixels = CSS pixels here; worldToScreen gives page coordinates). */
+const lumaAt = (page, points) => page.evaluate((pts) => pts.map((p) => {
+  const r = document.querySelector('#scene').getBoundingClientRect(), [x, y] = window.app.worldToScreen(p);
+  const d = window.app.stagePixels(Math.round(x - r.left), Math.round(y - r.top), 1, 1);
+  return Math.round(0.3 * d[0] + 0.59 * d[1] + 0.11 * d[2]);
+}), points);
+
+for (const renderer of ['canvas2d', 'webgl2']) {
+  test(`inspector (${renderer} stage): opacity, cap, join, dash and offset are edited by keyboard and mouse, one undo step each; bad input is refused with a message`, async () => {
+    const app = await env.open(`?renderer=${renderer}`, { viewport: { width: 1400, height: 900 } });
+    await app.evaluate((d) => { window.app.loadDocument(d); window.app.editor.fitAll(); }, LINE);
+    assert.equal(await app.evaluate(() => window.app.rendererBackend()), renderer);
+    // Select the line by clicking its stroke on the canvas.
+    const [x, y] = await app.evaluate(() => window.app.worldToScreen([100, 25]));
+    await app.mouse.click(x, y);
+    assert.equal(await app.evaluate(() => window.app.editor.selection.curveId), 'z');
+    const paint = app.locator('#inspector .paint');
+    assert.ok(await paint.isVisible());
+
+    // Opacity: typed, Enter.
+    const opacity = paint.getByLabel('Opacity (%)', { exact: true });
+    await opacity.click(); await app.keyboard.press('Control+A'); await app.keyboard.type('50'); await app.keyboard.press('Enter');
+    assert.equal((await styleOf(app, 'z')).opacity, 0.5);
+
+    // Stroke details open with a click; cap and join from their selects; dash typed.
+    await paint.locator('summary', { hasText: 'Stroke details' }).click();
+    await paint.getByLabel('Cap', { exact: true }).selectOption('butt');
+    await paint.getByLabel('Join', { exact: true }).focus(); await app.keyboard.press('ArrowDown'); // Round -> Miter
+    const dash = paint.getByLabel('Dash pattern', { exact: true });
+    await dash.click(); await app.keyboard.type('20 20'); await app.keyboard.press('Enter');
+    const offset = paint.getByLabel('Dash offset', { exact: true });
+    await offset.click(); await app.keyboard.press('ArrowUp'); // 0 -> 1
+    let st = await styleOf(app, 'z');
+    assert.deepEqual([st.linecap, st.linejoin, st.dash, st.dashOffset], ['butt', 'miter', [20, 20], 1]);
+
+    // Bad input: a message, the document unchanged, the field back to the document's value.
+    await dash.click(); await app.keyboard.press('Control+A'); await app.keyboard.type('4 x'); await app.keyboard.press('Enter');
+    assert.match(await alertText(app), /"x" is not a length/);
+    assert.equal(await dash.inputValue(), '20 20');
+    await opacity.click(); await app.keyboard.press('Control+A'); await app.keyboard.type('150'); await app.keyboard.press('Enter');
+    assert.match(await alertText(app), /percentage from 0 to 100/);
+    assert.deepEqual(await styleOf(app, 'z'), st);
+
+    // The stage shows the dashes: with offset 1, dashes cover s in [0, 19], [39, 59], ...; gaps [19, 39], ...
+    await offset.click(); await app.keyboard.press('ArrowDown'); // back to 0
+    const on = [10, 50, 90, 130], off = [30, 70, 110, 150];
+    const lOn = await lumaAt(app, on.map((s) => [s, 25])), lOff = await lumaAt(app, off.map((s) => [s, 25]));
+    assert.ok(lOn.every((v) => v < 190) && lOff.every((v) => v > 220), `dashes on ${lOn}, gaps ${lOff}`);
+    // Past the last key, butt caps leave nothing (round caps would reach 6 units further).
+    assert.ok((await lumaAt(app, [[404, 25]]))[0] > 220);
+
+    // One undo step per edit (the toolbar's Undo, with the mouse): offset 0 -> 1, dash, join, cap, opacity.
+    const undo = app.getByRole('button', { name: 'Undo', exact: true });
+    const seen = [];
+    for (let i = 0; i < 6; i++) { await undo.click(); const s = await styleOf(app, 'z'); seen.push([s.opacity ?? 1, s.linecap ?? 'round', s.linejoin ?? 'round', (s.dash ?? []).join(' '), s.dashOffset ?? 0].join('|')); }
+    assert.deepEqual(seen, ['0.5|butt|miter|20 20|1', '0.5|butt|miter|20 20|0', '0.5|butt|miter||0', '0.5|butt|round||0', '0.5|round|round||0', '1|round|round||0']);
+    // Solid again: the stage is drawn without gaps.
+    assert.ok((await lumaAt(app, off.map((s) => [s, 25]))).every((v) => v < 200));
+    assert.deepEqual(app.errors, []);
+  });
+}
