@@ -73,6 +73,8 @@ export function fitStroke(samples, { tolerance, cornerAngle = 60, window: win = 
   if (pts.length === 1) return { keys: [key(pts[0], pts[0], pts[0], 'C0')], closed: false };
   const extent = Math.max(...pts.map((p) => dist(p, pts[0])));
   const closed = closeDistance > 0 && pts.length >= 4 && dist(pts[0], pts[pts.length - 1]) <= closeDistance && extent > 2 * closeDistance;
+  // A closed stroke returns to its first sample: that repeat is the closing point, not a sample.
+  if (closed && dist(pts[0], pts[pts.length - 1]) <= 1e-9 * (tolerance + Math.abs(pts[0][0]) + Math.abs(pts[0][1]))) pts.pop();
   if (pts.length === 2 && !closed) {
     const [a, b] = pts, third = scale(sub(b, a), 1 / 3);
     return { keys: [key(a, a, add(a, third), 'C0'), key(b, sub(b, third), b, 'C0')], closed: false };

@@ -32,7 +32,7 @@ async function squarePoints(page, h, per = 20) {
     const a = c[k], b = c[(k + 1) % 4];
     for (let i = 0; i < per; i++) out.push([Math.round(a[0] + ((b[0] - a[0]) * i) / per), Math.round(a[1] + ((b[1] - a[1]) * i) / per)]);
   }
-  out.push(c[0]);
+  out.push(out[0]);
   return out;
 }
 
@@ -112,6 +112,14 @@ test('Esc mid-stroke adds nothing; a larger tolerance gives fewer keys', async (
   await page.mouse.up();
   assert.equal((await getDoc(page)).curves.length, 0, 'nothing added');
   assert.equal(await undos(), before, 'no undo entry either');
+  // A cancelled pointer (the system took it) mid-stroke adds nothing either.
+  await stroke(page, pts.slice(0, 30), { release: false });
+  assert.equal(await page.evaluate(() => window.app.toolPath()), 'draw.drawing');
+  await page.evaluate(() => document.querySelector('#overlay').dispatchEvent(new PointerEvent('pointercancel', { pointerId: 1, bubbles: true })));
+  assert.equal(await page.evaluate(() => window.app.toolPath()), 'draw.idle');
+  await page.mouse.up();
+  assert.equal((await getDoc(page)).curves.length, 0, 'nothing added after pointercancel');
+  assert.equal(await undos(), before);
 
   // A wavy open stroke at 1 px and at 10 px.
   const [cx, cy] = await page.evaluate(() => window.app.worldToScreen([0, 0]));

@@ -105,6 +105,11 @@ describe('fitStroke', () => {
     assert.equal(fit.keys.length, 4, `straight edges need no more keys: ${fit.keys.map((k) => k.p)}`);
     for (const c of corners) assert.ok(fit.keys.some((k) => dist(k.p, c) < 1e-9), `a key at ${c}`);
     assert.ok(maxError(fit, stroke) <= 1);
+    // Ending near the first sample (not on it) closes the same square.
+    const exact = fitStroke([...stroke.slice(0, -1), [stroke[0][0] - 1.5, stroke[0][1] + 0.5]], { tolerance: 1, closeDistance: 4 });
+    assert.equal(exact.closed, true);
+    assert.equal(exact.keys.length, 4);
+    assert.ok(exact.keys.every((k) => k.continuity === 'C0'));
   });
 
   test('an open zigzag has a corner at each turn and C0 ends', () => {
