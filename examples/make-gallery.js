@@ -160,7 +160,7 @@ function cat() {
     [540, 380, 'g'], [528, 430, 'g'], [524, 470, 'g'], [530, 482, 'c'], [500, 482, 'c'], [500, 440, 'g'], [505, 390, 'g'],
   ], style(ink, dark, 3));
   const farHind = curve('cat-far-hind', 'Far hind leg', 'catmull-rom', true, [
-    [380, 380, 'g'], [388, 430, 'g'], [390, 470, 'g'], [398, 482, 'c'], [366, 482, 'c'], [362, 440, 'g'], [350, 390, 'g'],
+    [412, 380, 'g'], [420, 430, 'g'], [422, 470, 'g'], [430, 482, 'c'], [398, 482, 'c'], [394, 440, 'g'], [382, 390, 'g'],
   ], style(ink, dark, 3));
   // The tail: a Hermite tube up and over, its own node (it wags).
   const tail = curve('cat-tail', 'Tail', 'hermite', true, tube([
@@ -188,9 +188,13 @@ function cat() {
   const whiskers = curve('cat-whiskers', 'Whiskers', 'catmull-rom', false, [
     [704, 204, 'c'], [672, 212, 'g'], [642, 222, 'c'], [672, 230, 'g'], [702, 242, 'c'],
   ], style('#57534e', 'none', 1.5));
-  curves.push(tail, farLegs, farHind, body, earBack, earFront, eye, pupil, nose, mouth, whiskers);
+  // Tabby stripes: short open Catmull-Rom strokes down from the back.
+  const stripes = [[392, 266, -6], [428, 264, -4], [464, 264, -2], [300, 300, 14]].map(([x, y, lean], i) => curve(`cat-stripe-${i + 1}`, `Stripe ${i + 1}`, 'catmull-rom', false, [
+    [x, y + 2, 'c'], [x + lean / 2, y + 18, 'g'], [x + lean, y + 34, 'c'],
+  ], style('#dd8a3a', 'none', 6)));
+  curves.push(tail, farLegs, farHind, body, ...stripes, earBack, earFront, eye, pupil, nose, mouth, whiskers);
   const nodes = [
-    node('cat', 'Cat', [farLegs, farHind, body, earBack, earFront, eye, pupil, nose, mouth, whiskers]),
+    node('cat', 'Cat', [farLegs, farHind, body, ...stripes, earBack, earFront, eye, pupil, nose, mouth, whiskers]),
     node('cat-tail', 'Cat tail', [tail], { parent: 'cat', pivot: [312, 300] }),
   ];
   const tracks = [swing('cat-tail-wag', 'cat-tail', 'rotate', [0, 6, -4, 5, 0], 4)];
@@ -208,13 +212,17 @@ function rabbit() {
     [338, 214, 'c'], [352, 140, 'g'], [392, 74, 'g'], [404, 100, 'g'], [372, 222, 'c'],
   ], style(ink, shade, 3));
   // The tail: a white B-spline puff behind the rump.
-  const tail = curve('rabbit-tail', 'Tail', 'bspline', true, ellipse(556, 376, 36, 34, 7), style(ink, '#ffffff', 3));
+  const tail = curve('rabbit-tail', 'Tail', 'bspline', true, ellipse(568, 372, 34, 32, 16).map(([x, y], i) => {
+    // A fluffy edge: puffs (C2) between dips that are corners (C0).
+    const f = i % 2 ? 1.22 : 0.94;
+    return [568 + (x - 568) * f, 372 + (y - 372) * f, i % 2 ? 's' : 'c'];
+  }), style(ink, '#ffffff', 2.5));
   // Head, body, haunch and feet: one B-spline around its control polygon. Heel, toes and the
   // front paw are C0 (the curve passes through them with a corner); the rest is C2.
   const body = curve('rabbit-body', 'Body', 'bspline', true, [
     [236, 256], [246, 212], [290, 188], [340, 200], [356, 246], [410, 262], [490, 270], [548, 318],
-    [560, 404], [540, 462], [524, 486, 'c'], [380, 486, 'c'], [392, 462], [350, 448], [334, 470],
-    [314, 486, 'c'], [276, 486, 'c'], [284, 450], [258, 400], [258, 330], [246, 304], [230, 286],
+    [560, 404], [540, 462], [524, 486, 'c'], [368, 486, 'c'], [384, 466], [346, 452], [318, 462],
+    [310, 486, 'c'], [262, 486, 'c'], [278, 452], [260, 400], [258, 330], [246, 304], [230, 286],
   ].map(([x, y, j = 's']) => [x, y, j]), style(ink, fur, 3));
   // The haunch line over the hind leg: an open Catmull-Rom.
   const haunch = curve('rabbit-haunch', 'Haunch', 'catmull-rom', false, [
