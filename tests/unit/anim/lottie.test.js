@@ -287,3 +287,34 @@ describe('lottie: what cannot be represented is baked and listed', () => {
     assert.deepEqual(json.layers.map((l) => l.nm), ['free', 'Background']);
   });
 });
+
+describe('lottie: paint fields', () => {
+  const styled = () => restore({ format: 'spline-studio', version: 2,
+    curves: [
+      { id: 'a', name: 'A', type: 'bezier', closed: true, keys: [[0, 0], [50, 0], [50, 50]].map((p) => ({ p, continuity: 'C0' })),
+        style: { stroke: '#ff000080', fill: '#00ff00cc', width: 4, opacity: 0.5, fillOpacity: 0.4, strokeOpacity: 0.3, linecap: 'square', linejoin: 'miter', dash: [6, 2, 1], dashOffset: 3 } },
+      { id: 'b', name: 'B', type: 'bezier', closed: false, keys: [[0, 60], [50, 60], [50, 90]].map((p) => ({ p, continuity: 'C0' })),
+        style: { stroke: '#000000', fill: '#0000ff', width: 2, linecap: 'butt', linejoin: 'bevel' } }],
+    scene: { nodes: [{ id: 'n', name: 'N', opacity: 0.8, shape: { curves: ['a', 'b'] } }] } });
+  test('caps lc 1/2/3, joins lj 1/2/3 with ml 4, dashes d (dash, gap, ..., offset), opacities per paint as the renderer', () => {
+    const { json } = exportLottie(styled());
+    const layer = json.layers.find((l) => l.nm === 'N');
+    const items = layer.shapes.flatMap((g) => g.it);
+    const [sb, sa] = items.filter((x) => x.ty === 'st'); // top first: B's stroke, then A's
+    assert.deepEqual([sa.lc, sa.lj, sa.ml], [3, 1, 4]);
+    assert.deepEqual([sb.lc, sb.lj, sb.ml], [1, 3, 4]);
+    assert.deepEqual(sa.d.map((x) => [x.n, x.v.k]), [['d', 6], ['g', 2], ['d', 1], ['g', 6], ['d', 2], ['g', 1], ['o', 3]]);
+    assert.equal(sb.d, undefined);
+    // Node alpha 0.8 times the colour's alpha times opacity times fill or stroke opacity, in percent.
+    approx(sa.o.k, 100 * 0.8 * (0x80 / 255) * 0.5 * 0.3, 1e-9);
+    const [fb, fa] = items.filter((x) => x.ty === 'fl');
+    approx(fa.o.k, 100 * 0.8 * (0xcc / 255) * 0.5 * 0.4, 1e-9);
+    approx(fb.o.k, 80, 1e-9);
+  });
+  test('a filled open curve is filled (Lottie closes it for the fill) and its path stays open', () => {
+    const { json } = exportLottie(styled());
+    const group = json.layers.find((l) => l.nm === 'N').shapes.find((g) => g.nm === 'B fill');
+    assert.ok(group, 'B has a fill group');
+    assert.equal(group.it.find((x) => x.ty === 'sh').ks.k.c, false);
+  });
+});

@@ -135,3 +135,28 @@ describe('animated svg: notes', () => {
     assert.equal(word.filter((n) => /opacity baked/.test(n)).length, 7);
   });
 });
+
+describe('animated svg: paint fields', () => {
+  const doc = () => restore({ format: 'spline-studio', version: 2,
+    curves: [
+      { id: 'a', name: 'A', type: 'bezier', closed: true, keys: [[0, 0], [50, 0], [50, 50]].map((p) => ({ p, continuity: 'C0' })),
+        style: { stroke: '#ff000080', fill: '#00ff00cc', width: 4, opacity: 0.5, fillOpacity: 0.4, strokeOpacity: 0.3, linecap: 'square', linejoin: 'miter', dash: [6, 2, 1], dashOffset: 3 } },
+      { id: 'b', name: 'B', type: 'bezier', closed: false, keys: [[0, 60], [50, 60], [50, 90]].map((p) => ({ p, continuity: 'C0' })),
+        style: { stroke: '#000000', fill: '#0000ff', width: 2, linecap: 'butt', linejoin: 'bevel' } }],
+    scene: { nodes: [{ id: 'n', name: 'N', opacity: 0.8, shape: { curves: ['a', 'b'] } }] } });
+  const paths = (svg) => svg.match(/<path [^>]*>/g);
+  test('caps, joins (miter limit 4), dashes and offset are SVG attributes; opacities multiply per paint as in the renderer', () => {
+    const [fa, sa, fb, sb] = paths(exportAnimatedSvg(doc()).svg);
+    assert.equal(attr(sa, 'stroke-linecap'), 'square');
+    assert.equal(attr(sa, 'stroke-linejoin'), 'miter');
+    assert.equal(attr(sa, 'stroke-miterlimit'), '4');
+    assert.equal(attr(sa, 'stroke-dasharray'), '6 2 1 6 2 1');
+    assert.equal(attr(sa, 'stroke-dashoffset'), '3');
+    approx(Number(attr(sa, 'stroke-opacity')), 0.8 * (0x80 / 255) * 0.5 * 0.3, 1e-6);
+    approx(Number(attr(fa, 'fill-opacity')), 0.8 * (0xcc / 255) * 0.5 * 0.4, 1e-6);
+    assert.deepEqual([attr(sb, 'stroke-linecap'), attr(sb, 'stroke-linejoin'), attr(sb, 'stroke-miterlimit'), attr(sb, 'stroke-dasharray')], ['butt', 'bevel', undefined, undefined]);
+    // The open curve is filled (SVG closes it for the fill only): its path has no Z.
+    assert.equal(attr(fb, 'fill'), '#0000ff');
+    assert.ok(!/z/i.test(attr(fb, 'd')));
+  });
+});
