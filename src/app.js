@@ -317,6 +317,27 @@ async function boot() {
   });
   window.addEventListener('blur', () => { editor.spaceHeld = false; $('#stage').classList.remove('panning'); });
 
+  // A drag that loses the pointer without a pointerup (the window loses focus, the tab is hidden)
+  // ends as a pointercancel does: cancelled, the document exactly as before the drag (committing
+  // half a gesture the person did not finish would be worse; they can drag again). Every element
+  // holding a capture releases it, so its own lostpointercapture handler ends its drag: the canvas
+  // tools, the timeline's key lanes and the graph editor alike.
+  const captured = new Map(); // pointerId -> the element holding its capture
+  document.addEventListener('gotpointercapture', (e) => captured.set(e.pointerId, e.target), true);
+  document.addEventListener('lostpointercapture', (e) => { if (captured.get(e.pointerId) === e.target) captured.delete(e.pointerId); }, true);
+  const abandonDrags = () => {
+    for (const [id, el] of [...captured]) {
+      try { if (el.hasPointerCapture(id)) el.releasePointerCapture(id); } catch { /* already gone */ }
+      // The release is reported to the element at once (as lostpointercapture would be).
+      el.dispatchEvent(new PointerEvent('lostpointercapture', { pointerId: id, bubbles: true }));
+    }
+    captured.clear();
+    editor.interrupt(); // a drag without a capture (none was taken) ends too
+    delete $('#stage').dataset.pressing;
+  };
+  window.addEventListener('blur', abandonDrags);
+  document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') abandonDrags(); });
+
   // Cursors: what is under the pointer (#stage[data-hover]) and whether a button is down
   // (#stage[data-pressing]); the stylesheet turns them into move, pen, delete, grab and grabbing.
   const stageEl = $('#stage'), overlayEl = $('#overlay');
@@ -342,6 +363,7 @@ async function boot() {
   const released = () => { delete stageEl.dataset.pressing; };
   window.addEventListener('pointerup', released);
   window.addEventListener('pointercancel', released);
+  overlayEl.addEventListener('lostpointercapture', released);
 
   setStatus();
   window.app = {
