@@ -5,7 +5,11 @@
 // mouse and keyboard, one undo step each, refuse bad input with a message, and the stage shows it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { fileURLToPath } from 'node:url';
 import { setup } from './harness.js';
+import { installCompare } from './anim-compare.js';
+
+const LOTTIE = fileURLToPath(new URL('../../node_modules/lottie-web/build/player/lottie.min.js', import.meta.url));
 
 let env, page;
 before(async () => {
@@ -15,6 +19,8 @@ before(async () => {
   page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
   page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
   await page.goto(env.url + 'bench/anim.html');
+  await page.addScriptTag({ path: LOTTIE });
+  await installCompare(page);
 });
 after(async () => { await page?.close(); await env?.close(); });
 
@@ -158,6 +164,60 @@ test('paint matrix: Canvas2D, WebGL2 and Chromium\'s SVG of the same <path> agre
     }
   }
   assert.deepEqual(fails, []);
+  assert.deepEqual(page.errors, []);
+});
+
+// --- the exports: the animated SVG (Chromium's SVG) and Lottie (lottie-web) against our frame ----
+
+const poly = (id, pts, style, closed = false) => ({ id, name: id, type: 'bezier', closed, style, keys: pts.map((p) => ({ p, in: p, out: p, continuity: 'C0' })) });
+const PAINT_DOC = { format: 'spline-studio', version: 2,
+  curves: [
+    poly('zig', [[20, 200], [70, 120], [120, 200], [170, 120], [220, 200]], { stroke: '#1f2937', fill: 'none', width: 12, linecap: 'butt', linejoin: 'miter', dash: [18, 6], dashOffset: 4, strokeOpacity: 0.7 }),
+    poly('box', [[0, 0], [90, 0], [90, 90], [0, 90]], { stroke: '#7c3aed', fill: '#16a34a', width: 5, linejoin: 'bevel', dash: [10, 5] }, true),
+    poly('tri', [[20, 20], [70, 20], [45, 70]], { stroke: '#7c3aed', fill: 'none', width: 3, linecap: 'square' }),
+    { id: 'arc', name: 'arc', type: 'bezier', closed: false, style: { stroke: '#dc2626', fill: '#f59e0b', width: 6, linecap: 'round', opacity: 0.6, fillOpacity: 0.5 },
+      keys: [{ p: [200, 90], in: [200, 90], out: [200, 10], continuity: 'C0' }, { p: [310, 90], in: [310, 10], out: [310, 90], continuity: 'C0' }] },
+  ],
+  scene: { width: 320, height: 240, background: '#ffffff', nodes: [
+    { id: 'n1', name: 'Ring', shape: { curves: ['box', 'tri'], fillRule: 'evenodd' }, translate: [30, 10], rotate: 8, scale: [1.2, 0.9], opacity: 0.9 },
+    { id: 'n2', name: 'Arc', shape: { curves: ['arc'] }, scale: [1, 1.2] }] },
+  animation: { duration: 1, fps: 30, tracks: [] } };
+
+test('exports: the animated SVG in Chromium and the Lottie in lottie-web draw the paint as our renderer does', async (t) => {
+  const r = await page.evaluate(async (input) => {
+    const { restore } = await import('/src/doc/restore.js');
+    const { exportAnimatedSvg } = await import('/src/anim/export/svganim.js');
+    const { exportLottie } = await import('/src/anim/export/lottie.js');
+    const doc = restore(input), w = doc.scene.width, h = doc.scene.height;
+    const ours = window.__anim.ours(doc, 0, w, h);
+    // The SVG as a file: an <img> of its text drawn to a canvas.
+    const img = new Image();
+    img.src = 'data:image/svg+xml;charset=utf-8,' + encodeURIComponent(exportAnimatedSvg(doc).svg);
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = w; c.height = h;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const svg = window.__anim.compare(ours, ctx.getImageData(0, 0, w, h).data, w, h);
+    const host = document.createElement('div');
+    host.style.cssText = `position:absolute;left:0;top:0;width:${w}px;height:${h}px`;
+    document.body.append(host);
+    const anim = window.lottie.loadAnimation({ container: host, renderer: 'canvas', loop: false, autoplay: false,
+      animationData: JSON.parse(JSON.stringify(exportLottie(doc).json)), rendererSettings: { clearCanvas: true } });
+    await new Promise((ok) => (anim.isLoaded ? ok() : anim.addEventListener('DOMLoaded', ok)));
+    anim.goToAndStop(0, true);
+    const lottie = window.__anim.compare(ours, host.querySelector('canvas').getContext('2d').getImageData(0, 0, w, h).data, w, h);
+    anim.destroy(); host.remove();
+    let drawn = 0;
+    for (let i = 0; i < ours.length; i += 4) if (ours[i] < 250 || ours[i + 1] < 250 || ours[i + 2] < 250) drawn++;
+    return { svg, lottie, drawn: drawn / (w * h) };
+  }, PAINT_DOC);
+  t.diagnostic(JSON.stringify(r));
+  assert.ok(r.drawn > 0.15, `our frame draws ${r.drawn} of the stage`);
+  for (const k of ['svg', 'lottie']) {
+    assert.ok(r[k].close >= 0.99, `${k}: ${(100 * r[k].close).toFixed(2)}% of pixels within 32/255`);
+    assert.ok(r[k].insideBad <= 0.001 * r[k].inside, `${k}: ${r[k].insideBad} of ${r[k].inside} pixels well inside shapes differ (worst ${r[k].insideWorst})`);
+  }
   assert.deepEqual(page.errors, []);
 });
 
