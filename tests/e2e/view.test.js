@@ -144,3 +144,33 @@ test('the view (zoom, pan, grid, snap) survives a reload', async () => {
   assert.equal(await page.getByRole('button', { name: 'Snap to grid', exact: true }).getAttribute('aria-pressed'), String(o0.snap));
   assert.deepEqual(page.errors, []);
 });
+
+test('a two-finger pinch zooms around its midpoint: the world point under the fingers stays under them as they move', async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+  const page = await env.open('', { context: ctx });
+  const box = await page.locator('#overlay').boundingBox();
+  // Off centre, so that a zoom about the canvas centre (or the first finger) would fail.
+  const a0 = [box.x + box.width * 0.25, box.y + box.height * 0.3], b0 = [a0[0] + 80, a0[1] + 60];
+  const mid0 = [(a0[0] + b0[0]) / 2, (a0[1] + b0[1]) / 2];
+  const world = await page.evaluate((p) => window.app.screenToWorld(p), mid0);
+  const z0 = (await camera(page)).zoom;
+  const cdp = await ctx.newCDPSession(page);
+  const touch = (type, pts) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([px, py], id) => ({ x: px, y: py, id })) });
+  await touch('touchStart', [a0]);
+  await touch('touchStart', [a0, b0]);
+  // Spread to twice the distance while the midpoint moves by (+50, +30).
+  let a = a0, b = b0;
+  for (let k = 1; k <= 5; k++) {
+    const s = 1 + k / 5, shift = [10 * k, 6 * k];
+    a = [mid0[0] + shift[0] - 40 * s, mid0[1] + shift[1] - 30 * s];
+    b = [mid0[0] + shift[0] + 40 * s, mid0[1] + shift[1] + 30 * s];
+    await touch('touchMove', [a, b]);
+  }
+  const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+  const z1 = (await camera(page)).zoom;
+  assert.ok(Math.abs(z1 / z0 - 2) < 0.02, `zoom follows the spread (${z1 / z0})`);
+  const back = await toPage(page, world);
+  assert.ok(Math.hypot(back[0] - mid[0], back[1] - mid[1]) < 1.5, `the point under the midpoint moved with it (${back} vs ${mid})`);
+  await touch('touchEnd', []);
+  await ctx.close();
+});
