@@ -197,7 +197,7 @@ function cat() {
     node('cat', 'Cat', [farLegs, farHind, body, ...stripes, earBack, earFront, eye, pupil, nose, mouth, whiskers]),
     node('cat-tail', 'Cat tail', [tail], { parent: 'cat', pivot: [312, 300] }),
   ];
-  const tracks = [swing('cat-tail-wag', 'cat-tail', 'rotate', [0, 6, -4, 5, 0], 4)];
+  const tracks = [swing('cat-tail-wag', 'cat-tail', 'rotate', [0, 9, -5, 7, 0], 4)];
   return documentOf({ background: '#fef9ef', curves, nodes, tracks });
 }
 
@@ -362,7 +362,7 @@ function horse() {
     node('horse-tail', 'Horse tail', [tail], { parent: 'horse', pivot: [278, 246] }),
     node('horse', 'Horse', [farFront, farHind, ...farHooves, body, ...hooves, mane, forelock, eye, nostril]),
   ];
-  const tracks = [swing('horse-tail-swish', 'horse-tail', 'rotate', [0, 5, -3, 4, 0], 4)];
+  const tracks = [swing('horse-tail-swish', 'horse-tail', 'rotate', [0, 8, -4, 6, 0], 4)];
   return documentOf({ background: '#f0f9ff', curves, nodes, tracks });
 }
 
@@ -414,7 +414,7 @@ function bird() {
     node('bird-tail', 'Bird tail', [tail], { parent: 'bird', pivot: [490, 316] }),
     node('bird', 'Bird', [beak, ...legs, body, chest, wing, ...feathers, eye, glint]),
   ];
-  const tracks = [swing('bird-tail-bob', 'bird-tail', 'rotate', [0, -6, 2, -5, 0], 3)];
+  const tracks = [swing('bird-tail-bob', 'bird-tail', 'rotate', [0, -9, 3, -7, 0], 3)];
   return documentOf({ background: '#ecfeff', curves, nodes, tracks, duration: 3 });
 }
 
