@@ -14,6 +14,7 @@ import { mountToasts, ask, showShortcuts, mountPersistentWarning } from './edito
 import { installFiles, download } from './editor/files.js';
 import { mountDrawTool } from './editor/panels/draw-options.js';
 import { mountReferencePanel } from './editor/panels/reference.js';
+import { installFontImport } from './editor/panels/fontimport.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
@@ -209,6 +210,7 @@ async function boot() {
     b.draw(frameOf(doc, editor.pose, view, { background: bg }));
   };
   installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q), render: renderPng });
+  installFontImport(editor, { toasts }); // Import font: text in a font file as glyph nodes (issue 9)
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
   // Examples open like a file: undoable, the current drawing one Ctrl+Z away.
   const examples = $('#examples');
