@@ -6,15 +6,18 @@
 //      only the sharpest sample within a window is kept. Corners split the stroke into pieces.
 //   3. Each piece: chord-length parameters u_i, then the least-squares cubic with its handles
 //      along the tangents estimated at the piece's ends, Newton-Raphson reparametrisation, and a
-//      split at the sample of largest error (sharing the tangent estimated there) until it fits.
+//      split at the sample of largest error (sharing the tangent estimated there) until it fits;
+//      among samples nearly as bad, the one nearest the middle (balanced halves). A closed loop
+//      without corners is halved first at the sample farthest from its start.
 //   4. A cubic is accepted only when every sample of its range lies within `tolerance` of it (the
 //      parametric error |Q(u_i) - d_i| bounds the true distance; where it does not settle it, the
 //      exact nearest point of nearest.js does), and the cubic stays within `tolerance` of the
 //      stroke's polyline at dense points (no loops or overshoots between samples). A range of two
 //      samples always fits: its handles shrink towards the chord until it does.
-//   5. Smooth joints are tried with length-matched handles (C1: hOut = -hIn exactly); when that
-//      breaks the tolerance they keep aligned handles of free lengths (G1). Corners and the ends
-//      of an open stroke are C0.
+//   5. Smooth joints are tried with length-matched handles (C1: hOut = -hIn as stored, to 1e-12 of
+//      the key's magnitude), with the neighbours' other handles refitted where they are free; when
+//      that breaks the tolerance they keep aligned handles of free lengths (G1). Corners and the
+//      ends of an open stroke are C0.
 // A stroke ending within `closeDistance` of its start (0: never) becomes a closed curve.
 import { nearest } from './nearest.js';
 
@@ -114,9 +117,16 @@ class Fitter {
       while (f < n - 1 && dist(d[f], d[0]) < this.win) f++;
       while (r > 1 && dist(d[r], d[0]) < this.win) r--;
       const t = unit(sub(d[f], d[r]));
-      const piece = this.fit(d, 0, n, t, scale(t, -1), false, false);
+      // One cubic cannot close a loop: the loop is halved first at the sample farthest from the
+      // start, so a round stroke gets balanced segments (which length-matched handles need).
+      let mid = 1;
+      for (let i = 1; i < n; i++) if (dist(d[i], d[0]) > dist(d[mid], d[0])) mid = i;
+      const tc = unit(sub(d[this.reachIn(d, mid, -1, 0)], d[this.reachIn(d, mid, 1, n)]));
+      const piece = mid > 0 && mid < n && (tc[0] || tc[1])
+        ? [...this.fit(d, 0, mid, t, tc, false, false), ...this.fit(d, mid, n, scale(tc, -1), scale(t, -1), false, false)]
+        : this.fit(d, 0, n, t, scale(t, -1), false, false);
       for (let j = 0; j < piece.length; j++) { if (j) joints.push('smooth'); segs.push(piece[j]); }
-      joints.push(piece.length > 0 ? 'smooth' : 'corner');
+      joints.push('smooth');
     } else {
       for (let k = 0; k + 1 < cuts.length; k++) {
         const a = cuts[k], b = cuts[k + 1];
@@ -136,13 +146,13 @@ class Fitter {
     return unit(sub(d[j], d[a]));
   }
 
-  /** Bezier segments { b: [P0, P1, P2, P3], range: [first, last] } through d[first] .. d[last] within the tolerance. */
+  /** Bezier segments { b: [P0, P1, P2, P3], range: [first, last], free1, free2 } through d[first] .. d[last] within the tolerance. */
   fit(d, first, last, t1, t2, free1, free2) {
-    if (last - first === 1) return [{ b: this.twoPoints(d, first, last, t1, t2), range: [first, last] }];
+    if (last - first === 1) return [{ b: this.twoPoints(d, first, last, t1, t2), range: [first, last], free1, free2 }];
     let u = chordParameters(d, first, last);
     let b = leastSquares(d, first, last, u, t1, t2, free1, free2);
     let [err, split] = maxError(d, first, last, b, u);
-    if (err <= this.tol && this.hugs(d, first, last, b)) return [{ b, range: [first, last] }];
+    if (err <= this.tol && this.hugs(d, first, last, b)) return [{ b, range: [first, last], free1, free2 }];
     // Schneider reparametrises only when the error is small (4 tolerances). A few passes beyond
     // that find the single cubic of a cleanly drawn arc more often; a far miss is split instead.
     const passes = err <= 4 * this.tol || last - first < 400 ? 20 : 0;
@@ -158,7 +168,7 @@ class Fitter {
     // The parametric error only bounds the distance: the exact nearest points may settle it.
     // Newton has brought the parameters near the nearest points, so the parametric error is close
     // to the true one: only a near miss is worth the exact check.
-    if (err <= 2 * this.tol && this.within(d, first, last, b, u) && this.hugs(d, first, last, b)) return [{ b, range: [first, last] }];
+    if (err <= 2 * this.tol && this.within(d, first, last, b, u) && this.hugs(d, first, last, b)) return [{ b, range: [first, last], free1, free2 }];
     split = Math.min(last - 1, Math.max(first + 1, split));
     const tc = unit(sub(d[this.reachIn(d, split, -1, first)], d[this.reachIn(d, split, 1, last)]));
     const centre = tc[0] || tc[1] ? tc : unit(sub(d[split - 1], d[split + 1]));
@@ -212,46 +222,58 @@ class Fitter {
     return true;
   }
 
-  /** Keys from consecutive segments { b, range }; joints[j] is the kind of the joint after segment j. */
+  /** Keys from consecutive segments; joints[j] is the kind of the joint after segment j. */
   keys(d, segs, joints, closed) {
-    const n = segs.length;
-    const keys = [];
-    for (let j = 0; j < n; j++) {
-      const s = segs[j].b;
-      const inH = j > 0 ? segs[j - 1].b[2] : closed ? segs[n - 1].b[2] : s[0];
-      keys.push({ p: s[0].slice(), in: inH.slice(), out: s[1].slice(), continuity: 'C0' });
-    }
-    if (!closed) { const s = segs[n - 1].b; keys.push({ p: s[3].slice(), in: s[2].slice(), out: s[3].slice(), continuity: 'C0' }); }
-    // Smooth joints: length-matched handles where the tolerance allows, else aligned ones.
-    const m = keys.length;
+    const n = segs.length, labels = new Array(closed ? n : n + 1).fill('C0');
+    const done = new Set();
     for (let j = 0; j < (closed ? n : n - 1); j++) {
       if (joints[j] !== 'smooth') continue;
-      const ki = (j + 1) % m, left = segs[j], right = segs[(j + 1) % n];
-      const k = this.smoothJoint(d, keys[ki], left, right);
-      keys[ki] = k;
-      left.b = [left.b[0], left.b[1], k.in, left.b[3]];
-      right.b = [right.b[0], k.out, right.b[2], right.b[3]];
+      const ki = (j + 1) % labels.length;
+      // The right segment's far handle may be refitted only while its own joint is still to come.
+      labels[ki] = this.smoothJoint(d, segs[j], segs[(j + 1) % n], !done.has((j + 2) % labels.length));
+      done.add(ki);
     }
+    const pt = (a) => [a[0] + 0, a[1] + 0]; // (+ 0 turns -0 into 0: the document's normal form)
+    const keys = segs.map((s, i) => {
+      const inH = i > 0 ? segs[i - 1].b[2] : closed ? segs[n - 1].b[2] : s.b[0];
+      return { p: pt(s.b[0]), in: pt(inH), out: pt(s.b[1]), continuity: labels[i] };
+    });
+    if (!closed) { const s = segs[n - 1].b; keys.push({ p: pt(s[3]), in: pt(s[2]), out: pt(s[3]), continuity: 'C0' }); }
     return keys;
   }
 
-  /** A smooth joint's key: C1 (hOut = -hIn as stored) when both neighbours still fit, else G1. */
-  smoothJoint(d, k, left, right) {
-    const p = k.p, hIn = sub(k.in, p), hOut = sub(k.out, p);
+  /**
+   * The joint between segments left and right: 'C1' with length-matched handles (hOut = -hIn as
+   * stored) when both neighbours still fit, refitting their other handles where they are free to
+   * move; else 'G1' (the aligned handles of the fit). Updates left.b and right.b for C1.
+   */
+  smoothJoint(d, left, right, rightFree) {
+    const p = left.b[3], hIn = sub(left.b[2], p), hOut = sub(right.b[1], p);
     const li = Math.hypot(hIn[0], hIn[1]), lo = Math.hypot(hOut[0], hOut[1]);
-    if (!(li > 0 && lo > 0)) return { ...k, continuity: 'C0' };
+    if (!(li > 0 && lo > 0)) return 'C0';
     const dir = unit(sub(hOut, hIn));
     // Lengths between the two, nearest their mean first.
     const lengths = Array.from({ length: 9 }, (_, i) => li + ((lo - li) * i) / 8).sort((a, b) => Math.abs(a - (li + lo) / 2) - Math.abs(b - (li + lo) / 2));
-    for (const L of lengths) {
-      const w = scale(dir, L), inP = sub(p, w), outP = add(p, w);
-      // Rounding of p ± w: the stored handles must be symmetric to 1e-12 of the key's magnitude.
-      const sym = Math.hypot(inP[0] - p[0] + (outP[0] - p[0]), inP[1] - p[1] + (outP[1] - p[1]));
-      if (sym > 1e-12 * Math.max(1, Math.abs(p[0]), Math.abs(p[1]))) continue;
-      const a = [left.b[0], left.b[1], inP, p], b = [p, outP, right.b[2], right.b[3]];
-      if (this.segmentFits(d, left.range, a) && this.segmentFits(d, right.range, b)) return { p, in: inP, out: outP, continuity: 'C1' };
+    const far = unit(sub(right.b[2], right.b[3]));
+    for (const refit of [false, true]) {
+      for (const L of lengths) {
+        const w = scale(dir, L), inP = sub(p, w), outP = add(p, w);
+        // Rounding of p ± w: the stored handles must be symmetric to 1e-12 of the key's magnitude.
+        const sym = Math.hypot(inP[0] - p[0] + (outP[0] - p[0]), inP[1] - p[1] + (outP[1] - p[1]));
+        if (sym > 1e-12 * Math.max(1, Math.abs(p[0]), Math.abs(p[1]))) continue;
+        let a = [left.b[0], left.b[1], inP, p], b = [p, outP, right.b[2], right.b[3]];
+        if (refit) {
+          if (left.free1) a = refitSegment(d, left.range, a, FREE, { fixed: inP });
+          if (rightFree && (right.free2 || far[0] || far[1])) b = refitSegment(d, right.range, b, { fixed: outP }, right.free2 ? FREE : { dir: far });
+          if (!a || !b) continue;
+        }
+        if (this.segmentFits(d, left.range, a) && this.segmentFits(d, right.range, b)) {
+          left.b = a; right.b = b;
+          return 'C1';
+        }
+      }
     }
-    return { ...k, continuity: 'G1' };
+    return 'G1';
   }
 
   segmentFits(d, [first, last], b) {
@@ -329,6 +351,50 @@ function leastSquares(d, first, last, u, t1, t2, free1, free2) {
   return [P0, P1, P2, P3];
 }
 
+const FREE = { free: true };
+
+/**
+ * Segment b of samples d[first..last] with its inner control points refitted by least squares,
+ * each end given as { fixed: point }, { dir: unit tangent } (its length free, kept positive) or
+ * FREE; the parameters follow by Newton passes. null when there is no such fit.
+ */
+function refitSegment(d, [first, last], b, s1, s2) {
+  let u = reparametrise(d, first, last, b, chordParameters(d, first, last));
+  let out = b;
+  for (let pass = 0; pass < 3; pass++) {
+    out = solveHandles(d, first, last, u, out[0], out[3], s1, s2);
+    if (!out) return null;
+    u = reparametrise(d, first, last, out, u);
+  }
+  return out;
+}
+
+function solveHandles(d, first, last, u, P0, P3, s1, s2) {
+  const cols1 = s1.free ? 2 : s1.dir ? 1 : 0, m = cols1 + (s2.free ? 2 : s2.dir ? 1 : 0);
+  const N = Array.from({ length: m }, () => new Float64Array(m + 1));
+  const ax = new Float64Array(m), ay = new Float64Array(m);
+  for (let i = first; i <= last; i++) {
+    const t = u[i - first], s = 1 - t;
+    const b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
+    const k1 = s1.fixed ?? P0, k2 = s2.fixed ?? P3; // a tangent handle is its end point plus alpha dir
+    let rx = d[i][0] - b0 * P0[0] - b3 * P3[0], ry = d[i][1] - b0 * P0[1] - b3 * P3[1];
+    if (!s1.free) { rx -= b1 * k1[0]; ry -= b1 * k1[1]; }
+    if (!s2.free) { rx -= b2 * k2[0]; ry -= b2 * k2[1]; }
+    if (s1.free) { ax[0] = b1; ay[0] = 0; ax[1] = 0; ay[1] = b1; } else if (s1.dir) { ax[0] = b1 * s1.dir[0]; ay[0] = b1 * s1.dir[1]; }
+    if (s2.free) { ax[cols1] = b2; ay[cols1] = 0; ax[cols1 + 1] = 0; ay[cols1 + 1] = b2; } else if (s2.dir) { ax[cols1] = b2 * s2.dir[0]; ay[cols1] = b2 * s2.dir[1]; }
+    for (let j = 0; j < m; j++) {
+      const row = N[j];
+      for (let k = 0; k < m; k++) row[k] += ax[j] * ax[k] + ay[j] * ay[k];
+      row[m] += ax[j] * rx + ay[j] * ry;
+    }
+  }
+  const z = m ? solve(N) : [];
+  if (!z || !z.every(Number.isFinite)) return null;
+  const end = (spec, at, base) => (spec.fixed ? spec.fixed : spec.dir ? (z[at] > 0 ? add(base, scale(spec.dir, z[at])) : null) : [z[at], z[at + 1]]);
+  const P1 = end(s1, 0, P0), P2 = end(s2, cols1, P3);
+  return P1 && P2 ? [P0, P1, P2, P3] : null;
+}
+
 /** Gaussian elimination with partial pivoting on an augmented m x (m + 1) matrix; null if singular. */
 function solve(A) {
   const m = A.length, M = A.map((r) => Array.from(r));
@@ -353,11 +419,21 @@ function solve(A) {
   return z;
 }
 
+/**
+ * The largest parametric error and where to split: at the worst sample, or, among samples nearly
+ * as bad (80%), the one nearest the middle of the range, so that near-equal error peaks (a round
+ * stroke) give balanced halves.
+ */
 function maxError(d, first, last, b, u) {
-  let err = 0, split = (first + last) >> 1;
+  let err = 0, worst = (first + last) >> 1;
+  const e = new Float64Array(last - first + 1);
   for (let i = first + 1; i < last; i++) {
-    const e = dist(bez(b, u[i - first]), d[i]);
-    if (e > err) { err = e; split = i; }
+    e[i - first] = dist(bez(b, u[i - first]), d[i]);
+    if (e[i - first] > err) { err = e[i - first]; worst = i; }
+  }
+  let split = worst;
+  for (let i = first + 1; i < last; i++) {
+    if (e[i - first] >= 0.8 * err && Math.abs(u[i - first] - 0.5) < Math.abs(u[split - first] - 0.5)) split = i;
   }
   return [err, split];
 }
