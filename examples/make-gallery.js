@@ -289,7 +289,7 @@ function elephant() {
   ], style(ink, earFill, 3));
   const eye = curve('elephant-eye', 'Eye', 'catmull-rom', true, [[254, 204, 'c'], [264, 198, 'g'], [274, 204, 'c'], [264, 210, 'g']], style(ink, '#1f2937', 1.5));
   const tusk = curve('elephant-tusk', 'Tusk', 'bezier', true, [
-    [260, 290, 'c'], [224, 320, 'g'], [194, 334, 'c'], [232, 332, 'g'], [264, 310, 'c'],
+    [262, 288, 'c'], [228, 318, 'g'], [196, 318, 'c', { aIn: 200, aOut: 20 }], [232, 334, 'g'], [266, 310, 'c'],
   ], style('#a8a29e', '#fffbeb', 2));
   const trunkLines = curve('elephant-trunk-lines', 'Trunk wrinkles', 'hermite', false, [
     [196, 372, 'c'], [210, 377, 'g'], [226, 374, 'c'],
