@@ -3,7 +3,7 @@
 // back end picks L from the largest stretch of the item's device matrix, with some slack so that
 // a scale animation does not re-tessellate every frame).
 import { flattenCurve, boxOf } from './flatten.js';
-import { fanTriangles, directFan, strokeTriangles, dotTriangles, dedupeFlags } from './tessellate.js';
+import { fanTriangles, directFan, strokeTriangles, dotTriangles, dedupe, dedupeFlags } from './tessellate.js';
 import { arcLengths, cornersOf, dashPieces } from './dash.js';
 import { runsWithout } from './paths.js';
 import { paints } from './color.js';
@@ -39,7 +39,8 @@ export function curveGeometry(curve, level, tolPx) {
   g = { flat, tol, filled: false, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeBox: null, skipped: null, corners: null };
   const { style } = curve, { stroke, width } = style;
   if (stroke !== 'none' && width > 0 && paints(stroke) && flat.count >= 2) {
-    g.corners = cornersOf(curve, flat);
+    // Where the join is styled: only at corner keys, and only matters for miter and bevel.
+    g.corners = joinOf(style) === 'round' ? null : cornersOf(curve, flat);
     g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol, MEASURE_PX / 2 ** level));
     const cap = capOf(style), join = joinOf(style);
     g.strokeBox = pad(boxOf(flat.points), (width / 2) * (join === 'miter' ? 4 : cap === 'square' ? Math.SQRT2 : 1));
@@ -73,7 +74,7 @@ function strokeOf(curve, flat, corners, h, tol, measureTol) {
   const dash = dashOf(style);
   const pieces = dash ? dashPieces(flat.points, arcLengths(curve, flat, measureTol), corners, curve.closed, dash, dashOffsetOf(style), MAX_DASHES) : null;
   if (!pieces) {
-    const { pts, flags } = dedupeFlags(flat.points, 0, flat.count - 1, curve.closed, corners);
+    const { pts, flags } = corners ? dedupeFlags(flat.points, 0, flat.count - 1, curve.closed, corners) : { pts: dedupe(flat.points, 0, flat.count - 1, curve.closed), flags: null };
     pen.corners = flags;
     return strokeTriangles(pts, curve.closed && pts.length >= 6, h, tol, out, pen);
   }
@@ -93,7 +94,7 @@ export function skippedStroke(curve, level, tolPx, skip) {
   const { points, starts } = g.flat, out = [], { style } = curve;
   const pen = { cap: capOf(style), join: joinOf(style), corners: null };
   for (const [i, j] of runsWithout(starts.length - 1, skip)) {
-    const { pts, flags } = dedupeFlags(points, starts[i], starts[j + 1], false, g.corners);
+    const { pts, flags } = g.corners ? dedupeFlags(points, starts[i], starts[j + 1], false, g.corners) : { pts: dedupe(points, starts[i], starts[j + 1], false), flags: null };
     pen.corners = flags;
     strokeTriangles(pts, false, style.width / 2, g.tol, out, pen);
   }
