@@ -11,7 +11,11 @@ class RecordingContext extends PathRecorder {
   beginPath() { this.parts = []; }
   stroke() { this.ops.push(`stroke ${this.toString()}`); }
   fill() { this.ops.push(`fill ${this.toString()}`); }
-  setTransform() {} fillRect() {} clearRect() {} rect() {} arc() {} setLineDash() {} strokeRect() {}
+  setTransform() {} fillRect() {} clearRect() {} rect() {} arc() {} strokeRect() {}
+  save() {} restore() {}
+  setLineDash(d) { this.dash = d; }
+  /** The paint state at the last stroke or fill, as text. */
+  get pen() { return `alpha ${this.globalAlpha} cap ${this.lineCap} join ${this.lineJoin} miter ${this.miterLimit} dash [${this.dash}] offset ${this.lineDashOffset}`; }
 }
 
 const line = (id, pts, style = {}) => ({
@@ -32,7 +36,7 @@ test('skipped segments are left out and the rest is drawn as contiguous runs', (
   assert.deepEqual(ctx.ops, ['stroke M0,0 C0,0 1,0 1,0 M2,0 C2,0 3,0 3,0 C3,0 4,0 4,0']);
 });
 
-test('a closed filled curve is filled and then stroked; an open one is never filled', () => {
+test('a closed filled curve is filled and then stroked; an open filled one is filled too (closed implicitly, as SVG) and its stroke stays open', () => {
   const ctx = new RecordingContext();
   const sq = { ...line('s', [[0, 0], [1, 0], [1, 1]], { fill: '#ff0000' }), closed: true };
   drawCurveShape(ctx, sq);
@@ -41,7 +45,24 @@ test('a closed filled curve is filled and then stroked; an open one is never fil
   assert.match(ctx.ops[1], /^stroke M0,0 .* Z$/);
   const open = new RecordingContext();
   drawCurveShape(open, { ...sq, closed: false });
-  assert.equal(open.ops.length, 1);
+  assert.equal(open.ops.length, 2);
+  assert.match(open.ops[0], /^fill M0,0 [^Z]*$/);
+  assert.match(open.ops[1], /^stroke M0,0 [^Z]*$/);
+});
+
+test('paint: opacity times fill or stroke opacity is the alpha of each paint; cap, join (miter limit 4) and dash are the curve\'s', () => {
+  const pens = [];
+  class Pens extends RecordingContext {
+    fill() { super.fill(); pens.push(`fill ${this.pen}`); }
+    stroke() { super.stroke(); pens.push(`stroke ${this.pen}`); }
+  }
+  const c = { ...line('p', [[0, 0], [4, 0], [4, 4]], { fill: '#ff0000', opacity: 0.5, fillOpacity: 0.5, strokeOpacity: 0.8, linecap: 'butt', linejoin: 'miter', dash: [3, 1], dashOffset: 2 }), closed: true };
+  drawCurveShape(new Pens(), c, null, 0.5);
+  assert.equal(pens[0].split(' ').slice(0, 3).join(' '), 'fill alpha 0.125');
+  assert.equal(pens[1], 'stroke alpha 0.2 cap butt join miter miter 4 dash [3,1] offset 2');
+  pens.length = 0;
+  drawCurveShape(new Pens(), line('q', [[0, 0], [4, 0]]));
+  assert.equal(pens[0], 'stroke alpha 1 cap round join round miter 4 dash [] offset 0');
 });
 
 test('the scene skips hidden curves and, during a drag, the dynamic segments of the dragged one', () => {
