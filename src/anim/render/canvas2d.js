@@ -43,7 +43,7 @@ export function drawFrame(ctx, frame, dpr = 1) {
   ctx.globalCompositeOperation = 'source-over';
   // Cleared first: a translucent background (#rrggbbaa) must not pile up over the last frame.
   ctx.clearRect(0, 0, width, height);
-  ctx.setLineDash([]); dashed.delete(ctx);
+  resetPen(ctx);
   if (frame.background) { ctx.fillStyle = frame.background; ctx.fillRect(0, 0, width, height); }
   ctx.miterLimit = MITER_LIMIT;
   const v = frame.view ?? [1, 0, 0, 1, 0, 0];
@@ -73,7 +73,7 @@ export function drawFrame(ctx, frame, dpr = 1) {
     }
   }
   ctx.globalAlpha = 1;
-  ctx.setLineDash([]); dashed.delete(ctx);
+  resetPen(ctx);
 }
 
 function fillWith(ctx, path, style, alpha, rule) {
@@ -83,14 +83,27 @@ function fillWith(ctx, path, style, alpha, rule) {
   ctx.fill(path, rule);
 }
 
-const dashed = new WeakSet(); // contexts whose line dash is set (so solid strokes reset it only then)
+// The pen last set on a context within a frame (cap, join, dash), so that a frame of strokes in one
+// style sets each only once (a Canvas2D property set parses its string every time). drawFrame
+// resets it first, so state left by other drawing on the same context never leaks in.
+const pens = new WeakMap();
 
 /** Set a context's pen from a style: width, cap, join, dash (lengths in the context's current units). */
-export function setPen(ctx, style) {
-  ctx.lineWidth = style.width; ctx.lineCap = capOf(style); ctx.lineJoin = joinOf(style); ctx.miterLimit = MITER_LIMIT;
-  const dash = dashOf(style);
-  if (dash) { ctx.setLineDash(dash); ctx.lineDashOffset = dashOffsetOf(style); dashed.add(ctx); }
-  else if (dashed.has(ctx)) { ctx.setLineDash([]); ctx.lineDashOffset = 0; dashed.delete(ctx); }
+function setPen(ctx, style) {
+  let pen = pens.get(ctx);
+  if (!pen) pens.set(ctx, pen = { cap: null, join: null, dash: null, offset: 0 });
+  ctx.lineWidth = style.width;
+  const cap = capOf(style), join = joinOf(style), dash = dashOf(style), offset = dash ? dashOffsetOf(style) : 0;
+  if (cap !== pen.cap) ctx.lineCap = pen.cap = cap;
+  if (join !== pen.join) ctx.lineJoin = pen.join = join;
+  if (dash !== pen.dash) { ctx.setLineDash(dash ?? []); pen.dash = dash; }
+  if (offset !== pen.offset) ctx.lineDashOffset = pen.offset = offset;
+}
+
+/** Forget the pen of a context (its dash is reset: the next setPen sets everything). */
+function resetPen(ctx) {
+  ctx.setLineDash([]); ctx.lineDashOffset = 0;
+  pens.set(ctx, { cap: null, join: null, dash: null, offset: 0 });
 }
 
 function strokeCurve(ctx, c, skip, alpha) {
