@@ -53,6 +53,7 @@ return [
   { name: 'zero-length dashes with round caps are dots', item: one([poly('a', [[20, 95], [220, 95]], S({ width: 10, dash: [0, 18] }))]) },
   { name: 'zero-length dashes with square caps are squares along the line', item: one([poly('a', [[20, 40], [220, 150]], S({ width: 10, linecap: 'square', dash: [0, 24] }))]) },
   { name: 'dashed square from a corner with miter joins, dashes through corners', item: one([poly('a', [[40, 30], [200, 30], [200, 160], [40, 160]], S({ width: 10, linecap: 'butt', linejoin: 'miter', dash: [50, 16] }), true)]) },
+  { name: 'a closed square under one dash longer than it, butt caps, miter joins', item: one([poly('a', [[40, 30], [200, 30], [200, 160], [40, 160]], S({ width: 14, linecap: 'butt', linejoin: 'miter', dash: [2000, 10] }), true)]) },
   { name: 'opacity, fill opacity of a #rrggbbaa fill and stroke opacity (per paint)', item: one([circle('a', 120, 95, 60, S({ width: 16, fill: '#2563ebcc', stroke: '#dc2626', opacity: 0.7, fillOpacity: 0.6, strokeOpacity: 0.8 }))], { alpha: 0.9 }) },
   { name: 'a filled open curve fills implicitly closed, its stroke stays open', item: one([arc('a', S({ width: 8, fill: '#f59e0b', linecap: 'butt' }))]) },
   { name: 'even-odd compound with an open subpath, dashes scaled by a non-uniform matrix', item: one([
