@@ -50,9 +50,12 @@ for (const [label, file] of FONTS) {
   rows.push([label, 'parse', fmtTime(parse.ours), fmtTime(parse.opentype), (parse.opentype / parse.ours).toFixed(1) + 'x', fmtTime(parse.lowMemory), (parse.lowMemory / parse.ours).toFixed(1) + 'x']);
 
   const ours = parseFont(bytes), ot = opentype.parse(bytes), otLow = opentype.parse(bytes, { lowMemory: true });
-  sink(count(textToCurves(ours, TEXT, { size: 72 })));
-  sink(otPath(ot, TEXT, 72).commands.length);
-  sink(otPath(otLow, TEXT, 72).commands.length);
+  // Warm: both sides' code optimised by the JIT (a few layouts are not enough for that).
+  for (let i = 0; i < 40; i++) {
+    sink(count(textToCurves(ours, TEXT, { size: 72 })));
+    sink(otPath(ot, TEXT, 72).commands.length);
+    sink(otPath(otLow, TEXT, 72).commands.length);
+  }
   const warm = compare({
     ours: { run: () => { sink(count(textToCurves(ours, TEXT, { size: 72 }))); return 1; } },
     opentype: { run: () => { sink(otPath(ot, TEXT, 72).commands.length); return 1; } },
