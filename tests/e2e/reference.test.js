@@ -175,10 +175,20 @@ test('a file that is not an image is refused with a message; a too large one is 
   await page.getByText('is too large for a reference image').waitFor();
   assert.equal((await getDoc(page)).reference, undefined, 'nothing added before the choice');
   await page.getByRole('button', { name: 'Downscale to fit' }).click();
-  await page.waitForFunction(() => !!window.app.getDocument().reference);
+  await page.getByText('downscaled from 1100 × 1100').waitFor();
   const r = (await getDoc(page)).reference;
   assert.ok(r.src.length <= 3 * 1024 * 1024, `${r.src.length} characters`);
   assert.ok(Math.abs(r.width / r.height - 1) < 1e-9, 'the aspect is kept');
-  await page.getByText('downscaled from 1100 × 1100').waitFor();
+  assert.deepEqual(page.errors, []);
+});
+
+test('with the WebGL2 renderer too, the image is under the curves', async () => {
+  const page = await env.open('?renderer=webgl2');
+  await loadCurves(page, [bar]);
+  await centreView(page);
+  await chooseImage(page, { name: 'red.png', mimeType: 'image/png', buffer: await pngOf(page, 200, 100, '#ff0000') });
+  const [a, b] = await screenPixels(page, [await page0(page, [-55, -25]), await page0(page, [-55, 0])]);
+  assert.ok(a[0] > 200 && a[1] > 90 && a[1] < 170, `half red inside: ${a}`);
+  assert.ok(b[0] < 60 && b[1] < 60, `the curve is drawn over it: ${b}`);
   assert.deepEqual(page.errors, []);
 });
