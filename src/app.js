@@ -275,7 +275,9 @@ async function boot() {
     // redo the document, as in Figma. The field is left first, so it shows the result.
     const t = e.target;
     if (!dialog.open && t instanceof HTMLInputElement && t.dataset.clean === 'true' && (e.ctrlKey || e.metaKey) && !e.altKey) {
-      const k = e.key.toLowerCase();
+      // The letter, else the key's place (Ctrl+Z on a Cyrillic or Greek layout types no z).
+      let k = e.key.toLowerCase();
+      if (!/^[a-z]$/.test(k) && /^Key[ZY]$/.test(e.code)) k = e.code.slice(3).toLowerCase();
       if (k === 'z' || k === 'y') {
         e.preventDefault();
         t.blur();
@@ -295,6 +297,9 @@ async function boot() {
     // (Inkscape); past the last (or first) key, Tab leaves the canvas as usual.
     if (e.key === 'Tab' && e.target === $('#stage') && !e.ctrlKey && !e.metaKey && !e.altKey && editor.tool === 'select') {
       const c = editor.selectedCurve(), keys = editor.selection.keys;
+      // With no curve selected, Tab selects the first visible one (its keys come next).
+      const first = !c && !e.shiftKey ? editor.doc.curves.find((x) => !x.hidden && x.keys.length) : null;
+      if (first) { e.preventDefault(); editor.select(first.id, []); return; }
       if (c && c.keys.length) {
         const step = e.shiftKey ? -1 : 1, n = c.keys.length;
         const next = keys.length ? keys[keys.length - 1] + step : (e.shiftKey ? n - 1 : 0);

@@ -1,4 +1,5 @@
-// Keyboard-only use: Space and Enter belong to a focused control, the inspector keeps its field
+// Keyboard-only use: a whole session without a mouse (create, step, move, joint, delete, undo,
+// scrub, play), shortcuts on a non-Latin layout; Space and Enter belong to a focused control, the inspector keeps its field
 // and arrow keys step it, a live region announces the selection, the Curves list is one tab stop
 // with arrow keys inside, and the selected row is always scrolled into view.
 import { test, before, after } from 'node:test';
@@ -208,5 +209,117 @@ test('Tab and Shift+Tab with the canvas focused step through the keys of the sel
   await page.keyboard.press('Tab');
   assert.notEqual(await active(page), 'Drawing canvas', 'past the last key Tab leaves the canvas');
   assert.deepEqual(await keys(), [2]);
+  assert.deepEqual(page.errors, []);
+});
+
+/** Press Tab (or Shift+Tab) until the focused element matches `want` (its aria-label or id). */
+async function tabTo(page, want, { shift = false, max = 80 } = {}) {
+  for (let i = 0; i < max; i++) {
+    if (want.test(String(await active(page)))) return;
+    await page.keyboard.press(shift ? 'Shift+Tab' : 'Tab');
+  }
+  throw new Error(`Tab never reached ${want} (at ${await active(page)})`);
+}
+const announced = (page) => page.locator('#announce').textContent();
+
+test('keyboard only: create a curve, step through its keys, move them, change a joint, delete, undo, scrub and play', async () => {
+  const page = await env.open();
+  await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }));
+  await page.evaluate(() => document.activeElement?.blur());
+  await tabTo(page, /^Drawing canvas$/);
+  // Create: P, then A adds keys (the first at the view's centre, each next one to its right);
+  // the arrows move the key just added; Enter ends the curve.
+  await page.keyboard.press('p');
+  await page.keyboard.press('a');
+  await page.keyboard.press('a');
+  await page.keyboard.press('Shift+ArrowUp');
+  await page.keyboard.press('a');
+  await page.keyboard.press('Enter');
+  let doc = await getDoc(page);
+  assert.equal(doc.curves.length, 1);
+  const made = doc.curves[0];
+  assert.equal(made.keys.length, 3);
+  const zoom = await page.evaluate(() => window.app.editor.camera.zoom);
+  const [k0, k1, k2] = made.keys.map((k) => k.p);
+  assert.ok(Math.abs(k1[0] - k0[0] - 40 / zoom) < 1e-9 && Math.abs(k1[1] - (k0[1] - 10)) < 1e-9, `the second key: 40 px right, nudged up 10 (${k0} -> ${k1})`);
+  assert.ok(Math.abs(k2[0] - k1[0] - 40 / zoom) < 1e-9 && k2[1] === k1[1]);
+  // Step through the keys with Tab: the first Tab selects the curve, then its keys one by one.
+  await page.keyboard.press('v');
+  await page.keyboard.press('Tab');
+  assert.match(await announced(page), /^Curve ".*", Bezier, 3 keys$/);
+  await page.keyboard.press('Tab');
+  assert.match(await announced(page), /^Key 1 of 3/);
+  await page.keyboard.press('Tab');
+  assert.match(await announced(page), /^Key 2 of 3/);
+  // Move it with the arrows.
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowDown');
+  doc = await getDoc(page);
+  assert.deepEqual(doc.curves[0].keys[1].p, [k1[0] + 2, k1[1] + 10]);
+  // And with the numeric fields: Tab out of the canvas (past the last key) on to Key x.
+  await page.keyboard.press('Tab');
+  assert.match(await announced(page), /^Key 3 of 3/);
+  await tabTo(page, /^Key x$/);
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('123');
+  await page.keyboard.press('Enter');
+  doc = await getDoc(page);
+  assert.equal(doc.curves[0].keys[2].p[0], 123);
+  // The joint of the selected key: the Continuity list, changed with the arrow keys.
+  await tabTo(page, /^Continuity$/, { shift: true });
+  assert.equal(doc.curves[0].keys[2].continuity, 'C0');
+  await page.keyboard.press('ArrowDown');
+  doc = await getDoc(page);
+  assert.notEqual(doc.curves[0].keys[2].continuity, 'C0', 'the joint changed');
+  const joint = doc.curves[0].keys[2].continuity;
+  // Back on the canvas: Delete removes the key, Ctrl+Z brings it back.
+  await tabTo(page, /^Drawing canvas$/);
+  const sel = await page.evaluate(() => window.app.editor.selection.keys);
+  assert.equal(sel.length, 1);
+  await page.keyboard.press('Delete');
+  assert.equal((await getDoc(page)).curves[0].keys.length, 2);
+  await page.keyboard.press('Control+z');
+  doc = await getDoc(page);
+  assert.equal(doc.curves[0].keys.length, 3);
+  assert.equal(doc.curves[0].keys[2].continuity, joint);
+  // The timeline: End, Home, Space plays and pauses; the Time slider scrubs with the arrows.
+  await page.keyboard.press('End');
+  assert.equal(await page.evaluate(() => window.app.getTime()), await page.evaluate(() => window.app.animator.duration));
+  await page.keyboard.press('Home');
+  assert.equal(await page.evaluate(() => window.app.getTime()), 0);
+  await page.keyboard.press(' ');
+  await page.waitForFunction(() => window.app.isPlaying());
+  await page.keyboard.press(' ');
+  await page.waitForFunction(() => !window.app.isPlaying());
+  await page.keyboard.press('Home');
+  await tabTo(page, /^Time$/);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  assert.ok(await page.evaluate(() => window.app.getTime()) > 0, 'the slider scrubbed');
+  assert.deepEqual(page.errors, []);
+});
+
+test('shortcuts on a non-Latin layout: Ctrl + the key at Z (я on a Russian layout) undoes, Ctrl+Shift+я redoes', async () => {
+  const page = await env.open();
+  await loadCurves(page, [S_CURVE]);
+  await page.evaluate(() => window.app.editor.select('c1', [1]));
+  await page.locator('#stage').focus();
+  const before = await getDoc(page);
+  await page.keyboard.press('ArrowRight');
+  const moved = await getDoc(page);
+  assert.notDeepEqual(moved, before);
+  const cdp = await page.context().newCDPSession(page);
+  // A real key event as a Russian layout sends it: key 'я', code 'KeyZ'; Ctrl = 2, Shift = 8.
+  const press = async (modifiers, key) => {
+    for (const type of ['rawKeyDown', 'keyUp']) await cdp.send('Input.dispatchKeyEvent', { type, key, code: 'KeyZ', windowsVirtualKeyCode: 90, modifiers });
+  };
+  await press(2, 'я');
+  assert.deepEqual(await getDoc(page), before, 'Ctrl+я undid the nudge');
+  await press(2 | 8, 'Я');
+  assert.deepEqual(await getDoc(page), moved, 'Ctrl+Shift+Я redid it');
+  // A Greek layout puts ζ at KeyZ: the same, by code.
+  await press(2, 'ζ');
+  assert.deepEqual(await getDoc(page), before);
   assert.deepEqual(page.errors, []);
 });

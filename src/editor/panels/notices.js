@@ -97,7 +97,8 @@ export function showShortcuts(dialog, shortcuts) {
     [['Arrow keys in a number field'], 'Step the value (Shift: 10, Alt: 0.1)'],
     [['Arrow keys in the Curves list'], 'Move between curves (select) and along a row'],
     [['F2', 'double-click'], 'Rename the curve of the focused row'],
-    [['Tab', 'Shift + Tab'], 'On the canvas: the next / previous key of the selected curve; elsewhere: the next control (Space or Enter presses it)'],
+    [['Tab', 'Shift + Tab'], 'On the canvas: the next / previous key of the selected curve (with none selected, Tab selects the first curve); elsewhere: the next control (Space or Enter presses it)'],
+    [['A (Add point tool)'], 'Add a key from the keyboard: a new curve at the centre, then each next key to the right; arrows move it, Enter ends'],
   ];
   for (const [k, v] of extra) addRow(k, v);
   const hint = document.createElement('p'); hint.className = 'hint'; hint.textContent = 'Esc or a click outside closes this list.';

@@ -4,6 +4,7 @@
 // drawn every click continues it, on another curve too; otherwise a click on a curve inserts a key
 // there keeping the shape. A press on the first key closes the curve (a drag from it shapes the
 // closing tangent); a second click on the key just placed (a double-click), Enter or Esc ends it.
+// From the keyboard, A adds a key (see keyboardKey).
 // A curve the pen leaves with one key is removed. Adding a key and pulling its tangent is one undo
 // entry.
 //   idle -> pulling -> idle
@@ -50,6 +51,33 @@ function finish(ed, m) {
   // Deselect: the curve is done, and the toolbar's Type now means the type of the next curve.
   ed.select(null);
   return true;
+}
+
+// A (with the canvas focused): add a key from the keyboard, as a click without a pull would: the
+// next key of the curve being drawn (or continued), one grid step of about 40 screen pixels past
+// its end along the screen's x axis, or the first key of a new curve at the centre of the view.
+// The arrow keys then move it, Enter ends the curve.
+const KEY_STEP_PX = 40;
+function keyboardKey(ed, m) {
+  const cont = continuation(ed);
+  let doc, id, index;
+  if (cont) {
+    const end = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1].p;
+    const step = (cont.atStart ? -KEY_STEP_PX : KEY_STEP_PX) / ed.camera.zoom;
+    id = cont.curve.id;
+    ({ doc, index } = appendKey(ed.doc, id, makeKey(cont.curve.type, snapToGrid(ed.options, [end[0] + step, end[1]])), cont.atStart));
+  } else {
+    const { width, height } = ed.viewport;
+    ({ doc, id } = createCurve(ed.doc, { type: ed.options.newType, keys: [{ p: snapToGrid(ed.options, ed.localAt(null, [width / 2, height / 2])) }] }));
+    index = 0;
+  }
+  if (HAS_HANDLES(curveById(doc, id).type)) doc = setContinuityOf(doc, id, [index], 'C0');
+  if (ed.apply(doc, 'Add key') === false) return;
+  ed.select(id, [index]);
+  m.drawingId = id;
+  m.drawingAtStart = !!cont?.atStart;
+  ed.notify(cont ? `Key ${index + 1} added: arrows move it, A adds the next, Enter ends the curve.` : 'Curve started: arrows move the key, A adds the next, Enter ends the curve.', 'info', { key: 'pen-keyboard' });
+  return undefined;
 }
 
 export const penTool = {
@@ -117,6 +145,7 @@ export const penTool = {
         return 'pulling';
       },
       key(ed, e, m) {
+        if ((e.key === 'a' || e.key === 'A' || e.code === 'KeyA') && !e.ctrlKey && !e.metaKey && !e.altKey) return keyboardKey(ed, m);
         if (e.key !== 'Enter' && e.key !== 'Escape') return false;
         if (finish(ed, m)) return;
         if (e.key === 'Escape' && ed.selection.curveId) { ed.select(null); return; }
