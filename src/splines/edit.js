@@ -1,11 +1,12 @@
 // Edits of one curve, as pure functions curve -> new curve (the argument is never changed).
 // Inserting a key keeps the shape exactly for Bezier and Hermite (de Casteljau subdivision; the
 // Hermite rates scale with the sub-interval: t R on the left, (1 - t) R on the right). The uniform
-// B-spline and Catmull-Rom cannot keep it: Catmull-Rom gets the new key on the curve at u, and the
-// B-spline gets a new control point and re-fits it with its two neighbours (least squares on the
+// B-spline and Catmull-Rom cannot keep it: Catmull-Rom gets the new key where the largest change
+// of the shape is smallest without a new loop or cusp (see insertCatmullRom), and the B-spline gets a new control point and re-fits it with its two neighbours (least squares on the
 // few segments they shape; ends and corners stay), so the change is small and local.
 import { structure, locate, segmentCount } from './segments.js';
 import { segmentBezier, deCasteljau, bezierPart } from './bezier.js';
+import { weights } from './bases.js';
 import { pointAt } from './evaluate.js';
 import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
 import { convert } from './convert.js';
@@ -43,13 +44,128 @@ export function insertKey(curve, u) {
     keys.splice(i + 1, 0, key);
     return { curve: withKeys(curve, keys), exact: true, index: i + 1 };
   }
-  if (curve.type === 'catmull-rom') {
-    const keys = curve.keys.slice();
-    keys.splice(i + 1, 0, { p: pointAt(curve, u), continuity: 'C1' });
-    const out = withKeys(curve, keys);
-    return { curve: out, exact: sameShape(curve, out), index: i + 1 };
-  }
+  if (curve.type === 'catmull-rom') return insertCatmullRom(curve, i, t);
   return insertBSpline(curve, i);
+}
+
+// Catmull-Rom: the new key X goes between keys i and i + 1. Only the (at most four) segments
+// whose window holds X change; X is placed where the largest distance between the old and the
+// new shape there (a sampled Hausdorff distance, SAMPLES a segment) is smallest, among the places
+// that make no loop (crossing) and no cusp (sharp turn) the old curve did not have there. On the
+// old curve at u is a poor place near a key: the short segment keeps the long tangents of its
+// neighbours and hooks (issue 7, defect 4). Search: X on the old segment at 15 parameters, then
+// Nelder-Mead in the plane from the best of them.
+const SAMPLES = 32;
+
+function insertCatmullRom(curve, i, t) {
+  const n = curve.keys.length, index = i + 1, mOld = segmentCount(curve);
+  const keys = curve.keys.slice();
+  keys.splice(index, 0, { p: pointAt(curve, (i + t) / mOld), continuity: 'C1' });
+  const { basis, count, refs } = structure(withKeys(curve, keys));
+  const wrap = (k, m) => (curve.closed ? ((k % m) + m) % m : k);
+  const pick = (ks, m) => [...new Set(ks.map((k) => wrap(k, m)).filter((k) => k >= 0 && k < m))];
+  const newSegs = pick([i - 1, i, i + 1, i + 2], count).filter((k) => [0, 1, 2, 3].some((l) => refs[4 * k + l] === index));
+  const oldSegs = pick([i - 1, i, i + 1], mOld);
+  const W = Array.from({ length: SAMPLES + 1 }, (_, q) => weights(basis, q / SAMPLES));
+  const oldLines = oldSegs.map((k) => polyline(segmentBezier(curve, k)));
+  const oldPts = oldLines.flat(), oldShape = shapeOf(oldLines);
+  const newLines = (X) => newSegs.map((k) => W.map((w) => {
+    let x = 0, y = 0;
+    for (let l = 0; l < 4; l++) { const j = refs[4 * k + l], p = j === index ? X : keys[j].p; x += w[l] * p[0]; y += w[l] * p[1]; }
+    return [x, y];
+  }));
+  const turnLimit = Math.max(1.5 * oldShape.turn, TURN);
+  const cost = (X) => {
+    const lines = newLines(X), s = shapeOf(lines);
+    const d = hausdorff(lines, oldLines, oldPts);
+    return s.crossings <= oldShape.crossings && s.turn <= turnLimit ? d : Infinity;
+  };
+  const bez = segmentBezier(curve, i);
+  let best = null, bestCost = Infinity, fallback = keys[index].p, fallbackDev = Infinity;
+  for (let q = 1; q < 16; q++) {
+    const X = bezierAt(bez, q / 16), c = cost(X);
+    if (c < bestCost) { bestCost = c; best = X; }
+    const d = hausdorff(newLines(X), oldLines, oldPts);
+    if (d < fallbackDev) { fallbackDev = d; fallback = X; }
+  }
+  if (best) best = nelderMead(cost, best, bestCost, 0.05 * (Math.hypot(bez[3][0] - bez[0][0], bez[3][1] - bez[0][1]) || 1));
+  // No place keeps the curve free of new loops (none was seen): the least change, as measured.
+  keys[index] = { p: best ?? fallback, continuity: 'C1' };
+  const out = withKeys(curve, keys);
+  return { curve: out, exact: sameShape(curve, out), index };
+}
+
+const TURN = 0.35; // radians between two sample chords: sharper than this where the old was not is a cusp
+
+function bezierAt([A, B, C, D], t) {
+  const s = 1 - t, a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
+  return [a * A[0] + b * B[0] + c * C[0] + d * D[0], a * A[1] + b * B[1] + c * C[1] + d * D[1]];
+}
+const polyline = (bez) => Array.from({ length: SAMPLES + 1 }, (_, q) => bezierAt(bez, q / SAMPLES));
+
+/** Largest distance from a point of one set of polylines to the other, both ways. */
+function hausdorff(lines, oldLines, oldPts) {
+  let d = 0;
+  for (const line of lines) for (const p of line) d = Math.max(d, toLines(p, oldLines));
+  for (const p of oldPts) d = Math.max(d, toLines(p, lines));
+  return d;
+}
+
+function toLines(p, lines) {
+  let best = Infinity;
+  for (const line of lines) for (let k = 0; k + 1 < line.length; k++) {
+    const a = line[k], b = line[k + 1], ex = b[0] - a[0], ey = b[1] - a[1], L = ex * ex + ey * ey;
+    const s = L > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / L)) : 0;
+    const d = (a[0] + s * ex - p[0]) ** 2 + (a[1] + s * ey - p[1]) ** 2;
+    if (d < best) best = d;
+  }
+  return Math.sqrt(best);
+}
+
+/** Crossings of the chords of consecutive polylines (not at shared ends), and the sharpest turn. */
+function shapeOf(lines) {
+  const chords = [];
+  for (const line of lines) for (let k = 0; k + 1 < line.length; k++) {
+    const a = line[k], b = line[k + 1];
+    if (a[0] !== b[0] || a[1] !== b[1]) chords.push([a, b]);
+  }
+  let crossings = 0, turn = 0;
+  for (let x = 0; x < chords.length; x++) {
+    const [a, b] = chords[x];
+    if (x > 0) {
+      const [c, d] = chords[x - 1];
+      turn = Math.max(turn, Math.abs(Math.atan2((d[0] - c[0]) * (b[1] - a[1]) - (d[1] - c[1]) * (b[0] - a[0]), (d[0] - c[0]) * (b[0] - a[0]) + (d[1] - c[1]) * (b[1] - a[1]))));
+    }
+    for (let y = x + 2; y < chords.length; y++) if (crosses(a, b, chords[y][0], chords[y][1])) crossings++;
+  }
+  return { crossings, turn };
+}
+
+const orient = (a, b, c) => (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+function crosses(a, b, c, d) {
+  const o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+}
+
+/** Minimise f over the plane from x0 (f(x0) = f0 finite), initial step h: Nelder-Mead. */
+function nelderMead(f, x0, f0, h, iterations = 80) {
+  let s = [[x0, f0], [[x0[0] + h, x0[1]], 0], [[x0[0], x0[1] + h], 0]];
+  s[1][1] = f(s[1][0]); s[2][1] = f(s[2][0]);
+  const mix = (a, b, w) => [a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])];
+  for (let it = 0; it < iterations; it++) {
+    s.sort((a, b) => a[1] - b[1]);
+    const [[b], [g], [w, fw]] = s, c = mix(b, g, 0.5);
+    if (Math.hypot(w[0] - b[0], w[1] - b[1]) < 1e-9 * h) break;
+    const r = mix(w, c, 2), fr = f(r);
+    if (fr < s[0][1]) { const e = mix(w, c, 3), fe = f(e); s[2] = fe < fr ? [e, fe] : [r, fr]; continue; }
+    if (fr < s[1][1]) { s[2] = [r, fr]; continue; }
+    const k = mix(w, c, 0.5), fk = f(k);
+    if (fk < fw) { s[2] = [k, fk]; continue; }
+    s = [s[0], [mix(b, g, 0.5), 0], [mix(b, w, 0.5), 0]];
+    s[1][1] = f(s[1][0]); s[2][1] = f(s[2][0]);
+  }
+  s.sort((a, b) => a[1] - b[1]);
+  return s[0][0];
 }
 
 // de Casteljau at t on segment i of a Bezier curve, in scalars (split and the pen call this):

@@ -97,10 +97,68 @@ describe('edit: insertKey', () => {
       approx(best.map((k) => k.p), a.keys.map((k) => k.p), 1e-12, `${type} u=${u}`);
     }
   });
-  test('catmull-rom: the inserted key is on the old curve at u', () => {
+  test('catmull-rom: the inserted key lies between its neighbours, near the old curve (within the shape change)', () => {
     const c = randomCurve(rng(74), 'catmull-rom', { n: 5 });
-    const r = insertKey(c, 0.3);
-    approx(r.curve.keys[r.index].p, pointAt(c, 0.3), 1e-13);
+    const r = insertKey(c, 0.3), X = r.curve.keys[r.index].p;
+    assert.equal(r.index, 2);
+    const moved = Math.max(farthest(r.curve, c), farthest(c, r.curve));
+    assert.ok(nearest(c, X).distance <= moved + 1e-9, `key ${nearest(c, X).distance} from the old curve, shape moved ${moved}`);
+  });
+  // Independent measures on a dense sampling of the whole curve: chords that cross (a loop), and
+  // the sharpest turn between consecutive chords (a cusp turns by nearly pi).
+  const polylineOf = (c, count = 2000) => { const s = sample(c, count); return Array.from({ length: count }, (_, k) => [s[2 * k], s[2 * k + 1]]); };
+  const cross = (a, b, c, d) => {
+    const o = (p, q, r) => Math.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+    return o(a, b, c) * o(a, b, d) < 0 && o(c, d, a) * o(c, d, b) < 0;
+  };
+  const loops = (c) => {
+    const P = polylineOf(c);
+    let n = 0;
+    for (let x = 0; x + 1 < P.length; x++) for (let y = x + 2; y + 1 < P.length; y++) if (cross(P[x], P[x + 1], P[y], P[y + 1])) n++;
+    return n;
+  };
+  const sharpest = (c) => {
+    const P = polylineOf(c);
+    let worst = 0;
+    for (let k = 1; k + 1 < P.length; k++) {
+      const a = [P[k][0] - P[k - 1][0], P[k][1] - P[k - 1][1]], b = [P[k + 1][0] - P[k][0], P[k + 1][1] - P[k][1]];
+      if (Math.hypot(...a) > 0 && Math.hypot(...b) > 0) worst = Math.max(worst, Math.abs(Math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])));
+    }
+    return worst;
+  };
+  const HOOK = makeCurve('catmull-rom', [[0, 0], [100, 0], [200, 80], [300, 0], [400, 0]].map((p) => ({ p, continuity: 'C1' })));
+  test('regression: a Catmull-Rom key inserted next to a key makes no loop or cusp (the key on the curve at u hooked it)', () => {
+    for (const u of [0.49, 0.495, 0.26, 0.51, 0.74]) {
+      const r = insertKey(HOOK, u);
+      assert.equal(r.exact, false);
+      assert.equal(loops(r.curve), 0, `u = ${u}: a loop`);
+      assert.ok(sharpest(r.curve) <= 2 * sharpest(HOOK), `u = ${u}: turns by ${sharpest(r.curve)} where the old curve turned by ${sharpest(HOOK)}`);
+      // What the old insertion did (the key on the curve at u) moved the shape more.
+      const onCurve = { ...HOOK, keys: [...HOOK.keys.slice(0, r.index), { p: pointAt(HOOK, u), continuity: 'C1' }, ...HOOK.keys.slice(r.index)] };
+      const moved = Math.max(farthest(r.curve, HOOK), farthest(HOOK, r.curve));
+      const movedOnCurve = Math.max(farthest(onCurve, HOOK), farthest(HOOK, onCurve));
+      assert.ok(moved < movedOnCurve, `u = ${u}: moved ${moved}, the key at P(u) moved it ${movedOnCurve}`);
+      assert.ok(moved <= 0.05 * sizeOf(HOOK), `u = ${u}: moved ${moved}`);
+    }
+    // Near the peak, P(u) makes the loop.
+    const at = 0.495, onCurve = { ...HOOK, keys: [...HOOK.keys.slice(0, 2), { p: pointAt(HOOK, at), continuity: 'C1' }, ...HOOK.keys.slice(2)] };
+    assert.ok(loops(onCurve) > 0 || sharpest(onCurve) > 2 * sharpest(HOOK), 'the case reproduces the hook');
+  });
+  test('catmull-rom insertion minimises the largest change: no nearby place of the new key changes the shape less', () => {
+    const rand = rng(75);
+    for (const closed of [false, true]) for (let trial = 0; trial < 3; trial++) {
+      const c = randomCurve(rand, 'catmull-rom', { n: 7, closed, continuity: 'smooth' });
+      const r = insertKey(c, (2 + rand()) / segmentCount(c)), X = r.curve.keys[r.index].p;
+      const moved = (cv) => Math.max(farthest(cv, c), farthest(c, cv));
+      const here = moved(r.curve), h = 0.02 * dist(c.keys[2].p, c.keys[3].p);
+      for (let a = 0; a < 8; a++) {
+        const keys = r.curve.keys.slice();
+        keys[r.index] = { ...keys[r.index], p: [X[0] + h * Math.cos(a * Math.PI / 4), X[1] + h * Math.sin(a * Math.PI / 4)] };
+        const there = moved({ ...r.curve, keys });
+        // The search measures 32 samples a segment; the check measures exactly (nearest): a little slack.
+        assert.ok(here <= there * 1.02 + 1e-9 * sizeOf(c), `${closed} ${trial}: ${here} at the key, ${there} ${h} away`);
+      }
+    }
   });
   test('a one-key curve has nowhere to insert', () => {
     assert.throws(() => insertKey(randomCurve(rng(75), 'bezier', { n: 1 }), 0.5), /two keys/);
