@@ -4,7 +4,7 @@ import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/command
 import { invertAffine, applyLinear } from '../splines/index.js';
 
 export function installEditActions(ed) {
-  for (const id of ['select', 'pen', 'delete', 'hand']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
+  for (const id of ['select', 'pen', 'delete', 'hand', 'draw']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
   ed.defineAction('undo', () => ed.undo());
   ed.defineAction('redo', () => ed.redo());
   ed.defineAction('delete', () => {

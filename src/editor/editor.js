@@ -24,8 +24,9 @@ import { selectTool } from './tools/select.js';
 import { penTool } from './tools/pen.js';
 import { deleteTool } from './tools/delete.js';
 import { handTool } from './tools/hand.js';
+import { drawTool } from './tools/draw.js';
 
-export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, hand: handTool };
+export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, hand: handTool, draw: drawTool };
 
 /** Ids of the curves of a document that have a single key, but for the one the pen is drawing. */
 const stubs = (doc, drawing) => doc.curves.filter((c) => c.keys.length < 2 && c.id !== drawing).map((c) => c.id);

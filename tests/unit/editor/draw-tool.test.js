@@ -12,8 +12,8 @@ import { editorWith, docOf } from './env.js';
 
 function withTool(tool, doc = docOf(), camera) {
   const env = editorWith('select', doc, camera);
-  env.ed.addTool(tool);
-  env.ed.setTool(tool.id);
+  if (!env.ed.tools[tool.id]) env.ed.addTool(tool); // the Reference tool comes with its panel
+  env.ed.run(`tool.${tool.id}`) || env.ed.setTool(tool.id);
   return env;
 }
 const ev = (screen, extra = {}) => ({ screen, world: screen, button: 0, shiftKey: false, altKey: false, ...extra });
