@@ -213,21 +213,29 @@ async function boot() {
   installFontImport(editor, { toasts }); // Import font: text in a font file as glyph nodes (issue 9)
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
   // Examples open like a file: undoable, the current drawing one Ctrl+Z away.
+  // The last example chosen wins: choosing another aborts the fetch of the one before, and a
+  // reply that arrives after a newer choice is dropped.
   const examples = $('#examples');
+  let exampleFetch = null, exampleSeq = 0;
   examples.addEventListener('change', async () => {
     const name = examples.value;
     examples.value = '';
     $('#stage').focus({ preventScroll: true });
+    exampleFetch?.abort();
+    const seq = ++exampleSeq, controller = exampleFetch = new AbortController();
     try {
-      const res = await fetch(`examples/${name}.json`);
+      const res = await fetch(`examples/${name}.json`, { signal: controller.signal });
       if (!res.ok) throw new Error(`the server answered ${res.status}`);
-      const doc = editor.load(await res.text(), `Open example "${name}"`);
+      const text = await res.text();
+      if (seq !== exampleSeq) return;
+      const doc = editor.load(text, `Open example "${name}"`);
       editor.fitAll();
       // An animation is shown moving: it plays at once (Space pauses).
       const moving = doc.animation.tracks.length > 0;
       if (moving) animator.play();
       toasts.show(`Example opened${moving ? ' and playing (Space pauses)' : ''}. Undo (Ctrl+Z) returns to your drawing.`);
     } catch (err) {
+      if (seq !== exampleSeq) return; // a newer choice aborted this one
       toasts.show(`The example could not be opened: ${err.message}`, 'error');
     }
   });

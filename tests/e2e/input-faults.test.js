@@ -332,3 +332,32 @@ for (const dpr of [1, 2]) {
     await page.context().close();
   });
 }
+
+// --- examples chosen quickly --------------------------------------------------------------------
+test('choosing examples quickly: the last one chosen is shown, not the one whose fetch finished last', async () => {
+  const page = await env.open();
+  const names = (doc) => doc.curves.map((c) => c.name).join('|');
+  const fetchDoc = (name) => page.evaluate(async (n) => (await (await fetch(`examples/${n}.json`)).json()), name);
+  const ball = await fetchDoc('ball'), fish = await fetchDoc('fish');
+  assert.notEqual(names(ball), names(fish));
+  // The first choice's reply is slow; the second's is quick.
+  let slowSent = null;
+  await page.route('**/examples/ball.json', async (route) => {
+    await new Promise((r) => setTimeout(r, 1500));
+    slowSent = Date.now();
+    await route.continue().catch(() => {}); // aborted by the page: nothing to continue
+  });
+  await page.selectOption('#examples', 'ball');
+  await page.selectOption('#examples', 'fish');
+  await page.waitForFunction((n) => window.app.getDocument().curves.map((c) => c.name).join('|') === n, names(fish));
+  await page.waitForTimeout(2000); // the slow reply has come (or was aborted)
+  assert.ok(slowSent, 'the slow reply was sent');
+  assert.equal(names(await getDoc(page)), names(fish), 'still the last one chosen');
+  assert.equal(await page.locator('.toast.error').count(), 0, 'no error for the abandoned choice');
+  // One Ctrl+Z returns to the drawing before: the abandoned example never entered the history.
+  await page.locator('#stage').focus();
+  await page.keyboard.press('Control+z');
+  assert.notEqual(names(await getDoc(page)), names(ball));
+  assert.deepEqual(page.errors.filter((e) => !/ERR_FAILED|aborted/i.test(e)), []);
+  await page.context().close();
+});
