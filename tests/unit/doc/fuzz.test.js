@@ -102,7 +102,7 @@ function mutate(seed, r, json = false) {
     else if (op < 0.75) at[pick(r, Array.isArray(at) ? FIELDS.filter((f) => f !== 'length') : FIELDS)] = hostile(r, json);
     else if (op < 0.82 && Array.isArray(at) && at.length) at.push(...clone(at.slice(0, 1 + Math.floor(r() * Math.min(at.length, 1000))))); // duplicates (ids too)
     else if (op < 0.88 && keys.length) { const k = pick(r, keys); const other = pick(r, all); at[k] = other === at ? {} : clone(other); }
-    else if (op < 0.93 && keys.length) at[pick(r, keys)] = pick(r, [String(at[pick(r, keys)]), Number(at[pick(r, keys)]), [at[pick(r, keys)]]]);
+    else if (op < 0.93 && keys.length) { const v = at[pick(r, keys)]; let x; try { x = pick(r, [String(v), Number(v), [v]]); } catch { x = [v]; } at[pick(r, keys)] = x; } // a value of the wrong type
     else if (keys.length) at[pick(r, keys)] = between(r, -2e9, 2e9);
   }
   return doc;
