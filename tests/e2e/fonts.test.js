@@ -153,3 +153,56 @@ test('a WOFF font, a CFF font, characters the font lacks, and a file that is not
   assert.equal(doc.scene.nodes.at(-1).shape.curves.length, 2);
   assert.deepEqual(page.errors, []);
 });
+
+test('imported glyphs draw with their counters open in both renderer back ends (Canvas2D and WebGL2)', async () => {
+  const page = await env.open();
+  await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }));
+  const dialog = await openDialog(page);
+  await page.locator('#font-file').setInputFiles(fixture('NimbusSans-Regular.otf'));
+  await page.waitForFunction(() => /Nimbus Sans/.test(document.querySelector('#font-status').textContent));
+  await page.locator('#font-text').click({ clickCount: 3 });
+  await page.keyboard.type('oB');
+  await page.keyboard.press('Enter');
+  await dialog.waitFor({ state: 'hidden' });
+  const out = await page.evaluate(async () => {
+    const R = await import('/src/anim/render/index.js');
+    const { frameOf } = await import('/src/anim/frame.js');
+    const doc = window.app.getDocument(), pose = window.app.getPose();
+    const pts = doc.curves.flatMap((c) => c.keys.map((k) => k.p));
+    const x0 = Math.min(...pts.map((p) => p[0])), x1 = Math.max(...pts.map((p) => p[0]));
+    const y0 = Math.min(...pts.map((p) => p[1])), y1 = Math.max(...pts.map((p) => p[1]));
+    const W = 400, H = 200, s = Math.min((W - 20) / (x1 - x0), (H - 20) / (y1 - y0));
+    const view = [s, 0, 0, s, 10 - x0 * s, 10 - y0 * s];
+    // The counter of "o" (its smaller contour) and of "B"'s upper bowl: centres of their boxes.
+    const centres = doc.scene.nodes.map((n) => {
+      const boxes = n.shape.curves.map((id) => {
+        const ks = doc.curves.find((c) => c.id === id).keys.map((k) => k.p);
+        const b = [Math.min(...ks.map((p) => p[0])), Math.max(...ks.map((p) => p[0])), Math.min(...ks.map((p) => p[1])), Math.max(...ks.map((p) => p[1]))];
+        return { b, area: (b[1] - b[0]) * (b[3] - b[2]) };
+      }).sort((a, b) => b.area - a.area);
+      const c = boxes[boxes.length - 1].b, o = boxes[0].b;
+      return { hole: [(c[0] + c[1]) / 2 * s + view[4], (c[2] + c[3]) / 2 * s + view[5]], ink: [(o[0] + c[0]) / 2 * s + view[4], (c[2] + c[3]) / 2 * s + view[5]] };
+    });
+    const result = {};
+    for (const kind of ['canvas2d', 'webgl2']) {
+      const canvas = document.createElement('canvas');
+      document.body.append(canvas);
+      const b = R.createBackend(kind, canvas);
+      b.resize(W, H, 1);
+      b.draw(frameOf(doc, pose, view, { background: '#ffffff' }));
+      result[kind] = centres.map(({ hole, ink }) => ({
+        hole: Array.from(b.readPixels(Math.round(hole[0]), Math.round(hole[1]), 1, 1)).slice(0, 3),
+        ink: Array.from(b.readPixels(Math.round(ink[0]), Math.round(ink[1]), 1, 1)).slice(0, 3),
+      }));
+      b.dispose(); canvas.remove();
+    }
+    return result;
+  });
+  for (const kind of ['canvas2d', 'webgl2']) {
+    out[kind].forEach(({ hole, ink }, i) => {
+      assert.ok(Math.min(...hole) > 200, `${kind}: the counter of glyph ${i} is open: ${hole}`);
+      assert.ok(Math.max(...ink) < 60, `${kind}: the glyph ${i} itself is filled: ${ink}`);
+    });
+  }
+  assert.deepEqual(page.errors, []);
+});
