@@ -30,7 +30,7 @@ import { mountTimeline } from './anim/ui/timeline.js';
 import { mountGraph } from './anim/graph/graph.js';
 import { mountNodesPanel } from './anim/ui/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
-import { cameraMatrix } from './editor/camera.js';
+import { cameraMatrix, MAX_PAN } from './editor/camera.js';
 import { installVideoExports } from './anim/export/install.js';
 import { installLottieExports } from './anim/export/install-lottie.js';
 
@@ -56,7 +56,7 @@ function restoreView(editor, storage) {
   try {
     const v = JSON.parse(storage.getItem(VIEW_KEY) ?? 'null');
     const ok = (n) => typeof n === 'number' && Number.isFinite(n);
-    if (v && ok(v.cx) && ok(v.cy) && ok(v.zoom) && v.zoom > 0 && v.zoom <= 1000 && (v.zoomY === undefined || (ok(v.zoomY) && v.zoomY !== 0))) {
+    if (v && ok(v.cx) && ok(v.cy) && Math.abs(v.cx) <= MAX_PAN && Math.abs(v.cy) <= MAX_PAN && ok(v.zoom) && v.zoom > 0 && v.zoom <= 1000 && (v.zoomY === undefined || (ok(v.zoomY) && v.zoomY !== 0))) {
       const zy = v.zoomY ?? v.zoom, { width, height } = editor.viewport;
       const cam = { x: v.cx - width / 2 / v.zoom, y: v.cy - height / 2 / zy, zoom: v.zoom };
       if (v.zoomY !== undefined && v.zoomY !== v.zoom) cam.zoomY = v.zoomY;
@@ -102,7 +102,7 @@ async function boot() {
       ? 'Not saved: browser storage holds only drawings this version cannot read — Export now'
       : tooLarge ? `Not saved: this drawing is too large for browser storage (${mb(tooLarge.chars)} characters, ${mb(tooLarge.room)} free) — Export now`
       : 'Not saved: storage is full — Export now', [exportNow]);
-    else if (saveState === 'conflict') saveWarning.show('Not saved: this drawing was changed in another tab. Saving here is paused so that neither tab overwrites the other.', [['Reload the newer version', () => adoptTheirs()], ['Keep mine', () => autosave.resolve('mine')]]);
+    else if (saveState === 'conflict') saveWarning.show(`${autosave.unsaved ? 'Not saved: this' : 'This'} drawing was changed in another tab${autosave.unsaved ? '' : ' (this tab shows an older version)'}. Saving here is paused so that neither tab overwrites the other.`, [['Reload the newer version', () => adoptTheirs()], ['Keep mine', () => autosave.resolve('mine')]]);
     else saveWarning.hide();
   };
   const mb = (n) => `${(n / 1e6).toFixed(1)} M`;
@@ -132,7 +132,14 @@ async function boot() {
         : `Your saved drawing could not be read (${reason}). ${where}: Download it.${saved.doc ? '' : ' The example is shown instead.'}`;
       toasts.show(text, 'error', {
         sticky: true, key: `autosave-kept-${i}`,
-        actions: [['Download it', () => download(new Blob([k.raw], { type: 'application/json' }), `spline-studio-saved-drawing${i ? `-${i + 1}` : ''}.json`)]],
+        actions: [
+          ['Download it', () => download(new Blob([k.raw], { type: 'application/json' }), `spline-studio-saved-drawing${i ? `-${i + 1}` : ''}.json`)],
+          // Deleting it frees its room in storage; asked first, as it cannot be undone.
+          ['Delete it…', async () => {
+            const yes = await ask($('#dialog'), { title: 'Delete the saved drawing?', text: `It is removed from this browser's storage for good (${mb(k.raw.length)} characters). Download it first to keep a copy.`, buttons: [{ label: 'Cancel', value: false }, { label: 'Delete it', value: true, kind: 'danger' }] });
+            if (yes) { try { storage.removeItem(k.key); } catch { /* already gone */ } toasts.show('The saved drawing was deleted from this browser.', 'info'); }
+          }],
+        ],
       });
     });
   }
@@ -259,6 +266,7 @@ async function boot() {
     if (saveState !== 'error') saveState = autosave.conflict ? 'conflict' : 'pending';
     autosave.schedule(editor.doc);
     setStatus();
+    if (saveState === 'conflict') showUnsaved();
   });
   let lastSaved = editor.doc;
   checkFits();

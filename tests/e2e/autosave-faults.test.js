@@ -92,8 +92,17 @@ test('the issue 10 case: a 3.9 M-character newer-version state too big to copy s
   await page.reload();
   await page.waitForFunction(() => window.app?.ready === true);
   assert.deepEqual(await getDoc(page), edited, 'the new work opens');
-  await page.getByRole('alert').filter({ hasText: /newer version/ }).waitFor();
+  const again = page.getByRole('alert').filter({ hasText: /newer version/ });
+  await again.waitFor();
   assert.equal((await storedKeys(page))[KEY], raw);
+  // Delete it… (asked first) frees its room; the new work still opens, with no notice.
+  await again.getByRole('button', { name: 'Delete it…' }).click();
+  await page.getByRole('dialog').getByRole('button', { name: 'Delete it', exact: true }).click();
+  assert.equal((await storedKeys(page))[KEY], undefined);
+  await page.reload();
+  await page.waitForFunction(() => window.app?.ready === true);
+  assert.deepEqual(await getDoc(page), edited);
+  assert.equal(await page.getByRole('alert').filter({ hasText: /saved drawing/ }).count(), 0);
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
@@ -121,7 +130,7 @@ test('a stored revision of 1e308: a stale tab is told and cannot overwrite the n
   assert.ok(Number.isSafeInteger(saved.rev));
   // The other tab learns of it at once (the storage event), before it edits anything.
   const warning = b.locator('#save-warning');
-  await warning.filter({ hasText: /changed in another tab/ }).waitFor();
+  await warning.filter({ hasText: /^This drawing was changed in another tab \(this tab shows an older version\)/ }).waitFor();
   await nudge(b);
   await b.waitForTimeout(600);
   assert.deepEqual(JSON.parse(await b.evaluate((k) => localStorage.getItem(k), KEY)).doc, saved.doc, 'the stale tab did not overwrite');
