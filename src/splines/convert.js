@@ -15,10 +15,37 @@ const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const GOOD_FIT = 0.01; // a fit within 1% of the curve's size is good enough to stop adding keys
 const same = (a, b) => a[0] === b[0] && a[1] === b[1];
 
-/** Convert `curve` to `type`: { curve, exact }. */
+// A conversion remembers its source by the identity of the keys it made (documents are immutable:
+// any edit makes a new keys array). Converting those keys, unedited, back to the source's type
+// returns the source's own keys, so A -> B -> A gives A back exactly, however B was fitted, and
+// converting the same keys to the same type again gives the same keys (alternating conversions
+// do not drift). After a reload the memory is gone and the fits below decide.
+const sources = new WeakMap(); // keys made -> { type, closed, keys, exact }: where they came from
+const results = new WeakMap(); // source keys -> { [type]: { closed, keys, exact } }
+
+/**
+ * Convert `curve` to `type`: { curve, exact } (`exact`: the result traces the same shape). With
+ * `restored: true` the keys are those the curve was converted from (see above); `exact` then
+ * says whether that conversion was exact.
+ */
 export function convert(curve, type) {
   if (!(type in SMOOTH)) throw new Error(`unknown curve type "${type}"`);
   if (type === curve.type) return { curve, exact: true };
+  const closed = !!curve.closed, src = sources.get(curve.keys);
+  if (src && src.type === type && src.closed === closed) return { curve: { ...curve, type, keys: src.keys }, exact: src.exact, restored: true };
+  const done = results.get(curve.keys)?.[type];
+  if (done && done.closed === closed) return { curve: { ...curve, type, keys: done.keys }, exact: done.exact };
+  const r = convertAnew(curve, type);
+  if (r.curve.keys !== curve.keys && curve.keys.length) {
+    sources.set(r.curve.keys, { type: curve.type, closed, keys: curve.keys, exact: r.exact });
+    let byType = results.get(curve.keys);
+    if (!byType) results.set(curve.keys, (byType = {}));
+    byType[type] = { closed, keys: r.curve.keys, exact: r.exact };
+  }
+  return r;
+}
+
+function convertAnew(curve, type) {
   const base = { ...curve, type };
   const keys = curve.keys;
   if (keys.length < 2) {
@@ -98,7 +125,7 @@ function fitCurve(base, type, pieces, joints, closed, from) {
       const r = fitChain(type, chain, natural, cyclic, target, { rounds: 0 });
       if (r.deviation <= target) return r.points;
     }
-    return fitChain(type, chain, Math.max(own, cyclic ? 3 : 2), cyclic, target).points;
+    return fitChain(type, chain, Math.max(own, cyclic ? 3 : 2), cyclic, target, { limit: GOOD_FIT * size }).points;
   };
   let keys;
   if (closed && corners.length === 0) {

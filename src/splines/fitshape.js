@@ -87,22 +87,36 @@ const PER_PIECE = 8;
  * starts there, so that with as many keys as the source has, key j starts at the source's joint j.
  * Where the fit strays (either way: a sample far from the fit, or a point of the fit far from
  * the chain), those pieces are halved, which gives them more of the fit's parameter, and one key
- * is added for each; `rounds` times at most. Returns { points, deviation }, deviation the larger
+ * is added for each; `rounds` times at most. If that does not reach `target`, a short chain is
+ * fitted with evenly spread keys, one more at a time, until within `limit`. Returns { points, deviation }, deviation the larger
  * of the two sampled one-sided distances (a sampled Hausdorff distance).
  */
-export function fitChain(type, chain, n, closed, target, { rounds = chain.length <= 8 ? 8 : 4 } = {}) {
+export function fitChain(type, chain, n, closed, target, { rounds = chain.length <= 8 ? 8 : 4, limit = target } = {}) {
   let pieces = chain, best = null;
-  const step = Math.ceil(chain.length / 4);
-  for (let round = 0; ; round++) {
+  const step = Math.ceil(chain.length / 4), n0 = n;
+  const attempt = (ps, k) => {
     // At least PER_PIECE samples for every piece of the chain and every segment of the fit.
-    const per = Math.max(PER_PIECE, Math.ceil((PER_PIECE * (n + 2)) / pieces.length));
-    const { samples, params, pieceOf } = sampleChain(pieces, closed, per);
+    const per = Math.max(PER_PIECE, Math.ceil((PER_PIECE * (k + 2)) / ps.length));
+    const { samples, params, pieceOf } = sampleChain(ps, closed, per);
     // Long chains: fewer parameter corrections (each is a solve as large as the curve).
-    const iterations = n > 2000 ? 3 : n > 300 ? 6 : 12;
-    const { points } = fitShape(type, samples, n, closed, { params, iterations });
-    const { deviation, error } = strays(type, points, closed, pieces, samples, pieceOf);
+    const iterations = k > 2000 ? 3 : k > 300 ? 6 : 12;
+    const { points } = fitShape(type, samples, k, closed, { params, iterations });
+    return { points, ...strays(type, points, closed, ps, samples, pieceOf) };
+  };
+  for (let round = 0; ; round++) {
+    const { points, deviation, error } = attempt(pieces, n);
     if (!best || deviation < best.deviation) best = { points, deviation };
-    if (deviation <= target || round >= rounds) return best;
+    if (deviation <= target) return best;
+    if (round >= rounds) {
+      // Halving where the fit strays did not reach the target (near a B-spline corner, whose
+      // first segment is straight, it can even stray more): on a short run, the same keys spread
+      // evenly, one more at a time, until within `limit`, up to twice as many as asked for.
+      for (let k = n0 + 1; best.deviation > limit && k <= 2 * n0 + 2 && chain.length <= 64; k++) {
+        const r = attempt(chain, k);
+        if (r.deviation < best.deviation) best = { points: r.points, deviation: r.deviation };
+      }
+      return best;
+    }
     // Halve the worst pieces, a quarter of the chain's at most a round, so keys go where needed.
     const worst = [...error.keys()].filter((j) => error[j] > target).sort((a, b) => error[b] - error[a]);
     const split = new Set(worst.slice(0, step));

@@ -1,6 +1,7 @@
 // Changing a curve's kind: exact wherever the target can represent the shape (and `exact` says
 // so), otherwise the least-squares closest fit (and `exact: false`).
 import { test, describe } from 'node:test';
+import { readFileSync } from 'node:fs';
 import assert from 'node:assert/strict';
 import { convert } from '../../../src/splines/convert.js';
 import { fitRun } from '../../../src/splines/fit.js';
@@ -216,11 +217,12 @@ describe('convert: repeated conversions do not grow the curve', () => {
     for (let k = 0; k <= n; k++) e = Math.max(e, nearest(b, pointAt(a, k / n)).distance, nearest(a, pointAt(b, k / n)).distance);
     return e;
   };
-  test('regression: ten conversions alternating B-spline and Catmull-Rom keep the cat under 2x its keys, and stop changing (16 -> 612 before)', () => {
+  test('without the memory of a conversion (a reloaded document): ten conversions alternating B-spline and Catmull-Rom keep the cat under 2x its keys, and stop changing (16 -> 612 before)', () => {
     for (const order of [['bspline', 'catmull-rom'], ['catmull-rom', 'bspline']]) {
       const start = cat(), counts = [];
       let c = start;
-      for (let k = 0; k < 10; k++) { c = convert(c, order[k % 2]).curve; counts.push(c.keys.length); }
+      // structuredClone: a fresh document every step, as after a reload, so the fits decide.
+      for (let k = 0; k < 10; k++) { c = convert(structuredClone(c), order[k % 2]).curve; counts.push(c.keys.length); }
       assert.ok(Math.max(...counts) <= 2 * start.keys.length, `${order}: ${counts}`);
       assert.ok(counts.slice(4).every((n) => n === counts[4]), `${order}: settled after four: ${counts}`);
       // The 1% promise holds for each step; ten steps drift to a little more (measured 1.1% and 1.4%).
@@ -233,19 +235,82 @@ describe('convert: repeated conversions do not grow the curve', () => {
     assert.ok(moved(start, r.curve) <= 0.01 * sizeOf(start), `moved ${moved(start, r.curve)}`);
   });
   test('Bezier -> Catmull-Rom -> Bezier: one key per joint back, nothing doubled (it doubled), the shape within 1%', () => {
-    const start = cat(), cr = convert(start, 'catmull-rom').curve, back = convert(cr, 'bezier');
+    const start = cat(), cr = convert(start, 'catmull-rom').curve, back = convert(structuredClone(cr), 'bezier');
     assert.equal(back.exact, true);
     assert.equal(back.curve.keys.length, cr.keys.length);
     assert.ok(cr.keys.length <= 1.25 * start.keys.length, `${cr.keys.length} keys`);
     assert.ok(moved(start, cr) <= 0.01 * sizeOf(start));
   });
-  test('on seeded smooth curves, ten alternating conversions never grow past 1.5x the count after the first two', () => {
+  test('without the memory: on seeded smooth curves, ten alternating conversions never grow past 1.5x the count after the first two', () => {
     const rand = rng(110);
     for (const [a, b] of [['catmull-rom', 'bspline'], ['bezier', 'catmull-rom'], ['bspline', 'catmull-rom']]) for (const closed of [false, true]) {
       const c0 = randomCurve(rand, a, { n: 6, closed, continuity: 'smooth' }), counts = [];
       let c = c0;
-      for (let k = 0; k < 10; k++) { c = convert(c, k % 2 ? a : b).curve; counts.push(c.keys.length); }
+      for (let k = 0; k < 10; k++) { c = convert(structuredClone(c), k % 2 ? a : b).curve; counts.push(c.keys.length); }
       assert.ok(Math.max(...counts) <= 1.5 * Math.max(counts[0], counts[1]), `${a} <-> ${b} ${closed}: ${counts}`);
     }
   });
 });
+
+describe('convert: A -> B -> A gives A back (issue 7, defect 5)', () => {
+  const WELCOME = (name) => JSON.parse(readFileSync(new URL('../../../examples/welcome.json', import.meta.url), 'utf8')).curves.find((c) => c.name === name);
+  const CAT = () => WELCOME('Cat');
+  const BODY = () => JSON.parse(readFileSync(new URL('../../../examples/cat.json', import.meta.url), 'utf8')).curves.find((c) => c.name === 'Body');
+  // y = 40 sin(x / 40) through 7 keys, handles along the tangent a third of the way (G1 and C1).
+  const WAVE = makeCurve('bezier', Array.from({ length: 7 }, (_, j) => {
+    const x = 60 * j, y = 40 * Math.sin(x / 40), d = [20, 20 * Math.cos(x / 40)];
+    return { p: [x, y], in: [x - d[0], y - d[1]], out: [x + d[0], y + d[1]], continuity: 'C1' };
+  }));
+  const SHAPES = [['the welcome cat', CAT()], ['the cat body', BODY()],
+    ['an open wave', WAVE], ['the welcome tail', WELCOME('Tail')], ['the welcome cloud', WELCOME('Cloud')]];
+  /** Sampled Hausdorff distance. */
+  const moved = (a, b, n = 200) => {
+    let e = 0;
+    for (let k = 0; k <= n; k++) e = Math.max(e, nearest(b, pointAt(a, k / n)).distance, nearest(a, pointAt(b, k / n)).distance);
+    return e;
+  };
+  // Each shape in each type: converted there, then cloned, so that it is a curve of its own kind
+  // with no memory of where it came from.
+  const asType = (c, type) => structuredClone(type === c.type ? c : convert(c, type).curve);
+  test('all 12 ordered pairs of the four types: A -> B -> A returns A\'s keys, and exact says whether B was exact', () => {
+    for (const [name, shape] of SHAPES) for (const A of TYPES) {
+      const a = asType(shape, A);
+      for (const B of TYPES) {
+        if (B === A) continue;
+        const b = convert(a, B), back = convert(b.curve, A);
+        assert.equal(back.curve.type, A);
+        assert.deepEqual(back.curve.keys, a.keys, `${name}: ${A} -> ${B} -> ${A}`);
+        assert.ok(back.curve.keys.length <= a.keys.length);
+        assert.equal(back.exact, b.exact, `${name}: ${A} -> ${B} -> ${A} exactness`);
+        assert.ok(b.exact || moved(a, b.curve) <= 0.01 * sizeOf(a), `${name}: ${A} -> ${B} within 1% of the size: ${moved(a, b.curve) / sizeOf(a)}`);
+      }
+    }
+  });
+  test('ten alternating conversions: A\'s keys on every return, B\'s count never grows past the first conversion, the shape within 1% of its size', () => {
+    for (const [name, shape] of SHAPES) for (const A of TYPES) for (const B of TYPES) {
+      if (B === A) continue;
+      const a = asType(shape, A);
+      let c = a, first = null;
+      for (let k = 0; k < 10; k++) {
+        c = convert(c, k % 2 ? A : B).curve;
+        first ??= c.keys.length;
+        // A's side: A's own keys. B's side: never more than the first conversion gave.
+        const limit = k % 2 ? a.keys.length : first;
+        assert.ok(c.keys.length <= limit && c.keys.length <= Math.max(1.5 * a.keys.length, first), `${name}: ${A} <-> ${B} step ${k}: ${c.keys.length} keys from ${a.keys.length}`);
+        assert.ok(moved(a, c, 100) <= 0.01 * sizeOf(a), `${name}: ${A} <-> ${B} step ${k}: moved ${moved(a, c, 100)}`);
+      }
+      assert.deepEqual(c.keys, a.keys, `${name}: ${A} <-> ${B}: back to A after ten`);
+    }
+  });
+  test('an edit forgets: B edited, then converted to A, is a conversion of the edited keys, not the old A', () => {
+    const a = asType(CAT(), 'bezier'), b = convert(a, 'bspline').curve;
+    const edited = { ...b, keys: b.keys.map((k, j) => (j === 2 ? { ...k, p: [k.p[0] + 5, k.p[1]] } : k)) };
+    const back = convert(edited, 'bezier');
+    assert.equal(back.restored, undefined);
+    assert.equal(back.exact, true, 'B-spline to Bezier is exact');
+    assert.ok(moved(edited, back.curve) <= 1e-9 * sizeOf(a));
+    // A rename or a restyle is not an edit of the keys: the memory holds.
+    assert.deepEqual(convert({ ...b, name: 'renamed' }, 'bezier').curve.keys, a.keys);
+  });
+});
+
