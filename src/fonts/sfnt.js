@@ -62,21 +62,38 @@ export async function woffTables(bytes) {
     const raw = bytes.subarray(e.offset, e.offset + e.compLength);
     let data = raw;
     if (e.compLength < e.origLength) {
-      data = await inflate(raw, e.tag.trim());
-      if (data.byteLength !== e.origLength) fail(`not a valid WOFF file: ${e.tag.trim()} table inflates to ${data.byteLength} bytes, not ${e.origLength}`);
+      data = await inflate(raw, e.tag.trim(), e.origLength);
     }
     tables.set(e.tag, table(data, 0, data.byteLength, e.tag.trim()));
   }));
   return { flavor, tables };
 }
 
-async function inflate(bytes, tag) {
+// One zlib stream -> exactly `size` bytes (more is refused as it arrives: no inflation bomb).
+async function inflate(bytes, tag, size) {
   if (typeof DecompressionStream !== 'function') fail('this browser cannot read WOFF fonts (no DecompressionStream): use the .ttf or .otf file');
+  const out = new Uint8Array(size);
+  let at = 0;
   try {
-    const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
-    return new Uint8Array(await new Response(stream).arrayBuffer());
+    const ds = new DecompressionStream('deflate');
+    const writer = ds.writable.getWriter();
+    writer.write(bytes).catch(() => {}); // a failure also rejects the read below, which reports it
+    writer.close().catch(() => {});
+    const reader = ds.readable.getReader();
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      if (at + value.byteLength > size) {
+        reader.cancel().catch(() => {});
+        fail(`not a valid WOFF file: the ${tag} table inflates to more than its ${size} bytes`);
+      }
+      out.set(value, at);
+      at += value.byteLength;
+    }
   } catch (err) {
     if (err instanceof FontError) throw err;
     throw new FontError(`not a valid WOFF file: the ${tag} table does not inflate (${err.message})`);
   }
+  if (at !== size) fail(`not a valid WOFF file: ${tag} table inflates to ${at} bytes, not ${size}`);
+  return out;
 }
