@@ -139,3 +139,15 @@ function findCharstring(b, cff, g) {
   const cs = index(cff + last);
   return { start: cs.at(g), end: cs.at(g + 1) };
 }
+
+test('a WOFF table whose deflate data is damaged: "not a valid WOFF file: the glyf table does not inflate"', async () => {
+  const b = new Uint8Array(bytesOf('fira'));
+  const dv = new DataView(b.buffer);
+  for (let i = 0; i < dv.getUint16(12); i++) {
+    const o = 44 + 20 * i;
+    if (String.fromCharCode(...b.slice(o, o + 4)) !== 'glyf') continue;
+    const at = dv.getUint32(o + 4), len = dv.getUint32(o + 8);
+    b.fill(0xff, at + 2, at + Math.min(len, 200)); // the zlib header kept, the stream after it broken
+  }
+  await assert.rejects(async () => parseFont(b), /not a valid WOFF file: the glyf table (does not inflate|inflates to)/);
+});
