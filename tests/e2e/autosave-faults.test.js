@@ -243,3 +243,33 @@ test('a document too large for browser storage is said to be when it is imported
   assert.equal((await getDoc(page)).curves.length, 2000);
   await page.locator('#save-warning').filter({ hasText: /too large for browser storage/ }).waitFor({ timeout: 30000 });
 });
+
+test('no false alarm: every example, edited in several ways, reopens in full and without a notice', async () => {
+  const page = await env.open();
+  for (const name of ['welcome', 'fish', 'ball', 'word', 'letters', 'bases', 'cat']) {
+    await page.selectOption('#examples', name);
+    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+    await page.evaluate(() => window.app.pause());
+    // Edits of several kinds: a nudge of a key, a joint, a duplicate, a node, a key of the animation.
+    const c = (await getDoc(page)).curves[0];
+    await page.evaluate((id) => window.app.editor.select(id, [0]), c.id);
+    await page.locator('#stage').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.evaluate((id) => window.app.editor.select(id, []), c.id);
+    await page.keyboard.press('Control+d');
+    await page.keyboard.press('Control+g');
+    await page.keyboard.press('k');
+    await page.evaluate(() => window.app.flushAutosave());
+    const doc = await getDoc(page);
+    const raw = await page.evaluate((k) => localStorage.getItem(k), KEY);
+    const verdict = await page.evaluate(async (r) => { const { readRecord } = await import('/src/doc/storage.js'); const v = readRecord(r); return { status: v.status, error: v.error?.message ?? null }; }, raw);
+    assert.deepEqual(verdict, { status: 'ok', error: null }, name);
+    assert.deepEqual(JSON.parse(raw).doc, doc, `${name}: saved as shown`);
+  }
+  await page.reload();
+  await page.waitForFunction(() => window.app?.ready === true);
+  await page.waitForTimeout(300);
+  assert.equal(await page.getByRole('alert').filter({ hasText: /saved drawing/ }).count(), 0);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
