@@ -151,3 +151,31 @@ test('a WOFF table whose deflate data is damaged: "not a valid WOFF file: the gl
   }
   await assert.rejects(async () => parseFont(b), /not a valid WOFF file: the glyf table (does not inflate|inflates to)/);
 });
+
+test('CFF subroutines that call themselves stop at the nesting limit with a message', async () => {
+  const { readIndex, readDict } = await import('../../../src/fonts/cff.js');
+  const { table } = await import('../../../src/fonts/reader.js');
+  const b = new Uint8Array(bytesOf('nimbus'));
+  const dv = new DataView(b.buffer);
+  let at = 0, len = 0;
+  for (let i = 0; i < dv.getUint16(4); i++) {
+    const o = 12 + 16 * i;
+    if (String.fromCharCode(...b.slice(o, o + 4)) === 'CFF ') { at = dv.getUint32(o + 8); len = dv.getUint32(o + 12); }
+  }
+  // Locate the charstrings and the local subrs (the parser's own INDEX and DICT readers, used
+  // only to find bytes; the code under test is the interpreter's depth guard).
+  const t = table(b, at, len, 'CFF');
+  const names = readIndex(t, t.u8(2)), tops = readIndex(t, names.next);
+  const top = readDict(t, tops.start(0), tops.end(0));
+  const cs = readIndex(t, top.get(17)[0]);
+  const [size, offset] = top.get(18);
+  const subrs = readIndex(t, offset + readDict(t, offset, offset + size).get(19)[0]);
+  const bias = subrs.count < 1240 ? 107 : subrs.count < 33900 ? 1131 : 32768;
+  const call0 = [28, ((-bias) >> 8) & 0xff, -bias & 0xff, 10]; // -bias callsubr: local subr 0
+  assert.ok(subrs.end(0) - subrs.start(0) >= 4);
+  b.set(call0, at + subrs.start(0)); // subr 0 calls subr 0 ...
+  const font = parseFont(b);
+  const A = font.glyphIndex('A');
+  b.set(call0, at + cs.start(A)); // ... and "A" starts by calling it
+  assert.throws(() => parseFont(b).glyph(A), /not a valid font: CFF subroutines nest deeper than 10/);
+});
