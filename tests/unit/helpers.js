@@ -143,3 +143,95 @@ export function bernstein([A, B, C, D], t) {
   const s = 1 - t, w = [s * s * s, 3 * s * s * t, 3 * s * t * t, t * t * t];
   return [w[0] * A[0] + w[1] * B[0] + w[2] * C[0] + w[3] * D[0], w[0] * A[1] + w[1] * B[1] + w[2] * C[1] + w[3] * D[1]];
 }
+
+/**
+ * A Canvas2D stand-in that records what is painted, for render tests without a browser. Every
+ * path call is kept as an entry ['M', x, y], ['L', x, y], ['C', ...6], ['Q', ...4], ['Z'],
+ * ['A', x, y, r, a0, a1, ccw] (arc) or ['R', x, y, w, h] (rect), and every fill or stroke (and
+ * fillRect / strokeRect / clearRect) as an op { op, path, style, lineWidth, alpha, dash, transform,
+ * rule } in `ops`. Paths are in the coordinates given (the transform is recorded, not applied).
+ * `shapes(op)` splits an op's path into subpaths and names each: 'rect', 'circle', 'diamond'
+ * (a closed four-point polygon), 'line' (one segment) or 'path'.
+ */
+export class RecordingContext {
+  constructor() {
+    this.ops = []; this.path = []; this.stack = [];
+    this.state = { fillStyle: '#000000', strokeStyle: '#000000', lineWidth: 1, globalAlpha: 1, lineCap: 'butt', lineJoin: 'miter', miterLimit: 10, lineDashOffset: 0, dash: [], transform: [1, 0, 0, 1, 0, 0] };
+  }
+  get fillStyle() { return this.state.fillStyle; } set fillStyle(v) { this.state.fillStyle = v; }
+  get strokeStyle() { return this.state.strokeStyle; } set strokeStyle(v) { this.state.strokeStyle = v; }
+  get lineWidth() { return this.state.lineWidth; } set lineWidth(v) { this.state.lineWidth = v; }
+  get globalAlpha() { return this.state.globalAlpha; } set globalAlpha(v) { this.state.globalAlpha = v; }
+  get lineCap() { return this.state.lineCap; } set lineCap(v) { this.state.lineCap = v; }
+  get lineJoin() { return this.state.lineJoin; } set lineJoin(v) { this.state.lineJoin = v; }
+  get miterLimit() { return this.state.miterLimit; } set miterLimit(v) { this.state.miterLimit = v; }
+  get lineDashOffset() { return this.state.lineDashOffset; } set lineDashOffset(v) { this.state.lineDashOffset = v; }
+  setLineDash(d) { this.state.dash = [...d]; }
+  getLineDash() { return [...this.state.dash]; }
+  setTransform(a, b, c, d, e, f) { this.state.transform = [a, b, c, d, e, f]; }
+  transform(a, b, c, d, e, f) {
+    const [a1, b1, c1, d1, e1, f1] = this.state.transform;
+    this.state.transform = [a1 * a + c1 * b, b1 * a + d1 * b, a1 * c + c1 * d, b1 * c + d1 * d, a1 * e + c1 * f + e1, b1 * e + d1 * f + f1];
+  }
+  save() { this.stack.push({ ...this.state, dash: [...this.state.dash] }); }
+  restore() { if (this.stack.length) this.state = this.stack.pop(); }
+  beginPath() { this.path = []; }
+  moveTo(x, y) { this.path.push(['M', x, y]); }
+  lineTo(x, y) { this.path.push(['L', x, y]); }
+  bezierCurveTo(...a) { this.path.push(['C', ...a]); }
+  quadraticCurveTo(...a) { this.path.push(['Q', ...a]); }
+  closePath() { this.path.push(['Z']); }
+  arc(x, y, r, a0, a1, ccw = false) { this.path.push(['A', x, y, r, a0, a1, ccw]); }
+  rect(x, y, w, h) { this.path.push(['R', x, y, w, h]); }
+  #op(op, extra = {}) {
+    const s = this.state;
+    this.ops.push({ op, path: this.path.map((e) => [...e]), style: op.startsWith('fill') ? s.fillStyle : s.strokeStyle, lineWidth: s.lineWidth, alpha: s.globalAlpha, dash: [...s.dash], transform: [...s.transform], ...extra });
+  }
+  fill(rule = 'nonzero') { this.#op('fill', { rule }); }
+  stroke() { this.#op('stroke'); }
+  fillRect(x, y, w, h) { this.#op('fillRect', { path: [['R', x, y, w, h]] }); }
+  strokeRect(x, y, w, h) { this.#op('strokeRect', { path: [['R', x, y, w, h]] }); }
+  clearRect(x, y, w, h) { this.#op('clearRect', { path: [['R', x, y, w, h]] }); }
+  fillText() {} strokeText() {}
+  measureText(t) { return { width: String(t).length * 6 }; }
+
+  /** The subpaths of an op, each { kind, points, centre, size }. */
+  static shapes(op) {
+    const out = [];
+    let cur = null;
+    const flush = () => { if (cur && cur.entries.some((e) => e[0] !== 'M')) out.push(cur); cur = null; };
+    for (const e of op.path) {
+      if (e[0] === 'M') { flush(); cur = { entries: [e] }; continue; }
+      if (e[0] === 'R' || e[0] === 'A') {
+        // A rect is a subpath of its own; an arc continues the subpath a moveTo began.
+        if (e[0] === 'R') { flush(); out.push({ entries: [e] }); continue; }
+        cur ??= { entries: [] };
+        cur.entries.push(e);
+        continue;
+      }
+      cur ??= { entries: [] };
+      cur.entries.push(e);
+    }
+    flush();
+    return out.map(({ entries }) => {
+      const body = entries.filter((e) => e[0] !== 'M' || entries.length === 1);
+      if (body.length === 1 && body[0][0] === 'R') {
+        const [, x, y, w, h] = body[0];
+        return { kind: 'rect', centre: [x + w / 2, y + h / 2], size: [w, h] };
+      }
+      if (body.length === 1 && body[0][0] === 'A') {
+        const [, x, y, r, a0, a1] = body[0];
+        return { kind: Math.abs(a1 - a0) >= 2 * Math.PI - 1e-9 ? 'circle' : 'arc', centre: [x, y], size: [2 * r, 2 * r] };
+      }
+      const pts = entries.filter((e) => e[0] === 'M' || e[0] === 'L').map((e) => [e[1], e[2]]);
+      const closed = entries[entries.length - 1][0] === 'Z';
+      const onlyLines = entries.every((e) => e[0] === 'M' || e[0] === 'L' || e[0] === 'Z');
+      const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
+      const box = pts.length ? [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)] : [0, 0, 0, 0];
+      const centre = [(box[0] + box[2]) / 2, (box[1] + box[3]) / 2], size = [box[2] - box[0], box[3] - box[1]];
+      if (onlyLines && closed && pts.length === 4) return { kind: 'diamond', points: pts, centre, size };
+      if (onlyLines && pts.length === 2 && !closed) return { kind: 'line', points: pts, centre, size };
+      return { kind: 'path', points: pts, entries, centre, size };
+    });
+  }
+}
