@@ -86,7 +86,7 @@ async function boot() {
   const status = $('#status');
   const setStatus = () => {
     const cam = editor.camera;
-    const state = !autosave ? 'Not saved: browser storage is unavailable' : saveState === 'saved' ? 'Saved in this browser' : saveState === 'pending' ? 'Saving…' : saveState === 'conflict' ? 'Not saved: changed in another tab' : 'Not saved: export now';
+    const state = !autosave ? 'Not saved: browser storage is unavailable' : saveState === 'saved' ? 'Saved in this browser' : saveState === 'pending' ? 'Saving…' : saveState === 'conflict' ? (autosave.unsaved ? 'Not saved: changed in another tab' : 'Saving paused: changed in another tab') : 'Not saved: export now';
     status.dataset.state = !autosave || saveState === 'error' || saveState === 'conflict' ? 'unsaved' : saveState;
     const backend = renderer ? `  ·  ${renderer.backend === 'webgl2' ? 'WebGL2' : 'Canvas2D'}` : '';
     status.textContent = `${Math.round(cam.zoom * 100)}%  ·  ${state}${backend}`;
