@@ -361,3 +361,14 @@ test('choosing examples quickly: the last one chosen is shown, not the one whose
   assert.deepEqual(page.errors.filter((e) => !/ERR_FAILED|aborted/i.test(e)), []);
   await page.context().close();
 });
+
+test('Draw (freehand): a stroke cancelled by blur adds nothing', async () => {
+  const page = await openS();
+  await page.locator('#stage').focus();
+  await page.keyboard.press('f');
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const at = await toPage(page, [-100, 120]);
+  const r = await dragWithFault(page, at, [at[0] + 120, at[1] + 40], FAULTS.blur);
+  assertCancelled(r, before, undo, 'draw', /^draw\.(?!idle)/);
+  await page.context().close();
+});
