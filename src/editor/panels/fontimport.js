@@ -105,13 +105,14 @@ export function installFontImport(editor, { toasts, host = document.body } = {})
     try { glyphs = textToGlyphs(font, text.value, { size: 100 }); } catch (err) { note.textContent = err.message; return; }
     const missing = [...new Set(glyphs.filter((g) => g.missing).map((g) => g.char))];
     const drawn = glyphs.filter((g) => g.curves.length);
-    note.textContent = [drawn.length ? `${drawn.length} glyph${drawn.length === 1 ? '' : 's'} become${drawn.length === 1 ? 's' : ''} ${drawn.length === 1 ? 'a node' : 'nodes'}, filled black with holes for counters.` : 'Type some text the font has.', missingMessage(missing)].filter(Boolean).join(' ');
-    ok.disabled = !drawn.length;
-    if (!drawn.length) return;
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
     for (const g of drawn) for (const c of g.curves) for (const k of c.keys) {
       for (const p of [k.p, k.in, k.out]) { x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]); }
     }
+    const dims = `${Math.round(((x1 - x0) * s) / 100)} × ${Math.round(((y1 - y0) * s) / 100)}`;
+    note.textContent = [drawn.length ? `${drawn.length} glyph${drawn.length === 1 ? '' : 's'} become${drawn.length === 1 ? 's' : ''} ${drawn.length === 1 ? 'a node' : 'nodes'} (about ${dims} units), filled black with holes for counters.` : 'Type some text the font has.', missingMessage(missing)].filter(Boolean).join(' ');
+    ok.disabled = !drawn.length;
+    if (!drawn.length) return;
     const pad = 12 * dpr, cw = canvas.width, ch = canvas.height;
     const z = Math.min((cw - 2 * pad) / (x1 - x0 || 1), (ch - 2 * pad) / (y1 - y0 || 1));
     ctx.setTransform(z, 0, 0, z, (cw - z * (x1 + x0)) / 2, (ch - z * (y1 + y0)) / 2);
