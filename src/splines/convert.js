@@ -109,18 +109,24 @@ function fitCurve(base, type, pieces, joints, closed, from) {
     // parameter (Catmull-Rom: one key per joint; open B-spline runs: s - 1 keys give s segments,
     // the ends being tripled): a round trip through Bezier returns the same keys.
     const natural = cyclic ? s : type === 'catmull-rom' ? s + 1 : s - 1;
+    let direct = null;
     if (natural >= (cyclic ? 3 : 2)) {
-      const r = fitRun(type, chain, natural, cyclic);
-      if (r.deviation <= tol) return r.points;
+      direct = fitRun(type, chain, natural, cyclic);
+      if (direct.deviation <= tol) return direct.points;
     }
     exact = false;
+    const target = (GOOD_FIT / 2) * size;
+    // The source's own count of keys here (see below).
+    const own = cyclic ? s : from === 'bspline' ? s - 1 : s + 1;
+    // Within half the promise at equal parameter already (the shape is nearer than the
+    // parametrisation) and with no more keys than the source has: taken as it is. A dense smooth
+    // curve gets here in one banded solve (a 10,000-key Bezier -> B-spline: 0.4 s, not 6 s).
+    if (direct && direct.deviation <= target && natural <= own) return direct.points;
     // Else the shape (fitshape.js), with as many keys as the source has here, so that converting
     // back and forth does not grow the curve. From Bezier or Hermite joints the target's own
     // count first, if it fits (a B-spline run: s - 1 keys, which give s + 1 joints back). Keys are
     // added only where the fit strays more than half of GOOD_FIT (a fit to the 1% promise at
     // every step would let alternating conversions walk away from the shape a step at a time).
-    const own = cyclic ? s : from === 'bspline' ? s - 1 : s + 1;
-    const target = (GOOD_FIT / 2) * size;
     if (HAS_HANDLES(from) && natural < own && natural >= 2) {
       const r = fitChain(type, chain, natural, cyclic, target, { rounds: 0 });
       if (r.deviation <= target) return r.points;

@@ -4,7 +4,7 @@
 // |T - S|^2 solve the normal equations  Gram · K = b,  Gram_jk = ∫ phi_j phi_k,  b_j = ∫ phi_j S.
 // Every integrand is a polynomial of degree 6 between breakpoints of the two curves, so 4-point
 // Gauss-Legendre on the merged breakpoints is exact. Fixed keys (run ends) move to the right side;
-// the system is sparse, symmetric positive definite and well conditioned: conjugate gradients.
+// the system is banded, symmetric positive definite and well conditioned (see createNormalEquations).
 import { structure } from './segments.js';
 import { weights } from './bases.js';
 
@@ -22,21 +22,27 @@ export function chainPoint(pieces, v) {
   return bezierPoint(pieces[k], Math.max(0, x - k));
 }
 
-// Quadrature nodes over v: for each target segment, split at source breakpoints.
-function* nodes(mT, mS) {
-  for (let sg = 0; sg < mT; sg++) {
-    const v0 = sg / mT, v1 = (sg + 1) / mT;
-    const cuts = [v0];
-    for (let k = Math.floor(v0 * mS) + 1; k / mS < v1; k++) if (k / mS > v0) cuts.push(k / mS);
-    cuts.push(v1);
-    for (let c = 0; c + 1 < cuts.length; c++) {
-      const a = cuts[c], b = cuts[c + 1], h = (b - a) / 2;
+// Quadrature nodes over v: for each target segment, split at source breakpoints. Packed arrays
+// (a 10,000-key fit has some 80,000 nodes): segment, local t, v and weight of each.
+function nodes(mT, mS) {
+  const cap = 4 * (mT + mS + 1), sg = new Int32Array(cap), t = new Float64Array(cap), v = new Float64Array(cap), w = new Float64Array(cap);
+  let count = 0;
+  for (let g = 0; g < mT; g++) {
+    const v0 = g / mT, v1 = (g + 1) / mT;
+    let a = v0;
+    for (let k = Math.floor(v0 * mS) + 1; ; k++) {
+      const b = k / mS < v1 && k / mS > v0 ? k / mS : k / mS >= v1 ? v1 : null;
+      if (b === null) continue;
+      const h = (b - a) / 2;
       for (let q = 0; q < 4; q++) {
-        const v = a + h * (1 + GL_X[q]);
-        yield { sg, t: (v - v0) * mT, v, w: h * GL_W[q] };
+        const x = a + h * (1 + GL_X[q]);
+        sg[count] = g; t[count] = (x - v0) * mT; v[count] = x; w[count] = h * GL_W[q]; count++;
       }
+      if (b === v1) break;
+      a = b;
     }
   }
+  return { count, sg, t, v, w };
 }
 
 /**
@@ -55,12 +61,13 @@ export function fitRun(type, pieces, n, closed) {
     fixed.set(n - 1, pieces[mS - 1][3]);
   }
   const normal = createNormalEquations(n);
-  for (const { sg, t, v, w } of nodes(mT, mS)) normal.add(basis, refs, sg, t, chainPoint(pieces, v), w);
+  const N = nodes(mT, mS), S = new Array(N.count);
+  for (let q = 0; q < N.count; q++) { S[q] = chainPoint(pieces, N.v[q]); normal.add(basis, refs, N.sg[q], N.t[q], S[q], N.w[q]); }
   const points = normal.solve(fixed);
   // Deviation of the fit from the chain, at the quadrature nodes and the breakpoints.
   const fitted = { type, closed, keys: points.map((p) => ({ p, continuity: keys[0].continuity })) };
   let deviation = 0;
-  for (const { sg, t, v } of nodes(mT, mS)) deviation = Math.max(deviation, dist(evalSeg(fitted, sg, t, basis), chainPoint(pieces, v)));
+  for (let q = 0; q < N.count; q++) deviation = Math.max(deviation, dist(evalSeg(fitted, N.sg[q], N.t[q], basis), S[q]));
   for (let k = 0; k <= mS; k++) deviation = Math.max(deviation, dist(evalV(fitted, basis, k / mS, mT), chainPoint(pieces, Math.min(k / mS, 1))));
   return { points, deviation };
 }
@@ -84,64 +91,123 @@ function evalV(curve, basis, v, mT) {
  * Normal equations of a least-squares fit of n keys: add(basis, refs, segment, t, S, w) adds the
  * condition "the fit at (segment, t) is S" with weight w; solve(fixed) moves the fixed keys
  * (Map of index -> point) to the right-hand side and returns every key's point.
+ * A segment reads four consecutive keys (cyclically on a closed curve), so the matrix is a band
+ * of half-width 3, stored as such (a dense matrix below 8 keys, where the cyclic band would fold
+ * onto itself). Solved by banded Cholesky, O(n); a closed curve's band wraps round its corners:
+ * Jacobi-preconditioned conjugate gradients on the band, O(n) an iteration.
  */
 export function createNormalEquations(n) {
-  const rows = Array.from({ length: n }, () => new Map());
-  const bx = new Float64Array(n), by = new Float64Array(n);
+  const dense = n < 2 * BAND + 2, width = dense ? n : 2 * BAND + 1;
+  const A = new Float64Array(n * width), bx = new Float64Array(n), by = new Float64Array(n);
+  let wraps = false;
+  const at = (j, k) => {
+    if (dense) return j * n + k;
+    let d = k - j;
+    if (d > BAND) { d -= n; wraps = true; } else if (d < -BAND) { d += n; wraps = true; }
+    if (d > BAND || d < -BAND) throw new Error(`normal equations: keys ${j} and ${k} are not within a segment's window`);
+    return j * width + d + BAND;
+  };
+  const js = [0, 0, 0, 0], ps = [0, 0, 0, 0];
   return {
     add(basis, refs, sg, t, S, w = 1) {
       const wt = weights(basis, t);
       // Gather weights per distinct key (a key may fill several slots of a window).
-      const phi = new Map();
-      for (let l = 0; l < 4; l++) { const j = refs[4 * sg + l]; phi.set(j, (phi.get(j) ?? 0) + wt[l]); }
-      for (const [j, pj] of phi) {
-        bx[j] += w * pj * S[0]; by[j] += w * pj * S[1];
-        for (const [k, pk] of phi) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
+      let m = 0;
+      for (let l = 0; l < 4; l++) {
+        const j = refs[4 * sg + l];
+        let q = 0;
+        while (q < m && js[q] !== j) q++;
+        if (q === m) { js[m] = j; ps[m] = 0; m++; }
+        ps[q] += wt[l];
+      }
+      for (let a = 0; a < m; a++) {
+        const j = js[a], pj = w * ps[a];
+        bx[j] += pj * S[0]; by[j] += pj * S[1];
+        for (let b = 0; b < m; b++) A[at(j, js[b])] += pj * ps[b];
       }
     },
     /** Penalise the second difference K[a] - 2 K[b] + K[c] with weight w (a smoothness term). */
     smooth(a, b, c, w) {
       const d = [[a, 1], [b, -2], [c, 1]];
-      for (const [j, pj] of d) for (const [k, pk] of d) rows[j].set(k, (rows[j].get(k) ?? 0) + w * pj * pk);
+      for (const [j, pj] of d) for (const [k, pk] of d) A[at(j, k)] += w * pj * pk;
     },
     solve(fixed = new Map()) {
       // A key no condition reaches would make the system singular: hold it weakly at the origin.
-      for (let j = 0; j < n; j++) if (!((rows[j].get(j) ?? 0) > 1e-12)) rows[j].set(j, (rows[j].get(j) ?? 0) + 1e-9);
-      const free = [];
-      for (let j = 0; j < n; j++) if (!fixed.has(j)) free.push(j);
-      const index = new Map(free.map((j, i) => [j, i]));
-      const A = free.map((j) => {
-        const row = [];
-        for (const [k, val] of rows[j]) {
-          if (index.has(k)) row.push([index.get(k), val]);
-          else { const f = fixed.get(k); bx[j] -= val * f[0]; by[j] -= val * f[1]; }
-        }
-        return row;
-      });
-      const sx = cg(A, free.map((j) => bx[j])), sy = cg(A, free.map((j) => by[j]));
+      for (let j = 0; j < n; j++) { const o = at(j, j); if (!(A[o] > 1e-12)) A[o] += 1e-9; }
+      // Fixed keys: their columns move to the right side, their rows become "K_j = f".
+      const cols = (j, fn) => {
+        if (dense) { for (let k = 0; k < n; k++) fn(k, j * n + k); return; }
+        for (let d = -BAND; d <= BAND; d++) { const k = j + d; if (wraps ? true : k >= 0 && k < n) fn(((k % n) + n) % n, j * width + d + BAND); }
+      };
+      for (let j = 0; j < n; j++) {
+        if (fixed.has(j)) continue;
+        cols(j, (k, o) => { const f = fixed.get(k); if (f && A[o] !== 0) { bx[j] -= A[o] * f[0]; by[j] -= A[o] * f[1]; A[o] = 0; } });
+      }
+      for (const [j, f] of fixed) { cols(j, (k, o) => { A[o] = 0; }); A[at(j, j)] = 1; bx[j] = f[0]; by[j] = f[1]; }
+      let sx, sy;
+      if (dense) [sx, sy] = choleskySolve(A, n, n - 1, n, (j, k) => j * n + k, bx, by);
+      else if (!wraps) [sx, sy] = choleskySolve(A, n, BAND, width, (j, k) => j * width + k - j + BAND, bx, by);
+      else { const mul = bandMul(A, n, width); sx = cg(mul, A, n, width, bx); sy = cg(mul, A, n, width, by); }
       const points = new Array(n);
+      for (let j = 0; j < n; j++) points[j] = [sx[j], sy[j]];
       for (const [j, p] of fixed) points[j] = [p[0], p[1]];
-      free.forEach((j, i) => { points[j] = [sx[i], sy[i]]; });
       return points;
     },
   };
 }
 
-/** Jacobi-preconditioned conjugate gradients for a sparse SPD matrix given as rows of [col, val]. */
-export function cg(A, b) {
-  const n = b.length;
+const BAND = 3;
+
+/** Solve A x = b for both right sides; A symmetric positive definite of half-bandwidth w. */
+function choleskySolve(A, n, w, width, at, bx, by) {
+  // L (lower, band w) in place of a copy: L[j][k] for j - w <= k <= j.
+  const L = new Float64Array(A.length);
+  for (let j = 0; j < n; j++) {
+    for (let i = Math.max(0, j - w); i <= j; i++) {
+      let s = A[at(j, i)];
+      for (let k = Math.max(0, j - w, i - w); k < i; k++) s -= L[at(j, k)] * L[at(i, k)];
+      L[at(j, i)] = i === j ? Math.sqrt(Math.max(s, 1e-300)) : s / L[at(i, i)];
+    }
+  }
+  const sub = (b) => {
+    const y = Float64Array.from(b);
+    for (let j = 0; j < n; j++) { let s = y[j]; for (let k = Math.max(0, j - w); k < j; k++) s -= L[at(j, k)] * y[k]; y[j] = s / L[at(j, j)]; }
+    for (let j = n - 1; j >= 0; j--) { let s = y[j]; for (let k = j + 1; k <= Math.min(n - 1, j + w); k++) s -= L[at(k, j)] * y[k]; y[j] = s / L[at(j, j)]; }
+    return y;
+  };
+  return [sub(bx), sub(by)];
+}
+
+/** y = A v for the cyclic band. */
+function bandMul(A, n, width) {
+  return (v, y) => {
+    for (let j = 0; j < n; j++) {
+      let s = 0;
+      const o = j * width;
+      for (let d = -BAND; d <= BAND; d++) { let k = j + d; if (k < 0) k += n; else if (k >= n) k -= n; s += A[o + d + BAND] * v[k]; }
+      y[j] = s;
+    }
+  };
+}
+
+/** Jacobi-preconditioned conjugate gradients on the band. */
+export function cg(mul, A, n, width, b) {
   const x = new Float64Array(n);
   if (n === 0) return x;
-  const diag = A.map((row, i) => row.find(([c]) => c === i)?.[1] || 1);
-  const mul = (v) => A.map((row) => row.reduce((s, [c, a]) => s + a * v[c], 0));
-  const r = b.slice(), z = r.map((v, i) => v / diag[i]), p = z.slice();
-  let rz = dot(r, z);
+  const diag = new Float64Array(n);
+  for (let j = 0; j < n; j++) diag[j] = A[j * width + BAND] || 1;
+  const r = Float64Array.from(b), z = new Float64Array(n), p = new Float64Array(n), Ap = new Float64Array(n);
+  for (let i = 0; i < n; i++) { z[i] = r[i] / diag[i]; p[i] = z[i]; }
+  let rz = dot(r, z), best = Infinity, stalled = 0;
   const bnorm = Math.sqrt(dot(b, b)) || 1;
   for (let it = 0; it < 10 * n + 50; it++) {
-    const Ap = mul(p);
+    mul(p, Ap);
     const alpha = rz / (dot(p, Ap) || 1e-300);
     for (let i = 0; i < n; i++) { x[i] += alpha * p[i]; r[i] -= alpha * Ap[i]; }
-    if (Math.sqrt(dot(r, r)) <= 1e-16 * bnorm) break;
+    const rn = Math.sqrt(dot(r, r));
+    if (rn <= 1e-16 * bnorm) break;
+    // At the floor of rounding the residual stops falling: 20 steps without a new low end it.
+    if (rn < best * 0.999) { best = rn; stalled = 0; } else if (++stalled > 20) break;
     for (let i = 0; i < n; i++) z[i] = r[i] / diag[i];
     const rz2 = dot(r, z);
     const beta = rz2 / rz;
