@@ -294,3 +294,64 @@ for (const renderer of ['canvas2d', 'webgl2']) {
     assert.deepEqual(app.errors, []);
   });
 }
+
+// --- a drag: the editor's overlay draws what the cached scene leaves out ----------------------
+
+// Three times the size of a small drawing, so that markers (a few pixels) are far from the points read.
+const X3 = (pts) => pts.map(([x, y]) => [3 * x, 3 * y]);
+const DRAG = { format: 'spline-studio', version: 2, curves: [
+  { id: 'z', name: 'Dashed', type: 'bezier', closed: false, style: { stroke: '#111827', fill: 'none', width: 30, dash: [60, 60], linecap: 'butt' },
+    keys: X3([[0, 250], [200, 250], [400, 250]]).map((p) => ({ p, in: p, out: p, continuity: 'C0' })) },
+  { id: 'a', name: 'Outer', type: 'bezier', closed: true, style: { stroke: '#111827', fill: '#16a34a', width: 3 },
+    keys: X3([[0, 0], [200, 0], [200, 200], [0, 200]]).map((p) => ({ p, in: p, out: p, continuity: 'C0' })) },
+  { id: 'b', name: 'Hole', type: 'bezier', closed: true, style: { stroke: '#111827', fill: 'none', width: 3 },
+    keys: X3([[50, 50], [150, 50], [150, 150], [50, 150]]).map((p) => ({ p, in: p, out: p, continuity: 'C0' })) }],
+  scene: { nodes: [{ id: 'n', name: 'Ring', shape: { curves: ['a', 'b'], fillRule: 'evenodd' } }] } };
+
+/** RGB of the page (every canvas layer as seen) at world points, from a screenshot decoded in the page. */
+async function seen(app, points) {
+  const at = await app.evaluate((pts) => pts.map((p) => window.app.worldToScreen(p).map(Math.round)), points);
+  const png = await app.screenshot();
+  return app.evaluate(async ({ b64, at }) => {
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const c = document.createElement('canvas');
+    c.width = bitmap.width; c.height = bitmap.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(bitmap, 0, 0);
+    return at.map(([x, y]) => Array.from(ctx.getImageData(x, y, 1, 1).data.slice(0, 3)));
+  }, { b64: png.toString('base64'), at });
+}
+const isGreen = ([r, g, b]) => g > 120 && r < 80 && b < 110;
+const isLight = ([r, g, b]) => r > 200 && g > 200 && b > 200;
+const isDark = ([r, g, b]) => r < 90 && g < 90 && b < 90;
+
+for (const renderer of ['canvas2d', 'webgl2']) {
+  test(`a drag (${renderer} stage): a compound's fill stays while its hole moves, a dashed curve moves whole with its dashes in phase`, async () => {
+    const app = await env.open(`?renderer=${renderer}`, { viewport: { width: 1200, height: 800 } });
+    await app.evaluate((d) => { window.app.loadDocument(d); window.app.editor.fitAll(); }, DRAG);
+    const press = async (from, to) => {
+      const a = await app.evaluate((p) => window.app.worldToScreen(p), from), b = await app.evaluate((p) => window.app.worldToScreen(p), to);
+      await app.mouse.click(a[0], a[1]);
+      await app.mouse.move(a[0], a[1]); await app.mouse.down();
+      for (let i = 1; i <= 5; i++) await app.mouse.move(a[0] + ((b[0] - a[0]) * i) / 5, a[1] + ((b[1] - a[1]) * i) / 5);
+      await app.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    };
+    // The hole's corner (450, 450) dragged to (510, 510), held: the ring is green, the hole light.
+    await press([450, 450], [510, 510]);
+    assert.ok(await app.evaluate(() => !!window.app.editor.tx), 'a drag is in progress');
+    // (474, 474) was ring before the drag and is hole now.
+    let px = await seen(app, X3([[20, 100], [100, 20], [100, 100], [158, 158]]));
+    assert.ok(isGreen(px[0]) && isGreen(px[1]), `the ring keeps its fill during the drag: ${JSON.stringify(px)}`);
+    assert.ok(isLight(px[2]) && isLight(px[3]), `the hole is a hole where it is now: ${JSON.stringify(px)}`);
+    await app.mouse.up();
+    px = await seen(app, X3([[20, 100], [100, 100], [158, 158], [185, 100]]));
+    assert.ok(isGreen(px[0]) && isLight(px[1]) && isLight(px[2]) && isGreen(px[3]), `after the drag: ${JSON.stringify(px)}`);
+    // The dashed line's last key dragged along the line (1200 -> 1260, 750): dashes stay where the pattern puts them.
+    await press([1200, 750], [1260, 750]);
+    px = await seen(app, X3([[10, 250], [30, 250], [210, 250], [230, 250]]));
+    assert.ok(isDark(px[0]) && isLight(px[1]) && isDark(px[2]) && isLight(px[3]), `dashes in phase during the drag: ${JSON.stringify(px)}`);
+    await app.mouse.up();
+    assert.deepEqual(app.errors, []);
+  });
+}
