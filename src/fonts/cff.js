@@ -65,6 +65,33 @@ function real(t, o) {
 
 const bias = (n) => (n < 1240 ? 107 : n < 33900 ? 1131 : 32768);
 
+// StandardEncoding as string ids (CFF spec, appendix B): what the accented-character form of
+// endchar (seac: adx ady bchar achar) names its base and accent by. Codes 32-126 are SIDs 1-95.
+const STANDARD_HIGH = [[161, 96, 15], [177, 111, 4], [182, 115, 8], [191, 123, 1], [193, 124, 8], [202, 132, 2], [205, 134, 4],
+  [225, 138, 1], [227, 139, 1], [232, 140, 4], [241, 144, 1], [245, 145, 1], [248, 146, 4]]; // [first code, first SID, count]
+export function standardSid(code) {
+  if (code >= 32 && code <= 126) return code - 31;
+  for (const [c, sid, n] of STANDARD_HIGH) if (code >= c && code < c + n) return sid + code - c;
+  return 0;
+}
+
+/** The charset of a name-keyed font: (SID) -> glyph index, or -1. */
+function charsetOf(t, at, nGlyphs) {
+  const bySid = new Map();
+  if (at === 0) { for (let g = 0; g < Math.min(nGlyphs, 229); g++) bySid.set(g, g); return (sid) => bySid.get(sid) ?? -1; } // ISOAdobe: glyph i is SID i
+  if (at < 3) return () => -1; // the Expert charsets name no standard Latin accents
+  const format = t.u8(at);
+  let o = at + 1;
+  for (let g = 1; g < nGlyphs;) {
+    if (format === 0) { bySid.set(t.u16(o), g++); o += 2; continue; }
+    if (format !== 1 && format !== 2) fail(`not a valid font: CFF charset format ${format}`);
+    const first = t.u16(o), left = format === 1 ? t.u8(o + 2) : t.u16(o + 2);
+    o += format === 1 ? 3 : 4;
+    for (let k = 0; k <= left && g < nGlyphs; k++) bySid.set(first + k, g++);
+  }
+  return (sid) => bySid.get(sid) ?? -1;
+}
+
 /** Parses the CFF table `t`: { numGlyphs, contours(gid) }. */
 export function parseCff(t) {
   if (t.u8(0) !== 1) fail(`unsupported font: CFF version ${t.u8(0)} (only CFF 1 is read)`);
@@ -95,14 +122,30 @@ export function parseCff(t) {
     fdOf = fdSelect(t, top.get(1237)?.[0] ?? fail('not a valid font: CID CFF without FDSelect'), charstrings.count);
   } else fds = [privateOf(top.get(18))];
   const global = { subrs: gsubrs, bias: bias(gsubrs.count) };
-  return {
-    numGlyphs: charstrings.count,
-    contours(g) {
-      if (g >= charstrings.count) return [];
-      const fd = fds[fdOf(g)] ?? fail(`not a valid font: glyph ${g} names a missing CFF font DICT`);
-      return run(t, charstrings.start(g), charstrings.end(g), global, fd);
-    },
+  let charset = null; // read on the first seac
+  const glyphOfCode = (code) => {
+    if (top.has(1230)) return -1; // CID-keyed fonts have no standard names
+    charset ??= charsetOf(t, top.get(15)?.[0] ?? 0, charstrings.count);
+    const sid = standardSid(code);
+    return sid ? charset(sid) : -1;
   };
+  const contours = (g, accented = true) => {
+    if (g >= charstrings.count) return [];
+    const fd = fds[fdOf(g)] ?? fail(`not a valid font: glyph ${g} names a missing CFF font DICT`);
+    // seac: the base glyph and the accent moved by (adx, ady), each drawn as a glyph of its own.
+    const seac = (adx, ady, bchar, achar) => {
+      if (!accented) fail('not a valid font: a CFF accent component is itself accented');
+      const base = glyphOfCode(bchar), accent = glyphOfCode(achar);
+      if (base < 0 || accent < 0) fail(`not a valid font: CFF accented glyph ${g} names a character the font lacks`);
+      const moved = contours(accent, false).map(({ start, segs }) => ({
+        start: [start[0] + adx, start[1] + ady],
+        segs: segs.map((s) => s.map((v, i) => v + (i % 2 ? ady : adx))),
+      }));
+      return [...contours(base, false), ...moved];
+    };
+    return run(t, charstrings.start(g), charstrings.end(g), global, fd, seac);
+  };
+  return { numGlyphs: charstrings.count, contours: (g) => contours(g) };
 }
 
 function fdSelect(t, o, n) {
@@ -124,10 +167,10 @@ function fdSelect(t, o, n) {
 }
 
 /** Runs one Type 2 charstring; returns its contours. */
-function run(t, start, end, global, local) {
+function run(t, start, end, global, local, seac) {
   const contours = [];
   const stack = [];
-  let x = 0, y = 0, cur = null, stems = 0, widthDone = false, ops = 0, done = false;
+  let x = 0, y = 0, cur = null, stems = 0, widthDone = false, ops = 0, done = false, accented = null;
   const transient = [];
   const close = () => { if (cur && cur.segs.length) { cur.segs.push([cur.start[0], cur.start[1]]); contours.push(cur); } cur = null; };
   const move = (dx, dy) => { close(); x += dx; y += dy; cur = { start: [x, y], segs: [] }; };
@@ -220,9 +263,11 @@ function run(t, start, end, global, local) {
           break;
         }
         case 11: return; // return
-        case 14: // endchar (a seac accent form with 4 arguments is drawn without the accent)
+        case 14: // endchar; with 4 arguments the accented-character form (seac)
           width();
-          close(); stack.length = 0; done = true; return;
+          close();
+          if (stack.length === 4) accented = seac(stack[0], stack[1], stack[2], stack[3]);
+          stack.length = 0; done = true; return;
         case 12: o = escape(t.u8(o++), o); break;
         default: fail(`not a valid font: CFF charstring operator ${b}`);
       }
@@ -277,5 +322,5 @@ function run(t, start, end, global, local) {
 
   exec(start, end, 0);
   close();
-  return contours;
+  return accented ? [...contours, ...accented] : contours;
 }
