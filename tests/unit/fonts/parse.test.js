@@ -142,3 +142,19 @@ test('sfnt fonts parse synchronously, WOFF through a Promise; loadFont is always
   assert.ok(otf instanceof Promise);
   assert.equal((await otf).outlines, 'cff');
 });
+
+test('a composite with a scaled component (ď in DejaVu Sans Mono Bold): the points opentype.js places', async () => {
+  const { font, ot } = await open('DejaVuSansMono-Bold-subset.ttf');
+  const og = ot.charToGlyph('ď');
+  void og.path;
+  assert.ok(og.isComposite);
+  assert.ok(og.components.some((c) => c.xScale !== 1 || c.yScale !== 1), 'a component is scaled');
+  const curves = font.glyphFor('ď').curves, contours = og.getContours();
+  assert.equal(curves.length, contours.length);
+  contours.forEach((pts, i) => {
+    const keys = curves[i].keys.map((k) => k.p);
+    for (const p of pts.filter((q) => q.onCurve)) {
+      assert.ok(keys.some((k) => Math.abs(k[0] - p.x) < 1e-9 && Math.abs(k[1] - p.y) < 1e-9), `on-curve point ${p.x},${p.y} of contour ${i}`);
+    }
+  });
+});
