@@ -2,8 +2,10 @@
 // CID-keyed fonts (FDArray + FDSelect, each FD with its own Private DICT and local subrs), and a
 // Type 2 charstring interpreter. Charstrings are cubic already; hints are skipped but counted
 // (hstem/vstem/hstemhm/vstemhm and the implied vstem before hintmask/cntrmask decide how many
-// mask bytes follow). Subroutine calls use the bias of their INDEX and are bounded in depth.
-// Output contours have the shape glyf.js documents: { start, segs }.
+// mask bytes follow). Subroutine calls use the bias of their INDEX and are bounded in depth, the
+// operators of one glyph in number. endchar with four arguments (seac) draws a base glyph and an
+// accent found through StandardEncoding and the charset. Output contours have the shape glyf.js
+// documents: { start, segs }.
 import { fail } from './reader.js';
 
 const MAX_SUBR_DEPTH = 10; // the Type 2 limit
