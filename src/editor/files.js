@@ -105,8 +105,19 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     const base = ed.doc;
     const started = performance.now();
     const toast = { key: 'svg-import' };
-    // A progress notice with Cancel once the import takes longer than a glance.
-    const progress = (msg) => { if (performance.now() - started > 250) ed.notify(msg, 'info', { ...toast, sticky: true, actions: [['Cancel', () => ctrl.abort()]] }); };
+    // A progress notice with Cancel once the import takes longer than a glance. Its text is
+    // updated in place, so the Cancel button stays put under the pointer; it is shown again (at
+    // most once a second) if another message took its place.
+    let shownAt = -Infinity;
+    const progress = (msg) => {
+      const t = performance.now();
+      if (t - started < 250) return;
+      const el = document.querySelector(`.toast[data-key="${toast.key}"] .msg`);
+      if (el) { el.textContent = msg; return; }
+      if (t - shownAt < 1000) return;
+      shownAt = t;
+      ed.notify(msg, 'info', { ...toast, sticky: true, actions: [['Cancel', () => ctrl.abort()]] });
+    };
     try {
       const r = await importSvg(text, base, { name, signal: ctrl.signal, progress, chooseMode });
       if (r.kind === 'document') return openDocument(restore(r.text), name);
