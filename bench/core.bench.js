@@ -8,13 +8,30 @@ import { CatmullRomCurve3, Vector3 } from 'three';
 import { Bezier } from 'bezier-js';
 import { sample, pointAt, tangentAt, toBeziers, nearest, bounds } from '../src/splines/index.js';
 import * as base from './baseline.js';
-import { REPS, compare, timeOnce, rng, sink, sinkReport, table, fmtRate, fmtTime, fmtErr } from './harness.js';
+import { REPS, compare, timeOnce, rng, sink, sinkReport, table, fmtRate, fmtTime, fmtErr, median } from './harness.js';
 import { randomSegments, nearCuspSegments, segmentCurve, walkKeys, catmullRomCurve } from './cases.js';
 import { timeSegmentOps, segmentAccuracy } from './segment-ops.js';
 import { refDistance } from './reference.js';
 
 const started = performance.now();
+// `node bench/core.bench.js [sample] [eval] [segments] [nearest]` runs only those parts (all by default).
+const PARTS = process.argv.slice(2), part = (name) => PARTS.length === 0 || PARTS.includes(name);
 const rows = [], accuracy = [], checks = [];
+// On a machine shared with other work each side's speed moves from one repetition to the next;
+// two runs back to back see about the same load, so the speed ratio of each such pair is steadier
+// than the ratio of two medians taken apart. `paired` times ours and the baseline alternately (the
+// order swapped every repetition) and gives both medians and the median of the pairs' ratios.
+function paired(ours, base, reps = 4 * REPS) {
+  const to = [], tb = [], rs = [];
+  const time = (f) => { const t0 = process.hrtime.bigint(); const ops = f(); return Number(process.hrtime.bigint() - t0) / ops; };
+  for (let w = 0; w < 3; w++) { time(ours); time(base); }
+  for (let r = 0; r < reps; r++) {
+    let a, b;
+    if (r % 2) { a = time(ours); b = time(base); } else { b = time(base); a = time(ours); }
+    to.push(a); tb.push(b); rs.push(b / a);
+  }
+  return { ours: median(to), base: median(tb), ratio: median(rs) };
+}
 const ratio = (r) => `${r >= 10 ? r.toFixed(0) : r.toFixed(2)}x`;
 const yes = (ok) => (ok ? 'yes' : '**NO**');
 const maxDiff = (a, b) => { let e = 0; for (let k = 0; k < a.length; k++) e = Math.max(e, Math.abs(a[k] - b[k])); return e; };
@@ -23,10 +40,11 @@ const log = (s) => process.stderr.write(`${s}\n`);
 // ---- Evaluation on a 1,000-segment uniform Catmull-Rom curve --------------------------------
 const M = 1000, N = 1_000_000;
 const walk = walkKeys(M + 1, 7), curve = catmullRomCurve(walk), coef = base.packBeziers(toBeziers(curve));
-checks.push(`sample(curve, 1e6) vs baseline sweep: max |difference| ${fmtErr(maxDiff(sample(curve, N), base.sweep(coef, M, N)))}`);
 
-log('sample ...');
 const CALLS = 2;
+if (part('sample')) {
+checks.push(`sample(curve, 1e6) vs baseline sweep: max |difference| ${fmtErr(maxDiff(sample(curve, N), base.sweep(coef, M, N)))}`);
+log('sample ...');
 const sweepAlloc = compare({
   ours: { run: () => { let s = 0; for (let c = 0; c < CALLS; c++) s += sample(curve, N)[2 * c + 1]; sink(s); return CALLS * N; } },
   base: { run: () => { let s = 0; for (let c = 0; c < CALLS; c++) s += base.sweep(coef, M, N)[2 * c + 1]; sink(s); return CALLS * N; } },
@@ -40,7 +58,9 @@ const rS = sweepAlloc.base / sweepAlloc.ours;
 rows.push([`sample: 1,000,000 points, 1,000 segments (new array each call)`, fmtRate(sweepAlloc.ours), `${fmtRate(sweepAlloc.base)} (baseline sweep)`, ratio(rS), '≥ 0.67x (within 1.5x)', yes(rS >= 1 / 1.5)]);
 const rR = sweepReuse.base / sweepReuse.ours;
 rows.push([`sample: the same into a reused buffer (sample's 3rd argument)`, fmtRate(sweepReuse.ours), `${fmtRate(sweepReuse.base)} (baseline sweep)`, ratio(rR), '≥ 0.67x (within 1.5x)', yes(rR >= 1 / 1.5)]);
+}
 
+if (part('eval')) {
 log('pointAt ...');
 const US = new Float64Array(1 << 16), rU = rng(3);
 for (let k = 0; k < US.length; k++) US[k] = rU();
@@ -88,10 +108,16 @@ for (const [label, c, cf, th, m] of [['1,000-segment catmull-rom', curve, coef, 
     base: { run: () => { let s = 0; for (let k = 0; k < LOOP; k++) { base.tangentInto(cf, m, US[k & MASK], outB); s += outB[0] + outB[1]; } sink(s); return LOOP; } },
     three: { run: () => { let s = 0; for (let k = 0; k < LOOP >> 2; k++) { th.getTangent(US[k & MASK], target); s += target.x + target.y; } sink(s); return LOOP >> 2; } },
   });
-  const rb = into.base / into.ours, rt = into.three / into.ours, tb = tan.base / tan.ours, tt = tan.three / tan.ours;
-  rows.push([`pointAt(curve, u, out): random u, ${label}`, fmtRate(into.ours), `${fmtRate(into.base)} (baseline into out)`, ratio(rb), '≥ 0.67x (within 1.5x)', yes(rb >= 1 / 1.5)]);
+  // Against the baseline: paired ratios (see `paired`), with the same loops.
+  const intoP = paired(() => { let s = 0; for (let k = 0; k < LOOP; k++) { pointAt(c, US[k & MASK], out); s += out[0] + out[1]; } sink(s); return LOOP; },
+    () => { let s = 0; for (let k = 0; k < LOOP; k++) { base.pointInto(cf, m, US[k & MASK], outB); s += outB[0] + outB[1]; } sink(s); return LOOP; });
+  const tanP = paired(() => { let s = 0; for (let k = 0; k < LOOP; k++) { tangentAt(c, US[k & MASK], out); s += out[0] + out[1]; } sink(s); return LOOP; },
+    () => { let s = 0; for (let k = 0; k < LOOP; k++) { base.tangentInto(cf, m, US[k & MASK], outB); s += outB[0] + outB[1]; } sink(s); return LOOP; });
+  into.base = intoP.base; tan.base = tanP.base;
+  const rb = intoP.ratio, rt = into.three / into.ours, tb = tanP.ratio, tt = tan.three / tan.ours;
+  rows.push([`pointAt(curve, u, out): random u, ${label}`, fmtRate(into.ours), `${fmtRate(into.base)} (baseline into out, paired)`, ratio(rb), '≥ 0.67x (within 1.5x)', yes(rb >= 1 / 1.5)]);
   rows.push([`  the same`, fmtRate(into.ours), `${fmtRate(into.three)} (three.js getPoint(u, target))`, ratio(rt), '≥ 5x', yes(rt >= 5)]);
-  rows.push([`tangentAt(curve, u, out): random u, ${label}`, fmtRate(tan.ours), `${fmtRate(tan.base)} (baseline into out)`, ratio(tb), '≥ 0.67x (within 1.5x)', yes(tb >= 1 / 1.5)]);
+  rows.push([`tangentAt(curve, u, out): random u, ${label}`, fmtRate(tan.ours), `${fmtRate(tan.base)} (baseline into out, paired)`, ratio(tb), '≥ 0.67x (within 1.5x)', yes(tb >= 1 / 1.5)]);
   rows.push([`  the same`, fmtRate(tan.ours), `${fmtRate(tan.three)} (three.js getTangent(u, target))`, ratio(tt), 'info', '']);
 }
 
@@ -104,6 +130,7 @@ for (const [label, c, cf, th, m] of [['1,000-segment catmull-rom', curve, coef, 
   });
   rows.push(['pointAt on 1,000 one-segment bezier curves', fmtRate(cp.ours), `${fmtRate(cp.peer)} (bezier-js compute)`, ratio(cp.peer / cp.ours), 'info', '']);
 }
+}
 
 // ---- Single cubic Bezier segments against bezier-js ----------------------------------------
 const SPEC = { length: 1e-10, lengthRough: 1e-3, nearest: 1e-9, bounds: 1e-12, split: 1e-12 };
@@ -111,7 +138,7 @@ const PEER = { length: 'length()', lengthRough: 'length()', nearest: 'project(q)
 const NAME = { lengthRough: 'length(c, { tolerance: 1e-3 })' };
 const TARGET = { split: 8 };
 const opRows = {};
-for (const [set, segs, seed] of [['random', randomSegments(1000, 11), 12], ['near-cusp', nearCuspSegments(1000, 21), 22]]) {
+for (const [set, segs, seed] of part('segments') ? [['random', randomSegments(1000, 11), 12], ['near-cusp', nearCuspSegments(1000, 21), 22]] : []) {
   log(`segments (${set}) ...`);
   const tm = timeSegmentOps(segs, seed), acc = segmentAccuracy(segs, seed);
   for (const op of Object.keys(PEER)) {
@@ -124,9 +151,10 @@ for (const [set, segs, seed] of [['random', randomSegments(1000, 11), 12], ['nea
     accuracy.push([name, set, fmtErr(eo), fmtErr(ep), fmtErr(SPEC[op]), yes(accOk)]);
   }
 }
-for (const op of Object.keys(PEER)) rows.push(...opRows[op]);
+for (const op of Object.keys(PEER)) rows.push(...(opRows[op] ?? []));
 
 // ---- nearest on a 10,000-segment random smooth curve ----------------------------------------
+if (part('nearest')) {
 log('nearest, 10,000 segments ...');
 const big = catmullRomCurve(walkKeys(10_001, 31), 'big');
 const bb = bounds(big), diag = Math.hypot(bb.max[0] - bb.min[0], bb.max[1] - bb.min[1]);
@@ -152,6 +180,7 @@ rows.push(['  index build: first query on a fresh curve object (compile + tree)'
     e = Math.max(e, (nearest(big, q).distance - best) / diag);
   }
   accuracy.push(['nearest', '10,000-segment curve, 200 queries', fmtErr(e), '—', fmtErr(SPEC.nearest), yes(e <= SPEC.nearest)]);
+}
 }
 
 // ---- Report ---------------------------------------------------------------------------------
