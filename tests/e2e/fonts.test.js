@@ -206,3 +206,40 @@ test('imported glyphs draw with their counters open in both renderer back ends (
   }
   assert.deepEqual(page.errors, []);
 });
+
+test('the two font words open from the Examples menu, draw in their letters\' colours, and "Curves" rises in', async () => {
+  const page = await env.open('', { viewport: { width: 1280, height: 800 } });
+  const menu = page.getByRole('combobox', { name: 'Open an example' });
+  for (const [name, word] of [['word-spline', 'Spline'], ['word-curves', 'Curves']]) {
+    await menu.selectOption(name);
+    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name, { timeout: 20000 });
+    const doc = await getDoc(page);
+    assert.deepEqual(doc.scene.nodes.map((n) => n.name).join(''), word);
+    for (const n of doc.scene.nodes) assert.equal(n.shape.fillRule, 'nonzero');
+    // At 3 s every letter is in place: count the pixels of each letter's own colour.
+    const counts = await page.evaluate(() => {
+      window.app.pause();
+      window.app.setTime(3);
+      const doc = window.app.getDocument();
+      const px = window.app.stagePixels(0, 0, 1000, 700);
+      const fills = doc.scene.nodes.map((n) => doc.curves.find((c) => c.id === n.shape.curves[0]).style.fill);
+      const rgb = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+      return fills.map((f) => {
+        const [r, g, b] = rgb(f);
+        let n = 0;
+        for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - r) + Math.abs(px[i + 1] - g) + Math.abs(px[i + 2] - b) < 12) n++;
+        return n;
+      });
+    });
+    counts.forEach((n, i) => assert.ok(n > 300, `${name}: letter ${word[i]} is drawn (${n} pixels of its colour)`));
+  }
+  // "Curves" at 0.3 s: the first letter is rising, the last has not appeared yet.
+  const early = await page.evaluate(() => {
+    window.app.setTime(0.3);
+    const pose = window.app.getPose(), doc = window.app.getDocument();
+    return doc.scene.nodes.map((n) => [pose[n.id].alpha, pose[n.id].translate[1]]);
+  });
+  assert.ok(early[0][0] > 0 && early[0][1] > 0, `C is on its way up: ${early[0]}`);
+  assert.equal(early.at(-1)[0], 0, 's is not there yet');
+  assert.deepEqual(page.errors, []);
+});
