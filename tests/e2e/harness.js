@@ -31,27 +31,32 @@ export function findChromium() {
     '`sudo apt-get install -y chromium` (Debian/Ubuntu), or set CHROMIUM_PATH to a Chrome/Chromium binary.');
 }
 
-export async function launchBrowser() {
-  return chromium.launch({ executablePath: findChromium(), args: LAUNCH_ARGS, headless: true });
+/** args: extra Chromium flags for this browser only (e.g. ['--js-flags=--expose-gc']). */
+export async function launchBrowser({ args = [] } = {}) {
+  return chromium.launch({ executablePath: findChromium(), args: [...LAUNCH_ARGS, ...args], headless: true });
 }
 
 /**
- * Start the server and a browser once per test file. `open()` gives a fresh page (own context,
- * so storage is empty) that records console and page errors into `page.errors`.
+ * Start the server and a browser once per test file (`args`: extra Chromium flags). `open()` gives
+ * a fresh page (own context, so storage is empty) that records console and page errors into
+ * `page.errors`.
  */
-export async function setup() {
+export async function setup({ args = [] } = {}) {
   const { server, url } = await startServer(0);
-  const browser = await launchBrowser();
+  const browser = await launchBrowser({ args });
   const contexts = [];
-  async function open(path = '', { viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, context } = {}) {
+  // init: a script (function or source) run in the page before any of its own (page.addInitScript).
+  async function open(path = '', { viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, context, init } = {}) {
     const ctx = context ?? await browser.newContext({ viewport, deviceScaleFactor, acceptDownloads: true });
     if (!context) contexts.push(ctx);
     const page = await ctx.newPage();
+    if (init) await page.addInitScript(init);
     page.errors = [];
     page.on('console', (msg) => { if (msg.type() === 'error') page.errors.push(`console: ${msg.text()}`); });
     page.on('pageerror', (err) => page.errors.push(`pageerror: ${err.message}`));
     await page.goto(url + path);
-    await page.waitForFunction(() => window.app && window.app.ready === true, null, { timeout: 15000 });
+    // Generous: on a loaded machine the first boot may take a while (a hang still fails).
+    await page.waitForFunction(() => window.app && window.app.ready === true, null, { timeout: 60000 });
     return page;
   }
   async function close() {
