@@ -243,3 +243,20 @@ test('the two font words open from the Examples menu, draw in their letters\' co
   assert.equal(early.at(-1)[0], 0, 's is not there yet');
   assert.deepEqual(page.errors, []);
 });
+
+test('a font file dropped on the dialog opens as if chosen', async () => {
+  const page = await env.open();
+  await openDialog(page);
+  const { readFileSync } = await import('node:fs');
+  const bytes = [...readFileSync(fixture('NimbusSans-Regular.otf'))];
+  const transfer = await page.evaluateHandle((b) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([new Uint8Array(b)], 'NimbusSans-Regular.otf', { type: 'font/otf' }));
+    return dt;
+  }, bytes);
+  await page.locator('#font-dialog').dispatchEvent('dragover', { dataTransfer: transfer });
+  await page.locator('#font-dialog').dispatchEvent('drop', { dataTransfer: transfer });
+  await page.waitForFunction(() => /Nimbus Sans \(OpenType CFF, 855 glyphs\)/.test(document.querySelector('#font-status').textContent));
+  assert.equal(await page.locator('#font-import').isDisabled(), false);
+  assert.deepEqual(page.errors, []);
+});

@@ -67,7 +67,7 @@ export function installFontImport(editor, { toasts, host = document.body } = {})
   const dialog = el('dialog', { class: 'font-import', id: 'font-dialog', 'aria-labelledby': 'font-dialog-title' });
   const file = el('input', { type: 'file', id: 'font-file', class: 'font-file-input', accept: '.ttf,.otf,.woff,font/ttf,font/otf,font/woff', tabIndex: -1 });
   const fileLabel = el('button', { type: 'button', class: 'font-file', id: 'font-choose' }, 'Choose font file…');
-  const fontName = el('span', { class: 'font-name', id: 'font-status', role: 'status' }, 'No font yet: .ttf, .otf or .woff');
+  const fontName = el('span', { class: 'font-name', id: 'font-status', role: 'status' }, 'No font yet: a .ttf, .otf or .woff file (or drop one here)');
   const text = el('input', { type: 'text', id: 'font-text', value: 'Spline', maxLength: MAX_CHARS, spellcheck: false, autocomplete: 'off' });
   const size = el('input', { type: 'number', id: 'font-size', value: '120', min: '1', max: '5000', step: '1' });
   const canvas = el('canvas', { class: 'font-preview', id: 'font-preview', width: 560, height: 180 });
@@ -173,6 +173,17 @@ export function installFontImport(editor, { toasts, host = document.body } = {})
   }
 
   fileLabel.addEventListener('click', () => file.click());
+  // A font file dropped anywhere on the dialog opens as if chosen.
+  dialog.addEventListener('dragover', (e) => { if (e.dataTransfer?.types?.includes('Files')) { e.preventDefault(); dialog.classList.add('dropping'); } });
+  dialog.addEventListener('dragleave', (e) => { if (e.target === dialog) dialog.classList.remove('dropping'); });
+  dialog.addEventListener('drop', (e) => {
+    dialog.classList.remove('dropping');
+    const f = e.dataTransfer?.files?.[0];
+    if (!f) return;
+    e.preventDefault();
+    e.stopPropagation();
+    openFile(f);
+  });
   file.addEventListener('change', () => openFile(file.files?.[0]));
   text.addEventListener('input', preview);
   size.addEventListener('input', preview);
