@@ -3,8 +3,8 @@
 //   (an affine map of a Bezier is the Bezier of the mapped points) and its stroke width and dashes
 //   scaled by sqrt|det| of that map. A path of several subpaths, or filled by the even-odd rule,
 //   becomes one node whose curves fill together with the path's fill-rule (holes stay holes).
-//   A filled open subpath fills as SVG does, closed by a straight line: it becomes a closed
-//   curve that only fills and, when stroked, the open curve that only strokes.
+//   A filled open subpath stays one open curve with its fill: the renderers fill open curves
+//   as SVG does (closed by a straight line for the fill, the stroke left open).
 //   mode 'groups': every <g>, <svg>, <use> and <symbol> becomes a node in the hierarchy; its
 //   matrix becomes the node's translate, rotate and scale when it splits into them, else it is
 //   baked into what lies below. Group opacity becomes node opacity. Drawing order is the
@@ -21,20 +21,6 @@ const MAX_MAGNITUDE = 1e9, MAX_WIDTH = 1000, MAX_DASHES = 64;
 export function transformCurve(curve, m) {
   if (isIdentity(m)) return curve;
   return { ...curve, keys: curve.keys.map((k) => ({ ...k, p: applyMatrix(m, k.p), in: applyMatrix(m, k.in), out: applyMatrix(m, k.out) })) };
-}
-
-// An open Bezier curve closed by a straight segment (its end handles collapsed onto the ends).
-function closedForFill(c) {
-  const keys = c.keys.slice();
-  const first = keys[0], last = keys[keys.length - 1];
-  if (keys.length > 2 && Math.abs(first.p[0] - last.p[0]) < 1e-9 && Math.abs(first.p[1] - last.p[1]) < 1e-9) {
-    keys.pop();
-    keys[0] = { ...first, in: last.in, continuity: 'C0' };
-  } else {
-    keys[0] = { ...first, in: first.p.slice(), continuity: 'C0' };
-    keys[keys.length - 1] = { ...last, out: last.p.slice(), continuity: 'C0' };
-  }
-  return { ...c, keys, closed: true };
 }
 
 const TAG_NAMES = new Map([['path', 'Path'], ['rect', 'Rectangle'], ['circle', 'Circle'], ['ellipse', 'Ellipse'], ['line', 'Line'], ['polyline', 'Polyline'], ['polygon', 'Polygon']]);
@@ -62,14 +48,7 @@ export function shapeCurves(shape, m, alpha = 1) {
   const style = styleOf(p, scale, alpha);
   const base = (shape.name || TAG_NAMES.get(shape.tag) || 'Path').slice(0, 190);
   const out = [];
-  const stroked = p.stroke !== 'none' && p.width > 0;
-  r.curves.forEach((c, i) => {
-    const name = r.curves.length > 1 ? `${base} ${i + 1}` : base;
-    if (!c.closed && p.fill !== 'none') {
-      out.push({ ...closedForFill(c), name, style: { ...style, stroke: 'none' } });
-      if (stroked) out.push({ ...c, name, style: { ...style, fill: 'none' } });
-    } else out.push({ ...c, name, style });
-  });
+  r.curves.forEach((c, i) => out.push({ ...c, name: r.curves.length > 1 ? `${base} ${i + 1}` : base, style }));
   const curves = out.map((c) => transformCurve(c, m));
   const ok = curves.every((c) => c.keys.every((k) => Math.abs(k.p[0]) <= MAX_MAGNITUDE && Math.abs(k.p[1]) <= MAX_MAGNITUDE
     && Math.abs(k.in[0]) <= MAX_MAGNITUDE && Math.abs(k.in[1]) <= MAX_MAGNITUDE && Math.abs(k.out[0]) <= MAX_MAGNITUDE && Math.abs(k.out[1]) <= MAX_MAGNITUDE));

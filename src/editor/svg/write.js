@@ -27,7 +27,7 @@ export function localMatrix(node) {
   return [A[0], A[1], A[2], A[3], tx + px - (A[0] * px + A[2] * py), ty + py - (A[1] * px + A[3] * py)];
 }
 
-/** The paint attributes of a curve style (fill given separately: open curves do not fill here). */
+/** The paint attributes of a curve style (fill given separately, for compound paths). */
 function paintAttrs(style, fill, { stroke = true } = {}) {
   const a = [`fill="${xml(fill)}"`];
   if (fill !== 'none' && style.fillOpacity !== undefined && style.fillOpacity < 1) a.push(`fill-opacity="${n(style.fillOpacity)}"`);
@@ -41,27 +41,27 @@ function paintAttrs(style, fill, { stroke = true } = {}) {
   return a.join(' ');
 }
 
-const curvePath = (c, fill = c.closed ? c.style.fill : 'none') =>
+const curvePath = (c, fill = c.style.fill) =>
   `<path id="${xml(c.id)}" d="${curveToPathData(c)}" ${paintAttrs(c.style, fill)}><title>${xml(c.name)}</title></path>`;
 
 const STROKE_KEYS = ['stroke', 'width', 'strokeOpacity', 'linecap', 'linejoin', 'dashOffset', 'opacity'];
 const sameStroke = (a, b) => STROKE_KEYS.every((k) => a[k] === b[k]) && String(a.dash ?? '') === String(b.dash ?? '');
 
-// A compound node's body: one <path> when SVG would draw it the same (every curve closed, or no
-// fill; one stroke style), else the fill as one path and each curve's stroke after it.
+// A compound node's body: one <path> when its curves share one stroke style (the compound fills
+// every curve, open ones closed implicitly, in the first filled curve's paint, as SVG fills a
+// path), else the fill as one path and each curve's stroke after it.
 function compoundBody(node, curves) {
-  const filled = curves.find((k) => k.closed && k.style.fill !== 'none');
+  const filled = curves.find((k) => k.style.fill !== 'none');
   const fill = filled ? filled.style.fill : 'none';
   const rule = node.shape.fillRule;
-  const one = curves.every((k) => sameStroke(k.style, curves[0].style)) && (!filled || curves.every((k) => k.closed));
+  const one = curves.every((k) => sameStroke(k.style, curves[0].style));
   const title = `<title>${xml(node.name)}</title>`;
   if (one) {
     const style = { ...curves[0].style, fillOpacity: filled?.style.fillOpacity, opacity: curves[0].style.opacity };
     return [`<path d="${curves.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs(style, fill)} data-curves="${xml(curves.map((k) => k.id).join(' '))}">${title}</path>`];
   }
   const body = [];
-  const closed = curves.filter((k) => k.closed);
-  if (filled) body.push(`<path d="${closed.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs({ ...filled.style }, fill, { stroke: false })}/>`);
+  if (filled) body.push(`<path d="${curves.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs({ ...filled.style }, fill, { stroke: false })}/>`);
   for (const k of curves) if (k.style.stroke !== 'none') body.push(curvePath(k, 'none'));
   return body;
 }

@@ -8,7 +8,6 @@ import { parseTransform, viewBoxMatrix, decompose, multiply, applyMatrix, shapeT
 import { precheck, describeXmlError, MAX_SVG_CHARS, runSliced } from '../../../src/editor/svg/read.js';
 import { writeSvg, localMatrix } from '../../../src/editor/svg/write.js';
 import { restore } from '../../../src/doc/restore.js';
-import { pointAt } from '../../../src/splines/index.js';
 
 const EPS = 1e-12;
 const near = (a, b, eps = EPS, what = '') => a.forEach((v, i) => assert.ok(Math.abs(v - b[i]) <= eps * Math.max(1, Math.abs(b[i])), `${what}[${i}]: ${v} vs ${b[i]}`));
@@ -37,21 +36,12 @@ test('a single even-odd subpath is a compound node too (a self-crossing star kee
   assert.equal(nodes[0].fillRule, 'evenodd');
 });
 
-test('a filled open subpath fills closed by a straight line and strokes open, as SVG draws it', () => {
+test('a filled open subpath stays one open curve with its fill and stroke (the renderers close it for the fill, as SVG does)', () => {
   const { curves } = shapeCurves(shape('M0 0C10 0 10 10 0 10', { stroke: '#ff0000', width: 2 }), [1, 0, 0, 1, 0, 0]);
-  assert.equal(curves.length, 2);
-  const [fill, stroke] = curves;
-  assert.equal(fill.closed, true);
-  assert.equal(fill.style.stroke, 'none');
-  assert.deepEqual(fill.keys[0].in, fill.keys[0].p, 'the closing segment is straight: no handle at the start');
-  assert.deepEqual(fill.keys.at(-1).out, fill.keys.at(-1).p, 'and none at the end');
-  // The closing segment is the chord: its midpoint is the midpoint of the two ends.
-  const mid = pointAt(fill, 0.75); // u over the whole curve: the second of two segments
-  near(mid, [0, 5], 1e-12, 'closing midpoint');
-  assert.equal(stroke.closed, false);
-  assert.equal(stroke.style.fill, 'none');
-  assert.equal(stroke.style.stroke, '#ff0000');
-  assert.equal(shapeCurves(shape('M0 0L10 0L10 10', {}), [1, 0, 0, 1, 0, 0]).curves.length, 1, 'unstroked: the fill alone');
+  assert.equal(curves.length, 1);
+  assert.equal(curves[0].closed, false);
+  assert.equal(curves[0].style.fill, '#000000');
+  assert.equal(curves[0].style.stroke, '#ff0000');
 });
 
 test('a shape that paints nothing is left out and counted', () => {
