@@ -230,6 +230,7 @@ export function mountCurvesPanel(root, ed) {
     if (off) b.setAttribute('aria-disabled', 'true'); else b.removeAttribute('aria-disabled');
   }
 
+  let scrollFrame = 0, scrollTarget = null; // the row to bring into view at the next frame
   function render() {
     const doc = ed.doc, curves = doc.curves, selected = ed.selection.curveId;
     if (curves === lastCurves && selected === lastSelected) return;
@@ -278,8 +279,17 @@ export function mountCurvesPanel(root, ed) {
       }
     }
     // The selected row stays in view: when the selection changes, and when its row moves
-    // (reordered, curves added or removed above it).
-    if (selected && (selectionMoved || selectedAt !== lastSelectedAt)) rows.get(selected)?.li.scrollIntoView?.({ block: 'nearest' });
+    // (reordered, curves added or removed above it). Once a frame: scrollIntoView lays the page
+    // out, and a script making 300 edits in one task spent 64% of its time in it.
+    if (selected && (selectionMoved || selectedAt !== lastSelectedAt)) {
+      scrollTarget = selected;
+      if (!scrollFrame) {
+        scrollFrame = requestAnimationFrame(() => {
+          scrollFrame = 0;
+          rows.get(scrollTarget)?.li.scrollIntoView?.({ block: 'nearest' });
+        });
+      }
+    }
     lastSelectedAt = selectedAt;
     // The one tab stop: the selected row's name (unless the keyboard is in the list), else the first row's.
     const inList = list.contains(document.activeElement);
