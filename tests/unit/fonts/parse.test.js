@@ -158,3 +158,36 @@ test('a composite with a scaled component (ď in DejaVu Sans Mono Bold): the poi
     }
   });
 });
+
+test('a composite placed by matching points: the accent\'s point lands on the base\'s point', async () => {
+  const { ot } = await open('dejavu');
+  const b = new Uint8Array(bytesOf('dejavu'));
+  const dv = new DataView(b.buffer);
+  const tables = {};
+  for (let i = 0; i < dv.getUint16(4); i++) {
+    const o = 12 + 16 * i;
+    tables[String.fromCharCode(...b.slice(o, o + 4))] = dv.getUint32(o + 8);
+  }
+  const g = ot.charToGlyph('é').index;
+  const long = dv.getInt16(tables.head + 50) === 1;
+  const at = tables.glyf + (long ? dv.getUint32(tables.loca + 4 * g) : 2 * dv.getUint16(tables.loca + 2 * g));
+  // The first component (e), then the second (acute): make the second one match points
+  // (ARGS_ARE_XY_VALUES cleared): its point 2 lands on the glyph's point 5 so far (e's).
+  let o = at + 10;
+  const f1 = dv.getUint16(o);
+  assert.equal(f1 & 0xc8, 0, 'the first component has no transform');
+  o += 4 + (f1 & 1 ? 4 : 2);
+  const f2 = dv.getUint16(o), accent = dv.getUint16(o + 2);
+  dv.setUint16(o, f2 & ~2);
+  if (f2 & 1) { dv.setUint16(o + 4, 5); dv.setUint16(o + 6, 2); } else { b[o + 4] = 5; b[o + 5] = 2; }
+  const font = parseFont(b);
+  const base = ot.charToGlyph('e'), acute = ot.glyphs.get(accent);
+  void base.path; void acute.path;
+  const p = base.points[5], q = acute.points[2];
+  const expected = acute.points.filter((r) => r.onCurve).map((r) => [r.x + p.x - q.x, r.y + p.y - q.y].join(','));
+  const keys = new Set(font.glyphFor('é').curves.flatMap((c) => c.keys.map((k) => k.p.join(','))));
+  for (const e of expected) assert.ok(keys.has(e), `accent point ${e} placed by matching`);
+  const raw = font.points(g);
+  const flat = raw.flatMap((c) => Array.from(c.xs, (x, i) => [x, c.ys[i]]));
+  assert.deepEqual(flat[base.points.length + 2], [p.x, p.y], 'point 2 of the accent is point 5 of the base');
+});
