@@ -8,7 +8,7 @@
 import { toBeziers } from './bezier.js';
 import { fitChain } from './fitshape.js';
 import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
-import { fitRun } from './fit.js';
+import { fitRunSteps } from './fit.js';
 import { extentOfPieces, toleranceOf, roundingOf } from './tolerance.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
@@ -29,13 +29,25 @@ const results = new WeakMap(); // source keys -> { [type]: { closed, keys, exact
  * says whether that conversion was exact.
  */
 export function convert(curve, type) {
+  const steps = convertSteps(curve, type);
+  for (;;) { const s = steps.next(); if (s.done) return s.value; }
+}
+
+/**
+ * The same conversion in steps, for a caller that shows progress and can cancel: a generator
+ * that yields the fraction done (a number in [0, 1), after each fitted run of the curve and
+ * each large solve) and returns what convert() returns. Nothing is kept or changed until it
+ * returns, so cancelling is dropping the generator (or calling its return()). Pure, like the
+ * rest of the core: the caller decides when the next step runs (e.g. one a frame).
+ */
+export function* convertSteps(curve, type) {
   if (!(type in SMOOTH)) throw new Error(`unknown curve type "${type}"`);
   if (type === curve.type) return { curve, exact: true };
   const closed = !!curve.closed, src = sources.get(curve.keys);
   if (src && src.type === type && src.closed === closed) return { curve: { ...curve, type, keys: src.keys }, exact: src.exact, restored: true };
   const done = results.get(curve.keys)?.[type];
   if (done && done.closed === closed) return { curve: { ...curve, type, keys: done.keys }, exact: done.exact };
-  const r = convertAnew(curve, type);
+  const r = yield* convertAnew(curve, type);
   if (r.curve.keys !== curve.keys && curve.keys.length) {
     sources.set(r.curve.keys, { type: curve.type, closed, keys: curve.keys, exact: r.exact });
     let byType = results.get(curve.keys);
@@ -45,7 +57,7 @@ export function convert(curve, type) {
   return r;
 }
 
-function convertAnew(curve, type) {
+function* convertAnew(curve, type) {
   const base = { ...curve, type };
   const keys = curve.keys;
   if (keys.length < 2) {
@@ -58,7 +70,8 @@ function convertAnew(curve, type) {
   const pieces = toBeziers(curve);
   const joints = jointsOf(pieces, curve.closed);
   if (HAS_HANDLES(type)) return { curve: { ...base, keys: keysFromPieces(type, pieces, joints, curve.closed) }, exact: true };
-  return fitCurve(base, type, pieces, joints, curve.closed, curve.type);
+  yield 0.05;
+  return yield* fitCurve(base, type, pieces, joints, curve.closed, curve.type);
 }
 
 // Both one-sided derivatives vanish at the joint before piece j: how a B-spline's tripled key, its
@@ -95,15 +108,18 @@ function keysFromPieces(type, pieces, joints, closed) {
   return keys;
 }
 
-function fitCurve(base, type, pieces, joints, closed, from) {
+function* fitCurve(base, type, pieces, joints, closed, from) {
   const m = pieces.length, smooth = SMOOTH[type];
   const extent = extentOfPieces(pieces), size = extent.size || 1;
   const tol = toleranceOf(extent);
   const corners = [];
   // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish.
   for (let j = 0; j < m; j++) if ((closed || j > 0) && joints[j] === 'C0') corners.push(j);
-  let exact = true;
-  const fit = (chain, cyclic) => {
+  let exact = true, fitted = 0;
+  // Progress: the share of the pieces fitted (yielded within a long run's direct solve, and after
+  // each run).
+  const progress = (more) => 0.05 + 0.95 * Math.min((fitted + more) / m, 0.99);
+  const fit = function* (chain, cyclic) {
     const s = chain.length;
     // First the structure that reproduces the target kind's own Bezier form exactly, at equal
     // parameter (Catmull-Rom: one key per joint; open B-spline runs: s - 1 keys give s segments,
@@ -111,7 +127,8 @@ function fitCurve(base, type, pieces, joints, closed, from) {
     const natural = cyclic ? s : type === 'catmull-rom' ? s + 1 : s - 1;
     let direct = null;
     if (natural >= (cyclic ? 3 : 2)) {
-      direct = fitRun(type, chain, natural, cyclic);
+      const steps = fitRunSteps(type, chain, natural, cyclic);
+      for (;;) { const st = steps.next(); if (st.done) { direct = st.value; break; } yield progress(s * st.value); }
       if (direct.deviation <= tol) return direct.points;
     }
     exact = false;
@@ -135,7 +152,7 @@ function fitCurve(base, type, pieces, joints, closed, from) {
   };
   let keys;
   if (closed && corners.length === 0) {
-    keys = fit(pieces, true).map((p) => ({ p, continuity: smooth }));
+    keys = (yield* fit(pieces, true)).map((p) => ({ p, continuity: smooth }));
   } else {
     // Runs between corners; a closed curve starts at its first corner.
     const start = closed ? corners[0] : 0;
@@ -145,7 +162,9 @@ function fitCurve(base, type, pieces, joints, closed, from) {
     let runStart = 0;
     for (let k = 1; k <= m; k++) {
       if (k < m && !isCorner(k)) continue;
-      const pts = fit(order.slice(runStart, k), false);
+      const pts = yield* fit(order.slice(runStart, k), false);
+      fitted += k - runStart;
+      if (k < m) yield progress(0);
       const from = keys.length ? 1 : 0;
       for (let i = from; i < pts.length; i++) keys.push({ p: pts[i], continuity: smooth });
       if (k < m) keys[keys.length - 1].continuity = 'C0';

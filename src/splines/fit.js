@@ -51,6 +51,14 @@ function nodes(mT, mS) {
  * Returns { points, deviation } with the max distance between the fit and the chain at the nodes.
  */
 export function fitRun(type, pieces, n, closed) {
+  const steps = fitRunSteps(type, pieces, n, closed);
+  for (;;) { const s = steps.next(); if (s.done) return s.value; }
+}
+
+const CHUNK = 20000; // quadrature nodes between two yields of fitRunSteps
+
+/** fitRun in steps: yields the fraction done every CHUNK nodes; returns what fitRun returns. */
+export function* fitRunSteps(type, pieces, n, closed) {
   const keys = Array.from({ length: n }, () => ({ p: [0, 0], continuity: type === 'bspline' ? 'C2' : 'C1' }));
   const proto = { type, closed, keys };
   const { basis, count: mT, refs } = structure(proto);
@@ -62,12 +70,19 @@ export function fitRun(type, pieces, n, closed) {
   }
   const normal = createNormalEquations(n);
   const N = nodes(mT, mS), S = new Array(N.count);
-  for (let q = 0; q < N.count; q++) { S[q] = chainPoint(pieces, N.v[q]); normal.add(basis, refs, N.sg[q], N.t[q], S[q], N.w[q]); }
+  for (let q = 0; q < N.count; q++) {
+    S[q] = chainPoint(pieces, N.v[q]); normal.add(basis, refs, N.sg[q], N.t[q], S[q], N.w[q]);
+    if (q % CHUNK === CHUNK - 1) yield (0.6 * q) / N.count;
+  }
   const points = normal.solve(fixed);
+  if (N.count > CHUNK) yield 0.6;
   // Deviation of the fit from the chain, at the quadrature nodes and the breakpoints.
   const fitted = { type, closed, keys: points.map((p) => ({ p, continuity: keys[0].continuity })) };
   let deviation = 0;
-  for (let q = 0; q < N.count; q++) deviation = Math.max(deviation, dist(evalSeg(fitted, N.sg[q], N.t[q], basis), S[q]));
+  for (let q = 0; q < N.count; q++) {
+    deviation = Math.max(deviation, dist(evalSeg(fitted, N.sg[q], N.t[q], basis), S[q]));
+    if (q % CHUNK === CHUNK - 1) yield 0.6 + (0.4 * q) / N.count;
+  }
   for (let k = 0; k <= mS; k++) deviation = Math.max(deviation, dist(evalV(fitted, basis, k / mS, mT), chainPoint(pieces, Math.min(k / mS, 1))));
   return { points, deviation };
 }

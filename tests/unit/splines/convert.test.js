@@ -3,7 +3,7 @@
 import { test, describe } from 'node:test';
 import { readFileSync } from 'node:fs';
 import assert from 'node:assert/strict';
-import { convert } from '../../../src/splines/convert.js';
+import { convert, convertSteps } from '../../../src/splines/convert.js';
 import { fitRun } from '../../../src/splines/fit.js';
 import { toBeziers } from '../../../src/splines/bezier.js';
 import { pointAt } from '../../../src/splines/evaluate.js';
@@ -311,6 +311,33 @@ describe('convert: A -> B -> A gives A back (issue 7, defect 5)', () => {
     assert.ok(moved(edited, back.curve) <= 1e-9 * sizeOf(a));
     // A rename or a restyle is not an edit of the keys: the memory holds.
     assert.deepEqual(convert({ ...b, name: 'renamed' }, 'bezier').curve.keys, a.keys);
+  });
+});
+
+describe('convertSteps: the same conversion in steps, for progress and cancel', () => {
+  // A long wavy Bezier with a corner every 50 keys: several runs, one of them over 64 pieces.
+  const long = () => makeCurve('bezier', Array.from({ length: 400 }, (_, j) => {
+    const x = 10 * j, y = 20 * Math.sin(j / 5), d = [3, 1.2 * Math.cos(j / 5)];
+    const corner = j % 50 === 0;
+    return { p: [x, y], in: corner ? [x - 2, y + 4] : [x - d[0], y - d[1]], out: [x + d[0], y + d[1]], continuity: corner ? 'C0' : 'C1' };
+  }));
+  test('yields rising fractions in [0, 1) and returns what convert returns', () => {
+    for (const type of ['bspline', 'catmull-rom']) {
+      const c = long(), steps = convertSteps(structuredClone(c), type), seen = [];
+      let s;
+      while (!(s = steps.next()).done) seen.push(s.value);
+      assert.ok(seen.length >= 3, `${type}: ${seen.length} steps`);
+      assert.ok(seen.every((v, k) => v >= 0 && v < 1 && (k === 0 || v >= seen[k - 1])), `${type}: ${seen}`);
+      assert.deepEqual(s.value.curve.keys, convert(structuredClone(c), type).curve.keys, type);
+      assert.equal(s.value.exact, false);
+    }
+  });
+  test('a cancelled conversion leaves nothing behind; an unknown type fails at the first step', () => {
+    const c = long(), steps = convertSteps(c, 'bspline');
+    steps.next();
+    steps.return();
+    assert.equal(convert(c, 'bspline').restored, undefined);
+    assert.throws(() => convertSteps(c, 'nurbs').next(), /unknown curve type "nurbs"/);
   });
 });
 
