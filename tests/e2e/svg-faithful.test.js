@@ -145,3 +145,42 @@ test('Export PNG of the imported icon matches Chromium\'s rendering of the file'
   assert.deepEqual(r.size, [2560, 1440], 'the scene at 2 pixels per unit');
   assert.ok(r.differ < 0.02, `${(r.differ * 100).toFixed(2)}% of pixels differ`);
 });
+
+test('round trip: Export SVG of an imported file, read back without its embedded document, keeps holes, groups and the picture', async () => {
+  const path = join(ROOT, 'new-user-icon.svg');
+  await importThroughTheApp(path);
+  const first = await page.evaluate(() => window.app.getDocument());
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export SVG', exact: true }).click()]);
+  const exported = readFileSync(await dl.path(), 'utf8');
+  // What any SVG reader sees: one path of two subpaths with its fill-rule per compound node, groups nested.
+  const ring = exported.match(/<path d="(M[^"]*)" fill-rule="evenodd"/);
+  assert.ok(ring, 'the ring is one path with fill-rule="evenodd"');
+  assert.equal(ring[1].split('M').length - 1, 2, 'of two subpaths');
+  assert.match(exported, /<g data-node="[^"]+" transform="matrix\([^)]*\)"><title>Group 1<\/title>\s*<g data-node/, 'the star\'s node is nested in its group\'s');
+  // Without the embedded document the file is read as a foreign SVG.
+  const foreign = exported.replace(/<metadata[\s\S]*?<\/metadata>/, '');
+  const out = join(await (await import('node:fs/promises')).mkdtemp(join((await import('node:os')).tmpdir(), 'svg-rt-')), 'roundtrip.svg');
+  (await import('node:fs')).writeFileSync(out, foreign);
+  const message = await importThroughTheApp(out);
+  assert.match(message, /Imported 5 shapes \(7 curves, 4 nodes\)/);
+  const second = await page.evaluate(() => window.app.getDocument());
+  const shape = (doc) => doc.scene.nodes.map((n) => ({ name: n.name, parent: doc.scene.nodes.find((p) => p.id === n.parent)?.name ?? null, fillRule: n.shape.fillRule, curves: n.shape.curves.length }));
+  assert.deepEqual(shape(second), shape(first), 'the same nodes, hierarchy and fill rules');
+  // (A width without a stroke draws nothing and is not written.)
+  const paint = (c) => [c.closed, c.keys.length, { ...c.style, width: c.style.stroke === 'none' ? null : c.style.width }];
+  assert.deepEqual(second.curves.map(paint), first.curves.map(paint), 'the same curves and paint');
+  // The same picture: every curve point in world coordinates within 1e-5 of the first import's.
+  const worst = await page.evaluate(async ([a, b]) => {
+    const { poseAt } = await import('/src/anim/pose.js');
+    const { nodesByCurve } = await import('/src/doc/nodes.js');
+    const world = (doc) => {
+      const pose = poseAt(doc, 0), of = nodesByCurve(doc);
+      return doc.curves.map((c) => { const m = pose[of.get(c.id)?.id]?.matrix ?? [1, 0, 0, 1, 0, 0]; return c.keys.map(({ p }) => [m[0] * p[0] + m[2] * p[1] + m[4], m[1] * p[0] + m[3] * p[1] + m[5]]); });
+    };
+    const A = world(a), B = world(b);
+    let d = 0;
+    A.forEach((keys, i) => keys.forEach((p, j) => { d = Math.max(d, Math.hypot(p[0] - B[i][j][0], p[1] - B[i][j][1])); }));
+    return d;
+  }, [first, second]);
+  assert.ok(worst < 1e-5, `largest distance between the two imports: ${worst}`);
+});

@@ -80,7 +80,13 @@ export function* planImport(root, { mode = 'groups', room = { curves: Infinity, 
         if (!made.curves.length) { stats.badShapes++; continue; }
         if (curves.length + made.curves.length > room.curves) { stats.dropped++; continue; }
         let owner = null;
-        if (made.compound) {
+        if (made.compound && at.single) {
+          // A group around one compound path (<g><path fill-rule=.../></g>, as Figma and this
+          // app's export write it) is one node: the group's, with the path's fill rule.
+          owner = at.node;
+          owner.fillRule = made.fillRule;
+          owner.name ??= child.name;
+        } else if (made.compound) {
           owner = newNode({ name: child.name || `${TAG_NAMES.get(child.tag) || 'Path'}`, parent: at.node?.key ?? null, fillRule: made.fillRule });
           if (!owner) { stats.dropped++; continue; }
           at.hasChildNode = true; at.run = null;
@@ -99,10 +105,13 @@ export function* planImport(root, { mode = 'groups', room = { curves: Infinity, 
         const split = isIdentity(local) ? null : decompose(local);
         const fits = split && Math.abs(split.translate[0]) < MAX_MAGNITUDE / 2 && Math.abs(split.translate[1]) < MAX_MAGNITUDE / 2
           && Math.abs(split.scale[0]) < MAX_MAGNITUDE && Math.abs(split.scale[1]) < MAX_MAGNITUDE;
-        const node = newNode({ name: (child.name || `Group ${++groupCount}`).slice(0, 200), parent: at.node?.key ?? null, matrix: fits ? local : IDENTITY, opacity: child.opacity });
+        const single = child.children.length === 1 && child.children[0].type === 'shape';
+        const name = child.name || (single ? null : `Group ${++groupCount}`);
+        const node = newNode({ name: name?.slice(0, 200) ?? null, parent: at.node?.key ?? null, matrix: fits ? local : IDENTITY, opacity: child.opacity });
         if (!node) { yield* visit(child, at, local, alpha * child.opacity); continue; }
         at.hasChildNode = true; at.run = null;
-        yield* visit(child, { node, hasChildNode: false, run: null }, fits ? IDENTITY : local, 1);
+        yield* visit(child, { node, hasChildNode: false, run: null, single }, fits ? IDENTITY : local, 1);
+        node.name ??= child.children[0]?.name || `Group ${++groupCount}`;
       } else {
         yield* visit(child, at, multiply(pending, child.matrix), alpha * child.opacity);
       }

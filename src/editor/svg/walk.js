@@ -86,6 +86,8 @@ export function* walkSvg(dom, sheet) {
     if (style.filter) count(warnings, 'filter');
     const own = parseTransform(el.getAttribute('transform'));
     if (SHAPES.has(tag)) {
+      // The stage background this app's export paints under the drawing is not a shape of it.
+      if (tag === 'rect' && el.getAttribute('data-background') === 'scene' && el.parentElement === root) continue;
       if (style.visibility !== 'visible') { count(warnings, 'hidden'); continue; }
       const d = shapeToPath(el, size);
       if (!d) continue;

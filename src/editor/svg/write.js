@@ -122,7 +122,7 @@ export function writeSvg(doc, { x, y, w, h }, pose = null) {
   items.sort((a, b) => a[0] - b[0]);
   const out = items.flatMap(([, f]) => f());
   const bg = nodes.length && doc.scene.background && doc.scene.background !== 'none'
-    ? `  <rect x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
+    ? `  <rect data-background="scene" x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
   return `<?xml version="1.0" encoding="UTF-8"?>
 <svg xmlns="http://www.w3.org/2000/svg" viewBox="${n(x)} ${n(y)} ${n(w)} ${n(h)}" width="${n(w)}" height="${n(h)}">
   <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>

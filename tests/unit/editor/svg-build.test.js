@@ -105,7 +105,8 @@ test('room: shapes past the document\'s limit are left out whole and counted', (
 
 test('empty groups make no nodes; restore() accepts what the plan makes', () => {
   const { curves, nodes } = plan(group([group([group([])]), group([shape('M0 0H1V1Z M2 2H3V3Z', { fill: '#ff000080', fillOpacity: 0.5, linecap: 'square', linejoin: 'bevel', dash: [2, 1] })], [0, 1, -1, 0, 5, 5])]));
-  assert.equal(nodes.length, 2);
+  assert.equal(nodes.length, 1, 'the group around one compound path is that one node');
+  assert.equal(nodes[0].fillRule, 'nonzero');
   const ids = curves.map((_, i) => `c${i}`);
   const key = new Map(nodes.map((n, i) => [n.key, `n${i + 1}`]));
   const doc = restore({
