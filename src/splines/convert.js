@@ -68,10 +68,10 @@ function* convertAnew(curve, type) {
     return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...handles(curve.type, k), k.continuity)) }, exact: true };
   }
   const pieces = toBeziers(curve);
-  const joints = jointsOf(pieces, curve.closed);
+  const extent = extentOfPieces(pieces), joints = jointsOf(pieces, curve.closed, extent);
   if (HAS_HANDLES(type)) return { curve: { ...base, keys: keysFromPieces(type, pieces, joints, curve.closed) }, exact: true };
   yield 0.05;
-  return yield* fitCurve(base, type, pieces, joints, curve.closed, curve.type);
+  return yield* fitCurve(base, type, pieces, joints, curve.closed, curve.type, extent);
 }
 
 // Both one-sided derivatives vanish at the joint before piece j: how a B-spline's tripled key, its
@@ -82,9 +82,9 @@ function stalls(pieces, j) {
 }
 
 /** Continuity of the joint before each piece (index j: between piece j-1 and piece j). */
-function jointsOf(pieces, closed) {
+function jointsOf(pieces, closed, extent) {
   const m = pieces.length, out = new Array(m + 1).fill('C1');
-  const abs = roundingOf(extentOfPieces(pieces).magnitude);
+  const abs = roundingOf(extent.magnitude);
   for (let j = closed ? 0 : 1; j < m; j++) {
     const prev = pieces[(j - 1 + m) % m], next = pieces[j];
     out[j] = stalls(pieces, j) ? 'C0' : classify(sub(prev[2], prev[3]), sub(next[1], next[0]), 1e-9, abs);
@@ -108,9 +108,9 @@ function keysFromPieces(type, pieces, joints, closed) {
   return keys;
 }
 
-function* fitCurve(base, type, pieces, joints, closed, from) {
+function* fitCurve(base, type, pieces, joints, closed, from, extent) {
   const m = pieces.length, smooth = SMOOTH[type];
-  const extent = extentOfPieces(pieces), size = extent.size || 1;
+  const size = extent.size || 1;
   const tol = toleranceOf(extent);
   const corners = [];
   // A joint is a corner where the tangent breaks, or where both one-sided derivatives vanish.

@@ -5,7 +5,7 @@
 // Every integrand is a polynomial of degree 6 between breakpoints of the two curves, so 4-point
 // Gauss-Legendre on the merged breakpoints is exact. Fixed keys (run ends) move to the right side;
 // the system is banded, symmetric positive definite and well conditioned (see createNormalEquations).
-import { structure } from './segments.js';
+import { structure, compile } from './segments.js';
 import { weights } from './bases.js';
 
 const GL_X = [-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526];
@@ -69,38 +69,40 @@ export function* fitRunSteps(type, pieces, n, closed) {
     fixed.set(n - 1, pieces[mS - 1][3]);
   }
   const normal = createNormalEquations(n);
-  const N = nodes(mT, mS), S = new Array(N.count);
+  const N = nodes(mT, mS), SX = new Float64Array(N.count), SY = new Float64Array(N.count), S = [0, 0];
   for (let q = 0; q < N.count; q++) {
-    S[q] = chainPoint(pieces, N.v[q]); normal.add(basis, refs, N.sg[q], N.t[q], S[q], N.w[q]);
+    chainPointInto(pieces, N.v[q], S); SX[q] = S[0]; SY[q] = S[1];
+    normal.add(basis, refs, N.sg[q], N.t[q], S, N.w[q]);
     if (q % CHUNK === CHUNK - 1) yield (0.6 * q) / N.count;
   }
   const points = normal.solve(fixed);
   if (N.count > CHUNK) yield 0.6;
   // Deviation of the fit from the chain, at the quadrature nodes and the breakpoints.
-  const fitted = { type, closed, keys: points.map((p) => ({ p, continuity: keys[0].continuity })) };
+  const { coef } = compile({ type, closed, keys: points.map((p) => ({ p, continuity: keys[0].continuity })) });
   let deviation = 0;
   for (let q = 0; q < N.count; q++) {
-    deviation = Math.max(deviation, dist(evalSeg(fitted, N.sg[q], N.t[q], basis), S[q]));
+    const o = 8 * N.sg[q], t = N.t[q];
+    const x = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3], y = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7];
+    const d = Math.hypot(x - SX[q], y - SY[q]);
+    if (d > deviation) deviation = d;
     if (q % CHUNK === CHUNK - 1) yield 0.6 + (0.4 * q) / N.count;
   }
-  for (let k = 0; k <= mS; k++) deviation = Math.max(deviation, dist(evalV(fitted, basis, k / mS, mT), chainPoint(pieces, Math.min(k / mS, 1))));
+  for (let k = 0; k <= mS; k++) {
+    const v = Math.min(k / mS, 1), xs = v * mT, sg = Math.min(Math.floor(xs), mT - 1), t = xs - sg, o = 8 * sg;
+    chainPointInto(pieces, v, S);
+    const x = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3], y = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7];
+    deviation = Math.max(deviation, Math.hypot(x - S[0], y - S[1]));
+  }
   return { points, deviation };
 }
 
-const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
-
-function evalSeg(curve, sg, t, basis) {
-  const { refs } = structure(curve);
-  const w = weights(basis, t);
-  let x = 0, y = 0;
-  for (let l = 0; l < 4; l++) { const p = curve.keys[refs[4 * sg + l]].p; x += w[l] * p[0]; y += w[l] * p[1]; }
-  return [x, y];
+function chainPointInto(pieces, v, out) {
+  const s = pieces.length, x = v * s, k = Math.min(Math.floor(x), s - 1), t = Math.max(0, x - k);
+  const [A, B, C, D] = pieces[k], u = 1 - t, a = u * u * u, b = 3 * u * u * t, c = 3 * u * t * t, d = t * t * t;
+  out[0] = a * A[0] + b * B[0] + c * C[0] + d * D[0]; out[1] = a * A[1] + b * B[1] + c * C[1] + d * D[1];
+  return out;
 }
 
-function evalV(curve, basis, v, mT) {
-  const x = v * mT, sg = Math.min(Math.floor(x), mT - 1);
-  return evalSeg(curve, sg, x - sg, basis);
-}
 
 /**
  * Normal equations of a least-squares fit of n keys: add(basis, refs, segment, t, S, w) adds the
