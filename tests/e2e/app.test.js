@@ -9,7 +9,9 @@ after(async () => { await env?.close(); });
 
 test('the page served by npm start loads without console or page errors', async () => {
   const page = await env.open();
-  await page.waitForTimeout(300);
+  // Loaded, and two frames drawn: errors from loading or the first draws have been reported.
+  await page.waitForFunction(() => document.readyState === 'complete');
+  await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   assert.deepEqual(page.errors, []);
   assert.equal(await page.title(), 'Spline Studio');
 });

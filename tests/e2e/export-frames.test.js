@@ -24,6 +24,9 @@ async function openPage(t) {
 }
 
 const FPS = 30, FRAMES = 180;
+// Wait for `n` animation frames of the page: time for any frame-driven work to show, not a fixed sleep.
+const frames = (page, n) => page.evaluate((n) => new Promise((ok) => { let k = 0; const f = () => (++k >= n ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
+
 
 async function openFish(page) {
   await page.selectOption('#examples', 'fish');
@@ -180,7 +183,9 @@ test('Export frames at 0.5x: half-size PNGs; Cancel stops the PNG encoding at on
   await page.waitForFunction(() => window.pngs >= 5, null, { timeout: 60_000 });
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   const atCancel = await page.evaluate(() => window.pngs);
-  await page.waitForTimeout(1000);
+  // The export has ended (its message is up); then frames in which a stray encode would show.
+  await page.waitForFunction(() => /Export cancelled/.test(document.querySelector('#toasts')?.innerText ?? ''));
+  await frames(page, 30);
   const later = await page.evaluate(() => window.pngs);
   assert.ok(later - atCancel <= 1, `PNG encoding stops (${atCancel} -> ${later})`);
   assert.ok(atCancel < FRAMES);

@@ -22,6 +22,9 @@ async function openPage(t) {
 }
 
 const FPS = 30, FRAMES = 180, DURATION = 6; // examples/fish.json: 6 s at 30 fps, looping
+// Wait for `n` animation frames of the page: time for any frame-driven work to show, not a fixed sleep.
+const frames = (page, n) => page.evaluate((n) => new Promise((ok) => { let k = 0; const f = () => (++k >= n ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
+
 
 async function openFish(page) {
   await page.selectOption('#examples', 'fish');
@@ -169,7 +172,9 @@ test('Cancel stops the encoder at once: no download, a message, the document unc
   const valueAtCancel = Number(await dialog.getByRole('progressbar').getAttribute('aria-valuenow'));
   await dialog.getByRole('button', { name: 'Cancel' }).click();
   const atCancel = await page.evaluate(() => window.encodes);
-  await page.waitForTimeout(1000);
+  // The export has ended (its message is up); then frames in which a stray encode would show.
+  await page.waitForFunction(() => /Export cancelled/.test(document.querySelector('#toasts')?.innerText ?? ''));
+  await frames(page, 30);
   const later = await page.evaluate(() => window.encodes);
   assert.ok(later - atCancel <= 1, `at most the frame being drawn is encoded after Cancel (${atCancel} -> ${later})`);
   assert.ok(valueAtCancel < FRAMES, 'it was stopped midway');
@@ -200,7 +205,8 @@ test('the keyboard alone: menu, Export (focused), Esc cancels; keys in the dialo
   await page.waitForFunction(() => +document.querySelector('.export-dialog [role="progressbar"]')?.getAttribute('aria-valuenow') >= 2, null, { timeout: 60_000 });
   assert.equal(await page.evaluate(() => document.activeElement.textContent), 'Cancel', 'Cancel has the focus while exporting');
   await page.keyboard.press('Escape');
-  await page.waitForTimeout(1000);
+  await page.waitForFunction(() => /Export cancelled/.test(document.querySelector('#toasts')?.innerText ?? '') && !document.querySelector('dialog.export-dialog')?.open);
+  await frames(page, 30); // a download started after all would have come by now
   assert.equal(downloads, 0);
   assert.equal(await dialog.isVisible(), false);
   assert.match(await page.locator('#toasts').innerText(), /Export cancelled/);

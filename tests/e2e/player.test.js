@@ -33,6 +33,9 @@ async function openPage(path = 'examples/player.html', { viewport = { width: 100
 }
 
 const ready = (page) => page.waitForFunction(() => window.player && (window.player.document || window.player.error), null, { timeout: 15000, polling: 50 });
+// Wait for `n` animation frames of the page: time for any frame-driven work to show, not a fixed sleep.
+const frames = (page, n) => page.evaluate((n) => new Promise((ok) => { let k = 0; const f = () => (++k >= n ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
+
 
 // requestAnimationFrame under the test's control: window.__step(ms) runs the queued callbacks
 // with that timestamp; document.visibilityState follows window.__hidden.
@@ -63,7 +66,7 @@ test('examples/player.html plays the koi; Pause stops it, the Time slider seeks,
   // The controls: one button, Play / Pause.
   await page.getByRole('button', { name: 'Pause' }).click();
   const t1 = await page.evaluate(() => window.player.time);
-  await page.waitForTimeout(300);
+  await frames(page, 20); // a playing player would have moved on in these frames
   assert.equal(await page.evaluate(() => window.player.time), t1, 'paused: time stands');
   assert.equal(await page.evaluate(() => window.player.playing), false);
   await page.getByRole('button', { name: 'Play' }).waitFor();
@@ -249,7 +252,7 @@ test('a bad document raises error with restore()\'s message and draws nothing', 
 test('reduced motion: starts paused on frame 0 unless autoplay is \'force\'', async () => {
   const page = await openPage('examples/player.html', { reducedMotion: 'reduce' });
   await ready(page);
-  await page.waitForTimeout(400);
+  await frames(page, 20);
   assert.deepEqual(await page.evaluate(() => [window.player.playing, window.player.time]), [false, 0]);
   await page.getByRole('button', { name: 'Play' }).waitFor();
   const forced = await page.evaluate(async (json) => {
@@ -258,7 +261,8 @@ test('reduced motion: starts paused on frame 0 unless autoplay is \'force\'', as
     document.body.append(div);
     const p = createPlayer(div, json, { autoplay: 'force' });
     const q = createPlayer(div, json); // default autoplay: held by the setting
-    await new Promise((ok) => setTimeout(ok, 300));
+    // Until the forced one has played a frame (at most 600 frames); the other had those frames too.
+    for (let k = 0; k < 600 && !(p.time > 0); k++) await new Promise((ok) => requestAnimationFrame(ok));
     const r = [p.playing, p.time > 0, q.playing];
     p.destroy(); q.destroy();
     return r;
