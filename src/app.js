@@ -127,12 +127,20 @@ async function boot() {
     saved.kept.forEach((k, i) => {
       const reason = k.error?.message ?? 'unknown error';
       const where = k.backedUp ? 'A copy of it is kept in this browser' : 'It is kept and will not be overwritten';
-      const text = k.status === 'partial'
-        ? `Your saved drawing was opened, but ${reason}. The original is kept and will not be overwritten: Download it.`
-        : `Your saved drawing could not be read (${reason}). ${where}: Download it.${saved.doc ? '' : ' The example is shown instead.'}`;
-      toasts.show(text, 'error', {
+      const text = k.earlier
+        ? (k.status === 'ok' ? 'A saved drawing kept aside in this browser earlier can be opened now: Open it, Download it, or delete it.'
+          : k.status === 'partial' ? `A saved drawing is kept aside in this browser: ${reason}. Open what can be read, Download it, or delete it.`
+            : `A saved drawing that could not be read (${reason}) is kept in this browser: Download it, or delete it to free its room.`)
+        : k.status === 'partial'
+          ? `Your saved drawing was opened, but ${reason}. The original is kept and will not be overwritten: Download it.`
+          : `Your saved drawing could not be read (${reason}). ${where}: Download it.${saved.doc ? '' : ' The example is shown instead.'}`;
+      const open = k.earlier && k.status !== 'bad' ? [['Open it', () => {
+        try { editor.load(JSON.parse(k.raw).doc, 'Open the kept drawing'); editor.fitAll(); } catch (err) { toasts.show(`The kept drawing could not be opened: ${err.message}`, 'error'); }
+      }]] : [];
+      toasts.show(text, k.earlier ? 'warn' : 'error', {
         sticky: true, key: `autosave-kept-${i}`,
         actions: [
+          ...open,
           ['Download it', () => download(new Blob([k.raw], { type: 'application/json' }), `spline-studio-saved-drawing${i ? `-${i + 1}` : ''}.json`)],
           // Deleting it frees its room in storage; asked first, as it cannot be undone.
           ['Delete it…', async () => {

@@ -94,8 +94,9 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
 
   /**
    * The saved document: { doc, rev, savedAt, kept } (doc null when nothing readable was saved).
-   * kept: [{ key, raw, error, status, backedUp, newer }] for every state that could not be read
-   * in full: its raw text is in storage under `key` (a backup key when backedUp).
+   * kept: [{ key, raw, error, status, backedUp, newer, earlier }] for every state that could not
+   * be read in full: its raw text is in storage under `key` (a backup key when backedUp; earlier:
+   * a copy made at an earlier boot, still there).
    */
   function load() {
     kept = [];
@@ -115,6 +116,14 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
       const entry = { key: backedUp ? backupKey : k, raw, error: r.error, status: r.status, backedUp, newer: r.error?.kind === 'newer' };
       kept.push(entry);
       if (r.status === 'partial') partials.push({ i, r, entry });
+    }
+    // Copies kept at an earlier boot are reported again (until deleted): they take room in storage.
+    for (const k of listKeys()) {
+      if (!k.startsWith(BACKUP_PREFIX) || kept.some((e) => e.key === k)) continue;
+      const raw = get(k);
+      if (raw == null) continue;
+      const r = readRecord(raw);
+      kept.push({ key: k, raw, error: r.error ?? null, status: r.status, backedUp: true, earlier: true, newer: r.error?.kind === 'newer' });
     }
     // The first state kept aside is also given as { error, backupKey, raw } (backupKey null: in place).
     const first = kept.length ? { error: kept[0].error, backupKey: kept[0].backedUp ? kept[0].key : null, raw: kept[0].raw } : {};
@@ -195,6 +204,17 @@ export function createAutosave(storage, { delay = 300, hooks = {}, now = () => D
     pending ??= last;
     flush();
     return null;
+  }
+
+  /** Every key in storage (none when it cannot be listed). */
+  function listKeys() {
+    const out = [];
+    try {
+      const count = storage.length;
+      if (!Number.isInteger(count)) return out;
+      for (let i = 0; i < count; i++) { const k = storage.key(i); if (k != null) out.push(k); }
+    } catch { /* not listable */ }
+    return out;
   }
 
   /** Characters used in storage by keys other than this tab's slot (0 when it cannot be listed). */

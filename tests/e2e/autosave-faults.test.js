@@ -69,6 +69,12 @@ for (const [what, make, reason] of UNREADABLE) {
     await nudge(page);
     await page.waitForFunction(() => document.querySelector('#status').textContent.includes('Saved in this browser'));
     assert.ok(Object.values(await storedKeys(page)).includes(raw), 'still kept after a save');
+    // At the next boot it is still reported (it takes room), with its download.
+    await page.reload();
+    await page.waitForFunction(() => window.app?.ready === true);
+    const again = page.locator('.toast').filter({ hasText: /saved drawing .*(is kept in this browser|kept aside)/ });
+    await again.waitFor();
+    assert.equal((await downloadVia(page, again.getByRole('button', { name: 'Download it' }))).text, raw);
     assert.deepEqual(page.errors, []);
     await page.context().close();
   });

@@ -106,6 +106,22 @@ describe('autosave faults: an unreadable saved state is kept', () => {
     });
   }
 
+  test('a copy made at an earlier boot is reported again at the next one (it takes room until deleted)', () => {
+    const raw = record(doc(1)).slice(0, 50);
+    const storage = boundedStorage({ [AUTOSAVE_KEY]: raw });
+    const first = setup(storage).autosave.load();
+    assert.equal(first.kept.length, 1);
+    assert.equal(first.kept[0].earlier, undefined);
+    const next = setup(storage).autosave.load();
+    assert.equal(next.kept.length, 1);
+    assert.equal(next.kept[0].key, first.kept[0].key);
+    assert.equal(next.kept[0].earlier, true);
+    assert.equal(next.kept[0].raw, raw);
+    assert.equal(next.kept[0].status, 'bad');
+    storage.removeItem(first.kept[0].key);
+    assert.deepEqual(setup(storage).autosave.load().kept, []);
+  });
+
   test('a newer version says so', () => {
     const storage = boundedStorage({ [AUTOSAVE_KEY]: record({ ...doc(1), version: 999 }) });
     const got = setup(storage).autosave.load();
