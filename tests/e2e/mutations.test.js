@@ -79,3 +79,42 @@ test('a Shift box over keys of the selected curve and of a curve with more keys 
   assert.deepEqual(await selection(page), { curveId: 'b', keys: [0, 1, 2] });
   assert.deepEqual(page.errors, []);
 });
+
+test('a drag redraws every segment the moving key shapes: no stale piece left on the cached scene, the new pieces on the overlay', async () => {
+  const page = await env.open();
+  const keys = Array.from({ length: 9 }, (_, i) => ({ p: [100 + i * 70, 300 + (i % 2) * 60], continuity: 'C2' }));
+  await load(page, [{ id: 'b', name: 'b', type: 'bspline', closed: false, keys, style: { stroke: '#1f2937', fill: 'none', width: 3 } }], { x: 0, y: 0, zoom: 1 });
+  await clickWorld(page, [380, 320]); // on the curve: selects it, its control polygon and keys show
+  await page.waitForFunction(() => window.app.getSelection().curveId === 'b');
+  await dragWorld(page, keys[4].p, [keys[4].p[0] + 10, keys[4].p[1] - 140], { release: false });
+  await page.waitForFunction(() => window.app.editor.inTransaction && window.app.editor.doc.curves[0].keys[4].p[1] < 200);
+  const report = await page.evaluate(async () => {
+    const { segmentsOfKey, segmentAt, segmentCount } = await import('/src/splines/index.js');
+    const ed = window.app.editor, cam = ed.camera;
+    window.app.view.renderNow();
+    const toCanvas = (p) => [Math.round((p[0] - cam.x) * cam.zoom), Math.round((p[1] - cam.y) * cam.zoom)];
+    const dark = (px) => { for (let i = 0; i < px.length; i += 4) if (px[i] + px[i + 1] + px[i + 2] < 300 && px[i + 3] > 128) return true; return false; };
+    const scene = ([x, y]) => dark(window.app.stagePixels(x - 2, y - 2, 5, 5));
+    const over = document.querySelector('#overlay'), c = document.createElement('canvas');
+    c.width = 5; c.height = 5;
+    const cx = c.getContext('2d', { willReadFrequently: true });
+    const overlay = ([x, y]) => { cx.clearRect(0, 0, 5, 5); cx.drawImage(over, x - 2, y - 2, 5, 5, 0, 0, 5, 5); return dark(cx.getImageData(0, 0, 5, 5).data); };
+    const base = ed.tx.base.curves[0], now = ed.doc.curves[0];
+    const moving = new Set(segmentsOfKey(now, 4));
+    const out = { moving: [...moving], stale: [], missing: [], lost: [] };
+    for (let s = 0; s < segmentCount(now); s++) for (const t of [0.25, 0.5, 0.75]) {
+      const was = toCanvas(segmentAt(base, s, t).point), is = toCanvas(segmentAt(now, s, t).point);
+      if (moving.has(s)) {
+        if (Math.hypot(was[0] - is[0], was[1] - is[1]) > 10 && scene(was)) out.stale.push([s, t]);
+        if (!overlay(is)) out.missing.push([s, t]);
+      } else if (!scene(was)) out.lost.push([s, t]);
+    }
+    return out;
+  });
+  await page.mouse.up();
+  assert.ok(report.moving.length >= 3, `the key shapes several segments: ${report.moving}`);
+  assert.deepEqual(report.stale, [], 'no old piece of a moving segment is left on the scene');
+  assert.deepEqual(report.missing, [], 'every moving segment is drawn where it is now');
+  assert.deepEqual(report.lost, [], 'the segments that do not move stay on the scene');
+  assert.deepEqual(page.errors, []);
+});
