@@ -28,6 +28,17 @@ const TRICKY = [
   ['H and V, absolute and relative', 'M5 5 H50 V20 h-10 v10 H5 z'],
   ['closing on the start point keeps the shape', 'M0 0 C10 -10 30 -10 40 0 C30 10 10 10 0 0 Z M50 0 L70 0 L60 20 L50 0 z'],
   ['a syntax error keeps the prefix, as in the browser', 'M0 0 L50 0 L50 50 Z m10 10 l20 0 L20 x 30'],
+  // Issue 10: more of what parsers get wrong.
+  ['exponents: upper case, signed, touching the next number', 'M1e1 1E1 l1e+1-1e-0 2.5e1,0 L.5e2-2E1'],
+  ['arc flags touching a signed number', 'M40 40 a10 10 0 01-20 0 a10 10 0 11 20 0'],
+  ['an arc to its own start point draws nothing', 'M10 10 A5 5 0 0 1 10 10 L30 10 a5 5 0 1 1 0 0 l0 20'],
+  ['zero radii on both axes are a line', 'M0 0 A0 0 0 1 1 30 40 a0 0 45 0 0 10 -10'],
+  ['relative commands after Z, chained', 'M10 10 l20 0 l0 20 z l10 10 z m5 5 l5 0 l0 5 z'],
+  ['implicit lines after a relative m', 'm10 10 20 0 0 20 z m30 0 10 10 -10 10'],
+  ['commas everywhere, no spaces', 'M0,0C10,20,30,20,40,0S70,-20,80,0Q90,10,100,0T120,0'],
+  ['relative quadratic chains', 'm0 0 q10 20 20 0 t20 0 t20 0 q5 -10 10 0'],
+  ['runs of decimals', 'M0.5.5.5.5L1.5.5 10.25.75 20 0.125.5'],
+  ['large coordinates', 'M-2000 -1500 C-1000 3000 1000 -3000 2000 1500 L2000 -1500 Z'],
 ];
 
 let browser, page;
