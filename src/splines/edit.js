@@ -55,7 +55,7 @@ export function insertKey(curve, u) {
 // old curve at u is a poor place near a key: the short segment keeps the long tangents of its
 // neighbours and hooks (issue 7, defect 4). Search: X on the old segment at 15 parameters, then
 // Nelder-Mead in the plane from the best of them.
-const SAMPLES = 32;
+const SAMPLES = 24;
 
 function insertCatmullRom(curve, i, t) {
   const n = curve.keys.length, index = i + 1, mOld = segmentCount(curve);
@@ -75,17 +75,16 @@ function insertCatmullRom(curve, i, t) {
     return [x, y];
   }));
   const turnLimit = Math.max(1.5 * oldShape.turn, TURN);
-  const cost = (X) => {
-    const lines = newLines(X), s = shapeOf(lines);
-    const d = hausdorff(lines, oldLines, oldPts);
-    return s.crossings <= oldShape.crossings && s.turn <= turnLimit ? d : Infinity;
+  const measure = (X) => {
+    const lines = newLines(X), d = hausdorff(lines, oldLines, oldPts), s = shapeOf(lines);
+    return { d, ok: s.crossings <= oldShape.crossings && s.turn <= turnLimit };
   };
+  const cost = (X) => { const { d, ok } = measure(X); return ok ? d : Infinity; };
   const bez = segmentBezier(curve, i);
   let best = null, bestCost = Infinity, fallback = keys[index].p, fallbackDev = Infinity;
   for (let q = 1; q < 16; q++) {
-    const X = bezierAt(bez, q / 16), c = cost(X);
-    if (c < bestCost) { bestCost = c; best = X; }
-    const d = hausdorff(newLines(X), oldLines, oldPts);
+    const X = bezierAt(bez, q / 16), { d, ok } = measure(X);
+    if (ok && d < bestCost) { bestCost = d; best = X; }
     if (d < fallbackDev) { fallbackDev = d; fallback = X; }
   }
   if (best) best = nelderMead(cost, best, bestCost, 0.05 * (Math.hypot(bez[3][0] - bez[0][0], bez[3][1] - bez[0][1]) || 1));
@@ -148,14 +147,14 @@ function crosses(a, b, c, d) {
 }
 
 /** Minimise f over the plane from x0 (f(x0) = f0 finite), initial step h: Nelder-Mead. */
-function nelderMead(f, x0, f0, h, iterations = 80) {
+function nelderMead(f, x0, f0, h, iterations = 40) {
   let s = [[x0, f0], [[x0[0] + h, x0[1]], 0], [[x0[0], x0[1] + h], 0]];
   s[1][1] = f(s[1][0]); s[2][1] = f(s[2][0]);
   const mix = (a, b, w) => [a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])];
   for (let it = 0; it < iterations; it++) {
     s.sort((a, b) => a[1] - b[1]);
     const [[b], [g], [w, fw]] = s, c = mix(b, g, 0.5);
-    if (Math.hypot(w[0] - b[0], w[1] - b[1]) < 1e-9 * h) break;
+    if (Math.hypot(w[0] - b[0], w[1] - b[1]) < 1e-4 * h) break;
     const r = mix(w, c, 2), fr = f(r);
     if (fr < s[0][1]) { const e = mix(w, c, 3), fe = f(e); s[2] = fe < fr ? [e, fe] : [r, fr]; continue; }
     if (fr < s[1][1]) { s[2] = [r, fr]; continue; }
