@@ -77,7 +77,8 @@ export async function importSvg(text, doc, { mode = null, chooseMode = null, sig
     const notes = describeWarnings(read.warnings, stats);
     throw new SvgError(`${why}${notes.length ? `. ${capital(notes.join('; '))}` : ''}`);
   }
-  const { doc: withCurves, ids } = appendCurves(doc, curves);
+  // The command in chunks too (each runs restore() on its curves), so no single task is long.
+  const { doc: withCurves, ids } = await runSliced(appendInChunks(doc, curves), { signal, progress: progress && ((n) => progress(`Adding ${plural(n, 'curve')} from ${name}…`)) });
   const nodeIds = [];
   let next = withCurves;
   if (nodes.length) {
@@ -105,6 +106,18 @@ export async function importSvg(text, doc, { mode = null, chooseMode = null, sig
   if (stats.dropped) message += ` ${plural(stats.dropped, 'shape')} did not fit and ${stats.dropped === 1 ? 'was' : 'were'} left out: a document holds at most ${LIMITS.maxCurves.toLocaleString('en-US')} curves and ${LIMITS.maxNodes.toLocaleString('en-US')} nodes.`;
   if (notes.length) message += ` ${capital(notes.join('; '))}.`;
   return { kind: 'curves', doc: next, ids, nodeIds, message, level: stats.dropped || notes.length ? 'warn' : 'info', viewport: read.viewport };
+}
+
+function* appendInChunks(doc, curves, size = 250) {
+  let next = doc;
+  const ids = [];
+  for (let i = 0; i < curves.length; i += size) {
+    const r = appendCurves(next, curves.slice(i, i + size));
+    next = r.doc;
+    for (const id of r.ids) ids.push(id);
+    yield ids.length;
+  }
+  return { doc: next, ids };
 }
 
 const capital = (s) => s.charAt(0).toUpperCase() + s.slice(1);

@@ -76,8 +76,20 @@ function hslToRgb(h, s, l) {
  */
 export function parseColor(text, current = '#000000') {
   const t = String(text).trim().toLowerCase();
-  if (t === 'none' || t === 'transparent') return 'none';
   if (t === 'currentcolor') return current;
+  // Files repeat their colours: remember the last few thousand.
+  let v = memo.get(t);
+  if (v === undefined && !memo.has(t)) {
+    v = readColor(t);
+    if (memo.size > 4096) memo.clear();
+    memo.set(t, v);
+  }
+  return v;
+}
+const memo = new Map();
+
+function readColor(t) {
+  if (t === 'none' || t === 'transparent') return 'none';
   if (t[0] === '#') {
     const h = t.slice(1);
     if (!/^[0-9a-f]+$/.test(h)) return undefined;

@@ -162,11 +162,15 @@ export function matchingRules(sheet, el) {
  */
 export function specifiedValues(el, sheet) {
   const out = new Map();
-  for (const a of el.attributes) {
-    if (PROPERTIES.has(a.name) && a.value.trim() !== '') out.set(a.name, a.value.trim());
+  let style = null;
+  // Attribute names as strings (no Attr objects: 10,000 elements make that the hot spot).
+  for (const name of el.getAttributeNames()) {
+    if (name === 'style') style = el.getAttribute(name);
+    else if (PROPERTIES.has(name)) { const v = el.getAttribute(name).trim(); if (v) out.set(name, v); }
   }
   const rules = matchingRules(sheet, el);
-  const inline = parseDeclarations(el.getAttribute('style') || '').filter((d) => PROPERTIES.has(d.prop));
+  if (!style && !rules.length) return out;
+  const inline = style ? parseDeclarations(style).filter((d) => PROPERTIES.has(d.prop)) : [];
   for (const r of rules) for (const d of r.decls) if (!d.important) out.set(d.prop, d.value);
   for (const d of inline) if (!d.important) out.set(d.prop, d.value);
   for (const r of rules) for (const d of r.decls) if (d.important) out.set(d.prop, d.value);

@@ -67,6 +67,9 @@ const on = (text) => text.trim().toLowerCase() !== 'none';
  * computed paint, `diag` the viewport's normalised diagonal (what 100% of a stroke width is).
  */
 export function computeStyle(spec, parent, diag) {
+  const plain = parent.display === 'inline' && parent.opacity === 1 && !parent.clipPath && !parent.mask && !parent.filter;
+  // Nothing specified: the parent's inherited values, shared (most elements of a large file).
+  if (!spec.size && plain) return parent;
   const out = { ...parent, display: 'inline', opacity: 1, clipPath: false, mask: false, filter: false };
   if (!spec.size) return out;
   const get = (prop) => { const v = spec.get(prop); return v === undefined || v.trim().toLowerCase() === 'inherit' ? undefined : v; };

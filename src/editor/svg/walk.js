@@ -30,7 +30,7 @@ const count = (warnings, kind, n = 1) => warnings.set(kind, (warnings.get(kind) 
 function nameOf(el) {
   const label = el.getAttribute('inkscape:label');
   if (label) return label.slice(0, 200);
-  for (const c of el.children) if (c.localName === 'title') { const t = c.textContent.trim(); if (t) return t.slice(0, 200); }
+  for (let c = el.firstElementChild; c; c = c.nextElementSibling) if (c.localName === 'title') { const t = c.textContent.trim(); if (t) return t.slice(0, 200); }
   const id = el.getAttribute('id');
   return id ? id.slice(0, 200) : null;
 }
@@ -54,8 +54,8 @@ function rootViewport(el) {
 export function* walkSvg(dom, sheet) {
   const root = dom.documentElement;
   const warnings = new Map();
-  const byId = new Map();
-  for (const el of dom.querySelectorAll('[id]')) { const id = el.getAttribute('id'); if (!byId.has(id)) byId.set(id, el); }
+  // References by id through the parser's own index (the first element with that id, as browsers resolve it).
+  const byId = { get: (id) => dom.getElementById(id) };
   const ctx = { sheet, byId, warnings };
   const vp = rootViewport(root);
   const top = { type: 'group', name: null, matrix: vp.matrix, opacity: 1, children: [] };

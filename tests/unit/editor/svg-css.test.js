@@ -9,7 +9,7 @@ import { computeStyle, INITIAL, parsePaint } from '../../../src/editor/svg/style
 // A stand-in element: tag, attributes, parent.
 function el(localName, attrs = {}, parentElement = null) {
   const attributes = Object.entries(attrs).map(([name, value]) => ({ name, value }));
-  return { localName, attributes, parentElement, getAttribute: (n) => (Object.hasOwn(attrs, n) ? attrs[n] : null) };
+  return { localName, attributes, parentElement, getAttributeNames: () => Object.keys(attrs), getAttribute: (n) => (Object.hasOwn(attrs, n) ? attrs[n] : null) };
 }
 
 test('all 148 CSS named colours, with values from CSS Color 4', () => {
