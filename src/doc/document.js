@@ -93,11 +93,12 @@ function defaultName(doc) {
  * An edit that would take the document past one of restore()'s LIMITS (docs/format.md): it is
  * refused before any work is done, so the document stays one that can be saved and opened again.
  * `reason` reads inside a sentence ("That edit was not made: this would make ..."), `message`
- * alone ("This would make 10,020 curves; a document holds at most 10,000.").
+ * alone ("This would make 10,020 curves; a document holds at most 10,000"); as with the other
+ * RangeErrors of the commands, callers add the full stop.
  */
 export class LimitError extends RangeError {
   constructor(reason) {
-    super(`${reason[0].toUpperCase()}${reason.slice(1)}.`);
+    super(`${reason[0].toUpperCase()}${reason.slice(1)}`);
     this.name = 'LimitError';
     this.reason = reason;
   }

@@ -45,7 +45,7 @@ describe('curves: at most 10,000', () => {
   test('appendCurves past the limit throws a LimitError that counts them, before any work', () => {
     assert.throws(() => appendCurves(nearlyFull, imported(20)), (err) => {
       assert.ok(err instanceof LimitError && err instanceof RangeError);
-      assert.equal(err.message, 'This would make 10,010 curves; a document holds at most 10,000.');
+      assert.equal(err.message, 'This would make 10,010 curves; a document holds at most 10,000');
       assert.equal(err.reason, 'this would make 10,010 curves; a document holds at most 10,000');
       return true;
     });
@@ -64,7 +64,7 @@ describe('curves: at most 10,000', () => {
 
   test('duplicate on a full document throws; one below the limit it makes the 10,000th', () => {
     assert.throws(() => duplicateCurve(full, 'c1'), LimitError);
-    assert.throws(() => duplicateCurve(full, 'c1'), { message: 'This would make 10,001 curves; a document holds at most 10,000.' });
+    assert.throws(() => duplicateCurve(full, 'c1'), { message: 'This would make 10,001 curves; a document holds at most 10,000' });
     const one = docWith(LIMITS.maxCurves - 1);
     assert.equal(duplicateCurve(one, 'c1').doc.curves.length, LIMITS.maxCurves);
     assert.deepEqual(duplicateCurve(full, 'nope'), { doc: full, id: null }, 'an unknown curve is not an error');
