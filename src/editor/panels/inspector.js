@@ -183,7 +183,7 @@ function paintSection(ed) {
 export function mountInspector(root, ed, { announcer = document.querySelector('#announce') } = {}) {
   const paint = paintSection(ed);
   let shape = '', textSig = '', fields = [], hint = null, section = null;
-  const legend = h('section', {}, h('h2', { textContent: 'Joints' }));
+  const legend = h('section', { className: 'joints-legend' }, h('h2', { textContent: 'Joints' }));
   const grid = h('div', { className: 'legend' });
   for (const [label, svg] of LEGEND) {
     const icon = h('span');
