@@ -184,3 +184,28 @@ test('round trip: Export SVG of an imported file, read back without its embedded
   }, [first, second]);
   assert.ok(worst < 1e-5, `largest distance between the two imports: ${worst}`);
 });
+
+test('what cannot come in is named with counts: gradients by their first colour, text, clip paths, markers', async () => {
+  const dir = await (await import('node:fs/promises')).mkdtemp(join((await import('node:os')).tmpdir(), 'svg-named-'));
+  const path = join(dir, 'rich.svg');
+  (await import('node:fs')).writeFileSync(path, `<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" viewBox="0 0 100 40">
+    <defs>
+      <linearGradient id="base"><stop offset="0" stop-color="#ff8800" stop-opacity="0.5"/><stop offset="1" stop-color="blue"/></linearGradient>
+      <radialGradient id="via" xlink:href="#base"/>
+      <clipPath id="clip"><rect width="10" height="10"/></clipPath>
+      <marker id="m"><circle r="1"/></marker>
+    </defs>
+    <rect width="10" height="10" fill="url(#base)"/><circle cx="20" cy="5" r="5" fill="url(#via)"/><rect x="30" width="10" height="10" style="fill: url('#base') green"/>
+    <text x="0" y="30">Hello</text><text x="50" y="30">again</text>
+    <rect x="50" width="10" height="10" clip-path="url(#clip)"/>
+    <path d="M70 0 L80 10 L90 0" stroke="black" fill="none" marker-end="url(#m)"/>
+  </svg>`);
+  const message = await importThroughTheApp(path);
+  assert.match(message, /^Imported 5 shapes/);
+  assert.match(message, /gradient fill of 3 shapes replaced by its first colour/i);
+  assert.match(message, /2 text elements skipped/);
+  assert.match(message, /clip path on 1 element ignored/);
+  assert.match(message, /markers of 1 shape skipped/);
+  const fills = await page.evaluate(() => window.app.getDocument().curves.map((c) => c.style.fill));
+  assert.deepEqual(fills.slice(0, 3), ['#ff880080', '#ff880080', '#ff880080'], 'the first stop, with its stop-opacity, also through an href chain');
+});
