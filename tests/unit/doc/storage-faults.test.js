@@ -57,7 +57,8 @@ const UNREADABLE = [
   ['truncated JSON', () => record(doc(1)).slice(0, 60)],
   ['NaN in the text', () => record(doc(1)).replace('[1,0]', '[NaN,0]')],
   ['version 999', () => record({ ...doc(1), version: 999 })],
-  ['a curve over the key limit', () => record({ ...doc(1), curves: [{ ...doc(1).curves[0], keys: Array.from({ length: 200001 }, (_, i) => ({ p: [i, 0] })) }] })],
+  ['a coordinate over the magnitude limit', () => record({ ...doc(1), curves: [{ ...doc(1).curves[0], keys: [{ p: [2e9, 0] }, { p: [0, 1] }] }] })],
+  ['revision 1e308 and a name over the length limit', () => record({ ...doc(1), curves: [{ ...doc(1).curves[0], name: 'n'.repeat(201) }] }, { rev: 1e308 })],
 ];
 
 describe('autosave faults: an unreadable saved state is kept', () => {
@@ -129,8 +130,8 @@ describe('autosave faults: an unreadable saved state is kept', () => {
     assert.match(got.kept[0].error.message, /newer version/);
   });
 
-  test('the issue 10 case: a 3.9 M-character state in a 5 M storage survives the first edit', () => {
-    const d = { ...doc(1), curves: [{ ...doc(1).curves[0], name: bigString(3_900_000) }], version: 999 };
+  test('the issue 10 case: a 2.7 M-character newer-version state in a 5 Mi storage (no room for a copy) survives the first edit', () => {
+    const d = { ...doc(1), curves: [{ ...doc(1).curves[0], name: bigString(2_700_000) }], version: 999 };
     const raw = record(d);
     const storage = boundedStorage({ [AUTOSAVE_KEY]: raw }, 5 * 1024 * 1024);
     const { autosave } = setup(storage);
