@@ -118,6 +118,16 @@ export const isRecord = (v) => typeof v === 'object' && v !== null && !Array.isA
  * Returns a new document sharing nothing with the input; throws DocumentError.
  */
 export function restore(input) {
+  try {
+    return read(input);
+  } catch (error) {
+    // A getter or proxy trap that throws, a structure too deep for the stack: still a DocumentError.
+    if (error instanceof DocumentError) throw error;
+    throw new DocumentError(`could not be read (${String(error?.message ?? error).slice(0, 200)})`, { cause: error });
+  }
+}
+
+function read(input) {
   const raw = typeof input === 'string' ? parse(input) : input;
   if (!isRecord(raw) || own(raw, 'format') !== FORMAT) {
     throw new DocumentError('not a Spline Studio document', { kind: 'not-ours' });
@@ -129,13 +139,7 @@ export function restore(input) {
     throw new DocumentError(`made by a newer version of Spline Studio (version ${version}); this app reads up to version ${VERSION}`, { kind: 'newer' });
   }
   if (version < 1) fail('version', `expected 1 or more, got ${version}`);
-  try {
-    return readDocument(migrate(raw));
-  } catch (error) {
-    // A getter that throws, a proxy, a structure too deep for the stack: still a DocumentError.
-    if (error instanceof DocumentError) throw error;
-    throw new DocumentError(`could not be read (${error?.message ?? error})`, { cause: error });
-  }
+  return readDocument(migrate(raw));
 }
 
 /** Runs the migration chain from doc.version up to `target`. Exported for tests of the chain. */
@@ -232,21 +236,22 @@ function readCurves(list) {
   const n = list.length;
   if (n > LIMITS.maxCurves) fail('curves', `${n} curves, more than the limit of ${LIMITS.maxCurves}`);
   // Ids first: a missing id is generated only once every explicit id is known.
-  const ids = new Set();
+  // Each id is read once (a getter could answer differently a second time).
+  const ids = new Set(), given = new Array(n);
   for (let i = 0; i < n; i++) {
     const c = list[i];
     if (!isRecord(c)) fail(`curves[${i}]`, 'expected an object');
-    const id = own(c, 'id');
+    const id = given[i] = own(c, 'id');
     if (id === undefined) continue;
     if (typeof id !== 'string' || id.length === 0) fail(`curves[${i}].id`, 'expected a non-empty string');
     if (id.length > LIMITS.maxIdLength) fail(`curves[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`curves[${i}].id`, `duplicate id ${JSON.stringify(id)}`);
+    if (ids.has(id)) fail(`curves[${i}].id`, `duplicate id ${quote(id)}`);
     ids.add(id);
   }
   const out = new Array(n);
   let next = 1;
   for (let i = 0; i < n; i++) {
-    let id = own(list[i], 'id');
+    let id = given[i];
     if (id === undefined) {
       while (ids.has(`c${next}`)) next++;
       ids.add(id = `c${next}`);
@@ -407,6 +412,12 @@ function readColour(v, field) {
 export function readColourValue(v, path) {
   if (v === 'none' || (typeof v === 'string' && HEX_COLOUR.test(v))) return v.toLowerCase();
   fail(path, 'expected "none" or a hex colour (#rgb, #rgba, #rrggbb or #rrggbbaa)');
+}
+
+/** A value quoted for a message, cut to a readable length (an id can be a megabyte long). */
+export function quote(v) {
+  const s = typeof v === 'string' ? JSON.stringify(v.length > 60 ? v.slice(0, 60) : v) : String(v);
+  return typeof v === 'string' && v.length > 60 ? `${s.slice(0, -1)}…" (${v.length} characters)` : s;
 }
 
 export function list(values) {

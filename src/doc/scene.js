@@ -5,7 +5,7 @@
 // rebuilt, absent fields defaulted, errors are DocumentError with the path of the bad value.
 // This module and restore.js import each other: nothing from restore.js is used at the top level.
 import {
-  LIMITS, DEFAULT_ANIMATION, fail, within, own, isRecord, list,
+  LIMITS, DEFAULT_ANIMATION, fail, within, own, isRecord, list, quote,
   readName, readBoolean, readPoint, readNumber, readColourValue,
 } from './restore.js';
 
@@ -77,21 +77,22 @@ function readSize(v, path, fallback) {
 /** Ids of a list of records: explicit ones checked for type, length and duplicates, missing ones generated. */
 function readIds(items, path, prefix, noun) {
   const n = items.length;
-  const ids = new Set();
+  // Each id is read once (a getter could answer differently a second time).
+  const ids = new Set(), given = new Array(n);
   for (let i = 0; i < n; i++) {
     const item = items[i];
     if (!isRecord(item)) fail(`${path}[${i}]`, 'expected an object');
-    const id = own(item, 'id');
+    const id = given[i] = own(item, 'id');
     if (id === undefined) continue;
     if (typeof id !== 'string' || id.length === 0) fail(`${path}[${i}].id`, 'expected a non-empty string');
     if (id.length > LIMITS.maxIdLength) fail(`${path}[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun} id ${JSON.stringify(id)}`);
+    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun} id ${quote(id)}`);
     ids.add(id);
   }
   const out = new Array(n);
   let next = 1;
   for (let i = 0; i < n; i++) {
-    let id = own(items[i], 'id');
+    let id = given[i];
     if (id === undefined) {
       while (ids.has(`${prefix}${next}`)) next++;
       ids.add(id = `${prefix}${next}`);
@@ -129,7 +130,7 @@ function readNode(n, id, index, known, curveIds, owner) {
   if (parent === undefined) parent = null;
   else if (parent !== null) {
     if (typeof parent !== 'string') fail('parent', 'expected a node id or null');
-    if (!known.has(parent)) fail('parent', `unknown node ${JSON.stringify(parent)}`);
+    if (!known.has(parent)) fail('parent', `unknown node ${quote(parent)}`);
   }
   let opacity = own(n, 'opacity');
   if (opacity === undefined) opacity = 1;
@@ -157,16 +158,19 @@ function readShape(s, nodeId, curveIds, owner) {
   let curves = [];
   if (list !== undefined) {
     if (!Array.isArray(list)) fail('shape.curves', 'expected an array of curve ids');
-    curves = list.map((id, j) => {
+    // An index loop, not map: a hole in the array is read (and refused) as undefined.
+    curves = new Array(list.length);
+    for (let j = 0; j < list.length; j++) {
+      const id = list[j];
       const path = `shape.curves[${j}]`;
       if (typeof id !== 'string') fail(path, 'expected a curve id (a string)');
-      if (!curveIds.has(id)) fail(path, `unknown curve ${JSON.stringify(id)}`);
+      if (!curveIds.has(id)) fail(path, `unknown curve ${quote(id)}`);
       const other = owner.get(id);
-      if (other === nodeId) fail(path, `curve ${JSON.stringify(id)} is listed twice`);
-      if (other !== undefined) fail(path, `curve ${JSON.stringify(id)} is already in node ${JSON.stringify(other)}`);
+      if (other === nodeId) fail(path, `curve ${quote(id)} is listed twice`);
+      if (other !== undefined) fail(path, `curve ${quote(id)} is already in node ${quote(other)}`);
       owner.set(id, nodeId);
-      return id;
-    });
+      curves[j] = id;
+    }
   }
   let fillRule = own(s, 'fillRule');
   if (fillRule === undefined) fillRule = null;
@@ -190,7 +194,7 @@ function checkCycles(nodes) {
       const cycle = walk.slice(walk.indexOf(j));
       const first = Math.min(...cycle);
       const at = cycle.indexOf(first);
-      const names = [...cycle.slice(at), ...cycle.slice(0, at), first].map((k) => JSON.stringify(nodes[k].id));
+      const names = [...cycle.slice(at), ...cycle.slice(0, at), first].map((k) => quote(nodes[k].id));
       fail(`nodes[${first}].parent`, `parent cycle ${names.join(' -> ')}`);
     }
     for (const k of walk) state[k] = 2;
@@ -235,7 +239,7 @@ function readTracks(v, nodeIds, curveIds) {
     const slot = `${track.node}\n${track.channel}`;
     const other = taken.get(slot);
     if (other !== undefined) {
-      fail(`tracks[${i}].channel`, `node ${JSON.stringify(track.node)} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
+      fail(`tracks[${i}].channel`, `node ${quote(track.node)} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
     }
     taken.set(slot, i);
     return track;
@@ -270,7 +274,7 @@ function readTrack(t, id, nodeIds, curveIds) {
 function readRef(v, path, ids, noun, missing = '') {
   if (v === undefined) fail(path, `missing; expected a ${noun} id${missing}`);
   if (typeof v !== 'string') fail(path, `expected a ${noun} id (a string)`);
-  if (!ids.has(v)) fail(path, `unknown ${noun} ${JSON.stringify(v)}`);
+  if (!ids.has(v)) fail(path, `unknown ${noun} ${quote(v)}`);
   return v;
 }
 

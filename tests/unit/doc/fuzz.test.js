@@ -280,12 +280,12 @@ describe('restore() under fuzzing (seeded)', () => {
 describe('known bugs of restore() found by the fuzz', () => {
   const quiet = (fn) => { try { return fn(); } catch (err) { return err; } };
 
-  test('a top-level proxy whose property descriptor throws gives a DocumentError', { todo: 'restore.js reads format and version before its try: the proxy\'s Error escapes as it is' }, () => {
+  test('a top-level proxy whose property descriptor throws gives a DocumentError', () => {
     const err = quiet(() => restore(new Proxy({}, { getOwnPropertyDescriptor() { throw new Error('trap'); } })));
     assert.ok(err instanceof DocumentError, `${err?.name}: ${err?.message}`);
   });
 
-  test('an id read twice is checked as it is used', { todo: 'readCurves (restore.js) and readIds (scene.js) check an id on a first read and use a second one: a getter changing between them puts "" or 5 as an id in the output' }, () => {
+  test('an id read twice is checked as it is used', () => {
     let reads = 0;
     const curve = { keys: [{ p: [0, 0] }] };
     Object.defineProperty(curve, 'id', { get: () => (reads++ === 0 ? undefined : ''), enumerable: true });
@@ -293,14 +293,14 @@ describe('known bugs of restore() found by the fuzz', () => {
     if (!(out instanceof Error)) assert.doesNotThrow(() => restore(out), 'the output is valid');
   });
 
-  test('an array with a hole is refused or read as a list without holes', { todo: 'readShape (scene.js) maps shape.curves with Array.map, which keeps holes: ["c1", <hole>] is accepted and its JSON ["c1", null] is then refused' }, () => {
+  test('an array with a hole is refused or read as a list without holes', () => {
     const curves = ['c1', 'c2'];
     delete curves[1];
     const out = quiet(() => restore({ format: 'spline-studio', version: 2, curves: [{ id: 'c1', keys: [{ p: [0, 0] }] }], scene: { nodes: [{ id: 'n', shape: { curves } }] } }));
     if (!(out instanceof Error)) assert.doesNotThrow(() => restore(JSON.stringify(out)), 'its JSON opens again');
   });
 
-  test('a message quotes at most a short part of a bad value', { todo: 'scene.js quotes unknown node and curve ids whole: a 1 MiB id makes a 1 MiB message (toasts, logs)' }, () => {
+  test('a message quotes at most a short part of a bad value', () => {
     const huge = 'x'.repeat(1 << 20);
     const err = quiet(() => restore({ format: 'spline-studio', version: 2, scene: { nodes: [{ id: 'a', parent: huge }] } }));
     assert.ok(err instanceof DocumentError);

@@ -55,7 +55,7 @@ function memoryStorage(initial = {}, { failBackups = false } = {}) {
     map,
     getItem: (k) => (map.has(k) ? map.get(k) : null),
     setItem(k, v) {
-      if (failBackups && k !== AUTOSAVE_KEY) { const e = new Error('full'); e.name = 'QuotaExceededError'; throw e; }
+      if (failBackups && k.startsWith('spline-studio:backup')) { const e = new Error('full'); e.name = 'QuotaExceededError'; throw e; }
       map.set(k, String(v));
     },
     removeItem: (k) => map.delete(k),
@@ -63,15 +63,18 @@ function memoryStorage(initial = {}, { failBackups = false } = {}) {
 }
 const timers = { setTimer: () => 1, clearTimer: () => {} };
 
-test('autosave: a bad record that cannot be backed up does not block saving forever', () => {
-  const storage = memoryStorage({ [AUTOSAVE_KEY]: JSON.stringify({ rev: 7, tab: 'old', doc: { format: 'nope' } }) }, { failBackups: true });
+test('autosave: a bad record that cannot be backed up does not block saving forever, and is never overwritten', () => {
+  const bad = JSON.stringify({ rev: 7, tab: 'old', doc: { format: 'nope' } });
+  const storage = memoryStorage({ [AUTOSAVE_KEY]: bad }, { failBackups: true });
   const conflicts = [];
   const a = createAutosave(storage, { ...timers, hooks: { onConflict: (x) => conflicts.push(x) } });
   assert.equal(a.load().doc, null);
   a.schedule(createDocument());
   assert.equal(a.flush(), true);
   assert.equal(conflicts.length, 0);
-  assert.ok(JSON.parse(storage.getItem(AUTOSAVE_KEY)).rev > 7);
+  // Issue 10: the record that could not be copied stays as it was; the work goes beside it.
+  assert.equal(storage.getItem(AUTOSAVE_KEY), bad);
+  assert.ok([...storage.map.keys()].some((k) => k.startsWith(`${AUTOSAVE_KEY}:`) && JSON.parse(storage.getItem(k)).doc));
 });
 
 test('autosave: "keep mine" writes this tab’s document even with nothing new to save', () => {
