@@ -75,11 +75,20 @@ async function operations(page, type) {
     for (let r = 0; r < 5; r++) nudges.push(time(() => editor.run('nudge', 1, 0)));
     out.nudge = nudges.sort((a, b) => a - b)[2];
     out.convert = {};
+    out.convertFirst = {};
+    const text = JSON.stringify(editor.doc);
     for (const to of ['bezier', 'hermite', 'bspline']) {
       if (to === type) continue;
-      const base = editor.doc;
-      out.convert[to] = time(() => editor.apply(convertCurve(editor.doc, 'big', to).doc, 'bench convert'));
-      editor.load(base, 'bench');
+      // Three times, each on the document loaded afresh (new keys: no memory of an earlier
+      // conversion); the median is reported, the first (code not yet optimised) apart.
+      const runs = [];
+      for (let r = 0; r < 3; r++) {
+        editor.load(text, 'bench');
+        runs.push(time(() => editor.apply(convertCurve(editor.doc, 'big', to).doc, 'bench convert')));
+      }
+      out.convertFirst[to] = runs[0];
+      out.convert[to] = runs.slice().sort((a, b) => a - b)[1];
+      editor.load(text, 'bench');
     }
     return out;
   }, type);
@@ -128,10 +137,11 @@ async function main() {
   }
   const ok = (x, limit) => `${f(x)} ${x < limit ? 'met' : 'MISSED'}`;
   console.log(`\nOperations on a ${KEYS}-key curve (issue 7 item 6), ms from the call to the end of its redraw. Targets: Ctrl+A and nudge < 50, drag p95 < 16, convert < 1000.\n`);
+  console.log('Conversions: median of three, each on the document loaded afresh; in brackets the first of the three.\n');
   console.log('| curve | Ctrl+A | nudge all keys | drag all keys median | drag all keys p95 | first drag frame | convert to Bezier | to Hermite | to B-spline |');
   console.log('|---|---|---|---|---|---|---|---|---|');
   for (const r of ops) {
-    const c = (to) => (to in r.convert ? ok(r.convert[to], 1000) : '-');
+    const c = (to) => (to in r.convert ? `${ok(r.convert[to], 1000)} (${r.convertFirst[to].toFixed(0)})` : '-');
     console.log(`| ${r.type} | ${ok(r.selectAll, 50)} | ${ok(r.nudge, 50)} | ${f(median(r.drag))} | ${ok(pct(r.drag, 0.95), 16)} | ${f(r.dragFirst)} | ${c('bezier')} | ${c('hermite')} | ${c('bspline')} |`);
   }
 }
