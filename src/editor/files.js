@@ -9,6 +9,7 @@ import { parsePathData, bounds } from '../splines/index.js';
 import { drawCurveShape } from './render.js';
 import { importSvg } from './svgimport.js';
 import { writeSvg } from './svg/write.js';
+import { fitBox } from './camera.js';
 
 export const MIME = 'application/vnd.spline-studio+json';
 
@@ -124,7 +125,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
       if (ed.doc !== base) throw new Error('the drawing changed while the file was being read; import it again');
       if (!ed.apply(r.doc, label)) return false;
       ed.select(r.ids[r.ids.length - 1], []);
-      ed.fitAll();
+      fitImported(r.ids);
       ed.notify(r.message, r.level, { ...toast, timeout: r.level === 'warn' ? 15000 : 6000 });
       return true;
     } catch (err) {
@@ -134,6 +135,20 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     } finally {
       running = null;
     }
+  }
+
+  // The view on what came in (a 24-unit icon fills the canvas), once the animator has posed the
+  // new nodes (their matrices are known from the next frame on).
+  function fitImported(ids) {
+    ed.fitAll();
+    const frame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+    frame().then(frame).then(() => {
+      const wanted = new Set(ids);
+      const box = ed.boundsOf(ed.doc.curves.filter((c) => wanted.has(c.id)));
+      if (!box) return;
+      const pad = Math.max(box.max[0] - box.min[0], box.max[1] - box.min[1]) * 0.08 || 10;
+      ed.setCamera(fitBox({ min: [box.min[0] - pad, box.min[1] - pad], max: [box.max[0] + pad, box.max[1] + pad] }, ed.viewport.width, ed.viewport.height));
+    });
   }
 
   function openDocument(doc, name) {
