@@ -3,18 +3,21 @@
 import { compile, locate } from './segments.js';
 
 // The compiled form of the curve asked about last, for the per-point hot paths (callers ask about
-// one curve many times in a row; compile() would find it too, through two more calls).
-let lastCurve = null, lastCompiled = null, lastCount = 0, lastCoef = null;
+// one curve many times in a row; compile() would find it too, through two more calls). One record
+// whose fields keep their types (a module `let` is checked for initialisation on every read).
+const last = { curve: null, count: 0, coef: new Float64Array(0) };
 function remember(curve) {
-  lastCompiled = compile(curve); lastCount = lastCompiled.count; lastCoef = lastCompiled.coef; lastCurve = curve;
+  const c = compile(curve);
+  // A one-key curve evaluates as one constant segment at its point: no test for it per call.
+  if (c.count === 0) { last.count = 1; last.coef = Float64Array.of(0, 0, 0, c.first[0], 0, 0, 0, c.first[1]); } else { last.count = c.count; last.coef = c.coef; }
+  last.curve = curve;
 }
 
 /** P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point. */
 export function pointAt(curve, u, out) {
-  if (curve !== lastCurve) remember(curve);
-  const count = lastCount, coef = lastCoef;
+  if (curve !== last.curve) remember(curve);
+  const count = last.count, coef = last.coef;
   if (out === undefined) out = [0, 0];
-  if (count === 0) { out[0] = lastCompiled.first[0]; out[1] = lastCompiled.first[1]; return out; }
   // locate(), inlined: this is the per-point hot path.
   let i = 0, t = 0;
   if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
@@ -34,10 +37,9 @@ export function pointAt(curve, u, out) {
  * the segment that starts there.
  */
 export function tangentAt(curve, u, out) {
-  if (curve !== lastCurve) remember(curve);
-  const count = lastCount, coef = lastCoef;
+  if (curve !== last.curve) remember(curve);
+  const count = last.count, coef = last.coef;
   if (out === undefined) out = [0, 0];
-  if (count === 0) { out[0] = 0; out[1] = 0; return out; }
   let i = 0, t = 0;
   if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
     const x = u * count;
