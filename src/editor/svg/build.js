@@ -72,7 +72,7 @@ export function* planImport(root, { mode = 'groups', room = { curves: Infinity, 
   };
   function* visit(group, at, pending, alpha) {
     for (const child of group.children) {
-      if (++work % 64 === 0) yield curves.length;
+      if (++work % 16 === 0) yield curves.length;
       if (child.type === 'shape') {
         const made = shapeCurves(child, multiply(pending, child.matrix), alpha);
         if (made.error) stats.pathErrors.push(made.error);

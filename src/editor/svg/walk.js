@@ -72,7 +72,7 @@ export function* walkSvg(dom, sheet) {
   while (stack.length) {
     const [el, group, parentStyle, size, uses, depth] = stack.pop();
     if (++visits > WALK_LIMITS.maxVisits) { count(warnings, 'runaway'); break; }
-    if ((visits & 255) === 0) yield visits;
+    if ((visits & 31) === 0) yield visits;
     if (el.namespaceURI !== SVG_NS) continue; // editor data (Inkscape, Sketch): not drawing
     const tag = el.localName;
     if (NOT_DRAWN.has(tag)) continue;
