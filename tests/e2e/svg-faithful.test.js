@@ -30,13 +30,13 @@ let env, page;
 before(async () => { env = await setup(); page = await env.open(); });
 after(async () => { await env?.close(); });
 
-async function importThroughTheApp(path) {
+async function importThroughTheApp(path, choice = 'Keep groups') {
   // An empty document, and no message left from the file before.
   await page.evaluate(() => { window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }); for (const t of document.querySelectorAll('.toast')) t.remove(); });
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'Import', exact: true }).click()]);
   await chooser.setFiles(path);
   // Files with groups ask whether to keep them: keep them (the default), then wait for the message.
-  const keep = page.getByRole('button', { name: 'Keep groups' });
+  const keep = page.getByRole('button', { name: choice });
   const done = page.locator('.toast').filter({ hasText: /Imported|Could not import/ }).first();
   await Promise.race([keep.waitFor({ timeout: 20000 }).then(() => keep.click()), done.waitFor({ timeout: 20000 })]);
   await done.waitFor({ timeout: 20000 });
@@ -208,4 +208,28 @@ test('what cannot come in is named with counts: gradients by their first colour,
   assert.match(message, /markers of 1 shape skipped/);
   const fills = await page.evaluate(() => window.app.getDocument().curves.map((c) => c.style.fill));
   assert.deepEqual(fills.slice(0, 3), ['#ff880080', '#ff880080', '#ff880080'], 'the first stop, with its stop-opacity, also through an href chain');
+});
+
+test('Flatten: the icon imported with its groups baked draws the same, and only compound paths are nodes', async () => {
+  const path = join(ROOT, 'new-user-icon.svg');
+  const message = await importThroughTheApp(path, 'Flatten');
+  assert.match(message, /Imported 5 shapes \(7 curves, 2 nodes\) from new-user-icon\.svg, groups flattened/);
+  const doc = await page.evaluate(() => window.app.getDocument());
+  assert.deepEqual(doc.scene.nodes.map((n) => [n.parent, n.shape.fillRule, n.translate, n.rotate, n.scale]), [[null, 'evenodd', [0, 0], 0, [1, 1]], [null, 'nonzero', [0, 0], 0, [1, 1]]]);
+  const star = doc.curves.find((c) => c.name === 'star');
+  assert.equal(star.style.width, 0.5 * 2 * 2, 'the stroke width scaled by the baked use and root scales');
+  const text = readFileSync(path, 'utf8');
+  const r = await compare(text, 2.56);
+  assert.ok(r.differ < 0.02, `${(r.differ * 100).toFixed(2)}% of pixels differ`);
+});
+
+test('pasting SVG text imports it like a file', async () => {
+  await page.evaluate(() => { window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }); for (const t of document.querySelectorAll('.toast')) t.remove(); });
+  await page.evaluate((text) => { const d = new DataTransfer(); d.setData('text/plain', text); document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: d, bubbles: true })); },
+    '<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0H10V10H0Z M3 3V7H7V3Z" fill="rebeccapurple"/></svg>');
+  const done = page.locator('.toast').filter({ hasText: /Imported 1 shape \(2 curves, 1 node\) from the pasted SVG/ }).first();
+  await done.waitFor();
+  const doc = await page.evaluate(() => window.app.getDocument());
+  assert.equal(doc.curves[0].style.fill, '#663399');
+  assert.equal(doc.scene.nodes[0].shape.fillRule, 'nonzero');
 });
