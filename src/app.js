@@ -13,6 +13,7 @@ import { mountLayout } from './editor/panels/layout.js';
 import { mountToasts, ask, showShortcuts, mountPersistentWarning } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
 import { mountDrawTool } from './editor/panels/draw-options.js';
+import { mountArrangePanel } from './editor/panels/arrange.js';
 import { mountReferencePanel } from './editor/panels/reference.js';
 import { installFontImport } from './editor/panels/fontimport.js';
 import { createAutosave } from './doc/storage.js';
@@ -208,6 +209,7 @@ async function boot() {
   mountInspector($('#inspector'), editor);
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
+  mountArrangePanel($('#panel-right'), editor, { canvas: $('#overlay') });
   mountNodesPanel($('#nodes-panel'), { editor, animator, propsRoot: $('#node-inspector') });
   mountMenu($('#export-menu'), editor);
   // --- exports of the animation (issue 8): each exporter installs its editor actions here ---

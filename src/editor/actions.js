@@ -2,17 +2,20 @@
 import { deleteSelectedKeys } from './tools/delete.js';
 import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
 import { invertAffine, applyLinear } from '../splines/index.js';
+import { multiActions, multiOf } from './multi.js';
 
 export function installEditActions(ed) {
   for (const id of ['select', 'pen', 'delete', 'hand', 'draw']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
   ed.defineAction('undo', () => ed.undo());
   ed.defineAction('redo', () => ed.redo());
   ed.defineAction('delete', () => {
+    if (multiActions.delete(ed)) return;
     if (deleteSelectedKeys(ed)) return;
     const c = ed.selectedCurve();
     if (c && ed.apply(removeCurve(ed.doc, c.id), 'Delete curve')) ed.select(null);
   });
   ed.defineAction('duplicate', () => {
+    if (multiOf(ed)) { multiActions.duplicate(ed); return; }
     const c = ed.selectedCurve();
     if (!c) return;
     let r;
@@ -22,11 +25,17 @@ export function installEditActions(ed) {
     }
     if (ed.apply(r.doc, 'Duplicate curve')) ed.select(r.id, []);
   });
+  // Ctrl+A: all keys of the selected curve; with none selected, or all its keys already, every curve.
   ed.defineAction('selectAll', () => {
-    const c = ed.selectedCurve() ?? ed.doc.curves.find((x) => !x.hidden);
-    if (c) ed.select(c.id, c.keys.map((_, i) => i));
+    const c = ed.selectedCurve();
+    if (c && ed.selection.keys.length < c.keys.length) ed.select(c.id, c.keys.map((_, i) => i));
+    else multiActions.selectAllCurves(ed);
   });
+  ed.defineAction('arrange.align', (mode) => multiActions.align(ed, mode));
+  ed.defineAction('arrange.distribute', (axis) => multiActions.distribute(ed, axis));
+  ed.defineAction('arrange.flip', (direction) => multiActions.flip(ed, direction));
   ed.defineAction('nudge', (dx, dy) => {
+    if (multiOf(ed)) { multiActions.nudge(ed, dx, dy); return; }
     const c = ed.selectedCurve();
     if (!c) return;
     const keys = ed.selection.keys.length ? ed.selection.keys : c.keys.map((_, i) => i);

@@ -66,6 +66,7 @@ export class Editor {
     this.validateAnimation = validate; // (doc) => throws DocumentError when scene/animation is invalid
     this.pose = null; // { [nodeId]: { matrix, ... } } at the playhead, set by the animator
     this.selectedNodeId = null;
+    // With 2+ whole curves selected together (multi.js) it is { curveId: null, keys: [], curves: ids }.
     this.selection = { curveId: null, keys: [] };
     this.camera = createCamera();
     this.viewport = { width, height };
@@ -300,7 +301,10 @@ export class Editor {
   }
 
   // --- selection ------------------------------------------------------------------------------
-  copySelection() { return { curveId: this.selection.curveId, keys: this.selection.keys.slice() }; }
+  copySelection() {
+    const { curveId, keys, curves } = this.selection;
+    return curves ? { curveId, keys: keys.slice(), curves: curves.slice() } : { curveId, keys: keys.slice() };
+  }
 
   select(curveId, keys = []) {
     this.selection = { curveId, keys: [...new Set(keys)].sort((a, b) => a - b) };
@@ -310,6 +314,23 @@ export class Editor {
     this.emit({ selection: true });
   }
 
+  /** Select whole curves together (one id: that curve alone, as select(id)). */
+  selectCurves(ids) {
+    const known = new Set(this.doc.curves.map((c) => c.id));
+    const list = [...new Set(ids)].filter((id) => known.has(id));
+    if (list.length < 2) { this.select(list[0] ?? null, []); return; }
+    this.selection = { curveId: null, keys: [], curves: list };
+    this.emit({ selection: true });
+  }
+
+  /** The curves selected: the multi-selection's, else the selected curve alone, else none. */
+  selectedCurves() {
+    const ids = this.selection.curves ?? [];
+    if (ids.length) { const set = new Set(ids); return this.doc.curves.filter((c) => set.has(c.id)); }
+    const c = this.selectedCurve();
+    return c ? [c] : [];
+  }
+
   selectedCurve() {
     const id = this.selection.curveId;
     return id ? this.doc.curves.find((c) => c.id === id) ?? null : null;
@@ -317,6 +338,11 @@ export class Editor {
 
   /** Drop selected keys or curves that no longer exist (after undo, delete, load). */
   fixSelection() {
+    if (this.selection.curves?.length) {
+      const ids = this.selectedCurves().map((c) => c.id);
+      if (ids.length !== this.selection.curves.length) this.selection = ids.length > 1 ? { curveId: null, keys: [], curves: ids } : { curveId: ids[0] ?? null, keys: [] };
+      return;
+    }
     const c = this.selectedCurve();
     if (!c) { if (this.selection.curveId) this.selection = { curveId: null, keys: [] }; return; }
     const keys = this.selection.keys.filter((i) => i < c.keys.length);

@@ -1,11 +1,16 @@
 // Select tool (V): click keys, handles and curves; Shift-click toggles keys; drag moves keys,
 // handles or a whole curve as one transaction; drag on empty canvas draws a selection box.
-//   idle -> pointing -> dragging | draggingHandle | brushing -> idle
+// Several curves (multi.js): Shift-click a curve adds or removes it; a box drawn with no curve
+// selected selects the curves wholly inside it; with 2+ curves selected their bounding box moves
+// (inside), scales (a handle; Shift: proportions, Alt: from the centre) and rotates (just outside
+// a corner; Shift: 15° steps), each drag one transaction.
+//   idle -> pointing -> dragging | draggingHandle | brushing | transforming -> idle
 import { keysInBox } from '../hit.js';
 import { screenToWorld } from '../camera.js';
 import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
 import { dragTarget, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
+import { multiOf, boxHit, boxCursor, dragTransform, transformCurves, worldBox } from '../multi.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
 const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
@@ -16,6 +21,11 @@ const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 
 export function hover(ed, e, options) {
+  // Over the box of several selected curves the cursor tells what a drag would do.
+  if (ed.tool === 'select') {
+    const cursor = boxCursor(boxHit(ed, multiOf(ed), e.screen));
+    if (cursor !== (ed.cursor ?? null)) { ed.cursor = cursor; ed.emit({ cursor: true }); }
+  }
   const hit = ed.hitTest(e.screen, options);
   const key = JSON.stringify(hit && { ...hit, point: undefined, u: undefined });
   if (key !== ed.hoverKey) { ed.hover = hit; ed.hoverKey = key; ed.emit({ overlay: true }); }
@@ -35,8 +45,30 @@ export const selectTool = {
       down(ed, e, m) {
         if (e.button !== 0) return;
         const hit = ed.hitTest(e.screen);
-        m.start = e; m.hit = hit; m.wasSelected = false;
+        m.start = e; m.hit = hit; m.wasSelected = false; m.boxDrag = null; m.curvePick = null;
+        m.hadCurve = !!ed.selection.curveId;
+        const multi = multiOf(ed);
+        // Several curves: their box's handles and rotate zones first, Shift-click toggles a curve,
+        // a press inside the box (or on one of them) moves them all.
+        if (multi) {
+          const bh = boxHit(ed, multi, e.screen);
+          const onCurve = hit && (hit.kind === 'segment' || hit.kind === 'fill');
+          if (onCurve && e.shiftKey) { m.curvePick = hit.curveId; return 'pointing'; }
+          if (bh && (bh.kind !== 'move' || !onCurve || multi.ids.includes(hit.curveId))) {
+            m.boxDrag = { ...bh, ids: multi.ids };
+            if (onCurve && bh.kind === 'move') m.curvePick = hit.curveId;
+            return 'pointing';
+          }
+        }
         if (!hit) { if (!e.shiftKey) ed.select(null); return 'pointing'; }
+        // Shift-click on another curve than the selected one: the two (or more) together.
+        if (e.shiftKey && (hit.kind === 'segment' || hit.kind === 'fill')) {
+          const ids = ed.selectedCurves().map((c) => c.id);
+          if (ids.includes(hit.curveId)) ed.selectCurves(ids.filter((id) => id !== hit.curveId));
+          else ed.selectCurves([...ids, hit.curveId]);
+          m.hit = null; m.toggled = true;
+          return 'pointing';
+        }
         if (hit.kind === 'key') {
           const keys = ed.selection.keys;
           m.wasSelected = keys.includes(hit.index);
@@ -62,6 +94,8 @@ export const selectTool = {
     pointing: {
       move(ed, e, m) {
         if (!movedBeyond(e.screen, m.start.screen)) return;
+        if (m.boxDrag) return 'transforming';
+        if (m.toggled) return;
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
@@ -80,6 +114,14 @@ export const selectTool = {
         return 'dragging';
       },
       up(ed, e, m) {
+        m.toggled = false;
+        // A click (no drag) on a curve of several selected: Shift takes it out, else it alone.
+        if (m.curvePick) {
+          const ids = ed.selection.curves ?? [];
+          if (m.start.shiftKey) ed.selectCurves(ids.includes(m.curvePick) ? ids.filter((id) => id !== m.curvePick) : [...ids, m.curvePick]);
+          else ed.select(m.curvePick, []);
+          return 'idle';
+        }
         // A plain click on one key of a multiple selection selects just that key; a Shift-click
         // on a selected key deselects it.
         if (m.hit?.kind === 'key' && m.wasSelected) {
@@ -88,8 +130,37 @@ export const selectTool = {
         }
         return 'idle';
       },
-      cancel: () => 'idle',
-      key: (ed, e) => (e.key === 'Escape' ? 'idle' : false),
+      cancel: (ed, e, m) => { m.toggled = false; return 'idle'; },
+      key: (ed, e, m) => { if (e.key !== 'Escape') return false; m.toggled = false; return 'idle'; },
+    },
+    // The box of several curves dragged: W (world) from the press to the pointer, applied to the
+    // curves as they were at the press, each in its node's space.
+    transforming: {
+      enter(ed, e, m) {
+        const multi = multiOf(ed);
+        const labels = { move: 'Move curves', scale: 'Scale curves', rotate: 'Rotate curves' };
+        m.base = ed.begin(labels[m.boxDrag.kind]);
+        m.boxDrag = { ...m.boxDrag, box: multi.box, startWorld: screenToWorld(ed.camera, m.start.screen) };
+        selectTool.states.transforming.move(ed, e, m);
+      },
+      move(ed, e, m) {
+        const drag = m.boxDrag;
+        let world = screenToWorld(ed.camera, e.screen);
+        if (drag.kind === 'move') {
+          // The box's corner follows the grid (or Shift's 45° constraint), as a dragged key does.
+          const a = drag.box.min;
+          const to = dragTarget(ed, a, [a[0] + world[0] - drag.startWorld[0], a[1] + world[1] - drag.startWorld[1]], e.shiftKey);
+          world = [drag.startWorld[0] + to[0] - a[0], drag.startWorld[1] + to[1] - a[1]];
+        }
+        const W = dragTransform(drag, world, { shiftKey: drag.kind !== 'move' && e.shiftKey, altKey: e.altKey });
+        try { ed.apply(transformCurves(m.base, drag.ids, W, (id) => ed.matrixOf(id))); } catch (err) {
+          ed.notify(`That edit was not made: ${err.message}.`, 'error', { key: 'multi-transform' });
+        }
+      },
+      up(ed, e, m) { m.curvePick = null; ed.commit(); return 'idle'; },
+      cancel(ed, e, m) { m.curvePick = null; ed.cancel(); return 'idle'; },
+      key(ed, e, m) { if (e.key !== 'Escape') return false; m.curvePick = null; ed.cancel(); return 'idle'; },
+      leave(ed, e, m) { m.curvePick = null; ed.cancel(); return 'idle'; },
     },
     dragging: {
       enter(ed, e, m) {
@@ -136,6 +207,21 @@ export const selectTool = {
       up(ed, e, m) {
         const box = [...m.box[0], ...m.box[1]];
         m.box = null;
+        // With no curve selected at the press a box around whole curves selects those curves (Shift
+        // adds them to the curves already selected); a box that holds no whole curve picks keys.
+        if (!m.hadCurve) {
+          const [x0, x1] = [Math.min(box[0], box[2]), Math.max(box[0], box[2])], [y0, y1] = [Math.min(box[1], box[3]), Math.max(box[1], box[3])];
+          const inside = ed.doc.curves.filter((c) => {
+            if (c.hidden || !ed.curveShown(c.id)) return false;
+            const b = worldBox(c, ed.matrixOf(c.id));
+            return b && b.min[0] >= x0 && b.max[0] <= x1 && b.min[1] >= y0 && b.max[1] <= y1;
+          }).map((c) => c.id);
+          if (inside.length) {
+            const before = e.shiftKey ? ed.selectedCurves().map((c) => c.id) : [];
+            ed.selectCurves([...before, ...inside]);
+            return 'idle';
+          }
+        }
         // Keys are selected in one curve at a time: the selected curve if the box holds any of its
         // keys, else the curve with the most keys in the box (the top-most of equals).
         const selected = ed.selectedCurve();
