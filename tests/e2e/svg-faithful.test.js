@@ -232,4 +232,9 @@ test('pasting SVG text imports it like a file', async () => {
   const doc = await page.evaluate(() => window.app.getDocument());
   assert.equal(doc.curves[0].style.fill, '#663399');
   assert.equal(doc.scene.nodes[0].shape.fillRule, 'nonzero');
+  // Inline SVG copied from an HTML page has no xmlns: it is read as SVG all the same.
+  await page.evaluate((text) => { const d = new DataTransfer(); d.setData('text/plain', text); document.dispatchEvent(new ClipboardEvent('paste', { clipboardData: d, bubbles: true })); },
+    '<svg viewBox="0 0 24 24"><circle cx="12" cy="12" r="5" fill="teal"/></svg>');
+  await page.locator('.toast').filter({ hasText: /Imported 1 shape \(1 curve\) from the pasted SVG/ }).first().waitFor();
+  assert.equal((await page.evaluate(() => window.app.getDocument())).curves.at(-1).style.fill, '#008080');
 });

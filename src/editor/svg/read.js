@@ -38,12 +38,22 @@ export function describeXmlError(message, text) {
 /** DOMParser, with a message instead of an error document. */
 export function parseXml(text) {
   precheck(text);
+  let dom = parse(text);
+  let root = dom.documentElement;
+  // Inline SVG copied out of an HTML page has no xmlns (HTML implies it): read it as SVG.
+  if (root.localName === 'svg' && root.namespaceURI === null && !root.hasAttribute('xmlns')) {
+    dom = parse(text.replace(/<svg\b/, `<svg xmlns="${SVG_NS}"`));
+    root = dom.documentElement;
+  }
+  if (root.localName !== 'svg') throw new SvgError(`it is not an SVG file (its root element is <${root.localName.slice(0, 40)}>)`);
+  if (root.namespaceURI !== SVG_NS) throw new SvgError('its <svg> element is not in the SVG namespace (xmlns="http://www.w3.org/2000/svg"), so browsers do not draw it as SVG');
+  return dom;
+}
+
+function parse(text) {
   const dom = new DOMParser().parseFromString(text, 'image/svg+xml');
   const err = dom.getElementsByTagName('parsererror')[0];
   if (err) throw new SvgError(describeXmlError(err.textContent, text));
-  const root = dom.documentElement;
-  if (root.localName !== 'svg') throw new SvgError(`it is not an SVG file (its root element is <${root.localName.slice(0, 40)}>)`);
-  if (root.namespaceURI !== SVG_NS) throw new SvgError('its <svg> element lacks the SVG namespace (xmlns="http://www.w3.org/2000/svg"), so browsers do not draw it as SVG');
   return dom;
 }
 
