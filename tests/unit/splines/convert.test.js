@@ -287,7 +287,8 @@ describe('convert: A -> B -> A gives A back (issue 7, defect 5)', () => {
     }
   });
   test('ten alternating conversions: A\'s keys on every return, B\'s count never grows past the first conversion, the shape within 1% of its size', () => {
-    for (const [name, shape] of SHAPES) for (const A of TYPES) for (const B of TYPES) {
+    // The cat, the body and the wave (the tail and the cloud have the 12 pairs above).
+    for (const [name, shape] of SHAPES.slice(0, 3)) for (const A of TYPES) for (const B of TYPES) {
       if (B === A) continue;
       const a = asType(shape, A);
       let c = a, first = null;
