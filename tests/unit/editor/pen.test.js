@@ -420,13 +420,24 @@ describe('pen: inserting on a segment', () => {
     });
   }
 
-  test('catmull-rom: the inserted key lies on the old curve at the click', () => {
+  // Issue 7, defect 4: a Catmull-Rom key goes where the shape changes least (not exactly at the
+  // click), so it lies off the old curve by no more than the shape moved, in the clicked segment.
+  test('catmull-rom: the inserted key lies within the shape change of the old curve, in the clicked segment', () => {
     const pts = [[0, 0], [100, 80], [200, -40], [300, 60], [400, -20]];
     const doc = docOf(makeCurve('catmull-rom', pts.map((p) => ({ p, continuity: 'C1' }))));
     const { ed } = setup(doc);
-    const w = pointAt(ed.doc.curves[0], 0.4);
+    const before = ed.doc.curves[0];
+    const w = pointAt(before, 0.4);
     click(ed, w);
-    approx(ed.doc.curves[0].keys[2].p, w, { abs: 1e-6 });
+    const after = ed.doc.curves[0];
+    assert.equal(after.keys.length, before.keys.length + 1);
+    const dense = (c) => Array.from({ length: 4001 }, (_, j) => pointAt(c, j / 4000));
+    const A = dense(before), B = dense(after);
+    const dist = (p, S) => Math.min(...S.map((q) => Math.hypot(p[0] - q[0], p[1] - q[1])));
+    const moved = Math.max(...B.filter((_, j) => j % 8 === 0).map((p) => dist(p, A)));
+    const step = 500 / 4000; // sampling error bound: the curve is well under 500 units long per 4000 samples
+    assert.ok(dist(after.keys[2].p, A) <= moved + step, `key ${dist(after.keys[2].p, A)} off the old curve, shape moved ${moved}`);
+    assert.ok(after.keys[2].p[0] > pts[1][0] && after.keys[2].p[0] < pts[2][0], 'in the clicked segment');
   });
 });
 
