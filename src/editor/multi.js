@@ -6,9 +6,10 @@
 // world matrix is M: the curve's keys are mapped by inv(M)·W·M, so what is drawn moves by W.
 // transformCurve (splines/affine.js) maps a curve exactly: points (keys, Bezier handles, B-spline
 // and Catmull-Rom keys) by the affine map, Hermite rates by its linear part.
-import { bounds, transformCurve, multiplyAffine, invertAffine } from '../splines/index.js';
+import { bounds, transformCurve, multiplyAffine, invertAffine, drawCurve } from '../splines/index.js';
 import { updateCurve, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
 import { worldToScreen } from './camera.js';
+import { worldTransform, COLORS } from './canvas.js';
 
 // --- pure -------------------------------------------------------------------------------------
 export const translation = ([dx, dy]) => [1, 0, 0, 1, dx, dy];
@@ -202,6 +203,14 @@ export function boxCursor(hit) {
 export function drawMultiBox(ctx, ed, dpr) {
   const multi = multiOf(ed);
   if (!multi) return;
+  // The selected curves in the accent colour, over their own strokes.
+  for (const c of multi.curves) {
+    if (c.hidden) continue;
+    worldTransform(ctx, ed.camera, dpr, ed.matrixOf(c.id));
+    ctx.beginPath(); drawCurve(ctx, c);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1.5; ctx.stroke();
+  }
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   const a = worldToScreen(ed.camera, multi.box.min), b = worldToScreen(ed.camera, multi.box.max);
   ctx.strokeStyle = '#2563eb'; ctx.lineWidth = 1;
