@@ -272,3 +272,24 @@ describe('multi: the Select tool and the actions', () => {
     approx(hs.find((h) => h.handle[0] === -1 && h.handle[1] === -1).s, [(100 + 50) * 2, (100 + 20) * 2], 1e-12);
   });
 });
+
+describe('multi: curves of scene nodes', () => {
+  test('a node\'s curve moves, scales and aligns as drawn (its keys change in the node\'s space)', () => {
+    const doc = { ...threeSquares(), version: 2, scene: { nodes: [{ id: 'n', name: 'N', shape: { curves: ['b'] } }] } };
+    const { ed } = editorWith('select', doc);
+    // The node drawn turned 90° and doubled, moved to (500, 0): world = M · local.
+    const M = [0, 2, -2, 0, 500, 0];
+    ed.setPose({ n: { matrix: M, visible: true, alpha: 1 } });
+    ed.selectCurves(['a', 'b']);
+    const drawn = () => ed.doc.curves.find((c) => c.id === 'b').keys.map((k) => applyAffine(M, k.p));
+    const before = drawn();
+    ed.run('nudge', 10, 0);
+    approx(drawn(), before.map(([x, y]) => [x + 10, y]), 1e-12, 'nudged along the screen');
+    ed.run('arrange.align', 'top');
+    const boxes = multiOf(ed).boxes;
+    approx(boxes[0].min[1], boxes[1].min[1], 1e-12, 'tops equal as drawn');
+    const box = multiOf(ed).box, pre = drawn();
+    ed.run('arrange.flip', 'vertical');
+    approx(drawn(), pre.map(([x, y]) => [x, box.min[1] + box.max[1] - y]), 1e-9, 'flipped as drawn');
+  });
+});
