@@ -60,7 +60,9 @@ export function describeWarnings(warnings, stats = null) {
  * or Cancelled.
  */
 export async function importSvg(text, doc, { mode = null, chooseMode = null, signal = null, progress = null, name = 'the file' } = {}) {
-  const read = await readSvg(text, { signal, progress: progress && ((n) => progress(`Reading ${name}: ${plural(n, 'element')}…`)) });
+  const room = { curves: Math.max(0, LIMITS.maxCurves - doc.curves.length), nodes: Math.max(0, LIMITS.maxNodes - (doc.scene?.nodes.length ?? 0)) };
+  if (!room.curves) throw new SvgError(`the document already holds the most curves it can (${LIMITS.maxCurves.toLocaleString('en-US')})`);
+  const read = await readSvg(text, { signal, maxShapes: room.curves, progress: progress && ((n) => progress(`Reading ${name}: ${plural(n, 'element')}…`)) });
   if (read.embedded != null) return { kind: 'document', text: read.embedded };
   const groups = countGroups(read.root);
   let how = mode ?? 'groups';
@@ -68,9 +70,9 @@ export async function importSvg(text, doc, { mode = null, chooseMode = null, sig
     how = await chooseMode(groups);
     if (!how) throw new Cancelled();
   }
-  const room = { curves: Math.max(0, LIMITS.maxCurves - doc.curves.length), nodes: Math.max(0, LIMITS.maxNodes - (doc.scene?.nodes.length ?? 0)) };
   const plan = await runSliced(planImport(read.root, { mode: how, room }), { signal, progress: progress && ((n) => progress(`Converting ${name}: ${plural(n, 'curve')}…`)) });
   const { curves, nodes, stats } = plan;
+  stats.dropped += read.warnings.get('overflow') ?? 0;
   if (!curves.length) {
     const why = stats.dropped ? `the document already holds the most curves it can (${LIMITS.maxCurves.toLocaleString('en-US')})`
       : stats.pathErrors.length ? `no usable path (${stats.pathErrors[0]})` : 'it has no paths or shapes that draw anything';

@@ -151,3 +151,26 @@ test('the document limit: an import that would pass 10,000 curves brings in what
   assert.match(full, /already holds the most curves it can/);
   assert.equal(await page.evaluate(() => window.app.getDocument().curves.length), 10_000);
 });
+
+test('<use> cycles, exponential <use> nesting and very deep nesting are cut off with a message, never a hang', async () => {
+  const page = await env.open();
+  await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }));
+  // Ten levels of ten <use>s each would be 10^10 copies of the square.
+  const levels = ['<g id="u0"><rect width="1" height="1"/></g>'];
+  for (let i = 1; i <= 10; i++) levels.push(`<g id="u${i}">${Array.from({ length: 10 }, (_, k) => `<use href="#u${i - 1}" x="${k}"/>`).join('')}</g>`);
+  const deep = `${'<g>'.repeat(300)}<rect x="5" width="1" height="1"/>${'</g>'.repeat(300)}`;
+  const text = SVG(`<g id="loop"><circle r="2"/><use href="#loop"/></g>
+    <g id="a"><use href="#b"/></g><g id="b"><use href="#a"/></g>
+    ${deep}<defs>${levels.join('')}</defs><use href="#u10"/>`, 'viewBox="0 0 100 100"');
+  await pick(page, 'laughs.svg', text);
+  await page.getByRole('button', { name: 'Flatten' }).click({ timeout: 120000 });
+  const msg = await message(page, /Imported|Could not import/, 180000);
+  assert.match(msg, /Imported/);
+  assert.match(msg, /did not fit and were left out/, 'what does not fit is said');
+  assert.match(msg, /more elements than the import reads/, 'the exponential expansion is cut');
+  assert.match(msg, /would repeat forever skipped/, 'the cycles are named');
+  assert.match(msg, /nested more than 200 deep/);
+  const n = await page.evaluate(() => window.app.getDocument().curves.length);
+  assert.ok(n > 0 && n <= 10_000, `${n} curves`);
+  assert.deepEqual(page.errors, []);
+});

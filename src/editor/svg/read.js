@@ -100,7 +100,7 @@ export async function readSvg(text, options = {}) {
   const embedded = embeddedDocument(dom);
   if (embedded != null) return { embedded, root: null, warnings: new Map(), viewport: null };
   const sheet = styleSheetOf(dom);
-  const out = await runSliced(walkSvg(dom, sheet), options);
+  const out = await runSliced(walkSvg(dom, sheet, { maxShapes: options.maxShapes }), options);
   if (sheet.skipped) out.warnings.set('cssRule', sheet.skipped);
   return { embedded: null, ...out };
 }

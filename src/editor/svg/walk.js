@@ -51,7 +51,7 @@ function rootViewport(el) {
  * { root: group, warnings, viewport: [x, y, w, h] } where viewport is the root's rectangle in
  * the coordinates the shapes come out in.
  */
-export function* walkSvg(dom, sheet) {
+export function* walkSvg(dom, sheet, { maxShapes = Infinity } = {}) {
   const root = dom.documentElement;
   const warnings = new Map();
   // References by id through the parser's own index (the first element with that id, as browsers resolve it).
@@ -68,7 +68,7 @@ export function* walkSvg(dom, sheet) {
     for (let i = kids.length - 1; i >= 0; i--) stack.push([kids[i], group, style, size, uses, depth]);
   };
   if (rootStyle.display !== 'none') pushChildren(root, top, rootStyle, vp.size, null, 1);
-  let visits = 0;
+  let visits = 0, shapes = 0;
   while (stack.length) {
     const [el, group, parentStyle, size, uses, depth] = stack.pop();
     if (++visits > WALK_LIMITS.maxVisits) { count(warnings, 'runaway'); break; }
@@ -99,6 +99,9 @@ export function* walkSvg(dom, sheet) {
         fillOpacity: style.fillOpacity, strokeOpacity: style.strokeOpacity,
         linecap: style.linecap, linejoin: style.linejoin, dash: style.dash, dashOffset: style.dashOffset,
       };
+      // Past the curves the document has room for, shapes are only counted (for the message).
+      const paints = paint.fill !== 'none' || (paint.stroke !== 'none' && paint.width > 0);
+      if (paints && ++shapes > maxShapes) { count(warnings, 'overflow'); continue; }
       group.children.push({ type: 'shape', name: nameOf(el), d, matrix: own, paint, tag });
       continue;
     }
