@@ -1,7 +1,8 @@
 // Files: export JSON / SVG (with the document embedded, so the SVG reopens losslessly) / PNG, and
 // import from the file picker, drag-and-drop, Ctrl+O or paste. A Spline Studio document (JSON, or
-// an SVG made by this app) replaces the current document, undoably; a foreign SVG or bare path
-// data adds its paths as new curves. Bad input gets a message and changes nothing.
+// an SVG made by this app) replaces the current document, undoably; a foreign SVG (svgimport.js:
+// read in slices with a progress notice and Cancel, groups kept as nodes or flattened as the
+// person chooses) or bare path data adds what it draws. Bad input gets a message and changes nothing.
 import { restore, LIMITS } from '../doc/restore.js';
 import { appendCurves, moveCurve } from '../doc/commands.js';
 import { nodesByCurve } from '../doc/nodes.js';
