@@ -84,6 +84,7 @@ export const selectTool = {
         return 'pointing';
       },
       key(ed, e) {
+        if (e.key === 'Escape' && ed.selection.curves?.length) { ed.select(null); return; }
         if (e.key === 'Escape' && (ed.selection.curveId || ed.selection.keys.length)) {
           ed.select(ed.selection.keys.length ? ed.selection.curveId : null, []);
           return;

@@ -189,6 +189,9 @@ describe('multi: the Select tool and the actions', () => {
     assert.deepEqual(ed.selection.curves, ['a', 'c']);
     click(ed, [230, 300]);
     assert.deepEqual(ed.selection, { curveId: 'c', keys: [] });
+    ed.selectCurves(['a', 'b']);
+    ed.toolKey({ key: 'Escape' });
+    assert.deepEqual(ed.selection, { curveId: null, keys: [] }, 'Esc drops them');
   });
 
   test('Ctrl+A with nothing selected selects every visible curve; with a curve, its keys and then every curve', () => {
