@@ -53,7 +53,8 @@ export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
   };
   ed.on((what) => {
     if (what.selection || what.doc) sync();
-    if (what.cursor && canvas) canvas.style.cursor = ed.cursor ?? '';
+    if (what.tool) ed.cursor = null; // another tool: its own cursor (the stylesheet's)
+    if ((what.cursor || what.tool) && canvas) canvas.style.cursor = ed.cursor ?? '';
   });
   sync();
 }
