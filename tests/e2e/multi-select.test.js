@@ -1,7 +1,7 @@
 // Several curves at once with the real mouse and keyboard: Shift-click two curves, their bounding
 // box drawn on the overlay, a corner dragged scales the keys exactly as the affine map says (a
 // Bezier square and a Hermite curve, whose rates scale by the linear part), Ctrl+Z restores them,
-// the Arrange section's Align left makes the boxes' lefts equal, Delete and Ctrl+A.
+// the Arrange section's Align left makes the boxes' lefts equal, Delete, Ctrl+A, a box of whole curves.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
@@ -66,6 +66,7 @@ test('Shift-click two curves, scale by a corner, undo, align left, delete, Ctrl+
   const before = await getDoc(page);
   const to = [cx + 60, cy + 45];
   await page.mouse.move(cx, cy);
+  assert.equal(await page.evaluate(() => document.querySelector('#overlay').style.cursor), 'nwse-resize', 'the corner\'s cursor');
   await page.mouse.down();
   for (let i = 1; i <= 8; i++) await page.mouse.move(cx + (to[0] - cx) * i / 8, cy + (to[1] - cy) * i / 8);
   await page.mouse.up();
@@ -115,5 +116,15 @@ test('Shift-click two curves, scale by a corner, undo, align left, delete, Ctrl+
   await page.keyboard.press('Control+a');
   sel = await page.evaluate(() => window.app.getSelection());
   assert.deepEqual(sel.curves, ['a', 'h', 'c']);
+
+  // Esc, then a box drawn around the two squares (not the Hermite curve) selects those two.
+  await page.keyboard.press('Escape');
+  const [bx0, by0] = await toPage(page, [90, 90]), [bx1, by1] = await toPage(page, [240, 380]);
+  await page.mouse.move(bx0, by0);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) await page.mouse.move(bx0 + (bx1 - bx0) * i / 6, by0 + (by1 - by0) * i / 6);
+  await page.mouse.up();
+  sel = await page.evaluate(() => window.app.getSelection());
+  assert.deepEqual(sel.curves, ['a', 'c']);
   assert.deepEqual(page.errors, []);
 });
