@@ -316,8 +316,8 @@ export class Editor {
 
   /** Select whole curves together (one id: that curve alone, as select(id)). */
   selectCurves(ids) {
-    const known = new Set(this.doc.curves.map((c) => c.id));
-    const list = [...new Set(ids)].filter((id) => known.has(id));
+    const want = new Set(ids);
+    const list = this.doc.curves.filter((c) => want.has(c.id)).map((c) => c.id); // in document order
     if (list.length < 2) { this.select(list[0] ?? null, []); return; }
     this.selection = { curveId: null, keys: [], curves: list };
     this.emit({ selection: true });

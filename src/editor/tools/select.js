@@ -96,7 +96,7 @@ export const selectTool = {
       move(ed, e, m) {
         if (!movedBeyond(e.screen, m.start.screen)) return;
         if (m.boxDrag) return 'transforming';
-        if (m.toggled) return;
+        if (m.toggled || m.curvePick) return; // a Shift-click on a curve adds or removes it; no drag
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';

@@ -187,6 +187,12 @@ describe('multi: the Select tool and the actions', () => {
     assert.deepEqual(ed.selection.curves, ['a', 'b', 'c']);
     click(ed, [320, 120], { shiftKey: true });
     assert.deepEqual(ed.selection.curves, ['a', 'c']);
+    // A Shift-press on a curve that wanders off is still a Shift-click: nothing moves.
+    const keys = ed.doc.curves;
+    drag(ed, [320, 120], [340, 150], { shiftKey: true });
+    assert.equal(ed.doc.curves, keys);
+    assert.deepEqual(ed.selection.curves, ['a', 'b', 'c']);
+    click(ed, [320, 120], { shiftKey: true });
     click(ed, [230, 300]);
     assert.deepEqual(ed.selection, { curveId: 'c', keys: [] });
     ed.selectCurves(['a', 'b']);
