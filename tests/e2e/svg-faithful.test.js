@@ -211,6 +211,7 @@ test('what cannot come in is named with counts: gradients by their first colour,
 });
 
 test('Flatten: the icon imported with its groups baked draws the same, and only compound paths are nodes', async () => {
+  page = await env.open(); // a fresh page: nothing left from the imports before
   const path = join(ROOT, 'new-user-icon.svg');
   const message = await importThroughTheApp(path, 'Flatten');
   assert.match(message, /Imported 5 shapes \(7 curves, 2 nodes\) from new-user-icon\.svg, groups flattened/);
