@@ -3,7 +3,7 @@
 // tracks refer to curves by id: removing a curve takes it out of its node and removes the path
 // tracks that follow it (nodes.js detachCurves), so every output stays a valid document.
 import {
-  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, pointAt, nearest,
+  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps, pointAt, nearest,
 } from '../splines/index.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
 
@@ -88,9 +88,20 @@ function closingRates(keys) {
  * largest distance from a point of either curve to the other (a sampled Hausdorff distance).
  */
 export function convertCurve(doc, id, type) {
+  const steps = convertCurveSteps(doc, id, type);
+  for (;;) { const s = steps.next(); if (s.done) return s.value; }
+}
+
+/**
+ * convertCurve in steps (a generator yielding the fraction done, returning what convertCurve
+ * returns), so the editor can show progress and offer Cancel on a huge curve. Dropping it
+ * changes nothing.
+ */
+export function* convertCurveSteps(doc, id, type) {
   const c = curveById(doc, id);
   if (!c || c.type === type) return { doc, exact: true, deviation: 0 };
-  const { curve, exact } = convert(c, type);
+  const { curve, exact } = yield* convertSteps(c, type);
+  if (!exact) yield 0.99; // measuring the change is a step of its own (0.4 s on 100,000 keys)
   return { doc: updateCurve(doc, id, () => curve), exact, deviation: exact ? 0 : shapeDistance(c, curve) };
 }
 

@@ -3,7 +3,7 @@ export { BASES, CURVE_TYPES, BASIS_OF_TYPE, changeOfBasis, coefficients, weights
 export { structure, segmentCount, geometry, compile, locate, segmentsOfKey } from './segments.js';
 export { pointAt, tangentAt, curvatureVectorAt, segmentAt, sample } from './evaluate.js';
 export { toBeziers, segmentBezier, deCasteljau, bezierPart } from './bezier.js';
-export { convert } from './convert.js';
+export { convert, convertSteps } from './convert.js';
 export { length, segmentLength, lengthTable, pointAtLength, uAtLength } from './measure.js';
 export { nearest, boxOf } from './nearest.js';
 export { bounds, segmentBounds } from './bounds.js';

@@ -1,7 +1,7 @@
 // The toolbar: tools, undo/redo, the curve's type, its joints' continuity, open/closed, view toggles
 // and file commands. Controls reflect the editor state on every change; each one runs an action
 // or a command, so the keyboard and scripts reach the same code.
-import { convertCurve, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
+import { convertCurveSteps, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
 import { BASIS_OF_TYPE } from '../../splines/index.js';
 
 export const CONTINUITY_LABELS = {
@@ -37,13 +37,58 @@ export function mountToolbar(root, ed) {
     ed.setOption('newType', type);
     giveBackKeys();
     if (!c) return;
-    const { doc, exact, deviation } = convertCurve(ed.doc, c.id, type);
+    convertInSteps(c, type);
+  });
+
+  // A conversion runs in slices of ~50 ms (issue 7: a 10,000-key fit must not freeze the page).
+  // One that takes over 200 ms shows its progress with Cancel; cancelling, or any edit of the
+  // document meanwhile, drops it and changes nothing.
+  let running = null;
+  function convertInSteps(c, type) {
+    running?.cancel('another conversion started');
+    const start = ed.doc, steps = convertCurveSteps(start, c.id, type);
+    const job = { cancelled: false, shown: false };
+    const progress = (f) => {
+      const text = `Converting "${c.name}" to ${TYPE_LABEL(type)}… ${Math.floor(f * 100)}%`;
+      const msg = document.querySelector('.toast[data-key="convert"] .msg');
+      if (job.shown && msg) { msg.textContent = text; return; }
+      job.shown = true;
+      ed.notify(text, 'warn', { key: 'convert', sticky: true, actions: [['Cancel', () => job.cancel('cancelled')]] });
+    };
+    job.cancel = (why) => {
+      if (job.cancelled) return;
+      job.cancelled = true; running = null;
+      steps.return();
+      if (why === 'cancelled' || why === 'the drawing changed') ed.notify(`Conversion of "${c.name}" ${why === 'cancelled' ? 'cancelled' : 'stopped: the drawing changed'}; nothing was changed.`, 'info', { key: 'convert' });
+    };
+    running = job;
+    const slice = () => {
+      if (job.cancelled) return;
+      if (ed.doc !== start) { job.cancel('the drawing changed'); return; }
+      const until = performance.now() + (job.shown ? 50 : 200);
+      let s;
+      try {
+        do s = steps.next(); while (!s.done && performance.now() < until);
+      } catch (err) {
+        running = null;
+        ed.notify(`"${c.name}" could not be converted: ${err.message}.`, 'error', { key: 'convert' });
+        return;
+      }
+      if (!s.done) { progress(s.value); setTimeout(slice, 0); return; }
+      running = null;
+      if (job.shown) document.querySelector('.toast[data-key="convert"]')?.remove();
+      finish(c, type, s.value);
+    };
+    slice();
+  }
+
+  function finish(c, type, { doc, exact, deviation }) {
     // A refused conversion (say a fit past the 1e9 limit) says so itself and changes nothing.
     if (!ed.apply(doc, `Convert to ${TYPE_LABEL(type)}`)) return;
     ed.select(c.id, []);
     if (exact) ed.notify(`Converted "${c.name}" to ${TYPE_LABEL(type)} exactly.`, 'info', { key: 'convert' });
     else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn', { key: 'convert' });
-  });
+  }
 
   contSelect.addEventListener('change', () => {
     const c = ed.selectedCurve();
