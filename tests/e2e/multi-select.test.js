@@ -128,3 +128,20 @@ test('Shift-click two curves, scale by a corner, undo, align left, delete, Ctrl+
   assert.deepEqual(sel.curves, ['a', 'c']);
   assert.deepEqual(page.errors, []);
 });
+
+test('the Curves panel marks every selected curve, and Shift-click on rows adds and removes curves', { timeout: 120000 }, async () => {
+  const page = await env.open();
+  await loadCurves(page, curves);
+  const row = (id) => page.locator(`#curves-panel .curve-row[data-id="${id}"]`);
+  await row('a').locator('button').first().click();
+  await row('c').locator('button').first().click({ modifiers: ['Shift'] });
+  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'c']);
+  await page.waitForFunction(() => ['a', 'c'].every((id) => document.querySelector(`.curve-row[data-id="${id}"]`).classList.contains('selected')));
+  assert.equal(await row('h').evaluate((li) => li.classList.contains('selected')), false);
+  await row('h').locator('button').first().click({ modifiers: ['Shift'] });
+  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'h', 'c']);
+  await row('a').locator('button').first().click({ modifiers: ['Shift'] });
+  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['h', 'c']);
+  await page.waitForFunction(() => !document.querySelector('.curve-row[data-id="a"]').classList.contains('selected'));
+  assert.deepEqual(page.errors, []);
+});

@@ -104,7 +104,7 @@ export function mountCurvesPanel(root, ed) {
   /** id -> { li, swatch, name, vis, tag, keys, rename, up, down, del, sig } */
   const rows = new Map();
   let editing = null; // { id, input, done } while a name is being edited
-  let lastCurves = null, lastSelected, lastSelectedAt = -1;
+  let lastCurves = null, lastSelected, lastSelectedAt = -1, lastMany = "";
 
   const style = buildStyleSection();
   root.replaceChildren(listSection, style.section);
@@ -132,7 +132,11 @@ export function mountCurvesPanel(root, ed) {
     const id = li?.dataset.id;
     if (!id || !curveOf(id)) return;
     const act = e.target.closest('button')?.dataset.act ?? (e.target.closest('input') ? 'none' : 'select');
-    if (act === 'select') ed.select(id, []);
+    if (act === 'select' && (e.shiftKey || e.ctrlKey || e.metaKey) && ed.selectCurves) {
+      // Shift / Ctrl-click a row adds it to the selection or takes it out, as on the canvas.
+      const now = ed.selection.curves ?? (ed.selection.curveId ? [ed.selection.curveId] : []);
+      ed.selectCurves(now.includes(id) ? now.filter((x) => x !== id) : [...now, id]);
+    } else if (act === 'select') ed.select(id, []);
     else if (act === 'rename') startRename(id);
     else if (act === 'visibility') {
       const c = curveOf(id);
@@ -233,9 +237,12 @@ export function mountCurvesPanel(root, ed) {
   let scrollFrame = 0, scrollTarget = null; // the row to bring into view at the next frame
   function render() {
     const doc = ed.doc, curves = doc.curves, selected = ed.selection.curveId;
-    if (curves === lastCurves && selected === lastSelected) return;
+    // Several curves selected (the Select tool's Shift-click or box): their rows are marked too.
+    const many = ed.selection.curves?.length ? new Set(ed.selection.curves) : null;
+    const manyKey = many ? ed.selection.curves.join('\n') : '';
+    if (curves === lastCurves && selected === lastSelected && manyKey === lastMany) return;
     const selectionMoved = selected !== lastSelected;
-    lastCurves = curves; lastSelected = selected;
+    lastCurves = curves; lastSelected = selected; lastMany = manyKey;
 
     const n = curves.length;
     if (count.textContent !== String(n)) {
@@ -257,8 +264,9 @@ export function mountCurvesPanel(root, ed) {
       seen.add(c.id);
       let row = rows.get(c.id);
       if (!row) { row = makeRow(c.id); rows.set(c.id, row); }
-      const sig = rowSignature(c, c.id === selected, i === n - 1, i === 0);
-      if (sig !== row.sig) { row.sig = sig; updateRow(row, c, c.id === selected, i === n - 1, i === 0); }
+      const on = c.id === selected || (many !== null && many.has(c.id));
+      const sig = rowSignature(c, on, i === n - 1, i === 0);
+      if (sig !== row.sig) { row.sig = sig; updateRow(row, c, on, i === n - 1, i === 0); }
       if (c.id === selected) selectedAt = seen.size - 1;
       if (row.li === at) at = at.nextElementSibling;
       else list.insertBefore(row.li, at);
