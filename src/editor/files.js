@@ -152,10 +152,17 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     });
   }
 
+  // Opening a file starts a fresh history (issue 10: the old document's edits do not stay in
+  // memory under the new one). The document it replaces is not lost: the notice offers it back
+  // (Reopen previous), and autosave kept it until this moment.
   function openDocument(doc, name) {
-    ed.load(doc, `Open ${name}`);
+    const previous = ed.doc;
+    ed.load(doc, `Open ${name}`, { resetHistory: true });
     ed.fitAll();
-    ed.notify(`Opened ${name}. Undo (Ctrl+Z) returns to the previous document.`);
+    ed.notify(`Opened ${name}. Its history starts here; the drawing you had is one click away.`, 'info', {
+      key: 'opened', timeout: 15000,
+      actions: [['Reopen previous', () => { openDocument(previous, 'the previous drawing'); }]],
+    });
     return true;
   }
 
