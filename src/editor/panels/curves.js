@@ -88,7 +88,9 @@ export function splitColour(value) {
 }
 
 const typeLabel = (t) => BASIS_OF_TYPE[t]?.label ?? String(t);
-const keyCount = (n) => `${n.toLocaleString('en-US')} ${n === 1 ? 'key' : 'keys'}`;
+// Thousands separators by hand: toLocaleString took a third of a second for 10,000 rows.
+const grouped = (n) => { const s = String(n); return s.length <= 3 ? s : s.replace(/\B(?=(\d{3})+$)/g, ','); };
+const keyCount = (n) => `${grouped(n)} ${n === 1 ? 'key' : 'keys'}`;
 
 export function mountCurvesPanel(root, ed) {
   // --- static structure ---------------------------------------------------------------------
@@ -206,7 +208,7 @@ export function mountCurvesPanel(root, ed) {
 
   function updateRow(row, c, selected, top, bottom) {
     const { hex, alpha } = splitColour(c.style.stroke) ?? {};
-    const fill = c.closed ? splitColour(c.style.fill) : null;
+    const fill = splitColour(c.style.fill); // open curves fill too (closed for the fill, as SVG)
     row.li.setAttribute('aria-label', c.name);
     row.li.classList.toggle('selected', selected);
     row.li.classList.toggle('is-hidden', c.hidden);
@@ -215,7 +217,7 @@ export function mountCurvesPanel(root, ed) {
     row.swatch.style.borderColor = hex ? hex + alpha : '';
     row.swatch.classList.toggle('no-stroke', !hex || c.style.width <= 0);
     row.swatch.classList.toggle('no-fill', !fill);
-    row.swatch.title = `Stroke ${c.style.stroke}, fill ${c.style.fill}${c.style.fill !== 'none' && !c.closed ? ' (not shown: the curve is open)' : ''}, width ${c.style.width}`;
+    row.swatch.title = `Stroke ${c.style.stroke}, fill ${c.style.fill}, width ${c.style.width}`;
     row.name.textContent = c.name;
     row.name.title = `${c.name}\nClick to select, double-click (or F2) to rename`;
     row.vis.setAttribute('aria-label', c.hidden ? 'Show' : 'Hide');
@@ -235,6 +237,8 @@ export function mountCurvesPanel(root, ed) {
   }
 
   let scrollFrame = 0, scrollTarget = null; // the row to bring into view at the next frame
+  let fillFrame = 0; // a frame that goes on making the rows of a long list
+  const MAKE_PER_FRAME = 500;
   function render() {
     const doc = ed.doc, curves = doc.curves, selected = ed.selection.curveId;
     // Several curves selected (the Select tool's Shift-click or box): their rows are marked too.
@@ -257,13 +261,18 @@ export function mountCurvesPanel(root, ed) {
     const focusedIndex = focusedRow ? [...list.children].indexOf(focusedRow) : -1;
 
     const seen = new Set();
-    let at = list.firstElementChild, selectedAt = -1;
+    let at = list.firstElementChild, selectedAt = -1, made = 0, later = false;
     for (let i = n - 1; i >= 0; i--) {
       const c = curves[i];
       if (seen.has(c.id)) continue; // ids are unique in a restored document; be safe anyway
       seen.add(c.id);
       let row = rows.get(c.id);
-      if (!row) { row = makeRow(c.id); rows.set(c.id, row); }
+      if (!row) {
+        // Rows are made at most MAKE_PER_FRAME a frame (the selected one always), so opening
+        // 10,000 curves never blocks the page while the list fills in (issue 10).
+        if (made >= MAKE_PER_FRAME && c.id !== selected) { later = true; continue; }
+        row = makeRow(c.id); rows.set(c.id, row); made++;
+      }
       const on = c.id === selected || (many !== null && many.has(c.id));
       const sig = rowSignature(c, on, i === n - 1, i === 0);
       if (sig !== row.sig) { row.sig = sig; updateRow(row, c, on, i === n - 1, i === 0); }
@@ -271,6 +280,7 @@ export function mountCurvesPanel(root, ed) {
       if (row.li === at) at = at.nextElementSibling;
       else list.insertBefore(row.li, at);
     }
+    if (later && !fillFrame) fillFrame = requestAnimationFrame(() => { fillFrame = 0; lastCurves = null; render(); });
     for (const [id, row] of rows) {
       if (seen.has(id)) continue;
       row.li.remove();
@@ -377,7 +387,7 @@ export function mountCurvesPanel(root, ed) {
     width.setAttribute('aria-label', 'Width');
     const strokeHex = h('span', { className: 'hex' });
     const fillHex = h('span', { className: 'hex' });
-    const openHint = h('p', { className: 'hint open-hint', textContent: 'Fill shows only when the curve is closed.' });
+    const openHint = h('p', { className: 'hint open-hint', textContent: 'An open curve is filled as if closed; its stroke stays open.' });
 
     const row = (label, ...rest) => h('div', { className: 'style-row' }, h('span', { className: 'label', textContent: label }), ...rest);
     const check = (input, text) => h('label', { className: 'check' }, input, text);
