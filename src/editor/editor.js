@@ -220,6 +220,7 @@ export class Editor {
     const tx = this.tx;
     if (!tx) return;
     this.tx = null;
+    this.snapGuide = null; // snap.js: the drag's guide goes with it
     const doc = this.draft;
     this.draft = null;
     if (doc && doc !== tx.base) {
@@ -234,6 +235,7 @@ export class Editor {
     const tx = this.tx;
     if (!tx) return;
     this.tx = null;
+    this.snapGuide = null; // snap.js: the drag's guide goes with it
     this.draft = null;
     this.selection = tx.selection;
     this.emit({ doc: true, selection: true, cancelled: true });

@@ -1,6 +1,8 @@
 // Constraints on dragged positions: grid snapping and Shift's angle steps: 45 degrees for keys
 // (moved along the axes and diagonals, as in Figma, Illustrator and Inkscape), 15 degrees for a
 // handle's angle (finer, as Inkscape's default rotation snap).
+import { nearest, boxOf, pointAt, segmentCount, applyAffine, invertAffine } from '../splines/index.js';
+
 export const KEY_STEP = Math.PI / 4;
 export const HANDLE_STEP = Math.PI / 12;
 
@@ -34,9 +36,152 @@ export function roundToView(p, zoom) {
  * The position a drag from `origin` to `p` lands on, with Shift (angle, in steps of `step`) and
  * grid snapping. A constrained position is left unrounded: its angle is exactly a multiple of step.
  */
-export function dragTarget(editor, origin, p, shiftKey, step = KEY_STEP) {
+export function dragTarget(editor, origin, p, shiftKey, step = KEY_STEP, snap = null) {
+  if (snap) {
+    if (!shiftKey) return snapDrag(editor, p, snap);
+    snapDrag(editor, p, { ...snap, e: { ctrlKey: true } }); // Shift's angle: no object snap, no guide
+  }
   return shiftKey ? constrainAngle(origin, p, step) : snapToGrid(editor.options, p);
 }
 
 export const DRAG_THRESHOLD = 3;
 export const movedBeyond = (a, b, px = DRAG_THRESHOLD) => Math.hypot(a[0] - b[0], a[1] - b[1]) > px;
+
+// --- Snapping to the drawing: keys, segment midpoints, points on curves, then the grid ----------
+// Compared in world space (a node's curve through its matrix at the playhead); the radius is in
+// screen pixels (SNAP_RADIUS_PX) turned into world units by the zoom. Precedence: a key within the
+// radius wins over a midpoint, a midpoint over a point on a curve, that over the grid; among
+// targets of one kind the nearest wins. Candidate curves are prefiltered by a cached box (the
+// curve's box from the core's tree joined with its keys, which a B-spline's may lie outside).
+
+export const SNAP_RADIUS_PX = 8;
+export const SNAP_LABELS = Object.freeze({ key: 'key', midpoint: 'midpoint', curve: 'on curve', grid: 'grid' });
+
+const localBoxes = new WeakMap(); // curve object -> [x0, y0, x1, y1] in its own space
+const midpointCache = new WeakMap(); // curve object -> [[x, y], ...] in its own space
+
+function localBox(curve) {
+  let b = localBoxes.get(curve);
+  if (b) return b;
+  b = curve.keys.length ? boxOf(curve) : [Infinity, Infinity, -Infinity, -Infinity];
+  for (const k of curve.keys) {
+    if (k.p[0] < b[0]) b[0] = k.p[0];
+    if (k.p[0] > b[2]) b[2] = k.p[0];
+    if (k.p[1] < b[1]) b[1] = k.p[1];
+    if (k.p[1] > b[3]) b[3] = k.p[1];
+  }
+  localBoxes.set(curve, b);
+  return b;
+}
+
+/** The world box of a target (its local box's corners through the matrix). */
+function worldBoxOf(curve, matrix) {
+  const b = localBox(curve);
+  if (!matrix) return b;
+  const cs = [[b[0], b[1]], [b[2], b[1]], [b[0], b[3]], [b[2], b[3]]].map((p) => applyAffine(matrix, p));
+  return [Math.min(...cs.map((c) => c[0])), Math.min(...cs.map((c) => c[1])), Math.max(...cs.map((c) => c[0])), Math.max(...cs.map((c) => c[1]))];
+}
+
+/** The midpoints of a curve's segments: pointAt at u = (i + 1/2) / count, segment i's middle parameter. */
+export function segmentMidpoints(curve) {
+  let m = midpointCache.get(curve);
+  if (m) return m;
+  const n = curve.keys.length >= 2 ? segmentCount(curve) : 0;
+  m = [];
+  for (let i = 0; i < n; i++) m.push(pointAt(curve, (i + 0.5) / n));
+  midpointCache.set(curve, m);
+  return m;
+}
+
+/**
+ * Where `point` (world) snaps. targets: [{ id, curve, matrix }] (matrix: the curve's world matrix
+ * or null); exclude: Map curveId -> Set of key indices (or 'all'): an excluded curve's segments are
+ * no targets (they move), nor are the listed keys (the moving ones); its other keys are. grid: snap
+ * to the grid of gridSize when nothing nearer. Returns { point, kind, guide } with kind 'key' |
+ * 'midpoint' | 'curve' | 'grid' | null (point unchanged) and guide { point, kind, label, curveId,
+ * index?, u? } or null.
+ */
+export function snapPoint(point, { grid = false, gridSize = 10, targets = [], radiusWorld = 0, exclude = null } = {}) {
+  const [x, y] = point, r = radiusWorld;
+  let key = null, mid = null, on = null;
+  if (r > 0) {
+    for (const t of targets) {
+      const { curve, matrix = null } = t;
+      if (!curve?.keys?.length) continue;
+      const b = worldBoxOf(curve, matrix);
+      if (x < b[0] - r || x > b[2] + r || y < b[1] - r || y > b[3] + r) continue;
+      const ex = exclude?.get(t.id);
+      const toWorld = matrix ? (p) => applyAffine(matrix, p) : (p) => p;
+      if (ex !== 'all') {
+        curve.keys.forEach((k, index) => {
+          if (ex?.has(index)) return;
+          const p = toWorld(k.p), d = Math.hypot(p[0] - x, p[1] - y);
+          if (d <= r && (!key || d < key.d)) key = { d, point: [p[0], p[1]], curveId: t.id, index };
+        });
+      }
+      if (ex || key || curve.keys.length < 2) continue; // a key found beats any midpoint or curve point
+      const mids = segmentMidpoints(curve);
+      mids.forEach((q, i) => {
+        const p = toWorld(q), d = Math.hypot(p[0] - x, p[1] - y);
+        if (d <= r && (!mid || d < mid.d)) mid = { d, point: [p[0], p[1]], curveId: t.id, u: (i + 0.5) / mids.length };
+      });
+      if (mid) continue;
+      // The nearest point in the curve's own space: exact for a free curve; through a node's
+      // matrix it is exact when the matrix is a similarity (rotation, uniform scale).
+      const inv = matrix ? invertAffine(matrix) : null;
+      if (matrix && !inv) continue;
+      const n = nearest(curve, inv ? applyAffine(inv, point) : point);
+      const p = toWorld(n.point), d = Math.hypot(p[0] - x, p[1] - y);
+      if (d <= r && (!on || d < on.d)) on = { d, point: [p[0], p[1]], curveId: t.id, u: n.u };
+    }
+  }
+  const found = key ? ['key', key] : mid ? ['midpoint', mid] : on ? ['curve', on] : null;
+  if (found) {
+    const [kind, f] = found;
+    const guide = { point: f.point, kind, label: SNAP_LABELS[kind], curveId: f.curveId };
+    if (kind === 'key') guide.index = f.index; else guide.u = f.u;
+    return { point: f.point, kind, guide };
+  }
+  if (grid && gridSize > 0) {
+    const g = gridSize, p = [Math.round(x / g) * g, Math.round(y / g) * g];
+    return { point: p, kind: 'grid', guide: null };
+  }
+  return { point: [x, y], kind: null, guide: null };
+}
+
+/** The snap targets of the editor's document: every visible curve, with its world matrix. */
+export function snapTargets(editor, doc = editor.doc) {
+  const out = [];
+  for (const c of doc.curves) {
+    if (c.hidden || (editor.curveShown && !editor.curveShown(c.id))) continue;
+    out.push({ id: c.id, curve: c, matrix: editor.matrixOf?.(c.id) ?? null });
+  }
+  return out;
+}
+
+/** The snap radius in world units at the editor's zoom (the smaller axis zoom: never less than 8 px). */
+export function snapRadius(editor) {
+  const c = editor.camera, z = Math.min(Math.abs(c.zoom), Math.abs(c.zoomY ?? c.zoom));
+  return z > 0 ? SNAP_RADIUS_PX / z : 0;
+}
+
+/**
+ * A dragged point `p` in the space of curve `curveId` (null: world) snapped when snapping is on and
+ * neither Ctrl nor Cmd is held (event `e`): to the drawing, else the grid. Sets editor.snapGuide
+ * (world) for the overlay, null when nothing was snapped to an object. Returns the point in the
+ * same space as p.
+ */
+export function snapDrag(editor, p, { curveId = null, exclude = null, e = null } = {}) {
+  const setGuide = (g) => {
+    if ((editor.snapGuide ?? null) === g) return;
+    editor.snapGuide = g;
+    editor.emit?.({ overlay: true });
+  };
+  if (!editor.options.snap || e?.ctrlKey || e?.metaKey) { setGuide(null); return p; }
+  const matrix = curveId ? editor.matrixOf?.(curveId) ?? null : null;
+  const inv = matrix ? invertAffine(matrix) : null;
+  const world = matrix && inv ? applyAffine(matrix, p) : p;
+  const r = snapPoint(world, { grid: true, gridSize: editor.options.gridSize || 10, targets: snapTargets(editor), radiusWorld: snapRadius(editor), exclude });
+  setGuide(r.guide);
+  return matrix && inv ? applyAffine(inv, r.point) : r.point;
+}

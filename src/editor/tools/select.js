@@ -148,10 +148,8 @@ export const selectTool = {
         const drag = m.boxDrag;
         let world = screenToWorld(ed.camera, e.screen);
         if (drag.kind === 'move') {
-          // The box's corner follows the grid (or Shift's 45° constraint), as a dragged key does.
-          const a = drag.box.min;
-          const to = dragTarget(ed, a, [a[0] + world[0] - drag.startWorld[0], a[1] + world[1] - drag.startWorld[1]], e.shiftKey);
-          world = [drag.startWorld[0] + to[0] - a[0], drag.startWorld[1] + to[1] - a[1]];
+          // The grabbed point snaps (keys, midpoints, curves, the grid; Shift: 45° steps), as a dragged key does.
+          world = dragTarget(ed, drag.startWorld, world, e.shiftKey, undefined, { exclude: new Map(drag.ids.map((id) => [id, 'all'])), e });
         }
         const W = dragTransform(drag, world, { shiftKey: drag.kind !== 'move' && e.shiftKey, altKey: e.altKey });
         try { ed.apply(transformCurves(m.base, drag.ids, W, (id) => ed.matrixOf(id))); } catch (err) {
@@ -173,10 +171,11 @@ export const selectTool = {
         m.indices = hit.kind === 'key' ? ed.selection.keys.slice() : curve.keys.map((_, i) => i);
         m.anchor = hit.kind === 'key' ? curve.keys[hit.index].p : hit.point ?? m.start.world;
         m.base = ed.begin(hit.kind === 'key' ? (m.indices.length > 1 ? 'Move keys' : 'Move key') : 'Move curve');
+        m.snap = { curveId: m.curveId, exclude: new Map([[m.curveId, hit.kind === 'key' ? new Set(m.indices) : 'all']]) }; // snap.js
         selectTool.states.dragging.move(ed, e, m);
       },
       move(ed, e, m) {
-        const target = dragTarget(ed, m.anchor, add(m.anchor, sub(e.world, m.start.world)), e.shiftKey);
+        const target = dragTarget(ed, m.anchor, add(m.anchor, sub(e.world, m.start.world)), e.shiftKey, undefined, { ...m.snap, e });
         ed.apply(moveKeys(m.base, m.curveId, m.indices, sub(target, m.anchor)));
       },
       up(ed) { ed.commit(); return 'idle'; },
