@@ -10,7 +10,7 @@
 //   idle -> pulling -> idle
 import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve, updateCurve } from '../../doc/commands.js';
 import { makeKey, HAS_HANDLES } from '../../splines/index.js';
-import { snapToGrid, constrainAngle, movedBeyond, HANDLE_STEP } from '../snap.js';
+import { snapToGrid, snapDrag, constrainAngle, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { hover } from './select.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
@@ -127,7 +127,8 @@ export const penTool = {
         // Append or start a new curve, inside one transaction with the tangent pull that may follow.
         const base = ed.begin('Add key');
         // A new curve is free, in world coordinates, whatever node's curve was selected.
-        let p = snapToGrid(ed.options, cont ? e.world : ed.localAt(null, e.screen));
+        // Snapping (snap.js): to keys, midpoints, curves (not the growing curve's own segments), the grid.
+        let p = snapDrag(ed, cont ? e.world : ed.localAt(null, e.screen), { curveId: cont?.curve.id ?? null, exclude: cont ? new Map([[cont.curve.id, new Set()]]) : null, e });
         let doc, id, index;
         if (cont) {
           const ref = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1].p;
@@ -167,7 +168,7 @@ export const penTool = {
           const doc = m.closing ? setContinuityFlag(m.doc, m.id, m.index, 'C1') : m.doc;
           ed.apply(setHandle(doc, m.id, m.index, 'out', h));
         } else if (!m.closing) {
-          ed.apply(setKeyPosition(m.doc, m.id, m.index, snapToGrid(ed.options, q)));
+          ed.apply(setKeyPosition(m.doc, m.id, m.index, snapDrag(ed, q, { curveId: m.id, exclude: new Map([[m.id, new Set([m.index])]]), e })));
         }
       },
       up(ed, e, m) {
