@@ -5,7 +5,8 @@
 // crisp and the same size at any zoom.
 import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount } from '../splines/index.js';
 import { COLORS, worldTransform } from './canvas.js';
-import { worldToScreen, gridStep } from './camera.js';
+import { gridLineStep, drawSnapGuide } from './snap.js';
+import { worldToScreen } from './camera.js';
 import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { continuation } from './tools/pen.js';
 import { drawConstruction } from './construction.js';
@@ -33,7 +34,7 @@ function drawGridLines(ctx, ed) {
   if (!ed.options.grid) return;
   const zoom = cam.zoom;
   if (!(zoom > 0) || !Number.isFinite(cam.x) || !Number.isFinite(cam.y) || !(width > 0) || !(height > 0)) return;
-  const step = gridStep(zoom);
+  const step = gridLineStep(zoom, ed.options.gridSize || 10); // the grid size setting, as snapping uses
   const ix0 = Math.floor(cam.x / step), ix1 = Math.floor((cam.x + width / zoom) / step);
   const iy0 = Math.floor(cam.y / step), iy1 = Math.floor((cam.y + height / zoom) / step);
   const most = Math.ceil(Math.max(width, height)) + 2;
@@ -283,6 +284,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     }
   }
   drawPenPreview(ctx, ed, dpr);
+  drawSnapGuide(ctx, ed, dpr);
   for (const draw of ed.overlays ?? []) { ctx.save(); draw(ctx, ed, dpr); ctx.restore(); }
   if (box) {
     const a = worldToScreen(ed.camera, box[0]), b = worldToScreen(ed.camera, box[1]);

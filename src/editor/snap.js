@@ -185,3 +185,55 @@ export function snapDrag(editor, p, { curveId = null, exclude = null, e = null }
   setGuide(r.guide);
   return matrix && inv ? applyAffine(inv, r.point) : r.point;
 }
+
+/**
+ * The drawn grid's spacing for a grid of `size` world units at `zoom`: size x 10^k x (1, 2 or 5),
+ * the smallest at least minPx screen pixels apart. Every multiple of size is on a line whenever the
+ * step is at most size (zoomed in, lines subdivide it), so grid snaps always land on drawn lines.
+ */
+export function gridLineStep(zoom, size = 10, minPx = 10) {
+  if (!(zoom > 0) || !(size > 0)) return size;
+  const target = minPx / zoom / size;
+  let p = Math.pow(10, Math.floor(Math.log10(target)));
+  for (;;) {
+    for (const m of [1, 2, 5]) if (m * p >= target * (1 - 1e-12)) return m * p * size;
+    p *= 10;
+  }
+}
+
+export const GUIDE_COLOR = '#db2777';
+
+/** The snap guide on the overlay: a marker at the snapped point, its label, and for a key dashed alignment lines. */
+export function drawSnapGuide(ctx, ed, dpr) {
+  const g = ed.snapGuide;
+  if (!g) return;
+  const c = ed.camera, zy = c.zoomY ?? c.zoom;
+  const x = (g.point[0] - c.x) * c.zoom, y = (g.point[1] - c.y) * zy;
+  if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+  const { width, height } = ed.viewport;
+  ctx.save();
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.strokeStyle = GUIDE_COLOR; ctx.fillStyle = GUIDE_COLOR; ctx.lineWidth = 1;
+  if (g.kind === 'key') {
+    ctx.setLineDash([4, 4]);
+    ctx.beginPath();
+    ctx.moveTo(0, Math.round(y) + 0.5); ctx.lineTo(width, Math.round(y) + 0.5);
+    ctx.moveTo(Math.round(x) + 0.5, 0); ctx.lineTo(Math.round(x) + 0.5, height);
+    ctx.stroke();
+    ctx.setLineDash([]);
+  }
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  if (g.kind === 'key') ctx.rect(x - 6, y - 6, 12, 12);
+  else if (g.kind === 'midpoint') { ctx.moveTo(x, y - 7); ctx.lineTo(x + 7, y); ctx.lineTo(x, y + 7); ctx.lineTo(x - 7, y); ctx.closePath(); }
+  else { ctx.moveTo(x - 6, y - 6); ctx.lineTo(x + 6, y + 6); ctx.moveTo(x + 6, y - 6); ctx.lineTo(x - 6, y + 6); }
+  ctx.stroke();
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.textBaseline = 'bottom';
+  const w = ctx.measureText(g.label).width;
+  ctx.fillStyle = 'rgba(255, 255, 255, 0.9)';
+  ctx.fillRect(x + 9, y - 24, w + 8, 16);
+  ctx.fillStyle = GUIDE_COLOR;
+  ctx.fillText(g.label, x + 13, y - 10);
+  ctx.restore();
+}
