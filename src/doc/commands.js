@@ -134,6 +134,22 @@ export const moveCurve = (doc, id, delta) => {
   return c ? moveKeys(doc, id, c.keys.map((_, i) => i), delta) : doc;
 };
 
+/**
+ * Where pasted content goes, as a delta [dx, dy]: none when the centre of its box is inside the
+ * view's box (it lands where it was copied, as in Figma), else the move that puts its centre at the
+ * view's centre, rounded to a power of ten about a hundredth of the view's width so coordinates
+ * stay tidy. Boxes are { min: [x, y], max: [x, y] }.
+ */
+export function placeInView(box, view) {
+  const cx = (box.min[0] + box.max[0]) / 2, cy = (box.min[1] + box.max[1]) / 2;
+  if (cx >= view.min[0] && cx <= view.max[0] && cy >= view.min[1] && cy <= view.max[1]) return [0, 0];
+  const width = Math.max(view.max[0] - view.min[0], view.max[1] - view.min[1]);
+  const e = width > 0 ? Math.floor(Math.log10(width / 100)) : 0;
+  // Whole steps; below 1, written back through toFixed so 0.1 steps give 0.3, not 0.30000000000000004.
+  const round = (v) => (e >= 0 ? Math.round(v / 10 ** e) * 10 ** e : Number((Math.round(v * 10 ** -e) / 10 ** -e).toFixed(-e)));
+  return [round((view.min[0] + view.max[0]) / 2 - cx), round((view.min[1] + view.max[1]) / 2 - cy)];
+}
+
 export const setKeyPosition = (doc, id, index, p) => updateCurve(doc, id, (c) => moveKey(c, index, p));
 
 export const setHandle = (doc, id, index, side, pos, opts) =>

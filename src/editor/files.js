@@ -4,7 +4,7 @@
 // read in slices with a progress notice and Cancel, groups kept as nodes or flattened as the
 // person chooses) or bare path data adds what it draws. Bad input gets a message and changes nothing.
 import { restore, LIMITS } from '../doc/restore.js';
-import { appendCurves, moveCurve } from '../doc/commands.js';
+import { appendCurves, moveCurve, removeCurve, placeInView } from '../doc/commands.js';
 import { nodesByCurve } from '../doc/nodes.js';
 import { parsePathData, bounds } from '../splines/index.js';
 import { drawCurveShape } from './render.js';
@@ -14,53 +14,102 @@ import { fitBox } from './camera.js';
 
 export const MIME = 'application/vnd.spline-studio+json';
 
-const offsetCurve = (c, delta) => moveCurve({ curves: [c] }, c.id, delta).curves[0];
+export const AREAS = Object.freeze(['page', 'selection', 'content']);
+/** The largest PNG side this app makes (browsers refuse or run out of memory beyond it). */
+export const MAX_PNG_SIDE = 16384;
+
+/** The page (artboard): the scene rectangle (format.md "Scene"; 1280 x 720 by default). */
+export function sceneBox(doc) {
+  const sc = doc.scene ?? {};
+  return { x: 0, y: 0, w: sc.width || 1280, h: sc.height || 720 };
+}
+
+const union = (a, b) => (a ? { min: [Math.min(a.min[0], b.min[0]), Math.min(a.min[1], b.min[1])], max: [Math.max(a.max[0], b.max[0]), Math.max(a.max[1], b.max[1])] } : b);
 
 /**
- * The page of an export: the scene's rectangle for an animation (what plays is what is exported),
- * else the bounds of all visible curves, padded; a default box for an empty document.
+ * The box of `curves`, each grown by half its stroke width, plus `pad`; null when none draws.
+ * `boundsOf(curve)` gives a curve's box in world coordinates (the editor's applies node matrices).
  */
-function pageBox(doc, pad = 10) {
-  const sc = doc.scene;
-  if (sc?.nodes?.length && sc.width && sc.height) return { x: 0, y: 0, w: sc.width, h: sc.height };
+export function curvesBox(curves, { pad = 10, boundsOf = (c) => bounds(c) } = {}) {
   let box = null;
-  for (const c of doc.curves) {
+  for (const c of curves) {
     if (c.hidden || !c.keys.length) continue;
-    const b = bounds(c), w = c.style.width / 2;
-    const bb = { min: [b.min[0] - w, b.min[1] - w], max: [b.max[0] + w, b.max[1] + w] };
-    box = box ? { min: [Math.min(box.min[0], bb.min[0]), Math.min(box.min[1], bb.min[1])], max: [Math.max(box.max[0], bb.max[0]), Math.max(box.max[1], bb.max[1])] } : bb;
+    const b = boundsOf(c);
+    if (!b) continue;
+    const w = c.style.stroke !== 'none' ? c.style.width / 2 : 0;
+    box = union(box, { min: [b.min[0] - w, b.min[1] - w], max: [b.max[0] + w, b.max[1] + w] });
   }
-  box ??= { min: [0, 0], max: [100, 100] };
-  return { x: box.min[0] - pad, y: box.min[1] - pad, w: box.max[0] - box.min[0] + 2 * pad, h: box.max[1] - box.min[1] + 2 * pad };
+  return box && { x: box.min[0] - pad, y: box.min[1] - pad, w: box.max[0] - box.min[0] + 2 * pad, h: box.max[1] - box.min[1] + 2 * pad };
 }
+
+/**
+ * What an export draws: { box, doc, whole }. `area` is 'page' (the scene rectangle), 'content'
+ * (the visible curves' box) or 'selection' (the box of the curves whose ids are in `only`; every
+ * other curve is left out). Throws an Error that says why when there is nothing to export.
+ */
+export function exportPlan(doc, { area = 'page', only = [], boundsOf } = {}) {
+  if (!AREAS.includes(area)) throw new Error(`unknown export area "${area}"`);
+  if (area === 'page') return { box: sceneBox(doc), doc, whole: true };
+  if (area === 'content') {
+    const box = curvesBox(doc.curves, { boundsOf });
+    if (!box) throw new Error('the drawing has no visible curves');
+    return { box, doc, whole: true };
+  }
+  const keep = new Set(only);
+  const picked = doc.curves.filter((c) => keep.has(c.id) && !c.hidden);
+  const box = curvesBox(picked, { boundsOf });
+  if (!box) throw new Error('nothing visible is selected; select a curve first');
+  return { box, doc: { ...doc, curves: doc.curves.map((c) => (keep.has(c.id) ? c : { ...c, hidden: true })) }, whole: false };
+}
+
+/** The pixel size of a PNG of `box` at `scale` pixels per unit. */
+export const pngSize = (box, scale) => [Math.max(1, Math.ceil(box.w * scale - 1e-9)), Math.max(1, Math.ceil(box.h * scale - 1e-9))];
 
 /**
  * The SVG text of a document (svg/write.js): free curves as paths, nodes as nested groups with
  * their matrices, a node with a fill rule as one compound path, the paint fields as attributes,
- * the document itself in <metadata>. With a pose (the animator's, at the playhead) each node's
- * matrix and opacity are the ones at that time.
+ * the document itself in <metadata> (not for a selection: that file is only what it shows). With
+ * a pose (the animator's, at the playhead) each node's matrix and opacity are the ones at that
+ * time. options: { area, only, transparent, boundsOf } (see exportPlan); transparent leaves out
+ * the background rectangle.
  */
-export function documentToSvg(doc, pose = null) {
-  return writeSvg(doc, pageBox(doc), pose);
+export function documentToSvg(doc, pose = null, { transparent = false, ...area } = {}) {
+  const plan = exportPlan(doc, area);
+  return writeSvg(plan.doc, plan.box, pose, { background: transparent ? null : doc.scene?.background ?? '#ffffff', metadata: plan.whole });
 }
 
 /**
  * Draw the document on a new canvas at `scale` pixels per unit, for PNG export. `render(canvas,
- * view, doc)` (the animator's renderer, injected by the app) draws the scene at the playhead;
- * without it, the curves are drawn as they are.
+ * view, doc)` (the animator's renderer, injected by the app) draws the scene at the playhead (with
+ * the scene's background, none when it is "none"); without it, the curves are drawn as they are.
+ * options as documentToSvg's; transparent: no background fill. Throws past MAX_PNG_SIDE.
  */
-export function documentToCanvas(doc, scale = 2, render = null) {
-  const { x, y, w, h } = pageBox(doc);
-  const s = Math.min(scale, 8192 / Math.max(w, h));
+export function documentToCanvas(doc, scale = 2, render = null, { transparent = false, ...area } = {}) {
+  const plan = exportPlan(doc, area);
+  const { x, y, w, h } = plan.box;
+  if (!(scale > 0) || !Number.isFinite(scale)) throw new Error(`the scale must be a positive number, not ${scale}`);
+  const [pw, ph] = pngSize(plan.box, scale);
+  if (pw > MAX_PNG_SIDE || ph > MAX_PNG_SIDE) throw new Error(`${pw} x ${ph} pixels is too large; at most ${MAX_PNG_SIDE} pixels a side. Choose a smaller scale`);
   const canvas = document.createElement('canvas');
-  canvas.width = Math.max(1, Math.ceil(w * s)); canvas.height = Math.max(1, Math.ceil(h * s));
-  if (render) { render(canvas, [s, 0, 0, s, -x * s, -y * s], doc); return canvas; }
+  canvas.width = pw; canvas.height = ph;
+  const s = scale, bg = transparent ? 'none' : doc.scene?.background ?? '#ffffff';
+  const drawn = { ...plan.doc, scene: { ...plan.doc.scene, background: bg } };
+  if (render) { render(canvas, [s, 0, 0, s, -x * s, -y * s], drawn); return canvas; }
   const ctx = canvas.getContext('2d');
-  ctx.fillStyle = '#ffffff'; ctx.fillRect(0, 0, canvas.width, canvas.height);
+  if (bg !== 'none') { ctx.fillStyle = bg; ctx.fillRect(0, 0, canvas.width, canvas.height); }
   ctx.setTransform(s, 0, 0, s, -x * s, -y * s);
-  for (const c of doc.curves) if (!c.hidden) drawCurveShape(ctx, c);
+  for (const c of drawn.curves) if (!c.hidden) drawCurveShape(ctx, c);
   return canvas;
 }
+
+/** A file's name without folders and its extension (.spline.json, .json, .svg): what exports are named after. */
+export function baseName(fileName) {
+  const b = String(fileName ?? '').replace(/^.*[\\/]/, '').replace(/(\.spline)?\.(json|svg)$/i, '').replace(/[\u0000-\u001f<>:"|?*]/g, '').trim();
+  return b || 'drawing';
+}
+
+/** The file name of an export: "cat.svg", "cat-selection.png", "cat-content.svg". */
+export const exportName = (base, ext, area = 'page') => `${base}${area === 'page' ? '' : `-${area}`}.${ext}`;
 
 /**
  * Interpret imported text: { kind: 'document', doc } | { kind: 'curves', curves } | { kind: 'svg',
@@ -226,14 +275,24 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     if (f) importFile(f);
   });
 
-  // Clipboard: copy the selected curve (or the document) as JSON text; paste reads text/plain.
+  // Clipboard: copy the selected curves (or the document) as JSON text; cut copies the selected
+  // curves and deletes them (one undo step); paste reads text/plain and lands in view.
   const typing = (e) => e.target instanceof HTMLElement && (e.target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(e.target.tagName));
-  document.addEventListener('copy', (e) => {
-    if (typing(e)) return;
-    const c = ed.selectedCurve();
-    const doc = c ? { ...ed.doc, curves: [c] } : ed.doc;
-    e.clipboardData.setData('text/plain', JSON.stringify(doc));
+  const copySelected = (e, all) => {
+    const curves = ed.selectedCurves();
+    if (!curves.length && !all) return null;
+    e.clipboardData.setData('text/plain', JSON.stringify(curves.length ? { ...ed.doc, curves } : ed.doc));
     e.preventDefault();
+    return curves;
+  };
+  document.addEventListener('copy', (e) => { if (!typing(e)) copySelected(e, true); });
+  document.addEventListener('cut', (e) => {
+    if (typing(e)) return;
+    const curves = copySelected(e, false);
+    if (!curves) return;
+    let doc = ed.doc;
+    for (const c of curves) doc = removeCurve(doc, c.id);
+    if (ed.apply(doc, curves.length === 1 ? 'Cut curve' : `Cut ${curves.length} curves`)) ed.select(null);
   });
   document.addEventListener('paste', (e) => {
     if (typing(e)) return;
@@ -244,19 +303,24 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     try {
       const r = parseImport(text, 'the pasted text');
       if (r.kind === 'svg') { importSvgText(r.text, 'the pasted SVG', 'Paste'); return; }
-      let curves = r.kind === 'document' ? r.doc.curves : r.curves;
-      if (!curves.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
+      const given = r.kind === 'document' ? r.doc.curves : r.curves;
+      if (!given.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
+      let { doc, ids } = appendCurves(ed.doc, given);
+      // Curves whose place is out of view land centred in the view (as in Figma).
+      const pasted = ids.map((id) => doc.curves.find((c) => c.id === id));
+      const box = pasted.map(bounds).reduce((a, b) => ({ min: [Math.min(a.min[0], b.min[0]), Math.min(a.min[1], b.min[1])], max: [Math.max(a.max[0], b.max[0]), Math.max(a.max[1], b.max[1])] }));
+      const a = ed.localAt(null, [0, 0]), z = ed.localAt(null, [ed.viewport.width, ed.viewport.height]);
+      const [dx, dy] = placeInView(box, { min: [Math.min(a[0], z[0]), Math.min(a[1], z[1])], max: [Math.max(a[0], z[0]), Math.max(a[1], z[1])] });
       // Pasting curves that are here already: offset the copy (further for each earlier copy) so
       // that it does not hide under them.
       let shift = 0;
-      const lands = (k) => curves.some((c) => ed.doc.curves.some((x) => x.keys.length === c.keys.length && x.keys[0].p[0] === c.keys[0].p[0] + k && x.keys[0].p[1] === c.keys[0].p[1] + k));
+      const lands = (k) => pasted.some((c) => ed.doc.curves.some((x) => x.keys.length === c.keys.length && x.keys[0].p[0] === c.keys[0].p[0] + dx + k && x.keys[0].p[1] === c.keys[0].p[1] + dy + k));
       while (lands(shift) && shift < 10_000) shift += 10;
-      if (shift) curves = curves.map((c) => offsetCurve(c, [shift, shift]));
-      const { doc, ids } = appendCurves(ed.doc, curves);
-      ed.apply(doc, 'Paste');
-      ed.select(ids[ids.length - 1], []);
+      if (dx || dy || shift) for (const id of ids) doc = moveCurve(doc, id, [dx + shift, dy + shift]);
+      if (!ed.apply(doc, 'Paste')) return;
+      if (ids.length > 1) ed.selectCurves(ids); else ed.select(ids[0], []);
       const n = `${ids.length} curve${ids.length === 1 ? '' : 's'}`;
-      ed.notify(shift ? `Pasted ${n}, offset by ${shift} so the copy does not hide the original.` : `Pasted ${n}.`);
+      ed.notify(shift ? `Pasted ${n}, offset by ${shift} so the copy does not hide the original.` : dx || dy ? `Pasted ${n} at the centre of the view.` : `Pasted ${n}.`);
     } catch (err) {
       ed.notify(`Could not paste: ${err.message}\nThe current document is unchanged.`, 'error');
     }

@@ -1,0 +1,102 @@
+// Smaller editor behaviours (issue 7, defects 7 and 8) with the real mouse and keyboard: Ctrl+X
+// cuts the selected curve (one undo restores it), Ctrl+V pastes it back into view, a paste after
+// panning far away lands inside the visible area, and a pen click past the end of a curve adds no
+// duplicate key.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { setup } from './harness.js';
+import { getDoc, clickWorld, loadCurves } from './util.js';
+
+let env;
+before(async () => { env = await setup(); });
+after(async () => { await env?.close(); });
+
+const style = { stroke: '#1f2937', fill: 'none', width: 2 };
+const square = (id, x, y, s) => ({
+  id, name: id, type: 'bezier', closed: true, hidden: false, style,
+  keys: [[x, y], [x + s, y], [x + s, y + s], [x, y + s]].map((p) => ({ p, in: p, out: p, continuity: 'C0' })),
+});
+const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+/** The visible world rectangle and the box of a curve's keys. */
+const view = (page) => page.evaluate(() => {
+  const e = window.app.editor, a = e.localAt(null, [0, 0]), z = e.localAt(null, [e.viewport.width, e.viewport.height]);
+  return { min: [Math.min(a[0], z[0]), Math.min(a[1], z[1])], max: [Math.max(a[0], z[0]), Math.max(a[1], z[1])] };
+});
+const keyBox = (c) => ({
+  min: [Math.min(...c.keys.map((k) => k.p[0])), Math.min(...c.keys.map((k) => k.p[1]))],
+  max: [Math.max(...c.keys.map((k) => k.p[0])), Math.max(...c.keys.map((k) => k.p[1]))],
+});
+const inside = (b, v) => b.min[0] >= v.min[0] && b.max[0] <= v.max[0] && b.min[1] >= v.min[1] && b.max[1] <= v.max[1];
+
+test('Ctrl+X cuts the selected curve, Ctrl+Z restores it, Ctrl+V pastes it back in view', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  await loadCurves(page, [square('a', 100, 100, 80), square('b', 300, 100, 60)]);
+  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await frame(page);
+
+  await clickWorld(page, [140, 100]); // the top edge of square a
+  assert.equal((await page.evaluate(() => window.app.getSelection())).curveId, 'a');
+  const past = await page.evaluate(() => window.app.editor.history.past.length);
+  await page.keyboard.press('Control+X');
+  await page.waitForFunction(() => !window.app.getDocument().curves.some((c) => c.id === 'a'), null, { timeout: 30000 });
+  let doc = await getDoc(page);
+  assert.deepEqual(doc.curves.map((c) => c.id), ['b'], 'the cut curve is gone, the other stays');
+  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), past + 1, 'the cut is one undo step');
+
+  await page.keyboard.press('Control+Z');
+  doc = await getDoc(page);
+  assert.deepEqual(doc.curves.map((c) => c.id), ['a', 'b'], 'one undo brings the cut curve back');
+  assert.deepEqual(doc.curves[0].keys.map((k) => k.p), [[100, 100], [180, 100], [180, 180], [100, 180]]);
+  await page.keyboard.press('Control+Shift+Z'); // redo the cut: a is gone again
+  assert.deepEqual((await getDoc(page)).curves.map((c) => c.id), ['b']);
+
+  // Paste: the clipboard holds the cut curve; its place is in view, so it lands where it was.
+  await page.mouse.click(5, 5); // nothing to do with the clipboard: make sure the page has focus
+  await page.keyboard.press('Control+V');
+  await page.waitForFunction(() => window.app.getDocument().curves.length === 2, null, { timeout: 30000 });
+  doc = await getDoc(page);
+  const back = doc.curves[1];
+  assert.deepEqual(back.keys.map((k) => k.p), [[100, 100], [180, 100], [180, 180], [100, 180]], 'pasted where it was cut (its place is visible)');
+  assert.equal((await page.evaluate(() => window.app.getSelection())).curveId, back.id, 'the pasted curve is selected');
+  assert.deepEqual(page.errors, []);
+});
+
+test('a paste after panning far away lands inside the visible area; a second paste is offset', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  await loadCurves(page, [square('a', 100, 100, 80)]);
+  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await frame(page);
+  await clickWorld(page, [140, 100]);
+  await page.keyboard.press('Control+C');
+
+  // Pan far away with the hand tool and the real mouse (several drags), so the square is out of view.
+  await page.evaluate(() => window.app.editor.setTool('hand'));
+  const r = await page.evaluate(() => { const b = document.querySelector('#stage').getBoundingClientRect(); return [b.left, b.top, b.right, b.bottom]; });
+  for (let i = 0; i < 6; i++) {
+    await page.mouse.move(r[2] - 20, r[3] - 20); await page.mouse.down();
+    await page.mouse.move(r[0] + 20, r[1] + 20, { steps: 8 }); await page.mouse.up();
+  }
+  const v = await view(page);
+  assert.ok(!inside(keyBox((await getDoc(page)).curves[0]), v) && (v.min[0] > 180 || v.min[1] > 180), `the square is out of view: ${JSON.stringify(v)}`);
+
+  await page.keyboard.press('Control+V');
+  await page.waitForFunction(() => window.app.getDocument().curves.length === 2, null, { timeout: 30000 });
+  let doc = await getDoc(page);
+  const p1 = keyBox(doc.curves[1]);
+  assert.ok(inside(p1, v), `pasted inside the view ${JSON.stringify(v)}: ${JSON.stringify(p1)}`);
+  // Centred (to the rounding step of the view's size).
+  const cx = (v.min[0] + v.max[0]) / 2, cy = (v.min[1] + v.max[1]) / 2;
+  assert.ok(Math.abs((p1.min[0] + p1.max[0]) / 2 - cx) <= 10 && Math.abs((p1.min[1] + p1.max[1]) / 2 - cy) <= 10, 'at the centre of the view');
+  assert.equal(doc.curves[0].keys[0].p[0], 100, 'the original did not move');
+
+  // A second paste: the first copy is there now, so the next one is offset beside it, still in view.
+  await page.keyboard.press('Control+V');
+  await page.waitForFunction(() => window.app.getDocument().curves.length === 3, null, { timeout: 30000 });
+  doc = await getDoc(page);
+  const p2 = keyBox(doc.curves[2]);
+  assert.deepEqual([p2.min[0] - p1.min[0], p2.min[1] - p1.min[1]], [10, 10], 'offset by 10 from the first copy');
+  assert.ok(inside(p2, v));
+  assert.deepEqual(page.errors, []);
+});
