@@ -139,8 +139,48 @@ export function download(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) {
+/** The export choices a person starts with (the options dialog remembers theirs). */
+export const EXPORT_DEFAULTS = Object.freeze({ format: 'png', area: 'page', scale: 2, transparent: false });
+
+export function installFiles(ed, { fileInput, dropTarget, ask, render = null, storage = null }) {
   let running = null; // the SVG import in progress: one at a time
+  // What exports are named after: the file last opened or imported (JSON or SVG), or the example;
+  // the document itself has no name field.
+  let name = 'drawing';
+  const setName = (fileName) => { name = baseName(fileName); };
+
+  // The last export choices, kept in this browser; the SVG and PNG buttons export with them.
+  const CHOICES_KEY = 'spline-studio:export';
+  const readChoices = () => {
+    let v = null;
+    try { v = JSON.parse(storage?.getItem(CHOICES_KEY) ?? 'null'); } catch { /* unreadable: the defaults */ }
+    const ok = v && typeof v === 'object';
+    return {
+      format: ok && (v.format === 'svg' || v.format === 'png') ? v.format : EXPORT_DEFAULTS.format,
+      area: ok && AREAS.includes(v.area) ? v.area : EXPORT_DEFAULTS.area,
+      scale: ok && typeof v.scale === 'number' && v.scale > 0 && Number.isFinite(v.scale) ? v.scale : EXPORT_DEFAULTS.scale,
+      transparent: ok && typeof v.transparent === 'boolean' ? v.transparent : EXPORT_DEFAULTS.transparent,
+    };
+  };
+  const saveChoices = (c) => { try { storage?.setItem(CHOICES_KEY, JSON.stringify(c)); } catch { /* full storage: kept this session only */ } };
+
+  /** Export as SVG or PNG with { area, scale, transparent }: true when the download started. */
+  function exportAs(format, { area = 'page', scale = 2, transparent = false } = {}) {
+    const opts = { area, transparent, only: ed.selectedCurves().map((c) => c.id), boundsOf: (c) => ed.boundsOf([c]) };
+    const file = exportName(name, format, area);
+    try {
+      if (format === 'svg') {
+        download(new Blob([documentToSvg(ed.doc, ed.pose, opts)], { type: 'image/svg+xml' }), file);
+        return true;
+      }
+      const canvas = documentToCanvas(ed.doc, scale, render, opts);
+      canvas.toBlob((b) => (b ? download(b, file) : ed.notify('The PNG could not be made (the browser refused a canvas this large).', 'error')), 'image/png');
+      return true;
+    } catch (err) {
+      ed.notify(`Could not export ${file}: ${String(err.message).replace(/\.$/, '')}.`, 'error');
+      return false;
+    }
+  }
 
   // Keep the file's groups as nodes, or flatten them: the person chooses (Enter keeps them).
   const chooseMode = (groups) => ask({
@@ -171,7 +211,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     };
     try {
       const r = await importSvg(text, base, { name, signal: ctrl.signal, progress, chooseMode });
-      if (r.kind === 'document') return openDocument(restore(r.text), name);
+      if (r.kind === 'document') return openDocument(restore(r.text), name, baseName(name));
       if (ed.doc !== base) throw new Error('the drawing changed while the file was being read; import it again');
       if (!ed.apply(r.doc, label)) return false;
       ed.select(r.ids[r.ids.length - 1], []);
@@ -204,13 +244,14 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
   // Opening a file starts a fresh history (issue 10: the old document's edits do not stay in
   // memory under the new one). The document it replaces is not lost: the notice offers it back
   // (Reopen previous), and autosave kept it until this moment.
-  function openDocument(doc, name) {
-    const previous = ed.doc;
-    ed.load(doc, `Open ${name}`, { resetHistory: true });
+  function openDocument(doc, label, previousName = name) {
+    const previous = ed.doc, before = name;
+    ed.load(doc, `Open ${label}`, { resetHistory: true });
+    name = previousName;
     ed.fitAll();
-    ed.notify(`Opened ${name}. Its history starts here; the drawing you had is one click away.`, 'info', {
+    ed.notify(`Opened ${label}. Its history starts here; the drawing you had is one click away.`, 'info', {
       key: 'opened', timeout: 15000,
-      actions: [['Reopen previous', () => { openDocument(previous, 'the previous drawing'); }]],
+      actions: [['Reopen previous', () => { openDocument(previous, 'the previous drawing', before); }]],
     });
     return true;
   }
@@ -226,7 +267,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
       return false;
     }
     if (result.kind === 'svg') return importSvgText(result.text, name);
-    if (result.kind === 'document') return openDocument(result.doc, name);
+    if (result.kind === 'document') return openDocument(result.doc, name, baseName(name));
     const { doc, ids } = appended;
     if (!ed.apply(doc, `Import ${name}`)) return false;
     ed.select(ids[ids.length - 1], []);
@@ -245,14 +286,18 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
       ed.notify(`Could not read ${file.name}: ${err.message}\nThe current document is unchanged.`, 'error');
       return false;
     }
-    return importText(text, file.name);
+    const done = await importText(text, file.name);
+    // An SVG or JSON file that added curves names the exports too (an opened one did already).
+    if (done && /\.(json|svg)$/i.test(file.name)) setName(file.name);
+    return done;
   }
 
   ed.defineAction('file.import', () => { fileInput.value = ''; fileInput.click(); });
   fileInput.addEventListener('change', () => { const f = fileInput.files?.[0]; if (f) importFile(f); });
-  ed.defineAction('file.exportJson', () => download(new Blob([JSON.stringify(ed.doc, null, 2) + '\n'], { type: MIME }), 'drawing.spline.json'));
-  ed.defineAction('file.exportSvg', () => download(new Blob([documentToSvg(ed.doc, ed.pose)], { type: 'image/svg+xml' }), 'drawing.svg'));
-  ed.defineAction('file.exportPng', () => documentToCanvas(ed.doc, 2, render).toBlob((b) => (b ? download(b, 'drawing.png') : ed.notify('The PNG could not be made (the drawing may be too large).', 'error')), 'image/png'));
+  ed.defineAction('file.exportJson', () => download(new Blob([JSON.stringify(ed.doc, null, 2) + '\n'], { type: MIME }), `${name}.spline.json`));
+  // The SVG and PNG buttons export at once with the last choices of the options dialog.
+  ed.defineAction('file.exportSvg', () => exportAs('svg', readChoices()));
+  ed.defineAction('file.exportPng', () => exportAs('png', readChoices()));
   ed.defineAction('file.new', async () => {
     const hasWork = ed.doc.curves.length > 0;
     if (hasWork) {
@@ -260,6 +305,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
       if (!choice) return;
     }
     ed.load({ format: 'spline-studio', version: 1, curves: [] }, 'New document');
+    name = 'drawing';
     ed.fitAll();
   });
 
@@ -326,5 +372,9 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null }) 
     }
   });
 
-  return { importText, importFile };
+  return {
+    importText, importFile, exportAs, readChoices, saveChoices, setName,
+    /** The name exports are given now, e.g. "cat". */
+    get name() { return name; },
+  };
 }

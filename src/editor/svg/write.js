@@ -3,13 +3,41 @@
 // the node hierarchy is; a node with a fill rule whose curves share one stroke is ONE <path> of
 // all its curves with that fill-rule (holes stay holes in any SVG reader); the paint fields are
 // attributes (opacity, fill-opacity, stroke-opacity, caps, joins, dashes). The document itself
-// goes in <metadata>, so this app reopens the file losslessly.
-import { curveToPathData } from '../../splines/index.js';
+// goes in <metadata>, so this app reopens the file losslessly. For readers that do not know
+// #rrggbbaa, a colour's alpha is written as fill-opacity / stroke-opacity (times the style's own),
+// and the colour as #rrggbb. A cubic piece whose four points coincide (B-spline corners: a tripled
+// key) draws nothing and is left out, so no zero-length `C` is written.
+import { toBeziers } from '../../splines/index.js';
 import { nodesByCurve } from '../../doc/nodes.js';
 
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const n = (v) => String(+(+v).toFixed(6) + 0);
 const IDENTITY = [1, 0, 0, 1, 0, 0];
+
+/** A document colour as { color: '#rrggbb' | 'none', alpha } (format.md: #rgb, #rgba, #rrggbb, #rrggbbaa). */
+export function splitColor(c) {
+  const m = typeof c === 'string' ? /^#([0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(c.trim()) : null;
+  if (!m) return { color: c, alpha: 1 };
+  let h = m[1].toLowerCase();
+  if (h.length <= 4) h = [...h].map((x) => x + x).join('');
+  return { color: `#${h.slice(0, 6)}`, alpha: h.length === 8 ? parseInt(h.slice(6), 16) / 255 : 1 };
+}
+
+/** Path data of a curve, absolute M / C / Z; pieces that are a single point are left out. */
+export function pathData(curve) {
+  const all = toBeziers(curve);
+  if (!all.length) return '';
+  const pt = (p) => `${n(p[0])} ${n(p[1])}`;
+  const parts = [`M${pt(all[0][0])}`];
+  // Compared as written: a piece that rounds to one point would be a zero-length C in the file.
+  for (const bz of all) {
+    const [a, b, c, d] = bz.map(pt);
+    if (a === b && a === c && a === d) continue;
+    parts.push(`C${b} ${c} ${d}`);
+  }
+  if (curve.closed) parts.push('Z');
+  return parts.join(' ');
+}
 
 const mul = ([a1, b1, c1, d1, e1, f1], [a2, b2, c2, d2, e2, f2]) =>
   [a1 * a2 + c1 * b2, b1 * a2 + d1 * b2, a1 * c2 + c1 * d2, b1 * c2 + d1 * d2, a1 * e2 + c1 * f2 + e1, b1 * e2 + d1 * f2 + f1];
@@ -29,11 +57,13 @@ export function localMatrix(node) {
 
 /** The paint attributes of a curve style (fill given separately, for compound paths). */
 function paintAttrs(style, fill, { stroke = true } = {}) {
-  const a = [`fill="${xml(fill)}"`];
-  if (fill !== 'none' && style.fillOpacity !== undefined && style.fillOpacity < 1) a.push(`fill-opacity="${n(style.fillOpacity)}"`);
+  const f = splitColor(fill), fo = f.alpha * (style.fillOpacity ?? 1);
+  const a = [`fill="${xml(f.color)}"`];
+  if (fill !== 'none' && fo < 1) a.push(`fill-opacity="${n(fo)}"`);
   if (stroke && style.stroke !== 'none' && style.width > 0) {
-    a.push(`stroke="${xml(style.stroke)}"`, `stroke-width="${n(style.width)}"`, `stroke-linejoin="${style.linejoin ?? 'round'}"`, `stroke-linecap="${style.linecap ?? 'round'}"`);
-    if (style.strokeOpacity !== undefined && style.strokeOpacity < 1) a.push(`stroke-opacity="${n(style.strokeOpacity)}"`);
+    const s = splitColor(style.stroke), so = s.alpha * (style.strokeOpacity ?? 1);
+    a.push(`stroke="${xml(s.color)}"`, `stroke-width="${n(style.width)}"`, `stroke-linejoin="${style.linejoin ?? 'round'}"`, `stroke-linecap="${style.linecap ?? 'round'}"`);
+    if (so < 1) a.push(`stroke-opacity="${n(so)}"`);
     if (style.dash?.length) a.push(`stroke-dasharray="${style.dash.map(n).join(' ')}"`);
     if (style.dash?.length && style.dashOffset) a.push(`stroke-dashoffset="${n(style.dashOffset)}"`);
   } else a.push('stroke="none"');
@@ -42,7 +72,7 @@ function paintAttrs(style, fill, { stroke = true } = {}) {
 }
 
 const curvePath = (c, fill = c.style.fill) =>
-  `<path id="${xml(c.id)}" d="${curveToPathData(c)}" ${paintAttrs(c.style, fill)}><title>${xml(c.name)}</title></path>`;
+  `<path id="${xml(c.id)}" d="${pathData(c)}" ${paintAttrs(c.style, fill)}><title>${xml(c.name)}</title></path>`;
 
 const STROKE_KEYS = ['stroke', 'width', 'strokeOpacity', 'linecap', 'linejoin', 'dashOffset', 'opacity'];
 const sameStroke = (a, b) => STROKE_KEYS.every((k) => a[k] === b[k]) && String(a.dash ?? '') === String(b.dash ?? '');
@@ -58,10 +88,10 @@ function compoundBody(node, curves) {
   const title = `<title>${xml(node.name)}</title>`;
   if (one) {
     const style = { ...curves[0].style, fillOpacity: filled?.style.fillOpacity, opacity: curves[0].style.opacity };
-    return [`<path d="${curves.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs(style, fill)} data-curves="${xml(curves.map((k) => k.id).join(' '))}">${title}</path>`];
+    return [`<path d="${curves.map((k) => pathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs(style, fill)} data-curves="${xml(curves.map((k) => k.id).join(' '))}">${title}</path>`];
   }
   const body = [];
-  if (filled) body.push(`<path d="${curves.map((k) => curveToPathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs({ ...filled.style }, fill, { stroke: false })}/>`);
+  if (filled) body.push(`<path d="${curves.map((k) => pathData(k)).join(' ')}" fill-rule="${rule}" ${paintAttrs({ ...filled.style }, fill, { stroke: false })}/>`);
   for (const k of curves) if (k.style.stroke !== 'none') body.push(curvePath(k, 'none'));
   return body;
 }
@@ -69,8 +99,10 @@ function compoundBody(node, curves) {
 /**
  * The SVG of `doc` on the page box { x, y, w, h }. pose (the animator's, at the playhead) gives
  * each node's world matrix, alpha and visibility; without it the stored channels are used.
+ * background: a colour for a rectangle under everything (null or "none": transparent);
+ * metadata: false leaves the document out (an export of part of it).
  */
-export function writeSvg(doc, { x, y, w, h }, pose = null) {
+export function writeSvg(doc, { x, y, w, h }, pose = null, { background = doc.scene?.background ?? null, metadata = true } = {}) {
   const nodeOf = nodesByCurve(doc);
   const nodes = doc.scene?.nodes ?? [];
   const byId = new Map(nodes.map((k) => [k.id, k]));
@@ -121,12 +153,13 @@ export function writeSvg(doc, { x, y, w, h }, pose = null) {
   for (const k of kids.get(null) ?? []) items.push([firstOf(k), () => writeNode(k, IDENTITY, 1, 0)]);
   items.sort((a, b) => a[0] - b[0]);
   const out = items.flatMap(([, f]) => f());
-  const bg = nodes.length && doc.scene.background && doc.scene.background !== 'none'
-    ? `  <rect data-background="scene" x="0" y="0" width="${n(w)}" height="${n(h)}" fill="${xml(doc.scene.background)}"/>\n` : '';
+  const b = background && background !== 'none' ? splitColor(background) : null;
+  const bg = b && b.alpha > 0
+    ? `  <rect data-background="scene" x="${n(x)}" y="${n(y)}" width="${n(w)}" height="${n(h)}" fill="${xml(b.color)}"${b.alpha < 1 ? ` fill-opacity="${n(b.alpha)}"` : ''}/>\n` : '';
+  const meta = metadata ? `  <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>\n` : '';
   return `<?xml version="1.0" encoding="UTF-8"?>
 <svg xmlns="http://www.w3.org/2000/svg" viewBox="${n(x)} ${n(y)} ${n(w)} ${n(h)}" width="${n(w)}" height="${n(h)}">
-  <metadata id="spline-studio" data-format="spline-studio">${xml(JSON.stringify(doc))}</metadata>
-${bg}${out.join('\n')}
+${meta}${bg}${out.join('\n')}
 </svg>
 `;
 }
