@@ -2,6 +2,7 @@
 // wire the panels, shortcuts, files and autosave, and expose `window.app` for tests and scripts.
 import { Editor } from './editor/editor.js';
 import { createView } from './editor/view.js';
+import { parseGridSize } from './editor/snap.js';
 import { installEditActions } from './editor/actions.js';
 import { matchShortcut, SHORTCUTS } from './editor/shortcuts.js';
 import { mountToolbar } from './editor/panels/toolbar.js';
@@ -12,6 +13,7 @@ import { mountMenu } from './editor/panels/menu.js';
 import { mountLayout } from './editor/panels/layout.js';
 import { mountToasts, ask, showShortcuts, mountPersistentWarning } from './editor/panels/notices.js';
 import { installFiles, download } from './editor/files.js';
+import { mountExportDialog } from './editor/panels/exportdialog.js';
 import { mountDrawTool } from './editor/panels/draw-options.js';
 import { mountArrangePanel } from './editor/panels/arrange.js';
 import { mountReferencePanel } from './editor/panels/reference.js';
@@ -49,7 +51,7 @@ function safeStorage() {
   try { const s = window.localStorage; s.getItem('x'); return s; } catch { return null; }
 }
 
-// The view (zoom, the world point at the canvas centre, grid, snap, polygons) survives a reload:
+// The view (zoom, the world point at the canvas centre, grid, snap, grid size, polygons) survives a reload:
 // kept in this browser, for any document.
 const VIEW_KEY = 'spline-studio:view';
 function restoreView(editor, storage) {
@@ -64,13 +66,14 @@ function restoreView(editor, storage) {
       editor.setCamera(cam);
     }
     for (const name of ['grid', 'snap', 'polygons']) if (typeof v?.[name] === 'boolean' && editor.options[name] !== v[name]) editor.setOption(name, v[name]);
+    if (v?.gridSize !== undefined && !parseGridSize(v.gridSize).error) editor.setOption('gridSize', v.gridSize);
   } catch { /* nothing kept, or unreadable: the fitted view */ }
   let timer = 0;
   const save = () => {
     timer = 0;
     const c = editor.camera, zy = c.zoomY ?? c.zoom, { width, height } = editor.viewport;
     const o = editor.options;
-    const v = { cx: c.x + width / 2 / c.zoom, cy: c.y + height / 2 / zy, zoom: c.zoom, grid: !!o.grid, snap: !!o.snap, polygons: !!o.polygons };
+    const v = { cx: c.x + width / 2 / c.zoom, cy: c.y + height / 2 / zy, zoom: c.zoom, grid: !!o.grid, snap: !!o.snap, polygons: !!o.polygons, gridSize: o.gridSize };
     if (zy !== c.zoom) v.zoomY = zy;
     try { storage.setItem(VIEW_KEY, JSON.stringify(v)); } catch { /* full storage: the view lasts this session */ }
   };
@@ -226,7 +229,8 @@ async function boot() {
     const bg = doc.scene.background === 'none' ? null : doc.scene.background || '#ffffff';
     b.draw(frameOf(doc, editor.pose, view, { background: bg }));
   };
-  installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q), render: renderPng });
+  const files = installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q), render: renderPng, storage });
+  mountExportDialog(editor, files); // Export options: page or selection, PNG scale, transparency
   installFontImport(editor, { toasts }); // Import font: text in a font file as glyph nodes (issue 9)
   editor.defineAction('help', () => showShortcuts(dialog, SHORTCUTS));
   // Examples open like a file: undoable, the current drawing one Ctrl+Z away.
@@ -246,6 +250,7 @@ async function boot() {
       const text = await res.text();
       if (seq !== exampleSeq) return;
       const doc = editor.load(text, `Open example "${name}"`);
+      files.setName(name); // exports are named after the example
       editor.fitAll();
       // An animation is shown moving: it plays at once (Space pauses).
       const moving = doc.animation.tracks.length > 0;

@@ -237,3 +237,14 @@ export function drawSnapGuide(ctx, ed, dpr) {
   ctx.fillText(g.label, x + 13, y - 10);
   ctx.restore();
 }
+
+export const GRID_SIZE_MIN = 0.001, GRID_SIZE_MAX = 100000;
+
+/** A grid size typed by the user: { value } or { error } (a clear message; the setting is kept). */
+export function parseGridSize(text) {
+  const s = String(text ?? '').trim();
+  const v = s === '' ? NaN : Number(s);
+  if (!Number.isFinite(v)) return { error: `Grid size "${s}" is not a number` };
+  if (v < GRID_SIZE_MIN || v > GRID_SIZE_MAX) return { error: `Grid size must be between ${GRID_SIZE_MIN} and ${GRID_SIZE_MAX} (got ${v})` };
+  return { value: v };
+}

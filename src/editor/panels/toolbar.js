@@ -3,6 +3,7 @@
 // or a command, so the keyboard and scripts reach the same code.
 import { convertCurveSteps, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
 import { BASIS_OF_TYPE } from '../../splines/index.js';
+import { parseGridSize } from '../snap.js';
 
 export const CONTINUITY_LABELS = {
   C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)',
@@ -99,6 +100,14 @@ export function mountToolbar(root, ed) {
     giveBackKeys();
   });
 
+  // The grid size (snap.js): the grid's spacing and where grid snaps land; a bad value is refused.
+  const gridSize = $('#grid-size');
+  gridSize?.addEventListener('change', () => {
+    const r = parseGridSize(gridSize.value);
+    if (r.error) { ed.notify(`${r.error}: the grid size stays ${ed.options.gridSize}.`, 'error', { key: 'grid-size' }); gridSize.value = String(ed.options.gridSize); return; }
+    ed.setOption('gridSize', r.value);
+  });
+
   closedBox.addEventListener('change', () => {
     const c = ed.selectedCurve();
     if (c) ed.apply(setCurveProps(ed.doc, c.id, { closed: closedBox.checked }), closedBox.checked ? 'Close curve' : 'Open curve');
@@ -125,6 +134,7 @@ export function mountToolbar(root, ed) {
     typeSelect.title = c ? `Basis of "${c.name}" (changing it converts the curve)` : 'Basis of new curves';
     typeLabel.textContent = c ? 'Type' : 'New';
     typeLabel.parentElement.title = c ? 'The spline basis of the selected curve: changing it converts the curve' : 'The spline basis of the next curve you draw';
+    if (gridSize && document.activeElement !== gridSize) gridSize.value = String(ed.options.gridSize);
     closedBox.disabled = !c;
     closedBox.checked = !!c?.closed;
     $('[data-action="reverse"]').disabled = !c;
