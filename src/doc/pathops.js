@@ -1,0 +1,91 @@
+// Node operations on the document (Inkscape's node tool): break at a key, join two end keys, delete
+// keys keeping the shape, bend a segment. Pure commands doc -> result with the new `doc`; the input
+// is never changed. Wrong arguments throw RangeError with a message for the user, and leave the
+// document as it was (the caller keeps its doc).
+//   breakAt(doc, id, k)                     -> { doc, ids, exact }
+//   joinEnds(doc, a, endA, b, endB)         -> { doc, id, merged, converted, deviation }
+//   deleteKeepingShape(doc, id, indices)    -> { doc, deviation, exact, removedCurve }
+//   bendSegment(doc, id, i, t, delta)       -> { doc }
+// end: 'start' | 'end'. The second curve of a break goes right after the first, in its node.
+import { reverse, convert } from '../splines/index.js';
+import * as topo from '../splines/topology.js';
+import { curveById, curveIndex, updateCurve, removeCurve, setCurveProps, shapeDistance } from './commands.js';
+import { newCurveId, curvesOver } from './document.js';
+import { nodeOfCurve } from './nodes.js';
+
+const need = (doc, id) => {
+  const c = curveById(doc, id);
+  if (!c) throw new RangeError(`there is no curve ${JSON.stringify(id)}`);
+  return c;
+};
+const wrap = (fn) => { try { return fn(); } catch (err) { throw err instanceof RangeError ? err : new RangeError(err.message); } };
+
+/** Break curve `id` at key k: an open curve becomes two curves, a closed one opens at k. */
+export function breakAt(doc, id, k) {
+  const c = need(doc, id);
+  const { curves, exact } = wrap(() => topo.breakCurve(c, k));
+  if (curves.length === 1) return { doc: updateCurve(doc, id, () => curves[0]), ids: [id], exact };
+  const over = curvesOver(doc.curves.length + 1);
+  if (over) throw new RangeError(over);
+  const second = { ...curves[1], id: newCurveId(doc), name: `${c.name} 2`.slice(0, 200) };
+  let next = updateCurve(doc, id, () => curves[0]);
+  const list = next.curves.slice();
+  list.splice(curveIndex(next, id) + 1, 0, second);
+  next = { ...next, curves: list };
+  const node = nodeOfCurve(doc, id);
+  if (node) {
+    const ids = node.shape.curves.slice();
+    ids.splice(ids.indexOf(id) + 1, 0, second.id);
+    next = { ...next, scene: { ...next.scene, nodes: next.scene.nodes.map((n) => (n.id === node.id ? { ...n, shape: { ...n.shape, curves: ids } } : n)) } };
+  }
+  return { doc: next, ids: [id, second.id], exact };
+}
+
+/**
+ * Join end `endA` of open curve a to end `endB` of open curve b. a === b (its two ends): the curve
+ * is closed. Two curves: b is appended to a (reversed as needed so the chosen ends meet; a keeps
+ * its id, name and style, b is removed). A b of another type is converted to a's type first
+ * (`converted`, and `deviation` the shape change of that conversion). Curves in different scene
+ * nodes (different spaces) are refused.
+ */
+export function joinEnds(doc, a, endA, b, endB) {
+  const ca = need(doc, a), cb = need(doc, b);
+  for (const e of [endA, endB]) if (e !== 'start' && e !== 'end') throw new RangeError(`an end is "start" or "end", not ${JSON.stringify(e)}`);
+  if (ca.closed || cb.closed) throw new RangeError('only the ends of open curves can be joined (a closed curve has none)');
+  if (a === b) {
+    if (endA === endB) throw new RangeError('pick both ends of the curve to close it');
+    const { curve, merged } = wrap(() => topo.closeEnds(ca));
+    // A new closing segment of a Hermite curve needs the end rates the open curve ignored:
+    // setCurveProps gives them (commands.js closingRates).
+    const next = merged ? updateCurve(doc, a, () => curve) : setCurveProps(doc, a, { closed: true });
+    return { doc: next, id: a, merged, converted: false, deviation: 0 };
+  }
+  if (nodeOfCurve(doc, a) !== nodeOfCurve(doc, b)) throw new RangeError('these curves are in different nodes (different spaces); move them into one node first');
+  let second = cb, converted = false, deviation = 0;
+  if (cb.type !== ca.type) {
+    const r = convert(cb, ca.type);
+    second = r.curve; converted = true;
+    deviation = r.exact ? 0 : shapeDistance(cb, second);
+  }
+  const first = endA === 'end' ? ca : reverse(ca);
+  if (endB === 'end') second = reverse(second);
+  const { curve, merged } = wrap(() => topo.joinCurves(first, second, topo.endTolerance(first, second)));
+  const next = removeCurve(updateCurve(doc, a, () => curve), b);
+  return { doc: next, id: a, merged, converted, deviation };
+}
+
+/** Delete keys of curve `id`, refitting the spans they leave (topology.js deleteKeepingShape). */
+export function deleteKeepingShape(doc, id, indices) {
+  const c = need(doc, id);
+  const kept = c.keys.length - new Set(indices).size;
+  if (kept < 2) return { doc: removeCurve(doc, id), deviation: 0, exact: false, removedCurve: true };
+  const r = wrap(() => topo.deleteKeepingShape(c, indices));
+  return { doc: updateCurve(doc, id, () => r.curve), deviation: r.deviation, exact: r.exact, removedCurve: false };
+}
+
+/** Bend segment i of curve `id`: its point at local t moves by delta exactly (topology.js). */
+export function bendSegment(doc, id, i, t, delta) {
+  const c = need(doc, id);
+  const { curve } = wrap(() => topo.bendSegment(c, i, t, delta));
+  return { doc: updateCurve(doc, id, () => curve) };
+}

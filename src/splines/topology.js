@@ -1,0 +1,344 @@
+// Node operations that change a curve's topology or reshape one span, as pure functions (the
+// arguments are never changed), in the vocabulary of keys.js (handle vectors hIn, hOut):
+//   breakCurve     open: two curves sharing key k (each keeps its handles); closed: opened at k
+//   joinCurves     two open curves end to end (coincident ends merge into one key)
+//   closeEnds      the two ends of one open curve (coincident ends merge)
+//   deleteKeepingShape  remove keys; the merged Bezier/Hermite span gets the least-squares cubic
+//                  of dense samples of the old span (Schneider's fit, parameters from the old
+//                  parametrisation, so a key that subdivision inserted is removed exactly)
+//   bendSegment    move segment i's point at t by delta exactly, least-norm change of its controls
+// Smooth neighbours keep their label: after a handle of a C1/G1 key moves, its other handle
+// follows (enforce with the moved side kept): C1 mirrored, G1 aligned with its own length.
+import { structure, segmentCount } from './segments.js';
+import { segmentBezier } from './bezier.js';
+import { weights } from './bases.js';
+import { handles, withHandles, enforce, classify, HAS_HANDLES } from './keys.js';
+import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
+
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
+const scale = (a, k) => [a[0] * k, a[1] * k];
+const norm = (a) => Math.hypot(a[0], a[1]);
+const copyKey = (k) => ({ ...k });
+
+/**
+ * Break at key k. Open curve: [left, right], keys 0..k and k..n-1 (key k in both; the second curve
+ * gets id `${id}-2`). Closed curve: [opened], starting and ending at key k. Bezier and Hermite keep
+ * their shape exactly; a B-spline or Catmull-Rom key becomes an end (repeated), so the segments
+ * beside it change unless it was a corner already (`exact` says which).
+ */
+export function breakCurve(curve, k) {
+  const n = curve.keys.length;
+  if (!Number.isInteger(k) || k < 0 || k >= n) throw new Error(`there is no key ${k} in a curve of ${n} keys`);
+  const exact = HAS_HANDLES(curve.type) || curve.keys[k].continuity === 'C0';
+  if (curve.closed) {
+    if (n < 2) throw new Error('a closed curve needs two keys before it can be opened');
+    const keys = [...curve.keys.slice(k), ...curve.keys.slice(0, k), copyKey(curve.keys[k])];
+    return { curves: [{ ...curve, closed: false, keys }], exact };
+  }
+  if (k === 0 || k === n - 1) throw new Error('that key is an end of the curve already: break at a key between the ends');
+  return {
+    curves: [{ ...curve, keys: curve.keys.slice(0, k + 1) }, { ...curve, id: `${curve.id}-2`, keys: curve.keys.slice(k) }],
+    exact,
+  };
+}
+
+/** The tolerance within which two end keys are "the same point" (tolerance.js of both curves). */
+export function endTolerance(a, b = a) {
+  const ea = extentOfCurve(a), eb = extentOfCurve(b);
+  return toleranceOf({ size: Math.max(ea.size, eb.size), magnitude: Math.max(ea.magnitude, eb.magnitude) }, 1e-9);
+}
+
+// The merged key of `last` (an end of the curve before) and `first` (the start of the curve
+// after): last's position and in-handle, first's out-handle. Labels both copies agree on are
+// kept when the handles satisfy them (so breaking and joining gives the key back exactly).
+function mergeKeys(type, last, first) {
+  if (!HAS_HANDLES(type)) return { ...last, continuity: last.continuity === first.continuity ? last.continuity : last.continuity };
+  const [hIn] = handles(type, last), [, hOut] = handles(type, first);
+  const abs = roundingOf(Math.max(Math.abs(last.p[0]), Math.abs(last.p[1])));
+  const c = classify(hIn, hOut, 1e-9, abs);
+  const L = last.continuity === first.continuity ? last.continuity : null;
+  const keep = L && (L === 'C0' || L === c || (L === 'G1' && c === 'C1'));
+  return { ...withHandles(type, last, hIn, hOut), continuity: keep ? L : c };
+}
+
+/**
+ * Join the end of open curve `a` to the start of open curve `b` (same type; orient them first
+ * with reverse): { curve, merged }. Ends within `tol` merge into one key; else a segment joins
+ * them. The result has a's id, name and style.
+ */
+export function joinCurves(a, b, tol = endTolerance(a, b)) {
+  if (a.type !== b.type) throw new Error(`a ${a.type} curve and a ${b.type} curve cannot be joined; convert one first`);
+  if (a.closed || b.closed) throw new Error('only open curves can be joined end to end');
+  const last = a.keys[a.keys.length - 1], first = b.keys[0];
+  const merged = norm(sub(last.p, first.p)) <= tol;
+  const keys = merged
+    ? [...a.keys.slice(0, -1), mergeKeys(a.type, last, first), ...b.keys.slice(1)]
+    : [...a.keys, ...b.keys];
+  return { curve: { ...a, keys }, merged };
+}
+
+/**
+ * Close an open curve by joining its last key to its first: { curve, merged }. Coincident ends
+ * merge (the first key takes the last key's in-handle); otherwise the closing segment is new
+ * (a Hermite curve's unused end rates are the caller's to set: commands.js closingRates).
+ */
+export function closeEnds(curve, tol = endTolerance(curve)) {
+  if (curve.closed) throw new Error('the curve is closed already');
+  const n = curve.keys.length;
+  if (n < 2) throw new Error('a curve needs two keys before it can be closed');
+  const last = curve.keys[n - 1], first = curve.keys[0];
+  const merged = n > 2 && norm(sub(last.p, first.p)) <= tol;
+  if (!merged) return { curve: { ...curve, closed: true }, merged };
+  const keys = curve.keys.slice(0, -1);
+  keys[0] = mergeKeys(curve.type, last, first);
+  return { curve: { ...curve, closed: true, keys }, merged };
+}
+
+const SPAN_SAMPLES = 32; // samples per old segment of a span
+
+/**
+ * Delete keys `indices`, refitting each merged span: { curve, deviation, exact, refit }. Bezier and
+ * Hermite: each run of deleted keys between two kept keys a, b becomes one segment whose inner
+ * controls are the least-squares fit to SPAN_SAMPLES points per old segment, at the parameters the
+ * old span gives them (each old segment gets the share of [0, 1] that makes the deleted key's
+ * handles continuous: |hOut|/|hIn| is the ratio of the neighbouring shares, as subdivision leaves
+ * it; chord length where a handle is missing), then three Newton reparametrisations. Where a or b
+ * is smooth (G1/C1, not an open end), its handle keeps its direction and only its length is fitted;
+ * its other handle is not touched, so a C1 key whose lengths now differ is labelled G1. B-spline and Catmull-Rom: the keys are removed and the
+ * neighbours are not moved (the core has no local refit for them); deviation reports the change.
+ * deviation: the largest distance between the old span's samples and the new curve, both ways.
+ */
+export function deleteKeepingShape(curve, indices) {
+  const n = curve.keys.length, drop = new Set(indices.filter((i) => Number.isInteger(i) && i >= 0 && i < n));
+  if (n - drop.size < 2) throw new Error('a curve needs two keys: delete the curve instead');
+  if (!drop.size) return { curve, deviation: 0, exact: true, refit: 0 };
+  const type = curve.type;
+  const keys = curve.keys.map(copyKey);
+  const spans = []; // [a, [deleted...], b] in old indices
+  for (let a = 0; a < n; a++) {
+    if (drop.has(a)) continue;
+    let j = a + 1, run = [];
+    while (curve.closed ? drop.has(j % n) : j < n && drop.has(j)) { run.push(j % n); j++; }
+    if (run.length && (curve.closed || j < n)) spans.push([a, run, j % n]);
+  }
+  const oldSamples = [];
+  if (HAS_HANDLES(type)) {
+    for (const [a, run, b] of spans) {
+      const segs = [a, ...run].map((k) => segmentBezier(curve, k));
+      const pts = samplesOf(segs, shares(curve, run, segs));
+      oldSamples.push(...pts.map(([p]) => p));
+      const [P1, P2] = fitSpan(pts, segs[0][0], segs[segs.length - 1][3], direction(curve, a, 'out'), direction(curve, b, 'in'));
+      keys[a] = refitHandle(type, keys[a], 'out', sub(P1, keys[a].p));
+      keys[b] = refitHandle(type, keys[b], 'in', sub(P2, keys[b].p));
+    }
+  } else {
+    for (const [a, run] of spans) {
+      const segsOld = [a, ...run];
+      for (const k of segsOld) for (let q = 0; q <= SPAN_SAMPLES; q++) oldSamples.push(bezierPoint(segmentBezier(curve, k), q / SPAN_SAMPLES));
+    }
+  }
+  const out = { ...curve, keys: keys.filter((_, i) => !drop.has(i)) };
+  // A deleted open end leaves the rest untouched; the spans are where the shape can move.
+  let deviation = 0;
+  if (oldSamples.length) {
+    const newSamples = [];
+    const keptIndex = new Map(); let c = 0;
+    for (let i = 0; i < n; i++) if (!drop.has(i)) keptIndex.set(i, c++);
+    const changed = new Set();
+    const m = segmentCount(out);
+    for (const [a] of spans) {
+      const ia = keptIndex.get(a);
+      if (HAS_HANDLES(type)) changed.add(ia);
+      else for (let d = -2; d <= 1; d++) { const s = curve.closed ? (ia + d + m) % m : ia + d; if (s >= 0 && s < m) changed.add(s); }
+    }
+    const newSegs = [...changed].map((s) => segmentBezier(out, s));
+    for (const seg of newSegs) for (let q = 0; q <= SPAN_SAMPLES; q++) newSamples.push(bezierPoint(seg, q / SPAN_SAMPLES));
+    const oldSegs = [];
+    for (const [a, run] of spans) for (const k of [a, ...run]) oldSegs.push(segmentBezier(curve, k));
+    if (!HAS_HANDLES(type)) for (const [a, run] of spans) for (const d of [-1, run.length + 1]) {
+      const s = curve.closed ? (a + d + n) % n : a + d;
+      if (s >= 0 && s < segmentCount(curve)) oldSegs.push(segmentBezier(curve, s));
+    }
+    for (const p of oldSamples) deviation = Math.max(deviation, distanceToSegments(p, newSegs));
+    for (const p of newSamples) deviation = Math.max(deviation, distanceToSegments(p, oldSegs));
+  }
+  return { curve: out, deviation, exact: deviation <= endTolerance(curve), refit: HAS_HANDLES(type) ? spans.length : 0 };
+}
+
+// Shares of the span's parameter for its old segments [a, ...run]: at a deleted key the ratio of
+// the next share to the previous is |hOut| / |hIn| (exact for a key subdivision inserted).
+function shares(curve, run, segs) {
+  const w = [1];
+  run.forEach((k, j) => {
+    const [hIn, hOut] = handles(curve.type, curve.keys[k]);
+    const li = norm(hIn), lo = norm(hOut);
+    const chord = (s) => norm(sub(s[3], s[0])) || 1;
+    w.push(li > 0 && lo > 0 ? w[j] * lo / li : w[j] * chord(segs[j + 1]) / chord(segs[j]));
+  });
+  const total = w.reduce((s, x) => s + x, 0);
+  return w.map((x) => x / total);
+}
+
+/** [[point, t]]: SPAN_SAMPLES points per old segment with their parameter over the whole span. */
+function samplesOf(segs, share) {
+  const pts = [];
+  let t0 = 0;
+  segs.forEach((seg, j) => {
+    for (let q = j === 0 ? 0 : 1; q <= SPAN_SAMPLES; q++) pts.push([bezierPoint(seg, q / SPAN_SAMPLES), t0 + share[j] * q / SPAN_SAMPLES]);
+    t0 += share[j];
+  });
+  pts[pts.length - 1][1] = 1;
+  return pts;
+}
+
+// The unit direction the handle `side` of key i must keep (a smooth key with a neighbour on its
+// other side), or null (free).
+function direction(curve, i, side) {
+  const n = curve.keys.length, key = curve.keys[i];
+  const interior = curve.closed || (i > 0 && i < n - 1);
+  if (!interior || key.continuity === 'C0' || key.continuity === 'C2') return null;
+  const [hIn, hOut] = handles(curve.type, key);
+  const h = side === 'out' ? hOut : hIn, L = norm(h);
+  if (L > 0) return scale(h, 1 / L);
+  const o = side === 'out' ? hIn : hOut, Lo = norm(o);
+  return Lo > 0 ? scale(o, -1 / Lo) : null;
+}
+
+// A refitted handle keeps its direction at a smooth key (the fit is tangent-constrained), so G1
+// holds as it is; a C1 key whose new length differs from its other handle's becomes G1, since
+// mirroring the length would reshape the segment on the other side (the shape is what counts).
+function refitHandle(type, key, side, h) {
+  let [hIn, hOut] = handles(type, key);
+  if (side === 'out') hOut = h; else hIn = h;
+  const abs = roundingOf(Math.max(Math.abs(key.p[0]), Math.abs(key.p[1])));
+  const continuity = key.continuity === 'C1' && classify(hIn, hOut, 1e-9, abs) !== 'C1' ? 'G1' : key.continuity;
+  return { ...withHandles(type, key, hIn, hOut), continuity };
+}
+
+function setHandle(type, key, side, h, isEnd) {
+  let [hIn, hOut] = handles(type, key);
+  if (side === 'out') hOut = h; else hIn = h;
+  if (!isEnd) [hIn, hOut] = enforce(key.continuity, hIn, hOut, side);
+  return withHandles(type, key, hIn, hOut);
+}
+
+/**
+ * Least squares of the cubic A, P1, P2, D to points pts = [[p, t]], with three Newton steps on the
+ * parameters (Schneider 1990). dA / dD: unit directions P1 - A and P2 - D must keep, or null.
+ */
+function fitSpan(pts, A, D, dA, dD) {
+  let P = solveControls(pts, A, D, dA, dD);
+  for (let it = 0; it < 3; it++) {
+    const bez = [A, P[0], P[1], D];
+    pts = pts.map(([p, t], j) => (j === 0 || j === pts.length - 1 ? [p, t] : [p, newton(bez, p, t)]));
+    P = solveControls(pts, A, D, dA, dD);
+  }
+  return P;
+}
+
+function solveControls(pts, A, D, dA, dD) {
+  // Unknowns: P1 free (x, y) or A + alpha dA; P2 free or D + beta dD. Rows: x and y of each point.
+  const cols = [];
+  if (dA) cols.push((b1) => [b1 * dA[0], b1 * dA[1]]); else cols.push((b1) => [b1, 0], (b1) => [0, b1]);
+  const nA = cols.length;
+  if (dD) cols.push((b1, b2) => [b2 * dD[0], b2 * dD[1]]); else cols.push((b1, b2) => [b2, 0], (b1, b2) => [0, b2]);
+  const k = cols.length, M = Array.from({ length: k }, () => new Array(k).fill(0)), r = new Array(k).fill(0);
+  for (const [p, t] of pts) {
+    const s = 1 - t, b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
+    // Fixed part: b0 A + b3 D, plus the anchors of the constrained handles (A in P1, D in P2).
+    const fx = b0 * A[0] + b3 * D[0] + (dA ? b1 * A[0] : 0) + (dD ? b2 * D[0] : 0);
+    const fy = b0 * A[1] + b3 * D[1] + (dA ? b1 * A[1] : 0) + (dD ? b2 * D[1] : 0);
+    const rowVals = cols.map((c, j) => (j < nA ? c(b1, 0) : c(0, b2)));
+    const ex = p[0] - fx, ey = p[1] - fy;
+    for (let i = 0; i < k; i++) {
+      r[i] += rowVals[i][0] * ex + rowVals[i][1] * ey;
+      for (let j = 0; j < k; j++) M[i][j] += rowVals[i][0] * rowVals[j][0] + rowVals[i][1] * rowVals[j][1];
+    }
+  }
+  const x = solve(M, r);
+  const P1 = dA ? add(A, scale(dA, x[0])) : [x[0], x[1]];
+  const P2 = dD ? add(D, scale(dD, x[nA])) : [x[nA], x[nA + 1]];
+  return [P1, P2];
+}
+
+function solve(M, r) {
+  const k = r.length, a = M.map((row, i) => [...row, r[i]]);
+  for (let c = 0; c < k; c++) {
+    let p = c;
+    for (let i = c + 1; i < k; i++) if (Math.abs(a[i][c]) > Math.abs(a[p][c])) p = i;
+    [a[c], a[p]] = [a[p], a[c]];
+    if (Math.abs(a[c][c]) < 1e-300) throw new Error('the span is too short to refit');
+    for (let i = 0; i < k; i++) {
+      if (i === c) continue;
+      const f = a[i][c] / a[c][c];
+      for (let j = c; j <= k; j++) a[i][j] -= f * a[c][j];
+    }
+  }
+  return a.map((row, i) => row[k] / row[i]);
+}
+
+function newton(bez, p, t) {
+  const [A, B, C, D] = bez, s = 1 - t;
+  const q = bezierPoint(bez, t);
+  const d1 = [0, 1].map((c) => 3 * (s * s * (B[c] - A[c]) + 2 * s * t * (C[c] - B[c]) + t * t * (D[c] - C[c])));
+  const d2 = [0, 1].map((c) => 6 * (s * (C[c] - 2 * B[c] + A[c]) + t * (D[c] - 2 * C[c] + B[c])));
+  const e = sub(q, p);
+  const num = e[0] * d1[0] + e[1] * d1[1], den = d1[0] * d1[0] + d1[1] * d1[1] + e[0] * d2[0] + e[1] * d2[1];
+  if (!(Math.abs(den) > 0)) return t;
+  return Math.min(1, Math.max(0, t - num / den));
+}
+
+export function bezierPoint([A, B, C, D], t) {
+  const s = 1 - t, a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
+  return [a * A[0] + b * B[0] + c * C[0] + d * D[0], a * A[1] + b * B[1] + c * C[1] + d * D[1]];
+}
+
+function distanceToSegments(p, segs) {
+  let best = Infinity;
+  for (const seg of segs) {
+    // Coarse scan, then golden refinement around the best sample: plenty for a reported deviation.
+    let bt = 0, bd = Infinity;
+    for (let q = 0; q <= 64; q++) { const d = norm(sub(bezierPoint(seg, q / 64), p)); if (d < bd) { bd = d; bt = q / 64; } }
+    let lo = Math.max(0, bt - 1 / 64), hi = Math.min(1, bt + 1 / 64);
+    for (let it = 0; it < 64; it++) {
+      const m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
+      if (norm(sub(bezierPoint(seg, m1), p)) < norm(sub(bezierPoint(seg, m2), p))) hi = m2; else lo = m1;
+    }
+    best = Math.min(best, bd, norm(sub(bezierPoint(seg, (lo + hi) / 2), p)));
+  }
+  return best;
+}
+
+/**
+ * Move the point of segment i at local t (0 < t < 1) by delta: { curve, moved } (moved: the keys
+ * whose data changed). Bezier/Hermite: the inner controls P1 += w1 delta, P2 += w2 delta with the
+ * least-norm weights w_j = b_j(t) / (b1(t)^2 + b2(t)^2), so B(t) moves by exactly delta and the
+ * ends stay; a smooth end key (C1/G1 with a segment on its other side) then has its other handle
+ * follow its label (C1 mirrored, G1 re-aligned keeping its length), which reshapes that
+ * neighbouring segment a little. B-spline/Catmull-Rom: the window's keys K_j move by
+ * w_j delta / sum(w^2) (weights of repeated keys summed): the least-norm move of the keys that
+ * make P(t) move by exactly delta.
+ */
+export function bendSegment(curve, i, t, delta) {
+  const m = segmentCount(curve);
+  if (!Number.isInteger(i) || i < 0 || i >= m) throw new Error(`there is no segment ${i} in a curve of ${m} segments`);
+  if (!(t > 0 && t < 1)) throw new Error('a segment bends at a point between its ends (0 < t < 1)');
+  const n = curve.keys.length, type = curve.type, keys = curve.keys.slice();
+  if (HAS_HANDLES(type)) {
+    const s = 1 - t, b1 = 3 * s * s * t, b2 = 3 * s * t * t, q = b1 * b1 + b2 * b2;
+    const a = i, b = (i + 1) % n;
+    const [, hOut] = handles(type, keys[a]), [hIn] = handles(type, keys[b]);
+    const isEnd = (j) => !curve.closed && (j === 0 || j === n - 1);
+    keys[a] = setHandle(type, keys[a], 'out', add(hOut, scale(delta, b1 / q)), isEnd(a));
+    keys[b] = setHandle(type, keys[b], 'in', add(hIn, scale(delta, b2 / q)), isEnd(b));
+    return { curve: { ...curve, keys }, moved: [a, b] };
+  }
+  const { basis, refs } = structure(curve), w = weights(basis, t);
+  const total = new Map();
+  for (let l = 0; l < 4; l++) total.set(refs[4 * i + l], (total.get(refs[4 * i + l]) ?? 0) + w[l]);
+  let q = 0;
+  for (const v of total.values()) q += v * v;
+  for (const [j, v] of total) keys[j] = { ...keys[j], p: add(keys[j].p, scale(delta, v / q)) };
+  return { curve: { ...curve, keys }, moved: [...total.keys()].sort((x, y) => x - y) };
+}
