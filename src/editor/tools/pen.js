@@ -172,21 +172,29 @@ export const penTool = {
         }
       },
       up(ed, e, m) {
+        // The transaction's base is the present until the commit: unchanged after it, the commit
+        // was refused (a message said why, the selection is back as it was). Nothing of this press
+        // exists then, so nothing of it is selected or continued (m.id may be a curve never made).
+        const base = ed.history.present;
+        // A click without a pull makes a corner, as a pen tool does; a pull makes a smooth key.
+        if (!m.closing && !m.pulled && HAS_HANDLES(curveById(m.doc, m.id).type)) ed.apply(setContinuityOf(m.doc, m.id, [m.index], 'C0'));
+        ed.commit();
+        m.pulled = false;
+        if (ed.history.present === base) {
+          m.closing = false;
+          if (!ed.doc.curves.some((c) => c.id === m.drawingId)) m.drawingId = null;
+          return 'idle';
+        }
         if (m.closing) {
-          ed.commit();
           m.justClosed = { id: m.id, screen: e.screen };
           // Done, as after Enter: deselect, so the toolbar's Type sets the next curve's type.
           ed.select(null);
-          m.drawingId = null; m.drawingAtStart = false; m.closing = false; m.pulled = false;
+          m.drawingId = null; m.drawingAtStart = false; m.closing = false;
           return 'idle';
         }
-        // A click without a pull makes a corner, as a pen tool does; a pull makes a smooth key.
-        if (!m.pulled && HAS_HANDLES(curveById(m.doc, m.id).type)) ed.apply(setContinuityOf(m.doc, m.id, [m.index], 'C0'));
-        ed.commit();
         ed.select(m.id, [m.index]);
         m.drawingId = m.id;
         m.drawingAtStart = m.side === 'in';
-        m.pulled = false;
         return 'idle';
       },
       cancel(ed, e, m) { ed.cancel(); m.pulled = false; m.closing = false; return 'idle'; },
