@@ -64,15 +64,25 @@ function drawGridLines(ctx, ed) {
   ctx.stroke();
 }
 
-/** The scene's page (0, 0)-(width, height) in its background colour, with a thin frame. */
+/**
+ * The scene's page (0, 0)-(width, height), what Page exports: in its background colour, with a
+ * thin frame and its size in small grey type above its top-left corner. Always drawn.
+ */
 function drawArtboard(ctx, ed, dpr, doc) {
   const sc = doc?.scene;
-  if (!sc?.width || !sc?.height || !(doc.scene.nodes?.length)) return;
+  if (!sc?.width || !sc?.height) return;
   const a = worldToScreen(ed.camera, [0, 0]), b = worldToScreen(ed.camera, [sc.width, sc.height]);
   const x = Math.round(Math.min(a[0], b[0])), y = Math.round(Math.min(a[1], b[1]));
   const w = Math.round(Math.abs(b[0] - a[0])), h = Math.round(Math.abs(b[1] - a[1]));
-  if (sc.background && sc.background.toLowerCase() !== '#ffffff') { ctx.fillStyle = sc.background; ctx.fillRect(x, y, w, h); }
+  if (sc.background && sc.background !== 'none' && sc.background.toLowerCase() !== '#ffffff') { ctx.fillStyle = sc.background; ctx.fillRect(x, y, w, h); }
   ctx.strokeStyle = COLORS.axis; ctx.lineWidth = 1; ctx.strokeRect(x + 0.5, y + 0.5, w, h);
+  // The label only where the page is large enough on screen for it not to crowd the drawing (and
+  // on contexts that draw text: a path recorder gets the frame alone).
+  if (w < 80 || h < 40 || typeof ctx.fillText !== 'function') return;
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillStyle = COLORS.pageLabel ?? '#9aa3af';
+  ctx.textBaseline = 'bottom';
+  ctx.fillText(`${sc.width} × ${sc.height}`, x + 1, y - 3);
 }
 
 /**
