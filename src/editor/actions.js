@@ -3,6 +3,7 @@ import { deleteSelectedKeys } from './tools/delete.js';
 import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
 import { invertAffine, applyLinear } from '../splines/index.js';
 import { multiActions, multiOf } from './multi.js';
+import { installPathActions } from './pathactions.js';
 
 export function installEditActions(ed) {
   for (const id of ['select', 'pen', 'delete', 'hand', 'draw']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
@@ -54,5 +55,6 @@ export function installEditActions(ed) {
   ed.defineAction('toggle.grid', () => ed.setOption('grid', !ed.options.grid));
   ed.defineAction('toggle.polygons', () => ed.setOption('polygons', !ed.options.polygons));
   ed.defineAction('toggle.snap', () => ed.setOption('snap', !ed.options.snap));
+  installPathActions(ed); // path.break, path.join, path.deleteKeepShape
   ed.defineAction('select.curve', (id) => { if (curveById(ed.doc, id)) ed.select(id, []); });
 }
