@@ -100,3 +100,76 @@ test('a paste after panning far away lands inside the visible area; a second pas
   assert.ok(inside(p2, v));
   assert.deepEqual(page.errors, []);
 });
+
+test('Alt + drag inside a filled shape box-selects keys there; a plain drag inside moves the shape', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const filled = { ...square('f', 0, 0, 300), style: { stroke: '#1f2937', fill: '#93c5fd', width: 2 } };
+  const inner = { ...square('k', 100, 100, 40) };
+  inner.closed = false;
+  await loadCurves(page, [filled, inner]);
+  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await frame(page);
+  // The press point is inside the fill and on nothing else.
+  assert.equal(await page.evaluate(async () => {
+    const [x, y] = window.app.worldToScreen([60, 60]); const r = document.querySelector('#overlay').getBoundingClientRect();
+    return window.app.editor.hitTest([x - r.left, y - r.top])?.kind;
+  }), 'fill');
+  const before = await getDoc(page);
+  const [x0, y0] = await page.evaluate(() => window.app.worldToScreen([60, 60]));
+  const [x1, y1] = await page.evaluate(() => window.app.worldToScreen([160, 130]));
+  await page.keyboard.down('Alt');
+  await page.mouse.move(x0, y0); await page.mouse.down();
+  await page.mouse.move(x1, y1, { steps: 8 }); await page.mouse.up();
+  await page.keyboard.up('Alt');
+  const sel = await page.evaluate(() => window.app.getSelection());
+  assert.equal(sel.curveId, 'k', JSON.stringify(sel));
+  assert.deepEqual(sel.keys, [0, 1], 'the keys at (100,100) and (140,100) are inside the box (the ones at y = 140 are not)');
+  assert.deepEqual(await getDoc(page), before, 'nothing moved');
+
+  // Without Alt the same drag moves the filled shape (its fill is what the press grabbed).
+  await page.mouse.move(x0, y0); await page.mouse.down();
+  await page.mouse.move(x1, y1, { steps: 8 }); await page.mouse.up();
+  const after = await getDoc(page);
+  assert.deepEqual(after.curves[0].keys[0].p, [100, 70], 'a plain drag moved the filled square by the drag');
+  assert.deepEqual(page.errors, []);
+});
+
+test('the help lists copy, cut and paste', { timeout: 120000 }, async () => {
+  const page = await env.open();
+  await page.locator('#stage').focus();
+  await page.keyboard.press('?');
+  const dialog = page.locator('dialog[open]');
+  await dialog.waitFor();
+  const text = (await dialog.locator('table').innerText()).replace(/\s+/g, ' ');
+  for (const k of ['Ctrl + C', 'Ctrl + X', 'Ctrl + V', 'Alt + drag inside a filled shape']) assert.ok(text.includes(k), `${k} is listed`);
+  await page.keyboard.press('Escape');
+});
+
+test('a pen click on a curve\'s key or just past its end adds no duplicate key', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const open = { ...square('o', 100, 100, 200) };
+  open.closed = false;
+  await loadCurves(page, [open]);
+  await page.evaluate(() => { window.app.editor.fitAll(); window.app.editor.setTool('pen'); });
+  await frame(page);
+  const before = await getDoc(page);
+  await clickWorld(page, [300, 100]); // on key 1
+  let doc = await getDoc(page);
+  assert.equal(doc.curves.length, 1, 'no new curve');
+  assert.equal(doc.curves[0].keys.length, 4, 'no key inserted on a key');
+  await page.keyboard.press('Escape');
+  await page.keyboard.press('Escape');
+  // Just past the last key (100, 300) along the curve's end, within the hit distance of the curve.
+  const z = await page.evaluate(() => window.app.editor.camera.zoom);
+  await clickWorld(page, [100, 300 + 2 / z]);
+  doc = await getDoc(page);
+  assert.equal(doc.curves.length, 1, 'the click was on the curve (no new curve started)');
+  const o = doc.curves.find((c) => c.id === 'o');
+  assert.ok(o.keys.length <= 5, 'at most one key');
+  for (let i = 1; i < o.keys.length; i++) {
+    const a = o.keys[i - 1].p, b = o.keys[i].p;
+    assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1]) > 1e-9, `keys ${i - 1} and ${i} are not the same point`);
+  }
+  assert.deepEqual(before.curves[0].keys.slice(0, 4).map((k) => k.p), o.keys.slice(0, 4).map((k) => k.p));
+  assert.deepEqual(page.errors, []);
+});

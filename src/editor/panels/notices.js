@@ -89,10 +89,13 @@ export function showShortcuts(dialog, shortcuts) {
     const label = r.label || (r.combos.some((c) => c.includes('Arrow')) ? nudgeWord(args) : id.slice(0, id.indexOf(':')));
     addRow(r.combos.map(keyText), label);
   }
+  const mod = mac ? '⌘' : 'Ctrl';
   const extra = [
     [['Space + drag'], 'Pan'], [['Ctrl + wheel', 'pinch'], 'Zoom around the cursor'], [['Wheel'], 'Pan'],
     [['Shift while dragging'], 'Constrain: 45° steps for keys, 15° for handles'],
     [['Alt + drag a handle'], 'Break the joint (corner)'], [['Alt + drag a corner key'], 'Pull out smooth handles'],
+    [['Alt + drag inside a filled shape'], 'Box select from there (the shape does not move)'],
+    [[`${mod} + C`, `${mod} + X`, `${mod} + V`], 'Copy, cut, paste the selected curves (a paste whose place is out of view lands at its centre)'],
     [['Enter', 'Esc'], 'End the curve being drawn; Esc cancels a drag'],
     [['Arrow keys in a number field'], 'Step the value (Shift: 10, Alt: 0.1)'],
     [['Arrow keys in the Curves list'], 'Move between curves (select) and along a row'],

@@ -1,5 +1,6 @@
 // Select tool (V): click keys, handles and curves; Shift-click toggles keys; drag moves keys,
-// handles or a whole curve as one transaction; drag on empty canvas draws a selection box.
+// handles or a whole curve as one transaction; Alt-drag on a segment bends it (bend.js); drag on
+// empty canvas draws a selection box.
 // Several curves (multi.js): Shift-click a curve adds or removes it; a box drawn with no curve
 // selected selects the curves wholly inside it; with 2+ curves selected their bounding box moves
 // (inside), scales (a handle; Shift: proportions, Alt: from the centre) and rotates (just outside
@@ -11,6 +12,7 @@ import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.
 import { dragTarget, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
 import { multiOf, boxHit, boxCursor, dragTransform, transformCurves, worldBox } from '../multi.js';
+import { bendingState } from './bend.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
 const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
@@ -44,7 +46,9 @@ export const selectTool = {
       move: hover,
       down(ed, e, m) {
         if (e.button !== 0) return;
-        const hit = ed.hitTest(e.screen);
+        // Alt over the inside of a filled shape starts a box select there (Figma), not a move.
+        const under = ed.hitTest(e.screen);
+        const hit = e.altKey && under?.kind === 'fill' ? null : under;
         m.start = e; m.hit = hit; m.wasSelected = false; m.boxDrag = null; m.curvePick = null;
         m.hadCurve = !!ed.selection.curveId;
         const multi = multiOf(ed);
@@ -100,6 +104,7 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
+        if (hit.kind === 'segment' && m.start.altKey) return 'bending'; // Alt-drag bends (bend.js)
         // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
         // smooth and mirrored; on a key with one collapsed handle it pulls out that one, the key a
         // corner (its other handle stays); a key with both keeps them (Alt-drag a handle to break it).
@@ -200,6 +205,7 @@ export const selectTool = {
       key: escape,
       leave(ed) { ed.cancel(); return 'idle'; },
     },
+    bending: bendingState,
     // The box is in world coordinates; keys of a node's curves are compared where they are drawn.
     brushing: {
       enter(ed, e, m) { m.box = [screenToWorld(ed.camera, m.start.screen), screenToWorld(ed.camera, e.screen)]; ed.emit({ overlay: true }); },
