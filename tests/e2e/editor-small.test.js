@@ -173,3 +173,64 @@ test('a pen click on a curve\'s key or just past its end adds no duplicate key',
   assert.deepEqual(before.curves[0].keys.slice(0, 4).map((k) => k.p), o.keys.slice(0, 4).map((k) => k.p));
   assert.deepEqual(page.errors, []);
 });
+
+// Checks in the browser of items fixed earlier (their unit tests are in tests/unit/editor/select.test.js).
+test('Shift held before a drag of selected keys constrains it (45° steps) and keeps the selection', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const open = { ...square('o', 100, 100, 200) };
+  open.closed = false;
+  await loadCurves(page, [open]);
+  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('o', [0, 1]); });
+  await frame(page);
+  const [x0, y0] = await page.evaluate(() => window.app.worldToScreen([300, 100]));
+  await page.keyboard.down('Shift');
+  await page.mouse.move(x0, y0); await page.mouse.down();
+  await page.mouse.move(x0 + 60, y0 + 8, { steps: 6 }); await page.mouse.up();
+  await page.keyboard.up('Shift');
+  const c = (await getDoc(page)).curves[0];
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [0, 1], 'still both keys selected');
+  assert.equal(c.keys[1].p[1], 100, 'constrained to the horizontal');
+  assert.ok(c.keys[1].p[0] > 300, 'moved right');
+  assert.equal(c.keys[0].p[1], 100, 'the other selected key moved with it, on the same line');
+  assert.equal(c.keys[0].p[0] - 100, c.keys[1].p[0] - 300);
+});
+
+test('Alt + drag on a key with one collapsed handle pulls out that handle', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const c = { id: 'b', name: 'b', type: 'bezier', closed: false, hidden: false, style,
+    keys: [{ p: [100, 100], in: [100, 100], out: [130, 60], continuity: 'C0' }, { p: [200, 100], in: [170, 60], out: [200, 100], continuity: 'C0' }, { p: [300, 100], in: [270, 140], out: [300, 100], continuity: 'C0' }] };
+  await loadCurves(page, [c]);
+  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('b', [1]); });
+  await frame(page);
+  const [x0, y0] = await page.evaluate(() => window.app.worldToScreen([200, 100]));
+  const [x1, y1] = await page.evaluate(() => window.app.worldToScreen([240, 130]));
+  await page.keyboard.down('Alt');
+  await page.mouse.move(x0, y0); await page.mouse.down();
+  await page.mouse.move(x1, y1, { steps: 6 }); await page.mouse.up();
+  await page.keyboard.up('Alt');
+  const k = (await getDoc(page)).curves[0].keys[1];
+  assert.deepEqual(k.p, [200, 100], 'the key stays');
+  assert.deepEqual(k.in, [170, 60], 'its in handle stays');
+  assert.ok(Math.hypot(k.out[0] - 240, k.out[1] - 130) < 1, `the out handle follows the pointer: ${k.out}`);
+});
+
+test('the row buttons of a hidden curve take real clicks', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  await loadCurves(page, [square('a', 0, 0, 50), square('b', 100, 0, 50)]);
+  await page.evaluate(() => window.app.editor.apply({ ...window.app.editor.doc, curves: window.app.editor.doc.curves.map((c) => (c.id === 'a' ? { ...c, hidden: true } : c)) }, 'hide'));
+  await frame(page);
+  const row = page.locator('.curve-row.is-hidden').first();
+  await row.waitFor();
+  await row.hover();
+  // Move up (the list shows the top of the stack first; the hidden curve is the bottom one): a real
+  // click at the button's centre, so whatever painted over it would take the click.
+  const down = row.locator('button[data-act="up"]');
+  const box = await down.boundingBox();
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await page.waitForFunction(() => window.app.getDocument().curves.map((c) => c.id).join() === 'b,a', null, { timeout: 30000 });
+  const vis = page.locator('.curve-row.is-hidden button[data-act="visibility"]');
+  const vb = await vis.boundingBox();
+  await page.mouse.click(vb.x + vb.width / 2, vb.y + vb.height / 2);
+  await page.waitForFunction(() => window.app.getDocument().curves.every((c) => !c.hidden), null, { timeout: 30000 });
+  assert.deepEqual(page.errors, []);
+});
