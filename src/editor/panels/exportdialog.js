@@ -26,7 +26,7 @@ function radios(name, items) {
 }
 
 export function mountExportDialog(editor, files) {
-  const dialog = el('dialog', { className: 'export-dialog' });
+  const dialog = el('dialog', { className: 'export-options-dialog' });
   dialog.setAttribute('aria-label', 'Export options');
   const format = radios('export-format', [['png', 'PNG'], ['svg', 'SVG']]);
   const area = radios('export-area', [['page', 'Page'], ['selection', 'Selection'], ['content', 'Content']]);
@@ -48,7 +48,7 @@ export function mountExportDialog(editor, files) {
   dialog.append(
     el('h2', { textContent: 'Export' }),
     el('div', { className: 'row' }, el('span', { className: 'label', textContent: 'Format' }), format.box),
-    el('div', { className: 'row' }, el('span', { className: 'label', textContent: 'Export' }), area.box),
+    el('div', { className: 'row' }, el('span', { className: 'label', textContent: 'Area' }), area.box),
     scaleRow, size,
     el('label', { className: 'row check' }, transparent, el('span', { textContent: 'Transparent background' })),
     fileLine,
@@ -99,7 +99,8 @@ export function mountExportDialog(editor, files) {
   // The dialog's keys are its own: Enter exports, Esc cancels; nothing reaches the editor's shortcuts.
   dialog.addEventListener('keydown', (e) => {
     e.stopPropagation();
-    if (e.key === 'Enter' && !(e.target instanceof HTMLButtonElement)) { e.preventDefault(); submit(); }
+    // (Enter on Cancel or Export is that button's; on a scale preset it exports, as elsewhere.)
+    if (e.key === 'Enter' && e.target !== cancel && e.target !== go) { e.preventDefault(); submit(); }
   });
   dialog.addEventListener('cancel', (e) => { e.preventDefault(); close(); });
   dialog.addEventListener('click', (e) => { if (e.target === dialog) { const r = dialog.getBoundingClientRect(); if (e.clientX < r.left || e.clientX > r.right || e.clientY < r.top || e.clientY > r.bottom) close(); } });
