@@ -336,6 +336,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null, st
     if (typing(e)) return;
     const curves = copySelected(e, false);
     if (!curves) return;
+    ed.interrupt(); // a drag in progress is cancelled first (the cut is its own undo step)
     let doc = ed.doc;
     for (const c of curves) doc = removeCurve(doc, c.id);
     if (ed.apply(doc, curves.length === 1 ? 'Cut curve' : `Cut ${curves.length} curves`)) ed.select(null);
@@ -349,6 +350,7 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null, st
     try {
       const r = parseImport(text, 'the pasted text');
       if (r.kind === 'svg') { importSvgText(r.text, 'the pasted SVG', 'Paste'); return; }
+      ed.interrupt(); // a drag in progress is cancelled first (the paste is its own undo step)
       const given = r.kind === 'document' ? r.doc.curves : r.curves;
       if (!given.length) { ed.notify('The pasted document has no curves.', 'warn'); return; }
       let { doc, ids } = appendCurves(ed.doc, given);
