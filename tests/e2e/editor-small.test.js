@@ -234,3 +234,26 @@ test('the row buttons of a hidden curve take real clicks', { timeout: 180000 }, 
   await page.waitForFunction(() => window.app.getDocument().curves.every((c) => !c.hidden), null, { timeout: 30000 });
   assert.deepEqual(page.errors, []);
 });
+
+test('Ctrl+X on two Shift-selected curves cuts both as one undo step; Ctrl+V brings both back, selected', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  await loadCurves(page, [square('a', 100, 100, 80), square('b', 300, 100, 60), square('c', 100, 300, 40)]);
+  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await frame(page);
+  await clickWorld(page, [140, 100]);
+  await clickWorld(page, [330, 100], { modifiers: ['Shift'] });
+  assert.deepEqual((await page.evaluate(() => window.app.getSelection())).curves, ['a', 'b']);
+  await page.keyboard.press('Control+X');
+  await page.waitForFunction(() => window.app.getDocument().curves.length === 1, null, { timeout: 30000 });
+  assert.deepEqual((await getDoc(page)).curves.map((c) => c.id), ['c']);
+  await page.keyboard.press('Control+Z');
+  assert.deepEqual((await getDoc(page)).curves.map((c) => c.id), ['a', 'b', 'c'], 'one undo restores both');
+  await page.keyboard.press('Control+Shift+Z');
+  await page.keyboard.press('Control+V');
+  await page.waitForFunction(() => window.app.getDocument().curves.length === 3, null, { timeout: 30000 });
+  const doc = await getDoc(page);
+  assert.deepEqual(doc.curves.slice(1).map((c) => c.keys[0].p), [[100, 100], [300, 100]], 'both back in place (in view)');
+  assert.equal((await page.evaluate(() => window.app.getSelection())).curves?.length, 2, 'both pasted curves selected');
+  assert.deepEqual(page.errors, []);
+});
