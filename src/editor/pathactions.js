@@ -77,3 +77,30 @@ export function installPathActions(ed) {
   ed.defineAction('path.join', () => joinSelected(ed));
   ed.defineAction('path.deleteKeepShape', () => deleteKeepingShapeSelected(ed));
 }
+
+/**
+ * The inspector's row of node-operation buttons: { row, sync }; sync() enables each button when
+ * the selection allows its action (its title says what to select otherwise).
+ */
+export function nodeOpsRow(ed) {
+  const row = document.createElement('div');
+  row.className = 'node-ops';
+  const specs = [
+    ['break', 'path.break', 'Break', 'Break the curve at the selected key (Shift+B). Select one key between the ends, or any key of a closed curve.'],
+    ['join', 'path.join', 'Join', 'Join end keys (Shift+J): select both end keys of an open curve to close it, or Shift-click two open curves to join their nearest ends.'],
+    ['deleteKeepShape', 'path.deleteKeepShape', 'Delete, keep shape', 'Delete the selected keys and refit the curve around them so its shape changes as little as possible (Ctrl+Delete).'],
+  ];
+  const buttons = specs.map(([key, action, text, title]) => {
+    const b = Object.assign(document.createElement('button'), { type: 'button', className: 'small', textContent: text, title });
+    b.dataset.action = action;
+    b.addEventListener('click', () => ed.run(action));
+    row.append(b);
+    return [key, b];
+  });
+  const sync = () => {
+    const state = pathOpsState(ed);
+    for (const [key, b] of buttons) b.disabled = !state[key];
+  };
+  sync();
+  return { row, sync };
+}

@@ -10,6 +10,7 @@ import { setKeyPosition, updateCurve } from '../../doc/commands.js';
 import { HAS_HANDLES, BASIS_OF_TYPE, enforce, handles, makeKey } from '../../splines/index.js';
 import { continuityOptions } from './toolbar.js';
 import { setPaint, parseDash, formatDash, STYLE_DEFAULTS } from '../../doc/style.js';
+import { nodeOpsRow } from '../pathactions.js';
 
 const h = (tag, props = {}, ...children) => {
   const el = Object.assign(document.createElement(tag), props);
@@ -182,6 +183,7 @@ function paintSection(ed) {
 
 export function mountInspector(root, ed, { announcer = document.querySelector('#announce') } = {}) {
   const paint = paintSection(ed);
+  const nodeOps = nodeOpsRow(ed); // Break, Join, Delete keeping shape
   let shape = '', textSig = '', fields = [], hint = null, section = null;
   const legend = h('section', { className: 'joints-legend' }, h('h2', { textContent: 'Joints' }));
   const grid = h('div', { className: 'legend' });
@@ -202,7 +204,7 @@ export function mountInspector(root, ed, { announcer = document.querySelector('#
     section = h('section', { className: 'inspector' }, h('h2', { textContent: 'Key' }));
     fields = [];
     hint = h('p', { className: 'hint' });
-    section.append(hint);
+    section.append(hint, nodeOps.row);
     if (c && i !== null) {
       const row = (label, a, b) => h('div', { className: 'row' }, h('span', { textContent: label }), a, b);
       const field = (label, get, set) => { const f = numberInput(label, () => { const s = current(); return s ? get(s.k) : undefined; }, set); fields.push(f); return f; };
@@ -250,6 +252,7 @@ export function mountInspector(root, ed, { announcer = document.querySelector('#
     const say = describeSelection(c, keys);
     if (announcer && say !== said) { said = say; announcer.textContent = say; }
     paint.sync();
+    nodeOps.sync();
   }
   function edit(doc) {
     const sel = ed.copySelection();

@@ -104,7 +104,7 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
-        if (hit.kind === 'segment' && m.start.altKey) return 'bending'; // Alt-drag bends (bend.js)
+        if (hit.kind === 'segment' && (e.altKey || m.start.altKey)) return 'bending'; // Alt-drag bends (bend.js)
         // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
         // smooth and mirrored; on a key with one collapsed handle it pulls out that one, the key a
         // corner (its other handle stays); a key with both keeps them (Alt-drag a handle to break it).
