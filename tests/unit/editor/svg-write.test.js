@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeSvg, pathData, splitColor } from '../../../src/editor/svg/write.js';
 import { computeStyle, INITIAL } from '../../../src/editor/svg/style.js';
+import { shapeCurves } from '../../../src/editor/svg/build.js';
 import { documentToSvg, exportPlan, baseName, exportName, pngSize, curvesBox } from '../../../src/editor/files.js';
 import { toBeziers } from '../../../src/splines/index.js';
 import { restore } from '../../../src/doc/restore.js';
@@ -89,6 +90,14 @@ test('#rrggbbaa is written as #rrggbb plus fill-opacity / stroke-opacity (times 
   assert.equal(splitColor(style.stroke.color).color, '#00ff00');
   assert.ok(Math.abs(splitColor(style.fill.color).alpha * style.fillOpacity * style.opacity - want.fill) < 1e-6);
   assert.ok(Math.abs(splitColor(style.stroke.color).alpha * style.strokeOpacity * style.opacity - want.stroke) < 1e-6);
+  // And on to a curve, as the import builds it (walk.js's paint from the computed style).
+  const paint = { fill: style.fill.color, stroke: style.stroke.color, fillRule: style.fillRule, width: style.strokeWidth, opacity: style.opacity, fillOpacity: style.fillOpacity, strokeOpacity: style.strokeOpacity, linecap: style.linecap, linejoin: style.linejoin, dash: style.dash, dashOffset: style.dashOffset };
+  const d = /<path [^>]*d="([^"]*)"/.exec(svg)[1];
+  const got = shapeCurves({ type: 'shape', name: null, d, matrix: [1, 0, 0, 1, 0, 0], paint, tag: 'path' }, [1, 0, 0, 1, 0, 0]).curves[0].style;
+  assert.equal(splitColor(got.fill).color, '#ff0000');
+  assert.equal(splitColor(got.stroke).color, '#00ff00');
+  assert.ok(Math.abs(splitColor(got.fill).alpha * fillAlpha(got) - want.fill) < 1e-6, 'the fill alpha read back');
+  assert.ok(Math.abs(splitColor(got.stroke).alpha * strokeAlpha(got) - want.stroke) < 1e-6, 'the stroke alpha read back');
 });
 
 test('an opaque colour gets no opacity attribute; a background with alpha gets fill-opacity; transparent: no rect', () => {
