@@ -257,3 +257,28 @@ test('Ctrl+X on two Shift-selected curves cuts both as one undo step; Ctrl+V bri
   assert.equal((await page.evaluate(() => window.app.getSelection())).curves?.length, 2, 'both pasted curves selected');
   assert.deepEqual(page.errors, []);
 });
+
+test('the Closed checkbox gives an open Hermite curve\'s first key a real rate; Continuity C0 stores no float noise', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const h = { id: 'h', name: 'h', type: 'hermite', closed: false, hidden: false, style, keys: [
+    { p: [0, 0], in: [0, 0], out: [0, 0], continuity: 'C1' },
+    { p: [82, 100], in: [118, 135], out: [153, 118], continuity: 'C1' },
+    { p: [200, 0], in: [10, 0], out: [10, 0], continuity: 'C1' },
+  ] };
+  await loadCurves(page, [h]);
+  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); window.app.editor.select('h', []); });
+  await frame(page);
+  await page.locator('#closed').click();
+  let c = (await getDoc(page)).curves[0];
+  assert.equal(c.closed, true);
+  assert.ok(Math.hypot(...c.keys[0].in) > 1 && Math.hypot(...c.keys[0].out) > 1, `the first key has a rate: ${JSON.stringify(c.keys[0])}`);
+  assert.deepEqual(c.keys[0].in, c.keys[0].out, 'smooth (C1): in rate = out rate, no cusp under the marker');
+  // Key 1 to C0 through the Continuity dropdown: its rates stay the round numbers they were.
+  await page.evaluate(() => window.app.editor.select('h', [1]));
+  await frame(page);
+  await page.locator('#continuity').selectOption('C0');
+  c = (await getDoc(page)).curves[0];
+  assert.equal(c.keys[1].continuity, 'C0');
+  assert.deepEqual([c.keys[1].in, c.keys[1].out], [[118, 135], [153, 118]]);
+  assert.deepEqual(page.errors, []);
+});
