@@ -5,13 +5,16 @@
 //   closeEnds      the two ends of one open curve (coincident ends merge)
 //   deleteKeepingShape  remove keys; the merged Bezier/Hermite span gets the least-squares cubic
 //                  of dense samples of the old span (Schneider's fit, parameters from the old
-//                  parametrisation, so a key that subdivision inserted is removed exactly)
+//                  parametrisation, so a key that subdivision inserted is removed exactly);
+//                  B-spline/Catmull-Rom: least-squares refit of the kept neighbours
 //   bendSegment    move segment i's point at t by delta exactly, least-norm change of its controls
-// Smooth neighbours keep their label: after a handle of a C1/G1 key moves, its other handle
-// follows (enforce with the moved side kept): C1 mirrored, G1 aligned with its own length.
+// Bending: smooth neighbours keep their label: after a handle of a C1/G1 key moves, its other
+// handle follows (enforce with the moved side kept): C1 mirrored, G1 aligned with its own length.
+// Deleting: the refitted handle keeps its direction and the other handle stays (C1 may become G1).
 import { structure, segmentCount } from './segments.js';
 import { segmentBezier } from './bezier.js';
 import { weights } from './bases.js';
+import { chainPoint, createNormalEquations } from './fit.js';
 import { handles, withHandles, enforce, classify, HAS_HANDLES } from './keys.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 
@@ -105,9 +108,12 @@ const SPAN_SAMPLES = 32; // samples per old segment of a span
  * handles continuous: |hOut|/|hIn| is the ratio of the neighbouring shares, as subdivision leaves
  * it; chord length where a handle is missing), then three Newton reparametrisations. Where a or b
  * is smooth (G1/C1, not an open end), its handle keeps its direction and only its length is fitted;
- * its other handle is not touched, so a C1 key whose lengths now differ is labelled G1. B-spline and Catmull-Rom: the keys are removed and the
- * neighbours are not moved (the core has no local refit for them); deviation reports the change.
- * deviation: the largest distance between the old span's samples and the new curve, both ways.
+ * its other handle is not touched, so a C1 key whose lengths now differ is labelled G1.
+ * B-spline and Catmull-Rom: the keys are removed, then the two kept neighbours (not ends, not
+ * corners) are refitted by least squares to the old shape of the segments they shape (fit.js's
+ * normal equations, as insertKey does for the B-spline); the refit is kept only where it measures
+ * better than the plain removal. deviation: the largest sampled distance between the old and new
+ * segments near the change, both ways (Bezier/Hermite: between the old span and the new segment).
  */
 export function deleteKeepingShape(curve, indices) {
   const n = curve.keys.length, drop = new Set(indices.filter((i) => Number.isInteger(i) && i >= 0 && i < n));
@@ -132,38 +138,93 @@ export function deleteKeepingShape(curve, indices) {
       keys[a] = refitHandle(type, keys[a], 'out', sub(P1, keys[a].p));
       keys[b] = refitHandle(type, keys[b], 'in', sub(P2, keys[b].p));
     }
-  } else {
-    for (const [a, run] of spans) {
-      const segsOld = [a, ...run];
-      for (const k of segsOld) for (let q = 0; q <= SPAN_SAMPLES; q++) oldSamples.push(bezierPoint(segmentBezier(curve, k), q / SPAN_SAMPLES));
-    }
   }
-  const out = { ...curve, keys: keys.filter((_, i) => !drop.has(i)) };
-  // A deleted open end leaves the rest untouched; the spans are where the shape can move.
+  const plain = { ...curve, keys: keys.filter((_, i) => !drop.has(i)) };
+  const keptIndex = new Map(); let c = 0;
+  for (let i = 0; i < n; i++) if (!drop.has(i)) keptIndex.set(i, c++);
+  const d0 = measure(curve, plain, spans, oldSamples, keptIndex);
+  if (HAS_HANDLES(type) || !spans.length) return { curve: plain, deviation: d0, exact: d0 <= endTolerance(curve), refit: HAS_HANDLES(type) ? spans.length : 0 };
+  // B-spline / Catmull-Rom: the least-squares refit of the kept neighbours (as insertKey does for
+  // the B-spline), kept only where it beats plain deletion as measured.
+  let best = plain, bestD = d0, refit = 0;
+  let fitted = plain;
+  for (const span of spans) fitted = refitNeighbours(curve, fitted, span, keptIndex);
+  if (fitted !== plain) {
+    const d1 = measure(curve, fitted, spans, oldSamples, keptIndex);
+    if (d1 < bestD) { best = fitted; bestD = d1; refit = spans.length; }
+  }
+  return { curve: best, deviation: bestD, exact: bestD <= endTolerance(curve), refit };
+}
+
+// Least squares of the segments the kept neighbours a, b of a deleted run shape (in `out`) to the
+// old segments the run and its neighbours shaped, matched by fraction of the region; ends of an
+// open curve and corners stay.
+function refitNeighbours(curve, out, [a, run, b], keptIndex) {
+  const N = out.keys.length;
+  const free = new Set([keptIndex.get(a), keptIndex.get(b)].filter((j) => (out.closed || (j > 0 && j < N - 1)) && out.keys[j].continuity !== 'C0'));
+  if (!free.size) return out;
+  const touched = regionOf(out, free);
+  const oldRegion = regionOf(curve, new Set([a, ...run, b]));
+  if (!touched.length || !oldRegion.length) return out;
+  const oldPieces = oldRegion.map((k) => segmentBezier(curve, k));
+  const s = structure(out), normal = createNormalEquations(N);
+  const Q = 24 * touched.length;
+  for (let q = 0; q <= Q; q++) {
+    const v = q / Q, x = v * touched.length, k = Math.min(Math.floor(x), touched.length - 1);
+    normal.add(s.basis, s.refs, touched[k], x - k, chainPoint(oldPieces, v), q === 0 || q === Q ? 0.5 : 1);
+  }
+  const fixed = new Map();
+  out.keys.forEach((key, j) => { if (!free.has(j)) fixed.set(j, key.p); });
+  let points;
+  try { points = normal.solve(fixed); } catch { return out; }
+  const keys = out.keys.slice();
+  for (const j of free) if (points[j] && Number.isFinite(points[j][0]) && Number.isFinite(points[j][1])) keys[j] = { ...keys[j], p: points[j] };
+  return { ...out, keys };
+}
+
+// The segments (in order, a wrapped run starting after its gap) whose window holds a key of keysIn.
+function regionOf(crv, keysIn) {
+  const { refs, count } = structure(crv), list = [];
+  for (let k = 0; k < count; k++) if ([0, 1, 2, 3].some((l) => keysIn.has(refs[4 * k + l]))) list.push(k);
+  const gap = list.findIndex((k, j) => j > 0 && k !== list[j - 1] + 1);
+  if (gap > 0) list.push(...list.splice(0, gap));
+  return list;
+}
+
+// B-spline / Catmull-Rom: the sampled distance both ways between the old and new segments near
+// the deleted runs (windows holding a key within two of a run's neighbours).
+function measureWindows(curve, out, spans, keptIndex) {
+  const n = curve.keys.length, N = out.keys.length;
+  const near = (m, from, to, closed) => {
+    const set = new Set();
+    for (let j = from - 2; j <= to + 2; j++) { const jj = closed ? ((j % m) + m) % m : j; if (jj >= 0 && jj < m) set.add(jj); }
+    return set;
+  };
+  const oldKeys = new Set(), newKeys = new Set();
+  for (const [a, run, b] of spans) {
+    const bb = b < a ? b + n : b;
+    for (const j of near(n, a, bb, curve.closed)) oldKeys.add(j);
+    const ia = keptIndex.get(a), ib = keptIndex.get(b);
+    for (const j of near(N, ia, ib < ia ? ib + N : ib, out.closed)) newKeys.add(j);
+  }
+  const oldSegs = regionOf(curve, oldKeys).map((k) => segmentBezier(curve, k));
+  const newSegs = regionOf(out, newKeys).map((k) => segmentBezier(out, k));
+  let d = 0;
+  for (const [A, B] of [[oldSegs, newSegs], [newSegs, oldSegs]]) {
+    for (const seg of A) for (let q = 0; q <= SPAN_SAMPLES; q++) d = Math.max(d, distanceToSegments(bezierPoint(seg, q / SPAN_SAMPLES), B));
+  }
+  return d;
+}
+
+function measure(curve, out, spans, oldSamples, keptIndex) {
+  if (!HAS_HANDLES(curve.type)) return measureWindows(curve, out, spans, keptIndex);
+  // Bezier / Hermite: only the merged segments changed (a deleted open end changes nothing else).
+  const newSegs = spans.map(([a]) => segmentBezier(out, keptIndex.get(a)));
+  const oldSegs = spans.flatMap(([a, run]) => [a, ...run].map((k) => segmentBezier(curve, k)));
   let deviation = 0;
-  if (oldSamples.length) {
-    const newSamples = [];
-    const keptIndex = new Map(); let c = 0;
-    for (let i = 0; i < n; i++) if (!drop.has(i)) keptIndex.set(i, c++);
-    const changed = new Set();
-    const m = segmentCount(out);
-    for (const [a] of spans) {
-      const ia = keptIndex.get(a);
-      if (HAS_HANDLES(type)) changed.add(ia);
-      else for (let d = -2; d <= 1; d++) { const s = curve.closed ? (ia + d + m) % m : ia + d; if (s >= 0 && s < m) changed.add(s); }
-    }
-    const newSegs = [...changed].map((s) => segmentBezier(out, s));
-    for (const seg of newSegs) for (let q = 0; q <= SPAN_SAMPLES; q++) newSamples.push(bezierPoint(seg, q / SPAN_SAMPLES));
-    const oldSegs = [];
-    for (const [a, run] of spans) for (const k of [a, ...run]) oldSegs.push(segmentBezier(curve, k));
-    if (!HAS_HANDLES(type)) for (const [a, run] of spans) for (const d of [-1, run.length + 1]) {
-      const s = curve.closed ? (a + d + n) % n : a + d;
-      if (s >= 0 && s < segmentCount(curve)) oldSegs.push(segmentBezier(curve, s));
-    }
-    for (const p of oldSamples) deviation = Math.max(deviation, distanceToSegments(p, newSegs));
-    for (const p of newSamples) deviation = Math.max(deviation, distanceToSegments(p, oldSegs));
-  }
-  return { curve: out, deviation, exact: deviation <= endTolerance(curve), refit: HAS_HANDLES(type) ? spans.length : 0 };
+  for (const p of oldSamples) deviation = Math.max(deviation, distanceToSegments(p, newSegs));
+  for (const seg of newSegs) for (let q = 0; q <= SPAN_SAMPLES; q++) deviation = Math.max(deviation, distanceToSegments(bezierPoint(seg, q / SPAN_SAMPLES), oldSegs));
+  return deviation;
 }
 
 // Shares of the span's parameter for its old segments [a, ...run]: at a deleted key the ratio of

@@ -205,8 +205,12 @@ test('deleting keys of B-spline and Catmull-Rom curves reports the change; too f
     const doc = docOf({ type, keys: pts });
     const r = deleteKeepingShape(doc, doc.curves[0].id, [2]);
     assert.equal(r.doc.curves[0].keys.length, 4);
-    const brute = bruteDistance(doc.curves[0], r.doc.curves[0]);
-    assert.ok(r.deviation >= brute * 0.9 && r.deviation > 0, `${type}: ${r.deviation} vs ${brute}`);
+    const both = (a, b) => Math.max(bruteDistance(a, b), bruteDistance(b, a));
+    const brute = both(doc.curves[0], r.doc.curves[0]);
+    assert.ok(Math.abs(r.deviation - brute) <= 0.02 * brute + 0.05, `${type}: reported ${r.deviation}, brute ${brute}`);
+    // The neighbours' least-squares refit beats removing the key alone.
+    const plain = { ...doc.curves[0], keys: doc.curves[0].keys.filter((_, j) => j !== 2) };
+    assert.ok(brute < both(doc.curves[0], plain), `${type}: ${brute} vs plain ${both(doc.curves[0], plain)}`);
   }
   const doc = docOf(wave);
   const r = deleteKeepingShape(doc, doc.curves[0].id, [0, 1, 2]);
