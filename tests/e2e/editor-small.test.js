@@ -282,3 +282,29 @@ test('the Closed checkbox gives an open Hermite curve\'s first key a real rate; 
   assert.deepEqual([c.keys[1].in, c.keys[1].out], [[118, 135], [153, 118]]);
   assert.deepEqual(page.errors, []);
 });
+
+test('pen: a double-click on the first key closes the curve and starts no new one; a double-click on the last key ends it', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  await loadCurves(page, []);
+  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setCamera({ x: -100, y: -100, zoom: 1 }); e.setTool('pen'); });
+  await frame(page);
+  for (const p of [[0, 0], [200, 0], [200, 200]]) await clickWorld(page, p);
+  const [x, y] = await page.evaluate(() => window.app.worldToScreen([0, 0]));
+  await page.mouse.dblclick(x, y);
+  let doc = await getDoc(page);
+  assert.equal(doc.curves.length, 1, 'no new curve from the second click');
+  assert.equal(doc.curves[0].closed, true);
+  assert.equal(doc.curves[0].keys.length, 3);
+
+  // A second curve ended by a double-click on its last key.
+  for (const p of [[400, 0], [500, 100]]) await clickWorld(page, p);
+  const [x2, y2] = await page.evaluate(() => window.app.worldToScreen([600, 0]));
+  await page.mouse.dblclick(x2, y2);
+  doc = await getDoc(page);
+  assert.equal(doc.curves.length, 2);
+  assert.deepEqual(doc.curves[1].keys.map((k) => k.p), [[400, 0], [500, 100], [600, 0]]);
+  assert.equal(doc.curves[1].closed, false);
+  await clickWorld(page, [300, 250]);
+  assert.equal((await getDoc(page)).curves.length, 3, 'the next click starts a new curve: the last one was ended');
+  assert.deepEqual(page.errors, []);
+});
