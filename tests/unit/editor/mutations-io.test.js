@@ -14,19 +14,20 @@ import { rng, makeCurve } from '../helpers.js';
 const corner = (p) => ({ p, in: p, out: p, continuity: 'C0' });
 const unxml = (s) => s.replace(/&quot;/g, '"').replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&amp;/g, '&');
 
-test('documentToSvg: the page is the visible curves\' box grown by half their stroke width and a 10-unit margin', () => {
+test('documentToSvg, area Content: the visible curves\' box grown by half their stroke width and a 10-unit margin', () => {
   const a = makeCurve('bezier', [[0, 0], [100, 50]].map(corner), { id: 'a' });
   a.style.width = 4;
   const hidden = { ...makeCurve('bezier', [[-500, -500], [900, 900]].map(corner), { id: 'h' }), hidden: true };
   const doc = restore({ format: 'spline-studio', version: 1, curves: [a, hidden] });
-  const svg = documentToSvg(doc);
+  const svg = documentToSvg(doc, null, { area: 'content' });
   assert.match(svg, /viewBox="-12 -12 124 74" width="124" height="74"/);
   // The document itself rides along in <metadata>, escaped, and reads back the same.
   const meta = /<metadata id="spline-studio" data-format="spline-studio">([^<]*)<\/metadata>/.exec(svg);
   assert.deepEqual(restore(unxml(meta[1])), doc);
   assert.equal((svg.match(/<path /g) ?? []).length, 1, 'the hidden curve is not drawn');
-  // An empty document has a default page.
-  assert.match(documentToSvg(restore({ format: 'spline-studio', version: 1, curves: [] })), /viewBox="-10 -10 120 120"/);
+  // The page (the default area) is the scene rectangle, also for a document without nodes.
+  assert.match(documentToSvg(doc), /viewBox="0 0 1280 720" width="1280" height="720"/);
+  assert.match(documentToSvg(restore({ format: 'spline-studio', version: 1, curves: [] })), /viewBox="0 0 1280 720"/);
 });
 
 test('documentToSvg: an animation\'s page is its scene rectangle', () => {
