@@ -1,7 +1,8 @@
-// The Select tool's `bending` state: Alt-drag on a segment bends it (doc/pathops.js bendSegment):
-// the point pressed follows the pointer exactly, the segment's ends stay, and smooth end keys keep
-// their joint (their other handle follows). One transaction: recomputed from the press on every
-// move, one undo entry on release, Esc restores the curve.
+// The Select tool's bend drag (its `dragging` state with m.bending; the tool keeps six states):
+// Alt-drag on a segment bends it (doc/pathops.js bendSegment): the point pressed follows the
+// pointer exactly, the segment's ends stay, and smooth end keys keep their joint (their other
+// handle follows). One transaction: recomputed from the press on every move; the dragging state's
+// up commits one undo entry, its Esc / cancel / leave restore the curve.
 import { bendSegment } from '../../doc/pathops.js';
 import { segmentCount, locate } from '../../splines/index.js';
 
@@ -24,8 +25,4 @@ export const bendingState = {
       ed.notify(`That edit was not made: ${err.message}.`, 'error', { key: 'bend' });
     }
   },
-  up(ed) { ed.commit(); return 'idle'; },
-  cancel(ed) { ed.cancel(); return 'idle'; },
-  key(ed, e) { if (e.key !== 'Escape') return false; ed.cancel(); return 'idle'; },
-  leave(ed) { ed.cancel(); return 'idle'; },
 };

@@ -104,7 +104,9 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
-        if (hit.kind === 'segment' && (e.altKey || m.start.altKey)) return 'bending'; // Alt-drag bends (bend.js)
+        // Alt-drag on a segment bends it: a drag of its own kind (bend.js), ended as any drag.
+        m.bending = hit.kind === 'segment' && !!(e.altKey || m.start.altKey);
+        if (m.bending) return 'dragging';
         // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
         // smooth and mirrored; on a key with one collapsed handle it pulls out that one, the key a
         // corner (its other handle stays); a key with both keeps them (Alt-drag a handle to break it).
@@ -168,6 +170,7 @@ export const selectTool = {
     },
     dragging: {
       enter(ed, e, m) {
+        if (m.bending) return bendingState.enter(ed, e, m);
         const hit = m.hit;
         m.curveId = hit.curveId;
         // The press may have selected this curve: its position is read again in the curve's space.
@@ -180,6 +183,7 @@ export const selectTool = {
         selectTool.states.dragging.move(ed, e, m);
       },
       move(ed, e, m) {
+        if (m.bending) return bendingState.move(ed, e, m);
         const target = dragTarget(ed, m.anchor, add(m.anchor, sub(e.world, m.start.world)), e.shiftKey, undefined, { ...m.snap, e });
         ed.apply(moveKeys(m.base, m.curveId, m.indices, sub(target, m.anchor)));
       },
@@ -205,7 +209,6 @@ export const selectTool = {
       key: escape,
       leave(ed) { ed.cancel(); return 'idle'; },
     },
-    bending: bendingState,
     // The box is in world coordinates; keys of a node's curves are compared where they are drawn.
     brushing: {
       enter(ed, e, m) { m.box = [screenToWorld(ed.camera, m.start.screen), screenToWorld(ed.camera, e.screen)]; ed.emit({ overlay: true }); },
