@@ -1,7 +1,7 @@
 // Constraints on dragged positions: grid snapping and Shift's angle steps: 45 degrees for keys
 // (moved along the axes and diagonals, as in Figma, Illustrator and Inkscape), 15 degrees for a
 // handle's angle (finer, as Inkscape's default rotation snap).
-import { nearest, boxOf, pointAt, segmentCount, applyAffine, invertAffine } from '../splines/index.js';
+import { nearest, bounds, pointAt, segmentCount, applyAffine, invertAffine } from '../splines/index.js';
 
 export const KEY_STEP = Math.PI / 4;
 export const HANDLE_STEP = Math.PI / 12;
@@ -52,18 +52,23 @@ export const movedBeyond = (a, b, px = DRAG_THRESHOLD) => Math.hypot(a[0] - b[0]
 // screen pixels (SNAP_RADIUS_PX) turned into world units by the zoom. Precedence: a key within the
 // radius wins over a midpoint, a midpoint over a point on a curve, that over the grid; among
 // targets of one kind the nearest wins. Candidate curves are prefiltered by a cached box (the
-// curve's box from the core's tree joined with its keys, which a B-spline's may lie outside).
+// curve's exact bounds joined with its keys, which a B-spline's may lie outside).
 
 export const SNAP_RADIUS_PX = 8;
 export const SNAP_LABELS = Object.freeze({ key: 'key', midpoint: 'midpoint', curve: 'on curve', grid: 'grid' });
 
 const localBoxes = new WeakMap(); // curve object -> [x0, y0, x1, y1] in its own space
+const worldBoxes = new WeakMap(); // curve object -> { matrix, box } for the last matrix seen
 const midpointCache = new WeakMap(); // curve object -> [[x, y], ...] in its own space
 
+// The curve's exact bounds (the core's bounds: cheap once the curve is compiled, as drawing does)
+// joined with its keys. Not boxOf: that builds the nearest-point tree, which only the few curves
+// near the pointer need.
 function localBox(curve) {
   let b = localBoxes.get(curve);
   if (b) return b;
-  b = curve.keys.length ? boxOf(curve) : [Infinity, Infinity, -Infinity, -Infinity];
+  const e = bounds(curve);
+  b = [e.min[0], e.min[1], e.max[0], e.max[1]];
   for (const k of curve.keys) {
     if (k.p[0] < b[0]) b[0] = k.p[0];
     if (k.p[0] > b[2]) b[2] = k.p[0];
@@ -74,12 +79,23 @@ function localBox(curve) {
   return b;
 }
 
-/** The world box of a target (its local box's corners through the matrix). */
+/** The world box of a target: its local box's corners through the matrix (kept while the matrix object is the same). */
 function worldBoxOf(curve, matrix) {
   const b = localBox(curve);
   if (!matrix) return b;
-  const cs = [[b[0], b[1]], [b[2], b[1]], [b[0], b[3]], [b[2], b[3]]].map((p) => applyAffine(matrix, p));
-  return [Math.min(...cs.map((c) => c[0])), Math.min(...cs.map((c) => c[1])), Math.max(...cs.map((c) => c[0])), Math.max(...cs.map((c) => c[1]))];
+  const w = worldBoxes.get(curve);
+  if (w && w.matrix === matrix) return w.box;
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const [x, y] of [[b[0], b[1]], [b[2], b[1]], [b[0], b[3]], [b[2], b[3]]]) {
+    const p = applyAffine(matrix, [x, y]);
+    if (p[0] < x0) x0 = p[0];
+    if (p[0] > x1) x1 = p[0];
+    if (p[1] < y0) y0 = p[1];
+    if (p[1] > y1) y1 = p[1];
+  }
+  const box = [x0, y0, x1, y1];
+  worldBoxes.set(curve, { matrix, box });
+  return box;
 }
 
 /** The midpoints of a curve's segments: pointAt at u = (i + 1/2) / count, segment i's middle parameter. */
