@@ -141,7 +141,7 @@ test('the help lists copy, cut and paste', { timeout: 120000 }, async () => {
   const dialog = page.locator('dialog[open]');
   await dialog.waitFor();
   const text = (await dialog.locator('table').innerText()).replace(/\s+/g, ' ');
-  for (const k of ['Ctrl + C', 'Ctrl + X', 'Ctrl + V', 'Alt + drag inside a filled shape']) assert.ok(text.includes(k), `${k} is listed`);
+  for (const k of ['Ctrl + C', 'Ctrl + X', 'Ctrl + V', 'Alt + drag on a fill']) assert.ok(text.includes(k), `${k} is listed`);
   await page.keyboard.press('Escape');
 });
 

@@ -94,7 +94,7 @@ export function showShortcuts(dialog, shortcuts) {
     [['Space + drag'], 'Pan'], [['Ctrl + wheel', 'pinch'], 'Zoom around the cursor'], [['Wheel'], 'Pan'],
     [['Shift while dragging'], 'Constrain: 45° steps for keys, 15° for handles'],
     [['Alt + drag a handle'], 'Break the joint (corner)'], [['Alt + drag a corner key'], 'Pull out smooth handles'],
-    [['Alt + drag inside a filled shape'], 'Box select from there (the shape does not move)'],
+    [['Alt + drag on a fill'], 'Box select from inside a filled shape (it does not move)'],
     [[`${mod} + C`, `${mod} + X`, `${mod} + V`], 'Copy, cut, paste the selected curves (a paste whose place is out of view lands at its centre)'],
     [['Enter', 'Esc'], 'End the curve being drawn; Esc cancels a drag'],
     [['Arrow keys in a number field'], 'Step the value (Shift: 10, Alt: 0.1)'],
