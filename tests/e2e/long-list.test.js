@@ -27,3 +27,19 @@ test('a 9,990-curve document: the list fills over frames to every row, the selec
   assert.equal(await page.locator('#curves-panel .curves-count').textContent(), '9990');
   assert.deepEqual(page.errors.filter((e) => !/too large to be saved/.test(e)), []);
 });
+
+test('2,000 nodes: the Nodes list fills over frames to every row in tree order', { timeout: 180000 }, async () => {
+  const page = await env.open();
+  const made = await page.evaluate(() => {
+    const curves = Array.from({ length: 2000 }, (_, i) => ({ id: `k${i}`, keys: [{ p: [i, 0] }, { p: [i, 5] }] }));
+    const nodes = Array.from({ length: 2000 }, (_, i) => ({ id: `n${i}`, name: `Node ${i}`, shape: { curves: [`k${i}`] } }));
+    window.app.loadDocument({ format: 'spline-studio', version: 2, curves, scene: { nodes } });
+    return document.querySelectorAll('#nodes-panel .node-row').length;
+  });
+  assert.ok(made < 2000, `rows are made over several frames (${made} at once)`);
+  await page.waitForFunction(() => document.querySelectorAll('#nodes-panel .node-row').length === 2000, null, { timeout: 120000 });
+  const order = await page.evaluate(() => [...document.querySelectorAll('#nodes-panel .node-row')].map((li) => li.dataset.id));
+  const expected = await page.evaluate(async () => (await import('/src/anim/ui/model.js')).nodeTree(window.app.editor.doc).map((t) => t.node.id));
+  assert.deepEqual(order, expected);
+  assert.deepEqual(page.errors.filter((e) => !/too large to be saved/.test(e)), []);
+});

@@ -68,6 +68,8 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
   }
 
   let lastNodes = null, lastTracks = null, lastSel;
+  let fillFrame = 0;
+  const MAKE_PER_FRAME = 400;
   function render() {
     const doc = editor.doc, sel = editor.selectedNodeId;
     if (doc.scene.nodes === lastNodes && doc.animation.tracks === lastTracks && sel === lastSel) return;
@@ -79,16 +81,22 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     const keyed = new Set(doc.animation.tracks.filter((t) => t.keys.length).map((t) => t.node));
     const focused = root.contains(document.activeElement) ? document.activeElement : null;
     const seen = new Set();
-    let at = list.firstElementChild;
+    let at = list.firstElementChild, made = 0, later = false;
     for (const { node: n, depth } of tree) {
       seen.add(n.id);
       let r = rows.get(n.id);
-      if (!r) { r = makeRow(n.id); rows.set(n.id, r); }
+      if (!r) {
+        // At most MAKE_PER_FRAME new rows a frame (the selected one always): an import of
+        // thousands of groups fills the list over a few frames instead of blocking the page.
+        if (made >= MAKE_PER_FRAME && n.id !== sel) { later = true; continue; }
+        r = makeRow(n.id); rows.set(n.id, r); made++;
+      }
       const sig = JSON.stringify([n.name, n.hidden, depth, n.id === sel, keyed.has(n.id)]);
       if (sig !== r.sig) { r.sig = sig; updateRow(r, n, depth, n.id === sel, keyed.has(n.id)); }
       if (r.li === at) at = at.nextElementSibling;
       else list.insertBefore(r.li, at);
     }
+    if (later && !fillFrame) fillFrame = requestAnimationFrame(() => { fillFrame = 0; lastNodes = null; render(); });
     for (const [id, r] of rows) if (!seen.has(id)) { r.li.remove(); rows.delete(id); if (editing?.id === id) editing = null; }
     if (focused && !root.contains(document.activeElement)) {
       if (focused.isConnected) focused.focus({ preventScroll: true }); else section.focus({ preventScroll: true });
