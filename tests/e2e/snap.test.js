@@ -102,7 +102,8 @@ test('the grid size field moves grid snaps, refuses bad values, and survives a r
   assert.equal(await field.inputValue(), '25');
   await page.getByText(/Grid size must be between/).first().waitFor();
 
-  await page.waitForTimeout(400); // the view prefs are written 150 ms after a change
+  // The view prefs are written 150 ms after a change: wait for the stored value, not a sleep.
+  await page.waitForFunction(() => JSON.parse(localStorage.getItem('spline-studio:view') ?? '{}').gridSize === 25);
   await page.reload();
   await page.waitForFunction(() => window.app && window.app.ready === true);
   assert.equal(await page.evaluate(() => window.app.editor.options.gridSize), 25);

@@ -132,8 +132,12 @@ test('the view (zoom, pan, grid, snap) survives a reload', async () => {
   const centre = await page.evaluate((p) => window.app.screenToWorld(p), [x, y]);
   const c0 = await camera(page);
   const o0 = await page.evaluate(() => ({ grid: window.app.editor.options.grid, snap: window.app.editor.options.snap }));
-  await page.waitForFunction(() => !!localStorage.getItem('spline-studio:view'));
-  await page.waitForTimeout(300); // the last change is written 150 ms after it (or on pagehide)
+  // The last change is written 150 ms after it (or on pagehide): wait until what is stored is
+  // the view as it is now.
+  await page.waitForFunction(() => {
+    const v = JSON.parse(localStorage.getItem('spline-studio:view') ?? 'null'), c = window.app.editor.camera, o = window.app.editor.options;
+    return v && v.zoom === c.zoom && v.grid === !!o.grid && v.snap === !!o.snap && Math.abs(v.cx - (c.x + window.app.editor.viewport.width / 2 / c.zoom)) < 1e-9;
+  });
   await page.reload();
   await page.waitForFunction(() => window.app && window.app.ready === true);
   const c1 = await camera(page);
@@ -167,6 +171,10 @@ test('a two-finger pinch zooms around its midpoint: the world point under the fi
     await touch('touchMove', [a, b]);
   }
   const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+  // Under load the last move may be handled a frame later: wait for the camera to settle there
+  // (the assertions below still decide).
+  await page.waitForFunction((z) => Math.abs(window.app.editor.camera.zoom / z - 2) < 0.02, z0, { timeout: 10000 }).catch(() => {});
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
   const z1 = (await camera(page)).zoom;
   assert.ok(Math.abs(z1 / z0 - 2) < 0.02, `zoom follows the spread (${z1 / z0})`);
   const back = await toPage(page, world);
