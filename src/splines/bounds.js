@@ -54,3 +54,20 @@ export function bounds(curve) {
   }
   return { min: [x0, y0], max: [x1, y1] };
 }
+
+/**
+ * The smallest box holding every box of `boxes` (any iterable of { min: [x, y], max: [x, y] });
+ * null and undefined entries are skipped; null when none is left. A new box: no argument is
+ * shared or changed.
+ */
+export function unionBox(boxes) {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, any = false;
+  for (const b of boxes) {
+    if (!b) continue;
+    any = true;
+    // Math.min, not <: a NaN corner makes the union NaN (it is not silently dropped).
+    x0 = Math.min(x0, b.min[0]); y0 = Math.min(y0, b.min[1]);
+    x1 = Math.max(x1, b.max[0]); y1 = Math.max(y1, b.max[1]);
+  }
+  return any ? { min: [x0, y0], max: [x1, y1] } : null;
+}
