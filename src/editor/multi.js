@@ -7,6 +7,7 @@
 // transformCurve (splines/affine.js) maps a curve exactly: points (keys, Bezier handles, B-spline
 // and Catmull-Rom keys) by the affine map, Hermite rates by its linear part.
 import { bounds, transformCurve, multiplyAffine, invertAffine, drawCurve } from '../splines/index.js';
+import { unionBox } from '../splines/bounds.js';
 import { updateCurve, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
 import { worldToScreen } from './camera.js';
 import { worldTransform, COLORS } from './canvas.js';
@@ -43,14 +44,8 @@ export function worldBox(curve, M = null) {
   return bounds(M ? transformCurve(curve, M) : curve);
 }
 
-export function unionBox(boxes) {
-  let out = null;
-  for (const b of boxes) {
-    if (!b) continue;
-    out = out ? { min: [Math.min(out.min[0], b.min[0]), Math.min(out.min[1], b.min[1])], max: [Math.max(out.max[0], b.max[0]), Math.max(out.max[1], b.max[1])] } : { min: [...b.min], max: [...b.max] };
-  }
-  return out;
-}
+// The union of boxes is the splines' one (re-exported: this module's importers keep their import).
+export { unionBox };
 
 export const boxCentre = (b) => [(b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2];
 
