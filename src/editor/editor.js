@@ -16,6 +16,7 @@ import { Store } from '../doc/store.js';
 import { nodesByCurve } from '../doc/nodes.js';
 import { limitProblem } from '../doc/commands.js';
 import { bounds, applyAffine, HAS_HANDLES } from '../splines/index.js';
+import { unionBox } from '../splines/bounds.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
 import { hitTest, spaceOf } from './hit.js';
 import { roundToView } from './snap.js';
@@ -365,7 +366,7 @@ export class Editor {
 
   /** Bounds of the given curves (default: all visible), or null if there is nothing. */
   boundsOf(curves = this.doc.curves.filter((c) => !c.hidden)) {
-    let box = null;
+    const boxes = [];
     for (const c of curves) {
       if (!c.keys.length) continue;
       let b = bounds(c);
@@ -375,9 +376,9 @@ export class Editor {
         const pts = [[b.min[0], b.min[1]], [b.max[0], b.min[1]], [b.min[0], b.max[1]], [b.max[0], b.max[1]]].map((p) => applyAffine(m, p));
         b = { min: [Math.min(...pts.map((p) => p[0])), Math.min(...pts.map((p) => p[1]))], max: [Math.max(...pts.map((p) => p[0])), Math.max(...pts.map((p) => p[1]))] };
       }
-      box = box ? { min: [Math.min(box.min[0], b.min[0]), Math.min(box.min[1], b.min[1])], max: [Math.max(box.max[0], b.max[0]), Math.max(box.max[1], b.max[1])] } : b;
+      boxes.push(b);
     }
-    return box;
+    return unionBox(boxes);
   }
 
   fitAll() {
