@@ -8,6 +8,7 @@ import { arcLengths, cornersOf, dashPieces } from './dash.js';
 import { runsWithout } from './paths.js';
 import { paints } from './color.js';
 import { capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
+import { unionBox } from '../../splines/bounds.js';
 
 const cache = new WeakMap();
 const KEEP_LEVELS = 3;
@@ -105,12 +106,11 @@ export function skippedStroke(curve, level, tolPx, skip) {
 
 const pad = (b, r) => [b[0] - r, b[1] - r, b[2] + r, b[3] + r];
 
-/** Union of boxes (nulls ignored), or null. */
-export function unionBox(boxes) {
-  let u = null;
-  for (const b of boxes) {
-    if (!b) continue;
-    u = u ? [Math.min(u[0], b[0]), Math.min(u[1], b[1]), Math.max(u[2], b[2]), Math.max(u[3], b[3])] : b.slice();
-  }
-  return u;
+/**
+ * Union of this module's flat boxes [x0, y0, x1, y1] (nulls ignored), or null: the splines' one
+ * union of boxes (splines/bounds.js), converted to and from its { min, max } shape.
+ */
+export function unionFlatBox(boxes) {
+  const u = unionBox(boxes.map((b) => b && { min: [b[0], b[1]], max: [b[2], b[3]] }));
+  return u && [u.min[0], u.min[1], u.max[0], u.max[1]];
 }

@@ -7,7 +7,7 @@
 // its triangles go with the strokes, before them.
 // A layer is what must be drawn in order: one fill and the strokes on it. Consecutive layers
 // whose screen boxes do not overlap are drawn together (see webgl2.js).
-import { curveGeometry, fillOf, skippedStroke, unionBox } from './geometry.js';
+import { curveGeometry, fillOf, skippedStroke, unionFlatBox as unionBox } from './geometry.js';
 import { compoundCurves, compoundPaint } from './paths.js';
 import { parseColor } from './color.js';
 import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/style.js';
