@@ -28,8 +28,10 @@ import { handTool } from './tools/hand.js';
 import { drawTool } from './tools/draw.js';
 
 export const TOOLS = { select: selectTool, pen: penTool, delete: deleteTool, hand: handTool, draw: drawTool };
+// The tool Space and the middle button lend to any other for as long as they are held.
+const PAN_TOOL = 'hand';
 
-/** Ids of the curves of a document that have a single key, but for the one the pen is drawing. */
+/** Ids of the curves of a document that have a single key, but for the one a tool is drawing. */
 const stubs = (doc, drawing) => doc.curves.filter((c) => c.keys.length < 2 && c.id !== drawing).map((c) => c.id);
 
 /**
@@ -246,7 +248,7 @@ export class Editor {
 
   /** End whatever a tool is in the middle of (a drag, a pull): its transaction is cancelled. */
   interrupt() {
-    for (const m of Object.values(this.machines)) if (m.state !== m.tool.initial) m.send('cancel', {});
+    for (const m of Object.values(this.machines)) if (m.busy) m.send('cancel', {});
     this.cancel();
   }
 
@@ -260,7 +262,7 @@ export class Editor {
     // A curve's first key alone is not a state worth returning to: undoing its second key undoes
     // the first too, so no undo step leaves a curve of one key behind.
     const grown = (id) => from.curves.some((c) => c.id === id && c.keys.length >= 2);
-    if (stubs(this.history.present, this.machines.pen.memory.drawingId).some(grown) && canUndo(this.history)) this.history = undo(this.history);
+    if (stubs(this.history.present, this.drawingCurveId()).some(grown) && canUndo(this.history)) this.history = undo(this.history);
     this.fixSelection();
     this.emit({ doc: true });
   }
@@ -281,7 +283,7 @@ export class Editor {
     this.history = redo(this.history);
     // The mirror of undo: a redo that brings a curve back with one key goes on to its second.
     const fresh = (id) => !from.curves.some((c) => c.id === id);
-    if (stubs(this.history.present, this.machines.pen.memory.drawingId).some(fresh) && canRedo(this.history)) this.history = redo(this.history);
+    if (stubs(this.history.present, this.drawingCurveId()).some(fresh) && canRedo(this.history)) this.history = redo(this.history);
     this.fixSelection();
     this.emit({ doc: true });
   }
@@ -294,7 +296,7 @@ export class Editor {
   load(input, label = 'Open document', { resetHistory = false } = {}) {
     const doc = restore(input);
     this.interrupt();
-    this.machines.pen.memory.drawingId = null; // a curve of the old document is not being drawn
+    for (const m of Object.values(this.machines)) m.reset(); // nothing of the old document is being drawn
     if (resetHistory) this.history = createHistory(doc);
     else this.history = push(this.history, doc, label);
     this.selection = { curveId: null, keys: [] };
@@ -431,8 +433,8 @@ export class Editor {
 
   /** The tool that receives pointer input: Space or the middle button borrow the hand. */
   activeMachine(e) {
-    const hand = this.machines.hand;
-    if (hand.state !== 'idle') return hand;
+    const hand = this.machines[PAN_TOOL];
+    if (hand.busy) return hand;
     if (e && (e.button === 1 || (this.spaceHeld && e.type === 'down'))) return hand;
     return this.machines[this.tool];
   }
@@ -446,6 +448,12 @@ export class Editor {
     this.pointer = ev;
     this.activeMachine(ev).send(type, ev);
   }
+
+  /** The curve the editor's tool is in the middle of drawing (the pen's), or null. */
+  drawingCurveId() { return this.machines[this.tool]?.drawingCurveId() ?? null; }
+
+  /** Draw what the editor's tool shows over the scene (the pen's rubber band, the select box). */
+  toolOverlay(ctx, dpr) { this.machines[this.tool]?.overlay(ctx, dpr); }
 
   /** Key input for the tools (Escape, Enter); shortcuts are handled by shortcuts.js. */
   toolKey(e) { return this.activeMachine(null).send('key', e); }
