@@ -1,19 +1,18 @@
-// Drawing the editor into Canvas2D contexts. Two layers: the scene (grid and curves; redrawn when
-// the document or the view changes, cached during drags) and the overlay (keys, handles, hover,
-// selection box, math construction; redrawn on pointer moves). Curves draw through the path
-// protocol (drawCurve) in world coordinates; markers are placed in screen pixels so they stay
-// crisp and the same size at any zoom.
+// Drawing the editor into Canvas2D contexts, one function per layer of view.js: the scene (grid,
+// artboard and curves; redrawn when the document or the view changes, drawn once per drag without
+// what the drag moves), the keys layer (the selected curve's outline, polygons and key markers;
+// redrawn with the document and the selection) and the overlay (hover, handles, the math
+// construction, the moving part of a drag, then the active tool's own overlay: machine.js;
+// redrawn on pointer moves). Curves draw through the path protocol (drawCurve) in world
+// coordinates; markers are placed in screen pixels so they stay crisp and the same size at any zoom.
 import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount } from '../splines/index.js';
-import { COLORS, worldTransform } from './canvas.js';
+import { COLORS, worldTransform, drawSelectionBox } from './canvas.js';
 import { gridLineStep, drawSnapGuide } from './snap.js';
 import { worldToScreen } from './camera.js';
 import { handleKeys, handleSides, spaceOf } from './hit.js';
-import { continuation } from './tools/pen.js';
 import { drawConstruction } from './construction.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../doc/style.js';
 import { nodesByCurve } from '../doc/nodes.js';
-
-
 
 /** The page: background, grid, then the artboard (the scene rectangle: its colour and a thin frame). */
 export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
@@ -130,7 +129,7 @@ function drawRuns(ctx, curve, keep) {
 
 /**
  * The scene layer: grid and every visible curve. `dynamic` = { curveId, segments: Set } leaves
- * those segments (and, for filled curves, the whole curve) to the overlay during a drag.
+ * those segments (the whole curve when it moves whole: a fill or a dash) to the overlay during a drag.
  */
 export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
   drawGrid(ctx, ed, dpr);
@@ -256,7 +255,12 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
   }
 }
 
-/** The overlay layer: hover, handles, the math construction, the selection box, and during a drag the moving segments and keys. */
+/**
+ * The overlay layer: during a drag the moving segments and keys, then hover, handles, the math
+ * construction, the snap guide, the editor's extra overlays, and last what the editor's tool draws
+ * (`ed.toolOverlay`: the pen's rubber band, the select box, the stroke being drawn). `box` (two
+ * world corners) draws a selection box for a caller that keeps one itself.
+ */
 export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   const { width, height } = ed.viewport;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -293,16 +297,10 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
       ctx.beginPath(); ctx.arc(x, y, 8, 0, 2 * Math.PI); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke();
     }
   }
-  drawPenPreview(ctx, ed, dpr);
   drawSnapGuide(ctx, ed, dpr);
   for (const draw of ed.overlays ?? []) { ctx.save(); draw(ctx, ed, dpr); ctx.restore(); }
-  if (box) {
-    const a = worldToScreen(ed.camera, box[0]), b = worldToScreen(ed.camera, box[1]);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = 'rgba(37, 99, 235, 0.08)'; ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1;
-    ctx.fillRect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
-    ctx.strokeRect(Math.min(a[0], b[0]) + 0.5, Math.min(a[1], b[1]) + 0.5, Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
-  }
+  if (box) drawSelectionBox(ctx, ed.camera, dpr, box);
+  if (ed.toolOverlay) { ctx.save(); ed.toolOverlay(ctx, dpr); ctx.restore(); }
 }
 
 /**
@@ -334,15 +332,4 @@ function drawDynamic(ctx, ed, doc, c, segments) {
   ctx.save(); ctx.beginPath();
   drawRuns(ctx, c, (i) => segments.has(i));
   strokePath(ctx, c.style, alpha); ctx.restore();
-}
-
-function drawPenPreview(ctx, ed, dpr) {
-  if (ed.tool !== 'pen' || ed.machines.pen.state !== 'idle' || !ed.pointer || ed.hover) return;
-  const cont = continuation(ed);
-  if (!cont) return;
-  const k = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1];
-  const a = spaceOf(ed.camera, ed.matrixOf?.(cont.curve.id) ?? null).toScreen(k.p), b = ed.pointer.screen;
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]);
-  ctx.setLineDash([5, 4]); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
 }

@@ -1,9 +1,10 @@
-// The DOM side of the canvas: stacked layers (the grid, the scene drawn by the injected
-// `sceneRenderer` — the animator's renderer — or by Canvas2D here, keys, overlay), sized to CSS
-// pixels x devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel;
-// wheel and pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first
-// calls the `onFrame` hook (the animator's clock). During a drag the scene is rendered once
-// without the segments being edited, and only those are drawn per frame.
+// The DOM side of the canvas: three stacked canvases (scene: the grid, and the shapes when there
+// is no `sceneRenderer`; keys; overlay), the injected `sceneRenderer` (the animator's renderer)
+// drawing the shapes in its own element between scene and keys; sized to CSS pixels x
+// devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel; wheel and
+// pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first calls the
+// `onFrame` hook (the animator's clock). During a drag the scene is rendered once without the
+// segments being edited, and only those are drawn per frame, on the overlay.
 //   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }), ghosts?(ctx, doc, dpr) }
 //   (`ghosts` draws over the scene, under the key markers: the animator's onion skin)
 import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
@@ -107,7 +108,8 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
       }
     }
     sceneDirty = keysDirty = false;
-    if (overlayDirty) drawOverlay(octx, editor, dpr, { dynamic, box: editor.machines.select.memory.box ?? null });
+    // The overlay ends with what the editor's tool draws (the select box, the pen's rubber band).
+    if (overlayDirty) drawOverlay(octx, editor, dpr, { dynamic });
     overlayDirty = false;
     if (stats.record) {
       // Work per frame: handling the input events since the last frame, plus drawing.

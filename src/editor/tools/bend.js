@@ -1,8 +1,9 @@
-// The Select tool's bend drag (its `dragging` state with m.bending; the tool keeps six states):
-// Alt-drag on a segment bends it (doc/pathops.js bendSegment): the point pressed follows the
-// pointer exactly, the segment's ends stay, and smooth end keys keep their joint (their other
-// handle follows). One transaction: recomputed from the press on every move; the dragging state's
-// up commits one undo entry, its Esc / cancel / leave restore the curve.
+// The Select tool's bend drag (its `dragging` state with m.bending; the tool keeps six states): a
+// drag on a segment of the selected curve, or Alt-drag on any segment, bends it (doc/pathops.js
+// bendSegment): the point pressed follows the pointer exactly, the segment's ends stay, and smooth
+// end keys keep their joint (their other handle follows). One transaction: recomputed from the
+// press on every move; the dragging state's up commits one undo entry, its Esc / cancel / leave
+// restore the curve.
 import { bendSegment } from '../../doc/pathops.js';
 import { segmentCount, locate } from '../../splines/index.js';
 

@@ -3,10 +3,11 @@
 // (editor.options.drawTolerance, default 2), turned into document units by the zoom at the
 // press. Samples are taken in document coordinates from every pointer event, the coalesced ones
 // too where the browser offers them (view.js passes them as e.coalesced); pressure is not read.
-// The raw stroke is drawn live on the overlay (drawStroke). A stroke that ends within 8 pixels of
-// its start closes the curve. The curve is a free one (world coordinates, as the pen's new curves
-// are), added as one undo entry and selected; Esc, a cancelled pointer or a lost capture drop the
-// stroke and add nothing. A press without a drag (one sample) adds nothing either.
+// The raw stroke is drawn live on the overlay (drawStroke, the tool's overlay: machine.js). A
+// stroke that ends within 8 pixels of its start closes the curve. The curve is a free one (world
+// coordinates, as the pen's new curves are), added as one undo entry and selected; Esc, a
+// cancelled pointer or a lost capture drop the stroke and add nothing. A press without a drag
+// (one sample) adds nothing either.
 //   idle -> drawing -> idle
 import { fitStroke } from '../../splines/sketch.js';
 import { createCurve } from '../../doc/commands.js';
@@ -53,6 +54,7 @@ function finish(ed, m) {
 
 export const drawTool = {
   id: 'draw', initial: 'idle',
+  overlay: (ctx, ed, dpr, m, state) => drawStroke(ctx, ed, dpr, m, state),
   states: {
     idle: {
       down(ed, e, m) {
@@ -82,10 +84,13 @@ export const drawTool = {
   },
 };
 
-/** Overlay drawer: the stroke being drawn, as sampled (through the camera, should the view move). */
-export function drawStroke(ctx, ed, dpr) {
-  const m = ed.machines.draw?.memory;
-  if (!m?.points?.length || ed.machines.draw.state !== 'drawing') return;
+/**
+ * The draw tool's overlay: the stroke being drawn (memory m, in state 'drawing'), as sampled,
+ * through the camera should the view move. Called without m and state (as an `editor.overlays`
+ * drawer) it draws nothing: the editor draws its tool's overlay itself.
+ */
+export function drawStroke(ctx, ed, dpr, m = null, state = null) {
+  if (!m?.points?.length || state !== 'drawing') return;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.beginPath();
   for (const p of m.points) { const [x, y] = worldToScreen(ed.camera, p); ctx.lineTo(x, y); }

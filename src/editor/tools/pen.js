@@ -6,12 +6,15 @@
 // closing tangent); a second click on the key just placed (a double-click), Enter or Esc ends it.
 // From the keyboard, A adds a key (see keyboardKey).
 // A curve the pen leaves with one key is removed. Adding a key and pulling its tangent is one undo
-// entry.
+// entry. Its overlay is the dashed rubber band from the end it continues to the pointer; the curve
+// being drawn is what drawingCurveId answers (machine.js).
 //   idle -> pulling -> idle
 import { appendKey, createCurve, insertKeyAt, setHandle, setKeyPosition, setCurveProps, setContinuityOf, curveById, removeCurve, updateCurve } from '../../doc/commands.js';
 import { makeKey, HAS_HANDLES } from '../../splines/index.js';
 import { snapToGrid, snapDrag, constrainAngle, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { hover } from './select.js';
+import { spaceOf } from '../hit.js';
+import { COLORS } from '../canvas.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
 const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
@@ -20,11 +23,11 @@ const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (
 
 /**
  * The open curve the pen continues, and at which end: { curve, atStart } or null. It is the
- * curve being drawn, or any open curve whose first or last key is the one selected.
+ * curve being drawn (in the pen's memory m), or any open curve whose first or last key is the one
+ * selected.
  */
-export function continuation(ed) {
+export function continuation(ed, m) {
   // While a curve is being drawn every click continues it, whatever else is selected or hit.
-  const m = ed.machines.pen.memory;
   const drawn = m.drawingId ? ed.doc.curves.find((x) => x.id === m.drawingId) : null;
   if (drawn && !drawn.closed) return { curve: drawn, atStart: !!m.drawingAtStart && drawn.keys.length > 1 };
   const c = ed.selectedCurve();
@@ -59,7 +62,7 @@ function finish(ed, m) {
 // The arrow keys then move it, Enter ends the curve.
 const KEY_STEP_PX = 40;
 function keyboardKey(ed, m) {
-  const cont = continuation(ed);
+  const cont = continuation(ed, m);
   let doc, id, index;
   if (cont) {
     const end = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1].p;
@@ -80,14 +83,30 @@ function keyboardKey(ed, m) {
   return undefined;
 }
 
+// The rubber band: from the end the next click continues to the pointer, while nothing is under it.
+function overlay(ctx, ed, dpr, m, state) {
+  if (state !== 'idle' || !ed.pointer || ed.hover) return;
+  const cont = continuation(ed, m);
+  if (!cont) return;
+  const k = cont.curve.keys[cont.atStart ? 0 : cont.curve.keys.length - 1];
+  const a = spaceOf(ed.camera, ed.matrixOf?.(cont.curve.id) ?? null).toScreen(k.p), b = ed.pointer.screen;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]);
+  ctx.setLineDash([5, 4]); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke(); ctx.setLineDash([]);
+}
+
 export const penTool = {
   id: 'pen', initial: 'idle',
+  overlay,
+  drawingCurveId: (ed, m) => m.drawingId ?? null,
+  // A curve of the old document is not being drawn, nor was one just closed.
+  reset(ed, m) { m.drawingId = null; m.drawingAtStart = false; m.justClosed = null; },
   states: {
     idle: {
       move(ed, e, m) {
         if (m.justClosed && movedBeyond(e.screen, m.justClosed.screen, 8)) m.justClosed = null;
         hover(ed, e);
-        if (continuation(ed)) ed.emit({ overlay: true }); // the dashed preview follows the pointer
+        if (continuation(ed, m)) ed.emit({ overlay: true }); // the dashed preview follows the pointer
       },
       down(ed, e, m) {
         if (e.button !== 0) return;
@@ -97,7 +116,7 @@ export const penTool = {
         const closedNow = m.justClosed;
         m.justClosed = null;
         if (closedNow && hit && hit.curveId === closedNow.id && !movedBeyond(e.screen, closedNow.screen, 8)) return;
-        const cont = continuation(ed);
+        const cont = continuation(ed, m);
         const drawing = !!cont && cont.curve.id === m.drawingId;
         if (hit?.kind === 'key' && cont && hit.curveId === cont.curve.id) {
           const last = cont.curve.keys.length - 1;

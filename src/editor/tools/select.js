@@ -1,6 +1,7 @@
 // Select tool (V): click keys, handles and curves; Shift-click toggles keys; drag moves keys,
-// handles or a whole curve as one transaction; Alt-drag on a segment bends it (bend.js); drag on
-// empty canvas draws a selection box.
+// handles or a whole curve as one transaction; a drag on a segment of the curve already selected
+// (as in Inkscape's node tool), or Alt-drag on any segment, bends it (bend.js); drag on empty
+// canvas draws a selection box (the tool's overlay).
 // Several curves (multi.js): Shift-click a curve adds or removes it; a box drawn with no curve
 // selected selects the curves wholly inside it; with 2+ curves selected their bounding box moves
 // (inside), scales (a handle; Shift: proportions, Alt: from the centre) and rotates (just outside
@@ -13,6 +14,7 @@ import { dragTarget, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
 import { multiOf, boxHit, boxCursor, dragTransform, transformCurves, worldBox } from '../multi.js';
 import { bendingState } from './bend.js';
+import { drawSelectionBox } from '../canvas.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
 const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (c) => ({
@@ -41,6 +43,8 @@ function escape(ed, e) {
 
 export const selectTool = {
   id: 'select', initial: 'idle',
+  // The box being drawn (brushing), in world coordinates.
+  overlay(ctx, ed, dpr, m, state) { if (state === 'brushing' && m.box) drawSelectionBox(ctx, ed.camera, dpr, m.box); },
   states: {
     idle: {
       move: hover,
@@ -50,6 +54,8 @@ export const selectTool = {
         const under = ed.hitTest(e.screen);
         const hit = e.altKey && under?.kind === 'fill' ? null : under;
         m.start = e; m.hit = hit; m.wasSelected = false; m.boxDrag = null; m.curvePick = null;
+        // A press on a segment of the one curve selected before it: a drag from there bends it.
+        m.onSelected = hit?.kind === 'segment' && hit.curveId === ed.selection.curveId && !ed.selection.curves?.length;
         m.hadCurve = !!ed.selection.curveId;
         const multi = multiOf(ed);
         // Several curves: their box's handles and rotate zones first, Shift-click toggles a curve,
@@ -104,8 +110,9 @@ export const selectTool = {
         const hit = m.hit;
         if (!hit) return 'brushing';
         if (hit.kind === 'handle') return 'draggingHandle';
-        // Alt-drag on a segment bends it: a drag of its own kind (bend.js), ended as any drag.
-        m.bending = hit.kind === 'segment' && !!(e.altKey || m.start.altKey);
+        // A drag on a segment of the selected curve, or Alt-drag on any segment, bends it: a drag of
+        // its own kind (bend.js), ended as any drag. A segment of another curve moves that curve.
+        m.bending = hit.kind === 'segment' && !!(m.onSelected || e.altKey || m.start.altKey);
         if (m.bending) return 'dragging';
         // Alt-drag on a Bezier or Hermite key without handles (a clicked corner) pulls them out,
         // smooth and mirrored; on a key with one collapsed handle it pulls out that one, the key a
