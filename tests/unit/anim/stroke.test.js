@@ -5,26 +5,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { rng, approx } from '../helpers.js';
+import { area, covered } from './triangles.js';
 import { strokeTriangles, dotTriangles, arcStep } from '../../../src/anim/render/stroke.js';
 import { dashStart, dashIntervals, dashPieces, measureCubic, cubicLength, arcLengths, cornersOf } from '../../../src/anim/render/dash.js';
 import { flattenCurve } from '../../../src/anim/render/flatten.js';
 import { curveGeometry } from '../../../src/anim/render/geometry.js';
 
-const area = (tris) => {
-  let a = 0;
-  for (let i = 0; i < tris.length; i += 6) a += Math.abs((tris[i + 2] - tris[i]) * (tris[i + 5] - tris[i + 1]) - (tris[i + 4] - tris[i]) * (tris[i + 3] - tris[i + 1])) / 2;
-  return a;
-};
-const covered = (tris, p) => {
-  for (let i = 0; i < tris.length; i += 6) {
-    const [ax, ay, bx, by, cx, cy] = tris.slice(i, i + 6);
-    const d1 = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax);
-    const d2 = (cx - bx) * (p[1] - by) - (cy - by) * (p[0] - bx);
-    const d3 = (ax - cx) * (p[1] - cy) - (ay - cy) * (p[0] - cx);
-    if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return true;
-  }
-  return false;
-};
 
 test('caps: areas of a straight line of length L and half width h: butt 2hL, square 2h(L + 2h), round 2hL plus two inscribed half discs', () => {
   const L = 100, h = 5, tol = 0.05, line = [0, 0, 40, 0, L, 0];

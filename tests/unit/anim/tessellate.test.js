@@ -4,6 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { rng, randomCurve, bernstein, makeCurve, TYPES } from '../helpers.js';
+import { covered, winding } from './triangles.js';
 import { toBeziers } from '../../../src/splines/index.js';
 import { flattenCurve, stepsFor } from '../../../src/anim/render/flatten.js';
 import { fanTriangles, directFan, strokeTriangles, dedupe, signedArea, arcStep } from '../../../src/anim/render/tessellate.js';
@@ -16,28 +17,6 @@ const distToSegment = (p, a, b) => {
 };
 const pointsOf = (flat) => Array.from({ length: flat.length / 2 }, (_, i) => [flat[2 * i], flat[2 * i + 1]]);
 
-/** Winding number of triangles (flat array) around p: +1 for each counter-clockwise one containing p, -1 clockwise. */
-function winding(tris, p) {
-  let w = 0;
-  for (let i = 0; i < tris.length; i += 6) {
-    const [ax, ay, bx, by, cx, cy] = tris.slice(i, i + 6);
-    const d1 = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax);
-    const d2 = (cx - bx) * (p[1] - by) - (cy - by) * (p[0] - bx);
-    const d3 = (ax - cx) * (p[1] - cy) - (ay - cy) * (p[0] - cx);
-    if (d1 > 0 && d2 > 0 && d3 > 0) w++; else if (d1 < 0 && d2 < 0 && d3 < 0) w--;
-  }
-  return w;
-}
-const covered = (tris, p) => {
-  for (let i = 0; i < tris.length; i += 6) {
-    const [ax, ay, bx, by, cx, cy] = tris.slice(i, i + 6);
-    const d1 = (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax);
-    const d2 = (cx - bx) * (p[1] - by) - (cy - by) * (p[0] - bx);
-    const d3 = (ax - cx) * (p[1] - cy) - (ay - cy) * (p[0] - cx);
-    if ((d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0)) return true;
-  }
-  return false;
-};
 const square = (x0, y0, x1, y1) => [x0, y0, x1, y0, x1, y1, x0, y1];
 
 test('flattening: every point of the exact Bezier is within tol of its polyline, for every type', () => {
