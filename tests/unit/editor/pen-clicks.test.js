@@ -88,7 +88,7 @@ describe('pen: closing on the first key', () => {
     assert.equal(c.keys[0].continuity, 'C1');
     assert.equal(ed.history.past.length, depth + 1);
     assert.equal(ed.selection.curveId, null);
-    assert.equal(ed.machines.pen.memory.drawingId, null);
+    assert.equal(ed.drawingCurveId(), null);
   });
 
   test('a press without a drag on the first key closes the curve, the key unchanged', () => {
@@ -113,7 +113,7 @@ describe('pen: double-click', () => {
     click(ed, [100, 100]);
     assert.equal(ed.doc.curves.length, 1);
     assert.equal(ed.doc.curves[0].closed, true);
-    assert.equal(ed.machines.pen.memory.drawingId, null);
+    assert.equal(ed.drawingCurveId(), null);
     assert.deepEqual(ed.selection, { curveId: null, keys: [] }, 'done, as after Enter');
     at(ed, 'move', [300, 300]);
     click(ed, [300, 300]);

@@ -278,7 +278,7 @@ describe('pen: ending and closing', () => {
     click(ed, [200, 100]);
     assert.equal(ed.doc, before);
     assert.deepEqual(ed.selection, { curveId: null, keys: [] });
-    assert.equal(ed.machines.pen.memory.drawingId, null);
+    assert.equal(ed.drawingCurveId(), null);
     click(ed, [300, 300]);
     assert.equal(ed.doc.curves.length, 2, 'the next click starts a new curve');
   });

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { Editor } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
 import { worldToScreen, screenToWorld } from '../../../src/editor/camera.js';
-import { segmentAt, pointAt, handlePositions } from '../../../src/splines/index.js';
+import { segmentAt, pointAt, handlePositions, nearest } from '../../../src/splines/index.js';
 import { approx, makeCurve } from '../helpers.js';
 
 const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
@@ -446,6 +446,82 @@ describe('select: handles and continuity', () => {
     approx(k.in, [90, 60], 1e-12, 'C1: R_in = R_out');
     const { left, right } = joint(c);
     approx(right, left, 1e-12);
+  });
+});
+
+// As in Inkscape's node tool: a plain drag on a segment of the curve already selected bends it.
+describe('select: a drag on a segment of the selected curve bends it', () => {
+  // Segment 0 of bezierDoc at t = 0.5: (P0 + 3 P1 + 3 P2 + P3) / 8 = (150, 70).
+  const mid = [150, 70];
+
+  test('idle -> pointing -> dragging -> idle; the pressed point moves by the drag, the keys stay, one undo entry', () => {
+    for (const camera of [{ x: 0, y: 0, zoom: 1 }, { x: -100, y: 40, zoom: 2 }]) {
+      const { ed, trace } = setup(bezierDoc(), camera);
+      ed.select('c1', []);
+      const before = ed.doc.curves[0];
+      const u = nearest(before, mid).u;
+      approx(pointAt(before, u), mid, 1e-9, 'the press is on the curve');
+      trace.length = 0; trace.push(ed.toolPath());
+      drag(ed, mid, [165, 95]);
+      assert.deepEqual(trace, ['select.idle', 'select.pointing', 'select.dragging', 'select.idle']);
+      const c = ed.doc.curves[0];
+      approx(pointAt(c, u), [165, 95], 1e-9, 'B(t) of the pressed point is where the pointer let go');
+      assert.deepEqual(c.keys.map((k) => k.p), before.keys.map((k) => k.p), 'no key moved');
+      assert.equal(c.keys[2], before.keys[2], 'the key past the segment is the same object');
+      approx(c.keys[0].out, [130 + 15 * 4 / 3, 60 + 25 * 4 / 3], 1e-9, 'least-norm bend at t = 1/2: each inner control point moves by 4/3 delta');
+      assert.equal(undoDepth(ed), 1);
+      assert.equal(ed.undoLabel, 'Bend segment');
+      assert.deepEqual(ed.selection, { curveId: 'c1', keys: [] });
+      ed.undo();
+      assert.deepEqual(ed.doc.curves[0], before);
+    }
+  });
+
+  test('a click without a drag changes nothing and keeps the curve selected; Esc during the drag restores the curve', () => {
+    const { ed } = setup(bezierDoc());
+    ed.select('c1', []);
+    const before = ed.doc;
+    click(ed, mid);
+    assert.equal(ed.doc, before);
+    assert.deepEqual(ed.selection, { curveId: 'c1', keys: [] });
+    assert.equal(ed.mathSegment, 0, 'the click still picks the segment the math panel explains');
+    drag(ed, mid, [170, 120], { release: false });
+    assert.equal(ed.toolPath(), 'select.dragging');
+    assert.notEqual(ed.doc, before);
+    ed.toolKey({ key: 'Escape' });
+    assert.equal(ed.toolPath(), 'select.idle');
+    assert.equal(ed.doc, before);
+    at(ed, 'up', [170, 120]);
+    assert.equal(ed.doc, before);
+    assert.equal(undoDepth(ed), 0);
+  });
+
+  test('a drag on a segment of a curve not selected (none, or another) still moves that curve whole', () => {
+    const other = makeCurve('bezier', [
+      { p: [100, 300], in: [100, 300], out: [150, 300], continuity: 'C0' },
+      { p: [300, 300], in: [250, 300], out: [300, 300], continuity: 'C0' },
+    ], { id: 'c2', name: 'Curve 2' });
+    const doc = bezierDoc();
+    for (const selected of [null, 'c1']) {
+      const { ed } = setup(docOf(doc.curves[0], other));
+      ed.select(selected, []);
+      drag(ed, [200, 300], [230, 340]);
+      assert.deepEqual(ed.doc.curves[1].keys.map((k) => k.p), [[130, 340], [330, 340]], `selected: ${selected}`);
+      assert.equal(ed.doc.curves[0], ed.history.past[0].curves[0], 'the other curve is untouched');
+      assert.equal(ed.undoLabel, 'Move curve');
+      assert.equal(ed.selection.curveId, 'c2');
+    }
+  });
+
+  test('with keys of the curve selected, a drag on its segment bends it too; a drag on a key still moves the key', () => {
+    const { ed } = setup(bezierDoc());
+    ed.select('c1', [1]);
+    drag(ed, mid, [150, 40]);
+    assert.equal(ed.undoLabel, 'Bend segment');
+    assert.deepEqual(ed.doc.curves[0].keys[1].p, [200, 100]);
+    drag(ed, [200, 100], [210, 110]);
+    assert.equal(ed.undoLabel, 'Move key');
+    assert.deepEqual(ed.doc.curves[0].keys[1].p, [210, 110]);
   });
 });
 

@@ -1,13 +1,17 @@
 // The tools as state machines: the machine protocol (handlers return the next state by name; exit
 // then enter), switching tools, and the hand (its own tool, and borrowed by Space or the middle
-// button) — driven headlessly through Editor.pointerEvent.
+// button), the interface the editor and the view ask of the tool (overlay, drawingCurveId, reset)
+// — driven headlessly through Editor.pointerEvent.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { Editor, TOOLS } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
 import { createMachine } from '../../../src/editor/tools/machine.js';
 import { worldToScreen, screenToWorld } from '../../../src/editor/camera.js';
-import { makeCurve, deepFreeze } from '../helpers.js';
+import { drawOverlay } from '../../../src/editor/render.js';
+import { drawStroke } from '../../../src/editor/tools/draw.js';
+import { makeCurve, deepFreeze, RecordingContext } from '../helpers.js';
+import { readFileSync, readdirSync } from 'node:fs';
 
 const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
 const line = () => docOf(makeCurve('bezier', [
@@ -220,5 +224,126 @@ describe('documents are values', () => {
     assert.deepEqual(ed.history.labels.past, ['Move key', 'Move handle', 'Move handle', 'Nudge', 'Add key', 'Add key', 'Close curve']);
     assert.equal(ed.history.labels.future.length, 1, 'the key deletion, undone');
     assert.ok(Object.isFrozen(ed.doc.curves[0].keys[0].p));
+  });
+});
+
+describe('the tool interface: the editor asks its tool, never a named tool\'s memory', () => {
+  const click = (ed, w) => { atWorld(ed, 'down', w); atWorld(ed, 'up', w); };
+  const dashed = (ctx) => ctx.ops.filter((o) => o.op === 'stroke' && o.dash.length);
+
+  test('the pen\'s rubber band is its overlay: from the end it continues to the pointer, drawn only while the pen is the tool', () => {
+    const ed = setup(docOf(), { x: -20, y: 10, zoom: 2 });
+    ed.setTool('pen');
+    click(ed, [100, 100]);
+    atWorld(ed, 'move', [150, 130]);
+    assert.equal(ed.hover, null);
+    const ctx = new RecordingContext();
+    drawOverlay(ctx, ed, 1);
+    const band = dashed(ctx);
+    assert.equal(band.length, 1);
+    assert.deepEqual(band[0].path, [['M', ...worldToScreen(ed.camera, [100, 100])], ['L', ...worldToScreen(ed.camera, [150, 130])]]);
+    // The same curve selected at its end key, but the select tool: no rubber band.
+    const id = ed.doc.curves[0].id;
+    click(ed, [200, 100]);
+    ed.setTool('select');
+    ed.select(id, [1]);
+    atWorld(ed, 'move', [260, 160]);
+    const other = new RecordingContext();
+    drawOverlay(other, ed, 1);
+    assert.deepEqual(dashed(other), []);
+  });
+
+  test('the select box is the select tool\'s overlay while brushing, and gone after the release', () => {
+    const ed = setup();
+    atWorld(ed, 'down', [400, 300]);
+    atWorld(ed, 'move', [450, 250]);
+    atWorld(ed, 'move', [500, 200]);
+    assert.equal(ed.toolPath(), 'select.brushing');
+    const ctx = new RecordingContext();
+    drawOverlay(ctx, ed, 1);
+    assert.deepEqual(ctx.ops.find((o) => o.op === 'fillRect').path, [['R', 400, 200, 100, 100]]);
+    assert.deepEqual(ctx.ops.find((o) => o.op === 'strokeRect').path, [['R', 400.5, 200.5, 100, 100]]);
+    atWorld(ed, 'up', [500, 200]);
+    const after = new RecordingContext();
+    drawOverlay(after, ed, 1);
+    assert.equal(after.ops.some((o) => o.op === 'fillRect' || o.op === 'strokeRect'), false);
+  });
+
+  test('the draw tool\'s stroke is its overlay, drawn once even with drawStroke also in editor.overlays (as the Draw panel adds it)', () => {
+    const ed = setup(docOf());
+    ed.overlays.push(drawStroke);
+    ed.setTool('draw');
+    const pts = [[100, 100], [120, 110], [140, 130], [170, 135]];
+    atWorld(ed, 'down', pts[0]);
+    for (const p of pts.slice(1)) atWorld(ed, 'move', p);
+    const ctx = new RecordingContext();
+    drawOverlay(ctx, ed, 1);
+    const strokes = ctx.ops.filter((o) => o.op === 'stroke');
+    assert.equal(strokes.length, 1);
+    assert.deepEqual(strokes[0].path.map((e) => [e[1], e[2]]), pts);
+    atWorld(ed, 'up', pts[3]);
+    const after = new RecordingContext();
+    drawOverlay(after, ed, 1);
+    assert.equal(after.ops.filter((o) => o.op === 'stroke' && o.lineWidth === 1.5).length, 0, 'no stroke left once the curve is made');
+  });
+
+  test('drawingCurveId is the curve the editor\'s tool is drawing: the pen\'s after a click, none after Enter or under another tool', () => {
+    const ed = setup(docOf());
+    assert.equal(ed.drawingCurveId(), null);
+    ed.setTool('pen');
+    click(ed, [100, 100]);
+    const id = ed.doc.curves[0].id;
+    assert.equal(ed.drawingCurveId(), id);
+    click(ed, [200, 100]);
+    assert.equal(ed.drawingCurveId(), id);
+    ed.toolKey({ key: 'Enter' });
+    assert.equal(ed.drawingCurveId(), null);
+    click(ed, [300, 300]);
+    assert.notEqual(ed.drawingCurveId(), null);
+    ed.setTool('select');
+    assert.equal(ed.drawingCurveId(), null);
+  });
+
+  test('undo while drawing keeps the curve being drawn when its second key goes (drawingCurveId), and loading resets every tool', () => {
+    const ed = setup(docOf());
+    ed.setTool('pen');
+    click(ed, [100, 100]);
+    click(ed, [200, 100]);
+    const id = ed.doc.curves[0].id;
+    ed.undo();
+    assert.equal(ed.doc.curves.length, 1, 'the one-key curve being drawn stays');
+    assert.equal(ed.doc.curves[0].keys.length, 1);
+    assert.equal(ed.drawingCurveId(), id);
+    ed.load(line());
+    assert.equal(ed.toolPath(), 'pen.idle');
+    assert.equal(ed.drawingCurveId(), null, 'no curve of the old document is being drawn');
+    click(ed, [500, 500]);
+    assert.equal(ed.doc.curves.length, 2, 'the next click starts a new curve, it does not continue the old one');
+    assert.equal(ed.doc.curves[1].keys.length, 1);
+  });
+
+  test('a tool\'s reset is called for every tool on load; busy is any state but the initial', () => {
+    const resets = [];
+    const toy = { id: 'toy', initial: 'idle', states: { idle: { down: () => 'on' }, on: { up: () => 'idle', cancel: () => 'idle' } }, reset: (ed, m) => { resets.push(m.n); } };
+    const ed = setup();
+    ed.addTool(toy);
+    ed.machines.toy.memory.n = 7;
+    assert.equal(ed.machines.toy.busy, false);
+    ed.machines.toy.send('down', {});
+    assert.equal(ed.machines.toy.busy, true);
+    ed.load(line());
+    assert.deepEqual(resets, [7]);
+    assert.equal(ed.machines.toy.busy, false, 'the load interrupted it first');
+  });
+
+  test('no editor module reads a named tool\'s machine, and render imports no tool', () => {
+    const dirs = ['src/editor', 'src/editor/tools'];
+    const root = new URL('../../../', import.meta.url);
+    for (const dir of dirs) for (const f of readdirSync(new URL(dir, root))) {
+      if (!f.endsWith('.js')) continue;
+      const text = readFileSync(new URL(`${dir}/${f}`, root), 'utf8');
+      assert.doesNotMatch(text, /machines\.(pen|select|draw|hand|delete)\b/, `${dir}/${f}`);
+    }
+    assert.doesNotMatch(readFileSync(new URL('src/editor/render.js', root), 'utf8'), /from '\.\/tools\//);
   });
 });
