@@ -2,7 +2,7 @@
 // box), the PNG scale with its pixel size (refused past MAX_PNG_SIDE, with the reason shown), a
 // transparent background, and the file name it will get. Enter exports, Esc cancels; the choices
 // are remembered (files.saveChoices), and the SVG and PNG buttons then export with them at once.
-import { exportPlan, pngSize, exportName, MAX_PNG_SIDE } from '../files.js';
+import { exportPlan, pngSize, exportName, MAX_PNG_SIDE } from '../files-plan.js';
 
 const PRESETS = [1, 2, 3, 4];
 const fmt = (v) => String(Math.round(v * 100) / 100);

@@ -3,7 +3,8 @@
 // HSL and hex reference, parseViewBox, resolvePaint without a DOM, countGroups, describeWarnings.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { documentToSvg, parseImport } from '../../../src/editor/files.js';
+import { documentToSvg } from '../../../src/editor/files-export.js';
+import { parseImport } from '../../../src/editor/files-import.js';
 import { rgbaToColor, parseColor } from '../../../src/editor/svg/colors.js';
 import { parseViewBox } from '../../../src/editor/svg/geometry.js';
 import { resolvePaint } from '../../../src/editor/svg/paint.js';
