@@ -6,11 +6,10 @@
 // world matrix is M: the curve's keys are mapped by inv(M)·W·M, so what is drawn moves by W.
 // transformCurve (splines/affine.js) maps a curve exactly: points (keys, Bezier handles, B-spline
 // and Catmull-Rom keys) by the affine map, Hermite rates by its linear part.
-import { bounds, transformCurve, multiplyAffine, invertAffine, drawCurve } from '../splines/index.js';
+import { bounds, transformCurve, multiplyAffine, invertAffine, applyAffine, applyLinear } from '../splines/index.js';
 import { unionBox } from '../splines/bounds.js';
 import { updateCurve, removeCurve, duplicateCurve, curveById } from '../doc/commands.js';
-import { worldToScreen } from './camera.js';
-import { worldTransform, COLORS } from './canvas.js';
+import { screenToWorld } from './camera.js';
 
 // --- pure -------------------------------------------------------------------------------------
 export const translation = ([dx, dy]) => [1, 0, 0, 1, dx, dy];
@@ -135,10 +134,67 @@ export function transformCurves(doc, ids, W, matrixOf = () => null, perCurve = n
 }
 
 // --- the editor's side --------------------------------------------------------------------------
-export const HANDLE_PX = 5; // half the side of a handle square
-export const ROTATE_PX = 22; // the rotate zone reaches this far outside a corner
+// The box of several curves may be turned (after a rotation, as in Figma and Illustrator): its
+// frame is world = F·local with F the rotation by `angle` about the origin, and its box is the
+// union of the curves' exact bounds in that frame. The turn is editor view state (not in the
+// document): it lasts while the same curves stay selected and the rotation that made it is in
+// the undo history (undone: the box is upright again), and resets on any other selection.
+export { HANDLE_PX, ROTATE_PX, boxHandles, boxCorners, boxHit, boxCursor, drawMultiBox } from './multibox.js';
 
-/** The selected curves (2 or more) that still exist, in document order, with their world boxes. */
+const turns = new WeakMap(); // editor -> { key: the curves' ids, marks: [{ doc, angle }] oldest first }
+const watched = new WeakSet();
+const keyOf = (ids) => ids.join('\u0000');
+
+/**
+ * The turn of the selected curves' box in radians (0: upright): the angle recorded with the
+ * latest document of the undo history, up to the present, that a rotation made.
+ */
+export function turnOf(ed) {
+  const t = turns.get(ed);
+  if (!t || t.key !== keyOf(ed.selection.curves ?? [])) return 0;
+  const h = ed.history;
+  for (let i = t.marks.length - 1; i >= 0; i--) {
+    const { doc, angle } = t.marks[i];
+    if (h.present === doc || h.past.includes(doc)) return angle;
+  }
+  return 0;
+}
+
+/** The box of the selected curves is turned by `angle` (radians) from the present document on. */
+export function setTurn(ed, angle) {
+  const ids = ed.selection.curves ?? [];
+  if (ids.length < 2) { turns.delete(ed); return; }
+  let a = Math.atan2(Math.sin(angle), Math.cos(angle));
+  if (Math.abs(a) < 1e-12) a = 0;
+  const key = keyOf(ids), t = turns.get(ed);
+  const marks = t?.key === key ? t.marks.filter((m) => m.doc !== ed.history.present).slice(-49) : [];
+  turns.set(ed, { key, marks: [...marks, { doc: ed.history.present, angle: a }] });
+  if (!watched.has(ed)) {
+    watched.add(ed);
+    ed.on((what) => { if (what.selection && turns.get(ed)?.key !== keyOf(ed.selection.curves ?? [])) turns.delete(ed); });
+  }
+}
+
+/** The frame matrix F of a turn: world = F·local. */
+export const frameOf = (angle) => rotateAbout([0, 0], angle);
+
+/** W given in the frame of a turn, in world: F·W·inv(F). */
+export const inFrame = (W, angle) => (angle ? multiplyAffine(frameOf(angle), multiplyAffine(W, frameOf(-angle))) : W);
+
+/** The exact box of a curve (world matrix M or null) in the frame turned by `angle`. */
+export function frameBox(curve, M, angle) {
+  if (!angle) return worldBox(curve, M);
+  return worldBox(curve, M ? multiplyAffine(frameOf(-angle), M) : frameOf(-angle));
+}
+
+/** A point of a (turned) box's frame in world. */
+export const frameToWorld = (box, p) => (box.angle ? applyAffine(frameOf(box.angle), p) : p);
+
+/**
+ * The selected curves (2 or more) that still exist, in document order: { curves, ids, boxes (each
+ * curve's upright world box), frameBoxes (each in the box's frame), angle, box }. box is the union
+ * in the frame, { min, max } and, when turned, its `angle`.
+ */
 export function multiOf(ed) {
   const ids = ed.selection.curves ?? [];
   if (ids.length < 2) return null;
@@ -146,85 +202,16 @@ export function multiOf(ed) {
   const curves = ed.doc.curves.filter((c) => set.has(c.id));
   if (curves.length < 2) return null;
   const boxes = curves.map((c) => worldBox(c, ed.matrixOf(c.id)));
-  const box = unionBox(boxes);
-  return box && { curves, ids: curves.map((c) => c.id), boxes, box };
+  const angle = turnOf(ed);
+  const frameBoxes = angle ? curves.map((c) => frameBox(c, ed.matrixOf(c.id), angle)) : boxes;
+  const u = unionBox(frameBoxes);
+  const box = u && (angle ? { ...u, angle } : u);
+  return box && { curves, ids: curves.map((c) => c.id), boxes, frameBoxes, angle, box };
 }
 
-/** The screen positions of the box's eight handles: { handle: [hx, hy], s: [x, y] }. */
-export function boxHandles(ed, box) {
-  const out = [];
-  for (const hy of [-1, 0, 1]) for (const hx of [-1, 0, 1]) {
-    if (!hx && !hy) continue;
-    const c = boxCentre(box);
-    const w = [hx < 0 ? box.min[0] : hx > 0 ? box.max[0] : c[0], hy < 0 ? box.min[1] : hy > 0 ? box.max[1] : c[1]];
-    out.push({ handle: [hx, hy], s: worldToScreen(ed.camera, w) });
-  }
-  return out;
-}
-
-/**
- * What of the multi-selection's box is under a screen point: { kind: 'scale', handle } for a
- * handle, { kind: 'rotate', corner } just outside a corner, { kind: 'move' } inside the box,
- * or null.
- */
-export function boxHit(ed, multi, s) {
-  if (!multi) return null;
-  const hs = boxHandles(ed, multi.box);
-  for (const h of hs) if (Math.abs(h.s[0] - s[0]) <= HANDLE_PX + 2 && Math.abs(h.s[1] - s[1]) <= HANDLE_PX + 2) return { kind: 'scale', handle: h.handle };
-  const a = worldToScreen(ed.camera, multi.box.min), b = worldToScreen(ed.camera, multi.box.max);
-  const x0 = Math.min(a[0], b[0]), x1 = Math.max(a[0], b[0]), y0 = Math.min(a[1], b[1]), y1 = Math.max(a[1], b[1]);
-  const inside = s[0] >= x0 && s[0] <= x1 && s[1] >= y0 && s[1] <= y1;
-  if (inside) return { kind: 'move' };
-  for (const h of hs) {
-    if (!h.handle[0] || !h.handle[1]) continue;
-    const d = Math.hypot(h.s[0] - s[0], h.s[1] - s[1]);
-    if (d <= ROTATE_PX) return { kind: 'rotate', corner: h.handle };
-  }
-  return null;
-}
-
-/** The CSS cursor for a box hit. */
-export function boxCursor(hit) {
-  if (!hit) return null;
-  if (hit.kind === 'move') return 'move';
-  if (hit.kind === 'rotate') return 'alias';
-  const [hx, hy] = hit.handle;
-  if (!hx) return 'ns-resize';
-  if (!hy) return 'ew-resize';
-  return hx === hy ? 'nwse-resize' : 'nesw-resize';
-}
-
-/** The overlay drawer: the selected curves outlined, their box and its handles. */
-export function drawMultiBox(ctx, ed, dpr) {
-  const multi = multiOf(ed);
-  if (!multi) return;
-  // The selected curves in the accent colour, over their own strokes.
-  for (const c of multi.curves) {
-    if (c.hidden) continue;
-    worldTransform(ctx, ed.camera, dpr, ed.matrixOf(c.id));
-    ctx.beginPath(); drawCurve(ctx, c);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1.5; ctx.stroke();
-  }
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  const a = worldToScreen(ed.camera, multi.box.min), b = worldToScreen(ed.camera, multi.box.max);
-  ctx.strokeStyle = '#2563eb'; ctx.lineWidth = 1;
-  ctx.setLineDash([4, 3]);
-  ctx.strokeRect(Math.round(Math.min(a[0], b[0])) + 0.5, Math.round(Math.min(a[1], b[1])) + 0.5, Math.round(Math.abs(b[0] - a[0])), Math.round(Math.abs(b[1] - a[1])));
-  ctx.setLineDash([]);
-  // Each selected curve's own box, faint, so one sees which curves are in the selection.
-  ctx.strokeStyle = 'rgba(37, 99, 235, 0.45)';
-  for (const bx of multi.boxes) {
-    if (!bx) continue;
-    const p = worldToScreen(ed.camera, bx.min), q = worldToScreen(ed.camera, bx.max);
-    ctx.strokeRect(Math.round(Math.min(p[0], q[0])) + 0.5, Math.round(Math.min(p[1], q[1])) + 0.5, Math.round(Math.abs(q[0] - p[0])), Math.round(Math.abs(q[1] - p[1])));
-  }
-  ctx.fillStyle = '#ffffff'; ctx.strokeStyle = '#2563eb';
-  for (const h of boxHandles(ed, multi.box)) {
-    const x = Math.round(h.s[0]) + 0.5, y = Math.round(h.s[1]) + 0.5;
-    ctx.fillRect(x - HANDLE_PX, y - HANDLE_PX, 2 * HANDLE_PX, 2 * HANDLE_PX);
-    ctx.strokeRect(x - HANDLE_PX, y - HANDLE_PX, 2 * HANDLE_PX, 2 * HANDLE_PX);
-  }
+function notMulti(ed, what) {
+  ed.notify(`${what}: select two or more curves first (Shift-click them, or Ctrl+A).`, 'info', { key: 'arrange-number' });
+  return false;
 }
 
 /** Apply W (world) to the selected curves as one undo step. */
@@ -253,9 +240,32 @@ export const multiActions = {
     const d = distributeDeltas(multi.boxes, axis);
     return applyToMulti(ed, null, axis === 'x' ? 'Distribute horizontally' : 'Distribute vertically', d.map(translation));
   },
+  // A turned box flips along its own axes (the mirror is taken in its frame, which it keeps).
   flip(ed, direction) {
     const multi = multiOf(ed);
-    return !!multi && applyToMulti(ed, flipAbout(multi.box, direction), direction === 'horizontal' ? 'Flip horizontal' : 'Flip vertical');
+    return !!multi && applyToMulti(ed, inFrame(flipAbout(multi.box, direction), multi.angle), direction === 'horizontal' ? 'Flip horizontal' : 'Flip vertical');
+  },
+  /** Rotate by `degrees` (clockwise on screen) about the box's centre; the box keeps the turn. */
+  rotate(ed, degrees) {
+    const multi = multiOf(ed);
+    if (!multi) return notMulti(ed, 'Rotate');
+    const d = Number(degrees);
+    if (!Number.isFinite(d) || Math.abs(d) > 360) { ed.notify(`Rotate: give an angle in degrees between -360 and 360, not "${degrees}".`, 'error', { key: 'arrange-number' }); return false; }
+    if (d === 0) return true;
+    const a = (d * Math.PI) / 180;
+    if (!applyToMulti(ed, rotateAbout(frameToWorld(multi.box, boxCentre(multi.box)), a), `Rotate curves ${+d.toFixed(6)}°`)) return false;
+    setTurn(ed, multi.angle + a);
+    return true;
+  },
+  /** Scale by `percent` (100: unchanged) about the box's centre, both axes alike. */
+  scale(ed, percent) {
+    const multi = multiOf(ed);
+    if (!multi) return notMulti(ed, 'Scale');
+    const p = Number(percent);
+    if (!Number.isFinite(p) || p < 1 || p > 10000) { ed.notify(`Scale: give a percentage from 1 to 10000, not "${percent}".`, 'error', { key: 'arrange-number' }); return false; }
+    if (p === 100) return true;
+    const c = frameToWorld(multi.box, boxCentre(multi.box));
+    return applyToMulti(ed, scaleAbout(c, p / 100, p / 100), `Scale curves ${+p.toFixed(6)}%`);
   },
   nudge(ed, dx, dy) { return applyToMulti(ed, translation([dx, dy]), 'Nudge curves'); },
   delete(ed) {
@@ -289,16 +299,41 @@ export const multiActions = {
   },
 };
 
-/** The world transform of a box drag: memory { kind, handle?, box, startWorld } and the pointer now. */
+/**
+ * The world transform of a box drag: memory { kind, handle?, box, startWorld } and the pointer
+ * now. A turned box (box.angle) scales in its own frame: the handle's opposite side stays.
+ */
 export function dragTransform(drag, world, { shiftKey = false, altKey = false } = {}) {
   const delta = [world[0] - drag.startWorld[0], world[1] - drag.startWorld[1]];
+  const angle = drag.box.angle ?? 0;
   if (drag.kind === 'scale') {
-    const { sx, sy, anchor } = handleScale(drag.box, drag.handle, delta, { uniform: shiftKey, fromCentre: altKey });
-    return scaleAbout(anchor, sx, sy);
+    const local = angle ? applyLinear(frameOf(-angle), delta) : delta;
+    const { sx, sy, anchor } = handleScale(drag.box, drag.handle, local, { uniform: shiftKey, fromCentre: altKey });
+    return inFrame(scaleAbout(anchor, sx, sy), angle);
   }
   if (drag.kind === 'rotate') {
-    const c = boxCentre(drag.box);
+    const c = frameToWorld(drag.box, boxCentre(drag.box));
     return rotateAbout(c, sweptAngle(c, drag.startWorld, world, shiftKey ? Math.PI / 12 : 0));
   }
   return translation(delta);
+}
+
+/**
+ * The end of a box drag (the Select tool's pointer-up): commit it, and after a rotation that was
+ * made keep the box turned by the angle swept (the pointer at `e.screen`, Shift: 15° steps).
+ */
+export function endBoxDrag(ed, drag, e) {
+  const before = ed.history.present;
+  ed.commit();
+  if (drag?.kind !== 'rotate' || ed.history.present === before || !e?.screen) return;
+  const c = frameToWorld(drag.box, boxCentre(drag.box));
+  const swept = sweptAngle(c, drag.startWorld, screenToWorld(ed.camera, e.screen), e.shiftKey ? Math.PI / 12 : 0);
+  setTurn(ed, (drag.box.angle ?? 0) + swept);
+  ed.emit({ overlay: true });
+}
+
+/** The Arrange actions (the panel's buttons and fields, and shortcuts), one undo step each. */
+export function installArrangeActions(ed) {
+  ed.defineAction('arrange.rotate', (degrees) => multiActions.rotate(ed, degrees));
+  ed.defineAction('arrange.scale', (percent) => multiActions.scale(ed, percent));
 }
