@@ -27,9 +27,11 @@
 // Each key list compiles once (by identity: documents are immutable) into packed polynomial
 // coefficients, highest power first; the segment is found by binary search.
 import { BASES, coefficients, structure } from '../splines/index.js';
+import { TRACK_KINDS } from '../splines/kinds.js';
 
 const STEP = 0, LINEAR = 1, CUBIC = 2, BEZIER = 3;
-const KIND = { step: STEP, linear: LINEAR, hermite: CUBIC, 'catmull-rom': CUBIC, bspline: CUBIC, bezier: BEZIER };
+// The evaluator of each track kind: by degree, and Bezier apart (its handles are points in time).
+const KIND = new Map(TRACK_KINDS.map((k) => [k.type, k.degree === 0 ? STEP : k.degree === 1 ? LINEAR : k.handles === 'points' ? BEZIER : CUBIC]));
 
 // keys array -> compiled form (for one track type; a type change recompiles).
 const cache = new WeakMap();
@@ -39,7 +41,7 @@ const isCorner = (keys, j) => j === 0 || j === keys.length - 1 || keys[j].contin
 // Packed per segment: cubic a b c d (4 numbers); bezier normalised x(t) a b c then y a b c d
 // (7 numbers). `ends[i]` is the value at t = 1, exact wherever the track passes through the key.
 function compileKeys(keys, type) {
-  const kind = KIND[type];
+  const kind = KIND.get(type);
   if (kind === undefined) throw new Error(`unknown track type "${type}"`);
   const n = keys.length, m = Math.max(0, n - 1);
   const times = new Float64Array(n), values = new Float64Array(n);

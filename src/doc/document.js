@@ -4,9 +4,8 @@
 //   bezier key:      { p, in, out, continuity }   in/out are absolute handle positions
 //   hermite key:     { p, in, out, continuity }   in/out are rates (derivatives)
 //   bspline, catmull-rom key: { p, continuity }
-import {
-  FORMAT, VERSION, CONTINUITY, DEFAULT_CONTINUITY, DEFAULT_TYPE, DEFAULT_STYLE, DEFAULT_ANIMATION, LIMITS, restore,
-} from './restore.js';
+import { FORMAT, VERSION, DEFAULT_TYPE, DEFAULT_STYLE, DEFAULT_ANIMATION, LIMITS, restore } from './restore.js';
+import { curveKind } from '../splines/kinds.js';
 
 /**
  * A valid version-2 document holding `curves`, an empty scene and no tracks (each may be partial: missing ids, names, styles and key
@@ -36,23 +35,27 @@ export function newCurveId(doc) {
 }
 
 /**
- * A key of the shape `type` needs. opts: { in, out, continuity }. Bezier handles default to p
- * (no handle), Hermite rates to [0, 0]; bspline and catmull-rom keys have no handles.
+ * A key of `type` from the fields as the document stores them, checked: fields { in, out,
+ * continuity }, in and out as stored (absolute handle positions for bezier, rates for hermite).
+ * Bezier handles default to p (no handle), Hermite rates to [0, 0]; bspline and catmull-rom keys
+ * have no handles. (src/splines/keys.js makeKey builds a key from handle *vectors*, the same for
+ * both handle kinds, and checks nothing: the one edits use.)
  */
-export function makeKey(type, p, opts = {}) {
-  const allowed = CONTINUITY[type];
-  if (!allowed) throw new TypeError(`unknown curve type ${JSON.stringify(type)}`);
-  const continuity = opts.continuity ?? DEFAULT_CONTINUITY[type];
+export function documentKey(type, p, fields = {}) {
+  const kind = curveKind(type);
+  if (!kind) throw new TypeError(`unknown curve type ${JSON.stringify(type)}`);
+  const allowed = kind.continuityIds;
+  const continuity = fields.continuity ?? kind.smooth;
   if (!allowed.includes(continuity)) {
     throw new RangeError(`continuity ${JSON.stringify(continuity)} is not one of ${allowed.join(', ')} for ${type}`);
   }
   const point = [p[0], p[1]];
-  if (type !== 'bezier' && type !== 'hermite') return { p: point, continuity };
-  const none = type === 'bezier' ? point : [0, 0];
+  if (kind.handles === null) return { p: point, continuity };
+  const none = kind.handles === 'points' ? point : [0, 0];
   return {
     p: point,
-    in: opts.in ? [opts.in[0], opts.in[1]] : none.slice(),
-    out: opts.out ? [opts.out[0], opts.out[1]] : none.slice(),
+    in: fields.in ? [fields.in[0], fields.in[1]] : none.slice(),
+    out: fields.out ? [fields.out[0], fields.out[1]] : none.slice(),
     continuity,
   };
 }
@@ -70,7 +73,7 @@ export function makeCurve(doc, { type = DEFAULT_TYPE, name, keys = [], closed = 
     type,
     closed: !!closed,
     hidden: !!hidden,
-    keys: keys.map((k) => (Array.isArray(k) ? makeKey(type, k) : makeKey(type, k.p, k))),
+    keys: keys.map((k) => (Array.isArray(k) ? documentKey(type, k) : documentKey(type, k.p, k))),
     style: {
       stroke: (style?.stroke ?? DEFAULT_STYLE.stroke).toLowerCase(),
       fill: (style?.fill ?? DEFAULT_STYLE.fill).toLowerCase(),

@@ -1,28 +1,21 @@
 // Reading and checking `scene` (nodes) and `animation` (tracks) of a version-2 document
 // (docs/format.md). restore() calls readSceneAndAnimation() once the curves are read; the Editor
 // calls checkAnimation(doc) after an edit that changed the scene or the animation, without
-// checking every curve again. Same conventions as restore.js: own properties only, known fields
+// checking every curve again. Same conventions as restore() (readers.js): own properties only, known fields
 // rebuilt, absent fields defaulted, errors are DocumentError with the path of the bad value.
-// This module and restore.js import each other: nothing from restore.js is used at the top level.
+// The track types and the continuities each allows are the track kinds of src/splines/kinds.js.
+import { TRACK_TYPES, TRACK_CONTINUITY, TRACK_SMOOTH } from '../splines/kinds.js';
 import {
-  LIMITS, DEFAULT_ANIMATION, fail, within, own, isRecord, list, quote,
-  readName, readBoolean, readPoint, readNumber, readColourValue,
-} from './restore.js';
+  LIMITS, fail, within, own, isRecord, list, quote,
+  readName, readBoolean, readPoint, readNumber,
+} from './readers.js';
+import { readColourValue } from './readstyle.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
 /** Allowed key continuities per track type; the key order is the order of track types. */
-export const TRACK_CONTINUITY = Object.freeze({
-  hermite: Object.freeze(['C0', 'G1', 'C1']),
-  bezier: Object.freeze(['C0', 'G1', 'C1']),
-  'catmull-rom': Object.freeze(['C0', 'C1']),
-  bspline: Object.freeze(['C0', 'C2']),
-  linear: Object.freeze(['C0']),
-  step: Object.freeze(['C0']),
-});
-export const DEFAULT_TRACK_CONTINUITY = Object.freeze({
-  hermite: 'C1', bezier: 'C1', 'catmull-rom': 'C1', bspline: 'C2', linear: 'C0', step: 'C0',
-});
-export const TRACK_TYPES = Object.freeze(Object.keys(TRACK_CONTINUITY));
+export { TRACK_CONTINUITY, TRACK_TYPES };
+export const DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
+export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 export const DEFAULT_TRACK_TYPE = 'bezier';
 export const EXTRAPOLATIONS = Object.freeze(['hold', 'loop', 'pingpong']);
 export const FILL_RULES = Object.freeze(['nonzero', 'evenodd']);

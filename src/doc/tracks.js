@@ -402,7 +402,7 @@ function fitSlopes(track) {
   const keys = track.keys;
   if (track.type === 'hermite') return keys.map((k) => [k.in, k.out]);
   if (track.type === 'bezier') return keys.map((_, i) => bezierSlopes(keys, i));
-  const corners = track.type === 'catmull-rom' || track.type === 'bspline';
+  const corners = TRACK_CONTINUITY[track.type].length > 1; // C0 is a chosen corner (catmull-rom, bspline)
   return keys.map((k, i) => {
     const prev = keys[i - 1], next = keys[i + 1];
     const left = prev ? slopeOf([prev.time, prev.value], [k.time, k.value]) : null;

@@ -12,12 +12,11 @@ export function mathSegment(ed) {
   const m = segmentCount(c);
   if (m === 0) return null;
   let i = ed.selection.keys.length ? ed.selection.keys[0] : ed.mathSegment ?? 0;
-  if (c.type === 'bspline' || c.type === 'catmull-rom') {
-    // For these kinds the segment "after key j" is the one whose window starts nearest to j.
-    if (ed.selection.keys.length) {
-      const { refs } = structure(c);
-      for (let s = 0; s < m; s++) if (refs[4 * s + 1] === i) { i = s; break; }
-    }
+  // For the kinds whose segments are windows over the keys (bspline, catmull-rom), the segment
+  // "after key j" is the one whose window starts nearest to j.
+  const { refs } = structure(c);
+  if (refs && ed.selection.keys.length) {
+    for (let s = 0; s < m; s++) if (refs[4 * s + 1] === i) { i = s; break; }
   }
   return { curve: c, index: Math.max(0, Math.min(m - 1, i)) };
 }

@@ -1,4 +1,4 @@
-// Curve kinds as data. Convention of the class notes, used everywhere:
+// The matrices of the curve kinds (kinds.js holds the rest of their data). Convention of the class notes, used everywhere:
 //   [a b c d]^T = M · G,   P(t) = a t^3 + b t^2 + c t + d,   t in [0, 1] on one segment.
 // M is stored row-major as (degree+1)^2 numbers; row r holds the coefficient of t^(degree-r).
 // Geometry vectors G (the "roles"):
@@ -9,12 +9,20 @@
 // Every matrix here is derived from its defining constraints in tests/unit/splines/bases.test.js.
 // (The notes misprint the Hermite R0 polynomial, the first row of the B-spline matrix and the
 // sample catmullRom code at t = 1; their Hermite, Bezier and Catmull-Rom matrices are right.)
+import { CURVE_KINDS, CURVE_TYPES } from './kinds.js';
 
+// A basis's type, label, interpolation and key continuities are its curve kind's (kinds.js).
 function basis(spec) {
-  const n = spec.degree + 1;
+  const kind = CURVE_KINDS.find((k) => k.basis === spec.id);
+  if (!kind) throw new Error(`basis ${spec.id}: no curve kind uses it`);
+  const n = kind.degree + 1;
   const matrix = Object.freeze(spec.matrix.slice());
   if (matrix.length !== n * n) throw new Error(`basis ${spec.id}: matrix must have ${n * n} entries`);
-  return Object.freeze({ ...spec, size: n, matrix, inverse: Object.freeze(invert(matrix, n).map(snap)), roles: Object.freeze(spec.roles) });
+  return Object.freeze({
+    id: spec.id, type: kind.type, label: kind.label, degree: kind.degree, size: n, matrix,
+    inverse: Object.freeze(invert(matrix, n).map(snap)), roles: Object.freeze(spec.roles.slice()),
+    interpolating: kind.interpolating, continuity: kind.smooth, keyContinuity: kind.continuityIds,
+  });
 }
 
 // The bases have small rational entries (denominators divide 6); elimination leaves an ulp of
@@ -58,48 +66,22 @@ const sixth = 1 / 6;
 
 export const BASES = Object.freeze({
   hermite: basis({
-    id: 'hermite', type: 'hermite', label: 'Hermite', degree: 3,
-    matrix: [2, -2, 1, 1, -3, 3, -2, -1, 0, 0, 1, 0, 1, 0, 0, 0],
-    roles: ['P0', 'P1', 'R0', 'R1'], interpolating: true, continuity: 'C1',
-    keyContinuity: ['C0', 'G1', 'C1'],
+    id: 'hermite', matrix: [2, -2, 1, 1, -3, 3, -2, -1, 0, 0, 1, 0, 1, 0, 0, 0], roles: ['P0', 'P1', 'R0', 'R1'],
   }),
   bezier: basis({
-    id: 'bezier', type: 'bezier', label: 'Bezier', degree: 3,
-    matrix: [-1, 3, -3, 1, 3, -6, 3, 0, -3, 3, 0, 0, 1, 0, 0, 0],
-    roles: ['A', 'B', 'C', 'D'], interpolating: true, continuity: 'C1',
-    keyContinuity: ['C0', 'G1', 'C1'],
+    id: 'bezier', matrix: [-1, 3, -3, 1, 3, -6, 3, 0, -3, 3, 0, 0, 1, 0, 0, 0], roles: ['A', 'B', 'C', 'D'],
   }),
   bspline: basis({
-    id: 'bspline', type: 'bspline', label: 'B-spline', degree: 3,
-    matrix: [-1, 3, -3, 1, 3, -6, 3, 0, -3, 0, 3, 0, 1, 4, 1, 0].map((v) => v * sixth),
-    roles: ['B0', 'B1', 'B2', 'B3'], interpolating: false, continuity: 'C2',
-    keyContinuity: ['C0', 'C2'],
+    id: 'bspline', matrix: [-1, 3, -3, 1, 3, -6, 3, 0, -3, 0, 3, 0, 1, 4, 1, 0].map((v) => v * sixth), roles: ['B0', 'B1', 'B2', 'B3'],
   }),
   catmullRom: basis({
-    id: 'catmullRom', type: 'catmull-rom', label: 'Catmull-Rom', degree: 3,
-    matrix: [-0.5, 1.5, -1.5, 0.5, 1, -2.5, 2, -0.5, -0.5, 0, 0.5, 0, 0, 1, 0, 0],
-    roles: ['A', 'B', 'C', 'D'], interpolating: true, continuity: 'C1',
-    keyContinuity: ['C0', 'C1'],
-  }),
-  quadratic: basis({
-    id: 'quadratic', type: 'quadratic', label: 'Quadratic Bezier', degree: 2,
-    matrix: [1, -2, 1, -2, 2, 0, 1, 0, 0],
-    roles: ['A', 'B', 'C'], interpolating: true, continuity: 'C1',
-    keyContinuity: ['C0', 'C1'],
-  }),
-  linear: basis({
-    id: 'linear', type: 'linear', label: 'Linear', degree: 1,
-    matrix: [-1, 1, 1, 0],
-    roles: ['A', 'B'], interpolating: true, continuity: 'C0',
-    keyContinuity: ['C0'],
+    id: 'catmullRom', matrix: [-0.5, 1.5, -1.5, 0.5, 1, -2.5, 2, -0.5, -0.5, 0, 0.5, 0, 0, 1, 0, 0], roles: ['A', 'B', 'C', 'D'],
   }),
 });
 
-/** Curve `type` strings of the document, mapped to their bases. */
-export const CURVE_TYPES = Object.freeze(['hermite', 'bezier', 'bspline', 'catmull-rom']);
-export const BASIS_OF_TYPE = Object.freeze({
-  hermite: BASES.hermite, bezier: BASES.bezier, bspline: BASES.bspline, 'catmull-rom': BASES.catmullRom,
-});
+/** Curve `type` strings of the document (kinds.js), mapped to their bases. */
+export { CURVE_TYPES };
+export const BASIS_OF_TYPE = Object.freeze(Object.fromEntries(CURVE_KINDS.map((k) => [k.type, BASES[k.basis]])));
 
 /** Change of basis M_to^-1 · M_from: maps a geometry vector of `from` to one of `to` (same degree). */
 export function changeOfBasis(from, to) {

@@ -327,7 +327,7 @@ function chainKeys(pieces) {
 
 /** Set the continuity of key `index`, moving its handles the way an editor would. */
 export function setContinuity(curve, index, continuity) {
-  const allowed = curve.type === 'bspline' ? ['C0', 'C2'] : curve.type === 'catmull-rom' ? ['C0', 'C1'] : ['C0', 'G1', 'C1'];
+  const allowed = structure(curve).basis.keyContinuity; // the curve kind's (kinds.js)
   if (!allowed.includes(continuity)) throw new Error(`continuity "${continuity}" is not one of ${allowed.join(', ')} for a ${curve.type} curve`);
   const keys = curve.keys.slice();
   const key = keys[index];

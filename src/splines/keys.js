@@ -5,8 +5,12 @@
 //   C1 (matching derivatives)  hOut = -hIn          G1 (aligned)  hOut = -k hIn, k > 0
 // (segments share equal ranges of u, so equal derivatives in t are equal derivatives in u).
 
-export const SMOOTH = Object.freeze({ bezier: 'C1', hermite: 'C1', 'catmull-rom': 'C1', bspline: 'C2' });
-export const HAS_HANDLES = (type) => type === 'bezier' || type === 'hermite';
+import { CURVE_SMOOTH, hasHandles } from './kinds.js';
+
+/** The default (smoothest) continuity of a key of each curve type. */
+export const SMOOTH = CURVE_SMOOTH;
+/** Whether keys of `type` have in and out handles (bezier, hermite). */
+export const HAS_HANDLES = hasHandles;
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];

@@ -27,6 +27,7 @@ import { tracksOfNode, CHANNEL_LABELS } from '../ui/model.js';
 import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../doc/commands.js';
 import { setTrackType, trackById } from '../../doc/tracks.js';
 import { TRACK_CONTINUITY } from '../../doc/scene.js';
+import { continuityShort } from '../../splines/kinds.js';
 import { screenToWorld } from '../../editor/camera.js';
 import { conversionMessage } from './conversion.js';
 import { GraphEditor, MARGINS } from './editor.js';
@@ -35,7 +36,6 @@ import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
 
 const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
-const SMOOTH_NAME = { 'catmull-rom': { C1: 'Smooth' }, bspline: { C2: 'Smooth' } };
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
 
 const graphs = new WeakMap();
@@ -231,7 +231,7 @@ export function mountGraph(root, { editor, animator }) {
     const sel = ged.selectedCurve(), st = sel && trackOfCurve(sel);
     const allowed = st ? TRACK_CONTINUITY[st.type] : [];
     const keys = sel ? ged.selection.keys : [];
-    const names = allowed.map((v) => [v, SMOOTH_NAME[st?.type]?.[v] ?? CONTINUITY_NAMES[v]]);
+    const names = allowed.map((v) => [v, continuityShort(st.type, v)]);
     const sig = names.map((n) => n.join(':')).join(',');
     if (cont.dataset.sig !== sig) {
       cont.dataset.sig = sig;

@@ -22,7 +22,7 @@
 //       removes its track.
 // Unchanged tracks, keys and curves are shared both ways, so a round trip get -> put gives back
 // the very same document.
-import { TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY } from '../../doc/scene.js';
+import { TRACK_KINDS, TRACK_CONTINUITY, TRACK_SMOOTH } from '../../splines/kinds.js';
 
 const M = 1e9, MAX_TIME = 3600;
 const FORMAT = 'spline-studio', VERSION = 2;
@@ -35,9 +35,7 @@ export const CHANNEL_COLORS = Object.freeze({
 export const SPEED_COLOR = '#db2777';
 
 /** The spline type a track of `type` is edited as. */
-export const CURVE_TYPE = Object.freeze({
-  bezier: 'bezier', hermite: 'hermite', 'catmull-rom': 'catmull-rom', bspline: 'bspline', linear: 'catmull-rom', step: 'catmull-rom',
-});
+export const CURVE_TYPE = Object.freeze(Object.fromEntries(TRACK_KINDS.map((k) => [k.type, k.editedAs])));
 
 // track -> its curve (tracks are immutable, so identity is a safe key), and curve -> track.
 const curves = new WeakMap(), tracks = new WeakMap();
@@ -189,7 +187,7 @@ export function trackFromCurve(t, c, c0, opts = {}) {
     if (old && times[i] === old.time && sameKey(k, o)) return old;
     changed = true;
     const time = times[i], value = Math.max(-M, Math.min(M, k.p[1])) + 0;
-    const continuity = allowed.includes(k.continuity) ? k.continuity : DEFAULT_TRACK_CONTINUITY[t.type];
+    const continuity = allowed.includes(k.continuity) ? k.continuity : TRACK_SMOOTH[t.type];
     if (t.type === 'bezier') {
       const shift = time - k.p[0]; // a snapped or stopped key takes its handles along
       const hin = k.in ?? k.p, hout = k.out ?? k.p;

@@ -5,9 +5,11 @@
 import { setAnimationProps, setTrackType, setEasing } from '../../doc/tracks.js';
 import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { formatTime } from './timemap.js';
+import { TRACK_KINDS } from '../../splines/kinds.js';
 
 const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
-export const TRACK_TYPES = [['hermite', 'Hermite'], ['bezier', 'Bezier'], ['catmull-rom', 'Catmull-Rom'], ['bspline', 'B-spline'], ['linear', 'Linear'], ['step', 'Step']];
+/** [type, label] of every track kind, in menu order. */
+export const TRACK_TYPES = TRACK_KINDS.map((k) => [k.type, k.label]);
 export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
 
 const group = (label, ...children) => {

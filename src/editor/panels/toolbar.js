@@ -4,15 +4,11 @@
 import { convertCurveSteps, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
 import { BASIS_OF_TYPE } from '../../splines/index.js';
 import { parseGridSize } from '../snap.js';
+import { continuityOptions, curveKind } from '../../splines/kinds.js';
 
-export const CONTINUITY_LABELS = {
-  C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)',
-};
-export function continuityOptions(type) {
-  if (type === 'bspline') return [['C0', 'Corner (C0)'], ['C2', 'Smooth (C2)']];
-  if (type === 'catmull-rom') return [['C0', 'Corner (C0)'], ['C1', 'Smooth (C1)']];
-  return [['C0', CONTINUITY_LABELS.C0], ['G1', CONTINUITY_LABELS.G1], ['C1', CONTINUITY_LABELS.C1]];
-}
+// The menu of each curve type's continuities is its kind's (src/splines/kinds.js).
+export { continuityOptions };
+export const CONTINUITY_LABELS = Object.fromEntries(curveKind('bezier').continuities.map((c) => [c.id, c.label]));
 
 const TYPE_LABEL = (t) => BASIS_OF_TYPE[t].label;
 

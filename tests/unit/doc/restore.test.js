@@ -4,7 +4,7 @@ import { readFileSync, readdirSync } from 'node:fs';
 import {
   restore, migrate, DocumentError, FORMAT, VERSION, LIMITS, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES, MIGRATIONS,
 } from '../../../src/doc/restore.js';
-import { createDocument, defaultStyle, newCurveId, makeKey, makeCurve } from '../../../src/doc/document.js';
+import { createDocument, defaultStyle, newCurveId, documentKey, makeCurve } from '../../../src/doc/document.js';
 import { CURVE_TYPES as BASIS_TYPES } from '../../../src/splines/bases.js';
 
 const doc = (fields = {}) => ({ format: FORMAT, version: VERSION, ...fields });
@@ -453,19 +453,19 @@ describe('document helpers', () => {
     assert.equal(newCurveId(createDocument([bezier({ id: 'c1' }), bezier({ id: 'c3' }), bezier({ id: 'x' })])), 'c2');
   });
 
-  test('makeKey gives each type its shape and default continuity', () => {
-    assert.deepEqual(makeKey('bezier', [1, 2]), { p: [1, 2], in: [1, 2], out: [1, 2], continuity: 'C1' });
-    assert.deepEqual(makeKey('bezier', [1, 2], { out: [3, 2], continuity: 'C0' }), { p: [1, 2], in: [1, 2], out: [3, 2], continuity: 'C0' });
-    assert.deepEqual(makeKey('hermite', [1, 2]), { p: [1, 2], in: [0, 0], out: [0, 0], continuity: 'C1' });
-    assert.deepEqual(makeKey('bspline', [1, 2], { in: [5, 5] }), { p: [1, 2], continuity: 'C2' });
-    assert.deepEqual(makeKey('catmull-rom', [1, 2]), { p: [1, 2], continuity: 'C1' });
-    assert.throws(() => makeKey('bspline', [0, 0], { continuity: 'G1' }), RangeError);
-    assert.throws(() => makeKey('nurbs', [0, 0]), TypeError);
+  test('documentKey gives each type its shape and default continuity', () => {
+    assert.deepEqual(documentKey('bezier', [1, 2]), { p: [1, 2], in: [1, 2], out: [1, 2], continuity: 'C1' });
+    assert.deepEqual(documentKey('bezier', [1, 2], { out: [3, 2], continuity: 'C0' }), { p: [1, 2], in: [1, 2], out: [3, 2], continuity: 'C0' });
+    assert.deepEqual(documentKey('hermite', [1, 2]), { p: [1, 2], in: [0, 0], out: [0, 0], continuity: 'C1' });
+    assert.deepEqual(documentKey('bspline', [1, 2], { in: [5, 5] }), { p: [1, 2], continuity: 'C2' });
+    assert.deepEqual(documentKey('catmull-rom', [1, 2]), { p: [1, 2], continuity: 'C1' });
+    assert.throws(() => documentKey('bspline', [0, 0], { continuity: 'G1' }), RangeError);
+    assert.throws(() => documentKey('nurbs', [0, 0]), TypeError);
   });
 
-  test('makeKey copies its points', () => {
+  test('documentKey copies its points', () => {
     const p = [1, 2];
-    const k = makeKey('bezier', p);
+    const k = documentKey('bezier', p);
     assert.notEqual(k.p, p);
     assert.notEqual(k.in, k.p);
   });

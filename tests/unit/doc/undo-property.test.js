@@ -13,7 +13,7 @@ import {
   moveKeys, setKeyPosition, setHandle, setContinuityOf, insertKeyAt, appendKey, deleteKeys, reverseCurve,
   createCurve, removeCurve, duplicateCurve, reorderCurve, setCurveProps, convertCurve, appendCurves,
 } from '../../../src/doc/commands.js';
-import { makeKey } from '../../../src/doc/document.js';
+import { documentKey } from '../../../src/doc/document.js';
 import { makeNode, setNodeProps, setParent, reorderNode, removeNode } from '../../../src/doc/nodes.js';
 import {
   setKey, removeKeys, shiftKeys, setTrackType, setEasing, setTrackProps, removeTrack, copyKeys, pasteKeys,
@@ -46,7 +46,7 @@ const keyRefs = (rand, doc) => {
 const KINDS = {
   // keys and handles
   addKey: (r, d) => { const c = anyCurve(r, d); return c && c.keys.length < 14 && insertKeyAt(d, c.id, r()).doc; },
-  appendKey: (r, d) => { const c = anyCurve(r, d); return c && c.keys.length < 14 && appendKey(d, c.id, makeKey(c.type, point(r)), r() < 0.3).doc; },
+  appendKey: (r, d) => { const c = anyCurve(r, d); return c && c.keys.length < 14 && appendKey(d, c.id, documentKey(c.type, point(r)), r() < 0.3).doc; },
   moveKeys: (r, d) => { const c = anyCurve(r, d); return c && moveKeys(d, c.id, some(r, c.keys.length, 3), point(r, 30)); },
   moveKey: (r, d) => { const c = anyCurve(r, d); return c && setKeyPosition(d, c.id, Math.floor(r() * c.keys.length), point(r)); },
   deleteKeys: (r, d) => { const c = anyCurve(r, d); return c && deleteKeys(d, c.id, some(r, c.keys.length, 1)).doc; },

@@ -111,12 +111,6 @@ describe('bases: each matrix follows from its defining constraints', () => {
     approx(BASES.catmullRom.matrix, flat(catmullRomDerived), 1e-15, 'M_catmullRom');
     approx(BASES.catmullRom.matrix, [-0.5, 1.5, -1.5, 0.5, 1, -2.5, 2, -0.5, -0.5, 0, 0.5, 0, 0, 1, 0, 0], 0, 'the notes\' printed matrix');
   });
-  test('quadratic: the columns are (1-t)^2, 2t(1-t), t^2 (the notes\' Pascal row 1 2 1)', () => {
-    approx(BASES.quadratic.matrix, flat(bernsteinMatrix(2)), 0, 'M_quadratic');
-  });
-  test('linear: the columns are 1-t and t', () => {
-    approx(BASES.linear.matrix, flat(bernsteinMatrix(1)), 0, 'M_linear');
-  });
 });
 
 describe('bases: algebraic properties', () => {
@@ -177,7 +171,7 @@ describe('bases: algebraic properties', () => {
       approx(changeOfBasis(a, a), identity(4), 1e-15, `${a.id} -> ${a.id}`);
       for (const b of cubic) approx(multiply(changeOfBasis(b, a), changeOfBasis(a, b)), identity(4), 1e-14, `${a.id} -> ${b.id} -> ${a.id}`);
     }
-    assert.throws(() => changeOfBasis(BASES.bezier, BASES.quadratic), /same degree/);
+    assert.throws(() => changeOfBasis(BASES.bezier, { degree: 2, size: 3, inverse: identity(3) }), /same degree/);
   });
   test('invert reports a singular matrix and multiply is the matrix product', () => {
     assert.throws(() => invert([1, 2, 2, 4]), /singular/);
@@ -186,14 +180,13 @@ describe('bases: algebraic properties', () => {
 });
 
 describe('bases: metadata', () => {
-  test('roles, interpolation and natural continuity of every basis', () => {
+  test('roles, interpolation and natural continuity of every basis (the cubic bases are all there are)', () => {
+    assert.deepEqual(Object.keys(BASES), ['hermite', 'bezier', 'bspline', 'catmullRom']);
     const table = [
       ['hermite', ['P0', 'P1', 'R0', 'R1'], true, 'C1', ['C0', 'G1', 'C1']],
       ['bezier', ['A', 'B', 'C', 'D'], true, 'C1', ['C0', 'G1', 'C1']],
       ['bspline', ['B0', 'B1', 'B2', 'B3'], false, 'C2', ['C0', 'C2']],
       ['catmullRom', ['A', 'B', 'C', 'D'], true, 'C1', ['C0', 'C1']],
-      ['quadratic', ['A', 'B', 'C'], true, 'C1', ['C0', 'C1']],
-      ['linear', ['A', 'B'], true, 'C0', ['C0']],
     ];
     for (const [id, roles, interpolating, continuity, keyContinuity] of table) {
       const b = BASES[id];

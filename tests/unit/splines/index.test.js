@@ -8,5 +8,5 @@ test('index re-exports every name of the contract, each a function (BASES a froz
     'nearest', 'bounds', 'insertKey', 'split', 'setContinuity', 'fromPathData', 'toPathData'];
   for (const name of functions) assert.equal(typeof splines[name], 'function', name);
   assert.ok(Object.isFrozen(splines.BASES));
-  assert.deepEqual(Object.keys(splines.BASES), ['hermite', 'bezier', 'bspline', 'catmullRom', 'quadratic', 'linear']);
+  assert.deepEqual(Object.keys(splines.BASES), ['hermite', 'bezier', 'bspline', 'catmullRom']);
 });
