@@ -35,6 +35,8 @@ export function installEditActions(ed) {
   ed.defineAction('arrange.align', (mode) => multiActions.align(ed, mode));
   ed.defineAction('arrange.distribute', (axis) => multiActions.distribute(ed, axis));
   ed.defineAction('arrange.flip', (direction) => multiActions.flip(ed, direction));
+  ed.defineAction('arrange.rotate', (degrees) => multiActions.rotate(ed, degrees));
+  ed.defineAction('arrange.scale', (percent) => multiActions.scale(ed, percent));
   ed.defineAction('nudge', (dx, dy) => {
     if (multiOf(ed)) { multiActions.nudge(ed, dx, dy); return; }
     const c = ed.selectedCurve();

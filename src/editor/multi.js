@@ -331,9 +331,3 @@ export function endBoxDrag(ed, drag, e) {
   setTurn(ed, (drag.box.angle ?? 0) + swept);
   ed.emit({ overlay: true });
 }
-
-/** The Arrange actions (the panel's buttons and fields, and shortcuts), one undo step each. */
-export function installArrangeActions(ed) {
-  ed.defineAction('arrange.rotate', (degrees) => multiActions.rotate(ed, degrees));
-  ed.defineAction('arrange.scale', (percent) => multiActions.scale(ed, percent));
-}

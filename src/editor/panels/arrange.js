@@ -1,7 +1,9 @@
 // The Arrange section of the right panel, shown while 2 or more curves are selected: align them on
 // their common box (left, centre, right, top, middle, bottom), distribute them with equal gaps,
-// flip them. Each button runs an editor action (arrange.*; multi.js), one undo step each. Also
-// draws the selection's box on the overlay and shows the box's cursors on the canvas.
+// flip them, and rotate (degrees, clockwise) or scale (percent) them about their box's centre by
+// numbers typed in, the keyboard's way to do what the box's handles do. Each button runs an
+// editor action (arrange.*; multi.js), one undo step each. Also draws the selection's box on the
+// overlay and shows the box's cursors on the canvas.
 import { drawMultiBox, multiOf } from '../multi.js';
 
 // Icons: a guide line and two bars placed against it (20 x 20).
@@ -34,7 +36,15 @@ export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
   const button = ([verb, arg, title]) => `<button type="button" class="small icon" data-arrange="${verb}" data-arg="${arg}" aria-label="${title}" title="${title}"><svg class="ico" viewBox="0 0 20 20" aria-hidden="true">${ICONS[arg]}</svg></button>`;
   section.innerHTML = `<h2>Arrange <span class="arrange-count"></span></h2>
     <div class="arrange-row" role="group" aria-label="Align">${BUTTONS.slice(0, 6).map(button).join('')}</div>
-    <div class="arrange-row" role="group" aria-label="Distribute and flip">${BUTTONS.slice(6).map(button).join('')}</div>`;
+    <div class="arrange-row" role="group" aria-label="Distribute and flip">${BUTTONS.slice(6).map(button).join('')}</div>
+    <form class="arrange-row arrange-number" data-verb="rotate" aria-label="Rotate by degrees">
+      <label>Rotate <input type="number" name="value" value="15" step="any" min="-360" max="360" aria-label="Rotate by degrees (clockwise)" title="Degrees, clockwise; negative turns anticlockwise (Alt+[ and Alt+] turn by 15°)"></label><span class="unit">°</span>
+      <button type="submit" class="small">Rotate</button>
+    </form>
+    <form class="arrange-row arrange-number" data-verb="scale" aria-label="Scale by percent">
+      <label>Scale <input type="number" name="value" value="110" step="any" min="1" max="10000" aria-label="Scale by percent" title="Percent of the present size, about the box's centre (< and > scale by 10%)"></label><span class="unit">%</span>
+      <button type="submit" class="small">Scale</button>
+    </form>`;
   const after = panel.querySelector('.curve-controls');
   if (after) after.after(section); else panel.appendChild(section);
   const count = section.querySelector('.arrange-count');
@@ -42,6 +52,19 @@ export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
   section.addEventListener('click', (e) => {
     const b = e.target.closest('button[data-arrange]');
     if (b && !b.disabled) ed.run(`arrange.${b.dataset.arrange}`, b.dataset.arg);
+  });
+
+  // Enter in a field or its button applies it; the field keeps its value (apply again to repeat).
+  section.addEventListener('submit', (e) => {
+    e.preventDefault();
+    const form = e.target.closest('form[data-verb]');
+    const input = form.querySelector('input');
+    const text = input.value.trim(); // a number field gives '' for what is not a number
+    if (text === '') {
+      ed.notify(`${form.dataset.verb === 'rotate' ? 'Rotate: type an angle in degrees' : 'Scale: type a percentage'} (a number) first.`, 'error', { key: 'arrange-number' });
+      return;
+    }
+    ed.run(`arrange.${form.dataset.verb}`, Number(text));
   });
 
   const sync = () => {

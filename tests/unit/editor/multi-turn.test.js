@@ -6,7 +6,7 @@ import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   dragTransform, inFrame, frameOf, frameBox, rotateAbout, scaleAbout, multiOf, boxHandles, boxHit, boxCursor,
-  boxCorners, turnOf, setTurn, installArrangeActions, worldBox, boxCentre, multiActions,
+  boxCorners, turnOf, setTurn, worldBox, boxCentre, multiActions,
 } from '../../../src/editor/multi.js';
 import { applyAffine, transformCurve } from '../../../src/splines/index.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
@@ -78,7 +78,6 @@ function drag(ed, from, to, mods = {}) {
 }
 function turnedEditor() {
   const r = editorWith('select', twoSquares(), { x: -20, y: -30, zoom: 1.5 });
-  installArrangeActions(r.ed);
   r.ed.selectCurves(['a', 'b']);
   return r;
 }
@@ -172,5 +171,24 @@ describe('multi: the box keeps a rotation', () => {
     ed.select('a', []);
     assert.equal(multiActions.rotate(ed, 15), false);
     assert.match(messages.at(-1).text, /two or more curves/);
+  });
+});
+
+describe('multi: the keyboard path', () => {
+  test('< and > scale by 10% (inverse of each other), Alt+[ and Alt+] rotate by 15°; [ and ] stay the animator\'s', async () => {
+    const { matchShortcut } = await import('../../../src/editor/shortcuts.js');
+    const m = (key, code, mods = {}) => { const s = matchShortcut({ key, code, ...mods }); return s && [s.action, ...(s.args ?? [])]; };
+    assert.deepEqual(m('>', 'Period', { shiftKey: true }), ['arrange.scale', 110]);
+    assert.deepEqual(m('<', 'Comma', { shiftKey: true }), ['arrange.scale', 100 / 1.1]);
+    assert.deepEqual(m('[', 'BracketLeft', { altKey: true }), ['arrange.rotate', -15]);
+    assert.deepEqual(m('“', 'BracketLeft', { altKey: true }), ['arrange.rotate', -15], 'macOS Option+[ types “: the code decides');
+    assert.deepEqual(m(']', 'BracketRight', { altKey: true }), ['arrange.rotate', 15]);
+    assert.deepEqual(m('[', 'BracketLeft'), ['anim.prevKey']);
+    assert.deepEqual(m(']', 'BracketRight'), ['anim.nextKey']);
+    const { ed } = turnedEditor();
+    const before = keysOf(ed, 'a');
+    ed.run('arrange.scale', 110);
+    ed.run('arrange.scale', 100 / 1.1);
+    approx(keysOf(ed, 'a'), before, 1e-9, '> then < gives the curves back');
   });
 });
