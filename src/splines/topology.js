@@ -2,6 +2,7 @@
 // arguments are never changed), in the vocabulary of keys.js (handle vectors hIn, hOut):
 //   breakCurve     open: two curves sharing key k (each keeps its handles); closed: opened at k
 //   joinCurves     two open curves end to end (coincident ends merge into one key)
+//   joinAtEnds     two open curves at the ends chosen ('start' | 'end' of each), oriented for joinCurves
 //   closeEnds      the two ends of one open curve (coincident ends merge)
 //   deleteKeepingShape  (keepshape.js) remove keys, refitting the span they leave
 //   bendSegment    move segment i's point at t by delta exactly, least-norm change of its controls
@@ -11,6 +12,7 @@ import { structure, segmentCount } from './segments.js';
 import { weights } from './bases.js';
 import { handles, withHandles, enforce, classify, HAS_HANDLES } from './keys.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
+import { reverse } from './edit.js';
 export { deleteKeepingShape } from './keepshape.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
@@ -74,6 +76,17 @@ export function joinCurves(a, b, tol = endTolerance(a, b)) {
     ? [...a.keys.slice(0, -1), mergeKeys(a.type, last, first), ...b.keys.slice(1)]
     : [...a.keys, ...b.keys];
   return { curve: { ...a, keys }, merged };
+}
+
+/**
+ * Join end `endA` of open curve a to end `endB` of open curve b ('start' | 'end'): a is reversed
+ * when its start is chosen and b when its end is, so the chosen ends meet: { curve, merged }. The
+ * result runs from a's other end to b's other end, with a's id, name and style.
+ */
+export function joinAtEnds(a, endA, b, endB, tol) {
+  for (const e of [endA, endB]) if (e !== 'start' && e !== 'end') throw new Error(`an end is "start" or "end", not ${JSON.stringify(e)}`);
+  const first = endA === 'end' ? a : reverse(a), second = endB === 'start' ? b : reverse(b);
+  return joinCurves(first, second, tol ?? endTolerance(first, second));
 }
 
 /**
