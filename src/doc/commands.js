@@ -3,11 +3,14 @@
 // tracks refer to curves by id: removing a curve takes it out of its node and removes the path
 // tracks that follow it (nodes.js detachCurves), so every output stays a valid document.
 import {
-  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps, pointAt, nearest,
+  insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps,
 } from '../splines/index.js';
+import { shapeDistance } from '../splines/distance.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
 
 export { LimitError, curvesOver, keysOver, nodesOver, tracksOver, limitProblem } from './document.js';
+/** The one "shape moved" measure (splines/distance.js), here for the document's callers. */
+export { shapeDistance };
 import { restore, FORMAT, VERSION } from './restore.js';
 import { detachCurves, nodeOfCurve } from './nodes.js';
 
@@ -84,8 +87,8 @@ function closingRates(keys) {
 }
 
 /**
- * Change a curve's basis: { doc, exact, deviation }. deviation is how far the shape moved: the
- * largest distance from a point of either curve to the other (a sampled Hausdorff distance).
+ * Change a curve's basis: { doc, exact, deviation }. deviation is how far the shape moved:
+ * distance.js's shapeDistance (a sampled Hausdorff distance, exact distances to the other curve).
  */
 export function convertCurve(doc, id, type) {
   const steps = convertCurveSteps(doc, id, type);
@@ -103,14 +106,6 @@ export function* convertCurveSteps(doc, id, type) {
   const { curve, exact } = yield* convertSteps(c, type);
   if (!exact) yield 0.99; // measuring the change is a step of its own (0.4 s on 100,000 keys)
   return { doc: updateCurve(doc, id, () => curve), exact, deviation: exact ? 0 : shapeDistance(c, curve) };
-}
-
-export function shapeDistance(a, b, samples = 256) {
-  let d = 0;
-  for (let k = 0; k <= samples; k++) {
-    d = Math.max(d, nearest(b, pointAt(a, k / samples)).distance, nearest(a, pointAt(b, k / samples)).distance);
-  }
-  return d;
 }
 
 /** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */

@@ -10,6 +10,7 @@ import { chainPoint, createNormalEquations } from './fit.js';
 import { handles, withHandles, classify, HAS_HANDLES } from './keys.js';
 import { roundingOf } from './tolerance.js';
 import { endTolerance } from './topology.js';
+import { shapeDistance } from './distance.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
@@ -31,8 +32,8 @@ const SPAN_SAMPLES = 32; // samples per old segment of a span
  * B-spline and Catmull-Rom: the keys are removed, then the two kept neighbours (not ends, not
  * corners) are refitted by least squares to the old shape of the segments they shape (fit.js's
  * normal equations, as insertKey does for the B-spline); the refit is kept only where it measures
- * better than the plain removal. deviation: the largest sampled distance between the old and new
- * segments near the change, both ways (Bezier/Hermite: between the old span and the new segment).
+ * better than the plain removal. deviation: distance.js's shape measure between the old and new
+ * segments near the change (Bezier/Hermite: the old span and the new segment), SPAN_SAMPLES a piece.
  */
 export function deleteKeepingShape(curve, indices) {
   const n = curve.keys.length, drop = new Set(indices.filter((i) => Number.isInteger(i) && i >= 0 && i < n));
@@ -47,12 +48,10 @@ export function deleteKeepingShape(curve, indices) {
     while (curve.closed ? drop.has(j % n) : j < n && drop.has(j)) { run.push(j % n); j++; }
     if (run.length && (curve.closed || j < n)) spans.push([a, run, j % n]);
   }
-  const oldSamples = [];
   if (HAS_HANDLES(type)) {
     for (const [a, run, b] of spans) {
       const segs = [a, ...run].map((k) => segmentBezier(curve, k));
       const pts = samplesOf(segs, shares(curve, run, segs));
-      oldSamples.push(...pts.map(([p]) => p));
       const [P1, P2] = fitSpan(pts, segs[0][0], segs[segs.length - 1][3], direction(curve, a, 'out'), direction(curve, b, 'in'));
       keys[a] = refitHandle(type, keys[a], 'out', sub(P1, keys[a].p));
       keys[b] = refitHandle(type, keys[b], 'in', sub(P2, keys[b].p));
@@ -61,7 +60,7 @@ export function deleteKeepingShape(curve, indices) {
   const plain = { ...curve, keys: keys.filter((_, i) => !drop.has(i)) };
   const keptIndex = new Map(); let c = 0;
   for (let i = 0; i < n; i++) if (!drop.has(i)) keptIndex.set(i, c++);
-  const d0 = measure(curve, plain, spans, oldSamples, keptIndex);
+  const d0 = measure(curve, plain, spans, keptIndex);
   if (HAS_HANDLES(type) || !spans.length) return { curve: plain, deviation: d0, exact: d0 <= endTolerance(curve), refit: HAS_HANDLES(type) ? spans.length : 0 };
   // B-spline / Catmull-Rom: the least-squares refit of the kept neighbours (as insertKey does for
   // the B-spline), kept only where it beats plain deletion as measured.
@@ -69,7 +68,7 @@ export function deleteKeepingShape(curve, indices) {
   let fitted = plain;
   for (const span of spans) fitted = refitNeighbours(curve, fitted, span, keptIndex);
   if (fitted !== plain) {
-    const d1 = measure(curve, fitted, spans, oldSamples, keptIndex);
+    const d1 = measure(curve, fitted, spans, keptIndex);
     if (d1 < bestD) { best = fitted; bestD = d1; refit = spans.length; }
   }
   return { curve: best, deviation: bestD, exact: bestD <= endTolerance(curve), refit };
@@ -110,8 +109,8 @@ function regionOf(crv, keysIn) {
   return list;
 }
 
-// B-spline / Catmull-Rom: the sampled distance both ways between the old and new segments near
-// the deleted runs (windows holding a key within two of a run's neighbours).
+// B-spline / Catmull-Rom: the shape measure between the old and new segments near the deleted
+// runs (windows holding a key within two of a run's neighbours).
 function measureWindows(curve, out, spans, keptIndex) {
   const n = curve.keys.length, N = out.keys.length;
   const near = (m, from, to, closed) => {
@@ -128,22 +127,15 @@ function measureWindows(curve, out, spans, keptIndex) {
   }
   const oldSegs = regionOf(curve, oldKeys).map((k) => segmentBezier(curve, k));
   const newSegs = regionOf(out, newKeys).map((k) => segmentBezier(out, k));
-  let d = 0;
-  for (const [A, B] of [[oldSegs, newSegs], [newSegs, oldSegs]]) {
-    for (const seg of A) for (let q = 0; q <= SPAN_SAMPLES; q++) d = Math.max(d, distanceToSegments(bezierPoint(seg, q / SPAN_SAMPLES), B));
-  }
-  return d;
+  return shapeDistance(oldSegs, newSegs, { samples: SPAN_SAMPLES });
 }
 
-function measure(curve, out, spans, oldSamples, keptIndex) {
+function measure(curve, out, spans, keptIndex) {
   if (!HAS_HANDLES(curve.type)) return measureWindows(curve, out, spans, keptIndex);
   // Bezier / Hermite: only the merged segments changed (a deleted open end changes nothing else).
   const newSegs = spans.map(([a]) => segmentBezier(out, keptIndex.get(a)));
   const oldSegs = spans.flatMap(([a, run]) => [a, ...run].map((k) => segmentBezier(curve, k)));
-  let deviation = 0;
-  for (const p of oldSamples) deviation = Math.max(deviation, distanceToSegments(p, newSegs));
-  for (const seg of newSegs) for (let q = 0; q <= SPAN_SAMPLES; q++) deviation = Math.max(deviation, distanceToSegments(bezierPoint(seg, q / SPAN_SAMPLES), oldSegs));
-  return deviation;
+  return shapeDistance(oldSegs, newSegs, { samples: SPAN_SAMPLES });
 }
 
 // Shares of the span's parameter for its old segments [a, ...run]: at a deleted key the ratio of
@@ -267,20 +259,3 @@ export function bezierPoint([A, B, C, D], t) {
   const s = 1 - t, a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
   return [a * A[0] + b * B[0] + c * C[0] + d * D[0], a * A[1] + b * B[1] + c * C[1] + d * D[1]];
 }
-
-function distanceToSegments(p, segs) {
-  let best = Infinity;
-  for (const seg of segs) {
-    // Coarse scan, then golden refinement around the best sample: plenty for a reported deviation.
-    let bt = 0, bd = Infinity;
-    for (let q = 0; q <= 64; q++) { const d = norm(sub(bezierPoint(seg, q / 64), p)); if (d < bd) { bd = d; bt = q / 64; } }
-    let lo = Math.max(0, bt - 1 / 64), hi = Math.min(1, bt + 1 / 64);
-    for (let it = 0; it < 64; it++) {
-      const m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
-      if (norm(sub(bezierPoint(seg, m1), p)) < norm(sub(bezierPoint(seg, m2), p))) hi = m2; else lo = m1;
-    }
-    best = Math.min(best, bd, norm(sub(bezierPoint(seg, (lo + hi) / 2), p)));
-  }
-  return best;
-}
-
