@@ -1,11 +1,13 @@
 // The box of several selected curves on screen (multi.js computes it): its eight handles, what a
 // press on it would do, the cursor that says so, and the overlay drawer. A turned box (box.angle,
 // after a rotation) is drawn turned, handles and all: every point is taken in the box's frame
-// (frameToWorld) and then to the screen, so hits and pixels agree with the transforms.
-import { drawCurve } from '../splines/index.js';
+// (frameToWorld) and then to the screen, so hits and pixels agree with the transforms. The end
+// keys chosen for Join (pathactions.js) are drawn with it.
+import { drawCurve, applyAffine } from '../splines/index.js';
 import { worldToScreen } from './camera.js';
 import { worldTransform, COLORS } from './canvas.js';
 import { multiOf, boxCentre, frameToWorld } from './multi.js';
+import { chosenEndPoints } from './pathactions.js';
 
 export const HANDLE_PX = 5; // half the side of a handle square
 export const ROTATE_PX = 22; // the rotate zone reaches this far outside a corner
@@ -128,5 +130,13 @@ export function drawMultiBox(ctx, ed, dpr) {
     const pts = [[-r, -r], [r, -r], [r, r], [-r, r]].map(([a, b]) => [x + a * u[0] + b * v[0], y + a * u[1] + b * v[1]]);
     polygon(ctx, pts, false);
     ctx.fill(); ctx.stroke();
+  }
+  // The end keys chosen for Join (one of each curve): filled squares in the accent colour.
+  for (const { curveId, p } of chosenEndPoints(ed)) {
+    const M = ed.matrixOf(curveId);
+    const [x, y] = worldToScreen(ed.camera, M ? applyAffine(M, p) : p);
+    ctx.beginPath(); ctx.rect(x - 5, y - 5, 10, 10);
+    ctx.fillStyle = COLORS.accent; ctx.fill();
+    ctx.strokeStyle = '#ffffff'; ctx.lineWidth = 1.5; ctx.stroke();
   }
 }

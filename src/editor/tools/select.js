@@ -12,8 +12,9 @@ import { screenToWorld } from '../camera.js';
 import { moveKeys, setHandle, curveById, updateCurve } from '../../doc/commands.js';
 import { dragTarget, movedBeyond, HANDLE_STEP } from '../snap.js';
 import { segmentCount, HAS_HANDLES, handles } from '../../splines/index.js';
-import { multiOf, boxHit, boxCursor, dragTransform, transformCurves, worldBox } from '../multi.js';
+import { multiOf, boxHit, boxCursor, dragTransform, transformCurves, worldBox, endBoxDrag } from '../multi.js';
 import { bendingState } from './bend.js';
+import { pickEnd } from '../pathactions.js';
 import { drawSelectionBox } from '../canvas.js';
 
 /** The document with key `index` of curve `id` flagged `continuity`, handles untouched. */
@@ -71,6 +72,8 @@ export const selectTool = {
           }
         }
         if (!hit) { if (!e.shiftKey) ed.select(null); return 'pointing'; }
+        // Shift-click on an end key of another curve, one end key selected: those two ends, for Join.
+        if (e.shiftKey && pickEnd(ed, hit, e.screen)) { m.hit = null; m.toggled = true; return 'pointing'; }
         // Shift-click on another curve than the selected one: the two (or more) together.
         if (e.shiftKey && (hit.kind === 'segment' || hit.kind === 'fill')) {
           const ids = ed.selectedCurves().map((c) => c.id);
@@ -170,7 +173,7 @@ export const selectTool = {
           ed.notify(`That edit was not made: ${err.message}.`, 'error', { key: 'multi-transform' });
         }
       },
-      up(ed, e, m) { m.curvePick = null; ed.commit(); return 'idle'; },
+      up(ed, e, m) { m.curvePick = null; endBoxDrag(ed, m.boxDrag, e); return 'idle'; }, // commits; a rotation leaves the box turned
       cancel(ed, e, m) { m.curvePick = null; ed.cancel(); return 'idle'; },
       key(ed, e, m) { if (e.key !== 'Escape') return false; m.curvePick = null; ed.cancel(); return 'idle'; },
       leave(ed, e, m) { m.curvePick = null; ed.cancel(); return 'idle'; },
