@@ -183,7 +183,7 @@ export function setTrackType(doc, trackId, type) {
   if (!TRACK_TYPES.includes(type)) throw new RangeError(`unknown track type ${JSON.stringify(type)} (expected ${TRACK_TYPES.join(', ')})`);
   const t = trackById(doc, trackId);
   if (!t || t.type === type) return doc;
-  const corners = t.type !== 'linear' && t.type !== 'step';
+  const corners = TRACK_CONTINUITY[t.type].length > 1; // a C0 key of the old type was a chosen corner
   const allowed = TRACK_CONTINUITY[type];
   const continuity = (k) => (corners && allowed.includes(k.continuity) ? k.continuity : DEFAULT_TRACK_CONTINUITY[type]);
   let keys;

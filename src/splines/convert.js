@@ -41,7 +41,7 @@ export function convert(curve, type) {
  * rest of the core: the caller decides when the next step runs (e.g. one a frame).
  */
 export function* convertSteps(curve, type) {
-  if (!(type in SMOOTH)) throw new Error(`unknown curve type "${type}"`);
+  if (!Object.hasOwn(SMOOTH, type)) throw new Error(`unknown curve type "${type}"`); // SMOOTH: the curve kinds'
   if (type === curve.type) return { curve, exact: true };
   const closed = !!curve.closed, src = sources.get(curve.keys);
   if (src && src.type === type && src.closed === closed) return { curve: { ...curve, type, keys: src.keys }, exact: src.exact, restored: true };

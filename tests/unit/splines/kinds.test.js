@@ -11,6 +11,7 @@ import { BASES, BASIS_OF_TYPE, CURVE_TYPES as BASES_TYPES } from '../../../src/s
 import { makeKey, SMOOTH, HAS_HANDLES } from '../../../src/splines/keys.js';
 import { structure, compile } from '../../../src/splines/segments.js';
 import { setContinuity } from '../../../src/splines/edit.js';
+import { convert } from '../../../src/splines/convert.js';
 import { restore, DocumentError, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES as DOC_TYPES } from '../../../src/doc/restore.js';
 import { TRACK_TYPES as SCENE_TYPES, TRACK_CONTINUITY as SCENE_CONTINUITY, DEFAULT_TRACK_CONTINUITY } from '../../../src/doc/scene.js';
 import { documentKey } from '../../../src/doc/document.js';
@@ -57,6 +58,8 @@ describe('kinds: the table', () => {
       assert.equal(hasHandles(t), false, String(t));
     }
     assert.equal(curveKind('linear'), null, 'linear is a track kind only');
+    const c = { id: 'c', type: 'bezier', closed: false, keys: [{ p: [0, 0], in: [0, 0], out: [1, 0], continuity: 'C1' }, { p: [3, 0], in: [2, 0], out: [3, 0], continuity: 'C1' }] };
+    for (const t of ['toString', '__proto__', 'linear']) assert.throws(() => convert(c, t), /unknown curve type/, `convert to ${t}`);
     assert.deepEqual(continuityOptions('nurbs'), []);
   });
   test('the table is frozen', () => {
