@@ -6,6 +6,7 @@ import {
   insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps,
 } from '../splines/index.js';
 import { shapeDistance } from '../splines/distance.js';
+import { translateKeys } from '../splines/edit.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
 
 export { LimitError, curvesOver, keysOver, nodesOver, tracksOver, limitProblem } from './document.js';
@@ -110,17 +111,7 @@ export function* convertCurveSteps(doc, id, type) {
 
 /** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */
 export function moveKeys(doc, id, indices, [dx, dy]) {
-  return updateCurve(doc, id, (c) => {
-    const keys = c.keys.slice();
-    for (const i of indices) {
-      const k = keys[i];
-      if (!k) continue;
-      keys[i] = c.type === 'bezier'
-        ? { ...k, p: [k.p[0] + dx, k.p[1] + dy], in: [k.in[0] + dx, k.in[1] + dy], out: [k.out[0] + dx, k.out[1] + dy] }
-        : { ...k, p: [k.p[0] + dx, k.p[1] + dy] };
-    }
-    return { ...c, keys };
-  });
+  return updateCurve(doc, id, (c) => translateKeys(c, indices, [dx, dy]));
 }
 
 /** Move every key of a curve by delta. */
@@ -176,14 +167,15 @@ function denoise(v, was) {
 }
 
 /**
- * Insert a key at u: { doc, index, exact, refused }. At an existing key (a click on a key or past
- * a curve's end) nothing is inserted: the same document, `refused: true`, `index` that key.
+ * Insert a key at u: { doc, index, exact, refused, deviation } (deviation: how far the shape
+ * moved, shapeDistance's measure; 0 when exact). At an existing key (a click on a key or past a
+ * curve's end) nothing is inserted: the same document, `refused: true`, `index` that key.
  */
 export function insertKeyAt(doc, id, u) {
   const c = curveById(doc, id);
   const r = insertKey(c, u);
-  if (r.refused) return { doc, index: r.index, exact: true, refused: true };
-  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact, refused: false };
+  if (r.refused) return { doc, index: r.index, exact: true, refused: true, deviation: 0 };
+  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact, refused: false, deviation: r.deviation };
 }
 
 /** Add a key at the end (or, with atStart, the start) of a curve: { doc, index }. */
@@ -233,10 +225,7 @@ export function duplicateCurve(doc, id, offset = [10, 10]) {
   if (i < 0) return { doc, id: null };
   roomForCurves(doc.curves.length + 1);
   const c = doc.curves[i];
-  const [dx, dy] = offset;
-  const keys = c.keys.map((k) => (c.type === 'bezier'
-    ? { ...k, p: [k.p[0] + dx, k.p[1] + dy], in: [k.in[0] + dx, k.in[1] + dy], out: [k.out[0] + dx, k.out[1] + dy] }
-    : { ...k, p: [k.p[0] + dx, k.p[1] + dy] }));
+  const { keys } = translateKeys(c, c.keys.keys(), offset);
   const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200), keys };
   let next = addCurve(doc, copy, i + 1);
   const node = nodeOfCurve(doc, id);

@@ -6,23 +6,29 @@
 // few segments they shape; ends and corners stay), so the change is small and local.
 import { structure, locate, segmentCount } from './segments.js';
 import { segmentBezier, deCasteljau, bezierPart } from './bezier.js';
-import { weights } from './bases.js';
 import { pointAt } from './evaluate.js';
 import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
 import { convert } from './convert.js';
 import { chainPoint, createNormalEquations } from './fit.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
+import { shapeDistance } from './distance.js';
+import { curveKind } from './kinds.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const withKeys = (curve, keys) => ({ ...curve, keys });
 
 /**
- * Insert one key at global parameter u: { curve, exact, index } (index of the new key). At an
- * existing key (u at a joint, or P(u) within tolerance.js's "the same" of the joint's point, as a
+ * Insert one key at global parameter u: { curve, exact, index, deviation } (index of the new key;
+ * deviation: how far the shape moved, distance.js's measure over the segments that changed, 0 when
+ * exact). At an existing key (u at a joint, or P(u) within tolerance.js's "the same" of the joint's point, as a
  * pen click past a curve's end or on a key gives) nothing is inserted: the same curve comes back
  * with `refused: true` and `index` the key that is already there.
  */
 export function insertKey(curve, u) {
+  return { deviation: 0, ...insertAt(curve, u) };
+}
+
+function insertAt(curve, u) {
   const m = segmentCount(curve);
   if (m === 0) throw new Error('a curve needs two keys before one can be inserted between them');
   const [i, t] = locate(m, u);
@@ -50,7 +56,7 @@ export function insertKey(curve, u) {
 
 // Catmull-Rom: the new key X goes between keys i and i + 1. Only the (at most four) segments
 // whose window holds X change; X is placed where the largest distance between the old and the
-// new shape there (a sampled Hausdorff distance, SAMPLES a segment) is smallest, among the places
+// new shape there (distance.js's shape measure, SAMPLES a segment) is smallest, among the places
 // that make no loop (crossing) and no cusp (sharp turn) the old curve did not have there. On the
 // old curve at u is a poor place near a key: the short segment keeps the long tangents of its
 // neighbours and hooks (issue 7, defect 4). Search: X on the old segment at 15 parameters, then
@@ -66,17 +72,23 @@ function insertCatmullRom(curve, i, t) {
   const pick = (ks, m) => [...new Set(ks.map((k) => wrap(k, m)).filter((k) => k >= 0 && k < m))];
   const newSegs = pick([i - 1, i, i + 1, i + 2], count).filter((k) => [0, 1, 2, 3].some((l) => refs[4 * k + l] === index));
   const oldSegs = pick([i - 1, i, i + 1], mOld);
-  const W = Array.from({ length: SAMPLES + 1 }, (_, q) => weights(basis, q / SAMPLES));
-  const oldLines = oldSegs.map((k) => polyline(segmentBezier(curve, k)));
-  const oldPts = oldLines.flat(), oldShape = shapeOf(oldLines);
-  const newLines = (X) => newSegs.map((k) => W.map((w) => {
-    let x = 0, y = 0;
-    for (let l = 0; l < 4; l++) { const j = refs[4 * k + l], p = j === index ? X : keys[j].p; x += w[l] * p[0]; y += w[l] * p[1]; }
-    return [x, y];
-  }));
+  const oldPieces = oldSegs.map((k) => segmentBezier(curve, k));
+  const oldShape = shapeOf(oldPieces.map(polyline));
+  // The new segments with X in place, as packed power coefficients (M · G, as segments.js packs).
+  const M = basis.matrix;
+  const newCoef = (X) => {
+    const coef = new Float64Array(8 * newSegs.length);
+    newSegs.forEach((k, s) => {
+      const G = [0, 1, 2, 3].map((l) => (refs[4 * k + l] === index ? X : keys[refs[4 * k + l]].p));
+      for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) {
+        coef[8 * s + 4 * c + r] = M[4 * r] * G[0][c] + M[4 * r + 1] * G[1][c] + M[4 * r + 2] * G[2][c] + M[4 * r + 3] * G[3][c];
+      }
+    });
+    return { count: newSegs.length, coef };
+  };
   const turnLimit = Math.max(1.5 * oldShape.turn, TURN);
   const measure = (X) => {
-    const lines = newLines(X), d = hausdorff(lines, oldLines, oldPts), s = shapeOf(lines);
+    const c = newCoef(X), d = shapeDistance(c, oldPieces, { samples: SAMPLES }), s = shapeOf(linesOf(c));
     return { d, ok: s.crossings <= oldShape.crossings && s.turn <= turnLimit };
   };
   const cost = (X) => { const { d, ok } = measure(X); return ok ? d : Infinity; };
@@ -91,7 +103,8 @@ function insertCatmullRom(curve, i, t) {
   // No place keeps the curve free of new loops (none was seen): the least change, as measured.
   keys[index] = { p: best ?? fallback, continuity: 'C1' };
   const out = withKeys(curve, keys);
-  return { curve: out, exact: sameShape(curve, out), index };
+  const exact = sameShape(curve, out);
+  return { curve: out, exact, index, deviation: exact ? 0 : measure(keys[index].p).d };
 }
 
 const TURN = 0.35; // radians between two sample chords: sharper than this where the old was not is a cusp
@@ -102,23 +115,12 @@ function bezierAt([A, B, C, D], t) {
 }
 const polyline = (bez) => Array.from({ length: SAMPLES + 1 }, (_, q) => bezierAt(bez, q / SAMPLES));
 
-/** Largest distance from a point of one set of polylines to the other, both ways. */
-function hausdorff(lines, oldLines, oldPts) {
-  let d = 0;
-  for (const line of lines) for (const p of line) d = Math.max(d, toLines(p, oldLines));
-  for (const p of oldPts) d = Math.max(d, toLines(p, lines));
-  return d;
-}
-
-function toLines(p, lines) {
-  let best = Infinity;
-  for (const line of lines) for (let k = 0; k + 1 < line.length; k++) {
-    const a = line[k], b = line[k + 1], ex = b[0] - a[0], ey = b[1] - a[1], L = ex * ex + ey * ey;
-    const s = L > 0 ? Math.min(1, Math.max(0, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / L)) : 0;
-    const d = (a[0] + s * ex - p[0]) ** 2 + (a[1] + s * ey - p[1]) ** 2;
-    if (d < best) best = d;
-  }
-  return Math.sqrt(best);
+/** The pieces of packed coefficients as polylines of SAMPLES steps. */
+function linesOf({ count, coef }) {
+  return Array.from({ length: count }, (_, i) => Array.from({ length: SAMPLES + 1 }, (_, q) => {
+    const t = q / SAMPLES, o = 8 * i;
+    return [((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3], ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7]];
+  }));
 }
 
 /** Crossings of the chords of consecutive polylines (not at shared ends), and the sharpest turn. */
@@ -246,7 +248,8 @@ function insertBSpline(curve, i) {
   const points = normal.solve(fixed);
   for (const j of free) keys[j] = { ...keys[j], p: points[j] };
   const out = withKeys(curve, keys);
-  return { curve: out, exact: sameShape(curve, out), index };
+  const exact = sameShape(curve, out);
+  return { curve: out, exact, index, deviation: exact ? 0 : shapeDistance(oldPieces, touched.map((k) => segmentBezier(out, k))) };
 }
 
 /** Whether two curves trace the same points at the same u (tolerance.js: to 1e-9 of a's size). */
@@ -379,13 +382,28 @@ export function deleteKey(curve, index) {
   return withKeys(curve, curve.keys.filter((_, j) => j !== index));
 }
 
-/** Move key `index` to p; Bezier handles travel with it (Hermite rates are relative already). */
+/**
+ * A key of a curve of `type` moved by d = [dx, dy]: the one "move a key with its handles". Handles
+ * stored as points (Bezier, kinds.js `handles: 'points'`) travel with it; Hermite rates are
+ * relative already, and the other kinds have no handles.
+ */
+export function translateKey(type, key, [dx, dy]) {
+  const p = [key.p[0] + dx, key.p[1] + dy];
+  if (curveKind(type)?.handles !== 'points') return { ...key, p };
+  return { ...key, p, in: [key.in[0] + dx, key.in[1] + dy], out: [key.out[0] + dx, key.out[1] + dy] };
+}
+
+/** Keys `indices` of a curve moved by d, each with its handles (indices with no key are skipped). */
+export function translateKeys(curve, indices, d) {
+  const keys = curve.keys.slice();
+  for (const i of indices) if (keys[i]) keys[i] = translateKey(curve.type, keys[i], d);
+  return withKeys(curve, keys);
+}
+
+/** Move key `index` to p (exactly), its handles by the same step (translateKey). */
 export function moveKey(curve, index, p) {
   const keys = curve.keys.slice(), key = keys[index];
-  if (curve.type === 'bezier') {
-    const d = sub(p, key.p);
-    keys[index] = { ...key, p: [p[0], p[1]], in: [key.in[0] + d[0], key.in[1] + d[1]], out: [key.out[0] + d[0], key.out[1] + d[1]] };
-  } else keys[index] = { ...key, p: [p[0], p[1]] };
+  keys[index] = { ...translateKey(curve.type, key, sub(p, key.p)), p: [p[0], p[1]] };
   return withKeys(curve, keys);
 }
 

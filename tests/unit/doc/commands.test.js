@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import {
   curveById, updateCurve, addCurve, removeCurve, reorderCurve, setCurveProps, convertCurve, moveKeys, moveCurve,
   setKeyPosition, setHandle, setContinuityOf, insertKeyAt, appendKey, deleteKeys, reverseCurve, createCurve,
-  duplicateCurve, appendCurves,
+  duplicateCurve, appendCurves, shapeDistance,
 } from '../../../src/doc/commands.js';
 import { restore } from '../../../src/doc/restore.js';
 import { pointAt } from '../../../src/splines/index.js';
@@ -185,6 +185,25 @@ describe('commands: what they do', () => {
       assert.equal(r.exact, true);
       assert.equal(r.index, 3, '0.6 of four segments is in segment 2');
       approx(curveById(r.doc, id).keys[3].p, pointAt(curveById(doc, id), 0.6), 1e-12 * sizeOf(curveById(doc, id)));
+      assert.equal(r.deviation, 0);
+    }
+  });
+
+  test('insertKeyAt into a B-spline reports how far the shape moved: shapeDistance of the two curves', () => {
+    const doc = frozenDoc(), r = insertKeyAt(doc, 'c3', 0.61), before = curveById(doc, 'c3'), after = curveById(r.doc, 'c3');
+    assert.equal(r.exact, false);
+    const whole = shapeDistance(before, after, { samples: 64 });
+    assert.ok(r.deviation > 0 && Math.abs(r.deviation - whole) <= 0.05 * whole, `${r.deviation} vs ${whole}`);
+  });
+
+  test('duplicateCurve: the copy is the shape translated by the offset, every type (handles travel with Bezier keys)', () => {
+    const doc = frozenDoc();
+    for (const c of doc.curves) {
+      const { doc: next, id } = duplicateCurve(doc, c.id, [4, -6]), copy = curveById(next, id);
+      for (let k = 0; k <= 16; k++) {
+        const p = pointAt(c, k / 16);
+        approx(pointAt(copy, k / 16), [p[0] + 4, p[1] - 6], 1e-12 * sizeOf(c), `${c.type} at u = ${k / 16}`);
+      }
     }
   });
 

@@ -1,7 +1,7 @@
 // Edits as pure functions curve -> curve: insertKey, split, setContinuity, reverse, and the moves.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { insertKey, split, setContinuity, reverse, deleteKey, moveKey, moveHandle } from '../../../src/splines/edit.js';
+import { insertKey, split, setContinuity, reverse, deleteKey, moveKey, moveHandle, translateKey, translateKeys } from '../../../src/splines/edit.js';
 import { pointAt, sample } from '../../../src/splines/evaluate.js';
 import { segmentCount } from '../../../src/splines/segments.js';
 import { toBeziers } from '../../../src/splines/bezier.js';
@@ -165,6 +165,23 @@ describe('edit: insertKey', () => {
   });
 });
 
+describe('edit: insertKey reports how far the shape moved', () => {
+  test('deviation: 0 where insertion is exact (Bezier, Hermite); for B-spline and Catmull-Rom the shape measure of the change, within the moved region', () => {
+    const rand = rng(91);
+    for (const { type, closed, label } of CASES) {
+      const c = randomCurve(rand, type, { n: 6, closed, continuity: 'smooth' });
+      const r = insertKey(c, 0.37);
+      assert.equal(typeof r.deviation, 'number', label);
+      if (type === 'bezier' || type === 'hermite') { assert.equal(r.deviation, 0, label); continue; }
+      assert.equal(r.exact, false, label);
+      // The whole curves, measured densely: the change is all in the region measured (to the
+      // measure's sampling, 24 steps a segment there against about 110 here).
+      const whole = Math.max(farthest(c, r.curve, 800), farthest(r.curve, c, 800));
+      assert.ok(r.deviation > 0 && Math.abs(r.deviation - whole) <= 0.05 * whole, `${label}: ${r.deviation} vs ${whole}`);
+    }
+  });
+});
+
 describe('edit: split', () => {
   test('split bezier and hermite: the two parts together trace the original, lengths add up', () => {
     const rand = rng(76);
@@ -279,6 +296,35 @@ describe('edit: moves and deletion', () => {
     approx(m.out, [k.out[0] + 2, k.out[1] - 1], 1e-14);
     const h = randomCurve(rng(86), 'hermite', { n: 3 });
     assert.deepEqual(moveKey(h, 1, [5, 5]).keys[1], { ...h.keys[1], p: [5, 5] });
+  });
+  test('translateKey: p moves by d in every type; Bezier handles (points) move with it; Hermite rates and continuity stay', () => {
+    const rand = rng(88), d = [3.5, -2.25];
+    for (const type of TYPES) {
+      const c = randomCurve(rand, type, { n: 4 }), k = c.keys[2], m = translateKey(type, k, d);
+      assert.deepEqual(m.p, [k.p[0] + 3.5, k.p[1] - 2.25], type);
+      assert.equal(m.continuity, k.continuity);
+      if (type === 'bezier') {
+        assert.deepEqual(m.in, [k.in[0] + 3.5, k.in[1] - 2.25]);
+        assert.deepEqual(m.out, [k.out[0] + 3.5, k.out[1] - 2.25]);
+      } else if (type === 'hermite') {
+        assert.deepEqual([m.in, m.out], [k.in, k.out], 'rates are relative');
+      } else assert.deepEqual(Object.keys(m).sort(), ['continuity', 'p'], `${type}: no handle fields appear`);
+    }
+  });
+  test('translateKeys: the shape of a whole curve translated is the old shape translated (every type); other keys are shared untouched', () => {
+    const rand = rng(89), d = [-7, 11];
+    for (const { type, closed, label } of CASES) {
+      const c = deepFreeze(randomCurve(rand, type, { n: 5, closed }));
+      const all = translateKeys(c, c.keys.map((_, i) => i), d);
+      for (let q = 0; q <= 40; q++) {
+        const p = pointAt(c, q / 40), m = pointAt(all, q / 40);
+        approx(m, [p[0] - 7, p[1] + 11], 1e-12 * sizeOf(c), `${label} u ${q / 40}`);
+      }
+      const some = translateKeys(c, [1, 3, 99], d);
+      assert.equal(some.keys[0], c.keys[0]);
+      assert.equal(some.keys[2], c.keys[2]);
+      assert.deepEqual(some.keys[1], translateKey(type, c.keys[1], d));
+    }
   });
   test('moveHandle: the partner follows the joint (C1 mirrored, G1 aligned with its own length, C0 free)', () => {
     const key = (continuity) => makeCurve('bezier', [
