@@ -36,10 +36,18 @@ export async function launchBrowser({ args = [] } = {}) {
   return chromium.launch({ executablePath: findChromium(), args: [...LAUNCH_ARGS, ...args], headless: true });
 }
 
+/** Records the page's console errors and page errors into `page.errors` (a test asserts it empty). */
+export function recordErrors(page) {
+  page.errors = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') page.errors.push(`console: ${msg.text()}`); });
+  page.on('pageerror', (err) => page.errors.push(`pageerror: ${err.message}`));
+  return page;
+}
+
 /**
  * Start the server and a browser once per test file (`args`: extra Chromium flags). `open()` gives
- * a fresh page (own context, so storage is empty) that records console and page errors into
- * `page.errors`.
+ * a fresh page of the app (own context, so storage is empty) that records console and page errors
+ * into `page.errors`; `openBare()` the same for a page that is not the app.
  */
 export async function setup({ args = [] } = {}) {
   const { server, url } = await startServer(0);
@@ -51,12 +59,21 @@ export async function setup({ args = [] } = {}) {
     if (!context) contexts.push(ctx);
     const page = await ctx.newPage();
     if (init) await page.addInitScript(init);
-    page.errors = [];
-    page.on('console', (msg) => { if (msg.type() === 'error') page.errors.push(`console: ${msg.text()}`); });
-    page.on('pageerror', (err) => page.errors.push(`pageerror: ${err.message}`));
+    recordErrors(page);
     await page.goto(url + path);
     // Generous: on a loaded machine the first boot may take a while (a hang still fails).
     await page.waitForFunction(() => window.app && window.app.ready === true, null, { timeout: 60000 });
+    return page;
+  }
+  // A page of the server that is not the app (the bench page bench/anim.html: renderers and
+  // exports without an editor), with its errors recorded as open() does; `scripts`: files added as
+  // script tags once it has loaded. Nothing waits for an app to boot.
+  async function openBare(path, { viewport = { width: 1280, height: 800 }, scripts = [] } = {}) {
+    const ctx = await browser.newContext({ viewport });
+    contexts.push(ctx);
+    const page = recordErrors(await ctx.newPage());
+    await page.goto(url + path);
+    for (const file of scripts) await page.addScriptTag({ path: file });
     return page;
   }
   async function close() {
@@ -64,5 +81,5 @@ export async function setup({ args = [] } = {}) {
     await browser.close();
     await new Promise((ok) => server.close(ok));
   }
-  return { url, browser, open, close };
+  return { url, browser, open, openBare, close };
 }

@@ -7,6 +7,7 @@ import { writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { setup } from './harness.js';
+import { frames } from './util.js';
 
 let env, dir;
 before(async () => { env = await setup(); dir = await mkdtemp(join(tmpdir(), 'svg-safety-')); });
@@ -86,7 +87,9 @@ test('no request leaves the page during an import, whatever the file refers to',
   await pick(page, 'hostile.svg', hostile);
   await page.getByRole('button', { name: 'Keep groups' }).click();
   const text = await message(page, /Imported/);
-  await page.waitForTimeout(500);
+  // The imported shapes are drawn: the view is fitted to them two frames after the import, then
+  // redrawn; a reference the drawing followed would be requested by then.
+  await frames(page, 4);
   assert.deepEqual(requests, [], `requests during the import: ${requests.join(', ')}`);
   assert.match(text, /<use>s of other files not followed/);
   assert.match(text, /1 image skipped/);
@@ -108,8 +111,8 @@ test('10,000 paths import in slices: the page keeps drawing frames, a progress n
   await progress.waitFor({ timeout: 60000 });
   assert.equal(await progress.getByRole('button', { name: 'Cancel' }).count(), 1);
   const text = await message(page, /Imported 10,000 shapes/, 120000);
-  const frames = await page.evaluate(() => { cancelAnimationFrame(window.__raf); return window.__frames; });
-  assert.ok(frames >= 5, `frames drawn during the import: ${frames}`);
+  const drawn = await page.evaluate(() => { cancelAnimationFrame(window.__raf); return window.__frames; });
+  assert.ok(drawn >= 5, `frames drawn during the import: ${drawn}`);
   assert.equal(await page.evaluate(() => window.app.getDocument().curves.length), 10_000, text);
   assert.deepEqual(page.errors, []);
 });
@@ -121,7 +124,9 @@ test('Cancel stops a long import and leaves the document as it was', async () =>
   const cancel = page.locator('.toast').filter({ hasText: /Reading many\.svg|Converting many\.svg/ }).getByRole('button', { name: 'Cancel' }).first();
   await cancel.click({ timeout: 60000 });
   await message(page, /Import of many\.svg cancelled\. The current document is unchanged/);
-  await page.waitForTimeout(300);
+  // The message comes from the import's own catch, after its last slice; a few frames later
+  // nothing of it has arrived.
+  await frames(page, 4);
   assert.deepEqual(await page.evaluate(() => window.app.getDocument()), before);
 });
 

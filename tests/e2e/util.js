@@ -22,6 +22,25 @@ export async function dragWorld(page, from, to, { steps = 8, modifiers = [], rel
   for (const m of modifiers) await page.keyboard.up(m);
 }
 
+/**
+ * Resolve after `n` animation frames of the page (2 by default: a frame begun after the call has
+ * run, so what the page does on the next frame is done). The positive signal that the page has
+ * processed an event, where a test asserts that something did not happen.
+ */
+export const frames = (page, n = 2) => page.evaluate((n) => new Promise((ok) => {
+  let k = 0;
+  const f = () => (++k >= n ? ok() : requestAnimationFrame(f));
+  requestAnimationFrame(f);
+}), n);
+export const nextFrame = (page) => frames(page, 2);
+
+/** `promise`, or a failure saying `what` did not happen if it has not settled within `ms`. */
+export function within(promise, ms, what) {
+  let timer;
+  const late = new Promise((_, no) => { timer = setTimeout(() => no(new Error(`${what} (waited ${ms} ms)`)), ms); });
+  return Promise.race([promise, late]).finally(() => clearTimeout(timer));
+}
+
 /** Load a document made of the given curves and fit it to the view. */
 export async function loadCurves(page, curves) {
   await page.evaluate((cs) => window.app.loadDocument({ format: 'spline-studio', version: 1, curves: cs }), curves);
