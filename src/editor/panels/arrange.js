@@ -37,11 +37,11 @@ export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
   section.innerHTML = `<h2>Arrange <span class="arrange-count"></span></h2>
     <div class="arrange-row" role="group" aria-label="Align">${BUTTONS.slice(0, 6).map(button).join('')}</div>
     <div class="arrange-row" role="group" aria-label="Distribute and flip">${BUTTONS.slice(6).map(button).join('')}</div>
-    <form class="arrange-row arrange-number" data-verb="rotate" aria-label="Rotate by degrees">
+    <form class="arrange-row arrange-number" novalidate data-verb="rotate" aria-label="Rotate by degrees">
       <label>Rotate <input type="number" name="value" value="15" step="any" min="-360" max="360" aria-label="Rotate by degrees (clockwise)" title="Degrees, clockwise; negative turns anticlockwise (Alt+[ and Alt+] turn by 15°)"></label><span class="unit">°</span>
       <button type="submit" class="small">Rotate</button>
     </form>
-    <form class="arrange-row arrange-number" data-verb="scale" aria-label="Scale by percent">
+    <form class="arrange-row arrange-number" novalidate data-verb="scale" aria-label="Scale by percent">
       <label>Scale <input type="number" name="value" value="110" step="any" min="1" max="10000" aria-label="Scale by percent" title="Percent of the present size, about the box's centre (< and > scale by 10%)"></label><span class="unit">%</span>
       <button type="submit" class="small">Scale</button>
     </form>`;
