@@ -60,12 +60,12 @@ async function run(page, type, cache, all = false, frames = FRAMES) {
   return { ...load, times, moved };
 }
 
-/** Ctrl+A, a nudge of every key and conversions of a 10,000-key curve: ms from call to redrawn. */
+/** Ctrl+A, a nudge of every key, conversions and a key insertion on a 10,000-key curve: ms from call to redrawn. */
 async function operations(page, type) {
   await page.evaluate((json) => { window.app.editor.load(json, 'bench'); window.app.editor.fitAll(); window.app.view.renderNow(); }, JSON.stringify(bigCurve(type)));
   return page.evaluate(async (type) => {
     const { editor, view } = window.app;
-    const { convertCurve } = await import('/src/doc/commands.js');
+    const { convertCurve, insertKeyAt } = await import('/src/doc/commands.js');
     const time = (fn) => { const t0 = performance.now(); fn(); view.renderNow(); return performance.now() - t0; };
     const out = {};
     editor.select('big', []);
@@ -90,6 +90,14 @@ async function operations(page, type) {
       out.convert[to] = runs.slice().sort((a, b) => a - b)[1];
       editor.load(text, 'bench');
     }
+    // A key inserted mid-curve (B-spline and Catmull-Rom: the closest fit and its measured change).
+    const inserts = [];
+    for (let r = 0; r < 3; r++) {
+      editor.load(text, 'bench');
+      inserts.push(time(() => editor.apply(insertKeyAt(editor.doc, 'big', 0.5 + 0.37 / editor.doc.curves[0].keys.length).doc, 'bench insert')));
+    }
+    out.insert = inserts.sort((a, b) => a - b)[1];
+    editor.load(text, 'bench');
     return out;
   }, type);
 }
@@ -138,11 +146,11 @@ async function main() {
   const ok = (x, limit) => `${f(x)} ${x < limit ? 'met' : 'MISSED'}`;
   console.log(`\nOperations on a ${KEYS}-key curve (issue 7 item 6), ms from the call to the end of its redraw. Targets: Ctrl+A and nudge < 50, drag p95 < 16, convert < 1000.\n`);
   console.log('Conversions: median of three, each on the document loaded afresh; in brackets the first of the three.\n');
-  console.log('| curve | Ctrl+A | nudge all keys | drag all keys median | drag all keys p95 | first drag frame | convert to Bezier | to Hermite | to B-spline |');
-  console.log('|---|---|---|---|---|---|---|---|---|');
+  console.log('| curve | Ctrl+A | nudge all keys | drag all keys median | drag all keys p95 | first drag frame | convert to Bezier | to Hermite | to B-spline | insert a key |');
+  console.log('|---|---|---|---|---|---|---|---|---|---|');
   for (const r of ops) {
     const c = (to) => (to in r.convert ? `${ok(r.convert[to], 1000)} (${r.convertFirst[to].toFixed(0)})` : '-');
-    console.log(`| ${r.type} | ${ok(r.selectAll, 50)} | ${ok(r.nudge, 50)} | ${f(median(r.drag))} | ${ok(pct(r.drag, 0.95), 16)} | ${f(r.dragFirst)} | ${c('bezier')} | ${c('hermite')} | ${c('bspline')} |`);
+    console.log(`| ${r.type} | ${ok(r.selectAll, 50)} | ${ok(r.nudge, 50)} | ${f(median(r.drag))} | ${ok(pct(r.drag, 0.95), 16)} | ${f(r.dragFirst)} | ${c('bezier')} | ${c('hermite')} | ${c('bspline')} | ${f(r.insert)} |`);
   }
 }
 
