@@ -7,30 +7,21 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup } from './harness.js';
+import { CIRCLE_SOURCE } from './anim-compare.js';
 
 let env, page;
 before(async () => {
   env = await setup();
-  page = await env.browser.newPage({ viewport: { width: 800, height: 600 } });
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
-  await page.goto(env.url + 'bench/anim.html');
+  page = await env.openBare('bench/anim.html', { viewport: { width: 800, height: 600 } });
 });
-after(async () => { await page?.close(); await env?.close(); });
+after(async () => { await env?.close(); });
 
 // The scene, built in the page (a function body, so it has no closure over test code).
 const SCENE = `
 const P = (x, y) => [x, y];
 const poly = (id, pts, style) => ({ id, type: 'bezier', closed: true, hidden: false, style,
   keys: pts.map((p) => ({ p, in: p, out: p, continuity: 'C0' })) });
-const circle = (id, cx, cy, r, style, reversed = false) => {
-  const k = 0.5523 * r, dirs = [[1, 0], [0, 1], [-1, 0], [0, -1]];
-  const keys = dirs.map(([dx, dy]) => { const p = [cx + dx * r, cy + dy * r], t = [-dy * k, dx * k];
-    return { p, in: [p[0] - t[0], p[1] - t[1]], out: [p[0] + t[0], p[1] + t[1]], continuity: 'C1' }; });
-  if (reversed) { keys.reverse(); for (const q of keys) [q.in, q.out] = [q.out, q.in]; }
-  return { id, type: 'bezier', closed: true, hidden: false, style, keys };
-};
+${CIRCLE_SOURCE}
 const wave = { id: 'w', type: 'catmull-rom', closed: false, hidden: false, style: { stroke: '#16a34a', fill: 'none', width: 5 },
   keys: [[0, 0], [20, -15], [40, 10], [60, -12], [80, 5]].map((p) => ({ p, continuity: 'C1' })) };
 const skipped = poly('sk', [P(0, 0), P(40, 0), P(40, 30), P(0, 30)], { stroke: '#000000', fill: '#dc2626', width: 2 });
@@ -143,12 +134,21 @@ test('a lost WebGL context falls back to Canvas2D at once (the frame still draws
       isCanvas: stage.canvas.parentNode === box });
     look('start');
     const ext = stage.canvas.getContext('webgl2').getExtension('WEBGL_lose_context');
-    const until = async (fn) => { for (let i = 0; i < 200 && !fn(); i++) await new Promise((ok) => setTimeout(ok, 10)); };
+    // Wait for the renderer's own backend event (a timeout fails the test, naming what was awaited).
+    const until = (backend) => new Promise((ok, fail) => {
+      if (stage.backend === backend) return ok();
+      const timer = setTimeout(() => { off(); fail(new Error(`the renderer did not switch to ${backend} within 30 s (still ${stage.backend})`)); }, 30000);
+      const off = stage.on(() => { if (stage.backend === backend) { clearTimeout(timer); off(); ok(); } });
+    });
     ext.loseContext();
-    await until(() => stage.backend === 'canvas2d');
+    await until('canvas2d');
     look('lost');
+    // We are inside the dispatch of the context-lost event (our listener runs from the stage's);
+    // Chrome allows restoreContext only once that dispatch has returned. One task later it has
+    // (an ordering of tasks, not a delay).
+    await new Promise((ok) => setTimeout(ok, 0));
     ext.restoreContext();
-    await until(() => stage.backend === 'webgl2');
+    await until('webgl2');
     look('restored');
     stage.draw(frame);
     look('drawn again');
