@@ -9,6 +9,7 @@ import { toBeziers } from '../../../src/splines/bezier.js';
 import { pointAt } from '../../../src/splines/evaluate.js';
 import { segmentCount } from '../../../src/splines/segments.js';
 import { nearest } from '../../../src/splines/nearest.js';
+import { shapeDistance } from '../../../src/splines/distance.js';
 import { approx, rng, makeCurve, randomCurve, sizeOf, dist, between, CASES, TYPES } from '../helpers.js';
 
 const positions = (c) => c.keys.map((k) => k.p);
@@ -312,6 +313,41 @@ describe('convert: A -> B -> A gives A back (issue 7, defect 5)', () => {
     assert.ok(moved(edited, back.curve) <= 1e-9 * sizeOf(a));
     // A rename or a restyle is not an edit of the keys: the memory holds.
     assert.deepEqual(convert({ ...b, name: 'renamed' }, 'bezier').curve.keys, a.keys);
+  });
+});
+
+describe('convert: B-spline corners in Bezier form (issue 7, defect 5)', () => {
+  // Why the cat goes 28 <-> 46 keys after a reload: a C0 B-spline key is a control point taken
+  // three times in a uniform B-spline (segments.js), so next to it lie two real pieces, straight
+  // stubs from the corner a sixth of the way towards the neighbouring control points, with a
+  // joint between each stub and its neighbour where the curve is C2 but not one cubic. An exact
+  // Bezier form keeps them: n keys with k corners give n + 2k Bezier keys on a closed curve.
+  test('a closed B-spline of n keys with k corners is n + 2k exact Bezier keys; each stub is straight from the corner', () => {
+    const rand = rng(120);
+    for (let trial = 0; trial < 6; trial++) {
+      const c = randomCurve(rand, 'bspline', { n: 7, closed: true, continuity: 'C2' });
+      const corners = [1, 4, ...(trial % 2 ? [5] : [])];
+      const curve = { ...c, keys: c.keys.map((k, j) => (corners.includes(j) ? { ...k, continuity: 'C0' } : k)) };
+      const bz = convert(structuredClone(curve), 'bezier');
+      assert.equal(bz.exact, true);
+      assert.equal(bz.curve.keys.length, 7 + 2 * corners.length, `trial ${trial}`);
+      for (const j of corners) {
+        const K = curve.keys[j].p, at = bz.curve.keys.findIndex((k) => dist(k.p, K) <= 1e-12 * sizeOf(curve));
+        assert.ok(at >= 0, `corner ${j} is a Bezier key`);
+        const n = bz.curve.keys.length, next = bz.curve.keys[(at + 1) % n].p, prev = bz.curve.keys[(at - 1 + n) % n].p;
+        approx(next, [K[0] + (curve.keys[(j + 1) % 7].p[0] - K[0]) / 6, K[1] + (curve.keys[(j + 1) % 7].p[1] - K[1]) / 6], 1e-12 * sizeOf(curve), 'stub after');
+        approx(prev, [K[0] + (curve.keys[(j + 6) % 7].p[0] - K[0]) / 6, K[1] + (curve.keys[(j + 6) % 7].p[1] - K[1]) / 6], 1e-12 * sizeOf(curve), 'stub before');
+      }
+    }
+  });
+  test('without the memory, ten alternating Bezier / B-spline conversions of the welcome cat stay within 1.5x its 16 keys and 1% of its size', { todo: 'open: 28 <-> 46 keys; needs B-spline fits whose corner stubs merge with their neighbours (see the report of issue 7, defect 5)' }, () => {
+    const start = JSON.parse(readFileSync(new URL('../../../examples/welcome.json', import.meta.url), 'utf8')).curves.find((c) => c.name === 'Cat');
+    let c = start;
+    for (let k = 0; k < 10; k++) {
+      c = convert(structuredClone(c), k % 2 ? 'bezier' : 'bspline').curve;
+      assert.ok(c.keys.length <= 1.5 * start.keys.length, `step ${k}: ${c.keys.length} keys`);
+      assert.ok(shapeDistance(start, c) <= 0.01 * sizeOf(start), `step ${k}: moved ${shapeDistance(start, c)}`);
+    }
   });
 });
 
