@@ -52,17 +52,18 @@ function insideQuad(q, [x, y]) {
 
 /**
  * What of the multi-selection's box is under a screen point: { kind: 'scale', handle, dir } for a
- * handle (dir: the screen angle from the box's centre to it), { kind: 'rotate', corner } just
+ * handle (dir: the screen angle it drags along), { kind: 'rotate', corner } just
  * outside a corner, { kind: 'move' } inside the box, or null.
  */
 export function boxHit(ed, multi, s) {
   if (!multi) return null;
   const box = multi.box, hs = boxHandles(ed, box), [u, v] = axesOf(box);
-  const centre = screenOf(ed, box, boxCentre(box));
   for (const h of hs) {
     const d = [s[0] - h.s[0], s[1] - h.s[1]];
     if (Math.abs(d[0] * u[0] + d[1] * u[1]) <= HANDLE_PX + 2 && Math.abs(d[0] * v[0] + d[1] * v[1]) <= HANDLE_PX + 2) {
-      return { kind: 'scale', handle: h.handle, dir: Math.atan2(h.s[1] - centre[1], h.s[0] - centre[0]) };
+      // Its direction on screen: the frame's axis (an edge) or diagonal (a corner), whatever the box's proportions.
+      const [hx, hy] = h.handle;
+      return { kind: 'scale', handle: h.handle, dir: Math.atan2(hx * u[1] + hy * v[1], hx * u[0] + hy * v[0]) };
     }
   }
   if (insideQuad(boxCorners(ed, box), s)) return { kind: 'move' };

@@ -119,7 +119,8 @@ describe('multi: the box keeps a rotation', () => {
     const cornerW = applyAffine(F, m.box.max), oppositeW = applyAffine(F, m.box.min);
     const hit = boxHit(ed, m, worldToScreen(ed.camera, cornerW));
     assert.deepEqual({ kind: hit.kind, handle: hit.handle }, { kind: 'scale', handle: [1, 1] });
-    assert.equal(boxCursor(hit), 'nwse-resize', 'the corner at 14° from the centre, turned 25°: 39°, the diagonal');
+    assert.equal(boxCursor(hit), 'ns-resize', 'the corner\'s diagonal (45°) turned 25°: 70°, nearest to 90°');
+    assert.equal(boxCursor(boxHit(ed, m, worldToScreen(ed.camera, applyAffine(F, [m.box.max[0], (m.box.min[1] + m.box.max[1]) / 2])))), 'nwse-resize', 'the right edge at 25°: nearest 45°');
     // Other curves' points, to check the map applied is the frame's scale.
     const pa = keysOf(ed, 'a');
     drag(ed, cornerW, [cornerW[0] + 30, cornerW[1] + 10]);
