@@ -22,7 +22,7 @@ export const SHORTCUTS = [
   { combo: 'Mod+Delete', action: 'path.deleteKeepShape', label: 'Delete the selected keys, keeping the shape (refit)' },
   { combo: 'Mod+Backspace', action: 'path.deleteKeepShape', label: 'Delete the selected keys, keeping the shape (refit)' },
   { combo: 'Shift+B', action: 'path.break', label: 'Break the curve at the selected key' },
-  { combo: 'Shift+J', action: 'path.join', label: 'Join: both end keys of a curve close it; two curves join at their nearest ends' },
+  { combo: 'Shift+J', action: 'path.join', label: 'Join: both end keys of a curve close it; an end key and a Shift-clicked end key of another curve join there; two curves join at their nearest ends' },
   { combo: '<', action: 'arrange.scale', args: [100 / 1.1], label: 'Shrink the selected curves by 10% about their centre (Inkscape)' },
   { combo: '>', action: 'arrange.scale', args: [110], label: 'Grow the selected curves by 10% about their centre' },
   { combo: 'Alt+[', action: 'arrange.rotate', args: [-15], label: 'Rotate the selected curves 15° anticlockwise ([ alone: previous key)' },
