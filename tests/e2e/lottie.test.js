@@ -5,24 +5,16 @@
 // one colour in our frame), all but a few pixels within 8/255.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { fileURLToPath } from 'node:url';
 import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
-import { installCompare } from './anim-compare.js';
+import { openComparePage, assertFramesMatch } from './anim-compare.js';
 
-const LOTTIE = fileURLToPath(new URL('../../node_modules/lottie-web/build/player/lottie.min.js', import.meta.url));
 let env, page;
 before(async () => {
   env = await setup();
-  page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
-  await page.goto(env.url + 'bench/anim.html');
-  await page.addScriptTag({ path: LOTTIE });
-  await installCompare(page);
+  page = await openComparePage(env, { viewport: { width: 1280, height: 800 }, lottie: true });
 });
-after(async () => { await page?.close(); await env?.close(); });
+after(async () => { await env?.close(); });
 
 // Each example at frames spread over its duration (the first, a few inside, the last).
 async function check(name, frames) {
@@ -51,11 +43,7 @@ async function check(name, frames) {
     return { out, notes, size: [canvas.width, canvas.height] };
   }, { name, frames });
   console.log(name, JSON.stringify(results.out.map((r) => [r.frame, +(100 * r.close).toFixed(4), r.insideWorst, r.insideBad, r.inside])));
-  for (const r of results.out) {
-    assert.ok(r.close >= 0.995, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255 (99.5% asked)`);
-    assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
-    assert.ok(r.insideBad <= 0.001 * r.inside, `${name} frame ${r.frame}: ${r.insideBad} pixels well inside shapes differ by more than 8/255 (worst ${r.insideWorst})`);
-  }
+  assertFramesMatch(name, results.out);
   assert.deepEqual(page.errors, []);
   return results;
 }
