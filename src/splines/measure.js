@@ -32,35 +32,22 @@ function integrate(coef, o, t0, t1, tol) {
   const whole = kronrod(ax, bx, cx, ay, by, cy, t0, t1, tol);
   if (whole === whole) return whole;
   let total = 0;
-  const stack = [t0, t1, tol, 0];
+  const h = 0.5 * (t1 - t0), c = t0 + h;
+  const stack = [c, t1, tol / 2, 1, t0, c, tol / 2, 1];
   while (stack.length) {
     const depth = stack.pop(), tl = stack.pop(), hi = stack.pop(), lo = stack.pop();
-    const h = 0.5 * (hi - lo), c = lo + h;
-    let dx = (ax * c + bx) * c + cx, dy = (ay * c + by) * c + cy;
-    const fc = Math.sqrt(dx * dx + dy * dy);
-    let k = WK[7] * fc, g = WG[3] * fc;
-    for (let j = 0; j < 7; j++) {
-      const tm = c - h * XK[j], tp = c + h * XK[j];
-      dx = (ax * tm + bx) * tm + cx; dy = (ay * tm + by) * tm + cy;
-      let f = Math.sqrt(dx * dx + dy * dy);
-      dx = (ax * tp + bx) * tp + cx; dy = (ay * tp + by) * tp + cy;
-      f += Math.sqrt(dx * dx + dy * dy);
-      k += WK[j] * f;
-      if (j & 1) g += WG[j >> 1] * f;
-    }
-    k *= h; g *= h;
-    const diff = Math.abs(k - g);
-    // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
-    let err = diff;
-    if (k > 0) { const r = Math.min(1, 200 * diff / k); err = k * r * Math.sqrt(r); }
-    if (err <= tl || depth >= MAX_DEPTH || h < 1e-15) total += k;
-    else stack.push(c, hi, tl / 2, depth + 1, lo, c, tl / 2, depth + 1);
+    // At the depth limit the estimate is taken whatever its error.
+    const k = kronrod(ax, bx, cx, ay, by, cy, lo, hi, depth >= MAX_DEPTH ? Infinity : tl);
+    if (k === k || depth >= MAX_DEPTH) { total += k; continue; }
+    const m = lo + 0.5 * (hi - lo);
+    stack.push(m, hi, tl / 2, depth + 1, lo, m, tl / 2, depth + 1);
   }
   return total;
 }
 
 // One Gauss-Kronrod (7, 15) estimate over [lo, hi] of the speed with derivative coefficients
-// (ax t + bx) t + cx, (ay t + by) t + cy: the integral if its error estimate is within tl, else NaN.
+// (ax t + bx) t + cx, (ay t + by) t + cy: the integral if its error estimate is within tl (or the
+// interval is below rounding), else NaN.
 function kronrod(ax, bx, cx, ay, by, cy, lo, hi, tl) {
   const h = 0.5 * (hi - lo), c = lo + h;
   let dx = (ax * c + bx) * c + cx, dy = (ay * c + by) * c + cy;
@@ -77,6 +64,7 @@ function kronrod(ax, bx, cx, ay, by, cy, lo, hi, tl) {
   }
   k *= h; g *= h;
   const diff = Math.abs(k - g);
+  // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
   let err = diff;
   if (k > 0) { const r = Math.min(1, 200 * diff / k); err = k * r * Math.sqrt(r); }
   return err <= tl || h < 1e-15 ? k : NaN;
@@ -166,8 +154,11 @@ export function length(curve, { tolerance = REL_TOL } = {}) {
 }
 
 const ROUGH = 1e-3;
-const GL6_X = [0.2386191860831969, 0.6612093864662645, 0.9324695142031521];
-const GL6_W = [0.4679139345726910, 0.3607615730481386, 0.1713244923791704];
+// The 6-point Gauss-Legendre rule on [0, 1]: nodes (1 -+ x) / 2 and weights w / 2 of the rule on [-1, 1].
+const GL6_X = [0.9324695142031521, 0.6612093864662645, 0.2386191860831969];
+const GL6_HW = [0.1713244923791704, 0.3607615730481386, 0.4679139345726910];
+const GL6_T = Float64Array.from([...GL6_X.map((x) => 0.5 * (1 - x)), ...GL6_X.map((x) => 0.5 * (1 + x))]);
+const GL6_W = Float64Array.from([...GL6_HW, ...GL6_HW].map((w) => 0.5 * w));
 
 // The rough length: Bezier and Hermite segments straight from their keys (no coefficients are
 // compiled or cached for a one-off question), the others from the compiled form.
@@ -201,57 +192,59 @@ function roughLength(curve) {
   return total;
 }
 
-// One segment, from its cubic's coefficients: Gauss-Legendre 6 on each piece between the speed's
-// minima (found as in speedMinima, written out without arrays: this is the whole cost of a call).
+// One segment, from its cubic's coefficients: three pieces, each by 6-point Gauss-Legendre, cut
+// at the speed's minima inside (0, 1). The speed is sqrt(q) with q = |P'|^2 a quartic; its minima
+// are where g = q' / 2 (a cubic with g3 >= 0) rises through 0. With r0 <= r1 the roots of g', g
+// rises and is concave before r0, falls between, and rises and is convex after r1 (no real roots:
+// r0 = r1 = the inflection point). So a minimum can only lie in [0, min(r0, 1)] (g(0) < 0 < g there)
+// or in [max(r1, 0), 1] (g < 0 there < g(1)), and there Halley's iteration from 0 (resp. 1)
+// converges fast without leaving the bracket. A root at e = s (the inflection point) is taken by the
+// first bracket. A cut off by 1e-3 would cost little (errors on the bench's segments within 10% of
+// those of an exact cut).
 function roughSegment(ax, bx, cx, ay, by, cy) {
   const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
   const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
-  // Roots of g' = 3 g3 t^2 + 2 g2 t + g1 in (0, 1), in order: the brackets' ends.
-  let r0 = NaN, r1 = NaN;
-  const A = 3 * g3, B = 2 * g2, disc = B * B - 4 * A * g1;
-  if (Math.abs(A) > 1e-14 * Math.max(Math.abs(B), Math.abs(g1))) {
-    if (disc >= 0) {
-      const q = -0.5 * (B + Math.sign(B || 1) * Math.sqrt(disc));
-      r0 = q / A; r1 = q !== 0 ? g1 / q : r0;
-      if (r1 < r0) { const x = r0; r0 = r1; r1 = x; }
-    }
-  } else if (B !== 0) r0 = -g1 / B;
-  const dax = 3 * ax, dbx = 2 * bx, day = 3 * ay, dby = 2 * by;
-  let total = 0, a = 0, from = 0;
-  for (let k = 0; k < 3; k++) {
-    const cut = k === 0 ? r0 : k === 1 ? r1 : 1;
-    if (!(cut > a && cut <= 1)) continue;
-    let lo = a, hi = cut;
-    a = cut;
-    if (!(((g3 * lo + g2) * lo + g1) * lo + g0 < 0 && ((g3 * hi + g2) * hi + g1) * hi + g0 > 0)) continue;
-    let t = 0.5 * (lo + hi);
-    for (let iter = 0; iter < 60; iter++) {
-      const v = ((g3 * t + g2) * t + g1) * t + g0;
-      if (v < 0) lo = t; else if (v > 0) hi = t; else break;
-      const d = (3 * g3 * t + 2 * g2) * t + g1;
-      let next = d > 0 ? t - v / d : NaN;
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const step = Math.abs(next - t);
-      t = next;
-      if (step < 1e-9) break;
-    }
-    total += gl6(dax, dbx, cx, day, dby, cy, from, t);
-    from = t;
+  // Roots of g' = qa t^2 + qb t + g1; with none, sq = 0 gives the inflection point twice. The plain
+  // formula's cancellation (qa tiny against qb) only moves a bracket's end: g' has the sign it
+  // needs there to rounding. With qa = 0 (g linear) any r0 = r1 serves. Branch-free on purpose:
+  // the shapes of random segments make every test here a coin toss for the branch predictor.
+  const qa = 3 * g3, qb = 2 * g2, disc = qb * qb - 4 * qa * g1;
+  const sq = Math.sqrt(0.5 * (disc + Math.abs(disc))), inv = g3 > 0 ? 0.5 / qa : 0;
+  const r0 = g3 > 0 ? (-qb - sq) * inv : 0.5, r1 = g3 > 0 ? (sq - qb) * inv : 0.5;
+  const e = r0 < 1 ? r0 : 1, s = r1 > 0 ? r1 : 0, g01 = g3 + g2 + g1 + g0;
+  const ge = ((g3 * e + g2) * e + g1) * e + g0, gs = ((g3 * s + g2) * s + g1) * s + g0;
+  const has0 = (r0 > 0) & (g0 < 0) & (ge >= 0), has1 = (r1 < 1) & (g01 > 0) & (gs < 0);
+  // Both iterations side by side (independent: their latencies overlap), until the steps of those
+  // with a root to find are below 1e-2 (convergence is cubic: the cut is then good to about 1e-6).
+  // Usually two or three steps; a root at or near g's inflection point takes a few more.
+  let u = 0, w = 1;
+  for (let k = 0; k < 16; k++) {
+    const v = ((g3 * u + g2) * u + g1) * u + g0, d = (qa * u + qb) * u + g1, dd = 2 * qa * u + qb;
+    const V = ((g3 * w + g2) * w + g1) * w + g0, D = (qa * w + qb) * w + g1, DD = 2 * qa * w + qb;
+    const du = 2 * v * d / (2 * d * d - v * dd), dw = 2 * V * D / (2 * D * D - V * DD);
+    u -= du; w -= dw;
+    if (!(has0 * Math.abs(du) >= 1e-2) && !(has1 * Math.abs(dw) >= 1e-2)) break;
   }
-  return total + gl6(dax, dbx, cx, day, dby, cy, from, 1);
+  u = u > 0 ? (u < e ? u : e) : 0; // also NaN (0 / 0 at an exact root) to the bracket's end
+  w = w < 1 ? (w > s ? w : s) : 1;
+  const dax = 3 * ax, dbx = 2 * bx, day = 3 * ay, dby = 2 * by;
+  if (has0 & has1) {
+    return gl6(dax, dbx, cx, day, dby, cy, 0, u) + gl6(dax, dbx, cx, day, dby, cy, u, w) +
+      gl6(dax, dbx, cx, day, dby, cy, w, 1);
+  }
+  if (!(has0 | has1)) return gl6(dax, dbx, cx, day, dby, cy, 0, 1);
+  const m = has0 ? u : w;
+  return gl6(dax, dbx, cx, day, dby, cy, 0, m) + gl6(dax, dbx, cx, day, dby, cy, m, 1);
 }
 
 // 6-point Gauss-Legendre of the speed over [a, b], the derivative (dax t + dbx) t + cx, ....
 function gl6(dax, dbx, cx, day, dby, cy, a, b) {
-  const h = 0.5 * (b - a), c = a + h;
+  const h = b - a;
   let sum = 0;
-  for (let j = 0; j < 3; j++) {
-    const tm = c - h * GL6_X[j], tp = c + h * GL6_X[j];
-    let dx = (dax * tm + dbx) * tm + cx, dy = (day * tm + dby) * tm + cy;
-    let f = Math.sqrt(dx * dx + dy * dy);
-    dx = (dax * tp + dbx) * tp + cx; dy = (day * tp + dby) * tp + cy;
-    f += Math.sqrt(dx * dx + dy * dy);
-    sum += GL6_W[j] * f;
+  for (let j = 0; j < 6; j++) {
+    const t = a + h * GL6_T[j];
+    const dx = (dax * t + dbx) * t + cx, dy = (day * t + dby) * t + cy;
+    sum += GL6_W[j] * Math.sqrt(dx * dx + dy * dy);
   }
   return h * sum;
 }
