@@ -175,6 +175,42 @@ describe('multi: the box keeps a rotation', () => {
   });
 });
 
+describe('multi: a turned box flips in its frame; curves of nodes', () => {
+  test('Flip horizontal of a turned box swaps its left and right corners as drawn, and keeps the turn', () => {
+    const { ed } = turnedEditor();
+    ed.run('arrange.rotate', 40);
+    const m = multiOf(ed), F = frameOf(m.angle);
+    const corners = () => { const b = multiOf(ed).box; return [applyAffine(F, b.min), applyAffine(F, [b.max[0], b.min[1]])]; };
+    const [c0, c1] = corners();
+    const pa = keysOf(ed, 'a');
+    ed.run('arrange.flip', 'horizontal');
+    const [d0, d1] = corners();
+    approx(d0, c0, 1e-9, 'the box is where it was');
+    approx(d1, c1, 1e-9);
+    approx(turnOf(ed), deg(40), 1e-12);
+    // Each key mirrored across the frame's vertical axis through the centre.
+    const c = applyAffine(F, boxCentre(m.box)), u = [Math.cos(m.angle), Math.sin(m.angle)];
+    const mirror = (p) => { const t = dot([p[0] - c[0], p[1] - c[1]], u); return [p[0] - 2 * t * u[0], p[1] - 2 * t * u[1]]; };
+    approx(keysOf(ed, 'a'), pa.map(mirror), 1e-9);
+  });
+
+  test('a curve of a turned and scaled node: its box in the frame is taken as drawn', () => {
+    const doc = { ...twoSquares(), version: 2, scene: { nodes: [{ id: 'n', name: 'N', shape: { curves: ['b'] } }] } };
+    const { ed } = editorWith('select', doc);
+    const M = [0, 2, -2, 0, 500, 0];
+    ed.setPose({ n: { matrix: M, visible: true, alpha: 1 } });
+    ed.selectCurves(['a', 'b']);
+    const c = boxCentre(multiOf(ed).box);
+    const drawn = () => ed.doc.curves.find((x) => x.id === 'b').keys.map((key) => applyAffine(M, key.p));
+    const before = drawn();
+    ed.run('arrange.rotate', 30);
+    approx(drawn(), before.map((p) => applyAffine(rotateAbout(c, deg(30)), p)), 1e-9, 'turned as drawn');
+    const box = multiOf(ed).frameBoxes[1], pts = drawn().map((p) => applyAffine(frameOf(deg(-30)), p));
+    approx(box.min, [Math.min(...pts.map((p) => p[0])), Math.min(...pts.map((p) => p[1]))], 1e-9, 'its box in the frame: its drawn corners');
+    approx(box.max, [Math.max(...pts.map((p) => p[0])), Math.max(...pts.map((p) => p[1]))], 1e-9);
+  });
+});
+
 describe('multi: the keyboard path', () => {
   test('< and > scale by 10% (inverse of each other), Alt+[ and Alt+] rotate by 15°; [ and ] stay the animator\'s', async () => {
     const { matchShortcut } = await import('../../../src/editor/shortcuts.js');
