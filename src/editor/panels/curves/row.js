@@ -1,6 +1,7 @@
 // One row of the Curves list: its DOM (swatch, name, visibility, type and key count, actions),
 // filling it in from a curve, and the signature that says whether it needs filling in again.
-// Keys are never iterated (a curve may hold 200,000): the key count is keys.length.
+// Keys are never iterated (a curve may hold 200,000): the key count is keys.length. Names are
+// user input: they only reach the page through textContent and attribute values.
 import { BASIS_OF_TYPE } from '../../../splines/index.js';
 import { h, iconButton } from './dom.js';
 import { splitColour } from './colour.js';
