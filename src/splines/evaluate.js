@@ -4,8 +4,9 @@ import { compile, locate } from './segments.js';
 
 // The compiled form of the curve asked about last, for the per-point hot paths (callers ask about
 // one curve many times in a row; compile() would find it too, through two more calls). One record
-// whose fields keep their types (a module `let` is checked for initialisation on every read).
-const last = { curve: null, count: 0, coef: new Float64Array(0) };
+// whose fields keep their types (a module `let` is checked for initialisation on every read); `o`
+// and `t` are where seek() put the last u: the offset of its segment in coef and the local t.
+const last = { curve: null, count: 0, coef: new Float64Array(0), o: 0, t: 0.5 };
 function remember(curve) {
   const c = compile(curve);
   // A one-key curve evaluates as one constant segment at its point: no test for it per call.
@@ -13,12 +14,11 @@ function remember(curve) {
   last.curve = curve;
 }
 
-/** P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point. */
-export function pointAt(curve, u, out) {
+// locate(), for the hot paths: the segment and local t of u on `curve`, into last.o and last.t
+// (small enough to be inlined; a returned pair would be an allocation per point).
+function seek(curve, u) {
   if (curve !== last.curve) remember(curve);
-  const count = last.count, coef = last.coef;
-  if (out === undefined) out = [0, 0];
-  // locate(), inlined: this is the per-point hot path.
+  const count = last.count;
   let i = 0, t = 0;
   if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
     const x = u * count;
@@ -26,7 +26,14 @@ export function pointAt(curve, u, out) {
     if (i > count - 1) i = count - 1;
     t = x - i;
   }
-  const o = 8 * i;
+  last.o = 8 * i; last.t = t;
+}
+
+/** P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point. */
+export function pointAt(curve, u, out) {
+  seek(curve, u);
+  const coef = last.coef, o = last.o, t = last.t;
+  if (out === undefined) out = [0, 0];
   out[0] = ((coef[o] * t + coef[o + 1]) * t + coef[o + 2]) * t + coef[o + 3];
   out[1] = ((coef[o + 4] * t + coef[o + 5]) * t + coef[o + 6]) * t + coef[o + 7];
   return out;
@@ -37,17 +44,9 @@ export function pointAt(curve, u, out) {
  * the segment that starts there.
  */
 export function tangentAt(curve, u, out) {
-  if (curve !== last.curve) remember(curve);
-  const count = last.count, coef = last.coef;
+  seek(curve, u);
+  const coef = last.coef, o = last.o, t = last.t, count = last.count;
   if (out === undefined) out = [0, 0];
-  let i = 0, t = 0;
-  if (u >= 1) { i = count - 1; t = 1; } else if (u > 0) {
-    const x = u * count;
-    i = Math.floor(x);
-    if (i > count - 1) i = count - 1;
-    t = x - i;
-  }
-  const o = 8 * i;
   out[0] = count * ((3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2]);
   out[1] = count * ((3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6]);
   return out;
