@@ -6,12 +6,12 @@
 // table (ratios: our speed / theirs, higher is better) and an accuracy table. See bench/README.md.
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { Bezier } from 'bezier-js';
-import { sample, pointAt, tangentAt, toBeziers, nearest, bounds } from '../src/splines/index.js';
+import { sample, pointAt, tangentAt, toBeziers, nearest, bounds, length } from '../src/splines/index.js';
 import * as base from './baseline.js';
 import { REPS, compare, timeOnce, rng, sink, sinkReport, table, fmtRate, fmtTime, fmtErr, median } from './harness.js';
 import { randomSegments, nearCuspSegments, segmentCurve, walkKeys, catmullRomCurve } from './cases.js';
 import { timeSegmentOps, segmentAccuracy } from './segment-ops.js';
-import { refDistance } from './reference.js';
+import { refDistance, refLength } from './reference.js';
 
 const started = performance.now();
 // `node bench/core.bench.js [sample] [eval] [segments] [nearest]` runs only those parts (all by default).
@@ -146,12 +146,31 @@ for (const [set, segs, seed] of part('segments') ? [['random', randomSegments(10
     // at rounding level; for the rough length, at most the peer's error AND the tolerance.
     const [eo, ep] = acc[op], accOk = op === 'lengthRough' ? eo <= Math.min(ep, SPEC[op]) : eo <= Math.max(ep, SPEC[op]);
     const r = tm[op].peer / tm[op].ours, w = tm[`${op}Warm`], goal = TARGET[op] ?? 5, name = NAME[op] ?? op;
-    (opRows[op] ??= []).push([`${name}: 1,000 ${set} segments, fresh objects`, `${fmtTime(tm[op].ours)} / call`, `${fmtTime(tm[op].peer)} (bezier-js ${PEER[op]})`, ratio(r), `≥ ${goal}x, accuracy ≥ peer`, yes(r >= goal && accOk)],
+    // The lengths' rows carry both sides' largest relative errors next to the ratio.
+    const errs = op.startsWith('length') ? ` (errors ${fmtErr(eo)} / ${fmtErr(ep)})` : '';
+    (opRows[op] ??= []).push([`${name}: 1,000 ${set} segments, fresh objects${errs}`, `${fmtTime(tm[op].ours)} / call`, `${fmtTime(tm[op].peer)} (bezier-js ${PEER[op]})`, ratio(r), `≥ ${goal}x, accuracy ≥ peer`, yes(r >= goal && accOk)],
       [`  ${name}, ${set}, warm objects (caches built)`, `${fmtTime(w.ours)} / call`, `${fmtTime(w.peer)}`, ratio(w.peer / w.ours), 'info', '']);
     accuracy.push([name, set, fmtErr(eo), fmtErr(ep), fmtErr(SPEC[op]), yes(accOk)]);
   }
 }
 for (const op of Object.keys(PEER)) rows.push(...(opRows[op] ?? []));
+// The rough length segment by segment against bezier-js's 24-point rule: how often it is as good,
+// and the median errors (the largest are in the accuracy table). On smooth segments the 24-point
+// rule is at rounding level, where no 6-point rule can follow it.
+const perSegment = [];
+for (const [set, segs] of part('segments') ? [['random', randomSegments(1000, 11)], ['near-cusp', nearCuspSegments(1000, 21)]] : []) {
+  const eo = [], ep = [];
+  let asGood = 0;
+  for (const b of segs) {
+    const L = refLength(b), [A, B, C, D] = b;
+    const o = Math.abs(length(segmentCurve(b), { tolerance: 1e-3 }) - L) / L;
+    const z = Math.abs(new Bezier(A[0], A[1], B[0], B[1], C[0], C[1], D[0], D[1]).length() - L) / L;
+    eo.push(o); ep.push(z);
+    if (o <= z) asGood++;
+  }
+  perSegment.push(`${set}: at most bezier-js's error on ${asGood} of ${segs.length} segments; median error ${fmtErr(median(eo))} (bezier-js ${fmtErr(median(ep))})`);
+}
+
 
 // ---- nearest on a 10,000-segment random smooth curve ----------------------------------------
 if (part('nearest')) {
@@ -189,5 +208,6 @@ console.log(`Spline Studio core benchmark: node ${process.version}, ${cpus.lengt
 console.log(table(['operation', 'this code', 'baseline / peer', 'ratio (our speed / theirs)', 'target', 'met?'], rows));
 console.log('\nAccuracy: largest error over the set (length: relative; nearest distance, bounds, split: over the segment\'s or curve\'s size)\n');
 console.log(table(['operation', 'set', 'this code', 'bezier-js', 'issue tolerance', 'equal or better?'], accuracy));
+if (perSegment.length) console.log(`\nlength(c, { tolerance: 1e-3 }) per segment against bezier-js length(): ${perSegment.join('; ')}.`);
 console.log(`\nChecks: ${checks.join('; ')}; sink ${sinkReport()}.`);
 console.log(`Total run time ${((performance.now() - started) / 1000).toFixed(1)} s.`);
