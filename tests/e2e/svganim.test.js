@@ -7,19 +7,14 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
-import { installCompare } from './anim-compare.js';
+import { openComparePage, assertFramesMatch } from './anim-compare.js';
 
 let env, page;
 before(async () => {
   env = await setup();
-  page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
-  await page.goto(env.url + 'bench/anim.html');
-  await installCompare(page);
+  page = await openComparePage(env, { viewport: { width: 1280, height: 800 } });
 });
-after(async () => { await page?.close(); await env?.close(); });
+after(async () => { await env?.close(); });
 
 async function check(name, frames) {
   const info = await page.evaluate(async (name) => {
@@ -58,11 +53,7 @@ async function check(name, frames) {
   }
   await page.evaluate(() => document.querySelector('#svg-host').remove());
   console.log(name, info.animations, JSON.stringify(out.map((r) => [r.frame, +(100 * r.close).toFixed(3), r.insideWorst, r.insideBad, r.inside])));
-  for (const r of out) {
-    assert.ok(r.close >= 0.995, `${name} frame ${r.frame}: ${(100 * r.close).toFixed(2)}% of pixels within 32/255 (99.5% asked)`);
-    assert.ok(r.inside > 10000, `${name} frame ${r.frame}: ${r.inside} pixels well inside shapes`);
-    assert.ok(r.insideBad <= 0.001 * r.inside, `${name} frame ${r.frame}: ${r.insideBad} pixels well inside shapes differ by more than 8/255 (worst ${r.insideWorst})`);
-  }
+  assertFramesMatch(name, out);
   assert.deepEqual(page.errors, []);
   return info;
 }
