@@ -5,36 +5,21 @@
 // mouse and keyboard, one undo step each, refuse bad input with a message, and the stage shows it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { fileURLToPath } from 'node:url';
 import { setup } from './harness.js';
-import { installCompare } from './anim-compare.js';
-
-const LOTTIE = fileURLToPath(new URL('../../node_modules/lottie-web/build/player/lottie.min.js', import.meta.url));
+import { openComparePage, CIRCLE_SOURCE } from './anim-compare.js';
 
 let env, page;
 before(async () => {
   env = await setup();
-  page = await env.browser.newPage({ viewport: { width: 800, height: 600 } });
-  page.errors = [];
-  page.on('pageerror', (e) => page.errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(`console: ${m.text()}`); });
-  await page.goto(env.url + 'bench/anim.html');
-  await page.addScriptTag({ path: LOTTIE });
-  await installCompare(page);
+  page = await openComparePage(env, { viewport: { width: 800, height: 600 }, lottie: true });
 });
-after(async () => { await page?.close(); await env?.close(); });
+after(async () => { await env?.close(); });
 
 // The cases, built in the page (a function body: no closure over test code). Each is one item.
 const CASES = `
 const poly = (id, pts, style, closed = false) => ({ id, type: 'bezier', closed, hidden: false, style,
   keys: pts.map((p) => ({ p, in: p, out: p, continuity: 'C0' })) });
-const circle = (id, cx, cy, r, style, reversed = false) => {
-  const k = 0.5523 * r, dirs = [[1, 0], [0, 1], [-1, 0], [0, -1]];
-  const keys = dirs.map(([dx, dy]) => { const p = [cx + dx * r, cy + dy * r], t = [-dy * k, dx * k];
-    return { p, in: [p[0] - t[0], p[1] - t[1]], out: [p[0] + t[0], p[1] + t[1]], continuity: 'C1' }; });
-  if (reversed) { keys.reverse(); for (const q of keys) [q.in, q.out] = [q.out, q.in]; }
-  return { id, type: 'bezier', closed: true, hidden: false, style, keys };
-};
+${CIRCLE_SOURCE}
 const wave = (id, style) => ({ id, type: 'catmull-rom', closed: false, hidden: false, style,
   keys: [[20, 90], [70, 40], [120, 110], [170, 50], [220, 100]].map((p) => ({ p, continuity: 'C1' })) });
 const arc = (id, style) => ({ id, type: 'bezier', closed: false, hidden: false, style, keys: [
