@@ -8,7 +8,7 @@ import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { setup } from './harness.js';
-import { getDoc, loadCurves, clickWorld } from './util.js';
+import { getDoc, loadCurves, clickWorld, nextFrame } from './util.js';
 
 const KEY = 'spline-studio:autosave';
 let env, dir;
@@ -138,7 +138,10 @@ test('a stored revision of 1e308: a stale tab is told and cannot overwrite the n
   const warning = b.locator('#save-warning');
   await warning.filter({ hasText: /^This drawing was changed in another tab \(this tab shows an older version\)/ }).waitFor();
   await nudge(b);
-  await b.waitForTimeout(600);
+  // The edit is handled (the status says it is not saved), and the save it would make is tried
+  // now (what the debounce timer would do); it is refused.
+  await b.waitForFunction(() => document.querySelector('#status').textContent.includes('Not saved: changed in another tab'));
+  assert.equal(await b.evaluate(() => window.app.flushAutosave()), false, 'the stale tab\'s save is refused');
   assert.deepEqual(JSON.parse(await b.evaluate((k) => localStorage.getItem(k), KEY)).doc, saved.doc, 'the stale tab did not overwrite');
   // Reload the newer version: the other tab's document, and saving goes on.
   await warning.getByRole('button', { name: 'Reload the newer version' }).click();
@@ -179,6 +182,7 @@ test('closing the tab 100 ms after the last edit loses nothing', async () => {
   await nudge(a);
   await a.keyboard.press('Shift+ArrowRight');
   const edited = await getDoc(a);
+  // The 100 ms is the behaviour under test (closing soon after an edit, before the 300 ms save).
   await a.waitForTimeout(100);
   assert.equal(await a.evaluate(() => document.querySelector('#status').textContent.includes('Saving')), true, 'the debounced save has not run yet');
   await a.close();
@@ -212,7 +216,8 @@ test('full storage: editing goes on, a persistent warning says so, leaving asks,
   const before = await getDoc(page);
   await page.keyboard.press('ArrowRight');
   assert.notDeepEqual(await getDoc(page), before);
-  await page.waitForTimeout(500);
+  // The save of that edit is tried now (what the debounce timer would do), and fails.
+  assert.equal(await page.evaluate(() => window.app.flushAutosave()), false, 'the save of the edit fails');
   assert.equal(await warning.isVisible(), true);
   assert.match(await page.locator('#status').textContent(), /Not saved/);
   // Export still works and re-imports identically in a fresh page.
@@ -224,11 +229,11 @@ test('full storage: editing goes on, a persistent warning says so, leaving asks,
   await fresh.waitForFunction((n) => window.app.getDocument().curves.length === n && window.app.getDocument().curves[0].name === 'Mine', doc.curves.length);
   assert.deepEqual(await getDoc(fresh), doc);
   // Leaving asks first (beforeunload).
-  let asked = null;
-  page.on('dialog', async (d) => { asked = d.type(); await d.dismiss(); });
+  const dialog = page.waitForEvent('dialog', { timeout: 30000 });
   await page.close({ runBeforeUnload: true });
-  await new Promise((r) => setTimeout(r, 500));
-  assert.equal(asked, 'beforeunload');
+  const asked = await dialog;
+  assert.equal(asked.type(), 'beforeunload');
+  await asked.dismiss();
   // Room again: the next edit saves and the warning goes.
   await page.evaluate(() => localStorage.removeItem('filler'));
   await page.keyboard.press('ArrowLeft');
@@ -276,7 +281,9 @@ test('no false alarm: every example, edited in several ways, reopens in full and
   }
   await page.reload();
   await page.waitForFunction(() => window.app?.ready === true);
-  await page.waitForTimeout(300);
+  // The notices about saved states are shown during boot, before app.ready; a frame later the page
+  // has drawn them.
+  await nextFrame(page);
   assert.equal(await page.getByRole('alert').filter({ hasText: /saved drawing/ }).count(), 0);
   assert.deepEqual(page.errors, []);
   await page.context().close();
