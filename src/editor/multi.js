@@ -1,7 +1,8 @@
 // Several curves at once: the selection of whole curves (editor.selection.curves), their bounding
 // box, and the transforms of the lot (move, scale, rotate, flip, align, distribute).
 // The first part is pure (boxes and affine matrices in world space); the second binds it to an
-// editor (actions, the box's screen handles, the overlay drawer).
+// editor (the box's turn, the selection's box, the actions, the end of a box drag); the box's
+// screen side (handles, hits, cursors, the overlay drawer) is multibox.js, re-exported here.
 // A transform W is given in world space. A curve of a scene node lives in its node's space, whose
 // world matrix is M: the curve's keys are mapped by inv(M)·W·M, so what is drawn moves by W.
 // transformCurve (splines/affine.js) maps a curve exactly: points (keys, Bezier handles, B-spline
