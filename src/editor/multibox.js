@@ -6,7 +6,8 @@
 import { drawCurve, applyAffine } from '../splines/index.js';
 import { worldToScreen } from './camera.js';
 import { worldTransform, COLORS } from './canvas.js';
-import { multiOf, boxCentre, frameToWorld } from './multi.js';
+import { multiOf } from './multi.js';
+import { boxCentre, frameToWorld } from './boxmath.js';
 import { chosenEndPoints } from './pathactions.js';
 
 export const HANDLE_PX = 5; // half the side of a handle square
