@@ -5,7 +5,7 @@
 import {
   insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps,
 } from '../splines/index.js';
-import { shapeDistance } from '../splines/distance.js';
+import { shapeDistance, shapeDistanceSteps } from '../splines/distance.js';
 import { translateKeys } from '../splines/edit.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
 
@@ -104,9 +104,20 @@ export function convertCurve(doc, id, type) {
 export function* convertCurveSteps(doc, id, type) {
   const c = curveById(doc, id);
   if (!c || c.type === type) return { doc, exact: true, deviation: 0 };
-  const { curve, exact } = yield* convertSteps(c, type);
-  if (!exact) yield 0.99; // measuring the change is a step of its own (0.4 s on 100,000 keys)
-  return { doc: updateCurve(doc, id, () => curve), exact, deviation: exact ? 0 : shapeDistance(c, curve) };
+  // The conversion, then (when it is not exact) the measure of the change, in steps of their own
+  // (the measure: about a second on 100,000 keys): 0.9 of the progress, then the last 0.1.
+  const conversion = convertSteps(c, type);
+  let s;
+  while (!(s = conversion.next()).done) yield 0.9 * s.value;
+  const { curve, exact } = s.value;
+  let deviation = 0;
+  if (!exact) {
+    yield 0.9;
+    const measure = shapeDistanceSteps(c, curve);
+    while (!(s = measure.next()).done) yield 0.9 + 0.1 * s.value;
+    deviation = s.value;
+  }
+  return { doc: updateCurve(doc, id, () => curve), exact, deviation };
 }
 
 /** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */

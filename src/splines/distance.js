@@ -19,7 +19,8 @@ import { nearestOnSegment } from './nearest.js';
 
 /**
  * Samples per piece unless told: SAMPLES, fewer on a long chain (about BUDGET a side, never
- * fewer than 4 a piece: a 10,000-segment curve's pieces are short, and 16 a piece would cost 4x).
+ * fewer than 4 a piece: a 10,000-segment curve's pieces are short next to its shape, and 16 a
+ * piece would cost 4x; below 4 the polyline's sag grows and more samples need exact solves).
  */
 export const SAMPLES = 16;
 const BUDGET = 16384;
@@ -31,10 +32,34 @@ const samplesFor = (count) => Math.max(4, Math.min(SAMPLES, Math.ceil(BUDGET / M
  * coefficients { count, coef } as segments.js compiles them ([ax bx cx dx ay by cy dy] a piece);
  * `samples` is the number of steps per piece (default: see SAMPLES).
  */
-export function shapeDistance(a, b, { samples } = {}) {
+export function shapeDistance(a, b, opts) {
+  const steps = shapeDistanceSteps(a, b, opts);
+  for (;;) { const s = steps.next(); if (s.done) return s.value; }
+}
+
+const CHUNK = 50000; // samples measured between two yields of shapeDistanceSteps
+
+/**
+ * shapeDistance in steps, for a caller that keeps a page answering (a conversion of a huge
+ * curve): a generator yielding the fraction done, in [0, 1), every CHUNK samples; it returns the
+ * distance. Pure: dropping it changes nothing.
+ */
+export function* shapeDistanceSteps(a, b, { samples } = {}) {
   if (samples !== undefined && !(Number.isInteger(samples) && samples >= 1)) throw new Error(`samples must be a whole number of at least 1, not ${samples}`);
   const A = sideOf(a, samples), B = sideOf(b, samples);
-  return oneWay(B, A, oneWay(A, B, 0));
+  const total = (A.xy.length + B.xy.length) / 2;
+  let D = 0, done = 0;
+  for (const [from, to] of [[A, B], [B, A]]) {
+    const n = from.xy.length / 2;
+    // The ends and middles of the pieces first: they find most of the maximum, so that most of
+    // the other samples stop at their first near chord.
+    for (let pass = 0; pass < 2; pass++) for (let k0 = 0; k0 < n; k0 += CHUNK) {
+      D = scan(from, to, D, pass, k0, Math.min(n, k0 + CHUNK));
+      done += Math.min(n, k0 + CHUNK) - k0;
+      if (total > CHUNK) yield Math.min(0.99, done / (2 * total));
+    }
+  }
+  return D;
 }
 
 /** Power coefficients of Bezier pieces, packed as segments.js's compile() packs a curve's. */
@@ -73,12 +98,13 @@ function sideOf(shape, samples) {
       if (q > 0) { chords[c++] = xy[2 * k - 2]; chords[c++] = xy[2 * k - 1]; chords[c++] = xy[2 * k]; chords[c++] = xy[2 * k + 1]; }
     }
     // max |P''| on [0, 1]: P'' = 6 a t + 2 b is linear, so at an end.
-    bend = Math.max(bend, Math.hypot(2 * coef[o + 1], 2 * coef[o + 5]), Math.hypot(6 * coef[o] + 2 * coef[o + 1], 6 * coef[o + 4] + 2 * coef[o + 5]));
+    const ex = 6 * coef[o] + 2 * coef[o + 1], ey = 6 * coef[o + 4] + 2 * coef[o + 5];
+    bend = Math.max(bend, 4 * (coef[o + 1] * coef[o + 1] + coef[o + 5] * coef[o + 5]), ex * ex + ey * ey);
   }
   // Rounding of the samples themselves counts as sag too (a few ulps of the coordinates).
   let mag = 0;
   for (let j = 0; j < xy.length; j++) mag = Math.max(mag, Math.abs(xy[j]));
-  const sag = bend / (8 * samples * samples) + 8 * Number.EPSILON * mag;
+  const sag = Math.sqrt(bend) / (8 * samples * samples) + 8 * Number.EPSILON * mag;
   return { count, coef, xy, samples, chords, sag, index: null };
 }
 
@@ -92,13 +118,12 @@ function chordDist2(ch, c, x, y) {
 
 const BRUTE = 64; // chords below which a grid costs more than it saves
 
-// max(floor, max over the samples of `from` of their exact distance to the curve of `to`). The
-// ends and middles of the pieces go first: they find most of the maximum, so that most of the
-// other samples stop at their first near chord.
-function oneWay(from, to, floor) {
-  const { xy } = from, n = xy.length / 2, ch = to.chords, count = ch.length / 4, sag = to.sag, per = from.samples;
+// max(floor, max over samples k0..k1 - 1 of `from` of their exact distance to the curve of `to`):
+// pass 0 takes the ends and middles of the pieces, pass 1 the others.
+function scan(from, to, floor, pass, k0, k1) {
+  const { xy } = from, ch = to.chords, count = ch.length / 4, sag = to.sag, per = from.samples;
   const grid = count > BRUTE ? (to.index ??= gridOf(ch)) : null;
-  const seen = new Int32Array(to.count).fill(-1);
+  const seen = (to.seen ??= new Int32Array(to.count).fill(-1));
   let D = floor, x = 0, y = 0, k = 0, r2 = 0, exact = Infinity;
   const visit = (c) => {
     const piece = (c / to.samples) | 0;
@@ -108,7 +133,7 @@ function oneWay(from, to, floor) {
     if (d2 < exact) exact = d2;
   };
   const half = per >> 1 || 1;
-  for (let pass = 0; pass < 2; pass++) for (k = 0; k < n; k++) {
+  for (k = k0; k < k1; k++) {
     const q = k % (per + 1), coarse = q % half === 0 || q === per;
     if (coarse !== (pass === 0)) continue;
     x = xy[2 * k]; y = xy[2 * k + 1];
@@ -140,21 +165,23 @@ function gridOf(ch) {
   const w = x1 - x0, h = y1 - y0;
   // About one cell per chord over the box (a thin box: cells along its length).
   const cell = Math.max(Math.sqrt((w * h) / count), Math.max(w, h) / count) || 1;
-  const nx = Math.min(Math.floor(w / cell) + 1, 4096), ny = Math.min(Math.floor(h / cell) + 1, 4096);
+  const nx = Math.min(Math.floor(w / cell) + 1, 4 * count), ny = Math.min(Math.floor(h / cell) + 1, Math.floor(4 * count / nx) + 1);
   const sx = nx / (w || 1), sy = ny / (h || 1);
   const ix = (x) => Math.min(nx - 1, Math.max(0, Math.floor((x - x0) * sx)));
   const iy = (y) => Math.min(ny - 1, Math.max(0, Math.floor((y - y0) * sy)));
-  // Counting sort of (cell, chord) pairs into one array.
-  const start = new Int32Array(nx * ny + 1);
-  const span = (c, f) => {
+  // Counting sort of (cell, chord) pairs into one array: count, then place.
+  const start = new Int32Array(nx * ny + 1), box = new Int32Array(4 * count);
+  for (let c = 0; c < count; c++) {
     const a = ch[4 * c], b = ch[4 * c + 1], p = ch[4 * c + 2], q = ch[4 * c + 3];
-    const i0 = ix(Math.min(a, p)), i1 = ix(Math.max(a, p)), j0 = iy(Math.min(b, q)), j1 = iy(Math.max(b, q));
-    for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) f(j * nx + i);
-  };
-  for (let c = 0; c < count; c++) span(c, (g) => { start[g + 1]++; });
+    const i0 = ix(a < p ? a : p), i1 = ix(a < p ? p : a), j0 = iy(b < q ? b : q), j1 = iy(b < q ? q : b);
+    box[4 * c] = i0; box[4 * c + 1] = i1; box[4 * c + 2] = j0; box[4 * c + 3] = j1;
+    for (let j = j0; j <= j1; j++) for (let i = i0; i <= i1; i++) start[j * nx + i + 1]++;
+  }
   for (let g = 0; g < nx * ny; g++) start[g + 1] += start[g];
   const fill = start.slice(0, nx * ny), items = new Int32Array(start[nx * ny]);
-  for (let c = 0; c < count; c++) span(c, (g) => { items[fill[g]++] = c; });
+  for (let c = 0; c < count; c++) {
+    for (let j = box[4 * c + 2]; j <= box[4 * c + 3]; j++) for (let i = box[4 * c]; i <= box[4 * c + 1]; i++) items[fill[j * nx + i]++] = c;
+  }
   const cw = 1 / sx, chh = 1 / sy, step = Math.min(cw, chh);
   const scanCell = (i, j, x, y, best) => {
     const g = j * nx + i;

@@ -2,7 +2,7 @@
 // whose distance is known in closed form and against a dense brute-force reference.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { shapeDistance, coefficientsOfPieces, SAMPLES } from '../../../src/splines/distance.js';
+import { shapeDistance, shapeDistanceSteps, coefficientsOfPieces, SAMPLES } from '../../../src/splines/distance.js';
 import { toBeziers } from '../../../src/splines/bezier.js';
 import { rng, makeCurve, randomCurve, sizeOf, bernstein, between, CASES } from '../helpers.js';
 
@@ -149,5 +149,17 @@ describe('shapeDistance: bad input', () => {
     const a = square(0, 0, 1);
     for (const samples of [0, -1, 2.5, NaN]) assert.throws(() => shapeDistance(a, a, { samples }), /samples must be a whole number/);
     assert.throws(() => shapeDistance({ type: 'bezier', keys: [] }, a), /at least one point/);
+  });
+});
+
+describe('shapeDistanceSteps: the same measure in steps', () => {
+  test('yields rising fractions in [0, 1) on a long chain and returns what shapeDistance returns', () => {
+    const a = Array.from({ length: 9000 }, (_, i) => line([i, Math.sin(i)], [i + 1, Math.sin(i + 1)]));
+    const b = shift(a, [0, 0.5]), steps = shapeDistanceSteps(a, b), seen = [];
+    let s;
+    while (!(s = steps.next()).done) seen.push(s.value);
+    assert.ok(seen.length >= 2, `${seen.length} steps`);
+    assert.ok(seen.every((f, i) => f >= 0 && f < 1 && (i === 0 || f >= seen[i - 1])), `${seen}`);
+    assert.equal(s.value, shapeDistance(a, b));
   });
 });
