@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup } from './harness.js';
-import { getDoc, loadCurves, toPage, centreView } from './util.js';
+import { getDoc, loadCurves, toPage, centreView, nextFrame, within } from './util.js';
 
 let env;
 before(async () => { env = await setup(); });
@@ -14,7 +14,6 @@ after(async () => { await env?.close(); });
 
 const S = { id: 's', name: 'S', type: 'bezier', keys: [{ p: [-150, 0], in: [0, 0], out: [40, -60] }, { p: [0, 0], in: [-40, 60], out: [40, -60] }, { p: [150, 0], in: [-40, 60], out: [0, 0] }] };
 const state = (page) => page.evaluate(() => ({ path: window.app.toolPath(), tx: window.app.editor.inTransaction, undo: window.app.editor.undoLabel, pressing: document.querySelector('#stage').dataset.pressing ?? null }));
-const nextFrame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 // --- faults, as the browser delivers them ---------------------------------------------------------
 const FAULTS = {
@@ -340,17 +339,30 @@ test('choosing examples quickly: the last one chosen is shown, not the one whose
   const fetchDoc = (name) => page.evaluate(async (n) => (await (await fetch(`examples/${n}.json`)).json()), name);
   const ball = await fetchDoc('ball'), fish = await fetchDoc('fish');
   assert.notEqual(names(ball), names(fish));
-  // The first choice's reply is slow; the second's is quick.
-  let slowSent = null;
+  // The first choice's reply is slow; the second's is quick. (The 1.5 s delay is the behaviour
+  // under test: a reply that comes after a newer choice.)
+  let slowSent = null, slowRequest = null, replied;
+  const slowReplied = new Promise((ok) => { replied = ok; });
+  // How the page's request for ball.json ended: aborted by the page, or its reply received.
+  const ballEnded = new Promise((ok) => {
+    const end = (how) => (r) => { if (r === slowRequest) ok(how); };
+    page.on('requestfailed', end('failed'));
+    page.on('requestfinished', end('finished'));
+  });
   await page.route('**/examples/ball.json', async (route) => {
+    slowRequest = route.request();
     await new Promise((r) => setTimeout(r, 1500));
     slowSent = Date.now();
     await route.continue().catch(() => {}); // aborted by the page: nothing to continue
+    replied();
   });
   await page.selectOption('#examples', 'ball');
   await page.selectOption('#examples', 'fish');
   await page.waitForFunction((n) => window.app.getDocument().curves.map((c) => c.name).join('|') === n, names(fish));
-  await page.waitForTimeout(2000); // the slow reply has come (or was aborted)
+  // The slow reply has come (or was aborted), and the page has had a frame to act on it.
+  await within(slowReplied, 30000, 'the slow reply for ball.json was never sent');
+  await within(ballEnded, 30000, 'the request for ball.json neither failed nor finished');
+  await nextFrame(page);
   assert.ok(slowSent, 'the slow reply was sent');
   assert.equal(names(await getDoc(page)), names(fish), 'still the last one chosen');
   assert.equal(await page.locator('.toast.error').count(), 0, 'no error for the abandoned choice');
