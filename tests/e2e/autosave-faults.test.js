@@ -180,11 +180,21 @@ test('closing the tab 100 ms after the last edit loses nothing', async () => {
   await a.waitForFunction(() => document.querySelector('#status').textContent.includes('Saved in this browser'));
   const ctx = a.context();
   await nudge(a);
-  await a.keyboard.press('Shift+ArrowRight');
-  const edited = await getDoc(a);
   // The 100 ms is the behaviour under test (closing soon after an edit, before the 300 ms save).
-  await a.waitForTimeout(100);
-  assert.equal(await a.evaluate(() => document.querySelector('#status').textContent.includes('Saving')), true, 'the debounced save has not run yet');
+  // On a loaded machine the round trips around it can take longer than 300 ms; then the save has
+  // run and this is not the case under test, so it is made again with a new edit (at most 5 times).
+  let edited, saving = false;
+  const tries = [];
+  for (let attempt = 1; attempt <= 5 && !saving; attempt++) {
+    const t0 = Date.now();
+    await a.keyboard.press('Shift+ArrowRight');
+    edited = await getDoc(a);
+    await a.waitForTimeout(100);
+    const status = await a.evaluate(() => document.querySelector('#status').textContent);
+    saving = status.includes('Saving');
+    tries.push(`"${status}" ${Date.now() - t0} ms after the edit`);
+  }
+  assert.equal(saving, true, `the debounced save has not run yet (${tries.join('; ')})`);
   await a.close();
   const b = await env.open('', { context: ctx });
   assert.deepEqual(await getDoc(b), edited);
