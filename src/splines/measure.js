@@ -65,8 +65,10 @@ function kronrod(ax, bx, cx, ay, by, cy, lo, hi, tl) {
   k *= h; g *= h;
   const diff = Math.abs(k - g);
   // QUADPACK: the Kronrod result is far better than |K - G|; (200 |K-G| / |K|)^1.5 estimates it.
+  // That estimate falls below |K - G| itself when the two agree closely, which near a cusp can be
+  // chance (both off by 1e-9 relative): so the estimate is never taken below |K - G|.
   let err = diff;
-  if (k > 0) { const r = Math.min(1, 200 * diff / k); err = k * r * Math.sqrt(r); }
+  if (k > 0) { const r = Math.min(1, 200 * diff / k); err = Math.max(diff, k * r * Math.sqrt(r)); }
   return err <= tl || h < 1e-15 ? k : NaN;
 }
 

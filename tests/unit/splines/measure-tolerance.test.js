@@ -159,4 +159,17 @@ describe('measure: the default length stays exact', () => {
       }
     }
   });
+  // Two near-cusp segments (nearCuspSegments(5000, 98)[384] and (2000, 7)[669] of bench/cases.js)
+  // where the Kronrod and Gauss estimates of one piece agreed by chance while both were off: the
+  // QUADPACK heuristic alone passed them at 1.9e-9 and 2.0e-10. The error estimate is now at least
+  // |K - G|.
+  test('to 1e-10 where the Kronrod and Gauss estimates agree by chance', () => {
+    for (const b of [
+      [[95.33559835981578, 15.252430108375847], [94.73400409333408, 82.35986342187971], [9.94673331733793, 90.03696157597005], [105.37787565939544, 60.251085160150325]],
+      [[55.27257909998298, 87.7029595663771], [98.56481363531202, 33.38833702728152], [0.3546198597177863, 14.946245751343668], [196.2755319906142, 188.65944048268457]],
+    ]) {
+      const e = rel(length(segment(b)), refLength(b));
+      assert.ok(e <= 1e-10, `${JSON.stringify(b)}: relative error ${e}`);
+    }
+  });
 });
