@@ -7,7 +7,7 @@
 //   deleteKeepingShape(doc, id, indices)    -> { doc, deviation, exact, removedCurve }
 //   bendSegment(doc, id, i, t, delta)       -> { doc }
 // end: 'start' | 'end'. The second curve of a break goes right after the first, in its node.
-import { reverse, convert } from '../splines/index.js';
+import { convert } from '../splines/index.js';
 import * as topo from '../splines/topology.js';
 import { curveById, curveIndex, updateCurve, removeCurve, setCurveProps, shapeDistance } from './commands.js';
 import { newCurveId, curvesOver } from './document.js';
@@ -67,9 +67,7 @@ export function joinEnds(doc, a, endA, b, endB) {
     second = r.curve; converted = true;
     deviation = r.exact ? 0 : shapeDistance(cb, second);
   }
-  const first = endA === 'end' ? ca : reverse(ca);
-  if (endB === 'end') second = reverse(second);
-  const { curve, merged } = wrap(() => topo.joinCurves(first, second, topo.endTolerance(first, second)));
+  const { curve, merged } = wrap(() => topo.joinAtEnds(ca, endA, second, endB));
   const next = removeCurve(updateCurve(doc, a, () => curve), b);
   return { doc: next, id: a, merged, converted, deviation };
 }
