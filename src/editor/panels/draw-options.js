@@ -1,13 +1,12 @@
 // The Draw tool's DOM side (the tool is one of the editor's TOOLS, its action tool.draw, key F):
-// the live stroke on the overlay, and its one option, the tolerance in screen pixels, in a small box beside the tools
+// its one option (the tool draws its own live stroke as its overlay), the tolerance in screen pixels, in a small box beside the tools
 // shown while Draw is the tool. The tolerance is kept in this browser.
-import { drawStroke, DRAW_TOLERANCE } from '../tools/draw.js';
+import { DRAW_TOLERANCE } from '../tools/draw.js';
 
 const KEY = 'spline-studio:draw-tolerance';
 const MIN = 0.25, MAX = 50;
 
 export function mountDrawTool(stage, ed, storage = null) {
-  ed.overlays.push(drawStroke);
   let kept = Number(storage?.getItem(KEY));
   if (!(kept >= MIN && kept <= MAX)) kept = DRAW_TOLERANCE;
   ed.setOption('drawTolerance', kept);

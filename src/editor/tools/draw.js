@@ -86,8 +86,7 @@ export const drawTool = {
 
 /**
  * The draw tool's overlay: the stroke being drawn (memory m, in state 'drawing'), as sampled,
- * through the camera should the view move. Called without m and state (as an `editor.overlays`
- * drawer) it draws nothing: the editor draws its tool's overlay itself.
+ * through the camera should the view move.
  */
 export function drawStroke(ctx, ed, dpr, m = null, state = null) {
   if (!m?.points?.length || state !== 'drawing') return;

@@ -9,7 +9,6 @@ import { installEditActions } from '../../../src/editor/actions.js';
 import { createMachine } from '../../../src/editor/tools/machine.js';
 import { worldToScreen, screenToWorld } from '../../../src/editor/camera.js';
 import { drawOverlay } from '../../../src/editor/render.js';
-import { drawStroke } from '../../../src/editor/tools/draw.js';
 import { makeCurve, deepFreeze, RecordingContext } from '../helpers.js';
 import { readFileSync, readdirSync } from 'node:fs';
 
@@ -269,9 +268,8 @@ describe('the tool interface: the editor asks its tool, never a named tool\'s me
     assert.equal(after.ops.some((o) => o.op === 'fillRect' || o.op === 'strokeRect'), false);
   });
 
-  test('the draw tool\'s stroke is its overlay, drawn once even with drawStroke also in editor.overlays (as the Draw panel adds it)', () => {
+  test('the draw tool\'s stroke is its overlay, drawn once', () => {
     const ed = setup(docOf());
-    ed.overlays.push(drawStroke);
     ed.setTool('draw');
     const pts = [[100, 100], [120, 110], [140, 130], [170, 135]];
     atWorld(ed, 'down', pts[0]);
