@@ -220,14 +220,8 @@ export function drawOver(canvas, ed, s) {
       if (c) { ctx.setTransform(dpr, 0, 0, dpr, 0, 0); drawFunction(ctx, ed, c, { dpr, width: w, selected: true, dim: false }); }
     }
   }
-  const box = ed.machines.select.memory.box;
-  if (box) {
-    const a = worldToScreen(cam, box[0]), b = worldToScreen(cam, box[1]);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = 'rgba(37, 99, 235, 0.08)'; ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1;
-    const x = Math.min(a[0], b[0]), y = Math.min(a[1], b[1]), bw = Math.abs(b[0] - a[0]), bh = Math.abs(b[1] - a[1]);
-    ctx.fillRect(x, y, bw, bh); ctx.strokeRect(crisp(x), crisp(y), Math.round(bw), Math.round(bh));
-  }
+  // What the editor's tool draws over the graph (the select tool's box while brushing).
+  ed.toolOverlay(ctx, dpr);
   ctx.restore();
   // The playhead's head on the time ruler.
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
