@@ -307,8 +307,11 @@ export class Editor {
 
   // --- selection ------------------------------------------------------------------------------
   copySelection() {
-    const { curveId, keys, curves } = this.selection;
-    return curves ? { curveId, keys: keys.slice(), curves: curves.slice() } : { curveId, keys: keys.slice() };
+    const { curveId, keys, curves, ends } = this.selection;
+    const out = { curveId, keys: keys.slice() };
+    if (curves) out.curves = curves.slice();
+    if (ends) out.ends = ends.map((e) => ({ ...e })); // the two ends chosen for Join (pathactions.js)
+    return out;
   }
 
   select(curveId, keys = []) {
