@@ -65,15 +65,17 @@ async function listeners() {
   return out;
 }
 
-/** Waits until the page's own timers are back to `base` (toasts close after up to 15 s). */
+/**
+ * Waits until the page's own timers are back to `base` (toasts close after up to 15 s), or `ms`
+ * has passed; returns the counts then (the caller's assertions report them). The wait's own
+ * polling frame is not counted: the wrapper forgets a frame before it runs its callback.
+ */
 async function settled(base, ms = 30_000) {
-  const t0 = Date.now();
-  let now;
-  for (;;) {
-    now = await page.evaluate(() => window.__timers());
-    if ((now.timeouts <= base.timeouts && now.intervals <= base.intervals && now.frames <= base.frames) || Date.now() - t0 > ms) return now;
-    await page.waitForTimeout(250);
-  }
+  await page.waitForFunction((b) => {
+    const now = window.__timers();
+    return now.timeouts <= b.timeouts && now.intervals <= b.intervals && now.frames <= b.frames;
+  }, base, { timeout: ms }).catch(() => {});
+  return page.evaluate(() => window.__timers());
 }
 
 const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -93,7 +95,7 @@ test('a long session: 10,000 edits, 100 play/pause cycles, 50 imports; bounded h
   const t0 = Date.now();
   await page.evaluate((d) => window.app.loadDocument(d), SESSION_DOC);
   await frame();
-  await page.waitForTimeout(1000);
+  // The baseline: once what the load scheduled (the autosave, the stored view) has run.
   const timers0 = await settled({ timeouts: 0, intervals: 0, frames: 0 }, 8000);
   const heap0 = await heap();
   const listeners0 = await listeners();
