@@ -8,7 +8,7 @@ import { poseAt, trackFor, keyTimes } from './index.js';
 import { writeChannels, keyAll } from './keying.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../doc/tracks.js';
 
-export const defaultClock = () => performance.now() / 1000;
+const defaultClock = () => performance.now() / 1000;
 
 export class Animator {
   /** editor: the curve editor (its store is the document; its pose is set from here). */

@@ -9,7 +9,7 @@ import { setNodeProps } from '../doc/nodes.js';
 import { trackFor, channelValue } from './index.js';
 
 /** The node property behind a channel: [prop, component index or -1]. */
-export const CHANNEL_PROP = Object.freeze({
+const CHANNEL_PROP = Object.freeze({
   'translate.x': ['translate', 0], 'translate.y': ['translate', 1], rotate: ['rotate', -1],
   'scale.x': ['scale', 0], 'scale.y': ['scale', 1], opacity: ['opacity', -1],
 });

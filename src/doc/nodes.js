@@ -8,7 +8,7 @@ import { FILL_RULES } from './scene.js';
 import { nodesOver } from './document.js';
 
 export const nodeById = (doc, id) => doc.scene.nodes.find((n) => n.id === id) ?? null;
-export const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === id);
+const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === id);
 
 /** The node whose shape holds curve `curveId`, or null for a free curve. */
 export function nodeOfCurve(doc, curveId) {

@@ -16,7 +16,7 @@ import { restore, VERSION } from './restore.js';
 export const AUTOSAVE_KEY = 'spline-studio:autosave';
 export const BACKUP_PREFIX = 'spline-studio:backup:';
 /** Chromium, Firefox and Safari hold about 5 Mi characters (keys and values) per origin. */
-export const STORAGE_CAPACITY = 5 * 1024 * 1024;
+const STORAGE_CAPACITY = 5 * 1024 * 1024;
 const MAX_SLOTS = 8;
 
 export const slotKey = (i) => (i === 0 ? AUTOSAVE_KEY : `${AUTOSAVE_KEY}:${i + 1}`);

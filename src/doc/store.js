@@ -35,4 +35,3 @@ export class Store {
   on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
 }
 
-export const createStore = (doc) => new Store(doc);

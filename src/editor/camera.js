@@ -15,7 +15,7 @@ const clampZoom = (z) => Math.sign(z || 1) * Math.min(MAX_ZOOM, Math.max(MIN_ZOO
 export const createCamera = (x = 0, y = 0, zoom = 1, zoomY = zoom) => (zoomY === zoom ? { x, y, zoom } : { x, y, zoom, zoomY });
 
 /** The vertical scale of a camera. */
-export const zoomYOf = (cam) => cam.zoomY ?? cam.zoom;
+const zoomYOf = (cam) => cam.zoomY ?? cam.zoom;
 
 export const worldToScreen = (cam, [wx, wy]) => [(wx - cam.x) * cam.zoom, (wy - cam.y) * (cam.zoomY ?? cam.zoom)];
 export const screenToWorld = (cam, [sx, sy]) => [sx / cam.zoom + cam.x, sy / (cam.zoomY ?? cam.zoom) + cam.y];
@@ -49,14 +49,6 @@ export const panBy = (cam, [dx, dy]) => ({
   x: Number.isNaN(dx) ? cam.x : clampPan(cam.x - dx / cam.zoom, cam.x),
   y: Number.isNaN(dy) ? cam.y : clampPan(cam.y - dy / (cam.zoomY ?? cam.zoom), cam.y),
 });
-
-/** A camera with finite fields, or `fallback` when it has none (NaN, Infinity, zoom 0). */
-export function finiteCamera(cam, fallback) {
-  const ok = (v) => typeof v === 'number' && Number.isFinite(v);
-  if (!cam || !ok(cam.x) || !ok(cam.y) || !ok(cam.zoom) || cam.zoom === 0) return fallback;
-  if (cam.zoomY !== undefined && (!ok(cam.zoomY) || cam.zoomY === 0)) return fallback;
-  return cam;
-}
 
 /** The camera that shows box { min, max } centred in a viewport of width x height with a margin. */
 export function fitBox(box, width, height, margin = 60) {

@@ -73,7 +73,7 @@ function refused(ed, err) {
   return false;
 }
 
-export function breakSelected(ed) {
+function breakSelected(ed) {
   const c = ed.selectedCurve(), keys = ed.selection.keys;
   if (!c || keys.length !== 1) { ed.notify('Break: select one key of a curve first (the curve breaks there).'); return false; }
   let r;
@@ -112,7 +112,7 @@ export function joinPlan(ed) {
   return { message: `Join: ${JOIN_HELP}.` };
 }
 
-export function joinSelected(ed) {
+function joinSelected(ed) {
   const { plan, message } = joinPlan(ed);
   if (!plan) { ed.notify(message); return false; }
   const [a, endA, b, endB] = plan;
@@ -124,7 +124,7 @@ export function joinSelected(ed) {
   return true;
 }
 
-export function deleteKeepingShapeSelected(ed) {
+function deleteKeepingShapeSelected(ed) {
   const c = ed.selectedCurve(), keys = ed.selection.keys;
   if (!c || !keys.length) { ed.notify('Delete keeping shape: select keys of a curve first.'); return false; }
   let r;

@@ -3,7 +3,7 @@
 // handle's angle (finer, as Inkscape's default rotation snap).
 import { nearest, bounds, pointAt, segmentCount, applyAffine, invertAffine } from '../splines/index.js';
 
-export const KEY_STEP = Math.PI / 4;
+const KEY_STEP = Math.PI / 4;
 export const HANDLE_STEP = Math.PI / 12;
 
 /** p rounded to the grid when snapping is on. */
@@ -44,7 +44,7 @@ export function dragTarget(editor, origin, p, shiftKey, step = KEY_STEP, snap = 
   return shiftKey ? constrainAngle(origin, p, step) : snapToGrid(editor.options, p);
 }
 
-export const DRAG_THRESHOLD = 3;
+const DRAG_THRESHOLD = 3;
 export const movedBeyond = (a, b, px = DRAG_THRESHOLD) => Math.hypot(a[0] - b[0], a[1] - b[1]) > px;
 
 // --- Snapping to the drawing: keys, segment midpoints, points on curves, then the grid ----------
@@ -55,7 +55,7 @@ export const movedBeyond = (a, b, px = DRAG_THRESHOLD) => Math.hypot(a[0] - b[0]
 // curve's exact bounds joined with its keys, which a B-spline's may lie outside).
 
 export const SNAP_RADIUS_PX = 8;
-export const SNAP_LABELS = Object.freeze({ key: 'key', midpoint: 'midpoint', curve: 'on curve', grid: 'grid' });
+const SNAP_LABELS = Object.freeze({ key: 'key', midpoint: 'midpoint', curve: 'on curve', grid: 'grid' });
 
 const localBoxes = new WeakMap(); // curve object -> [x0, y0, x1, y1] in its own space
 const worldBoxes = new WeakMap(); // curve object -> { matrix, box } for the last matrix seen
@@ -166,7 +166,7 @@ export function snapPoint(point, { grid = false, gridSize = 10, targets = [], ra
 }
 
 /** The snap targets of the editor's document: every visible curve, with its world matrix. */
-export function snapTargets(editor, doc = editor.doc) {
+function snapTargets(editor, doc = editor.doc) {
   const out = [];
   for (const c of doc.curves) {
     if (c.hidden || (editor.curveShown && !editor.curveShown(c.id))) continue;
@@ -217,7 +217,7 @@ export function gridLineStep(zoom, size = 10, minPx = 10) {
   }
 }
 
-export const GUIDE_COLOR = '#db2777';
+const GUIDE_COLOR = '#db2777';
 
 /** The snap guide on the overlay: a marker at the snapped point, its label, and for a key dashed alignment lines. */
 export function drawSnapGuide(ctx, ed, dpr) {
@@ -254,7 +254,7 @@ export function drawSnapGuide(ctx, ed, dpr) {
   ctx.restore();
 }
 
-export const GRID_SIZE_MIN = 0.001, GRID_SIZE_MAX = 100000;
+const GRID_SIZE_MIN = 0.001, GRID_SIZE_MAX = 100000;
 
 /** A grid size typed by the user: { value } or { error } (a clear message; the setting is kept). */
 export function parseGridSize(text) {

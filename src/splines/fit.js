@@ -208,7 +208,7 @@ function bandMul(A, n, width) {
 }
 
 /** Jacobi-preconditioned conjugate gradients on the band. */
-export function cg(mul, A, n, width, b) {
+function cg(mul, A, n, width, b) {
   const x = new Float64Array(n);
   if (n === 0) return x;
   const diag = new Float64Array(n);

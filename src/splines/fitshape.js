@@ -176,7 +176,7 @@ function strays(type, points, closed, pieces, samples, pieceOf) {
 }
 
 /** A Bezier curve object of a chain of pieces (every joint C0: the pieces as they are). */
-export function chainCurve(pieces, closed = false) {
+function chainCurve(pieces, closed = false) {
   const s = pieces.length;
   const keys = pieces.map((b, j) => ({ p: b[0], in: j ? pieces[j - 1][2] : closed ? pieces[s - 1][2] : b[0], out: b[1], continuity: 'C0' }));
   if (!closed) keys.push({ p: pieces[s - 1][3], in: pieces[s - 1][2], out: pieces[s - 1][3], continuity: 'C0' });

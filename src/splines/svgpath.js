@@ -96,7 +96,7 @@ function samePoint(a, b) {
 }
 
 /** Cubic pieces [B, C, D] of the arc from p0 to p1 (SVG 2, F.6.5 and F.6.6). */
-export function arcToCubics(p0, rx, ry, angleDeg, largeArc, sweep, p1) {
+function arcToCubics(p0, rx, ry, angleDeg, largeArc, sweep, p1) {
   if (p0[0] === p1[0] && p0[1] === p1[1]) return [];
   rx = Math.abs(rx); ry = Math.abs(ry);
   if (rx === 0 || ry === 0) return [[lerp(p0, p1, 1 / 3), lerp(p0, p1, 2 / 3), p1.slice()]];

@@ -67,7 +67,7 @@ function mergeKeys(type, last, first) {
  * with reverse): { curve, merged }. Ends within `tol` merge into one key; else a segment joins
  * them. The result has a's id, name and style.
  */
-export function joinCurves(a, b, tol = endTolerance(a, b)) {
+function joinCurves(a, b, tol = endTolerance(a, b)) {
   if (a.type !== b.type) throw new Error(`a ${a.type} curve and a ${b.type} curve cannot be joined; convert one first`);
   if (a.closed || b.closed) throw new Error('only open curves can be joined end to end');
   const last = a.keys[a.keys.length - 1], first = b.keys[0];

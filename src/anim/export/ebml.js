@@ -125,14 +125,3 @@ export function readElements(bytes, start = 0, end = bytes.length) {
   return out;
 }
 
-/** The value of a read unsigned integer, float or string element. */
-export function readUint(bytes, el) {
-  let v = 0;
-  for (let i = el.dataStart; i < el.end; i++) v = v * 256 + bytes[i];
-  return v;
-}
-export function readFloat(bytes, el) {
-  const v = new DataView(bytes.buffer, bytes.byteOffset + el.dataStart, el.end - el.dataStart);
-  return el.end - el.dataStart === 4 ? v.getFloat32(0) : v.getFloat64(0);
-}
-export const readString = (bytes, el) => new TextDecoder().decode(bytes.subarray(el.dataStart, el.end));

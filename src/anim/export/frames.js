@@ -30,7 +30,7 @@ export function outputSize(scene, scale = 1, { even = false } = {}) {
 export const backgroundOf = (scene) => (scene.background === 'none' ? null : scene.background || '#ffffff');
 
 /** The renderer's frame of `doc` at `time`, drawn into a width x height picture of the scene. */
-export function exportFrame(doc, time, width, height) {
+function exportFrame(doc, time, width, height) {
   const view = [width / doc.scene.width, 0, 0, height / doc.scene.height, 0, 0];
   return frameOf(doc, poseAt(doc, time), view, { background: backgroundOf(doc.scene) });
 }

@@ -16,7 +16,7 @@ import { nodesByCurve } from '../../doc/nodes.js';
 const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y' };
 
 /** Paint order of the document at any time: [{ kind: 'node', node, curves } | { kind: 'free', curves }]. */
-export function paintOrder(doc) {
+function paintOrder(doc) {
   const nodeOf = nodesByCurve(doc);
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
   const items = [], placed = new Set();
@@ -168,21 +168,3 @@ export function rgba(s) {
   return [0, 2, 4, 6].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
 }
 
-/** The paints of one item, bottom first: [{ fill: { curves, color, rule } } | { stroke: { curve } }]. */
-export function paintsOf(item) {
-  const curves = item.curves, out = [];
-  const stroked = (c) => c.style.stroke !== 'none' && c.style.width > 0 && (rgba(c.style.stroke)?.[3] ?? 0) > 0;
-  const rule = item.kind === 'node' ? item.node.shape.fillRule : null;
-  if (rule) {
-    const closed = curves.filter((c) => c.closed);
-    const colour = closed.find((c) => c.style.fill !== 'none')?.style.fill;
-    if (colour && closed.length) out.push({ fill: { curves: closed, color: colour, rule } });
-    for (const c of curves) if (stroked(c)) out.push({ stroke: { curve: c } });
-  } else {
-    for (const c of curves) {
-      if (c.closed && c.style.fill !== 'none' && rgba(c.style.fill)) out.push({ fill: { curves: [c], color: c.style.fill, rule: 'nonzero' } });
-      if (stroked(c)) out.push({ stroke: { curve: c } });
-    }
-  }
-  return out;
-}

@@ -39,7 +39,7 @@ const num = (v, digits = 6) => {
 const hex = (c) => `#${c.slice(0, 3).map((x) => Math.round(x * 255).toString(16).padStart(2, '0')).join('')}`;
 
 /** A stroke's cap, join and dash as SVG attributes (the document's miter join has SVG's limit of 4). */
-export function penAttrs(style) {
+function penAttrs(style) {
   const join = joinOf(style), dash = dashOf(style), off = dashOffsetOf(style);
   return ` stroke-linejoin="${join}"${join === 'miter' ? ' stroke-miterlimit="4"' : ''} stroke-linecap="${capOf(style)}"` +
     (dash ? ` stroke-dasharray="${dash.map((v) => num(v)).join(' ')}"${off ? ` stroke-dashoffset="${num(off)}"` : ''}` : '');
@@ -68,7 +68,7 @@ const clamp01 = (v) => (v < 0 ? 0 : v > 1 ? 1 : v);
  * The SMIL attributes of pieces covering [0, duration]: { values: [...], keyTimes, keySplines }.
  * map(v) turns a piece value into the animated value.
  */
-export function smilTimeline(pieces, duration, map) {
+function smilTimeline(pieces, duration, map) {
   const times = [], values = [], splines = [];
   const point = (t, v) => { times.push(t); values.push(v); };
   const LINEAR = '0 0 1 1';

@@ -16,7 +16,7 @@ import { compiled } from '../tracks.js';
 const third = 1 / 3;
 
 /** The exact pieces of a track's keyed span [first key, last key]; [] for fewer than two keys. */
-export function trackPieces(track) {
+function trackPieces(track) {
   const keys = track.keys, n = keys.length;
   if (n < 2) return [];
   const c = compiled(track), out = [];
@@ -49,7 +49,7 @@ export function trackPieces(track) {
 const lerp = (a, b, u) => a + (b - a) * u;
 
 /** The parameter u in [0, 1] at which the piece's time x(u) equals `time` (bisection + Newton). */
-export function pieceParameter(p, time) {
+function pieceParameter(p, time) {
   const h = p.t1 - p.t0;
   if (!(h > 0)) return time >= p.t1 ? 1 : 0;
   const x = (time - p.t0) / h;
@@ -76,7 +76,7 @@ export function pieceParameter(p, time) {
 const bez = (a, b, c, d, u) => { const m = 1 - u; return m * m * m * a + 3 * m * m * u * b + 3 * m * u * u * c + u * u * u * d; };
 
 /** The value of a piece at `time` (clamped into the piece). */
-export function pieceValue(p, time) {
+function pieceValue(p, time) {
   if (p.hold) return time >= p.t1 ? p.v1 : p.v0;
   const u = pieceParameter(p, time);
   return bez(p.v0, p.y1, p.y2, p.v1, u);
@@ -106,12 +106,12 @@ export function splitPieceAtTime(p, time) {
 }
 
 /** The piece shifted by dt in time. */
-export function shiftPiece(p, dt) {
+function shiftPiece(p, dt) {
   return p.hold ? { ...p, t0: p.t0 + dt, t1: p.t1 + dt } : { ...p, t0: p.t0 + dt, t1: p.t1 + dt, x1: p.x1 + dt, x2: p.x2 + dt };
 }
 
 /** The piece mirrored in time about `c` (time -> 2c - time), so it runs backwards. */
-export function mirrorPiece(p, c) {
+function mirrorPiece(p, c) {
   const m = (t) => 2 * c - t;
   // A mirrored hold keeps v0 over its (reversed) span and shows v1 only at its start instant.
   if (p.hold) return { t0: m(p.t1), t1: m(p.t0), v0: p.v0, v1: p.v0, hold: true };
@@ -180,7 +180,7 @@ export function piecesValue(pieces, time) {
 }
 
 /** The parameters in (0, 1) where a piece's value turns (roots of dv/du). */
-export function turningParameters(p) {
+function turningParameters(p) {
   if (p.hold) return [];
   const a = p.v0, b = p.y1, c = p.y2, d = p.v1;
   // dv/du / 3 = A u^2 + B u + C.

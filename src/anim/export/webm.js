@@ -50,12 +50,12 @@ export function colourElement(cs) {
   return kids.length ? master(ID.Colour, kids) : null;
 }
 
-export const CODEC_IDS = Object.freeze({ vp9: 'V_VP9', vp8: 'V_VP8' });
+const CODEC_IDS = Object.freeze({ vp9: 'V_VP9', vp8: 'V_VP8' });
 const APP = 'Spline Studio';
 const MAX_RELATIVE_MS = 32767; // a SimpleBlock's timecode is a signed 16-bit offset from its cluster
 
 /** The SimpleBlock data of one frame: track number 1 (vint 0x81), int16 timecode, flags, frame. */
-export function simpleBlockHeader(relativeMs, keyframe) {
+function simpleBlockHeader(relativeMs, keyframe) {
   const h = new Uint8Array(4);
   h[0] = 0x81;
   new DataView(h.buffer).setInt16(1, relativeMs);

@@ -31,7 +31,7 @@ const tView = (cam) => ({ t0: cam.x, scale: cam.zoom, x0: 0 });
 
 /** Digits after the point for labels of a value step. */
 const digitsOf = (step) => Math.max(0, Math.min(10, -Math.floor(Math.log10(step) + 1e-9)));
-export const formatValue = (v, step) => { const s = v.toFixed(digitsOf(step)); return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s; };
+const formatValue = (v, step) => { const s = v.toFixed(digitsOf(step)); return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s; };
 
 /** The value grid's step for a camera (about 24-60 pixels apart). */
 export const valueStep = (cam) => gridStep(Math.abs(cam.zoomY ?? cam.zoom) * 0.8);

@@ -14,8 +14,8 @@ import { CURVE_TOLERANCE } from '../../editor/hit.js';
 import { valueAt } from '../tracks.js';
 import { trackOfCurve } from './project.js';
 
-export const ZOOM = Object.freeze({ min: 0.2, max: 2e5 }); // pixels per second
-export const ZOOM_Y = Object.freeze({ min: 1e-7, max: 1e8 }); // pixels per unit of value
+const ZOOM = Object.freeze({ min: 0.2, max: 2e5 }); // pixels per second
+const ZOOM_Y = Object.freeze({ min: 1e-7, max: 1e8 }); // pixels per unit of value
 /** Room on the canvas taken by the rulers (time at the top, values at the left). */
 export const MARGINS = Object.freeze({ left: 52, top: 22, right: 10, bottom: 10 });
 

@@ -63,7 +63,7 @@ function curveKey(type, keys, i) {
 }
 
 /** The curve of a track (cached per track object). `name` and `color` label it. */
-export function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.channel] ?? '#334155' } = {}) {
+function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.channel] ?? '#334155' } = {}) {
   let c = curves.get(track);
   if (c && c.name === name && c.style.stroke === color) return c;
   c = {
@@ -174,7 +174,7 @@ const sameKey = (a, b) => a === b || (samePoint(a.p, b.p) && samePoint(a.in, b.i
  * The track `t` with the keys of the edited curve `c` (`c0`: the curve the edit started from, the
  * projection of `t`). Returns `t` itself when nothing changed.
  */
-export function trackFromCurve(t, c, c0, opts = {}) {
+function trackFromCurve(t, c, c0, opts = {}) {
   if (c === c0) return t;
   const same = c.keys.length === c0.keys.length;
   const order = same ? c.keys.map((_, i) => i) : c.keys.map((_, i) => i).sort((a, b) => c.keys[a].p[0] - c.keys[b].p[0]);

@@ -6,14 +6,14 @@ import { worldMatrix, apply, trackFor } from '../index.js';
 const H = 1e-4; // seconds either side of each sample
 
 /** The node's pivot in the world at `time`, or null for an unknown node. */
-export function worldPivot(doc, nodeId, time) {
+function worldPivot(doc, nodeId, time) {
   const node = doc.scene?.nodes?.find((n) => n.id === nodeId);
   const m = node && worldMatrix(doc, nodeId, time);
   return m ? apply(m, node.pivot ?? [0, 0]) : null;
 }
 
 /** Speed at `time` in units per second. */
-export function speedAt(doc, nodeId, time) {
+function speedAt(doc, nodeId, time) {
   const a = worldPivot(doc, nodeId, time - H), b = worldPivot(doc, nodeId, time + H);
   return a && b ? Math.hypot(b[0] - a[0], b[1] - a[1]) / (2 * H) : 0;
 }

@@ -16,7 +16,7 @@ import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/style.js';
 const faded = (colour, k) => (colour && k < 1 ? [colour[0], colour[1], colour[2], colour[3] * k] : colour);
 
 /** Layers of one item: [{ fills: [fan], direct, fillBox, fillColor, rule, strokes: [{ tris, color }], box }]. */
-export function layersOf(item, level, tolPx) {
+function layersOf(item, level, tolPx) {
   const curves = item.curves, skip = item.skip ?? null, out = [];
   const strokeOf = (c) => {
     const s = skip?.get(c.id);

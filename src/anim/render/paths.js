@@ -56,7 +56,7 @@ export function compoundPaint(curves) {
 }
 
 /** The compound's colour: the first filled curve's fill, or null. */
-export const compoundColor = (curves) => compoundPaint(curves)?.style.fill ?? null;
+const compoundColor = (curves) => compoundPaint(curves)?.style.fill ?? null;
 
 /** One Path2D of every curve of a compound (open ones closed implicitly by the fill), or null when nothing fills. */
 export function compoundPath(curves, skip = null) {

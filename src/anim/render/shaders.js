@@ -4,7 +4,7 @@
 // where [a..f] = dpr · view · item matrix maps local coordinates to device pixels (y down).
 export const PAINTS_PER_ROW = 512;
 
-export const VERTEX = `#version 300 es
+const VERTEX = `#version 300 es
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in float a_paint;
 uniform highp sampler2D u_paints;
@@ -20,7 +20,7 @@ void main() {
   gl_Position = vec4(d.x / u_size.x * 2.0 - 1.0, 1.0 - d.y / u_size.y * 2.0, m1.z, 1.0);
 }`;
 
-export const FRAGMENT = `#version 300 es
+const FRAGMENT = `#version 300 es
 precision mediump float;
 flat in vec4 v_color;
 out vec4 o_color;

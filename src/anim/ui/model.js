@@ -5,7 +5,7 @@
 /** Keys closer in time than this share a diamond on a node's row (as the doc commands do). */
 export const SAME_TIME = 1e-9;
 
-export const CHANNEL_ORDER = ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path'];
+const CHANNEL_ORDER = ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path'];
 export const CHANNEL_LABELS = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation',
   'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path',

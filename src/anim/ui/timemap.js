@@ -32,7 +32,7 @@ export function panView(view, dx, { duration, width }) {
 }
 
 /** Keep some of [0, duration] on screen: t0 from a little before 0 to a little before the end. */
-export function clampView(view, { duration, width }) {
+function clampView(view, { duration, width }) {
   const span = (width - view.x0) / view.scale;
   const lo = Math.min(0, duration - span); // everything fits: 0 stays at x0
   const hi = Math.max(0, duration - span * 0.9);

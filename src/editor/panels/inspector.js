@@ -71,7 +71,7 @@ const jointWord = (type, continuity) => {
 };
 
 /** What a screen reader hears when the selection changes. */
-export function describeSelection(c, keys) {
+function describeSelection(c, keys) {
   if (!c) return '';
   const type = BASIS_OF_TYPE[c.type]?.label ?? c.type;
   if (keys.length === 1) {

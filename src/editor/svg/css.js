@@ -7,7 +7,7 @@
 // counted, so the import message can say so. Every table is a Map (no prototype keys).
 
 /** The SVG properties the import reads, and whether each is inherited. */
-export const PROPERTIES = new Map([
+const PROPERTIES = new Map([
   ['fill', true], ['fill-opacity', true], ['fill-rule', true], ['stroke', true], ['stroke-width', true],
   ['stroke-opacity', true], ['stroke-linecap', true], ['stroke-linejoin', true], ['stroke-dasharray', true],
   ['stroke-dashoffset', true], ['stroke-miterlimit', true], ['color', true], ['visibility', true],
@@ -144,7 +144,7 @@ function indexRules(rules, skipped) {
 export const EMPTY_SHEET = indexRules([], 0);
 
 /** The rules of `sheet` that match `el`, in cascade order (specificity, then source order). */
-export function matchingRules(sheet, el) {
+function matchingRules(sheet, el) {
   if (!sheet.rules.length) return [];
   const found = [];
   const tryAll = (list) => { if (list) for (const r of list) if (matches(el, r)) found.push(r); };

@@ -58,7 +58,7 @@ function parse(text) {
 }
 
 /** The text of a Spline Studio document embedded in an SVG this app wrote, or null. */
-export function embeddedDocument(dom) {
+function embeddedDocument(dom) {
   const meta = [...dom.getElementsByTagName('metadata')].find((m) => m.getAttribute('data-format') === 'spline-studio' || m.getAttribute('id') === 'spline-studio');
   return meta ? meta.textContent : null;
 }

@@ -23,7 +23,7 @@ const SKIPPED = new Map([['text', 'text'], ['image', 'image'], ['foreignObject',
   ['animate', 'animation'], ['animateTransform', 'animation'], ['animateMotion', 'animation'], ['set', 'animation']]);
 
 /** Limits of the walk: element visits (with <use> expansions) and nesting depth. */
-export const WALK_LIMITS = Object.freeze({ maxVisits: 400_000, maxDepth: 200, maxUseDepth: 32 });
+const WALK_LIMITS = Object.freeze({ maxVisits: 400_000, maxDepth: 200, maxUseDepth: 32 });
 
 const count = (warnings, kind, n = 1) => warnings.set(kind, (warnings.get(kind) ?? 0) + n);
 

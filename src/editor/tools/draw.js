@@ -88,7 +88,7 @@ export const drawTool = {
  * The draw tool's overlay: the stroke being drawn (memory m, in state 'drawing'), as sampled,
  * through the camera should the view move.
  */
-export function drawStroke(ctx, ed, dpr, m = null, state = null) {
+function drawStroke(ctx, ed, dpr, m = null, state = null) {
   if (!m?.points?.length || state !== 'drawing') return;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.beginPath();

@@ -26,7 +26,7 @@ const setContinuityFlag = (doc, id, index, continuity) => updateCurve(doc, id, (
  * curve being drawn (in the pen's memory m), or any open curve whose first or last key is the one
  * selected.
  */
-export function continuation(ed, m) {
+function continuation(ed, m) {
   // While a curve is being drawn every click continues it, whatever else is selected or hit.
   const drawn = m.drawingId ? ed.doc.curves.find((x) => x.id === m.drawingId) : null;
   if (drawn && !drawn.closed) return { curve: drawn, atStart: !!m.drawingAtStart && drawn.keys.length > 1 };

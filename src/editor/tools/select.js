@@ -266,7 +266,7 @@ export const selectTool = {
 };
 
 /** The segment index under a segment hit (for the math panel). */
-export function segmentIndex(ed, hit) {
+function segmentIndex(ed, hit) {
   const c = curveById(ed.doc, hit.curveId);
   const m = segmentCount(c);
   return Math.min(m - 1, Math.floor(hit.u * m));

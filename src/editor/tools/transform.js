@@ -22,7 +22,7 @@ const T = (x, y) => [1, 0, 0, 1, x, y];
 const R = (d) => { const a = (d * Math.PI) / 180, c = Math.cos(a), s = Math.sin(a); return [c, s, -s, c, 0, 0]; };
 
 /** The local box of a node's curves (a small box about the pivot when it has none). */
-export function nodeBox(doc, node) {
+function nodeBox(doc, node) {
   let box = null;
   const ids = new Set(node.shape.curves);
   for (const c of doc.curves) {
