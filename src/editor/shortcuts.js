@@ -29,7 +29,7 @@ export const SHORTCUTS = [
   { combo: 'Alt+]', action: 'arrange.rotate', args: [15], label: 'Rotate the selected curves 15° clockwise' },
   { combo: 'Mod+D', action: 'duplicate', label: 'Duplicate the selected curves' },
   { combo: 'Mod+A', action: 'selectAll', label: 'Select all keys of the selected curve (again, or nothing selected: all curves)' },
-  { combo: 'ArrowLeft', action: 'nudge', args: [-1, 0], label: 'Nudge by 1 (Shift: 10)' },
+  { combo: 'ArrowLeft', action: 'nudge', args: [-1, 0] },
   { combo: 'ArrowRight', action: 'nudge', args: [1, 0] },
   { combo: 'ArrowUp', action: 'nudge', args: [0, -1] },
   { combo: 'ArrowDown', action: 'nudge', args: [0, 1] },
