@@ -34,6 +34,9 @@ export class GraphEditor extends Editor {
     super({ store, docView, validate, width, height });
     this.host = host;
     this.camera = { x: -0.2, y: 1.2, zoom: 150, zoomY: -200 };
+    // A plain drag on the selected track's function moves it, as before; bending a span of a
+    // function of time is Alt-drag only here (a plain-drag bend would be too easy to do by chance).
+    this.plainDragBends = false;
   }
 
   notify(text, level = 'info', options = {}) {

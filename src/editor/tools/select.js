@@ -56,7 +56,8 @@ export const selectTool = {
         const hit = e.altKey && under?.kind === 'fill' ? null : under;
         m.start = e; m.hit = hit; m.wasSelected = false; m.boxDrag = null; m.curvePick = null;
         // A press on a segment of the one curve selected before it: a drag from there bends it.
-        m.onSelected = hit?.kind === 'segment' && hit.curveId === ed.selection.curveId && !ed.selection.curves?.length;
+        // (An editor with plainDragBends false, the graph view, bends on Alt-drag only.)
+        m.onSelected = ed.plainDragBends !== false && hit?.kind === 'segment' && hit.curveId === ed.selection.curveId && !ed.selection.curves?.length;
         m.hadCurve = !!ed.selection.curveId;
         const multi = multiOf(ed);
         // Several curves: their box's handles and rotate zones first, Shift-click toggles a curve,

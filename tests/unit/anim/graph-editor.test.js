@@ -131,4 +131,17 @@ describe('graph editor', () => {
     assert.equal(store.doc, before);
     assert.deepEqual(messages, []);
   });
+  test('a plain drag on the selected track\'s function moves the track whole; it does not bend a span (Alt-drag does)', () => {
+    const { store, ged } = setupGraph();
+    ged.select('t1', []);
+    const before = structuredClone(track(store, 't1').keys);
+    // Where the function is drawn at t = 1 s (between its first two keys).
+    const near = ged.hitTest(worldToScreen(ged.camera, [1, 150]), { radius: 400 });
+    assert.equal(near?.kind, 'segment', 'a point of the function near t = 1');
+    const from = worldToScreen(ged.camera, near.point);
+    drag(ged, from, [from[0], from[1] - 60]);
+    const after = track(store, 't1').keys;
+    const dv = after.map((k, j) => k.value - before[j].value);
+    assert.ok(Math.abs(dv[0]) > 1 && dv.every((d) => Math.abs(d - dv[0]) < 1e-9), `every key moved by one value: ${dv}`);
+  });
 });
