@@ -151,20 +151,23 @@ export class GraphEditor extends Editor {
   }
 
   pointerEvent(type, e) {
-    const sel = this.machines.select;
+    // Asked of the editor, not of the select tool's memory: which machine takes this event and in
+    // which state (toolPath), and where the press was (kept here).
+    const path = this.activeMachine({ ...e, type }) === this.machines[this.tool] ? this.toolPath() : 'pan';
     // A key of another curve: that curve is selected first, so the click picks that key alone.
-    if (type === 'down' && e.button === 0 && this.tool === 'select' && this.machines.hand.state === 'idle' && sel.state === 'idle') {
+    if (type === 'down' && e.button === 0 && path === 'select.idle') {
+      this.press = { screen: e.screen, world: e.world };
       const hit = this.hitTest(e.screen);
       if (hit?.kind === 'key' && hit.curveId !== this.selection.curveId) this.select(hit.curveId, []);
     }
     // Shift locks a key drag to one axis (the select tool's 15-degree steps mean nothing when
     // the axes have different units).
-    if (type === 'move' && e.shiftKey && sel.state === 'dragging' && sel.memory.start?.world) {
-      const s = sel.memory.start, dx = Math.abs(e.screen[0] - s.screen[0]), dy = Math.abs(e.screen[1] - s.screen[1]);
+    if (type === 'move' && e.shiftKey && path === 'select.dragging' && this.press?.world) {
+      const s = this.press, dx = Math.abs(e.screen[0] - s.screen[0]), dy = Math.abs(e.screen[1] - s.screen[1]);
       const w = e.world.slice();
       if (dx >= dy) w[1] = s.world[1]; else w[0] = s.world[0];
       e = { ...e, world: w, shiftKey: false };
-    } else if (type === 'move' && sel.state === 'draggingHandle') e = { ...e, shiftKey: false };
+    } else if (type === 'move' && path === 'select.draggingHandle') e = { ...e, shiftKey: false };
     super.pointerEvent(type, e);
   }
 }

@@ -187,7 +187,7 @@ export function createTransformTool(animator) {
           m.base = ed.begin(labels[m.hit.kind]);
           m.node = node;
           m.pose = animator.poseAt(m.base);
-          ed.machines.transform.tool.states.dragging.move(ed, e, m);
+          this.move(ed, e, m); // (this: the dragging state, as the machine calls it)
         },
         move(ed, e, m) {
           const p = m.pose[m.node.id];
