@@ -5,6 +5,7 @@
 // and playing through it show the same picture. Past the end it wraps when the document loops,
 // else it stops on the last frame.
 import { poseAt, trackFor, keyTimes } from './index.js';
+import { samePose } from './pose.js';
 import { writeChannels, keyAll } from './keying.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../doc/tracks.js';
 
@@ -149,8 +150,11 @@ export class Animator {
   poseAt(doc = this.doc) { return poseAt(doc, this.time); }
 
   updatePose() {
-    const doc = this.doc;
-    this.editor.setPose(poseAt(doc, this.time));
+    const next = poseAt(this.doc, this.time);
+    // An edit that moves no node (most curve edits, every drag of a key) keeps the pose: the view
+    // then keeps its cached drag layers instead of redrawing everything on every frame.
+    if (samePose(this.editor.pose, next)) return;
+    this.editor.setPose(next);
   }
 
   // --- editing at the playhead ------------------------------------------------------------------

@@ -200,6 +200,25 @@ export function poseAt(doc, time) {
   return out;
 }
 
+/**
+ * Whether two poses (poseAt results) put every node in the same place with the same look: the
+ * same node ids, matrices, alphas and visibility, exactly. An edit that changes no pose (a key of a
+ * curve dragged, with no track reading it) then leaves the pose, and what is drawn from it, alone.
+ */
+export function samePose(a, b) {
+  if (a === b) return true;
+  if (!a || !b) return false;
+  const ids = Object.keys(a);
+  if (ids.length !== Object.keys(b).length) return false;
+  for (const id of ids) {
+    const p = a[id], q = Object.hasOwn(b, id) ? b[id] : null;
+    if (!q || p.alpha !== q.alpha || p.visible !== q.visible || p.opacity !== q.opacity || p.rotate !== q.rotate) return false;
+    for (let j = 0; j < 6; j++) if (p.matrix[j] !== q.matrix[j]) return false;
+    if (p.translate[0] !== q.translate[0] || p.translate[1] !== q.translate[1] || p.scale[0] !== q.scale[0] || p.scale[1] !== q.scale[1]) return false;
+  }
+  return true;
+}
+
 /** The world matrix of one node at `time` (its ancestors only are evaluated), or null. */
 export function worldMatrix(doc, nodeId, time) {
   const scene = sceneOf(doc), { nodes, byId, parent } = scene, bind = bindingsOf(doc, scene);

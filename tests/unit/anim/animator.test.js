@@ -182,3 +182,37 @@ describe('store: one history for every editor', () => {
     assert.match(messages[0], /not made/);
   });
 });
+
+describe('animator: the pose is announced only when it changes', () => {
+  // The view drops its cached drag layers on a pose change; a key drag that moves no node must not
+  // cause one on every frame (it did: 10,000-key drags redrew everything, 1.3 -> 11.7 ms a frame).
+  const poseEmits = (editor) => { const seen = { n: 0 }; editor.on((w) => { if (w.pose) seen.n++; }); return seen; };
+  test('moving a key of a curve no track reads: no pose announced, the same pose object kept', async () => {
+    const { editor } = setup();
+    const { moveKeys } = await import('../../../src/doc/commands.js');
+    const before = editor.pose, seen = poseEmits(editor);
+    for (const id of ['c1', 'c2']) editor.apply(moveKeys(editor.doc, id, [1], [5, 3]), 'move');
+    assert.equal(seen.n, 0);
+    assert.equal(editor.pose, before);
+  });
+  test('a track edit that moves the node announces the new pose', () => {
+    const { editor } = setup();
+    const seen = poseEmits(editor), before = editor.pose;
+    const doc = editor.doc, track = doc.animation.tracks[0];
+    const keys = [{ ...track.keys[0], value: 40 }, track.keys[1]];
+    editor.apply({ ...doc, animation: { ...doc.animation, tracks: [{ ...track, keys }] } }, 'key value');
+    assert.equal(seen.n, 1);
+    assert.equal(editor.pose.n1.translate[0], 40);
+    assert.notEqual(editor.pose, before);
+  });
+  test('editing the curve a path track follows moves its node: the pose is announced', async () => {
+    const { moveKeys } = await import('../../../src/doc/commands.js');
+    const base = animated();
+    const doc = restore({ ...base, animation: { ...base.animation, tracks: [{ id: 'tp', node: 'n1', channel: 'path', type: 'linear', curve: 'c2', keys: [{ time: 0, value: 0 }, { time: 2, value: 1 }] }] } });
+    const { editor } = setup(doc);
+    const seen = poseEmits(editor), x0 = editor.pose.n1.matrix[4];
+    editor.apply(moveKeys(editor.doc, 'c2', [0, 1, 2, 3], [7, 0]), 'move path');
+    assert.equal(seen.n, 1);
+    approx(editor.pose.n1.matrix[4], x0 + 7, 1e-9);
+  });
+});

@@ -265,3 +265,26 @@ describe('pose: channel helpers', () => {
       'identity', 'multiply', 'invert', 'apply', 'translate', 'rotate', 'scale']) assert.ok(name in anim, name);
   });
 });
+
+describe('samePose', () => {
+  test('equal poses of one document at one time are the same; any changed field or node is not', async () => {
+    const { samePose } = await import('../../../src/anim/pose.js');
+    const { fixture } = await import('../doc/scene-fixture.js');
+    const pose = poseAt(fixture(), 0.5), twin = poseAt(fixture(), 0.5);
+    assert.ok(Object.keys(pose).length >= 2);
+    assert.notEqual(pose, twin);
+    assert.equal(samePose(pose, twin), true);
+    assert.equal(samePose(pose, pose), true);
+    assert.equal(samePose(null, pose), false);
+    const id = Object.keys(pose)[0];
+    for (const change of [
+      (p) => { p[id].matrix[4] += 1e-12; }, (p) => { p[id].alpha = 0.5; }, (p) => { p[id].visible = !p[id].visible; },
+      (p) => { p[id].translate[1] += 1; }, (p) => { p[id].scale[0] = 2; }, (p) => { p[id].rotate += 1; },
+      (p) => { delete p[id]; }, (p) => { p.extra = structuredClone(p[id]); },
+    ]) {
+      const q = structuredClone(pose);
+      change(q);
+      assert.equal(samePose(pose, q), false, String(change));
+    }
+  });
+});
