@@ -164,3 +164,15 @@ export function dragTransform(drag, world, { shiftKey = false, altKey = false } 
   return translation(delta);
 }
 
+/** Whether screen point [x, y] lies inside the convex quadrilateral q (four corners in order, either winding). */
+export function insideQuad(q, [x, y]) {
+  let sign = 0;
+  for (let i = 0; i < 4; i++) {
+    const [ax, ay] = q[i], [bx, by] = q[(i + 1) % 4];
+    const cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
+    if (cross === 0) continue;
+    if (sign === 0) sign = Math.sign(cross);
+    else if (Math.sign(cross) !== sign) return false;
+  }
+  return true;
+}

@@ -7,7 +7,7 @@ import { drawCurve, applyAffine } from '../splines/index.js';
 import { worldToScreen } from './camera.js';
 import { worldTransform, COLORS } from './canvas.js';
 import { multiOf } from './multi.js';
-import { boxCentre, frameToWorld } from './boxmath.js';
+import { boxCentre, frameToWorld, insideQuad } from './boxmath.js';
 import { chosenEndPoints } from './pathactions.js';
 
 export const HANDLE_PX = 5; // half the side of a handle square
@@ -38,18 +38,6 @@ const axesOf = (box) => {
   const a = box.angle ?? 0, c = Math.cos(a), s = Math.sin(a);
   return [[c, s], [-s, c]];
 };
-
-function insideQuad(q, [x, y]) {
-  let sign = 0;
-  for (let i = 0; i < 4; i++) {
-    const [ax, ay] = q[i], [bx, by] = q[(i + 1) % 4];
-    const cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-    if (cross === 0) continue;
-    if (sign === 0) sign = Math.sign(cross);
-    else if (Math.sign(cross) !== sign) return false;
-  }
-  return true;
-}
 
 /**
  * What of the multi-selection's box is under a screen point: { kind: 'scale', handle, dir } for a

@@ -13,6 +13,7 @@
 import { bounds, multiplyAffine, invertAffine, applyAffine, applyLinear } from '../../splines/index.js';
 import { screenToWorld, cameraMatrix } from '../camera.js';
 import { movedBeyond } from '../snap.js';
+import { insideQuad } from '../boxmath.js';
 
 const HANDLE_PX = 8;
 const ROTATE_OFFSET_PX = 28;
@@ -56,18 +57,6 @@ export function gizmoOf(ed) {
   const [ux, uy] = L > 1e-9 ? [(top[0] - mid[0]) / L, (top[1] - mid[1]) / L] : [0, -1];
   const rot = [top[0] + ux * ROTATE_OFFSET_PX, top[1] + uy * ROTATE_OFFSET_PX];
   return { node, pose, box, corners, handles, rotate: { top, s: rot }, pivot: at(...node.pivot) };
-}
-
-function insideQuad(q, [x, y]) {
-  let sign = 0;
-  for (let i = 0; i < 4; i++) {
-    const [ax, ay] = q[i], [bx, by] = q[(i + 1) % 4];
-    const cross = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-    if (cross === 0) continue;
-    if (sign === 0) sign = Math.sign(cross);
-    else if (Math.sign(cross) !== sign) return false;
-  }
-  return true;
 }
 
 /**
