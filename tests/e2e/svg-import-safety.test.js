@@ -99,6 +99,22 @@ test('no request leaves the page during an import, whatever the file refers to',
   assert.deepEqual(page.errors, []);
 });
 
+// An import of 10,000 squares now takes well under the 250 ms after which progress shows, so the
+// tests of progress and Cancel make it long on purpose: every getAttribute() of the page's SVG DOM
+// spins for `ms` first (the importer reads a few attributes an element), as a slow machine would.
+// Removed again by the returned function; nothing of the app is changed.
+async function slowAttributes(page, ms = 0.05) {
+  await page.evaluate((ms) => {
+    const plain = Element.prototype.getAttribute;
+    window.__plainGetAttribute = plain;
+    Element.prototype.getAttribute = function (name) {
+      if (this.namespaceURI === 'http://www.w3.org/2000/svg') { const end = performance.now() + ms; while (performance.now() < end); }
+      return plain.call(this, name);
+    };
+  }, ms);
+  return () => page.evaluate(() => { Element.prototype.getAttribute = window.__plainGetAttribute; });
+}
+
 const manyPaths = (n) => SVG(Array.from({ length: n }, (_, i) => `<path d="M${i % 100 * 10} ${Math.floor(i / 100) * 10}h8v8h-8z" fill="hsl(${i % 360}, 70%, 50%)"/>`).join('\n'), 'viewBox="0 0 1000 1000"');
 
 test('10,000 paths import in slices: the page keeps drawing frames, a progress notice offers Cancel, all 10,000 arrive', async () => {
@@ -106,11 +122,13 @@ test('10,000 paths import in slices: the page keeps drawing frames, a progress n
   await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [] }));
   // Count animation frames during the import: a page frozen in one task draws none.
   await page.evaluate(() => { window.__frames = 0; const tick = () => { window.__frames++; window.__raf = requestAnimationFrame(tick); }; tick(); });
+  const restoreDom = await slowAttributes(page);
   await pick(page, 'many.svg', manyPaths(10_000));
   const progress = page.locator('.toast').filter({ hasText: /Reading many\.svg|Converting many\.svg/ }).first();
   await progress.waitFor({ timeout: 60000 });
   assert.equal(await progress.getByRole('button', { name: 'Cancel' }).count(), 1);
   const text = await message(page, /Imported 10,000 shapes/, 120000);
+  await restoreDom();
   const drawn = await page.evaluate(() => { cancelAnimationFrame(window.__raf); return window.__frames; });
   assert.ok(drawn >= 5, `frames drawn during the import: ${drawn}`);
   assert.equal(await page.evaluate(() => window.app.getDocument().curves.length), 10_000, text);
@@ -120,6 +138,7 @@ test('10,000 paths import in slices: the page keeps drawing frames, a progress n
 test('Cancel stops a long import and leaves the document as it was', async () => {
   const page = await env.open();
   const before = await page.evaluate(() => window.app.getDocument());
+  await slowAttributes(page);
   await pick(page, 'many.svg', manyPaths(10_000));
   const cancel = page.locator('.toast').filter({ hasText: /Reading many\.svg|Converting many\.svg/ }).getByRole('button', { name: 'Cancel' }).first();
   await cancel.click({ timeout: 60000 });

@@ -335,7 +335,9 @@ test('duration and fps fields: invalid input is refused with a message, valid in
   await duration.fill('6');
   await duration.press('Enter');
   assert.equal((await getDoc(page)).animation.duration, 6);
-  assert.equal(await page.getByRole('slider', { name: 'Time' }).getAttribute('max'), '6');
+  // The Time slider follows the document on the timeline's next sync: wait for it, not for luck.
+  await page.waitForFunction(() => document.querySelector('input[type=range][aria-label="Time"]')?.max === '6', null, { timeout: 10000 })
+    .catch(async () => assert.fail(`the Time slider's max is ${await page.getByRole('slider', { name: 'Time' }).getAttribute('max')}, not 6`));
   await fps.fill('24');
   await fps.press('Tab');
   assert.equal((await getDoc(page)).animation.fps, 24);
