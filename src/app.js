@@ -23,19 +23,19 @@ import { restore } from './doc/restore.js';
 import { createDocument } from './doc/document.js';
 import { Store } from './doc/store.js';
 import { checkAnimation } from './doc/scene.js';
-import { Animator } from './anim/animator.js';
-import { installAnimActions } from './anim/actions.js';
+import { Animator } from './editor/animator/animator.js';
+import { installAnimActions } from './editor/animator/actions.js';
 import { frameOf } from './anim/frame.js';
-import { createTrailDrawer } from './anim/trail.js';
-import { createOnionDrawer } from './anim/onion.js';
+import { createTrailDrawer } from './editor/animator/trail.js';
+import { createOnionDrawer } from './editor/animator/onion.js';
 import { createStageRenderer, createBackend } from './anim/render/index.js';
-import { mountTimeline } from './anim/ui/timeline.js';
-import { mountGraph } from './anim/graph/graph.js';
-import { mountNodesPanel } from './anim/ui/nodes.js';
+import { mountTimeline } from './editor/timeline/timeline.js';
+import { mountGraph } from './editor/graph/graph.js';
+import { mountNodesPanel } from './editor/timeline/nodes.js';
 import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
 import { cameraMatrix, MAX_PAN } from './editor/camera.js';
-import { installVideoExports } from './anim/export/install.js';
-import { installLottieExports } from './anim/export/install-lottie.js';
+import { installVideoExports } from './editor/export/install.js';
+import { installLottieExports } from './editor/export/install-lottie.js';
 
 const $ = (sel) => document.querySelector(sel);
 

@@ -51,7 +51,7 @@ import { poseAt } from './index.js';
 import { frameOf } from './frame.js';
 import { createStageRenderer, createBackend, chooseBackend, parseColor } from './render/index.js';
 import { fitScene, visibleRect, viewOf, FITS } from './player-fit.js';
-import { quantise, advance, frameCount } from './player-time.js';
+import { quantise, advance, frameCount } from './clock.js';
 
 export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error']);
 const AUTOPLAY = [true, false, 'force'];

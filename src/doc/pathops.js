@@ -9,6 +9,7 @@
 // end: 'start' | 'end'. The second curve of a break goes right after the first, in its node.
 import { convert } from '../splines/index.js';
 import * as topo from '../splines/topology.js';
+import { deleteKeepingShape as deleteKeysKeepingShape } from '../splines/keepshape.js';
 import { curveById, curveIndex, updateCurve, removeCurve, setCurveProps, shapeDistance } from './commands.js';
 import { newCurveId, curvesOver } from './document.js';
 import { nodeOfCurve } from './nodes.js';
@@ -72,12 +73,12 @@ export function joinEnds(doc, a, endA, b, endB) {
   return { doc: next, id: a, merged, converted, deviation };
 }
 
-/** Delete keys of curve `id`, refitting the spans they leave (topology.js deleteKeepingShape). */
+/** Delete keys of curve `id`, refitting the spans they leave (keepshape.js). */
 export function deleteKeepingShape(doc, id, indices) {
   const c = need(doc, id);
   const kept = c.keys.length - new Set(indices).size;
   if (kept < 2) return { doc: removeCurve(doc, id), deviation: 0, exact: false, removedCurve: true };
-  const r = wrap(() => topo.deleteKeepingShape(c, indices));
+  const r = wrap(() => deleteKeysKeepingShape(c, indices));
   return { doc: updateCurve(doc, id, () => r.curve), deviation: r.deviation, exact: r.exact, removedCurve: false };
 }
 

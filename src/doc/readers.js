@@ -9,23 +9,9 @@
 //     relative to their value and each level prefixes its own part (see `within`), so paths
 //     cost nothing on the success path.
 
-export const LIMITS = Object.freeze({
-  maxInputBytes: 64 * 1024 * 1024, // UTF-8 bytes of a string input
-  maxCurves: 10_000,
-  maxKeys: 200_000, // per curve and per track
-  maxNodes: 10_000,
-  maxTracks: 70_000, // at most one per (node, channel): 7 channels of every node
-  maxSceneSize: 16_384, // scene.width and scene.height, integers from 1
-  maxMagnitude: 1e9, // of every coordinate, handle and rate
-  maxIdLength: 64,
-  maxNameLength: 200,
-  maxWidth: 1000,
-  maxDuration: 3600, // seconds; also the largest magnitude of a key time
-  minFps: 1,
-  maxFps: 240,
-  maxDashes: 64, // entries of style.dash
-  maxReferenceChars: 3 * 1024 * 1024, // the reference image's data URL
-});
+import { LIMITS } from '../limits.js';
+
+export { LIMITS };
 
 export class DocumentError extends Error {
   /** kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole. */

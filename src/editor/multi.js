@@ -18,7 +18,6 @@ export * from './boxmath.js';
 // union of the curves' exact bounds in that frame. The turn is editor view state (not in the
 // document): it lasts while the same curves stay selected and the rotation that made it is in
 // the undo history (undone: the box is upright again), and resets on any other selection.
-export { HANDLE_PX, ROTATE_PX, boxHandles, boxCorners, boxHit, boxCursor, drawMultiBox } from './multibox.js';
 
 const turns = new WeakMap(); // editor -> { key: the curves' ids, marks: [{ doc, angle }] oldest first }
 const watched = new WeakSet();

@@ -3,7 +3,7 @@
 // new line (ascender - descender + lineGap below). Each glyph's curves are closed Bezier curves
 // (outline.js) in document coordinates; fill them together with the nonzero rule so counters
 // are holes.
-import { LIMITS } from '../doc/restore.js';
+import { LIMITS } from '../limits.js';
 import { placeTemplate } from './outline.js';
 
 /**

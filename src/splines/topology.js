@@ -13,7 +13,6 @@ import { weights } from './bases.js';
 import { handles, withHandles, enforce, classify, HAS_HANDLES } from './keys.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 import { reverse } from './edit.js';
-export { deleteKeepingShape } from './keepshape.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];

@@ -16,7 +16,7 @@ const track = (doc, id) => doc.animation.tracks.find((t) => t.id === id);
 
 /** The graph's camera and canvas rectangle: { camera, rect: { left, top, width, height } }. */
 const graphView = (page) => page.evaluate(async () => {
-  const { graphOf } = await import('/src/anim/graph/graph.js');
+  const { graphOf } = await import('/src/editor/graph/graph.js');
   const g = graphOf(document.querySelector('#timeline'));
   const r = g.plot.querySelector('.gr-over').getBoundingClientRect();
   return { camera: g.editor.camera, rect: { left: r.left, top: r.top, width: r.width, height: r.height }, selection: g.editor.copySelection() };

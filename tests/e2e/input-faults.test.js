@@ -222,7 +222,7 @@ test('Graph: a key drag cancelled by blur', async () => {
   await page.getByRole('region', { name: 'Graph' }).waitFor();
   await nextFrame(page); await nextFrame(page);
   const g = await page.evaluate(async () => {
-    const { graphOf } = await import('/src/anim/graph/graph.js');
+    const { graphOf } = await import('/src/editor/graph/graph.js');
     const gr = graphOf(document.querySelector('#timeline'));
     const r = gr.plot.querySelector('.gr-over').getBoundingClientRect();
     return { c: gr.editor.camera, left: r.left, top: r.top };
@@ -237,7 +237,7 @@ test('Graph: a key drag cancelled by blur', async () => {
   await FAULTS.blur(page);
   await nextFrame(page);
   assert.deepEqual(await getDoc(page), before);
-  const gstate = await page.evaluate(async () => { const { graphOf } = await import('/src/anim/graph/graph.js'); return graphOf(document.querySelector('#timeline')).editor.toolPath(); });
+  const gstate = await page.evaluate(async () => { const { graphOf } = await import('/src/editor/graph/graph.js'); return graphOf(document.querySelector('#timeline')).editor.toolPath(); });
   assert.match(gstate, /\.idle$/);
   await page.mouse.move(at[0] + 90, at[1] + 60, { steps: 3 });
   await page.mouse.up();

@@ -39,7 +39,7 @@ test('2,000 nodes: the Nodes list fills over frames to every row in tree order',
   assert.ok(made < 2000, `rows are made over several frames (${made} at once)`);
   await page.waitForFunction(() => document.querySelectorAll('#nodes-panel .node-row').length === 2000, null, { timeout: 120000 });
   const order = await page.evaluate(() => [...document.querySelectorAll('#nodes-panel .node-row')].map((li) => li.dataset.id));
-  const expected = await page.evaluate(async () => (await import('/src/anim/ui/model.js')).nodeTree(window.app.editor.doc).map((t) => t.node.id));
+  const expected = await page.evaluate(async () => (await import('/src/editor/timeline/model.js')).nodeTree(window.app.editor.doc).map((t) => t.node.id));
   assert.deepEqual(order, expected);
   assert.deepEqual(page.errors.filter((e) => !/too large to be saved/.test(e)), []);
 });

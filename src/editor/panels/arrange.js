@@ -4,7 +4,8 @@
 // numbers typed in, the keyboard's way to do what the box's handles do. Each button runs an
 // editor action (arrange.*; multi.js), one undo step each. Also draws the selection's box on the
 // overlay and shows the box's cursors on the canvas.
-import { drawMultiBox, multiOf } from '../multi.js';
+import { multiOf } from '../multi.js';
+import { drawMultiBox } from '../multibox.js';
 
 // Icons: a guide line and two bars placed against it (20 x 20).
 const bars = (a, b) => `<rect x="${a[0]}" y="${a[1]}" width="${a[2]}" height="${a[3]}" rx="1"/><rect x="${b[0]}" y="${b[1]}" width="${b[2]}" height="${b[3]}" rx="1"/>`;

@@ -5,8 +5,8 @@ import assert from 'node:assert/strict';
 import { frameCount, outputSize, fileBase, backgroundOf } from '../../../src/anim/export/frames.js';
 import { frameName } from '../../../src/anim/export/sequence.js';
 import { vp9Codec, bitrateFor } from '../../../src/anim/export/video.js';
-import { nameFromLabel } from '../../../src/anim/export/install.js';
-import { timeLeft } from '../../../src/anim/export/dialog.js';
+import { nameFromLabel } from '../../../src/editor/export/install.js';
+import { timeLeft } from '../../../src/editor/export/dialog.js';
 
 describe('export: frames', () => {
   test('a looping animation leaves out the end frame (it is frame 0 again): n / fps = duration', () => {

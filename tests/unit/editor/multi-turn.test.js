@@ -4,10 +4,8 @@
 // or the undo of the rotation. The keyboard path: arrange.rotate / arrange.scale, one undo step each.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import {
-  dragTransform, inFrame, frameOf, frameBox, rotateAbout, scaleAbout, multiOf, boxHandles, boxHit, boxCursor,
-  boxCorners, turnOf, setTurn, worldBox, boxCentre, multiActions,
-} from '../../../src/editor/multi.js';
+import { dragTransform, inFrame, frameOf, frameBox, rotateAbout, scaleAbout, multiOf, turnOf, setTurn, worldBox, boxCentre, multiActions } from '../../../src/editor/multi.js';
+import { boxHandles, boxHit, boxCursor, boxCorners } from '../../../src/editor/multibox.js';
 import { applyAffine, transformCurve } from '../../../src/splines/index.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
 import { editorWith, docOf } from './env.js';

@@ -3,10 +3,8 @@
 // and actions on a headless editor (Shift-click, box, Ctrl+A, box drags, align, one undo step each).
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import {
-  scaleAbout, rotateAbout, flipAbout, inSpace, alignDeltas, distributeDeltas, handleScale, sweptAngle,
-  transformCurves, worldBox, unionBox, boxCentre, dragTransform, multiOf, boxHandles,
-} from '../../../src/editor/multi.js';
+import { scaleAbout, rotateAbout, flipAbout, inSpace, alignDeltas, distributeDeltas, handleScale, sweptAngle, transformCurves, worldBox, unionBox, boxCentre, dragTransform, multiOf } from '../../../src/editor/multi.js';
+import { boxHandles } from '../../../src/editor/multibox.js';
 import { applyAffine, pointAt, bounds } from '../../../src/splines/index.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
 import { editorWith, docOf } from './env.js';

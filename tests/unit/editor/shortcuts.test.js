@@ -6,8 +6,8 @@ import assert from 'node:assert/strict';
 import { matchShortcut, SHORTCUTS } from '../../../src/editor/shortcuts.js';
 import { Editor } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
-import { installAnimActions } from '../../../src/anim/actions.js';
-import { Animator } from '../../../src/anim/animator.js';
+import { installAnimActions } from '../../../src/editor/animator/actions.js';
+import { Animator } from '../../../src/editor/animator/animator.js';
 import { worldToScreen } from '../../../src/editor/camera.js';
 import { makeCurve } from '../helpers.js';
 

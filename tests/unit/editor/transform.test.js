@@ -6,7 +6,7 @@ import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { Editor } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
-import { Animator } from '../../../src/anim/animator.js';
+import { Animator } from '../../../src/editor/animator/animator.js';
 import { createTransformTool, gizmoOf, gizmoHit, dragValues } from '../../../src/editor/tools/transform.js';
 import { checkAnimation } from '../../../src/doc/scene.js';
 import { restore } from '../../../src/doc/restore.js';
@@ -131,7 +131,7 @@ describe('hit testing nodes', () => {
 
 describe('adding a curve to a node', () => {
   test('the curve stays where it is on screen: its keys go into the node space', async () => {
-    const { installAnimActions } = await import('../../../src/anim/actions.js');
+    const { installAnimActions } = await import('../../../src/editor/animator/actions.js');
     const { ed, animator } = setup({ rotate: 30, scale: [2, 1] });
     installAnimActions(ed, animator);
     const free = { id: 'c2', type: 'hermite', keys: [{ p: [400, 400], in: [10, 0], out: [10, 0] }, { p: [500, 450], in: [0, 20], out: [0, 20] }] };
@@ -160,7 +160,7 @@ describe('review fixes', () => {
   });
 
   test('with the Transform tool, arrows move the selected node; Delete removes the node', async () => {
-    const { installAnimActions } = await import('../../../src/anim/actions.js');
+    const { installAnimActions } = await import('../../../src/editor/animator/actions.js');
     const { ed, animator } = setup({ parent: true });
     installAnimActions(ed, animator);
     const pivot = gizmoOf(ed).pivot;

@@ -16,8 +16,8 @@ import { restore, DocumentError, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES as 
 import { TRACK_TYPES as SCENE_TYPES, TRACK_CONTINUITY as SCENE_CONTINUITY, DEFAULT_TRACK_CONTINUITY } from '../../../src/doc/scene.js';
 import { documentKey } from '../../../src/doc/document.js';
 import { continuityOptions as toolbarOptions, CONTINUITY_LABELS } from '../../../src/editor/panels/toolbar.js';
-import { TRACK_TYPES as HEADER_TYPES } from '../../../src/anim/ui/header.js';
-import { CURVE_TYPE as GRAPH_CURVE_TYPE } from '../../../src/anim/graph/project.js';
+import { TRACK_TYPES as HEADER_TYPES } from '../../../src/editor/timeline/header.js';
+import { CURVE_TYPE as GRAPH_CURVE_TYPE } from '../../../src/editor/graph/project.js';
 import { valueAt } from '../../../src/anim/tracks.js';
 
 const ALL_CONTINUITIES = ['C0', 'G1', 'C1', 'C2'];

@@ -4,9 +4,9 @@
 // Canvas2D back end into a scratch canvas, tinted there (source-atop keeps its shape and shading),
 // then laid on the page layer with an alpha. Only nodes are ghosted (free curves never move), and
 // with a node selected, only it and its children.
-import { poseAt } from './index.js';
-import { frameOf } from './frame.js';
-import { createBackend } from './render/index.js';
+import { poseAt } from '../../anim/index.js';
+import { frameOf } from '../../anim/frame.js';
+import { createBackend } from '../../anim/render/index.js';
 
 const TINT = { [-1]: '#dc2626', 1: '#16a34a' };
 

@@ -52,7 +52,7 @@ export function buildHeader(ctx) {
   type.options[0].disabled = true;
   const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
   easing.options[0].disabled = true;
-  // Graph: the graph editor (src/anim/graph) in place of the key rows; ctx.toggleGraph switches it.
+  // Graph: the graph editor (src/editor/graph) in place of the key rows; ctx.toggleGraph switches it.
   const graph = h('button', { type: 'button', className: 'ui-btn graph-toggle', textContent: 'Graph', title: 'Graph editor: the selected tracks as curves of value over time' });
   graph.setAttribute('aria-label', 'Graph');
   graph.setAttribute('aria-pressed', 'false');

@@ -4,14 +4,14 @@
 // animated tracks are offset. One store serves every editor: an undo in one is an undo in all.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { Editor } from '../../../src/editor/editor.js';
-import { Store } from '../../../src/doc/store.js';
-import { Animator } from '../../../src/anim/animator.js';
-import { writeChannels, offsetTrack } from '../../../src/anim/keying.js';
-import { checkAnimation } from '../../../src/doc/scene.js';
-import { restore } from '../../../src/doc/restore.js';
-import { valueAt } from '../../../src/anim/index.js';
-import { approx } from '../helpers.js';
+import { Editor } from '../../../../src/editor/editor.js';
+import { Store } from '../../../../src/doc/store.js';
+import { Animator } from '../../../../src/editor/animator/animator.js';
+import { writeChannels, offsetTrack } from '../../../../src/editor/animator/keying.js';
+import { checkAnimation } from '../../../../src/doc/scene.js';
+import { restore } from '../../../../src/doc/restore.js';
+import { valueAt } from '../../../../src/anim/index.js';
+import { approx } from '../../helpers.js';
 
 const square = (id, x = 0, y = 0, s = 100) => ({
   id, type: 'bezier', closed: true,
@@ -189,7 +189,7 @@ describe('animator: the pose is announced only when it changes', () => {
   const poseEmits = (editor) => { const seen = { n: 0 }; editor.on((w) => { if (w.pose) seen.n++; }); return seen; };
   test('moving a key of a curve no track reads: no pose announced, the same pose object kept', async () => {
     const { editor } = setup();
-    const { moveKeys } = await import('../../../src/doc/commands.js');
+    const { moveKeys } = await import('../../../../src/doc/commands.js');
     const before = editor.pose, seen = poseEmits(editor);
     for (const id of ['c1', 'c2']) editor.apply(moveKeys(editor.doc, id, [1], [5, 3]), 'move');
     assert.equal(seen.n, 0);
@@ -206,7 +206,7 @@ describe('animator: the pose is announced only when it changes', () => {
     assert.notEqual(editor.pose, before);
   });
   test('editing the curve a path track follows moves its node: the pose is announced', async () => {
-    const { moveKeys } = await import('../../../src/doc/commands.js');
+    const { moveKeys } = await import('../../../../src/doc/commands.js');
     const base = animated();
     const doc = restore({ ...base, animation: { ...base.animation, tracks: [{ id: 'tp', node: 'n1', channel: 'path', type: 'linear', curve: 'c2', keys: [{ time: 0, value: 0 }, { time: 2, value: 1 }] }] } });
     const { editor } = setup(doc);

@@ -7,9 +7,9 @@
 // renderer (optional): the stage renderer, whose back end the export uses, so frame k is drawn as
 // the stage draws it after scrubbing to k / fps; without it, Canvas2D.
 import { createExportDialog } from './dialog.js';
-import { frameCount, outputSize, fileBase } from './frames.js';
-import { encodeVideo, recordVideo, hasVideoEncoder } from './video.js';
-import { encodeFrames } from './sequence.js';
+import { frameCount, outputSize, fileBase } from '../../anim/export/frames.js';
+import { encodeVideo, recordVideo, hasVideoEncoder } from '../../anim/export/video.js';
+import { encodeFrames } from '../../anim/export/sequence.js';
 
 const SCALES = [0.5, 1, 2];
 const MAX_SIDE = 8192;

@@ -8,10 +8,10 @@
 //   - zoom, framing and pointer positions treat the two axes apart;
 //   - Shift during a key drag locks it to time or to value, whichever moved more on screen;
 //   - messages go to the app's editor (its notices).
-import { Editor } from '../../editor/editor.js';
-import { screenToWorld, worldToScreen } from '../../editor/camera.js';
-import { CURVE_TOLERANCE } from '../../editor/hit.js';
-import { valueAt } from '../tracks.js';
+import { Editor } from '../editor.js';
+import { screenToWorld, worldToScreen } from '../camera.js';
+import { CURVE_TOLERANCE } from '../hit.js';
+import { valueAt } from '../../anim/tracks.js';
 import { trackOfCurve } from './project.js';
 
 const ZOOM = Object.freeze({ min: 0.2, max: 2e5 }); // pixels per second

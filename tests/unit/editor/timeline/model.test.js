@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import {
   nodeTree, canParent, timelineRows, rowDiamonds, firstAtOrAfter, selectionState, hitDiamond, itemsInBox,
   toggleRefs, movedRefs, dragDelta, refKey,
-} from '../../../src/anim/ui/model.js';
+} from '../../../../src/editor/timeline/model.js';
 
 const node = (id, parent = null) => ({ id, name: id.toUpperCase(), parent });
 const doc = (nodes, tracks = []) => ({ scene: { nodes }, animation: { tracks } });

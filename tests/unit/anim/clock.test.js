@@ -3,8 +3,8 @@
 // at the end otherwise. The last test runs the app's Animator on the same clock and compares.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { quantise, advance, frameCount } from '../../../src/anim/player-time.js';
-import { Animator } from '../../../src/anim/animator.js';
+import { quantise, advance, frameCount } from '../../../src/anim/clock.js';
+import { Animator } from '../../../src/editor/animator/animator.js';
 import { Editor } from '../../../src/editor/editor.js';
 import { checkAnimation } from '../../../src/doc/scene.js';
 import { restore } from '../../../src/doc/restore.js';

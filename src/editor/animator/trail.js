@@ -1,7 +1,7 @@
 // The motion path of the selected node on the canvas: the path its pivot travels over the whole
 // animation, with a dot per frame (their spacing shows the speed) and the current frame marked.
 // Drawn on the editor's overlay (fn(ctx, editor, dpr)), in screen pixels.
-import { motionPath } from './index.js';
+import { motionPath } from '../../anim/index.js';
 
 const cache = new WeakMap(); // doc -> Map(nodeId -> points)
 

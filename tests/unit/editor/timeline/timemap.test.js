@@ -1,7 +1,7 @@
 // The timeline's pure helpers: time <-> x, fit, zoom and pan, ruler ticks, labels, readout.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { timeToX, xToTime, snapToFrame, fitView, zoomView, panView, rulerTicks, tickLabel, formatTime } from '../../../src/anim/ui/timemap.js';
+import { timeToX, xToTime, snapToFrame, fitView, zoomView, panView, rulerTicks, tickLabel, formatTime } from '../../../../src/editor/timeline/timemap.js';
 
 test('time and x map both ways; fit shows the whole duration inside the padding', () => {
   const v = fitView(4, 828, 14);

@@ -20,15 +20,15 @@
 // Clicking or dragging the time ruler moves the playhead.
 // "Speed" shows instead how fast the selected node moves, |d position / d time| in units per
 // second (After Effects' speed graph), read-only. "Snap" puts dragged keys on whole frames.
-import { h } from '../ui/dom.js';
-import { timelineOf } from '../ui/timeline.js';
-import { TRACK_TYPES } from '../ui/header.js';
-import { tracksOfNode, CHANNEL_LABELS } from '../ui/model.js';
+import { h } from '../timeline/dom.js';
+import { timelineOf } from '../timeline/timeline.js';
+import { TRACK_TYPES } from '../timeline/header.js';
+import { tracksOfNode, CHANNEL_LABELS } from '../timeline/model.js';
 import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../doc/commands.js';
 import { setTrackType, trackById } from '../../doc/tracks.js';
 import { TRACK_CONTINUITY } from '../../doc/scene.js';
 import { continuityShort } from '../../splines/kinds.js';
-import { screenToWorld } from '../../editor/camera.js';
+import { screenToWorld } from '../camera.js';
 import { conversionMessage } from './conversion.js';
 import { GraphEditor, MARGINS } from './editor.js';
 import { createDocView, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve } from './project.js';

@@ -2,9 +2,9 @@
 //   'export.lottie': download <name>.lottie.json; 'export.svg': download <name>.animated.svg.
 // After the download a message lists what the format could not hold as it is (what was baked into
 // keyframes or unrolled), or says that everything was exported exactly.
-import { download } from '../../editor/files.js';
-import { exportLottie } from './lottie.js';
-import { exportAnimatedSvg } from './svganim.js';
+import { download } from '../files.js';
+import { exportLottie } from '../../anim/export/lottie.js';
+import { exportAnimatedSvg } from '../../anim/export/svganim.js';
 
 // The document has no name of its own; the other exports call it "drawing".
 const baseName = () => 'drawing';

@@ -6,7 +6,7 @@
 // rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
 import { setNodeProps, setParent } from '../../doc/nodes.js';
 import { setKey, removeKeys } from '../../doc/tracks.js';
-import { channelValue } from '../index.js';
+import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { nodeTree, canParent, CHANNEL_LABELS } from './model.js';
 

@@ -4,10 +4,10 @@
 // then quantised to the frame that would play (floor(time * fps) / fps), so scrubbing to a frame
 // and playing through it show the same picture. Past the end it wraps when the document loops,
 // else it stops on the last frame.
-import { poseAt, trackFor, keyTimes } from './index.js';
-import { samePose } from './pose.js';
+import { poseAt, trackFor, keyTimes } from '../../anim/index.js';
+import { samePose } from '../../anim/pose.js';
 import { writeChannels, keyAll } from './keying.js';
-import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../doc/tracks.js';
+import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../../doc/tracks.js';
 
 const defaultClock = () => performance.now() / 1000;
 

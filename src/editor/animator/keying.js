@@ -4,9 +4,9 @@
 // playhead with Auto-key on; with it off, the whole track is offset by the change, so moving an
 // animated node moves its motion instead of being undone by the next frame (what a person means
 // when they drag something that is keyed elsewhere).
-import { setKey } from '../doc/tracks.js';
-import { setNodeProps } from '../doc/nodes.js';
-import { trackFor, channelValue } from './index.js';
+import { setKey } from '../../doc/tracks.js';
+import { setNodeProps } from '../../doc/nodes.js';
+import { trackFor, channelValue } from '../../anim/index.js';
 
 /** The node property behind a channel: [prop, component index or -1]. */
 const CHANNEL_PROP = Object.freeze({

@@ -4,14 +4,14 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { restore } from '../../../src/doc/restore.js';
-import { checkAnimation } from '../../../src/doc/scene.js';
-import { pointAt } from '../../../src/splines/index.js';
-import { moveKeys, setHandle } from '../../../src/doc/commands.js';
-import { valueAt } from '../../../src/anim/tracks.js';
-import { projectTracks, putTracks, createDocView, orderTimes, trackOfCurve } from '../../../src/anim/graph/project.js';
-import { conversionMessage } from '../../../src/anim/graph/conversion.js';
-import { setTrackType } from '../../../src/doc/tracks.js';
+import { restore } from '../../../../src/doc/restore.js';
+import { checkAnimation } from '../../../../src/doc/scene.js';
+import { pointAt } from '../../../../src/splines/index.js';
+import { moveKeys, setHandle } from '../../../../src/doc/commands.js';
+import { valueAt } from '../../../../src/anim/tracks.js';
+import { projectTracks, putTracks, createDocView, orderTimes, trackOfCurve } from '../../../../src/editor/graph/project.js';
+import { conversionMessage } from '../../../../src/editor/graph/conversion.js';
+import { setTrackType } from '../../../../src/doc/tracks.js';
 
 const square = { id: 'c1', type: 'bezier', closed: true, keys: [[0, 0], [10, 0], [10, 10]].map((p) => ({ p, in: p, out: p, continuity: 'C0' })) };
 function animDoc(tracks) {
@@ -74,7 +74,7 @@ describe('graph: put', () => {
     const v = view({ snap: true });
     assert.equal(v.put(doc, v.get(doc)), doc);
     assert.equal(v.put(doc, structuredClone(v.get(doc))), doc);
-    const ball = restore(readFileSync(new URL('../../../examples/ball.json', import.meta.url), 'utf8'));
+    const ball = restore(readFileSync(new URL('../../../../examples/ball.json', import.meta.url), 'utf8'));
     const all = createDocView({ ids: (d) => d.animation.tracks.map((t) => t.id), options: () => ({ snap: true }) });
     assert.equal(all.put(ball, structuredClone(all.get(ball))), ball);
   });

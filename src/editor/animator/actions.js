@@ -1,7 +1,7 @@
 // The animator's actions by name (shortcuts, buttons and scripts call the same ones): make node,
 // keys, playback, the transform tool.
-import { makeNode, nodeById, removeNode } from '../doc/nodes.js';
-import { invertAffine, transformCurve } from '../splines/index.js';
+import { makeNode, nodeById, removeNode } from '../../doc/nodes.js';
+import { invertAffine, transformCurve } from '../../splines/index.js';
 
 export function installAnimActions(editor, animator) {
   editor.defineAction('tool.transform', () => editor.setTool('transform'));

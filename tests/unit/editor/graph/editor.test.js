@@ -3,12 +3,12 @@
 // editor is undo in all; its camera zooms time and values apart; curves are hit where drawn.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { Store } from '../../../src/doc/store.js';
-import { checkAnimation } from '../../../src/doc/scene.js';
-import { Editor } from '../../../src/editor/editor.js';
-import { worldToScreen } from '../../../src/editor/camera.js';
-import { GraphEditor } from '../../../src/anim/graph/editor.js';
-import { createDocView } from '../../../src/anim/graph/project.js';
+import { Store } from '../../../../src/doc/store.js';
+import { checkAnimation } from '../../../../src/doc/scene.js';
+import { Editor } from '../../../../src/editor/editor.js';
+import { worldToScreen } from '../../../../src/editor/camera.js';
+import { GraphEditor } from '../../../../src/editor/graph/editor.js';
+import { createDocView } from '../../../../src/editor/graph/project.js';
 
 function makeDoc() {
   return {

@@ -12,7 +12,7 @@ import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
 
 const THUMB = 12; // px, width of the Time slider's thumb (timeline.css)
 
-// The mounted timelines, for the graph editor (src/anim/graph), which lives in `graphHost` over
+// The mounted timelines, for the graph editor (src/editor/graph), which lives in `graphHost` over
 // the key rows: { state, graphHost, setGraph(on) }. The root hears 'tl-graph' (detail { on }) when
 // the Graph button toggles it and 'tl-track' when the selected track row changes.
 const mounted = new WeakMap();

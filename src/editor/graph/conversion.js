@@ -1,6 +1,6 @@
 // The message after a track's type changed (setTrackType keeps every key's time and value): the
 // motion is exactly the same, or the closest fit moved it by so much, somewhere. Pure.
-import { valueAt } from '../tracks.js';
+import { valueAt } from '../../anim/tracks.js';
 
 /** What setTrackType did to the motion: "the same", or how far the closest fit moved it. */
 export function conversionMessage(name, before, after, label) {

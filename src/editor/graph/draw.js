@@ -6,16 +6,16 @@
 // timeline, values at the left). The overlay (redrawn on hover and with the playhead): the
 // playhead, the editor's key markers and handles, the hover ring and the selection box.
 import { drawCurve } from '../../splines/index.js';
-import { worldToScreen, screenToWorld, gridStep } from '../../editor/camera.js';
-import { worldTransform, COLORS } from '../../editor/canvas.js';
-import { drawKeyMarkers, drawHandles } from '../../editor/render.js';
-import { spaceOf } from '../../editor/hit.js';
+import { worldToScreen, screenToWorld, gridStep } from '../camera.js';
+import { worldTransform, COLORS } from '../canvas.js';
+import { drawKeyMarkers, drawHandles } from '../render.js';
+import { spaceOf } from '../hit.js';
 import { handlePositions } from '../../splines/index.js';
-import { valueAt } from '../tracks.js';
-import { rulerTicks } from '../ui/timemap.js';
+import { valueAt } from '../../anim/tracks.js';
+import { rulerTicks } from '../timeline/timemap.js';
 import { trackOfCurve, SPEED_COLOR } from './project.js';
 import { MARGINS } from './editor.js';
-import { prepare } from '../ui/draw.js';
+import { prepare } from '../timeline/draw.js';
 
 const C = {
   page: '#ffffff', outside: 'rgba(15, 23, 42, 0.04)', grid: '#eef0f3', gridMajor: '#e2e6eb', zero: '#c7cdd6',
