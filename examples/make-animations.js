@@ -97,10 +97,10 @@ function node(id, name, curves, { parent = null, fillRule = null, pivot = [0, 0]
   };
 }
 
-/** A track; path tracks also name their curve and say whether they orient the node. */
+/** A track; path tracks also name their curve, say whether they orient the node, and have no offset. */
 function track(id, nodeId, channel, type, keys, extrapolate = 'hold', path = null) {
   const t = { id, node: nodeId, channel, type, keys, extrapolate };
-  if (channel === 'path') { t.curve = path.curve; t.orient = path.orient; }
+  if (channel === 'path') { t.curve = path.curve; t.orient = path.orient; t.offset = [0, 0]; }
   return t;
 }
 

@@ -3,7 +3,8 @@
 // stored value. World matrix = parent · T(translate) · T(pivot) · R(rotate) · S(scale) · T(-pivot).
 // A path track's value is the fraction of its curve's arc length travelled (clamped to [0, 1] on
 // an open curve, wrapped on a closed one); the curve is in the parent's space, so translate
-// becomes point - pivot (the pivot rides the path) and overrides the translate tracks; with
+// becomes point - pivot + offset (the pivot rides the path, moved by the track's offset) and
+// overrides the translate tracks; with
 // `orient`, the tangent's angle (degrees, atan2 with y down) is added to rotate.
 // Opacity is clamped to [0, 1]; alpha multiplies down the hierarchy; a hidden node hides its
 // subtree. Nodes may come in any order; a missing parent, or a parent cycle, makes a root.
@@ -166,8 +167,9 @@ function localPose(doc, node, bound, time) {
   const curve = path === null ? undefined : curveOf(doc, path.track.curve);
   if (curve && curve.keys?.length) {
     const { point, angle } = pathPoint(curve, evaluateAt(path.c, time, path.mode));
-    translate[0] = point[0] - pivot[0];
-    translate[1] = point[1] - pivot[1];
+    const offset = path.track.offset ?? ORIGIN;
+    translate[0] = point[0] - pivot[0] + offset[0];
+    translate[1] = point[1] - pivot[1] + offset[1];
     if (path.track.orient) rotate += angle;
   }
   return { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };

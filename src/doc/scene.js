@@ -259,6 +259,7 @@ function readTrack(t, id, nodeIds, curveIds) {
   if (channel === 'path') {
     track.curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', '; a path track needs the id of the curve it follows');
     track.orient = readBoolean(own(t, 'orient'), 'orient');
+    track.offset = pointOr(own(t, 'offset'), 'offset', 0);
   }
   track.keys = readTrackKeys(own(t, 'keys'), type);
   return track;

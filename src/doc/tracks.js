@@ -323,7 +323,7 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
     while (used.has(`t${k}`)) k++;
     used.add(`t${k}`);
     const track = { id: `t${k}`, node: g.node, channel: g.channel, type: g.type, extrapolate: 'hold' };
-    if (g.channel === 'path') Object.assign(track, { curve: g.curve, orient: false });
+    if (g.channel === 'path') Object.assign(track, { curve: g.curve, orient: false, offset: [0, 0] });
     track.keys = mergeKeys(g.type, [], g.added, g.channel);
     made.push(track);
   }
@@ -354,18 +354,48 @@ function pastedKey(e, type, at) {
   return key;
 }
 
-/** A path track for node `nodeId` along curve `curveId`: linear from 0 at time 0 to 1 at the duration (replacing the node's path track, keeping its id). */
-export function addPathTrack(doc, nodeId, curveId, { orient = false } = {}) {
+/**
+ * A path track for node `nodeId` along curve `curveId`: linear from 0 at time 0 to 1 at the
+ * duration, so the node travels the curve at constant speed over the whole animation (replacing
+ * the node's path track, keeping its id and extrapolation). `offset` ([dx, dy] in the parent's
+ * space, default none) moves the path: Blender's Follow Path keeps the object's own location as
+ * such an offset, After Effects' paste of a path into Position has none. A node cannot follow a
+ * curve of its own shape (it is drawn in the node's space, which the path moves).
+ */
+export function addPathTrack(doc, nodeId, curveId, { orient = false, offset = [0, 0] } = {}) {
   requireNode(doc, nodeId);
   if (!doc.curves.some((c) => c.id === curveId)) throw new RangeError(`unknown curve ${JSON.stringify(curveId)}`);
+  if (nodeById(doc, nodeId).shape.curves.includes(curveId)) throw new RangeError('a node cannot follow a curve of its own shape');
+  const off = [number(offset?.[0], 'offset'), number(offset?.[1], 'offset')];
   const old = trackOf(doc, nodeId, 'path');
   const track = {
     id: old?.id ?? newTrackId(doc), node: nodeId, channel: 'path', type: 'linear', extrapolate: old?.extrapolate ?? 'hold',
-    curve: curveId, orient: !!orient,
+    curve: curveId, orient: !!orient, offset: [off[0] + 0, off[1] + 0],
     keys: [{ time: 0, value: 0, continuity: 'C0' }, { time: doc.animation.duration, value: 1, continuity: 'C0' }],
   };
   if (!old) roomForTrack(doc.animation.tracks.length + 1);
   return old ? putTrack(doc, old.id, track) : withTracks(doc, [...doc.animation.tracks, track]);
+}
+
+/**
+ * Path track `trackId` travelled the other way with the same timing: every progress value v
+ * becomes lo + hi - v (lo, hi: the least and greatest key value), so 0 -> 1 becomes 1 -> 0 and a
+ * part of the path keeps being the part travelled. Bezier handle values mirror with their keys,
+ * Hermite slopes change sign; easing stays where it was in time. Twice gives the track back.
+ */
+export function reversePath(doc, trackId) {
+  const t = trackById(doc, trackId);
+  if (!t) return doc;
+  if (t.channel !== 'path') throw new RangeError('only a path track has a direction to reverse');
+  let lo = Infinity, hi = -Infinity;
+  for (const k of t.keys) { if (k.value < lo) lo = k.value; if (k.value > hi) hi = k.value; }
+  const m = (v) => lo + hi - v + 0;
+  const keys = t.keys.map((k) => {
+    if (t.type === 'bezier') return { ...k, value: m(k.value), in: [k.in[0], m(k.in[1])], out: [k.out[0], m(k.out[1])] };
+    if (t.type === 'hermite') return { ...k, value: m(k.value), in: -k.in + 0, out: -k.out + 0 };
+    return { ...k, value: m(k.value) };
+  });
+  return putTrack(doc, trackId, { ...t, keys });
 }
 
 /** Sets animation.duration (seconds, above 0, at most 3600), fps (integer 1 to 240) and loop. Keys past the duration stay. */

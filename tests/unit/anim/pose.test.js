@@ -175,6 +175,14 @@ describe('pose: path tracks', () => {
       assert.equal(pose.n.rotate, 10);
     }
   });
+  test('an offset moves the path: the pivot travels the curve plus the offset, orient unchanged by it', () => {
+    const plain = pathDoc(arc, { orient: true }), moved = pathDoc(arc, { orient: true, offset: [30, -12] });
+    for (const time of [0, 0.45, 1.3, 2]) {
+      const a = poseAt(plain, time).n, b = poseAt(moved, time).n;
+      approx(b.translate, [a.translate[0] + 30, a.translate[1] - 12], 1e-12, `translate at ${time}`);
+      assert.equal(b.rotate, a.rotate);
+    }
+  });
   test('equal times cover equal arc lengths on a curved path (to 1e-9 of the length)', () => {
     const doc = pathDoc(arc), L = length(arc), N = 20;
     const s = Array.from({ length: N + 1 }, (_, k) => lengthTo(arc, anim.apply(poseAt(doc, (2 * k) / N).n.matrix, [5, 5])));

@@ -64,12 +64,14 @@ describe('version 2: defaults and normal form', () => {
     }
   });
 
-  test('a path track has curve and orient; other tracks drop them', () => {
-    const out = restore(withTracks(track({ channel: 'path', curve: 'c2', type: 'linear' }), track({ curve: 'c1', orient: true })));
+  test('a path track has curve, orient and offset; other tracks drop them', () => {
+    const out = restore(withTracks(track({ channel: 'path', curve: 'c2', type: 'linear' }), track({ curve: 'c1', orient: true, offset: [1, 2] })));
     const [p, r] = out.animation.tracks;
     assert.equal(p.curve, 'c2');
     assert.equal(p.orient, false);
-    assert.ok(!('curve' in r) && !('orient' in r));
+    assert.deepEqual(p.offset, [0, 0]);
+    assert.ok(!('curve' in r) && !('orient' in r) && !('offset' in r));
+    assert.deepEqual(restore(withTracks(track({ channel: 'path', curve: 'c2', offset: [-4.5, 7] }))).animation.tracks[0].offset, [-4.5, 7]);
   });
 
   test('the continuity tables, every allowed value kept', () => {
@@ -161,6 +163,7 @@ const BAD = [
   ['path track without a curve', withTracks(track({ channel: 'path' })), `${T}.curve`, 'missing; expected a curve id; a path track needs the id of the curve it follows'],
   ['path track curve unknown', withTracks(track({ channel: 'path', curve: 'c9' })), `${T}.curve`, 'unknown curve "c9"'],
   ['path track orient not boolean', withTracks(track({ channel: 'path', curve: 'c1', orient: 'yes' })), `${T}.orient`, 'expected true or false'],
+  ['path track offset not a point', withTracks(track({ channel: 'path', curve: 'c1', offset: [1, 'x'] })), `${T}.offset[1]`, 'expected a finite number'],
   ['keys missing', withTracks(track({ keys: undefined })), `${T}.keys`, 'missing; expected an array of at least 1 key'],
   ['keys empty', withTracks(track({ keys: [] })), `${T}.keys`, 'expected at least 1 key'],
   ['key not an object', withTracks(track({ keys: [{ time: 0, value: 0 }, 5] })), `${T}.keys[1]`, 'expected an object'],

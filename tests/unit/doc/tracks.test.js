@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { restore } from '../../../src/doc/restore.js';
 import {
   setKey, removeKeys, shiftKeys, setTrackType, setEasing, setTrackProps, removeTrack, copyKeys, pasteKeys,
-  addPathTrack, setAnimationProps, setSceneProps, trackById, trackOf, newTrackId, EASINGS,
+  addPathTrack, reversePath, setAnimationProps, setSceneProps, trackById, trackOf, newTrackId, EASINGS,
 } from '../../../src/doc/tracks.js';
 import { fixture, run } from './scene-fixture.js';
 import { approx, deepFreeze } from '../helpers.js';
@@ -266,7 +266,7 @@ describe('setTrackProps, addPathTrack, setAnimationProps, setSceneProps', () => 
     const d = run((x) => setAnimationProps(x, { duration: 8 }));
     const out = run((x) => addPathTrack(x, 'a', 'c4', { orient: true }), d);
     assert.deepEqual(trackOf(out, 'a', 'path'), {
-      id: 't5', node: 'a', channel: 'path', type: 'linear', extrapolate: 'hold', curve: 'c4', orient: true,
+      id: 't5', node: 'a', channel: 'path', type: 'linear', extrapolate: 'hold', curve: 'c4', orient: true, offset: [0, 0],
       keys: [{ time: 0, value: 0, continuity: 'C0' }, { time: 8, value: 1, continuity: 'C0' }],
     });
     const again = run((x) => addPathTrack(x, 'b', 'c5'), d);
@@ -274,6 +274,33 @@ describe('setTrackProps, addPathTrack, setAnimationProps, setSceneProps', () => 
     assert.equal(trackOf(again, 'b', 'path').curve, 'c5');
     assert.throws(() => addPathTrack(d, 'a', 'c9'), /unknown curve/);
     assert.throws(() => addPathTrack(d, 'zz', 'c1'), /unknown node/);
+  });
+
+  test('addPathTrack: an offset moves the path; a node cannot follow a curve of its own shape', () => {
+    const out = run((x) => addPathTrack(x, 'a', 'c4', { offset: [12.5, -3] }));
+    assert.deepEqual(trackOf(out, 'a', 'path').offset, [12.5, -3]);
+    assert.throws(() => addPathTrack(fixture(), 'a', 'c1'), /its own shape/);
+    assert.throws(() => addPathTrack(fixture(), 'a', 'c4', { offset: [NaN, 0] }), RangeError);
+  });
+
+  test('reversePath: v -> lo + hi - v at the same times; handles mirror, slopes change sign; twice is the identity', () => {
+    const d = fixture();
+    const out = run((x) => reversePath(x, 't2'), d);
+    assert.deepEqual(keysOf(out, 't2').map((k) => [k.time, k.value]), [[0, 1], [1, 0]]);
+    assert.deepEqual(run((x) => reversePath(reversePath(x, 't2'), 't2'), d), d);
+    // A part of a path (0.2 -> 0.8, eased) is travelled back over the same part with the same easing.
+    const bez = structuredClone(d);
+    bez.animation.tracks[1] = { ...bez.animation.tracks[1], type: 'bezier', keys: [
+      { time: 0, value: 0.2, in: [0, 0.2], out: [0.5, 0.2], continuity: 'C1' },
+      { time: 2, value: 0.8, in: [1.2, 0.8], out: [2, 0.8], continuity: 'C1' }] };
+    const eased = run((x) => reversePath(x, 't2'), deepFreeze(restore(bez)));
+    approx(keysOf(eased, 't2').map((k) => [k.value, ...k.in, ...k.out]), [[0.8, 0, 0.8, 0.5, 0.8], [0.2, 1.2, 0.2, 2, 0.2]], 1e-12);
+    const her = structuredClone(d);
+    her.animation.tracks[1] = { ...her.animation.tracks[1], type: 'hermite', keys: [{ time: 0, value: 0, in: 0.5, out: 0.5 }, { time: 1, value: 1, in: 2, out: 2 }] };
+    const turned = run((x) => reversePath(x, 't2'), deepFreeze(restore(her)));
+    assert.deepEqual(keysOf(turned, 't2').map((k) => [k.value, k.in, k.out]), [[1, -0.5, -0.5], [0, -2, -2]]);
+    assert.throws(() => reversePath(d, 't1'), /only a path track/);
+    assert.equal(reversePath(d, 'nope'), d);
   });
 
   test('setAnimationProps: duration, fps, loop; keys past the duration stay', () => {
