@@ -26,7 +26,8 @@ import { checkAnimation } from './doc/scene.js';
 import { Animator } from './editor/animator/animator.js';
 import { installAnimActions } from './editor/animator/actions.js';
 import { frameOf } from './anim/frame.js';
-import { createTrailDrawer } from './editor/animator/trail.js';
+import { createTrail } from './editor/animator/trail.js';
+import { installFollowPath } from './editor/animator/followpath.js';
 import { createOnionDrawer } from './editor/animator/onion.js';
 import { createStageRenderer, createBackend } from './anim/render/index.js';
 import { mountTimeline } from './editor/timeline/timeline.js';
@@ -160,7 +161,9 @@ async function boot() {
   // The animator: the playhead and playback beside the document, its gizmo tool and motion path.
   const animator = new Animator(editor);
   editor.addTool(createTransformTool(animator));
-  editor.overlays.push(createTrailDrawer(animator), drawGizmo);
+  const trail = createTrail(animator); // the motion path, its dot-keys dragged with any tool
+  editor.addGrabber(trail.tool);
+  editor.overlays.push(trail.draw, drawGizmo);
 
   // The scene is drawn by the animator's renderer (WebGL2 on a hardware GPU, else Canvas2D; the
   // setting `?renderer=webgl2|canvas2d|auto` or localStorage 'spline-studio:renderer' overrides).
@@ -207,6 +210,7 @@ async function boot() {
   mountDrawTool($('#stage'), editor, storage);
   mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });
   installAnimActions(editor, animator);
+  installFollowPath(editor, animator); // Follow path and the Path controls' actions (issue 15)
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);
   mountInspector($('#inspector'), editor);

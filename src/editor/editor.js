@@ -84,6 +84,7 @@ export class Editor {
     this.tools = { ...TOOLS };
     this.machines = Object.fromEntries(Object.entries(TOOLS).map(([id, t]) => [id, createMachine(t, this)]));
     this.overlays = []; // extra overlay drawers fn(ctx, editor, dpr), e.g. the animator's gizmo and motion path
+    this.grabbers = []; // machines whose handles take a press before the tool (addGrabber)
     this.tool = 'select';
     this.spaceHeld = false;
     // Changes made through the store by another editor reach this one's listeners too.
@@ -424,6 +425,17 @@ export class Editor {
     this.machines[tool.id] = createMachine(tool, this);
   }
 
+  /**
+   * Handles drawn over the scene that any tool lets a person drag (the motion path's dot-keys):
+   * a machine like a tool's, whose `grabs(editor, e)` says whether a press at e is on one of its
+   * handles. While one is busy it gets the pointer and the keys; it sees every move as 'hover'.
+   */
+  addGrabber(tool) {
+    const m = createMachine(tool, this);
+    this.machines[tool.id] = m; // so interrupt() ends its drag too
+    this.grabbers.push(m);
+  }
+
   setTool(id) {
     if (!this.tools[id] || id === this.tool) return;
     this.machines[this.tool].send('leave', {});
@@ -438,7 +450,9 @@ export class Editor {
   activeMachine(e) {
     const hand = this.machines[PAN_TOOL];
     if (hand.busy) return hand;
+    for (const g of this.grabbers) if (g.busy) return g;
     if (e && (e.button === 1 || (this.spaceHeld && e.type === 'down'))) return hand;
+    if (e?.type === 'down' && e.button === 0) for (const g of this.grabbers) if (g.tool.grabs?.(this, e)) return g;
     return this.machines[this.tool];
   }
 
@@ -449,7 +463,9 @@ export class Editor {
     const id = this.selection.curveId;
     if (id && this.matrixOf(id) && e.screen) ev.world = this.localAt(id, e.screen);
     this.pointer = ev;
-    this.activeMachine(ev).send(type, ev);
+    const m = this.activeMachine(ev);
+    m.send(type, ev);
+    if (type === 'move') for (const g of this.grabbers) if (g !== m) g.send('hover', ev);
   }
 
   /** The curve the editor's tool is in the middle of drawing (the pen's), or null. */

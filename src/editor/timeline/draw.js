@@ -3,6 +3,7 @@
 // of a box selection). Both read a plain state object; no event handling here.
 import { rulerTicks, timeToX, xToTime } from './timemap.js';
 import { rowDiamonds, firstAtOrAfter, selectionState, refKey } from './model.js';
+import { cycleTimes } from './cycles.js';
 
 export const ROW_H = 22;
 export const RULER_H = 26;
@@ -12,6 +13,7 @@ const C = {
   grid: 'rgba(15, 23, 42, 0.055)', band: '#fafbfc', selRow: 'rgba(37, 99, 235, 0.07)',
   key: '#6b7280', keyNode: '#374151', keySel: '#2563eb', keySome: '#93b4f5', edge: '#ffffff',
   box: 'rgba(37, 99, 235, 0.10)', boxEdge: 'rgba(37, 99, 235, 0.7)',
+  ghost: 'rgba(107, 114, 128, 0.32)', ghostDense: 'rgba(107, 114, 128, 0.16)',
 };
 
 /** Size a canvas backing store to CSS size x dpr; returns its 2-D context set to CSS pixels. */
@@ -101,6 +103,7 @@ export function drawLanes(canvas, s) {
     const r = row.kind === 'node' ? 6 : 5;
     const all = rowDiamonds(row);
     const tEnd = xToTime(s.view, s.width + r + 1);
+    if (row.kind === 'track') drawCycles(ctx, s, row.track, y, r - 1, xToTime(s.view, -r - 1), tEnd);
     for (let k = firstAtOrAfter(all, xToTime(s.view, -r - 1)); k < all.length && all[k].time <= tEnd; k++) {
       const d = all[k];
       const x = timeToX(s.view, d.time);
@@ -124,6 +127,27 @@ export function drawLanes(canvas, s) {
     ctx.strokeRect(crisp(x, s.dpr), crisp(y, s.dpr), Math.round(w), Math.round(hh));
   }
   return items;
+}
+
+/** A track's keys repeated by its extrapolation, faint, past its keyed span (cycles.js). */
+function drawCycles(ctx, s, track, y, r, t0, t1) {
+  const times = cycleTimes(track, t0, t1);
+  if (times === null) {
+    // Repeats too short to show key by key: a faint band along the row outside the keyed span.
+    const a = timeToX(s.view, track.keys[0].time), b = timeToX(s.view, track.keys[track.keys.length - 1].time);
+    ctx.fillStyle = C.ghostDense;
+    if (a > 0) ctx.fillRect(0, y - 2, a, 4);
+    if (b < s.width) ctx.fillRect(b, y - 2, s.width - b, 4);
+    return;
+  }
+  if (!times.length) return;
+  ctx.beginPath();
+  for (const t of times) {
+    const x = Math.round(timeToX(s.view, t) * s.dpr) / s.dpr, py = Math.round(y * s.dpr) / s.dpr;
+    ctx.moveTo(x, py - r); ctx.lineTo(x + r, py); ctx.lineTo(x, py + r); ctx.lineTo(x - r, py); ctx.closePath();
+  }
+  ctx.fillStyle = C.ghost;
+  ctx.fill();
 }
 
 export { refKey };

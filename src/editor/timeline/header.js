@@ -2,7 +2,7 @@
 // next key, End), Loop, Onion skin,
 // playback speed, the current time, Add key, Auto-key, the duration and fps of the animation,
 // and the type and easing of the selected track. sync(what) updates only what changed.
-import { setAnimationProps, setTrackType, setEasing } from '../../doc/tracks.js';
+import { setAnimationProps, setTrackType, setEasing, setTrackProps } from '../../doc/tracks.js';
 import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { formatTime } from './timemap.js';
 import { TRACK_KINDS } from '../../splines/kinds.js';
@@ -11,6 +11,8 @@ const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
 /** [type, label] of every track kind, in menu order. */
 export const TRACK_TYPES = TRACK_KINDS.map((k) => [k.type, k.label]);
 export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
+/** [value, label] of the track's value before its first key and after its last (Blender's extrapolation, After Effects' loopOut types). */
+export const EXTRAPOLATION_OPTIONS = [['hold', 'Hold'], ['loop', 'Loop'], ['pingpong', 'Ping-pong']];
 
 const group = (label, ...children) => {
   const g = h('div', { className: 'tl-group' }, ...children);
@@ -52,6 +54,7 @@ export function buildHeader(ctx) {
   type.options[0].disabled = true;
   const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
   easing.options[0].disabled = true;
+  const extrapolation = select('Extrapolation', EXTRAPOLATION_OPTIONS, '');
   // Graph: the graph editor (src/editor/graph) in place of the key rows; ctx.toggleGraph switches it.
   const graph = h('button', { type: 'button', className: 'ui-btn graph-toggle', textContent: 'Graph', title: 'Graph editor: the selected tracks as curves of value over time' });
   graph.setAttribute('aria-label', 'Graph');
@@ -63,7 +66,7 @@ export function buildHeader(ctx) {
     group('Keys', addKey, autoKey, onion),
     group('Animation', durationText, duration.label, fps.label),
     h('span', { className: 'tl-spacer' }),
-    group('Selected track', type, easing),
+    group('Selected track', type, extrapolation, easing),
     group('View', graph));
 
   home.addEventListener('click', () => animator.home());
@@ -96,6 +99,12 @@ export function buildHeader(ctx) {
   type.addEventListener('change', () => {
     const t = ctx.selectedTrack();
     if (t) applyCommand(editor, (d) => setTrackType(d, t.id, type.value), 'Set track type');
+    sync({ doc: true });
+  });
+  extrapolation.addEventListener('change', () => {
+    const t = ctx.selectedTrack(), mode = extrapolation.value;
+    const label = EXTRAPOLATION_OPTIONS.find(([v]) => v === mode)?.[1] ?? mode;
+    if (t && t.extrapolate !== mode) applyCommand(editor, (d) => setTrackProps(d, t.id, { extrapolate: mode }), `Extrapolation: ${label}`);
     sync({ doc: true });
   });
   easing.addEventListener('change', () => {
@@ -144,6 +153,10 @@ export function buildHeader(ctx) {
       type.disabled = !t;
       type.title = t ? 'Interpolation of the selected track' : 'Select a track row (open a node with its arrow) to set its type';
       type.value = t ? t.type : '';
+      extrapolation.disabled = !t;
+      extrapolation.value = t ? t.extrapolate : 'hold';
+      extrapolation.title = t ? 'Before the first key and after the last: hold the end values, loop the keyed span, or ping-pong it back and forth'
+        : 'Select a track row to choose what it does before its first key and after its last (hold, loop, ping-pong)';
       const targets = ctx.easingTargets();
       easing.disabled = !targets.size;
       easing.title = targets.size ? 'Ease the segments that start at the selected keys (a track that is not Bezier becomes Bezier)'

@@ -4,11 +4,13 @@
 // track / the stored value). An animated channel's diamond is filled when a key sits exactly at
 // the playhead; clicking it adds or removes that key. Built once: a field being typed in is never
 // rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
+// Below them, the Path part (pathprops.js): Follow path and its settings.
 import { setNodeProps, setParent } from '../../doc/nodes.js';
 import { setKey, removeKeys } from '../../doc/tracks.js';
 import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { nodeTree, canParent, CHANNEL_LABELS } from './model.js';
+import { buildPathProps } from './pathprops.js';
 
 const SAME_TIME = 1e-9;
 // [label, kind, key, component, step]
@@ -42,7 +44,8 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curve into this node, where it is on screen' });
   addCurve.setAttribute('aria-label', 'Add selected curve to node');
   addCurve.addEventListener('click', () => editor.run('node.addCurve'));
-  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve);
+  const path = buildPathProps({ editor });
+  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve, path.el);
   el.setAttribute('aria-label', 'Selected node');
   if (inspector) el.hidden = !editor.selectedNode();
 
@@ -82,11 +85,15 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     return f;
   }
 
-  /** The field's value now: the channel at the playhead, or the stored pivot. */
+  // On a path track the position comes from the path (pose.js): shown, read-only.
+  const onPath = (f, n) => (f.key === 'translate.x' || f.key === 'translate.y') && !!animator.trackFor(n.id, 'path');
+
+  /** The field's value now: the channel at the playhead (the path's position), or the stored pivot. */
   function current(f) {
     const n = node();
     if (!n) return NaN;
     if (f.kind === 'pivot') return n.pivot[f.component];
+    if (onPath(f, n)) return editor.pose?.[n.id]?.translate[f.key === 'translate.x' ? 0 : 1] ?? NaN;
     return channelValue(editor.doc, n.id, f.key, animator.time);
   }
 
@@ -146,6 +153,11 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       if (!force) f.input.removeAttribute('aria-invalid');
     }
     if (!f.keyButton) return;
+    const path = onPath(f, n);
+    f.input.readOnly = path;
+    f.cell.classList.toggle('from-path', path);
+    f.keyButton.disabled = path;
+    f.cell.title = path ? `${f.label} comes from the path the node follows (Remove path, or Path to position, gives it back)` : '';
     const track = animator.trackFor(n.id, f.key);
     const animated = !!track && track.keys.length > 0;
     const on = keyAtPlayhead(track) >= 0;
@@ -184,18 +196,20 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
 
   let lastId;
   function sync(what = {}) {
-    if (!(what.doc || what.selection || what.time || what.node)) return;
+    if (!(what.doc || what.selection || what.time || what.node || what.tool || what.picking)) return;
     const n = node();
     const changed = (n?.id ?? null) !== lastId;
     lastId = n?.id ?? null;
     none.hidden = !!n;
     grid.hidden = !n;
+    path.el.hidden = !n;
     // In the inspector the section shows only for a selected node (the Curve section follows it).
     if (inspector) el.hidden = !n;
     title.textContent = n ? 'Node' : 'Node';
     const c = editor.selectedCurve();
     addCurve.hidden = !n || !c || !!editor.nodeOfCurve(c.id);
     if (!n) return;
+    if (what.doc || what.selection || what.node || what.tool || what.picking || changed) path.sync(n);
     if (changed) for (const f of fields) f.input.removeAttribute('aria-invalid');
     for (const f of fields) show(f, changed && document.activeElement !== f.input);
     if (what.doc || what.selection || changed) {
