@@ -24,8 +24,11 @@ export function buildPathProps({ editor }) {
   const status = h('p', { className: 'hint np-path-status' });
   status.setAttribute('aria-live', 'polite');
   const keep = checkbox('Keep offset', 'When you pick the path: keep the node where it is now, the path moved to start at it (Blender\'s Follow Path keeps the object\'s location as an offset). Off: the node\'s pivot goes onto the curve (After Effects\' paste of a path into Position)');
-  const follow = button('Follow path', 'Follow path: then click a curve on the canvas; the node travels along it at constant speed over the whole animation (Esc cancels)',
-    () => editor.run('node.followPath', { keepOffset: keep.input.checked }));
+  const follow = button('Follow path', 'Follow path: then click a curve on the canvas; the node travels along it at constant speed over the whole animation (Esc cancels)', () => {
+    editor.run('node.followPath', { keepOffset: keep.input.checked });
+    // In a small window the inspector is a drawer over the canvas: out of the way of the pick.
+    if (editor.tool === 'pickCurve' && matchMedia('(max-width: 900px)').matches) el.closest('.panel')?.querySelector('[data-drawer-close]')?.click();
+  });
   follow.setAttribute('aria-pressed', 'false');
   const orient = checkbox('Orient to path', 'Turn the node along the path\'s direction (added to its rotation)');
   orient.input.addEventListener('change', () => editor.run('node.orientToPath', orient.input.checked));
