@@ -465,7 +465,7 @@ export class Editor {
     this.pointer = ev;
     const m = this.activeMachine(ev);
     m.send(type, ev);
-    if (type === 'move') for (const g of this.grabbers) if (g !== m) g.send('hover', ev);
+    if (type === 'move' && !m.busy) for (const g of this.grabbers) if (g !== m) g.send('hover', ev);
   }
 
   /** The curve the editor's tool is in the middle of drawing (the pen's), or null. */

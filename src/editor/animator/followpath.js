@@ -122,7 +122,7 @@ export function installFollowPath(editor, animator) {
     let r;
     try { r = positionToPath(editor.doc, node.id); } catch (err) { say(`No path was made: ${err.message}.`, 'error'); return; }
     if (!editor.apply(r.doc, 'Position to path')) return;
-    say(`"${node.name}" now follows "Path of ${node.name}", a curve of ${r.curveKeys} keys through its ${r.keys} positions${r.nodeId ? ' (in a node of its own under the same parent)' : ''}; the timing is kept at the keys, and the motion is within ${fmt(r.maxError)} units of the old one at every frame.`);
+    say(`"${node.name}" now follows "Path of ${node.name}", a curve of ${r.curveKeys} keys through its ${r.keys} positions${r.nodeId ? ' (in a node of its own under the same parent)' : ''}; the timing is kept at the keys, and ${r.maxError < 0.005 ? 'the motion is the same at every frame' : `the motion is within ${fmt(r.maxError)} units of the old one at every frame`}.`);
   });
   editor.defineAction('node.pathToPosition', () => withPath('Path to position turns a path into position keys', (node, path) => {
     let r;

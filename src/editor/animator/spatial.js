@@ -139,7 +139,8 @@ export function positionToPath(doc, nodeId, { tolerance = 0.1 } = {}) {
 function pathPose(doc, node, path, curve, time) {
   const { point, angle } = pathPoint(curve, valueAt(path, time));
   const rotate = path.orient ? channelValue(doc, node.id, 'rotate', time) + angle : null;
-  return { x: point[0] - node.pivot[0] + path.offset[0], y: point[1] - node.pivot[1] + path.offset[1], rotate };
+  const [ox, oy] = path.offset ?? [0, 0];
+  return { x: point[0] - node.pivot[0] + ox, y: point[1] - node.pivot[1] + oy, rotate };
 }
 
 /** Linear keys of one channel at `times` with `values` (angles unwrapped to run continuously). */
