@@ -33,7 +33,11 @@ export const isIdentity = (m) => !m || (m[0] === 1 && m[1] === 0 && m[2] === 0 &
 /**
  * The curve mapped by m, exactly: every basis here is affine-invariant (the point bases' rows sum
  * to [0, 0, 0, 1]), so mapping the keys maps the curve. Bezier handles are points; Hermite rates
- * are vectors (linear part only).
+ * are vectors (linear part only). One exception: a centripetal or chordal Catmull-Rom curve's knots
+ * are distances between its keys, which only similarities (moves, turns, flips, uniform scales)
+ * scale alike, so under a non-uniform scale or a shear its keys map exactly and its shape nearly.
+ * (Curvature-continuous "G2" joints are kept by every affine map: G2 is C2 after a change of
+ * parameter, which an affine map keeps.)
  */
 export function transformCurve(curve, m) {
   if (isIdentity(m)) return curve;

@@ -1,7 +1,8 @@
 // Every basis reaches the screen, SVG and the other measures by exact conversion to cubic Bezier
 // form: G_bezier = M_bezier^-1 · M_from · G_from, one segment at a time.
 import { BASES, changeOfBasis } from './bases.js';
-import { structure, geometry } from './segments.js';
+import { structure, geometry, segmentIntervals } from './segments.js';
+import { tangents } from './parameterization.js';
 
 const toBezierMatrix = new Map();
 function matrixFrom(basis) {
@@ -27,7 +28,14 @@ export function segmentBezier(curve, i) {
     return [xy((k) => B1[k] + (B0[k] - B1[k] + (B2[k] - B1[k])) / 6), xy((k) => B1[k] + (B2[k] - B1[k]) / 3),
       xy((k) => B2[k] + (B1[k] - B2[k]) / 3), xy((k) => B2[k] + (B1[k] - B2[k] + (B3[k] - B2[k])) / 6)];
   }
-  const m = matrixFrom(structure(curve).basis);
+  const st = structure(curve);
+  if (st.alpha) {
+    // A centripetal or chordal Catmull-Rom segment in Hermite form (parameterization.js):
+    // B = P1 + m1/3, C = P2 - m2/3, the ends the keys themselves.
+    const [m1, m2] = tangents(G[0], G[1], G[2], G[3], segmentIntervals(curve, i));
+    return [G[1].slice(), [G[1][0] + m1[0] / 3, G[1][1] + m1[1] / 3], [G[2][0] - m2[0] / 3, G[2][1] - m2[1] / 3], G[2].slice()];
+  }
+  const m = matrixFrom(st.basis);
   const out = [];
   for (let r = 0; r < 4; r++) {
     let x = 0, y = 0;

@@ -10,6 +10,7 @@ import { fitChain } from './fitshape.js';
 import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 import { fitRunSteps } from './fit.js';
 import { extentOfPieces, toleranceOf, roundingOf } from './tolerance.js';
+import { curveKind } from './kinds.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const GOOD_FIT = 0.01; // a fit within 1% of the curve's size is good enough to stop adding keys
@@ -20,8 +21,8 @@ const same = (a, b) => a[0] === b[0] && a[1] === b[1];
 // returns the source's own keys, so A -> B -> A gives A back exactly, however B was fitted, and
 // converting the same keys to the same type again gives the same keys (alternating conversions
 // do not drift). After a reload the memory is gone and the fits below decide.
-const sources = new WeakMap(); // keys made -> { type, closed, keys, exact }: where they came from
-const results = new WeakMap(); // source keys -> { [type]: { closed, keys, exact } }
+const sources = new WeakMap(); // keys made -> { type, closed, keys, exact, parameterization }: where they came from
+const results = new WeakMap(); // source keys -> { [shapeKey]: { [type]: { closed, keys, exact } } }
 
 /**
  * Convert `curve` to `type`: { curve, exact } (`exact`: the result traces the same shape). With
@@ -43,29 +44,43 @@ export function convert(curve, type) {
 export function* convertSteps(curve, type) {
   if (!Object.hasOwn(SMOOTH, type)) throw new Error(`unknown curve type "${type}"`); // SMOOTH: the curve kinds'
   if (type === curve.type) return { curve, exact: true };
-  const closed = !!curve.closed, src = sources.get(curve.keys);
-  if (src && src.type === type && src.closed === closed) return { curve: { ...curve, type, keys: src.keys }, exact: src.exact, restored: true };
-  const done = results.get(curve.keys)?.[type];
-  if (done && done.closed === closed) return { curve: { ...curve, type, keys: done.keys }, exact: done.exact };
+  // A Catmull-Rom curve's parameterization is part of its shape (the keys alone do not say it).
+  const closed = !!curve.closed, src = sources.get(curve.keys), from = shapeKey(curve);
+  if (src && src.type === type && src.closed === closed) return { curve: withShape({ ...curve, type, keys: src.keys }, src.parameterization), exact: src.exact, restored: true };
+  const done = results.get(curve.keys)?.[from]?.[type];
+  if (done && done.closed === closed) return { curve: { ...withShape(curve, undefined), type, keys: done.keys }, exact: done.exact };
   const r = yield* convertAnew(curve, type);
   if (r.curve.keys !== curve.keys && curve.keys.length) {
-    sources.set(r.curve.keys, { type: curve.type, closed, keys: curve.keys, exact: r.exact });
-    let byType = results.get(curve.keys);
-    if (!byType) results.set(curve.keys, (byType = {}));
-    byType[type] = { closed, keys: r.curve.keys, exact: r.exact };
+    sources.set(r.curve.keys, { type: curve.type, closed, keys: curve.keys, exact: r.exact, parameterization: curve.parameterization });
+    let byShape = results.get(curve.keys);
+    if (!byShape) results.set(curve.keys, (byShape = {}));
+    (byShape[from] ??= {})[type] = { closed, keys: r.curve.keys, exact: r.exact };
   }
   return r;
 }
 
+// What besides its keys decides a curve's shape: its type and, for Catmull-Rom, the parameterization.
+const shapeKey = (curve) => `${curve.type}/${curve.parameterization ?? 'uniform'}`;
+// The curve with `parameterization` set (kept only on Catmull-Rom curves, when not uniform).
+function withShape(curve, parameterization) {
+  const out = { ...curve };
+  if (out.type === 'catmull-rom' && parameterization && parameterization !== 'uniform') out.parameterization = parameterization;
+  else delete out.parameterization;
+  return out;
+}
+
 function* convertAnew(curve, type) {
-  const base = { ...curve, type };
+  // A fit to Catmull-Rom is uniform (fit.js: the notes' basis, linear in the keys).
+  const base = withShape({ ...curve, type }, undefined);
   const keys = curve.keys;
   if (keys.length < 2) {
     return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...(HAS_HANDLES(type) ? handles(curve.type, k) : []))) }, exact: true };
   }
   if (HAS_HANDLES(curve.type) && HAS_HANDLES(type)) {
-    // Key for key: the handle vectors are the same in both kinds; continuity is kept as chosen.
-    return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...handles(curve.type, k), k.continuity)) }, exact: true };
+    // Key for key: the handle vectors are the same in both kinds; continuity is kept as chosen
+    // (G2, a Bezier joint only, is aligned in Hermite: G1).
+    const allowed = curveKind(type).continuityIds;
+    return { curve: { ...base, keys: keys.map((k) => makeKey(type, k.p, ...handles(curve.type, k), allowed.includes(k.continuity) ? k.continuity : 'G1')) }, exact: true };
   }
   const pieces = toBeziers(curve);
   const extent = extentOfPieces(pieces), joints = jointsOf(pieces, curve.closed, extent);

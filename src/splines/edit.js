@@ -4,7 +4,7 @@
 // B-spline and Catmull-Rom cannot keep it: Catmull-Rom gets the new key where the largest change
 // of the shape is smallest without a new loop or cusp (see insertCatmullRom), and the B-spline gets a new control point and re-fits it with its two neighbours (least squares on the
 // few segments they shape; ends and corners stay), so the change is small and local.
-import { structure, locate, segmentCount } from './segments.js';
+import { structure, locate, segmentCount, catmullRomInto } from './segments.js';
 import { segmentBezier, deCasteljau, bezierPart } from './bezier.js';
 import { pointAt } from './evaluate.js';
 import { handles, makeKey, withHandles, enforce, classify, HAS_HANDLES, SMOOTH } from './keys.js';
@@ -13,6 +13,7 @@ import { chainPoint, createNormalEquations } from './fit.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 import { shapeDistance } from './distance.js';
 import { curveKind } from './kinds.js';
+import { makeG2, keepCurvature } from './curvature.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const withKeys = (curve, keys) => ({ ...curve, keys });
@@ -67,19 +68,21 @@ function insertCatmullRom(curve, i, t) {
   const n = curve.keys.length, index = i + 1, mOld = segmentCount(curve);
   const keys = curve.keys.slice();
   keys.splice(index, 0, { p: pointAt(curve, (i + t) / mOld), continuity: 'C1' });
-  const { basis, count, refs } = structure(withKeys(curve, keys));
+  const { basis, count, refs, alpha } = structure(withKeys(curve, keys));
   const wrap = (k, m) => (curve.closed ? ((k % m) + m) % m : k);
   const pick = (ks, m) => [...new Set(ks.map((k) => wrap(k, m)).filter((k) => k >= 0 && k < m))];
   const newSegs = pick([i - 1, i, i + 1, i + 2], count).filter((k) => [0, 1, 2, 3].some((l) => refs[4 * k + l] === index));
   const oldSegs = pick([i - 1, i, i + 1], mOld);
   const oldPieces = oldSegs.map((k) => segmentBezier(curve, k));
   const oldShape = shapeOf(oldPieces.map(polyline));
-  // The new segments with X in place, as packed power coefficients (M · G, as segments.js packs).
+  // The new segments with X in place, as packed power coefficients (M · G, as segments.js packs;
+  // a centripetal or chordal curve's knots move with X, so each segment's own matrix).
   const M = basis.matrix;
   const newCoef = (X) => {
     const coef = new Float64Array(8 * newSegs.length);
     newSegs.forEach((k, s) => {
       const G = [0, 1, 2, 3].map((l) => (refs[4 * k + l] === index ? X : keys[refs[4 * k + l]].p));
+      if (alpha) { catmullRomInto(coef, 8 * s, G, alpha, refs[4 * k] === refs[4 * k + 1], refs[4 * k + 3] === refs[4 * k + 2]); return; }
       for (let r = 0; r < 4; r++) for (let c = 0; c < 2; c++) {
         coef[8 * s + 4 * c + r] = M[4 * r] * G[0][c] + M[4 * r + 1] * G[1][c] + M[4 * r + 2] * G[2][c] + M[4 * r + 3] * G[3][c];
       }
@@ -337,12 +340,14 @@ export function setContinuity(curve, index, continuity) {
   if (HAS_HANDLES(curve.type)) {
     let [hIn, hOut] = handles(curve.type, key);
     if (continuity !== 'C0' && (isZero(hIn) || isZero(hOut))) [hIn, hOut] = smoothHandles(curve, index, hIn, hOut);
+    if (continuity === 'G2') return makeG2(curve, index); // curvature.js: aligned, lengths solved
     [hIn, hOut] = enforce(continuity, hIn, hOut);
     keys[index] = { ...withHandles(curve.type, key, hIn, hOut), continuity };
   } else {
     keys[index] = { ...key, continuity };
   }
-  return withKeys(curve, keys);
+  // A G2 neighbour's curvature reads this key's handles: solve it again.
+  return keepCurvature(withKeys(curve, keys), [index]);
 }
 
 const isZero = (h) => h[0] === 0 && h[1] === 0;
@@ -377,9 +382,13 @@ export function reverse(curve) {
   return withKeys(curve, keys);
 }
 
-/** Remove key `index`; the neighbours keep their handles and their continuity. */
+/**
+ * Remove key `index`; the neighbours keep their handles and their continuity (a G2 neighbour's
+ * lengths are solved again for its new segment).
+ */
 export function deleteKey(curve, index) {
-  return withKeys(curve, curve.keys.filter((_, j) => j !== index));
+  const out = withKeys(curve, curve.keys.filter((_, j) => j !== index));
+  return keepCurvature(out, [index - 1, index].filter((j) => j >= 0 || curve.closed));
 }
 
 /**
@@ -395,21 +404,22 @@ export function translateKey(type, key, [dx, dy]) {
 
 /** Keys `indices` of a curve moved by d, each with its handles (indices with no key are skipped). */
 export function translateKeys(curve, indices, d) {
-  const keys = curve.keys.slice();
-  for (const i of indices) if (keys[i]) keys[i] = translateKey(curve.type, keys[i], d);
-  return withKeys(curve, keys);
+  const keys = curve.keys.slice(), moved = [];
+  for (const i of indices) if (keys[i]) { keys[i] = translateKey(curve.type, keys[i], d); moved.push(i); }
+  return keepCurvature(withKeys(curve, keys), moved);
 }
 
 /** Move key `index` to p (exactly), its handles by the same step (translateKey). */
 export function moveKey(curve, index, p) {
   const keys = curve.keys.slice(), key = keys[index];
   keys[index] = { ...translateKey(curve.type, key, sub(p, key.p)), p: [p[0], p[1]] };
-  return withKeys(curve, keys);
+  return keepCurvature(withKeys(curve, keys), [index]);
 }
 
 /**
  * Move the `side` ('in' | 'out') handle of key `index` so that it sits at world position `pos`;
- * the partner follows the joint's continuity (C1 mirrored, G1 collinear, C0 free). With
+ * the partner follows the joint's continuity (C1 mirrored, G1 collinear, G2 collinear with its
+ * length solved for equal curvature, C0 free). With
  * `breakJoint` (Alt-drag) the key becomes a corner first.
  */
 export function moveHandle(curve, index, side, pos, { breakJoint = false } = {}) {
@@ -421,7 +431,8 @@ export function moveHandle(curve, index, side, pos, { breakJoint = false } = {})
   if (side === 'in') hIn = h; else hOut = h;
   [hIn, hOut] = enforce(key.continuity, hIn, hOut, side);
   keys[index] = withHandles(curve.type, key, hIn, hOut);
-  return withKeys(curve, keys);
+  // G2 (curvature.js): the dragged handle keeps its length, the other one is solved.
+  return keepCurvature(withKeys(curve, keys), [index], { [index]: side });
 }
 
 export { SMOOTH };

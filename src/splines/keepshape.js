@@ -4,7 +4,7 @@
 // inserted is removed exactly); the refitted handle keeps its direction at a smooth key and its
 // other handle stays (C1 may become G1). B-spline/Catmull-Rom: least-squares refit of the kept
 // neighbours, kept where it measures better than the plain removal.
-import { structure } from './segments.js';
+import { structure, segmentBasis } from './segments.js';
 import { segmentBezier } from './bezier.js';
 import { chainPoint, createNormalEquations } from './fit.js';
 import { handles, withHandles, classify, HAS_HANDLES } from './keys.js';
@@ -89,7 +89,8 @@ function refitNeighbours(curve, out, [a, run, b], keptIndex) {
   const Q = 24 * touched.length;
   for (let q = 0; q <= Q; q++) {
     const v = q / Q, x = v * touched.length, k = Math.min(Math.floor(x), touched.length - 1);
-    normal.add(s.basis, s.refs, touched[k], x - k, chainPoint(oldPieces, v), q === 0 || q === Q ? 0.5 : 1);
+    // (A centripetal or chordal curve: each segment's matrix at its present knots, linearised.)
+    normal.add(segmentBasis(out, touched[k]), s.refs, touched[k], x - k, chainPoint(oldPieces, v), q === 0 || q === Q ? 0.5 : 1);
   }
   const fixed = new Map();
   out.keys.forEach((key, j) => { if (!free.has(j)) fixed.set(j, key.p); });

@@ -19,6 +19,9 @@
 const C0 = { id: 'C0', label: 'Corner (C0)', short: 'Corner' };
 const G1 = { id: 'G1', label: 'Aligned (G1)', short: 'Aligned' };
 const C1 = { id: 'C1', label: 'Matching derivatives (C1)', short: 'Matching derivatives' };
+// G2 (Bezier curves only): aligned handles whose lengths make the curvature the same on both
+// sides (src/splines/curvature.js solves them); a track is a function of time, not a shape.
+const G2 = { id: 'G2', label: 'Curvature (G2)', short: 'Curvature' };
 const C1_SMOOTH = { id: 'C1', label: 'Smooth (C1)', short: 'Smooth' };
 const C2_SMOOTH = { id: 'C2', label: 'Smooth (C2)', short: 'Smooth' };
 
@@ -32,7 +35,8 @@ function kind(spec) {
 }
 
 const HERMITE = kind({ type: 'hermite', label: 'Hermite', basis: 'hermite', handles: 'rates', continuities: [C0, G1, C1], smooth: 'C1' });
-const BEZIER = kind({ type: 'bezier', label: 'Bezier', basis: 'bezier', handles: 'points', continuities: [C0, G1, C1], smooth: 'C1' });
+const BEZIER = kind({ type: 'bezier', label: 'Bezier', basis: 'bezier', handles: 'points', continuities: [C0, G1, C1, G2], smooth: 'C1' });
+const BEZIER_TRACK = kind({ type: 'bezier', label: 'Bezier', basis: 'bezier', handles: 'points', continuities: [C0, G1, C1], smooth: 'C1' });
 const BSPLINE = kind({ type: 'bspline', label: 'B-spline', basis: 'bspline', interpolating: false, continuities: [C0, C2_SMOOTH], smooth: 'C2' });
 const CATMULL_ROM = kind({ type: 'catmull-rom', label: 'Catmull-Rom', basis: 'catmullRom', continuities: [C0, C1_SMOOTH], smooth: 'C1' });
 const LINEAR = kind({ type: 'linear', label: 'Linear', basis: null, degree: 1, continuities: [C0], smooth: 'C0', editedAs: 'catmull-rom' });
@@ -41,7 +45,7 @@ const STEP = kind({ type: 'step', label: 'Step', basis: null, degree: 0, continu
 /** The kinds of curves, in the order of the document's types. */
 export const CURVE_KINDS = Object.freeze([HERMITE, BEZIER, BSPLINE, CATMULL_ROM]);
 /** The kinds of animation tracks: the curve kinds plus linear and step. */
-export const TRACK_KINDS = Object.freeze([HERMITE, BEZIER, CATMULL_ROM, BSPLINE, LINEAR, STEP]);
+export const TRACK_KINDS = Object.freeze([HERMITE, BEZIER_TRACK, CATMULL_ROM, BSPLINE, LINEAR, STEP]);
 
 const curveKinds = new Map(CURVE_KINDS.map((k) => [k.type, k]));
 const trackKinds = new Map(TRACK_KINDS.map((k) => [k.type, k]));

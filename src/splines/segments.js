@@ -3,12 +3,16 @@
 //   hermite  segment i: G = (keys[i].p, keys[i+1].p, keys[i].out, keys[i+1].in)   (rates)
 //   catmull-rom: segment i runs from key i to key i+1 with G = (K[i-1], K[i], K[i+1], K[i+2]);
 //            at an end of an open curve, and at a "C0" key, the missing neighbour is the key itself.
+//            With `parameterization` "centripetal" or "chordal" each segment has its own matrix
+//            (parameterization.js: Barry and Goldman's pyramid over knots spaced by the chords);
+//            "uniform" (the default, absent) is the notes' matrix.
 //   bspline  the control sequence repeats each end key (open curves) and each "C0" key three
 //            times; every window of four consecutive control points is one segment.
 // A closed curve also joins the last key to the first. The compiled form packs the polynomial
 // coefficients of every segment, x then y, highest power first: [ax bx cx dx ay by cy dy] * m,
 // cached by curve identity (documents are immutable, so identity is a safe key).
 import { BASIS_OF_TYPE } from './bases.js';
+import { alphaOf, intervals, tangents, segmentMatrix as catmullRomMatrix, PARAMETERIZATION_LABELS } from './parameterization.js';
 
 // Everything derived from a curve lives in one record per curve object (structure, coefficients,
 // the nearest-point tree, the arc-length table), found through one WeakMap; the last curve asked
@@ -71,9 +75,44 @@ export function structure(curve) {
       }
     }
   }
-  s = { basis, count, closed, refs };
+  // alpha: 0 for every curve but a centripetal (0.5) or chordal (1) Catmull-Rom.
+  const alpha = curve.type === 'catmull-rom' ? alphaOf(curve.parameterization) : 0;
+  s = { basis, count, closed, refs, alpha };
   record.structure = s;
   return s;
+}
+
+/**
+ * The knot intervals [d0, d1, d2] of segment i of a non-uniform Catmull-Rom curve (an end or a
+ * corner counts its own segment's interval for its missing neighbour), null on any other curve.
+ */
+export function segmentIntervals(curve, i) {
+  const { refs, alpha } = structure(curve);
+  if (!alpha) return null;
+  const G = geometry(curve, i);
+  return intervals(G[0], G[1], G[2], G[3], alpha, refs[4 * i] === refs[4 * i + 1], refs[4 * i + 3] === refs[4 * i + 2]);
+}
+
+/**
+ * The basis of segment i: the curve's basis, or for a non-uniform Catmull-Rom curve one of the
+ * same shape (size, matrix, roles, label...) whose matrix is the segment's own
+ * (parameterization.js), with its knot intervals. Cached per curve object and segment.
+ */
+export function segmentBasis(curve, i) {
+  const s = structure(curve);
+  if (!s.alpha) return s.basis;
+  const record = derived(curve);
+  const cache = record.segmentBases ??= new Array(s.count);
+  let b = cache[i];
+  if (b) return b;
+  const knots = segmentIntervals(curve, i);
+  b = Object.freeze({
+    ...s.basis, label: `${s.basis.label} (${PARAMETERIZATION_LABELS[curve.parameterization].toLowerCase()})`,
+    matrix: Object.freeze(catmullRomMatrix(...knots)), inverse: null,
+    parameterization: curve.parameterization, intervals: Object.freeze(knots),
+  });
+  cache[i] = b;
+  return b;
 }
 
 /** Number of segments. */
@@ -99,11 +138,12 @@ export function compile(curve) {
   const record = derived(curve);
   let c = record.compiled;
   if (c) return c;
-  const { basis, count } = structure(curve);
+  const { basis, count, alpha, refs } = structure(curve);
   const M = basis.matrix;
   const coef = new Float64Array(8 * count);
   for (let i = 0; i < count; i++) {
     const G = geometry(curve, i);
+    if (alpha) { catmullRomInto(coef, 8 * i, G, alpha, refs[4 * i] === refs[4 * i + 1], refs[4 * i + 3] === refs[4 * i + 2]); continue; }
     for (let r = 0; r < 4; r++) {
       const m0 = M[4 * r], m1 = M[4 * r + 1], m2 = M[4 * r + 2], m3 = M[4 * r + 3];
       coef[8 * i + r] = m0 * G[0][0] + m1 * G[1][0] + m2 * G[2][0] + m3 * G[3][0];
@@ -113,6 +153,28 @@ export function compile(curve) {
   c = { count, coef, first: curve.keys.length ? curve.keys[0].p : [0, 0] };
   record.compiled = c;
   return c;
+}
+
+/**
+ * The packed coefficients (x at o, y at o + 4) of a Catmull-Rom segment with geometry G for
+ * `alpha` (0: the notes' matrix; else parameterization.js's Hermite form M_hermite · (P1, P2,
+ * m1, m2), written with the chord P2 - P1 so that a segment far from the origin keeps its
+ * precision). startCorner / endCorner: G[0] is G[1] itself, G[3] is G[2] itself.
+ */
+export function catmullRomInto(coef, o, G, alpha, startCorner, endCorner) {
+  if (!alpha) {
+    const M = BASIS_OF_TYPE['catmull-rom'].matrix;
+    for (let r = 0; r < 4; r++) for (let k = 0; k < 2; k++) {
+      coef[o + 4 * k + r] = M[4 * r] * G[0][k] + M[4 * r + 1] * G[1][k] + M[4 * r + 2] * G[2][k] + M[4 * r + 3] * G[3][k];
+    }
+    return;
+  }
+  const P1 = G[1], P2 = G[2];
+  const [m1, m2] = tangents(G[0], P1, P2, G[3], intervals(G[0], P1, P2, G[3], alpha, startCorner, endCorner));
+  for (let k = 0; k < 2; k++) {
+    const q = o + 4 * k, chord = P2[k] - P1[k];
+    coef[q] = m1[k] + m2[k] - 2 * chord; coef[q + 1] = 3 * chord - 2 * m1[k] - m2[k]; coef[q + 2] = m1[k]; coef[q + 3] = P1[k];
+  }
 }
 
 /**

@@ -8,11 +8,13 @@
 //   bendSegment    move segment i's point at t by delta exactly, least-norm change of its controls
 // Bending: smooth neighbours keep their label: after a handle of a C1/G1 key moves, its other
 // handle follows (enforce with the moved side kept): C1 mirrored, G1 aligned with its own length.
-import { structure, segmentCount } from './segments.js';
+import { structure, segmentCount, segmentBasis } from './segments.js';
+import { segmentAt } from './evaluate.js';
 import { weights } from './bases.js';
 import { handles, withHandles, enforce, classify, HAS_HANDLES } from './keys.js';
 import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 import { reverse } from './edit.js';
+import { keepCurvature } from './curvature.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
@@ -134,13 +136,28 @@ export function bendSegment(curve, i, t, delta) {
     const isEnd = (j) => !curve.closed && (j === 0 || j === n - 1);
     keys[a] = setHandle(type, keys[a], 'out', add(hOut, scale(delta, b1 / q)), isEnd(a));
     keys[b] = setHandle(type, keys[b], 'in', add(hIn, scale(delta, b2 / q)), isEnd(b));
-    return { curve: { ...curve, keys }, moved: [a, b] };
+    // G2 ends (curvature.js) keep the bent handle's length and solve the other.
+    return { curve: keepCurvature({ ...curve, keys }, [a, b], { [a]: 'out', [b]: 'in' }), moved: [a, b] };
   }
-  const { basis, refs } = structure(curve), w = weights(basis, t);
-  const total = new Map();
-  for (let l = 0; l < 4; l++) total.set(refs[4 * i + l], (total.get(refs[4 * i + l]) ?? 0) + w[l]);
-  let q = 0;
-  for (const v of total.values()) q += v * v;
-  for (const [j, v] of total) keys[j] = { ...keys[j], p: add(keys[j].p, scale(delta, v / q)) };
-  return { curve: { ...curve, keys }, moved: [...total.keys()].sort((x, y) => x - y) };
+  const windowStep = (crv, d) => {
+    const { refs } = structure(crv), w = weights(segmentBasis(crv, i), t), ks = crv.keys.slice();
+    const total = new Map();
+    for (let l = 0; l < 4; l++) total.set(refs[4 * i + l], (total.get(refs[4 * i + l]) ?? 0) + w[l]);
+    let q = 0;
+    for (const v of total.values()) q += v * v;
+    for (const [j, v] of total) ks[j] = { ...ks[j], p: add(ks[j].p, scale(d, v / q)) };
+    return { curve: { ...crv, keys: ks }, moved: [...total.keys()].sort((x, y) => x - y) };
+  };
+  const out = windowStep(curve, delta);
+  if (!structure(curve).alpha) return out;
+  // A centripetal or chordal curve's knots move with its keys, so one linear step misses a little:
+  // Newton steps on what is left (the same least-norm move, at the new knots) until the point is
+  // where it was sent, to the rounding of the curve's size.
+  const target = add(segmentAt(curve, i, t).point, delta), tol = toleranceOf(extentOfCurve(curve));
+  for (let k = 0; k < 20; k++) {
+    const miss = sub(target, segmentAt(out.curve, i, t).point);
+    if (norm(miss) <= tol) break;
+    out.curve = windowStep(out.curve, miss).curve;
+  }
+  return out;
 }

@@ -184,7 +184,7 @@ describe('bases: metadata', () => {
     assert.deepEqual(Object.keys(BASES), ['hermite', 'bezier', 'bspline', 'catmullRom']);
     const table = [
       ['hermite', ['P0', 'P1', 'R0', 'R1'], true, 'C1', ['C0', 'G1', 'C1']],
-      ['bezier', ['A', 'B', 'C', 'D'], true, 'C1', ['C0', 'G1', 'C1']],
+      ['bezier', ['A', 'B', 'C', 'D'], true, 'C1', ['C0', 'G1', 'C1', 'G2']],
       ['bspline', ['B0', 'B1', 'B2', 'B3'], false, 'C2', ['C0', 'C2']],
       ['catmullRom', ['A', 'B', 'C', 'D'], true, 'C1', ['C0', 'C1']],
     ];

@@ -33,7 +33,15 @@ describe('kinds: the table', () => {
   test('curve types in document order, track types in menu order', () => {
     assert.deepEqual([...CURVE_TYPES], ['hermite', 'bezier', 'bspline', 'catmull-rom']);
     assert.deepEqual([...TRACK_TYPES], ['hermite', 'bezier', 'catmull-rom', 'bspline', 'linear', 'step']);
-    for (const k of CURVE_KINDS) assert.equal(trackKind(k.type), k, `${k.type}: a curve kind is a track kind`);
+    // A curve kind is a track kind, but for the Bezier curve's curvature joint (G2: a shape's, not a
+    // function of time's).
+    for (const k of CURVE_KINDS) {
+      const t = trackKind(k.type);
+      if (k.type !== 'bezier') { assert.equal(t, k, `${k.type}: a curve kind is a track kind`); continue; }
+      assert.deepEqual({ ...t, continuities: null, continuityIds: null }, { ...k, continuities: null, continuityIds: null });
+      assert.deepEqual([...t.continuityIds, 'G2'], [...k.continuityIds]);
+    }
+    assert.deepEqual(curveKind('bezier').continuities.at(-1), { id: 'G2', label: 'Curvature (G2)', short: 'Curvature' });
   });
   test('continuities and labels, exactly as the UI shows them', () => {
     const table = Object.fromEntries(TRACK_KINDS.map((k) => [k.type, k.continuities.map((c) => [c.id, c.label, c.short])]));
@@ -184,7 +192,7 @@ describe('kinds: the other consumers agree', () => {
     }
     assert.deepEqual(toolbarOptions('bspline'), [['C0', 'Corner (C0)'], ['C2', 'Smooth (C2)']]);
     assert.deepEqual(toolbarOptions('catmull-rom'), [['C0', 'Corner (C0)'], ['C1', 'Smooth (C1)']]);
-    assert.deepEqual(CONTINUITY_LABELS, { C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)' });
+    assert.deepEqual(CONTINUITY_LABELS, { C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)', G2: 'Curvature (G2)' });
   });
   test('the timeline\'s track menu and the graph editor\'s names are the table\'s', () => {
     assert.deepEqual(HEADER_TYPES, TRACK_KINDS.map((k) => [k.type, k.label]));
