@@ -8,6 +8,7 @@
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { restore } from '../src/doc/restore.js';
+import { setContinuity } from '../src/splines/index.js';
 
 const here = (name) => fileURLToPath(new URL(name, import.meta.url));
 
@@ -24,12 +25,13 @@ const dir = (deg) => [Math.cos(rad(deg)), Math.sin(rad(deg))];
 /**
  * Joint letters of an authored point [x, y, joint, options]:
  *   'c' a corner (C0 for every type), 'g' smooth with free handle lengths (G1; C1 on Catmull-Rom,
- *   C2 on a B-spline), 's' smooth and symmetric (C1; C2 on a B-spline).
+ *   C2 on a B-spline), 's' smooth and symmetric (C1; C2 on a B-spline), 'k' (Bezier only) smooth
+ *   with the handle lengths that make the curvature continuous (G2, solved by the spline core).
  * Options: { a } the direction of travel at a smooth point, { aIn, aOut } at a corner (degrees,
  * y down: 0 right, 90 down), { k } a scale of both handle lengths.
  */
 const JOINT = {
-  bezier: { c: 'C0', g: 'G1', s: 'C1' },
+  bezier: { c: 'C0', g: 'G1', s: 'C1', k: 'G1' },
   hermite: { c: 'C0', g: 'G1', s: 'C1' },
   'catmull-rom': { c: 'C0', g: 'C1', s: 'C1' },
   bspline: { c: 'C0', g: 'C2', s: 'C2' },
@@ -109,7 +111,10 @@ function ellipse(cx, cy, rx, ry, n = 8, j = 's', turn = 0) {
 const style = (stroke, fill, width) => ({ stroke, fill, width });
 
 function curve(id, name, type, closed, points, st, tension) {
-  return { id, name, type, closed, hidden: false, keys: keysOf(type, points, closed, tension), style: st };
+  let c = { id, name, type, closed, hidden: false, keys: keysOf(type, points, closed, tension), style: st };
+  // 'k' points: built aligned (G1), then made G2 (their lengths solved exactly, not rounded).
+  points.forEach(([, , j], i) => { if (j === 'k' && type === 'bezier') c = setContinuity(c, i, 'G2'); });
+  return c;
 }
 
 /** The centre of the curves' keys: where a node turns by default. */
@@ -140,7 +145,7 @@ function swing(id, nodeId, channel, values, duration) {
 
 function documentOf({ background, curves, nodes, tracks = [], duration = 4 }) {
   return restore({
-    format: 'spline-studio', version: 2, curves,
+    format: 'spline-studio', version: 3, curves,
     scene: { width: 800, height: 600, background, nodes },
     animation: { duration, fps: 30, loop: true, tracks },
   });
@@ -442,9 +447,10 @@ function turtle() {
   // The near legs in front of the rim.
   const front = leg('turtle-front', 'Front leg', 540, skin);
   const hind = leg('turtle-hind', 'Hind leg', 296, skin);
-  // The shell: a Bezier dome, corners at the rim; the rim a Catmull-Rom band.
+  // The shell: a Bezier dome, corners at the rim, its shoulders curvature-continuous (G2); the
+  // rim a Catmull-Rom band.
   const dome = curve('turtle-shell', 'Shell', 'bezier', true, [
-    [240, 402, 'c', { aIn: 180, aOut: -78 }], [300, 276, 'g'], [410, 224, 's'], [522, 276, 'g'], [584, 402, 'c', { aIn: 78, aOut: 180 }],
+    [240, 402, 'c', { aIn: 180, aOut: -78 }], [300, 276, 'k'], [410, 224, 's'], [522, 276, 'k'], [584, 402, 'c', { aIn: 78, aOut: 180 }],
   ], style(ink, shell, 3));
   const band = curve('turtle-rim', 'Rim', 'catmull-rom', true, [
     [222, 402, 'c'], [410, 398, 'g'], [600, 402, 'c'], [584, 426, 'g'], [410, 434, 'g'], [238, 426, 'g'],

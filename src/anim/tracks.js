@@ -7,40 +7,60 @@
 //   bezier       control points (key_i, out_i, in_i+1, key_i+1) in absolute (time, value); the
 //                curve x(t) = time is solved for t (monotone once the handles stay within the
 //                segment's time span; see bezierParameter), and y(t) is the value.
-//   catmull-rom  G = (v_i-1, v_i, v_i+1, v_i+2), the notes' basis on the key values. At the first
-//                or last key, and at a "C0" key, the missing neighbour is the key itself (the rule
-//                of curves, src/splines/segments.js, which this reuses).
-//   bspline      one uniform B-spline window per segment, G = (B_i-1, v_i, v_i+1, B_i+2), the
-//                window whose middle points are the segment's own two keys, so consecutive
-//                segments share three control values and the track is C2 across smooth keys (in
-//                t; in time too when keys are evenly spaced). Beyond an end or a "C0" key j the
-//                neighbour is its reflection, B = 2 v_j - v_other: then the window starts (or
-//                ends) exactly at v_j with zero second derivative, like a natural spline end, so
-//                the track starts at the first key's value, ends at the last one's, and passes
-//                through every C0 key. (Curves triple such keys instead; that puts two or three
-//                windows in one time span, and dv/dtime would jump next to every end or corner.)
-//                A smooth interior key is approached, not reached: (v_i-1 + 4 v_i + v_i+1) / 6.
-//                A segment between two such keys (two keys alone, say) is linear.
+//   catmull-rom  smooth in time: a cubic Hermite segment in t whose slope (value per second) at a
+//                smooth key is the one slope both of its segments use, so the velocity is the
+//                same on both sides (C1 in time). The slope is the direction of the Catmull-Rom
+//                tangent of the keys as points (time, value) (parameterization.js): uniform (the
+//                default) (v_i+1 - v_i-1) / (time_i+1 - time_i-1), the chord of the neighbours, as
+//                the notes' tangent (P_i+1 - P_i-1)/2 is in the plane of the graph; centripetal
+//                and chordal weight the two sides by their distances |P_i+1 - P_i|^alpha (in
+//                seconds and the channel's unit). With evenly spaced keys the uniform track is
+//                exactly the notes' catmullRom. At the first or last key, and at a "C0" key,
+//                the missing neighbour is the key itself, in the segment's own t: dv/dt there is
+//                (v_other - v_j) / 2, as in the notes and as before.
+//   bspline      a non-uniform cubic B-spline with the key times as knots and the key values as
+//                control values: C2 in time at smooth keys (Farin's Bezier points of each
+//                segment from the knot intervals). Each run between corners (the ends and "C0"
+//                keys) is its own spline, extended past its ends by reflection, knots mirrored
+//                (time_s - k = 2 time_s - time_s+k) and the ghost control value 2 v_s - v_s+1:
+//                then it starts (ends) exactly at v_s with zero second derivative, like a natural
+//                spline end, so the track starts at the first key's value, ends at the last one's
+//                and passes through every C0 key. A smooth interior key is approached, not
+//                reached. With evenly spaced keys these are today's uniform windows
+//                (B_i-1, v_i, v_i+1, B_i+2) exactly; a run of two keys is a straight line.
+//   timing: "uniform" (catmull-rom and bspline): the knots are the key indices instead of their
+//                times, and each segment is stretched over its own time span: version 2's
+//                motion, which hitches at smooth keys wherever the keys are unevenly spaced.
 //   linear       (1 - t) v_i + t v_i+1;   step: v_i, held until time_i+1.
 // One key is a constant. Outside [time_first, time_last] the time is mapped back by
 // `extrapolate`: hold (the end value), loop (periodic), pingpong (reflected back and forth).
 // Each key list compiles once (by identity: documents are immutable) into packed polynomial
-// coefficients, highest power first; the segment is found by binary search.
-import { BASES, coefficients, structure } from '../splines/index.js';
+// coefficients in each segment's local t, highest power first (so every segment is a cubic in
+// time, which timeline-segments.js turns into exact Bezier pieces); the segment is found by
+// binary search.
+import { BASES, coefficients } from '../splines/index.js';
 import { TRACK_KINDS } from '../splines/kinds.js';
+import { alphaOf, interval, tangents } from '../splines/parameterization.js';
 
 const STEP = 0, LINEAR = 1, CUBIC = 2, BEZIER = 3;
 // The evaluator of each track kind: by degree, and Bezier apart (its handles are points in time).
 const KIND = new Map(TRACK_KINDS.map((k) => [k.type, k.degree === 0 ? STEP : k.degree === 1 ? LINEAR : k.handles === 'points' ? BEZIER : CUBIC]));
 
-// keys array -> compiled form (for one track type; a type change recompiles).
+// keys array -> compiled form (for one track type and its settings; a change recompiles).
 const cache = new WeakMap();
 
 const isCorner = (keys, j) => j === 0 || j === keys.length - 1 || keys[j].continuity === 'C0';
 
+/** The settings of a track that shape it besides its keys: { timing, parameterization }. */
+export function trackShape(track) {
+  const timing = (track.type === 'catmull-rom' || track.type === 'bspline') && track.timing === 'uniform' ? 'uniform' : 'time';
+  const alpha = track.type === 'catmull-rom' ? alphaOf(track.parameterization) : 0;
+  return { timing, alpha, key: `${track.type}/${timing}/${alpha}` };
+}
+
 // Packed per segment: cubic a b c d (4 numbers); bezier normalised x(t) a b c then y a b c d
 // (7 numbers). `ends[i]` is the value at t = 1, exact wherever the track passes through the key.
-function compileKeys(keys, type) {
+function compileKeys(keys, type, shape) {
   const kind = KIND.get(type);
   if (kind === undefined) throw new Error(`unknown track type "${type}"`);
   const n = keys.length, m = Math.max(0, n - 1);
@@ -48,35 +68,78 @@ function compileKeys(keys, type) {
   for (let j = 0; j < n; j++) { times[j] = keys[j].time; values[j] = keys[j].value; }
   const width = kind === BEZIER ? 7 : 4;
   const coef = new Float64Array(width * m), ends = new Float64Array(m);
-  let refs = null;
-  if (type === 'catmull-rom' && m > 0) {
-    const pseudo = { type, closed: false, keys: keys.map((k) => ({ p: [k.time, k.value], continuity: k.continuity })) };
-    refs = structure(pseudo).refs;
-  }
-  for (let i = 0; i < m; i++) {
-    const v0 = values[i], v1 = values[i + 1], dt = times[i + 1] - times[i];
-    let c = null;
-    ends[i] = v1;
-    if (type === 'hermite') {
-      c = coefficients(BASES.hermite, [v0, v1, (keys[i].out ?? 0) * dt, (keys[i + 1].in ?? 0) * dt]);
-    } else if (type === 'catmull-rom') {
-      c = coefficients(BASES.catmullRom, [values[refs[4 * i]], v0, v1, values[refs[4 * i + 3]]]);
-    } else if (type === 'bspline') {
-      const b0 = isCorner(keys, i) ? 2 * v0 - v1 : values[i - 1];
-      const b3 = isCorner(keys, i + 1) ? 2 * v1 - v0 : values[i + 2];
-      c = coefficients(BASES.bspline, [b0, v0, v1, b3]);
-      // The start and end are exact at corners (where the sums would leave an ulp of noise).
-      if (isCorner(keys, i)) c[3] = v0;
-      ends[i] = isCorner(keys, i + 1) ? v1 : c[0] + c[1] + c[2] + c[3];
-    } else if (type === 'bezier') {
-      const [x1, y1] = handle(keys[i].out, times[i], v0, dt);
-      const [x2, y2] = handle(keys[i + 1].in, times[i + 1], v1, -dt);
-      const cx = coefficients(BASES.bezier, [0, x1, x2, 1]), cy = coefficients(BASES.bezier, [v0, y1, y2, v1]);
-      coef.set([cx[0], cx[1], cx[2], cy[0], cy[1], cy[2], cy[3]], 7 * i);
+  // The spline's knots: the key times, or (timing "uniform") the key indices.
+  const knots = shape.timing === 'uniform' ? Float64Array.from({ length: n }, (_, j) => j) : times;
+  if (type === 'catmull-rom' && m > 0) catmullRomTrack(keys, knots, values, shape.alpha, coef, ends);
+  else if (type === 'bspline' && m > 0) bsplineTrack(keys, knots, values, coef, ends);
+  else {
+    for (let i = 0; i < m; i++) {
+      const v0 = values[i], v1 = values[i + 1], dt = times[i + 1] - times[i];
+      ends[i] = v1;
+      if (type === 'hermite') {
+        coef.set(coefficients(BASES.hermite, [v0, v1, (keys[i].out ?? 0) * dt, (keys[i + 1].in ?? 0) * dt]), 4 * i);
+      } else if (type === 'bezier') {
+        const [x1, y1] = handle(keys[i].out, times[i], v0, dt);
+        const [x2, y2] = handle(keys[i + 1].in, times[i + 1], v1, -dt);
+        const cx = coefficients(BASES.bezier, [0, x1, x2, 1]), cy = coefficients(BASES.bezier, [v0, y1, y2, v1]);
+        coef.set([cx[0], cx[1], cx[2], cy[0], cy[1], cy[2], cy[3]], 7 * i);
+      }
     }
-    if (c) coef.set(c, 4 * i);
   }
-  return { type, kind, times, values, coef, ends };
+  return { type, kind, shape: shape.key, times, values, coef, ends };
+}
+
+// Catmull-Rom: each smooth key's slope (value per knot unit), then Hermite segments in t.
+function catmullRomTrack(keys, knots, values, alpha, coef, ends) {
+  const n = keys.length, slope = new Float64Array(n);
+  for (let j = 1; j < n - 1; j++) {
+    if (keys[j].continuity === 'C0') continue;
+    if (alpha === 0) { slope[j] = (values[j + 1] - values[j - 1]) / (knots[j + 1] - knots[j - 1]); continue; }
+    const A = [knots[j - 1], values[j - 1]], B = [knots[j], values[j]], C = [knots[j + 1], values[j + 1]];
+    const d0 = interval(A, B, alpha), d1 = interval(B, C, alpha);
+    const [m1] = tangents(A, B, C, C, [d0, d1, d1]); // the tangent at B; its x is never 0 (knots increase)
+    slope[j] = m1[1] / m1[0];
+  }
+  for (let i = 0; i < n - 1; i++) {
+    const v0 = values[i], v1 = values[i + 1], h = knots[i + 1] - knots[i];
+    // At an end or a corner the missing neighbour is the key itself: dv/dt = (v1 - v0) / 2.
+    const r0 = isCorner(keys, i) ? (v1 - v0) / 2 : slope[i] * h;
+    const r1 = isCorner(keys, i + 1) ? (v1 - v0) / 2 : slope[i + 1] * h;
+    const chord = v1 - v0, o = 4 * i;
+    coef[o] = r0 + r1 - 2 * chord; coef[o + 1] = 3 * chord - 2 * r0 - r1; coef[o + 2] = r0; coef[o + 3] = v0;
+    ends[i] = v1;
+  }
+}
+
+// B-spline: each run [s, e] between corners is a non-uniform cubic B-spline over knots u_j with
+// control values d_j = v_j, reflected past its ends (see the header). Segment i's Bezier values
+// (Farin, with D_k = u_k+1 - u_k):
+//   b1 = ((D_i + D_i+1) d_i + D_i-1 d_i+1) / (D_i-1 + D_i + D_i+1),  b2 likewise towards d_i+1,
+//   b0 = (D_i b2' + D_i-1 b1) / (D_i-1 + D_i), b2' the previous segment's b2 (b3 likewise).
+function bsplineTrack(keys, knots, values, coef, ends) {
+  const n = keys.length;
+  let s = 0;
+  for (let e = 1; e < n; e++) {
+    if (!isCorner(keys, e)) continue;
+    // Run [s, e]: intervals and control values with their reflections.
+    const D = (k) => (k < s ? D(2 * s - 1 - k) : k > e - 1 ? D(2 * e - 1 - k) : knots[k + 1] - knots[k]);
+    const d = (k) => (k < s ? 2 * values[s] - values[s + 1] : k > e ? 2 * values[e] - values[e - 1] : values[k]);
+    const inner = (i) => { // [b1, b2] of segment i
+      const p = D(i - 1), c = D(i), q = D(i + 1), sum = p + c + q;
+      return [((c + q) * d(i) + p * d(i + 1)) / sum, (q * d(i) + (p + c) * d(i + 1)) / sum];
+    };
+    let prev = inner(s - 1);
+    for (let i = s; i < e; i++) {
+      const [b1, b2] = inner(i), next = inner(i + 1);
+      const b0 = i === s ? values[s] : (D(i) * prev[1] + D(i - 1) * b1) / (D(i - 1) + D(i));
+      const b3 = i + 1 === e ? values[e] : (D(i + 1) * b2 + D(i) * next[0]) / (D(i) + D(i + 1));
+      const o = 4 * i;
+      coef[o] = -b0 + 3 * (b1 - b2) + b3; coef[o + 1] = 3 * (b0 - 2 * b1 + b2); coef[o + 2] = 3 * (b1 - b0); coef[o + 3] = b0;
+      ends[i] = b3;
+      prev = [b1, b2];
+    }
+    s = e;
+  }
 }
 
 // A Bezier handle as [time, value] with its time normalised to the segment (0 at key i, 1 at key
@@ -94,9 +157,9 @@ function handle(h, time, value, span) {
 
 /** The compiled form of a track's keys (cached by the identity of its keys array). */
 export function compiled(track) {
-  const keys = track.keys;
+  const keys = track.keys, shape = trackShape(track);
   let c = cache.get(keys);
-  if (!c || c.type !== track.type) { c = compileKeys(keys, track.type); cache.set(keys, c); }
+  if (!c || c.type !== track.type || c.shape !== shape.key) { c = compileKeys(keys, track.type, shape); cache.set(keys, c); }
   return c;
 }
 

@@ -8,6 +8,7 @@ import {
 import { shapeDistance, shapeDistanceSteps } from '../splines/distance.js';
 import { translateKeys } from '../splines/edit.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
+import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 
 export { LimitError, curvesOver, keysOver, nodesOver, tracksOver, limitProblem } from './document.js';
 /** The one "shape moved" measure (splines/distance.js), here for the document's callers. */
@@ -50,10 +51,20 @@ export function reorderCurve(doc, id, to) {
   return { ...doc, curves };
 }
 
-/** Set top-level properties of a curve: name, hidden, closed, style (merged). */
+/**
+ * Set top-level properties of a curve: name, hidden, closed, style (merged), and a Catmull-Rom
+ * curve's parameterization ("uniform" removes the field: the default). A parameterization for
+ * another type, or an unknown one, is refused with a RangeError that says why.
+ */
 export function setCurveProps(doc, id, props) {
   return updateCurve(doc, id, (c) => {
     const next = { ...c };
+    if ('parameterization' in props) {
+      const p = props.parameterization;
+      if (!PARAMETERIZATIONS.includes(p)) throw new RangeError(`parameterization: expected one of ${PARAMETERIZATIONS.join(', ')}`);
+      if (c.type !== 'catmull-rom') throw new RangeError(`a parameterization is a setting of Catmull-Rom curves; "${c.name}" is ${c.type}`);
+      if (p === DEFAULT_PARAMETERIZATION) delete next.parameterization; else next.parameterization = p;
+    }
     if ('name' in props) next.name = String(props.name).slice(0, 200);
     if ('hidden' in props) next.hidden = !!props.hidden;
     if ('closed' in props) next.closed = !!props.closed;

@@ -45,8 +45,8 @@ export function breakAt(doc, id, k) {
 /**
  * Join end `endA` of open curve a to end `endB` of open curve b. a === b (its two ends): the curve
  * is closed. Two curves: b is appended to a (reversed as needed so the chosen ends meet; a keeps
- * its id, name and style, b is removed). A b of another type is converted to a's type first
- * (`converted`, and `deviation` the shape change of that conversion). Curves in different scene
+ * its id, name and style, b is removed). A b of another type is converted to a's type first, and a
+ * Catmull-Rom b takes a's parameterization (`converted`, and `deviation` the shape change of that). Curves in different scene
  * nodes (different spaces) are refused.
  */
 export function joinEnds(doc, a, endA, b, endB) {
@@ -67,6 +67,12 @@ export function joinEnds(doc, a, endA, b, endB) {
     const r = convert(cb, ca.type);
     second = r.curve; converted = true;
     deviation = r.exact ? 0 : shapeDistance(cb, second);
+  } else if ((cb.parameterization ?? 'uniform') !== (ca.parameterization ?? 'uniform')) {
+    // Catmull-Rom curves of two parameterizations: b takes a's (the joined curve has one).
+    second = { ...cb };
+    if (ca.parameterization) second.parameterization = ca.parameterization; else delete second.parameterization;
+    converted = true;
+    deviation = shapeDistance(cb, second);
   }
   const { curve, merged } = wrap(() => topo.joinAtEnds(ca, endA, second, endB));
   const next = removeCurve(updateCurve(doc, a, () => curve), b);

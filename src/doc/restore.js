@@ -3,9 +3,11 @@
 // from scratch (defaults filled, colours lower-cased, -0 made 0) and drops unknown fields.
 // The conventions every reader follows are in readers.js; this module reads the curves, and
 // leaves the style to readstyle.js, the reference image to readreference.js and the scene and
-// animation (nodes and tracks, version 2) to scene.js. The curve types and the continuities each
-// allows are the curve kinds of src/splines/kinds.js.
+// animation (nodes and tracks, since version 2) to scene.js. The curve types and the continuities
+// each allows are the curve kinds of src/splines/kinds.js; a Catmull-Rom curve's parameterization
+// is src/splines/parameterization.js's.
 import { CURVE_TYPES, CURVE_CONTINUITY, CURVE_SMOOTH, curveKind } from '../splines/kinds.js';
+import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import {
   LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean, readPoint,
 } from './readers.js';
@@ -22,7 +24,7 @@ export { DEFAULT_REFERENCE } from './readreference.js';
 export { DEFAULT_ANIMATION };
 
 export const FORMAT = 'spline-studio';
-export const VERSION = 2;
+export const VERSION = 3;
 
 /** Allowed key continuities per curve type; the key order is the order of curve types. */
 export const CONTINUITY = CURVE_CONTINUITY;
@@ -36,7 +38,7 @@ export const DEFAULT_TYPE = 'bezier';
  * not mutate it, and must build new objects from known fields rather than copy unknown keys.
  * Its output is validated as the current version afterwards.
  */
-export const MIGRATIONS = Object.freeze({ 1: fromVersion1 });
+export const MIGRATIONS = Object.freeze({ 1: fromVersion1, 2: fromVersion2 });
 
 /**
  * Version 1 reserved scene.nodes and animation.tracks as plain JSON with no defined meaning:
@@ -52,6 +54,24 @@ function fromVersion1(raw) {
     scene: isRecord(scene) ? { nodes: [] } : scene,
     animation: isRecord(animation) ? { duration: own(animation, 'duration'), fps: own(animation, 'fps'), tracks: [] } : animation,
   };
+}
+
+/**
+ * Version 3 gave Catmull-Rom and B-spline tracks knots at their key times (smooth in time where
+ * version 2 made each segment uniform in its own local time) and added fields that an older app
+ * must not drop (a curve's `parameterization`, a track's `timing` and `parameterization`, the
+ * continuity "G2"). A version-2 file means what it meant wherever its keys are evenly spaced; a
+ * Catmull-Rom or B-spline track with uneven keys now moves smoothly through them instead of
+ * hitching (the defect version 3 fixes), and `timing: "uniform"` gives the old motion back. So
+ * the migration copies the known top-level fields and changes nothing else.
+ */
+function fromVersion2(raw) {
+  const out = { format: FORMAT, version: 3 };
+  for (const k of ['curves', 'scene', 'animation', 'reference']) {
+    const v = own(raw, k);
+    if (v !== undefined) out[k] = v;
+  }
+  return out;
 }
 
 /**
@@ -171,15 +191,24 @@ function readCurve(c, id, index) {
   let type = own(c, 'type');
   if (type === undefined) type = DEFAULT_TYPE;
   else if (curveKind(type) === null) fail('type', `expected one of ${list(CURVE_TYPES)}`);
-  return {
+  const curve = {
     id,
     name: readName(own(c, 'name'), `Curve ${index + 1}`),
     type,
+  };
+  // Catmull-Rom only, and kept only when not the default (as optional paint is), so documents that
+  // never choose one read back unchanged; on other types it has no meaning and is dropped.
+  if (type === 'catmull-rom') {
+    const p = own(c, 'parameterization');
+    if (p !== undefined && !PARAMETERIZATIONS.includes(p)) fail('parameterization', `expected one of ${list(PARAMETERIZATIONS)}`);
+    if (p !== undefined && p !== DEFAULT_PARAMETERIZATION) curve.parameterization = p;
+  }
+  return Object.assign(curve, {
     closed: readBoolean(own(c, 'closed'), 'closed'),
     hidden: readBoolean(own(c, 'hidden'), 'hidden'),
     keys: readKeys(own(c, 'keys'), type),
     style: readStyle(own(c, 'style')),
-  };
+  });
 }
 
 function readKeys(keys, type) {

@@ -1,4 +1,4 @@
-// Reading and checking `scene` (nodes) and `animation` (tracks) of a version-2 document
+// Reading and checking `scene` (nodes) and `animation` (tracks) of a version-3 document
 // (docs/format.md). restore() calls readSceneAndAnimation() once the curves are read; the Editor
 // calls checkAnimation(doc) after an edit that changed the scene or the animation, without
 // checking every curve again. Same conventions as restore() (readers.js): own properties only, known fields
@@ -10,6 +10,7 @@ import {
   readName, readBoolean, readPoint, readNumber,
 } from './readers.js';
 import { readColourValue } from './readstyle.js';
+import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
 /** Allowed key continuities per track type; the key order is the order of track types. */
@@ -18,6 +19,12 @@ export const DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
 export const DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 export const DEFAULT_TRACK_TYPE = 'bezier';
 export const EXTRAPOLATIONS = Object.freeze(['hold', 'loop', 'pingpong']);
+/** A Catmull-Rom or B-spline track's knots: at the key times (the default), or the key indices. */
+export const TIMINGS = Object.freeze(['time', 'uniform']);
+/** The track types that have a `timing`, and those that have a `parameterization`. */
+export const TIMED_TYPES = Object.freeze(['catmull-rom', 'bspline']);
+export const PARAMETERIZED_TYPES = Object.freeze(['catmull-rom']);
+export { PARAMETERIZATIONS };
 export const FILL_RULES = Object.freeze(['nonzero', 'evenodd']);
 export const DEFAULT_SCENE = Object.freeze({ width: 1280, height: 720, background: '#ffffff' });
 
@@ -256,6 +263,15 @@ function readTrack(t, id, nodeIds, curveIds) {
   const type = oneOf(own(t, 'type'), 'type', TRACK_TYPES, DEFAULT_TRACK_TYPE);
   const extrapolate = oneOf(own(t, 'extrapolate'), 'extrapolate', EXTRAPOLATIONS, 'hold');
   const track = { id, node, channel, type, extrapolate };
+  // Kept only when not the default, and only on the types they shape (dropped on the others).
+  if (TIMED_TYPES.includes(type)) {
+    const timing = oneOf(own(t, 'timing'), 'timing', TIMINGS, 'time', ` for a ${type} track`);
+    if (timing !== 'time') track.timing = timing;
+  }
+  if (PARAMETERIZED_TYPES.includes(type)) {
+    const p = oneOf(own(t, 'parameterization'), 'parameterization', PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
+    if (p !== DEFAULT_PARAMETERIZATION) track.parameterization = p;
+  }
   if (channel === 'path') {
     track.curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', '; a path track needs the id of the curve it follows');
     track.orient = readBoolean(own(t, 'orient'), 'orient');

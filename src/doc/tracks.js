@@ -7,6 +7,7 @@
 // direction: the slope, value per second, is kept.
 import { LIMITS } from './restore.js';
 import { CHANNELS, TRACK_TYPES, TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY, DEFAULT_TRACK_TYPE, EXTRAPOLATIONS } from './scene.js';
+import { TIMINGS, TIMED_TYPES, PARAMETERIZED_TYPES, PARAMETERIZATIONS } from './scene.js';
 import { nodeById, number } from './nodes.js';
 import { keysOver, tracksOver } from './document.js';
 
@@ -200,7 +201,15 @@ export function setTrackType(doc, trackId, type) {
   } else {
     keys = t.keys.map((k) => ({ time: k.time, value: k.value, continuity: continuity(k) }));
   }
-  return putTrack(doc, trackId, { ...t, type, keys });
+  return putTrack(doc, trackId, shapedFor({ ...t, type, keys }));
+}
+
+// A track without the settings its type does not have (timing: catmull-rom and bspline;
+// parameterization: catmull-rom), so a type change never leaves one behind.
+function shapedFor(t) {
+  if (!TIMED_TYPES.includes(t.type)) delete t.timing;
+  if (!PARAMETERIZED_TYPES.includes(t.type)) delete t.parameterization;
+  return t;
 }
 
 /** CSS cubic-bezier(x1, y1, x2, y2) of each preset; 'linear' puts the handles at the thirds. */
@@ -238,7 +247,12 @@ export function setEasing(doc, trackId, indices, preset) {
   return putTrack(doc, trackId, { ...t, keys: clampHandles(keys) });
 }
 
-/** Sets extrapolate ("hold", "loop", "pingpong") and, for a path track, orient. */
+/**
+ * Sets extrapolate ("hold", "loop", "pingpong"), for a path track orient, for a Catmull-Rom or
+ * B-spline track timing ("time": knots at the key times, the default; "uniform": version 2's
+ * motion), and for a Catmull-Rom track parameterization ("uniform", "centripetal", "chordal").
+ * A default value removes the field (the document's normal form keeps it only when not default).
+ */
 export function setTrackProps(doc, trackId, props) {
   const t = trackById(doc, trackId);
   if (!t) return doc;
@@ -252,7 +266,15 @@ export function setTrackProps(doc, trackId, props) {
     } else if (k === 'orient') {
       if (t.channel !== 'path') throw new RangeError('orient is a setting of path tracks');
       next.orient = !!v;
-    } else throw new RangeError(`unknown track property ${JSON.stringify(k)} (expected extrapolate, orient)`);
+    } else if (k === 'timing') {
+      if (!TIMINGS.includes(v)) throw new RangeError(`timing: expected ${TIMINGS.join(', ')}`);
+      if (!TIMED_TYPES.includes(t.type)) throw new RangeError(`timing is a setting of Catmull-Rom and B-spline tracks; this track is ${t.type}`);
+      if (v === 'time') delete next.timing; else next.timing = v;
+    } else if (k === 'parameterization') {
+      if (!PARAMETERIZATIONS.includes(v)) throw new RangeError(`parameterization: expected ${PARAMETERIZATIONS.join(', ')}`);
+      if (!PARAMETERIZED_TYPES.includes(t.type)) throw new RangeError(`parameterization is a setting of Catmull-Rom tracks; this track is ${t.type}`);
+      if (v === 'uniform') delete next.parameterization; else next.parameterization = v;
+    } else throw new RangeError(`unknown track property ${JSON.stringify(k)} (expected extrapolate, orient, timing, parameterization)`);
   }
   return putTrack(doc, trackId, next);
 }

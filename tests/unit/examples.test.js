@@ -1,9 +1,11 @@
 // The animated examples (examples/make-animations.js): each file is a version 2 document in normal
-// form, fits the scene, and its motion reads as intended when evaluated with poseAt.
+// form (restore() reads it as the same document of version 3: their Catmull-Rom and B-spline
+// tracks are evenly spaced, so they move as before), fits the scene, and its motion reads as
+// intended when evaluated with poseAt.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { restore } from '../../src/doc/restore.js';
+import { restore, VERSION } from '../../src/doc/restore.js';
 import { poseAt, motionPath, valueAt, apply } from '../../src/anim/index.js';
 import { sample, nearest, pointAtLength, length as arcLength } from '../../src/splines/index.js';
 
@@ -44,8 +46,8 @@ const inScene = (b, doc, slack = 0) => b.x0 >= -slack && b.y0 >= -slack && b.x1 
 test('each example is a version 2 document in normal form, 1280 x 720 (the cat: 800 x 500, its drawing) at 30 fps, 2 to 6 s', () => {
   for (const name of NAMES) {
     const text = read(name), doc = docs[name];
-    assert.deepStrictEqual(doc, JSON.parse(text), `${name}.json: restore() changes it`);
-    assert.equal(doc.version, 2, name);
+    assert.deepStrictEqual(doc, { ...JSON.parse(text), version: VERSION }, `${name}.json: restore() changes more than its version`);
+    assert.equal(JSON.parse(text).version, 2, name);
     const [w, h] = name === 'welcome' ? [800, 500] : [1280, 720];
     assert.equal(doc.scene.width, w, name);
     assert.equal(doc.scene.height, h, name);
@@ -254,16 +256,17 @@ test('word: letters fly in one after another, overshoot, and end at rest in thei
   assert.equal(poseAt(doc, doc.animation.duration)['letter-S'].alpha, 0);
 });
 
-test('every document in examples/ opens through restore() (version 2 ones unchanged), and the Examples menu lists exactly these', async () => {
+test('every document in examples/ opens through restore() (version 2 and 3 ones unchanged but for the version), and the Examples menu lists exactly these', async () => {
   const { readdirSync } = await import('node:fs');
   const folder = new URL('../../examples/', import.meta.url);
   const files = readdirSync(folder).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();
   assert.ok(files.length >= 12, `${files.length} example documents`);
   for (const name of files) {
     const text = read(name), doc = restore(text);
-    if (JSON.parse(text).version === 2) assert.deepStrictEqual(doc, JSON.parse(text), `${name}.json: restore() changes it`);
+    const raw = JSON.parse(text);
+    if (raw.version >= 2) assert.deepStrictEqual(doc, { ...raw, version: VERSION }, `${name}.json: restore() changes it`);
     else assert.deepStrictEqual(restore(doc), doc, `${name}.json: a migrated document is in normal form`);
-    assert.equal(doc.version, 2, name);
+    assert.equal(doc.version, VERSION, name);
   }
   // The menu in index.html: one option per document, each naming a file that is there.
   const html = readFileSync(new URL('../../index.html', import.meta.url), 'utf8');

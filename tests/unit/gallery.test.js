@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { restore, CONTINUITY, CURVE_TYPES } from '../../src/doc/restore.js';
+import { restore, CONTINUITY, CURVE_TYPES, VERSION } from '../../src/doc/restore.js';
 import { poseAt, apply } from '../../src/anim/index.js';
 import { sample, nearest } from '../../src/splines/index.js';
 import { GALLERY } from '../../examples/make-gallery.js';
@@ -16,10 +16,10 @@ const ANIMALS = ['cat', 'rabbit', 'elephant', 'horse', 'bird', 'turtle', 'fish']
 const texts = Object.fromEntries(ANIMALS.map((n) => [n, read(n)]));
 const docs = Object.fromEntries(ANIMALS.map((n) => [n, JSON.parse(texts[n])]));
 
-test('every animal passes restore() unchanged, as a version 2 document', () => {
+test('every animal passes restore() unchanged (the koi, a version 2 file, but for its version)', () => {
   for (const name of ANIMALS) {
-    assert.deepStrictEqual(restore(texts[name]), docs[name], `${name}.json: restore() changes it`);
-    assert.equal(docs[name].version, 2, name);
+    assert.deepStrictEqual(restore(texts[name]), { ...docs[name], version: VERSION }, `${name}.json: restore() changes it`);
+    assert.equal(docs[name].version, name === 'fish' ? 2 : VERSION, name);
   }
 });
 
@@ -59,7 +59,7 @@ test('every joint is what its key says: C1 handles mirror, G1 handles align, C0 
         if (k.continuity === 'C1') {
           assert.ok(Math.abs(u[0] - v[0]) <= tol && Math.abs(u[1] - v[1]) <= tol, `${at}: C1 but ${u} and ${v}`);
           assert.ok(Math.hypot(...v) > 0, `${at}: C1 with no handle`);
-        } else if (k.continuity === 'G1') {
+        } else if (k.continuity === 'G1' || k.continuity === 'G2') {
           assert.ok(Math.hypot(...u) > 0 && Math.hypot(...v) > 0, `${at}: G1 with a missing handle`);
           assert.ok(Math.abs(angle(u, v)) < tolAngle, `${at}: G1 handles ${angle(u, v)} rad apart`);
         }

@@ -134,14 +134,23 @@ function notesCatmullRom(K, t) {
 }
 
 describe('tracks: catmull-rom', () => {
-  test('values worked by hand, the end key standing in for its missing neighbour', () => {
+  test('values worked by hand: smooth in time, the end key standing in for its missing neighbour', () => {
     const tr = track('catmull-rom', [key(0, 0), key(1, 10), key(3, 4)]);
+    // Key 1's slope is the chord of its neighbours, (4 - 0) / (3 - 0) = 4/3 per second, on both
+    // sides. Segment 0 (dt 1) is the Hermite segment (0, 10, 5, 4/3): the end's rate (10 - 0)/2 in
+    // t. At t = 1/2 the weights are (1/2, 1/2, 1/8, -1/8): 5 + 5/8 - 1/6 = 5 + 11/24.
+    approx(valueAt(tr, 0.5), 5 + 11 / 24);
+    // Segment 1 (dt 2): (10, 4, 2 · 4/3, (4 - 10)/2) at t = 1/2: 7 + 1/3 + 3/8 = 7 + 17/24.
+    approx(valueAt(tr, 2), 7 + 17 / 24);
+    assert.equal(valueAt(tr, 1), 10);
+  });
+  test('timing "uniform" is version 2\'s: each segment the notes\' basis in its own t', () => {
+    const tr = { ...track('catmull-rom', [key(0, 0), key(1, 10), key(3, 4)]), timing: 'uniform' };
     // Segment 0: (A, B, C, D) = (0, 0, 10, 4), f = 1/2:
     // (2B + (C - A) f + (2A - 5B + 4C - D) f^2 + (-A + 3B - 3C + D) f^3) / 2 = (5 + 9 - 3.25) / 2 = 5.375.
     approx(valueAt(tr, 0.5), 5.375);
     // Segment 1: (0, 10, 4, 4), f = 1/2: (20 + 2 - 9.5 + 2.75) / 2 = 7.625.
     approx(valueAt(tr, 2), 7.625);
-    assert.equal(valueAt(tr, 1), 10);
   });
   test('reproduces the notes\' catmullRom(K, t) to 1e-12 for evenly spaced keys, t = 1 included', () => {
     const rand = rng(9);
@@ -172,13 +181,25 @@ describe('tracks: catmull-rom', () => {
 
 describe('tracks: bspline', () => {
   const tr = track('bspline', [key(0, 0, { continuity: 'C2' }), key(1, 10, { continuity: 'C2' }), key(3, 4, { continuity: 'C2' })]);
-  test('values worked by hand: reflected neighbours beyond the ends', () => {
+  test('values worked by hand: knots at the key times, reflected beyond the ends', () => {
+    // Knots 0, 1, 3 (intervals 1, 2), mirrored past the ends: 1, 1, 2 | 2, 1; control values
+    // -10 (= 2·0 - 10), 0, 10, 4, -2 (= 2·4 - 10). Segment 0's Bezier values (Farin):
+    // b1 = ((1 + 2)·0 + 1·10) / 4 = 5/2, b2 = (2·0 + 2·10) / 4 = 5, b0 = 0; segment 1's
+    // b1 = ((2 + 2)·10 + 1·4) / 5 = 44/5, b2 = (2·10 + 3·4) / 5 = 32/5, b3 = 4; the joint
+    // b3 = b0' = (2·5 + 1·44/5) / 3 = 94/15.
+    approx(valueAt(tr, 1), 94 / 15);
+    // At t = 1/2: (b0 + 3 b1 + 3 b2 + b3) / 8.
+    approx(valueAt(tr, 0.5), (0 + 7.5 + 15 + 94 / 15) / 8);
+    approx(valueAt(tr, 2), (94 / 15 + 3 * 44 / 5 + 3 * 32 / 5 + 4) / 8);
+  });
+  test('timing "uniform" is version 2\'s uniform windows', () => {
+    const u = { ...tr, timing: 'uniform' };
     // Segment 0: window (2*0 - 10, 0, 10, 4) = (-10, 0, 10, 4). At t = 1/2 the weights are
     // (1, 23, 23, 1) / 48: (-10 + 230 + 4) / 48 = 14/3. At t = 1: (0 + 40 + 4) / 6 = 22/3.
-    approx(valueAt(tr, 0.5), 14 / 3);
-    approx(valueAt(tr, 1), 22 / 3);
+    approx(valueAt(u, 0.5), 14 / 3);
+    approx(valueAt(u, 1), 22 / 3);
     // Segment 1: window (0, 10, 4, 2*4 - 10) = (0, 10, 4, -2), t = 1/2: (230 + 92 - 2) / 48 = 20/3.
-    approx(valueAt(tr, 2), 20 / 3);
+    approx(valueAt(u, 2), 20 / 3);
   });
   test('starts at the first key\'s value and ends at the last\'s, exactly', () => {
     assert.equal(valueAt(tr, 0), 0);

@@ -20,7 +20,7 @@ const curve = (i, name = `Curve ${i + 1}`) => ({
   id: `c${i + 1}`, name, type: 'bezier', closed: false, hidden: false,
   keys: [key([i, 0]), key([i, 10])], style: { stroke: '#1f2937', fill: 'none', width: 2 },
 });
-const EMPTY = { format: 'spline-studio', version: 2, curves: [], scene: { width: 1280, height: 720, background: '#ffffff', nodes: [] }, animation: { duration: 5, fps: 30, loop: true, tracks: [] } };
+const EMPTY = { format: 'spline-studio', version: 3, curves: [], scene: { width: 1280, height: 720, background: '#ffffff', nodes: [] }, animation: { duration: 5, fps: 30, loop: true, tracks: [] } };
 const docWith = (n, extra = {}) => ({ ...EMPTY, curves: Array.from({ length: n }, (_, i) => curve(i)), ...extra });
 const full = docWith(LIMITS.maxCurves);
 const nearlyFull = docWith(LIMITS.maxCurves - 10);

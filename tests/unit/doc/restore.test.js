@@ -38,7 +38,7 @@ function rejects(input, { message, path, kind = 'invalid' }) {
 describe('restore: defaults', () => {
   test('a bare document gets empty curves, scene and default animation', () => {
     assert.deepEqual(restore(doc()), {
-      format: 'spline-studio', version: 2, curves: [],
+      format: 'spline-studio', version: 3, curves: [],
       scene: { width: 1280, height: 720, background: '#ffffff', nodes: [] },
       animation: { duration: 5, fps: 30, loop: true, tracks: [] },
     });
@@ -109,7 +109,7 @@ describe('restore: defaults', () => {
   });
 
   test('a BOM before the JSON text is ignored', () => {
-    assert.equal(restore(`\uFEFF${JSON.stringify(doc())}`).version, 2);
+    assert.equal(restore(`\uFEFF${JSON.stringify(doc())}`).version, 3);
   });
 });
 
@@ -225,9 +225,9 @@ describe('restore: not ours and newer are distinct kinds', () => {
   }
 
   test('a newer version is kind newer and says which version', () => {
-    rejects({ format: V, version: 3, curves: 'whatever version 3 means' }, {
+    rejects({ format: V, version: 4, curves: 'whatever version 4 means' }, {
       kind: 'newer', path: '',
-      message: 'made by a newer version of Spline Studio (version 3); this app reads up to version 2',
+      message: 'made by a newer version of Spline Studio (version 4); this app reads up to version 3',
     });
   });
 
@@ -239,7 +239,7 @@ describe('restore: not ours and newer are distinct kinds', () => {
 describe('restore: continuity per type', () => {
   test('the tables', () => {
     assert.deepEqual(CONTINUITY, {
-      hermite: ['C0', 'G1', 'C1'], bezier: ['C0', 'G1', 'C1'], bspline: ['C0', 'C2'], 'catmull-rom': ['C0', 'C1'],
+      hermite: ['C0', 'G1', 'C1'], bezier: ['C0', 'G1', 'C1', 'G2'], bspline: ['C0', 'C2'], 'catmull-rom': ['C0', 'C1'],
     });
     assert.deepEqual(DEFAULT_CONTINUITY, { hermite: 'C1', bezier: 'C1', bspline: 'C2', 'catmull-rom': 'C1' });
     assert.deepEqual(CURVE_TYPES, BASIS_TYPES, 'the document types are the types the splines evaluate');
@@ -372,9 +372,24 @@ describe('restore: migrations', () => {
     assert.equal(migrate(input), input);
   });
 
-  test('MIGRATIONS has exactly the step from version 1', () => {
-    assert.equal(VERSION, 2);
-    assert.deepEqual(Object.keys(MIGRATIONS), ['1']);
+  test('MIGRATIONS has exactly the steps from versions 1 and 2', () => {
+    assert.equal(VERSION, 3);
+    assert.deepEqual(Object.keys(MIGRATIONS), ['1', '2']);
+  });
+
+  test('version 2: the known fields come through unchanged (uneven Catmull-Rom and B-spline tracks now move smoothly; nothing is added)', () => {
+    const v2 = deepFreeze({
+      format: V, version: 2, curves: [bezier({ id: 'k', name: 'Kept' })],
+      scene: { nodes: [{ id: 'n', name: 'N' }] },
+      animation: { duration: 3, tracks: [{ id: 't', node: 'n', channel: 'rotate', type: 'catmull-rom', keys: [{ time: 0, value: 0 }, { time: 1, value: 10 }, { time: 1.25, value: 12 }, { time: 3, value: 30 }] }] },
+      unknown: { dropped: true },
+    });
+    const step = MIGRATIONS[2](v2);
+    assert.deepEqual(step, { format: V, version: 3, curves: v2.curves, scene: v2.scene, animation: v2.animation });
+    const out = restore(v2);
+    assert.equal(out.version, 3);
+    assert.deepEqual(out, restore({ ...v2, version: 3 }));
+    assert.equal(out.animation.tracks[0].timing, undefined, 'no timing: "uniform" is added');
   });
 
   test('version 1: reserved nodes and tracks become empty lists; duration, fps and curves are kept', () => {
@@ -385,7 +400,7 @@ describe('restore: migrations', () => {
       animation: { duration: 12.5, fps: 60, tracks: [{ target: 'k', keys: [{ time: 0, value: [1, 2] }] }], loop: false },
     });
     const out = restore(v1);
-    assert.equal(out.version, 2);
+    assert.equal(out.version, 3);
     assert.deepEqual(out.curves, restore(doc({ curves: [bezier({ id: 'k', name: 'Kept' })] })).curves);
     assert.deepEqual(out.scene, { width: 1280, height: 720, background: '#ffffff', nodes: [] }, 'width was not a version-1 field');
     assert.deepEqual(out.animation, { duration: 12.5, fps: 60, loop: true, tracks: [] }, 'loop was not a version-1 field');
@@ -404,14 +419,14 @@ describe('restore: migrations', () => {
     assert.deepEqual(restore(`\uFEFF{"format":"spline-studio","version":1,"curves":[]}`), restore(doc()));
   });
 
-  test('the examples in examples/ open (version 1 and 2 files)', () => {
+  test('the examples in examples/ open (version 1, 2 and 3 files)', () => {
     const dir = new URL('../../../examples/', import.meta.url);
     const files = readdirSync(dir).filter((f) => f.endsWith('.json'));
     assert.ok(files.length >= 3);
     for (const f of files) {
       const text = readFileSync(new URL(f, dir), 'utf8');
       const out = restore(text);
-      assert.equal(out.version, 2, f);
+      assert.equal(out.version, 3, f);
       assert.equal(out.curves.length, JSON.parse(text).curves.length, f);
       assert.deepEqual(restore(out), out, f);
     }

@@ -179,7 +179,7 @@ function validate(value, sch = schema, at = '', errors = []) {
   return errors;
 }
 
-test('the schema accepts documents restore() writes: the format.md example and a full version-2 fixture', () => {
+test('the schema accepts documents restore() writes: the format.md example and a full fixture', () => {
   const example = JSON.parse(read('format.md').match(/```json\n([\s\S]*?)\n```/)[1]);
   assert.deepEqual(validate(example), []);
   assert.deepEqual(validate(JSON.parse(JSON.stringify(fixture()))), []);
@@ -191,7 +191,9 @@ test('the schema accepts documents restore() writes: the format.md example and a
 test('the schema rejects what restore() rejects where a schema can say it', () => {
   const base = () => JSON.parse(JSON.stringify(fixture()));
   const cases = [
-    ['/version', (d) => { d.version = 3; }],
+    ['/version', (d) => { d.version = 4; }],
+    ['/curves/0/parameterization', (d) => { d.curves[0] = { ...d.curves[0], type: 'catmull-rom', keys: d.curves[0].keys.map((k) => ({ p: k.p })), parameterization: 'spiral' }; }],
+    ['/animation/tracks/0/timing', (d) => { d.animation.tracks[0] = { ...d.animation.tracks[0], type: 'bspline', keys: d.animation.tracks[0].keys.map(({ time, value }) => ({ time, value })), timing: 'even' }; }],
     ['/scene/width', (d) => { d.scene.width = 0; }],
     ['/scene/background', (d) => { d.scene.background = 'white'; }],
     ['/scene/nodes/0/opacity', (d) => { d.scene.nodes[0].opacity = 2; }],
