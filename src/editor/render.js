@@ -180,6 +180,14 @@ function markerPath(ctx, x, y, continuity, r) {
   else if (continuity === 'G1') {
     const d = r * 1.35;
     ctx.moveTo(x, y - d); ctx.lineTo(x + d, y); ctx.lineTo(x, y + d); ctx.lineTo(x - d, y); ctx.closePath();
+  } else if (continuity === 'G2') {
+    // Curvature (G2): a hexagon, between the diamond (aligned) and the circle (matching).
+    const d = r * 1.2;
+    for (let k = 0; k < 6; k++) {
+      const a = (Math.PI / 3) * k - Math.PI / 2, px = x + d * Math.cos(a), py = y + d * Math.sin(a);
+      if (k) ctx.lineTo(px, py); else ctx.moveTo(px, py);
+    }
+    ctx.closePath();
   } else { ctx.moveTo(x + r, y); ctx.arc(x, y, r, 0, 2 * Math.PI); }
 }
 

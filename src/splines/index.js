@@ -1,6 +1,7 @@
 // The spline core: pure functions over the plain curve objects of the document. No DOM.
 export { BASES, CURVE_TYPES, BASIS_OF_TYPE, changeOfBasis, coefficients, weights, invert, multiply } from './bases.js';
-export { structure, segmentCount, geometry, compile, locate, segmentsOfKey } from './segments.js';
+export { structure, segmentCount, geometry, compile, locate, segmentsOfKey, segmentBasis, segmentIntervals } from './segments.js';
+export { PARAMETERIZATIONS, PARAMETERIZATION_LABELS } from './parameterization.js';
 export { pointAt, tangentAt, curvatureVectorAt, segmentAt, sample } from './evaluate.js';
 export { toBeziers, segmentBezier, deCasteljau, bezierPart } from './bezier.js';
 export { convert, convertSteps } from './convert.js';

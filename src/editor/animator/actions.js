@@ -2,6 +2,7 @@
 // keys, playback, the transform tool.
 import { makeNode, nodeById, removeNode } from '../../doc/nodes.js';
 import { invertAffine, transformCurve } from '../../splines/index.js';
+import { constantSpeed } from './constantspeed.js';
 
 export function installAnimActions(editor, animator) {
   editor.defineAction('tool.transform', () => editor.setTool('transform'));
@@ -41,6 +42,24 @@ export function installAnimActions(editor, animator) {
       return;
     }
     deleteCurveOrKeys?.();
+  });
+  // Constant speed (issue 16): the selected node's position animation or path track re-timed so
+  // it travels its motion path at one speed (constantspeed.js); one undo step.
+  editor.defineAction('node.constantSpeed', () => {
+    const node = editor.selectedNode();
+    if (!node) { editor.notify('Select a node whose position is animated first: Constant speed re-times its motion.'); return; }
+    let r;
+    try { r = constantSpeed(editor.doc, node.id); } catch (err) {
+      editor.notify(`Constant speed was not applied: ${err.message}.`, 'error', { key: 'constant-speed' });
+      return;
+    }
+    if (!editor.apply(r.doc, 'Constant speed')) return;
+    editor.selectNode(node.id);
+    const speed = r.length / (r.span[1] - r.span[0]);
+    const how = r.kind === 'path'
+      ? 'its path keys are re-timed by the distance between them'
+      : `it now follows its motion path (a hidden curve, "${node.name} motion path") with a path track${r.exact ? '' : '; the path is fitted within 1e-9 of its size where its Bezier tracks had different handle times'}`;
+    editor.notify(`"${node.name}" moves at a constant ${speed.toPrecision(4)} units/s from ${r.span[0]} s to ${r.span[1]} s: ${how}. Undo restores it.`, 'info', { key: 'constant-speed' });
   });
   editor.defineAction('anim.addKey', () => animator.addKey());
   editor.defineAction('anim.prevKey', () => animator.prevKey());

@@ -63,6 +63,7 @@ const LEGEND = [
   ['Corner (C0)', '<rect x="3" y="3" width="8" height="8" fill="#fff" stroke="#2563eb" stroke-width="1.5"/>'],
   ['Aligned (G1)', '<path d="M7 1.6 12.4 7 7 12.4 1.6 7Z" fill="#fff" stroke="#2563eb" stroke-width="1.5"/>'],
   ['Smooth / matching derivatives (C1, C2)', '<circle cx="7" cy="7" r="4" fill="#fff" stroke="#2563eb" stroke-width="1.5"/>'],
+  ['Curvature (G2)', '<path d="M7 1.8 11.5 4.4 11.5 9.6 7 12.2 2.5 9.6 2.5 4.4Z" fill="#fff" stroke="#2563eb" stroke-width="1.5"/>'],
 ];
 
 const jointWord = (type, continuity) => {

@@ -10,7 +10,7 @@
 // The DOM is built once (and per basis once); an update returns early when the curve, segment
 // and t are the same objects and values, and otherwise writes only text nodes whose value
 // changed, so it stays cheap during drags.
-import { geometry, structure } from '../../splines/index.js';
+import { geometry, structure, segmentBasis } from '../../splines/index.js';
 import { mathSegment } from '../construction.js';
 import { h } from './math/dom.js';
 import { mathHeading } from './math/heading.js';
@@ -28,6 +28,15 @@ function sameGeometry(a, b) {
   if (!a || !b || a.length !== b.length) return false;
   for (let k = 0; k < a.length; k++) if (a[k][0] !== b[k][0] || a[k][1] !== b[k][1]) return false;
   return true;
+}
+
+// The segment's basis, or `previous` when it is the same matrix (a drag makes a new curve, and
+// with it new per-segment bases; the panel's per-basis structure need not be rebuilt for that).
+function sameBasis(b, previous) {
+  if (!previous || b === previous) return b;
+  if (b.label !== previous.label || b.matrix.length !== previous.matrix.length) return b;
+  for (let k = 0; k < b.matrix.length; k++) if (b.matrix[k] !== previous.matrix[k]) return b;
+  return previous;
 }
 
 export function mountMathPanel(root, ed) {
@@ -71,7 +80,8 @@ export function mountMathPanel(root, ed) {
     const t = Math.min(1, Math.max(0, Number(ed.mathT) || 0));
     // Fast path: nothing the panel shows can have changed.
     if (curve === last.curve && index === last.index && t === last.t) return;
-    const st = structure(curve), basis = st.basis;
+    // A centripetal or chordal Catmull-Rom segment has its own matrix (its knots): its basis.
+    const st = structure(curve), basis = sameBasis(segmentBasis(curve, index), last.basis);
     const G = geometry(curve, index);
     const refs = st.refs ? st.refs.subarray(4 * index, 4 * index + 4).join(',') : '';
     const head = `${curve.name}\u0000${st.count}\u0000${index}\u0000${curve.closed}\u0000${curve.keys.length}\u0000${refs}`;

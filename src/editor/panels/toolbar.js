@@ -15,6 +15,7 @@ const TYPE_LABEL = (t) => BASIS_OF_TYPE[t].label;
 export function mountToolbar(root, ed) {
   const $ = (sel) => root.querySelector(sel);
   const typeSelect = $('#curve-type'), contSelect = $('#continuity'), closedBox = $('#closed');
+  const paramSelect = $('#parameterization'), paramField = $('#parameterization-field');
   const typeLabel = typeSelect.parentElement.querySelector('span');
 
   root.addEventListener('click', (e) => {
@@ -87,11 +88,29 @@ export function mountToolbar(root, ed) {
     else ed.notify(`${TYPE_LABEL(type)} cannot represent this shape exactly: "${c.name}" is now the closest fit (it moved by up to ${deviation.toPrecision(3)} units). Undo restores it.`, 'warn', { key: 'convert' });
   }
 
+  // A Catmull-Rom curve's parameterization (issue 16): the same keys, knots spaced by the chords.
+  paramSelect?.addEventListener('change', () => {
+    const c = ed.selectedCurve();
+    giveBackKeys();
+    if (!c || c.type !== 'catmull-rom' || (c.parameterization ?? 'uniform') === paramSelect.value) return;
+    const sel = ed.copySelection();
+    ed.apply(setCurveProps(ed.doc, c.id, { parameterization: paramSelect.value }), `Parameterization: ${paramSelect.selectedOptions[0].textContent}`);
+    ed.select(sel.curveId, sel.keys);
+  });
+
   contSelect.addEventListener('change', () => {
     const c = ed.selectedCurve();
     if (!c || !ed.selection.keys.length || contSelect.value === 'mixed') return;
     const keys = ed.selection.keys;
-    ed.apply(setContinuityOf(ed.doc, c.id, keys, contSelect.value), 'Set continuity');
+    // Curvature (G2) cannot be had at an inflection: the edit is refused with the reason.
+    let doc;
+    try { doc = setContinuityOf(ed.doc, c.id, keys, contSelect.value); } catch (err) {
+      ed.notify(`The joint was not changed: ${err.message}.`, 'error', { key: 'continuity' });
+      sync();
+      giveBackKeys();
+      return;
+    }
+    ed.apply(doc, 'Set continuity');
     ed.select(c.id, keys);
     giveBackKeys();
   });
@@ -133,6 +152,12 @@ export function mountToolbar(root, ed) {
     if (gridSize && document.activeElement !== gridSize) gridSize.value = String(ed.options.gridSize);
     closedBox.disabled = !c;
     closedBox.checked = !!c?.closed;
+    if (paramSelect) {
+      const cr = c?.type === 'catmull-rom';
+      paramField.hidden = !cr;
+      paramSelect.disabled = !cr;
+      paramSelect.value = cr ? c.parameterization ?? 'uniform' : 'uniform';
+    }
     $('[data-action="reverse"]').disabled = !c;
     const opts = continuityOptions(c?.type ?? ed.options.newType);
     const values = c ? [...new Set(ed.selection.keys.map((i) => c.keys[i]?.continuity))] : [];

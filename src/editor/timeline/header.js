@@ -13,6 +13,10 @@ export const TRACK_TYPES = TRACK_KINDS.map((k) => [k.type, k.label]);
 export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
 /** [value, label] of the track's value before its first key and after its last (Blender's extrapolation, After Effects' loopOut types). */
 export const EXTRAPOLATION_OPTIONS = [['hold', 'Hold'], ['loop', 'Loop'], ['pingpong', 'Ping-pong']];
+// Catmull-Rom and B-spline tracks (issue 16): knots at the key times (smooth in time) or uniform
+// (version 2's motion); a Catmull-Rom track's slopes from the keys as points (time, value).
+export const TIMINGS = [['time', 'In time'], ['uniform', 'Per segment']];
+export const TRACK_PARAMETERIZATIONS = [['uniform', 'Uniform'], ['centripetal', 'Centripetal'], ['chordal', 'Chordal']];
 
 const group = (label, ...children) => {
   const g = h('div', { className: 'tl-group' }, ...children);
@@ -55,6 +59,8 @@ export function buildHeader(ctx) {
   const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
   easing.options[0].disabled = true;
   const extrapolation = select('Extrapolation', EXTRAPOLATION_OPTIONS, '');
+  const timing = select('Timing', TIMINGS, 'Timing: in time, the knots at the key times (a smooth key is smooth in time); per segment, each segment uniform in its own time (version 2: a hitch where keys are unevenly spaced)');
+  const knots = select('Track parameterization', TRACK_PARAMETERIZATIONS, 'How a Catmull-Rom track chooses the slope at a smooth key: the Catmull-Rom tangent of the keys as points (time, value), uniform, centripetal or chordal');
   // Graph: the graph editor (src/editor/graph) in place of the key rows; ctx.toggleGraph switches it.
   const graph = h('button', { type: 'button', className: 'ui-btn graph-toggle', textContent: 'Graph', title: 'Graph editor: the selected tracks as curves of value over time' });
   graph.setAttribute('aria-label', 'Graph');
@@ -66,7 +72,7 @@ export function buildHeader(ctx) {
     group('Keys', addKey, autoKey, onion),
     group('Animation', durationText, duration.label, fps.label),
     h('span', { className: 'tl-spacer' }),
-    group('Selected track', type, extrapolation, easing),
+    group('Selected track', type, extrapolation, easing, timing, knots),
     group('View', graph));
 
   home.addEventListener('click', () => animator.home());
@@ -107,6 +113,13 @@ export function buildHeader(ctx) {
     if (t && t.extrapolate !== mode) applyCommand(editor, (d) => setTrackProps(d, t.id, { extrapolate: mode }), `Extrapolation: ${label}`);
     sync({ doc: true });
   });
+  const setProp = (el, prop, name) => el.addEventListener('change', () => {
+    const t = ctx.selectedTrack();
+    if (t) applyCommand(editor, (d) => setTrackProps(d, t.id, { [prop]: el.value }), `${name}: ${el.selectedOptions[0].textContent}`);
+    sync({ doc: true });
+  });
+  setProp(timing, 'timing', 'Timing');
+  setProp(knots, 'parameterization', 'Parameterization');
   easing.addEventListener('change', () => {
     const preset = easing.value;
     easing.value = '';
@@ -157,6 +170,12 @@ export function buildHeader(ctx) {
       extrapolation.value = t ? t.extrapolate : 'hold';
       extrapolation.title = t ? 'Before the first key and after the last: hold the end values, loop the keyed span, or ping-pong it back and forth'
         : 'Select a track row to choose what it does before its first key and after its last (hold, loop, ping-pong)';
+      // Timing: Catmull-Rom and B-spline tracks; the parameterization: Catmull-Rom tracks.
+      const timed = t?.type === 'catmull-rom' || t?.type === 'bspline';
+      timing.hidden = !timed;
+      timing.value = timed ? t.timing ?? 'time' : 'time';
+      knots.hidden = t?.type !== 'catmull-rom';
+      knots.value = t?.type === 'catmull-rom' ? t.parameterization ?? 'uniform' : 'uniform';
       const targets = ctx.easingTargets();
       easing.disabled = !targets.size;
       easing.title = targets.size ? 'Ease the segments that start at the selected keys (a track that is not Bezier becomes Bezier)'

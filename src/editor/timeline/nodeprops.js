@@ -45,7 +45,11 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   addCurve.setAttribute('aria-label', 'Add selected curve to node');
   addCurve.addEventListener('click', () => editor.run('node.addCurve'));
   const path = buildPathProps({ editor });
-  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve, path.el);
+  // Constant speed (issue 16), under the Path part: re-times the node's position animation or path track.
+  const speed = h('button', { type: 'button', className: 'small np-add', textContent: 'Constant speed', title: 'Re-time the node’s motion so it travels its motion path at one speed (a position animation becomes a path track along the same path)' });
+  speed.setAttribute('aria-label', 'Constant speed');
+  speed.addEventListener('click', () => editor.run('node.constantSpeed'));
+  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve, path.el, speed);
   el.setAttribute('aria-label', 'Selected node');
   if (inspector) el.hidden = !editor.selectedNode();
 
@@ -208,6 +212,8 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     title.textContent = n ? 'Node' : 'Node';
     const c = editor.selectedCurve();
     addCurve.hidden = !n || !c || !!editor.nodeOfCurve(c.id);
+    // Shown when the node moves: a path track, or keys of Position x or y.
+    speed.hidden = !n || !['path', 'translate.x', 'translate.y'].some((ch) => (animator.trackFor(n.id, ch)?.keys.length ?? 0) >= 2);
     if (!n) return;
     if (what.doc || what.selection || what.node || what.tool || what.picking || changed) path.sync(n);
     if (changed) for (const f of fields) f.input.removeAttribute('aria-invalid');

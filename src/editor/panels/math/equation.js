@@ -25,7 +25,10 @@ export function mathEquation() {
   /** The structure that depends only on the basis: M, and the rows of G and of the coefficients. */
   function build(basis) {
     const n = basis.size, roles = basis.roles;
-    const { factor, entries } = matrixForm(basis.matrix);
+    // A centripetal or chordal segment's own matrix has no exact short form: 3 decimals, to fit.
+    const { factor, entries } = basis.intervals
+      ? { factor: null, entries: basis.matrix.map((v) => fmt(Math.round(v * 1e3) / 1e3)) }
+      : matrixForm(basis.matrix);
     matrixCaption.replaceChildren(`${basis.label} matrix: [a b c d]ᵀ = M · G`);
     const coefNames = ['a', 'b', 'c', 'd'].slice(4 - n);
     const rows = [];
