@@ -107,7 +107,7 @@ function retimePosition(doc, node, tx, ty, moving) {
   const L = arcLength(curve);
   if (!(L > 0)) throw new RangeError(`"${node.name}" does not move: there is no speed to make constant`);
   const track = {
-    id: newTrackId(doc), node: node.id, channel: 'path', type: 'linear', extrapolate: 'hold', curve: curve.id, orient: false,
+    id: newTrackId(doc), node: node.id, channel: 'path', type: 'linear', extrapolate: 'hold', curve: curve.id, orient: false, offset: [0, 0],
     keys: [{ time: from, value: 0, continuity: 'C0' }, { time: to, value: 1, continuity: 'C0' }],
   };
   const tracks = doc.animation.tracks.filter((t) => t !== tx && t !== ty);
