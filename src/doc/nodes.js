@@ -2,7 +2,7 @@
 // nodes, tracks and curves are shared with the input document, which is never mutated. Every
 // output is a valid document (restore(out) deep-equals out). Wrong arguments (an unknown id where
 // one is needed, a parent cycle, a value out of range) throw RangeError with a message for the user.
-import { bounds } from '../splines/index.js';
+import { bounds, transformCurve, affineScale, isIdentity } from '../splines/index.js';
 import { LIMITS } from './restore.js';
 import { FILL_RULES } from './scene.js';
 import { nodesOver } from './document.js';
@@ -88,6 +88,63 @@ function centreOf(curves) {
     x1 = Math.max(x1, b.max[0]); y1 = Math.max(y1, b.max[1]);
   }
   return [(x0 + x1) / 2 + 0, (y0 + y1) / 2 + 0];
+}
+
+/**
+ * The document with each curve of `ids` mapped by `mapOf(id)` (an affine matrix, or null for
+ * none): exactly, as every basis is affine-invariant. Stroke widths and dash lengths scale by the
+ * map's area scale (exact for a uniform scale), within the width limit, so a curve moved from one
+ * node's space into another's is drawn as before.
+ */
+export function mapCurves(doc, ids, mapOf) {
+  const want = ids instanceof Set ? ids : new Set(ids);
+  let changed = false;
+  const curves = doc.curves.map((c) => {
+    const m = want.has(c.id) ? mapOf(c.id) : null;
+    if (!m || isIdentity(m)) return c;
+    changed = true;
+    const k = affineScale(m), moved = transformCurve(c, m);
+    if (k === 1) return moved;
+    const style = { ...c.style, width: Math.min(LIMITS.maxWidth, c.style.width * k) };
+    if (Array.isArray(c.style.dash)) style.dash = c.style.dash.map((v) => v * k);
+    if (Number.isFinite(c.style.dashOffset)) style.dashOffset = c.style.dashOffset * k;
+    return { ...moved, style };
+  });
+  return changed ? { ...doc, curves } : doc;
+}
+
+/**
+ * Puts the curves `curveIds` into node `nodeId` after its own (in document order; each leaves the
+ * node it was in), each first mapped by `mapOf(id)` (see mapCurves) from where it was drawn into
+ * the node's space. Curves already in the node stay as they are.
+ */
+export function addCurvesToNode(doc, nodeId, curveIds, mapOf = () => null) {
+  const node = nodeById(doc, nodeId);
+  if (!node) throw new RangeError(`unknown node ${JSON.stringify(nodeId)}`);
+  const known = new Set(doc.curves.map((c) => c.id)), mine = new Set(node.shape.curves);
+  for (const id of curveIds) if (!known.has(id)) throw new RangeError(`unknown curve ${JSON.stringify(id)}`);
+  const wanted = new Set(curveIds.filter((id) => !mine.has(id)));
+  if (!wanted.size) return doc;
+  const order = doc.curves.filter((c) => wanted.has(c.id)).map((c) => c.id);
+  const out = mapCurves(doc, wanted, mapOf);
+  const nodes = releaseCurves(out.scene.nodes, wanted).map((n) => (n.id !== nodeId ? n : { ...n, shape: { ...n.shape, curves: [...n.shape.curves, ...order] } }));
+  return withNodes(out, nodes);
+}
+
+/**
+ * Moves curve `curveId` of node `nodeId` to position `to` (clamped) of the node's own curves,
+ * which is the order they are drawn in within the node.
+ */
+export function reorderNodeCurve(doc, nodeId, curveId, to) {
+  const node = nodeById(doc, nodeId);
+  const from = node ? node.shape.curves.indexOf(curveId) : -1;
+  if (from < 0) return doc;
+  const list = node.shape.curves.slice();
+  const target = Math.max(0, Math.min(list.length - 1, Math.trunc(to)));
+  if (target === from) return doc;
+  list.splice(from, 1);
+  list.splice(target, 0, curveId);
+  return withNodes(doc, doc.scene.nodes.map((n) => (n === node ? { ...n, shape: { ...n.shape, curves: list } } : n)));
 }
 
 /** `nodes` with the curves of `ids` taken out of their shapes (untouched nodes shared). */

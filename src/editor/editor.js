@@ -389,11 +389,12 @@ export class Editor {
 
   fitAll() {
     let box = this.boundsOf();
-    // An animation is framed by its scene (the page it plays on), with whatever lies outside.
+    // An animation is framed by its scene (the page it plays on), with whatever lies outside; a
+    // drawing with nothing visible yet by its page, so that what is drawn next lands on it (as
+    // Figma and Illustrator open a new file on its artboard).
     const sc = this.doc.scene;
-    if (sc?.nodes?.length && sc.width && sc.height) {
-      box = box ? { min: [Math.min(0, box.min[0]), Math.min(0, box.min[1])], max: [Math.max(sc.width, box.max[0]), Math.max(sc.height, box.max[1])] } : { min: [0, 0], max: [sc.width, sc.height] };
-    }
+    const page = sc?.width && sc?.height ? { min: [0, 0], max: [sc.width, sc.height] } : null;
+    if (page && (sc.nodes?.length || !box)) box = box ? unionBox([box, page]) : page;
     this.setCamera(box ? fitBox(box, this.viewport.width, this.viewport.height) : createCamera(-this.viewport.width / 2, -this.viewport.height / 2, 1));
   }
 

@@ -248,7 +248,9 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, width, height);
   const id = ed.selection.curveId;
-  const curve = id ? doc.curves.find((c) => c.id === id) : null;
+  // With the Transform tool the gizmo is the selection: a selected curve's outline and keys (a
+  // background the size of the page, say) are not drawn under it.
+  const curve = id && ed.tool !== 'transform' ? doc.curves.find((c) => c.id === id) : null;
   if (curve && !curve.hidden && ed.curveShown?.(curve.id) !== false) {
     if (!dynamic) {
       // The selected curve, outlined thinly so it reads as selected whatever its own style.
@@ -273,7 +275,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   const { width, height } = ed.viewport;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, width, height);
-  const doc = ed.doc, curve = ed.selectedCurve();
+  const doc = ed.doc, curve = ed.tool === 'transform' ? null : ed.selectedCurve(); // the gizmo alone (see drawKeysLayer)
   if (dynamic) {
     const c = doc.curves.find((x) => x.id === dynamic.curveId);
     if (c && !c.hidden) {

@@ -121,7 +121,7 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
   editor.on((what) => {
     if (what.camera || what.options || what.pose) cache = null; // the drag's cached scene was drawn for the old view or pose
     if (what.doc || what.camera || what.options || what.cancelled || what.committed || what.pose) request(true);
-    else request(false, !!what.selection);
+    else request(false, !!(what.selection || what.tool)); // the keys layer shows no curve keys with the gizmo
   });
 
   // --- pointer input --------------------------------------------------------------------------
@@ -136,6 +136,8 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
       shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
     };
   };
+  // The gizmo sizes its handles for a finger before the first touch on a touch-only device.
+  editor.coarsePointer = !!globalThis.matchMedia?.('(pointer: coarse)').matches;
   let activePointer = null;
   // Two fingers on a touch screen pinch and pan the view; the first finger's edit is cancelled.
   const touches = new Map();

@@ -6,7 +6,8 @@
 // else it stops on the last frame.
 import { poseAt, trackFor, keyTimes } from '../../anim/index.js';
 import { samePose } from '../../anim/pose.js';
-import { writeChannels, keyAll } from './keying.js';
+import { writeChannelsPlan, keyChannels, CHANNEL_NAMES } from './keying.js';
+import { movePivot, describeNotes } from './compensate.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../../doc/tracks.js';
 
 const defaultClock = () => performance.now() / 1000;
@@ -20,6 +21,7 @@ export class Animator {
     this.playing = false;
     this.speed = 1;
     this.autoKey = false;
+    this.parentKeepsPlace = true; // parenting keeps a node's place on screen (compensate.js)
     this.keySelection = []; // [{ trackId, index }]
     this.clipboard = null;
     this.listeners = new Set();
@@ -158,8 +160,12 @@ export class Animator {
   }
 
   // --- editing at the playhead ------------------------------------------------------------------
-  /** Write channel values of a node at the playhead (Auto-key decides keys or offsets). */
-  channelsDoc(base, nodeId, values) {
+  /**
+   * Write channel values of a node at the playhead (keying.js: an animated channel is keyed
+   * there; Auto-key decides for the others; `offset` moves animated tracks whole instead):
+   * { doc, keyed, added, offset, stored }.
+   */
+  channelsPlan(base, nodeId, values, { offset = false } = {}) {
     // A node riding a path track has its position from the path: translate edits would change
     // nothing on screen (and leave stored values that match nothing), so they are refused.
     if (('translate.x' in values || 'translate.y' in values) && trackFor(base, nodeId, 'path')) {
@@ -167,23 +173,59 @@ export class Animator {
       this.editor.notify('This node follows a path track: its position comes from the path (edit the path curve, or its track in the timeline).', 'info', { key: 'path-driven' });
       values = rest;
     }
-    return writeChannels(base, nodeId, values, { time: this.time, autoKey: this.autoKey });
+    return writeChannelsPlan(base, nodeId, values, { time: this.time, autoKey: this.autoKey, offset });
+  }
+
+  /** The document of channelsPlan. */
+  channelsDoc(base, nodeId, values, options) { return this.channelsPlan(base, nodeId, values, options).doc; }
+
+  /**
+   * Say what an edit did that a person might not expect: keys added to animated channels away
+   * from their keys, or whole tracks offset (plan: channelsPlan's result, after its commit).
+   */
+  sayWrite(plan) {
+    if (!plan) return;
+    const names = (list) => [...new Set(list.map((c) => CHANNEL_NAMES[c]))].join(', ');
+    const at = `${Number(this.time.toFixed(2))} s`;
+    if (plan.offset.length) {
+      this.editor.notify(`Offset the whole track of ${names(plan.offset)}: every key moved by the same amount (Ctrl or ⌘ held). Without it, a key is added at ${at}.`, 'info', { key: 'keying' });
+    } else if (plan.added.length) {
+      this.editor.notify(`Key added at ${at} to ${names(plan.added)}: an animated channel is keyed where it is edited, as in After Effects. Hold Ctrl (⌘) while dragging to offset its whole track instead.`, 'info', { key: 'keying' });
+    }
+  }
+
+  /** A node's pivot moved to `pivot`, its motion kept at every time (compensate.js): { doc, notes }. */
+  pivotPlan(base, nodeId, pivot) { return movePivot(base, nodeId, pivot, { time: this.time }); }
+
+  /** Say what a pivot move could not keep exactly (nothing when it kept everything). */
+  sayPivot(plan) {
+    const said = plan && describeNotes(plan.notes);
+    if (said) this.editor.notify(`Pivot moved; the picture stays where it was at ${Number(this.time.toFixed(2))} s. ${said}`, 'warn', { key: 'pivot' });
   }
 
   setChannels(nodeId, values, label = 'Transform node') {
-    let doc;
-    try { doc = this.channelsDoc(this.doc, nodeId, values); } catch (err) {
+    let plan;
+    try { plan = this.channelsPlan(this.doc, nodeId, values); } catch (err) {
       this.editor.notify(`That change was not made: ${err.message}.`, 'error');
       return;
     }
-    this.editor.apply(doc, label);
+    if (this.editor.apply(plan.doc, label)) this.sayWrite(plan);
   }
 
-  /** K: key the selected node's transform channels at the playhead. */
-  addKey() {
+  /**
+   * K: key the selected node's animated channels and those away from their rest value at the
+   * playhead; all (Shift+K): every channel. Returns whether a key was made.
+   */
+  addKey({ all = false } = {}) {
     const node = this.editor.selectedNode();
     if (!node) { this.editor.notify('Select a node to key (Make node with Ctrl+G turns selected curves into one).'); return false; }
-    this.editor.apply(keyAll(this.doc, node.id, this.time), 'Add key');
+    const { doc, channels } = keyChannels(this.doc, node.id, this.time, { all });
+    if (!channels.length) {
+      this.editor.notify(`Nothing to key: “${node.name}” is at rest (position 0, 0, rotation 0, scale 1, opacity 1) and has no animated channel. Shift+K keys every channel; each field’s key button in the inspector keys one.`, 'info', { key: 'keying' });
+      return false;
+    }
+    if (doc !== this.doc) this.editor.apply(doc, all ? 'Key all channels' : 'Add key');
+    this.editor.notify(`Keyed ${channels.map((c) => CHANNEL_NAMES[c]).join(', ')} at ${Number(this.time.toFixed(2))} s.`, 'info', { key: 'keying' });
     return true;
   }
 

@@ -1,9 +1,12 @@
-// Writing a node's channels at the playhead, as a person transforms it (gizmo, numeric fields).
-// Pure doc -> doc. A channel without a track stores its value on the node, unless Auto-key is
-// on: then it gets a track with a key at the playhead. An animated channel gets a key at the
-// playhead with Auto-key on; with it off, the whole track is offset by the change, so moving an
-// animated node moves its motion instead of being undone by the next frame (what a person means
-// when they drag something that is keyed elsewhere).
+// Writing a node's channels at the playhead, as a person transforms it (gizmo, numeric fields,
+// arrows), and keying them (K). Pure doc -> doc.
+// The rule is After Effects' once a property's stopwatch is on: an animated channel (one with a
+// track) gets a key at the playhead, whether or not a key was there and whether or not Auto-key
+// is on, so an edit never moves keys elsewhere without a word. Auto-key decides only for channels
+// not yet animated: on, the change makes their track with a key at the playhead; off, it is
+// stored on the node. Offsetting a whole track (every key by the same amount) is an explicit
+// choice (`offset`: the gizmo with Ctrl or ⌘ held), and the caller says so.
+// Only channels whose value changes are written (no stray keys, no flat tracks).
 import { setKey } from '../../doc/tracks.js';
 import { setNodeProps } from '../../doc/nodes.js';
 import { trackFor, channelValue } from '../../anim/index.js';
@@ -12,6 +15,14 @@ import { trackFor, channelValue } from '../../anim/index.js';
 const CHANNEL_PROP = Object.freeze({
   'translate.x': ['translate', 0], 'translate.y': ['translate', 1], rotate: ['rotate', -1],
   'scale.x': ['scale', 0], 'scale.y': ['scale', 1], opacity: ['opacity', -1],
+});
+
+/** Each channel's rest value: what a node made by Make node has. */
+export const REST = Object.freeze({ 'translate.x': 0, 'translate.y': 0, rotate: 0, 'scale.x': 1, 'scale.y': 1, opacity: 1 });
+
+/** The channels' names in messages. */
+export const CHANNEL_NAMES = Object.freeze({
+  'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation', 'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path',
 });
 
 /** Add dv to every value of a track (handles travel with their keys). */
@@ -29,21 +40,29 @@ export function offsetTrack(doc, trackId, dv) {
   return { ...doc, animation: { ...doc.animation, tracks } };
 }
 
+const SAME_TIME = 1e-9;
+
 /**
- * The document with `values` ({ channel: value }) written for node `nodeId` at `time`.
- * Channels whose value does not change are left alone (no stray keys).
+ * `values` ({ channel: value }) written for node `nodeId` at `time`: { doc, keyed, added, offset,
+ * stored }, each a list of channels: keyed at the playhead, of which `added` got a key where an
+ * animated track had none (an edit away from its keys), offset as whole tracks, stored on the node.
  */
-export function writeChannels(doc, nodeId, values, { time, autoKey = false, eps = 1e-12 } = {}) {
+export function writeChannelsPlan(doc, nodeId, values, { time, autoKey = false, offset = false, eps = 1e-12 } = {}) {
   let out = doc;
-  const props = {};
+  const props = {}, keyed = [], added = [], offsetList = [], stored = [];
   for (const [channel, value] of Object.entries(values)) {
     if (!CHANNEL_PROP[channel] || !Number.isFinite(value)) continue;
     const now = channelValue(doc, nodeId, channel, time);
+    if (Math.abs(now - value) <= eps * Math.max(1, Math.abs(value))) continue;
     const track = trackFor(out, nodeId, channel);
-    if (Math.abs(now - value) <= eps * Math.max(1, Math.abs(value)) && !(autoKey && track)) continue;
-    if (autoKey) out = setKey(out, nodeId, channel, time, value);
-    else if (track) out = offsetTrack(out, track.id, value - now);
-    else {
+    if (track && offset) {
+      out = offsetTrack(out, track.id, value - now);
+      offsetList.push(channel);
+    } else if (track || autoKey) {
+      if (track && !track.keys.some((k) => Math.abs(k.time - time) <= SAME_TIME)) added.push(channel);
+      out = setKey(out, nodeId, channel, time, value);
+      keyed.push(channel);
+    } else {
       const [prop, i] = CHANNEL_PROP[channel];
       if (i < 0) props[prop] = value;
       else {
@@ -52,17 +71,35 @@ export function writeChannels(doc, nodeId, values, { time, autoKey = false, eps 
         base[i] = value;
         props[prop] = base;
       }
+      stored.push(channel);
     }
   }
   if (Object.keys(props).length) out = setNodeProps(out, nodeId, props);
-  return out;
+  return { doc: out, keyed, added, offset: offsetList, stored };
 }
 
-/** Keys for every transform channel of the node at `time` (K): its values there, as they are. */
-export function keyAll(doc, nodeId, time, channels = ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y']) {
+/** The document of writeChannelsPlan (channels whose value does not change are left alone). */
+export const writeChannels = (doc, nodeId, values, options) => writeChannelsPlan(doc, nodeId, values, options).doc;
+
+/**
+ * K: keys at `time` for the node's channels that are animated or differ from their rest value
+ * (REST), at their values there, so nothing moves and no flat track is made; `all` (Shift+K):
+ * every transform channel and opacity. A node on a path track keys the path's progress, not its
+ * translate (the path overrides it). Returns { doc, channels } (channels keyed, in order).
+ */
+export function keyChannels(doc, nodeId, time, { all = false } = {}) {
+  const onPath = !!trackFor(doc, nodeId, 'path');
+  const list = Object.keys(REST).filter((ch) => !(onPath && ch.startsWith('translate.')));
+  if (onPath) list.push('path');
+  const channels = list.filter((ch) => {
+    if (trackFor(doc, nodeId, ch)) return true;
+    if (ch === 'path') return false;
+    return all || Math.abs(channelValue(doc, nodeId, ch, time) - REST[ch]) > 1e-12;
+  });
   let out = doc;
-  const list = [...channels];
-  if (trackFor(doc, nodeId, 'opacity') && !list.includes('opacity')) list.push('opacity');
-  for (const ch of list) out = setKey(out, nodeId, ch, time, channelValue(doc, nodeId, ch, time));
-  return out;
+  for (const ch of channels) out = setKey(out, nodeId, ch, time, channelValue(doc, nodeId, ch, time));
+  return { doc: out, channels };
 }
+
+/** keyChannels' document with every transform channel keyed (kept for scripts: `keyAll`). */
+export const keyAll = (doc, nodeId, time) => keyChannels(doc, nodeId, time, { all: true }).doc;

@@ -5,7 +5,7 @@
 // the playhead; clicking it adds or removes that key. Built once: a field being typed in is never
 // rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
 // Below them, the Path part (pathprops.js): Follow path and its settings.
-import { setNodeProps, setParent } from '../../doc/nodes.js';
+import { setNodeProps } from '../../doc/nodes.js';
 import { setKey, removeKeys } from '../../doc/tracks.js';
 import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
@@ -28,20 +28,25 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   const none = h('p', { className: 'hint', textContent: 'Select a node to edit its position, rotation, scale and opacity.' });
   const parent = h('select', { className: 'np-select', title: 'The node this one moves with' });
   parent.setAttribute('aria-label', 'Parent');
+  // Parenting keeps the node's place on screen (animator.parentKeepsPlace; compensate.js).
+  const keepPlace = h('input', { type: 'checkbox', checked: animator.parentKeepsPlace !== false });
+  keepPlace.setAttribute('aria-label', 'Keep place when parenting');
+  keepPlace.addEventListener('change', () => { animator.parentKeepsPlace = keepPlace.checked; });
+  const keepLabel = h('label', { className: 'check np-keep', title: 'Keep the node where it is on screen when its parent changes (its transform and keys are recomputed). Alt while dropping a row in the Nodes list does the opposite.' }, keepPlace, 'Keep place');
   const fill = h('select', { className: 'np-select', title: 'How the node’s closed curves fill together' });
   fill.setAttribute('aria-label', 'Fill rule');
   for (const [v, t] of [['', 'None'], ['nonzero', 'Nonzero'], ['evenodd', 'Even-odd']]) fill.append(h('option', { value: v, textContent: t }));
 
   const fields = FIELDS.map(([label, kind, key, component, step]) => makeField(label, kind, key, component, step));
   const grid = h('div', { className: 'np-grid' },
-    h('span', { className: 'np-label', textContent: 'Parent' }), h('div', { className: 'np-wide' }, parent));
+    h('span', { className: 'np-label', textContent: 'Parent' }), h('div', { className: 'np-wide np-parent' }, parent, keepLabel));
   for (const [label, idx] of ROWS) {
     const cells = idx.map((i) => fields[i].cell);
     grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...cells));
   }
   grid.append(h('span', { className: 'np-label', textContent: 'Fill rule' }), h('div', { className: 'np-wide' }, fill));
   // A free curve selected beside the node can join it (a letter's counter, a second part).
-  const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curve into this node, where it is on screen' });
+  const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curves into this node, where they are on screen' });
   addCurve.setAttribute('aria-label', 'Add selected curve to node');
   addCurve.addEventListener('click', () => editor.run('node.addCurve'));
   const path = buildPathProps({ editor });
@@ -118,7 +123,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     if (f.kind === 'pivot') {
       const pivot = n.pivot.slice();
       pivot[f.component] = v;
-      applyCommand(editor, (d) => setNodeProps(d, n.id, { pivot }), 'Move pivot');
+      editor.run('node.pivot', n.id, pivot); // the picture stays where it is (compensate.js)
     } else {
       try { animator.setChannels(n.id, { [f.key]: v }, `Set ${f.label}`); } catch (err) {
         editor.notify(`${f.label} was not set: ${err.message}.`, 'error', { key: 'node-field' });
@@ -190,7 +195,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     const n = node();
     if (!n) return;
     const to = parent.value || null;
-    applyCommand(editor, (d) => setParent(d, n.id, to), to ? 'Set parent' : 'Clear parent');
+    editor.run('node.parent', n.id, to, { keep: keepPlace.checked });
     sync({ doc: true });
   });
   fill.addEventListener('change', () => {
@@ -210,8 +215,11 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     // In the inspector the section shows only for a selected node (the Curve section follows it).
     if (inspector) el.hidden = !n;
     title.textContent = n ? 'Node' : 'Node';
-    const c = editor.selectedCurve();
-    addCurve.hidden = !n || !c || !!editor.nodeOfCurve(c.id);
+    // Every selected curve not in this node can join it (from another node too, keeping its place).
+    const adding = n ? editor.selectedCurves().filter((c) => editor.nodeOfCurve(c.id)?.id !== n.id).length : 0;
+    addCurve.hidden = !adding;
+    addCurve.textContent = adding > 1 ? `Add ${adding} selected curves` : 'Add selected curve';
+    addCurve.setAttribute('aria-label', adding > 1 ? `Add selected curves to node (${adding})` : 'Add selected curve to node');
     // Shown when the node moves: a path track, or keys of Position x or y.
     speed.hidden = !n || !['path', 'translate.x', 'translate.y'].some((ch) => (animator.trackFor(n.id, ch)?.keys.length ?? 0) >= 2);
     if (!n) return;

@@ -1,9 +1,9 @@
 // The Nodes panel (left sidebar, under Curves): the scene's nodes as a hierarchy, with Make node
 // (Ctrl+G), select, rename (double-click or F2), hide, delete, parent by dragging a row onto
-// another (onto empty space: top level); the selected node's fields (nodeprops.js) go in the
+// another (onto empty space: top level; the node keeps its place on screen, Alt: it does not); the selected node's fields (nodeprops.js) go in the
 // inspector (propsRoot), or below the list.
 // Rows are keyed by id and touched only when what they show changed; names via textContent.
-import { setNodeProps, removeNode, setParent } from '../../doc/nodes.js';
+import { setNodeProps, removeNode } from '../../doc/nodes.js';
 import { h, iconButton, applyCommand } from './dom.js';
 import { nodeTree, canParent } from './model.js';
 import { buildNodeProps } from './nodeprops.js';
@@ -205,8 +205,9 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     if (d.target === undefined) return;
     const n = nodeOf(d.id);
     if (!n || n.parent === d.target) return;
-    const label = d.target ? `Put “${n.name}” inside “${nodeOf(d.target)?.name}”` : `Move “${n.name}” to the top level`;
-    applyCommand(editor, (doc) => setParent(doc, d.id, d.target), label, 'Not parented');
+    // The node keeps its place on screen (Blender's keep transform); Alt while dropping parents
+    // it as it is, so that it moves with its new parent (the Keep place checkbox flips both).
+    editor.run('node.parent', d.id, d.target, { keep: animator.parentKeepsPlace !== e.altKey });
   });
   window.addEventListener('pointercancel', () => endDrag());
   window.addEventListener('keydown', (e) => { if (drag?.active && e.key === 'Escape') { e.stopPropagation(); endDrag(); } }, true);

@@ -1,18 +1,25 @@
 // What the buttons of a Curves row do: select (Shift / Ctrl adds or removes), rename (also on a
-// double-click of the name), hide / show, move up / down, delete. Each edit is one undo entry.
-// Clicks are handled once, on the list, for every row.
-import { setCurveProps, reorderCurve, removeCurve, curveIndex, curveById } from '../../../doc/commands.js';
+// double-click of the name), hide / show, move up / down, delete; and of a node row: select the
+// node, move it up / down. Each edit is one undo entry. Clicks are handled once, on the list, for
+// every row. Up and down follow the drawing order (items.js): a free curve or a node passes the
+// item above or below it, a curve inside a node moves within the node.
+import { setCurveProps, removeCurve, curveById } from '../../../doc/commands.js';
+import { moveInDrawing } from './items.js';
 
-/** Up in the list is later in doc.curves (drawn on top). */
-function move(ed, id, step) {
-  const i = curveIndex(ed.doc, id);
-  const to = i + step;
-  if (i < 0 || to < 0 || to >= ed.doc.curves.length) return;
-  ed.apply(reorderCurve(ed.doc, id, to), 'Reorder curves');
+function move(ed, key, step) {
+  const doc = moveInDrawing(ed.doc, key, step);
+  if (doc !== ed.doc) ed.apply(doc, 'Reorder curves');
 }
 
 export function rowActions(list, ed, startRename) {
   list.addEventListener('click', (e) => {
+    const nodeRow = e.target.closest('.curve-node');
+    if (nodeRow) {
+      const id = nodeRow.dataset.nodeRow, act = e.target.closest('button')?.dataset.act ?? 'node';
+      if (!ed.doc.scene.nodes.some((n) => n.id === id)) return;
+      if (act === 'node') { ed.select(null); ed.selectNode(id); } else if (act === 'up') move(ed, id, +1); else if (act === 'down') move(ed, id, -1);
+      return;
+    }
     const li = e.target.closest('.curve-row');
     const id = li?.dataset.id;
     if (!id || !curveById(ed.doc, id)) return;

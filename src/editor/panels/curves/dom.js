@@ -16,9 +16,10 @@ const ICONS = {
   up: ['M8 13V3.5', 'M4 7.5 8 3.5l4 4'],
   down: ['M8 3v9.5', 'M4 8.5l4 4 4-4'],
   trash: ['M2.5 4.5h11', 'M6.5 4.5V2.75h3V4.5', 'M4 4.5l.7 9h6.6l.7-9', 'M6.75 7v4M9.25 7v4'],
+  group: ['M2.5 2.5h5v5h-5z', 'M8.5 8.5h5v5h-5z', 'M5 7.5V11h3.5'],
 };
 
-function icon(name) {
+export function icon(name) {
   const svg = document.createElementNS(SVG_NS, 'svg');
   svg.setAttribute('viewBox', '0 0 16 16');
   svg.setAttribute('width', '14');

@@ -1,6 +1,6 @@
 // The keyboard in the Curves list. The list is one tab stop (roving tabindex: only the current
 // control has tabindex 0). Up/Down (Home/End) go from row to row in the same column and select
-// that curve; Left/Right go along the controls of a row; F2 on a name renames it.
+// that curve (or node, on a node's row); Left/Right go along the controls of a row; F2 on a name renames it.
 
 // The controls of a row in order, for the arrow keys (a name hidden by a rename is skipped).
 const rowControls = (li) => [...li.querySelectorAll('button')].filter((x) => !x.hidden);
@@ -18,7 +18,7 @@ export function rovingTabStop(list) {
   };
   list.addEventListener('focusin', (e) => {
     const b = e.target.closest('button');
-    if (b && b.closest('.curve-row')) stop.set(b);
+    if (b && b.closest('.curve-row, .curve-node')) stop.set(b);
   });
   return stop;
 }
@@ -27,8 +27,8 @@ export function rovingTabStop(list) {
 export function listKeys(list, ed, stop, startRename) {
   list.addEventListener('keydown', (e) => {
     const name = e.target.closest('.name');
-    if (name && e.key === 'F2') { e.preventDefault(); startRename(name.closest('.curve-row').dataset.id); return; }
-    const b = e.target.closest('button'), li = b?.closest('.curve-row');
+    if (name && e.key === 'F2' && name.closest('.curve-row')) { e.preventDefault(); startRename(name.closest('.curve-row').dataset.id); return; }
+    const b = e.target.closest('button'), li = b?.closest('.curve-row, .curve-node');
     if (!b || !li || e.ctrlKey || e.metaKey || e.altKey) return;
     const cols = rowControls(li), col = Math.max(0, cols.indexOf(b));
     let row = null, target = null;
@@ -45,6 +45,7 @@ export function listKeys(list, ed, stop, startRename) {
       const rc = rowControls(row);
       target = rc[Math.min(col, rc.length - 1)];
       if (row.dataset.id && ed.selection.curveId !== row.dataset.id) ed.select(row.dataset.id, []);
+      else if (row.dataset.nodeRow && ed.selectedNodeId !== row.dataset.nodeRow) { ed.select(null); ed.selectNode(row.dataset.nodeRow); }
     }
     if (target) { stop.set(target); target.focus(); target.scrollIntoView?.({ block: 'nearest' }); }
   });

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { Editor } from '../../../../src/editor/editor.js';
 import { Store } from '../../../../src/doc/store.js';
 import { Animator } from '../../../../src/editor/animator/animator.js';
-import { writeChannels, offsetTrack } from '../../../../src/editor/animator/keying.js';
+import { writeChannels, writeChannelsPlan, offsetTrack, keyChannels } from '../../../../src/editor/animator/keying.js';
 import { checkAnimation } from '../../../../src/doc/scene.js';
 import { restore } from '../../../../src/doc/restore.js';
 import { valueAt } from '../../../../src/anim/index.js';
@@ -93,14 +93,29 @@ describe('animator: playback from the clock', () => {
 });
 
 describe('animator: writing channels at the playhead', () => {
-  test('without Auto-key a static channel is stored on the node; an animated one is offset whole', () => {
+  test('without Auto-key a static channel is stored on the node; an animated one is keyed at the playhead', () => {
     const doc = animated();
     const a = writeChannels(doc, 'n1', { rotate: 30 }, { time: 1 });
     assert.equal(a.scene.nodes[0].rotate, 30);
     assert.equal(a.animation.tracks.length, 1, 'no track made');
-    const b = writeChannels(doc, 'n1', { 'translate.x': 150 }, { time: 1 });
-    assert.deepEqual(b.animation.tracks[0].keys.map((k) => k.value), [50, 250], 'value at 1 s was 100: +50 everywhere');
-    assert.deepEqual(restore(b), b);
+    const b = writeChannelsPlan(doc, 'n1', { 'translate.x': 150 }, { time: 1 });
+    assert.deepEqual(b.doc.animation.tracks[0].keys.map((k) => [k.time, k.value]), [[0, 0], [1, 150], [2, 200]], 'issue 15.4: the other keys stay where they were');
+    assert.deepEqual(b.added, ['translate.x'], 'reported: a key where the track had none');
+    assert.deepEqual(restore(b.doc), b.doc);
+  });
+
+  test('offset (Ctrl while dragging) moves an animated track whole, and says so', () => {
+    const b = writeChannelsPlan(animated(), 'n1', { 'translate.x': 150 }, { time: 1, offset: true });
+    assert.deepEqual(b.doc.animation.tracks[0].keys.map((k) => k.value), [50, 250], 'value at 1 s was 100: +50 everywhere');
+    assert.deepEqual(b.offset, ['translate.x']);
+    const c = writeChannelsPlan(animated(), 'n1', { rotate: 10 }, { time: 1, offset: true });
+    assert.equal(c.doc.scene.nodes[0].rotate, 10, 'a static channel is stored either way');
+  });
+
+  test('a key at the playhead is replaced, not added', () => {
+    const b = writeChannelsPlan(animated(), 'n1', { 'translate.x': 20 }, { time: 2 });
+    assert.deepEqual(b.doc.animation.tracks[0].keys.map((k) => [k.time, k.value]), [[0, 0], [2, 20]]);
+    assert.deepEqual(b.added, []);
   });
 
   test('with Auto-key, a change keys the channel at the playhead (making its track)', () => {
@@ -129,16 +144,34 @@ describe('animator: writing channels at the playhead', () => {
     assert.deepEqual(out.animation.tracks[0].keys.map((k) => [k.value, k.in[1], k.out[1]]), [[10, 10, 10], [100, 100, 100]]);
   });
 
-  test('K keys every transform channel of the selected node at the playhead, as they are', () => {
+  test('K keys the animated channels and those away from rest; Shift+K keys all; nothing moves', () => {
     const { animator, editor } = setup();
     animator.setTime(1);
     editor.selectNode('n1');
     assert.equal(animator.addKey(), true);
-    const chans = editor.doc.animation.tracks.map((t) => t.channel).sort();
-    assert.deepEqual(chans, ['rotate', 'scale.x', 'scale.y', 'translate.x', 'translate.y']);
-    approx(editor.pose.n1.matrix, [1, 0, 0, 1, 100, 0], 1e-12, 'keying changes nothing on screen');
+    assert.deepEqual(editor.doc.animation.tracks.map((t) => t.channel), ['translate.x'], 'issue 15.14: no flat tracks of channels at rest');
     editor.undo();
-    assert.equal(editor.doc.animation.tracks.length, 1);
+    editor.apply(writeChannels(editor.doc, 'n1', { rotate: 30, 'scale.y': 2 }, { time: 1 }), 'set');
+    assert.equal(animator.addKey(), true);
+    assert.deepEqual(editor.doc.animation.tracks.map((t) => t.channel).sort(), ['rotate', 'scale.y', 'translate.x']);
+    const before = editor.pose.n1.matrix.slice();
+    assert.equal(animator.addKey({ all: true }), true);
+    assert.deepEqual(editor.doc.animation.tracks.map((t) => t.channel).sort(), ['opacity', 'rotate', 'scale.x', 'scale.y', 'translate.x', 'translate.y']);
+    animator.setTime(1);
+    approx(editor.pose.n1.matrix, before, 1e-12, 'keying changes nothing on screen');
+  });
+
+  test('K on a node at rest with nothing animated keys nothing and says why', () => {
+    const doc = restore({ format: 'spline-studio', version: 2, curves: [square('c1')], scene: { nodes: [{ id: 'n1', name: 'Box', shape: { curves: ['c1'] } }] } });
+    const { animator, editor } = setup(doc);
+    const said = [];
+    editor.on((w) => { if (w.message) said.push(w.message.text); });
+    editor.selectNode('n1');
+    assert.equal(animator.addKey(), false);
+    assert.equal(editor.doc.animation.tracks.length, 0);
+    assert.match(said.join(' '), /Nothing to key.*Shift\+K/);
+    assert.deepEqual(keyChannels(doc, 'n1', 0).channels, []);
+    assert.equal(keyChannels(doc, 'n1', 0, { all: true }).channels.length, 6);
   });
 });
 
