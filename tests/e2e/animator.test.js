@@ -47,7 +47,7 @@ test('draw a curve, make a node, key it with the gizmo at two times, scrub: it m
 
   await page.getByRole('button', { name: 'Auto-key' }).click();
   await scrubTo(page, 0);
-  await page.keyboard.press('k');
+  await page.keyboard.press('Shift+K'); // every channel: K alone keys nothing on a node at rest (issue 15.14)
   await scrubTo(page, 1);
   await dragWorld(page, [0, 0], [150, 0]); // drag the body of the node
   doc = await getDoc(page);

@@ -209,11 +209,12 @@ test('fields show the value at the playhead and keep focus while typing; pivot a
   assert.ok(await rot.evaluate((el) => el === document.activeElement));
   await rot.press('Escape');
   assert.equal(await rot.inputValue(), '67.5');
-  // With Auto-key off an animated channel is offset as a whole.
+  // An animated channel is keyed at the playhead, with Auto-key off too (issue 15.4, as After
+  // Effects once the stopwatch is on); its other keys stay.
   await rot.fill('77.5');
   await rot.press('Enter');
   const t1 = (await getDoc(page)).animation.tracks.find((t) => t.id === 't1');
-  assert.deepEqual(t1.keys.map((k) => k.value), [10, 100]);
+  assert.deepEqual(t1.keys.map((k) => [k.time, k.value]), [[0, 0], [1.5, 77.5], [2, 90]]);
 
   const px = panel(page).getByRole('textbox', { name: 'Pivot x' });
   await px.fill('7');

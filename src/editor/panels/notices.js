@@ -106,6 +106,9 @@ export function showShortcuts(dialog, shortcuts) {
     [['F2', 'double-click'], 'Rename the curve of the focused row'],
     [['Tab', 'Shift + Tab'], 'On the canvas: the next / previous key of the selected curve (with none selected, Tab selects the first curve); elsewhere: the next control (Space or Enter presses it)'],
     [['A (Add point tool)'], 'Add a key from the keyboard: a new curve at the centre, then each next key to the right; arrows move it, Enter ends'],
+    [['Alt + drag the pivot (Transform)'], 'Move the pivot, keeping the picture in place at every time'],
+    [[`${mod} + drag (Transform)`], 'Offset an animated channel\'s whole track instead of keying it at the playhead'],
+    [['Alt while dropping a node row'], 'Parent without keeping the node\'s place on screen'],
   ];
   for (const [k, v] of extra) addRow(k, v);
   const hint = document.createElement('p'); hint.className = 'hint'; hint.textContent = 'Esc or a click outside closes this list.';
