@@ -49,7 +49,7 @@ export function buildHeader(ctx) {
   const onion = iconButton('Onion skin', 'onion', { title: 'Onion skin: ghosts of earlier (red) and later (green) frames (O)' });
   const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
   const time = h('span', { className: 'tl-time', title: 'Current time' });
-  const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s transform at the playhead (K)' });
+  const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
   const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key: changes to a node make keys at the playhead' });
   const duration = numberField('Duration', 's', 'Length of the animation in seconds');
   const fps = numberField('Frames per second', 'fps', 'Frames per second (1 to 240)');
@@ -85,7 +85,7 @@ export function buildHeader(ctx) {
   nextKey.addEventListener('click', () => animator.nextKey());
   onion.addEventListener('click', () => animator.setOnion({ on: !animator.onion.on }));
   speed.addEventListener('change', () => animator.setSpeed(Number(speed.value)));
-  addKey.addEventListener('click', () => animator.addKey());
+  addKey.addEventListener('click', (e) => animator.addKey({ all: e.shiftKey }));
   autoKey.addEventListener('click', () => animator.setAutoKey(!animator.autoKey));
   graph.addEventListener('click', () => ctx.toggleGraph?.());
 
