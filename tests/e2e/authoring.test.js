@@ -360,7 +360,7 @@ test('at 390 x 844 with a finger, a drag from inside the small ball moves it (no
 
     // A corner handle sits outside the ball's box, a finger's size away: dragging it scales.
     const corner = await page.evaluate(async () => {
-      const { gizmoOf } = await import('/src/editor/tools/transform.js');
+      const { gizmoOf } = await import('/src/editor/tools/gizmo.js');
       const g = gizmoOf(window.app.editor, { touch: true }), h = g.handles.find((x) => x.c[0] === g.box.max[0] && x.c[1] === g.box.max[1]);
       const inside = (await import('/src/editor/boxmath.js')).insideQuad(g.corners, h.s);
       const r = document.querySelector('#overlay').getBoundingClientRect();

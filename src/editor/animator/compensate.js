@@ -18,7 +18,7 @@
 import { setParent, setNodeProps, nodeById } from '../../doc/nodes.js';
 import { poseAt, trackFor, cosSin, valueAt } from '../../anim/index.js';
 import { invertAffine, multiplyAffine } from '../../splines/index.js';
-import { mapTrack, sameStructure, combineTracks, resampleTrack, pieceTimes } from './resample.js';
+import { sameStructure, combineTracks, resampleTrack, pieceTimes } from './resample.js';
 
 const TOL = { 'translate.x': 1e-3, 'translate.y': 1e-3, rotate: 1e-3, 'scale.x': 1e-6, 'scale.y': 1e-6, opacity: 1e-6 };
 const LABEL = { 'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation', 'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity' };
