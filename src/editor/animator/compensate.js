@@ -150,7 +150,8 @@ function linearPlans(from, node, L, notes) {
  * The node's local transform L(t) replaced by C · L(t) at every time (C a 2-D affine matrix), its
  * opacity multiplied by `alpha`: { doc, notes }. Notes: { channel, added, worst, exact } per
  * resampled channel, { skew } / { skewAnimated } where a skew was dropped, { path } when a path
- * track places the node (its position then cannot be kept), { clamped } for opacity past 1.
+ * track places the node under a turned or scaled change (its offset keeps the position at `time`
+ * only), { clamped } for opacity past 1.
  */
 export function applyToNode(doc, nodeId, C, { time = 0, alpha = 1, into = doc } = {}) {
   const node = nodeById(doc, nodeId);
@@ -158,8 +159,16 @@ export function applyToNode(doc, nodeId, C, { time = 0, alpha = 1, into = doc } 
   const notes = [];
   const [a, b, c, d, e, f] = C, [px, py] = node.pivot;
   const plans = [];
-  if (animatedTrack(doc, nodeId, 'path')) notes.push({ path: true });
-  else {
+  const path = animatedTrack(doc, nodeId, 'path');
+  let offset = null;
+  if (path) {
+    // The path places the pivot (translate = point - pivot + offset, the curve read in the
+    // parent's space): the offset takes the position's change at `time`. Exact at every time when
+    // C only translates; otherwise the path itself is seen through the new parent (said).
+    const [tx, ty] = poseAt(doc, time)[nodeId].translate, o = path.offset ?? [0, 0];
+    offset = [o[0] + a * (tx + px) + c * (ty + py) + e - px - tx, o[1] + b * (tx + px) + d * (ty + py) + f - py - ty];
+    if (!(a === 1 && b === 0 && c === 0 && d === 1)) notes.push({ path: true });
+  } else {
     plans.push({ out: 'translate.x', sources: [['translate.x', a], ['translate.y', c]], beta: e + a * px + c * py - px });
     plans.push({ out: 'translate.y', sources: [['translate.x', b], ['translate.y', d]], beta: f + b * px + d * py - py });
   }
@@ -170,7 +179,13 @@ export function applyToNode(doc, nodeId, C, { time = 0, alpha = 1, into = doc } 
     if ((t ? Math.max(...t.keys.map((k) => k.value)) : node.opacity) * alpha > 1 + 1e-12) notes.push({ clamped: true });
   }
   const r = writePlans(doc, into, nodeId, plans, time);
-  return { doc: r.doc, notes: [...notes, ...r.notes] };
+  return { doc: offset ? withPathOffset(r.doc, nodeId, offset) : r.doc, notes: [...notes, ...r.notes] };
+}
+
+/** The document with node `nodeId`'s path track moved by `offset` (its `offset` replaced). */
+function withPathOffset(doc, nodeId, offset) {
+  const tracks = doc.animation.tracks.map((t) => (t.node === nodeId && t.channel === 'path' ? { ...t, offset: [offset[0] + 0, offset[1] + 0] } : t));
+  return { ...doc, animation: { ...doc.animation, tracks } };
 }
 
 /**
@@ -208,7 +223,17 @@ export function movePivot(doc, id, pivot, { time = 0 } = {}) {
   const dx = pivot[0] - node.pivot[0], dy = pivot[1] - node.pivot[1];
   const moved = setNodeProps(doc, id, { pivot });
   if (dx === 0 && dy === 0) return { doc: moved, notes: [] };
-  if (animatedTrack(doc, id, 'path')) return { doc: moved, notes: [{ path: true }] };
+  const path = animatedTrack(doc, id, 'path');
+  if (path) {
+    // translate = point - p + offset: the offset takes R S (p' - p), a constant unless the node
+    // turns or scales over time (its rotation, its scale or orient-to-path animated): then it is
+    // kept at `time` and said.
+    const pose = poseAt(doc, time)[id];
+    const [cs, sn] = cosSin(pose.rotate), [sx, sy] = pose.scale, o = path.offset ?? [0, 0];
+    const offset = [o[0] + cs * sx * dx - sn * sy * dy, o[1] + sn * sx * dx + cs * sy * dy];
+    const turning = path.orient || ['rotate', 'scale.x', 'scale.y'].some((ch) => animatedTrack(doc, id, ch));
+    return { doc: withPathOffset(moved, id, offset), notes: turning ? [{ pathTurns: true }] : [] };
+  }
   let plans;
   if (!animatedTrack(doc, id, 'rotate')) {
     const [cs, sn] = cosSin(node.rotate);
@@ -244,7 +269,8 @@ export function describeNotes(notes) {
   for (const n of notes) {
     if (n.skew) out.push(`a skew of ${fmt(n.skew, 1)}° (the parent's uneven scale on the turned node) cannot be held by a node: its position, rotation and area were kept`);
     if (n.skewAnimated) out.push('the parent\'s uneven scale and the node\'s animated rotation were resampled; any skew they make is dropped');
-    if (n.path) out.push('the node follows a path, which places its pivot: its position could not be kept');
+    if (n.path) out.push('the node follows a path, which is read in the new parent\'s space: it is kept in place at this time, and at other times follows the path where the new parent puts it');
+    if (n.pathTurns) out.push('the node follows a path and turns or scales over time: its path\'s offset keeps the picture at this time only');
     if (n.clamped) out.push('its opacity would pass 1 and was capped, so it looks more transparent than before');
     if (n.transparent) out.push('the new parent is fully transparent, so the node is not seen');
     if (n.singular) out.push('the new parent is scaled to nothing at this time, so the node could not keep its place');

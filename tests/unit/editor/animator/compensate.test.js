@@ -219,6 +219,37 @@ describe('movePivot keeps the motion at every time (After Effects\' Pan Behind)'
   });
 });
 
+describe('a node on a path: the path\'s offset takes the change', () => {
+  const onPath = ({ P = {}, K = {}, tracks = [] } = {}) => restore({
+    format: 'spline-studio', version: 2, curves: [square('a'), square('c'), { ...square('route'), keys: [[0, 0], [300, 50], [500, 300]].map((p) => ({ p, in: p, out: p, continuity: 'C0' })), closed: false }],
+    scene: { nodes: [{ id: 'P', shape: { curves: ['a'] }, ...P }, { id: 'K', shape: { curves: ['c'] }, pivot: [20, 15], ...K }] },
+    animation: { duration: 3, fps: 30, tracks: [{ id: 'k0', node: 'K', channel: 'path', type: 'linear', curve: 'route', offset: [3, 4], keys: [{ time: 0, value: 0, continuity: 'C0' }, { time: 3, value: 1, continuity: 'C0' }] }, ...tracks] },
+  });
+
+  test('reparent under a parent that only moves: exact at every time; a turned parent: kept now, said', () => {
+    const doc = onPath({ P: { translate: [100, -40] } });
+    const { doc: out, notes } = reparent(doc, 'K', 'P', { time: 1 });
+    assert.deepEqual(notes, []);
+    for (const t of timesOf()) approx(worldMatrix(out, 'K', t), worldMatrix(doc, 'K', t), 1e-9, `W(${t})`);
+    const turned = onPath({ P: { rotate: 30, translate: [10, 10] } });
+    const r = reparent(turned, 'K', 'P', { time: 1 });
+    approx(worldMatrix(r.doc, 'K', 1), worldMatrix(turned, 'K', 1), 1e-9, 'kept at the playhead');
+    assert.ok(r.notes.some((n) => n.path));
+    assert.match(describeNotes(r.notes), /follows a path/);
+  });
+
+  test('movePivot: the offset takes R S (p\' - p), exact at every time while the node does not turn', () => {
+    const doc = onPath({ K: { rotate: 40, scale: [2, 0.5] } });
+    const { doc: out, notes } = movePivot(doc, 'K', [70, -10], { time: 1 });
+    assert.deepEqual(notes, []);
+    for (const t of timesOf()) approx(worldMatrix(out, 'K', t), worldMatrix(doc, 'K', t), 1e-9, `W(${t})`);
+    const spinning = onPath({ tracks: [{ id: 'k1', node: 'K', channel: 'rotate', type: 'linear', keys: [{ time: 0, value: 0, continuity: 'C0' }, { time: 3, value: 90, continuity: 'C0' }] }] });
+    const r = movePivot(spinning, 'K', [70, -10], { time: 1 });
+    approx(worldMatrix(r.doc, 'K', 1), worldMatrix(spinning, 'K', 1), 1e-9, 'kept at the playhead');
+    assert.match(describeNotes(r.notes), /offset keeps the picture at this time only/);
+  });
+});
+
 describe('resample: tracks rewritten as functions of time', () => {
   test('mapTrack is exact for every track type (values, handles and slopes follow)', () => {
     const tracks = [
