@@ -256,7 +256,7 @@ test('Extrapolation of the selected track: Hold, Loop, Ping-pong, one undo step 
 async function keyedBox(page) {
   await page.getByRole('button', { name: 'Auto-key' }).click();
   await scrubTo(page, 0);
-  await page.keyboard.press('k');
+  await page.keyboard.press('Shift+K'); // every channel (K alone keys nothing on a node at rest: issue 15.14)
   await scrubTo(page, 2);
   await dragWorld(page, [150, 150], [450, 150]);
   await page.getByRole('button', { name: 'Auto-key' }).click();
