@@ -1,7 +1,9 @@
 // Rewriting a channel's track as a function of other tracks, exactly where the track types allow.
 // Every track type evaluates linearly in its key values, Bezier handle values and Hermite slopes
-// once its times (and Bezier handle times, and continuity) are fixed (src/anim/tracks.js), so:
-//   mapTrack        v -> a v + b on every key: exact for every type (handles and slopes follow);
+// once its times (and Bezier handle times, continuity, timing) are fixed (src/anim/tracks.js),
+// except a Catmull-Rom track with a centripetal or chordal parameterization, whose slopes weigh
+// distances in (time, value) (linearInValues says which), so, for the linear ones:
+//   mapTrack        v -> a v + b on every key (handles and slopes follow);
 //   combineTracks   sum of w_i track_i + b key by key, for tracks of one structure: exact;
 //   resampleTrack   any function f(time) written as Hermite (or Bezier) keys at given times. On
 //                   each span the cubic through f at 0, 1/3, 2/3 and 1 of it is fitted; where f is
@@ -15,9 +17,17 @@ import { LIMITS } from '../../limits.js';
 const HAS_HANDLES = new Set(['bezier']);
 const HAS_SLOPES = new Set(['hermite']);
 
-/** Whether two tracks evaluate by the same structure (times, types, continuity, handle times, extrapolation). */
+/** Whether a track's values can be scaled and summed key by key (all but a non-uniform Catmull-Rom). */
+export const linearInValues = (t) => !(t.type === 'catmull-rom' && (t.parameterization ?? 'uniform') !== 'uniform');
+
+/**
+ * Whether two tracks, each linear in its values, evaluate by the same structure (type, times,
+ * continuity, Bezier handle times, extrapolation, timing): then combineTracks is exact.
+ */
 export function sameStructure(a, b) {
+  if (!linearInValues(a) || !linearInValues(b)) return false;
   if (a.type !== b.type || a.keys.length !== b.keys.length || (a.extrapolate ?? 'hold') !== (b.extrapolate ?? 'hold')) return false;
+  if ((a.timing ?? 'time') !== (b.timing ?? 'time')) return false;
   for (let i = 0; i < a.keys.length; i++) {
     const p = a.keys[i], q = b.keys[i];
     if (p.time !== q.time || p.continuity !== q.continuity) return false;
@@ -48,7 +58,7 @@ export function combineTracks(parts, beta = 0, as = {}) {
   return { ...first, ...as, keys };
 }
 
-/** The track with every value v made a v + b (handles and slopes follow): exact for every type. */
+/** The track with every value v made a v + b (handles and slopes follow): exact where linearInValues. */
 export const mapTrack = (track, a, b = 0, as = {}) => combineTracks([{ track, w: a }], b, as);
 
 /**

@@ -161,6 +161,21 @@ describe('reparent keeps the picture (Blender keep transform, After Effects pare
     assert.ok(out.animation.tracks.filter((t) => t.node === 'K').every((t) => t.keys.some((k) => k.time === 1.7)), 'a key at the playhead');
   });
 
+  test('a centripetal Catmull-Rom track (not linear in its values) is resampled, exactly: it is cubic between keys', () => {
+    const keys = [[0, 0], [0.4, 300], [1.5, 310], [3, -50]].map(([time, value]) => ({ time, value, continuity: 'C1' }));
+    const doc = scene({
+      P: { scale: [3, 3], translate: [10, 0] },
+      childTracks: [
+        { channel: 'translate.x', type: 'catmull-rom', parameterization: 'centripetal', keys },
+        { channel: 'translate.y', type: 'bspline', keys: keys.map((k) => ({ ...k, continuity: 'C2' })) },
+      ],
+    });
+    const { doc: out, notes } = reparent(doc, 'K', 'P', { time: 1 });
+    for (const t of timesOf(91)) approx(worldMatrix(out, 'K', t), worldMatrix(doc, 'K', t), 1e-9, `W(${t})`);
+    assert.ok(notes.every((n) => !n.channel || (n.exact && n.added === 0)));
+    assert.equal(out.animation.tracks.find((t) => t.channel === 'translate.y').type, 'bspline', 'a linear track keeps its type and keys');
+  });
+
   test('opacity is divided by the new parent\'s alpha; a cycle is refused', () => {
     const doc = scene({ P: { opacity: 0.5 }, K: { opacity: 0.4 } });
     const { doc: out } = reparent(doc, 'K', 'P', { time: 0 });
