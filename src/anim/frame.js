@@ -5,8 +5,8 @@
 //   frameOf(doc, pose, view, { background, skip }) -> { view, background, items }
 // `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
 // out (null: the whole curve), and drawn by the overlay instead.
-import { segmentCount } from '../splines/index.js';
-import { nodesByCurve } from '../doc/nodes.js';
+import { segmentCount } from '../splines/segments.js';
+import { nodesByCurve } from '../doc/lookup.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
 

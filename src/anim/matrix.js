@@ -5,7 +5,7 @@
 // A node's local matrix is T(translate) · T(pivot) · R(rotate) · S(scale) · T(-pivot); its world
 // matrix is the parent's world matrix times that. The product, multiplication and inversion are
 // the core's (src/splines/affine.js), so the editor and the animator share one definition.
-import { multiplyAffine, invertAffine, applyAffine } from '../splines/index.js';
+import { multiplyAffine, invertAffine, applyAffine } from '../splines/affine.js';
 
 /** A new identity matrix. */
 export const identity = () => [1, 0, 0, 1, 0, 0];

@@ -47,7 +47,7 @@
 // static element; an element without a height gets the scene's aspect-ratio). destroy() undoes
 // all of this.
 import { restore } from '../doc/restore.js';
-import { poseAt } from './index.js';
+import { poseAt } from './pose.js';
 import { frameOf } from './frame.js';
 import { createStageRenderer, createBackend, chooseBackend, parseColor } from './render/index.js';
 import { fitScene, visibleRect, viewOf, FITS } from './player-fit.js';

@@ -11,7 +11,9 @@
 // Indexes of the document's arrays (nodes, tracks, curves) are cached by array identity.
 import { valueAt, compiled, evaluateAt } from './tracks.js';
 import { compose, multiply, apply } from './matrix.js';
-import { compile, lengthTable, uAtLength, pointAt, tangentAt } from '../splines/index.js';
+import { compile } from '../splines/segments.js';
+import { lengthTable, uAtLength } from '../splines/measure.js';
+import { pointAt, tangentAt } from '../splines/evaluate.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));

@@ -38,7 +38,7 @@
 // coefficients in each segment's local t, highest power first (so every segment is a cubic in
 // time, which timeline-segments.js turns into exact Bezier pieces); the segment is found by
 // binary search.
-import { BASES, coefficients } from '../splines/index.js';
+import { BASES, coefficients } from '../splines/bases.js';
 import { TRACK_KINDS } from '../splines/kinds.js';
 import { alphaOf, interval, tangents } from '../splines/parameterization.js';
 

@@ -6,29 +6,10 @@ import { bounds, transformCurve, affineScale, isIdentity } from '../splines/inde
 import { LIMITS } from './restore.js';
 import { FILL_RULES } from './scene.js';
 import { nodesOver } from './document.js';
+import { nodeById } from './lookup.js';
 
-export const nodeById = (doc, id) => doc.scene.nodes.find((n) => n.id === id) ?? null;
+export { nodeById, nodeOfCurve, nodesByCurve } from './lookup.js';
 const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === id);
-
-/** The node whose shape holds curve `curveId`, or null for a free curve. */
-export function nodeOfCurve(doc, curveId) {
-  return nodesByCurve(doc).get(curveId) ?? null;
-}
-
-// curveId -> node, one Map per nodes array (documents are immutable: identity is a safe key). The
-// stage asks every frame, the editor on every pointer move.
-const byCurve = new WeakMap();
-const NO_NODES = [];
-export function nodesByCurve(doc) {
-  const nodes = doc.scene?.nodes ?? NO_NODES;
-  let map = byCurve.get(nodes);
-  if (!map) {
-    map = new Map();
-    for (const n of nodes) for (const id of n.shape?.curves ?? []) map.set(id, n);
-    byCurve.set(nodes, map);
-  }
-  return map;
-}
 
 /** The first of n1, n2, ... that no node of `doc` uses. */
 export function newNodeId(doc) {

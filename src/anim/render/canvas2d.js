@@ -13,7 +13,7 @@
 // stroke (src/doc/style.js says why; the WebGL2 back end and the exports do the same).
 // Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own.
 import { curvePath, skipPath, compoundPath, compoundPaint } from './paths.js';
-import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../../doc/style.js';
+import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../../doc/paint.js';
 import { paints } from './color.js';
 import { sizeCanvas } from './size.js';
 

@@ -8,7 +8,7 @@
 // proportion. The pattern starts at s = 0 shifted by the offset (a positive offset moves the
 // pattern back along the curve). On a closed curve a dash that runs through the start continues
 // into the first one (one piece, joined there), as Skia draws it.
-import { toBeziers } from '../../splines/index.js';
+import { toBeziers } from '../../splines/bezier.js';
 
 // 8-point Gauss-Legendre nodes and weights on [0, 1].
 const GX = [0.0198550717512319, 0.1016667612931866, 0.2372337950418355, 0.4082826787521751, 0.5917173212478249, 0.7627662049581645, 0.8983332387068134, 0.9801449282487681];

@@ -2,7 +2,7 @@
 // steps in t is at most (3/4) · M / n², M = max |P_i - 2 P_(i+1) + P_(i+2)| (Wang's bound, degree
 // 3: d (d - 1) / 8 = 3/4), so n = ceil(sqrt(3 M / (4 tol))) keeps every point of the curve within
 // `tol` of the polyline.
-import { toBeziers } from '../../splines/index.js';
+import { toBeziers } from '../../splines/bezier.js';
 
 const MAX_STEPS = 4096;
 

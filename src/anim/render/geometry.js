@@ -7,7 +7,7 @@ import { fanTriangles, directFan, strokeTriangles, dotTriangles, dedupe, dedupeF
 import { arcLengths, cornersOf, dashPieces } from './dash.js';
 import { runsWithout } from './paths.js';
 import { paints } from './color.js';
-import { capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
+import { capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/paint.js';
 import { unionBox } from '../../splines/bounds.js';
 
 const cache = new WeakMap();

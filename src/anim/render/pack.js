@@ -10,7 +10,7 @@
 import { curveGeometry, fillOf, skippedStroke, unionFlatBox as unionBox } from './geometry.js';
 import { compoundCurves, compoundPaint } from './paths.js';
 import { parseColor } from './color.js';
-import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/style.js';
+import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/paint.js';
 
 // A paint's colour with the style's opacity multiplied into its alpha (per paint: src/doc/style.js).
 const faded = (colour, k) => (colour && k < 1 ? [colour[0], colour[1], colour[2], colour[3] * k] : colour);

@@ -1,6 +1,7 @@
 // Path2D objects for the Canvas2D back end, cached by curve identity (curves are immutable).
 // Compound fills are cached on their first curve, checked against the whole list of curves.
-import { drawCurve, drawSegments, segmentCount } from '../../splines/index.js';
+import { drawCurve, drawSegments } from '../../splines/path.js';
+import { segmentCount } from '../../splines/segments.js';
 
 const paths = new WeakMap(), skips = new WeakMap(), compounds = new WeakMap();
 
