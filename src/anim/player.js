@@ -49,96 +49,74 @@
 import { restore } from '../doc/restore.js';
 import { poseAt } from './pose.js';
 import { frameOf } from './frame.js';
-import { createStageRenderer, createBackend, chooseBackend, parseColor } from './render/index.js';
-import { fitScene, visibleRect, viewOf, FITS } from './player-fit.js';
+import { parseColor } from './render/color.js';
+import { elementTarget, canvasTarget } from './player-targets.js';
+import { fitScene, FITS } from './player-fit.js';
 import { quantise, advance, frameCount } from './clock.js';
 
-export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error']);
+export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error', 'backend']);
 const AUTOPLAY = [true, false, 'force'];
-const BACKENDS = ['auto', 'webgl2', 'canvas2d'];
+export const BACKENDS = Object.freeze(['auto', 'webgl2', 'canvas2d']);
 
 export function createPlayer(target, source, options = {}) {
   const el = typeof target === 'string' ? globalThis.document?.querySelector(target) : target;
   if (!el || typeof el.ownerDocument !== 'object') throw new TypeError(`createPlayer: no element ${typeof target === 'string' ? `matches "${target}"` : 'given'}`);
+  checkOptions(options ?? {});
+  const win = el.ownerDocument.defaultView, listeners = new Map(EVENTS.map((e) => [e, new Set()]));
+  let queue = [], player = null, gone = false; // events raised while createPlayer runs come in a microtask
+  function dispatch(e) {
+    if (gone) return;
+    for (const fn of [...listeners.get(e.type)]) {
+      try { fn(e); } catch (err) { if (typeof win.reportError === 'function') win.reportError(err); else setTimeout(() => { throw err; }); }
+    }
+  }
+  player = startPlayer(el, source, options, el.localName === 'canvas' ? canvasTarget : elementTarget, (type, fields) => {
+    const e = { type, ...fields, player };
+    if (queue) queue.push(e); else dispatch(e);
+  });
+  queueMicrotask(() => { const q = queue; queue = null; for (const e of q) dispatch(e); });
+  const destroy = player.destroy;
+  return Object.assign(player, {
+    on(type, fn) {
+      if (!listeners.has(type)) throw new TypeError(`unknown event "${type}" (expected ${EVENTS.join(', ')})`);
+      if (typeof fn !== 'function') throw new TypeError('on(event, fn): fn must be a function');
+      listeners.get(type).add(fn);
+      return () => listeners.get(type).delete(fn);
+    },
+    off(type, fn) { listeners.get(type)?.delete(fn); },
+    destroy() { gone = true; destroy(); for (const set of listeners.values()) set.clear(); },
+  });
+}
+
+/**
+ * createPlayer's work, on options already checked, with the kind of target given (elementTarget
+ * or canvasTarget) and the
+ * events sent to send(type, { time, frame, ...extra }) as they happen, synchronously (the first
+ * ones before startPlayer returns), none after destroy(). The <spline-player> element
+ * starts its player this way, so that a bundle of the element alone leaves the canvas target
+ * and the listener lists out.
+ */
+export function startPlayer(el, source, options, makeTarget, send) {
   const {
     autoplay = true, loop: loopOption, speed: speedOption = 1, backend: backendOption = 'auto',
     fit = 'contain', background: backgroundOption,
   } = options ?? {};
-  if (!AUTOPLAY.includes(autoplay)) throw new TypeError(`autoplay must be true, false or 'force'; got ${JSON.stringify(autoplay)}`);
-  if (!FITS.includes(fit)) throw new TypeError(`fit must be 'contain', 'cover' or 'none'; got ${JSON.stringify(fit)}`);
-  if (!BACKENDS.includes(backendOption)) throw new TypeError(`backend must be 'auto', 'webgl2' or 'canvas2d'; got ${JSON.stringify(backendOption)}`);
-  if (loopOption !== undefined && typeof loopOption !== 'boolean') throw new TypeError('loop must be a boolean');
-  checkSpeed(speedOption);
-  if (backgroundOption !== undefined && backgroundOption !== null && backgroundOption !== 'none' && !parseColor(backgroundOption)) {
-    throw new TypeError(`background must be a hex colour (#rgb, #rrggbb, ...), 'none' or null; got ${JSON.stringify(backgroundOption)}`);
-  }
 
   const page = el.ownerDocument, win = page.defaultView;
-  const isCanvas = el.localName === 'canvas';
-  const listeners = new Map(EVENTS.map((e) => [e, new Set()]));
   let doc = null, error = null, destroyed = false;
   let playing = false, position = 0, time = 0, speed = speedOption, loop = loopOption;
   let start = null; // while playing: { clock: rAF timestamp (ms) or null until the next frame, position }
   let raf = 0, dirty = false, pendingSeek = null, wantPlay = false;
   let box = { width: 0, height: 0, left: 0, top: 0 }, dpr = win.devicePixelRatio || 1, view = [1, 0, 0, 1, 0, 0];
-  let drawnSize = '';
-
-  // --- events --------------------------------------------------------------------------------
-  let queue = []; // events raised during createPlayer, delivered in a microtask
-  queueMicrotask(() => { const q = queue; queue = null; for (const e of q) dispatch(e); });
-  function emit(type, extra) {
-    const e = { type, time, frame: Math.round(time * (doc?.animation.fps ?? 1)), ...extra, player };
-    if (queue) queue.push(e); else dispatch(e);
-  }
-  function dispatch(e) {
-    if (destroyed) return;
-    for (const fn of [...listeners.get(e.type)]) {
-      try { fn(e); } catch (err) { if (typeof win.reportError === 'function') win.reportError(err); else setTimeout(() => { throw err; }); }
-    }
-  }
+  const emit = (type, extra) => {
+    if (!destroyed) send(type, { time: time < 0 ? 0 : time, frame: doc ? Math.round(time * doc.animation.fps) : 0, ...extra });
+  };
 
   // --- the drawing surface --------------------------------------------------------------------
-  // Element target: a wrapper over the scene's visible rectangle holds the stage renderer (which
-  // swaps its canvas when WebGL is lost). Canvas target: a back end straight on that canvas.
-  const saved = { position: null, aspectRatio: null, width: el.style?.width, height: el.style?.height, clipPath: el.style?.clipPath,
-    bitmap: isCanvas ? [el.width, el.height] : null };
-  let surface = null, stage = null, wrapper = null, pinned = { width: null, height: null };
-  if (isCanvas) {
-    pinned = pinIntrinsic(el, win);
-    surface = canvasSurface(el, backendOption);
-  } else {
-    if (win.getComputedStyle(el).position === 'static') { saved.position = el.style.position; el.style.position = 'relative'; }
-    wrapper = page.createElement('div');
-    wrapper.className = 'spline-player';
-    wrapper.setAttribute('role', 'img');
-    wrapper.setAttribute('aria-label', 'Animation');
-    Object.assign(wrapper.style, { position: 'absolute', left: '0', top: '0', width: '0', height: '0', overflow: 'hidden' });
-    el.appendChild(wrapper);
-    stage = createStageRenderer(wrapper, { backend: backendOption });
-    stage.on(() => { drawnSize = ''; render(true); });
-    surface = stage;
-  }
-
-  function canvasSurface(canvas, wanted) {
-    let b = null;
-    const make = () => {
-      const kind = chooseBackend(wanted).kind;
-      try { b = createBackend(kind, canvas); } catch { b = createBackend('canvas2d', canvas); }
-    };
-    make();
-    const lost = (e) => e.preventDefault(); // lets the browser restore it; draws are skipped meanwhile
-    const restored = () => { make(); drawnSize = ''; render(true); };
-    canvas.addEventListener('webglcontextlost', lost);
-    canvas.addEventListener('webglcontextrestored', restored);
-    return {
-      get backend() { return b.backend; },
-      get canvas() { return canvas; },
-      resize: (w, h, r) => b.resize(w, h, r),
-      draw: (frame) => b.draw(frame),
-      readPixels: (x, y, w, h) => b.readPixels(x, y, w, h),
-      dispose() { canvas.removeEventListener('webglcontextlost', lost); canvas.removeEventListener('webglcontextrestored', restored); b.dispose(); },
-    };
-  }
+  const target = makeTarget(el, { win, page, backend: backendOption, swapped: (e) => {
+    target.invalidate(); layout(); render(true); emit('backend', { backend: e.backend, reason: e.reason });
+  } });
+  const surface = target.surface;
 
   // --- size -----------------------------------------------------------------------------------
   function measure() {
@@ -150,28 +128,10 @@ export function createPlayer(target, source, options = {}) {
     return { width, height, left, top };
   }
 
-  // Where the scene goes; the canvas is resized only when its size in device pixels changes.
+  // Where the scene goes (the target resizes its canvas only when its device pixels change).
   function layout() {
     if (!doc) return;
-    const { width: sw, height: sh } = doc.scene;
-    const fitted = fitScene(sw, sh, box.width, box.height, fit);
-    if (isCanvas) {
-      view = viewOf(fitted, 0, 0);
-      const key = `${box.width}x${box.height}@${dpr}`;
-      if (key !== drawnSize) sizeCanvas();
-      const r = visibleRect(fitted, box.width, box.height, dpr);
-      const covers = r.width >= box.width && r.height >= box.height;
-      el.style.clipPath = covers ? saved.clipPath
-        : `inset(${r.y}px ${box.width - r.x - r.width}px ${box.height - r.y - r.height}px ${r.x}px)`;
-      drawnSize = key;
-    } else {
-      const r = visibleRect(fitted, box.width, box.height, dpr);
-      view = viewOf(fitted, r.x, r.y);
-      Object.assign(wrapper.style, { left: `${box.left + r.x}px`, top: `${box.top + r.y}px`, width: `${r.width}px`, height: `${r.height}px` });
-      const key = `${r.width}x${r.height}@${dpr}`;
-      if (key !== drawnSize && r.width > 0 && r.height > 0) surface.resize(r.width, r.height, dpr);
-      drawnSize = key;
-    }
+    view = target.layout(fitScene(doc.scene.width, doc.scene.height, box.width, box.height, fit), box, dpr);
   }
 
   function onResize() {
@@ -183,8 +143,8 @@ export function createPlayer(target, source, options = {}) {
     layout();
     render(true);
   }
-  const observer = typeof win.ResizeObserver === 'function' ? new win.ResizeObserver(onResize) : null;
-  observer?.observe(el);
+  const observer = new win.ResizeObserver(onResize);
+  observer.observe(el);
   let dprQuery = null;
   const onDpr = () => { watchDpr(); onResize(); };
   function watchDpr() {
@@ -193,7 +153,6 @@ export function createPlayer(target, source, options = {}) {
     dprQuery?.addEventListener('change', onDpr);
   }
   watchDpr();
-  if (!observer) win.addEventListener('resize', onResize);
 
   // --- drawing ----------------------------------------------------------------------------------
   const hidden = () => page.visibilityState === 'hidden';
@@ -209,27 +168,13 @@ export function createPlayer(target, source, options = {}) {
     if (!force && !dirty) return;
     dirty = false;
     if (!(box.width > 0 && box.height > 0)) return;
-    surface.draw(frameOf(doc, poseAt(doc, time), view, { background: backgroundOf() }));
-    emit('frame');
-  }
-
-  // A canvas target's bitmap at its box; the back end writes the CSS size, which goes back to
-  // the page's own (or our pin).
-  function sizeCanvas() {
-    surface.resize(box.width, box.height, dpr);
-    el.style.width = pinned.width ?? saved.width;
-    el.style.height = pinned.height ?? saved.height;
+    if (surface.draw(frameOf(doc, poseAt(doc, time), view, { background: backgroundOf() }))) emit('frame');
   }
 
   /** Transparent, nothing drawn (after an error, and when a canvas target is given back). */
   function clear() {
-    if (isCanvas) {
-      box = measure(); dpr = win.devicePixelRatio || 1;
-      if (!(box.width > 0 && box.height > 0)) return;
-      sizeCanvas(); drawnSize = '';
-      el.style.clipPath = saved.clipPath;
-    }
-    surface.draw({ view: [1, 0, 0, 1, 0, 0], background: null, items: [] });
+    box = measure(); dpr = win.devicePixelRatio || 1;
+    if (target.clear(box, dpr)) surface.draw({ view: [1, 0, 0, 1, 0, 0], background: null, items: [] });
   }
 
   // --- playback ---------------------------------------------------------------------------------
@@ -309,7 +254,7 @@ export function createPlayer(target, source, options = {}) {
     if (destroyed) return;
     error = err instanceof Error ? err : new Error(String(err));
     doc = null; playing = false; start = null;
-    if (wrapper) wrapper.setAttribute('aria-label', `The animation could not be played: ${error.message}`);
+    target.failed(error);
     clear();
     emit('error', { error, message: error.message });
   }
@@ -318,11 +263,8 @@ export function createPlayer(target, source, options = {}) {
     if (destroyed) return;
     doc = d;
     if (loop === undefined) loop = doc.animation.loop !== false;
-    if (!isCanvas && box.height === 0 && el.clientHeight === 0 && !el.style.aspectRatio) {
-      saved.aspectRatio = el.style.aspectRatio;
-      el.style.aspectRatio = `${doc.scene.width} / ${doc.scene.height}`;
-    }
-    box = measure(); dpr = win.devicePixelRatio || 1; drawnSize = '';
+    target.accept(doc, box);
+    box = measure(); dpr = win.devicePixelRatio || 1; target.invalidate();
     layout();
     time = -1; // so that setPosition marks the first frame to draw
     setPosition(pendingSeek === null ? 0 : Math.max(0, Math.min(duration(), pendingSeek)));
@@ -357,33 +299,15 @@ export function createPlayer(target, source, options = {}) {
     get canvas() { return surface?.canvas ?? null; },
     get backend() { return surface?.backend ?? null; },
     readPixels(x, y, w, h) { return surface.readPixels(x, y, w, h); },
-    on(type, fn) {
-      if (!listeners.has(type)) throw new TypeError(`unknown event "${type}" (expected ${EVENTS.join(', ')})`);
-      if (typeof fn !== 'function') throw new TypeError('on(event, fn): fn must be a function');
-      listeners.get(type).add(fn);
-      return () => listeners.get(type).delete(fn);
-    },
-    off(type, fn) { listeners.get(type)?.delete(fn); },
     destroy() {
       if (destroyed) return;
       destroyed = true; playing = false; start = null; // no more events, not even 'pause'
-      for (const s of listeners.values()) s.clear();
       if (raf) win.cancelAnimationFrame(raf);
-      observer?.disconnect();
-      if (!observer) win.removeEventListener('resize', onResize);
+      observer.disconnect();
       dprQuery?.removeEventListener('change', onDpr);
       page.removeEventListener('visibilitychange', onVisibility);
-      if (isCanvas) {
-        clear();
-        surface.dispose();
-        el.style.width = saved.width; el.style.height = saved.height; el.style.clipPath = saved.clipPath;
-        [el.width, el.height] = saved.bitmap;
-      } else {
-        stage.dispose();
-        wrapper.remove();
-        if (saved.position !== null) el.style.position = saved.position;
-        if (saved.aspectRatio !== null) el.style.aspectRatio = saved.aspectRatio;
-      }
+      if (target.canvas) clear();
+      target.dispose();
     },
   };
   let settle;
@@ -397,28 +321,30 @@ export function createPlayer(target, source, options = {}) {
       return res.text();
     }, (err) => { throw new Error(`Could not load ${url}: ${err.message}`); })
       .then(loadText)
-      .then(() => settle.ok(player), (err) => { fail(err); settle.no(error); });
+      .then(() => surface.ready, (err) => { fail(err); throw error; })
+      .then(() => settle.ok(player), () => settle.no(error));
   } else {
     try {
       if (typeof source === 'string') loadText(source); else accept(restore(source));
-      settle.ok(player);
+      surface.ready.then(() => settle.ok(player));
     } catch (err) { fail(err); settle.no(error); }
   }
 
   return player;
 }
 
-function checkSpeed(v) {
-  if (typeof v !== 'number' || !(v > 0) || !Number.isFinite(v)) throw new RangeError(`speed must be a finite number above 0; got ${String(v)}`);
+/** The options createPlayer takes, each checked with a message (startPlayer trusts its caller). */
+function checkOptions({ autoplay = true, loop, speed = 1, backend = 'auto', fit = 'contain', background }) {
+  if (!AUTOPLAY.includes(autoplay)) throw new TypeError(`autoplay must be true, false or 'force'; got ${JSON.stringify(autoplay)}`);
+  if (!FITS.includes(fit)) throw new TypeError(`fit must be 'contain', 'cover' or 'none'; got ${JSON.stringify(fit)}`);
+  if (!BACKENDS.includes(backend)) throw new TypeError(`backend must be 'auto', 'webgl2' or 'canvas2d'; got ${JSON.stringify(backend)}`);
+  if (loop !== undefined && typeof loop !== 'boolean') throw new TypeError('loop must be a boolean');
+  checkSpeed(speed);
+  if (background !== undefined && background !== null && background !== 'none' && !parseColor(background)) {
+    throw new TypeError(`background must be a hex colour (#rgb, #rrggbb, ...), 'none' or null; got ${JSON.stringify(background)}`);
+  }
 }
 
-// A canvas whose CSS width or height follows its width/height attributes (no CSS size of its
-// own) would grow with every resize to devicePixelRatio x its size: fix those at their size now.
-function pinIntrinsic(canvas, win) {
-  const w0 = canvas.clientWidth, h0 = canvas.clientHeight, aw = canvas.width, ah = canvas.height;
-  const cs = win.getComputedStyle(canvas), cssW = cs.width, cssH = cs.height; // used sizes, as box-sizing counts them
-  canvas.width = aw + 16; canvas.height = ah + 16;
-  const followsW = canvas.clientWidth !== w0, followsH = canvas.clientHeight !== h0;
-  canvas.width = aw; canvas.height = ah;
-  return { width: followsW ? cssW : null, height: followsH ? cssH : null };
+function checkSpeed(v) {
+  if (typeof v !== 'number' || !(v > 0) || !Number.isFinite(v)) throw new RangeError(`speed must be a finite number above 0; got ${String(v)}`);
 }

@@ -159,8 +159,9 @@ const ROUGH = 1e-3;
 // The 6-point Gauss-Legendre rule on [0, 1]: nodes (1 -+ x) / 2 and weights w / 2 of the rule on [-1, 1].
 const GL6_X = [0.9324695142031521, 0.6612093864662645, 0.2386191860831969];
 const GL6_HW = [0.1713244923791704, 0.3607615730481386, 0.4679139345726910];
-const GL6_T = Float64Array.from([...GL6_X.map((x) => 0.5 * (1 - x)), ...GL6_X.map((x) => 0.5 * (1 + x))]);
-const GL6_W = Float64Array.from([...GL6_HW, ...GL6_HW].map((w) => 0.5 * w));
+// (Marked pure so that a bundle without the rough length, the player's, leaves them out.)
+const GL6_T = /* @__PURE__ */ Float64Array.from([...GL6_X.map((x) => 0.5 * (1 - x)), ...GL6_X.map((x) => 0.5 * (1 + x))]);
+const GL6_W = /* @__PURE__ */ Float64Array.from([...GL6_HW, ...GL6_HW].map((w) => 0.5 * w));
 
 // The rough length: Bezier and Hermite segments straight from their keys (no coefficients are
 // compiled or cached for a one-off question), the others from the compiled form.

@@ -2,7 +2,7 @@
 // llvmpipe, ...) rasterises triangle by triangle on the CPU and is slower than Canvas2D, so it is
 // used only when asked for. The renderer string decides when it can (WEBGL_debug_renderer_info,
 // or RENDERER, which Chrome now unmasks); otherwise a short probe times a few large triangles.
-const SOFTWARE = /swiftshader|llvmpipe|softpipe|software|basic render|mesa offscreen|lavapipe/i;
+export const SOFTWARE = /swiftshader|llvmpipe|softpipe|software|basic render|mesa offscreen|lavapipe/i;
 const PROBE_MS = 12;
 
 let probed = null;

@@ -1,0 +1,122 @@
+// npm run build: the player in files a page can use without building (the app itself has no build
+// step; esbuild is a dev dependency). From src/anim/player-bundle.js:
+//   dist/spline-player.js             an ES module, readable (import { createPlayer } from ...)
+//   dist/spline-player.min.js         the same minified as one classic script (an IIFE whose
+//                                     exports are the global `SplinePlayer`); it also works as
+//                                     <script type="module">. Both register <spline-player>.
+//   dist/spline-player-webgl2.min.js  the WebGL2 back end, loaded by either only where it will
+//                                     draw (a hardware GPU, or renderer="webgl2"), from next to
+//                                     the player script; a page may also include it itself first.
+// The files are committed. Each starts with a banner naming a hash of what made it (every
+// source module bundled, this script, the versions of esbuild and terser): sourcesHash() computes
+// it again from an esbuild pass without writing (a fraction of a second), and
+// tests/unit/anim/bundle.test.js fails when a committed file's hash differs (edit src/, then
+// npm run build).
+//   buildPlayer({ write }) -> [{ file, text, bytes, gzip, modules }]
+//   sourcesHash() -> the hash the files' banners must name
+import { build, version as esbuildVersion } from 'esbuild';
+import { minify } from 'terser';
+import { gzipSync } from 'node:zlib';
+import { createHash } from 'node:crypto';
+import { mkdirSync, writeFileSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join, relative } from 'node:path';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const anim = join(root, 'src/anim');
+const { version } = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
+export const CHUNK = 'spline-player-webgl2.min.js';
+export const FILES = ['spline-player.js', 'spline-player.min.js', CHUNK];
+export const GZIP_TARGET = 20 * 1024; // the minified player, gzipped (issue 18): under half of lottie_light's 46 KB
+
+const banner = (hash) => `/*! Spline Studio player ${version} | MIT | npm run build | sources ${hash} */\n`;
+export const bannerHash = (text) => /^\/\*! Spline Studio player \S+ \| MIT \| npm run build \| sources ([0-9a-f]{16}) \*\//.exec(text)?.[1] ?? null;
+
+// In the bundles player-webgl2.js loads the chunk file instead of the source module. `base` is
+// where the player script came from: import.meta.url for the module, the <script>'s src (read
+// while it runs) for the classic one, else the page (an inlined player finds the chunk inlined).
+function loaderFor(base) {
+  return {
+    name: 'webgl2-chunk',
+    setup(b) {
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]player-webgl2\.js$/ }, () => ({
+        loader: 'js',
+        contents: `const base = ${base};
+export const loadWebGL2 = () => (globalThis.SplinePlayerWebGL2 ? Promise.resolve() : import(new URL(${JSON.stringify(CHUNK)}, base).href))
+  .then(() => {
+    if (!globalThis.SplinePlayerWebGL2) throw new Error('${CHUNK} did not load');
+    return globalThis.SplinePlayerWebGL2;
+  });`,
+      }));
+    },
+  };
+}
+const CLASSIC_BASE = "(typeof document !== 'undefined' && document.currentScript && document.currentScript.src) || (typeof location !== 'undefined' ? location.href : 'file:///')";
+
+// Object.freeze is pure here: a frozen table the player never reads (a label list, a default) may go.
+const TERSER = { ecma: 2022, compress: { passes: 2, pure_funcs: ['Object.freeze'] }, mangle: true, format: { comments: false } };
+const common = { bundle: true, write: false, metafile: true, charset: 'utf8', legalComments: 'none', target: 'es2022', logLevel: 'silent' };
+const terserVersion = JSON.parse(readFileSync(join(root, 'node_modules/terser/package.json'), 'utf8')).version;
+
+const ENTRY = join(anim, 'player-bundle.js');
+// The three builds (esbuild options, without the banner); the minified player goes through terser after.
+const BUILDS = [
+  { ...common, entryPoints: [ENTRY], format: 'esm', plugins: [loaderFor('import.meta.url')], outfile: 'dist/spline-player.js' },
+  // The global is set by the entry itself (not esbuild's globalName), so that it is set when the
+  // file is loaded as a module too.
+  { ...common, format: 'iife', plugins: [loaderFor(CLASSIC_BASE)], outfile: 'dist/spline-player.min.js',
+    stdin: { resolveDir: anim, sourcefile: 'player-global.js', loader: 'js',
+      contents: "import { SplinePlayerElement } from './player-bundle.js';\nglobalThis.SplinePlayer = { SplinePlayerElement };\n" } },
+  { ...common, format: 'iife', minify: true, outfile: `dist/${CHUNK}`,
+    stdin: { resolveDir: anim, sourcefile: 'webgl2-chunk.js', loader: 'js',
+      contents: "import { createWebGL2 } from './render/webgl2.js';\nimport { chooseBackend } from './render/choose.js';\nglobalThis.SplinePlayerWebGL2 = { createWebGL2, chooseBackend };\n" } },
+];
+
+const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && k !== 'src/anim/player-global.js' && k !== 'src/anim/webgl2-chunk.js');
+
+function hashOf(results) {
+  const files = [...new Set(results.flatMap(inputsOf))].sort();
+  const h = createHash('sha256');
+  h.update(`esbuild ${esbuildVersion}\nterser ${terserVersion}\nversion ${version}\n`);
+  for (const f of ['scripts/build.js', ...files]) h.update(`${f}\0${readFileSync(join(root, f))}\0`);
+  return h.digest('hex').slice(0, 16);
+}
+
+export async function sourcesHash() {
+  return hashOf(await Promise.all(BUILDS.map((o) => build(o))));
+}
+
+export async function buildPlayer({ write = false } = {}) {
+  const results = await Promise.all(BUILDS.map((o) => build(o)));
+  const hash = hashOf(results);
+  const out = await Promise.all(results.map(async (r, i) => {
+    let text = r.outputFiles[0].text;
+    // esbuild bundles; terser minifies the classic script (2-3% smaller gzipped than esbuild's own).
+    if (FILES[i] === 'spline-player.min.js') text = (await minify(text, TERSER)).code;
+    text = banner(hash) + text;
+    return { file: FILES[i], text, bytes: Buffer.byteLength(text), gzip: gzipSync(text, { level: 9 }).length, modules: inputsOf(r).length };
+  }));
+  if (write) {
+    mkdirSync(join(root, 'dist'), { recursive: true });
+    for (const f of out) writeFileSync(join(root, 'dist', f.file), f.text);
+  }
+  return out;
+}
+
+const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+
+export function sizeTable(files) {
+  const lines = ['| file | modules | bytes | gzipped |', '|---|---|---|---|'];
+  for (const f of files) lines.push(`| dist/${f.file} | ${f.modules} | ${f.bytes.toLocaleString('en')} (${kb(f.bytes)}) | ${f.gzip.toLocaleString('en')} (${kb(f.gzip)}) |`);
+  return lines.join('\n');
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  const t0 = Date.now();
+  const files = await buildPlayer({ write: true });
+  console.log(`Built ${files.map((f) => relative(root, join(root, 'dist', f.file))).join(', ')} in ${Date.now() - t0} ms:\n`);
+  console.log(sizeTable(files));
+  const min = files.find((f) => f.file === 'spline-player.min.js');
+  console.log(`\nThe minified player gzipped: ${kb(min.gzip)} (target: under ${kb(GZIP_TARGET)}; lottie_light 5.13: 46 KB) - ${min.gzip < GZIP_TARGET ? 'met' : 'MISSED'}.`);
+}
+

@@ -1,0 +1,233 @@
+// <spline-player>: the player (player.js) as a custom element, with an API a lottie-web user
+// knows (play, pause, stop, goToAndStop(frame), goToAndPlay, setSpeed, loop, totalFrames,
+// currentFrame, addEventListener('complete')).
+//
+//   <spline-player src="fish.json" autoplay loop controls></spline-player>
+//
+// Attributes: src (a URL; or a child <script type="application/json"> holding the document),
+//   autoplay (present: play when loaded, unless the visitor asks for reduced motion; "force":
+//   even then), loop (absent: the document's own setting; "false": no; else yes), speed,
+//   controls (a bar: Play/Pause, a Time slider in frames, the time), renderer ("auto", "webgl2",
+//   "canvas2d"), fit ("contain", "cover", "none"), background (a hex colour or "none").
+// Events (CustomEvent, detail { frame, time }, not bubbling): load (the document is read and its
+//   first frame drawn), frame (every frame drawn), play, pause, loop (the end was passed while
+//   looping), complete (a play that does not loop reached its end), error (detail.message:
+//   restore()'s message, or why the file could not be fetched).
+// Size: CSS. The element is a block with the scene's aspect ratio (16 / 9 until it is read) that
+//   page styles override; the scene fits inside (fit), crisp at any devicePixelRatio.
+// It stops drawing and holds its time while it is off screen (IntersectionObserver) or the tab
+//   is hidden, and goes on from there when it is seen again; play/pause events are not raised
+//   for that, and isPaused stays as it was (as a browser does with an autoplaying muted video).
+import { startPlayer, BACKENDS } from './player.js';
+import { FITS } from './player-fit.js';
+import { parseColor } from './render/color.js';
+import { elementTarget } from './player-targets.js';
+import { frameCount } from './clock.js';
+
+const Base = globalThis.HTMLElement ?? class {}; // so that node can import this module
+
+const ICONS = { Play: 'M4 2v12l10-6z', Pause: 'M4 2h3v12H4zm5 0h3v12H9z' };
+const STYLE = `:host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}
+:host([hidden]){display:none}
+#s{position:absolute;inset:0}
+#b{position:absolute;inset:auto 0 0;display:flex;align-items:center;gap:8px;padding:6px 10px;color:#fff;
+background:linear-gradient(#0000,#0f172abb);font:12px system-ui,sans-serif;opacity:0}
+:host(:hover) #b,:host(:focus-within) #b,#b.p{opacity:1}
+[hidden]{display:none!important}
+button{all:unset;width:28px;height:28px;display:grid;place-items:center;border-radius:50%;cursor:pointer}
+svg{width:16px;fill:#fff}
+input{flex:1;min-width:40px;margin:0;accent-color:#fff}
+:focus-visible{outline:2px solid #93c5fd}
+#e{position:absolute;inset:auto 0 0;padding:8px;font:12px system-ui,sans-serif;background:#fef2f2;color:#7f1d1d}`;
+
+export class SplinePlayerElement extends Base {
+  static observedAttributes = ['src', 'loop', 'speed', 'controls', 'renderer', 'fit', 'background'];
+  #player = null; #ui = null; #held = false; #away = { screen: false, tab: false }; #given = null;
+  #observer = null; #onTab = () => { this.#away.tab = document.visibilityState === 'hidden'; this.#hold(); };
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    root.innerHTML = `<style>${STYLE}</style><style></style><div id="s" part="stage"></div><div id="b" part="controls"><button type="button"><svg viewBox="0 0 16 16" aria-hidden="true"><path/></svg></button><input type="range" aria-label="Time" min="0" max="0" step="1" value="0"><span></span></div><div id="e" part="error" role="alert" hidden></div>`;
+    const $ = (s) => root.querySelector(s);
+    this.#ui = { aspect: $('style+style'), stage: $('#s'), bar: $('#b'), button: $('button'), icon: $('path'), slider: $('input'), label: $('span'), error: $('#e') };
+    this.#ui.button.addEventListener('click', () => this.togglePause());
+    this.#ui.slider.addEventListener('input', () => this.#player?.document && this.#player.seek(this.#ui.slider.valueAsNumber / this.frameRate));
+    this.#show();
+  }
+
+  connectedCallback() {
+    this.#observer = new IntersectionObserver((entries) => { this.#away.screen = !entries.at(-1).isIntersecting; this.#hold(); });
+    this.#observer.observe(this);
+    document.addEventListener('visibilitychange', this.#onTab);
+    this.#onTab();
+    if (this.#player) return;
+    // Parsed from the page's HTML, the element is connected before its children (an inline
+    // document) are: look again once the page is parsed.
+    if (this.#sourceOf() === null && document.readyState === 'loading') {
+      document.addEventListener('DOMContentLoaded', () => { if (this.isConnected && !this.#player) this.#open(); }, { once: true });
+    } else this.#open();
+  }
+
+  disconnectedCallback() {
+    this.#observer?.disconnect();
+    document.removeEventListener('visibilitychange', this.#onTab);
+    // Moved within the page (out and back in one task): keep playing as it was.
+    queueMicrotask(() => { if (!this.isConnected) this.#close(); });
+  }
+
+  attributeChangedCallback(name, before, now) {
+    if (before === now) return;
+    if (name === 'controls') this.#show();
+    else if (name === 'loop') { if (this.#player?.document) this.#player.loop = this.loop; }
+    else if (name === 'speed') { if (this.#player) this.#player.speed = this.speed; }
+    else {
+      if (name === 'src') this.#given = null; // the attribute wins over an earlier load(source)
+      if (this.isConnected && this.#player) this.#open(); // a new source or renderer: read again
+    }
+  }
+
+  /** Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error). */
+  load(source) {
+    this.#given = source;
+    this.#open();
+    return this.#player.ready.then(() => undefined);
+  }
+
+  #sourceOf() {
+    if (this.#given !== null) return this.#given;
+    const src = this.getAttribute('src');
+    if (src !== null) return src;
+    const inline = this.querySelector('script[type="application/json"]');
+    return inline ? inline.textContent : null;
+  }
+
+  #open(source = this.#sourceOf()) {
+    this.#close();
+    if (source === null || source === undefined) return;
+    const autoplay = this.getAttribute('autoplay') === 'force' ? 'force' : this.hasAttribute('autoplay');
+    const loop = this.getAttribute('loop');
+    // The player's events as the element's (a microtask later when raised while it starts).
+    const on = (type, x) => {
+      if (p !== this.#player) return;
+      if (type === 'error') this.#say(x.message);
+      this.#show();
+      if (type !== 'seek' && type !== 'backend' && !(this.#held && (type === 'play' || type === 'pause'))) this.#fire(type === 'ended' ? 'complete' : type, x);
+    };
+    // An attribute's value the player does not know means its default, as HTML's enumerated
+    // attributes do (renderer="fast" is "auto", a background that is not a colour the scene's).
+    const pick = (name, values) => (values.includes(this.getAttribute(name)) ? this.getAttribute(name) : values[0]);
+    const background = this.getAttribute('background');
+    const p = this.#player = startPlayer(this.#ui.stage, source, {
+      autoplay, backend: pick('renderer', BACKENDS), fit: pick('fit', FITS), speed: this.speed,
+      ...(loop === null ? {} : { loop: loop !== 'false' }),
+      ...(background === 'none' || parseColor(background) ? { background } : {}),
+    }, elementTarget, (type, x) => (this.#player ? on(type, x) : queueMicrotask(() => on(type, x))));
+    p.ready.then(() => {
+      if (p !== this.#player) return;
+      const { width, height } = p.document.scene;
+      this.#ui.aspect.textContent = `:host{aspect-ratio:${width}/${height}}`;
+      this.#hold();
+      this.#show();
+      this.#fire('load', { time: p.time, frame: p.frame });
+    }, () => {});
+  }
+
+  #say(message) {
+    const e = this.#ui.error;
+    e.hidden = !message;
+    e.textContent = message ? `The animation could not be played: ${message}` : '';
+  }
+
+  #fire(type, detail) { this.dispatchEvent(new CustomEvent(type, { detail })); }
+
+  #close() {
+    this.#player?.destroy();
+    this.#player = null; this.#held = false;
+    this.#say('');
+    this.#show();
+  }
+
+  // Off screen or in a hidden tab: pause without telling, and play on when seen again.
+  #hold() {
+    const p = this.#player, away = this.#away.screen || this.#away.tab;
+    if (!p?.document) return;
+    if (away && p.playing) { this.#held = true; p.pause(); }
+    else if (!away && this.#held) { p.play(); this.#held = false; }
+  }
+
+  // The control bar follows the player.
+  #show() {
+    const { bar, button, icon, slider, label } = this.#ui, p = this.#player, ok = !!p?.document;
+    bar.hidden = !this.hasAttribute('controls');
+    if (bar.hidden) return;
+    const name = this.isPaused ? 'Play' : 'Pause';
+    button.setAttribute('aria-label', name);
+    icon.setAttribute('d', ICONS[name]);
+    bar.classList.toggle('p', this.isPaused);
+    button.disabled = slider.disabled = !ok;
+    slider.max = String(Math.max(0, this.totalFrames - 1));
+    slider.value = String(this.currentFrame);
+    const t = ok ? `${p.time.toFixed(2)} / ${p.duration.toFixed(2)} s` : '';
+    slider.setAttribute('aria-valuetext', t);
+    label.textContent = t;
+  }
+
+  // --- the lottie-web-like API ------------------------------------------------------------------
+  play() {
+    if (!this.#player) return;
+    if (this.#away.screen || this.#away.tab) { if (this.#player.document) { this.#held = true; this.#show(); } else this.#player.play(); return; }
+    this.#player.play();
+  }
+  pause() { this.#held = false; this.#player?.pause(); this.#show(); }
+  togglePause() { if (this.isPaused) this.play(); else this.pause(); }
+  /** Pause on the first frame. */
+  stop() { this.goToAndStop(0); }
+  /** Show frame `value` (isFrame false: `value` milliseconds, as lottie-web's default) and pause. */
+  goToAndStop(value, isFrame = true) { this.#goTo(value, isFrame, false); }
+  /** Seek as goToAndStop, then play from there. */
+  goToAndPlay(value, isFrame = true) { this.#goTo(value, isFrame, true); }
+  #goTo(value, isFrame, play) {
+    const p = this.#player;
+    if (!p?.document) { p?.ready.then(() => this.#goTo(value, isFrame, play), () => {}); return; }
+    this.pause();
+    p.seek(isFrame ? value / p.fps : value / 1000); // seek() refuses what is not a finite number
+    if (play) this.play();
+    this.#show();
+  }
+  setSpeed(speed) { this.speed = speed; }
+  setLoop(loop) { this.loop = loop; }
+  /** Stop and take the element out of the page (lottie-web's destroy()). */
+  destroy() { this.remove(); }
+
+  get loop() { const v = this.getAttribute('loop'); return v === null ? (this.#player?.loop ?? true) : v !== 'false'; }
+  set loop(v) { this.setAttribute('loop', v ? '' : 'false'); }
+  get speed() { const v = Number(this.getAttribute('speed') ?? 1); return v > 0 && Number.isFinite(v) ? v : 1; }
+  set speed(v) {
+    if (this.#player) this.#player.speed = v; // which refuses what is not a speed, with a RangeError
+    this.setAttribute('speed', String(v));
+  }
+  get src() { return this.getAttribute('src') ?? ''; }
+  set src(v) { this.setAttribute('src', v); }
+  get controls() { return this.hasAttribute('controls'); }
+  set controls(v) { this.toggleAttribute('controls', !!v); }
+  /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. */
+  get currentTime() { return this.#player?.time ?? 0; }
+  set currentTime(s) {
+    this.#player?.seek(s); // before the document is read: once it is
+    this.#show();
+  }
+  /** The frame shown: 0 .. totalFrames - 1. */
+  get currentFrame() { return this.#player?.document ? this.#player.frame : 0; }
+  /** Frames 0 .. duration x fps: one more than lottie-web counts, as the last is the end itself. */
+  get totalFrames() { const p = this.#player; return p?.document ? frameCount(p.duration, p.fps) : 0; }
+  get duration() { return this.#player?.duration ?? 0; }
+  get frameRate() { return this.#player?.fps ?? 0; }
+  get isPaused() { return !(this.#player?.playing || this.#held); }
+  get isLoaded() { return !!this.#player?.document; }
+  /** The document as restore() read it (null until it is loaded). */
+  get animationData() { return this.#player?.document ?? null; }
+  get error() { return this.#player?.error ?? null; }
+  /** The player underneath (player.js): readPixels, backend, canvas, on(...). */
+  get player() { return this.#player; }
+}
