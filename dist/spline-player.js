@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 | MIT | npm run build | sources deb497e6db3d6f50 */
+/*! Spline Studio player 0.1.0 | MIT | npm run build | sources 2fa44311f45790a4 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -1863,10 +1863,12 @@ function layerSurface(container, setting, onChange) {
     }
   }
   use(createCanvas2D, setting === "canvas2d" ? "Canvas2D asked for" : "Canvas2D until the choice is made");
-  const ready = setting === "canvas2d" ? Promise.resolve() : decide(setting).then((choice) => {
-    if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason);
-  }).catch(() => {
-  });
+  if (setting !== "canvas2d") {
+    decide(setting).then((choice) => {
+      if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason);
+    }).catch(() => {
+    });
+  }
   return {
     get backend() {
       return current.backend;
@@ -1874,7 +1876,8 @@ function layerSurface(container, setting, onChange) {
     get canvas() {
       return current.canvas;
     },
-    ready,
+    ready: Promise.resolve(),
+    // it draws at once
     resize(w, h, dpr = 1) {
       size = [w, h, dpr];
       current.resize(w, h, dpr);
@@ -2349,6 +2352,13 @@ var SplinePlayerElement = class extends Base {
     const loop = this.getAttribute("loop");
     const on = (type, x) => {
       if (p !== this.#player) return;
+      if (type === "play" && !this.#held && (this.#away.screen || this.#away.tab)) {
+        this.#held = true;
+        p.pause();
+        this.#show();
+        this.#fire("play", x);
+        return;
+      }
       if (type === "error") this.#say(x.message);
       this.#show();
       if (type !== "seek" && type !== "backend" && !(this.#held && (type === "play" || type === "pause"))) this.#fire(type === "ended" ? "complete" : type, x);

@@ -13,7 +13,7 @@
 // tests/unit/anim/bundle.test.js fails when a committed file's hash differs (edit src/, then
 // npm run build).
 //   buildPlayer({ write }) -> [{ file, text, bytes, gzip, modules }]
-//   sourcesHash() -> the hash the files' banners must name
+//   sourcesHash({ read }) -> the hash the files' banners must name
 import { build, version as esbuildVersion } from 'esbuild';
 import { minify } from 'terser';
 import { gzipSync } from 'node:zlib';
@@ -74,16 +74,17 @@ const BUILDS = [
 
 const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && k !== 'src/anim/player-global.js' && k !== 'src/anim/webgl2-chunk.js');
 
-function hashOf(results) {
+function hashOf(results, read = (f) => readFileSync(join(root, f))) {
   const files = [...new Set(results.flatMap(inputsOf))].sort();
   const h = createHash('sha256');
   h.update(`esbuild ${esbuildVersion}\nterser ${terserVersion}\nversion ${version}\n`);
-  for (const f of ['scripts/build.js', ...files]) h.update(`${f}\0${readFileSync(join(root, f))}\0`);
+  for (const f of ['scripts/build.js', ...files]) h.update(`${f}\0${read(f)}\0`);
   return h.digest('hex').slice(0, 16);
 }
 
-export async function sourcesHash() {
-  return hashOf(await Promise.all(BUILDS.map((o) => build(o))));
+/** read(path relative to the checkout) -> its text, for a test to see the hash follow a file. */
+export async function sourcesHash({ read } = {}) {
+  return hashOf(await Promise.all(BUILDS.map((o) => build(o))), read);
 }
 
 export async function buildPlayer({ write = false } = {}) {

@@ -37,6 +37,7 @@ import { createTransformTool, drawGizmo } from './editor/tools/transform.js';
 import { cameraMatrix, MAX_PAN } from './editor/camera.js';
 import { installVideoExports } from './editor/export/install.js';
 import { installLottieExports } from './editor/export/install-lottie.js';
+import { installWebPageExport } from './editor/export/install-webpage.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -222,6 +223,7 @@ async function boot() {
   // --- exports of the animation (issue 8): each exporter installs its editor actions here ---
   installVideoExports(editor, { animator, toasts, renderer });
   installLottieExports(editor, { toasts });
+  installWebPageExport(editor, { toasts });
   // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
   mountGraph($('#timeline'), { editor, animator });

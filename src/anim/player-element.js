@@ -110,6 +110,9 @@ export class SplinePlayerElement extends Base {
     // The player's events as the element's (a microtask later when raised while it starts).
     const on = (type, x) => {
       if (p !== this.#player) return;
+      // A play that starts where nobody sees it (autoplay below the fold) waits to be seen.
+      // (It is playing as far as the page knows: 'play' is said, the pause is not.)
+      if (type === 'play' && !this.#held && (this.#away.screen || this.#away.tab)) { this.#held = true; p.pause(); this.#show(); this.#fire('play', x); return; }
       if (type === 'error') this.#say(x.message);
       this.#show();
       if (type !== 'seek' && type !== 'backend' && !(this.#held && (type === 'play' || type === 'pause'))) this.#fire(type === 'ended' ? 'complete' : type, x);

@@ -8,7 +8,7 @@
 //     also does: Canvas2D until the context is restored). onChange({ backend, reason }) after a swap.
 //   canvasSurface(canvas, setting, onChange): a back end on the given canvas, which cannot change
 //     context type once drawn on: it draws nothing until the choice is made (onChange then).
-// Both: { backend, canvas, ready (a promise: the back end chosen is in place), resize(w, h, dpr),
+// Both: { backend, canvas, ready (a promise: it can draw), resize(w, h, dpr),
 //   draw(frame) -> whether it was drawn, readPixels(x, y, w, h), dispose() }.
 import { createCanvas2D } from './render/canvas2d.js';
 import { rendererLater, mayUseGPU } from './player-probe.js';
@@ -60,14 +60,16 @@ export function layerSurface(container, setting, onChange) {
   }
 
   use(createCanvas2D, setting === 'canvas2d' ? 'Canvas2D asked for' : 'Canvas2D until the choice is made');
-  const ready = setting === 'canvas2d' ? Promise.resolve() : decide(setting).then((choice) => {
-    if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason);
-  }).catch(() => {}); // no WebGL2 to be had: Canvas2D stays
+  if (setting !== 'canvas2d') {
+    decide(setting).then((choice) => {
+      if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason);
+    }).catch(() => {}); // no WebGL2 to be had: Canvas2D stays
+  }
 
   return {
     get backend() { return current.backend; },
     get canvas() { return current.canvas; },
-    ready,
+    ready: Promise.resolve(), // it draws at once
     resize(w, h, dpr = 1) { size = [w, h, dpr]; current.resize(w, h, dpr); },
     draw(frame) { last = frame; current.draw(frame); return true; },
     readPixels: (x, y, w, h) => current.readPixels(x, y, w, h),

@@ -185,7 +185,7 @@ test('on a clock we drive: events in order, frame-quantised times, speed, loop, 
   assert.deepEqual(errs, [
     'RangeError: speed must be a finite number above 0; got 0',
     'TypeError: seek: expected a finite number of seconds, got 1',
-    'TypeError: unknown event "tick" (expected play, pause, seek, frame, ended, loop, error)',
+    'TypeError: unknown event "tick" (expected play, pause, seek, frame, ended, loop, error, backend)',
   ]);
   assert.deepEqual(page.errors, []);
 });

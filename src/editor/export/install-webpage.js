@@ -1,0 +1,39 @@
+// The editor action 'export.webpage' (the Animation menu's "Export web page"): one .html file
+// that plays the document offline anywhere (src/anim/export/webpage.js), named and titled after
+// the document as the other exports are ("fish.html", else "animation.html"). The player's files
+// are the committed bundle (dist/, npm run build), fetched from where the app is served.
+import { webPage } from '../../anim/export/webpage.js';
+import { fileBase } from '../../anim/export/frames.js';
+import { download } from '../files.js';
+import { nameFromLabel } from './install.js';
+
+const DIST = new URL('../../../dist/', import.meta.url);
+
+async function text(file) {
+  const res = await fetch(new URL(file, DIST));
+  if (!res.ok) throw new Error(`dist/${file} could not be read (the server answered ${res.status}); run npm run build`);
+  return res.text();
+}
+
+export function installWebPageExport(editor, { toasts } = {}) {
+  const say = (message, level = 'info') => (toasts ? toasts.show(message, level) : editor.notify(message, level));
+  let name = null;
+  // Named as the video and frames exports name their files: after how the document was opened.
+  editor.on((what) => {
+    if (!what.loaded) return;
+    const labels = editor.history.labels?.past ?? [];
+    name = nameFromLabel(labels[labels.length - 1]);
+  });
+  editor.defineAction('export.webpage', async () => {
+    const doc = editor.doc; // immutable: the snapshot exported
+    const base = fileBase(name), file = `${base}.html`;
+    try {
+      const [player, webgl2] = await Promise.all([text('spline-player.min.js'), text('spline-player-webgl2.min.js')]);
+      const html = webPage(doc, { title: name ?? base, player, webgl2 });
+      download(new Blob([html], { type: 'text/html' }), file);
+      say(`Exported ${file}: a page that plays the animation by itself, offline (${Math.max(1, Math.round(html.length / 1024))} KB; open it in any browser).`);
+    } catch (err) {
+      say(`The web page could not be exported: ${err.message}. The document is unchanged.`, 'error');
+    }
+  });
+}
