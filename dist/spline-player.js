@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 | MIT | npm run build | sources 2fa44311f45790a4 */
+/*! Spline Studio player 0.1.0 | MIT | npm run build | sources b151822c24c91ed9 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -1863,12 +1863,11 @@ function layerSurface(container, setting, onChange) {
     }
   }
   use(createCanvas2D, setting === "canvas2d" ? "Canvas2D asked for" : "Canvas2D until the choice is made");
-  if (setting !== "canvas2d") {
-    decide(setting).then((choice) => {
-      if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason);
-    }).catch(() => {
-    });
-  }
+  let asked2 = setting === "canvas2d";
+  const choose = () => decide(setting).then((choice) => {
+    if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason);
+  }).catch(() => {
+  });
   return {
     get backend() {
       return current.backend;
@@ -1885,6 +1884,10 @@ function layerSurface(container, setting, onChange) {
     draw(frame) {
       last2 = frame;
       current.draw(frame);
+      if (!asked2) {
+        asked2 = true;
+        requestAnimationFrame(() => setTimeout(choose));
+      }
       return true;
     },
     readPixels: (x, y, w, h) => current.readPixels(x, y, w, h),
@@ -1976,6 +1979,11 @@ function startPlayer(el, source, options, makeTarget, send) {
     background: backgroundOption
   } = options ?? {};
   const page = el.ownerDocument, win = page.defaultView;
+  const isUrl = source instanceof URL || typeof source === "string" && !/^\s*[{[]/.test(source);
+  const url = isUrl ? new URL(String(source), page.baseURI).href : null;
+  const fetched = url ? win.fetch(url) : null;
+  fetched?.catch(() => {
+  });
   let doc = null, error = null, destroyed = false;
   let playing = false, position = 0, time = 0, speed2 = speedOption, loop = loopOption;
   let start = null;
@@ -2232,10 +2240,8 @@ function startPlayer(el, source, options, makeTarget, send) {
   });
   ready.catch(() => {
   });
-  const isUrl = source instanceof URL || typeof source === "string" && !/^\s*[{[]/.test(source);
-  if (isUrl) {
-    const url = new URL(String(source), page.baseURI).href;
-    win.fetch(url).then(async (res) => {
+  if (url) {
+    fetched.then(async (res) => {
       if (!res.ok) throw new Error(`Could not load ${url}: the server answered ${res.status}`);
       return res.text();
     }, (err) => {
@@ -2329,7 +2335,7 @@ var SplinePlayerElement = class extends Base {
       if (this.#player) this.#player.speed = this.speed;
     } else {
       if (name === "src") this.#given = null;
-      if (this.isConnected && this.#player) this.#open();
+      if (this.isConnected && (this.#player || name === "src")) this.#open();
     }
   }
   /** Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error). */

@@ -83,7 +83,8 @@ export class SplinePlayerElement extends Base {
     else if (name === 'speed') { if (this.#player) this.#player.speed = this.speed; }
     else {
       if (name === 'src') this.#given = null; // the attribute wins over an earlier load(source)
-      if (this.isConnected && this.#player) this.#open(); // a new source or renderer: read again
+      // A new source or renderer: read again (a src set on a connected element without one loads it).
+      if (this.isConnected && (this.#player || name === 'src')) this.#open();
     }
   }
 

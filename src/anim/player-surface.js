@@ -60,18 +60,24 @@ export function layerSurface(container, setting, onChange) {
   }
 
   use(createCanvas2D, setting === 'canvas2d' ? 'Canvas2D asked for' : 'Canvas2D until the choice is made');
-  if (setting !== 'canvas2d') {
-    decide(setting).then((choice) => {
-      if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason);
-    }).catch(() => {}); // no WebGL2 to be had: Canvas2D stays
-  }
+  // The choice is made once the first frame is on screen: the worker and the GL it starts would
+  // take the CPU from that frame (two cores here: measured, they cost the cold first frame).
+  let asked = setting === 'canvas2d';
+  const choose = () => decide(setting).then((choice) => {
+    if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason);
+  }).catch(() => {}); // no WebGL2 to be had: Canvas2D stays
 
   return {
     get backend() { return current.backend; },
     get canvas() { return current.canvas; },
     ready: Promise.resolve(), // it draws at once
     resize(w, h, dpr = 1) { size = [w, h, dpr]; current.resize(w, h, dpr); },
-    draw(frame) { last = frame; current.draw(frame); return true; },
+    draw(frame) {
+      last = frame;
+      current.draw(frame);
+      if (!asked) { asked = true; requestAnimationFrame(() => setTimeout(choose)); }
+      return true;
+    },
     readPixels: (x, y, w, h) => current.readPixels(x, y, w, h),
     dispose() {
       disposed = true;

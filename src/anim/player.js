@@ -103,6 +103,11 @@ export function startPlayer(el, source, options, makeTarget, send) {
   } = options ?? {};
 
   const page = el.ownerDocument, win = page.defaultView;
+  // A URL is fetched before anything else is set up: the request is the longest wait of a first frame.
+  const isUrl = source instanceof URL || (typeof source === 'string' && !/^\s*[{[]/.test(source));
+  const url = isUrl ? new URL(String(source), page.baseURI).href : null;
+  const fetched = url ? win.fetch(url) : null;
+  fetched?.catch(() => {}); // handled below, once the player exists
   let doc = null, error = null, destroyed = false;
   let playing = false, position = 0, time = 0, speed = speedOption, loop = loopOption;
   let start = null; // while playing: { clock: rAF timestamp (ms) or null until the next frame, position }
@@ -313,10 +318,8 @@ export function startPlayer(el, source, options, makeTarget, send) {
   let settle;
   const ready = new Promise((ok, no) => { settle = { ok, no }; });
   ready.catch(() => {}); // handled: the 'error' event is the main report; awaiting `ready` still throws
-  const isUrl = source instanceof URL || (typeof source === 'string' && !/^\s*[{[]/.test(source));
-  if (isUrl) {
-    const url = new URL(String(source), page.baseURI).href;
-    win.fetch(url).then(async (res) => {
+  if (url) {
+    fetched.then(async (res) => {
       if (!res.ok) throw new Error(`Could not load ${url}: the server answered ${res.status}`);
       return res.text();
     }, (err) => { throw new Error(`Could not load ${url}: ${err.message}`); })

@@ -1,0 +1,32 @@
+// The web page export (src/anim/export/webpage.js): the document comes back from the page as it
+// went in (JSON.parse of the inlined text), nothing in it can end its <script> early, the title is
+// the name as text, and a player script that would end its <script> is refused.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { webPage } from '../../../src/anim/export/webpage.js';
+import { restore } from '../../../src/doc/restore.js';
+
+const fish = restore(readFileSync(new URL('../../../examples/fish.json', import.meta.url), 'utf8'));
+const player = readFileSync(new URL('../../../dist/spline-player.min.js', import.meta.url), 'utf8');
+
+test('the inlined document reads back equal, even with "</script>" and "<!--" in its names', () => {
+  const doc = restore({ ...fish, curves: fish.curves.map((c, i) => (i ? c : { ...c, name: '</script><!-- <b>' })) });
+  const html = webPage(doc, { title: 'Koi </title> & "pond"', player });
+  const json = /<script type="application\/json">([^]*?)<\/script>/.exec(html)[1];
+  assert.deepEqual(JSON.parse(json), doc);
+  assert.equal(html.match(/<\/script/gi).length, 2, 'only the two scripts\' own ends');
+  assert.doesNotMatch(json, /</);
+  assert.match(html, /<title>Koi &#60;\/title&#62; &#38; &#34;pond&#34;<\/title>/);
+  assert.match(html, /<spline-player autoplay controls /);
+  assert.match(html, /background: #0e7490/, 'the page is the scene\'s colour');
+  assert.match(html, /calc\(100vh \* 1280 \/ 720\)/, 'as large as the window allows at the scene\'s aspect');
+});
+
+test('the player is inlined as it is, WebGL2 with it when given, and a script that would break the page is refused', () => {
+  const html = webPage(fish, { title: 'fish', player, webgl2: 'globalThis.SplinePlayerWebGL2 = {};' });
+  assert.ok(html.includes(`<script>${player}</script>`));
+  assert.ok(html.indexOf('SplinePlayerWebGL2 = {}') < html.indexOf(player), 'the back end first, so the player finds it');
+  assert.throws(() => webPage(fish, { title: 'x', player: 'var s = "</script>";' }), /the player holds "<\/script" or "<!--"/);
+  assert.throws(() => webPage(fish, { title: 'x' }), /the player script/);
+});
