@@ -1,8 +1,9 @@
-/*! Spline Studio player 0.1.0 | MIT | npm run build | sources b151822c24c91ed9 */
+/*! Spline Studio player 0.1.0 MIT, sources d0358c735c499510 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
 var C1 = { id: "C1", label: "Matching derivatives (C1)", short: "Matching derivatives" };
+var G2 = { id: "G2", label: "Curvature (G2)", short: "Curvature" };
 var C1_SMOOTH = { id: "C1", label: "Smooth (C1)", short: "Smooth" };
 var C2_SMOOTH = { id: "C2", label: "Smooth (C2)", short: "Smooth" };
 function kind(spec) {
@@ -19,13 +20,14 @@ function kind(spec) {
   });
 }
 var HERMITE = kind({ type: "hermite", label: "Hermite", basis: "hermite", handles: "rates", continuities: [C0, G1, C1], smooth: "C1" });
-var BEZIER = kind({ type: "bezier", label: "Bezier", basis: "bezier", handles: "points", continuities: [C0, G1, C1], smooth: "C1" });
+var BEZIER = kind({ type: "bezier", label: "Bezier", basis: "bezier", handles: "points", continuities: [C0, G1, C1, G2], smooth: "C1" });
+var BEZIER_TRACK = kind({ type: "bezier", label: "Bezier", basis: "bezier", handles: "points", continuities: [C0, G1, C1], smooth: "C1" });
 var BSPLINE = kind({ type: "bspline", label: "B-spline", basis: "bspline", interpolating: false, continuities: [C0, C2_SMOOTH], smooth: "C2" });
 var CATMULL_ROM = kind({ type: "catmull-rom", label: "Catmull-Rom", basis: "catmullRom", continuities: [C0, C1_SMOOTH], smooth: "C1" });
 var LINEAR = kind({ type: "linear", label: "Linear", basis: null, degree: 1, continuities: [C0], smooth: "C0", editedAs: "catmull-rom" });
 var STEP = kind({ type: "step", label: "Step", basis: null, degree: 0, continuities: [C0], smooth: "C0", editedAs: "catmull-rom" });
 var CURVE_KINDS = Object.freeze([HERMITE, BEZIER, BSPLINE, CATMULL_ROM]);
-var TRACK_KINDS = Object.freeze([HERMITE, BEZIER, CATMULL_ROM, BSPLINE, LINEAR, STEP]);
+var TRACK_KINDS = Object.freeze([HERMITE, BEZIER_TRACK, CATMULL_ROM, BSPLINE, LINEAR, STEP]);
 var curveKinds = new Map(CURVE_KINDS.map((k) => [k.type, k]));
 var trackKinds = new Map(TRACK_KINDS.map((k) => [k.type, k]));
 var curveKind = (type) => curveKinds.get(type) ?? null;
@@ -36,6 +38,38 @@ var CURVE_CONTINUITY = table(CURVE_KINDS, (k) => k.continuityIds);
 var TRACK_CONTINUITY = table(TRACK_KINDS, (k) => k.continuityIds);
 var CURVE_SMOOTH = table(CURVE_KINDS, (k) => k.smooth);
 var TRACK_SMOOTH = table(TRACK_KINDS, (k) => k.smooth);
+
+// src/splines/parameterization.js
+var PARAMETERIZATIONS = Object.freeze(["uniform", "centripetal", "chordal"]);
+var DEFAULT_PARAMETERIZATION = "uniform";
+var ALPHA = Object.freeze({ uniform: 0, centripetal: 0.5, chordal: 1 });
+var PARAMETERIZATION_LABELS = Object.freeze({ uniform: "Uniform", centripetal: "Centripetal", chordal: "Chordal" });
+var TINY = 1e-12;
+var alphaOf = (name) => Object.hasOwn(ALPHA, name ?? "") ? ALPHA[name] : 0;
+function interval(p, q, alpha) {
+  if (alpha === 0) return 1;
+  let s = 0;
+  for (let k = 0; k < p.length; k++) {
+    const d2 = q[k] - p[k];
+    s += d2 * d2;
+  }
+  const d = alpha === 1 ? Math.sqrt(s) : alpha === 0.5 ? Math.sqrt(Math.sqrt(s)) : Math.pow(s, alpha / 2);
+  return d > TINY ? d : TINY;
+}
+function intervals(P0, P1, P2, P3, alpha, startCorner = false, endCorner = false) {
+  const d1 = interval(P1, P2, alpha);
+  return [startCorner ? d1 : interval(P0, P1, alpha), d1, endCorner ? d1 : interval(P2, P3, alpha)];
+}
+function tangents(P0, P1, P2, P3, [d0, d1, d2]) {
+  const a = d1 / d0, b = d1 / (d0 + d1), c = d1 / (d1 + d2), e = d1 / d2;
+  const m1 = new Array(P1.length), m2 = new Array(P1.length);
+  for (let k = 0; k < P1.length; k++) {
+    const chord = P2[k] - P1[k];
+    m1[k] = (P1[k] - P0[k]) * a - (P2[k] - P0[k]) * b + chord;
+    m2[k] = chord - (P3[k] - P1[k]) * c + (P3[k] - P2[k]) * e;
+  }
+  return [m1, m2];
+}
 
 // src/limits.js
 var LIMITS = Object.freeze({
@@ -228,6 +262,9 @@ var DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
 var DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 var DEFAULT_TRACK_TYPE = "bezier";
 var EXTRAPOLATIONS = Object.freeze(["hold", "loop", "pingpong"]);
+var TIMINGS = Object.freeze(["time", "uniform"]);
+var TIMED_TYPES = Object.freeze(["catmull-rom", "bspline"]);
+var PARAMETERIZED_TYPES = Object.freeze(["catmull-rom"]);
 var FILL_RULES = Object.freeze(["nonzero", "evenodd"]);
 var DEFAULT_SCENE = Object.freeze({ width: 1280, height: 720, background: "#ffffff" });
 function readSceneAndAnimation(rawScene, rawAnimation, curveIds) {
@@ -430,6 +467,14 @@ function readTrack(t, id, nodeIds, curveIds) {
   const type = oneOf(own(t, "type"), "type", TRACK_TYPES, DEFAULT_TRACK_TYPE);
   const extrapolate = oneOf(own(t, "extrapolate"), "extrapolate", EXTRAPOLATIONS, "hold");
   const track = { id, node, channel, type, extrapolate };
+  if (TIMED_TYPES.includes(type)) {
+    const timing = oneOf(own(t, "timing"), "timing", TIMINGS, "time", ` for a ${type} track`);
+    if (timing !== "time") track.timing = timing;
+  }
+  if (PARAMETERIZED_TYPES.includes(type)) {
+    const p = oneOf(own(t, "parameterization"), "parameterization", PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
+    if (p !== DEFAULT_PARAMETERIZATION) track.parameterization = p;
+  }
   if (channel === "path") {
     track.curve = readRef(own(t, "curve"), "curve", curveIds, "curve", "; a path track needs the id of the curve it follows");
     track.orient = readBoolean(own(t, "orient"), "orient");
@@ -506,9 +551,9 @@ function checkSpans(keys) {
 
 // src/doc/restore.js
 var FORMAT = "spline-studio";
-var VERSION = 2;
+var VERSION = 3;
 var DEFAULT_TYPE = "bezier";
-var MIGRATIONS = Object.freeze({ 1: fromVersion1 });
+var MIGRATIONS = Object.freeze({ 1: fromVersion1, 2: fromVersion2 });
 function fromVersion1(raw) {
   const scene = own(raw, "scene"), animation = own(raw, "animation");
   return {
@@ -518,6 +563,14 @@ function fromVersion1(raw) {
     scene: isRecord(scene) ? { nodes: [] } : scene,
     animation: isRecord(animation) ? { duration: own(animation, "duration"), fps: own(animation, "fps"), tracks: [] } : animation
   };
+}
+function fromVersion2(raw) {
+  const out = { format: FORMAT, version: 3 };
+  for (const k of ["curves", "scene", "animation", "reference"]) {
+    const v = own(raw, k);
+    if (v !== void 0) out[k] = v;
+  }
+  return out;
 }
 function restore(input) {
   try {
@@ -619,15 +672,22 @@ function readCurve(c, id, index) {
   let type = own(c, "type");
   if (type === void 0) type = DEFAULT_TYPE;
   else if (curveKind(type) === null) fail("type", `expected one of ${list(CURVE_TYPES)}`);
-  return {
+  const curve = {
     id,
     name: readName(own(c, "name"), `Curve ${index + 1}`),
-    type,
+    type
+  };
+  if (type === "catmull-rom") {
+    const p = own(c, "parameterization");
+    if (p !== void 0 && !PARAMETERIZATIONS.includes(p)) fail("parameterization", `expected one of ${list(PARAMETERIZATIONS)}`);
+    if (p !== void 0 && p !== DEFAULT_PARAMETERIZATION) curve.parameterization = p;
+  }
+  return Object.assign(curve, {
     closed: readBoolean(own(c, "closed"), "closed"),
     hidden: readBoolean(own(c, "hidden"), "hidden"),
     keys: readKeys(own(c, "keys"), type),
     style: readStyle(own(c, "style"))
-  };
+  });
 }
 function readKeys(keys, type) {
   if (keys === void 0) fail("keys", "missing; expected an array of at least 1 key");
@@ -752,99 +812,6 @@ function coefficients(b, g) {
   return out;
 }
 
-// src/splines/segments.js
-var records = /* @__PURE__ */ new WeakMap();
-var lastCurve = null;
-var lastRecord = null;
-function derived(curve) {
-  if (curve === lastCurve) return lastRecord;
-  let r = records.get(curve);
-  if (!r) {
-    r = { structure: null, compiled: null };
-    records.set(curve, r);
-  }
-  lastCurve = curve;
-  lastRecord = r;
-  return r;
-}
-function structure(curve) {
-  const record = derived(curve);
-  let s = record.structure;
-  if (s) return s;
-  const basis2 = BASIS_OF_TYPE[curve.type];
-  if (!basis2) throw new Error(`unknown curve type "${curve.type}"`);
-  const keys = curve.keys, n = keys.length, closed = !!curve.closed && n >= 2;
-  let refs = null, count;
-  if (curve.type === "bspline") {
-    const seq = [];
-    for (let j = 0; j < n; j++) {
-      const corner = keys[j].continuity === "C0" || !closed && (j === 0 || j === n - 1);
-      seq.push(j);
-      if (corner) seq.push(j, j);
-    }
-    if (n < 2) count = 0;
-    else if (closed) {
-      const L = seq.length, start = keys[0].continuity === "C0" ? 0 : -1;
-      count = L;
-      refs = new Int32Array(4 * count);
-      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[(i + start + k + L) % L];
-    } else {
-      count = seq.length - 3;
-      refs = new Int32Array(4 * count);
-      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[i + k];
-    }
-  } else {
-    count = n < 2 ? 0 : closed ? n : n - 1;
-    if (curve.type === "catmull-rom") {
-      refs = new Int32Array(4 * count);
-      const isEnd = (j) => keys[j].continuity === "C0" || !closed && (j === 0 || j === n - 1);
-      for (let i = 0; i < count; i++) {
-        const b = i, c = (i + 1) % n;
-        refs[4 * i] = isEnd(b) ? b : (b - 1 + n) % n;
-        refs[4 * i + 1] = b;
-        refs[4 * i + 2] = c;
-        refs[4 * i + 3] = isEnd(c) ? c : (c + 1) % n;
-      }
-    }
-  }
-  s = { basis: basis2, count, closed, refs };
-  record.structure = s;
-  return s;
-}
-function segmentCount(curve) {
-  if (curve.type === "bezier" || curve.type === "hermite") {
-    const n = curve.keys.length;
-    return n < 2 ? 0 : curve.closed ? n : n - 1;
-  }
-  return structure(curve).count;
-}
-function geometry(curve, i) {
-  const { refs } = structure(curve);
-  const keys = curve.keys, n = keys.length;
-  if (refs) return [keys[refs[4 * i]].p, keys[refs[4 * i + 1]].p, keys[refs[4 * i + 2]].p, keys[refs[4 * i + 3]].p];
-  const a = keys[i], b = keys[(i + 1) % n];
-  return curve.type === "bezier" ? [a.p, a.out, b.in, b.p] : [a.p, b.p, a.out, b.in];
-}
-function compile(curve) {
-  const record = derived(curve);
-  let c = record.compiled;
-  if (c) return c;
-  const { basis: basis2, count } = structure(curve);
-  const M = basis2.matrix;
-  const coef = new Float64Array(8 * count);
-  for (let i = 0; i < count; i++) {
-    const G = geometry(curve, i);
-    for (let r = 0; r < 4; r++) {
-      const m0 = M[4 * r], m1 = M[4 * r + 1], m2 = M[4 * r + 2], m3 = M[4 * r + 3];
-      coef[8 * i + r] = m0 * G[0][0] + m1 * G[1][0] + m2 * G[2][0] + m3 * G[3][0];
-      coef[8 * i + 4 + r] = m0 * G[0][1] + m1 * G[1][1] + m2 * G[2][1] + m3 * G[3][1];
-    }
-  }
-  c = { count, coef, first: curve.keys.length ? curve.keys[0].p : [0, 0] };
-  record.compiled = c;
-  return c;
-}
-
 // src/anim/tracks.js
 var STEP2 = 0;
 var LINEAR2 = 1;
@@ -853,7 +820,12 @@ var BEZIER2 = 3;
 var KIND = new Map(TRACK_KINDS.map((k) => [k.type, k.degree === 0 ? STEP2 : k.degree === 1 ? LINEAR2 : k.handles === "points" ? BEZIER2 : CUBIC]));
 var cache = /* @__PURE__ */ new WeakMap();
 var isCorner = (keys, j) => j === 0 || j === keys.length - 1 || keys[j].continuity === "C0";
-function compileKeys(keys, type) {
+function trackShape(track) {
+  const timing = (track.type === "catmull-rom" || track.type === "bspline") && track.timing === "uniform" ? "uniform" : "time";
+  const alpha = track.type === "catmull-rom" ? alphaOf(track.parameterization) : 0;
+  return { timing, alpha, key: `${track.type}/${timing}/${alpha}` };
+}
+function compileKeys(keys, type, shape) {
   const kind2 = KIND.get(type);
   if (kind2 === void 0) throw new Error(`unknown track type "${type}"`);
   const n = keys.length, m = Math.max(0, n - 1);
@@ -864,34 +836,76 @@ function compileKeys(keys, type) {
   }
   const width = kind2 === BEZIER2 ? 7 : 4;
   const coef = new Float64Array(width * m), ends = new Float64Array(m);
-  let refs = null;
-  if (type === "catmull-rom" && m > 0) {
-    const pseudo = { type, closed: false, keys: keys.map((k) => ({ p: [k.time, k.value], continuity: k.continuity })) };
-    refs = structure(pseudo).refs;
-  }
-  for (let i = 0; i < m; i++) {
-    const v0 = values[i], v1 = values[i + 1], dt = times[i + 1] - times[i];
-    let c = null;
-    ends[i] = v1;
-    if (type === "hermite") {
-      c = coefficients(BASES.hermite, [v0, v1, (keys[i].out ?? 0) * dt, (keys[i + 1].in ?? 0) * dt]);
-    } else if (type === "catmull-rom") {
-      c = coefficients(BASES.catmullRom, [values[refs[4 * i]], v0, v1, values[refs[4 * i + 3]]]);
-    } else if (type === "bspline") {
-      const b0 = isCorner(keys, i) ? 2 * v0 - v1 : values[i - 1];
-      const b3 = isCorner(keys, i + 1) ? 2 * v1 - v0 : values[i + 2];
-      c = coefficients(BASES.bspline, [b0, v0, v1, b3]);
-      if (isCorner(keys, i)) c[3] = v0;
-      ends[i] = isCorner(keys, i + 1) ? v1 : c[0] + c[1] + c[2] + c[3];
-    } else if (type === "bezier") {
-      const [x1, y1] = handle(keys[i].out, times[i], v0, dt);
-      const [x2, y2] = handle(keys[i + 1].in, times[i + 1], v1, -dt);
-      const cx = coefficients(BASES.bezier, [0, x1, x2, 1]), cy = coefficients(BASES.bezier, [v0, y1, y2, v1]);
-      coef.set([cx[0], cx[1], cx[2], cy[0], cy[1], cy[2], cy[3]], 7 * i);
+  const knots = shape.timing === "uniform" ? Float64Array.from({ length: n }, (_, j) => j) : times;
+  if (type === "catmull-rom" && m > 0) catmullRomTrack(keys, knots, values, shape.alpha, coef, ends);
+  else if (type === "bspline" && m > 0) bsplineTrack(keys, knots, values, coef, ends);
+  else {
+    for (let i = 0; i < m; i++) {
+      const v0 = values[i], v1 = values[i + 1], dt = times[i + 1] - times[i];
+      ends[i] = v1;
+      if (type === "hermite") {
+        coef.set(coefficients(BASES.hermite, [v0, v1, (keys[i].out ?? 0) * dt, (keys[i + 1].in ?? 0) * dt]), 4 * i);
+      } else if (type === "bezier") {
+        const [x1, y1] = handle(keys[i].out, times[i], v0, dt);
+        const [x2, y2] = handle(keys[i + 1].in, times[i + 1], v1, -dt);
+        const cx = coefficients(BASES.bezier, [0, x1, x2, 1]), cy = coefficients(BASES.bezier, [v0, y1, y2, v1]);
+        coef.set([cx[0], cx[1], cx[2], cy[0], cy[1], cy[2], cy[3]], 7 * i);
+      }
     }
-    if (c) coef.set(c, 4 * i);
   }
-  return { type, kind: kind2, times, values, coef, ends };
+  return { type, kind: kind2, shape: shape.key, times, values, coef, ends };
+}
+function catmullRomTrack(keys, knots, values, alpha, coef, ends) {
+  const n = keys.length, slope = new Float64Array(n);
+  for (let j = 1; j < n - 1; j++) {
+    if (keys[j].continuity === "C0") continue;
+    if (alpha === 0) {
+      slope[j] = (values[j + 1] - values[j - 1]) / (knots[j + 1] - knots[j - 1]);
+      continue;
+    }
+    const A = [knots[j - 1], values[j - 1]], B = [knots[j], values[j]], C = [knots[j + 1], values[j + 1]];
+    const d0 = interval(A, B, alpha), d1 = interval(B, C, alpha);
+    const [m1] = tangents(A, B, C, C, [d0, d1, d1]);
+    slope[j] = m1[1] / m1[0];
+  }
+  for (let i = 0; i < n - 1; i++) {
+    const v0 = values[i], v1 = values[i + 1], h = knots[i + 1] - knots[i];
+    const r0 = isCorner(keys, i) ? (v1 - v0) / 2 : slope[i] * h;
+    const r1 = isCorner(keys, i + 1) ? (v1 - v0) / 2 : slope[i + 1] * h;
+    const chord = v1 - v0, o = 4 * i;
+    coef[o] = r0 + r1 - 2 * chord;
+    coef[o + 1] = 3 * chord - 2 * r0 - r1;
+    coef[o + 2] = r0;
+    coef[o + 3] = v0;
+    ends[i] = v1;
+  }
+}
+function bsplineTrack(keys, knots, values, coef, ends) {
+  const n = keys.length;
+  let s = 0;
+  for (let e = 1; e < n; e++) {
+    if (!isCorner(keys, e)) continue;
+    const D = (k) => k < s ? D(2 * s - 1 - k) : k > e - 1 ? D(2 * e - 1 - k) : knots[k + 1] - knots[k];
+    const d = (k) => k < s ? 2 * values[s] - values[s + 1] : k > e ? 2 * values[e] - values[e - 1] : values[k];
+    const inner = (i) => {
+      const p = D(i - 1), c = D(i), q = D(i + 1), sum = p + c + q;
+      return [((c + q) * d(i) + p * d(i + 1)) / sum, (q * d(i) + (p + c) * d(i + 1)) / sum];
+    };
+    let prev = inner(s - 1);
+    for (let i = s; i < e; i++) {
+      const [b1, b2] = inner(i), next = inner(i + 1);
+      const b0 = i === s ? values[s] : (D(i) * prev[1] + D(i - 1) * b1) / (D(i - 1) + D(i));
+      const b3 = i + 1 === e ? values[e] : (D(i + 1) * b2 + D(i) * next[0]) / (D(i) + D(i + 1));
+      const o = 4 * i;
+      coef[o] = -b0 + 3 * (b1 - b2) + b3;
+      coef[o + 1] = 3 * (b0 - 2 * b1 + b2);
+      coef[o + 2] = 3 * (b1 - b0);
+      coef[o + 3] = b0;
+      ends[i] = b3;
+      prev = [b1, b2];
+    }
+    s = e;
+  }
 }
 function handle(h, time, value2, span) {
   if (!Array.isArray(h) || !(span !== 0)) return [span > 0 ? 0 : 1, value2];
@@ -905,10 +919,10 @@ function handle(h, time, value2, span) {
   return [span > 0 ? x : 1 + x, value2 + dy];
 }
 function compiled(track) {
-  const keys = track.keys;
+  const keys = track.keys, shape = trackShape(track);
   let c = cache.get(keys);
-  if (!c || c.type !== track.type) {
-    c = compileKeys(keys, track.type);
+  if (!c || c.type !== track.type || c.shape !== shape.key) {
+    c = compileKeys(keys, track.type, shape);
     cache.set(keys, c);
   }
   return c;
@@ -1012,6 +1026,128 @@ function compose(translate, rotate, scale, pivot = [0, 0]) {
   const a = c * scale[0], b = s * scale[0], cc = -s * scale[1] + 0, d = c * scale[1];
   const px = pivot[0], py = pivot[1];
   return [a, b, cc, d, translate[0] + px - (a * px + cc * py), translate[1] + py - (b * px + d * py)];
+}
+
+// src/splines/segments.js
+var records = /* @__PURE__ */ new WeakMap();
+var lastCurve = null;
+var lastRecord = null;
+function derived(curve) {
+  if (curve === lastCurve) return lastRecord;
+  let r = records.get(curve);
+  if (!r) {
+    r = { structure: null, compiled: null };
+    records.set(curve, r);
+  }
+  lastCurve = curve;
+  lastRecord = r;
+  return r;
+}
+function structure(curve) {
+  const record = derived(curve);
+  let s = record.structure;
+  if (s) return s;
+  const basis2 = BASIS_OF_TYPE[curve.type];
+  if (!basis2) throw new Error(`unknown curve type "${curve.type}"`);
+  const keys = curve.keys, n = keys.length, closed = !!curve.closed && n >= 2;
+  let refs = null, count;
+  if (curve.type === "bspline") {
+    const seq = [];
+    for (let j = 0; j < n; j++) {
+      const corner = keys[j].continuity === "C0" || !closed && (j === 0 || j === n - 1);
+      seq.push(j);
+      if (corner) seq.push(j, j);
+    }
+    if (n < 2) count = 0;
+    else if (closed) {
+      const L = seq.length, start = keys[0].continuity === "C0" ? 0 : -1;
+      count = L;
+      refs = new Int32Array(4 * count);
+      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[(i + start + k + L) % L];
+    } else {
+      count = seq.length - 3;
+      refs = new Int32Array(4 * count);
+      for (let i = 0; i < count; i++) for (let k = 0; k < 4; k++) refs[4 * i + k] = seq[i + k];
+    }
+  } else {
+    count = n < 2 ? 0 : closed ? n : n - 1;
+    if (curve.type === "catmull-rom") {
+      refs = new Int32Array(4 * count);
+      const isEnd = (j) => keys[j].continuity === "C0" || !closed && (j === 0 || j === n - 1);
+      for (let i = 0; i < count; i++) {
+        const b = i, c = (i + 1) % n;
+        refs[4 * i] = isEnd(b) ? b : (b - 1 + n) % n;
+        refs[4 * i + 1] = b;
+        refs[4 * i + 2] = c;
+        refs[4 * i + 3] = isEnd(c) ? c : (c + 1) % n;
+      }
+    }
+  }
+  const alpha = curve.type === "catmull-rom" ? alphaOf(curve.parameterization) : 0;
+  s = { basis: basis2, count, closed, refs, alpha };
+  record.structure = s;
+  return s;
+}
+function segmentIntervals(curve, i) {
+  const { refs, alpha } = structure(curve);
+  if (!alpha) return null;
+  const G = geometry(curve, i);
+  return intervals(G[0], G[1], G[2], G[3], alpha, refs[4 * i] === refs[4 * i + 1], refs[4 * i + 3] === refs[4 * i + 2]);
+}
+function segmentCount(curve) {
+  if (curve.type === "bezier" || curve.type === "hermite") {
+    const n = curve.keys.length;
+    return n < 2 ? 0 : curve.closed ? n : n - 1;
+  }
+  return structure(curve).count;
+}
+function geometry(curve, i) {
+  const { refs } = structure(curve);
+  const keys = curve.keys, n = keys.length;
+  if (refs) return [keys[refs[4 * i]].p, keys[refs[4 * i + 1]].p, keys[refs[4 * i + 2]].p, keys[refs[4 * i + 3]].p];
+  const a = keys[i], b = keys[(i + 1) % n];
+  return curve.type === "bezier" ? [a.p, a.out, b.in, b.p] : [a.p, b.p, a.out, b.in];
+}
+function compile(curve) {
+  const record = derived(curve);
+  let c = record.compiled;
+  if (c) return c;
+  const { basis: basis2, count, alpha, refs } = structure(curve);
+  const M = basis2.matrix;
+  const coef = new Float64Array(8 * count);
+  for (let i = 0; i < count; i++) {
+    const G = geometry(curve, i);
+    if (alpha) {
+      catmullRomInto(coef, 8 * i, G, alpha, refs[4 * i] === refs[4 * i + 1], refs[4 * i + 3] === refs[4 * i + 2]);
+      continue;
+    }
+    for (let r = 0; r < 4; r++) {
+      const m0 = M[4 * r], m1 = M[4 * r + 1], m2 = M[4 * r + 2], m3 = M[4 * r + 3];
+      coef[8 * i + r] = m0 * G[0][0] + m1 * G[1][0] + m2 * G[2][0] + m3 * G[3][0];
+      coef[8 * i + 4 + r] = m0 * G[0][1] + m1 * G[1][1] + m2 * G[2][1] + m3 * G[3][1];
+    }
+  }
+  c = { count, coef, first: curve.keys.length ? curve.keys[0].p : [0, 0] };
+  record.compiled = c;
+  return c;
+}
+function catmullRomInto(coef, o, G, alpha, startCorner, endCorner) {
+  if (!alpha) {
+    const M = BASIS_OF_TYPE["catmull-rom"].matrix;
+    for (let r = 0; r < 4; r++) for (let k = 0; k < 2; k++) {
+      coef[o + 4 * k + r] = M[4 * r] * G[0][k] + M[4 * r + 1] * G[1][k] + M[4 * r + 2] * G[2][k] + M[4 * r + 3] * G[3][k];
+    }
+    return;
+  }
+  const P1 = G[1], P2 = G[2];
+  const [m1, m2] = tangents(G[0], P1, P2, G[3], intervals(G[0], P1, P2, G[3], alpha, startCorner, endCorner));
+  for (let k = 0; k < 2; k++) {
+    const q = o + 4 * k, chord = P2[k] - P1[k];
+    coef[q] = m1[k] + m2[k] - 2 * chord;
+    coef[q + 1] = 3 * chord - 2 * m1[k] - m2[k];
+    coef[q + 2] = m1[k];
+    coef[q + 3] = P1[k];
+  }
 }
 
 // src/splines/bounds.js
@@ -1533,7 +1669,12 @@ function segmentBezier(curve, i) {
       xy((k) => B2[k] + (B1[k] - B2[k] + (B3[k] - B2[k])) / 6)
     ];
   }
-  const m = matrixFrom(structure(curve).basis);
+  const st = structure(curve);
+  if (st.alpha) {
+    const [m1, m2] = tangents(G[0], G[1], G[2], G[3], segmentIntervals(curve, i));
+    return [G[1].slice(), [G[1][0] + m1[0] / 3, G[1][1] + m1[1] / 3], [G[2][0] - m2[0] / 3, G[2][1] - m2[1] / 3], G[2].slice()];
+  }
+  const m = matrixFrom(st.basis);
   const out = [];
   for (let r = 0; r < 4; r++) {
     let x = 0, y = 0;
@@ -1780,60 +1921,28 @@ function strokeCurve(ctx, c, skip, alpha) {
   ctx.stroke(s ? skipPath(c, s) : curvePath(c));
 }
 
-// src/anim/render/choose.js
-var SOFTWARE = /swiftshader|llvmpipe|softpipe|software|basic render|mesa offscreen|lavapipe/i;
-
-// src/anim/player-probe.js
-var asked = null;
-var mayUseGPU = (renderer) => !!renderer && !SOFTWARE.test(renderer);
-var SOURCE = "onmessage=()=>{let n=null;try{const g=new OffscreenCanvas(1,1).getContext('webgl2'),x=g&&g.getExtension('WEBGL_debug_renderer_info');n=g?String(x&&g.getParameter(x.UNMASKED_RENDERER_WEBGL)||g.getParameter(g.RENDERER)||''):''}catch{}postMessage(n)}";
-function rendererLater() {
-  return asked ??= new Promise((ok) => {
-    if (typeof Worker !== "function" || typeof OffscreenCanvas !== "function") {
-      ok(null);
-      return;
-    }
-    const url = URL.createObjectURL(new Blob([SOURCE], { type: "text/javascript" }));
-    let worker;
-    const done = (name) => {
-      worker?.terminate();
-      URL.revokeObjectURL(url);
-      ok(name);
-    };
-    try {
-      worker = new Worker(url);
-    } catch {
-      done(null);
-      return;
-    }
-    worker.onmessage = (e) => done(typeof e.data === "string" ? e.data : null);
-    worker.onerror = (e) => {
-      e.preventDefault();
-      done(null);
-    };
-    worker.postMessage(0);
-  });
-}
-
-// src/anim/player-webgl2.js
+// src/anim/player-chunks.js
 var base = import.meta.url;
-var loadWebGL2 = () => (globalThis.SplinePlayerWebGL2 ? Promise.resolve() : import(new URL("spline-player-webgl2.min.js", base).href)).then(() => {
-  if (!globalThis.SplinePlayerWebGL2) throw new Error("spline-player-webgl2.min.js did not load");
-  return globalThis.SplinePlayerWebGL2;
+var chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new URL(file, base).href)).then(() => {
+  if (!globalThis[name]) throw new Error(file + " did not load");
+  return globalThis[name];
 });
+var loadWebGL2 = () => chunk("spline-player-webgl2.min.js", "SplinePlayerWebGL2");
+var loadExtras = () => chunk("spline-player-extras.min.js", "SplinePlayerExtras");
 
 // src/anim/player-surface.js
 var CANVAS2D = { kind: "canvas2d", reason: "Canvas2D" };
 async function decide(setting) {
   if (setting === "canvas2d") return { ...CANVAS2D, reason: "Canvas2D asked for", create: createCanvas2D };
+  const { rendererLater, mayUseGPU } = setting === "auto" ? await loadExtras() : {};
   if (setting === "auto" && !mayUseGPU(await rendererLater())) return { ...CANVAS2D, reason: "no hardware GL: Canvas2D", create: createCanvas2D };
   const gl = await loadWebGL2();
   const choice = gl.chooseBackend(setting);
-  return { ...choice, create: choice.kind === "webgl2" ? gl.createWebGL2 : createCanvas2D };
+  return { ...choice, create: choice.kind === "webgl2" ? gl.createWebGL2 : createCanvas2D, watch: gl.watchLoss };
 }
 function layerSurface(container, setting, onChange) {
   let current = null, size = null, last2 = null, disposed = false;
-  function use(create, reason) {
+  function use(create, reason, watch) {
     const canvas = container.ownerDocument.createElement("canvas");
     Object.assign(canvas.style, { position: "absolute", left: "0", top: "0", width: "100%", height: "100%", pointerEvents: "none" });
     let next;
@@ -1842,15 +1951,11 @@ function layerSurface(container, setting, onChange) {
     } catch {
       return;
     }
-    if (next.backend === "webgl2") {
-      canvas.addEventListener("webglcontextlost", (e) => {
-        e.preventDefault();
-        if (current === next) use(createCanvas2D, "WebGL context lost: Canvas2D until it is restored");
-      });
-      canvas.addEventListener("webglcontextrestored", () => {
-        if (!disposed) use(create, "WebGL context restored");
-      });
-    }
+    watch?.(canvas, (why) => {
+      if (current === next) use(createCanvas2D, why);
+    }, (why) => {
+      if (!disposed) use(create, why, watch);
+    });
     const prev = current;
     current = next;
     if (size) next.resize(...size);
@@ -1863,9 +1968,9 @@ function layerSurface(container, setting, onChange) {
     }
   }
   use(createCanvas2D, setting === "canvas2d" ? "Canvas2D asked for" : "Canvas2D until the choice is made");
-  let asked2 = setting === "canvas2d";
+  let asked = setting === "canvas2d";
   const choose = () => decide(setting).then((choice) => {
-    if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason);
+    if (choice.kind === "webgl2" && !disposed) use(choice.create, choice.reason, choice.watch);
   }).catch(() => {
   });
   return {
@@ -1884,8 +1989,8 @@ function layerSurface(container, setting, onChange) {
     draw(frame) {
       last2 = frame;
       current.draw(frame);
-      if (!asked2) {
-        asked2 = true;
+      if (!asked) {
+        asked = true;
         requestAnimationFrame(() => setTimeout(choose));
       }
       return true;
@@ -2269,49 +2374,35 @@ function checkSpeed(v) {
 // src/anim/player-element.js
 var Base = globalThis.HTMLElement ?? class {
 };
-var ICONS = { Play: "M4 2v12l10-6z", Pause: "M4 2h3v12H4zm5 0h3v12H9z" };
-var STYLE = `:host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}
-:host([hidden]){display:none}
-#s{position:absolute;inset:0}
-#b{position:absolute;inset:auto 0 0;display:flex;align-items:center;gap:8px;padding:6px 10px;color:#fff;
-background:linear-gradient(#0000,#0f172abb);font:12px system-ui,sans-serif;opacity:0}
-:host(:hover) #b,:host(:focus-within) #b,#b.p{opacity:1}
-[hidden]{display:none!important}
-button{all:unset;width:28px;height:28px;display:grid;place-items:center;border-radius:50%;cursor:pointer}
-svg{width:16px;fill:#fff}
-input{flex:1;min-width:40px;margin:0;accent-color:#fff}
-:focus-visible{outline:2px solid #93c5fd}
-#e{position:absolute;inset:auto 0 0;padding:8px;font:12px system-ui,sans-serif;background:#fef2f2;color:#7f1d1d}`;
+var STYLE = ":host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}:host([hidden]){display:none}#s{position:absolute;inset:0}";
 var SplinePlayerElement = class extends Base {
   static observedAttributes = ["src", "loop", "speed", "controls", "renderer", "fit", "background"];
   #player = null;
   #ui = null;
+  #bar = null;
+  #told = null;
   #held = false;
-  #away = { screen: false, tab: false };
+  #away = false;
   #given = null;
-  #observer = null;
-  #onTab = () => {
-    this.#away.tab = document.visibilityState === "hidden";
-    this.#hold();
-  };
+  #unwatch = null;
   constructor() {
     super();
     const root = this.attachShadow({ mode: "open" });
-    root.innerHTML = `<style>${STYLE}</style><style></style><div id="s" part="stage"></div><div id="b" part="controls"><button type="button"><svg viewBox="0 0 16 16" aria-hidden="true"><path/></svg></button><input type="range" aria-label="Time" min="0" max="0" step="1" value="0"><span></span></div><div id="e" part="error" role="alert" hidden></div>`;
+    root.innerHTML = `<style>${STYLE}</style><style></style><div id="s" part="stage"></div>`;
     const $ = (s) => root.querySelector(s);
-    this.#ui = { aspect: $("style+style"), stage: $("#s"), bar: $("#b"), button: $("button"), icon: $("path"), slider: $("input"), label: $("span"), error: $("#e") };
-    this.#ui.button.addEventListener("click", () => this.togglePause());
-    this.#ui.slider.addEventListener("input", () => this.#player?.document && this.#player.seek(this.#ui.slider.valueAsNumber / this.frameRate));
-    this.#show();
+    this.#ui = { root, aspect: $("style+style"), stage: $("#s") };
   }
   connectedCallback() {
-    this.#observer = new IntersectionObserver((entries) => {
-      this.#away.screen = !entries.at(-1).isIntersecting;
+    this.#away = true;
+    loadExtras().then((m) => {
+      if (this.isConnected && !this.#unwatch) this.#unwatch = m.watchSight(this, (seen) => {
+        this.#away = !seen;
+        this.#hold();
+      });
+    }, () => {
+      this.#away = document.visibilityState === "hidden";
       this.#hold();
     });
-    this.#observer.observe(this);
-    document.addEventListener("visibilitychange", this.#onTab);
-    this.#onTab();
     if (this.#player) return;
     if (this.#sourceOf() === null && document.readyState === "loading") {
       document.addEventListener("DOMContentLoaded", () => {
@@ -2320,8 +2411,8 @@ var SplinePlayerElement = class extends Base {
     } else this.#open();
   }
   disconnectedCallback() {
-    this.#observer?.disconnect();
-    document.removeEventListener("visibilitychange", this.#onTab);
+    this.#unwatch?.();
+    this.#unwatch = null;
     queueMicrotask(() => {
       if (!this.isConnected) this.#close();
     });
@@ -2358,7 +2449,7 @@ var SplinePlayerElement = class extends Base {
     const loop = this.getAttribute("loop");
     const on = (type, x) => {
       if (p !== this.#player) return;
-      if (type === "play" && !this.#held && (this.#away.screen || this.#away.tab)) {
+      if (type === "play" && !this.#held && this.#away) {
         this.#held = true;
         p.pause();
         this.#show();
@@ -2389,10 +2480,9 @@ var SplinePlayerElement = class extends Base {
     }, () => {
     });
   }
+  // The message of an error, over the animation (player-controls.js draws it: an error is rare).
   #say(message) {
-    const e = this.#ui.error;
-    e.hidden = !message;
-    e.textContent = message ? `The animation could not be played: ${message}` : "";
+    if (message || this.#told) this.#told = loadExtras().then((m) => m.showError(this.#ui.root, message), () => null);
   }
   #fire(type, detail) {
     this.dispatchEvent(new CustomEvent(type, { detail }));
@@ -2406,7 +2496,7 @@ var SplinePlayerElement = class extends Base {
   }
   // Off screen or in a hidden tab: pause without telling, and play on when seen again.
   #hold() {
-    const p = this.#player, away = this.#away.screen || this.#away.tab;
+    const p = this.#player, away = this.#away;
     if (!p?.document) return;
     if (away && p.playing) {
       this.#held = true;
@@ -2416,26 +2506,19 @@ var SplinePlayerElement = class extends Base {
       this.#held = false;
     }
   }
-  // The control bar follows the player.
+  // The control bar follows the player (loaded the first time the element has `controls`).
   #show() {
-    const { bar, button, icon, slider, label } = this.#ui, p = this.#player, ok = !!p?.document;
-    bar.hidden = !this.hasAttribute("controls");
-    if (bar.hidden) return;
-    const name = this.isPaused ? "Play" : "Pause";
-    button.setAttribute("aria-label", name);
-    icon.setAttribute("d", ICONS[name]);
-    bar.classList.toggle("p", this.isPaused);
-    button.disabled = slider.disabled = !ok;
-    slider.max = String(Math.max(0, this.totalFrames - 1));
-    slider.value = String(this.currentFrame);
-    const t = ok ? `${p.time.toFixed(2)} / ${p.duration.toFixed(2)} s` : "";
-    slider.setAttribute("aria-valuetext", t);
-    label.textContent = t;
+    const shown = this.hasAttribute("controls");
+    if (this.#bar) this.#bar.then((bar) => bar?.update(shown));
+    else if (shown) {
+      this.#bar = loadExtras().then((m) => m.mountControls(this, this.#ui.root), () => null);
+      this.#show();
+    }
   }
   // --- the lottie-web-like API ------------------------------------------------------------------
   play() {
     if (!this.#player) return;
-    if (this.#away.screen || this.#away.tab) {
+    if (this.#away) {
       if (this.#player.document) {
         this.#held = true;
         this.#show();
@@ -2508,12 +2591,6 @@ var SplinePlayerElement = class extends Base {
   set src(v) {
     this.setAttribute("src", v);
   }
-  get controls() {
-    return this.hasAttribute("controls");
-  }
-  set controls(v) {
-    this.toggleAttribute("controls", !!v);
-  }
   /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. */
   get currentTime() {
     return this.#player?.time ?? 0;
@@ -2546,9 +2623,6 @@ var SplinePlayerElement = class extends Base {
   /** The document as restore() read it (null until it is loaded). */
   get animationData() {
     return this.#player?.document ?? null;
-  }
-  get error() {
-    return this.#player?.error ?? null;
   }
   /** The player underneath (player.js): readPixels, backend, canvas, on(...). */
   get player() {

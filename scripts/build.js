@@ -25,28 +25,31 @@ import { join, relative } from 'node:path';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const anim = join(root, 'src/anim');
 const { version } = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
-export const CHUNK = 'spline-player-webgl2.min.js';
-export const FILES = ['spline-player.js', 'spline-player.min.js', CHUNK];
+export const CHUNK = 'spline-player-webgl2.min.js', EXTRAS = 'spline-player-extras.min.js';
+export const FILES = ['spline-player.js', 'spline-player.min.js', CHUNK, EXTRAS];
 export const GZIP_TARGET = 20 * 1024; // the minified player, gzipped (issue 18): under half of lottie_light's 46 KB
 
-const banner = (hash) => `/*! Spline Studio player ${version} | MIT | npm run build | sources ${hash} */\n`;
-export const bannerHash = (text) => /^\/\*! Spline Studio player \S+ \| MIT \| npm run build \| sources ([0-9a-f]{16}) \*\//.exec(text)?.[1] ?? null;
+const banner = (hash) => `/*! Spline Studio player ${version} MIT, sources ${hash} */\n`;
+export const bannerHash = (text) => /^\/\*! Spline Studio player \S+ MIT, sources ([0-9a-f]{16}) \*\//.exec(text)?.[1] ?? null;
 
-// In the bundles player-webgl2.js loads the chunk file instead of the source module. `base` is
+// In the bundles player-chunks.js loads the chunk files instead of the source modules. `base` is
 // where the player script came from: import.meta.url for the module, the <script>'s src (read
-// while it runs) for the classic one, else the page (an inlined player finds the chunk inlined).
+// while it runs) for the classic one, else the page (an inlined player finds the chunks inlined).
+// A chunk is a classic script that sets its global (so that it can be inlined or <script>ed too);
+// imported as a module it sets it all the same.
 function loaderFor(base) {
   return {
-    name: 'webgl2-chunk',
+    name: 'chunks',
     setup(b) {
-      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]player-webgl2\.js$/ }, () => ({
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]player-chunks\.js$/ }, () => ({
         loader: 'js',
         contents: `const base = ${base};
-export const loadWebGL2 = () => (globalThis.SplinePlayerWebGL2 ? Promise.resolve() : import(new URL(${JSON.stringify(CHUNK)}, base).href))
-  .then(() => {
-    if (!globalThis.SplinePlayerWebGL2) throw new Error('${CHUNK} did not load');
-    return globalThis.SplinePlayerWebGL2;
-  });`,
+const chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new URL(file, base).href)).then(() => {
+  if (!globalThis[name]) throw new Error(file + ' did not load');
+  return globalThis[name];
+});
+export const loadWebGL2 = () => chunk(${JSON.stringify(CHUNK)}, 'SplinePlayerWebGL2');
+export const loadExtras = () => chunk(${JSON.stringify(EXTRAS)}, 'SplinePlayerExtras');`,
       }));
     },
   };
@@ -69,10 +72,13 @@ const BUILDS = [
       contents: "import { SplinePlayerElement } from './player-bundle.js';\nglobalThis.SplinePlayer = { SplinePlayerElement };\n" } },
   { ...common, format: 'iife', minify: true, outfile: `dist/${CHUNK}`,
     stdin: { resolveDir: anim, sourcefile: 'webgl2-chunk.js', loader: 'js',
-      contents: "import { createWebGL2 } from './render/webgl2.js';\nimport { chooseBackend } from './render/choose.js';\nglobalThis.SplinePlayerWebGL2 = { createWebGL2, chooseBackend };\n" } },
+      contents: "import { createWebGL2 } from './render/webgl2.js';\nimport { chooseBackend } from './render/choose.js';\nimport { watchLoss } from './player-loss.js';\nglobalThis.SplinePlayerWebGL2 = { createWebGL2, chooseBackend, watchLoss };\n" } },
+  { ...common, format: 'iife', minify: true, outfile: `dist/${EXTRAS}`,
+    stdin: { resolveDir: anim, sourcefile: 'extras-chunk.js', loader: 'js',
+      contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
 ];
 
-const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && k !== 'src/anim/player-global.js' && k !== 'src/anim/webgl2-chunk.js');
+const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk)\.js$/.test(k));
 
 function hashOf(results, read = (f) => readFileSync(join(root, f))) {
   const files = [...new Set(results.flatMap(inputsOf))].sort();
@@ -118,6 +124,6 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   console.log(`Built ${files.map((f) => relative(root, join(root, 'dist', f.file))).join(', ')} in ${Date.now() - t0} ms:\n`);
   console.log(sizeTable(files));
   const min = files.find((f) => f.file === 'spline-player.min.js');
-  console.log(`\nThe minified player gzipped: ${kb(min.gzip)} (target: under ${kb(GZIP_TARGET)}; lottie_light 5.13: 46 KB) - ${min.gzip < GZIP_TARGET ? 'met' : 'MISSED'}.`);
+  console.log(`\nThe minified player gzipped: ${min.gzip.toLocaleString("en")} bytes (target: under ${GZIP_TARGET.toLocaleString("en")}; lottie_light 5.13: 46 KB) - ${min.gzip < GZIP_TARGET ? 'met' : 'MISSED'}.`);
 }
 

@@ -21,46 +21,33 @@
 import { startPlayer, BACKENDS } from './player.js';
 import { FITS } from './player-fit.js';
 import { parseColor } from './render/color.js';
+import { loadExtras } from './player-chunks.js';
 import { elementTarget } from './player-targets.js';
 import { frameCount } from './clock.js';
 
 const Base = globalThis.HTMLElement ?? class {}; // so that node can import this module
 
-const ICONS = { Play: 'M4 2v12l10-6z', Pause: 'M4 2h3v12H4zm5 0h3v12H9z' };
-const STYLE = `:host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}
-:host([hidden]){display:none}
-#s{position:absolute;inset:0}
-#b{position:absolute;inset:auto 0 0;display:flex;align-items:center;gap:8px;padding:6px 10px;color:#fff;
-background:linear-gradient(#0000,#0f172abb);font:12px system-ui,sans-serif;opacity:0}
-:host(:hover) #b,:host(:focus-within) #b,#b.p{opacity:1}
-[hidden]{display:none!important}
-button{all:unset;width:28px;height:28px;display:grid;place-items:center;border-radius:50%;cursor:pointer}
-svg{width:16px;fill:#fff}
-input{flex:1;min-width:40px;margin:0;accent-color:#fff}
-:focus-visible{outline:2px solid #93c5fd}
-#e{position:absolute;inset:auto 0 0;padding:8px;font:12px system-ui,sans-serif;background:#fef2f2;color:#7f1d1d}`;
+const STYLE = ':host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}:host([hidden]){display:none}#s{position:absolute;inset:0}';
 
 export class SplinePlayerElement extends Base {
   static observedAttributes = ['src', 'loop', 'speed', 'controls', 'renderer', 'fit', 'background'];
-  #player = null; #ui = null; #held = false; #away = { screen: false, tab: false }; #given = null;
-  #observer = null; #onTab = () => { this.#away.tab = document.visibilityState === 'hidden'; this.#hold(); };
+  #player = null; #ui = null; #bar = null; #told = null; #held = false; #away = false; #given = null; #unwatch = null;
 
   constructor() {
     super();
     const root = this.attachShadow({ mode: 'open' });
-    root.innerHTML = `<style>${STYLE}</style><style></style><div id="s" part="stage"></div><div id="b" part="controls"><button type="button"><svg viewBox="0 0 16 16" aria-hidden="true"><path/></svg></button><input type="range" aria-label="Time" min="0" max="0" step="1" value="0"><span></span></div><div id="e" part="error" role="alert" hidden></div>`;
+    root.innerHTML = `<style>${STYLE}</style><style></style><div id="s" part="stage"></div>`;
     const $ = (s) => root.querySelector(s);
-    this.#ui = { aspect: $('style+style'), stage: $('#s'), bar: $('#b'), button: $('button'), icon: $('path'), slider: $('input'), label: $('span'), error: $('#e') };
-    this.#ui.button.addEventListener('click', () => this.togglePause());
-    this.#ui.slider.addEventListener('input', () => this.#player?.document && this.#player.seek(this.#ui.slider.valueAsNumber / this.frameRate));
-    this.#show();
+    this.#ui = { root, aspect: $('style+style'), stage: $('#s') };
   }
 
   connectedCallback() {
-    this.#observer = new IntersectionObserver((entries) => { this.#away.screen = !entries.at(-1).isIntersecting; this.#hold(); });
-    this.#observer.observe(this);
-    document.addEventListener('visibilitychange', this.#onTab);
-    this.#onTab();
+    // Unseen until the watcher says otherwise: an autoplay below the fold never starts there.
+    // (Without the extras file, only a hidden tab holds it.)
+    this.#away = true;
+    loadExtras().then((m) => {
+      if (this.isConnected && !this.#unwatch) this.#unwatch = m.watchSight(this, (seen) => { this.#away = !seen; this.#hold(); });
+    }, () => { this.#away = document.visibilityState === 'hidden'; this.#hold(); });
     if (this.#player) return;
     // Parsed from the page's HTML, the element is connected before its children (an inline
     // document) are: look again once the page is parsed.
@@ -70,8 +57,8 @@ export class SplinePlayerElement extends Base {
   }
 
   disconnectedCallback() {
-    this.#observer?.disconnect();
-    document.removeEventListener('visibilitychange', this.#onTab);
+    this.#unwatch?.();
+    this.#unwatch = null;
     // Moved within the page (out and back in one task): keep playing as it was.
     queueMicrotask(() => { if (!this.isConnected) this.#close(); });
   }
@@ -113,7 +100,7 @@ export class SplinePlayerElement extends Base {
       if (p !== this.#player) return;
       // A play that starts where nobody sees it (autoplay below the fold) waits to be seen.
       // (It is playing as far as the page knows: 'play' is said, the pause is not.)
-      if (type === 'play' && !this.#held && (this.#away.screen || this.#away.tab)) { this.#held = true; p.pause(); this.#show(); this.#fire('play', x); return; }
+      if (type === 'play' && !this.#held && this.#away) { this.#held = true; p.pause(); this.#show(); this.#fire('play', x); return; }
       if (type === 'error') this.#say(x.message);
       this.#show();
       if (type !== 'seek' && type !== 'backend' && !(this.#held && (type === 'play' || type === 'pause'))) this.#fire(type === 'ended' ? 'complete' : type, x);
@@ -137,10 +124,9 @@ export class SplinePlayerElement extends Base {
     }, () => {});
   }
 
+  // The message of an error, over the animation (player-controls.js draws it: an error is rare).
   #say(message) {
-    const e = this.#ui.error;
-    e.hidden = !message;
-    e.textContent = message ? `The animation could not be played: ${message}` : '';
+    if (message || this.#told) this.#told = loadExtras().then((m) => m.showError(this.#ui.root, message), () => null);
   }
 
   #fire(type, detail) { this.dispatchEvent(new CustomEvent(type, { detail })); }
@@ -154,33 +140,26 @@ export class SplinePlayerElement extends Base {
 
   // Off screen or in a hidden tab: pause without telling, and play on when seen again.
   #hold() {
-    const p = this.#player, away = this.#away.screen || this.#away.tab;
+    const p = this.#player, away = this.#away;
     if (!p?.document) return;
     if (away && p.playing) { this.#held = true; p.pause(); }
     else if (!away && this.#held) { p.play(); this.#held = false; }
   }
 
-  // The control bar follows the player.
+  // The control bar follows the player (loaded the first time the element has `controls`).
   #show() {
-    const { bar, button, icon, slider, label } = this.#ui, p = this.#player, ok = !!p?.document;
-    bar.hidden = !this.hasAttribute('controls');
-    if (bar.hidden) return;
-    const name = this.isPaused ? 'Play' : 'Pause';
-    button.setAttribute('aria-label', name);
-    icon.setAttribute('d', ICONS[name]);
-    bar.classList.toggle('p', this.isPaused);
-    button.disabled = slider.disabled = !ok;
-    slider.max = String(Math.max(0, this.totalFrames - 1));
-    slider.value = String(this.currentFrame);
-    const t = ok ? `${p.time.toFixed(2)} / ${p.duration.toFixed(2)} s` : '';
-    slider.setAttribute('aria-valuetext', t);
-    label.textContent = t;
+    const shown = this.hasAttribute('controls');
+    if (this.#bar) this.#bar.then((bar) => bar?.update(shown));
+    else if (shown) {
+      this.#bar = loadExtras().then((m) => m.mountControls(this, this.#ui.root), () => null);
+      this.#show();
+    }
   }
 
   // --- the lottie-web-like API ------------------------------------------------------------------
   play() {
     if (!this.#player) return;
-    if (this.#away.screen || this.#away.tab) { if (this.#player.document) { this.#held = true; this.#show(); } else this.#player.play(); return; }
+    if (this.#away) { if (this.#player.document) { this.#held = true; this.#show(); } else this.#player.play(); return; }
     this.#player.play();
   }
   pause() { this.#held = false; this.#player?.pause(); this.#show(); }
@@ -213,8 +192,6 @@ export class SplinePlayerElement extends Base {
   }
   get src() { return this.getAttribute('src') ?? ''; }
   set src(v) { this.setAttribute('src', v); }
-  get controls() { return this.hasAttribute('controls'); }
-  set controls(v) { this.toggleAttribute('controls', !!v); }
   /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. */
   get currentTime() { return this.#player?.time ?? 0; }
   set currentTime(s) {
@@ -231,7 +208,6 @@ export class SplinePlayerElement extends Base {
   get isLoaded() { return !!this.#player?.document; }
   /** The document as restore() read it (null until it is loaded). */
   get animationData() { return this.#player?.document ?? null; }
-  get error() { return this.#player?.error ?? null; }
   /** The player underneath (player.js): readPixels, backend, canvas, on(...). */
   get player() { return this.#player; }
 }

@@ -1,6 +1,7 @@
 // The player's drawing surface: a renderer back end (render/) on a canvas, chosen without holding
-// up the first frame. The GL is asked about off the page's thread (player-probe.js) and WebGL2
-// fetched only where it may draw (player-webgl2.js); the choice is choose.js's: 'auto' means
+// up the first frame. The GL is asked about off the page's thread (player-probe.js, with the
+// extras: player-chunks.js) and WebGL2
+// fetched only where it may draw (player-chunks.js); the choice is choose.js's: 'auto' means
 // WebGL2 on a hardware GPU, Canvas2D elsewhere.
 //   layerSurface(container, setting, onChange): canvases of its own in `container` (absolutely
 //     placed, full size, no pointer events). It draws with Canvas2D at once and swaps to a WebGL2
@@ -11,22 +12,22 @@
 // Both: { backend, canvas, ready (a promise: it can draw), resize(w, h, dpr),
 //   draw(frame) -> whether it was drawn, readPixels(x, y, w, h), dispose() }.
 import { createCanvas2D } from './render/canvas2d.js';
-import { rendererLater, mayUseGPU } from './player-probe.js';
-import { loadWebGL2 } from './player-webgl2.js';
+import { loadWebGL2, loadExtras } from './player-chunks.js';
 
 const CANVAS2D = { kind: 'canvas2d', reason: 'Canvas2D' };
 
 /**
  * The back end `setting` ('auto' | 'webgl2' | 'canvas2d') means here: Promise of { kind, reason,
- * create } (create(canvas, options) -> back end). WebGL2 is loaded for 'webgl2', and for 'auto'
+ * create, watch } (create(canvas, options) -> back end; watch: player-loss.js's watchLoss, for WebGL2). WebGL2 is loaded for 'webgl2', and for 'auto'
  * where the GL's name is not a software one; its chooseBackend() has the last word.
  */
 export async function decide(setting) {
   if (setting === 'canvas2d') return { ...CANVAS2D, reason: 'Canvas2D asked for', create: createCanvas2D };
+  const { rendererLater, mayUseGPU } = setting === 'auto' ? await loadExtras() : {};
   if (setting === 'auto' && !mayUseGPU(await rendererLater())) return { ...CANVAS2D, reason: 'no hardware GL: Canvas2D', create: createCanvas2D };
   const gl = await loadWebGL2();
   const choice = gl.chooseBackend(setting);
-  return { ...choice, create: choice.kind === 'webgl2' ? gl.createWebGL2 : createCanvas2D };
+  return { ...choice, create: choice.kind === 'webgl2' ? gl.createWebGL2 : createCanvas2D, watch: gl.watchLoss };
 }
 
 export function layerSurface(container, setting, onChange) {
@@ -35,18 +36,12 @@ export function layerSurface(container, setting, onChange) {
   // Put a back end on a new canvas in place (keeping the one there if it cannot start), with the
   // last size and frame. A WebGL2 canvas that loses its context gives way to Canvas2D, and a new
   // WebGL2 canvas comes back once the context is restored (the GPU is there again).
-  function use(create, reason) {
+  function use(create, reason, watch) {
     const canvas = container.ownerDocument.createElement('canvas');
     Object.assign(canvas.style, { position: 'absolute', left: '0', top: '0', width: '100%', height: '100%', pointerEvents: 'none' });
     let next;
     try { next = create(canvas, { reason }); } catch { return; }
-    if (next.backend === 'webgl2') {
-      canvas.addEventListener('webglcontextlost', (e) => {
-        e.preventDefault(); // lets the browser restore the context
-        if (current === next) use(createCanvas2D, 'WebGL context lost: Canvas2D until it is restored');
-      });
-      canvas.addEventListener('webglcontextrestored', () => { if (!disposed) use(create, 'WebGL context restored'); });
-    }
+    watch?.(canvas, (why) => { if (current === next) use(createCanvas2D, why); }, (why) => { if (!disposed) use(create, why, watch); });
     const prev = current;
     current = next;
     if (size) next.resize(...size);
@@ -64,7 +59,7 @@ export function layerSurface(container, setting, onChange) {
   // take the CPU from that frame (two cores here: measured, they cost the cold first frame).
   let asked = setting === 'canvas2d';
   const choose = () => decide(setting).then((choice) => {
-    if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason);
+    if (choice.kind === 'webgl2' && !disposed) use(choice.create, choice.reason, choice.watch);
   }).catch(() => {}); // no WebGL2 to be had: Canvas2D stays
 
   return {

@@ -196,7 +196,7 @@ test('an invalid document fires error with restore()\'s message, shows it, and d
   await page.waitForFunction(() => window.log?.length > 0, null, { timeout: 20000 });
   assert.deepEqual(await page.evaluate(() => window.log), ['error 0: animation.tracks[0].node: unknown node "ghost"']);
   assert.equal(await page.getByRole('alert').textContent(), 'The animation could not be played: animation.tracks[0].node: unknown node "ghost"');
-  const r = await page.evaluate(() => { const e = document.querySelector('#a'); return { loaded: e.isLoaded, message: e.error.message, play: e.shadowRoot.querySelector('button').disabled }; });
+  const r = await page.evaluate(() => { const e = document.querySelector('#a'); return { loaded: e.isLoaded, message: e.player.error.message, play: e.shadowRoot.querySelector('button').disabled }; });
   assert.deepEqual(r, { loaded: false, message: 'animation.tracks[0].node: unknown node "ghost"', play: true });
   // A missing file says so, and a good one after it plays.
   await page.evaluate(() => { window.log = []; document.querySelector('#a').src = '/examples/missing.json'; });

@@ -28,8 +28,8 @@ export function installWebPageExport(editor, { toasts } = {}) {
     const doc = editor.doc; // immutable: the snapshot exported
     const base = fileBase(name), file = `${base}.html`;
     try {
-      const [player, webgl2] = await Promise.all([text('spline-player.min.js'), text('spline-player-webgl2.min.js')]);
-      const html = webPage(doc, { title: name ?? base, player, webgl2 });
+      const [player, extras, webgl2] = await Promise.all(['spline-player.min.js', 'spline-player-extras.min.js', 'spline-player-webgl2.min.js'].map(text));
+      const html = webPage(doc, { title: name ?? base, player, extras, webgl2 });
       download(new Blob([html], { type: 'text/html' }), file);
       say(`Exported ${file}: a page that plays the animation by itself, offline (${Math.max(1, Math.round(html.length / 1024))} KB; open it in any browser).`);
     } catch (err) {

@@ -26,9 +26,9 @@ test('the hash follows every bundled module and the build script, and nothing el
 });
 
 test(`the minified player is under ${GZIP_TARGET / 1024} KB gzipped`, () => {
-  const min = dist('spline-player.min.js'), chunk = dist(FILES[2]);
-  const gz = gzipSync(min, { level: 9 }).length;
-  console.log(`# dist/spline-player.min.js: ${min.length} bytes, ${gz} gzipped (target under ${GZIP_TARGET}); WebGL2 chunk ${gzipSync(chunk, { level: 9 }).length} gzipped`);
+  const min = dist('spline-player.min.js'), gz = gzipSync(min, { level: 9 }).length;
+  const [webgl2, extras] = [FILES[2], FILES[3]].map((f) => gzipSync(dist(f), { level: 9 }).length);
+  console.log(`# dist/spline-player.min.js: ${min.length} bytes, ${gz} gzipped (target under ${GZIP_TARGET}); loaded when needed: WebGL2 ${webgl2}, extras ${extras} gzipped`);
   assert.ok(gz < GZIP_TARGET, `${gz} bytes gzipped`);
 });
 
@@ -36,9 +36,11 @@ test('the bundle registers <spline-player>, loads WebGL2 from its chunk, and hol
   const esm = dist('spline-player.js');
   assert.match(esm, /customElements\.define\("spline-player"/);
   assert.match(esm, /spline-player-webgl2\.min\.js/);
+  assert.match(esm, /spline-player-extras\.min\.js/);
   const modules = [...esm.matchAll(/^\/\/ (src\/\S+)$/gm)].map((m) => m[1]);
   assert.ok(modules.includes('src/doc/restore.js') && modules.includes('src/anim/pose.js') && modules.includes('src/anim/render/canvas2d.js'), 'restore, pose, Canvas2D');
   for (const m of modules) assert.doesNotMatch(m, /^src\/(editor|fonts)\/|commands\.js$|history\.js$|render\/webgl2\.js$/, `${m} is not for playing`);
   assert.match(dist('spline-player.min.js'), /globalThis\.SplinePlayer=/);
   assert.match(dist(FILES[2]), /SplinePlayerWebGL2/);
+  assert.match(dist(FILES[3]), /SplinePlayerExtras/);
 });

@@ -8,14 +8,15 @@ import { webPage } from '../../../src/anim/export/webpage.js';
 import { restore } from '../../../src/doc/restore.js';
 
 const fish = restore(readFileSync(new URL('../../../examples/fish.json', import.meta.url), 'utf8'));
-const player = readFileSync(new URL('../../../dist/spline-player.min.js', import.meta.url), 'utf8');
+const dist = (f) => readFileSync(new URL(`../../../dist/${f}`, import.meta.url), 'utf8');
+const player = dist('spline-player.min.js'), extras = dist('spline-player-extras.min.js');
 
 test('the inlined document reads back equal, even with "</script>" and "<!--" in its names', () => {
   const doc = restore({ ...fish, curves: fish.curves.map((c, i) => (i ? c : { ...c, name: '</script><!-- <b>' })) });
-  const html = webPage(doc, { title: 'Koi </title> & "pond"', player });
+  const html = webPage(doc, { title: 'Koi </title> & "pond"', player, extras });
   const json = /<script type="application\/json">([^]*?)<\/script>/.exec(html)[1];
   assert.deepEqual(JSON.parse(json), doc);
-  assert.equal(html.match(/<\/script/gi).length, 2, 'only the two scripts\' own ends');
+  assert.equal(html.match(/<\/script/gi).length, 3, 'only the three scripts\' own ends');
   assert.doesNotMatch(json, /</);
   assert.match(html, /<title>Koi &#60;\/title&#62; &#38; &#34;pond&#34;<\/title>/);
   assert.match(html, /<spline-player autoplay controls /);
@@ -24,9 +25,11 @@ test('the inlined document reads back equal, even with "</script>" and "<!--" in
 });
 
 test('the player is inlined as it is, WebGL2 with it when given, and a script that would break the page is refused', () => {
-  const html = webPage(fish, { title: 'fish', player, webgl2: 'globalThis.SplinePlayerWebGL2 = {};' });
+  const html = webPage(fish, { title: 'fish', player, extras, webgl2: 'globalThis.SplinePlayerWebGL2 = {};' });
   assert.ok(html.includes(`<script>${player}</script>`));
   assert.ok(html.indexOf('SplinePlayerWebGL2 = {}') < html.indexOf(player), 'the back end first, so the player finds it');
-  assert.throws(() => webPage(fish, { title: 'x', player: 'var s = "</script>";' }), /the player holds "<\/script" or "<!--"/);
-  assert.throws(() => webPage(fish, { title: 'x' }), /the player script/);
+  assert.ok(html.indexOf(extras) < html.indexOf(player), 'and the extras');
+  assert.throws(() => webPage(fish, { title: 'x', extras, player: 'var s = "</script>";' }), /the player holds "<\/script" or "<!--"/);
+  assert.throws(() => webPage(fish, { title: 'x', extras }), /the player script/);
+  assert.throws(() => webPage(fish, { title: 'x', player }), /the player's extras/);
 });
