@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources d0358c735c499510 */
+/*! Spline Studio player 0.1.0 MIT, sources 900065189f533513 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };

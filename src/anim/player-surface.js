@@ -8,11 +8,13 @@
 //     canvas once that is ready (as the app's stage renderer swaps when WebGL is lost, which it
 //     also does: Canvas2D until the context is restored). onChange({ backend, reason }) after a swap.
 //   canvasSurface(canvas, setting, onChange): a back end on the given canvas, which cannot change
-//     context type once drawn on: it draws nothing until the choice is made (onChange then).
+//     context type once drawn on: chosen at once (the app's chooseBackend), and where that is
+//     WebGL2 nothing is drawn until it is loaded (onChange then). Not in the bundle.
 // Both: { backend, canvas, ready (a promise: it can draw), resize(w, h, dpr),
 //   draw(frame) -> whether it was drawn, readPixels(x, y, w, h), dispose() }.
 import { createCanvas2D } from './render/canvas2d.js';
 import { loadWebGL2, loadExtras } from './player-chunks.js';
+import { chooseBackend } from './render/choose.js';
 
 const CANVAS2D = { kind: 'canvas2d', reason: 'Canvas2D' };
 
@@ -93,8 +95,11 @@ export function canvasSurface(canvas, setting, onChange) {
   canvas.addEventListener('webglcontextlost', lost);
   canvas.addEventListener('webglcontextrestored', restored);
   const settle = (c) => { choice = c; create = c.create; if (!disposed) make(); };
+  // The page's own canvas cannot wait for a worker without leaving it blank: the choice is made
+  // here and now, as the app's stage makes it (choose.js), and only WebGL2 is waited for.
+  const now = chooseBackend(setting);
   let ready;
-  if (setting === 'canvas2d') { settle({ ...CANVAS2D, reason: 'Canvas2D asked for', create: createCanvas2D }); ready = Promise.resolve(); }
+  if (now.kind === 'canvas2d') { settle({ ...now, create: createCanvas2D }); ready = Promise.resolve(); }
   else {
     ready = decide(setting).catch(() => ({ ...CANVAS2D, create: createCanvas2D })).then(settle)
       .then(() => { if (!disposed) onChange?.({ backend: b.backend, reason: choice.reason }); });

@@ -21,7 +21,7 @@
 //
 // player   play(), pause(), seek(seconds), loop (get/set), speed (get/set), time (the time of the
 //          frame shown, s), duration, fps, frame (index shown), playing, ready (a promise: the
-//          document is loaded; rejects with its error), error (null or the Error), document (the
+//          document is loaded and can be drawn; rejects with its error), error (null or the Error), document (the
 //          restored document), canvas, backend ('webgl2' | 'canvas2d'), readPixels(x, y, w, h)
 //          (RGBA of the canvas, device pixels, top row first), on(event, fn) -> off function,
 //          off(event, fn), destroy().
@@ -29,7 +29,8 @@
 //          'play', 'pause', 'seek' (after a seek, before its frame is drawn),
 //          'frame' (every frame drawn, seeks and resizes included), 'loop' (the end was passed
 //          while looping; event.count: how many times), 'ended' (the end of a non-looping play,
-//          after its last 'frame' and a 'pause'), 'error' (event.error, event.message).
+//          after its last 'frame' and a 'pause'), 'error' (event.error, event.message),
+//          'backend' (another back end draws now: event.backend, event.reason).
 //          Events raised while createPlayer runs are delivered in a microtask, so listeners added
 //          right after it see them.
 //
@@ -45,7 +46,9 @@
 // The bars beside the scene (fit 'contain', 'none') are clipped away with CSS clip-path. An
 // element target gets a canvas placed over the scene's rectangle (position: relative is set on a
 // static element; an element without a height gets the scene's aspect-ratio). destroy() undoes
-// all of this.
+// all of this (player-targets.js). An element target draws with Canvas2D at once and WebGL2
+// takes over where it is chosen and loaded (player-surface.js); a canvas target, which cannot
+// change its context, is chosen at once and waits only for WebGL2 to load.
 import { restore } from '../doc/restore.js';
 import { poseAt } from './pose.js';
 import { frameOf } from './frame.js';

@@ -244,7 +244,11 @@ test('crisp at devicePixelRatio 2 and sized by the page\'s CSS', async () => {
 });
 
 test('Export web page: one .html named and titled after the document that plays from file:// with no request', async () => {
-  const app = await env.open();
+  // The app's own context, with a navigation timeout for a loaded machine (the boot itself is waited for by open()).
+  const appCtx = await env.browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  contexts.push(appCtx);
+  appCtx.setDefaultNavigationTimeout(120000);
+  const app = await env.open('', { context: appCtx });
   await app.selectOption('#examples', 'fish');
   await app.waitForFunction(() => window.app.getDocument().animation.tracks.length === 6);
   await app.click('#export-menu .menu-button');
