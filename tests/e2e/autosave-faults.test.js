@@ -9,13 +9,15 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { setup } from './harness.js';
 import { getDoc, loadCurves, clickWorld, nextFrame } from './util.js';
+import { VERSION } from '../../src/doc/restore.js';
 
 const KEY = 'spline-studio:autosave';
 let env, dir;
 before(async () => { env = await setup(); dir = await mkdtemp(join(tmpdir(), 'spline-autosave-')); });
 after(async () => { await env?.close(); });
 
-const good = (x = 0) => ({ format: 'spline-studio', version: 2, curves: [{ id: 'c1', name: 'Mine', type: 'bezier', closed: false, keys: [{ p: [x, 0] }, { p: [x + 100, 40] }] }] });
+// A document of this version (an older one is migrated, and what migration drops is not a loss).
+const good = (x = 0) => ({ format: 'spline-studio', version: VERSION, curves: [{ id: 'c1', name: 'Mine', type: 'bezier', closed: false, keys: [{ p: [x, 0] }, { p: [x + 100, 40] }] }] });
 const record = (doc, extra = {}) => JSON.stringify({ rev: 3, tab: 'old', savedAt: 1, doc, ...extra });
 const storedKeys = (page) => page.evaluate(() => Object.fromEntries(Object.keys(localStorage).filter((k) => k.startsWith('spline-studio:autosave') || k.startsWith('spline-studio:backup:')).map((k) => [k, localStorage.getItem(k)])));
 
@@ -36,8 +38,8 @@ async function downloadVia(page, locator) {
 }
 
 /** Nudge the curve with the keyboard (a real edit), and wait until it is saved (or fails). */
-async function nudge(page) {
-  await clickWorld(page, [50, 20]);
+async function nudge(page, at = [50, 20]) {
+  await clickWorld(page, at);
   await page.keyboard.press('ArrowDown');
 }
 
@@ -137,7 +139,7 @@ test('a stored revision of 1e308: a stale tab is told and cannot overwrite the n
   // The other tab learns of it at once (the storage event), before it edits anything.
   const warning = b.locator('#save-warning');
   await warning.filter({ hasText: /^This drawing was changed in another tab \(this tab shows an older version\)/ }).waitFor();
-  await nudge(b);
+  await nudge(b, [96, 38.4]); // the curve's far end: the warning covers the top of the view
   // The edit is handled (the status says it is not saved), and the save it would make is tried
   // now (what the debounce timer would do); it is refused.
   await b.waitForFunction(() => document.querySelector('#status').textContent.includes('Not saved: changed in another tab'));
