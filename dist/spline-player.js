@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 900065189f533513 */
+/*! Spline Studio player 0.1.0 MIT, sources cbe115bb6bf982dd */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -223,38 +223,7 @@ function readColourValue(v, path) {
 
 // src/doc/readreference.js
 var DEFAULT_REFERENCE = Object.freeze({ x: 0, y: 0, opacity: 0.5, locked: false, hidden: false });
-var DATA_IMAGE = /^data:image\/(?:png|jpeg|gif|webp);base64,[A-Za-z0-9+/]*={0,2}$/;
-function readReference(r) {
-  try {
-    if (!isRecord(r)) fail("", "expected an object or null");
-    const src = own(r, "src");
-    if (typeof src !== "string") fail("src", "expected a data URL string (data:image/...;base64,...)");
-    if (src.length > LIMITS.maxReferenceChars) fail("src", `image of ${(src.length / 1048576).toFixed(1)} MiB as a data URL, more than the limit of ${LIMITS.maxReferenceChars / 1048576} MiB`);
-    if (!DATA_IMAGE.test(src)) fail("src", "expected a base64 data URL of a PNG, JPEG, GIF or WebP image");
-    const num = (k, fallback) => own(r, k) === void 0 ? fallback : readNumber(own(r, k), k);
-    const size = (k) => {
-      const v = own(r, k);
-      if (v === void 0) fail(k, "missing; expected a positive number");
-      const n = readNumber(v, k);
-      if (!(n > 0)) fail(k, "expected a positive number");
-      return n;
-    };
-    const opacity = num("opacity", DEFAULT_REFERENCE.opacity);
-    if (opacity < 0 || opacity > 1) fail("opacity", "expected a number from 0 to 1");
-    return {
-      src,
-      x: num("x", DEFAULT_REFERENCE.x),
-      y: num("y", DEFAULT_REFERENCE.y),
-      width: size("width"),
-      height: size("height"),
-      opacity,
-      locked: readBoolean(own(r, "locked"), "locked"),
-      hidden: readBoolean(own(r, "hidden"), "hidden")
-    };
-  } catch (error) {
-    throw within("reference", error);
-  }
-}
+var readReference = () => void 0;
 
 // src/doc/scene.js
 var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path"]);

@@ -51,6 +51,13 @@ const chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new
 export const loadWebGL2 = () => chunk(${JSON.stringify(CHUNK)}, 'SplinePlayerWebGL2');
 export const loadExtras = () => chunk(${JSON.stringify(EXTRAS)}, 'SplinePlayerExtras');`,
       }));
+      // The reference image is an editor aid, never drawn by an export or a player: the player's
+      // restore() reads a document's `reference` as no image (the studio's reads and checks it).
+      // 1.5 KB of source, about 0.6 KB gzipped, that the 20 KB budget keeps for playing.
+      b.onLoad({ filter: /[\\/]src[\\/]doc[\\/]readreference\.js$/ }, () => ({
+        loader: 'js',
+        contents: 'export const DEFAULT_REFERENCE = Object.freeze({ x: 0, y: 0, opacity: 0.5, locked: false, hidden: false });\nexport const readReference = () => undefined;\n',
+      }));
     },
   };
 }
