@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup } from './harness.js';
-import { CIRCLE_SOURCE } from './anim-compare.js';
+import { CIRCLE_SOURCE, thinStrokes } from './anim-compare.js';
 
 let env, page;
 before(async () => {
@@ -115,6 +115,32 @@ test('WebGL2 as it starts here (no MSAA on software GL) still matches away from 
   assert.ok(r.close >= 0.97, `${(100 * r.close).toFixed(2)}% of pixels within 24/255 (${r.info.renderer}, MSAA ${r.info.msaa})`);
   assert.ok(r.interiorBad <= r.interior * 1e-4, `${r.interiorBad} of ${r.interior} pixels away from edges differ`);
   checkExact(r);
+});
+
+// Thin strokes (issue 15.9): under 2 device pixels a stroke stays continuous on every back end
+// (WebGL2 draws it at least 1.25 device pixels wide with its alpha scaled by the coverage, as
+// hairline renderers do), and draws about as much ink as Canvas2D's antialiased stroke.
+test('hairlines and thin curves at several zooms: no gaps along the stroke on either back end, the same ink', async (t) => {
+  const runs = {};
+  for (const [name, opts] of [['canvas2d', { kind: 'canvas2d' }], ['webgl2', { kind: 'webgl2', msaa: 'auto' }], ['webgl2 MSAA 4x', { kind: 'webgl2', msaa: 4 }]]) {
+    runs[name] = await page.evaluate(thinStrokes, opts);
+  }
+  const ref = runs.canvas2d;
+  let thin = 0;
+  for (const [name, cases] of Object.entries(runs)) {
+    for (const [i, c] of cases.entries()) {
+      assert.ok(c.samples > 100, `${name}: ${c.what} at zoom ${c.zoom} is sampled along its length (${c.samples})`);
+      assert.equal(c.gaps, 0, `${name}: ${c.what}, width ${c.width} at zoom ${c.zoom} (${c.device.toFixed(2)} device px): ${c.gaps} of ${c.samples} samples along the stroke are gaps`);
+      if (c.device < 2) thin++;
+      const ratio = c.ink / ref[i].ink;
+      // Within a factor of 2: aliasing (a level line over two rows of pixels) and Canvas2D's own
+      // hairline algorithm (less ink on diagonals) differ by up to 1.7; a widened hairline at full
+      // alpha would draw up to 7 times the ink.
+      assert.ok(ratio > 0.5 && ratio < 2, `${name}: ${c.what}, ${c.device.toFixed(2)} device px: ink ${c.ink.toFixed(1)} against Canvas2D's ${ref[i].ink.toFixed(1)}`);
+    }
+  }
+  assert.ok(thin >= 60, `${thin} cases under 2 device pixels`);
+  t.diagnostic(`${thin} cases under 2 device pixels, none with a gap`);
 });
 
 test('a lost WebGL context falls back to Canvas2D at once (the frame still draws) and returns when restored', async () => {

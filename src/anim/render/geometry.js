@@ -25,7 +25,8 @@ export const levelFor = (s) => Math.max(-24, Math.min(24, Math.ceil(Math.log2(s 
 export const levelFits = (level, s) => s <= 1.5 * 2 ** level && s >= 2 ** level / 4;
 
 /**
- * { stroke, strokeBox, flat, tol } of a curve at a level, and through fillOf() its fill:
+ * { stroke, strokeCentres, strokeBox, flat, tol } of a curve at a level (strokeCentres: the
+ * centre each stroke vertex is offset from, for hairlines: stroke.js), and through fillOf() its fill:
  * { contour, fan, direct, fillBox }. contour: the closed polyline (an open curve is closed
  * implicitly, as SVG fills it); fan: its fan triangles (for the stencil); direct: a tiling of it
  * when there is one (drawn without the stencil); stroke: stroke triangles with the curve's cap,
@@ -37,12 +38,14 @@ export function curveGeometry(curve, level, tolPx) {
   let g = levels.get(level);
   if (g) return g;
   const tol = tolPx / 2 ** level, flat = flattenCurve(curve, tol);
-  g = { flat, tol, filled: false, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeBox: null, skipped: null, corners: null };
+  g = { flat, tol, filled: false, contour: null, fan: null, direct: null, fillBox: null, stroke: null, strokeCentres: null, strokeBox: null, skipped: null, corners: null };
   const { style } = curve, { stroke, width } = style;
   if (stroke !== 'none' && width > 0 && paints(stroke) && flat.count >= 2) {
     // Where the join is styled: only at corner keys, and only matters for miter and bevel.
     g.corners = joinOf(style) === 'round' ? null : cornersOf(curve, flat);
-    g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol, MEASURE_PX / 2 ** level));
+    const centres = [];
+    g.stroke = new Float32Array(strokeOf(curve, flat, g.corners, width / 2, tol, MEASURE_PX / 2 ** level, centres));
+    g.strokeCentres = new Float32Array(centres);
     const cap = capOf(style), join = joinOf(style);
     g.strokeBox = pad(boxOf(flat.points), (width / 2) * (join === 'miter' ? 4 : cap === 'square' ? Math.SQRT2 : 1));
   }
@@ -70,8 +73,8 @@ export function fillOf(curve, level, tolPx) {
 }
 
 // The whole stroke: solid (closed curves closed), or dash by dash, each an open piece with caps.
-function strokeOf(curve, flat, corners, h, tol, measureTol) {
-  const { style } = curve, pen = { cap: capOf(style), join: joinOf(style), corners: null }, out = [];
+function strokeOf(curve, flat, corners, h, tol, measureTol, centres) {
+  const { style } = curve, pen = { cap: capOf(style), join: joinOf(style), corners: null, centres }, out = [];
   const dash = dashOf(style);
   const pieces = dash ? dashPieces(flat.points, arcLengths(curve, flat, measureTol), corners, curve.closed, dash, dashOffsetOf(style), MAX_DASHES) : null;
   if (!pieces) {
@@ -81,27 +84,29 @@ function strokeOf(curve, flat, corners, h, tol, measureTol) {
   }
   for (const p of pieces) {
     const { pts, flags } = dedupeFlags(p.pts, 0, p.pts.length / 2 - 1, false, p.corners);
-    if (pts.length === 2) dotTriangles(pts[0], pts[1], h, tol, pen.cap, out);
+    if (pts.length === 2) dotTriangles(pts[0], pts[1], h, tol, pen.cap, out, centres);
     else { pen.corners = flags; strokeTriangles(pts, false, h, tol, out, pen); }
   }
   return out;
 }
 
-/** Stroke triangles of the curve without the segments in skip (open runs with caps); the last one is cached. */
+/**
+ * { tris, centres }: stroke triangles of the curve without the segments in skip (open runs with
+ * caps) and their vertices' centres; the last one is cached.
+ */
 export function skippedStroke(curve, level, tolPx, skip) {
   const g = curveGeometry(curve, level, tolPx);
   if (!g.stroke) return null;
-  if (g.skipped?.skip === skip) return g.skipped.tris;
-  const { points, starts } = g.flat, out = [], { style } = curve;
-  const pen = { cap: capOf(style), join: joinOf(style), corners: null };
+  if (g.skipped?.skip === skip) return g.skipped;
+  const { points, starts } = g.flat, out = [], centres = [], { style } = curve;
+  const pen = { cap: capOf(style), join: joinOf(style), corners: null, centres };
   for (const [i, j] of runsWithout(starts.length - 1, skip)) {
     const { pts, flags } = g.corners ? dedupeFlags(points, starts[i], starts[j + 1], false, g.corners) : { pts: dedupe(points, starts[i], starts[j + 1], false), flags: null };
     pen.corners = flags;
     strokeTriangles(pts, false, style.width / 2, g.tol, out, pen);
   }
-  const tris = new Float32Array(out);
-  g.skipped = { skip, tris };
-  return tris;
+  g.skipped = { skip, tris: new Float32Array(out), centres: new Float32Array(centres) };
+  return g.skipped;
 }
 
 const pad = (b, r) => [b[0] - r, b[1] - r, b[2] + r, b[3] + r];

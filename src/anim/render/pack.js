@@ -2,7 +2,9 @@
 // (not when they move). Three regions in one buffer, each in paint order: the fill fans (for the
 // stencil), the cover quads (a box over each fill), the stroke triangles (caps, joins and dashes:
 // stroke.js, dash.js). Every vertex is
-// (x, y, paint) in the item's local space; a paint's matrix, colour and depth are per frame data.
+// (x, y, cx, cy, paint) in the item's local space: its point, the centre it is offset from (a
+// stroke's: stroke.js; the point itself for fills) and its paint; a paint's matrix, colour, depth
+// and widening (hairlines: webgl2.js) are per frame data.
 // A fill whose contour tiles by a fan from its centroid (geometry.js `direct`) skips the stencil:
 // its triangles go with the strokes, before them.
 // A layer is what must be drawn in order: one fill and the strokes on it. Consecutive layers
@@ -11,6 +13,9 @@ import { curveGeometry, fillOf, skippedStroke, unionFlatBox as unionBox } from '
 import { compoundCurves, compoundPaint } from './paths.js';
 import { parseColor } from './color.js';
 import { fillAlpha, strokeAlpha, movesWhole } from '../../doc/paint.js';
+
+/** Floats a vertex: x, y, cx, cy, paint. */
+export const VERTEX_FLOATS = 5;
 
 // A paint's colour with the style's opacity multiplied into its alpha (per paint: src/doc/style.js).
 const faded = (colour, k) => (colour && k < 1 ? [colour[0], colour[1], colour[2], colour[3] * k] : colour);
@@ -22,9 +27,10 @@ function layersOf(item, level, tolPx) {
     const s = skip?.get(c.id);
     if (s && movesWhole(c)) return null; // drawn whole by the editor's overlay during a drag
     const g = curveGeometry(c, level, tolPx);
-    const tris = s ? skippedStroke(c, level, tolPx, s) : g.stroke;
+    const part = s ? skippedStroke(c, level, tolPx, s) : null;
+    const tris = part ? part.tris : s ? null : g.stroke, centres = part ? part.centres : g.strokeCentres;
     const k = strokeAlpha(c.style);
-    return tris && tris.length && k > 0 ? { tris, color: faded(parseColor(c.style.stroke), k), box: g.strokeBox } : null;
+    return tris && tris.length && k > 0 ? { tris, centres, half: c.style.width / 2, color: faded(parseColor(c.style.stroke), k), box: g.strokeBox } : null;
   };
   if (item.fillRule) {
     const by = compoundPaint(curves), k = by ? fillAlpha(by.style) : 0, list = k > 0 ? compoundCurves(curves, skip) : null;
@@ -53,7 +59,8 @@ function layersOf(item, level, tolPx) {
 /**
  * Pack items (with their levels) into { verts: Float32Array, layers, paints, regions }.
  * layers[k] = { item, rule, fan: [first, count], cover: [first, count], stroke: [first, count], box };
- * paints[p] = { item, color } in draw order (a layer's fill, then its strokes).
+ * paints[p] = { item, color, half } in draw order (a layer's fill, then its strokes; half: a
+ * stroke's half width in local units, 0 for a fill).
  */
 export function buildPack(items, levels, tolPx) {
   const layers = [], paints = [];
@@ -73,16 +80,19 @@ export function buildPack(items, levels, tolPx) {
       layers.push(rec); all.push({ L, hasFill, direct });
     }
   });
-  const verts = new Float32Array(3 * (fanN + coverN + strokeN));
-  const put = (tris, at, paint) => {
-    for (let i = 0, k = 3 * at; i < tris.length; i += 2) { verts[k++] = tris[i]; verts[k++] = tris[i + 1]; verts[k++] = paint; }
+  const verts = new Float32Array(VERTEX_FLOATS * (fanN + coverN + strokeN));
+  const put = (tris, at, paint, centres = null) => {
+    const C = centres ?? tris;
+    for (let i = 0, k = VERTEX_FLOATS * at; i < tris.length; i += 2) {
+      verts[k++] = tris[i]; verts[k++] = tris[i + 1]; verts[k++] = C[i]; verts[k++] = C[i + 1]; verts[k++] = paint;
+    }
   };
   const coverBase = fanN, strokeBase = fanN + coverN;
   all.forEach(({ L, hasFill, direct }, k) => {
     const rec = layers[k];
     if (hasFill) {
       const p = paints.length;
-      paints.push({ item: rec.item, color: L.fillColor });
+      paints.push({ item: rec.item, color: L.fillColor, half: 0 });
       let at = rec.fan[0];
       for (const f of L.fills) { put(f, at, p); at += f.length / 2; }
       const [x0, y0, x1, y1] = L.fillBox;
@@ -90,8 +100,8 @@ export function buildPack(items, levels, tolPx) {
     }
     let at = strokeBase + rec.stroke[0];
     // A fill that tiles without overlaps is drawn with the strokes (at its own depth), no stencil.
-    if (direct) { put(direct, at, paints.length); paints.push({ item: rec.item, color: L.fillColor }); at += direct.length / 2; }
-    for (const s of L.strokes) { put(s.tris, at, paints.length); paints.push({ item: rec.item, color: s.color }); at += s.tris.length / 2; }
+    if (direct) { put(direct, at, paints.length); paints.push({ item: rec.item, color: L.fillColor, half: 0 }); at += direct.length / 2; }
+    for (const s of L.strokes) { put(s.tris, at, paints.length, s.centres); paints.push({ item: rec.item, color: s.color, half: s.half }); at += s.tris.length / 2; }
   });
   return { verts, layers, paints, regions: { fan: 0, cover: coverBase, stroke: strokeBase } };
 }

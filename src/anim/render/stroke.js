@@ -14,6 +14,12 @@
 // vertices to a sub-pixel grid, and T-junctions open cracks a sample wide. Pieces overlap on the
 // inner side of turns; the back end draws each stroke at its own depth so that no pixel is
 // painted twice by one stroke.
+//
+// Hairlines: with `centres` (an array) every vertex pushed onto `out` also pushes the point of
+// the polyline it is offset from (a strip's polyline point, a join's or a cap's centre) onto
+// `centres`, so that the back end can widen a stroke that would be thinner than a device pixel
+// about its centre line (webgl2.js): every piece scales about its own centre, shared vertices
+// share centres, so the widened stroke stays crack-free.
 
 const MITER = 4;
 
@@ -26,9 +32,10 @@ export function arcStep(r, tol) {
  * Stroke triangles of a polyline (flat array, repeats already dropped) with half width h, pushed
  * onto `out` (a plain array, so that runs and dashes of one curve share it).
  * opts: { cap: 'round' | 'butt' | 'square', join: 'round' | 'miter' | 'bevel', corners: per point
- * 1 where the join is styled (null: at every point) }.
+ * 1 where the join is styled (null: at every point), centres: an array for the vertices' centres
+ * (see above; null: none) }.
  */
-export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', join = 'round', corners = null } = {}) {
+export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', join = 'round', corners = null, centres = null } = {}) {
   const n = pts.length / 2;
   if (!(h > 0) || n < 1) return out;
   if (n < 2) return out; // a lone point: see dotTriangles (only dashes draw them, as SVG)
@@ -67,14 +74,20 @@ export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', 
     endL[2 * i] = x + pnx * h; endL[2 * i + 1] = y + pny * h; endR[2 * i] = x - pnx * h; endR[2 * i + 1] = y - pny * h;
     startL[2 * i] = x + nnx * h; startL[2 * i + 1] = y + nny * h; startR[2 * i] = x - nnx * h; startR[2 * i + 1] = y - nny * h;
   }
+  const C = centres;
   for (let i = 0; i < segs; i++) {
     const j = (i + 1) % n;
     out.push(startL[2 * i], startL[2 * i + 1], startR[2 * i], startR[2 * i + 1], endL[2 * j], endL[2 * j + 1],
       endL[2 * j], endL[2 * j + 1], startR[2 * i], startR[2 * i + 1], endR[2 * j], endR[2 * j + 1]);
+    if (C) {
+      const ax = pts[2 * i], ay = pts[2 * i + 1], bx = pts[2 * j], by = pts[2 * j + 1];
+      C.push(ax, ay, ax, ay, bx, by, bx, by, ax, ay, bx, by);
+    }
   }
   for (let i = 0; i < n; i++) {
     if (!corner[i]) continue;
     const left = corner[i] > 0, cx = pts[2 * i], cy = pts[2 * i + 1];
+    const mark = C ? out.length : 0;
     const o1 = left ? endL : endR, i1 = left ? endR : endL, o2 = left ? startL : startR, i2 = left ? startR : startL;
     const ax = o1[2 * i] - cx, ay = o1[2 * i + 1] - cy, bx = o2[2 * i] - cx, by = o2[2 * i + 1] - cy;
     const px = i1[2 * i], py = i1[2 * i + 1];
@@ -87,21 +100,33 @@ export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', 
       out.push(px, py, o1[2 * i], o1[2 * i + 1], mx, my, px, py, mx, my, o2[2 * i], o2[2 * i + 1]);
     }
     out.push(px, py, o2[2 * i], o2[2 * i + 1], i2[2 * i], i2[2 * i + 1]);
+    if (C) centreFrom(C, mark, out.length, cx, cy);
   }
   if (!closed && cap !== 'butt') {
-    const e = n - 1;
+    const e = n - 1, mark = C ? out.length : 0;
     if (cap === 'round') {
       // Half circles from one corner of the end through the outward direction to the other.
       fan(out, startL[0], startL[1], pts[0], pts[1], startR[0], startR[1], startL[0], startL[1], -Math.PI, step);
+      if (C) centreFrom(C, mark, out.length, pts[0], pts[1]);
+      const mid = out.length;
       fan(out, endR[2 * e], endR[2 * e + 1], pts[2 * e], pts[2 * e + 1], endL[2 * e], endL[2 * e + 1], endR[2 * e], endR[2 * e + 1], -Math.PI, step);
+      if (C) centreFrom(C, mid, out.length, pts[2 * e], pts[2 * e + 1]);
     } else {
       // Squares: the end's pair pushed out by h along the line.
       const bx = -ux[0] * h, by = -uy[0] * h, fx = ux[segs - 1] * h, fy = uy[segs - 1] * h;
       quad(out, startL[0], startL[1], startR[0], startR[1], startR[0] + bx, startR[1] + by, startL[0] + bx, startL[1] + by);
+      if (C) centreFrom(C, mark, out.length, pts[0], pts[1]);
+      const mid = out.length;
       quad(out, endR[2 * e], endR[2 * e + 1], endL[2 * e], endL[2 * e + 1], endL[2 * e] + fx, endL[2 * e + 1] + fy, endR[2 * e] + fx, endR[2 * e + 1] + fy);
+      if (C) centreFrom(C, mid, out.length, pts[2 * e], pts[2 * e + 1]);
     }
   }
   return out;
+}
+
+// The centre (x, y) for the vertices out[from..to) (flat x, y pairs) just pushed.
+function centreFrom(C, from, to, x, y) {
+  for (let k = from; k < to; k += 2) C.push(x, y);
 }
 
 /**
@@ -109,10 +134,12 @@ export function strokeTriangles(pts, closed, h, tol, out = [], { cap = 'round', 
  * and SVG alike): a disc of radius h (round), a square of side 2h on the axes (square: Skia does
  * not turn it along the curve, though SVG 2 says it should), nothing (butt).
  */
-export function dotTriangles(x, y, h, tol, cap, out = []) {
+export function dotTriangles(x, y, h, tol, cap, out = [], centres = null) {
   if (!(h > 0) || cap === 'butt') return out;
+  const mark = out.length;
   if (cap === 'round') fan(out, x + h, y, x, y, x + h, y, x + h, y, 2 * Math.PI, arcStep(h, tol));
   else quad(out, x - h, y - h, x + h, y - h, x + h, y + h, x - h, y + h);
+  if (centres) centreFrom(centres, mark, out.length, x, y);
   return out;
 }
 

@@ -5,6 +5,14 @@
 //            zeroes the stencil as it goes.
 //   strokes: triangles at the paint's own depth with depth test LESS, so a stroke's overlapping
 //            pieces (joins) paint a pixel once, and later paints (nearer) still paint over it.
+// Hairlines: a stroke thinner than a device pixel would be cut into dashes by the rasteriser
+// (a triangle paints only the pixels whose sample points it covers). It is drawn 1.25 device
+// pixels wide about its centre line instead (each vertex moved out from its centre: stroke.js)
+// with its alpha scaled by the coverage, width / 1.25 px, as hairline renderers (Skia, Direct2D)
+// do: the same ink, and no gaps, at any zoom. Why 1.25 and not 1: a strip 1.25 px across holds a
+// pixel's sample point at least 1/8 px inside its edges in every column (or row), so the
+// rasteriser's snapping of vertices to its sub-pixel grid cannot lose it; at exactly 1 px the
+// sample can sit on the edge, and a gap opens (seen on SwiftShader).
 // A run is consecutive layers whose screen boxes are disjoint: their order cannot matter, so a
 // run costs three draw calls whatever its length. Colours are premultiplied (blend ONE,
 // ONE_MINUS_SRC_ALPHA), as Canvas2D composites. It draws straight into the canvas's own buffer
@@ -12,7 +20,7 @@
 // works at any time: on SwiftShader a blit from a framebuffer of our own to the canvas costs
 // ~17 ms a 1280 x 720 frame, keeping the buffer ~1 ms.
 import { compileProgram, PAINTS_PER_ROW } from './shaders.js';
-import { buildPack } from './pack.js';
+import { buildPack, VERTEX_FLOATS } from './pack.js';
 import { levelFor, levelFits } from './geometry.js';
 import { parseColor } from './color.js';
 import { probeWebGL2, describe } from './choose.js';
@@ -22,6 +30,8 @@ import { sizeCanvas } from './size.js';
 // Flattening tolerance in device pixels: finer with MSAA (edges show sub-pixel error), coarser
 // without (every triangle is paid for on a CPU rasteriser, and aliased edges hide 1/2 px).
 const TOL_MSAA = 0.25, TOL_ALIASED = 0.5;
+// The thinnest stroke drawn, as a half width in device pixels (see Hairlines above).
+const HAIRLINE_HALF = 0.625;
 
 export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) {
   const probed = probeWebGL2();
@@ -36,8 +46,10 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
   const vao = gl.createVertexArray(), vbo = gl.createBuffer(), tex = gl.createTexture();
   gl.bindVertexArray(vao);
   gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
-  gl.enableVertexAttribArray(0); gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 12, 0);
-  gl.enableVertexAttribArray(1); gl.vertexAttribPointer(1, 1, gl.FLOAT, false, 12, 8);
+  const stride = 4 * VERTEX_FLOATS; // x, y, cx, cy, paint (pack.js)
+  gl.enableVertexAttribArray(0); gl.vertexAttribPointer(0, 2, gl.FLOAT, false, stride, 0);
+  gl.enableVertexAttribArray(2); gl.vertexAttribPointer(2, 2, gl.FLOAT, false, stride, 8);
+  gl.enableVertexAttribArray(1); gl.vertexAttribPointer(1, 1, gl.FLOAT, false, stride, 16);
   gl.bindTexture(gl.TEXTURE_2D, tex);
   for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER]) gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
   let dpr = 1, W = canvas.width, H = canvas.height, pack = null, sig = null, levels = [], table = null, rows = 0;
@@ -82,8 +94,9 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
     draw(frame) {
       if (gl.isContextLost()) return;
       const items = frame.items, n = items.length, v = frame.view ?? [1, 0, 0, 1, 0, 0];
-      // dpr · view · matrix per item, and its largest stretch (for the level of detail).
-      const mats = new Float64Array(6 * n), scales = new Float64Array(n);
+      // dpr · view · matrix per item, its largest stretch (for the level of detail) and its
+      // smallest (how thin a stroke gets across, for hairlines).
+      const mats = new Float64Array(6 * n), scales = new Float64Array(n), least = new Float64Array(n);
       const V0 = dpr * v[0], V1 = dpr * v[1], V2 = dpr * v[2], V3 = dpr * v[3], V4 = dpr * v[4], V5 = dpr * v[5];
       for (let i = 0; i < n; i++) {
         const m = items[i].matrix ?? [1, 0, 0, 1, 0, 0], k = 6 * i;
@@ -92,15 +105,18 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
         mats[k + 4] = V0 * m[4] + V2 * m[5] + V4; mats[k + 5] = V1 * m[4] + V3 * m[5] + V5;
         const T = a * a + b * b + c * c + d * d, D = a * d - b * c;
         scales[i] = Math.sqrt((T + Math.sqrt(Math.max(0, T * T - 4 * D * D))) / 2);
+        least[i] = scales[i] > 0 ? Math.abs(D) / scales[i] : 0;
       }
       if (!packFits(items, scales)) repack(items, scales);
       // The paint table.
       const P = pack.paints.length, depthStep = 1 / 2 ** 21;
       for (let p = 0; p < P; p++) {
-        const { item, color } = pack.paints[p], k = 6 * item, o = 16 * p;
-        const al = items[item].alpha ?? 1, a = color ? color[3] * Math.max(0, Math.min(1, al)) : 0;
+        const { item, color, half } = pack.paints[p], k = 6 * item, o = 16 * p;
+        // A hairline is widened by `widen` about its centre line and fades by as much.
+        const across = half * least[item], widen = across > 0 && across < HAIRLINE_HALF ? Math.min(1e6, HAIRLINE_HALF / across) : 1;
+        const al = items[item].alpha ?? 1, a = color ? (color[3] * Math.max(0, Math.min(1, al))) / widen : 0;
         table[o] = mats[k]; table[o + 1] = mats[k + 1]; table[o + 2] = mats[k + 2]; table[o + 3] = mats[k + 3];
-        table[o + 4] = mats[k + 4]; table[o + 5] = mats[k + 5]; table[o + 6] = 2 * (1 - (p + 1) * depthStep) - 1;
+        table[o + 4] = mats[k + 4]; table[o + 5] = mats[k + 5]; table[o + 6] = 2 * (1 - (p + 1) * depthStep) - 1; table[o + 7] = widen;
         table[o + 8] = color ? color[0] * a : 0; table[o + 9] = color ? color[1] * a : 0; table[o + 10] = color ? color[2] * a : 0; table[o + 11] = a;
       }
       gl.bindTexture(gl.TEXTURE_2D, tex);

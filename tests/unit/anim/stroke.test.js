@@ -30,6 +30,30 @@ test('a zero-length dash: a disc (round), an axis-aligned square of side 2h (squ
   assert.equal(dotTriangles(10, 20, h, tol, 'butt').length, 0);
 });
 
+// Hairlines (webgl2.js) widen a stroke by moving every vertex out from its centre by a factor k.
+const widened = (tris, centres, k) => tris.map((v, i) => centres[i] + k * (v - centres[i]));
+
+test('centres: every stroke vertex has one; widening by k about them gives the stroke of half width k h', () => {
+  const h = 0.2, k = 3.125, tol = 1e-9, zig = [0, 0, 30, 0, 35, 20, 60, 22, 62, -10, 90, -8];
+  for (const join of ['miter', 'bevel']) {
+    for (const closed of [false, true]) {
+      const centres = [], tris = strokeTriangles(zig, closed, h, tol, [], { cap: 'butt', join, centres });
+      assert.equal(centres.length, tris.length, `${join}${closed ? ', closed' : ''}: a centre a vertex`);
+      const wide = strokeTriangles(zig, closed, k * h, tol, [], { cap: 'butt', join });
+      approx(area(widened(tris, centres, k)), area(wide), 1e-9);
+    }
+  }
+  // Caps and a dot: the half discs and squares grow about their own centres (the same chords).
+  const L = 100, line = [0, 0, 40, 0, L, 0], t2 = 0.05, n = Math.ceil(Math.PI / arcStep(h, t2));
+  const c1 = [], round = strokeTriangles(line, false, h, t2, [], { cap: 'round', centres: c1 });
+  approx(area(widened(round, c1, k)), 2 * k * h * L + k * k * h * h * n * Math.sin(Math.PI / n), 1e-9);
+  const c2 = [], square = strokeTriangles(line, false, h, t2, [], { cap: 'square', centres: c2 });
+  approx(area(widened(square, c2, k)), 2 * k * h * (L + 2 * k * h), 1e-9);
+  const c3 = [], dot = dotTriangles(10, 20, h, t2, 'square', [], c3);
+  approx(area(widened(dot, c3, k)), 4 * k * k * h * h, 1e-9);
+  assert.ok(covered(widened(dot, c3, k), [10 + 0.99 * k * h, 20 + 0.99 * k * h]), 'the dot grows about its own centre');
+});
+
 // The exact stroke of the open polyline (-a, 0) -> (0, 0) -> (0, a) (a right angle, turning right
 // on screen with y down) with butt caps: the two rectangles plus the join on the outer corner.
 function rightAngle(join, h, a, p) {
