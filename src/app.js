@@ -28,7 +28,7 @@ import { installAnimActions } from './editor/animator/actions.js';
 import { frameOf } from './anim/frame.js';
 import { createTrail } from './editor/animator/trail.js';
 import { installFollowPath } from './editor/animator/followpath.js';
-import { createOnionDrawer } from './editor/animator/onion.js';
+import { createOnion } from './editor/animator/onion.js';
 import { createStageRenderer, createBackend } from './anim/render/index.js';
 import { mountTimeline } from './editor/timeline/timeline.js';
 import { mountGraph } from './editor/graph/graph.js';
@@ -170,15 +170,14 @@ async function boot() {
   // setting `?renderer=webgl2|canvas2d|auto` or localStorage 'spline-studio:renderer' overrides).
   const setting = new URLSearchParams(location.search).get('renderer') ?? storage?.getItem('spline-studio:renderer') ?? 'auto';
   renderer = createStageRenderer($('#render-host'), { backend: ['webgl2', 'canvas2d'].includes(setting) ? setting : 'auto' });
-  const drawOnion = createOnionDrawer(animator, editor);
+  const withGhosts = createOnion(animator, editor); // the onion skin's ghosts, under each node's current frame
   const sceneRenderer = {
     resize: (w, h, dpr) => renderer.resize(w, h, dpr),
-    ghosts: (ctx, doc, dpr) => drawOnion(ctx, doc, cameraMatrix(editor.camera), editor.viewport.width, editor.viewport.height, dpr),
     draw(doc, { dynamic }) {
       // During a drag the moving segments are drawn by the overlay; a filled curve moves whole.
       const c = dynamic?.curve;
       const skip = dynamic?.curveId ? { curveId: dynamic.curveId, segments: c && c.closed && c.style.fill !== 'none' ? null : dynamic.segments } : null;
-      renderer.draw(frameOf(doc, editor.pose, cameraMatrix(editor.camera), { skip }));
+      renderer.draw(withGhosts(frameOf(doc, editor.pose, cameraMatrix(editor.camera), { skip }), doc));
     },
   };
   let view = null;
@@ -207,6 +206,8 @@ async function boot() {
     if (what.playing && animator.playing) view.keepRunning();
     if (what.onion) view.request(true);
   });
+  // The ghosts follow the selected node (only its hierarchy is ghosted).
+  editor.on((what) => { if (what.selection && animator.onion.on) view.request(true); });
   installEditActions(editor);
   mountDrawTool($('#stage'), editor, storage);
   mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });

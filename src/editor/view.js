@@ -5,8 +5,7 @@
 // pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first calls the
 // `onFrame` hook (the animator's clock). During a drag the scene is rendered once without the
 // segments being edited, and only those are drawn per frame, on the overlay.
-//   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }), ghosts?(ctx, doc, dpr) }
-//   (`ghosts` draws over the scene, under the key markers: the animator's onion skin)
+//   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }) }
 import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
 import { segmentsOfKey } from '../splines/index.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
@@ -101,11 +100,7 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     } else if (cache) { cache = null; sceneDirty = keysDirty = true; }
     if (!dynamic) {
       if (sceneDirty) { paintScene(); stats.sceneRenders++; }
-      if (keysDirty) {
-        drawKeysLayer(kctx, editor, dpr);
-        // Behind what the keys layer holds (markers, outlines), over the scene below it.
-        if (sceneRenderer?.ghosts) { kctx.save(); kctx.globalCompositeOperation = 'destination-over'; sceneRenderer.ghosts(kctx, editor.doc, dpr); kctx.restore(); }
-      }
+      if (keysDirty) drawKeysLayer(kctx, editor, dpr);
     }
     sceneDirty = keysDirty = false;
     // The overlay ends with what the editor's tool draws (the select box, the pen's rubber band).

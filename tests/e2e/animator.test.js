@@ -118,10 +118,9 @@ test('Onion skin shows tinted ghosts of earlier and later frames; [ and ] step b
   await page.getByRole('combobox', { name: 'Open an example' }).selectOption('ball');
   await page.waitForFunction(() => window.app.isPlaying());
   await page.evaluate(() => { window.app.pause(); window.app.setTime(0.5); });
-  // Ghosts are drawn over the scene on the keys layer: count red- and green-tinted pixels there.
+  // Ghosts are drawn on the page layer under the shapes: count red- and green-tinted pixels of the stage.
   const tints = () => page.evaluate(() => {
-    window.app.view.renderNow();
-    const c = document.querySelector('#keys'), d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const c = document.querySelector('#scene'), d = window.app.stagePixels(0, 0, c.width, c.height);
     let red = 0, green = 0;
     for (let i = 0; i < d.length; i += 4) {
       if (d[i] > d[i + 1] + 60 && d[i] > d[i + 2] + 60) red++;

@@ -1,60 +1,80 @@
-// Onion skin: ghosts of earlier frames (tinted red) and later frames (tinted green) over the
-// scene (an opaque backdrop would hide them underneath), fading with their distance from the playhead, as in Blender's grease pencil and Toon Boom.
-// Each ghost is the real frame at its time (frameOf(doc, poseAt(doc, t))) drawn by the renderer's
-// Canvas2D back end into a scratch canvas, tinted there (source-atop keeps its shape and shading),
-// then laid on the page layer with an alpha. Only nodes are ghosted (free curves never move), and
-// with a node selected, only it and its children.
+// Onion skin: ghosts of earlier frames (tinted red) and later frames (tinted green) UNDER the
+// current frame, fading with their distance from the playhead, as in Blender's grease pencil,
+// where a layer's onion skins are drawn with that layer, beneath its current drawing: the frame
+// being edited keeps its own colours exactly wherever a ghost lies behind it, and a background
+// drawn before the animated node (a wall, a pond) stays beneath its ghosts.
+// withGhosts(frame, doc) returns the stage's frame with ghost items put in: each ghost is the
+// node's item at the ghost's time (frameOf(doc, poseAt(doc, t))), tinted by the renderer (item
+// tint) and faded (item alpha). The ghosts of a hierarchy (a node and its descendants: a fish and
+// its tail) go together right before the first item of that hierarchy in the current frame,
+// farthest first, so that nearer ghosts lie over farther ones and none over the hierarchy's own
+// current frame. Alpha is per paint, as everywhere in the renderer (a ghost's stroke shows its
+// own fill through it). Only nodes are ghosted (free curves never move); with a node selected,
+// only it and its descendants. How many frames before and after, and their step: animator.onion.
 import { poseAt } from '../../anim/index.js';
 import { frameOf } from '../../anim/frame.js';
-import { createBackend } from '../../anim/render/index.js';
+import { nodesByCurve } from '../../doc/nodes.js';
 
 const TINT = { [-1]: '#dc2626', 1: '#16a34a' };
+const TINT_AMOUNT = 0.55; // how much of the tint a ghost's paint takes on (the rest is its own colour)
+const NEAREST_ALPHA = 0.55, FARTHEST_ALPHA = 0.2; // the opacity of the ghosts next to the playhead, and of the last ones
 
-/** Ids of a node and its descendants. */
-function subtree(doc, id) {
-  const out = new Set([id]);
-  let grew = true;
-  while (grew) {
-    grew = false;
-    for (const n of doc.scene.nodes) if (n.parent && out.has(n.parent) && !out.has(n.id)) { out.add(n.id); grew = true; }
+/** The opacity of the k-th ghost of `reach` on one side: from NEAREST_ALPHA (k = 1) linearly down to FARTHEST_ALPHA (k = reach). */
+export const ghostAlpha = (k, reach) => (reach > 1 ? NEAREST_ALPHA - ((NEAREST_ALPHA - FARTHEST_ALPHA) * (k - 1)) / (reach - 1) : NEAREST_ALPHA);
+
+/** For each node, the hierarchy its ghosts go with: the selected node for its subtree, else its top ancestor. */
+function groupsOf(doc, selectedId) {
+  const byId = new Map(doc.scene.nodes.map((n) => [n.id, n])), group = new Map();
+  for (const n of doc.scene.nodes) {
+    let top = n, seen = 0;
+    while (top.parent && byId.has(top.parent) && seen++ < byId.size) {
+      if (selectedId && top.id === selectedId) break;
+      top = byId.get(top.parent);
+    }
+    if (selectedId && top.id !== selectedId) continue; // outside the selected subtree: no ghosts
+    group.set(n.id, top.id);
   }
-  return out;
+  return group;
 }
 
-export function createOnionDrawer(animator, editor) {
-  let scratch = null, backend = null;
-  return function drawOnion(ctx, doc, view, width, height, dpr) {
+export function createOnion(animator, editor) {
+  /** The frame with the onion skin's ghost items in it (the frame itself when there are none). */
+  return function withGhosts(frame, doc) {
     const ghosts = animator.onionTimes();
-    if (!ghosts.length || !doc.scene.nodes.length) return;
-    const w = Math.max(1, Math.round(width * dpr)), h = Math.max(1, Math.round(height * dpr));
-    if (!scratch) {
-      scratch = document.createElement('canvas');
-      backend = createBackend('canvas2d', scratch);
-    }
-    if (scratch.width !== w || scratch.height !== h) backend.resize(width, height, dpr);
-    const sel = editor.selectedNodeId && doc.scene.nodes.some((n) => n.id === editor.selectedNodeId) ? subtree(doc, editor.selectedNodeId) : null;
-    const nodeIds = new Set(doc.scene.nodes.map((n) => n.id));
-    const sctx = scratch.getContext('2d');
-    // The caller draws behind what its layer holds (destination-over): nearest ghosts first, so
-    // they lie over the farther ones.
-    for (const g of ghosts) {
-      const frame = frameOf(doc, poseAt(doc, g.time), view);
-      frame.items = frame.items.filter((it) => nodeIds.has(it.id) && (!sel || sel.has(it.id)));
-      if (!frame.items.length) continue;
-      backend.draw(frame);
-      sctx.save();
-      sctx.setTransform(1, 0, 0, 1, 0, 0);
-      sctx.globalCompositeOperation = 'source-atop';
-      sctx.globalAlpha = 0.55;
-      sctx.fillStyle = TINT[g.side];
-      sctx.fillRect(0, 0, w, h);
-      sctx.restore();
+    if (!ghosts.length || !doc.scene.nodes.length) return frame;
+    const selected = editor.selectedNodeId && doc.scene.nodes.some((n) => n.id === editor.selectedNodeId) ? editor.selectedNodeId : null;
+    const group = groupsOf(doc, selected);
+    // Where each item stands in the drawing order: the index of its (first) curve.
+    const rank = new Map(), nodeOf = nodesByCurve(doc);
+    doc.curves.forEach((c, i) => { const id = nodeOf.get(c.id)?.id ?? c.id; if (!rank.has(id)) rank.set(id, i); });
+    // Ghost items by hierarchy, farthest ghost first.
+    const byGroup = new Map();
+    for (const g of [...ghosts].reverse()) {
       const reach = g.side < 0 ? animator.onion.before : animator.onion.after;
-      ctx.save();
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.globalAlpha = 0.4 * (1 - (g.k - 1) / (reach + 1));
-      ctx.drawImage(scratch, 0, 0);
-      ctx.restore();
+      const alpha = ghostAlpha(g.k, reach), tint = { color: TINT[g.side], amount: TINT_AMOUNT };
+      for (const it of frameOf(doc, poseAt(doc, g.time), frame.view).items) {
+        const key = group.get(it.id);
+        if (key === undefined) continue;
+        if (!byGroup.has(key)) byGroup.set(key, []);
+        byGroup.get(key).push({ ...it, alpha: (it.alpha ?? 1) * alpha, tint });
+      }
     }
+    if (!byGroup.size) return frame;
+    // A hierarchy not in the current frame (hidden now) places its ghosts where it would be drawn.
+    const present = new Set(), first = new Map();
+    for (const it of frame.items) { const key = group.get(it.id); if (key !== undefined) present.add(key); }
+    for (const [id, key] of group) first.set(key, Math.min(first.get(key) ?? Infinity, rank.get(id) ?? Infinity));
+    const absent = [...byGroup.keys()].filter((key) => !present.has(key)).sort((a, b) => first.get(a) - first.get(b));
+    const items = [], placed = new Set();
+    const place = (key) => { if (!placed.has(key)) { placed.add(key); for (const g of byGroup.get(key)) items.push(g); } };
+    let a = 0;
+    for (const it of frame.items) {
+      const r = rank.get(it.id) ?? Infinity, key = group.get(it.id);
+      while (a < absent.length && first.get(absent[a]) < r) place(absent[a++]);
+      if (key !== undefined && byGroup.has(key)) place(key);
+      items.push(it);
+    }
+    while (a < absent.length) place(absent[a++]);
+    return { ...frame, items };
   };
 }

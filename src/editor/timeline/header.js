@@ -6,6 +6,7 @@ import { setAnimationProps, setTrackType, setEasing, setTrackProps } from '../..
 import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { formatTime } from './timemap.js';
 import { TRACK_KINDS } from '../../splines/kinds.js';
+import { buildOnionSettings } from './onion-settings.js';
 
 const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
 /** [type, label] of every track kind, in menu order. */
@@ -46,7 +47,8 @@ export function buildHeader(ctx) {
   const loop = iconButton('Loop', 'loop', { title: 'Loop playback at the end' });
   const prevKey = iconButton('Previous key', 'prevKey', { title: 'Previous key of the selected node ([)' });
   const nextKey = iconButton('Next key', 'nextKey', { title: 'Next key of the selected node (])' });
-  const onion = iconButton('Onion skin', 'onion', { title: 'Onion skin: ghosts of earlier (red) and later (green) frames (O)' });
+  const onion = iconButton('Onion skin', 'onion', { title: 'Onion skin: ghosts of earlier (red) and later (green) frames under the current one (O)' });
+  const onionMore = buildOnionSettings({ animator }); // frames before, after, step
   const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
@@ -69,7 +71,7 @@ export function buildHeader(ctx) {
   const el = h('div', { className: 'tl-header' },
     group('Playback', home, prevKey, back, play, fwd, nextKey, end, loop, speed),
     time,
-    group('Keys', addKey, autoKey, onion),
+    group('Keys', addKey, autoKey, onion, onionMore.button, onionMore.panel),
     group('Animation', durationText, duration.label, fps.label),
     h('span', { className: 'tl-spacer' }),
     group('Selected track', type, extrapolation, easing, timing, knots),
@@ -151,7 +153,7 @@ export function buildHeader(ctx) {
     }
     if (all || what.speed) speed.value = String(animator.speed);
     if (all || what.graph) graph.setAttribute('aria-pressed', String(!!ctx.graphOn?.()));
-    if (all || what.onion) onion.setAttribute('aria-pressed', String(animator.onion.on));
+    if (all || what.onion) { onion.setAttribute('aria-pressed', String(animator.onion.on)); onionMore.sync(); }
     if (all || what.autoKey) {
       autoKey.setAttribute('aria-pressed', String(animator.autoKey));
       el.closest('.timeline')?.classList.toggle('recording', animator.autoKey);
