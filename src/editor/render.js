@@ -13,6 +13,7 @@ import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { drawConstruction } from './construction.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../doc/style.js';
 import { nodesByCurve } from '../doc/nodes.js';
+import { pageLabelSpot } from './pagelabel.js';
 
 /** The page: background, grid, then the artboard (the scene rectangle: its colour and a thin frame). */
 export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
@@ -65,7 +66,8 @@ function drawGridLines(ctx, ed) {
 
 /**
  * The scene's page (0, 0)-(width, height), what Page exports: in its background colour, with a
- * thin frame and its size in small grey type above its top-left corner. Always drawn.
+ * thin frame and its size in small grey type outside it: above its top-left corner, or below its
+ * bottom-left one when there is no room or artwork lies there (pagelabel.js). Always drawn.
  */
 function drawArtboard(ctx, ed, dpr, doc) {
   const sc = doc?.scene;
@@ -79,9 +81,12 @@ function drawArtboard(ctx, ed, dpr, doc) {
   // on contexts that draw text: a path recorder gets the frame alone).
   if (w < 80 || h < 40 || typeof ctx.fillText !== 'function') return;
   ctx.font = '11px system-ui, sans-serif';
+  const text = `${sc.width} × ${sc.height}`;
+  const spot = pageLabelSpot(ed, doc, { x, y, w, h }, Math.ceil(ctx.measureText?.(text).width ?? 6 * text.length), 12);
+  if (!spot) return;
   ctx.fillStyle = COLORS.pageLabel ?? '#9aa3af';
-  ctx.textBaseline = 'bottom';
-  ctx.fillText(`${sc.width} × ${sc.height}`, x + 1, y - 3);
+  ctx.textBaseline = spot.baseline;
+  ctx.fillText(text, spot.x, spot.y);
 }
 
 /**
