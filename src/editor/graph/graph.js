@@ -34,6 +34,7 @@ import { GraphEditor, MARGINS } from './editor.js';
 import { createDocView, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve } from './project.js';
 import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
+import { digitsFor } from '../numbers.js';
 
 const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
@@ -243,7 +244,8 @@ export function mountGraph(root, { editor, animator }) {
     const one = selectedKey();
     for (const f of [timeField, valueField]) f.input.disabled = !one;
     timeField.read = () => (selectedKey() ? fmt(selectedKey().k.p[0], 4) : '');
-    valueField.read = () => (selectedKey() ? fmt(selectedKey().k.p[1], 4) : '');
+    // A value to its channel's precision (numbers.js); an unchanged field commits nothing.
+    valueField.read = () => { const s = selectedKey(); return s ? fmt(s.k.p[1], digitsFor(trackOfCurve(s.c)?.channel)) : ''; };
     timeField.show(); valueField.show();
     // Legend and the empty state.
     legend.replaceChildren(...(state.speed

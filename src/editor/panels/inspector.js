@@ -11,6 +11,7 @@ import { HAS_HANDLES, BASIS_OF_TYPE, enforce, handles, makeKey } from '../../spl
 import { continuityOptions } from './toolbar.js';
 import { setPaint, parseDash, formatDash, STYLE_DEFAULTS } from '../../doc/style.js';
 import { nodeOpsRow } from '../pathactions.js';
+import { formatFixed, POSITION_DIGITS } from '../numbers.js';
 
 const h = (tag, props = {}, ...children) => {
   const el = Object.assign(document.createElement(tag), props);
@@ -18,7 +19,8 @@ const h = (tag, props = {}, ...children) => {
   return el;
 };
 
-const fmt = (v) => String(Math.round(v * 1e6) / 1e6);
+// Positions, handles and rates to 0.01 (numbers.js); the document keeps the full value.
+const fmt = (v) => formatFixed(v, POSITION_DIGITS);
 
 /** A number field bound to a value of the current key: `get()` reads it, `set(v)` applies it. */
 function numberInput(label, get, set) {
@@ -49,8 +51,9 @@ function numberInput(label, get, set) {
     e.preventDefault();
     e.stopPropagation();
     const step = (e.shiftKey ? 10 : e.altKey ? 0.1 : 1) * (e.key === 'ArrowUp' ? 1 : -1);
-    const base = input.value.trim() === '' ? get() : Number(input.value);
-    commit(Math.round(((Number.isFinite(base) ? base : get()) + step) * 1e6) / 1e6);
+    // From the full value while the field shows it (rounded), else from what was typed.
+    const base = input.value.trim() === '' || input.dataset.clean === 'true' ? get() : Number(input.value);
+    commit(Number(((Number.isFinite(base) ? base : get()) + step).toFixed(10))); // to 1e-10: no float noise
   });
   // Esc leaves a half-typed value and shows the document's again.
   input.addEventListener('keyup', (e) => { if (e.key === 'Escape') show(true); });

@@ -11,6 +11,7 @@ import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { nodeTree, canParent, CHANNEL_LABELS } from './model.js';
 import { buildPathProps } from './pathprops.js';
+import { digitsFor, POSITION_DIGITS } from '../numbers.js';
 
 const SAME_TIME = 1e-9;
 // [label, kind, key, component, step]
@@ -75,17 +76,19 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       parts.push(key$);
     }
     const cell = h('label', { className: 'np-cell' }, ...parts);
-    const f = { label: name, kind, key, component, step, input, keyButton: key$, cell, shown: '' };
+    // Shown to its channel's precision (numbers.js); the document keeps the full value.
+    const digits = kind === 'pivot' ? POSITION_DIGITS : digitsFor(key);
+    const f = { label: name, kind, key, component, step, digits, input, keyButton: key$, cell, shown: '' };
     input.addEventListener('keydown', (e) => {
       if (e.key === 'Enter') { e.preventDefault(); commit(f); input.select(); }
       else if (e.key === 'Escape') { e.preventDefault(); show(f, true); input.select(); }
       else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
         e.preventDefault();
-        const v = parseNumber(input.value);
+        // From the full value while the field shows it (rounded), else from what was typed.
+        const v = input.value.trim() === f.shown ? NaN : parseNumber(input.value);
         const base = Number.isNaN(v) ? current(f) : v;
         const k = (e.shiftKey ? 10 : e.altKey ? 0.1 : 1) * f.step * (e.key === 'ArrowUp' ? 1 : -1);
-        input.value = formatNumber(base + k, 4);
-        commit(f);
+        commit(f, Number((base + k).toFixed(10))); // to 1e-10: no float noise (1.05 + 0.05), the value kept
       }
     });
     input.addEventListener('blur', () => commit(f));
@@ -106,12 +109,13 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     return channelValue(editor.doc, n.id, f.key, animator.time);
   }
 
-  function commit(f) {
+  /** Commit what the field holds (nothing when it still shows what it showed), or `value`. */
+  function commit(f, value = null) {
     const n = node();
     if (!n) return;
     const text = f.input.value;
-    if (text.trim() === f.shown) return;
-    let v = parseNumber(text);
+    if (value === null && text.trim() === f.shown) return;
+    let v = value ?? parseNumber(text);
     if (Number.isNaN(v) || Math.abs(v) > 1e9) {
       editor.notify(`${f.label}: “${text.trim().slice(0, 24)}” is not a number; the value was kept.`, 'error', { key: 'node-field' });
       f.input.setAttribute('aria-invalid', 'true');
@@ -155,7 +159,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     const n = node();
     if (!n) return;
     if (force || document.activeElement !== f.input) {
-      const s = formatNumber(current(f), 3);
+      const s = formatNumber(current(f), f.digits);
       f.shown = s;
       if (f.input.value !== s) f.input.value = s;
       f.input.dataset.clean = 'true'; // shows the document: Ctrl+Z here is the app's undo
