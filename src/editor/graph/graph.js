@@ -35,6 +35,7 @@ import { createDocView, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve } from './proj
 import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
 import { digitsFor } from '../numbers.js';
+import { mountOverflow } from '../panels/overflow.js';
 
 const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
@@ -120,6 +121,8 @@ export function mountGraph(root, { editor, animator }) {
   const plot = h('div', { className: 'gr-plot', tabIndex: 0 }, base, over, legend, empty);
   plot.setAttribute('role', 'application');
   plot.setAttribute('aria-label', 'Graph curves: drag keys and handles, box-select; wheel zooms time, Shift+wheel zooms values, middle-drag pans; Delete, arrows, Ctrl+Z');
+  // One row in any width: what does not fit goes into its More menu, from the end (issue 15.17).
+  mountOverflow(bar, { label: 'More graph controls', order: () => [...bar.children].filter((el) => !el.matches('.more-button, .more-panel')).reverse() });
   const region = h('section', { className: 'graph' }, bar, plot);
   region.setAttribute('role', 'region');
   region.setAttribute('aria-label', 'Graph');

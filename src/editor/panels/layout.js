@@ -1,6 +1,9 @@
 // Layout of small windows: the Curves and Inspector panels become drawers over the canvas (opened
 // from the toolbar, closed with Esc, their close button or the toggle again), and the timeline can
-// collapse to its header. Only one drawer is open at a time on a phone-sized screen.
+// collapse to its header. Only one drawer is open at a time on a phone-sized screen. The splitter
+// above the timeline sets its height (splitter.js).
+import { mountSplitter } from './splitter.js';
+
 const DRAWERS = '(max-width: 900px)';
 const SMALL = '(max-width: 900px), (max-height: 640px)';
 
@@ -57,5 +60,8 @@ export function mountLayout({ workspace, timeline, stage, storage = null }) {
   if (typeof ResizeObserver === 'function') {
     new ResizeObserver(() => document.body.style.setProperty('--timeline-now', `${timeline.offsetHeight}px`)).observe(timeline);
   }
-  return { open, isOpen, collapse };
+  // The splitter above the timeline: its height (and the graph's), kept with the view.
+  const splitEl = document.querySelector('#timeline-splitter');
+  const splitter = splitEl ? mountSplitter({ el: splitEl, timeline, storage }) : null;
+  return { open, isOpen, collapse, splitter };
 }

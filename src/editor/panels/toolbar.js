@@ -1,16 +1,27 @@
 // The toolbar: tools, undo/redo, the curve's type, its joints' continuity, open/closed, view toggles
-// and file commands. Controls reflect the editor state on every change; each one runs an action
+// and file commands, in one row whatever the window's width (the rest in its More menu). Controls reflect the editor state on every change; each one runs an action
 // or a command, so the keyboard and scripts reach the same code.
 import { convertCurveSteps, setContinuityOf, setCurveProps, reverseCurve } from '../../doc/commands.js';
 import { BASIS_OF_TYPE } from '../../splines/index.js';
 import { parseGridSize } from '../snap.js';
 import { continuityOptions, curveKind } from '../../splines/kinds.js';
+import { mountOverflow } from './overflow.js';
 
 // The menu of each curve type's continuities is its kind's (src/splines/kinds.js).
 export { continuityOptions };
 export const CONTINUITY_LABELS = Object.fromEntries(curveKind('bezier').continuities.map((c) => [c.id, c.label]));
 
 const TYPE_LABEL = (t) => BASIS_OF_TYPE[t].label;
+
+// The main toolbar keeps to one row (issue 15.17): what does not fit goes into its More menu
+// (overflow.js), least needed first; undo, redo and the panel toggles stay to the last.
+const OVERFLOW_ORDER = [
+  '[data-action="help"]', '#renderer', '[data-toggle="polygons"]', '#grid-size', '[data-toggle="snap"]', '[data-toggle="grid"]',
+  '[data-toggle="math"]', '[data-action="fit.all"]', '[data-action="file.importFont"]', '[data-action="file.exportOptions"]', '#export-menu',
+  '[data-action="file.exportPng"]', '[data-action="file.exportSvg"]', '[data-action="file.exportJson"]', '[data-action="file.import"]',
+  '[data-action="file.new"]', '#examples', '[data-action="redo"]', '[data-action="undo"]',
+  '[data-timeline-toggle]', '[data-drawer="right"]', '[data-drawer="left"]',
+];
 
 export function mountToolbar(root, ed) {
   const $ = (sel) => root.querySelector(sel);
@@ -176,5 +187,7 @@ export function mountToolbar(root, ed) {
   // Not on previews, hover or camera moves: only what the controls show can change them.
   ed.on((what) => { if (!what.preview && (what.doc || what.selection || what.tool || what.options || what.committed || what.cancelled)) sync(); });
   sync();
-  return { sync };
+  const bar = root.querySelector('.toolbar');
+  const overflow = bar ? mountOverflow(bar, { order: () => OVERFLOW_ORDER.map((q) => bar.querySelector(q)), label: 'More', panelLabel: 'More tools' }) : null;
+  return { sync, overflow };
 }

@@ -7,6 +7,7 @@ import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber }
 import { formatTime } from './timemap.js';
 import { TRACK_KINDS } from '../../splines/kinds.js';
 import { buildOnionSettings } from './onion-settings.js';
+import { mountOverflow } from '../panels/overflow.js';
 
 const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
 /** [type, label] of every track kind, in menu order. */
@@ -76,6 +77,14 @@ export function buildHeader(ctx) {
     h('span', { className: 'tl-spacer' }),
     group('Selected track', type, extrapolation, easing, timing, knots),
     group('View', graph));
+
+  // Narrow windows: the header wraps to two rows at most; what does not fit then goes into its
+  // More menu (overflow.js), least needed first (issue 15.17).
+  const groupNamed = (name) => el.querySelector(`:scope > [role="group"][aria-label="${name}"]`);
+  const overflow = mountOverflow(el, {
+    maxRows: 2, label: 'More timeline controls', panelLabel: 'More timeline controls',
+    order: () => [groupNamed('Selected track'), groupNamed('Animation'), speed, loop, prevKey, nextKey, home, end],
+  });
 
   home.addEventListener('click', () => animator.home());
   back.addEventListener('click', () => animator.stepFrames(-1));
@@ -184,7 +193,7 @@ export function buildHeader(ctx) {
         : 'Select keys to ease the segments that start at them (the last key of a track starts none)';
     }
   }
-  return { el, sync };
+  return { el, sync, overflow };
 }
 
 /** A text field for a number with a unit; Enter or blur commits, Esc restores, bad input is refused. */
