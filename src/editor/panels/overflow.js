@@ -162,7 +162,9 @@ export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLa
     // A menu item's action takes the focus where it goes (a dialog); a button's gives it back here.
     open(false, { focusButton: !b.matches('[role="menuitem"]') });
   });
-  panel.addEventListener('change', (e) => { if (e.target.matches('select')) open(false, { focusButton: true }); });
+  // A new choice in a select closes it too; the focus comes back to More unless the choice sent it
+  // elsewhere (an example opened gives the keys to the canvas).
+  panel.addEventListener('change', (e) => { if (e.target.matches('select')) open(false, { focusButton: panel.contains(document.activeElement) }); });
   panel.addEventListener('focusout', (e) => {
     const to = e.relatedTarget;
     if (!panel.hidden && to && !panel.contains(to) && to !== button && !to.closest?.('.menu-list')) open(false);
