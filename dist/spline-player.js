@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources cbe115bb6bf982dd */
+/*! Spline Studio player 0.1.0 MIT, sources 97e4d5053634cd0e */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };

@@ -11,11 +11,10 @@
 // Alpha is per paint (globalAlpha = item alpha · opacity · fillOpacity or strokeOpacity), not a
 // group layer: where an item's stroke overlaps its own fill, the fill shows through a translucent
 // stroke (src/doc/style.js says why; the WebGL2 back end and the exports do the same).
-// Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own. An
-// item's tint (color.js) mixes its paints' colours toward another (the editor's onion skin).
+// Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own.
 import { curvePath, skipPath, compoundPath, compoundPaint } from './paths.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../../doc/paint.js';
-import { paints, tintString } from './color.js';
+import { paints } from './color.js';
 import { sizeCanvas } from './size.js';
 
 export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
@@ -59,17 +58,17 @@ export function drawFrame(ctx, frame, dpr = 1) {
         V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5);
     } else ctx.setTransform(V0, V1, V2, V3, V4, V5);
     const a = alpha > 1 ? 1 : alpha;
-    const skip = item.skip ?? null, curves = item.curves, tint = item.tint ?? null;
+    const skip = item.skip ?? null, curves = item.curves;
     if (item.fillRule) {
       const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
-      if (by) fillWith(ctx, path, by.style, a, item.fillRule, tint);
-      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip, a, tint);
+      if (by) fillWith(ctx, path, by.style, a, item.fillRule);
+      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip, a);
     } else {
       for (let i = 0; i < curves.length; i++) {
         const c = curves[i];
         if (c.hidden) continue;
-        if (c.style.fill !== 'none' && c.keys.length >= 2 && !skip?.has(c.id)) fillWith(ctx, curvePath(c), c.style, a, 'nonzero', tint);
-        strokeCurve(ctx, c, skip, a, tint);
+        if (c.style.fill !== 'none' && c.keys.length >= 2 && !skip?.has(c.id)) fillWith(ctx, curvePath(c), c.style, a, 'nonzero');
+        strokeCurve(ctx, c, skip, a);
       }
     }
   }
@@ -77,10 +76,10 @@ export function drawFrame(ctx, frame, dpr = 1) {
   resetPen(ctx);
 }
 
-function fillWith(ctx, path, style, alpha, rule, tint = null) {
+function fillWith(ctx, path, style, alpha, rule) {
   const k = alpha * fillAlpha(style);
   if (!(k > 0)) return;
-  ctx.globalAlpha = k; ctx.fillStyle = tintString(style.fill, tint);
+  ctx.globalAlpha = k; ctx.fillStyle = style.fill;
   ctx.fill(path, rule);
 }
 
@@ -107,13 +106,13 @@ function resetPen(ctx) {
   pens.set(ctx, { cap: null, join: null, dash: null, offset: 0 });
 }
 
-function strokeCurve(ctx, c, skip, alpha, tint = null) {
+function strokeCurve(ctx, c, skip, alpha) {
   const { style } = c, { stroke, width } = style;
   if (c.hidden || stroke === 'none' || !(width > 0) || !paints(stroke)) return;
   const s = skip?.get(c.id);
   if (s && movesWhole(c)) return; // drawn whole by the overlay during the drag
   const k = alpha * strokeAlpha(style);
   if (!(k > 0)) return;
-  ctx.globalAlpha = k; ctx.strokeStyle = tintString(stroke, tint); setPen(ctx, style);
+  ctx.globalAlpha = k; ctx.strokeStyle = stroke; setPen(ctx, style);
   ctx.stroke(s ? skipPath(c, s) : curvePath(c));
 }

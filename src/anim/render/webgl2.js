@@ -22,7 +22,7 @@
 import { compileProgram, PAINTS_PER_ROW } from './shaders.js';
 import { buildPack, VERTEX_FLOATS } from './pack.js';
 import { levelFor, levelFits } from './geometry.js';
-import { parseColor, tintColor } from './color.js';
+import { parseColor } from './color.js';
 import { probeWebGL2, describe } from './choose.js';
 import { Runs } from './runs.js';
 import { sizeCanvas } from './size.js';
@@ -111,7 +111,7 @@ export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) 
       // The paint table.
       const P = pack.paints.length, depthStep = 1 / 2 ** 21;
       for (let p = 0; p < P; p++) {
-        const { item, half } = pack.paints[p], k = 6 * item, o = 16 * p, color = tintColor(pack.paints[p].color, items[item].tint);
+        const { item, color, half } = pack.paints[p], k = 6 * item, o = 16 * p;
         // A hairline is widened by `widen` about its centre line and fades by as much.
         const across = half * least[item], widen = across > 0 && across < HAIRLINE_HALF ? Math.min(1e6, HAIRLINE_HALF / across) : 1;
         const al = items[item].alpha ?? 1, a = color ? (color[3] * Math.max(0, Math.min(1, al))) / widen : 0;

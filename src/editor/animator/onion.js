@@ -4,8 +4,10 @@
 // being edited keeps its own colours exactly wherever a ghost lies behind it, and a background
 // drawn before the animated node (a wall, a pond) stays beneath its ghosts.
 // withGhosts(frame, doc) returns the stage's frame with ghost items put in: each ghost is the
-// node's item at the ghost's time (frameOf(doc, poseAt(doc, t))), tinted by the renderer (item
-// tint) and faded (item alpha). The ghosts of a hierarchy (a node and its descendants: a fish and
+// node's item at the ghost's time (frameOf(doc, poseAt(doc, t))), tinted (its curves replaced by
+// copies whose paints are mixed toward red or green, alpha kept) and faded (item alpha). The
+// tint is the editor's alone, so the player's renderer carries no code for it; a copy is kept per
+// curve object and side, so a back end's geometry cache (keyed by curve object) builds each once. The ghosts of a hierarchy (a node and its descendants: a fish and
 // its tail) go together right before the first item of that hierarchy in the current frame,
 // farthest first, so that nearer ghosts lie over farther ones and none over the hierarchy's own
 // current frame. Alpha is per paint, as everywhere in the renderer (a ghost's stroke shows its
@@ -14,6 +16,7 @@
 import { poseAt } from '../../anim/index.js';
 import { frameOf } from '../../anim/frame.js';
 import { nodesByCurve } from '../../doc/nodes.js';
+import { parseColor } from '../../anim/render/color.js';
 
 const TINT = { [-1]: '#dc2626', 1: '#16a34a' };
 const TINT_AMOUNT = 0.55; // how much of the tint a ghost's paint takes on (the rest is its own colour)
@@ -21,6 +24,22 @@ const NEAREST_ALPHA = 0.55, FARTHEST_ALPHA = 0.2; // the opacity of the ghosts n
 
 /** The opacity of the k-th ghost of `reach` on one side: from NEAREST_ALPHA (k = 1) linearly down to FARTHEST_ALPHA (k = reach). */
 export const ghostAlpha = (k, reach) => (reach > 1 ? NEAREST_ALPHA - ((NEAREST_ALPHA - FARTHEST_ALPHA) * (k - 1)) / (reach - 1) : NEAREST_ALPHA);
+
+/** Colour s ('#rgb' ... '#rrggbbaa') mixed toward colour `toward` by k in [0, 1], its alpha kept, as '#rrggbbaa'; s itself when it is no colour ('none'). */
+export function mixColor(s, toward, k) {
+  const c = parseColor(s), t = parseColor(toward);
+  if (!c || !t) return s;
+  const hex = (v) => Math.round(Math.max(0, Math.min(1, v)) * 255).toString(16).padStart(2, '0');
+  return `#${hex(c[0] + (t[0] - c[0]) * k)}${hex(c[1] + (t[1] - c[1]) * k)}${hex(c[2] + (t[2] - c[2]) * k)}${hex(c[3])}`;
+}
+
+const tinted = new WeakMap(); // curve -> { [side]: its ghost copy }
+function ghostCurve(c, side) {
+  let bySide = tinted.get(c);
+  if (!bySide) tinted.set(c, (bySide = {}));
+  const { style } = c;
+  return (bySide[side] ??= { ...c, style: { ...style, fill: mixColor(style.fill, TINT[side], TINT_AMOUNT), stroke: mixColor(style.stroke, TINT[side], TINT_AMOUNT) } });
+}
 
 /** For each node, the hierarchy its ghosts go with: the selected node for its subtree, else its top ancestor. */
 function groupsOf(doc, selectedId) {
@@ -51,12 +70,12 @@ export function createOnion(animator, editor) {
     const byGroup = new Map();
     for (const g of [...ghosts].reverse()) {
       const reach = g.side < 0 ? animator.onion.before : animator.onion.after;
-      const alpha = ghostAlpha(g.k, reach), tint = { color: TINT[g.side], amount: TINT_AMOUNT };
+      const alpha = ghostAlpha(g.k, reach);
       for (const it of frameOf(doc, poseAt(doc, g.time), frame.view).items) {
         const key = group.get(it.id);
         if (key === undefined) continue;
         if (!byGroup.has(key)) byGroup.set(key, []);
-        byGroup.get(key).push({ ...it, alpha: (it.alpha ?? 1) * alpha, tint });
+        byGroup.get(key).push({ ...it, curves: it.curves.map((c) => ghostCurve(c, g.side)), alpha: (it.alpha ?? 1) * alpha });
       }
     }
     if (!byGroup.size) return frame;
