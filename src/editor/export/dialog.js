@@ -2,8 +2,11 @@
 // (size as a multiple of the scene; frame rate and frame count from the document), then with the
 // progress (role="progressbar" and aria-valuenow, "Frame i of n", the time left) and a Cancel
 // button that stops the export at once. Esc is Cancel in both steps. Keys pressed in the dialog
-// stay in it, so the editor's shortcuts (Ctrl+Z, Space, Delete) do not run behind a modal.
+// stay in it, so the editor's shortcuts (Ctrl+Z, Space, Delete) do not run behind a modal; Tab stays
+// in it and focus returns where it was on close (modal.js).
 // All text goes in through textContent.
+
+import { openModal } from '../panels/modal.js';
 
 const el = (tag, props = {}, ...kids) => {
   const e = Object.assign(document.createElement(tag), props);
@@ -57,8 +60,7 @@ export function createExportDialog(host = document.body) {
       cancel.addEventListener('click', () => done(null));
       onCancel = () => done(null);
       dialog.replaceChildren(title(heading), form);
-      if (!dialog.open) dialog.showModal();
-      go.focus();
+      openModal(dialog, { focus: go });
     });
   }
 
@@ -84,8 +86,7 @@ export function createExportDialog(host = document.body) {
     stop.addEventListener('click', doCancel);
     onCancel = doCancel;
     dialog.replaceChildren(title(heading), bar, el('p', { className: 'progress-text' }, counter, left), el('div', { className: 'buttons' }, stop));
-    if (!dialog.open) dialog.showModal();
-    stop.focus();
+    openModal(dialog, { focus: stop });
     const update = (done, elapsed = 0) => {
       if (cancelled) return;
       bar.setAttribute('aria-valuenow', String(done));

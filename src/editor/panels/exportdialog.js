@@ -2,6 +2,7 @@
 // box), the PNG scale with its pixel size (refused past MAX_PNG_SIDE, with the reason shown), a
 // transparent background, and the file name it will get. Enter exports, Esc cancels; the choices
 // are remembered (files.saveChoices), and the SVG and PNG buttons then export with them at once.
+import { openModal } from './modal.js';
 import { exportPlan, pngSize, exportName, MAX_PNG_SIDE } from '../files-plan.js';
 
 const PRESETS = [1, 2, 3, 4];
@@ -86,7 +87,8 @@ export function mountExportDialog(editor, files) {
   dialog.addEventListener('input', update);
   dialog.addEventListener('change', update);
 
-  const close = () => { if (dialog.open) dialog.close(); document.querySelector('#stage')?.focus({ preventScroll: true }); };
+  // Focus goes back to where it was (the … button, or the canvas after a shortcut): modal.js.
+  const close = () => { if (dialog.open) dialog.close(); };
   function submit() {
     const c = read();
     if (check(c).error) return;
@@ -114,8 +116,7 @@ export function mountExportDialog(editor, files) {
     scale.value = c.scale;
     transparent.checked = c.transparent;
     update();
-    dialog.showModal();
-    go.focus();
+    openModal(dialog, { focus: go });
   }
   editor.defineAction('file.exportOptions', (f) => open(f));
   editor.on((what) => { if (dialog.open && (what.selection || what.doc)) update(); });

@@ -8,6 +8,7 @@ import { parseFont, textToGlyphs } from '../../fonts/index.js';
 import { appendCurves } from '../../doc/commands.js';
 import { makeNode, setNodeProps } from '../../doc/nodes.js';
 import { screenToWorld } from '../camera.js';
+import { openModal } from './modal.js';
 
 const MAX_FILE = 32 * 1024 * 1024;
 const MAX_CHARS = 500;
@@ -195,9 +196,8 @@ export function installFontImport(editor, { toasts, host = document.body } = {})
 
   editor.defineAction('file.importFont', () => {
     if (dialog.open) return;
-    dialog.showModal();
+    openModal(dialog, { focus: font ? text : fileLabel });
     preview();
-    (font ? text : fileLabel).focus();
   });
   return { dialog, open: () => editor.run('file.importFont'), openFile };
 }

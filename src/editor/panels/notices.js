@@ -1,5 +1,7 @@
 // Toasts for messages (info, warn, error) with optional action buttons, and a modal dialog for
-// questions. All text goes in through textContent, never as HTML.
+// questions. All text goes in through textContent, never as HTML. Dialogs open through modal.js
+// (focus stays inside, Esc cancels, focus returns on close).
+import { openModal } from './modal.js';
 export function mountToasts(root, ed) {
   function show(text, level = 'info', { actions = [], timeout = level === 'error' ? 12000 : 5000, sticky = false, key = null } = {}) {
     // A new information replaces the previous one, and a message replaces an earlier one about the
@@ -53,8 +55,7 @@ export function ask(dialog, { title, text, buttons }) {
     }
     dialog.replaceChildren(h2, p, row);
     dialog.onclose = () => resolve(null);
-    dialog.showModal();
-    row.lastElementChild?.focus();
+    openModal(dialog, { focus: row.lastElementChild });
   });
 }
 
@@ -125,8 +126,7 @@ export function showShortcuts(dialog, shortcuts) {
   };
   dialog.addEventListener('click', onBackdrop);
   dialog.onclose = () => { dialog.removeEventListener('click', onBackdrop); dialog.classList.remove('shortcuts'); dialog.onclose = null; };
-  dialog.showModal();
-  b.focus({ preventScroll: true });
+  openModal(dialog, { focus: b });
   dialog.scrollTop = 0; // the list opens at its title
 }
 
