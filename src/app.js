@@ -20,6 +20,8 @@ import { mountReferencePanel } from './editor/panels/reference.js';
 import { installFontImport } from './editor/panels/fontimport.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
+import { namedIfUnnamed } from './doc/name.js';
+import { mountDocName } from './editor/panels/docname.js';
 import { createDocument } from './doc/document.js';
 import { Store } from './doc/store.js';
 import { checkAnimation } from './doc/scene.js';
@@ -215,6 +217,7 @@ async function boot() {
   installFollowPath(editor, animator); // Follow path and the Path controls' actions (issue 15)
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);
+  mountDocName($('.toolbar'), editor); // the document's name, editable (issue 15.16)
   mountInspector($('#inspector'), editor);
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
@@ -256,8 +259,8 @@ async function boot() {
       if (!res.ok) throw new Error(`the server answered ${res.status}`);
       const text = await res.text();
       if (seq !== exampleSeq) return;
-      const doc = editor.load(text, `Open example "${name}"`);
-      files.setName(name); // exports are named after the example
+      // An example without a name of its own is named after itself, and so are its exports.
+      const doc = editor.load(namedIfUnnamed(restore(text), name), `Open example "${name}"`);
       editor.fitAll();
       // An animation is shown moving: it plays at once (Space pauses).
       const moving = doc.animation.tracks.length > 0;

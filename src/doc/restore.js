@@ -14,6 +14,7 @@ import {
 import { readStyle } from './readstyle.js';
 import { readReference } from './readreference.js';
 import { readSceneAndAnimation, DEFAULT_ANIMATION } from './scene.js';
+import { readDocumentName } from './name.js';
 
 // Exports of this module before it was split, kept here so that every importer keeps working.
 export {
@@ -50,6 +51,8 @@ function fromVersion1(raw) {
   return {
     format: FORMAT,
     version: 2,
+    // The name means the same in every version (a version 1 document may carry one).
+    ...(own(raw, 'name') !== undefined ? { name: own(raw, 'name') } : {}),
     curves: own(raw, 'curves'),
     scene: isRecord(scene) ? { nodes: [] } : scene,
     animation: isRecord(animation) ? { duration: own(animation, 'duration'), fps: own(animation, 'fps'), tracks: [] } : animation,
@@ -67,7 +70,7 @@ function fromVersion1(raw) {
  */
 function fromVersion2(raw) {
   const out = { format: FORMAT, version: 3 };
-  for (const k of ['curves', 'scene', 'animation', 'reference']) {
+  for (const k of ['name', 'curves', 'scene', 'animation', 'reference']) {
     const v = own(raw, k);
     if (v !== undefined) out[k] = v;
   }
@@ -146,7 +149,11 @@ function readDocument(raw) {
   const curveIds = new Set();
   for (const c of curves) curveIds.add(c.id);
   const { scene, animation } = readSceneAndAnimation(own(raw, 'scene'), own(raw, 'animation'), curveIds);
-  const doc = { format: FORMAT, version: VERSION, curves, scene, animation };
+  const doc = { format: FORMAT, version: VERSION };
+  // The document's name (optional): what the title bar shows and exports are named after.
+  const name = readDocumentName(own(raw, 'name'));
+  if (name !== undefined) doc.name = name;
+  Object.assign(doc, { curves, scene, animation });
   const reference = own(raw, 'reference');
   if (reference !== undefined && reference !== null) doc.reference = readReference(reference);
   return doc;

@@ -4,7 +4,7 @@
 // What an export draws and how it is named is planned in files-plan.js (pure).
 import { drawCurveShape } from './render.js';
 import { writeSvg } from './svg/write.js';
-import { exportPlan, pngSize, exportName, choicesFrom, MAX_PNG_SIDE } from './files-plan.js';
+import { exportPlan, pngSize, exportFileName, choicesFrom, MAX_PNG_SIDE } from './files-plan.js';
 
 export const MIME = 'application/vnd.spline-studio+json';
 
@@ -58,10 +58,10 @@ export function download(blob, filename) {
 const CHOICES_KEY = 'spline-studio:export';
 
 /**
- * The editor's exports: { exportAs, exportJson, readChoices, saveChoices }. `name()` is what the
- * files are named after; `render` draws PNGs (documentToCanvas); `storage` keeps the choices.
+ * The editor's exports: { exportAs, exportJson, readChoices, saveChoices }, named after the
+ * document (exportFileName); `render` draws PNGs (documentToCanvas); `storage` keeps the choices.
  */
-export function createExporter(ed, { name, render = null, storage = null }) {
+export function createExporter(ed, { render = null, storage = null }) {
   const readChoices = () => {
     let text = null;
     try { text = storage?.getItem(CHOICES_KEY) ?? null; } catch { /* unreadable storage: the defaults */ }
@@ -72,7 +72,7 @@ export function createExporter(ed, { name, render = null, storage = null }) {
   /** Export as SVG or PNG with { area, scale, transparent }: true when the download started. */
   function exportAs(format, { area = 'page', scale = 2, transparent = false } = {}) {
     const opts = { area, transparent, only: ed.selectedCurves().map((c) => c.id), boundsOf: (c) => ed.boundsOf([c]) };
-    const file = exportName(name(), format, area);
+    const file = exportFileName(ed.doc, format, { area });
     try {
       if (format === 'svg') {
         download(new Blob([documentToSvg(ed.doc, ed.pose, opts)], { type: 'image/svg+xml' }), file);
@@ -87,7 +87,7 @@ export function createExporter(ed, { name, render = null, storage = null }) {
     }
   }
 
-  const exportJson = () => download(new Blob([JSON.stringify(ed.doc, null, 2) + '\n'], { type: MIME }), `${name()}.spline.json`);
+  const exportJson = () => download(new Blob([JSON.stringify(ed.doc, null, 2) + '\n'], { type: MIME }), exportFileName(ed.doc, 'json'));
 
   return { exportAs, exportJson, readChoices, saveChoices };
 }

@@ -9,6 +9,7 @@ import { parsePathData } from '../splines/index.js';
 import { importSvg } from './svgimport.js';
 import { fitBox } from './camera.js';
 import { baseName } from './files-plan.js';
+import { namedIfUnnamed } from '../doc/name.js';
 
 /**
  * Interpret imported text: { kind: 'document', doc } | { kind: 'curves', curves } | { kind: 'svg',
@@ -31,10 +32,14 @@ export function parseImport(text, name = 'the file') {
 
 /**
  * The editor's opening and importing: { importText, importFile, importSvgText, openDocument }.
- * `ask(question)` resolves to the button chosen (the groups question of an SVG); `naming` is
- * { get(), set(base) }, the name exports are given, which opening a file changes.
+ * `ask(question)` resolves to the button chosen (the groups question of an SVG). A document opened
+ * from a file, or an unnamed one a file adds curves to, is named after the file ("fish.svg":
+ * "fish"), so its exports are; a document keeps a name of its own.
  */
-export function createImporter(ed, { ask, naming }) {
+export function createImporter(ed, { ask }) {
+  /** `doc` named after `fileName` when it has no name (and a file it came from). */
+  const namedAfter = (doc, fileName) => (/\.(json|svg)$/i.test(fileName ?? '') ? namedIfUnnamed(doc, baseName(fileName)) : doc);
+
   let running = null; // the SVG import in progress: one at a time
 
   // Keep the file's groups as nodes, or flatten them: the person chooses (Enter keeps them).
@@ -44,7 +49,8 @@ export function createImporter(ed, { ask, naming }) {
     buttons: [{ label: 'Cancel', value: null }, { label: 'Flatten', value: 'flat' }, { label: 'Keep groups', value: 'groups' }],
   });
 
-  async function importSvgText(text, name, label = `Import ${name}`) {
+  /** `fileName`: the file the text came from (null for a paste), which names an unnamed document. */
+  async function importSvgText(text, name, label = `Import ${name}`, fileName = null) {
     if (running) { ed.notify(`Another SVG import is running; wait for it or cancel it first.`, 'warn'); return false; }
     const ctrl = new AbortController();
     running = ctrl;
@@ -66,9 +72,9 @@ export function createImporter(ed, { ask, naming }) {
     };
     try {
       const r = await importSvg(text, base, { name, signal: ctrl.signal, progress, chooseMode });
-      if (r.kind === 'document') return openDocument(restore(r.text), name, baseName(name));
+      if (r.kind === 'document') return openDocument(restore(r.text), name, fileName);
       if (ed.doc !== base) throw new Error('the drawing changed while the file was being read; import it again');
-      if (!ed.apply(r.doc, label)) return false;
+      if (!ed.apply(namedAfter(r.doc, fileName), label)) return false;
       ed.select(r.ids[r.ids.length - 1], []);
       fitImported(r.ids);
       ed.notify(r.message, r.level, { ...toast, timeout: r.level === 'warn' ? 15000 : 6000 });
@@ -99,20 +105,20 @@ export function createImporter(ed, { ask, naming }) {
   // Opening a file starts a fresh history (issue 10: the old document's edits do not stay in
   // memory under the new one). The document it replaces is not lost: the notice offers it back
   // (Reopen previous), and autosave kept it until this moment.
-  function openDocument(doc, label, previousName = naming.get()) {
-    const previous = ed.doc, before = naming.get();
-    ed.load(doc, `Open ${label}`, { resetHistory: true });
-    naming.set(previousName);
+  function openDocument(doc, label, fileName = null) {
+    const previous = ed.doc;
+    ed.load(namedAfter(doc, fileName), `Open ${label}`, { resetHistory: true });
     ed.fitAll();
     ed.notify(`Opened ${label}. Its history starts here; the drawing you had is one click away.`, 'info', {
       key: 'opened', timeout: 15000,
-      actions: [['Reopen previous', () => { openDocument(previous, 'the previous drawing', before); }]],
+      actions: [['Reopen previous', () => { openDocument(previous, 'the previous drawing'); }]],
     });
     return true;
   }
 
   /** Import text (a file's or pasted): resolves to true when the document changed. */
-  async function importText(text, name) {
+  /** Import `text` (`fileName`: the file it came from, else null: a paste). */
+  async function importText(text, name, fileName = null) {
     let result, appended = null;
     try {
       result = parseImport(text, name);
@@ -121,10 +127,10 @@ export function createImporter(ed, { ask, naming }) {
       ed.notify(`Could not import ${name}: ${err.message}\nThe current document is unchanged.`, 'error');
       return false;
     }
-    if (result.kind === 'svg') return importSvgText(result.text, name);
-    if (result.kind === 'document') return openDocument(result.doc, name, baseName(name));
+    if (result.kind === 'svg') return importSvgText(result.text, name, `Import ${name}`, fileName);
+    if (result.kind === 'document') return openDocument(result.doc, name, fileName);
     const { doc, ids } = appended;
-    if (!ed.apply(doc, `Import ${name}`)) return false;
+    if (!ed.apply(namedAfter(doc, fileName), `Import ${name}`)) return false;
     ed.select(ids[ids.length - 1], []);
     ed.fitAll();
     ed.notify(`Imported ${ids.length} curve${ids.length === 1 ? '' : 's'} from ${name}.${result.warning ? ` ${result.warning}` : ''}`, result.warning ? 'warn' : 'info');
@@ -141,10 +147,7 @@ export function createImporter(ed, { ask, naming }) {
       ed.notify(`Could not read ${file.name}: ${err.message}\nThe current document is unchanged.`, 'error');
       return false;
     }
-    const done = await importText(text, file.name);
-    // An SVG or JSON file that added curves names the exports too (an opened one did already).
-    if (done && /\.(json|svg)$/i.test(file.name)) naming.set(baseName(file.name));
-    return done;
+    return importText(text, file.name, file.name);
   }
 
   return { importText, importFile, importSvgText, openDocument };

@@ -1,8 +1,10 @@
 // Export planning, pure: what an export draws (the page, the visible content or the selection),
-// its box in world units, its PNG size, and the names exports get. No DOM.
+// its box in world units, its PNG size, and the names exports get: every export, PNG to Lottie,
+// is named by exportFileName() after the document's name (doc/name.js). No DOM.
 // Boxes here are rectangles { x, y, w, h } (an export's frame); curve bounds are { min, max }.
 import { bounds } from '../splines/index.js';
 import { unionBox } from '../splines/bounds.js';
+import { documentName, UNNAMED } from '../doc/name.js';
 
 export const AREAS = Object.freeze(['page', 'selection', 'content']);
 /** The largest PNG side this app makes (browsers refuse or run out of memory beyond it). */
@@ -57,14 +59,40 @@ export function exportPlan(doc, { area = 'page', only = [], boundsOf } = {}) {
 /** The pixel size of a PNG of `box` at `scale` pixels per unit. */
 export const pngSize = (box, scale) => [Math.max(1, Math.ceil(box.w * scale - 1e-9)), Math.max(1, Math.ceil(box.h * scale - 1e-9))];
 
-/** A file's name without folders and its extension (.spline.json, .json, .svg): what exports are named after. */
+/** A file's name without folders and its extension (.spline.json, .json, .svg): the name a document opened from it gets. */
 export function baseName(fileName) {
   const b = String(fileName ?? '').replace(/^.*[\\/]/, '').replace(/(\.spline)?\.(json|svg)$/i, '').replace(/[\u0000-\u001f<>:"|?*]/g, '').trim();
-  return b || 'drawing';
+  return b || UNNAMED;
 }
 
-/** The file name of an export: "cat.svg", "cat-selection.png", "cat-content.svg". */
-export const exportName = (base, ext, area = 'page') => `${base}${area === 'page' ? '' : `-${area}`}.${ext}`;
+/** What each export is, by its kind: the file name's ending, and whether an area other than the page is said. */
+export const EXPORT_KINDS = Object.freeze({
+  png: { ending: '.png', area: true },
+  svg: { ending: '.svg', area: true },
+  json: { ending: '.spline.json' },
+  video: { ending: '.webm' },
+  frames: { ending: '.zip' },
+  lottie: { ending: '.lottie.json' },
+  'animated-svg': { ending: '.animated.svg' },
+});
+
+/** A name as a file name's stem: what file systems refuse becomes a space; at most 100 characters. */
+export function fileStem(name) {
+  const safe = String(name ?? '').normalize('NFC').replace(/[\\/:*?"<>|\u0000-\u001f\u007f]+/g, ' ').replace(/\s+/g, ' ').trim().replace(/^\.+/, '').trim();
+  return safe.slice(0, 100).trim() || UNNAMED;
+}
+
+/**
+ * The one name of every export: the document's name (doc.name, else "drawing"), then for the PNG
+ * and SVG of an area other than the page its name, then the kind's ending. "fish.png",
+ * "fish-selection.svg", "fish.spline.json", "fish.webm", "fish.zip", "fish.lottie.json",
+ * "fish.animated.svg".
+ */
+export function exportFileName(doc, kind, { area = 'page' } = {}) {
+  const k = EXPORT_KINDS[kind];
+  if (!k) throw new Error(`unknown export kind "${kind}"`);
+  return `${fileStem(documentName(doc))}${k.area && area !== 'page' ? `-${area}` : ''}${k.ending}`;
+}
 
 /**
  * The export choices stored as `text` (JSON, or null), each field checked: a missing or bad one is

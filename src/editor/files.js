@@ -8,21 +8,17 @@
 import { createExporter } from './files-export.js';
 import { createImporter } from './files-import.js';
 import { installClipboard } from './files-clipboard.js';
-import { baseName } from './files-plan.js';
+import { documentName } from '../doc/name.js';
 
-export { AREAS, MAX_PNG_SIDE, EXPORT_DEFAULTS, sceneBox, curvesBox, exportPlan, pngSize, baseName, exportName } from './files-plan.js';
+export { AREAS, MAX_PNG_SIDE, EXPORT_DEFAULTS, sceneBox, curvesBox, exportPlan, pngSize, baseName, exportFileName, EXPORT_KINDS } from './files-plan.js';
 export { MIME, documentToSvg, documentToCanvas, download } from './files-export.js';
 export { parseImport } from './files-import.js';
 
 export function installFiles(ed, { fileInput, dropTarget, ask, render = null, storage = null }) {
-  // What exports are named after: the file last opened or imported (JSON or SVG), or the example;
-  // the document itself has no name field.
-  let name = 'drawing';
-  const naming = { get: () => name, set: (base) => { name = base; } };
-  const setName = (fileName) => { name = baseName(fileName); };
-
-  const exporter = createExporter(ed, { name: naming.get, render, storage });
-  const importer = createImporter(ed, { ask, naming });
+  // Exports are named after the document's own name (doc.name, files-plan.js exportFileName),
+  // which opening a file or an example sets when the document has none.
+  const exporter = createExporter(ed, { render, storage });
+  const importer = createImporter(ed, { ask });
   const { importFile } = importer;
 
   ed.defineAction('file.import', () => { fileInput.value = ''; fileInput.click(); });
@@ -38,7 +34,6 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null, st
       if (!choice) return;
     }
     ed.load({ format: 'spline-studio', version: 1, curves: [] }, 'New document');
-    name = 'drawing';
     ed.fitAll();
   });
 
@@ -57,8 +52,8 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null, st
   installClipboard(ed, { importSvgText: importer.importSvgText });
 
   return {
-    importText: importer.importText, importFile, exportAs: exporter.exportAs, readChoices: exporter.readChoices, saveChoices: exporter.saveChoices, setName,
-    /** The name exports are given now, e.g. "cat". */
-    get name() { return name; },
+    importText: importer.importText, importFile, exportAs: exporter.exportAs, readChoices: exporter.readChoices, saveChoices: exporter.saveChoices,
+    /** The document's name, which exports are named after, e.g. "cat" ("drawing" when it has none). */
+    get name() { return documentName(ed.doc); },
   };
 }

@@ -80,9 +80,3 @@ export function nextTask() {
     ch.port2.postMessage(0);
   });
 }
-
-/** The name of a file of the document: its own name, made safe for a file system. */
-export function fileBase(name) {
-  const safe = String(name ?? '').normalize('NFC').replace(/[\\/:*?"<>|\u0000-\u001f]+/g, ' ').replace(/\s+/g, ' ').trim().replace(/^\.+/, '');
-  return safe.slice(0, 100) || 'animation';
-}

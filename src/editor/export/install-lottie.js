@@ -1,13 +1,12 @@
 // The editor actions of the Lottie and animated-SVG exports (the Export animation menu):
-//   'export.lottie': download <name>.lottie.json; 'export.svg': download <name>.animated.svg.
+//   'export.lottie': download <name>.lottie.json; 'export.svg': download <name>.animated.svg, named
+// after the document by the one naming function of every export (files-plan.js exportFileName).
 // After the download a message lists what the format could not hold as it is (what was baked into
 // keyframes or unrolled), or says that everything was exported exactly.
 import { download } from '../files.js';
 import { exportLottie } from '../../anim/export/lottie.js';
 import { exportAnimatedSvg } from '../../anim/export/svganim.js';
-
-// The document has no name of its own; the other exports call it "drawing".
-const baseName = () => 'drawing';
+import { exportFileName } from '../files-plan.js';
 
 function report(toasts, what, file, notes) {
   if (!notes.length) { toasts.show(`Exported ${file}: every curve, transform and key exactly as ${what} holds them.`); return; }
@@ -16,7 +15,8 @@ function report(toasts, what, file, notes) {
 }
 
 export function installLottieExports(editor, { toasts }) {
-  const run = (what, make, file, type) => () => {
+  const run = (what, make, kind, type) => () => {
+    const file = exportFileName(editor.doc, kind);
     let out;
     try { out = make(editor.doc); } catch (err) {
       toasts.show(`The ${what} export failed: ${err.message}`, 'error');
@@ -28,9 +28,9 @@ export function installLottieExports(editor, { toasts }) {
   editor.defineAction('export.lottie', run('Lottie', (doc) => {
     const { json, notes } = exportLottie(doc);
     return { text: JSON.stringify(json), notes };
-  }, `${baseName()}.lottie.json`, 'application/json'));
+  }, 'lottie', 'application/json'));
   editor.defineAction('export.svg', run('Animated SVG', (doc) => {
     const { svg, notes } = exportAnimatedSvg(doc);
     return { text: svg, notes };
-  }, `${baseName()}.animated.svg`, 'image/svg+xml'));
+  }, 'animated-svg', 'image/svg+xml'));
 }

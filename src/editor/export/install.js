@@ -1,13 +1,14 @@
 // The editor actions 'export.video' (WebM, VP9 or VP8, encoded in the tab) and 'export.frames'
 // (PNG frames in one zip): the settings dialog, then the export with its progress and Cancel,
-// then a download named after the document ("fish.webm", or "animation.zip" when the document
-// has no name). The export draws a snapshot of the document taken when it starts, so edits,
+// then a download named after the document by the one naming function of every export
+// (files-plan.js exportFileName: "fish.webm", "fish.zip"; "drawing.webm" when it has no name). The export draws a snapshot of the document taken when it starts, so edits,
 // undo and errors never meet it, and an export never changes the document.
 //   installVideoExports(editor, { animator, toasts, renderer? })
 // renderer (optional): the stage renderer, whose back end the export uses, so frame k is drawn as
 // the stage draws it after scrubbing to k / fps; without it, Canvas2D.
 import { createExportDialog } from './dialog.js';
-import { frameCount, outputSize, fileBase } from '../../anim/export/frames.js';
+import { frameCount, outputSize } from '../../anim/export/frames.js';
+import { exportFileName } from '../files-plan.js';
 import { encodeVideo, recordVideo, hasVideoEncoder } from '../../anim/export/video.js';
 import { encodeFrames } from '../../anim/export/sequence.js';
 
@@ -23,24 +24,11 @@ function download(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
 
-/** The document's name from how it was opened: 'Open example "fish"', 'Open fish.spline.json'. */
-export function nameFromLabel(label) {
-  const example = /^Open example "(.+)"$/.exec(label ?? '');
-  if (example) return example[1];
-  const file = /^Open (.+?)(?:\.spline)?\.(?:json|svg)$/i.exec(label ?? '');
-  return file ? file[1] : null;
-}
-
 const seconds = (s) => `${Number(s.toFixed(2))} s`;
 const mib = (bytes) => (bytes < 1048576 ? `${Math.max(1, Math.round(bytes / 1024))} KB` : `${(bytes / 1048576).toFixed(1)} MB`);
 
 export function installVideoExports(editor, { animator, toasts, renderer = null } = {}) {
-  let name = 'animation', scale = 1, running = null;
-  editor.on((what) => {
-    if (!what.loaded) return;
-    const labels = editor.history.labels?.past ?? [];
-    name = fileBase(nameFromLabel(labels[labels.length - 1]));
-  });
+  let scale = 1, running = null;
   const ui = createExportDialog(document.body);
   const say = (text, level = 'info') => (toasts ? toasts.show(text, level) : editor.notify(text, level));
 
@@ -52,6 +40,7 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
     const video = kind === 'video';
     const encoderOk = hasVideoEncoder();
     const count = frameCount(anim), fps = anim.fps;
+    const file = exportFileName(doc, video ? 'video' : 'frames');
     const sizeAt = (s) => outputSize(scene, s, { even: video });
     const scales = SCALES.map((s) => ({ scale: s, ...sizeAt(s) })).filter((s) => Math.max(s.width, s.height) <= MAX_SIDE);
     if (!scales.length) { say(`The scene is too large to export (at most ${MAX_SIDE} pixels a side).`, 'error'); return; }
@@ -67,7 +56,7 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
         ['Frame rate', `${fps} fps (the document’s)`],
         ['Frames', `${count} (${seconds(count / fps)}${anim.loop !== false ? ', loops' : ''})`],
         ['Format', video ? (encoderOk ? 'WebM video (VP9)' : 'WebM video (recorded)') : 'PNG images in one zip'],
-        ['File', `${name}.${video ? 'webm' : 'zip'}`],
+        ['File', file],
       ],
       notes,
       action: video ? 'Export video' : 'Export frames',
@@ -86,7 +75,6 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
     try {
       const result = video ? await (encoderOk ? encodeVideo : recordVideo)(doc, options) : await encodeFrames(doc, options);
       if (controller.signal.aborted) throw new DOMException('cancelled', 'AbortError');
-      const file = `${name}.${video ? 'webm' : 'zip'}`;
       progress.close();
       download(result.blob, file);
       const secs = ((performance.now() - t0) / 1000).toFixed(1);

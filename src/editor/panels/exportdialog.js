@@ -3,7 +3,7 @@
 // transparent background, and the file name it will get. Enter exports, Esc cancels; the choices
 // are remembered (files.saveChoices), and the SVG and PNG buttons then export with them at once.
 import { openModal } from './modal.js';
-import { exportPlan, pngSize, exportName, MAX_PNG_SIDE } from '../files-plan.js';
+import { exportPlan, pngSize, exportFileName, MAX_PNG_SIDE } from '../files-plan.js';
 
 const PRESETS = [1, 2, 3, 4];
 const fmt = (v) => String(Math.round(v * 100) / 100);
@@ -82,7 +82,7 @@ export function mountExportDialog(editor, files) {
     size.textContent = r.error ?? r.text;
     size.classList.toggle('error', !!r.error);
     go.disabled = !!r.error;
-    fileLine.textContent = `File: ${exportName(files.name, c.format, c.area)}`;
+    fileLine.textContent = `File: ${exportFileName(editor.doc, c.format, { area: c.area })}`;
   }
   dialog.addEventListener('input', update);
   dialog.addEventListener('change', update);

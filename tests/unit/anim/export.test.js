@@ -2,10 +2,9 @@
 // under which file name.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { frameCount, outputSize, fileBase, backgroundOf } from '../../../src/anim/export/frames.js';
+import { frameCount, outputSize, backgroundOf } from '../../../src/anim/export/frames.js';
 import { frameName } from '../../../src/anim/export/sequence.js';
 import { vp9Codec, bitrateFor } from '../../../src/anim/export/video.js';
-import { nameFromLabel } from '../../../src/editor/export/install.js';
 import { timeLeft } from '../../../src/editor/export/dialog.js';
 
 describe('export: frames', () => {
@@ -65,17 +64,6 @@ describe('export: video', () => {
 });
 
 describe('export: names and messages', () => {
-  test('the file is named after how the document was opened, else "animation"', () => {
-    assert.equal(nameFromLabel('Open example "fish"'), 'fish');
-    assert.equal(nameFromLabel('Open koi pond.spline.json'), 'koi pond');
-    assert.equal(nameFromLabel('Open drawing.svg'), 'drawing');
-    assert.equal(nameFromLabel('Load document'), null);
-    assert.equal(nameFromLabel(undefined), null);
-    assert.equal(fileBase(null), 'animation');
-    assert.equal(fileBase('a/b:c*?'), 'a b c');
-    assert.equal(fileBase('..hidden'), 'hidden');
-    assert.equal(fileBase('   '), 'animation');
-  });
   test('time left reads as seconds, then minutes and seconds', () => {
     assert.equal(timeLeft(400), 'About 1 s left');
     assert.equal(timeLeft(12_400), 'About 12 s left');

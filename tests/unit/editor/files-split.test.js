@@ -11,12 +11,12 @@ import * as importing from '../../../src/editor/files-import.js';
 describe('files.js: the split keeps its exports', () => {
   test('every name files.js exported before the split is exported from it still', () => {
     const before = ['MIME', 'AREAS', 'MAX_PNG_SIDE', 'EXPORT_DEFAULTS', 'sceneBox', 'curvesBox', 'exportPlan', 'pngSize', 'documentToSvg',
-      'documentToCanvas', 'baseName', 'exportName', 'parseImport', 'download', 'installFiles'];
+      'documentToCanvas', 'baseName', 'exportFileName', 'parseImport', 'download', 'installFiles'];
     assert.deepEqual(before.filter((n) => !(n in files)), []);
     assert.equal(typeof files.installFiles, 'function');
   });
   test('each re-export is the very function of the module that does the job', () => {
-    for (const n of ['AREAS', 'MAX_PNG_SIDE', 'EXPORT_DEFAULTS', 'sceneBox', 'curvesBox', 'exportPlan', 'pngSize', 'baseName', 'exportName']) assert.equal(files[n], plan[n], n);
+    for (const n of ['AREAS', 'MAX_PNG_SIDE', 'EXPORT_DEFAULTS', 'sceneBox', 'curvesBox', 'exportPlan', 'pngSize', 'baseName', 'exportFileName', 'EXPORT_KINDS']) assert.equal(files[n], plan[n], n);
     for (const n of ['MIME', 'documentToSvg', 'documentToCanvas', 'download']) assert.equal(files[n], exporting[n], n);
     assert.equal(files.parseImport, importing.parseImport);
   });

@@ -7,7 +7,7 @@ import { writeSvg, pathData, splitColor } from '../../../src/editor/svg/write.js
 import { computeStyle, INITIAL } from '../../../src/editor/svg/style.js';
 import { shapeCurves } from '../../../src/editor/svg/build.js';
 import { documentToSvg } from '../../../src/editor/files-export.js';
-import { exportPlan, baseName, exportName, pngSize, curvesBox } from '../../../src/editor/files-plan.js';
+import { exportPlan, baseName, exportFileName, pngSize, curvesBox } from '../../../src/editor/files-plan.js';
 import { toBeziers } from '../../../src/splines/index.js';
 import { restore } from '../../../src/doc/restore.js';
 import { fillAlpha, strokeAlpha } from '../../../src/doc/style.js';
@@ -134,9 +134,9 @@ test('names and sizes: after the file (folders and .spline.json / .json / .svg d
   assert.equal(baseName('cat.json'), 'cat');
   assert.equal(baseName(''), 'drawing');
   assert.equal(baseName(null), 'drawing');
-  assert.equal(exportName('cat', 'png'), 'cat.png');
-  assert.equal(exportName('cat', 'svg', 'selection'), 'cat-selection.svg');
-  assert.equal(exportName('cat', 'png', 'content'), 'cat-content.png');
+  assert.equal(exportFileName({ name: 'cat' }, 'png'), 'cat.png');
+  assert.equal(exportFileName({ name: 'cat' }, 'svg', { area: 'selection' }), 'cat-selection.svg');
+  assert.equal(exportFileName({ name: 'cat' }, 'png', { area: 'content' }), 'cat-content.png');
   assert.deepEqual(pngSize({ w: 400, h: 300 }, 3), [1200, 900]);
   assert.deepEqual(pngSize({ w: 100.2, h: 0.1 }, 1), [101, 1]);
 });
