@@ -14,6 +14,9 @@ export const SHORTCUTS = [
   { combo: '[', action: 'anim.prevKey', label: 'Playhead to the previous key' },
   { combo: ']', action: 'anim.nextKey', label: 'Playhead to the next key' },
   { combo: 'O', action: 'anim.onion', label: 'Onion skin on / off' },
+  // N was free (Blender's record button has no key; After Effects keys through Alt+Shift+letter):
+  // one letter, as K is for a key.
+  { combo: 'N', action: 'anim.autoKey', label: 'Auto-key on / off: changes to a node make keys at the playhead' },
   { combo: 'End', action: 'anim.end', label: 'Playhead to the end' },
   { combo: 'Mod+Z', action: 'undo', label: 'Undo' },
   { combo: 'Mod+Shift+Z', action: 'redo', label: 'Redo' },

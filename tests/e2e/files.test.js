@@ -3,7 +3,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, basename } from 'node:path';
 import { setup } from './harness.js';
 import { getDoc, loadCurves, clickWorld } from './util.js';
 
@@ -38,7 +38,8 @@ test('Export JSON then Import gives back the same document', async () => {
   await startNew(page);
   await importFile(page, path);
   await page.waitForFunction(() => window.app.getDocument().curves.length > 0);
-  assert.deepEqual(await getDoc(page), original);
+  // The same document, named after the file it was opened from (it had no name: issue 15.16).
+  assert.deepEqual(await getDoc(page), { ...original, name: basename(path).replace(/\.spline\.json$/, '') });
   assert.deepEqual(page.errors, []);
 });
 
@@ -69,7 +70,7 @@ test('Export SVG writes path data the browser can measure, and reopens losslessl
   await startNew(page);
   await importFile(page, path);
   await page.waitForFunction(() => window.app.getDocument().curves.length > 0);
-  assert.deepEqual(await getDoc(page), original);
+  assert.deepEqual(await getDoc(page), { ...original, name: basename(path).replace(/\.svg$/, '') }, 'the same document, named after the file');
 });
 
 test('a foreign SVG adds its paths and shapes as curves, with transforms applied', async () => {

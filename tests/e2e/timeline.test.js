@@ -213,15 +213,15 @@ test('Ctrl+C and Ctrl+V paste keys at the playhead', async () => {
   assert.deepEqual(times(await getDoc(page), 't2'), [0, 0.5, 2, 3]);
 });
 
-test('Left / Right step frames and Home / End jump with the timeline focused, without nudging curves', async () => {
+test('Ctrl+Left / Right (in the key lanes; plain arrows go between keys there) step frames and Home / End jump, without nudging curves', async () => {
   const page = await openAnim();
   await page.evaluate(() => window.app.editor.select('c2', [0, 1, 2, 3]));
   const before = (await getDoc(page)).curves[1].keys.map((k) => k.p);
   await page.locator('#timeline .tl-lanes').focus();
-  await page.keyboard.press('ArrowRight');
-  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Control+ArrowRight');
+  await page.keyboard.press('PageDown');
   assert.equal(await page.evaluate(() => window.app.getTime()), 2 / 30);
-  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('Control+ArrowLeft');
   assert.equal(await page.evaluate(() => window.app.getTime()), 1 / 30);
   await page.keyboard.press('End');
   assert.equal(await page.evaluate(() => window.app.getTime()), 4);

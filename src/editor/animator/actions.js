@@ -125,6 +125,7 @@ export function installAnimActions(editor, animator) {
   editor.defineAction('anim.prevKey', () => animator.prevKey());
   editor.defineAction('anim.nextKey', () => animator.nextKey());
   editor.defineAction('anim.onion', () => animator.setOnion({ on: !animator.onion.on }));
+  editor.defineAction('anim.autoKey', () => animator.setAutoKey(!animator.autoKey));
   editor.defineAction('anim.toggle', () => animator.toggle());
   editor.defineAction('anim.home', () => animator.home());
   editor.defineAction('anim.end', () => animator.end());

@@ -9,6 +9,7 @@ import { samePose } from '../../anim/pose.js';
 import { writeChannelsPlan, keyChannels, CHANNEL_NAMES } from './keying.js';
 import { movePivot, describeNotes } from './compensate.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../../doc/tracks.js';
+import { pasteMessage } from '../timeline/pastend.js';
 
 const defaultClock = () => performance.now() / 1000;
 
@@ -281,6 +282,10 @@ export class Animator {
       if (i >= 0) refs.push({ trackId: t.id, index: i });
     }
     this.selectKeys(refs);
+    // Where they went, and how many lie past the end (kept, drawn past the end marker): issue 15.11.
+    const times = this.clipboard.keys.map((e) => this.time + e.dt);
+    const past = times.some((t) => t > this.duration + 1e-9);
+    this.editor.notify(pasteMessage(times, this.time, this.duration), past ? 'warn' : 'info', { key: 'paste-keys' });
     return true;
   }
 

@@ -11,9 +11,8 @@ import { worldTransform, COLORS } from '../canvas.js';
 import { drawKeyMarkers, drawHandles } from '../render.js';
 import { spaceOf } from '../hit.js';
 import { handlePositions } from '../../splines/index.js';
-import { valueAt } from '../../anim/tracks.js';
 import { rulerTicks } from '../timeline/timemap.js';
-import { trackOfCurve, SPEED_COLOR } from './project.js';
+import { trackOfCurve, shownValueAt, SPEED_COLOR } from './project.js';
 import { MARGINS } from './editor.js';
 import { prepare } from '../timeline/draw.js';
 
@@ -99,7 +98,7 @@ function drawFunction(ctx, ed, c, { dpr, width, selected, dim }) {
     const pts = [];
     if (!(b > a)) return pts;
     const steps = Math.min(20000, Math.ceil((b - a) / pxTime));
-    for (let i = 0; i <= steps; i++) { const t = a + ((b - a) * i) / steps; pts.push(toS(t, valueAt(track, t))); }
+    for (let i = 0; i <= steps; i++) { const t = a + ((b - a) * i) / steps; pts.push(toS(t, shownValueAt(c, t))); }
     return pts;
   };
   const line = (pts) => { pts.forEach((p, i) => (i ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1]))); };
@@ -130,7 +129,7 @@ function drawFunction(ctx, ed, c, { dpr, width, selected, dim }) {
     if (track.extrapolate === 'hold' || n < 2) { const p = toS(first, keys[0].p[1]); ctx.moveTo(0, p[1]); ctx.lineTo(p[0], p[1]); } else line(sampled(ta, first));
   }
   if (tb > last) {
-    if (track.extrapolate === 'hold' || n < 2) { const p = toS(last, valueAt(track, last)); ctx.moveTo(p[0], p[1]); ctx.lineTo(width, p[1]); } else line(sampled(last, tb));
+    if (track.extrapolate === 'hold' || n < 2) { const p = toS(last, shownValueAt(c, last)); ctx.moveTo(p[0], p[1]); ctx.lineTo(width, p[1]); } else line(sampled(last, tb));
   }
   ctx.setLineDash([4, 4]); ctx.globalAlpha *= 0.6; ctx.lineWidth = 1.25;
   ctx.stroke();

@@ -11,8 +11,7 @@
 import { Editor } from '../editor.js';
 import { screenToWorld, worldToScreen } from '../camera.js';
 import { CURVE_TOLERANCE } from '../hit.js';
-import { valueAt } from '../../anim/tracks.js';
-import { trackOfCurve } from './project.js';
+import { trackOfCurve, shownValueAt } from './project.js';
 
 const ZOOM = Object.freeze({ min: 0.2, max: 2e5 }); // pixels per second
 const ZOOM_Y = Object.freeze({ min: 1e-7, max: 1e8 }); // pixels per unit of value
@@ -89,7 +88,7 @@ export class GraphEditor extends Editor {
       if (c.type === 'bezier') for (const k of c.keys) { add(k.p[0], k.in[1]); add(k.p[0], k.out[1]); }
       if (track && c.keys.length > 1) {
         const a = c.keys[0].p[0], b = c.keys[c.keys.length - 1].p[0], n = 400;
-        for (let i = 1; i < n; i++) add(a + ((b - a) * i) / n, valueAt(track, a + ((b - a) * i) / n));
+        for (let i = 1; i < n; i++) add(a + ((b - a) * i) / n, shownValueAt(c, a + ((b - a) * i) / n));
       }
     }
     return box;
@@ -133,7 +132,7 @@ export class GraphEditor extends Editor {
       let prev = null;
       for (let x = sx - r - 1; x <= sx + r + 1; x++) {
         const t = screenToWorld(cam, [x, 0])[0];
-        const q = worldToScreen(cam, [t, valueAt(track, t)]);
+        const q = worldToScreen(cam, [t, shownValueAt(c, t)]);
         if (prev) {
           const d = segDist2([sx, sy], prev, q);
           if (d <= bestD) { bestD = d; best = c; }
@@ -147,7 +146,7 @@ export class GraphEditor extends Editor {
     while (i < m - 1 && keys[i + 1].p[0] <= t) i++;
     const span = m > 0 ? keys[i + 1].p[0] - keys[i].p[0] : 1;
     const s = m > 0 ? Math.min(1, Math.max(0, (t - keys[i].p[0]) / span)) : 0;
-    return { kind: 'segment', curveId: best.id, u: m > 0 ? (i + s) / m : 0, point: [t, valueAt(trackOfCurve(best), t)] };
+    return { kind: 'segment', curveId: best.id, u: m > 0 ? (i + s) / m : 0, point: [t, shownValueAt(best, t)] };
   }
 
   pointerEvent(type, e) {

@@ -20,6 +20,11 @@
 // Clicking or dragging the time ruler moves the playhead.
 // "Speed" shows instead how fast the selected node moves, |d position / d time| in units per
 // second (After Effects' speed graph), read-only. "Snap" puts dragged keys on whole frames.
+// Issue 15, defect 10: "Normalize" shows each curve scaled into -1..1 (Blender's Normalize,
+// normalize.js; edits keep real values), the channel list at the side shows, hides and solos
+// each track (channels.js), the visible curves are framed when which ones are shown changes, and
+// a drag held past the plot's edge pans the view so the dragged key or handle stays in it
+// (autopan.js).
 import { h } from '../timeline/dom.js';
 import { timelineOf } from '../timeline/timeline.js';
 import { TRACK_TYPES } from '../timeline/header.js';
@@ -31,7 +36,10 @@ import { continuityShort } from '../../splines/kinds.js';
 import { screenToWorld } from '../camera.js';
 import { conversionMessage } from './conversion.js';
 import { GraphEditor, MARGINS } from './editor.js';
-import { createDocView, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve } from './project.js';
+import { createDocView, projectTracks, putTracks, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve, normOfCurve } from './project.js';
+import { normalization } from './normalize.js';
+import { createChannelList } from './channels.js';
+import { createAutoPan } from './autopan.js';
 import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
 import { digitsFor } from '../numbers.js';
@@ -85,16 +93,35 @@ const fmt = (v, digits) => { const r = Number(v.toFixed(digits)); return String(
 export function mountGraph(root, { editor, animator }) {
   const tl = timelineOf(root);
   if (!tl) return null;
-  const state = { on: false, speed: false, snap: true, nodeId: null, trackId: null, width: 0, height: 0, dpr: 1, framed: false, valueCamera: null, speedCache: null };
+  const state = {
+    on: false, speed: false, snap: true, nodeId: null, trackId: null, width: 0, height: 0, dpr: 1, framed: false, valueCamera: null, speedCache: null,
+    normalize: false, hidden: new Set(), solo: new Set(), norms: new Map(), // track ids hidden / soloed; the normalizations shown
+  };
 
-  /** The ids of the tracks shown: the selected track row, else the selected node's tracks. */
-  function shownIds(doc) {
+  /** The ids of the tracks the graph can show: the selected track row, else the selected node's tracks. */
+  function channelIds(doc) {
     if (state.speed) return [];
     const t = state.trackId ? trackById(doc, state.trackId) : null;
     if (t) return [t.id];
     return state.nodeId ? tracksOfNode(doc, state.nodeId).map((x) => x.id) : [];
   }
-  const docView = createDocView({ ids: shownIds, options: () => ({ snap: state.snap }), label: (t) => CHANNEL_LABELS[t.channel] ?? t.channel });
+  /** Of those, the ones drawn: the soloed ones if any is, else the ones not hidden. */
+  function shownIds(doc) {
+    const ids = channelIds(doc);
+    const soloed = ids.filter((id) => state.solo.has(id));
+    return soloed.length ? soloed : ids.filter((id) => !state.hidden.has(id));
+  }
+  const isShown = (id, doc = editor.doc) => shownIds(doc).includes(id);
+  // A curve keeps its normalization through a drag (Blender keeps the factor while transforming),
+  // else the track's own range is measured again.
+  function normOf(track) {
+    if (!state.normalize) return null;
+    if (editor.inTransaction && state.norms.has(track.id)) return state.norms.get(track.id);
+    const n = normalization(track);
+    state.norms.set(track.id, n);
+    return n;
+  }
+  const docView = createDocView({ ids: shownIds, options: () => ({ snap: state.snap }), label: (t) => CHANNEL_LABELS[t.channel] ?? t.channel, norm: normOf });
   const ged = new GraphEditor({ store: editor.store, docView, validate: editor.validateAnimation, host: editor });
   const fps = () => editor.doc.animation.fps;
 
@@ -103,6 +130,7 @@ export function mountGraph(root, { editor, animator }) {
   const frameSel = button('Frame selected', 'Frame selected', 'Fit the selected keys, or the selected curve (F)');
   const speedBtn = button('Speed', 'Speed', 'Speed graph: how fast the selected node moves, in units per second', false);
   const snapBtn = button('Snap to frames', 'Snap', 'Dragged keys land on whole frames', true);
+  const normBtn = button('Normalize', 'Normalize', 'Normalize: each curve scaled to -1..1, so channels of different units read side by side (as Blender); edits keep the real values', false);
   const interp = selectEl('Interpolation', 'Interpolation of the selected curve’s track');
   interp.append(h('option', { value: '', textContent: 'Interpolation', disabled: true }));
   for (const [value, text] of TRACK_TYPES) interp.append(h('option', { value, textContent: text }));
@@ -111,19 +139,27 @@ export function mountGraph(root, { editor, animator }) {
   const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)');
   const sep = () => h('span', { className: 'gr-sep' });
   const bar = h('div', { className: 'gr-bar' },
-    frameAll, frameSel, sep(), speedBtn, snapBtn, sep(), interp, cont, sep(), timeField.el, valueField.el);
+    frameAll, frameSel, sep(), normBtn, speedBtn, snapBtn, sep(), interp, cont, sep(), timeField.el, valueField.el);
   const base = h('canvas', { className: 'gr-base' });
   base.setAttribute('aria-hidden', 'true');
   const over = h('canvas', { className: 'gr-over' });
   over.setAttribute('aria-hidden', 'true');
-  const legend = h('div', { className: 'gr-legend' });
+  const channels = createChannelList({
+    onSelect: (id) => { ged.select(id, []); plot.focus({ preventScroll: true }); },
+    onShown: (id) => setChannels(() => {
+      // Showing a channel while others are soloed adds it to the solo (it would stay hidden otherwise).
+      if (state.solo.size && channelIds(editor.doc).some((x) => state.solo.has(x))) { if (state.solo.has(id)) state.solo.delete(id); else state.solo.add(id); }
+      else if (state.hidden.has(id)) state.hidden.delete(id); else state.hidden.add(id);
+    }),
+    onSolo: (id) => setChannels(() => { if (state.solo.has(id)) state.solo.delete(id); else state.solo.add(id); }),
+  });
   const empty = h('div', { className: 'gr-empty', hidden: true });
-  const plot = h('div', { className: 'gr-plot', tabIndex: 0 }, base, over, legend, empty);
+  const plot = h('div', { className: 'gr-plot', tabIndex: 0 }, base, over, empty);
   plot.setAttribute('role', 'application');
   plot.setAttribute('aria-label', 'Graph curves: drag keys and handles, box-select; wheel zooms time, Shift+wheel zooms values, middle-drag pans; Delete, arrows, Ctrl+Z');
   // One row in any width: what does not fit goes into its More menu, from the end (issue 15.17).
   mountOverflow(bar, { label: 'More graph controls', order: () => [...bar.children].filter((el) => !el.matches('.more-button, .more-panel')).reverse() });
-  const region = h('section', { className: 'graph' }, bar, plot);
+  const region = h('section', { className: 'graph' }, bar, h('div', { className: 'gr-body' }, channels.el, plot));
   region.setAttribute('role', 'region');
   region.setAttribute('aria-label', 'Graph');
   tl.graphHost.append(region);
@@ -147,6 +183,7 @@ export function mountGraph(root, { editor, animator }) {
   }
   function unit() {
     if (state.speed) return 'units/s';
+    if (state.normalize) return '±1';
     const cs = ged.doc.curves, c = ged.selectedCurve() ?? (cs.length === 1 ? cs[0] : null);
     const t = c && trackOfCurve(c);
     const u = t ? UNITS[t.channel] : null;
@@ -247,32 +284,50 @@ export function mountGraph(root, { editor, animator }) {
     const one = selectedKey();
     for (const f of [timeField, valueField]) f.input.disabled = !one;
     timeField.read = () => (selectedKey() ? fmt(selectedKey().k.p[0], 4) : '');
-    // A value to its channel's precision (numbers.js); an unchanged field commits nothing.
-    valueField.read = () => { const s = selectedKey(); return s ? fmt(s.k.p[1], digitsFor(trackOfCurve(s.c)?.channel)) : ''; };
+    // The value in the track's own units (a normalized curve shows -1..1, the field the real
+    // value), to its channel's precision (numbers.js); an unchanged field commits nothing.
+    valueField.read = () => { const s = selectedKey(); return s ? fmt(trackOfCurve(s.c)?.keys[s.i]?.value ?? s.k.p[1], digitsFor(trackOfCurve(s.c)?.channel)) : ''; };
     timeField.show(); valueField.show();
-    // Legend and the empty state.
-    legend.replaceChildren(...(state.speed
-      ? [legendItem({ id: null, name: 'Speed (units per second)', style: { stroke: SPEED_COLOR } })]
-      : curves.map(legendItem)));
+    normBtn.setAttribute('aria-pressed', String(state.normalize));
+    normBtn.disabled = state.speed;
+    // The channel list and the empty state.
+    const ids = channelIds(doc), shown = new Set(shownIds(doc));
+    const byId = new Map(doc.animation.tracks.map((t) => [t.id, t]));
+    channels.render(state.speed
+      ? [{ id: null, name: 'Speed (units per second)', color: SPEED_COLOR }]
+      : ids.map((id) => byId.get(id)).filter((t) => t?.keys.length).map((t) => ({
+        id: t.id, name: CHANNEL_LABELS[t.channel] ?? t.channel, color: CHANNEL_COLORS[t.channel] ?? '#334155', type: t.type,
+        shown: shown.has(t.id), solo: state.solo.has(t.id), selected: ged.selection.curveId === t.id,
+      })));
     empty.hidden = state.speed || curves.length > 0;
-    empty.textContent = state.nodeId ? 'This node has no tracks yet: key it (K) to animate it.' : 'Select a node, or one of its track rows, to see its curves.';
+    empty.textContent = ids.length ? 'Every channel is hidden: show one in the list.'
+      : state.nodeId ? 'This node has no tracks yet: key it (K) to animate it.' : 'Select a node, or one of its track rows, to see its curves.';
     plot.classList.toggle('speed', state.speed);
   }
-  function legendItem(c) {
-    const b = h('button', { type: 'button', className: 'gr-chip', title: c.id ? `${c.name}: ${trackOfCurve(c)?.type ?? ''} track; click to select its curve` : c.name },
-      h('span', { className: 'gr-swatch' }), h('span', { textContent: c.name }));
-    b.querySelector('.gr-swatch').style.background = c.style.stroke;
-    if (c.id) {
-      b.setAttribute('aria-pressed', String(ged.selection.curveId === c.id));
-      b.addEventListener('click', () => { ged.select(c.id, []); plot.focus({ preventScroll: true }); });
-    } else b.disabled = true;
-    return b;
+
+  /** Show, hide or solo channels (change(): the edit of state.hidden / state.solo), then frame what is shown. */
+  function setChannels(change) {
+    change();
+    if (ged.inTransaction) ged.interrupt();
+    ged.refreshView();
+    if (state.on && state.width) fit();
+    sync();
+  }
+  function setNormalize(on) {
+    if (on === state.normalize || state.speed) return;
+    if (ged.inTransaction) ged.interrupt();
+    state.normalize = on;
+    state.norms.clear();
+    ged.refreshView();
+    if (state.on && state.width) fit();
+    sync();
   }
 
   frameAll.addEventListener('click', () => fit());
   frameSel.addEventListener('click', () => (state.speed ? frameSpeed() : ged.fitSelection()));
   speedBtn.addEventListener('click', () => setSpeed(!state.speed));
   snapBtn.addEventListener('click', () => { state.snap = !state.snap; sync(); });
+  normBtn.addEventListener('click', () => setNormalize(!state.normalize));
   interp.addEventListener('change', () => {
     const c = targetCurve(), t = c && trackOfCurve(c);
     const type = interp.value;
@@ -304,7 +359,11 @@ export function mountGraph(root, { editor, animator }) {
     const s = selectedKey();
     if (!s) return null;
     if (Math.abs(v) > 1e9) return 'Key value: expected a magnitude of at most 1e9';
-    ged.apply(setKeyPosition(ged.doc, s.c.id, s.i, [s.k.p[0], v]), 'Set key value');
+    if (!normOfCurve(s.c)) { ged.apply(setKeyPosition(ged.doc, s.c.id, s.i, [s.k.p[0], v]), 'Set key value'); return null; }
+    // Normalized: the key is set in the track's own units, exactly (not through the scaling).
+    const doc = editor.doc, plain = projectTracks(doc, [s.c.id]);
+    const edited = setKeyPosition(plain, s.c.id, s.i, [s.k.p[0], v]);
+    editor.apply(putTracks(doc, edited, plain, { fps: doc.animation.fps, snap: false }), 'Set key value');
     return null;
   };
 
@@ -317,7 +376,14 @@ export function mountGraph(root, { editor, animator }) {
       shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
     };
   };
-  let drag = null; // { id, kind: 'scrub' | 'zoom' | 'edit', ... }
+  let drag = null; // { id, kind: 'scrub' | 'zoom' | 'edit', last: the last payload of an edit }
+  // A key or handle dragged past the plot's edge: the view pans and it stays at the edge (autopan.js).
+  const autopan = createAutoPan({
+    bounds: () => ({ x0: MARGINS.left, y0: MARGINS.top, x1: state.width - 1, y1: state.height - 1 }),
+    panBy: (d) => ged.panBy(d),
+    move: (screen) => { if (drag?.kind === 'edit' && drag.last) ged.pointerEvent('move', { ...drag.last, screen, world: ged.worldAt(screen) }); },
+  });
+  const dragsThing = () => { const p = ged.toolPath(); return p === 'select.dragging' || p === 'select.draggingHandle'; };
   const scrub = (x) => animator.scrub(Math.max(0, Math.min(animator.duration, screenToWorld(ged.camera, [x, 0])[0])));
   over.addEventListener('pointerdown', (e) => {
     if (drag) return;
@@ -338,12 +404,18 @@ export function mountGraph(root, { editor, animator }) {
     else if (drag.kind === 'zoom') {
       ged.zoomAt([Math.exp((x - drag.last[0]) * 0.01), Math.exp(-(y - drag.last[1]) * 0.01)], drag.at);
       drag.last = [x, y];
-    } else ged.pointerEvent('move', payload(e));
+    } else {
+      const p = payload(e);
+      drag.last = p;
+      if (dragsThing()) { p.screen = autopan.track(p.screen); p.world = ged.worldAt(p.screen); }
+      ged.pointerEvent('move', p);
+    }
   });
   const end = (type) => (e) => {
     if (!drag || e.pointerId !== drag.id) return;
     const d = drag;
     drag = null;
+    autopan.stop();
     if (d.kind === 'edit') ged.pointerEvent(type, payload(e));
   };
   over.addEventListener('pointerup', end('up'));
@@ -404,6 +476,8 @@ export function mountGraph(root, { editor, animator }) {
   // --- events ---------------------------------------------------------------------------------
   ged.on((what) => {
     if (what.message) return;
+    // After a drag the normalized curves are measured again (their range may have changed).
+    if (what.committed && state.normalize) queueMicrotask(() => { if (!ged.inTransaction) ged.refreshView(); });
     if (what.doc || what.camera || what.view || what.selection) request(true);
     else request(false);
     if (what.doc || what.selection || what.view) {

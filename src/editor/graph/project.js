@@ -22,7 +22,12 @@
 //       removes its track.
 // Unchanged tracks, keys and curves are shared both ways, so a round trip get -> put gives back
 // the very same document.
+// Normalize (normalize.js): with `norm(track)` given, a curve's values (keys, Bezier handles,
+// Hermite rates) are shown scaled into -1..1; put writes edits back in the track's own units, and
+// a value the edit did not touch is kept exactly (never rounded through the scaling).
 import { TRACK_KINDS, TRACK_CONTINUITY, TRACK_SMOOTH } from '../../splines/kinds.js';
+import { valueAt } from '../../anim/tracks.js';
+import { toShown, toValue, sameNorm } from './normalize.js';
 
 const M = 1e9, MAX_TIME = 3600;
 const FORMAT = 'spline-studio', VERSION = 2;
@@ -37,11 +42,16 @@ export const SPEED_COLOR = '#db2777';
 /** The spline type a track of `type` is edited as. */
 export const CURVE_TYPE = Object.freeze(Object.fromEntries(TRACK_KINDS.map((k) => [k.type, k.editedAs])));
 
-// track -> its curve (tracks are immutable, so identity is a safe key), and curve -> track.
-const curves = new WeakMap(), tracks = new WeakMap();
+// track -> its curve (tracks are immutable, so identity is a safe key), plain and normalized
+// apart; curve -> its track and its normalization.
+const curves = new WeakMap(), normCurves = new WeakMap(), tracks = new WeakMap(), norms = new WeakMap();
 
 /** The track a projected curve came from (null for a curve made elsewhere). */
 export const trackOfCurve = (curve) => tracks.get(curve) ?? null;
+/** The normalization a curve is shown with ({ mid, half }), or null (values as they are). */
+export const normOfCurve = (curve) => norms.get(curve) ?? null;
+/** The value the curve shows at time t: its track's, normalized as the curve is. */
+export const shownValueAt = (curve, t) => toShown(normOfCurve(curve), valueAt(trackOfCurve(curve), t));
 
 const span = (keys, i, side) => {
   const n = keys.length;
@@ -52,40 +62,43 @@ const span = (keys, i, side) => {
   return o > 0 ? o : 1;
 };
 
-function curveKey(type, keys, i) {
-  const k = keys[i], p = [k.time, k.value];
-  if (type === 'bezier') return { p, in: [k.in[0], k.in[1]], out: [k.out[0], k.out[1]], continuity: k.continuity };
+function curveKey(type, keys, i, norm = null) {
+  const k = keys[i], p = [k.time, toShown(norm, k.value)];
+  if (type === 'bezier') return { p, in: [k.in[0], toShown(norm, k.in[1])], out: [k.out[0], toShown(norm, k.out[1])], continuity: k.continuity };
   if (type === 'hermite') {
-    const a = span(keys, i, 'in'), b = span(keys, i, 'out');
-    return { p, in: [a, k.in * a + 0], out: [b, k.out * b + 0], continuity: k.continuity };
+    const a = span(keys, i, 'in'), b = span(keys, i, 'out'), s = norm ? norm.half : 1;
+    return { p, in: [a, (k.in * a) / s + 0], out: [b, (k.out * b) / s + 0], continuity: k.continuity };
   }
   return { p, continuity: type === 'linear' || type === 'step' ? 'C0' : k.continuity };
 }
 
-/** The curve of a track (cached per track object). `name` and `color` label it. */
-function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.channel] ?? '#334155' } = {}) {
-  let c = curves.get(track);
-  if (c && c.name === name && c.style.stroke === color) return c;
+/** The curve of a track (cached per track object). `name` and `color` label it; `norm` scales its values. */
+function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.channel] ?? '#334155', norm = null } = {}) {
+  const cache = norm ? normCurves : curves;
+  let c = cache.get(track);
+  if (c && c.name === name && c.style.stroke === color && sameNorm(norms.get(c) ?? null, norm)) return c;
   c = {
     id: track.id, name, type: CURVE_TYPE[track.type], closed: false, hidden: false,
-    keys: track.keys.map((_, i) => curveKey(track.type, track.keys, i)),
+    keys: track.keys.map((_, i) => curveKey(track.type, track.keys, i, norm)),
     style: { stroke: color, fill: 'none', width: 2 },
   };
-  curves.set(track, c);
+  cache.set(track, c);
   tracks.set(c, track);
+  if (norm) norms.set(c, norm);
   return c;
 }
 
 /**
  * The document view of the tracks `ids` (in that order; ids of no track are skipped):
- * { format, version, curves }. `label(track)` names each curve.
+ * { format, version, curves }. `label(track)` names each curve; `norm(track)` (optional) gives
+ * the normalization it is shown with, or null.
  */
-export function projectTracks(doc, ids, { label } = {}) {
+export function projectTracks(doc, ids, { label, norm } = {}) {
   const byId = new Map((doc.animation?.tracks ?? []).map((t) => [t.id, t]));
   const out = [];
   for (const id of ids) {
     const t = byId.get(id);
-    if (t && t.keys.length) out.push(trackCurve(t, label ? { name: label(t) } : {}));
+    if (t && t.keys.length) out.push(trackCurve(t, { ...(label ? { name: label(t) } : {}), norm: norm?.(t) ?? null }));
   }
   return { format: FORMAT, version: VERSION, curves: out };
 }
@@ -176,6 +189,9 @@ const sameKey = (a, b) => a === b || (samePoint(a.p, b.p) && samePoint(a.in, b.i
  */
 function trackFromCurve(t, c, c0, opts = {}) {
   if (c === c0) return t;
+  const norm = normOfCurve(c0);
+  // A shown value back in the track's units; one the edit left as it was keeps its exact value.
+  const real = (shown, was, exact) => (exact !== undefined && shown === was ? exact : Math.max(-M, Math.min(M, toValue(norm, shown))) + 0);
   const same = c.keys.length === c0.keys.length;
   const order = same ? c.keys.map((_, i) => i) : c.keys.map((_, i) => i).sort((a, b) => c.keys[a].p[0] - c.keys[b].p[0]);
   const ck = order.map((i) => c.keys[i]);
@@ -186,18 +202,19 @@ function trackFromCurve(t, c, c0, opts = {}) {
     const old = same ? t.keys[i] : null, o = same ? c0.keys[i] : null;
     if (old && times[i] === old.time && sameKey(k, o)) return old;
     changed = true;
-    const time = times[i], value = Math.max(-M, Math.min(M, k.p[1])) + 0;
+    const time = times[i], value = real(k.p[1], o?.p[1], old?.value);
     const continuity = allowed.includes(k.continuity) ? k.continuity : TRACK_SMOOTH[t.type];
     if (t.type === 'bezier') {
       const shift = time - k.p[0]; // a snapped or stopped key takes its handles along
       const hin = k.in ?? k.p, hout = k.out ?? k.p;
-      return { time, value, in: [hin[0] + shift, hin[1]], out: [hout[0] + shift, hout[1]], continuity };
+      return { time, value, in: [hin[0] + shift, real(hin[1], o?.in?.[1], old?.in[1])], out: [hout[0] + shift, real(hout[1], o?.out?.[1], old?.out[1])], continuity };
     }
     if (t.type === 'hermite') {
       const same2 = (a, b) => a && b && a[0] === b[0] && a[1] === b[1];
-      const slopeIn = old && same2(k.in, o.in) ? old.in : slopeOf(k.in ?? [1, 0], old?.in ?? 0);
-      const slopeOut = old && same2(k.out, o.out) ? old.out : slopeOf(k.out ?? [1, 0], old?.out ?? 0);
-      return { time, value, in: slopeIn, out: slopeOut, continuity };
+      const s = norm ? norm.half : 1; // a shown slope is the track's divided by the scale
+      const slopeIn = old && same2(k.in, o.in) ? old.in : slopeOf(k.in ?? [1, 0], (old?.in ?? 0) / s) * s;
+      const slopeOut = old && same2(k.out, o.out) ? old.out : slopeOf(k.out ?? [1, 0], (old?.out ?? 0) / s) * s;
+      return { time, value, in: Math.max(-M, Math.min(M, slopeIn)) + 0, out: Math.max(-M, Math.min(M, slopeOut)) + 0, continuity };
     }
     return { time, value, continuity };
   });
@@ -235,10 +252,11 @@ export function putTracks(doc, edited, from, opts = {}) {
 
 /**
  * A docView for the Editor: `ids(doc)` says which tracks are shown, `options()` gives
- * { snap, fps } at the time of the edit, `label(track)` names the curves.
+ * { snap, fps } at the time of the edit, `label(track)` names the curves, `norm(track)` (optional)
+ * normalizes them (null: as they are).
  */
-export function createDocView({ ids, options = () => ({}), label } = {}) {
-  const get = (doc) => projectTracks(doc, ids(doc), { label });
+export function createDocView({ ids, options = () => ({}), label, norm } = {}) {
+  const get = (doc) => projectTracks(doc, ids(doc), { label, norm });
   return {
     get,
     put: (doc, edited) => putTracks(doc, edited, get(doc), { fps: doc.animation.fps, ...options() }),

@@ -110,6 +110,15 @@ export function showShortcuts(dialog, shortcuts) {
     [['Alt + drag the pivot (Transform)'], 'Move the pivot, keeping the picture in place at every time'],
     [[`${mod} + drag (Transform)`], 'Offset an animated channel\'s whole track instead of keying it at the playhead'],
     [['Alt while dropping a node row'], 'Parent without keeping the node\'s place on screen'],
+    // The timeline (timeline/lanekeys.js): arrows move inside the key lanes, After Effects' modifiers.
+    [['Left', 'Right (key lanes)'], 'The previous / next key of the row: selected, the playhead on it (Shift adds it to the selection)'],
+    [['Up', 'Down (key lanes)'], 'The row above / below; its key at the playhead is selected'],
+    [['Alt + Left', 'Alt + Right (key lanes)'], 'Move the selected keys a frame earlier / later (Shift: 10 frames)'],
+    [[`${mod} + Left`, `${mod} + Right`, 'Page Up', 'Page Down (key lanes)'], 'The playhead a frame back / forward (Shift: 10 frames)'],
+    [['Left', 'Right (Time slider, timeline buttons)'], 'The playhead a frame back / forward (Shift: 10 frames)'],
+    [[`${mod} + A (timeline)`], 'Select the keys of the focused row; again: every key'],
+    [['Delete', `${mod} + C`, `${mod} + V (timeline)`], 'Delete, copy the selected keys, paste them at the playhead'],
+    [['F2 (document name)', 'click'], 'Rename the document: Enter keeps the name, Esc cancels'],
   ];
   for (const [k, v] of extra) addRow(k, v);
   const hint = document.createElement('p'); hint.className = 'hint'; hint.textContent = 'Esc or a click outside closes this list.';

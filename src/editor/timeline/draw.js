@@ -12,6 +12,7 @@ const C = {
   text: '#6b7280', strong: '#374151', tick: '#c4c9d1', minor: '#dde1e6', outside: 'rgba(15, 23, 42, 0.045)',
   grid: 'rgba(15, 23, 42, 0.055)', band: '#fafbfc', selRow: 'rgba(37, 99, 235, 0.07)',
   key: '#6b7280', keyNode: '#374151', keySel: '#2563eb', keySome: '#93b4f5', edge: '#ffffff',
+  pastEnd: 'rgba(100, 116, 139, 0.10)', endLine: '#64748b',
   box: 'rgba(37, 99, 235, 0.10)', boxEdge: 'rgba(37, 99, 235, 0.7)',
   ghost: 'rgba(107, 114, 128, 0.32)', ghostDense: 'rgba(107, 114, 128, 0.16)',
 };
@@ -38,10 +39,26 @@ function shadeOutside(ctx, s, height) {
   if (x1 < s.width) ctx.fillRect(x1, 0, s.width - x1, height);
 }
 
+/**
+ * The end marker (issue 15, defect 11): the region past the duration shaded a little more and a
+ * line at the duration, so keys past the end (pasted there, or left by a shorter duration) show
+ * where they are and that they do not play. As After Effects' work-area end, or Blender's end frame.
+ */
+function drawEndMarker(ctx, s, height) {
+  const x = timeToX(s.view, s.duration);
+  if (x > s.width + 1) return;
+  ctx.fillStyle = C.pastEnd;
+  ctx.fillRect(Math.max(0, x), 0, s.width - Math.max(0, x), height);
+  if (x < -1) return;
+  ctx.fillStyle = C.endLine;
+  ctx.fillRect(Math.round(x * s.dpr - 0.5) / s.dpr, 0, Math.max(1, Math.round(1.5 * s.dpr)) / s.dpr, height);
+}
+
 /** s: { view, width, dpr, fps, duration } */
 export function drawRuler(canvas, s) {
   const ctx = prepare(canvas, s.width, RULER_H, s.dpr);
   shadeOutside(ctx, s, RULER_H);
+  drawEndMarker(ctx, s, RULER_H);
   const { major, minor } = rulerTicks(s.view, s.width, { fps: s.fps, duration: s.duration });
   ctx.beginPath();
   ctx.strokeStyle = C.minor;
@@ -88,6 +105,7 @@ export function drawLanes(canvas, s) {
     ctx.fillRect(0, y + ROW_H - 1, s.width, 1);
   }
   shadeOutside(ctx, s, s.height);
+  drawEndMarker(ctx, s, s.height);
   // The grid at the ruler's major ticks.
   ctx.beginPath();
   ctx.strokeStyle = C.grid;

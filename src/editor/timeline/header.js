@@ -5,6 +5,7 @@
 import { setAnimationProps, setTrackType, setEasing, setTrackProps } from '../../doc/tracks.js';
 import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { formatTime } from './timemap.js';
+import { durationMessage } from './pastend.js';
 import { TRACK_KINDS } from '../../splines/kinds.js';
 import { buildOnionSettings } from './onion-settings.js';
 import { mountOverflow } from '../panels/overflow.js';
@@ -53,7 +54,7 @@ export function buildHeader(ctx) {
   const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
-  const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key: changes to a node make keys at the playhead' });
+  const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key (N): changes to a node make keys at the playhead' });
   const duration = numberField('Duration', 's', 'Length of the animation in seconds');
   const fps = numberField('Frames per second', 'fps', 'Frames per second (1 to 240)');
   const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
@@ -102,7 +103,11 @@ export function buildHeader(ctx) {
 
   duration.onCommit = (v) => {
     if (!(v > 0 && v <= MAX_DURATION)) return `Duration must be a number of seconds above 0 and at most ${MAX_DURATION}`;
+    const before = editor.doc;
     applyCommand(editor, (d) => setAnimationProps(d, { duration: v }), 'Set duration');
+    // A shorter duration keeps the keys past it: say how many (issue 15, defect 11).
+    const past = durationMessage(before, editor.doc);
+    if (past) editor.notify(past, 'warn', { key: 'past-end' });
     return null;
   };
   fps.onCommit = (v) => {

@@ -87,5 +87,8 @@ export function buildNames(ctx) {
     if (focused && !el.contains(document.activeElement) && focused.isConnected) focused.focus({ preventScroll: true });
   }
 
-  return { el, render };
+  /** The row of the names column that element `t` is in, or null. */
+  const rowOf = (t) => (t instanceof Element && el.contains(t) ? rows.get(t.closest('.tl-name')?.dataset.key)?.row ?? null : null);
+
+  return { el, render, rowOf };
 }

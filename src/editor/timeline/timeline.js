@@ -6,9 +6,11 @@ import { h, isTextField } from './dom.js';
 import { buildHeader } from './header.js';
 import { buildNames } from './names.js';
 import { installKeyInput } from './keyinput.js';
+import { installLaneKeys, viewShowing } from './lanekeys.js';
 import { drawRuler, drawLanes, ROW_H, RULER_H } from './draw.js';
 import { timelineRows } from './model.js';
 import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
+import { lastKeyTime } from './pastend.js';
 
 const THUMB = 12; // px, width of the Time slider's thumb (timeline.css)
 
@@ -62,7 +64,7 @@ export function mountTimeline(root, { editor, animator }) {
   const tip = h('div', { className: 'tl-tip', hidden: true });
   const lanes = h('div', { className: 'tl-lanes', tabIndex: 0 }, lanesCanvas, tip);
   lanes.setAttribute('role', 'application');
-  lanes.setAttribute('aria-label', 'Keys: click or box-select keys, drag to move them; Delete, Ctrl+C, Ctrl+V, Left and Right');
+  lanes.setAttribute('aria-label', 'Keys: Left and Right go to the previous and next key of the row, Up and Down to other rows, Alt+Left and Right move the selected keys a frame, Ctrl+Left and Right step frames; Delete, Ctrl+A, Ctrl+C, Ctrl+V; click or box-select keys, drag to move them');
   const grid = h('div', { className: 'tl-grid' }, names.el, lanes);
   const scroller = h('div', { className: 'tl-scroll' }, grid);
   const playhead = h('div', { className: 'tl-playhead' });
@@ -101,7 +103,7 @@ export function mountTimeline(root, { editor, animator }) {
     const dpr = window.devicePixelRatio || 1;
     if (w === state.width && hh === state.height && dpr === state.dpr) return;
     state.width = w; state.height = hh; state.dpr = dpr;
-    if (state.fit) state.view = fitView(animator.duration, w);
+    if (state.fit) state.view = fitted();
     sizeLanes();
     redrawAll();
   }
@@ -161,6 +163,9 @@ export function mountTimeline(root, { editor, animator }) {
   function setGraph(on) {
     state.graph = !!on;
     graphHost.hidden = !state.graph;
+    // The graph covers the ruler and the key lanes: out of the Tab order while it does.
+    ruler.inert = state.graph;
+    lanes.inert = state.graph;
     root.classList.toggle('graph-on', state.graph);
     header.sync({ graph: true });
     root.dispatchEvent(new CustomEvent('tl-graph', { detail: { on: state.graph } }));
@@ -193,7 +198,22 @@ export function mountTimeline(root, { editor, animator }) {
       if (text) { tip.textContent = text; tip.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(Math.max(0, y - 26))}px)`; }
     },
   });
-  const limits = () => ({ duration: animator.duration, fps: animator.fps, width: state.width });
+  // The lanes reach past the end as far as the last key (issue 15.11): zoom and pan keep to that.
+  const extent = () => Math.max(animator.duration, lastKeyTime(editor.doc));
+  const limits = () => ({ duration: extent(), fps: animator.fps, width: state.width });
+  const laneKeys = installLaneKeys({
+    editor, animator, state, selectRow,
+    revealRow(i) {
+      const top = i * ROW_H, bottom = top + ROW_H;
+      if (top < scroller.scrollTop) scroller.scrollTop = top;
+      else if (bottom > scroller.scrollTop + scroller.clientHeight) scroller.scrollTop = bottom - scroller.clientHeight;
+    },
+    revealTime(t) {
+      const v = viewShowing(state.view, t, state.width);
+      if (v !== state.view) { state.fit = false; state.view = v; redrawAll(); }
+    },
+  });
+  function fitted() { return fitView(animator.duration, state.width, 14, { last: lastKeyTime(editor.doc) }); }
 
   scroller.addEventListener('scroll', () => { state.scrollTop = scroller.scrollTop; redraw(); }, { passive: true });
   slider.addEventListener('input', () => animator.scrub(Number(slider.value)));
@@ -211,7 +231,7 @@ export function mountTimeline(root, { editor, animator }) {
     state.view = zoomView(state.view, Math.exp(-e.deltaY * 0.0025), e.clientX - r.left, limits());
     redrawAll();
   }, { passive: false });
-  ruler.addEventListener('dblclick', () => { state.fit = true; state.view = fitView(animator.duration, state.width); redrawAll(); });
+  ruler.addEventListener('dblclick', () => { state.fit = true; state.view = fitted(); redrawAll(); });
   slider.title = 'Time: click or drag to move the playhead (Left / Right: a frame). Wheel here zooms, double-click fits';
   root.addEventListener('tl-refused', (e) => editor.notify(e.detail, 'error', { key: 'timeline-field' }));
 
@@ -224,6 +244,8 @@ export function mountTimeline(root, { editor, animator }) {
     if (t.tagName === 'SELECT' && !mod) { e.stopPropagation(); return; }
     if ((e.key === 'Enter' || e.key === ' ') && t.closest('button')) { e.stopPropagation(); return; }
     const k = e.key, code = e.code;
+    // The key lanes' own keys: arrows between keys and rows, Alt+arrows move keys (lanekeys.js).
+    if (t === lanes && laneKeys.keydown(e)) { e.preventDefault(); e.stopPropagation(); return; }
     let done = true;
     if (k === 'ArrowLeft' && !mod) animator.stepFrames(e.shiftKey ? -10 : -1);
     else if (k === 'ArrowRight' && !mod) animator.stepFrames(e.shiftKey ? 10 : 1);
@@ -232,17 +254,13 @@ export function mountTimeline(root, { editor, animator }) {
     else if ((k === 'Delete' || k === 'Backspace') && !mod) animator.deleteKeys();
     else if (mod && !e.shiftKey && (k === 'c' || k === 'C' || code === 'KeyC')) animator.copyKeys();
     else if (mod && !e.shiftKey && (k === 'v' || k === 'V' || code === 'KeyV')) animator.pasteKeys();
-    else if (mod && !e.shiftKey && (k === 'a' || k === 'A' || code === 'KeyA') && t === lanes) selectAllKeys();
+    // Ctrl+A anywhere in the timeline selects keys, never the canvas's curves (issue 15.12): the
+    // focused row's (a row of the names column, or the selected row), again: every key.
+    else if (mod && !e.shiftKey && (k === 'a' || k === 'A' || code === 'KeyA')) laneKeys.selectAll(names.rowOf(t) ?? undefined);
     else if (k === 'Escape' && keys.cancel()) { /* cancelled a drag or a box */ }
     else done = false;
     if (done) { e.preventDefault(); e.stopPropagation(); }
   });
-
-  function selectAllKeys() {
-    const refs = [];
-    for (const row of state.rows) if (row.kind === 'track') row.track.keys.forEach((_, index) => refs.push({ trackId: row.id, index }));
-    animator.selectKeys(refs);
-  }
 
   // --- events ---------------------------------------------------------------------------------
   editor.on((what) => {
@@ -250,7 +268,7 @@ export function mountTimeline(root, { editor, animator }) {
       const durationChanged = lastDoc && editor.doc.animation.duration !== lastDoc.animation.duration;
       rebuild();
       if (durationChanged || what.doc) {
-        if (state.fit) state.view = fitView(animator.duration, state.width);
+        if (state.fit) state.view = fitted();
         rulerDirty = true;
       }
       header.sync({ doc: !!what.doc, selection: !!what.selection });

@@ -8,10 +8,18 @@ export const xToTime = (view, x) => view.t0 + (x - view.x0) / view.scale;
 /** The nearest frame time to t (frames are i / fps exactly). */
 export const snapToFrame = (t, fps) => Math.round(t * fps) / fps;
 
-/** A view that shows [0, duration] in `width` pixels with `pad` pixels either side. */
-export function fitView(duration, width, pad = 14) {
+/** How far the fitted lanes go past the end: a little, so the end marker and keys past it show. */
+export const PAST_END = 0.06;
+
+/**
+ * A view that shows [0, end] in `width` pixels with `pad` pixels either side, where `end` is a
+ * little (PAST_END of it) past the later of the duration and `last`, the last key's time: keys
+ * past the end are in view, beyond the end marker (issue 15, defect 11).
+ */
+export function fitView(duration, width, pad = 14, { last = 0 } = {}) {
   const inner = Math.max(20, width - 2 * pad);
-  return { t0: 0, scale: inner / Math.max(duration, 1e-6), x0: pad };
+  const end = Math.max(duration, last, 1e-6) * (1 + PAST_END);
+  return { t0: 0, scale: inner / end, x0: pad };
 }
 
 /**

@@ -1,12 +1,17 @@
 // The timeline's pure helpers: time <-> x, fit, zoom and pan, ruler ticks, labels, readout.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { timeToX, xToTime, snapToFrame, fitView, zoomView, panView, rulerTicks, tickLabel, formatTime } from '../../../../src/editor/timeline/timemap.js';
+import { timeToX, xToTime, snapToFrame, fitView, PAST_END, zoomView, panView, rulerTicks, tickLabel, formatTime } from '../../../../src/editor/timeline/timemap.js';
 
-test('time and x map both ways; fit shows the whole duration inside the padding', () => {
+test('time and x map both ways; fit shows the whole duration inside the padding, and a little past the end', () => {
   const v = fitView(4, 828, 14);
   assert.equal(timeToX(v, 0), 14);
-  assert.equal(timeToX(v, 4), 814);
+  assert.ok(Math.abs(timeToX(v, 4 * (1 + PAST_END)) - 814) < 1e-9, 'the lanes reach PAST_END past the end');
+  assert.ok(timeToX(v, 4) < 814 - 40, 'the end marker is inside the lanes');
+  // Keys past the end: the fit reaches past the last of them.
+  const w = fitView(4, 828, 14, { last: 6 });
+  assert.ok(Math.abs(timeToX(w, 6 * (1 + PAST_END)) - 814) < 1e-9);
+  assert.equal(fitView(4, 828, 14, { last: 3 }).scale, v.scale, 'keys before the end change nothing');
   for (const t of [0, 0.3, 1.5, 4]) assert.ok(Math.abs(xToTime(v, timeToX(v, t)) - t) < 1e-12);
   assert.equal(snapToFrame(0.51, 30), 15 / 30);
   assert.equal(snapToFrame(1.49, 24), 36 / 24);
