@@ -57,7 +57,7 @@ test('an opened example names the document, the toolbar, the title and every exp
   assert.deepEqual(page.errors, []);
 });
 
-test('an opened drawing.spline.json exports drawing.* (video and frames too, not "animation"); a name inside the file wins', async () => {
+test('an opened "koi pond.spline.json" exports "koi pond.*" (video and frames too, not "animation"); a name inside the file wins', async () => {
   const page = await env.open();
   const path = join(dir, 'koi pond.spline.json');
   await writeFile(path, JSON.stringify(tiny()));
