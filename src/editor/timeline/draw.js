@@ -54,12 +54,12 @@ function drawEndMarker(ctx, s, height) {
   ctx.fillRect(Math.round(x * s.dpr - 0.5) / s.dpr, 0, Math.max(1, Math.round(1.5 * s.dpr)) / s.dpr, height);
 }
 
-/** s: { view, width, dpr, fps, duration } */
+/** s: { view, width, dpr, fps, duration, tickEnd (ticks go on to it past the end, to read keys there) } */
 export function drawRuler(canvas, s) {
   const ctx = prepare(canvas, s.width, RULER_H, s.dpr);
   shadeOutside(ctx, s, RULER_H);
   drawEndMarker(ctx, s, RULER_H);
-  const { major, minor } = rulerTicks(s.view, s.width, { fps: s.fps, duration: s.duration });
+  const { major, minor } = rulerTicks(s.view, s.width, { fps: s.fps, duration: Math.max(s.duration, s.tickEnd ?? 0) });
   ctx.beginPath();
   ctx.strokeStyle = C.minor;
   ctx.lineWidth = 1 / s.dpr * Math.max(1, Math.round(s.dpr));

@@ -88,7 +88,7 @@ export function mountTimeline(root, { editor, animator }) {
     frameRequested = false;
     if (rulerDirty) {
       rulerDirty = false;
-      state.majorTicks = drawRuler(rulerCanvas, { ...state, fps: animator.fps, duration: animator.duration });
+      state.majorTicks = drawRuler(rulerCanvas, { ...state, fps: animator.fps, duration: animator.duration, tickEnd: lastKeyTime(editor.doc) });
       placeSlider();
     }
     if (lanesDirty) {
