@@ -13,7 +13,9 @@ test('the page served by npm start loads without console or page errors', async 
   await page.waitForFunction(() => document.readyState === 'complete');
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   assert.deepEqual(page.errors, []);
-  assert.equal(await page.title(), 'Spline Studio');
+  // The title bar names the document, then the app (issue 15.16: an unnamed drawing is "drawing").
+  const name = await page.evaluate(() => window.app.getDocument().name ?? 'drawing');
+  assert.equal(await page.title(), `${name} — Spline Studio`);
 });
 
 test('first open shows the example document, drawn on the canvas', async () => {
@@ -87,7 +89,8 @@ test('every example opens from the Examples menu, and Undo returns to the drawin
       const { restore } = await import('/src/doc/restore.js');
       return restore(await (await fetch(`/examples/${f}.json`)).text());
     }, file);
-    assert.deepEqual(await page.evaluate(() => window.app.getDocument()), expected, `${file} is shown as it is`);
+    // As it is, named after the example (it has no name of its own: issue 15.16).
+    assert.deepEqual(await page.evaluate(() => window.app.getDocument()), { ...expected, name: expected.name ?? file }, `${file} is shown as it is`);
   }
   for (let k = 0; k < 3; k++) await page.keyboard.press('Control+z');
   assert.deepEqual(await page.evaluate(() => window.app.getDocument()), mine);

@@ -48,7 +48,8 @@ test('every animal opens from the Examples menu as its file says, and draws', as
       const { restore } = await import('/src/doc/restore.js');
       return restore(await (await fetch(`/examples/${n}.json`)).text());
     }, name);
-    assert.deepEqual(await page.evaluate(() => window.app.getDocument()), expected, `${name} is shown as it is`);
+    // As it is, named after the example (it has no name of its own: issue 15.16).
+    assert.deepEqual(await page.evaluate(() => window.app.getDocument()), { ...expected, name: expected.name ?? name }, `${name} is shown as it is`);
     // Its animation plays; pause on its first frame so the picture is the drawing as authored.
     await page.evaluate(() => { window.app.pause(); window.app.setTime(0); });
     const r = await page.evaluate(countPixels, { body: BODY[name] ?? `${name}-body` });
