@@ -3,7 +3,8 @@
 // is, and the dragged thing stays at the edge (its place is the pointer clamped to the plot), so
 // it goes on moving in (time, value) with the view instead of leaving it. As Figma and Blender's
 // node editor scroll at the edge during a drag; the rate is per second, not per frame.
-//   createAutoPan({ bounds() -> { x0, y0, x1, y1 } (the plot, screen px), panBy([dx, dy]), move(screen) })
+//   createAutoPan({ bounds() -> { x0, y0, x1, y1 } (the plot, screen px), panBy([dx, dy]), move(screen),
+//                   active() -> whether a drag still goes on (else the panning stops) })
 //   -> { track(screen) -> the screen point the drag should use, stop() }
 const EDGE = 2;          // px inside the plot where the clamp stops
 const BASE = 120;        // px per second as soon as the pointer is out
@@ -12,7 +13,7 @@ const MAX = 2400;        // px per second at most
 
 const clamp = (v, a, b) => Math.min(b, Math.max(a, v));
 
-export function createAutoPan({ bounds, panBy, move, frame = (f) => requestAnimationFrame(f), cancel = (id) => cancelAnimationFrame(id) }) {
+export function createAutoPan({ bounds, panBy, move, active = () => true, frame = (f) => requestAnimationFrame(f), cancel = (id) => cancelAnimationFrame(id) }) {
   let pointer = null, raf = 0, last = 0;
 
   const clamped = (p) => {
@@ -24,6 +25,7 @@ export function createAutoPan({ bounds, panBy, move, frame = (f) => requestAnima
   function step(now) {
     raf = 0;
     if (!pointer) return;
+    if (!active()) { pointer = null; return; }
     const c = clamped(pointer), dx = pointer[0] - c[0], dy = pointer[1] - c[1];
     if (!dx && !dy) return;
     const dt = last ? Math.min(0.05, Math.max(0, (now - last) / 1000)) : 1 / 60;

@@ -111,7 +111,6 @@ export function mountGraph(root, { editor, animator }) {
     const soloed = ids.filter((id) => state.solo.has(id));
     return soloed.length ? soloed : ids.filter((id) => !state.hidden.has(id));
   }
-  const isShown = (id, doc = editor.doc) => shownIds(doc).includes(id);
   // A curve keeps its normalization through a drag (Blender keeps the factor while transforming),
   // else the track's own range is measured again.
   function normOf(track) {
@@ -376,14 +375,16 @@ export function mountGraph(root, { editor, animator }) {
       shiftKey: e.shiftKey, altKey: e.altKey, ctrlKey: e.ctrlKey, metaKey: e.metaKey, pointerType: e.pointerType,
     };
   };
-  let drag = null; // { id, kind: 'scrub' | 'zoom' | 'edit', last: the last payload of an edit }
+  let drag = null; // { id, kind: 'scrub' | 'zoom' | 'edit', event: an edit's last pointer payload }
   // A key or handle dragged past the plot's edge: the view pans and it stays at the edge (autopan.js).
   const autopan = createAutoPan({
     bounds: () => ({ x0: MARGINS.left, y0: MARGINS.top, x1: state.width - 1, y1: state.height - 1 }),
     panBy: (d) => ged.panBy(d),
-    move: (screen) => { if (drag?.kind === 'edit' && drag.last) ged.pointerEvent('move', { ...drag.last, screen, world: ged.worldAt(screen) }); },
+    move: (screen) => { if (drag?.kind === 'edit' && drag.event) ged.pointerEvent('move', { ...drag.event, screen, world: ged.worldAt(screen) }); },
+    // Only while a key or handle is being dragged (Esc ends the drag, not the press).
+    active: () => drag?.kind === 'edit' && dragsThing(),
   });
-  const dragsThing = () => { const p = ged.toolPath(); return p === 'select.dragging' || p === 'select.draggingHandle'; };
+  function dragsThing() { const p = ged.toolPath(); return p === 'select.dragging' || p === 'select.draggingHandle'; }
   const scrub = (x) => animator.scrub(Math.max(0, Math.min(animator.duration, screenToWorld(ged.camera, [x, 0])[0])));
   over.addEventListener('pointerdown', (e) => {
     if (drag) return;
@@ -406,7 +407,7 @@ export function mountGraph(root, { editor, animator }) {
       drag.last = [x, y];
     } else {
       const p = payload(e);
-      drag.last = p;
+      drag.event = p;
       if (dragsThing()) { p.screen = autopan.track(p.screen); p.world = ged.worldAt(p.screen); }
       ged.pointerEvent('move', p);
     }

@@ -116,7 +116,8 @@ export function installLaneKeys(ctx) {
     if ((k === 'PageUp' || k === 'PageDown') && !mod && !e.altKey) { animator.stepFrames((k === 'PageUp' ? -1 : 1) * (e.shiftKey ? 10 : 1)); return true; }
     if (arrow && !mod && !e.altKey) return stepKey(arrow, e.shiftKey);
     if ((k === 'ArrowUp' || k === 'ArrowDown') && !mod && !e.altKey && !e.shiftKey) return stepRow(k === 'ArrowUp' ? -1 : 1);
-    return false;
+    // Other arrow combinations mean nothing here, and must not nudge the canvas's selection.
+    return k.startsWith('Arrow') && !mod;
   }
 
   return { keydown, selectAll, focusedIndex };

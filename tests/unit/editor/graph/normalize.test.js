@@ -124,13 +124,14 @@ describe('edge auto-pan', () => {
   function rig() {
     const frames = [];
     const calls = { pan: [], move: [] };
+    const state = { active: true };
     const ap = createAutoPan({
-      bounds: () => ({ x0: 50, y0: 20, x1: 500, y1: 300 }),
+      bounds: () => ({ x0: 50, y0: 20, x1: 500, y1: 300 }), active: () => state.active,
       panBy: (d) => calls.pan.push(d), move: (s) => calls.move.push(s),
       frame: (f) => { frames.push(f); return frames.length; }, cancel: () => { frames.length = 0; },
     });
     const run = (t) => { const f = frames.shift(); if (f) f(t); };
-    return { ap, calls, run, frames };
+    return { ap, calls, run, frames, state };
   }
   test('inside the plot: the point as it is, no panning', () => {
     const { ap, frames } = rig();
@@ -160,6 +161,15 @@ describe('edge auto-pan', () => {
     ap.track([300, 100]);
     run(32);
     assert.equal(frames.length, 0);
+    assert.equal(ap.running, false);
+  });
+  test('a drag that ended (Esc) stops the panning though the pointer is still out', () => {
+    const { ap, calls, run, state } = rig();
+    ap.track([100, 500]);
+    run(0);
+    state.active = false;
+    run(16); run(32);
+    assert.equal(calls.pan.length, 1);
     assert.equal(ap.running, false);
   });
 });
