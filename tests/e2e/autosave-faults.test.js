@@ -239,7 +239,8 @@ test('full storage: editing goes on, a persistent warning says so, leaving asks,
   const [chooser] = await Promise.all([fresh.waitForEvent('filechooser'), fresh.getByRole('button', { name: 'Import', exact: true }).click()]);
   await chooser.setFiles(dl.path);
   await fresh.waitForFunction((n) => window.app.getDocument().curves.length === n && window.app.getDocument().curves[0].name === 'Mine', doc.curves.length);
-  assert.deepEqual(await getDoc(fresh), doc);
+  // The same document, named after the file it was opened from (it had no name: issue 15.16).
+  assert.deepEqual(await getDoc(fresh), { ...doc, name: dl.path.replace(/^.*\//, '').replace(/\.spline\.json$/, '') });
   // Leaving asks first (beforeunload).
   const dialog = page.waitForEvent('dialog', { timeout: 30000 });
   await page.close({ runBeforeUnload: true });
