@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 97e4d5053634cd0e */
+/*! Spline Studio player 0.1.0 MIT, sources ae2a93664bd582d2 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -518,6 +518,16 @@ function checkSpans(keys) {
   }
 }
 
+// src/doc/name.js
+var normalName = (s) => String(s).replace(/[\u0000-\u001f\u007f]+/g, " ").trim();
+function readDocumentName(v) {
+  if (v === void 0 || v === null) return void 0;
+  if (typeof v !== "string") fail("name", "expected a string");
+  const s = normalName(v);
+  if (s.length > LIMITS.maxNameLength) fail("name", `longer than ${LIMITS.maxNameLength} characters`);
+  return s || void 0;
+}
+
 // src/doc/restore.js
 var FORMAT = "spline-studio";
 var VERSION = 3;
@@ -528,6 +538,8 @@ function fromVersion1(raw) {
   return {
     format: FORMAT,
     version: 2,
+    // The name means the same in every version (a version 1 document may carry one).
+    ...own(raw, "name") !== void 0 ? { name: own(raw, "name") } : {},
     curves: own(raw, "curves"),
     scene: isRecord(scene) ? { nodes: [] } : scene,
     animation: isRecord(animation) ? { duration: own(animation, "duration"), fps: own(animation, "fps"), tracks: [] } : animation
@@ -535,7 +547,7 @@ function fromVersion1(raw) {
 }
 function fromVersion2(raw) {
   const out = { format: FORMAT, version: 3 };
-  for (const k of ["curves", "scene", "animation", "reference"]) {
+  for (const k of ["name", "curves", "scene", "animation", "reference"]) {
     const v = own(raw, k);
     if (v !== void 0) out[k] = v;
   }
@@ -600,7 +612,10 @@ function readDocument(raw) {
   const curveIds = /* @__PURE__ */ new Set();
   for (const c of curves) curveIds.add(c.id);
   const { scene, animation } = readSceneAndAnimation(own(raw, "scene"), own(raw, "animation"), curveIds);
-  const doc = { format: FORMAT, version: VERSION, curves, scene, animation };
+  const doc = { format: FORMAT, version: VERSION };
+  const name = readDocumentName(own(raw, "name"));
+  if (name !== void 0) doc.name = name;
+  Object.assign(doc, { curves, scene, animation });
   const reference = own(raw, "reference");
   if (reference !== void 0 && reference !== null) doc.reference = readReference(reference);
   return doc;
