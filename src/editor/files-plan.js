@@ -74,6 +74,7 @@ export const EXPORT_KINDS = Object.freeze({
   frames: { ending: '.zip' },
   lottie: { ending: '.lottie.json' },
   'animated-svg': { ending: '.animated.svg' },
+  webpage: { ending: '.html' },
 });
 
 /** A name as a file name's stem: what file systems refuse becomes a space; at most 100 characters. */

@@ -1,11 +1,11 @@
 // The editor action 'export.webpage' (the Animation menu's "Export web page"): one .html file
 // that plays the document offline anywhere (src/anim/export/webpage.js), named and titled after
-// the document as the other exports are ("fish.html", else "animation.html"). The player's files
+// the document as every export is (files-plan.js exportFileName: "fish.html", else "drawing.html"). The player's files
 // are the committed bundle (dist/, npm run build), fetched from where the app is served.
 import { webPage } from '../../anim/export/webpage.js';
-import { fileBase } from '../../anim/export/frames.js';
 import { download } from '../files.js';
-import { nameFromLabel } from './install.js';
+import { exportFileName } from '../files-plan.js';
+import { documentName } from '../../doc/name.js';
 
 const DIST = new URL('../../../dist/', import.meta.url);
 
@@ -17,19 +17,12 @@ async function text(file) {
 
 export function installWebPageExport(editor, { toasts } = {}) {
   const say = (message, level = 'info') => (toasts ? toasts.show(message, level) : editor.notify(message, level));
-  let name = null;
-  // Named as the video and frames exports name their files: after how the document was opened.
-  editor.on((what) => {
-    if (!what.loaded) return;
-    const labels = editor.history.labels?.past ?? [];
-    name = nameFromLabel(labels[labels.length - 1]);
-  });
   editor.defineAction('export.webpage', async () => {
     const doc = editor.doc; // immutable: the snapshot exported
-    const base = fileBase(name), file = `${base}.html`;
+    const file = exportFileName(doc, 'webpage');
     try {
       const [player, extras, webgl2] = await Promise.all(['spline-player.min.js', 'spline-player-extras.min.js', 'spline-player-webgl2.min.js'].map(text));
-      const html = webPage(doc, { title: name ?? base, player, extras, webgl2 });
+      const html = webPage(doc, { title: documentName(doc), player, extras, webgl2 });
       download(new Blob([html], { type: 'text/html' }), file);
       say(`Exported ${file}: a page that plays the animation by itself, offline (${Math.max(1, Math.round(html.length / 1024))} KB; open it in any browser).`);
     } catch (err) {

@@ -12,7 +12,7 @@ describe('exportFileName: one name for every export', () => {
   test('each kind after the document\'s name', () => {
     const table = {
       png: 'fish.png', svg: 'fish.svg', json: 'fish.spline.json', video: 'fish.webm', frames: 'fish.zip',
-      lottie: 'fish.lottie.json', 'animated-svg': 'fish.animated.svg',
+      lottie: 'fish.lottie.json', 'animated-svg': 'fish.animated.svg', webpage: 'fish.html',
     };
     assert.deepEqual(Object.keys(table).sort(), Object.keys(EXPORT_KINDS).sort(), 'the table covers every kind');
     for (const [kind, name] of Object.entries(table)) assert.equal(exportFileName(fish, kind), name, kind);
