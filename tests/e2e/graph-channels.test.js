@@ -103,7 +103,7 @@ test('Normalize: every curve scaled to -1..1 and drawn tall; dragging a key and 
   assert.deepEqual(others(doc1), others(doc0));
   // The Value field shows and sets the real value, exactly.
   const value = graph(page).getByRole('textbox', { name: 'Key value' });
-  assert.equal(Number(await value.inputValue()), Number(k1.value.toFixed(4)));
+  assert.equal(Number(await value.inputValue()), Number(k1.value.toFixed(2)), 'to the channel precision (0.01 for a position)');
   await value.fill('-150.25');
   await page.keyboard.press('Enter');
   assert.equal(track(await getDoc(page), 'ball-y').keys[3].value, -150.25);
