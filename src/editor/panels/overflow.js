@@ -147,7 +147,12 @@ export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLa
   });
   panel.addEventListener('keydown', (e) => {
     if (e.key === 'Escape' && !e.defaultPrevented) { e.preventDefault(); e.stopPropagation(); open(false, { focusButton: true }); return; }
-    if (!(e.target instanceof HTMLButtonElement) || e.target.closest('[role="menu"]')) return; // a select, a field or a nested menu keeps its keys
+    // Up / Down move between the items, a closed select's too (arrowing through the menu must not
+    // pick the next example); Space or Alt+Down opens a select's list. A field or a nested menu
+    // keeps its keys.
+    const isSelect = e.target instanceof HTMLSelectElement;
+    if (!(e.target instanceof HTMLButtonElement || isSelect) || e.target.closest('[role="menu"]')) return;
+    if (isSelect && (e.altKey || e.key === 'Home' || e.key === 'End')) return;
     const all = focusables(), i = all.indexOf(e.target);
     const go = (k) => { e.preventDefault(); e.stopPropagation(); all[(k + all.length) % all.length]?.focus(); };
     if (e.key === 'ArrowDown') go(i + 1);
