@@ -1,11 +1,12 @@
-// A zip archive of stored entries (method 0, no compression: PNG data is compressed already), as
+// A zip archive of stored entries (method 0, no compression: PNG data is compressed already) or
+// deflated ones (method 8, the caller compresses: CompressionStream('deflate-raw') in a browser), as
 // PKWARE's APPNOTE 6.3 lays it out: per entry a local file header and the data, then the central
 // directory (one header per entry) and the end-of-central-directory record. Little-endian.
 // Names are UTF-8 (general-purpose flag bit 11). CRC-32 is the zip/PNG polynomial 0xEDB88320
 // (reflected 0x04C11DB7), initial value and final xor 0xFFFFFFFF: crc32("123456789") = 0xCBF43926.
 // No zip64: an archive is refused past 65,535 entries or 4 GiB. Pure: bytes in, byte chunks out
 // (a Blob is made of the chunks, so no copy of the whole archive is ever built).
-//   createZipWriter({ date }) -> { add(name, bytes) -> chunks, finish() -> chunks, count, size }
+//   createZipWriter({ date }) -> { add(name, bytes, { deflated }?) -> chunks, finish() -> chunks, count, size }
 
 const TABLE = (() => {
   const t = new Uint32Array(256);
@@ -34,7 +35,7 @@ export function dosDateTime(date) {
 }
 
 const MAX_ENTRIES = 0xffff, MAX_BYTES = 0xffffffff;
-const UTF8 = 0x0800, VERSION = 20; // 2.0: the version needed for stored entries and folders
+const UTF8 = 0x0800, VERSION = 20; // 2.0: the version needed for stored and deflated entries and folders
 
 export function createZipWriter({ date = new Date(1980, 0, 1) } = {}) {
   const stamp = dosDateTime(date);
@@ -45,31 +46,36 @@ export function createZipWriter({ date = new Date(1980, 0, 1) } = {}) {
   return {
     get count() { return central.length; },
     get size() { return offset; },
-    /** Add one stored entry; returns the bytes to append (local header, then the data itself). */
-    add(name, bytes) {
+    /**
+     * Add one entry; returns the bytes to append (local header, then the data). `deflated`: the
+     * raw deflate stream of `bytes` (RFC 1951), written instead of them (method 8); the CRC and
+     * size are still those of `bytes`.
+     */
+    add(name, bytes, { deflated = null } = {}) {
       if (finished) throw new Error('the archive is finished');
       if (central.length >= MAX_ENTRIES) throw new Error(`a zip without zip64 holds at most ${MAX_ENTRIES} files`);
       const nameBytes = encoder.encode(name);
       if (!nameBytes.length || nameBytes.length > 0xffff) throw new Error(`bad file name "${name}"`);
       const crc = crc32(bytes);
+      const data = deflated ?? bytes, method = deflated ? 8 : 0;
       const header = new Uint8Array(30 + nameBytes.length);
       const v = new DataView(header.buffer);
       v.setUint32(0, 0x04034b50, true); // local file header signature
       v.setUint16(4, VERSION, true);
       v.setUint16(6, UTF8, true);
-      v.setUint16(8, 0, true); // stored
+      v.setUint16(8, method, true);
       v.setUint16(10, stamp.time, true);
       v.setUint16(12, stamp.date, true);
       v.setUint32(14, crc, true);
-      v.setUint32(18, bytes.length, true); // compressed size = size, stored
+      v.setUint32(18, data.length, true);
       v.setUint32(22, bytes.length, true);
       v.setUint16(26, nameBytes.length, true);
       v.setUint16(28, 0, true); // no extra field
       header.set(nameBytes, 30);
-      if (offset + header.length + bytes.length > MAX_BYTES) throw new Error('a zip without zip64 holds at most 4 GiB');
-      central.push({ nameBytes, crc, size: bytes.length, offset });
-      offset += header.length + bytes.length;
-      return [header, bytes];
+      if (offset + header.length + data.length > MAX_BYTES || bytes.length > MAX_BYTES) throw new Error('a zip without zip64 holds at most 4 GiB');
+      central.push({ nameBytes, crc, size: bytes.length, csize: data.length, method, offset });
+      offset += header.length + data.length;
+      return [header, data];
     },
     /** The central directory and the end record: the last bytes of the archive. */
     finish() {
@@ -84,11 +90,11 @@ export function createZipWriter({ date = new Date(1980, 0, 1) } = {}) {
         v.setUint16(p + 4, (3 << 8) | VERSION, true); // made by: Unix, 2.0
         v.setUint16(p + 6, VERSION, true);
         v.setUint16(p + 8, UTF8, true);
-        v.setUint16(p + 10, 0, true);
+        v.setUint16(p + 10, e.method, true);
         v.setUint16(p + 12, stamp.time, true);
         v.setUint16(p + 14, stamp.date, true);
         v.setUint32(p + 16, e.crc, true);
-        v.setUint32(p + 20, e.size, true);
+        v.setUint32(p + 20, e.csize, true);
         v.setUint32(p + 24, e.size, true);
         v.setUint16(p + 28, e.nameBytes.length, true);
         // extra length, comment length, disk number start, internal attributes: 0
