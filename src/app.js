@@ -40,6 +40,7 @@ import { cameraMatrix, MAX_PAN } from './editor/camera.js';
 import { installVideoExports } from './editor/export/install.js';
 import { installLottieExports } from './editor/export/install-lottie.js';
 import { installWebPageExport } from './editor/export/install-webpage.js';
+import { installFormatExports } from './editor/export/install-formats.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -228,6 +229,7 @@ async function boot() {
   installVideoExports(editor, { animator, toasts, renderer });
   installLottieExports(editor, { toasts });
   installWebPageExport(editor, { toasts });
+  installFormatExports(editor, { animator, toasts, renderer }); // MP4, GIF, APNG, sprite sheet, dotLottie (issue 18)
   // --- end of exports ---
   mountTimeline($('#timeline'), { editor, animator });
   mountGraph($('#timeline'), { editor, animator });

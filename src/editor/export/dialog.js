@@ -1,5 +1,6 @@
 // The export dialog: a modal <dialog> of its own (class "export-dialog"), first with the settings
-// (size as a multiple of the scene; frame rate and frame count from the document), then with the
+// (size as a multiple of the scene; frame rate and frame count from the document, or choices such
+// as the frame rate and the dithering, with facts and notes that follow them), then with the
 // progress (role="progressbar" and aria-valuenow, "Frame i of n", the time left) and a Cancel
 // button that stops the export at once. Esc is Cancel in both steps. Keys pressed in the dialog
 // stay in it, so the editor's shortcuts (Ctrl+Z, Space, Delete) do not run behind a modal; Tab stays
@@ -35,9 +36,13 @@ export function createExportDialog(host = document.body) {
 
   /**
    * The settings step. options: { title, scales: [{ scale, width, height }], scale, rows: [[label,
-   * text]], notes: [{ text, level }], action } -> Promise<{ scale } | null> (null: cancelled).
+   * text]], notes: [{ text, level }], action, choices, update } -> Promise<{ scale, ...choices } |
+   * null> (null: cancelled). choices: [{ name, label, options: [{ value, label }], value }], each
+   * a select. update(values) -> { rows, notes, disabled: [scale], blocked } is called with the
+   * current { scale, ...choices } at first and on every change: what the facts and notes say
+   * then, the sizes that cannot be chosen, and whether the export cannot run at all.
    */
-  function ask({ title: heading, scales, scale, rows = [], notes = [], action = 'Export' }) {
+  function ask({ title: heading, scales, scale, rows = [], notes = [], action = 'Export', choices = [], update = null }) {
     return new Promise((resolve) => {
       const done = (value) => { onCancel = null; if (!value) dialog.close(); resolve(value); };
       const sizes = el('fieldset', { className: 'sizes' }, el('legend', { textContent: 'Size' }));
@@ -45,22 +50,48 @@ export function createExportDialog(host = document.body) {
         const input = el('input', { type: 'radio', name: 'export-scale', value: String(s.scale), checked: s.scale === scale });
         sizes.append(el('label', {}, input, el('span', { className: 'scale', textContent: `${s.scale}×` }), el('span', { className: 'px', textContent: `${s.width} × ${s.height}` })));
       }
+      const selects = choices.map((c) => {
+        const select = el('select', { name: c.name });
+        for (const o of c.options) select.append(el('option', { value: String(o.value), textContent: o.label, selected: String(o.value) === String(c.value) }));
+        return { c, select };
+      });
+      const choiceRow = selects.length ? [el('div', { className: 'choices' }, ...selects.map(({ c, select }) => el('label', {}, el('span', { textContent: c.label }), select)))] : [];
       const facts = el('dl', { className: 'facts' });
-      for (const [k, v] of rows) facts.append(el('dt', { textContent: k }), el('dd', { textContent: v }));
+      const noteBox = el('div', { className: 'notes' });
       const cancel = el('button', { type: 'button', textContent: 'Cancel' });
       const go = el('button', { type: 'submit', className: 'primary', textContent: action });
-      const form = el('form', { method: 'dialog' }, sizes, facts,
-        ...notes.map((n) => el('p', { className: `note ${n.level ?? 'info'}`, textContent: n.text })),
-        el('div', { className: 'buttons' }, cancel, go));
+      const form = el('form', { method: 'dialog' }, sizes, ...choiceRow, facts, noteBox, el('div', { className: 'buttons' }, cancel, go));
+      const values = () => {
+        const picked = form.querySelector('input[name="export-scale"]:checked');
+        const out = { scale: picked ? Number(picked.value) : scale };
+        for (const { c, select } of selects) {
+          const o = c.options.find((x) => String(x.value) === select.value);
+          out[c.name] = o ? o.value : c.value;
+        }
+        return out;
+      };
+      const show = ({ rows: r = rows, notes: n = notes, disabled = [], blocked = false } = {}) => {
+        facts.replaceChildren(...r.flatMap(([k, v]) => [el('dt', { textContent: k }), el('dd', { textContent: v })]));
+        noteBox.replaceChildren(...n.map((x) => el('p', { className: `note ${x.level ?? 'info'}`, textContent: x.text })));
+        const radios = [...form.querySelectorAll('input[name="export-scale"]')];
+        for (const input of radios) input.disabled = disabled.includes(Number(input.value));
+        if (radios.some((i) => i.checked && i.disabled)) {
+          const free = radios.filter((i) => !i.disabled);
+          if (free.length) free[free.length - 1].checked = true;
+        }
+        go.disabled = blocked || radios.every((i) => i.disabled);
+      };
+      const refresh = () => show(update ? update(values()) : {});
+      form.addEventListener('change', refresh);
       form.addEventListener('submit', (e) => {
         e.preventDefault();
-        const picked = form.querySelector('input[name="export-scale"]:checked');
-        done({ scale: picked ? Number(picked.value) : scale });
+        if (!go.disabled) done(values());
       });
       cancel.addEventListener('click', () => done(null));
       onCancel = () => done(null);
+      refresh();
       dialog.replaceChildren(title(heading), form);
-      openModal(dialog, { focus: go });
+      openModal(dialog, { focus: go.disabled ? cancel : go });
     });
   }
 
@@ -87,14 +118,17 @@ export function createExportDialog(host = document.body) {
     onCancel = doCancel;
     dialog.replaceChildren(title(heading), bar, el('p', { className: 'progress-text' }, counter, left), el('div', { className: 'buttons' }, stop));
     openModal(dialog, { focus: stop });
-    const update = (done, elapsed = 0) => {
+    // label: what is counted now, when it is not `unit` (a first pass: "Colours: frame"); no
+    // estimate is shown then, since it would be of that pass alone.
+    const update = (done, elapsed = 0, label = null) => {
       if (cancelled) return;
+      const text = `${label ?? unit} ${done} of ${count}`;
       bar.setAttribute('aria-valuenow', String(done));
-      bar.setAttribute('aria-valuetext', `${unit} ${done} of ${count}`);
+      bar.setAttribute('aria-valuetext', text);
       fill.style.width = `${count ? (100 * done) / count : 0}%`;
-      counter.textContent = `${unit} ${done} of ${count}`;
+      counter.textContent = text;
       // The estimate waits for a few frames: the first ones pay for warming up.
-      left.textContent = done >= 3 && done < count ? timeLeft((elapsed / done) * (count - done)) : done >= count ? 'Writing the file…' : '';
+      left.textContent = label ? '' : done >= 3 && done < count ? timeLeft((elapsed / done) * (count - done)) : done >= count ? 'Writing the file…' : '';
     };
     update(0);
     return {
@@ -104,4 +138,11 @@ export function createExportDialog(host = document.body) {
   }
 
   return { dialog, ask, progress, get open() { return dialog.open; }, close() { onCancel = null; if (dialog.open) dialog.close(); } };
+}
+
+const shared = new WeakMap();
+/** The one export dialog of a page (every export's settings and progress show in it). */
+export function sharedExportDialog(host = document.body) {
+  if (!shared.has(host)) shared.set(host, createExportDialog(host));
+  return shared.get(host);
 }

@@ -6,7 +6,7 @@
 //   installVideoExports(editor, { animator, toasts, renderer? })
 // renderer (optional): the stage renderer, whose back end the export uses, so frame k is drawn as
 // the stage draws it after scrubbing to k / fps; without it, Canvas2D.
-import { createExportDialog } from './dialog.js';
+import { sharedExportDialog } from './dialog.js';
 import { frameCount, outputSize } from '../../anim/export/frames.js';
 import { exportFileName } from '../files-plan.js';
 import { encodeVideo, recordVideo, hasVideoEncoder } from '../../anim/export/video.js';
@@ -29,7 +29,7 @@ const mib = (bytes) => (bytes < 1048576 ? `${Math.max(1, Math.round(bytes / 1024
 
 export function installVideoExports(editor, { animator, toasts, renderer = null } = {}) {
   let scale = 1, running = null;
-  const ui = createExportDialog(document.body);
+  const ui = sharedExportDialog(document.body);
   const say = (text, level = 'info') => (toasts ? toasts.show(text, level) : editor.notify(text, level));
 
   async function run(kind) {
