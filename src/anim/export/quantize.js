@@ -9,8 +9,8 @@
 // box whose heaviest bin has over half its pixels takes that bin's majority colour if it has one.
 // Mapping: the nearest entry in RGB (squared distance), looked up through a direct-mapped cache of
 // exact 24-bit colours (flat vector art has few colours, so almost every pixel is a cache hit).
-// Dithering, optional: 'ordered' adds an 8 x 8 Bayer threshold (about half the palette's typical
-// spacing) before the look-up; 'floyd-steinberg' diffuses each pixel's error to its neighbours
+// Dithering, optional: 'ordered' adds an 8 x 8 Bayer threshold (times the palette's typical
+// spacing, ditherSpread) before the look-up; 'floyd-steinberg' diffuses each pixel's error to its neighbours
 // (7/16 right, 3/16, 5/16, 1/16 on the next row), serpentine-free, left to right.
 // Pixels with alpha < 128 are transparent (GIF has one-bit transparency): they get `transparent`.
 
@@ -120,6 +120,28 @@ export function bayer(n) {
 // The 8 x 8 thresholds, centred on 0: (v + 0.5) / 64 - 0.5, from -0.49 to 0.49.
 const BAYER = Float32Array.from(bayer(8).flat(), (v) => (v + 0.5) / 64 - 0.5);
 
+/**
+ * The ordered dither's amplitude: the palette's typical spacing, the median distance from an
+ * entry to its nearest other entry (at most 255). A grey between two entries that far apart then
+ * dithers to their mix in the right proportion (black and white: 25% white for grey 64).
+ */
+export function ditherSpread(palette) {
+  const n = palette.length / 3;
+  if (n < 2) return 0;
+  const gaps = [];
+  for (let a = 0; a < n; a++) {
+    let best = Infinity;
+    for (let b = 0; b < n; b++) {
+      if (a === b) continue;
+      const d = (palette[3 * a] - palette[3 * b]) ** 2 + (palette[3 * a + 1] - palette[3 * b + 1]) ** 2 + (palette[3 * a + 2] - palette[3 * b + 2]) ** 2;
+      if (d < best) best = d;
+    }
+    gaps.push(Math.sqrt(best));
+  }
+  gaps.sort((x, y) => x - y);
+  return Math.min(255, gaps[n >> 1]);
+}
+
 /** A mapper of pixels to `palette` with a cache of exact colours (one per export). */
 export function createMapper(palette) {
   const keys = new Int32Array(65536).fill(-1), vals = new Uint8Array(65536);
@@ -131,8 +153,7 @@ export function createMapper(palette) {
     keys[slot] = key; vals[slot] = v;
     return v;
   };
-  // The ordered dither's strength: half the typical spacing of `palette` in each channel.
-  const spread = 255 / Math.cbrt(Math.max(2, palette.length / 3)) / 2;
+  const spread = ditherSpread(palette);
   const clamp = (v) => (v < 0 ? 0 : v > 255 ? 255 : Math.round(v));
 
   /** RGBA of a width x height picture -> indices; `transparent` for pixels with alpha < 128. */
