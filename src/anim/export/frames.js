@@ -71,9 +71,13 @@ export async function* renderFrames(doc, { width, height, backend = 'canvas2d', 
   } finally { b.dispose(); }
 }
 
-/** Give the page a turn (paint the progress, take a click on Cancel) between frames. */
+/**
+ * Give the page a turn (paint the progress, take a click on Cancel) between frames: a task of its
+ * own, behind the tasks already waiting. Not scheduler.yield(), whose continuation goes before
+ * them: an export that awaits nothing else (the GIF's passes) then starved the page's other tasks
+ * for its whole length.
+ */
 export function nextTask() {
-  if (globalThis.scheduler?.yield) return globalThis.scheduler.yield();
   return new Promise((resolve) => {
     const ch = new MessageChannel();
     ch.port1.onmessage = () => { ch.port1.close(); resolve(); };
