@@ -1,16 +1,21 @@
 // Export and player benchmark (node bench/export.bench.js; chained into npm run bench:anim), in
-// headless Chromium at 1280 x 720, served from the checkout and run in bench/anim.html:
-// (a) Export speed for the fish example: frames per second of "Export frames" (encodeFrames:
-//     PNGs in a zip) and "Export video" (encodeVideo: WebCodecs VP9/VP8 in WebM), each a whole
-//     export as the app runs it (src/anim/export/), beside drawing the same frames with no
-//     encoding (renderFrames + a 1-pixel read-back per frame): the limit. Per frame: the interval
-//     between onProgress calls (exports) or the work of one frame (drawing); whole-run frame rate.
+// headless Chromium, served from the checkout and run in bench/anim.html:
+// (a) Export speed for the fish example (180 frames), each a whole export as the app runs it
+//     (src/anim/export/), rounds interleaved so that every side sees the same load:
+//     video, 1280 x 720: for MP4 (H.264, mp4.js) and WebM (VP9, webm.js), the whole export
+//       (encodeVideo: draw, read back into a VideoFrame, encode, mux) beside the encoder alone on
+//       the same frames, drawn into VideoFrames beforehand and fed as fast as it takes them
+//       (encodeFrameSource, the same code without the drawing): the floor. Targets (issue 18):
+//       the whole export within 1.15x of its encoder alone; MP4 at least 2x faster than VP9.
+//     images: GIF at 800 x 600 (target: under 10 s), animated PNG and PNG frames (zip) at
+//       1280 x 720, and drawing the frames with no encoding (renderFrames + a 1-pixel read-back).
+//     BENCH_QUEUE=n sets how many frames may wait in the video encoder (video.js QUEUE).
 // (b) The peer: our player (src/anim/player.js, backend 'auto') against lottie-web's canvas
 //     renderer playing our own Lottie export of the same document (exportLottie), for fish and
 //     word. A frame's work, timed inside requestAnimationFrame, is evaluate + draw + a 1-pixel
 //     read-back: player.seek(i / fps) + readPixels, against anim.goToAndStop(i, true) +
 //     getImageData. Every frame of the animation in order, the two sides interleaved in rounds.
-// Medians and 95th percentiles in ms; ratios of medians. A program, not a test: nothing asserts.
+// Medians (and 95th percentiles) in ms; ratios of medians. A program, not a test: nothing asserts.
 import { fileURLToPath } from 'node:url';
 import { existsSync } from 'node:fs';
 import { startServer } from '../scripts/serve.js';
@@ -34,9 +39,10 @@ import { frameOf } from '/src/anim/frame.js';
 import { createBackend } from '/src/anim/render/index.js';
 const { renderFrames, frameCount } = await import('/src/anim/export/frames.js');
 const { encodeFrames } = await import('/src/anim/export/sequence.js');
-const { encodeVideo, chooseCodec, hasVideoEncoder } = await import('/src/anim/export/video.js');
+const { encodeVideo, encodeFrameSource, chooseCodec, hasVideoEncoder } = await import('/src/anim/export/video.js');
+const { encodeGif, encodeApng } = await import('/src/anim/export/images.js');
 const { exportLottie } = await import('/src/anim/export/lottie.js');
-const W = ${W}, H = ${H};
+const W = ${W}, H = ${H}, QUEUE = ${Number(process.env.BENCH_QUEUE) || 0};
 const docs = {};
 const doc = async (name) => (docs[name] ??= restore(await (await fetch('/examples/' + name + '.json')).text()));
 const raf = () => new Promise((ok) => requestAnimationFrame(ok));
@@ -50,13 +56,13 @@ const host = () => {
 const sides = {};
 window.exportBench = {
   async env() {
-    const d = await doc('fish');
-    const codec = hasVideoEncoder() ? await chooseCodec(W, H, d.animation.fps) : null;
-    return { frames: frameCount(d.animation), codec: codec?.name ?? null, video: !!codec };
+    const d = await doc('fish'), fps = d.animation.fps;
+    const codecs = {};
+    for (const c of ['mp4', 'webm']) codecs[c] = hasVideoEncoder() ? (await chooseCodec(W, H, fps, c))?.name ?? null : null;
+    return { frames: frameCount(d.animation), codecs };
   },
-  // (a) whole exports: per-frame intervals and the total.
+  // (a) the frames drawn with no encoding: draw + 1-pixel read-back each.
   async drawFrames(name) {
-    // The same frames as an export, timed one by one: draw + 1-pixel read-back.
     const d = await doc(name), times = [];
     const it = renderFrames(d, { width: W, height: H });
     const t0 = performance.now();
@@ -69,17 +75,25 @@ window.exportBench = {
     }
     return { total: performance.now() - t0, times, count: times.length };
   },
-  async exportRun(kind, name) {
-    const d = await doc(name), stamps = [];
-    const onProgress = () => stamps.push(performance.now());
+  // The encoder alone: every frame drawn into a VideoFrame first (not timed), then encoded.
+  async encoderAlone(container, name) {
+    const d = await doc(name), fps = d.animation.fps, count = frameCount(d.animation);
+    const choice = await chooseCodec(W, H, fps, container);
+    const frames = [];
+    for await (const { index, canvas } of renderFrames(d, { width: W, height: H })) {
+      frames.push(new VideoFrame(canvas, { timestamp: Math.round((index * 1e6) / fps), duration: Math.round(1e6 / fps) }));
+    }
+    const source = (async function* () { for (let i = 0; i < frames.length; i++) yield { index: i, frame: frames[i] }; })();
     const t0 = performance.now();
-    const r = kind === 'video' ? await encodeVideo(d, { width: W, height: H, onProgress }) : await encodeFrames(d, { width: W, height: H, onProgress });
-    const total = performance.now() - t0;
-    // Progress comes in bursts (the encoder's output, PNGs settling 3 at a time): per frame is
-    // the time over each 10 consecutive reports / 10.
-    const times = [];
-    for (let i = 10; i < stamps.length; i++) times.push((stamps[i] - stamps[i - 10]) / 10);
-    return { total, times, count: r.frames, bytes: r.blob.size, codec: r.codec ?? 'PNG' };
+    const r = await encodeFrameSource(source, choice, { fps, count, ...(QUEUE ? { queue: QUEUE } : {}) });
+    return { total: performance.now() - t0, count, bytes: r.blob.size, codec: r.codec };
+  },
+  async exportRun(kind, name) {
+    const d = await doc(name), t0 = performance.now();
+    const opts = kind === 'gif' ? { width: 800, height: 600 } : { width: W, height: H };
+    const r = kind === 'mp4' || kind === 'webm' ? await encodeVideo(d, { ...opts, container: kind, ...(QUEUE ? { queue: QUEUE } : {}) })
+      : kind === 'gif' ? await encodeGif(d, opts) : kind === 'apng' ? await encodeApng(d, opts) : await encodeFrames(d, opts);
+    return { total: performance.now() - t0, count: r.frames, bytes: r.blob.size, codec: r.codec ?? kind };
   },
   // (b) player against lottie-web.
   async open(name) {
@@ -158,13 +172,20 @@ async function main() {
   const env = await page.evaluate(() => window.exportBench.env());
   const ua = await page.evaluate(() => navigator.userAgent);
 
-  // (a) Export speed: rounds of draw-only, frames, video (interleaved so all see the same load).
-  const runs = { draw: [], frames: [], video: [] };
-  await page.evaluate(() => window.exportBench.drawFrames('fish')); // warm-up: paths, caches
+  // (a) Export speed: rounds of every side, interleaved so that all see the same load.
+  const video = ['mp4', 'webm'].filter((c) => env.codecs[c]);
+  const runs = { draw: [], frames: [], apng: [], gif: [] };
+  for (const c of video) { runs[`${c}-alone`] = []; runs[`${c}-export`] = []; }
+  if (PARTS.has('export')) await page.evaluate(() => window.exportBench.drawFrames('fish')); // warm-up: paths, caches
   for (let r = 0; r < (PARTS.has('export') ? ROUNDS : 0); r++) {
-    runs.draw.push(await page.evaluate(() => window.exportBench.drawFrames('fish')));
+    for (const c of r % 2 ? [...video].reverse() : video) {
+      const pair = [['alone', () => page.evaluate((k) => window.exportBench.encoderAlone(k, 'fish'), c)], ['export', () => page.evaluate((k) => window.exportBench.exportRun(k, 'fish'), c)]];
+      for (const [side, go] of r % 2 ? pair.reverse() : pair) runs[`${c}-${side}`].push(await go());
+    }
+    runs.gif.push(await page.evaluate(() => window.exportBench.exportRun('gif', 'fish')));
+    runs.apng.push(await page.evaluate(() => window.exportBench.exportRun('apng', 'fish')));
     runs.frames.push(await page.evaluate(() => window.exportBench.exportRun('frames', 'fish')));
-    if (env.video) runs.video.push(await page.evaluate(() => window.exportBench.exportRun('video', 'fish')));
+    runs.draw.push(await page.evaluate(() => window.exportBench.drawFrames('fish')));
     console.error(`  export round ${r + 1}/${ROUNDS} done (${((Date.now() - start) / 1000).toFixed(0)} s)`);
   }
 
@@ -189,19 +210,26 @@ async function main() {
   const chrome = /Chrome\/([\d.]+)/.exec(ua)?.[1] ?? '?';
   console.log(`Export and player benchmark: 1280 x 720, headless Chromium ${chrome}${GPU ? ' with --enable-gpu' : ''}, ${ROUNDS} rounds.`);
   if (PARTS.has('export')) {
-    console.log(`\n(a) Export speed, fish (${env.frames} frames, Canvas2D back end as the app's 'auto' picks without a GPU). Per frame in ms (median / p95): drawing = draw + 1-pixel read-back of each frame; exports = the interval between progress reports. fps = frames / whole run (median over rounds).\n`);
-    console.log('| what | fps | per frame median | per frame p95 | per frame / drawing | encoding alone / drawing | output |');
+    const med = (rs) => median(rs.map((x) => x.total));
+    const sec = (x) => (x / 1000).toFixed(2);
+    console.log(`\n(a) Export speed, fish (${env.frames} frames), Canvas2D drawing as the app's 'auto' picks without a GPU; whole runs, medians of ${ROUNDS} rounds${process.env.BENCH_QUEUE ? `, encoder queue ${process.env.BENCH_QUEUE}` : ''}.\n`);
+    console.log('| video, 1280 x 720 | encoder alone (frames drawn before) | whole export | export / encoder alone | target ≤ 1.15 | export fps | file |');
     console.log('|---|---|---|---|---|---|---|');
-    const drawFps = median(runs.draw.map(fpsOf));
-    const row = (label, rs, extra) => {
-      const t = rs.flatMap((r) => r.times), f = median(rs.map(fpsOf)), per = 1000 / f, drawPer = 1000 / drawFps;
-      console.log(`| ${label} | ${f.toFixed(1)} | ${ms(median(t))} | ${ms(pct(t, 0.95))} | ${(per / drawPer).toFixed(2)}x | ${label.startsWith('Draw') ? '—' : `${((per - drawPer) / drawPer).toFixed(2)}x`} | ${extra} |`);
-    };
-    row('Drawing the frames, no encoding (the limit)', runs.draw, 'none');
-    row('Export frames (PNG zip)', runs.frames, `${(runs.frames[0].bytes / 1048576).toFixed(1)} MiB zip`);
-    if (env.video) row(`Export video (${runs.video[0].codec} WebM)`, runs.video, `${(runs.video[0].bytes / 1048576).toFixed(1)} MiB WebM`);
-    else console.log('| Export video | n/a: no VideoEncoder for VP9/VP8 here | | | | | |');
-    console.log(`\nTarget: encoding at most 2x the drawing time per frame ("encoding alone" = export per frame - drawing per frame, over drawing per frame; "per frame / drawing" is the whole export's).`);
+    for (const c of video) {
+      const a = med(runs[`${c}-alone`]), e = med(runs[`${c}-export`]), r0 = runs[`${c}-export`][0];
+      console.log(`| ${c === 'mp4' ? 'MP4' : 'WebM'} (${r0.codec}) | ${sec(a)} s | ${sec(e)} s | ${(e / a).toFixed(2)}x | ${e / a <= 1.15 ? 'met' : '**no**'} | ${((1000 * r0.count) / e).toFixed(1)} | ${(r0.bytes / 1048576).toFixed(1)} MiB |`);
+    }
+    if (video.length === 2) {
+      const m = med(runs['mp4-export']), w = med(runs['webm-export']);
+      console.log(`\nMP4 against VP9 WebM, whole exports: ${(w / m).toFixed(2)}x faster (target ≥ 2: ${w / m >= 2 ? 'met' : '**no**'}); encoders alone: ${(med(runs['webm-alone']) / med(runs['mp4-alone'])).toFixed(2)}x.`);
+    } else console.log(`\nOnly ${video.join(', ') || 'no video'} can be encoded here: the MP4 against VP9 comparison needs both.`);
+    console.log('\n| images | size | whole export | per frame | target | file |');
+    console.log('|---|---|---|---|---|---|');
+    const img = (label, size, rs, target) => console.log(`| ${label} | ${size} | ${sec(med(rs))} s | ${(med(rs) / rs[0].count).toFixed(1)} ms | ${target} | ${(rs[0].bytes / 1048576).toFixed(1)} MiB |`);
+    img('GIF (one palette, no dithering)', '800 x 600', runs.gif, med(runs.gif) < 10_000 ? '< 10 s: met' : '< 10 s: **no**');
+    img('Animated PNG', `${W} x ${H}`, runs.apng, '—');
+    img('PNG frames (zip)', `${W} x ${H}`, runs.frames, '—');
+    console.log(`| Drawing the frames, no encoding | ${W} x ${H} | ${sec(med(runs.draw))} s | ${(med(runs.draw) / runs.draw[0].count).toFixed(1)} ms | — | — |`);
   }
   if (PARTS.has('peer')) {
     console.log(`\n(b) The peer: our player against lottie-web's canvas renderer playing our Lottie export. Frame work = evaluate + draw + 1-pixel read-back, in ms; every frame of the animation.\n`);
