@@ -17,7 +17,7 @@
 //     getImageData. Every frame of the animation in order, the two sides interleaved in rounds.
 // Medians (and 95th percentiles) in ms; ratios of medians. A program, not a test: nothing asserts.
 import { fileURLToPath } from 'node:url';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { startServer } from '../scripts/serve.js';
 import { chromium } from 'playwright-core';
 import { findChromium, LAUNCH_ARGS } from '../tests/e2e/harness.js';
@@ -152,6 +152,37 @@ window.exportBench = {
 window.exportBenchReady = true;
 `;
 
+// CPU seconds of the browser's whole process tree (Linux /proc; null elsewhere): on a shared,
+// loaded machine the wall time mostly measures the wait for a core, the CPU time the work.
+function browserCpu() {
+  let stats;
+  try {
+    stats = new Map(readdirSync('/proc').filter((d) => /^\d+$/.test(d)).flatMap((d) => {
+      try {
+        const st = readFileSync(`/proc/${d}/stat`, 'utf8'), f = st.slice(st.lastIndexOf(')') + 2).split(' ');
+        return [[+d, { ppid: +f[1], cpu: (+f[11] + +f[12]) / 100 }]];
+      } catch { return []; }
+    }));
+  } catch { return null; }
+  const roots = [...stats].filter(([pid, s]) => s.ppid === process.pid && /chrom/.test(readFileSync(`/proc/${pid}/cmdline`, 'utf8'))).map(([pid]) => pid);
+  if (!roots.length) return null;
+  let sum = 0;
+  const todo = [...roots], seen = new Set();
+  while (todo.length) {
+    const p = todo.pop();
+    if (seen.has(p)) continue;
+    seen.add(p);
+    sum += stats.get(p)?.cpu ?? 0;
+    for (const [pid, st] of stats) if (st.ppid === p) todo.push(pid);
+  }
+  return sum;
+}
+/** Run `go` and add the browser's CPU seconds meanwhile to its result. */
+async function withCpu(go) {
+  const c0 = browserCpu(), r = await go(), c1 = browserCpu();
+  return { ...r, cpu: c0 === null || c1 === null ? null : c1 - c0 };
+}
+
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b), n = s.length; return n % 2 ? s[(n - 1) >> 1] : (s[n / 2 - 1] + s[n / 2]) / 2; };
 const pct = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
 const ms = (x) => x.toFixed(1).padStart(6);
@@ -180,12 +211,10 @@ async function main() {
   for (let r = 0; r < (PARTS.has('export') ? ROUNDS : 0); r++) {
     for (const c of r % 2 ? [...video].reverse() : video) {
       const pair = [['alone', () => page.evaluate((k) => window.exportBench.encoderAlone(k, 'fish'), c)], ['export', () => page.evaluate((k) => window.exportBench.exportRun(k, 'fish'), c)]];
-      for (const [side, go] of r % 2 ? pair.reverse() : pair) runs[`${c}-${side}`].push(await go());
+      for (const [side, go] of r % 2 ? pair.reverse() : pair) runs[`${c}-${side}`].push(await withCpu(go));
     }
-    runs.gif.push(await page.evaluate(() => window.exportBench.exportRun('gif', 'fish')));
-    runs.apng.push(await page.evaluate(() => window.exportBench.exportRun('apng', 'fish')));
-    runs.frames.push(await page.evaluate(() => window.exportBench.exportRun('frames', 'fish')));
-    runs.draw.push(await page.evaluate(() => window.exportBench.drawFrames('fish')));
+    for (const k of ['gif', 'apng', 'frames']) runs[k].push(await withCpu(() => page.evaluate((x) => window.exportBench.exportRun(x, 'fish'), k)));
+    runs.draw.push(await withCpu(() => page.evaluate(() => window.exportBench.drawFrames('fish'))));
     console.error(`  export round ${r + 1}/${ROUNDS} done (${((Date.now() - start) / 1000).toFixed(0)} s)`);
   }
 
@@ -211,25 +240,30 @@ async function main() {
   console.log(`Export and player benchmark: 1280 x 720, headless Chromium ${chrome}${GPU ? ' with --enable-gpu' : ''}, ${ROUNDS} rounds.`);
   if (PARTS.has('export')) {
     const med = (rs) => median(rs.map((x) => x.total));
+    const cpu = (rs) => (rs.every((x) => x.cpu !== null) ? median(rs.map((x) => x.cpu)) : null);
+    const cpuText = (rs) => (cpu(rs) === null ? '—' : `${cpu(rs).toFixed(2)} s`);
     const sec = (x) => (x / 1000).toFixed(2);
-    console.log(`\n(a) Export speed, fish (${env.frames} frames), Canvas2D drawing as the app's 'auto' picks without a GPU; whole runs, medians of ${ROUNDS} rounds${process.env.BENCH_QUEUE ? `, encoder queue ${process.env.BENCH_QUEUE}` : ''}.\n`);
-    console.log('| video, 1280 x 720 | encoder alone (frames drawn before) | whole export | export / encoder alone | target ≤ 1.15 | export fps | file |');
-    console.log('|---|---|---|---|---|---|---|');
+    const load = (() => { try { return readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' '); } catch { return '?'; } })();
+    console.log(`\n(a) Export speed, fish (${env.frames} frames), Canvas2D drawing as the app's 'auto' picks without a GPU; medians of ${ROUNDS} rounds${process.env.BENCH_QUEUE ? `, encoder queue ${process.env.BENCH_QUEUE}` : ''}; wall time, and the CPU time of the browser's processes meanwhile (load average at the end: ${load}).\n`);
+    console.log('| video, 1280 x 720 | encoder alone (frames drawn before) | whole export | export / encoder alone | target ≤ 1.15 | CPU: encoder alone | CPU: whole export | CPU export / alone | file |');
+    console.log('|---|---|---|---|---|---|---|---|---|');
     for (const c of video) {
-      const a = med(runs[`${c}-alone`]), e = med(runs[`${c}-export`]), r0 = runs[`${c}-export`][0];
-      console.log(`| ${c === 'mp4' ? 'MP4' : 'WebM'} (${r0.codec}) | ${sec(a)} s | ${sec(e)} s | ${(e / a).toFixed(2)}x | ${e / a <= 1.15 ? 'met' : '**no**'} | ${((1000 * r0.count) / e).toFixed(1)} | ${(r0.bytes / 1048576).toFixed(1)} MiB |`);
+      const A = runs[`${c}-alone`], E = runs[`${c}-export`], a = med(A), e = med(E);
+      const cr = cpu(A) && cpu(E) ? `${(cpu(E) / cpu(A)).toFixed(2)}x` : '—';
+      console.log(`| ${c === 'mp4' ? 'MP4' : 'WebM'} (${E[0].codec}) | ${sec(a)} s | ${sec(e)} s | ${(e / a).toFixed(2)}x | ${e / a <= 1.15 ? 'met' : '**no**'} | ${cpuText(A)} | ${cpuText(E)} | ${cr} | ${(E[0].bytes / 1048576).toFixed(1)} MiB |`);
     }
     if (video.length === 2) {
       const m = med(runs['mp4-export']), w = med(runs['webm-export']);
-      console.log(`\nMP4 against VP9 WebM, whole exports: ${(w / m).toFixed(2)}x faster (target ≥ 2: ${w / m >= 2 ? 'met' : '**no**'}); encoders alone: ${(med(runs['webm-alone']) / med(runs['mp4-alone'])).toFixed(2)}x.`);
+      const cr = cpu(runs['mp4-export']) ? ` (CPU time: ${(cpu(runs['webm-export']) / cpu(runs['mp4-export'])).toFixed(2)}x)` : '';
+      console.log(`\nMP4 against VP9 WebM, whole exports: ${(w / m).toFixed(2)}x faster${cr} (target ≥ 2: ${w / m >= 2 ? 'met' : '**no**'}); encoders alone: ${(med(runs['webm-alone']) / med(runs['mp4-alone'])).toFixed(2)}x.`);
     } else console.log(`\nOnly ${video.join(', ') || 'no video'} can be encoded here: the MP4 against VP9 comparison needs both.`);
-    console.log('\n| images | size | whole export | per frame | target | file |');
-    console.log('|---|---|---|---|---|---|');
-    const img = (label, size, rs, target) => console.log(`| ${label} | ${size} | ${sec(med(rs))} s | ${(med(rs) / rs[0].count).toFixed(1)} ms | ${target} | ${(rs[0].bytes / 1048576).toFixed(1)} MiB |`);
+    console.log('\n| images | size | whole export | per frame | target | CPU time | file |');
+    console.log('|---|---|---|---|---|---|---|');
+    const img = (label, size, rs, target) => console.log(`| ${label} | ${size} | ${sec(med(rs))} s | ${(med(rs) / rs[0].count).toFixed(1)} ms | ${target} | ${cpuText(rs)} | ${rs[0].bytes ? `${(rs[0].bytes / 1048576).toFixed(1)} MiB` : '—'} |`);
     img('GIF (one palette, no dithering)', '800 x 600', runs.gif, med(runs.gif) < 10_000 ? '< 10 s: met' : '< 10 s: **no**');
     img('Animated PNG', `${W} x ${H}`, runs.apng, '—');
     img('PNG frames (zip)', `${W} x ${H}`, runs.frames, '—');
-    console.log(`| Drawing the frames, no encoding | ${W} x ${H} | ${sec(med(runs.draw))} s | ${(med(runs.draw) / runs.draw[0].count).toFixed(1)} ms | — | — |`);
+    img('Drawing the frames, no encoding', `${W} x ${H}`, runs.draw, '—');
   }
   if (PARTS.has('peer')) {
     console.log(`\n(b) The peer: our player against lottie-web's canvas renderer playing our Lottie export. Frame work = evaluate + draw + 1-pixel read-back, in ms; every frame of the animation.\n`);

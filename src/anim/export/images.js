@@ -10,8 +10,7 @@
 import { renderFrames, frameCount, abortError, nextTask } from './frames.js';
 import { withFps } from './rate.js';
 import { createBlobStore } from './blobstore.js';
-import { createHistogram, addPixels, medianCut, createMapper } from './quantize.js';
-import { createGifEncoder } from './gif.js';
+import { createGifWork } from './gif-work.js';
 import { createApngWriter } from './apng.js';
 import { sheetLayout, sheetProblem, cellOf, sheetAtlas } from './sprites.js';
 import { createZipWriter } from './zip.js';
@@ -51,34 +50,32 @@ function pngOf(canvas) {
 }
 const bytesOf = async (blob) => new Uint8Array(await blob.arrayBuffer());
 
-/** { blob, frames, colours, transparent } of an animated GIF; dither: 'none' | 'ordered' | 'floyd-steinberg'. */
+/**
+ * { blob, frames, colours, transparent } of an animated GIF; dither: 'none' | 'ordered' |
+ * 'floyd-steinberg'. Two passes over the frames (gif-work.js): first their colours, drawn at half
+ * size (the same fills, a quarter of the pixels to draw and read back), then each frame.
+ * (The work in a worker while the page drew the next frame was tried: on this loaded 2-core
+ * machine it took a quarter more CPU time and was slower, 12-17 s against 9-13 s at 800 x 600.)
+ */
 export async function encodeGif(doc, { width, height, fps = doc.animation.fps, dither = 'none', backend = 'canvas2d', signal = null, onProgress = null } = {}) {
   const d = withFps(doc, fps), count = frameCount(d.animation);
-  // Pass 1: the colours of every frame, drawn at half size (the same fills, a quarter of the
-  // pixels to draw and read back: the read-back is most of a frame's cost here).
-  const hist = createHistogram();
+  const work = createGifWork({ width, height, fps, loop: d.animation.loop !== false, dither, transparent: doc.scene.background === 'none' });
   const small = { width: Math.max(1, Math.round(width / 2)), height: Math.max(1, Math.round(height / 2)) };
   for await (const { index, rgba } of pixelFrames(d, { ...small, backend, signal })) {
-    addPixels(hist, rgba);
+    work.colours(rgba);
     onProgress?.(index + 1, count, 'palette');
     await nextTask();
   }
-  const transparent = hist.transparent > 0 || doc.scene.background === 'none';
-  const palette = medianCut(hist, 255);
-  const mapper = createMapper(palette);
-  const gif = createGifEncoder({ width, height, palette, fps, loop: d.animation.loop !== false, transparent });
+  const { colours, transparent } = work.palette();
   const store = createBlobStore();
-  const indices = new Uint8Array(width * height);
-  // Pass 2: map, difference (gif.js), compress.
   for await (const { index, rgba } of pixelFrames(d, { width, height, backend, signal })) {
-    mapper.map(rgba, width, height, { dither, transparent: gif.transparentIndex, out: indices });
-    for (const part of gif.add(indices)) store.push(part);
+    for (const part of work.frame(rgba)) store.push(part);
     onProgress?.(index + 1, count, 'frames');
     await nextTask();
   }
   if (signal?.aborted) throw abortError(signal);
-  for (const part of gif.finish()) store.push(part);
-  return { blob: new Blob(store.parts(), { type: 'image/gif' }), frames: count, colours: palette.length / 3, transparent };
+  for (const part of work.finish()) store.push(part);
+  return { blob: new Blob(store.parts(), { type: 'image/gif' }), frames: count, colours, transparent };
 }
 
 /** { blob, frames } of an animated PNG (full colour and alpha; loops as the document does). */

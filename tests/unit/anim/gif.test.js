@@ -11,6 +11,7 @@ import { join } from 'node:path';
 import { lzwEncode, subBlocks } from '../../../src/anim/export/lzw.js';
 import { createHistogram, addPixels, medianCut, nearest, createMapper, bayer } from '../../../src/anim/export/quantize.js';
 import { createGifEncoder, gifDelays, tableBits } from '../../../src/anim/export/gif.js';
+import { createGifWork } from '../../../src/anim/export/gif-work.js';
 import { rng } from '../helpers.js';
 import { probe, decodeErrors, ffmpegFrame } from '../../media.js';
 
@@ -279,3 +280,48 @@ describe('GIF files', () => {
     assert.throws(() => createGifEncoder({ width: 2, height: 2, palette: PAL, fps: 30 }).add(new Uint8Array(3)), /4 pixels/);
   });
 });
+
+// The export's GIF work (gif-work.js) on RGBA frames: a first pass of colours at half size, then
+// every frame. Few colours, each in its own 5-bit bin, so the palette holds them exactly and the
+// decoded frames must equal the input to the byte.
+describe('GIF work: RGBA frames to a file', () => {
+  const W = 24, H = 10, COLOURS = [[14, 116, 144], [250, 204, 21], [220, 38, 38], [30, 30, 30]];
+  const rgbaFrames = (n, w, h, { clear = false } = {}) => Array.from({ length: n }, (_, i) => {
+    const out = new Uint8Array(w * h * 4);
+    for (let p = 0; p < w * h; p++) {
+      const x = p % w, y = (p / w) | 0;
+      const inSquare = x >= (i * 2) % (w - 4) && x < ((i * 2) % (w - 4)) + 4 && y >= 2 && y < 6;
+      if (inSquare) out.set([...COLOURS[1 + (i % 3)], 255], 4 * p);
+      else if (!clear) out.set([...COLOURS[0], 255], 4 * p);
+    }
+    return out;
+  });
+  const run = (frames, small, options) => {
+    const work = createGifWork({ width: W, height: H, fps: 20, ...options });
+    for (const f of small) work.colours(f);
+    const pal = work.palette();
+    const parts = frames.flatMap((f) => work.frame(f));
+    parts.push(...work.finish());
+    return { pal, gif: decodeGif(Uint8Array.from(Buffer.concat(parts))) };
+  };
+  test('opaque: the palette of the colours seen, every frame decoded exactly, delays of 1/20 s', () => {
+    const frames = rgbaFrames(9, W, H);
+    const { pal, gif } = run(frames, rgbaFrames(9, W / 2, H / 2), {});
+    assert.deepEqual(pal, { colours: 4, transparent: false });
+    assert.equal(gif.frames.length, 9);
+    gif.frames.forEach((f, i) => assert.deepEqual([...f.rgba], [...frames[i]], `frame ${i}`));
+    assert.deepEqual(gif.frames.map((f) => f.delay), gifDelays(9, 20));
+    assert.equal(gif.loop, 0);
+  });
+  test('transparent pixels make a transparent GIF; a scene said to be transparent is one even when opaque', () => {
+    const frames = rgbaFrames(5, W, H, { clear: true });
+    const { pal, gif } = run(frames, rgbaFrames(5, W / 2, H / 2, { clear: true }), { loop: false });
+    assert.equal(pal.transparent, true);
+    assert.equal(gif.loop, null);
+    gif.frames.forEach((f, i) => assert.deepEqual([...f.rgba], [...frames[i]], `frame ${i}: clear stays clear`));
+    const opaque = run(rgbaFrames(3, W, H), rgbaFrames(3, W / 2, H / 2), { transparent: true });
+    assert.equal(opaque.pal.transparent, true);
+    assert.ok(opaque.gif.frames.every((f) => f.disposal === 2));
+  });
+});
+
