@@ -75,6 +75,11 @@ export const EXPORT_KINDS = Object.freeze({
   lottie: { ending: '.lottie.json' },
   'animated-svg': { ending: '.animated.svg' },
   webpage: { ending: '.html' },
+  mp4: { ending: '.mp4' },
+  gif: { ending: '.gif' },
+  apng: { ending: '.animated.png' },
+  sprites: { ending: '.sprites.zip' },
+  dotlottie: { ending: '.lottie' },
 });
 
 /** A name as a file name's stem: what file systems refuse becomes a space; at most 100 characters. */

@@ -13,8 +13,9 @@
 //   installFormatExports(editor, { animator, toasts, renderer? })
 import { sharedExportDialog } from './dialog.js';
 import { download } from '../files.js';
-import { nameFromLabel } from './install.js';
-import { frameCount, outputSize, fileBase } from '../../anim/export/frames.js';
+import { exportFileName, fileStem } from '../files-plan.js';
+import { documentName } from '../../doc/name.js';
+import { frameCount, outputSize } from '../../anim/export/frames.js';
 import { rateChoices, withFps } from '../../anim/export/rate.js';
 import { chooseMp4OrWebm, encodeVideo, recordVideo, hasVideoEncoder, containerOf } from '../../anim/export/video.js';
 import { encodeGif, encodeApng, encodeSpriteSheet, spriteSheetPlan } from '../../anim/export/images.js';
@@ -40,19 +41,10 @@ const DITHERS = [
   { value: 'floyd-steinberg', label: 'Floyd–Steinberg' },
 ];
 
-/** The document's name for file names, followed through every open (as the video export names it). */
-function trackName(editor) {
-  const state = { name: 'animation' };
-  editor.on((what) => {
-    if (!what.loaded) return;
-    const labels = editor.history.labels?.past ?? [];
-    state.name = fileBase(nameFromLabel(labels[labels.length - 1]));
-  });
-  return state;
-}
+/** The stem of every file an export writes: the document's name (files-plan.js, as every export is named). */
+const stemOf = (doc) => fileStem(documentName(doc));
 
 export function installFormatExports(editor, { animator, toasts, renderer = null } = {}) {
-  const named = trackName(editor);
   const ui = sharedExportDialog(document.body);
   const say = (text, level = 'info', options) => (toasts ? toasts.show(text, level, options) : editor.notify(text, level));
   const remembered = {}; // per format: the last { scale, fps, dither }
@@ -60,7 +52,7 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
 
   // Where the dialog's facts come from, per format: the file, the format line, notes, blocked sizes.
   async function settings(kind, doc) {
-    const f = FORMATS[kind], scene = doc.scene, anim = doc.animation, name = named.name;
+    const f = FORMATS[kind], scene = doc.scene, anim = doc.animation, name = stemOf(doc);
     const sizeAt = (s) => outputSize(scene, s, { even: !!f.even });
     const scales = f.scales.map((s) => ({ scale: s, ...sizeAt(s) })).filter((s) => Math.max(s.width, s.height) <= MAX_SIDE);
     const rates = rateChoices(anim.fps, { max: f.maxFps ?? Infinity });
@@ -75,7 +67,7 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
       const count = frameCount(withFps(doc, fps).animation);
       const rows = [['Frames', `${count} (${seconds(count / fps)}${anim.loop !== false ? ', loops' : ', plays once'})`]];
       const notes = [], disabled = [];
-      let file = `${name}.${kind === 'gif' ? 'gif' : kind === 'apng' ? 'animated.png' : 'sprites.zip'}`;
+      let file = exportFileName(doc, kind);
       if (kind === 'mp4') {
         const c = codecs.get(`${scale}@${fps}`);
         if (c?.container === 'mp4') rows.push(['Format', `MP4 video (H.264, ${c.profile} profile)`]);
@@ -86,7 +78,7 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
           rows.push(['Format', 'WebM video (recorded)']);
           notes.push({ level: 'warn', text: 'This browser has no WebCodecs encoder: the video is recorded in real time as WebM, so frames may drop and the file may not seek.' });
         }
-        file = `${name}.${c?.container === 'mp4' ? 'mp4' : 'webm'}`;
+        file = exportFileName(doc, c?.container === 'mp4' ? 'mp4' : 'video');
         if (scene.background === 'none') notes.push({ text: 'The scene has no background: video has no transparency, so it shows black there. Animated PNG keeps it transparent.' });
       } else if (kind === 'gif') {
         rows.push(['Format', 'GIF, one palette of up to 255 colours']);
@@ -148,7 +140,7 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
         result = await encodeApng(doc, options);
         what = 'animated PNG';
       } else {
-        result = await encodeSpriteSheet(doc, { ...options, name: named.name, scale: width / doc.scene.width });
+        result = await encodeSpriteSheet(doc, { ...options, name: stemOf(doc), scale: width / doc.scene.width });
         what = `a ${result.layout.columns} × ${result.layout.rows} grid on ${px(result.layout.width)} × ${px(result.layout.height)} px with its atlas`;
       }
       if (controller.signal.aborted) throw new DOMException('cancelled', 'AbortError');
@@ -171,7 +163,7 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
 
   // dotLottie: nothing to choose (vector), so no dialog; what Lottie cannot hold exactly is listed.
   async function exportLottieZip() {
-    const doc = editor.doc, name = named.name, file = `${name}.lottie`;
+    const doc = editor.doc, name = stemOf(doc), file = exportFileName(doc, 'dotlottie');
     try {
       const { chunks, notes } = await exportDotLottie(doc, { name });
       download(new Blob(chunks, { type: 'application/zip' }), file);

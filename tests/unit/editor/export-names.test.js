@@ -13,6 +13,7 @@ describe('exportFileName: one name for every export', () => {
     const table = {
       png: 'fish.png', svg: 'fish.svg', json: 'fish.spline.json', video: 'fish.webm', frames: 'fish.zip',
       lottie: 'fish.lottie.json', 'animated-svg': 'fish.animated.svg', webpage: 'fish.html',
+      mp4: 'fish.mp4', gif: 'fish.gif', apng: 'fish.animated.png', sprites: 'fish.sprites.zip', dotlottie: 'fish.lottie',
     };
     assert.deepEqual(Object.keys(table).sort(), Object.keys(EXPORT_KINDS).sort(), 'the table covers every kind');
     for (const [kind, name] of Object.entries(table)) assert.equal(exportFileName(fish, kind), name, kind);
@@ -36,7 +37,7 @@ describe('exportFileName: one name for every export', () => {
     assert.equal(exportFileName({ name: 'Ünïcode 鱼' }, 'svg'), 'Ünïcode 鱼.svg');
   });
   test('an unknown kind is an error, not a silent "undefined" ending', () => {
-    assert.throws(() => exportFileName(fish, 'gif'), /unknown export kind "gif"/);
+    assert.throws(() => exportFileName(fish, 'tiff'), /unknown export kind "tiff"/);
   });
   test('a file name gives the document name without folders and its extension', () => {
     assert.equal(baseName('/home/x/drawing.spline.json'), 'drawing');
