@@ -9,10 +9,11 @@
 import { CURVE_TYPES, CURVE_CONTINUITY, CURVE_SMOOTH, curveKind } from '../splines/kinds.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import {
-  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean, readPoint,
+  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean,
 } from './readers.js';
 import { readStyle } from './readstyle.js';
 import { readReference } from './readreference.js';
+import { readKeys } from './readkeys.js';
 import { readSceneAndAnimation, DEFAULT_ANIMATION } from './scene.js';
 import { readDocumentName } from './name.js';
 
@@ -146,8 +147,9 @@ function utf8Length(text) {
 
 function readDocument(raw) {
   const curves = readCurves(own(raw, 'curves'));
-  const curveIds = new Set();
-  for (const c of curves) curveIds.add(c.id);
+  // Tracks refer to curves by id; a shape track also reads its curve's type and key count.
+  const curveIds = new Map();
+  for (const c of curves) curveIds.set(c.id, c);
   const { scene, animation } = readSceneAndAnimation(own(raw, 'scene'), own(raw, 'animation'), curveIds);
   const doc = { format: FORMAT, version: VERSION };
   // The document's name (optional): what the title bar shows and exports are named after.
@@ -216,40 +218,4 @@ function readCurve(c, id, index) {
     keys: readKeys(own(c, 'keys'), type),
     style: readStyle(own(c, 'style')),
   });
-}
-
-function readKeys(keys, type) {
-  if (keys === undefined) fail('keys', 'missing; expected an array of at least 1 key');
-  if (!Array.isArray(keys)) fail('keys', 'expected an array of at least 1 key');
-  const n = keys.length;
-  if (n === 0) fail('keys', 'expected at least 1 key');
-  if (n > LIMITS.maxKeys) fail('keys', `${n} keys, more than the limit of ${LIMITS.maxKeys}`);
-  const kind = curveKind(type);
-  const allowed = kind.continuityIds, fallback = kind.smooth, handles = kind.handles;
-  const out = new Array(n);
-  for (let i = 0; i < n; i++) {
-    try {
-      out[i] = readKey(keys[i], type, handles, allowed, fallback);
-    } catch (error) {
-      throw within(`keys[${i}]`, error);
-    }
-  }
-  return out;
-}
-
-/** handles: the kind's (null: none; 'points': absolute positions, bezier; 'rates': hermite). */
-function readKey(k, type, handles, allowed, fallback) {
-  if (!isRecord(k)) fail('', 'expected an object');
-  const p = readPoint(own(k, 'p'), 'p');
-  let continuity = own(k, 'continuity');
-  if (continuity === undefined) continuity = fallback;
-  else if (!allowed.includes(continuity)) fail('continuity', `expected one of ${list(allowed)} for a ${type} curve`);
-  if (handles === null) return { p, continuity };
-  const a = own(k, 'in'), b = own(k, 'out');
-  return {
-    p,
-    in: a !== undefined ? readPoint(a, 'in') : handles === 'points' ? [p[0], p[1]] : [0, 0],
-    out: b !== undefined ? readPoint(b, 'out') : handles === 'points' ? [p[0], p[1]] : [0, 0],
-    continuity,
-  };
 }

@@ -11,8 +11,11 @@ import {
 } from './readers.js';
 import { readColourValue } from './readstyle.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
+import { CURVE_CHANNELS, readShapes, withShapeValues } from './readshapes.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
+/** Channels of a curve rather than a node (a track of one names its `curve`): readshapes.js. */
+export { CURVE_CHANNELS };
 /** Allowed key continuities per track type; the key order is the order of track types. */
 export { TRACK_CONTINUITY, TRACK_TYPES };
 export const DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
@@ -34,12 +37,15 @@ export const DEFAULT_SCENE = Object.freeze({ width: 1280, height: 720, backgroun
  * throws DocumentError with paths such as `animation.tracks[2].keys[1].time`.
  */
 export function checkAnimation(doc) {
-  const curveIds = new Set();
-  for (const c of own(doc, 'curves') ?? []) curveIds.add(c.id);
+  const curveIds = new Map();
+  for (const c of own(doc, 'curves') ?? []) curveIds.set(c.id, c);
   return readSceneAndAnimation(own(doc, 'scene'), own(doc, 'animation'), curveIds);
 }
 
-/** { scene, animation } from raw values; `curveIds` is the Set of the document's curve ids. */
+/**
+ * { scene, animation } from raw values; `curveIds` is a Map of the document's curves by id (read
+ * already: a shape track checks its keys against its curve's type and key count).
+ */
 export function readSceneAndAnimation(rawScene, rawAnimation, curveIds) {
   const scene = section(rawScene, 'scene', (s) => readScene(s, curveIds));
   const nodeIds = new Set();
@@ -236,10 +242,12 @@ function readTracks(v, nodeIds, curveIds) {
     } catch (error) {
       throw within(`tracks[${i}]`, error);
     }
-    const slot = `${track.node}\n${track.channel}`;
+    const onCurve = track.node === undefined;
+    const slot = onCurve ? `\u0000${track.curve}\n${track.channel}` : `${track.node}\n${track.channel}`;
     const other = taken.get(slot);
     if (other !== undefined) {
-      fail(`tracks[${i}].channel`, `node ${quote(track.node)} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
+      const owner = onCurve ? `curve ${quote(track.curve)}` : `node ${quote(track.node)}`;
+      fail(`tracks[${i}].channel`, `${owner} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
     }
     taken.set(slot, i);
     return track;
@@ -258,26 +266,44 @@ function oneOf(v, path, values, fallback, what = '') {
 }
 
 function readTrack(t, id, nodeIds, curveIds) {
+  // A curve's channel (its shape) names the curve it animates, and no node.
+  if (CURVE_CHANNELS.includes(own(t, 'channel'))) return readCurveTrack(t, id, curveIds);
   const node = readRef(own(t, 'node'), 'node', nodeIds, 'node');
-  const channel = oneOf(own(t, 'channel'), 'channel', CHANNELS);
-  const type = oneOf(own(t, 'type'), 'type', TRACK_TYPES, DEFAULT_TRACK_TYPE);
-  const extrapolate = oneOf(own(t, 'extrapolate'), 'extrapolate', EXTRAPOLATIONS, 'hold');
-  const track = { id, node, channel, type, extrapolate };
+  const channel = oneOf(own(t, 'channel'), 'channel', [...CHANNELS, ...CURVE_CHANNELS]);
+  const track = { id, node, channel, ...readTiming(t) };
   // Kept only when not the default, and only on the types they shape (dropped on the others).
-  if (TIMED_TYPES.includes(type)) {
-    const timing = oneOf(own(t, 'timing'), 'timing', TIMINGS, 'time', ` for a ${type} track`);
-    if (timing !== 'time') track.timing = timing;
-  }
-  if (PARAMETERIZED_TYPES.includes(type)) {
-    const p = oneOf(own(t, 'parameterization'), 'parameterization', PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
-    if (p !== DEFAULT_PARAMETERIZATION) track.parameterization = p;
-  }
   if (channel === 'path') {
     track.curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', '; a path track needs the id of the curve it follows');
     track.orient = readBoolean(own(t, 'orient'), 'orient');
     track.offset = pointOr(own(t, 'offset'), 'offset', 0);
   }
-  track.keys = readTrackKeys(own(t, 'keys'), type);
+  track.keys = readTrackKeys(own(t, 'keys'), track.type);
+  return track;
+}
+
+/** type, extrapolate and the settings of the type (kept only when not the default, only on the types they shape). */
+function readTiming(t) {
+  const type = oneOf(own(t, 'type'), 'type', TRACK_TYPES, DEFAULT_TRACK_TYPE);
+  const out = { type, extrapolate: oneOf(own(t, 'extrapolate'), 'extrapolate', EXTRAPOLATIONS, 'hold') };
+  if (TIMED_TYPES.includes(type)) {
+    const timing = oneOf(own(t, 'timing'), 'timing', TIMINGS, 'time', ` for a ${type} track`);
+    if (timing !== 'time') out.timing = timing;
+  }
+  if (PARAMETERIZED_TYPES.includes(type)) {
+    const p = oneOf(own(t, 'parameterization'), 'parameterization', PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
+    if (p !== DEFAULT_PARAMETERIZATION) out.parameterization = p;
+  }
+  return out;
+}
+
+/** A track of a curve's channel: { id, curve, channel, type, extrapolate, ..., keys } (readshapes.js). */
+function readCurveTrack(t, id, curveIds) {
+  const channel = own(t, 'channel');
+  if (own(t, 'node') !== undefined) fail('node', `a ${JSON.stringify(channel)} track animates a curve: it names its "curve", not a node`);
+  const curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', `; a ${channel} track needs the id of the curve it animates`);
+  const track = { id, curve, channel, ...readTiming(t) };
+  const raw = withShapeValues(own(t, 'keys'));
+  track.keys = readShapes(readTrackKeys(raw, track.type), raw, curveIds.get(curve));
   return track;
 }
 
