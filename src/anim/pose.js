@@ -14,6 +14,7 @@ import { compose, multiply, apply } from './matrix.js';
 import { compile } from '../splines/segments.js';
 import { lengthTable, uAtLength } from '../splines/measure.js';
 import { pointAt, tangentAt } from '../splines/evaluate.js';
+import { curveAt } from './shapes.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
@@ -166,7 +167,9 @@ function localPose(doc, node, bound, time) {
   const scale = [value(node, bound, 3, time), value(node, bound, 4, time)];
   const o = value(node, bound, 5, time), opacity = o < 0 ? 0 : o > 1 ? 1 : o;
   const path = bound === null ? null : bound[PATH];
-  const curve = path === null ? undefined : curveOf(doc, path.track.curve);
+  // A path that morphs (a shape track) is followed as it is at this time.
+  const followed = path === null ? undefined : curveOf(doc, path.track.curve);
+  const curve = followed && curveAt(doc, followed, time);
   if (curve && curve.keys?.length) {
     const { point, angle } = pathPoint(curve, evaluateAt(path.c, time, path.mode));
     const offset = path.track.offset ?? ORIGIN;
@@ -182,9 +185,16 @@ function put(out, id, entry) {
   else out[id] = entry;
 }
 
+// The time a pose is of, kept on it out of sight of its node ids (a symbol, not enumerable), so
+// that what draws a pose draws every curve as it is at that time too (frame.js).
+const POSE_TIME = Symbol('time');
+
+/** The time poseAt made a pose for, or undefined. */
+export const poseTime = (pose) => pose?.[POSE_TIME];
+
 /**
  * Every node at `time`: { [nodeId]: { translate: [x, y], rotate, scale: [sx, sy], opacity,
- * matrix, alpha, visible } }, `matrix` the world matrix [a, b, c, d, e, f].
+ * matrix, alpha, visible } }, `matrix` the world matrix [a, b, c, d, e, f]; poseTime(pose) is `time`.
  */
 export function poseAt(doc, time) {
   const scene = sceneOf(doc), { nodes, parent, order } = scene, bind = bindingsOf(doc, scene);
@@ -201,6 +211,7 @@ export function poseAt(doc, time) {
     world[k] = entry;
     put(out, node.id, entry);
   }
+  Object.defineProperty(out, POSE_TIME, { value: time });
   return out;
 }
 

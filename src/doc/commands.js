@@ -6,7 +6,8 @@ import {
   insertKey, setContinuity, reverse, moveKey, moveHandle, convert, convertSteps,
 } from '../splines/index.js';
 import { shapeDistance, shapeDistanceSteps } from '../splines/distance.js';
-import { translateKeys } from '../splines/edit.js';
+import { translateKeys, translateKey } from '../splines/edit.js';
+import { mapShapes, copyShapeTrack, shapeTrackFor } from './shapekeys.js';
 import { makeCurve, newCurveId, LimitError, curvesOver } from './document.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 
@@ -57,6 +58,13 @@ export function reorderCurve(doc, id, to) {
  * another type, or an unknown one, is refused with a RangeError that says why.
  */
 export function setCurveProps(doc, id, props) {
+  const c0 = curveById(doc, id);
+  // Opening or closing is structural: every shape key opens or closes alike (a Hermite key's closing rates).
+  if (c0 && 'closed' in props && !!props.closed !== !!c0.closed && shapeTrackFor(doc, id)) {
+    const closed = !!props.closed;
+    const shut = (c) => ({ ...c, closed, keys: closed && c.type === 'hermite' ? closingRates(c.keys) : c.keys });
+    doc = mapShapes(doc, id, shut(c0), (c) => ({ curve: shut(c) })).doc;
+  }
   return updateCurve(doc, id, (c) => {
     const next = { ...c };
     if ('parameterization' in props) {
@@ -128,7 +136,16 @@ export function* convertCurveSteps(doc, id, type) {
     while (!(s = measure.next()).done) yield 0.9 + 0.1 * s.value;
     deviation = s.value;
   }
-  return { doc: updateCurve(doc, id, () => curve), exact, deviation };
+  // Every shape key is converted too (exactly where the conversion of the curve is; a fit otherwise).
+  let shaped = { doc, deviation: 0 };
+  if (shapeTrackFor(doc, id)) {
+    yield 0.95;
+    shaped = mapShapes(doc, id, curve, (sc) => {
+      const r = convert(sc, type);
+      return { curve: r.curve, deviation: r.exact ? 0 : shapeDistance(sc, r.curve) };
+    });
+  }
+  return { doc: updateCurve(shaped.doc, id, () => curve), exact: exact && shaped.deviation === 0, deviation: Math.max(deviation, shaped.deviation) };
 }
 
 /** Move keys `indices` of curve `id` by delta (Bezier handles travel with their keys). */
@@ -197,11 +214,30 @@ export function insertKeyAt(doc, id, u) {
   const c = curveById(doc, id);
   const r = insertKey(c, u);
   if (r.refused) return { doc, index: r.index, exact: true, refused: true, deviation: 0 };
-  return { doc: updateCurve(doc, id, () => r.curve), index: r.index, exact: r.exact, refused: false, deviation: r.deviation };
+  // A curve with shape keys gets the key in every shape, at the same u (the same segment and t):
+  // exact subdivision for Bezier and Hermite, the closest fit for the others.
+  const shaped = mapShapes(doc, id, r.curve, (sc) => {
+    const q = insertKey(sc, u, { force: true });
+    if (q.refused || q.index !== r.index) throw new RangeError(`"${c.name}" has shape keys, and a key cannot go at the same place in every one of them here`);
+    return q;
+  });
+  const deviation = Math.max(r.deviation, shaped.deviation);
+  return { doc: updateCurve(shaped.doc, id, () => r.curve), index: r.index, exact: r.exact && shaped.deviation === 0, refused: false, deviation };
 }
 
 /** Add a key at the end (or, with atStart, the start) of a curve: { doc, index }. */
 export function appendKey(doc, id, key, atStart = false) {
+  const c = curveById(doc, id);
+  // With shape keys, each shape gets the key where it stands from that shape's end key.
+  if (c && shapeTrackFor(doc, id)) {
+    const end = atStart ? c.keys[0] : c.keys[c.keys.length - 1];
+    const expect = { ...c, keys: atStart ? [key, ...c.keys] : [...c.keys, key] };
+    doc = mapShapes(doc, id, expect, (sc) => {
+      const e = atStart ? sc.keys[0] : sc.keys[sc.keys.length - 1];
+      const k = translateKey(sc.type, key, [e.p[0] - end.p[0], e.p[1] - end.p[1]]);
+      return { curve: { ...sc, keys: atStart ? [k, ...sc.keys] : [...sc.keys, k] } };
+    }).doc;
+  }
   let index = 0;
   const next = updateCurve(doc, id, (c) => {
     index = atStart ? 0 : c.keys.length;
@@ -220,10 +256,15 @@ export function deleteKeys(doc, id, indices) {
   const drop = new Set(indices);
   const keys = c.keys.filter((_, i) => !drop.has(i));
   if (keys.length < 2) return { doc: removeCurve(doc, id), removedCurve: true };
-  return { doc: updateCurve(doc, id, () => ({ ...c, keys })), removedCurve: false };
+  const shaped = mapShapes(doc, id, { ...c, keys }, (sc) => ({ curve: { ...sc, keys: sc.keys.filter((_, i) => !drop.has(i)) } })).doc;
+  return { doc: updateCurve(shaped, id, () => ({ ...c, keys })), removedCurve: false };
 }
 
-export const reverseCurve = (doc, id) => updateCurve(doc, id, (c) => reverse(c));
+export function reverseCurve(doc, id) {
+  const c = curveById(doc, id);
+  const shaped = c ? mapShapes(doc, id, reverse(c), (sc) => ({ curve: reverse(sc) })).doc : doc;
+  return updateCurve(shaped, id, (x) => reverse(x));
+}
 
 /** A new curve from scratch (fresh id and name). */
 export function createCurve(doc, spec) {
@@ -250,6 +291,8 @@ export function duplicateCurve(doc, id, offset = [10, 10]) {
   const { keys } = translateKeys(c, c.keys.keys(), offset);
   const copy = { ...c, id: newCurveId(doc), name: `${c.name} copy`.slice(0, 200), keys };
   let next = addCurve(doc, copy, i + 1);
+  // The copy moves as the original does: its shape keys are copied, offset alike.
+  next = copyShapeTrack(next, id, copy.id, (shape) => translateKeys({ ...c, keys: shape }, shape.keys(), offset).keys);
   const node = nodeOfCurve(doc, id);
   if (node) {
     const curves = node.shape.curves.slice();

@@ -147,7 +147,8 @@ export function detachCurves(doc, curveIds) {
   if (!doc.scene || !doc.animation) return doc;
   const ids = curveIds instanceof Set ? curveIds : new Set(curveIds);
   const nodes = releaseCurves(doc.scene.nodes, ids);
-  const tracks = doc.animation.tracks.filter((t) => !(t.channel === 'path' && ids.has(t.curve)));
+  // Path tracks that follow a removed curve go, and the shape track that animates it.
+  const tracks = doc.animation.tracks.filter((t) => !((t.channel === 'path' || t.channel === 'shape') && ids.has(t.curve)));
   let out = doc;
   if (nodes !== doc.scene.nodes) out = withNodes(out, nodes);
   if (tracks.length !== doc.animation.tracks.length) out = withTracks(out, tracks);

@@ -13,17 +13,24 @@ import { deleteKeepingShape as deleteKeysKeepingShape } from '../splines/keepsha
 import { curveById, curveIndex, updateCurve, removeCurve, setCurveProps, shapeDistance } from './commands.js';
 import { newCurveId, curvesOver } from './document.js';
 import { nodeOfCurve } from './nodes.js';
+import { mapShapes, shapeTrackFor } from './shapekeys.js';
 
 const need = (doc, id) => {
   const c = curveById(doc, id);
   if (!c) throw new RangeError(`there is no curve ${JSON.stringify(id)}`);
   return c;
 };
+// Break and join change which keys a curve has in ways its shape keys cannot follow alike.
+const unshaped = (doc, id, what) => {
+  const c = curveById(doc, id);
+  if (c && shapeTrackFor(doc, id)) throw new RangeError(`"${c.name}" has shape keys: ${what} would give its shape keys different keys. Remove its shape keys first (the inspector's Remove shape keys keeps the shape at the playhead)`);
+};
 const wrap = (fn) => { try { return fn(); } catch (err) { throw err instanceof RangeError ? err : new RangeError(err.message); } };
 
 /** Break curve `id` at key k: an open curve becomes two curves, a closed one opens at k. */
 export function breakAt(doc, id, k) {
   const c = need(doc, id);
+  unshaped(doc, id, 'breaking it');
   const { curves, exact } = wrap(() => topo.breakCurve(c, k));
   if (curves.length === 1) return { doc: updateCurve(doc, id, () => curves[0]), ids: [id], exact };
   const over = curvesOver(doc.curves.length + 1);
@@ -51,6 +58,7 @@ export function breakAt(doc, id, k) {
  */
 export function joinEnds(doc, a, endA, b, endB) {
   const ca = need(doc, a), cb = need(doc, b);
+  unshaped(doc, a, 'joining it'); unshaped(doc, b, 'joining it');
   for (const e of [endA, endB]) if (e !== 'start' && e !== 'end') throw new RangeError(`an end is "start" or "end", not ${JSON.stringify(e)}`);
   if (ca.closed || cb.closed) throw new RangeError('only the ends of open curves can be joined (a closed curve has none)');
   if (a === b) {
@@ -85,7 +93,10 @@ export function deleteKeepingShape(doc, id, indices) {
   const kept = c.keys.length - new Set(indices).size;
   if (kept < 2) return { doc: removeCurve(doc, id), deviation: 0, exact: false, removedCurve: true };
   const r = wrap(() => deleteKeysKeepingShape(c, indices));
-  return { doc: updateCurve(doc, id, () => r.curve), deviation: r.deviation, exact: r.exact, removedCurve: false };
+  // Every shape key loses the same keys, each refitted to its own shape.
+  const shaped = mapShapes(doc, id, r.curve, (sc) => wrap(() => deleteKeysKeepingShape(sc, indices)));
+  const deviation = Math.max(r.deviation, shaped.deviation);
+  return { doc: updateCurve(shaped.doc, id, () => r.curve), deviation, exact: r.exact && shaped.deviation === 0, removedCurve: false };
 }
 
 /** Bend segment i of curve `id`: its point at local t moves by delta exactly (topology.js). */

@@ -10,6 +10,7 @@ import { CHANNELS, TRACK_TYPES, TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY, DEFA
 import { TIMINGS, TIMED_TYPES, PARAMETERIZED_TYPES, PARAMETERIZATIONS } from './scene.js';
 import { nodeById, number } from './nodes.js';
 import { keysOver, tracksOver } from './document.js';
+import { renumberShapeKeys, setShapeKey, SHAPE_CHANNEL } from './shapekeys.js';
 
 export { setSceneProps } from './nodes.js';
 
@@ -31,6 +32,8 @@ const withTracks = (doc, tracks) => ({ ...doc, animation: { ...doc.animation, tr
 
 /** Replaces track `id` by `next` (null removes it); `doc` itself when there is no such track. */
 function putTrack(doc, id, next) {
+  // A shape track's values are its keys' places (0, 1, 2, ...), also after keys moved or went.
+  if (next && next.channel === SHAPE_CHANNEL) next = renumberShapeKeys(next);
   const tracks = doc.animation.tracks;
   const i = tracks.findIndex((t) => t.id === id);
   if (i < 0 || tracks[i] === next) return doc;
@@ -47,6 +50,7 @@ function checkTime(t, what = 'time') {
 }
 
 function checkChannel(channel) {
+  if (channel === SHAPE_CHANNEL) throw new RangeError('a shape key holds a curve\'s keys: make it with setShapeKey (Key shape)');
   if (!CHANNELS.includes(channel)) throw new RangeError(`unknown channel ${JSON.stringify(channel)} (expected ${CHANNELS.join(', ')})`);
 }
 
@@ -193,16 +197,19 @@ export function setTrackType(doc, trackId, type) {
     const n = t.keys.length;
     keys = t.keys.map((k, i) => {
       const [a, b] = slopes[i];
-      if (type === 'hermite') return { time: k.time, value: k.value, in: a, out: b, continuity: continuity(k) };
+      if (type === 'hermite') return carry(k, { time: k.time, value: k.value, in: a, out: b, continuity: continuity(k) });
       const hp = i > 0 ? (k.time - t.keys[i - 1].time) / 3 : 0, hn = i < n - 1 ? (t.keys[i + 1].time - k.time) / 3 : 0;
-      return { time: k.time, value: k.value, in: [k.time - hp, k.value - a * hp], out: [k.time + hn, k.value + b * hn], continuity: continuity(k) };
+      return carry(k, { time: k.time, value: k.value, in: [k.time - hp, k.value - a * hp], out: [k.time + hn, k.value + b * hn], continuity: continuity(k) });
     });
     if (type === 'bezier') keys = clampHandles(keys);
   } else {
-    keys = t.keys.map((k) => ({ time: k.time, value: k.value, continuity: continuity(k) }));
+    keys = t.keys.map((k) => carry(k, { time: k.time, value: k.value, continuity: continuity(k) }));
   }
   return putTrack(doc, trackId, shapedFor({ ...t, type, keys }));
 }
+
+// A key of a new type keeps what is not its timing: a shape key's shape.
+const carry = (from, key) => (from.shape ? { ...key, shape: from.shape } : key);
 
 // A track without the settings its type does not have (timing: catmull-rom and bspline;
 // parameterization: catmull-rom), so a type change never leaves one behind.
@@ -292,7 +299,7 @@ export function copyKeys(doc, refs) {
     for (const i of [...indices].sort((a, b) => a - b)) {
       const k = t.keys[i];
       const entry = { node: t.node, channel: t.channel, type: t.type, dt: k.time, key: structuredClone(k) };
-      if (t.channel === 'path') entry.curve = t.curve;
+      if (t.channel === 'path' || t.channel === SHAPE_CHANNEL) entry.curve = t.curve;
       entries.push(entry);
     }
   }
@@ -318,7 +325,9 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
   const slotOf = (nodeId, channel) => `${nodeId}\n${channel}`;
   const existing = new Map(doc.animation.tracks.map((t) => [slotOf(t.node, t.channel), t]));
   const groups = new Map(); // node + channel -> { track, node, channel, type, curve, added }
+  const shapes = []; // shape keys: pasted onto their own curve (one of the same key count)
   for (const e of clip.keys) {
+    if (e?.channel === SHAPE_CHANNEL) { shapes.push(e); continue; }
     const nodeId = node ?? e?.node;
     if (!nodeIds.has(nodeId)) throw new RangeError(`unknown node ${JSON.stringify(nodeId)}`);
     checkChannel(e.channel);
@@ -349,11 +358,19 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
     track.keys = mergeKeys(g.type, [], g.added, g.channel);
     made.push(track);
   }
-  if (!replaced.size && !made.length) return doc;
-  roomForTrack(doc.animation.tracks.length + made.length);
-  const tracks = doc.animation.tracks.map((t) => replaced.get(t.id) ?? t);
-  for (const t of made) tracks.push(t);
-  return withTracks(doc, tracks);
+  let out = doc;
+  if (replaced.size || made.length) {
+    roomForTrack(doc.animation.tracks.length + made.length);
+    const tracks = doc.animation.tracks.map((t) => replaced.get(t.id) ?? t);
+    for (const t of made) tracks.push(t);
+    out = withTracks(doc, tracks);
+  }
+  for (const e of shapes) {
+    const curve = curveIds.has(e.curve) ? doc.curves.find((c) => c.id === e.curve) : null;
+    if (!curve || !Array.isArray(e.key?.shape) || e.key.shape.length !== curve.keys.length) continue;
+    out = setShapeKey(out, curve.id, checkTime(time + number(e.dt, 'dt'), 'time of a pasted key'), e.key.shape);
+  }
+  return out;
 }
 
 /** The key of clipboard entry `e` as a key of `type` at time `at`. */

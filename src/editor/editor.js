@@ -15,6 +15,7 @@ import { restore, LIMITS, CONTINUITY } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
 import { nodesByCurve } from '../doc/nodes.js';
 import { limitProblem } from '../doc/commands.js';
+import { shapeTrackFor } from '../doc/shapekeys.js';
 import { bounds, applyAffine, HAS_HANDLES } from '../splines/index.js';
 import { unionBox } from '../splines/bounds.js';
 import { createCamera, fitBox, zoomAt, panBy } from './camera.js';
@@ -151,6 +152,12 @@ export class Editor {
     return v;
   }
 
+  /** Show and edit the store's documents through `view` ({ get, put }; null: as they are) from now on. */
+  setDocView(view) {
+    this.docView = view;
+    this.refreshView();
+  }
+
   /** The docView projects differently now (it shows other things): project again and redraw. */
   refreshView() {
     this.views = new WeakMap();
@@ -192,7 +199,9 @@ export class Editor {
     const old = new Set(before.curves);
     const changed = doc.curves.filter((c) => !old.has(c));
     // Nodes and tracks refer to curves by id: check them when they or the set of curves changed.
-    const refs = doc.scene !== before.scene || doc.animation !== before.animation || doc.curves.length !== before.curves.length;
+    // A curve with shape keys is checked against them too (scene.js: the same key count and type).
+    const refs = doc.scene !== before.scene || doc.animation !== before.animation || doc.curves.length !== before.curves.length
+      || changed.some((c) => shapeTrackFor(doc, c.id));
     if (!changed.length && !refs) return true;
     // Counts first (cheap): a document over restore()'s limits could not be opened again.
     const over = limitProblem(doc, changed);

@@ -23,19 +23,21 @@ const withKeys = (curve, keys) => ({ ...curve, keys });
  * deviation: how far the shape moved, distance.js's measure over the segments that changed, 0 when
  * exact). At an existing key (u at a joint, or P(u) within tolerance.js's "the same" of the joint's point, as a
  * pen click past a curve's end or on a key gives) nothing is inserted: the same curve comes back
- * with `refused: true` and `index` the key that is already there.
+ * with `refused: true` and `index` the key that is already there. With `force`, a u strictly
+ * inside a segment inserts even where the new key lands on a joint's point (a shape key of a
+ * morph whose segment is shorter there than the shape the person clicked on).
  */
-export function insertKey(curve, u) {
-  return { deviation: 0, ...insertAt(curve, u) };
+export function insertKey(curve, u, { force = false } = {}) {
+  return { deviation: 0, ...insertAt(curve, u, force) };
 }
 
-function insertAt(curve, u) {
+function insertAt(curve, u, force) {
   const m = segmentCount(curve);
   if (m === 0) throw new Error('a curve needs two keys before one can be inserted between them');
   const [i, t] = locate(m, u);
   const n = curve.keys.length;
-  if (curve.type === 'bezier') return insertBezier(curve, i, t);
-  const existing = keyAtJoint(curve, m, i, t);
+  if (curve.type === 'bezier') return insertBezier(curve, i, t, force && t > 0 && t < 1);
+  const existing = force && t > 0 && t < 1 ? null : keyAtJoint(curve, m, i, t);
   if (existing !== null) return { curve, exact: true, index: existing, refused: true };
   if (HAS_HANDLES(curve.type)) {
     const a = i, b = (i + 1) % n;
@@ -175,7 +177,7 @@ function nelderMead(f, x0, f0, h, iterations = 40) {
 // de Casteljau at t on segment i of a Bezier curve, in scalars (split and the pen call this):
 // P, Q, R on the control polygon, S, T between them, X on the curve. The neighbours' inner
 // handles become P and R; the new key is X with handles S and T (collinear: C1 or G1).
-function insertBezier(curve, i, t) {
+function insertBezier(curve, i, t, force = false) {
   const keys = curve.keys, n = keys.length, b = i + 1 === n ? 0 : i + 1;
   const ka = keys[i], kb = keys[b], A = ka.p, B = ka.out, C = kb.in, D = kb.p;
   const s = 1 - t;
@@ -184,8 +186,8 @@ function insertBezier(curve, i, t) {
   const Sx = s * Px + t * Qx, Sy = s * Py + t * Qy, Tx = s * Qx + t * Rx, Ty = s * Qy + t * Ry;
   const Xx = s * Sx + t * Tx, Xy = s * Sy + t * Ty;
   const { size, magnitude } = extentOfCurve(curve), tol = toleranceOf({ size, magnitude });
-  if (!(t > 0) || Math.hypot(Xx - A[0], Xy - A[1]) <= tol) return { curve, exact: true, index: i, refused: true };
-  if (!(t < 1) || Math.hypot(Xx - D[0], Xy - D[1]) <= tol) return { curve, exact: true, index: b, refused: true };
+  if (!(t > 0) || (!force && Math.hypot(Xx - A[0], Xy - A[1]) <= tol)) return { curve, exact: true, index: i, refused: true };
+  if (!(t < 1) || (!force && Math.hypot(Xx - D[0], Xy - D[1]) <= tol)) return { curve, exact: true, index: b, refused: true };
   const li = Math.hypot(Sx - Xx, Sy - Xy), lo = Math.hypot(Tx - Xx, Ty - Xy);
   const c1 = Math.hypot(Sx + Tx - 2 * Xx, Sy + Ty - 2 * Xy) <= 1e-9 * Math.max(li, lo) + roundingOf(magnitude);
   const out = keys.slice();
