@@ -26,7 +26,10 @@
 // Loop and pingpong extrapolation are unrolled into copies of the keys (exact), also listed.
 //
 // Shapes. Each curve is one Lottie path of its exact Bezier form (toBeziers): vertices v, tangents
-// i and o relative to their vertex, closed c. Paint order as the renderer's: a curve's fill, then
+// i and o relative to their vertex, closed c. A curve with shape keys has an animated path: one
+// keyframe per exact piece of its shape track, cut where the track's value crosses a shape key
+// (shape-plan.js), so Lottie's linear blend of vertices and tangents with the piece's easing is
+// our blend; baked to one keyframe per frame (and listed) where it cannot be. Paint order as the renderer's: a curve's fill, then
 // its stroke; with a fill rule, the compound fill of the closed curves ("r": 1 nonzero, 2 even-odd)
 // and then every stroke. Lottie draws the first item of a list on top, so lists are reversed.
 import { toBeziers } from '../../splines/index.js';
@@ -78,10 +81,19 @@ function strokeOf(style, opacity = STILL_OPACITY) {
   }
   return out;
 }
-const shapeOf = (curve) => ({ ty: 'sh', nm: curve.name, ks: still(lottiePath(curve)) });
+/** A curve's path property: still, or keyframes of its shape track (plan.shape). */
+function pathProperty(P, curve) {
+  const ch = P?.shape(curve) ?? null;
+  if (!ch) return still(lottiePath(curve));
+  if (ch.kind === 'static') return still(lottiePath(ch.curve));
+  // Baked: the value of a piece is its frame's index, so each keyframe holds that frame's path.
+  if (ch.kind === 'baked') return { a: 1, k: keyframes([bakedPieces(ch.samples.map((_, i) => i), P.fps)], P.fps, (v) => lottiePath(ch.samples[Math.round(v)])) };
+  return { a: 1, k: keyframes([ch.pieces], P.fps, (v) => lottiePath(ch.at(v))) };
+}
 
 /** The shape items of a drawn item, top first. */
-function shapesOf(item, opacity = STILL_OPACITY) {
+function shapesOf(item, opacity = STILL_OPACITY, P = null) {
+  const shapeOf = (curve) => ({ ty: 'sh', nm: curve.name, ks: pathProperty(P, curve) });
   const groups = [];
   for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
     if (paint.fill) {
@@ -217,13 +229,13 @@ export function exportLottie(doc) {
   const painted = []; // bottom first
   for (const item of P.items) {
     if (item.kind === 'free') {
-      const shapes = shapesOf(item);
+      const shapes = shapesOf(item, STILL_OPACITY, P);
       if (shapes.length) painted.push(layer(nextInd++, 4, item.curves.length > 1 ? 'Free curves' : item.curves[0].name, STILL_KS(), { shapes }));
       continue;
     }
     const node = item.node, parent = P.parentOf(node);
     const alpha = P.channel(node, 'alpha');
-    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v));
+    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v), P);
     drawn.add(node.id);
     painted.push(layer(indOf.get(node.id), 4, node.name, transformOf(node), { shapes, ...(parent ? { parent: indOf.get(parent.id) } : {}) }));
   }

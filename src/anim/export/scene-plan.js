@@ -9,9 +9,11 @@
 // nor per-paint SVG opacities inherit opacity, so it is carried by each drawn node itself).
 // A channel is { kind: 'static', value } | { kind: 'pieces', pieces, factor, offset } (value =
 // factor * piece value + offset) | { kind: 'baked', samples (one per frame), reason }.
+// shape(curve): a curve's shape track (shape-plan.js), null for a curve that does not change.
 import { poseAt } from '../pose.js';
 import { cover } from './timeline-segments.js';
 import { nodesByCurve } from '../../doc/nodes.js';
+import { shapeChannel } from './shape-plan.js';
 
 const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y' };
 
@@ -136,6 +138,17 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
     return bake(node, 'alpha', (p) => p.alpha);
   }
 
+  // Shape tracks: one channel per curve, noted where baked or unrolled.
+  const shapes = new Map();
+  function shape(curve) {
+    if (shapes.has(curve.id)) return shapes.get(curve.id);
+    const ch = shapeChannel(doc, curve, { duration, fps, frames, holdEnds, maxPieces: limit });
+    if (ch?.kind === 'baked') notes.push(`${curve.name}: shape baked to ${frames + 1} keyframes (${ch.reason})`);
+    else if (ch?.kind === 'pieces' && ch.copies > 1) notes.push(`${curve.name}: shape ${ch.track.extrapolate} extrapolation unrolled into ${ch.copies} copies of its keys (exact)`);
+    shapes.set(curve.id, ch);
+    return ch;
+  }
+
   const items = paintOrder(doc).filter((it) => it.kind === 'free' || shown(it.node));
   const shownNodes = nodes.filter(shown);
   // Path tracks: one note per node.
@@ -145,7 +158,7 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
       notes.push(`${node.name}: path track baked to ${frames + 1} keyframes of position${path.orient ? ' and rotation' : ''}`);
     }
   }
-  return { fps, duration, frames, items, nodes: shownNodes, channel, parentOf, track, notes, pose };
+  return { fps, duration, frames, items, nodes: shownNodes, channel, shape, parentOf, track, notes, pose };
 }
 
 // Angles sampled from atan2 jump by 360 at the back of the turn: make the samples continuous.

@@ -19,6 +19,13 @@
 // step is two values at the same key time. Loop and pingpong tracks are unrolled (exact); path
 // tracks and multiplied opacities are baked to one value per frame (linear between) and listed.
 //
+// Shapes. A curve with shape keys animates its path's d (<animate attributeName="d">): every value
+// has the same commands (M, one C per segment, Z), which SMIL blends number by number, as our
+// shape blend does, over the exact pieces of its shape track cut where the value crosses a shape
+// key (shape-plan.js). A compound fill's one d holds every curve of it: exact when its morphing
+// curves share their timing (a morph of a node gives them one), else baked per frame, as are
+// shapes the pieces cannot say; each is listed.
+//
 // Opacity is per paint as in the renderer: fill-opacity and stroke-opacity of each path carry the
 // node's alpha (its and its ancestors' opacities multiplied) times the colour's alpha times the
 // curve's opacity and fill or stroke opacity (src/doc/style.js); caps, joins (miter limit 4) and
@@ -28,6 +35,7 @@ import { curveToPathData } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { monotonePieces, splitPieceAt, easingOf, clip } from './timeline-segments.js';
+import { curveAt } from '../shapes.js';
 
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const num = (v, digits = 6) => {
@@ -103,6 +111,17 @@ function bakedPieces(samples, fps, duration) {
   return clip(out, 0, duration);
 }
 
+// Whether two piece lists have the same times and easings (so one keySplines list serves both).
+function sameTiming(a, b) {
+  if (a.length !== b.length) return false;
+  const close = (x, y) => Math.abs(x - y) <= 1e-9 * Math.max(1, Math.abs(x), Math.abs(y));
+  return a.every((p, i) => {
+    const q = b[i];
+    if (!!p.hold !== !!q.hold || !close(p.t0, q.t0) || !close(p.t1, q.t1) || !close(p.v0, q.v0) || !close(p.v1, q.v1)) return false;
+    return p.hold || (close(p.x1, q.x1) && close(p.x2, q.x2) && close(p.y1, q.y1) && close(p.y2, q.y2));
+  });
+}
+
 export function exportAnimatedSvg(doc) {
   const P = plan(doc, { holdEnds: true });
   const { fps, duration } = P;
@@ -161,20 +180,43 @@ export function exportAnimatedSvg(doc) {
     return { attr: '', child: `<animate attributeName="${attr}" ${smilAttrs(tl, (v) => num(clamp01(v)))} ${timing}/>` };
   };
 
+  // A path's d: static, or its <animate> over the shape tracks of its curves (see the header).
+  const shapeOf = (curves) => {
+    const chans = curves.map((c) => P.shape(c));
+    const still = curves.map((c, k) => (chans[k]?.kind === 'static' ? chans[k].curve : c));
+    const moving = chans.map((ch, k) => (ch && ch.kind !== 'static' ? k : -1)).filter((k) => k >= 0);
+    const join = (list) => list.map((c) => curveToPathData(c)).filter(Boolean).join(' ');
+    if (!moving.length) return { d: join(still), child: '' };
+    const piecesOf = (k) => chans[k].kind === 'pieces' ? chans[k].pieces : null;
+    const first = piecesOf(moving[0]);
+    const shared = first && moving.every((k) => piecesOf(k) && sameTiming(piecesOf(k), first));
+    let tl;
+    if (shared) {
+      tl = smilTimeline(smilPieces(first), duration, (v) => join(still.map((c, k) => (moving.includes(k) ? chans[k].at(v) : c))));
+    } else {
+      if (moving.length > 1 && moving.every((k) => piecesOf(k))) P.notes.push(`${curves.map((c) => c.name).join(', ')}: one filled path whose shapes change on different timings, baked to ${P.frames + 1} keyframes`);
+      const frame = (i) => join(still.map((c, k) => (!moving.includes(k) ? c : chans[k].kind === 'baked' ? chans[k].samples[i] : curveAt(doc, curves[k], i / fps))));
+      const samples = Array.from({ length: P.frames + 1 }, (_, i) => i);
+      tl = smilTimeline(bakedPieces(samples, fps, duration), duration, (v) => frame(Math.round(v)));
+    }
+    const d0 = tl ? tl.values[0] : join(still);
+    return { d: d0, child: tl ? `<animate attributeName="d" ${smilAttrs(tl, (v) => v)} ${timing}/>` : '' };
+  };
+
   const pathsOf = (item, alpha) => {
     const out = [];
     for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
       if (paint.fill) {
-        const d = paint.fill.curves.map((c) => curveToPathData(c)).filter(Boolean).join(' ');
+        const { d, child } = shapeOf(paint.fill.curves);
         if (!d) continue;
         const st = paint.fill.by.style, c = rgba(st.fill), o = opacity(alpha, c[3] * fillAlpha(st), 'fill-opacity');
         const rule = paint.fill.curves.length > 1 || item.kind === 'node' && item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
-        out.push(`<path d="${d}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${o.child}</path>`);
+        out.push(`<path d="${d}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${child}${o.child}</path>`);
       } else {
-        const cv = paint.stroke.curve, d = curveToPathData(cv);
+        const cv = paint.stroke.curve, { d, child } = shapeOf([cv]);
         if (!d) continue;
         const st = cv.style, c = rgba(st.stroke), o = opacity(alpha, c[3] * strokeAlpha(st), 'stroke-opacity');
-        out.push(`<path d="${d}" fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(st.width)}"${penAttrs(st)}>${o.child}</path>`);
+        out.push(`<path d="${d}" fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(st.width)}"${penAttrs(st)}>${child}${o.child}</path>`);
       }
     }
     return out;
