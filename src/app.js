@@ -41,6 +41,9 @@ import { installVideoExports } from './editor/export/install.js';
 import { installLottieExports } from './editor/export/install-lottie.js';
 import { installWebPageExport } from './editor/export/install-webpage.js';
 import { installFormatExports } from './editor/export/install-formats.js';
+import { installShapeKeys } from './editor/animator/shapekeys.js';
+import { installMorph } from './editor/animator/morphing.js';
+import { mountShapePanel } from './editor/panels/shapes.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -117,7 +120,7 @@ async function boot() {
   const mb = (n) => `${(n / 1e6).toFixed(1)} M`;
   const adoptTheirs = () => {
     const doc = autosave.resolve('theirs');
-    if (doc) { editor.load(doc, 'Load from other tab'); lastSaved = editor.doc; }
+    if (doc) { editor.load(doc, 'Load from other tab'); lastSaved = editor.history.present; }
     saveState = 'saved'; setStatus(); showUnsaved();
   };
   let initial = null;
@@ -180,7 +183,7 @@ async function boot() {
       // During a drag the moving segments are drawn by the overlay; a filled curve moves whole.
       const c = dynamic?.curve;
       const skip = dynamic?.curveId ? { curveId: dynamic.curveId, segments: c && c.closed && c.style.fill !== 'none' ? null : dynamic.segments } : null;
-      renderer.draw(withGhosts(frameOf(doc, editor.pose, cameraMatrix(editor.camera), { skip }), doc));
+      renderer.draw(withGhosts(frameOf(doc, editor.pose, cameraMatrix(editor.camera), { skip, time: animator.time }), doc));
     },
   };
   let view = null;
@@ -216,10 +219,14 @@ async function boot() {
   mountReferencePanel($('#reference-panel'), editor, { stage: $('#stage') });
   installAnimActions(editor, animator);
   installFollowPath(editor, animator); // Follow path and the Path controls' actions (issue 15)
+  // Shape keys (issue 17): the canvas shows and edits curves at the playhead; Key shape, Morph to.
+  const shapeKeys = installShapeKeys(editor, animator);
+  const morph = installMorph(editor, animator);
   mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: $('#stage'), storage });
   mountToolbar(document.body, editor);
   mountDocName($('.toolbar'), editor); // the document's name, editable (issue 15.16)
   mountInspector($('#inspector'), editor);
+  mountShapePanel($('.curve-controls'), editor, { morph });
   mountCurvesPanel($('#curves-panel'), editor);
   mountMathPanel($('#math-panel'), editor);
   mountArrangePanel($('#panel-right'), editor, { canvas: $('#overlay') });
@@ -239,7 +246,7 @@ async function boot() {
     const b = createBackend('canvas2d', canvas);
     b.resize(canvas.width, canvas.height, 1);
     const bg = doc.scene.background === 'none' ? null : doc.scene.background || '#ffffff';
-    b.draw(frameOf(doc, editor.pose, view, { background: bg }));
+    b.draw(frameOf(doc, editor.pose, view, { background: bg, time: animator.time }));
   };
   const files = installFiles(editor, { fileInput: $('#file-input'), dropTarget: $('#stage'), ask: (q) => ask(dialog, q), render: renderPng, storage });
   mountExportDialog(editor, files); // Export options: page or selection, PNG scale, transparency
@@ -286,16 +293,18 @@ async function boot() {
   };
   editor.on((what) => {
     if (what.camera) setStatus();
+    // The document itself (the store's), not the editor's view of it at the playhead.
     if (!autosave || !what.doc || what.preview) return;
-    if (editor.doc === lastSaved) return;
-    lastSaved = editor.doc;
+    const doc = editor.history.present;
+    if (doc === lastSaved) return;
+    lastSaved = doc;
     if (what.loaded) checkFits();
     if (saveState !== 'error') saveState = autosave.conflict ? 'conflict' : 'pending';
-    autosave.schedule(editor.doc);
+    autosave.schedule(doc);
     setStatus();
     if (saveState === 'conflict') showUnsaved();
   });
-  let lastSaved = editor.doc;
+  let lastSaved = editor.history.present;
   checkFits();
   const flush = () => autosave?.flush();
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
@@ -419,7 +428,10 @@ async function boot() {
   window.app = {
     ready: true,
     editor, view,
-    getDocument: () => structuredClone(editor.doc),
+    getDocument: () => structuredClone(editor.draft ?? editor.history.present),
+    /** The document as the editor shows it at the playhead (curves with shape keys at their shape there). */
+    getShownDocument: () => structuredClone(editor.doc),
+    shapeKeys, morph,
     loadDocument: (doc) => { const d = editor.load(doc, 'Load document'); editor.fitAll(); return structuredClone(d); },
     worldToScreen: (p) => view.worldToPage(p),
     screenToWorld: (p) => view.pageToWorld(p),

@@ -65,7 +65,8 @@ export function morphCurve(doc, id, target, { time = 0, duration = 1, map = null
   const notes = m.notes.slice();
   out = fitDuration(out, time + duration, notes);
   if (hide && hide !== id && curveById(out, hide) && !curveById(out, hide).hidden) out = setCurveProps(out, hide, { hidden: true });
-  return { doc: out, info: { count: m.count, closed: m.closed, start: m.start, notes, markers: { source: m.source.keys.map((k) => k.p), target: m.target.keys.map((k) => k.p) } } };
+  const cut = m.targetOps.some((op) => op.kind === 'cut');
+  return { doc: out, info: { count: m.count, closed: m.closed, cut, start: m.start, notes, markers: { source: m.source.keys.map((k) => k.p), target: m.target.keys.map((k) => k.p) } } };
 }
 
 /**
@@ -88,11 +89,12 @@ export function morphNode(doc, nodeId, targets, { time = 0, duration = 1, map = 
   // A nonzero compound keeps every contour's direction, so its holes stay holes.
   const reversal = node.shape.fillRule !== 'nonzero';
   let out = doc;
-  const notes = [], info = { pairs: [], grown: [], shrunk: [], notes };
+  const notes = [], info = { pairs: [], grown: [], shrunk: [], notes, curves: [] };
   for (const [i, j] of pairs) {
     const r = morphCurve(out, own[i].id, goals[j], { time, duration, shown: own[i], reversal, names: [quote(own[i].name), quote(goals[j].name ?? `contour ${j + 1}`)] });
     out = r.doc;
     info.pairs.push([own[i].id, j]);
+    (info.curves ??= []).push({ id: own[i].id, cut: r.info.cut, closed: r.info.closed });
   }
   if (onlyA.length || onlyB.length) {
     notes.push(`${label[0]} has ${own.length} contour${own.length === 1 ? '' : 's'} and ${label[1]} ${goals.length}: contours are paired by area and place${onlyB.length ? `; ${onlyB.length} new one${onlyB.length === 1 ? ' grows' : 's grow'} from a point at ${onlyB.length === 1 ? 'its' : 'their'} centre` : ''}${onlyA.length ? `; ${onlyA.length} of ${label[0]} shrink${onlyA.length === 1 ? 's' : ''} to a point` : ''}`);

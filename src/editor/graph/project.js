@@ -193,6 +193,10 @@ function trackFromCurve(t, c, c0, opts = {}) {
   // A shown value back in the track's units; one the edit left as it was keeps its exact value.
   const real = (shown, was, exact) => (exact !== undefined && shown === was ? exact : Math.max(-M, Math.min(M, toValue(norm, shown))) + 0);
   const same = c.keys.length === c0.keys.length;
+  // A shape track's keys hold shapes (issue 17): added with Key shape, and their values are their
+  // places (0, 1, 2, ...), so a key moves in time only; its handles still ease the morph.
+  const shape = t.channel === 'shape';
+  if (shape && !same) throw new Error('a shape key holds a shape: add one with Key shape at the playhead, delete one in the timeline');
   const order = same ? c.keys.map((_, i) => i) : c.keys.map((_, i) => i).sort((a, b) => c.keys[a].p[0] - c.keys[b].p[0]);
   const ck = order.map((i) => c.keys[i]);
   const times = orderTimes(ck.map((k) => k.p[0]), same ? c0.keys.map((k) => k.p[0]) : null, opts);
@@ -202,21 +206,23 @@ function trackFromCurve(t, c, c0, opts = {}) {
     const old = same ? t.keys[i] : null, o = same ? c0.keys[i] : null;
     if (old && times[i] === old.time && sameKey(k, o)) return old;
     changed = true;
-    const time = times[i], value = real(k.p[1], o?.p[1], old?.value);
+    const time = times[i], value = shape ? i : real(k.p[1], o?.p[1], old?.value);
     const continuity = allowed.includes(k.continuity) ? k.continuity : TRACK_SMOOTH[t.type];
+    const kept = shape ? { shape: t.keys[i].shape } : null;
     if (t.type === 'bezier') {
-      const shift = time - k.p[0]; // a snapped or stopped key takes its handles along
+      const shift = time - k.p[0], lift = value - k.p[1]; // a snapped, stopped or held key takes its handles along
       const hin = k.in ?? k.p, hout = k.out ?? k.p;
-      return { time, value, in: [hin[0] + shift, real(hin[1], o?.in?.[1], old?.in[1])], out: [hout[0] + shift, real(hout[1], o?.out?.[1], old?.out[1])], continuity };
+      const hy = (y, was, exact) => (shape ? y + lift : real(y, was, exact));
+      return { time, value, in: [hin[0] + shift, hy(hin[1], o?.in?.[1], old?.in?.[1])], out: [hout[0] + shift, hy(hout[1], o?.out?.[1], old?.out?.[1])], continuity, ...kept };
     }
     if (t.type === 'hermite') {
       const same2 = (a, b) => a && b && a[0] === b[0] && a[1] === b[1];
       const s = norm ? norm.half : 1; // a shown slope is the track's divided by the scale
       const slopeIn = old && same2(k.in, o.in) ? old.in : slopeOf(k.in ?? [1, 0], (old?.in ?? 0) / s) * s;
       const slopeOut = old && same2(k.out, o.out) ? old.out : slopeOf(k.out ?? [1, 0], (old?.out ?? 0) / s) * s;
-      return { time, value, in: Math.max(-M, Math.min(M, slopeIn)) + 0, out: Math.max(-M, Math.min(M, slopeOut)) + 0, continuity };
+      return { time, value, in: Math.max(-M, Math.min(M, slopeIn)) + 0, out: Math.max(-M, Math.min(M, slopeOut)) + 0, continuity, ...kept };
     }
-    return { time, value, continuity };
+    return { time, value, continuity, ...kept };
   });
   if (!changed) return t;
   return { ...t, keys: t.type === 'bezier' ? clampHandles(keys) : keys };

@@ -100,7 +100,7 @@ export function drawLanes(canvas, s) {
     const row = s.rows[i], y = i * ROW_H - s.scrollTop;
     const sel = row.kind === 'node' ? row.id === s.selectedNodeId && !s.selectedTrackId : row.id === s.selectedTrackId;
     if (sel) { ctx.fillStyle = C.selRow; ctx.fillRect(0, y, s.width, ROW_H); }
-    else if (row.kind === 'track') { ctx.fillStyle = C.band; ctx.fillRect(0, y, s.width, ROW_H); }
+    else if (row.kind !== 'node') { ctx.fillStyle = C.band; ctx.fillRect(0, y, s.width, ROW_H); }
     ctx.fillStyle = '#eef0f3';
     ctx.fillRect(0, y + ROW_H - 1, s.width, 1);
   }

@@ -8,7 +8,7 @@ export const SAME_TIME = 1e-9;
 const CHANNEL_ORDER = ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path'];
 export const CHANNEL_LABELS = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation',
-  'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path',
+  'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path', shape: 'Shape',
 });
 
 /**
@@ -57,19 +57,49 @@ export function tracksOfNode(doc, nodeId) {
   return tracks.sort((a, b) => CHANNEL_ORDER.indexOf(a.channel) - CHANNEL_ORDER.indexOf(b.channel));
 }
 
+/** Curve id -> its shape track (issue 17: a track of a curve's shape names the curve, not a node). */
+function shapeTracks(doc) {
+  const m = new Map();
+  for (const t of doc?.animation?.tracks ?? []) if (t.channel === 'shape' && !m.has(t.curve)) m.set(t.curve, t);
+  return m;
+}
+
 /**
  * The timeline's rows: [{ kind: 'node', id, node, depth, tracks, open } | { kind: 'track', id,
- * track, node, depth }]; a node's tracks follow it when its id is in `open`.
+ * track, node, depth, curve? } | { kind: 'curve', id, curve, node, depth }]; a node's tracks follow
+ * it when its id is in `open`, then a row per curve of it that has a shape track (a track row with
+ * its `curve`) and the selected curve's (`curveId`) even without one, so that Key shape is there
+ * to press. A node row's `tracks` hold its curves' shape tracks too (its diamonds show their keys).
+ * Free curves (in no node) with a shape track, and the selected free curve, come last.
  */
-export function timelineRows(doc, open) {
-  const rows = [];
+export function timelineRows(doc, open, curveId = null) {
+  const rows = [], shapes = shapeTracks(doc), byId = new Map((doc?.curves ?? []).map((c) => [c.id, c]));
+  const curveRow = (c, node, depth) => {
+    const t = shapes.get(c.id);
+    if (t) rows.push({ kind: 'track', id: t.id, track: t, node, depth, curve: c });
+    else if (c.id === curveId) rows.push({ kind: 'curve', id: `curve:${c.id}`, curve: c, node, depth });
+  };
+  const inNode = new Set();
   for (const { node, depth } of nodeTree(doc)) {
-    const tracks = tracksOfNode(doc, node.id);
-    const isOpen = tracks.length > 0 && open.has(node.id);
+    const own = tracksOfNode(doc, node.id), curves = (node.shape?.curves ?? []).map((id) => byId.get(id)).filter(Boolean);
+    for (const c of curves) inNode.add(c.id);
+    const tracks = [...own, ...curves.map((c) => shapes.get(c.id)).filter(Boolean)];
+    const selectedHere = curveId !== null && curves.some((c) => c.id === curveId);
+    const isOpen = (tracks.length > 0 || selectedHere) && (open.has(node.id) || selectedHere);
     rows.push({ kind: 'node', id: node.id, node, depth, tracks, open: isOpen });
-    if (isOpen) for (const track of tracks) rows.push({ kind: 'track', id: track.id, track, node, depth: depth + 1 });
+    if (!isOpen) continue;
+    for (const track of own) rows.push({ kind: 'track', id: track.id, track, node, depth: depth + 1 });
+    for (const c of curves) curveRow(c, node, depth + 1);
   }
+  for (const c of doc?.curves ?? []) if (!inNode.has(c.id)) curveRow(c, null, 0);
   return rows;
+}
+
+/** The node a track belongs to: its node's id, or for a curve's track the node holding the curve (null: none). */
+export function trackOwner(doc, track) {
+  if (track.node !== undefined) return track.node;
+  for (const n of doc?.scene?.nodes ?? []) if (n.shape?.curves.includes(track.curve)) return n.id;
+  return null;
 }
 
 /**
@@ -79,6 +109,7 @@ export function timelineRows(doc, open) {
  */
 const trackCache = new WeakMap(), nodeCache = new WeakMap();
 export function rowDiamonds(row) {
+  if (row.kind === 'curve') return [];
   if (row.kind === 'track') {
     let d = trackCache.get(row.track);
     if (!d) { d = row.track.keys.map((k, index) => ({ time: k.time, refs: [{ trackId: row.track.id, index }] })); trackCache.set(row.track, d); }

@@ -1,6 +1,7 @@
 // The timeline's left column: one row per node (indented by depth, with an arrow that shows or
-// hides its tracks) and one per open track (its channel and type). Rows are keyed by id and only
-// touched when what they show changed, so focus survives a re-render. Names via textContent.
+// hides its tracks) and one per open track (its channel and type); a curve's row (its shape track,
+// or the selected curve without one) names the curve and has a Key shape button. Rows are keyed by
+// id and only touched when what they show changed, so focus survives a re-render. Names via textContent.
 import { h, icon } from './dom.js';
 import { CHANNEL_LABELS } from './model.js';
 import { TRACK_TYPES } from './header.js';
@@ -8,7 +9,7 @@ import { TRACK_TYPES } from './header.js';
 const TYPE_LABEL = Object.fromEntries(TRACK_TYPES);
 
 /**
- * ctx: { onSelectNode(id), onSelectTrack(track), onToggle(nodeId) }.
+ * ctx: { onSelectNode(id), onSelectTrack(track), onSelectCurve(row), onKeyShape(curveId), onToggle(nodeId) }.
  * Returns { el, render(rows, { selectedNodeId, selectedTrackId }) }.
  */
 export function buildNames(ctx) {
@@ -23,12 +24,14 @@ export function buildNames(ctx) {
     const row = rows.get(li.dataset.key)?.row;
     if (!row) return;
     if (e.target.closest('.tl-disclose')) ctx.onToggle(row.id);
+    else if (e.target.closest('.tl-keyshape')) ctx.onKeyShape(row.curve.id);
     else if (row.kind === 'node') ctx.onSelectNode(row.id);
+    else if (row.kind === 'curve') ctx.onSelectCurve(row);
     else ctx.onSelectTrack(row.track);
   });
 
   function make(row) {
-    const li = h('div', { className: `tl-name ${row.kind}` });
+    const li = h('div', { className: `tl-name ${row.kind === 'node' ? 'node' : 'track'}${row.curve ? ' shape' : ''}` });
     li.setAttribute('role', 'listitem');
     const label = h('button', { type: 'button', className: 'tl-label' });
     if (row.kind === 'node') {
@@ -39,7 +42,14 @@ export function buildNames(ctx) {
     }
     const type = h('span', { className: 'tl-type' });
     li.append(label, type);
-    return { li, label, type, sig: '' };
+    const r = { li, label, type, sig: '' };
+    if (row.curve) {
+      // Key shape on the curve's own row, as the inspector's key buttons are beside their fields.
+      r.key = h('button', { type: 'button', className: 'tl-keyshape' });
+      r.key.append(icon('key', 12));
+      li.append(r.key);
+    }
+    return r;
   }
 
   function update(r, row, sel) {
@@ -56,6 +66,14 @@ export function buildNames(ctx) {
       r.disclose.setAttribute('aria-label', `${row.open ? 'Hide' : 'Show'} tracks of ${row.node.name}`);
       r.disclose.title = r.disclose.getAttribute('aria-label');
       r.disclose.tabIndex = row.tracks.length ? 0 : -1;
+    } else if (row.curve) {
+      const node = row.node ? ` in ${row.node.name}` : '';
+      label.textContent = row.curve.name;
+      label.title = `${row.curve.name}${node}: its shape${row.track ? ` (${row.track.keys.length} shape keys)` : ''}: click to select`;
+      label.setAttribute('aria-label', `Shape track of ${row.curve.name}`);
+      r.type.textContent = row.track ? `Shape · ${TYPE_LABEL[row.track.type] ?? row.track.type}` : 'Shape';
+      r.key.setAttribute('aria-label', 'Key shape');
+      r.key.title = `Key shape: store the keys of ${row.curve.name} at the playhead`;
     } else {
       const name = CHANNEL_LABELS[row.track.channel] ?? row.track.channel;
       label.textContent = name;
@@ -78,7 +96,8 @@ export function buildNames(ctx) {
       const sel = row.kind === 'node' ? row.id === selectedNodeId && !selectedTrackId : row.id === selectedTrackId;
       const sig = row.kind === 'node'
         ? JSON.stringify([row.node.name, row.node.hidden, row.depth, row.open, row.tracks.length, sel])
-        : JSON.stringify([row.track.channel, row.track.type, row.node.name, row.depth, sel]);
+        : row.curve ? JSON.stringify(['curve', row.curve.name, row.track?.type, row.track?.keys.length, row.node?.name, row.depth, sel])
+          : JSON.stringify([row.track.channel, row.track.type, row.node.name, row.depth, sel]);
       if (sig !== r.sig) { r.sig = sig; update(r, row, sel); }
       if (r.li === at) at = at.nextElementSibling;
       else el.insertBefore(r.li, at);

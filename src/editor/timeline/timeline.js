@@ -8,7 +8,7 @@ import { buildNames } from './names.js';
 import { installKeyInput } from './keyinput.js';
 import { installLaneKeys, viewShowing } from './lanekeys.js';
 import { drawRuler, drawLanes, ROW_H, RULER_H } from './draw.js';
-import { timelineRows } from './model.js';
+import { timelineRows, trackOwner } from './model.js';
 import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
 import { lastKeyTime } from './pastend.js';
 
@@ -50,7 +50,9 @@ export function mountTimeline(root, { editor, animator }) {
   const header = buildHeader(ctx);
   const names = buildNames({
     onSelectNode: (id) => selectRow({ kind: 'node', id }),
-    onSelectTrack: (track) => selectRow({ kind: 'track', id: track.id, track }),
+    onSelectTrack: (track) => selectRow(state.rows.find((r) => r.kind === 'track' && r.id === track.id) ?? { kind: 'track', id: track.id, track }),
+    onSelectCurve: (row) => selectRow(row),
+    onKeyShape: (curveId) => editor.run('shape.key', curveId),
     onToggle: (id) => toggleOpen(id),
   });
   const corner = h('div', { className: 'tl-corner', textContent: 'Nodes' });
@@ -71,7 +73,7 @@ export function mountTimeline(root, { editor, animator }) {
   playhead.setAttribute('aria-hidden', 'true');
   const empty = h('div', { className: 'tl-empty' },
     h('strong', { textContent: 'Nothing to animate yet.' }),
-    h('span', { textContent: ' Select curves and press Ctrl+G (Make node) to animate them.' }));
+    h('span', { textContent: ' Select curves and press Ctrl+G (Make node) to animate them, or select a curve to key its shape.' }));
   // The graph editor's place: over the ruler and the key rows, beside the names.
   const graphHost = h('div', { className: 'tl-graph-host', hidden: true });
   const body = h('div', { className: 'tl-body' }, corner, ruler, scroller, playhead, graphHost, empty);
@@ -134,20 +136,20 @@ export function mountTimeline(root, { editor, animator }) {
   }
 
   // --- model ----------------------------------------------------------------------------------
-  let lastDoc = null, lastNode;
+  let lastDoc = null, lastNode, lastCurve;
   function rebuild() {
-    const doc = editor.doc, sel = editor.selectedNodeId;
-    if (doc === lastDoc && sel === lastNode) return;
-    lastDoc = doc; lastNode = sel;
+    const doc = editor.doc, sel = editor.selectedNodeId, curve = editor.selection.curveId ?? null;
+    if (doc === lastDoc && sel === lastNode && curve === lastCurve) return;
+    lastDoc = doc; lastNode = sel; lastCurve = curve;
     const open = new Set(state.open);
     if (sel && !state.closed.has(sel)) open.add(sel);
-    state.rows = timelineRows(doc, open);
+    state.rows = timelineRows(doc, open, curve);
     // The selected track goes when it does, or when another node is selected (on the canvas, in the Nodes panel).
     if (state.selectedTrackId) {
       const t = doc.animation.tracks.find((q) => q.id === state.selectedTrackId);
-      if (!t || t.node !== sel) state.selectedTrackId = null;
+      if (!t || (t.channel === 'shape' ? t.curve !== curve && trackOwner(doc, t) !== sel : t.node !== sel)) state.selectedTrackId = null;
     }
-    const none = !doc.scene.nodes.length;
+    const none = !state.rows.length;
     empty.hidden = !none;
     body.classList.toggle('is-empty', none);
     names.render(state.rows, { selectedNodeId: sel, selectedTrackId: state.selectedTrackId });
@@ -179,10 +181,13 @@ export function mountTimeline(root, { editor, animator }) {
 
   /** Select a row's node (and its track for a track row); keys are deselected unless keepKeys. */
   function selectRow(row, { keepKeys = false } = {}) {
-    const nodeId = row.kind === 'node' ? row.id : row.track.node;
+    const nodeId = row.kind === 'node' ? row.id : row.node ? row.node.id : row.track ? trackOwner(editor.doc, row.track) : null;
     const trackId = row.kind === 'track' ? row.id : null;
     if (!keepKeys && trackId !== state.selectedTrackId) animator.selectKeys([]);
     state.selectedTrackId = trackId;
+    // A curve's row (its shape) selects the curve, so the canvas and the inspector show it.
+    const curveId = row.curve?.id ?? (row.track?.channel === 'shape' ? row.track.curve : null);
+    if (curveId && editor.selection.curveId !== curveId) editor.select(curveId);
     editor.selectNode(nodeId);
     forceRebuild();
   }
