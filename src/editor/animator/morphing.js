@@ -13,6 +13,8 @@ import { setShapeKey, shapeTrackFor } from '../../doc/shapekeys.js';
 import { startAt } from '../../splines/restart.js';
 import { invertAffine, multiplyAffine, applyAffine } from '../../splines/affine.js';
 import { worldToScreen } from '../camera.js';
+import { worldTransform } from '../canvas.js';
+import { drawCurve } from '../../splines/path.js';
 import { createPickCurve } from '../tools/pickcurve.js';
 
 const I = [1, 0, 0, 1, 0, 0];
@@ -22,8 +24,7 @@ const GRAB_PX = 9; // grab radius of marker 1, CSS pixels
 const SOURCE = '#2563eb', TARGET = '#ea580c';
 
 export function installMorph(editor, animator, { duration = 1 } = {}) {
-  const pick = createPickCurve();
-  pick.tool.id = 'pickMorph';
+  const pick = createPickCurve({ id: 'pickMorph' });
   editor.addTool(pick.tool);
   let session = null; // { curves: [{ id, t0, t1, cut }], target: name } while markers show
   const listeners = new Set();
@@ -139,6 +140,18 @@ export function installMorph(editor, animator, { duration = 1 } = {}) {
   function draw(ctx, ed, dpr) {
     if (!session) return;
     ctx.save();
+    // Both ends of the morph as dashed outlines (the target is hidden; the curve shows the in-between).
+    for (const entry of session.curves) {
+      const e = ends(entry);
+      if (!e) continue;
+      for (const [keys, colour] of [[e.from, SOURCE], [e.to, TARGET]]) {
+        worldTransform(ctx, ed.camera, dpr, matrix(entry.id));
+        ctx.beginPath(); drawCurve(ctx, { ...e.curve, keys });
+        ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+        ctx.setLineDash([5, 4]); ctx.lineWidth = 1.5; ctx.strokeStyle = colour; ctx.globalAlpha = 0.8; ctx.stroke();
+      }
+    }
+    ctx.setLineDash([]); ctx.globalAlpha = 1;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.font = '600 10px system-ui, sans-serif'; ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
     for (const entry of session.curves) {
@@ -224,11 +237,11 @@ export function installMorph(editor, animator, { duration = 1 } = {}) {
     get session() { return session; },
     get picking() { return pick.picking; },
     on(fn) { listeners.add(fn); return () => listeners.delete(fn); },
-    /** Screen points of the markers (tests, scripts): { source: [[x, y]], target: [[x, y]] } of the session's first curve. */
+    /** World points of the markers (tests, scripts): { source: [[x, y]], target: [[x, y]] } of a curve of the session (default its first). */
     markers(curveId) {
       const entry = session?.curves.find((c) => c.id === (curveId ?? session.curves[0]?.id));
-      const e = entry && ends(entry);
-      return e ? { source: e.from.map((k) => screenOf(entry.id, k.p)), target: e.to.map((k) => screenOf(entry.id, k.p)) } : null;
+      const e = entry && ends(entry), m = entry && matrix(entry.id);
+      return e ? { source: e.from.map((k) => applyAffine(m, k.p)), target: e.to.map((k) => applyAffine(m, k.p)) } : null;
     },
   };
 }

@@ -29,7 +29,7 @@ export function mountShapePanel(section, editor, { morph }) {
   const to = button('Morph to...', 'shape.morphTo', 'Morph to…', 'Give the selected curve (or node) shape keys that turn it into another outline you click: here at the playhead, there a second later');
   const remove = button('Remove shape keys', 'shape.remove', 'Remove', 'Remove the curve\'s shape keys: it keeps the shape it has at the playhead');
   const status = h('p', { className: 'hint shape-status' });
-  const markers = h('p', { className: 'hint shape-markers', hidden: true });
+  const markers = h('p', { className: 'hint shape-markers' });
   const doneBtn = button('Done with the morph markers', 'shape.morphDone', 'Done', 'Hide the numbered markers of the morph');
   const markerRow = h('div', { className: 'shape-session', hidden: true }, markers, doneBtn);
   const row = h('div', { className: 'shape-keys' }, h('h3', { textContent: 'Shape keys' }), h('div', { className: 'inline' }, key, to, remove), status, markerRow);

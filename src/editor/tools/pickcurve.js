@@ -9,7 +9,8 @@
 import { drawCurve } from '../../splines/index.js';
 import { worldTransform, COLORS } from '../canvas.js';
 
-export function createPickCurve() {
+/** `id`: the tool's id (each command that picks has its own pick tool: Follow path, Morph to). */
+export function createPickCurve({ id = 'pickCurve' } = {}) {
   let request = null; // the pick in progress, or null
   let back = 'select'; // the tool to return to
 
@@ -22,14 +23,14 @@ export function createPickCurve() {
     const r = request;
     request = null;
     ed.hover = null; ed.hoverKey = null;
-    if (ed.tool === 'pickCurve') ed.setTool(back);
+    if (ed.tool === id) ed.setTool(back);
     setCursor(ed, null);
     ed.emit({ overlay: true, picking: true });
     if (picked) r.onPick(picked); else r.onCancel();
   }
 
   const tool = {
-    id: 'pickCurve', initial: 'picking',
+    id, initial: 'picking',
     overlay(ctx, ed, dpr, m) {
       const c = m.over && request ? ed.doc.curves.find((x) => x.id === m.over.curveId) : null;
       if (!c) return;
@@ -76,10 +77,10 @@ export function createPickCurve() {
     /** Start picking with the editor `ed` (its tool changes to pickCurve until the pick ends). */
     start(ed, req) {
       if (request) end(ed, null);
-      back = ed.tool === 'pickCurve' ? 'select' : ed.tool;
+      back = ed.tool === id ? 'select' : ed.tool;
       request = req;
       ed.hover = null; ed.hoverKey = null;
-      ed.setTool('pickCurve');
+      ed.setTool(id);
       setCursor(ed, 'crosshair');
       ed.emit({ overlay: true, picking: true });
     },
