@@ -208,12 +208,12 @@ export function matchOutlines(a, b, { reversal = true, start = null, names = ['t
 export function signedArea(curve) {
   let s = 0;
   for (const [p0, p1, p2, p3] of closedPieces(curve)) {
-    // Integral of x dy - y dx over a cubic Bezier, in its control points.
+    // Half the integral of x dy - y dx over a cubic Bezier, in its control points.
     const x0 = p0[0], y0 = p0[1], x1 = p1[0], y1 = p1[1], x2 = p2[0], y2 = p2[1], x3 = p3[0], y3 = p3[1];
     s += (6 * (x0 * y1 - x1 * y0) + 3 * (x0 * y2 - x2 * y0) + (x0 * y3 - x3 * y0)
       + 3 * (x1 * y2 - x2 * y1) + 3 * (x1 * y3 - x3 * y1) + 6 * (x2 * y3 - x3 * y2)) / 20;
   }
-  return s / 2;
+  return s;
 }
 
 /** The centroid of an outline's samples (16 a piece): where it is, for pairing contours. */
