@@ -62,6 +62,15 @@ test('word: letters flying in (overshooting bezier, catmull-rom scale, even-odd 
   assert.ok(r.notes.some((n) => /opacity baked/.test(n)));
 });
 
+test('morph: animated paths (star to heart with unequal key counts, O to 8 with a contour growing from a point)', async () => {
+  const r = await check('morph', [0, 12, 22, 30, 45, 60, 75, 89]);
+  assert.deepEqual(r.notes.filter((n) => /shape baked/.test(n)), []);
+});
+
+test('breathing: the cat\'s outline, its stripes and its blink as animated paths', async () => {
+  await check('breathing', [0, 24, 48, 80, 86, 100, 150, 191]);
+});
+
 test('the Export animation menu: Export Lottie downloads the file and lists what was baked', async () => {
   const app = await env.open();
   await app.evaluate(async () => {

@@ -71,6 +71,16 @@ test('word: letters flying in (overshoots cut into the unit square), even-odd co
   await check('word', [0, 10, 22, 37, 51, 80, 120, 134]);
 });
 
+test('morph: shapes animated by <animate attributeName="d"> (star to heart with unequal key counts, O to 8 as one compound path)', async () => {
+  const info = await check('morph', [0, 12, 22, 30, 45, 60, 75, 89]);
+  assert.ok(info.animations >= 4, `${info.animations} animations`);
+  assert.deepEqual(info.notes.filter((n) => /shape baked/.test(n)), []);
+});
+
+test('breathing: the cat\'s outline, its stripes and its blink (shape keys) beside the wagging tail', async () => {
+  await check('breathing', [0, 24, 48, 80, 86, 100, 150, 191]);
+});
+
 test('the Export animation menu: Export animated SVG downloads one SVG and lists what was baked', async () => {
   const app = await env.open();
   await app.evaluate(async () => window.app.loadDocument(JSON.parse(await (await fetch('/examples/fish.json')).text())));
