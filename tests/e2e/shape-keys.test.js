@@ -168,3 +168,21 @@ test('the morph and breathing examples open from the Examples menu and change sh
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the player (src/anim/player.js) draws the shapes as they are at each time', async () => {
+  const page = await env.openBare('examples/player.html?src=morph.json', { viewport: { width: 1280, height: 800 } });
+  await page.waitForFunction(() => window.player && window.player.document, null, { timeout: 30000 });
+  await page.evaluate(() => window.player.ready);
+  const probe = (t) => page.evaluate((s) => {
+    const p = window.player;
+    p.pause(); p.seek(s);
+    const k = p.canvas.width / p.document.scene.width, y0 = (p.canvas.height - k * p.document.scene.height) / 2;
+    return [...p.readPixels(Math.round(420 * k), Math.round(y0 + 230 * k), 1, 1)].slice(0, 3);
+  }, t);
+  const star = await probe(0), heart = await probe(1.5);
+  assert.ok(star[0] > 200 && star[1] > 150 && star[2] < 100, `gold at the star's tip at 0 s: ${star}`);
+  assert.ok(heart[0] > 200 && heart[1] > 200 && heart[2] > 200, `background there at 1.5 s (the heart's dip): ${heart}`);
+  assert.equal(await page.evaluate(() => window.player.error), null);
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
