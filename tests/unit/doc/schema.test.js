@@ -2,7 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { restore, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES, DEFAULT_STYLE, DEFAULT_ANIMATION, LIMITS, FORMAT, VERSION } from '../../../src/doc/restore.js';
-import { CHANNELS, TRACK_TYPES, TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY, EXTRAPOLATIONS, FILL_RULES, DEFAULT_SCENE } from '../../../src/doc/scene.js';
+import { CHANNELS, CURVE_CHANNELS, TRACK_TYPES, TRACK_CONTINUITY, DEFAULT_TRACK_CONTINUITY, EXTRAPOLATIONS, FILL_RULES, DEFAULT_SCENE } from '../../../src/doc/scene.js';
 import { fixture } from './scene-fixture.js';
 
 const read = (name) => readFileSync(new URL(`../../../docs/${name}`, import.meta.url), 'utf8');
@@ -118,15 +118,23 @@ test('schema: scene, node and animation defaults and limits match restore', () =
 
 test('schema: track channels, types, extrapolations and key shapes match scene.js', () => {
   const tr = defs.track;
-  assert.deepEqual(tr.properties.channel.enum, [...CHANNELS]);
+  assert.deepEqual(tr.properties.channel.enum, [...CHANNELS, ...CURVE_CHANNELS]);
   assert.deepEqual(tr.properties.type.enum, [...TRACK_TYPES]);
   assert.equal(tr.properties.type.default, 'bezier');
   assert.deepEqual(tr.properties.extrapolate.enum, [...EXTRAPOLATIONS]);
   assert.equal(tr.properties.keys.maxItems, LIMITS.maxKeys);
-  assert.deepEqual(tr.required, ['node', 'channel', 'keys']);
-  const path = tr.allOf.filter((b) => b.if.properties.channel);
-  assert.equal(path.length, 1);
-  assert.deepEqual(path[0].then.required, ['curve']);
+  assert.deepEqual(tr.required, ['channel', 'keys']);
+  // A node's channels need the node; path and shape tracks a curve, a shape track no node.
+  const byChannel = tr.allOf.filter((b) => b.if.properties.channel);
+  assert.equal(byChannel.length, 3);
+  assert.deepEqual(byChannel[0].if.properties.channel.enum, [...CHANNELS]);
+  assert.deepEqual(byChannel[0].then.required, ['node']);
+  assert.deepEqual(byChannel.find((b) => b.if.properties.channel.const === 'path').then.required, ['curve']);
+  const shape = byChannel.find((b) => b.if.properties.channel.const === 'shape');
+  assert.deepEqual(shape.then.required, ['curve']);
+  assert.deepEqual(shape.then.not, { required: ['node'] });
+  assert.deepEqual(defs['shape-key'].required, ['time', 'shape']);
+  assert.equal(defs['shape-key'].properties.shape.maxItems, LIMITS.maxKeys);
   for (const type of TRACK_TYPES) {
     const hits = tr.allOf.filter((b) => b.if.properties.type?.const === type);
     assert.equal(hits.length, 1, type);
