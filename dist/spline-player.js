@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources ae2a93664bd582d2 */
+/*! Spline Studio player 0.1.0 MIT, sources 690608929b9d6b19 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -225,6 +225,56 @@ function readColourValue(v, path) {
 var DEFAULT_REFERENCE = Object.freeze({ x: 0, y: 0, opacity: 0.5, locked: false, hidden: false });
 var readReference = () => void 0;
 
+// src/doc/readkeys.js
+function readKeys(keys, type, path = "keys") {
+  if (keys === void 0) fail(path, "missing; expected an array of at least 1 key");
+  if (!Array.isArray(keys)) fail(path, "expected an array of at least 1 key");
+  const n = keys.length;
+  if (n === 0) fail(path, "expected at least 1 key");
+  if (n > LIMITS.maxKeys) fail(path, `${n} keys, more than the limit of ${LIMITS.maxKeys}`);
+  const kind2 = curveKind(type);
+  const allowed = kind2.continuityIds, fallback = kind2.smooth, handles = kind2.handles;
+  const out = new Array(n);
+  for (let i = 0; i < n; i++) {
+    try {
+      out[i] = readKey(keys[i], type, handles, allowed, fallback);
+    } catch (error) {
+      throw within(`${path}[${i}]`, error);
+    }
+  }
+  return out;
+}
+function readKey(k, type, handles, allowed, fallback) {
+  if (!isRecord(k)) fail("", "expected an object");
+  const p = readPoint(own(k, "p"), "p");
+  let continuity = own(k, "continuity");
+  if (continuity === void 0) continuity = fallback;
+  else if (!allowed.includes(continuity)) fail("continuity", `expected one of ${list(allowed)} for a ${type} curve`);
+  if (handles === null) return { p, continuity };
+  const a = own(k, "in"), b = own(k, "out");
+  return {
+    p,
+    in: a !== void 0 ? readPoint(a, "in") : handles === "points" ? [p[0], p[1]] : [0, 0],
+    out: b !== void 0 ? readPoint(b, "out") : handles === "points" ? [p[0], p[1]] : [0, 0],
+    continuity
+  };
+}
+
+// parts:player-parts-call
+var call = (name) => (...args) => {
+  const parts = globalThis.SplinePlayerParts;
+  if (!parts) throw new DocumentError("needs spline-player-parts.min.js", { kind: "parts" });
+  try {
+    return parts[name](...args);
+  } catch (e) {
+    throw e?.name === "DocumentError" ? new DocumentError(e.reason, { path: e.path, kind: e.kind }) : e;
+  }
+};
+
+// src/doc/readshapes.js
+var readCurveTrack = call("readCurveTrack");
+var CURVE_CHANNELS = ["shape"];
+
 // src/doc/scene.js
 var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path"]);
 var DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
@@ -410,11 +460,12 @@ function readTracks(v, nodeIds, curveIds) {
     } catch (error) {
       throw within(`tracks[${i}]`, error);
     }
-    const slot = `${track.node}
+    const owner = track.node === void 0 ? `curve ${quote(track.curve)}` : `node ${quote(track.node)}`;
+    const slot = `${owner}
 ${track.channel}`;
     const other = taken.get(slot);
     if (other !== void 0) {
-      fail(`tracks[${i}].channel`, `node ${quote(track.node)} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
+      fail(`tracks[${i}].channel`, `${owner} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
     }
     taken.set(slot, i);
     return track;
@@ -431,26 +482,30 @@ function oneOf(v, path, values, fallback, what = "") {
   return v;
 }
 function readTrack(t, id, nodeIds, curveIds) {
+  if (CURVE_CHANNELS.includes(own(t, "channel"))) return readCurveTrack(t, id, curveIds, { readRef, readTiming, readTrackKeys });
   const node = readRef(own(t, "node"), "node", nodeIds, "node");
-  const channel = oneOf(own(t, "channel"), "channel", CHANNELS);
-  const type = oneOf(own(t, "type"), "type", TRACK_TYPES, DEFAULT_TRACK_TYPE);
-  const extrapolate = oneOf(own(t, "extrapolate"), "extrapolate", EXTRAPOLATIONS, "hold");
-  const track = { id, node, channel, type, extrapolate };
-  if (TIMED_TYPES.includes(type)) {
-    const timing = oneOf(own(t, "timing"), "timing", TIMINGS, "time", ` for a ${type} track`);
-    if (timing !== "time") track.timing = timing;
-  }
-  if (PARAMETERIZED_TYPES.includes(type)) {
-    const p = oneOf(own(t, "parameterization"), "parameterization", PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
-    if (p !== DEFAULT_PARAMETERIZATION) track.parameterization = p;
-  }
+  const channel = oneOf(own(t, "channel"), "channel", [...CHANNELS, ...CURVE_CHANNELS]);
+  const track = { id, node, channel, ...readTiming(t) };
   if (channel === "path") {
     track.curve = readRef(own(t, "curve"), "curve", curveIds, "curve", "; a path track needs the id of the curve it follows");
     track.orient = readBoolean(own(t, "orient"), "orient");
     track.offset = pointOr(own(t, "offset"), "offset", 0);
   }
-  track.keys = readTrackKeys(own(t, "keys"), type);
+  track.keys = readTrackKeys(own(t, "keys"), track.type);
   return track;
+}
+function readTiming(t) {
+  const type = oneOf(own(t, "type"), "type", TRACK_TYPES, DEFAULT_TRACK_TYPE);
+  const out = { type, extrapolate: oneOf(own(t, "extrapolate"), "extrapolate", EXTRAPOLATIONS, "hold") };
+  if (TIMED_TYPES.includes(type)) {
+    const timing = oneOf(own(t, "timing"), "timing", TIMINGS, "time", ` for a ${type} track`);
+    if (timing !== "time") out.timing = timing;
+  }
+  if (PARAMETERIZED_TYPES.includes(type)) {
+    const p = oneOf(own(t, "parameterization"), "parameterization", PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION, ` for a ${type} track`);
+    if (p !== DEFAULT_PARAMETERIZATION) out.parameterization = p;
+  }
+  return out;
 }
 function readRef(v, path, ids, noun, missing = "") {
   if (v === void 0) fail(path, `missing; expected a ${noun} id${missing}`);
@@ -609,8 +664,8 @@ function utf8Length(text) {
 }
 function readDocument(raw) {
   const curves = readCurves(own(raw, "curves"));
-  const curveIds = /* @__PURE__ */ new Set();
-  for (const c of curves) curveIds.add(c.id);
+  const curveIds = /* @__PURE__ */ new Map();
+  for (const c of curves) curveIds.set(c.id, c);
   const { scene, animation } = readSceneAndAnimation(own(raw, "scene"), own(raw, "animation"), curveIds);
   const doc = { format: FORMAT, version: VERSION };
   const name = readDocumentName(own(raw, "name"));
@@ -672,39 +727,6 @@ function readCurve(c, id, index) {
     keys: readKeys(own(c, "keys"), type),
     style: readStyle(own(c, "style"))
   });
-}
-function readKeys(keys, type) {
-  if (keys === void 0) fail("keys", "missing; expected an array of at least 1 key");
-  if (!Array.isArray(keys)) fail("keys", "expected an array of at least 1 key");
-  const n = keys.length;
-  if (n === 0) fail("keys", "expected at least 1 key");
-  if (n > LIMITS.maxKeys) fail("keys", `${n} keys, more than the limit of ${LIMITS.maxKeys}`);
-  const kind2 = curveKind(type);
-  const allowed = kind2.continuityIds, fallback = kind2.smooth, handles = kind2.handles;
-  const out = new Array(n);
-  for (let i = 0; i < n; i++) {
-    try {
-      out[i] = readKey(keys[i], type, handles, allowed, fallback);
-    } catch (error) {
-      throw within(`keys[${i}]`, error);
-    }
-  }
-  return out;
-}
-function readKey(k, type, handles, allowed, fallback) {
-  if (!isRecord(k)) fail("", "expected an object");
-  const p = readPoint(own(k, "p"), "p");
-  let continuity = own(k, "continuity");
-  if (continuity === void 0) continuity = fallback;
-  else if (!allowed.includes(continuity)) fail("continuity", `expected one of ${list(allowed)} for a ${type} curve`);
-  if (handles === null) return { p, continuity };
-  const a = own(k, "in"), b = own(k, "out");
-  return {
-    p,
-    in: a !== void 0 ? readPoint(a, "in") : handles === "points" ? [p[0], p[1]] : [0, 0],
-    out: b !== void 0 ? readPoint(b, "out") : handles === "points" ? [p[0], p[1]] : [0, 0],
-    continuity
-  };
 }
 
 // src/splines/bases.js
@@ -1376,6 +1398,9 @@ function tangentAt(curve, u, out) {
   return out;
 }
 
+// src/anim/shapes.js
+var curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;
+
 // src/anim/pose.js
 var CHANNELS2 = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path"]);
 var SLOT = Object.freeze(Object.fromEntries(CHANNELS2.map((c, i) => [c, i])));
@@ -1510,7 +1535,8 @@ function localPose(doc, node, bound, time) {
   const scale = [value(node, bound, 3, time), value(node, bound, 4, time)];
   const o = value(node, bound, 5, time), opacity = o < 0 ? 0 : o > 1 ? 1 : o;
   const path = bound === null ? null : bound[PATH];
-  const curve = path === null ? void 0 : curveOf(doc, path.track.curve);
+  const followed = path === null ? void 0 : curveOf(doc, path.track.curve);
+  const curve = followed && curveAt(doc, followed, time);
   if (curve && curve.keys?.length) {
     const { point, angle } = pathPoint(curve, evaluateAt(path.c, time, path.mode));
     const offset = path.track.offset ?? ORIGIN;
@@ -1524,6 +1550,8 @@ function put(out, id, entry) {
   if (id === "__proto__") Object.defineProperty(out, id, { value: entry, enumerable: true, writable: true, configurable: true });
   else out[id] = entry;
 }
+var POSE_TIME = /* @__PURE__ */ Symbol("time");
+var poseTime = (pose) => pose?.[POSE_TIME];
 function poseAt(doc, time) {
   const scene = sceneOf(doc), { nodes, parent, order } = scene, bind = bindingsOf(doc, scene);
   const n = nodes.length, world = new Array(n), out = {};
@@ -1539,6 +1567,7 @@ function poseAt(doc, time) {
     world[k] = entry;
     put(out, node.id, entry);
   }
+  Object.defineProperty(out, POSE_TIME, { value: time });
   return out;
 }
 
@@ -1558,22 +1587,23 @@ function nodesByCurve(doc) {
 
 // src/anim/frame.js
 var IDENTITY2 = [1, 0, 0, 1, 0, 0];
-function frameOf(doc, pose, view, { background = null, skip = null } = {}) {
+function frameOf(doc, pose, view, { background = null, skip = null, time = poseTime(pose) } = {}) {
   const nodeOf = nodesByCurve(doc);
+  const at = (c) => curveAt(doc, c, time);
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
   const items = [], placed = /* @__PURE__ */ new Set();
   for (const c of doc.curves) {
     const node = nodeOf.get(c.id);
     if (!node) {
       if (c.hidden) continue;
-      items.push(withSkip({ id: c.id, curves: [c], fillRule: null, matrix: IDENTITY2, alpha: 1 }, skip));
+      items.push(withSkip({ id: c.id, curves: [at(c)], fillRule: null, matrix: IDENTITY2, alpha: 1 }, skip));
       continue;
     }
     if (placed.has(node.id)) continue;
     placed.add(node.id);
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
-    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden);
+    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden).map(at);
     if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY2, alpha: p?.alpha ?? 1 }, skip));
   }
@@ -1913,6 +1943,7 @@ var chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new U
 });
 var loadWebGL2 = () => chunk("spline-player-webgl2.min.js", "SplinePlayerWebGL2");
 var loadExtras = () => chunk("spline-player-extras.min.js", "SplinePlayerExtras");
+var loadParts = () => chunk("spline-player-parts.min.js", "SplinePlayerParts");
 
 // src/anim/player-surface.js
 var CANVAS2D = { kind: "canvas2d", reason: "Canvas2D" };
@@ -2255,8 +2286,13 @@ function startPlayer(el, source, options, makeTarget, send) {
     if (wantPlay || autoplay === "force" || autoplay === true && !reduced) play();
     wantPlay = false;
   }
-  function loadText(text) {
-    accept(restore(text));
+  function read2(source2) {
+    try {
+      return accept(restore(source2));
+    } catch (err) {
+      if (err?.kind !== "parts") throw err;
+    }
+    return loadParts().then(() => accept(restore(source2)));
   }
   const player = {
     play,
@@ -2335,19 +2371,23 @@ function startPlayer(el, source, options, makeTarget, send) {
       return res.text();
     }, (err) => {
       throw new Error(`Could not load ${url}: ${err.message}`);
-    }).then(loadText).then(() => surface.ready, (err) => {
+    }).then(read2).then(() => surface.ready, (err) => {
       fail2(err);
       throw error;
     }).then(() => settle.ok(player), () => settle.no(error));
   } else {
+    let reading;
     try {
-      if (typeof source === "string") loadText(source);
-      else accept(restore(source));
-      surface.ready.then(() => settle.ok(player));
+      reading = read2(source);
     } catch (err) {
       fail2(err);
       settle.no(error);
+      return player;
     }
+    Promise.resolve(reading).then(() => surface.ready, (err) => {
+      fail2(err);
+      throw error;
+    }).then(() => settle.ok(player), () => settle.no(error));
   }
   return player;
 }

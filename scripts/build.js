@@ -7,6 +7,11 @@
 //   dist/spline-player-webgl2.min.js  the WebGL2 back end, loaded by either only where it will
 //                                     draw (a hardware GPU, or renderer="webgl2"), from next to
 //                                     the player script; a page may also include it itself first.
+//   dist/spline-player-extras.min.js  the control bar, the error message, watching whether the
+//                                     element is seen, the GL question (after the first frame).
+//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys
+//                                     (reading and blending them); loaded before such a
+//                                     document is read (below).
 // The files are committed. Each starts with a banner naming a hash of what made it (every
 // source module bundled, this script, the versions of esbuild and terser): sourcesHash() computes
 // it again from an esbuild pass without writing (a fraction of a second), and
@@ -25,8 +30,8 @@ import { join, relative } from 'node:path';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const anim = join(root, 'src/anim');
 const { version } = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
-export const CHUNK = 'spline-player-webgl2.min.js', EXTRAS = 'spline-player-extras.min.js';
-export const FILES = ['spline-player.js', 'spline-player.min.js', CHUNK, EXTRAS];
+export const CHUNK = 'spline-player-webgl2.min.js', EXTRAS = 'spline-player-extras.min.js', PARTS = 'spline-player-parts.min.js';
+export const FILES = ['spline-player.js', 'spline-player.min.js', CHUNK, EXTRAS, PARTS];
 export const GZIP_TARGET = 20 * 1024; // the minified player, gzipped (issue 18): under half of lottie_light's 46 KB
 
 const banner = (hash) => `/*! Spline Studio player ${version} MIT, sources ${hash} */\n`;
@@ -49,7 +54,29 @@ const chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new
   return globalThis[name];
 });
 export const loadWebGL2 = () => chunk(${JSON.stringify(CHUNK)}, 'SplinePlayerWebGL2');
-export const loadExtras = () => chunk(${JSON.stringify(EXTRAS)}, 'SplinePlayerExtras');`,
+export const loadExtras = () => chunk(${JSON.stringify(EXTRAS)}, 'SplinePlayerExtras');
+export const loadParts = () => chunk(${JSON.stringify(PARTS)}, 'SplinePlayerParts');`,
+      }));
+      // The modules of the parts file are, in the player's own file, stand-ins that call the parts
+      // file once it is loaded (globalThis.SplinePlayerParts). Before that a document that needs
+      // them is refused with kind 'parts', and the player reads it again once the file is loaded
+      // (player.js); a curve is drawn as it is (no document with shape tracks was read without it).
+      // The parts file has its own copy of readers.js: its DocumentError becomes the player's.
+      b.onResolve({ filter: /^player-parts-call$/ }, () => ({ path: 'player-parts-call', namespace: 'parts' }));
+      b.onLoad({ filter: /^player-parts-call$/, namespace: 'parts' }, () => ({
+        loader: 'js', resolveDir: join(root, 'src/doc'),
+        contents: `import { DocumentError } from './readers.js';
+export const call = (name) => (...args) => {
+  const parts = globalThis.SplinePlayerParts;
+  if (!parts) throw new DocumentError('needs ${PARTS}', { kind: 'parts' });
+  try { return parts[name](...args); } catch (e) { throw e?.name === 'DocumentError' ? new DocumentError(e.reason, { path: e.path, kind: e.kind }) : e; }
+};`,
+      }));
+      const stand = (contents) => () => ({ loader: 'js', contents: `import { call } from 'player-parts-call';\n${contents}` });
+      b.onLoad({ filter: /[\\/]src[\\/]doc[\\/]readshapes\.js$/ }, stand("export const readCurveTrack = call('readCurveTrack'), CURVE_CHANNELS = ['shape'];"));
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]shapes\.js$/ }, () => ({
+        loader: 'js',
+        contents: `export const curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;`,
       }));
       // The reference image is an editor aid, never drawn by an export or a player: the player's
       // restore() reads a document's `reference` as no image (the studio's reads and checks it).
@@ -83,9 +110,12 @@ const BUILDS = [
   { ...common, format: 'iife', minify: true, outfile: `dist/${EXTRAS}`,
     stdin: { resolveDir: anim, sourcefile: 'extras-chunk.js', loader: 'js',
       contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
+  { ...common, format: 'iife', minify: true, outfile: `dist/${PARTS}`,
+    stdin: { resolveDir: anim, sourcefile: 'parts-chunk.js', loader: 'js',
+      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt };\n" } },
 ];
 
-const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk)\.js$/.test(k));
+const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk|parts-chunk)\.js$/.test(k));
 
 function hashOf(results, read = (f) => readFileSync(join(root, f))) {
   const files = [...new Set(results.flatMap(inputsOf))].sort();

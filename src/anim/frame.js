@@ -10,13 +10,13 @@
 import { segmentCount } from '../splines/segments.js';
 import { nodesByCurve } from '../doc/lookup.js';
 import { poseTime } from './pose.js';
-import { curveAt, hasShapeTracks } from './shapes.js';
+import { curveAt } from './shapes.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
 
 export function frameOf(doc, pose, view, { background = null, skip = null, time = poseTime(pose) } = {}) {
   const nodeOf = nodesByCurve(doc);
-  const at = hasShapeTracks(doc) ? (c) => curveAt(doc, c, time) : (c) => c;
+  const at = (c) => curveAt(doc, c, time); // the curve itself where it has no shape track
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
   const items = [], placed = new Set();
   for (const c of doc.curves) {

@@ -4,13 +4,18 @@
 //   loadExtras() -> Promise of { mountControls, showError, watchSight, rendererLater, mayUseGPU }
 //     (player-controls.js, player-probe.js): the control bar of <spline-player controls>, its
 //     error message, watching whether it is seen, and the question a player asks after its first frame, whether the GL may
-//     be a GPU's.
+//     be a GPU's;
+//   loadParts() -> Promise of { readCurveTrack, curveAt } (doc/readshapes.js, shapes.js): the
+//     parts of the format only some documents have (shape keys), loaded before such a document
+//     is read (player.js). In the bundle these modules are stand-ins until it is loaded.
 // From the source tree these are the modules themselves. The bundle (scripts/build.js) swaps this
 // module for one that loads the separate files dist/spline-player-webgl2.min.js and
-// dist/spline-player-extras.min.js from next to the player script (or takes them from a page
+// dist/spline-player-extras.min.js (and dist/spline-player-parts.min.js) from next to the player script (or takes them from a page
 // that included them already, as an exported web page does), so that a page without a GPU never
 // loads the WebGL2 back end and the player's own file holds what playing needs.
 export const loadWebGL2 = () => Promise.all([import('./render/webgl2.js'), import('./render/choose.js'), import('./player-loss.js')])
   .then(([gl, choose, loss]) => ({ createWebGL2: gl.createWebGL2, chooseBackend: choose.chooseBackend, watchLoss: loss.watchLoss }));
 export const loadExtras = () => Promise.all([import('./player-controls.js'), import('./player-probe.js')])
   .then(([controls, probe]) => ({ ...controls, ...probe }));
+export const loadParts = () => Promise.all([import('../doc/readshapes.js'), import('./shapes.js')])
+  .then(([read, blend]) => ({ ...read, ...blend }));

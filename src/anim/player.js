@@ -56,6 +56,7 @@ import { parseColor } from './render/color.js';
 import { elementTarget, canvasTarget } from './player-targets.js';
 import { fitScene, FITS } from './player-fit.js';
 import { quantise, advance, frameCount } from './clock.js';
+import { loadParts } from './player-chunks.js';
 
 export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error', 'backend']);
 const AUTOPLAY = [true, false, 'force'];
@@ -283,7 +284,17 @@ export function startPlayer(el, source, options, makeTarget, send) {
     wantPlay = false;
   }
 
-  function loadText(text) { accept(restore(text)); }
+  // A document with parts of the format the player's own file leaves out (shape keys:
+  // dist/spline-player-parts.min.js) is refused with kind 'parts' until that
+  // file is loaded, then read again; every other document is drawn at once.
+  function read(source) {
+    try {
+      return accept(restore(source));
+    } catch (err) {
+      if (err?.kind !== 'parts') throw err;
+    }
+    return loadParts().then(() => accept(restore(source)));
+  }
 
   // --- the player -------------------------------------------------------------------------------
   const player = {
@@ -326,14 +337,15 @@ export function startPlayer(el, source, options, makeTarget, send) {
       if (!res.ok) throw new Error(`Could not load ${url}: the server answered ${res.status}`);
       return res.text();
     }, (err) => { throw new Error(`Could not load ${url}: ${err.message}`); })
-      .then(loadText)
+      .then(read)
       .then(() => surface.ready, (err) => { fail(err); throw error; })
       .then(() => settle.ok(player), () => settle.no(error));
   } else {
-    try {
-      if (typeof source === 'string') loadText(source); else accept(restore(source));
-      surface.ready.then(() => settle.ok(player));
-    } catch (err) { fail(err); settle.no(error); }
+    let reading;
+    try { reading = read(source); } catch (err) { fail(err); settle.no(error); return player; }
+    Promise.resolve(reading)
+      .then(() => surface.ready, (err) => { fail(err); throw error; })
+      .then(() => settle.ok(player), () => settle.no(error));
   }
 
   return player;

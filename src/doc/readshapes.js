@@ -4,13 +4,30 @@
 // track is an ordinary track of that value, and at a value v between j and j + 1 the curve is
 // the linear blend (1 - (v - j)) shape_j + (v - j) shape_j+1 of every coordinate (see
 // src/anim/shapes.js). So a morph eases as any track eases, and the graph shows its timing.
-// scene.js reads the track as it reads every track (type, extrapolation, times, handles); this
-// module adds what is particular to shape tracks. Conventions as in readers.js.
+// scene.js reads the track as it reads every track (type, extrapolation, times, handles: it
+// passes its readers to readCurveTrack); this module adds what is particular to shape tracks.
+// Conventions as in readers.js. (The player's own file leaves this module to its parts file:
+// scripts/build.js.)
 import { LIMITS, fail, within, own, isRecord, quote } from './readers.js';
 import { readKeys } from './readkeys.js';
 
 /** The channels of a curve (a track names its `curve`, not a node): its shape. */
 export const CURVE_CHANNELS = Object.freeze(['shape']);
+
+/**
+ * A track of a curve's channel: { id, curve, channel, type, extrapolate, ..., keys with shape }.
+ * `curveIds` maps the document's curve ids to the curves read; `scene` is scene.js's readers of
+ * every track: { readRef, readTiming, readTrackKeys }.
+ */
+export function readCurveTrack(t, id, curveIds, { readRef, readTiming, readTrackKeys }) {
+  const channel = own(t, 'channel');
+  if (own(t, 'node') !== undefined) fail('node', `a ${JSON.stringify(channel)} track animates a curve: it names its "curve", not a node`);
+  const curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', `; a ${channel} track needs the id of the curve it animates`);
+  const track = { id, curve, channel, ...readTiming(t) };
+  const raw = withShapeValues(own(t, 'keys'));
+  track.keys = readShapes(readTrackKeys(raw, track.type), raw, curveIds.get(curve));
+  return track;
+}
 
 /** The raw keys of a shape track with each absent `value` made its index (the only value it may have). */
 export function withShapeValues(keys) {

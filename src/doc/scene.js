@@ -11,7 +11,7 @@ import {
 } from './readers.js';
 import { readColourValue } from './readstyle.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
-import { CURVE_CHANNELS, readShapes, withShapeValues } from './readshapes.js';
+import { CURVE_CHANNELS, readCurveTrack } from './readshapes.js';
 
 export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
 /** Channels of a curve rather than a node (a track of one names its `curve`): readshapes.js. */
@@ -242,11 +242,11 @@ function readTracks(v, nodeIds, curveIds) {
     } catch (error) {
       throw within(`tracks[${i}]`, error);
     }
-    const onCurve = track.node === undefined;
-    const slot = onCurve ? `\u0000${track.curve}\n${track.channel}` : `${track.node}\n${track.channel}`;
+    // A curve's track (no node) is in its own slot: its channels are not a node's.
+    const owner = track.node === undefined ? `curve ${quote(track.curve)}` : `node ${quote(track.node)}`;
+    const slot = `${owner}\n${track.channel}`;
     const other = taken.get(slot);
     if (other !== undefined) {
-      const owner = onCurve ? `curve ${quote(track.curve)}` : `node ${quote(track.node)}`;
       fail(`tracks[${i}].channel`, `${owner} already has a ${JSON.stringify(track.channel)} track (animation.tracks[${other}])`);
     }
     taken.set(slot, i);
@@ -267,7 +267,7 @@ function oneOf(v, path, values, fallback, what = '') {
 
 function readTrack(t, id, nodeIds, curveIds) {
   // A curve's channel (its shape) names the curve it animates, and no node.
-  if (CURVE_CHANNELS.includes(own(t, 'channel'))) return readCurveTrack(t, id, curveIds);
+  if (CURVE_CHANNELS.includes(own(t, 'channel'))) return readCurveTrack(t, id, curveIds, { readRef, readTiming, readTrackKeys });
   const node = readRef(own(t, 'node'), 'node', nodeIds, 'node');
   const channel = oneOf(own(t, 'channel'), 'channel', [...CHANNELS, ...CURVE_CHANNELS]);
   const track = { id, node, channel, ...readTiming(t) };
@@ -294,17 +294,6 @@ function readTiming(t) {
     if (p !== DEFAULT_PARAMETERIZATION) out.parameterization = p;
   }
   return out;
-}
-
-/** A track of a curve's channel: { id, curve, channel, type, extrapolate, ..., keys } (readshapes.js). */
-function readCurveTrack(t, id, curveIds) {
-  const channel = own(t, 'channel');
-  if (own(t, 'node') !== undefined) fail('node', `a ${JSON.stringify(channel)} track animates a curve: it names its "curve", not a node`);
-  const curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', `; a ${channel} track needs the id of the curve it animates`);
-  const track = { id, curve, channel, ...readTiming(t) };
-  const raw = withShapeValues(own(t, 'keys'));
-  track.keys = readShapes(readTrackKeys(raw, track.type), raw, curveIds.get(curve));
-  return track;
 }
 
 function readRef(v, path, ids, noun, missing = '') {

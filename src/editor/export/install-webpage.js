@@ -2,7 +2,7 @@
 // that plays the document offline anywhere (src/anim/export/webpage.js), named and titled after
 // the document as every export is (files-plan.js exportFileName: "fish.html", else "drawing.html"). The player's files
 // are the committed bundle (dist/, npm run build), fetched from where the app is served.
-import { webPage } from '../../anim/export/webpage.js';
+import { webPage, needsParts } from '../../anim/export/webpage.js';
 import { download } from '../files.js';
 import { exportFileName } from '../files-plan.js';
 import { documentName } from '../../doc/name.js';
@@ -21,8 +21,9 @@ export function installWebPageExport(editor, { toasts } = {}) {
     const doc = editor.doc; // immutable: the snapshot exported
     const file = exportFileName(doc, 'webpage');
     try {
-      const [player, extras, webgl2] = await Promise.all(['spline-player.min.js', 'spline-player-extras.min.js', 'spline-player-webgl2.min.js'].map(text));
-      const html = webPage(doc, { title: documentName(doc), player, extras, webgl2 });
+      const files = ['spline-player.min.js', 'spline-player-extras.min.js', 'spline-player-webgl2.min.js', ...(needsParts(doc) ? ['spline-player-parts.min.js'] : [])];
+      const [player, extras, webgl2, parts] = await Promise.all(files.map(text));
+      const html = webPage(doc, { title: documentName(doc), player, extras, webgl2, parts });
       download(new Blob([html], { type: 'text/html' }), file);
       say(`Exported ${file}: a page that plays the animation by itself, offline (${Math.max(1, Math.round(html.length / 1024))} KB; open it in any browser).`);
     } catch (err) {

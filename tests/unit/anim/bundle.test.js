@@ -27,8 +27,8 @@ test('the hash follows every bundled module and the build script, and nothing el
 
 test(`the minified player is under ${GZIP_TARGET / 1024} KB gzipped`, () => {
   const min = dist('spline-player.min.js'), gz = gzipSync(min, { level: 9 }).length;
-  const [webgl2, extras] = [FILES[2], FILES[3]].map((f) => gzipSync(dist(f), { level: 9 }).length);
-  console.log(`# dist/spline-player.min.js: ${min.length} bytes, ${gz} gzipped (target under ${GZIP_TARGET}); loaded when needed: WebGL2 ${webgl2}, extras ${extras} gzipped`);
+  const [webgl2, extras, parts] = [FILES[2], FILES[3], FILES[4]].map((f) => gzipSync(dist(f), { level: 9 }).length);
+  console.log(`# dist/spline-player.min.js: ${min.length} bytes, ${gz} gzipped (target under ${GZIP_TARGET}); loaded when needed: WebGL2 ${webgl2}, extras ${extras}, parts ${parts} gzipped`);
   assert.ok(gz < GZIP_TARGET, `${gz} bytes gzipped`);
 });
 
@@ -43,4 +43,12 @@ test('the bundle registers <spline-player>, loads WebGL2 from its chunk, and hol
   assert.match(dist('spline-player.min.js'), /globalThis\.SplinePlayer=/);
   assert.match(dist(FILES[2]), /SplinePlayerWebGL2/);
   assert.match(dist(FILES[3]), /SplinePlayerExtras/);
+  // Shape keys are read and drawn by the parts file; the player's own file holds stand-ins
+  // (scripts/build.js), not their code.
+  assert.match(dist(FILES[4]), /SplinePlayerParts/);
+  assert.match(esm, /spline-player-parts\.min\.js/);
+  for (const f of [esm, dist('spline-player.min.js')]) {
+    assert.doesNotMatch(f, /shape key's value is its place/, 'no shape key reader in the player itself');
+  }
+  assert.match(dist(FILES[4]), /shape key's value is its place/);
 });

@@ -33,3 +33,12 @@ test('the player is inlined as it is, WebGL2 with it when given, and a script th
   assert.throws(() => webPage(fish, { title: 'x', extras }), /the player script/);
   assert.throws(() => webPage(fish, { title: 'x', player }), /the player's extras/);
 });
+
+test('a document with shape keys gets the parts file inlined before the player (shape keys are read with it), others do not', () => {
+  const parts = dist('spline-player-parts.min.js');
+  const morph = restore(readFileSync(new URL('../../../examples/morph.json', import.meta.url), 'utf8'));
+  const html = webPage(morph, { title: 'morph', player, extras, parts });
+  assert.ok(html.includes(`<script>${parts}</script>`) && html.indexOf(parts) < html.indexOf(player), 'the parts, before the player');
+  assert.throws(() => webPage(morph, { title: 'morph', player, extras }), /the player's parts \(dist\/spline-player-parts\.min\.js\) are needed for shape keys/);
+  assert.ok(!webPage(fish, { title: 'fish', player, extras, parts }).includes(parts), 'a document without shape keys does not carry them');
+});
