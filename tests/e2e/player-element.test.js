@@ -4,7 +4,8 @@
 // the unbundled player (src/anim/player.js) draws at that time; load, frame, play, pause,
 // complete and error fire (error with restore()'s message); reduced motion starts paused; off
 // screen and in a hidden tab it holds its frame and goes on when seen; it is sized by CSS with
-// the scene's aspect and crisp at devicePixelRatio 2; and "Export web page" writes one .html that
+// the scene's aspect and crisp at devicePixelRatio 2; a document with shape keys is read and
+// drawn with the parts file (fetched only for it); and "Export web page" writes one .html that
 // plays from a file:// URL with no request at all.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -69,6 +70,34 @@ test('plays a document from src and from inline JSON, sized by CSS with the scen
   const px = await page.evaluate(() => Array.from(document.querySelector('#a').player.readPixels(2, 2, 1, 1)));
   assert.deepEqual(px.slice(0, 3), [14, 116, 144], 'the scene\'s background, #0e7490');
   assert.deepEqual(page.errors, []);
+});
+
+test('a document with shape keys loads the parts file first and draws its shapes as they are at each time; one without does not load it', async () => {
+  const partsLoads = (page) => page.evaluate(() => [...performance.getEntriesByType('resource')].filter((r) => r.name.endsWith('/dist/spline-player-parts.min.js')).length);
+  // The fish (no shape keys, no reference image) is read and drawn without the parts file.
+  const fish = await openPage('<spline-player id="a" src="/examples/fish.json" style="width: 320px"></spline-player>');
+  await loaded(fish);
+  await frames(fish, 2);
+  assert.equal(await partsLoads(fish), 0, 'not fetched for the fish');
+  assert.equal(await fish.evaluate(() => typeof window.SplinePlayerParts), 'undefined');
+
+  const page = await openPage('<spline-player id="a" src="/examples/morph.json" style="width: 640px"></spline-player>');
+  await loaded(page);
+  const probe = (ms) => page.evaluate(([s, ms]) => {
+    const e = document.querySelector(s), p = e.player;
+    e.goToAndStop(ms, false);
+    const k = p.canvas.width / e.animationData.scene.width, y0 = (p.canvas.height - k * e.animationData.scene.height) / 2;
+    return [...p.readPixels(Math.round(420 * k), Math.round(y0 + 230 * k), 1, 1)].slice(0, 3);
+  }, [el, ms]);
+  const star = await probe(0), heart = await probe(1500);
+  assert.ok(star[0] > 200 && star[1] > 150 && star[2] < 100, `gold at the star's tip at 0 s: ${star}`);
+  assert.ok(heart[0] > 200 && heart[1] > 200 && heart[2] > 200, `background there at 1.5 s (the heart's dip): ${heart}`);
+  assert.equal(await partsLoads(page), 1, 'fetched once');
+  assert.equal(await page.evaluate(() => typeof window.SplinePlayerParts?.curveAt), 'function');
+  assert.ok(await page.evaluate((s) => document.querySelector(s).animationData.animation.tracks.some((t) => t.channel === 'shape'), el));
+  const log = await page.evaluate(() => window.log);
+  assert.ok(!log.some((x) => x.startsWith('error')), log.join(', '));
+  assert.deepEqual([...fish.errors, ...page.errors], []);
 });
 
 test('the control bar: Play/Pause and the Time slider with the mouse, then with the keyboard', async () => {
