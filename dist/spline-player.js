@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 690608929b9d6b19 */
+/*! Spline Studio player 0.1.0 MIT, sources 51df96872cbee688 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -1156,201 +1156,9 @@ function catmullRomInto(coef, o, G, alpha, startCorner, endCorner) {
   }
 }
 
-// src/splines/bounds.js
-function quadraticRoots01(A, B, C) {
-  const out = [];
-  const scale = Math.max(Math.abs(A), Math.abs(B), Math.abs(C));
-  if (scale === 0) return out;
-  if (Math.abs(A) <= 1e-14 * scale) {
-    if (B !== 0) {
-      const t = -C / B;
-      if (t > 0 && t < 1) out.push(t);
-    }
-    return out;
-  }
-  const disc = B * B - 4 * A * C;
-  if (disc < 0) return out;
-  const q = -0.5 * (B + Math.sign(B || 1) * Math.sqrt(disc));
-  const r1 = q / A, r2 = q !== 0 ? C / q : r1;
-  if (r1 > 0 && r1 < 1) out.push(r1);
-  if (r2 > 0 && r2 < 1 && r2 !== r1) out.push(r2);
-  return out;
-}
-
 // src/splines/measure.js
-var XK = [
-  0.9914553711208126,
-  0.9491079123427585,
-  0.8648644233597691,
-  0.7415311855993945,
-  0.5860872354676911,
-  0.4058451513773972,
-  0.20778495500789848,
-  0
-];
-var WK = [
-  0.022935322010529224,
-  0.06309209262997856,
-  0.10479001032225019,
-  0.14065325971552592,
-  0.1690047266392679,
-  0.19035057806478542,
-  0.20443294007529889,
-  0.20948214108472782
-];
-var WG = [0.1294849661688697, 0.27970539148927664, 0.3818300505051189, 0.4179591836734694];
-var REL_TOL = 1e-13;
-var MAX_DEPTH = 40;
-function speed(coef, o, t) {
-  const dx = (3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2];
-  const dy = (3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6];
-  return Math.sqrt(dx * dx + dy * dy);
-}
-function integrate(coef, o, t0, t1, tol) {
-  const ax = 3 * coef[o], bx = 2 * coef[o + 1], cx = coef[o + 2];
-  const ay = 3 * coef[o + 4], by = 2 * coef[o + 5], cy = coef[o + 6];
-  const whole = kronrod(ax, bx, cx, ay, by, cy, t0, t1, tol);
-  if (whole === whole) return whole;
-  let total = 0;
-  const h = 0.5 * (t1 - t0), c = t0 + h;
-  const stack = [c, t1, tol / 2, 1, t0, c, tol / 2, 1];
-  while (stack.length) {
-    const depth = stack.pop(), tl = stack.pop(), hi = stack.pop(), lo = stack.pop();
-    const k = kronrod(ax, bx, cx, ay, by, cy, lo, hi, depth >= MAX_DEPTH ? Infinity : tl);
-    if (k === k || depth >= MAX_DEPTH) {
-      total += k;
-      continue;
-    }
-    const m = lo + 0.5 * (hi - lo);
-    stack.push(m, hi, tl / 2, depth + 1, lo, m, tl / 2, depth + 1);
-  }
-  return total;
-}
-function kronrod(ax, bx, cx, ay, by, cy, lo, hi, tl) {
-  const h = 0.5 * (hi - lo), c = lo + h;
-  let dx = (ax * c + bx) * c + cx, dy = (ay * c + by) * c + cy;
-  const fc = Math.sqrt(dx * dx + dy * dy);
-  let k = WK[7] * fc, g = WG[3] * fc;
-  for (let j = 0; j < 7; j++) {
-    const tm = c - h * XK[j], tp = c + h * XK[j];
-    dx = (ax * tm + bx) * tm + cx;
-    dy = (ay * tm + by) * tm + cy;
-    let f = Math.sqrt(dx * dx + dy * dy);
-    dx = (ax * tp + bx) * tp + cx;
-    dy = (ay * tp + by) * tp + cy;
-    f += Math.sqrt(dx * dx + dy * dy);
-    k += WK[j] * f;
-    if (j & 1) g += WG[j >> 1] * f;
-  }
-  k *= h;
-  g *= h;
-  const diff = Math.abs(k - g);
-  let err = diff;
-  if (k > 0) {
-    const r = Math.min(1, 200 * diff / k);
-    err = Math.max(diff, k * r * Math.sqrt(r));
-  }
-  return err <= tl || h < 1e-15 ? k : NaN;
-}
-function segmentScale(coef, o) {
-  return (speed(coef, o, 0) + speed(coef, o, 0.5) + speed(coef, o, 1)) / 3 + 1e-300;
-}
-function speedMinima(coef, o, t0, t1) {
-  return speedMinimaOf(coef[o], coef[o + 1], coef[o + 2], coef[o + 4], coef[o + 5], coef[o + 6], t0, t1, 1e-14);
-}
-function speedMinimaOf(ax, bx, cx, ay, by, cy, t0, t1, stepTol) {
-  const g3 = 18 * (ax * ax + ay * ay), g2 = 18 * (ax * bx + ay * by);
-  const g1 = 4 * (bx * bx + by * by) + 6 * (ax * cx + ay * cy), g0 = 2 * (bx * cx + by * cy);
-  const out = [];
-  const roots = quadraticRoots01(3 * g3, 2 * g2, g1);
-  let r0 = roots.length > 0 ? roots[0] : NaN, r1 = roots.length > 1 ? roots[1] : NaN;
-  if (r1 < r0) {
-    const x = r0;
-    r0 = r1;
-    r1 = x;
-  }
-  let a = t0;
-  for (const cut of [r0, r1, t1]) {
-    if (!(cut > a && cut <= t1)) continue;
-    let lo = a, hi = cut;
-    a = cut;
-    if (!(((g3 * lo + g2) * lo + g1) * lo + g0 < 0 && ((g3 * hi + g2) * hi + g1) * hi + g0 > 0)) continue;
-    let t = 0.5 * (lo + hi);
-    for (let iter = 0; iter < 100; iter++) {
-      const v = ((g3 * t + g2) * t + g1) * t + g0;
-      if (v < 0) lo = t;
-      else if (v > 0) hi = t;
-      else break;
-      const d = (3 * g3 * t + 2 * g2) * t + g1;
-      let next = d > 0 ? t - v / d : NaN;
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const step = Math.abs(next - t);
-      t = next;
-      if (step < stepTol) break;
-    }
-    out.push(t);
-  }
-  return out;
-}
-function piecewise(coef, o, t0, t1, tol) {
-  if (!(t1 > t0)) return 0;
-  let total = 0, a = t0;
-  const minima = speedMinima(coef, o, t0, t1);
-  for (let k = 0; k <= minima.length; k++) {
-    const b = k < minima.length ? minima[k] : t1;
-    total += integrate(coef, o, a, b, tol * (b - a) / (t1 - t0));
-    a = b;
-  }
-  return total;
-}
-function segmentLength(curve, i, t0 = 0, t1 = 1) {
-  const { coef } = compile(curve);
-  const o = 8 * i;
-  return piecewise(coef, o, t0, t1, REL_TOL * segmentScale(coef, o) * (t1 - t0));
-}
-var GL6_X = [0.932469514203152, 0.6612093864662645, 0.2386191860831969];
-var GL6_HW = [0.1713244923791704, 0.3607615730481386, 0.467913934572691];
-var GL6_T = /* @__PURE__ */ Float64Array.from([...GL6_X.map((x) => 0.5 * (1 - x)), ...GL6_X.map((x) => 0.5 * (1 + x))]);
-var GL6_W = /* @__PURE__ */ Float64Array.from([...GL6_HW, ...GL6_HW].map((w) => 0.5 * w));
-function lengthTable(curve) {
-  const record = derived(curve);
-  let table2 = record.lengths;
-  if (table2) return table2;
-  const { count } = compile(curve);
-  table2 = new Float64Array(count + 1);
-  for (let i = 0; i < count; i++) table2[i + 1] = table2[i] + segmentLength(curve, i);
-  record.lengths = table2;
-  return table2;
-}
-function uAtLength(curve, s) {
-  const { count, coef } = compile(curve);
-  if (count === 0) return 0;
-  const table2 = lengthTable(curve);
-  const total = table2[count];
-  if (!(s > 0)) return 0;
-  if (s >= total) return 1;
-  let lo = 0, hi = count;
-  while (hi - lo > 1) {
-    const mid = lo + hi >> 1;
-    if (table2[mid] <= s) lo = mid;
-    else hi = mid;
-  }
-  const i = lo, o = 8 * i, target = s - table2[i], segLen = table2[i + 1] - table2[i];
-  if (segLen <= 0) return i / count;
-  let a = 0, b = 1, t = target / segLen, Ft = segmentLength(curve, i, 0, t) - target;
-  for (let iter = 0; iter < 60; iter++) {
-    if (Ft > 0) b = t;
-    else a = t;
-    const v = speed(coef, o, t);
-    let next = v > 0 ? t - Ft / v : NaN;
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    const step = next - t;
-    Ft += next > t ? segmentLength(curve, i, t, next) : -segmentLength(curve, i, next, t);
-    t = next;
-    if (Math.abs(step) < 1e-15 || Math.abs(Ft) <= 1e-13 * total) break;
-  }
-  return (i + t) / count;
-}
+var lengthTable = call("lengthTable");
+var uAtLength = call("uAtLength");
 
 // src/splines/evaluate.js
 var last = { curve: null, count: 0, coef: new Float64Array(0), o: 0, t: 0.5 };
@@ -1944,6 +1752,7 @@ var chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new U
 var loadWebGL2 = () => chunk("spline-player-webgl2.min.js", "SplinePlayerWebGL2");
 var loadExtras = () => chunk("spline-player-extras.min.js", "SplinePlayerExtras");
 var loadParts = () => chunk("spline-player-parts.min.js", "SplinePlayerParts");
+var partsReady = () => !!globalThis.SplinePlayerParts;
 
 // src/anim/player-surface.js
 var CANVAS2D = { kind: "canvas2d", reason: "Canvas2D" };
@@ -2077,14 +1886,17 @@ function quantise(t, fps, duration) {
   const c = Math.min(duration, t);
   return Math.min(duration, Math.floor(c * fps + EPS) / fps);
 }
-function advance(position, elapsed, { speed: speed2 = 1, duration, loop }) {
-  const t = position + Math.max(0, elapsed) * speed2;
+function advance(position, elapsed, { speed = 1, duration, loop }) {
+  const t = position + Math.max(0, elapsed) * speed;
   if (!(duration > 0)) return { position: 0, wraps: 0, ended: !loop };
   if (t < duration) return { position: t, wraps: 0, ended: false };
   if (!loop) return { position: duration, wraps: 0, ended: true };
   const wraps = Math.floor(t / duration);
   return { position: t - wraps * duration, wraps, ended: false };
 }
+
+// src/anim/player-parts.js
+var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path");
 
 // src/anim/player.js
 var EVENTS = Object.freeze(["play", "pause", "seek", "frame", "ended", "loop", "error", "backend"]);
@@ -2105,7 +1917,7 @@ function startPlayer(el, source, options, makeTarget, send) {
   fetched?.catch(() => {
   });
   let doc = null, error = null, destroyed = false;
-  let playing = false, position = 0, time = 0, speed2 = speedOption, loop = loopOption;
+  let playing = false, position = 0, time = 0, speed = speedOption, loop = loopOption;
   let start = null;
   let raf = 0, dirty = false, pendingSeek = null, wantPlay = false;
   let box = { width: 0, height: 0, left: 0, top: 0 }, dpr = win.devicePixelRatio || 1, view = [1, 0, 0, 1, 0, 0];
@@ -2194,7 +2006,7 @@ function startPlayer(el, source, options, makeTarget, send) {
     if (!playing || destroyed) return;
     if (hidden()) return;
     if (start.clock === null) start.clock = ts;
-    const r = advance(start.position, (ts - start.clock) / 1e3, { speed: speed2, duration: duration(), loop });
+    const r = advance(start.position, (ts - start.clock) / 1e3, { speed, duration: duration(), loop });
     if (r.wraps) {
       start = { clock: ts, position: r.position };
       setPosition(r.position);
@@ -2287,12 +2099,14 @@ function startPlayer(el, source, options, makeTarget, send) {
     wantPlay = false;
   }
   function read2(source2) {
+    let doc2;
     try {
-      return accept(restore(source2));
+      doc2 = restore(source2);
     } catch (err) {
       if (err?.kind !== "parts") throw err;
+      return loadParts().then(() => accept(restore(source2)));
     }
-    return loadParts().then(() => accept(restore(source2)));
+    return needsParts(doc2) && !partsReady() ? loadParts().then(() => accept(doc2)) : accept(doc2);
   }
   const player = {
     play,
@@ -2306,12 +2120,12 @@ function startPlayer(el, source, options, makeTarget, send) {
       loop = v;
     },
     get speed() {
-      return speed2;
+      return speed;
     },
     set speed(v) {
       checkSpeed(v);
       if (playing && start) start = { clock: null, position };
-      speed2 = v;
+      speed = v;
     },
     get time() {
       return time < 0 ? 0 : time;
@@ -2584,8 +2398,8 @@ var SplinePlayerElement = class extends Base {
     if (play) this.play();
     this.#show();
   }
-  setSpeed(speed2) {
-    this.speed = speed2;
+  setSpeed(speed) {
+    this.speed = speed;
   }
   setLoop(loop) {
     this.loop = loop;

@@ -9,7 +9,7 @@
 //                                     the player script; a page may also include it itself first.
 //   dist/spline-player-extras.min.js  the control bar, the error message, watching whether the
 //                                     element is seen, the GL question (after the first frame).
-//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys
+//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys, paths
 //                                     (reading and blending them); loaded before such a
 //                                     document is read (below).
 // The files are committed. Each starts with a banner naming a hash of what made it (every
@@ -55,7 +55,8 @@ const chunk = (file, name) => (globalThis[name] ? Promise.resolve() : import(new
 });
 export const loadWebGL2 = () => chunk(${JSON.stringify(CHUNK)}, 'SplinePlayerWebGL2');
 export const loadExtras = () => chunk(${JSON.stringify(EXTRAS)}, 'SplinePlayerExtras');
-export const loadParts = () => chunk(${JSON.stringify(PARTS)}, 'SplinePlayerParts');`,
+export const loadParts = () => chunk(${JSON.stringify(PARTS)}, 'SplinePlayerParts');
+export const partsReady = () => !!globalThis.SplinePlayerParts;`,
       }));
       // The modules of the parts file are, in the player's own file, stand-ins that call the parts
       // file once it is loaded (globalThis.SplinePlayerParts). Before that a document that needs
@@ -74,6 +75,9 @@ export const call = (name) => (...args) => {
       }));
       const stand = (contents) => () => ({ loader: 'js', contents: `import { call } from 'player-parts-call';\n${contents}` });
       b.onLoad({ filter: /[\\/]src[\\/]doc[\\/]readshapes\.js$/ }, stand("export const readCurveTrack = call('readCurveTrack'), CURVE_CHANNELS = ['shape'];"));
+      // The arc-length measure of a path track (Follow path): 1.6 KB gzipped, for the documents
+      // that follow a path; the player waits for the parts before it draws one (player.js).
+      b.onLoad({ filter: /[\\/]src[\\/]splines[\\/]measure\.js$/ }, stand("export const lengthTable = call('lengthTable'), uAtLength = call('uAtLength');"));
       b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]shapes\.js$/ }, () => ({
         loader: 'js',
         contents: `export const curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;`,
@@ -112,7 +116,7 @@ const BUILDS = [
       contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
   { ...common, format: 'iife', minify: true, outfile: `dist/${PARTS}`,
     stdin: { resolveDir: anim, sourcefile: 'parts-chunk.js', loader: 'js',
-      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt };\n" } },
+      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, lengthTable, uAtLength };\n" } },
 ];
 
 const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk|parts-chunk)\.js$/.test(k));

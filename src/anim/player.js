@@ -56,7 +56,8 @@ import { parseColor } from './render/color.js';
 import { elementTarget, canvasTarget } from './player-targets.js';
 import { fitScene, FITS } from './player-fit.js';
 import { quantise, advance, frameCount } from './clock.js';
-import { loadParts } from './player-chunks.js';
+import { loadParts, partsReady } from './player-chunks.js';
+import { needsParts } from './player-parts.js';
 
 export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error', 'backend']);
 const AUTOPLAY = [true, false, 'force'];
@@ -284,16 +285,20 @@ export function startPlayer(el, source, options, makeTarget, send) {
     wantPlay = false;
   }
 
-  // A document with parts of the format the player's own file leaves out (shape keys:
-  // dist/spline-player-parts.min.js) is refused with kind 'parts' until that
-  // file is loaded, then read again; every other document is drawn at once.
+  // A document with parts of the format the player's own file leaves out (shape keys, path
+  // tracks: dist/spline-player-parts.min.js) is refused with kind 'parts' (shape keys) until that
+  // file is loaded, then read again, or waits for it before it is drawn (a path track); every
+  // other document is drawn at once.
   function read(source) {
+    let doc;
     try {
-      return accept(restore(source));
+      doc = restore(source);
     } catch (err) {
       if (err?.kind !== 'parts') throw err;
+      return loadParts().then(() => accept(restore(source)));
     }
-    return loadParts().then(() => accept(restore(source)));
+    // A path track is read without the parts but drawn with them (the arc-length measure).
+    return needsParts(doc) && !partsReady() ? loadParts().then(() => accept(doc)) : accept(doc);
   }
 
   // --- the player -------------------------------------------------------------------------------

@@ -72,14 +72,20 @@ test('plays a document from src and from inline JSON, sized by CSS with the scen
   assert.deepEqual(page.errors, []);
 });
 
-test('a document with shape keys loads the parts file first and draws its shapes as they are at each time; one without does not load it', async () => {
+test('a document with shape keys or a path loads the parts file first and draws its shapes as they are at each time; one with neither does not load it', async () => {
   const partsLoads = (page) => page.evaluate(() => [...performance.getEntriesByType('resource')].filter((r) => r.name.endsWith('/dist/spline-player-parts.min.js')).length);
-  // The fish (no shape keys, no reference image) is read and drawn without the parts file.
+  // The ball (no shape keys, no path) is read and drawn without the parts file.
+  const ball = await openPage('<spline-player id="a" src="/examples/ball.json" style="width: 320px"></spline-player>');
+  await loaded(ball);
+  await frames(ball, 2);
+  assert.equal(await partsLoads(ball), 0, 'not fetched for the ball');
+  assert.equal(await ball.evaluate(() => typeof window.SplinePlayerParts), 'undefined');
+  // The fish follows its swim path: the arc-length measure comes with the parts, before its first frame.
   const fish = await openPage('<spline-player id="a" src="/examples/fish.json" style="width: 320px"></spline-player>');
   await loaded(fish);
   await frames(fish, 2);
-  assert.equal(await partsLoads(fish), 0, 'not fetched for the fish');
-  assert.equal(await fish.evaluate(() => typeof window.SplinePlayerParts), 'undefined');
+  assert.equal(await partsLoads(fish), 1, 'fetched once for the fish');
+  assert.equal(await fish.evaluate(() => typeof window.SplinePlayerParts?.uAtLength), 'function');
 
   const page = await openPage('<spline-player id="a" src="/examples/morph.json" style="width: 640px"></spline-player>');
   await loaded(page);
@@ -97,7 +103,7 @@ test('a document with shape keys loads the parts file first and draws its shapes
   assert.ok(await page.evaluate((s) => document.querySelector(s).animationData.animation.tracks.some((t) => t.channel === 'shape'), el));
   const log = await page.evaluate(() => window.log);
   assert.ok(!log.some((x) => x.startsWith('error')), log.join(', '));
-  assert.deepEqual([...fish.errors, ...page.errors], []);
+  assert.deepEqual([...ball.errors, ...fish.errors, ...page.errors], []);
 });
 
 test('the control bar: Play/Pause and the Time slider with the mouse, then with the keyboard', async () => {

@@ -21,13 +21,15 @@ function inlineScript(code, what) {
 }
 
 /** Whether the player reads `doc` with its parts file (scripts/build.js): shape keys. */
-export const needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === 'shape');
+import { needsParts } from '../player-parts.js';
+
+export { needsParts };
 
 export function webPage(doc, { title, player, extras, webgl2, parts } = {}) {
   if (typeof player !== 'string' || !player) throw new TypeError('webPage: the player script (dist/spline-player.min.js) is needed');
   if (typeof extras !== 'string' || !extras) throw new TypeError('webPage: the player\'s extras (dist/spline-player-extras.min.js) are needed');
   const withParts = needsParts(doc);
-  if (withParts && (typeof parts !== 'string' || !parts)) throw new TypeError('webPage: the player\'s parts (dist/spline-player-parts.min.js) are needed for shape keys');
+  if (withParts && (typeof parts !== 'string' || !parts)) throw new TypeError('webPage: the player\'s parts (dist/spline-player-parts.min.js) are needed for shape keys and paths');
   const { width, height, background } = doc.scene;
   const page = /^#[0-9a-f]{6}$/i.test(background) ? background : /^#[0-9a-f]{3}$/i.test(background) ? background : '#ffffff';
   // JSON in a <script> element: every "<" as \u003c, so no "</script>" or "<!--" can appear (the

@@ -51,4 +51,8 @@ test('the bundle registers <spline-player>, loads WebGL2 from its chunk, and hol
     assert.doesNotMatch(f, /shape key's value is its place/, 'no shape key reader in the player itself');
   }
   assert.match(dist(FILES[4]), /shape key's value is its place/);
+  // So is a path's arc-length measure (splines/measure.js, whose tolerance only it uses).
+  assert.match(esm, /^\/\/ src\/splines\/measure\.js$/m, 'the module is there as a stand-in');
+  assert.doesNotMatch(esm, /function uAtLength/, 'no arc-length code in the player itself');
+
 });
