@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 51df96872cbee688 */
+/*! Spline Studio player 0.1.0 MIT, sources 927261f4a3f27cd4 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -1320,7 +1320,7 @@ function value(node, bound, slot, time) {
   return b === null ? stored(node, slot) : evaluateAt(b.c, time, b.mode);
 }
 function pathPoint(curve, fraction) {
-  const { count } = compile(curve);
+  const { count, coef } = compile(curve);
   let f = fraction;
   if (curve.closed && count > 0) {
     if (f < 0 || f > 1) f -= Math.floor(f);
@@ -1330,9 +1330,14 @@ function pathPoint(curve, fraction) {
   const point = pointAt(curve, u);
   let [dx, dy] = tangentAt(curve, u);
   if (dx * dx + dy * dy < 1e-24 && count > 0) {
-    const h = 1e-6 / count, a = pointAt(curve, Math.max(0, u - h)), b = pointAt(curve, Math.min(1, u + h));
-    dx = b[0] - a[0];
-    dy = b[1] - a[1];
+    const i = u >= 1 ? count - 1 : Math.min(count - 1, Math.floor(u * count)), t = u >= 1 ? 1 : u * count - i, o = 8 * i;
+    const s = t === 1 ? -1 : 1;
+    dx = s * (6 * coef[o] * t + 2 * coef[o + 1]);
+    dy = s * (6 * coef[o + 4] * t + 2 * coef[o + 5]);
+    if (dx * dx + dy * dy < 1e-24) {
+      dx = coef[o];
+      dy = coef[o + 4];
+    }
   }
   return { point, angle: Math.atan2(dy, dx) * 180 / Math.PI };
 }

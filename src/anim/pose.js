@@ -141,10 +141,14 @@ export function keyTimes(doc, nodeId) {
 
 /**
  * The point at a fraction of a curve's arc length and the tangent's angle there in degrees.
- * A zero tangent (a Bezier handle on its key) takes its direction from a short chord instead.
+ * Where the tangent is zero (a Bezier handle on its key) the direction of travel is the limit of
+ * the tangent's direction there: that of the second derivative (reversed at a segment's end, where
+ * the curve arrives), or of the third when that vanishes too. Exact to rounding, where a short
+ * chord lost digits (its length is the square of its parameter step: 0.002° off on a straight
+ * segment of 400 units).
  */
 export function pathPoint(curve, fraction) {
-  const { count } = compile(curve);
+  const { count, coef } = compile(curve);
   let f = fraction;
   if (curve.closed && count > 0) { if (f < 0 || f > 1) f -= Math.floor(f); } else f = f < 0 ? 0 : f > 1 ? 1 : f;
   if (!(f === f)) f = 0;
@@ -152,8 +156,11 @@ export function pathPoint(curve, fraction) {
   const point = pointAt(curve, u);
   let [dx, dy] = tangentAt(curve, u);
   if (dx * dx + dy * dy < 1e-24 && count > 0) {
-    const h = 1e-6 / count, a = pointAt(curve, Math.max(0, u - h)), b = pointAt(curve, Math.min(1, u + h));
-    dx = b[0] - a[0]; dy = b[1] - a[1];
+    // The segment and local t of u as evaluate.js locates them (u = 1: the last segment's end).
+    const i = u >= 1 ? count - 1 : Math.min(count - 1, Math.floor(u * count)), t = u >= 1 ? 1 : u * count - i, o = 8 * i;
+    const s = t === 1 ? -1 : 1;
+    dx = s * (6 * coef[o] * t + 2 * coef[o + 1]); dy = s * (6 * coef[o + 4] * t + 2 * coef[o + 5]);
+    if (dx * dx + dy * dy < 1e-24) { dx = coef[o]; dy = coef[o + 4]; }
   }
   return { point, angle: (Math.atan2(dy, dx) * 180) / Math.PI };
 }

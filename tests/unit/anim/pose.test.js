@@ -203,6 +203,22 @@ describe('pose: path tracks', () => {
     approx(poseAt(pathDoc(line, { orient: true }), 0).n.rotate, 10);
     approx(poseAt(doc, 0).n.rotate, 10 + (Math.atan2(-60, 10) * 180) / Math.PI, 1e-12);
   });
+  test('where the tangent is zero (handles on their keys) the angle is the direction of travel, to rounding', () => {
+    // Corners drawn by clicks: straight segments whose handles sit on their keys, so the tangent
+    // vanishes at every key. The angle at the start, at the joint (the segment leaving it) and at
+    // the end is the segment's own direction (a short chord was 0.002 degrees off here).
+    const corner = (p) => ({ p, in: p, out: p, continuity: 'C0' });
+    const road = makeCurve('bezier', [[150, 600], [550, 450], [950, 600]].map(corner), { id: 'road' });
+    const up = (Math.atan2(-150, 400) * 180) / Math.PI, down = -up;
+    for (const [f, want] of [[0, up], [0.25, up], [0.5, down], [0.75, down], [1, down]]) approx(pathPoint(road, f).angle, want, 1e-12, `angle at ${f}`);
+    // A curved segment with its first handle on its key leaves towards the second handle, and
+    // with its second handle on the end key arrives from the first handle's side.
+    const bend = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [0, 0], continuity: 'C0' }, { p: [100, 100], in: [100, 0], out: [100, 100], continuity: 'C0' }], { id: 'bend' });
+    approx(pathPoint(bend, 0).angle, 0, 1e-12, 'leaves along +x, to (100, 0)');
+    approx(pathPoint(bend, 1).angle, 90, 1e-12, 'arrives along +y, from (100, 0)');
+    const hook = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [30, 40], continuity: 'C0' }, { p: [100, 0], in: [100, 0], out: [100, 0], continuity: 'C0' }], { id: 'hook' });
+    approx(pathPoint(hook, 1).angle, (Math.atan2(-40, 70) * 180) / Math.PI, 1e-12, 'arrives along (100, 0) - (30, 40)');
+  });
   test('fractions outside [0, 1] clamp on an open curve and wrap on a closed one', () => {
     const over = (curve) => pathDoc(curve, { type: 'linear', keys: [{ time: 0, value: 1.25, continuity: 'C0' }, { time: 1, value: -0.25, continuity: 'C0' }] });
     approx(poseAt(over(arc), 0).n.translate, [195, 45], 1e-9); // the end (200, 50) - pivot
