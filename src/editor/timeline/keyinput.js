@@ -18,9 +18,12 @@ export function installKeyInput(lanes, ctx) {
   const { editor, animator, state } = ctx;
   let g = null; // the gesture in progress
 
+  // Content coordinates (those of state.items): the lanes element scrolls with the rows (only its
+  // canvas is sticky), so its box already carries the scroll; adding state.scrollTop again put a
+  // click in a scrolled timeline that many pixels below the row it was on.
   const local = (e) => {
     const r = lanes.getBoundingClientRect();
-    return { x: e.clientX - r.left, y: e.clientY - r.top + state.scrollTop };
+    return { x: e.clientX - r.left, y: e.clientY - r.top };
   };
 
   lanes.addEventListener('pointerdown', (e) => {
@@ -74,7 +77,7 @@ export function installKeyInput(lanes, ctx) {
     const raw = xToTime(state.view, p.x) - g.t0;
     const dt = dragDelta(g.hit.time, raw, animator.fps, g.min);
     const frames = Math.round(dt * animator.fps);
-    ctx.tip(`${frames >= 0 ? '+' : '−'}${Math.abs(frames)} f · ${(g.hit.time + dt).toFixed(2)} s`, p.x, p.y - state.scrollTop);
+    ctx.tip(`${frames >= 0 ? '+' : '−'}${Math.abs(frames)} f · ${(g.hit.time + dt).toFixed(2)} s`, p.x, p.y);
     if (dt === g.dt || editor.tx?.base !== g.base) return;
     g.dt = dt;
     editor.apply(dt ? animator.shiftedDoc(g.base, g.refs, dt) : g.base);
