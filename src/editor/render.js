@@ -5,15 +5,17 @@
 // construction, the moving part of a drag, then the active tool's own overlay: machine.js;
 // redrawn on pointer moves). Curves draw through the path protocol (drawCurve) in world
 // coordinates; markers are placed in screen pixels so they stay crisp and the same size at any zoom.
-import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount } from '../splines/index.js';
+import { drawCurve, drawSegments, handlePositions, HAS_HANDLES, toBeziers, segmentCount, multiplyAffine } from '../splines/index.js';
 import { COLORS, worldTransform, drawSelectionBox } from './canvas.js';
 import { gridLineStep, drawSnapGuide } from './snap.js';
-import { worldToScreen } from './camera.js';
+import { worldToScreen, cameraMatrix } from './camera.js';
 import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { drawConstruction } from './construction.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../doc/style.js';
 import { nodesByCurve } from '../doc/nodes.js';
 import { pageLabelSpot } from './pagelabel.js';
+import { curvePath } from '../anim/render/paths.js';
+import { drawMarkers, shapeOf, SHAPE } from './markers.js';
 
 /** The page: background, grid, then the artboard (the scene rectangle: its colour and a thin frame). */
 export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
@@ -97,26 +99,34 @@ function drawArtboard(ctx, ed, dpr, doc) {
  * alpha, dash and pen are put back afterwards.
  */
 export function drawCurveShape(ctx, curve, skip = null, alpha = 1) {
-  const { style } = curve, { fill } = style;
+  const { style } = curve, { fill } = style, path = skip ? null : cachedPath(ctx, curve);
   ctx.save();
   if (fill !== 'none' && curve.keys.length >= 2 && !skip) {
     const k = alpha * fillAlpha(style);
-    if (k > 0) { ctx.beginPath(); drawCurve(ctx, curve); ctx.globalAlpha = k; ctx.fillStyle = fill; ctx.fill('nonzero'); }
+    if (k > 0) {
+      ctx.globalAlpha = k; ctx.fillStyle = fill;
+      if (path) ctx.fill(path, 'nonzero'); else { ctx.beginPath(); drawCurve(ctx, curve); ctx.fill('nonzero'); }
+    }
   }
   if (skip) { ctx.beginPath(); drawRuns(ctx, curve, (i) => !skip.has(i)); strokePath(ctx, style, alpha); }
+  else if (path) strokePath(ctx, style, alpha, path);
   else { ctx.beginPath(); drawCurve(ctx, curve); strokePath(ctx, style, alpha); }
   ctx.restore();
 }
 
-/** Stroke the context's current path with a curve style's stroke paint and pen. */
-function strokePath(ctx, style, alpha = 1) {
+// On a canvas, the curve's Path2D as the Canvas2D renderer caches it (per curve object, so a
+// 10,000-segment curve is traced once, not on every redraw); null on a recording context.
+const cachedPath = (ctx, curve) => (typeof Path2D === 'function' && ctx.canvas ? curvePath(curve) : null);
+
+/** Stroke `path` (else the context's current path) with a curve style's stroke paint and pen. */
+function strokePath(ctx, style, alpha = 1, path = null) {
   const k = alpha * strokeAlpha(style);
   if (style.stroke === 'none' || !(style.width > 0) || !(k > 0)) return;
   const dash = dashOf(style);
   ctx.globalAlpha = k; ctx.strokeStyle = style.stroke; ctx.lineWidth = style.width;
   ctx.lineCap = capOf(style); ctx.lineJoin = joinOf(style); ctx.miterLimit = MITER_LIMIT;
   ctx.setLineDash(dash ?? []); ctx.lineDashOffset = dash ? dashOffsetOf(style) : 0;
-  ctx.stroke();
+  if (path) ctx.stroke(path); else ctx.stroke();
 }
 
 // Consecutive runs of the segments for which keep(i) holds, each as one open subpath.
@@ -148,52 +158,55 @@ export function drawScene(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {}) {
   }
 }
 
-/** Key markers: the shape tells the joint's continuity (square corner, diamond aligned, circle smooth). */
+/**
+ * Key markers: the shape tells the joint's continuity (square corner, diamond aligned, circle
+ * smooth). The unselected keys are one batch and the selected ones another (markers.js: thousands
+ * of them are stamped from sprites, not stroked as a path).
+ */
 export function drawKeyMarkers(ctx, ed, curve, dpr, { skip = null, only = null } = {}) {
   if (!curve || curve.hidden) return;
-  const { width, height } = ed.viewport;
-  const toScreen = spaceOf(ed.camera, ed.matrixOf?.(curve.id) ?? null).toScreen;
-  const selected = new Set(ed.selection.curveId === curve.id ? ed.selection.keys : []);
-  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-  ctx.lineWidth = 1.5;
-  const n = only ? only.length : curve.keys.length;
-  const visible = [];
+  const { width, height } = ed.viewport, keys = curve.keys;
+  const [a, b, c, d, e, f] = screenMatrix(ed, curve);
+  const selected = new Uint8Array(keys.length);
+  if (ed.selection.curveId === curve.id) for (const i of ed.selection.keys) selected[i] = 1;
+  const items = [[], []]; // [unselected, selected]: x, y, shape of every marker on screen
+  const n = only ? only.length : keys.length;
   for (let j = 0; j < n; j++) {
     const i = only ? only[j] : j;
     if (skip?.has(i)) continue;
-    const [x, y] = toScreen(curve.keys[i].p);
-    if (x >= -10 && y >= -10 && x <= width + 10 && y <= height + 10) visible.push(i, x, y);
+    const [px, py] = keys[i].p, x = a * px + c * py + e, y = b * px + d * py + f;
+    if (x >= -10 && y >= -10 && x <= width + 10 && y <= height + 10) items[selected[i]].push(x, y, shapeOf(keys[i].continuity));
   }
   // Thousands of keys on screen at once: plain dots, or the shapes would hide the curve.
-  const dense = visible.length / 3 > 1500;
-  for (const isSel of [false, true]) {
-    ctx.beginPath();
-    for (let v = 0; v < visible.length; v += 3) {
-      const i = visible[v];
-      if (selected.has(i) !== isSel) continue;
-      if (dense && !isSel) ctx.rect(visible[v + 1] - 1.5, visible[v + 2] - 1.5, 3, 3);
-      else markerPath(ctx, visible[v + 1], visible[v + 2], curve.keys[i].continuity, isSel ? 5 : 4);
-    }
-    if (dense && !isSel) { ctx.fillStyle = COLORS.accent; ctx.fill(); continue; }
-    ctx.fillStyle = isSel ? COLORS.accent : COLORS.key; ctx.fill();
-    ctx.strokeStyle = COLORS.accent; ctx.stroke();
-  }
+  const dense = (items[0].length + items[1].length) / 3 > 1500;
+  if (dense) for (let v = 2; v < items[0].length; v += 3) items[0][v] = SHAPE.dot;
+  drawMarkers(ctx, [
+    dense ? { fill: COLORS.accent, stroke: null, lineWidth: 1.5, r: 4, items: items[0] } : { fill: COLORS.key, stroke: COLORS.accent, lineWidth: 1.5, r: 4, items: items[0] },
+    { fill: COLORS.accent, stroke: COLORS.accent, lineWidth: 1.5, r: 5, items: items[1] },
+  ], dpr);
 }
 
-function markerPath(ctx, x, y, continuity, r) {
-  if (continuity === 'C0') { ctx.moveTo(x - r, y - r); ctx.rect(x - r, y - r, 2 * r, 2 * r); }
-  else if (continuity === 'G1') {
-    const d = r * 1.35;
-    ctx.moveTo(x, y - d); ctx.lineTo(x + d, y); ctx.lineTo(x, y + d); ctx.lineTo(x - d, y); ctx.closePath();
-  } else if (continuity === 'G2') {
-    // Curvature (G2): a hexagon, between the diamond (aligned) and the circle (matching).
-    const d = r * 1.2;
-    for (let k = 0; k < 6; k++) {
-      const a = (Math.PI / 3) * k - Math.PI / 2, px = x + d * Math.cos(a), py = y + d * Math.sin(a);
-      if (k) ctx.lineTo(px, py); else ctx.moveTo(px, py);
-    }
-    ctx.closePath();
-  } else { ctx.moveTo(x + r, y); ctx.arc(x, y, r, 0, 2 * Math.PI); }
+// World (or a node's local space) to CSS pixels of the screen, as [a, b, c, d, e, f].
+function screenMatrix(ed, curve) {
+  const m = ed.matrixOf?.(curve.id) ?? null, cam = cameraMatrix(ed.camera);
+  return m ? multiplyAffine(cam, m) : cam;
+}
+
+/**
+ * Stroke a curve's outline with the context's pen in CSS pixels. On a canvas the curve's cached
+ * Path2D (the Canvas2D renderer's, usually built already this frame) is mapped to the screen, so
+ * a 10,000-segment curve is not converted and traced again; a recording context gets the path.
+ */
+function strokeOutline(ctx, ed, curve, dpr) {
+  if (typeof Path2D === 'function' && ctx.canvas) {
+    const [a, b, c, d, e, f] = screenMatrix(ed, curve), p = new Path2D();
+    p.addPath(curvePath(curve), { a, b, c, d, e, f });
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.stroke(p);
+    return;
+  }
+  worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(curve.id)); ctx.beginPath(); drawCurve(ctx, curve);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.stroke();
 }
 
 /** Handles (Bezier) or rate arrows (Hermite) of the keys around the selection. */
@@ -259,8 +272,7 @@ export function drawKeysLayer(ctx, ed, dpr, { doc = ed.doc, dynamic = null } = {
   if (curve && !curve.hidden && ed.curveShown?.(curve.id) !== false) {
     if (!dynamic) {
       // The selected curve, outlined thinly so it reads as selected whatever its own style.
-      worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(curve.id)); ctx.beginPath(); drawCurve(ctx, curve);
-      ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; ctx.stroke();
+      ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; strokeOutline(ctx, ed, curve, dpr);
       // A B-spline's keys are off the curve: its control polygon is always shown when selected.
       if (ed.options.polygons || curve.type === 'bspline') drawPolygon(ctx, ed, curve, dpr);
     }
@@ -281,25 +293,28 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, width, height);
   const doc = ed.doc, curve = ed.tool === 'transform' ? null : ed.selectedCurve(); // the gizmo alone (see drawKeysLayer)
-  if (dynamic) {
+  // A rigid move (view.js): the moving curve, its polygon and its markers as one shifted bitmap.
+  // Its markers then lie under the hover ring and the handles; with more keys moving than
+  // handles are shown for, there are none.
+  if (dynamic?.picture) {
+    const { canvas, x, y } = dynamic.picture;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(canvas, x, y);
+  } else if (dynamic) {
     const c = doc.curves.find((x) => x.id === dynamic.curveId);
-    if (c && !c.hidden) {
-      worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id));
-      drawDynamic(ctx, ed, doc, c, dynamic.segments);
-      if ((ed.options.polygons || c.type === 'bspline') && c.id === curve?.id) drawPolygon(ctx, ed, c, dpr);
-    }
+    if (c && !c.hidden) drawMovingCurve(ctx, ed, dpr, doc, c, dynamic);
   }
   const hover = ed.hover;
   if (hover && (hover.kind === 'segment' || hover.kind === 'fill') && hover.curveId !== curve?.id) {
     const c = doc.curves.find((x) => x.id === hover.curveId);
-    if (c) { worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id)); ctx.beginPath(); drawCurve(ctx, c); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; ctx.stroke(); }
+    if (c) { ctx.strokeStyle = COLORS.hover; ctx.lineWidth = 2; strokeOutline(ctx, ed, c, dpr); }
   }
   if (ed.tool === 'delete' && hover?.curveId && hover.curveId !== curve?.id) {
     drawKeyMarkers(ctx, ed, doc.curves.find((x) => x.id === hover.curveId), dpr);
   }
   if (curve && !curve.hidden) {
     drawHandles(ctx, ed, curve, dpr);
-    if (dynamic?.keys?.size) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });
+    if (dynamic?.keys?.size && !dynamic.picture) drawKeyMarkers(ctx, ed, curve, dpr, { only: [...dynamic.keys] });
     if (ed.options.math) drawConstruction(ctx, ed, dpr);
   }
   if (hover?.kind === 'key' || hover?.kind === 'handle') {
@@ -316,6 +331,31 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
   for (const draw of ed.overlays ?? []) { ctx.save(); draw(ctx, ed, dpr); ctx.restore(); }
   if (box) drawSelectionBox(ctx, ed.camera, dpr, box);
   if (ed.toolOverlay) { ctx.save(); ed.toolOverlay(ctx, dpr); ctx.restore(); }
+}
+
+/**
+ * What the overlay draws of a moving curve of `doc` (dynamic: { curveId, segments, keys }): its
+ * paint, its control polygon and, selected, its key markers. view.js draws it once into a bitmap
+ * for a rigid move.
+ */
+export function drawMoving(ctx, ed, dpr, doc, dynamic) {
+  const c = doc.curves.find((x) => x.id === dynamic.curveId);
+  if (!c || c.hidden) return;
+  drawMovingCurve(ctx, ed, dpr, doc, c, dynamic);
+  if (shownSelected(ed, c)) drawKeyMarkers(ctx, ed, c, dpr, { only: [...dynamic.keys] });
+}
+
+// Whether c is drawn as the selected curve (with the Transform tool the gizmo alone is).
+const shownSelected = (ed, c) => ed.tool !== 'transform' && c.id === ed.selection.curveId;
+
+// The moving segments of c; moving whole and selected, also its outline (the keys layer's, left
+// out of that layer during the drag); its polygon when it is shown.
+function drawMovingCurve(ctx, ed, dpr, doc, c, dynamic) {
+  const selected = shownSelected(ed, c);
+  worldTransform(ctx, ed.camera, dpr, ed.matrixOf?.(c.id));
+  drawDynamic(ctx, ed, doc, c, dynamic.segments);
+  if (selected && dynamic.keys.size === c.keys.length) { ctx.strokeStyle = COLORS.accent; ctx.lineWidth = 1; strokeOutline(ctx, ed, c, dpr); }
+  if ((ed.options.polygons || c.type === 'bspline') && selected) drawPolygon(ctx, ed, c, dpr);
 }
 
 /**
@@ -338,13 +378,23 @@ function drawDynamic(ctx, ed, doc, c, segments) {
       ctx.globalAlpha = k; ctx.fillStyle = by.style.fill; ctx.fill(node.shape.fillRule);
       ctx.restore();
     }
-    ctx.save(); ctx.beginPath();
-    if (movesWhole(c)) drawCurve(ctx, c); else drawRuns(ctx, c, (i) => segments.has(i));
-    strokePath(ctx, c.style, alpha); ctx.restore();
+    strokeMoving(ctx, c, movesWhole(c) ? null : segments, alpha);
     return;
   }
   if (movesWhole(c)) { drawCurveShape(ctx, c, null, alpha); return; }
-  ctx.save(); ctx.beginPath();
-  drawRuns(ctx, c, (i) => segments.has(i));
-  strokePath(ctx, c.style, alpha); ctx.restore();
+  strokeMoving(ctx, c, segments, alpha);
+}
+
+// The stroke of a moving curve's segments (null: all); all of them are its cached path (a drag
+// of every key), which also joins a closed curve where it closes, as the scene draws it.
+function strokeMoving(ctx, c, segments, alpha) {
+  const path = !segments || segments.size >= segmentCount(c) ? cachedPath(ctx, c) : null;
+  ctx.save();
+  if (path) strokePath(ctx, c.style, alpha, path);
+  else {
+    ctx.beginPath();
+    if (segments) drawRuns(ctx, c, (i) => segments.has(i)); else drawCurve(ctx, c);
+    strokePath(ctx, c.style, alpha);
+  }
+  ctx.restore();
 }

@@ -7,7 +7,10 @@
 // segments being edited, and only those are drawn per frame, on the overlay.
 //   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }) }
 import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
-import { segmentsOfKey } from '../splines/index.js';
+import { dynamicOf, withSegments } from './dragcache.js';
+import { createDragPicture } from './dragpicture.js';
+import { spaceOf, MAX_HANDLE_KEYS } from './hit.js';
+import { shiftPath } from '../anim/render/paths.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
 import { roundToView } from './snap.js';
 
@@ -15,8 +18,9 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
   const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
   let dpr = window.devicePixelRatio || 1;
   let sceneDirty = true, keysDirty = true, overlayDirty = true, frame = 0;
-  let cache = null; // { tx, dynamic } while a drag's scene is cached
-  const stats = { frames: 0, sceneRenders: 0, record: false, frameTimes: [], inputMs: 0 };
+  let cache = null; // { tx, dynamic, rigid } while a drag's scene is cached (dragcache.js)
+  // shifted: frames that drew a rigid move's picture shifted; pictures: those pictures drawn.
+  const stats = { frames: 0, sceneRenders: 0, shifted: 0, pictures: 0, record: false, frameTimes: [], inputMs: 0 };
   const options = { cacheDrags: true };
 
   function request(sceneToo, keysToo = sceneToo) {
@@ -27,7 +31,13 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
   }
 
   // The scene layer: the grid on the 2D canvas, the shapes through the renderer when there is one.
+  let painted = null; // the document the scene was last drawn for
   function paintScene(opts = {}) {
+    const doc = opts.doc ?? editor.doc;
+    // A curve moved whole since (a nudge, a drag's drop): its path is the old one moved.
+    const moved = painted && !opts.dynamic ? dynamicOf(painted, doc, tolerance) : null;
+    if (moved?.shift) shiftPath(moved.curve, painted.curves.find((c) => c.id === moved.curveId), moved.shift);
+    painted = doc;
     if (!sceneRenderer) { drawScene(sctx, editor, dpr, opts); return; }
     drawGrid(sctx, editor, dpr, opts.doc ?? editor.doc);
     sceneRenderer.draw(opts.doc ?? editor.doc, { dynamic: opts.dynamic ?? null });
@@ -45,39 +55,13 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     request(true);
   }
 
-  // Which segments and keys of one curve a transaction changes (null: redraw everything).
-  function dynamicOf(base, draft) {
-    if (!draft || base.curves.length !== draft.curves.length) return null;
-    // A node moved or a track changed: the whole scene moves, nothing to cache.
-    if (base.scene !== draft.scene || base.animation !== draft.animation) return null;
-    let found = null;
-    for (let i = 0; i < base.curves.length; i++) {
-      if (base.curves[i] === draft.curves[i]) continue;
-      if (found || base.curves[i].id !== draft.curves[i].id) return null;
-      found = [base.curves[i], draft.curves[i]];
-    }
-    if (!found) return { curveId: null, curve: null, segments: new Set(), keys: new Set() };
-    const [a, b] = found;
-    if (a.style !== b.style || a.hidden !== b.hidden) return null;
-    if (a.keys.length !== b.keys.length || a.closed !== b.closed || a.type !== b.type) return null;
-    const keys = new Set();
-    for (let j = 0; j < b.keys.length; j++) {
-      if (a.keys[j] === b.keys[j]) continue;
-      if (a.keys[j].continuity !== b.keys[j].continuity && !(b.type === 'bezier' || b.type === 'hermite')) return null;
-      keys.add(j);
-    }
-    if (keys.size > 2000) return null;
-    return { curveId: b.id, curve: b, segments: null, keys };
-  }
-
-  // The segments those keys shape: found once per cached drag, not on every frame.
-  function withSegments(d) {
-    if (!d.segments) {
-      d.segments = new Set();
-      for (const j of d.keys) for (const s of segmentsOfKey(d.curve, j)) d.segments.add(s);
-    }
-    return d;
-  }
+  // --- the drag cache (dragcache.js) ---------------------------------------------------------
+  // Whether what moves now is within what the cache leaves out (every key of the curve: all is).
+  const movesWithin = (d, cached) => !d.keys.size || (d.curveId === cached.curveId &&
+    (cached.keys.size === cached.curve.keys.length || [...d.keys].every((k) => cached.keys.has(k))));
+  // A curve's own units per 1/64 device pixel: key offsets closer than that are one rigid move.
+  const tolerance = (curve) => 1 / (64 * dpr * spaceOf(editor.camera, editor.matrixOf?.(curve.id) ?? null).scale);
+  const pictures = createDragPicture(editor, stats); // a rigid move's bitmap (dragpicture.js)
 
   function render(now) {
     frame = 0;
@@ -88,16 +72,26 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     const tx = editor.tx;
     let dynamic = null;
     if (tx && editor.draft && options.cacheDrags) {
-      const d = dynamicOf(tx.base, editor.draft);
-      if (d && cache && cache.tx === tx && [...d.keys].every((k) => cache.dynamic.keys.has(k))) dynamic = cache.dynamic;
+      const d = dynamicOf(tx.base, editor.draft, tolerance);
+      if (d && cache && cache.tx === tx && movesWithin(d, cache.dynamic)) dynamic = cache.dynamic;
       else if (d) {
-        cache = { tx, dynamic: withSegments(d) };
+        // A rigid move of more keys than handles are shown for is drawn as a shifted picture.
+        const rigid = !!d.shift && d.keys.size > MAX_HANDLE_KEYS;
+        cache = { tx, dynamic: withSegments(d), rigid };
+        if (rigid) pictures.build(tx.base, d, dpr);
         dynamic = d;
         paintScene({ doc: tx.base, dynamic: d });
         drawKeysLayer(kctx, editor, dpr, { doc: tx.base, dynamic: d });
         stats.sceneRenders++;
       } else cache = null;
-    } else if (cache) { cache = null; sceneDirty = keysDirty = true; }
+      if (dynamic && cache?.rigid) {
+        dynamic.picture = pictures.place(editor.draft, dynamic, dpr);
+        if (dynamic.picture) stats.shifted++;
+      }
+    } else if (cache) {
+      if (cache.rigid) pictures.release();
+      cache = null; sceneDirty = keysDirty = true;
+    }
     if (!dynamic) {
       if (sceneDirty) { paintScene(); stats.sceneRenders++; }
       if (keysDirty) drawKeysLayer(kctx, editor, dpr);

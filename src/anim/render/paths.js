@@ -12,6 +12,18 @@ export function curvePath(curve) {
   return p;
 }
 
+/**
+ * Give `curve` the cached path of `from`, an earlier version of it whose every point moved by
+ * [dx, dy] (a nudge or a drag of all its keys): a copy moved by the canvas, not a new trace of
+ * every segment. Nothing happens when `curve` has a path already or `from` has none.
+ */
+export function shiftPath(curve, from, [dx, dy]) {
+  if (paths.has(curve) || !paths.has(from)) return;
+  const p = new Path2D();
+  p.addPath(paths.get(from), { a: 1, b: 0, c: 0, d: 1, e: dx, f: dy });
+  paths.set(curve, p);
+}
+
 /** The curve without the segments in `skip` (a Set of indices), as separate open runs. */
 export function skipPath(curve, skip) {
   const last = skips.get(curve);
