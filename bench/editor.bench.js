@@ -1,19 +1,37 @@
-// Editor benchmark (npm run bench:editor): one curve of 10,000 keys in headless Chromium; drag a
-// key with the mouse for 120 frames and report the work per frame (input handling + drawing,
-// measured in the page), median and 95th percentile, plus the time to load the document and to
-// fit the view. The baseline is this same editor with drag caching switched off, so every frame
-// redraws the whole scene: the ratio is what the local redraw buys.
-// Then the operations of issue 7 item 6 on the same curves, each timed in the page from the call to
-// the end of the redraw it causes (panels update on the same call): Ctrl+A, an arrow nudge of all
-// 10,000 selected keys, a mouse drag of all 10,000 selected keys (frame p95), and conversions.
-import { setTimeout as sleep } from 'node:timers/promises';
-import { startServer } from '../scripts/serve.js';
+// Editor benchmark (npm run bench:editor): what a person waits for on a 10,000-key curve, in
+// headless Chromium (software rendering), from the input event to the painted frame.
+//   work: Ctrl+A (select all keys), an arrow nudge of all keys, a mouse drag of all keys (one
+//         figure per frame), a mouse drag of one key; on the spiral of 10,000 keys of each type
+//         (Bezier, Catmull-Rom, B-spline) fitted to a 1280 x 800 page.
+//   input: the real keyboard and mouse (Playwright), integer CSS pixels as a mouse gives.
+//   clock: starts when the page begins to dispatch the event (a window capture listener) and
+//         stops after the frame that follows has drawn: a requestAnimationFrame callback queued
+//         after the app's own (so it runs after the view's redraw in the same frame) reads one
+//         pixel back from every canvas of the stage, which makes Chromium rasterise what the
+//         frame drew into each (canvases are rasterised lazily, so a clock stopped at the end of
+//         the JavaScript misses most of the work: the previous version of this bench did).
+//   baseline: the same app at BASELINE (default: the commit before issue 19.5's changes, taken
+//         from git into a temporary folder and served beside this checkout), driven by the same
+//         input in the same browser, interleaved with ours round by round: ratio = its median /
+//         ours (above 1: ours is faster). BENCH_BASELINE=<rev> picks another commit; =none skips.
+// Medians and 95th percentiles over the repetitions (BENCH_REPS, default 15; the drags are
+// DRAG_FRAMES frames per repetition, fewer repetitions). A program, not a test: nothing asserts.
+import { execSync } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir, loadavg } from 'node:os';
+import { join } from 'node:path';
+import { createServer, startServer } from '../scripts/serve.js';
 import { launchBrowser } from '../tests/e2e/harness.js';
 
-const KEYS = 10_000, FRAMES = 120, RUNS = 3;
-// `node bench/editor.bench.js ops` runs only the operations table (issue 7 item 6).
-const ONLY_OPS = process.argv.includes('ops');
-const ALL_FRAMES = 40; // frames of the drag of all 10,000 keys (each redraws every segment)
+const ROOT = new URL('../', import.meta.url).pathname;
+const KEYS = 10_000;
+const REPS = Number(process.env.BENCH_REPS) || 15;
+const DRAG_REPS = Math.max(1, Math.round(REPS / 7)), DRAG_FRAMES = 30;
+const BASELINE = process.env.BENCH_BASELINE ?? '42738f2';
+const TYPES = (process.env.BENCH_TYPES ?? 'bezier,catmull-rom,bspline').split(',');
+// Targets of issue 19.5 (and 7.6, 3): ms to the painted frame.
+const TARGETS = { selectAll: ['median', 50], nudge: ['median', 50], dragAll: ['p95', 16], dragOne: ['p95', 16] };
+const LABELS = { selectAll: 'Ctrl+A (select all 10,000 keys)', nudge: 'nudge all keys (arrow key)', dragAll: 'drag all keys, per frame', dragOne: 'drag one key, per frame' };
 
 function bigCurve(type) {
   const keys = [];
@@ -27,130 +45,166 @@ function bigCurve(type) {
   return { format: 'spline-studio', version: 1, curves: [{ id: 'big', name: 'Big', type, keys }] };
 }
 
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
-const pct = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
+const sorted = (xs) => [...xs].sort((a, b) => a - b);
+const median = (xs) => { const s = sorted(xs); return s[Math.floor(s.length / 2)]; };
+const pct = (xs, p) => { const s = sorted(xs); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
 
-async function run(page, type, cache, all = false, frames = FRAMES) {
-  const text = JSON.stringify(bigCurve(type));
-  const load = await page.evaluate((json) => {
-    const app = window.app;
-    app.view.options.cacheDrags = true;
-    const t0 = performance.now();
-    app.editor.load(json, 'bench');
-    const t1 = performance.now();
-    app.editor.fitAll();
-    app.view.renderNow();
-    const t2 = performance.now();
-    return { load: t1 - t0, fit: t2 - t1 };
-  }, text);
-  const index = KEYS / 2;
-  // Select the curve and the key with the mouse, as a person would.
-  const at = await page.evaluate((i) => window.app.worldToScreen(window.app.getDocument().curves[0].keys[i].p), index);
-  await page.evaluate(([i, all]) => window.app.editor.select('big', all ? [...Array(window.app.editor.doc.curves[0].keys.length).keys()] : [i]), [index, all]);
-  await page.evaluate((c) => { window.app.view.options.cacheDrags = c; window.app.view.stats.frameTimes = []; window.app.view.stats.record = true; }, cache);
-  await page.mouse.move(at[0], at[1]);
-  await page.mouse.down();
-  for (let f = 0; f < frames; f++) {
-    await page.mouse.move(at[0] + 40 * Math.sin(f / 10), at[1] + f * 0.5);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+// In the page: the clock. Every keydown, pointerdown, pointermove and pointerup starts it (the
+// first listener on window, capture phase); the last listener on window (bubble phase, added after
+// the app's) queues the frame callback that reads back and stops it.
+function installClock() {
+  const clock = window.__clock = { marks: [], t0: null };
+  const layers = () => [...document.querySelectorAll('#stage canvas')];
+  const probe = document.createElement('canvas').getContext('2d');
+  const readBack = () => {
+    for (const c of layers()) {
+      if (c.width < 1 || c.height < 1) continue;
+      const g = c.getContext('2d');
+      if (g) g.getImageData(0, 0, 1, 1);
+      else { probe.drawImage(c, 0, 0, 1, 1, 0, 0, 1, 1); probe.getImageData(0, 0, 1, 1); } // a WebGL layer
+    }
+  };
+  // A modifier's own keydown (Control of Control+A) does nothing: the clock waits for the key.
+  const counts = (e) => !(e.type === 'keydown' && ['Control', 'Shift', 'Alt', 'Meta'].includes(e.key));
+  for (const type of ['keydown', 'pointerdown', 'pointermove', 'pointerup']) {
+    window.addEventListener(type, (e) => { if (counts(e)) clock.t0 ??= performance.now(); }, true);
+    window.addEventListener(type, (e) => {
+      if (clock.queued || !counts(e)) return;
+      clock.queued = true;
+      requestAnimationFrame(() => {
+        readBack();
+        clock.marks.push({ type, ms: performance.now() - clock.t0 });
+        clock.t0 = null; clock.queued = false;
+      });
+    });
   }
-  await page.mouse.up();
-  const times = await page.evaluate(() => { const s = window.app.view.stats; s.record = false; return s.frameTimes.splice(0); });
-  const moved = await page.evaluate((i) => window.app.getDocument().curves[0].keys[i].p, index);
-  return { ...load, times, moved };
 }
 
-/** Ctrl+A, a nudge of every key, conversions and a key insertion on a 10,000-key curve: ms from call to redrawn. */
-async function operations(page, type) {
-  await page.evaluate((json) => { window.app.editor.load(json, 'bench'); window.app.editor.fitAll(); window.app.view.renderNow(); }, JSON.stringify(bigCurve(type)));
-  return page.evaluate(async (type) => {
-    const { editor, view } = window.app;
-    const { convertCurve, insertKeyAt } = await import('/src/doc/commands.js');
-    const time = (fn) => { const t0 = performance.now(); fn(); view.renderNow(); return performance.now() - t0; };
-    const out = {};
-    editor.select('big', []);
-    out.selectAll = time(() => editor.run('selectAll'));
-    out.selected = editor.selection.keys.length;
-    const nudges = [];
-    for (let r = 0; r < 5; r++) nudges.push(time(() => editor.run('nudge', 1, 0)));
-    out.nudge = nudges.sort((a, b) => a - b)[2];
-    out.convert = {};
-    out.convertFirst = {};
-    const text = JSON.stringify(editor.doc);
-    for (const to of ['bezier', 'hermite', 'bspline']) {
-      if (to === type) continue;
-      // Three times, each on the document loaded afresh (new keys: no memory of an earlier
-      // conversion); the median is reported, the first (code not yet optimised) apart.
-      const runs = [];
-      for (let r = 0; r < 3; r++) {
-        editor.load(text, 'bench');
-        runs.push(time(() => editor.apply(convertCurve(editor.doc, 'big', to).doc, 'bench convert')));
+/** One side of the comparison: a page of the app at `url`. */
+async function openSide(browser, name, url) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  page.on('pageerror', (e) => console.error(`${name}: ${e.message}`));
+  await page.goto(url);
+  await page.waitForFunction(() => window.app?.ready === true);
+  await page.evaluate(installClock);
+  const marks = () => page.evaluate(() => window.__clock.marks.length);
+  // Run an input and wait for its painted frame: ms from its first event to that frame. Then
+  // one more frame goes by, so that a second event of the input (a click's pointerup) is done.
+  const timed = async (input) => {
+    const n = await marks();
+    await input();
+    await page.waitForFunction((k) => window.__clock.marks.length > k, n, { polling: 'raf' });
+    return page.evaluate((k) => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok(window.__clock.marks[k].ms)))), n);
+  };
+  const keyAt = (i) => page.evaluate((i) => window.app.worldToScreen(window.app.getDocument().curves[0].keys[i].p).map(Math.round), i);
+  const selection = () => page.evaluate(() => { const s = window.app.getSelection(); return { curveId: s?.curveId ?? null, keys: s?.keys?.length ?? 0 }; });
+  return {
+    name, page, timed, keyAt, selection,
+    async load(type) {
+      await page.evaluate((doc) => window.app.loadDocument(doc), bigCurve(type));
+      // Select the curve by a click on its stroke (between two keys of the outer turn).
+      const [a, b] = [await keyAt(KEYS - 2), await keyAt(KEYS - 1)];
+      await timed(() => page.mouse.click(Math.round((a[0] + b[0]) / 2), Math.round((a[1] + b[1]) / 2)));
+      const s = await selection();
+      if (s.curveId !== 'big') throw new Error(`${name}: a click on the curve did not select it`);
+    },
+    async drag(index, frames) {
+      const at = await keyAt(index), times = [];
+      await timed(() => page.mouse.move(at[0], at[1]));
+      await timed(() => page.mouse.down());
+      for (let f = 1; f <= frames; f++) {
+        times.push(await timed(() => page.mouse.move(at[0] + Math.round(40 * Math.sin(f / 6)), at[1] + Math.round(f * 0.7))));
       }
-      out.convertFirst[to] = runs[0];
-      out.convert[to] = runs.slice().sort((a, b) => a - b)[1];
-      editor.load(text, 'bench');
-    }
-    // A key inserted mid-curve (B-spline and Catmull-Rom: the closest fit and its measured change).
-    const inserts = [];
-    for (let r = 0; r < 3; r++) {
-      editor.load(text, 'bench');
-      inserts.push(time(() => editor.apply(insertKeyAt(editor.doc, 'big', 0.5 + 0.37 / editor.doc.curves[0].keys.length).doc, 'bench insert')));
-    }
-    out.insert = inserts.sort((a, b) => a - b)[1];
-    editor.load(text, 'bench');
-    return out;
-  }, type);
+      const drop = await timed(() => page.mouse.up());
+      return { times, drop };
+    },
+  };
+}
+
+async function measure(sides, type) {
+  const out = {};
+  for (const s of sides) await s.load(type);
+  const each = async (fn) => { for (const s of sides) (out[s.name] ??= {}); for (const s of sides) await fn(s, out[s.name]); };
+  const push = (o, k, v) => (o[k] ??= []).push(...[v].flat());
+  for (let r = 0; r < REPS; r++) {
+    await each(async (s, o) => {
+      // From the curve with no keys selected: Ctrl+A, then Escape back.
+      push(o, 'selectAll', await s.timed(() => s.page.keyboard.press('Control+a')));
+      const sel = await s.selection();
+      if (sel.keys !== KEYS) throw new Error(`${s.name}: Ctrl+A selected ${sel.keys} keys`);
+      await s.timed(() => s.page.keyboard.press('Escape'));
+    });
+  }
+  await each(async (s) => { await s.timed(() => s.page.keyboard.press('Control+a')); });
+  for (let r = 0; r < REPS; r++) await each(async (s, o) => push(o, 'nudge', await s.timed(() => s.page.keyboard.press(r % 2 ? 'ArrowLeft' : 'ArrowRight'))));
+  for (let r = 0; r < DRAG_REPS; r++) {
+    await each(async (s, o) => {
+      const { times, drop } = await s.drag(KEYS / 2, DRAG_FRAMES);
+      push(o, 'dragAll', times); push(o, 'dragAllFirst', times[0]); push(o, 'dropAll', drop);
+    });
+  }
+  for (let r = 0; r < DRAG_REPS; r++) {
+    await each(async (s, o) => {
+      await s.timed(() => s.page.keyboard.press('Escape'));
+      const at = await s.keyAt(KEYS / 2 + 7);
+      await s.timed(() => s.page.mouse.click(at[0], at[1]));
+      const { times, drop } = await s.drag(KEYS / 2 + 7, DRAG_FRAMES);
+      push(o, 'dragOne', times); push(o, 'dragOneFirst', times[0]); push(o, 'dropOne', drop);
+    });
+  }
+  return out;
+}
+
+function baselineTree(rev) {
+  if (!rev || rev === 'none') return null;
+  try {
+    const dir = mkdtempSync(join(tmpdir(), 'spline-bench-'));
+    execSync(`git archive ${rev} | tar -x -C ${dir}`, { cwd: ROOT, stdio: ['ignore', 'ignore', 'pipe'] });
+    const sha = execSync(`git rev-parse --short ${rev}`, { cwd: ROOT, encoding: 'utf8' }).trim();
+    return { dir, sha };
+  } catch (err) {
+    console.error(`No baseline (${rev}): ${err.message.split('\n')[0]}`);
+    return null;
+  }
+}
+
+function serve(root) {
+  const server = createServer(root);
+  return new Promise((ok) => server.listen(0, '127.0.0.1', () => ok({ server, url: `http://127.0.0.1:${server.address().port}/` })));
 }
 
 async function main() {
+  const started = Date.now(), load0 = loadavg()[0];
   const { server, url } = await startServer(0);
+  const base = baselineTree(BASELINE);
+  const baseServer = base ? await serve(base.dir) : null;
   const browser = await launchBrowser();
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  await page.goto(url);
-  await page.waitForFunction(() => window.app?.ready === true);
+  const sides = [await openSide(browser, 'ours', url)];
+  if (baseServer) sides.push(await openSide(browser, 'base', baseServer.url));
   const rows = [];
-  for (const type of ONLY_OPS ? [] : ['bezier', 'catmull-rom', 'bspline']) {
-    const ours = [], base = [];
-    for (let r = 0; r < RUNS; r++) {
-      ours.push(await run(page, type, true));
-      base.push(await run(page, type, false));
-      await sleep(50);
-    }
-    const all = (rs) => rs.flatMap((x) => x.times.slice(1)); // the first frame builds the cache: reported apart
-    const first = median(ours.map((x) => x.times[0]));
-    rows.push({
-      type, frames: all(ours).length,
-      med: median(all(ours)), p95: pct(all(ours), 0.95), first,
-      bmed: median(all(base)), bp95: pct(all(base), 0.95),
-      load: median(ours.map((x) => x.load)), fit: median(ours.map((x) => x.fit)),
-    });
-  }
-  const ops = [];
-  for (const type of ['bezier', 'catmull-rom', 'bspline']) {
-    const drag = await run(page, type, true, true, ALL_FRAMES);
-    ops.push({ type, ...(await operations(page, type)), drag: drag.times.slice(1), dragFirst: drag.times[0] });
-    console.error(type, JSON.stringify(ops.at(-1), (k, v) => (k === 'drag' ? undefined : v)));
+  for (const type of TYPES) {
+    const r = await measure(sides, type);
+    rows.push({ type, r });
+    console.error(type, 'done', ((Date.now() - started) / 1000).toFixed(0), 's');
   }
   await browser.close();
-  server.close();
-  const f = (x) => x.toFixed(2).padStart(7);
-  if (rows.length) {
-    console.log(`Editor drag benchmark: one curve of ${KEYS} keys, ${FRAMES} mouse-move frames x ${RUNS} runs, headless Chromium (software rendering).`);
-    console.log('Frame work = input handling + drawing, in ms. Baseline = the same editor redrawing the whole scene every frame.\n');
-    console.log('| curve | frame median | frame p95 | first frame (builds cache) | baseline median | baseline p95 | speed-up (p95) | load doc | fit view | target p95 < 8 ms |');
-    console.log('|---|---|---|---|---|---|---|---|---|---|');
-    for (const r of rows) {
-      console.log(`| ${r.type} | ${f(r.med)} | ${f(r.p95)} | ${f(r.first)} | ${f(r.bmed)} | ${f(r.bp95)} | ${(r.bp95 / r.p95).toFixed(1)}x | ${f(r.load)} | ${f(r.fit)} | ${r.p95 < 8 ? 'met' : 'MISSED'} |`);
+  server.close(); baseServer?.server.close();
+  if (base) rmSync(base.dir, { recursive: true, force: true });
+  const f = (x) => (x === undefined ? '-' : x >= 100 ? x.toFixed(0) : x.toFixed(1));
+  console.log(`Editor benchmark: one curve of ${KEYS.toLocaleString('en')} keys, headless Chromium (software rendering), 1280 x 800, dpr 1.`);
+  console.log('ms from the input event to the painted frame (a 1-pixel read-back of every stage canvas after the frame\'s drawing).');
+  console.log(`Repetitions: ${REPS} (Ctrl+A, nudge), ${DRAG_REPS} drags x ${DRAG_FRAMES} frames. Baseline: ${base ? `the app at ${base.sha}, same input, interleaved` : 'none'}.`);
+  console.log(`Load average (1 min): ${load0.toFixed(1)} at the start, ${loadavg()[0].toFixed(1)} at the end; ${((Date.now() - started) / 1000).toFixed(0)} s.\n`);
+  console.log('| curve | work | this code median | this code p95 | baseline median | baseline p95 | speed-up (median) | target | met? |');
+  console.log('|---|---|---|---|---|---|---|---|---|');
+  for (const { type, r } of rows) {
+    for (const work of ['selectAll', 'nudge', 'dragAll', 'dragOne']) {
+      const o = r.ours[work], b = r.base?.[work];
+      const [stat, limit] = TARGETS[work], v = stat === 'p95' ? pct(o, 0.95) : median(o);
+      console.log(`| ${type} | ${LABELS[work]} | ${f(median(o))} | ${f(pct(o, 0.95))} | ${b ? f(median(b)) : '-'} | ${b ? f(pct(b, 0.95)) : '-'} | ${b ? `${(median(b) / median(o)).toFixed(1)}x` : '-'} | ${stat} < ${limit} | ${v < limit ? 'yes' : '**no**'} |`);
     }
-  }
-  const ok = (x, limit) => `${f(x)} ${x < limit ? 'met' : 'MISSED'}`;
-  console.log(`\nOperations on a ${KEYS}-key curve (issue 7 item 6), ms from the call to the end of its redraw. Targets: Ctrl+A and nudge < 50, drag p95 < 16, convert < 1000.\n`);
-  console.log('Conversions: median of three, each on the document loaded afresh; in brackets the first of the three.\n');
-  console.log('| curve | Ctrl+A | nudge all keys | drag all keys median | drag all keys p95 | first drag frame | convert to Bezier | to Hermite | to B-spline | insert a key |');
-  console.log('|---|---|---|---|---|---|---|---|---|---|');
-  for (const r of ops) {
-    const c = (to) => (to in r.convert ? `${ok(r.convert[to], 1000)} (${r.convertFirst[to].toFixed(0)})` : '-');
-    console.log(`| ${r.type} | ${ok(r.selectAll, 50)} | ${ok(r.nudge, 50)} | ${f(median(r.drag))} | ${ok(pct(r.drag, 0.95), 16)} | ${f(r.dragFirst)} | ${c('bezier')} | ${c('hermite')} | ${c('bspline')} | ${f(r.insert)} |`);
+    const extra = (k) => `${f(median(r.ours[k]))}${r.base ? ` (baseline ${f(median(r.base[k]))})` : ''}`;
+    console.log(`| ${type} | first frame of the drags, drop (all keys; one key) | ${extra('dragAllFirst')}, ${extra('dropAll')}; ${extra('dragOneFirst')}, ${extra('dropOne')} | | | | | info | |`);
   }
 }
 

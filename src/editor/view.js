@@ -4,7 +4,8 @@
 // devicePixelRatio and re-sized with the window; Pointer Events with capture and cancel; wheel and
 // pinch zoom; one requestAnimationFrame per frame for all redraw requests, which first calls the
 // `onFrame` hook (the animator's clock). During a drag the scene is rendered once without the
-// segments being edited, and only those are drawn per frame, on the overlay.
+// segments being edited, and only those are drawn per frame, on the overlay; a drag of every key
+// of a curve moves one bitmap of it instead (dragcache.js, dragpicture.js).
 //   sceneRenderer: { resize(w, h, dpr), draw(doc, { dynamic }) }
 import { drawScene, drawGrid, drawKeysLayer, drawOverlay } from './render.js';
 import { dynamicOf, withSegments } from './dragcache.js';
