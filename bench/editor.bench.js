@@ -14,6 +14,10 @@
 //         from git into a temporary folder and served beside this checkout), driven by the same
 //         input in the same browser, interleaved with ours round by round: ratio = its median /
 //         ours (above 1: ours is faster). BENCH_BASELINE=<rev> picks another commit; =none skips.
+//   CPU: beside each figure, the page's main-thread CPU time over the same span (CDP
+//         Performance.getMetrics ThreadTime, less two idle frames'): what the work costs, which
+//         on a loaded machine is much less than the wait. Autosave (300 ms after an edit) is let
+//         finish before the next input and is in neither.
 // Medians and 95th percentiles over the repetitions (BENCH_REPS, default 15; the drags are
 // DRAG_FRAMES frames per repetition, fewer repetitions). A program, not a test: nothing asserts.
 import { execSync } from 'node:child_process';
@@ -88,17 +92,33 @@ async function openSide(browser, name, url) {
   await page.waitForFunction(() => window.app?.ready === true);
   await page.evaluate(installClock);
   const marks = () => page.evaluate(() => window.__clock.marks.length);
+  // The page's main-thread CPU time (ms): what the work costs, whatever else the machine runs.
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable', { timeDomain: 'threadTicks' });
+  const cpuNow = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ThreadTime').value * 1000;
+  const settle = (k) => page.evaluate((k) => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok(k < 0 ? 0 : window.__clock.marks[k].ms)))), k);
+  // Two frames with nothing to do: their CPU, taken off every figure below.
+  const idle = [];
+  for (let i = 0; i < 7; i++) { const c0 = await cpuNow(); await settle(-1); idle.push(await cpuNow() - c0); }
+  const idleCpu = median(idle);
+  const side = { lastCpu: 0 };
   // Run an input and wait for its painted frame: ms from its first event to that frame. Then
-  // one more frame goes by, so that a second event of the input (a click's pointerup) is done.
+  // two more frames go by, so that a second event of the input (a click's pointerup) is done;
+  // side.lastCpu is the main thread's CPU over all of it, less two idle frames'.
   const timed = async (input) => {
-    const n = await marks();
+    const n = await marks(), c0 = await cpuNow();
     await input();
     await page.waitForFunction((k) => window.__clock.marks.length > k, n, { polling: 'raf' });
-    return page.evaluate((k) => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok(window.__clock.marks[k].ms)))), n);
+    const ms = await settle(n);
+    side.lastCpu = Math.max(0, await cpuNow() - c0 - idleCpu);
+    // An edit is autosaved 300 ms after it: done before the next input, outside what is timed
+    // (a person who presses an arrow waits for the frame, not for the save).
+    await page.waitForFunction(() => document.querySelector('#status')?.dataset.state !== 'pending', null, { polling: 50 });
+    return ms;
   };
   const keyAt = (i) => page.evaluate((i) => window.app.worldToScreen(window.app.getDocument().curves[0].keys[i].p).map(Math.round), i);
   const selection = () => page.evaluate(() => { const s = window.app.getSelection(); return { curveId: s?.curveId ?? null, keys: s?.keys?.length ?? 0 }; });
-  return {
+  return Object.assign(side, {
     name, page, timed, keyAt, selection,
     async load(type) {
       await page.evaluate((doc) => window.app.loadDocument(doc), bigCurve(type));
@@ -109,16 +129,17 @@ async function openSide(browser, name, url) {
       if (s.curveId !== 'big') throw new Error(`${name}: a click on the curve did not select it`);
     },
     async drag(index, frames) {
-      const at = await keyAt(index), times = [];
+      const at = await keyAt(index), times = [], cpu = [];
       await timed(() => page.mouse.move(at[0], at[1]));
       await timed(() => page.mouse.down());
       for (let f = 1; f <= frames; f++) {
         times.push(await timed(() => page.mouse.move(at[0] + Math.round(40 * Math.sin(f / 6)), at[1] + Math.round(f * 0.7))));
+        cpu.push(side.lastCpu);
       }
       const drop = await timed(() => page.mouse.up());
-      return { times, drop };
+      return { times, cpu, drop };
     },
-  };
+  });
 }
 
 async function measure(sides, type) {
@@ -130,17 +151,23 @@ async function measure(sides, type) {
     await each(async (s, o) => {
       // From the curve with no keys selected: Ctrl+A, then Escape back.
       push(o, 'selectAll', await s.timed(() => s.page.keyboard.press('Control+a')));
+      push(o, 'selectAllCpu', s.lastCpu);
       const sel = await s.selection();
       if (sel.keys !== KEYS) throw new Error(`${s.name}: Ctrl+A selected ${sel.keys} keys`);
       await s.timed(() => s.page.keyboard.press('Escape'));
     });
   }
   await each(async (s) => { await s.timed(() => s.page.keyboard.press('Control+a')); });
-  for (let r = 0; r < REPS; r++) await each(async (s, o) => push(o, 'nudge', await s.timed(() => s.page.keyboard.press(r % 2 ? 'ArrowLeft' : 'ArrowRight'))));
+  for (let r = 0; r < REPS; r++) {
+    await each(async (s, o) => {
+      push(o, 'nudge', await s.timed(() => s.page.keyboard.press(r % 2 ? 'ArrowLeft' : 'ArrowRight')));
+      push(o, 'nudgeCpu', s.lastCpu);
+    });
+  }
   for (let r = 0; r < DRAG_REPS; r++) {
     await each(async (s, o) => {
-      const { times, drop } = await s.drag(KEYS / 2, DRAG_FRAMES);
-      push(o, 'dragAll', times); push(o, 'dragAllFirst', times[0]); push(o, 'dropAll', drop);
+      const { times, cpu, drop } = await s.drag(KEYS / 2, DRAG_FRAMES);
+      push(o, 'dragAll', times); push(o, 'dragAllCpu', cpu); push(o, 'dragAllFirst', times[0]); push(o, 'dropAll', drop);
     });
   }
   for (let r = 0; r < DRAG_REPS; r++) {
@@ -148,8 +175,8 @@ async function measure(sides, type) {
       await s.timed(() => s.page.keyboard.press('Escape'));
       const at = await s.keyAt(KEYS / 2 + 7);
       await s.timed(() => s.page.mouse.click(at[0], at[1]));
-      const { times, drop } = await s.drag(KEYS / 2 + 7, DRAG_FRAMES);
-      push(o, 'dragOne', times); push(o, 'dragOneFirst', times[0]); push(o, 'dropOne', drop);
+      const { times, cpu, drop } = await s.drag(KEYS / 2 + 7, DRAG_FRAMES);
+      push(o, 'dragOne', times); push(o, 'dragOneCpu', cpu); push(o, 'dragOneFirst', times[0]); push(o, 'dropOne', drop);
     });
   }
   return out;
@@ -195,16 +222,18 @@ async function main() {
   console.log('ms from the input event to the painted frame (a 1-pixel read-back of every stage canvas after the frame\'s drawing).');
   console.log(`Repetitions: ${REPS} (Ctrl+A, nudge), ${DRAG_REPS} drags x ${DRAG_FRAMES} frames. Baseline: ${base ? `the app at ${base.sha}, same input, interleaved` : 'none'}.`);
   console.log(`Load average (1 min): ${load0.toFixed(1)} at the start, ${loadavg()[0].toFixed(1)} at the end; ${((Date.now() - started) / 1000).toFixed(0)} s.\n`);
-  console.log('| curve | work | this code median | this code p95 | baseline median | baseline p95 | speed-up (median) | target | met? |');
-  console.log('|---|---|---|---|---|---|---|---|---|');
+  console.log('CPU: the page\'s main-thread CPU time over the same span, median (less two idle frames); what the work costs, whatever else the machine runs.\n');
+  console.log('| curve | work | this code median | this code p95 | baseline median | baseline p95 | speed-up (median) | CPU, this code | CPU, baseline | target | met? |');
+  console.log('|---|---|---|---|---|---|---|---|---|---|---|');
   for (const { type, r } of rows) {
     for (const work of ['selectAll', 'nudge', 'dragAll', 'dragOne']) {
       const o = r.ours[work], b = r.base?.[work];
       const [stat, limit] = TARGETS[work], v = stat === 'p95' ? pct(o, 0.95) : median(o);
-      console.log(`| ${type} | ${LABELS[work]} | ${f(median(o))} | ${f(pct(o, 0.95))} | ${b ? f(median(b)) : '-'} | ${b ? f(pct(b, 0.95)) : '-'} | ${b ? `${(median(b) / median(o)).toFixed(1)}x` : '-'} | ${stat} < ${limit} | ${v < limit ? 'yes' : '**no**'} |`);
+      const cpu = (x) => (x ? f(median(x[`${work}Cpu`])) : '-');
+      console.log(`| ${type} | ${LABELS[work]} | ${f(median(o))} | ${f(pct(o, 0.95))} | ${b ? f(median(b)) : '-'} | ${b ? f(pct(b, 0.95)) : '-'} | ${b ? `${(median(b) / median(o)).toFixed(1)}x` : '-'} | ${cpu(r.ours)} | ${cpu(r.base)} | ${stat} < ${limit} | ${v < limit ? 'yes' : '**no**'} |`);
     }
     const extra = (k) => `${f(median(r.ours[k]))}${r.base ? ` (baseline ${f(median(r.base[k]))})` : ''}`;
-    console.log(`| ${type} | first frame of the drags, drop (all keys; one key) | ${extra('dragAllFirst')}, ${extra('dropAll')}; ${extra('dragOneFirst')}, ${extra('dropOne')} | | | | | info | |`);
+    console.log(`| ${type} | first frame of the drags, drop (all keys; one key) | ${extra('dragAllFirst')}, ${extra('dropAll')}; ${extra('dragOneFirst')}, ${extra('dropOne')} | | | | | | | info | |`);
   }
 }
 

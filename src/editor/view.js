@@ -40,9 +40,13 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     if (moved?.shift) shiftPath(moved.curve, painted.curves.find((c) => c.id === moved.curveId), moved.shift);
     painted = doc;
     if (!sceneRenderer) { drawScene(sctx, editor, dpr, opts); return; }
-    drawGrid(sctx, editor, dpr, opts.doc ?? editor.doc);
-    sceneRenderer.draw(opts.doc ?? editor.doc, { dynamic: opts.dynamic ?? null });
+    // The grid's canvas only when what it shows changed: a canvas drawn again is a canvas the
+    // compositor takes again (4 MB at 1280 x 800), and an edit of the curves does not move it.
+    const grid = [editor.camera, editor.viewport.width, editor.viewport.height, dpr, editor.options.grid, editor.options.gridSize, doc.scene];
+    if (!gridDrawn || grid.some((v, i) => v !== gridDrawn[i])) { drawGrid(sctx, editor, dpr, doc); gridDrawn = grid; }
+    sceneRenderer.draw(doc, { dynamic: opts.dynamic ?? null });
   }
+  let gridDrawn = null; // what the grid's canvas shows: [camera, width, height, dpr, grid, gridSize, scene]
 
   function resize() {
     const rect = container.getBoundingClientRect();
@@ -52,6 +56,7 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
       c.height = Math.max(1, Math.round(rect.height * dpr));
     }
     sceneRenderer?.resize(rect.width, rect.height, dpr);
+    gridDrawn = null; // a canvas given a size is cleared
     editor.setViewport(rect.width, rect.height);
     request(true);
   }
