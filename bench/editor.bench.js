@@ -145,7 +145,12 @@ async function openSide(browser, name, url) {
 async function measure(sides, type) {
   const out = {};
   for (const s of sides) await s.load(type);
-  const each = async (fn) => { for (const s of sides) (out[s.name] ??= {}); for (const s of sides) await fn(s, out[s.name]); };
+  // Every side in turn, the order swapped each round, so that neither always runs just after the other.
+  let round = 0;
+  const each = async (fn) => {
+    for (const s of sides) (out[s.name] ??= {});
+    for (const s of round++ % 2 ? [...sides].reverse() : sides) await fn(s, out[s.name]);
+  };
   const push = (o, k, v) => (o[k] ??= []).push(...[v].flat());
   for (let r = 0; r < REPS; r++) {
     await each(async (s, o) => {
