@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 927261f4a3f27cd4 */
+/*! Spline Studio player 0.1.0 MIT, sources 2c0856691bb02f47 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
