@@ -11,6 +11,26 @@ import { nodeById } from './lookup.js';
 export { nodeById, nodeOfCurve, nodesByCurve } from './lookup.js';
 const nodeIndex = (doc, id) => doc.scene.nodes.findIndex((n) => n.id === id);
 
+/**
+ * Ids of node `id` and of its descendants, parents before children (a Set; empty for an unknown
+ * node). A loop over a children index, not recursion nor a pass per level: a valid chain of
+ * 10,000 nodes takes one pass.
+ */
+export function subtreeIds(doc, id) {
+  const nodes = doc.scene?.nodes ?? [];
+  const out = new Set();
+  if (!nodes.some((n) => n.id === id)) return out;
+  const kids = new Map();
+  for (const n of nodes) {
+    if (n.parent == null) continue;
+    const list = kids.get(n.parent);
+    if (list) list.push(n.id); else kids.set(n.parent, [n.id]);
+  }
+  out.add(id);
+  for (const at of out) for (const k of kids.get(at) ?? []) out.add(k); // a Set iterates what is added
+  return out;
+}
+
 /** The first of n1, n2, ... that no node of `doc` uses. */
 export function newNodeId(doc) {
   const used = new Set(doc.scene.nodes.map((n) => n.id));
@@ -227,8 +247,10 @@ export function setParent(doc, id, parentId) {
   const node = doc.scene.nodes[i];
   if (parentId === undefined) parentId = null;
   if (parentId !== null) {
-    if (!nodeById(doc, parentId)) throw new RangeError(`unknown parent node ${JSON.stringify(parentId)}`);
-    for (let p = parentId; p !== null; p = nodeById(doc, p).parent) {
+    const byId = new Map(doc.scene.nodes.map((n) => [n.id, n]));
+    if (!byId.has(parentId)) throw new RangeError(`unknown parent node ${JSON.stringify(parentId)}`);
+    // One lookup a level (a find per level is 10,000 x 10,000 steps on a deep chain).
+    for (let p = parentId, seen = 0; p != null && seen <= byId.size; p = byId.get(p)?.parent, seen++) {
       if (p === id) {
         throw new RangeError(parentId === id
           ? `node ${JSON.stringify(node.name)} cannot be its own parent`

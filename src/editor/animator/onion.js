@@ -41,17 +41,30 @@ function ghostCurve(c, side) {
   return (bySide[side] ??= { ...c, style: { ...style, fill: mixColor(style.fill, TINT[side], TINT_AMOUNT), stroke: mixColor(style.stroke, TINT[side], TINT_AMOUNT) } });
 }
 
-/** For each node, the hierarchy its ghosts go with: the selected node for its subtree, else its top ancestor. */
+/**
+ * For each node, the hierarchy its ghosts go with: the selected node for its subtree, else its top
+ * ancestor. Each node's answer is remembered, so a chain of 10,000 nodes takes one walk up, not
+ * one per node (10,000 x 10,000 steps); a cycle stops where it closes.
+ */
 function groupsOf(doc, selectedId) {
-  const byId = new Map(doc.scene.nodes.map((n) => [n.id, n])), group = new Map();
+  const byId = new Map(doc.scene.nodes.map((n) => [n.id, n])), top = new Map();
   for (const n of doc.scene.nodes) {
-    let top = n, seen = 0;
-    while (top.parent && byId.has(top.parent) && seen++ < byId.size) {
-      if (selectedId && top.id === selectedId) break;
-      top = byId.get(top.parent);
+    const path = [], on = new Set();
+    let at = n, found;
+    for (;;) {
+      if (top.has(at.id)) { found = top.get(at.id); break; }
+      path.push(at); on.add(at.id);
+      const up = at.parent != null && byId.get(at.parent);
+      if ((selectedId && at.id === selectedId) || !up || on.has(up.id)) { found = at.id; break; }
+      at = up;
     }
-    if (selectedId && top.id !== selectedId) continue; // outside the selected subtree: no ghosts
-    group.set(n.id, top.id);
+    for (const m of path) top.set(m.id, found);
+  }
+  const group = new Map();
+  for (const n of doc.scene.nodes) {
+    const key = top.get(n.id);
+    if (selectedId && key !== selectedId) continue; // outside the selected subtree: no ghosts
+    group.set(n.id, key);
   }
   return group;
 }

@@ -13,6 +13,7 @@ import { nodesByCurve } from '../../doc/nodes.js';
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const n = (v) => String(+(+v).toFixed(6) + 0);
 const IDENTITY = [1, 0, 0, 1, 0, 0];
+const MAX_NEST = 128; // levels of <g> (see writeTree)
 
 /** A document colour as { color: '#rrggbb' | 'none', alpha } (format.md: #rgb, #rgba, #rrggbb, #rrggbbaa). */
 export function splitColor(c) {
@@ -118,39 +119,66 @@ export function writeSvg(doc, { x, y, w, h }, pose = null, { background = doc.sc
     if (drawn(c)) curvesOf.get(node.id).push(c);
     if (!firstAt.has(node.id)) firstAt.set(node.id, i);
   });
-  // Where a subtree first draws, so siblings come out in drawing order.
+  // Every node reachable from a root, parents before children (a stack, not recursion: a valid
+  // chain of 10,000 nodes would overflow the call stack).
+  const reached = [];
+  for (const stack = (kids.get(null) ?? []).slice().reverse(); stack.length;) {
+    const k = stack.pop();
+    reached.push(k);
+    for (const c of kids.get(k.id) ?? []) stack.push(c);
+  }
+  // Where a subtree first draws, so siblings come out in drawing order: children before parents.
   const at = new Map();
-  const firstOf = (k) => {
-    if (at.has(k.id)) return at.get(k.id);
-    at.set(k.id, Infinity);
+  for (let i = reached.length - 1; i >= 0; i--) {
+    const k = reached[i];
     let f = firstAt.get(k.id) ?? Infinity;
-    for (const c of kids.get(k.id) ?? []) f = Math.min(f, firstOf(c));
+    for (const c of kids.get(k.id) ?? []) f = Math.min(f, at.get(c.id));
     at.set(k.id, f);
-    return f;
-  };
+  }
+  const byFirst = (list) => list.slice().sort((a, b) => at.get(a.id) - at.get(b.id));
   const world = (k) => pose?.[k.id]?.matrix ?? null;
-  const writeNode = (k, parentWorld, parentAlpha, depth) => {
-    const p = pose?.[k.id];
-    if (k.hidden || (p && !p.visible)) return [];
-    const alpha = p ? p.alpha : parentAlpha * k.opacity;
-    if (!(alpha > 0)) return [];
-    const wm = world(k) ?? mul(parentWorld, localMatrix(k));
-    const inv = invert(parentWorld);
-    if (!inv) return [];
-    const local = mul(inv, wm), localAlpha = parentAlpha > 0 ? alpha / parentAlpha : 0;
-    const curves = curvesOf.get(k.id) ?? [];
-    const body = curves.length ? (k.shape.fillRule ? compoundBody(k, curves) : curves.map((c) => curvePath(c))) : [];
-    const pad = '  '.repeat(depth + 1);
-    const children = (kids.get(k.id) ?? []).slice().sort((a, b) => firstOf(a) - firstOf(b)).flatMap((c) => writeNode(c, wm, alpha, depth + 1));
-    if (!body.length && !children.length) return [];
-    const isId = local.every((v, i) => Math.abs(v - IDENTITY[i]) < 1e-12);
-    return [`${pad}<g data-node="${xml(k.id)}"${isId ? '' : ` transform="matrix(${local.map(n).join(' ')})"`}${localAlpha < 1 ? ` opacity="${n(localAlpha)}"` : ''}><title>${xml(k.name)}</title>${body.join('')}`,
-      ...children, `${pad}</g>`];
+  // A node's <g> holds its children's up to MAX_NEST levels; deeper, each node's <g> is a sibling
+  // inside the deepest one, its matrix and opacity relative to it, in the same drawing order
+  // (xmllint refuses 256 levels and Chromium a few thousand; this app's import reads 200).
+  // Output is one flat list of lines: an empty group's opening line is taken back.
+  const writeTree = (root, lines) => {
+    // Frames: { k, world, alpha: the node's parent's; box: the open <g> it goes in, { world, alpha, depth } }.
+    const stack = [{ k: root, world: IDENTITY, alpha: 1, box: { world: IDENTITY, alpha: 1, depth: 0 } }];
+    while (stack.length) {
+      const top = stack.pop();
+      if (top.close) {
+        if (!top.body && lines.length === top.start + 1) lines.length = top.start; else lines.push(top.close);
+        continue;
+      }
+      const { k, box } = top, p = pose?.[k.id];
+      if (k.hidden || (p && !p.visible)) continue;
+      const alpha = p ? p.alpha : top.alpha * k.opacity;
+      if (!(alpha > 0)) continue;
+      const wm = world(k) ?? mul(top.world, localMatrix(k));
+      const inv = invert(box.world);
+      if (!inv) continue;
+      const local = mul(inv, wm), localAlpha = box.alpha > 0 ? alpha / box.alpha : 0;
+      const curves = curvesOf.get(k.id) ?? [];
+      const body = curves.length ? (k.shape.fillRule ? compoundBody(k, curves) : curves.map((c) => curvePath(c))) : [];
+      const pad = '  '.repeat(box.depth + 1);
+      const isId = local.every((v, i) => Math.abs(v - IDENTITY[i]) < 1e-12);
+      const nest = box.depth + 1 < MAX_NEST;
+      const start = lines.length;
+      lines.push(`${pad}<g data-node="${xml(k.id)}"${isId ? '' : ` transform="matrix(${local.map(n).join(' ')})"`}${localAlpha < 1 ? ` opacity="${n(localAlpha)}"` : ''}><title>${xml(k.name)}</title>${body.join('')}`);
+      const inner = nest ? { world: wm, alpha, depth: box.depth + 1 } : box;
+      // Nested: the children go inside and the group closes after them. Flat: it closes now
+      // (taken back when it has no body) and the children follow as its siblings.
+      if (nest) stack.push({ close: `${pad}</g>`, start, body: body.length > 0 });
+      else if (!body.length) lines.length = start; else lines.push(`${pad}</g>`);
+      const children = byFirst(kids.get(k.id) ?? []);
+      for (let i = children.length - 1; i >= 0; i--) stack.push({ k: children[i], world: wm, alpha, box: inner });
+    }
+    return lines;
   };
   // Top level in drawing order: free curves where they stand, root nodes where their subtree first draws.
   const items = [];
   doc.curves.forEach((c, i) => { if (!nodeOf.get(c.id) && drawn(c)) items.push([i, () => [`  ${curvePath(c)}`]]); });
-  for (const k of kids.get(null) ?? []) items.push([firstOf(k), () => writeNode(k, IDENTITY, 1, 0)]);
+  for (const k of kids.get(null) ?? []) items.push([at.get(k.id), () => writeTree(k, [])]);
   items.sort((a, b) => a[0] - b[0]);
   const out = items.flatMap(([, f]) => f());
   const b = background && background !== 'none' ? splitColor(background) : null;

@@ -25,17 +25,31 @@ export function nodeTree(doc) {
     if (!kids.has(p)) kids.set(p, []);
     kids.get(p).push(n);
   }
-  const out = [], seen = new Set();
-  const walk = (n, depth) => {
-    if (seen.has(n.id)) return;
-    seen.add(n.id);
-    out.push({ node: n, depth });
-    for (const c of kids.get(n.id) ?? []) walk(c, depth + 1);
+  // Depth first with a stack of its own (not recursion): a chain of 10,000 nodes is valid and
+  // would overflow the call stack at about 7,500 levels.
+  const out = [], seen = new Set(), stack = [];
+  const walk = (root) => {
+    stack.push(root, 0);
+    while (stack.length) {
+      const depth = stack.pop(), n = stack.pop();
+      if (seen.has(n.id)) continue;
+      seen.add(n.id);
+      out.push({ node: n, depth });
+      const children = kids.get(n.id);
+      if (children) for (let i = children.length - 1; i >= 0; i--) stack.push(children[i], depth + 1);
+    }
   };
-  for (const n of kids.get(null) ?? []) walk(n, 0);
-  for (const n of nodes) walk(n, 0); // nodes only reachable through a cycle
+  for (const n of kids.get(null) ?? []) walk(n);
+  for (const n of nodes) walk(n); // nodes only reachable through a cycle
   return out;
 }
+
+/**
+ * How far a row at `depth` is indented, in levels: at most MAX_INDENT, so a chain of thousands of
+ * nodes stays in the panel (14 px a level would put level 10,000 140,000 px to the right).
+ */
+export const MAX_INDENT = 24;
+export const indentOf = (depth) => (depth < MAX_INDENT ? depth : MAX_INDENT);
 
 /** Whether node `parentId` (null: none) can be the parent of `id` without making a cycle. */
 export function canParent(doc, id, parentId) {

@@ -3,7 +3,7 @@
 // or the selected curve without one) names the curve and has a Key shape button. Rows are keyed by
 // id and only touched when what they show changed, so focus survives a re-render. Names via textContent.
 import { h, icon } from './dom.js';
-import { CHANNEL_LABELS } from './model.js';
+import { CHANNEL_LABELS, indentOf } from './model.js';
 import { TRACK_TYPES } from './header.js';
 
 const TYPE_LABEL = Object.fromEntries(TRACK_TYPES);
@@ -54,7 +54,7 @@ export function buildNames(ctx) {
 
   function update(r, row, sel) {
     const { li, label } = r;
-    li.style.setProperty('--depth', String(row.depth));
+    li.style.setProperty('--depth', String(indentOf(row.depth)));
     li.classList.toggle('selected', sel);
     if (sel) label.setAttribute('aria-current', 'true'); else label.removeAttribute('aria-current');
     if (row.kind === 'node') {

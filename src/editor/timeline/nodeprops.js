@@ -5,11 +5,11 @@
 // the playhead; clicking it adds or removes that key. Built once: a field being typed in is never
 // rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
 // Below them, the Path part (pathprops.js): Follow path and its settings.
-import { setNodeProps } from '../../doc/nodes.js';
+import { setNodeProps, subtreeIds } from '../../doc/nodes.js';
 import { setKey, removeKeys } from '../../doc/tracks.js';
 import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
-import { nodeTree, canParent, CHANNEL_LABELS } from './model.js';
+import { nodeTree, indentOf, CHANNEL_LABELS } from './model.js';
 import { buildPathProps } from './pathprops.js';
 import { digitsFor, POSITION_DIGITS } from '../numbers.js';
 
@@ -184,8 +184,10 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   function fillParents(n) {
     const doc = editor.doc;
     const options = [['', 'None']];
+    // The node and its descendants cannot be its parent (one walk, not a check per option).
+    const inside = subtreeIds(doc, n.id);
     for (const { node: m, depth } of nodeTree(doc)) {
-      if (m.id !== n.id && canParent(doc, n.id, m.id)) options.push([m.id, `${'\u00a0\u00a0\u00a0'.repeat(depth)}${m.name}`]);
+      if (!inside.has(m.id)) options.push([m.id, `${'\u00a0\u00a0\u00a0'.repeat(indentOf(depth))}${m.name}`]);
     }
     const sig = JSON.stringify(options);
     if (parent.dataset.sig !== sig) {

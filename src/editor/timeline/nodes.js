@@ -5,7 +5,7 @@
 // Rows are keyed by id and touched only when what they show changed; names via textContent.
 import { setNodeProps, removeNode } from '../../doc/nodes.js';
 import { h, iconButton, applyCommand } from './dom.js';
-import { nodeTree, canParent } from './model.js';
+import { nodeTree, canParent, indentOf, MAX_INDENT } from './model.js';
 import { buildNodeProps } from './nodeprops.js';
 
 const MAX_NAME = 200;
@@ -54,13 +54,13 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
   }
 
   function updateRow(r, n, depth, selected, keyed) {
-    r.li.style.setProperty('--depth', String(depth));
+    r.li.style.setProperty('--depth', String(indentOf(depth)));
     r.li.classList.toggle('selected', selected);
     r.li.classList.toggle('is-hidden', n.hidden);
     r.li.setAttribute('aria-label', n.name);
     if (selected) r.name.setAttribute('aria-current', 'true'); else r.name.removeAttribute('aria-current');
     r.name.textContent = n.name;
-    r.name.title = `${n.name}${keyed ? ' (animated)' : ''}\nClick to select, double-click (or F2) to rename, drag onto another node to parent`;
+    r.name.title = `${n.name}${keyed ? ' (animated)' : ''}${depth > MAX_INDENT ? ` (level ${depth + 1})` : ''}\nClick to select, double-click (or F2) to rename, drag onto another node to parent`;
     r.mark.hidden = !keyed;
     r.vis.setAttribute('aria-label', n.hidden ? 'Show' : 'Hide');
     r.vis.setAttribute('aria-pressed', String(n.hidden));

@@ -7,6 +7,7 @@
 import { bounds, multiplyAffine, invertAffine, applyAffine } from '../../splines/index.js';
 import { cameraMatrix } from '../camera.js';
 import { insideQuad } from '../boxmath.js';
+import { subtreeIds } from '../../doc/nodes.js';
 
 const HANDLE_PX = 8; // a mouse's hit radius of a handle
 const TOUCH_PX = 22; // a finger's: a 44 px target
@@ -20,16 +21,8 @@ function nodeBox(doc, node, pose) {
   const spaces = new Map([[node.id, null]]); // node id -> matrix into `node`'s space (null: itself)
   const inv = pose?.[node.id] ? invertAffine(pose[node.id].matrix) : null;
   if (inv) {
-    // Descendants, parents before children (a pass per level; cycles are roots in the pose).
-    let grew = true;
-    while (grew) {
-      grew = false;
-      for (const n of doc.scene.nodes) {
-        if (spaces.has(n.id) || !n.parent || !spaces.has(n.parent) || !pose[n.id]) continue;
-        spaces.set(n.id, multiplyAffine(inv, pose[n.id].matrix));
-        grew = true;
-      }
-    }
+    // Descendants, parents before children (one walk: a pass per level is quadratic on a deep chain).
+    for (const id of subtreeIds(doc, node.id)) if (id !== node.id && pose[id]) spaces.set(id, multiplyAffine(inv, pose[id].matrix));
   }
   const owner = new Map();
   for (const n of doc.scene.nodes) if (spaces.has(n.id)) for (const id of n.shape.curves) owner.set(id, spaces.get(n.id));
