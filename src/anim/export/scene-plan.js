@@ -54,19 +54,34 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
   }
   const track = (node, channel) => tracks.get(`${node.id}\u0000${channel}`) ?? null;
   const notes = [];
-  // Ancestors (the node first); a cycle or a missing parent ends the chain (as poseAt does).
+  // Parents as poseAt sees them (a missing parent makes a root, and so does every node of a
+  // cycle), and whether a node and all its ancestors are shown: found once for all nodes, in one
+  // walk up per chain and without recursion. Asked per node, a chain of 10,000 nodes (valid)
+  // took 10,000 x 10,000 steps (6 s to plan, 31 s for the animated SVG).
+  const up = new Map(), isShown = new Map(), state = new Map(), walk = [];
+  for (const node of nodes) {
+    let j = node;
+    while (j && !state.has(j)) {
+      state.set(j, 1); walk.push(j);
+      const p = byId.get(j.parent);
+      up.set(j, p && p !== j ? p : null);
+      j = up.get(j);
+    }
+    if (j && state.get(j) === 1) for (let q = walk.length - 1; ; q--) { up.set(walk[q], null); if (walk[q] === j) break; }
+    while (walk.length) {
+      const q = walk.pop();
+      state.set(q, 2);
+      isShown.set(q, !q.hidden && (up.get(q) ? isShown.get(up.get(q)) : true));
+    }
+  }
+  const parentOf = (node) => up.get(node) ?? null;
+  /** Ancestors, the node first. */
   const chainOf = (node) => {
-    const out = [node], seen = new Set([node.id]);
-    for (let p = byId.get(node.parent); p && !seen.has(p.id); p = byId.get(p.parent)) { out.push(p); seen.add(p.id); }
+    const out = [];
+    for (let n = node; n; n = parentOf(n)) out.push(n);
     return out;
   };
-  const shown = (node) => chainOf(node).every((n) => !n.hidden);
-  // Parents as poseAt sees them: a cycle makes every node on it a root.
-  const parentOf = (node) => {
-    const p = byId.get(node.parent);
-    if (!p || p === node) return null;
-    return chainOf(p).some((n) => n === node) ? null : p;
-  };
+  const shown = (node) => isShown.get(node) ?? false;
 
   let poses = null;
   const pose = (i) => { poses ??= []; return (poses[i] ??= poseAt(doc, i / fps)); };

@@ -167,10 +167,11 @@ export function exportAnimatedSvg(doc) {
     return open;
   };
 
+  /** Ancestors, the top one first (a loop, not unshift: a chain may be 10,000 long). */
   const chainOf = (node) => {
     const out = [];
-    for (let n = node; n; n = P.parentOf(n)) out.unshift(n);
-    return out;
+    for (let n = node; n; n = P.parentOf(n)) out.push(n);
+    return out.reverse();
   };
 
   // A paint's opacity: a static attribute, or an <animate> child.
