@@ -87,15 +87,42 @@ export function matches(el, selector) {
   return matchFrom(el, p, 1);
 }
 
+// Whether the rest of the selector, from part i on, matches the ancestors of `el`: a state is
+// (element, part); a stack of frames replaces recursion (a selector of 12,000 parts overflowed),
+// and failed states are remembered. When a state before a descendant combinator fails, its
+// element's farther ancestors cannot succeed either (their ancestors are a subset), so the search
+// stops there, as browsers' matchers do: a selector of descendant parts costs one walk up, not
+// the exponential backtracking (12 parts over 60 levels: C(60, 12) tries).
 function matchFrom(el, p, i) {
+  const failed = new Map();
+  const hasFailed = (e, j) => failed.get(e)?.has(j) ?? false;
+  const fail = (e, j) => { let s = failed.get(e); if (!s) failed.set(e, (s = new Set())); s.add(j); };
   if (i >= p.length) return true;
-  const comb = p[i], c = p[i + 1];
-  if (comb === '>') {
-    const up = el.parentElement;
-    return !!up && matchesCompound(up, c) && matchFrom(up, p, i + 2);
-  }
-  for (let up = el.parentElement; up; up = up.parentElement) {
-    if (matchesCompound(up, c) && matchFrom(up, p, i + 2)) return true;
+  const frames = [{ el, at: i, up: el.parentElement, done: false }];
+  let childFailed = false;
+  while (frames.length) {
+    const f = frames[frames.length - 1], next = f.at + 2;
+    let give = childFailed && p[next] === ' '; // the nearer candidate failed before a descendant part
+    childFailed = false;
+    while (!give) {
+      // The next candidate ancestor: the parent only for '>', else the nearest not yet tried.
+      let cand = null;
+      if (p[f.at] === '>') { if (!f.done) { f.done = true; cand = f.up && matchesCompound(f.up, p[f.at + 1]) ? f.up : null; } }
+      else {
+        while (f.up && !matchesCompound(f.up, p[f.at + 1])) f.up = f.up.parentElement;
+        cand = f.up;
+        if (cand) f.up = cand.parentElement;
+      }
+      if (!cand) break;
+      if (next >= p.length) return true;
+      if (hasFailed(cand, next)) { if (p[next] === ' ') give = true; continue; }
+      frames.push({ el: cand, at: next, up: cand.parentElement, done: false });
+      break;
+    }
+    if (frames[frames.length - 1] !== f) continue; // a child to try first
+    fail(f.el, f.at);
+    frames.pop();
+    childFailed = true;
   }
   return false;
 }

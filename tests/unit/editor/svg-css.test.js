@@ -139,3 +139,44 @@ test('paint values: url() with fallback, lengths with units and percentages, das
   assert.equal(computeStyle(new Map([['stroke-dasharray', '4 -1']]), INITIAL, 50).dash, null, 'a negative entry draws solid');
   assert.equal(computeStyle(new Map([['stroke-dasharray', '0 0']]), INITIAL, 50).dash, null, 'all zero draws solid');
 });
+
+// Issue 20.1: selector matching without recursion or backtracking blow-up. 12,000 descendant
+// parts overflowed the call stack; 12 parts over 60 levels that fail at the top took
+// C(60, 12) ~ 1.4e12 tries.
+test('a selector of 12,000 parts matches a chain of 12,000 elements; a failing long selector ends', async () => {
+  const { matches } = await import('../../../src/editor/svg/css.js');
+  let at = el('svg');
+  for (let i = 0; i < 12_000; i++) at = el('g', {}, at);
+  const leaf = el('path', {}, at);
+  assert.equal(matches(leaf, parseSelector(`${'g '.repeat(12_000)}path`)), true);
+  assert.equal(matches(leaf, parseSelector(`${'g '.repeat(12_001)}path`)), false, 'one part more than there are groups');
+  let short = el('svg');
+  for (let i = 0; i < 60; i++) short = el('g', {}, short);
+  assert.equal(matches(el('path', {}, short), parseSelector(`rect ${'g '.repeat(12)}path`)), false);
+  assert.equal(matches(el('path', {}, short), parseSelector(`svg > g ${'g '.repeat(12)}path`)), true);
+  assert.equal(matches(el('path', {}, short), parseSelector(`svg > g > path`)), false);
+});
+
+test('selector matching agrees with a plain recursive matcher on 3,000 random chains and selectors', async () => {
+  const { matches } = await import('../../../src/editor/svg/css.js');
+  let seed = 7;
+  const rnd = (n) => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed % n; };
+  // Reference: every way of placing the compounds (selector parts given subject first).
+  const ref = (e, parts, i) => {
+    if (i >= parts.length) return true;
+    if (parts[i] === '>') return !!e.parentElement && e.parentElement.localName === parts[i + 1].tag && ref(e.parentElement, parts, i + 2);
+    for (let up = e.parentElement; up; up = up.parentElement) if (up.localName === parts[i + 1].tag && ref(up, parts, i + 2)) return true;
+    return false;
+  };
+  for (let t = 0; t < 3000; t++) {
+    let at = el('svg');
+    const depth = 1 + rnd(8);
+    for (let i = 0; i < depth; i++) at = el('ab'[rnd(2)], {}, at);
+    const words = Array.from({ length: 1 + rnd(4) }, () => ['a', 'b', 'svg'][rnd(3)]);
+    const text = words.map((w, i) => (i ? (rnd(2) ? ' > ' : ' ') : '') + w).join('');
+    const sel = parseSelector(text);
+    const leafTag = words[words.length - 1];
+    const leaf = el(leafTag, {}, at);
+    assert.equal(matches(leaf, sel), ref(leaf, sel.parts, 1), text);
+  }
+});
