@@ -109,10 +109,12 @@ async function boot() {
   const saveWarning = mountPersistentWarning($('#stage'));
   const exportNow = ['Export JSON', () => editor.run('file.exportJson')];
   let tooLarge = null; // { chars, room } while the document is too large for browser storage
+  let saveFault = null; // an error of the autosave listener itself, until the next save
   const showUnsaved = () => {
     if (saveState === 'error') saveWarning.show(autosave.lastError && /slot/.test(autosave.lastError.message)
       ? 'Not saved: browser storage holds only drawings this version cannot read — Export now'
       : tooLarge ? `Not saved: this drawing is too large for browser storage (${mb(tooLarge.chars)} characters, ${mb(tooLarge.room)} free) — Export now`
+      : saveFault ? `Not saved: ${saveFault.message} — Export now`
       : 'Not saved: storage is full — Export now', [exportNow]);
     else if (saveState === 'conflict') saveWarning.show(`${autosave.unsaved ? 'Not saved: this' : 'This'} drawing was changed in another tab${autosave.unsaved ? '' : ' (this tab shows an older version)'}. Saving here is paused so that neither tab overwrites the other.`, [['Reload the newer version', () => adoptTheirs()], ['Keep mine', () => autosave.resolve('mine')]]);
     else saveWarning.hide();
@@ -127,7 +129,7 @@ async function boot() {
   if (storage) {
     autosave = createAutosave(storage, {
       hooks: {
-        onSaved: () => { saveState = 'saved'; tooLarge = null; setStatus(); showUnsaved(); },
+        onSaved: () => { saveState = 'saved'; tooLarge = null; saveFault = null; setStatus(); showUnsaved(); },
         // The persistent warning says it (a toast could be dismissed or pushed out by others).
         onError: () => { saveState = 'error'; setStatus(); showUnsaved(); },
         onConflict: () => { saveState = 'conflict'; setStatus(); showUnsaved(); },
@@ -298,10 +300,16 @@ async function boot() {
     const doc = editor.history.present;
     if (doc === lastSaved) return;
     lastSaved = doc;
-    if (what.loaded) checkFits();
+    // The status leaves "Saved" before anything that could fail: it never says so falsely.
     if (saveState !== 'error') saveState = autosave.conflict ? 'conflict' : 'pending';
-    autosave.schedule(doc);
     setStatus();
+    try {
+      if (what.loaded) checkFits();
+      autosave.schedule(doc);
+    } catch (err) {
+      saveFault = err; saveState = 'error'; setStatus(); showUnsaved();
+      throw err; // Editor.emit reports it once
+    }
     if (saveState === 'conflict') showUnsaved();
   });
   let lastSaved = editor.history.present;

@@ -30,8 +30,17 @@ export class Store {
   redo() { this.history = redo(this.history); }
   reset(doc) { this.history = createHistory(doc); this.draft = null; this.tx = null; }
 
-  /** Tell every listener that the document (or the transaction) changed. */
-  changed(what, source = null) { for (const fn of this.listeners) fn(what, source); }
+  /**
+   * Tell every listener that the document (or the transaction) changed. A listener's error does
+   * not stop the others: the errors are returned (added to `failed`), for the caller to report.
+   */
+  changed(what, source = null, failed = null) {
+    for (const fn of this.listeners) {
+      try { fn(what, source); } catch (err) { (failed ??= []).push(err); }
+    }
+    if (failed && !source) for (const err of failed) console.error(err);
+    return failed;
+  }
   on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
 }
 

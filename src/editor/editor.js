@@ -503,8 +503,34 @@ export class Editor {
   notify(text, level = 'info', options = {}) { this.emit({ message: { text, level, options } }); }
 
   on(fn) { this.listeners.add(fn); return () => this.listeners.delete(fn); }
+
+  /**
+   * Tell every listener. One listener's error never stops the others (the autosave listener must
+   * hear every edit even when a panel fails to draw it): each error is logged, and said once in a
+   * notice per distinct message; the failing listener is called again next time.
+   */
   emit(what) {
-    for (const fn of this.listeners) fn(what, this);
-    if (what.doc && !what.external) this.store.changed(what, this);
+    let failed = null;
+    for (const fn of this.listeners) {
+      try { fn(what, this); } catch (err) { (failed ??= []).push(err); }
+    }
+    if (what.doc && !what.external) failed = this.store.changed(what, this, failed);
+    if (failed) this.listenerFailed(failed);
+  }
+
+  listenerFailed(errors) {
+    this.failures ??= new Set();
+    for (const err of errors) {
+      const text = String(err?.message ?? err);
+      if (this.failures.has(text)) continue;
+      this.failures.add(text);
+      console.error('A part of the studio failed to update:', err);
+      // Said through the listeners too; a failure while saying it is only logged (no loop).
+      if (this.reporting) continue;
+      this.reporting = true;
+      try {
+        this.notify(`A part of the studio could not update (${text}). The status bar says whether the drawing is saved; Export JSON to keep a copy, then reload.`, 'error', { key: 'listener-failed', sticky: true });
+      } finally { this.reporting = false; }
+    }
   }
 }
