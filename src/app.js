@@ -18,6 +18,7 @@ import { mountDrawTool } from './editor/panels/draw-options.js';
 import { mountArrangePanel } from './editor/panels/arrange.js';
 import { mountReferencePanel } from './editor/panels/reference.js';
 import { installFontImport } from './editor/panels/fontimport.js';
+import { showStartFailure } from './editor/startfailure.js';
 import { createAutosave } from './doc/storage.js';
 import { restore } from './doc/restore.js';
 import { namedIfUnnamed } from './doc/name.js';
@@ -466,8 +467,6 @@ async function boot() {
   };
 }
 
-boot().catch((err) => {
-  console.error(err);
-  document.body.insertAdjacentHTML('beforeend', '<p style="position:fixed;top:60px;left:20px;color:#b91c1c"></p>');
-  document.body.lastElementChild.textContent = `Spline Studio could not start: ${err.message}`;
-});
+// Every module loaded (index.html's guard shows a failure when this line never runs).
+document.documentElement.dataset.boot = 'started';
+boot().catch((err) => showStartFailure(err, safeStorage()));

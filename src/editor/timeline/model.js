@@ -48,7 +48,7 @@ export function nodeTree(doc) {
  * How far a row at `depth` is indented, in levels: at most MAX_INDENT, so a chain of thousands of
  * nodes stays in the panel (14 px a level would put level 10,000 140,000 px to the right).
  */
-export const MAX_INDENT = 24;
+export const MAX_INDENT = 6; // 84 px of the 230 px sidebar: a name still shows beside its buttons
 export const indentOf = (depth) => (depth < MAX_INDENT ? depth : MAX_INDENT);
 
 /** Whether node `parentId` (null: none) can be the parent of `id` without making a cycle. */
