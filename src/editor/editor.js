@@ -495,7 +495,15 @@ export class Editor {
     // An edit in the middle of a drag would be lost when the drag recomputes from its start: the
     // drag is cancelled first. Looking around (zoom, fit, toggles, help) leaves it alone.
     if (this.tx && !/^(zoom\.|fit\.|toggle\.|help$)/.test(name)) this.interrupt();
-    fn(...args);
+    // A command's refusal (a RangeError: over a limit, a bad value) is said, never left uncaught.
+    const refused = (err) => {
+      if (!(err instanceof RangeError)) throw err;
+      this.notify(`That edit was not made: ${err.message.replace(/\.$/, '')}.`, 'error', { key: 'refused' });
+    };
+    try {
+      const r = fn(...args);
+      if (r && typeof r.then === 'function') r.then(null, refused);
+    } catch (err) { refused(err); }
     return true;
   }
 

@@ -220,7 +220,13 @@ export class Animator {
   addKey({ all = false } = {}) {
     const node = this.editor.selectedNode();
     if (!node) { this.editor.notify('Select a node to key (Make node with Ctrl+G turns selected curves into one).'); return false; }
-    const { doc, channels } = keyChannels(this.doc, node.id, this.time, { all });
+    let doc, channels;
+    // A full track refuses the key (doc/tracks.js, LIMITS.maxKeys): said with the count.
+    try { ({ doc, channels } = keyChannels(this.doc, node.id, this.time, { all })); } catch (err) {
+      if (!(err instanceof RangeError)) throw err;
+      this.editor.notify(`No key was added: ${err.message}.`, 'error', { key: 'keying' });
+      return false;
+    }
     if (!channels.length) {
       this.editor.notify(`Nothing to key: “${node.name}” is at rest (position 0, 0, rotation 0, scale 1, opacity 1) and has no animated channel. Shift+K keys every channel; each field’s key button in the inspector keys one.`, 'info', { key: 'keying' });
       return false;

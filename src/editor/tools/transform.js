@@ -95,7 +95,12 @@ export function createTransformTool(animator) {
           const inv = invertAffine(parentMatrixOf(ed.pose, node));
           if (!inv) return false;
           const d = applyLinear(inv, [step[0] * k, step[1] * k]);
-          const plan = animator.channelsPlan(ed.doc, node.id, { 'translate.x': pose.translate[0] + d[0], 'translate.y': pose.translate[1] + d[1] });
+          let plan;
+          try { plan = animator.channelsPlan(ed.doc, node.id, { 'translate.x': pose.translate[0] + d[0], 'translate.y': pose.translate[1] + d[1] }); } catch (err) {
+            if (!(err instanceof RangeError)) throw err;
+            ed.notify(`The node was not moved: ${err.message}.`, 'error', { key: 'keying' });
+            return undefined;
+          }
           if (ed.apply(plan.doc, 'Nudge node')) animator.sayWrite?.(plan);
           return undefined;
         },
@@ -129,6 +134,7 @@ export function createTransformTool(animator) {
           const node = ed.selectedNode();
           const labels = { move: 'Move node', rotate: 'Rotate node', scale: 'Scale node', pivot: 'Move pivot' };
           m.base = ed.begin(labels[m.hit.kind]);
+          m.refused = false;
           m.node = node;
           m.pose = animator.poseAt(m.base);
           this.move(ed, e, m); // (this: the dragging state, as the machine calls it)
@@ -146,7 +152,15 @@ export function createTransformTool(animator) {
             return;
           }
           // Ctrl or ⌘ held: offset the animated tracks whole instead of keying them here.
-          m.plan = animator.channelsPlan(m.base, m.node.id, r.values, { offset: !!(e.ctrlKey || e.metaKey) });
+          let plan;
+          try { plan = animator.channelsPlan(m.base, m.node.id, r.values, { offset: !!(e.ctrlKey || e.metaKey) }); } catch (err) {
+            // A refused key (a full track): the drag stays where it was, said once per drag.
+            if (!(err instanceof RangeError)) throw err;
+            if (!m.refused) ed.notify(`The node was not moved: ${err.message}.`, 'error', { key: 'keying' });
+            m.refused = true;
+            return;
+          }
+          m.plan = plan;
           ed.apply(m.plan.doc);
         },
         up(ed, e, m) {
