@@ -5,7 +5,9 @@
 // button that stops the export at once. Esc is Cancel in both steps. Keys pressed in the dialog
 // stay in it, so the editor's shortcuts (Ctrl+Z, Space, Delete) do not run behind a modal; Tab stays
 // in it and focus returns where it was on close (modal.js).
-// All text goes in through textContent.
+// All text goes in through textContent. While the progress step is shown, leaving or reloading
+// the page asks first (the browser's own "Leave site?" prompt, as Figma does during an export):
+// an export of minutes is lost with the page.
 
 import { openModal } from '../panels/modal.js';
 
@@ -29,6 +31,8 @@ export function createExportDialog(host = document.body) {
   for (const type of ['keydown', 'keyup']) dialog.addEventListener(type, (e) => { if (e.key !== 'Escape') e.stopPropagation(); });
   host.append(dialog);
   let onCancel = null;
+  const holdPage = (e) => { e.preventDefault(); e.returnValue = ''; };
+  const release = () => window.removeEventListener('beforeunload', holdPage);
   // Esc: the dialog's own cancel event; it closes the dialog and cancels what is shown.
   dialog.addEventListener('cancel', (e) => { e.preventDefault(); onCancel?.(); });
 
@@ -116,6 +120,7 @@ export function createExportDialog(host = document.body) {
     };
     stop.addEventListener('click', doCancel);
     onCancel = doCancel;
+    window.addEventListener('beforeunload', holdPage);
     dialog.replaceChildren(title(heading), bar, el('p', { className: 'progress-text' }, counter, left), el('div', { className: 'buttons' }, stop));
     openModal(dialog, { focus: stop });
     // label: what is counted now, when it is not `unit` (a first pass: "Colours: frame"); no
@@ -133,11 +138,11 @@ export function createExportDialog(host = document.body) {
     update(0);
     return {
       update,
-      close() { onCancel = null; if (dialog.open) dialog.close(); },
+      close() { onCancel = null; release(); if (dialog.open) dialog.close(); },
     };
   }
 
-  return { dialog, ask, progress, get open() { return dialog.open; }, close() { onCancel = null; if (dialog.open) dialog.close(); } };
+  return { dialog, ask, progress, get open() { return dialog.open; }, close() { onCancel = null; release(); if (dialog.open) dialog.close(); } };
 }
 
 const shared = new WeakMap();

@@ -10,7 +10,10 @@ import { TRACK_KINDS } from '../../splines/kinds.js';
 import { buildOnionSettings } from './onion-settings.js';
 import { mountOverflow } from '../panels/overflow.js';
 
-const MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
+// The Duration field takes 0.01 s to 3600 s: the field shows 3 decimals, and a hundredth is the
+// shortest length worth animating (a file may hold a shorter one: restore() takes any above 0,
+// and the field then shows it in full). Frames per second: whole numbers from 1 to 240.
+export const MIN_DURATION = 0.01, MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
 /** [type, label] of every track kind, in menu order. */
 export const TRACK_TYPES = TRACK_KINDS.map((k) => [k.type, k.label]);
 export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
@@ -55,8 +58,8 @@ export function buildHeader(ctx) {
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
   const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key (N): changes to a node make keys at the playhead' });
-  const duration = numberField('Duration', 's', 'Length of the animation in seconds');
-  const fps = numberField('Frames per second', 'fps', 'Frames per second (1 to 240)');
+  const duration = numberField('Duration', 's', `Length of the animation in seconds (${MIN_DURATION} to ${MAX_DURATION})`);
+  const fps = numberField('Frames per second', 'fps', `Frames per second (a whole number from ${MIN_FPS} to ${MAX_FPS})`);
   const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
   const type = select('Track type', [['', 'Track type'], ...TRACK_TYPES], 'Interpolation of the selected track');
   type.options[0].disabled = true;
@@ -102,7 +105,7 @@ export function buildHeader(ctx) {
   graph.addEventListener('click', () => ctx.toggleGraph?.());
 
   duration.onCommit = (v) => {
-    if (!(v > 0 && v <= MAX_DURATION)) return `Duration must be a number of seconds above 0 and at most ${MAX_DURATION}`;
+    if (!(v >= MIN_DURATION && v <= MAX_DURATION)) return `Duration must be from ${MIN_DURATION} to ${MAX_DURATION} seconds (${formatNumber(v, 6) === '0' && v !== 0 ? String(v) : formatNumber(v, 6)} is ${v < MIN_DURATION ? 'too short' : 'too long'}); it stays ${duration.read()} s`;
     const before = editor.doc;
     applyCommand(editor, (d) => setAnimationProps(d, { duration: v }), 'Set duration');
     // A shorter duration keeps the keys past it: say how many (issue 15, defect 11).
@@ -111,11 +114,12 @@ export function buildHeader(ctx) {
     return null;
   };
   fps.onCommit = (v) => {
-    if (!Number.isInteger(v) || v < MIN_FPS || v > MAX_FPS) return `Frames per second must be a whole number from ${MIN_FPS} to ${MAX_FPS}`;
+    if (!Number.isInteger(v) || v < MIN_FPS || v > MAX_FPS) return `Frames per second must be a whole number from ${MIN_FPS} to ${MAX_FPS}; it stays ${fps.read()}`;
     applyCommand(editor, (d) => setAnimationProps(d, { fps: v }), 'Set frame rate');
     return null;
   };
-  duration.read = () => formatNumber(animator.duration, 3);
+  // A length under a thousandth (from a file) in full, not as "0".
+  duration.read = () => (animator.duration < 0.001 ? String(animator.duration) : formatNumber(animator.duration, 3));
   fps.read = () => String(animator.fps);
 
   type.addEventListener('change', () => {
