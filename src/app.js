@@ -307,6 +307,7 @@ async function boot() {
     try {
       if (what.loaded) checkFits();
       autosave.schedule(doc);
+      setStatus(); // again: a conflict's text depends on whether this edit is now unsaved
     } catch (err) {
       saveFault = err; saveState = 'error'; setStatus(); showUnsaved();
       throw err; // Editor.emit reports it once
