@@ -339,10 +339,11 @@ test('choosing examples quickly: the last one chosen is shown, not the one whose
   const fetchDoc = (name) => page.evaluate(async (n) => (await (await fetch(`examples/${n}.json`)).json()), name);
   const ball = await fetchDoc('ball'), fish = await fetchDoc('fish');
   assert.notEqual(names(ball), names(fish));
-  // The first choice's reply is slow; the second's is quick. (The 1.5 s delay is the behaviour
-  // under test: a reply that comes after a newer choice.)
-  let slowSent = null, slowRequest = null, replied;
+  // The first choice's reply is held until the second choice is shown: the behaviour under test
+  // is a reply that comes after a newer choice, made so by the order of events, not by a delay.
+  let slowSent = null, slowRequest = null, replied, release;
   const slowReplied = new Promise((ok) => { replied = ok; });
+  const newerShown = new Promise((ok) => { release = ok; });
   // How the page's request for ball.json ended: aborted by the page, or its reply received.
   const ballEnded = new Promise((ok) => {
     const end = (how) => (r) => { if (r === slowRequest) ok(how); };
@@ -351,7 +352,7 @@ test('choosing examples quickly: the last one chosen is shown, not the one whose
   });
   await page.route('**/examples/ball.json', async (route) => {
     slowRequest = route.request();
-    await new Promise((r) => setTimeout(r, 1500));
+    await newerShown;
     slowSent = Date.now();
     await route.continue().catch(() => {}); // aborted by the page: nothing to continue
     replied();
@@ -359,6 +360,7 @@ test('choosing examples quickly: the last one chosen is shown, not the one whose
   await page.selectOption('#examples', 'ball');
   await page.selectOption('#examples', 'fish');
   await page.waitForFunction((n) => window.app.getDocument().curves.map((c) => c.name).join('|') === n, names(fish));
+  release();
   // The slow reply has come (or was aborted), and the page has had a frame to act on it.
   await within(slowReplied, 30000, 'the slow reply for ball.json was never sent');
   await within(ballEnded, 30000, 'the request for ball.json neither failed nor finished');
