@@ -176,23 +176,24 @@ test('two tabs on one stored document: the older tab never silently overwrites; 
   await a.context().close();
 });
 
-test('closing the tab 100 ms after the last edit loses nothing', async () => {
+test('closing the tab right after the last edit, before its save has run, loses nothing', async () => {
   const a = await env.open();
   await loadCurves(a, good(0).curves);
   await a.waitForFunction(() => document.querySelector('#status').textContent.includes('Saved in this browser'));
   const ctx = a.context();
   await nudge(a);
-  // The 100 ms is the behaviour under test (closing soon after an edit, before the 300 ms save).
-  // On a loaded machine the round trips around it can take longer than 300 ms; then the save has
-  // run and this is not the case under test, so it is made again with a new edit (at most 5 times).
+  // The case under test: the tab closes while the edit's save is still waiting for its 300 ms
+  // debounce. It is closed as soon as the status says so (no sleep); on a loaded machine the round
+  // trips can take longer than 300 ms, then the save has run and this is not the case under test,
+  // so it is made again with a new edit (at most 5 times).
   let edited, saving = false;
   const tries = [];
   for (let attempt = 1; attempt <= 5 && !saving; attempt++) {
     const t0 = Date.now();
     await a.keyboard.press('Shift+ArrowRight');
-    edited = await getDoc(a);
-    await a.waitForTimeout(100);
-    const status = await a.evaluate(() => document.querySelector('#status').textContent);
+    // One round trip reads both, so the status is the one of the document read.
+    let status;
+    ({ edited, status } = await a.evaluate(() => ({ edited: window.app.getDocument(), status: document.querySelector('#status').textContent })));
     saving = status.includes('Saving');
     tries.push(`"${status}" ${Date.now() - t0} ms after the edit`);
   }
