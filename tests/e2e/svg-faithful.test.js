@@ -36,10 +36,16 @@ async function importThroughTheApp(path, choice = 'Keep groups') {
   const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('button', { name: 'Import', exact: true }).click()]);
   await chooser.setFiles(path);
   // Files with groups ask whether to keep them: keep them (the default), then wait for the message.
-  const keep = page.getByRole('button', { name: choice });
+  // One wait for whichever comes first (a race of two locator waits would leave the loser waiting,
+  // to click the question of the next file).
   const done = page.locator('.toast').filter({ hasText: /Imported|Could not import/ }).first();
-  await Promise.race([keep.waitFor({ timeout: 20000 }).then(() => keep.click()), done.waitFor({ timeout: 20000 })]);
-  await done.waitFor({ timeout: 20000 });
+  const asked = await page.waitForFunction((label) => {
+    if ([...document.querySelectorAll('.toast')].some((t) => /Imported|Could not import/.test(t.textContent))) return 'done';
+    const dialog = document.querySelector('#dialog');
+    return dialog?.open && [...dialog.querySelectorAll('button')].some((b) => b.textContent.includes(label)) ? 'asked' : false;
+  }, choice).then((h) => h.jsonValue());
+  if (asked === 'asked') await page.locator('#dialog').getByRole('button', { name: choice }).click();
+  await done.waitFor();
   return (await done.textContent()).trim();
 }
 
