@@ -212,7 +212,7 @@ test('the two font words open from the Examples menu, draw in their letters\' co
   const menu = page.getByRole('combobox', { name: 'Open an example' });
   for (const [name, word] of [['word-spline', 'Spline'], ['word-curves', 'Curves']]) {
     await menu.selectOption(name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name, { timeout: 20000 });
+    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
     const doc = await getDoc(page);
     assert.deepEqual(doc.scene.nodes.map((n) => n.name).join(''), word);
     for (const n of doc.scene.nodes) assert.equal(n.shape.fillRule, 'nonzero');

@@ -32,7 +32,7 @@ async function openPage(path = 'examples/player.html', { viewport = { width: 100
   return page;
 }
 
-const ready = (page) => page.waitForFunction(() => window.player && (window.player.document || window.player.error), null, { timeout: 15000, polling: 50 });
+const ready = (page) => page.waitForFunction(() => window.player && (window.player.document || window.player.error), null, { polling: 50 });
 // Wait for `n` animation frames of the page: time for any frame-driven work to show, not a fixed sleep.
 const frames = (page, n) => page.evaluate((n) => new Promise((ok) => { let k = 0; const f = () => (++k >= n ? ok() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
 
@@ -60,7 +60,7 @@ test('examples/player.html plays the koi; Pause stops it, the Time slider seeks,
   const page = await openPage();
   await ready(page);
   assert.equal(await page.evaluate(() => window.player.error), null);
-  await page.waitForFunction(() => window.player.time > 0.3, null, { timeout: 10000 });
+  await page.waitForFunction(() => window.player.time > 0.3);
   assert.equal(await page.evaluate(() => window.player.playing), true, 'it plays when opened');
   assert.equal(await page.evaluate(() => window.player.duration), 6);
   // The controls: one button, Play / Pause.
@@ -90,7 +90,7 @@ test('examples/player.html plays the koi; Pause stops it, the Time slider seeks,
   await page.getByLabel('Speed').selectOption('2');
   assert.equal(await page.evaluate(() => window.player.speed), 2);
   await page.getByRole('button', { name: 'Play' }).click();
-  await page.waitForFunction(() => !window.player.playing, null, { timeout: 10000 });
+  await page.waitForFunction(() => !window.player.playing);
   assert.equal(await page.evaluate(() => window.player.time), 6, 'not looping: stops on the last frame');
   await page.getByRole('button', { name: 'Play' }).waitFor();
   assert.deepEqual(page.errors, []);
@@ -99,7 +99,7 @@ test('examples/player.html plays the koi; Pause stops it, the Time slider seeks,
 test('the frame drawn equals the app\'s frame at the same time (pose from window.app, frameOf + createBackend)', async () => {
   const page = await openPage();
   await ready(page);
-  await page.waitForFunction(() => window.player.time > 0.5, null, { timeout: 10000 });
+  await page.waitForFunction(() => window.player.time > 0.5);
   await page.evaluate(() => window.player.pause());
   const times = [await page.evaluate(() => window.player.time), 2.5, 5.9];
   const app = await env.open();
@@ -283,7 +283,7 @@ test('sizes: devicePixelRatio 2, the element\'s resizes, canvas targets (contain
   assert.equal(h, Math.round(ch * 2));
   assert.ok(Math.abs(cw / ch - 16 / 9) < 0.01);
   await page.evaluate(() => { document.querySelector('main').style.maxWidth = '434px'; }); // the card: 402 px, 400 inside its border
-  await page.waitForFunction(() => window.player.canvas.width === 800, null, { timeout: 5000 });
+  await page.waitForFunction(() => window.player.canvas.width === 800);
   assert.deepEqual(await size(), [800, 450, 400, 225]);
 
   const r = await page.evaluate(async (json) => {

@@ -39,7 +39,7 @@ test('an entity bomb is refused at once with a message, before any parsing; the 
   const lol = ['<!ENTITY a0 "lollollollollollollollollollol">'];
   for (let i = 1; i < 10; i++) lol.push(`<!ENTITY a${i} "${`&a${i - 1};`.repeat(10)}">`);
   await pick(page, 'bomb.svg', `<?xml version="1.0"?><!DOCTYPE svg [${lol.join('')}]>${SVG('<text>&a9;</text><path d="M0 0H10V10Z"/>')}`);
-  const text = await message(page, /Could not import bomb\.svg/, 10000);
+  const text = await message(page, /Could not import bomb\.svg/);
   assert.match(text, /declares XML entities/);
   assert.match(text, /unchanged/);
   assert.deepEqual(await page.evaluate(() => window.app.getDocument()), before);

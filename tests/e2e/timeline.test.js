@@ -336,7 +336,7 @@ test('duration and fps fields: invalid input is refused with a message, valid in
   await duration.press('Enter');
   assert.equal((await getDoc(page)).animation.duration, 6);
   // The Time slider follows the document on the timeline's next sync: wait for it, not for luck.
-  await page.waitForFunction(() => document.querySelector('input[type=range][aria-label="Time"]')?.max === '6', null, { timeout: 10000 })
+  await page.waitForFunction(() => document.querySelector('input[type=range][aria-label="Time"]')?.max === '6')
     .catch(async () => assert.fail(`the Time slider's max is ${await page.getByRole('slider', { name: 'Time' }).getAttribute('max')}, not 6`));
   await fps.fill('24');
   await fps.press('Tab');

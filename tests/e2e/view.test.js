@@ -173,7 +173,7 @@ test('a two-finger pinch zooms around its midpoint: the world point under the fi
   const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
   // Under load the last move may be handled a frame later: wait for the camera to settle there
   // (the assertions below still decide).
-  await page.waitForFunction((z) => Math.abs(window.app.editor.camera.zoom / z - 2) < 0.02, z0, { timeout: 10000 }).catch(() => {});
+  await page.waitForFunction((z) => Math.abs(window.app.editor.camera.zoom / z - 2) < 0.02, z0).catch(() => {});
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
   const z1 = (await camera(page)).zoom;
   assert.ok(Math.abs(z1 / z0 - 2) < 0.02, `zoom follows the spread (${z1 / z0})`);
