@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { setup } from './harness.js';
 import { rng, pick } from '../unit/helpers.js';
 
-const TIME_BOX = 15_000; // per import, on a loaded machine: a hang detector, not a benchmark
+const TIME_BOX = 60_000; // per import, on a loaded machine: a hang detector (a hang is forever), not a benchmark
 
 let env, page;
 const requests = [];
@@ -120,16 +120,21 @@ async function importThrough(name, text, mime) {
   await page.setInputFiles('#file-input', { name, mimeType: mime, buffer: Buffer.from(text) });
   // The import's own message names the file (other messages, an autosave warning, may come too).
   // An SVG with groups asks whether to keep them as nodes: answered with the mouse, as a person would.
-  const answered = (k, file) => page.evaluate(([k, file]) => window.__messages.slice(k).some((m) => m.text.includes(file)), [k, file]);
+  // One wait in the page for either (no polling loop from here: a page-wide role query on a
+  // document of 10,000 curve rows costs seconds a try and starves the import it waits for).
+  const label = name.length % 2 ? 'Keep groups' : 'Flatten';
   for (;;) {
-    if (await answered(n, name)) break;
-    if (Date.now() - t0 > TIME_BOX) {
+    const state = await page.waitForFunction(([k, file, label]) => {
+      if (window.__messages.slice(k).some((m) => m.text.includes(file))) return 'answered';
+      const dialog = document.querySelector('#dialog');
+      return dialog?.open && [...dialog.querySelectorAll('button')].some((b) => b.textContent === label) ? 'asked' : false;
+    }, [n, name, label], { timeout: Math.max(1, TIME_BOX - (Date.now() - t0)) }).then((h) => h.jsonValue(), () => null);
+    if (state === 'answered') break;
+    if (state === null) {
       const seen = await page.evaluate((k) => window.__messages.slice(k), n);
       throw new Error(`${name}: no message within ${TIME_BOX} ms (saw ${JSON.stringify(seen)}); input: ${text.slice(0, 300)}`);
     }
-    const choice = page.getByRole('button', { name: name.length % 2 ? 'Keep groups' : 'Flatten', exact: true });
-    if (await choice.isVisible()) await choice.click();
-    else await page.waitForTimeout(30);
+    await page.locator('#dialog').getByRole('button', { name: label, exact: true }).click();
   }
   const message = await page.evaluate(([k, file]) => window.__messages.slice(k).find((m) => m.text.includes(file)), [n, name]);
   return { message, ms: Date.now() - t0 };
