@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { readFile, writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { setup } from './harness.js';
+import { setup, WAIT_MS } from './harness.js';
 import { getDoc, loadCurves, clickWorld, nextFrame } from './util.js';
 import { VERSION } from '../../src/doc/restore.js';
 
@@ -21,12 +21,18 @@ const good = (x = 0) => ({ format: 'spline-studio', version: VERSION, curves: [{
 const record = (doc, extra = {}) => JSON.stringify({ rev: 3, tab: 'old', savedAt: 1, doc, ...extra });
 const storedKeys = (page) => page.evaluate(() => Object.fromEntries(Object.keys(localStorage).filter((k) => k.startsWith('spline-studio:autosave') || k.startsWith('spline-studio:backup:')).map((k) => [k, localStorage.getItem(k)])));
 
-/** A fresh page whose storage holds `raw` under the autosave key when the app boots. */
+/**
+ * A fresh page whose storage holds `raw` under the autosave key, and nothing else, when the app
+ * boots. The storage is set from a page of the server's origin that is not the app: an app page
+ * reloaded within 150 ms of its boot writes its view on the way out (pagehide), which put the
+ * example's framing into the storage set up here; the drawing then opened with world (50, 20)
+ * under the other tab's conflict warning, where nudge() clicked the warning instead of the curve.
+ */
 async function bootWith(raw) {
-  const page = await env.open();
+  const page = await env.openBare('bench/anim.html'); // the harness's bare page: no app, no scripts
   await page.evaluate(([k, v]) => { localStorage.clear(); localStorage.setItem(k, v); }, [KEY, raw]);
-  await page.reload();
-  await page.waitForFunction(() => window.app?.ready === true);
+  await page.goto(env.url);
+  await page.waitForFunction(() => window.app?.ready === true, null, { timeout: 2 * WAIT_MS });
   return page;
 }
 
