@@ -182,28 +182,25 @@ test('two tabs on one stored document: the older tab never silently overwrites; 
   await a.context().close();
 });
 
+// The autosave writes 300 ms after the last edit (the only 300 ms timer of the app: storage.js).
+// In this page such timers are held, never run by themselves: the tab is then surely closed
+// while the save is still pending, on any machine, instead of racing the 300 ms with round trips.
+const HOLD_DEBOUNCED_SAVE = () => {
+  const plain = window.setTimeout;
+  window.setTimeout = function (fn, ms, ...rest) { return ms === 300 ? plain.call(window, () => {}, 2 ** 31 - 1) : plain.call(window, fn, ms, ...rest); };
+};
+
 test('closing the tab right after the last edit, before its save has run, loses nothing', async () => {
-  const a = await env.open();
+  const a = await env.open('', { init: HOLD_DEBOUNCED_SAVE });
   await loadCurves(a, good(0).curves);
-  await a.waitForFunction(() => document.querySelector('#status').textContent.includes('Saved in this browser'));
+  assert.equal(await a.evaluate(() => window.app.flushAutosave()), true, 'saved (what the debounce would do)');
   const ctx = a.context();
   await nudge(a);
-  // The case under test: the tab closes while the edit's save is still waiting for its 300 ms
-  // debounce. It is closed as soon as the status says so (no sleep); on a loaded machine the round
-  // trips can take longer than 300 ms, then the save has run and this is not the case under test,
-  // so it is made again with a new edit (at most 5 times).
-  let edited, saving = false;
-  const tries = [];
-  for (let attempt = 1; attempt <= 5 && !saving; attempt++) {
-    const t0 = Date.now();
-    await a.keyboard.press('Shift+ArrowRight');
-    // One round trip reads both, so the status is the one of the document read.
-    let status;
-    ({ edited, status } = await a.evaluate(() => ({ edited: window.app.getDocument(), status: document.querySelector('#status').textContent })));
-    saving = status.includes('Saving');
-    tries.push(`"${status}" ${Date.now() - t0} ms after the edit`);
-  }
-  assert.equal(saving, true, `the debounced save has not run yet (${tries.join('; ')})`);
+  await a.keyboard.press('Shift+ArrowRight');
+  // One round trip reads both, so the status is the one of the document read.
+  const { edited, status } = await a.evaluate(() => ({ edited: window.app.getDocument(), status: document.querySelector('#status').textContent }));
+  assert.match(status, /Saving/, 'the save of the last edit has not run yet');
+  assert.notDeepEqual(JSON.parse(await a.evaluate((k) => localStorage.getItem(k), KEY)).doc, edited, 'what is stored is older than the edit');
   await a.close();
   const b = await env.open('', { context: ctx });
   assert.deepEqual(await getDoc(b), edited);
