@@ -17,6 +17,7 @@ const flag = (name) => args.find((a) => a === name || a.startsWith(`${name}=`));
 const slowest = Number(flag('--slowest')?.split('=')[1] ?? 10);
 const given = args.filter((a) => !a.startsWith('--')).map((a) => resolve(a));
 const want = flag('--unit') ? ['unit'] : flag('--e2e') ? ['e2e'] : ['unit', 'e2e'];
+process.chdir(root); // the test files run from the checkout, wherever this was started
 
 function testFiles(dir) {
   const out = [];
