@@ -76,9 +76,15 @@ test('Play and Pause by button and by Space; the time advances while playing', a
   });
   await page.getByRole('button', { name: 'Play', exact: true }).click();
   await page.waitForFunction(() => window.app.isPlaying() && window.app.getTime() > 0.3);
-  const x0 = (await page.locator('#timeline .tl-playhead').boundingBox()).x;
-  await page.waitForFunction(() => window.app.getTime() > 0.5);
-  assert.ok((await page.locator('#timeline .tl-playhead').boundingBox()).x > x0, 'the playhead moves');
+  // The playhead moves on: a frame 0.2 s later within the same lap has it further right. Looked
+  // at in the page frame by frame (the 4 s animation loops: two reads from here could straddle
+  // the loop on a loaded machine and see it go back to the start).
+  await page.waitForFunction(() => {
+    const x = document.querySelector('#timeline .tl-playhead').getBoundingClientRect().x, t = window.app.getTime();
+    const first = window.__playhead0;
+    if (!first || t < first.t) { window.__playhead0 = { x, t }; return false; } // first look, or a new lap
+    return t > first.t + 0.2 && x > first.x;
+  }).catch(() => assert.fail('the playhead moves'));
   assert.equal(await page.evaluate(() => window.lanesDraws), 0, 'the lanes were not redrawn during playback');
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   assert.equal(await page.evaluate(() => window.app.isPlaying()), false);
@@ -90,7 +96,7 @@ test('Play and Pause by button and by Space; the time advances while playing', a
   await page.locator('#timeline .tl-lanes').focus();
   await page.keyboard.press('Space');
   await page.waitForFunction(() => window.app.isPlaying());
-  await page.waitForFunction((t0) => window.app.getTime() > t0 + 0.05, t);
+  await page.waitForFunction((t0) => Math.abs(window.app.getTime() - t0) > 0.05, t); // on, or looped past the end
   await page.keyboard.press('Space');
   await page.waitForFunction(() => !window.app.isPlaying());
   // Space on the focused Play button presses the button only: playback toggles once.
