@@ -87,9 +87,16 @@ export class Editor {
     this.overlays = []; // extra overlay drawers fn(ctx, editor, dpr), e.g. the animator's gizmo and motion path
     this.grabbers = []; // machines whose handles take a press before the tool (addGrabber)
     this.tool = 'select';
-    this.spaceHeld = false;
+    this.panHeld = false; // Space held: see holdSpace()
     // Changes made through the store by another editor reach this one's listeners too.
-    this.store.on((what, source) => { if (source !== this) { this.fixSelection(); this.emit({ ...what, external: true }); } });
+    this.offStore = this.store.on((what, source) => { if (source !== this) { this.fixSelection(); this.emit({ ...what, external: true }); } });
+  }
+
+  /** Taken down (the graph editor when its panel goes): the store no longer reaches this editor. */
+  dispose() {
+    this.offStore();
+    this.offStore = () => {};
+    this.listeners.clear();
   }
 
   get history() { return this.store.history; }
@@ -456,12 +463,19 @@ export class Editor {
   /** The active tool's state path, e.g. "select.dragging". */
   toolPath() { return `${this.tool}.${this.machines[this.tool].state}`; }
 
+  /**
+   * Space held down lends the hand tool to every press until it is released (Figma, Photoshop);
+   * the page's keyboard policy says when (editor/boot/keyboard.js).
+   */
+  holdSpace(held) { this.panHeld = !!held; }
+  get spaceHeld() { return this.panHeld; }
+
   /** The tool that receives pointer input: Space or the middle button borrow the hand. */
   activeMachine(e) {
     const hand = this.machines[PAN_TOOL];
     if (hand.busy) return hand;
     for (const g of this.grabbers) if (g.busy) return g;
-    if (e && (e.button === 1 || (this.spaceHeld && e.type === 'down'))) return hand;
+    if (e && (e.button === 1 || (this.panHeld && e.type === 'down'))) return hand;
     if (e?.type === 'down' && e.button === 0) for (const g of this.grabbers) if (g.tool.grabs?.(this, e)) return g;
     return this.machines[this.tool];
   }

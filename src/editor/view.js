@@ -14,6 +14,7 @@ import { spaceOf, MAX_HANDLE_KEYS } from './hit.js';
 import { shiftPath } from '../anim/render/paths.js';
 import { worldToScreen, screenToWorld, zoomAt, panBy } from './camera.js';
 import { roundToView } from './snap.js';
+import { lifetime } from './lifetime.js';
 
 export function createView(editor, { scene, keys, overlay, container, sceneRenderer = null, onFrame = null }) {
   const sctx = scene.getContext('2d'), kctx = keys.getContext('2d'), octx = overlay.getContext('2d');
@@ -23,12 +24,13 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
   // shifted: frames that drew a rigid move's picture shifted; pictures: those pictures drawn.
   const stats = { frames: 0, sceneRenders: 0, shifted: 0, pictures: 0, record: false, frameTimes: [], inputMs: 0 };
   const options = { cacheDrags: true };
+  const life = lifetime();
 
   function request(sceneToo, keysToo = sceneToo) {
     if (sceneToo) sceneDirty = true;
     if (keysToo) keysDirty = true;
     overlayDirty = true;
-    if (!frame) frame = requestAnimationFrame(render);
+    if (!frame && !life.disposed) frame = requestAnimationFrame(render);
   }
 
   // The scene layer: the grid on the 2D canvas, the shapes through the renderer when there is one.
@@ -113,11 +115,11 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     }
   }
 
-  editor.on((what) => {
+  life.add(editor.on((what) => {
     if (what.camera || what.options || what.pose) cache = null; // the drag's cached scene was drawn for the old view or pose
     if (what.doc || what.camera || what.options || what.cancelled || what.committed || what.pose) request(true);
     else request(false, !!(what.selection || what.tool)); // the keys layer shows no curve keys with the gizmo
-  });
+  }));
 
   // --- pointer input --------------------------------------------------------------------------
   const local = (e) => {
@@ -141,7 +143,7 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     const [a, b] = [...touches.values()];
     return { mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], dist: Math.hypot(a[0] - b[0], a[1] - b[1]) || 1 };
   };
-  overlay.addEventListener('pointerdown', (e) => {
+  life.listen(overlay, 'pointerdown', (e) => {
     if (e.pointerType === 'touch') {
       touches.set(e.pointerId, local(e));
       overlay.setPointerCapture(e.pointerId);
@@ -160,7 +162,7 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     e.preventDefault();
     editor.pointerEvent('down', payload(e));
   });
-  overlay.addEventListener('pointermove', (e) => {
+  life.listen(overlay, 'pointermove', (e) => {
     if (touches.has(e.pointerId)) touches.set(e.pointerId, local(e));
     if (gesture) {
       if (touches.size < 2) return;
@@ -188,12 +190,12 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     activePointer = null;
     editor.pointerEvent(type, payload(e));
   };
-  overlay.addEventListener('pointerup', end('up'));
-  overlay.addEventListener('pointercancel', end('cancel'));
-  overlay.addEventListener('lostpointercapture', (e) => { if (e.pointerId === activePointer) end('cancel')(e); });
-  overlay.addEventListener('pointerleave', () => { if (activePointer === null && editor.hover) { editor.hover = null; editor.hoverKey = null; request(false); } });
-  overlay.addEventListener('contextmenu', (e) => e.preventDefault());
-  overlay.addEventListener('wheel', (e) => {
+  life.listen(overlay, 'pointerup', end('up'));
+  life.listen(overlay, 'pointercancel', end('cancel'));
+  life.listen(overlay, 'lostpointercapture', (e) => { if (e.pointerId === activePointer) end('cancel')(e); });
+  life.listen(overlay, 'pointerleave', () => { if (activePointer === null && editor.hover) { editor.hover = null; editor.hoverKey = null; request(false); } });
+  life.listen(overlay, 'contextmenu', (e) => e.preventDefault());
+  life.listen(overlay, 'wheel', (e) => {
     e.preventDefault();
     const at = local(e);
     const unit = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
@@ -205,9 +207,11 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     else editor.panBy([-e.deltaX * unit, -dy]);
   }, { passive: false });
 
-  new ResizeObserver(resize).observe(container);
+  const resizes = new ResizeObserver(resize);
+  resizes.observe(container);
+  life.add(() => resizes.disconnect());
   // A change of devicePixelRatio (browser zoom, moving to another screen) re-sizes the backing store.
-  const watchDpr = () => matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => { resize(); watchDpr(); }, { once: true });
+  const watchDpr = () => life.listen(matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`), 'change', () => { resize(); watchDpr(); }, { once: true });
   watchDpr();
   resize();
 
@@ -218,7 +222,9 @@ export function createView(editor, { scene, keys, overlay, container, sceneRende
     pageToWorld([x, y]) { const r = overlay.getBoundingClientRect(); return screenToWorld(editor.camera, [x - r.left, y - r.top]); },
     renderNow() { if (frame) cancelAnimationFrame(frame); render(performance.now()); },
     /** Keep frames coming (while playing); each runs the frame hook. */
-    keepRunning() { if (!frame) frame = requestAnimationFrame(render); },
+    keepRunning() { if (!frame && !life.disposed) frame = requestAnimationFrame(render); },
     canvases: { scene, keys, overlay },
+    /** Stop drawing and listening (the canvases stay). */
+    dispose() { if (frame) cancelAnimationFrame(frame); frame = 0; life.dispose(); },
   };
 }

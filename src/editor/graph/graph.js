@@ -26,7 +26,7 @@
 // a drag held past the plot's edge pans the view so the dragged key or handle stays in it
 // (autopan.js).
 import { h } from '../timeline/dom.js';
-import { timelineOf } from '../timeline/timeline.js';
+import { lifetime } from '../lifetime.js';
 import { TRACK_TYPES } from '../timeline/header.js';
 import { tracksOfNode, CHANNEL_LABELS } from '../timeline/model.js';
 import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../doc/commands.js';
@@ -49,7 +49,7 @@ const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivative
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
 
 const graphs = new WeakMap();
-/** The graph mounted in a timeline root: { editor, state, region, frameAll(), ... } (for tests and scripts). */
+/** The graph mounted in a timeline's root element: { editor, state, region, frameAll(), ... } (for tests and scripts). */
 export const graphOf = (root) => graphs.get(root) ?? null;
 
 function button(label, text, title, pressed = null) {
@@ -65,8 +65,8 @@ function selectEl(label, title) {
   return s;
 }
 
-/** A number field: Enter or blur commits, Esc restores. onCommit(v) returns an error or null. */
-function numberField(label, caption, unit, title) {
+/** A number field: Enter or blur commits, Esc restores. onCommit(v) returns an error or null, which refuse(text) says. */
+function numberField(label, caption, unit, title, refuse) {
   const input = h('input', { type: 'text', className: 'tl-num gr-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off', title });
   input.setAttribute('aria-label', label);
   const el = h('label', { className: 'tl-field gr-field', title }, h('span', { className: 'gr-caption', textContent: caption }), input);
@@ -77,7 +77,7 @@ function numberField(label, caption, unit, title) {
     if (input.disabled || input.value.trim() === f.read()) return;
     const v = Number(input.value.trim().replace(',', '.'));
     const error = input.value.trim() === '' || !Number.isFinite(v) ? `${label}: "${input.value.trim().slice(0, 20)}" is not a number` : f.onCommit(v);
-    if (error) input.dispatchEvent(new CustomEvent('tl-refused', { bubbles: true, detail: error }));
+    if (error) refuse(error);
     input.value = f.read();
   };
   input.addEventListener('keydown', (e) => {
@@ -90,9 +90,13 @@ function numberField(label, caption, unit, title) {
 
 const fmt = (v, digits) => { const r = Number(v.toFixed(digits)); return String(r === 0 ? 0 : r); };
 
-export function mountGraph(root, { editor, animator }) {
-  const tl = timelineOf(root);
-  if (!tl) return null;
+/**
+ * The graph editor in a mounted timeline: `timeline` is mountTimeline's API (its graphHost,
+ * graphShown(), selectedTrackId(), onChange(fn), refuse(text)). Returns the graph's API with dispose().
+ */
+export function mountGraph(timeline, { editor, animator }) {
+  if (!timeline?.graphHost) throw new TypeError('mountGraph needs the timeline it lives in (mountTimeline\'s result)');
+  const tl = timeline, life = lifetime();
   const state = {
     on: false, speed: false, snap: true, nodeId: null, trackId: null, width: 0, height: 0, dpr: 1, framed: false, valueCamera: null, speedCache: null,
     normalize: false, hidden: new Set(), solo: new Set(), norms: new Map(), // track ids hidden / soloed; the normalizations shown
@@ -134,8 +138,8 @@ export function mountGraph(root, { editor, animator }) {
   interp.append(h('option', { value: '', textContent: 'Interpolation', disabled: true }));
   for (const [value, text] of TRACK_TYPES) interp.append(h('option', { value, textContent: text }));
   const cont = selectEl('Key continuity', 'What the two sides of the selected keys share');
-  const timeField = numberField('Key time', 'Time', 's', 'Time of the selected key, in seconds (select one key)');
-  const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)');
+  const timeField = numberField('Key time', 'Time', 's', 'Time of the selected key, in seconds (select one key)', tl.refuse);
+  const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)', tl.refuse);
   const sep = () => h('span', { className: 'gr-sep' });
   const bar = h('div', { className: 'gr-bar' },
     frameAll, frameSel, sep(), normBtn, speedBtn, snapBtn, sep(), interp, cont, sep(), timeField.el, valueField.el);
@@ -212,7 +216,7 @@ export function mountGraph(root, { editor, animator }) {
 
   // --- what is shown --------------------------------------------------------------------------
   function updateShown({ frameNew = true } = {}) {
-    const nodeId = editor.selectedNodeId, trackId = tl.state.selectedTrackId;
+    const nodeId = editor.selectedNodeId, trackId = tl.selectedTrackId();
     if (nodeId === state.nodeId && trackId === state.trackId) return;
     const nodeChanged = nodeId !== state.nodeId;
     state.nodeId = nodeId; state.trackId = trackId;
@@ -475,7 +479,7 @@ export function mountGraph(root, { editor, animator }) {
   });
 
   // --- events ---------------------------------------------------------------------------------
-  ged.on((what) => {
+  life.add(ged.on((what) => {
     if (what.message) return;
     // After a drag the normalized curves are measured again (their range may have changed).
     if (what.committed && state.normalize) queueMicrotask(() => { if (!ged.inTransaction) ged.refreshView(); });
@@ -489,23 +493,37 @@ export function mountGraph(root, { editor, animator }) {
         animator.selectKeys(id ? ged.selection.keys.map((index) => ({ trackId: id, index })) : []);
       }
     }
-  });
-  editor.on((what) => { if (what.selection || what.doc || what.node) updateShown(); });
-  animator.on((what) => { if (what.time) request(false); if (what.time && state.speed) request(false); });
-  root.addEventListener('tl-track', () => updateShown());
-  root.addEventListener('tl-graph', (e) => {
-    state.on = e.detail.on;
+  }));
+  life.add(editor.on((what) => { if (what.selection || what.doc || what.node) updateShown(); }));
+  life.add(animator.on((what) => { if (what.time) request(false); if (what.time && state.speed) request(false); }));
+  function showGraph(on) {
+    state.on = on;
     if (state.on) {
       updateShown({ frameNew: false });
       state.width = 0; // measured again once laid out
-      requestAnimationFrame(() => { measure(); if (!state.framed && state.width) { state.framed = true; fit(); } request(true); });
+      requestAnimationFrame(() => { if (life.disposed) return; measure(); if (!state.framed && state.width) { state.framed = true; fit(); } request(true); });
     } else if (ged.inTransaction) ged.interrupt();
-  });
-  new ResizeObserver(() => { if (state.on) measure(); }).observe(plot);
+  }
+  life.add(tl.onChange((what) => {
+    if ('track' in what) updateShown();
+    if ('graph' in what) showGraph(what.graph);
+  }));
+  const resizes = new ResizeObserver(() => { if (state.on) measure(); });
+  resizes.observe(plot);
+  life.add(() => resizes.disconnect());
 
   updateShown({ frameNew: false });
   sync();
-  const api = { editor: ged, state, region, plot, frameAll: fit, setSpeed, request, flush: () => { if (frame) cancelAnimationFrame(frame); frame = 0; baseDirty = overDirty = true; flush(); } };
-  graphs.set(root, api);
+  if (tl.graphShown()) showGraph(true);
+  life.add(() => {
+    if (frame) cancelAnimationFrame(frame);
+    frame = 0; state.on = false;
+    if (ged.inTransaction) ged.interrupt();
+    ged.dispose();
+    region.remove();
+    graphs.delete(tl.root);
+  });
+  const api = { editor: ged, state, region, plot, frameAll: fit, setSpeed, request, flush: () => { if (frame) cancelAnimationFrame(frame); frame = 0; baseDirty = overDirty = true; flush(); }, dispose: life.dispose };
+  graphs.set(tl.root, api);
   return api;
 }

@@ -37,8 +37,8 @@ export function mountToasts(root, ed) {
     if (!sticky) setTimeout(close, timeout);
     return close;
   }
-  ed.on((what) => { if (what.message) show(what.message.text, what.message.level, what.message.options); });
-  return { show };
+  const off = ed.on((what) => { if (what.message) show(what.message.text, what.message.level, what.message.options); });
+  return { show, dispose() { off(); root.replaceChildren(); } };
 }
 
 /** Ask a question in a modal dialog: resolves to the value of the chosen button (or null). */
@@ -141,7 +141,7 @@ export function showShortcuts(dialog, shortcuts) {
 
 /**
  * A warning that stays on screen while it holds (not a toast: it cannot be dismissed or pushed
- * out), e.g. "Not saved: storage is full — Export now". show(text, actions) / hide().
+ * out), e.g. "Not saved: storage is full — Export now". show(text, actions) / hide() / dispose().
  */
 export function mountPersistentWarning(host) {
   const el = document.createElement('div');
@@ -170,5 +170,6 @@ export function mountPersistentWarning(host) {
     hide() { el.hidden = true; shown = ''; el.replaceChildren(); },
     get shown() { return !el.hidden; },
     el,
+    dispose() { el.remove(); },
   };
 }

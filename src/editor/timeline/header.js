@@ -39,7 +39,8 @@ function select(label, options, title) {
 }
 
 /**
- * ctx: { editor, animator, selectedTrack(): track | null, easingTargets(): Map trackId -> indices }
+ * ctx: { editor, animator, selectedTrack(): track | null, easingTargets(): Map trackId -> indices,
+ *   refuse(text): say why a field's value was not taken, graphOn(), toggleGraph() }
  * Returns { el, sync(what) }.
  */
 export function buildHeader(ctx) {
@@ -58,8 +59,6 @@ export function buildHeader(ctx) {
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
   const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key (N): changes to a node make keys at the playhead' });
-  const duration = numberField('Duration', 's', `Length of the animation in seconds (${MIN_DURATION} to ${MAX_DURATION})`);
-  const fps = numberField('Frames per second', 'fps', `Frames per second (a whole number from ${MIN_FPS} to ${MAX_FPS})`);
   const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
   const type = select('Track type', [['', 'Track type'], ...TRACK_TYPES], 'Interpolation of the selected track');
   type.options[0].disabled = true;
@@ -205,8 +204,8 @@ export function buildHeader(ctx) {
   return { el, sync, overflow };
 }
 
-/** A text field for a number with a unit; Enter or blur commits, Esc restores, bad input is refused. */
-function numberField(name, unit, title) {
+/** A text field for a number with a unit; Enter or blur commits, Esc restores, bad input is refused (refuse(text) says why). */
+function numberField(name, unit, title, refuse) {
   const input = h('input', { type: 'text', className: 'tl-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off', title });
   input.setAttribute('aria-label', name);
   const label = h('label', { className: 'tl-field', title }, input, h('span', { className: 'unit', textContent: unit }));
@@ -221,7 +220,7 @@ function numberField(name, unit, title) {
     const error = Number.isNaN(v) ? `${name}: "${input.value.trim().slice(0, 20)}" is not a number` : f.onCommit(v);
     if (error) {
       input.setAttribute('aria-invalid', 'true');
-      input.dispatchEvent(new CustomEvent('tl-refused', { bubbles: true, detail: error }));
+      refuse(error);
       input.value = f.read();
       input.select();
       return;

@@ -5,6 +5,7 @@
 import { hitDiamond, itemsInBox, toggleRefs, movedRefs, dragDelta, refKey } from './model.js';
 import { xToTime } from './timemap.js';
 import { ROW_H } from './draw.js';
+import { lifetime } from '../lifetime.js';
 
 const HIT = 8; // pixels, diamond metric
 const DRAG = 3; // pixels before a press becomes a drag
@@ -12,10 +13,11 @@ const DRAG = 3; // pixels before a press becomes a drag
 /**
  * lanes: the element holding the lanes canvas. ctx: { editor, animator, state, redraw(),
  * rowAt(contentY), selectRow(row), zoom(factor, x), pan(dx), tip(text | null, x, y) }.
- * Returns { cancel(): boolean } (Esc: cancel a drag or a box).
+ * Returns { cancel(): boolean (Esc: cancel a drag or a box), busy, dispose() }.
  */
 export function installKeyInput(lanes, ctx) {
   const { editor, animator, state } = ctx;
+  const life = lifetime();
   let g = null; // the gesture in progress
 
   // Content coordinates (those of state.items): the lanes element scrolls with the rows (only its
@@ -26,7 +28,7 @@ export function installKeyInput(lanes, ctx) {
     return { x: e.clientX - r.left, y: e.clientY - r.top };
   };
 
-  lanes.addEventListener('pointerdown', (e) => {
+  life.listen(lanes, 'pointerdown', (e) => {
     if (e.button !== 0 || g) return;
     lanes.focus({ preventScroll: true });
     const p = local(e);
@@ -47,7 +49,7 @@ export function installKeyInput(lanes, ctx) {
     }
   });
 
-  lanes.addEventListener('pointermove', (e) => {
+  life.listen(lanes, 'pointermove', (e) => {
     if (!g || e.pointerId !== g.id) return;
     const p = local(e);
     const far = Math.abs(p.x - g.start.x) > DRAG || Math.abs(p.y - g.start.y) > DRAG;
@@ -118,17 +120,17 @@ export function installKeyInput(lanes, ctx) {
     }
   }
 
-  lanes.addEventListener('pointerup', (e) => finish(e));
-  lanes.addEventListener('pointercancel', (e) => finish(e, true));
-  lanes.addEventListener('lostpointercapture', (e) => { if (g && e.pointerId === g.id) finish(e, true); });
+  life.listen(lanes, 'pointerup', (e) => finish(e));
+  life.listen(lanes, 'pointercancel', (e) => finish(e, true));
+  life.listen(lanes, 'lostpointercapture', (e) => { if (g && e.pointerId === g.id) finish(e, true); });
 
-  lanes.addEventListener('dblclick', (e) => {
+  life.listen(lanes, 'dblclick', (e) => {
     const p = local(e);
     const hit = hitDiamond(state.items, p.x, p.y, HIT);
     if (hit) animator.scrub(hit.time);
   });
 
-  lanes.addEventListener('wheel', (e) => {
+  life.listen(lanes, 'wheel', (e) => {
     const r = lanes.getBoundingClientRect();
     if (e.ctrlKey || e.metaKey || e.altKey) {
       e.preventDefault();
@@ -142,6 +144,7 @@ export function installKeyInput(lanes, ctx) {
   return {
     cancel() { if (!g) return false; finish(null, true); return true; },
     get busy() { return !!g; },
+    dispose() { if (g) finish(null, true); life.dispose(); },
   };
 }
 

@@ -11,23 +11,28 @@ import { drawRuler, drawLanes, ROW_H, RULER_H } from './draw.js';
 import { timelineRows, trackOwner } from './model.js';
 import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
 import { lastKeyTime } from './pastend.js';
+import { lifetime } from '../lifetime.js';
 
 const THUMB = 12; // px, width of the Time slider's thumb (timeline.css)
 
-// The mounted timelines, for the graph editor (src/editor/graph), which lives in `graphHost` over
-// the key rows: { state, graphHost, setGraph(on) }. The root hears 'tl-graph' (detail { on }) when
-// the Graph button toggles it and 'tl-track' when the selected track row changes.
-const mounted = new WeakMap();
-export const timelineOf = (root) => mounted.get(root) ?? null;
-
+// mountTimeline returns the timeline's API, which the app hands to the graph editor
+// (src/editor/graph: mountGraph(timeline, ...)), which lives in `graphHost` over the key rows:
+//   { root, graphHost, graphShown(), setGraph(on), selectedTrackId(), onChange(fn) -> unsubscribe,
+//     refuse(text), redraw(), dispose() }
+// onChange(fn) hears { graph: on } when the Graph button toggles the graph and { track: id } when
+// the selected track row changes; refuse(text) says why a field's value was not taken.
 export function mountTimeline(root, { editor, animator }) {
+  const life = lifetime();
+  const changes = new Set();
+  const tell = (what) => { for (const fn of changes) fn(what); };
+  const refuse = (text) => editor.notify(text, 'error', { key: 'timeline-field' });
   const state = {
     view: { t0: 0, scale: 100, x0: 14 }, fit: true, width: 0, height: 0, dpr: 1, scrollTop: 0,
     rows: [], items: [], selected: new Set(), box: null, majorTicks: [],
     selectedTrackId: null, open: new Set(), closed: new Set(), graph: false,
   };
   const ctx = {
-    editor, animator,
+    editor, animator, refuse,
     graphOn: () => state.graph,
     toggleGraph: () => setGraph(!state.graph),
     selectedTrack: () => state.rows.find((r) => r.kind === 'track' && r.id === state.selectedTrackId)?.track
@@ -82,7 +87,7 @@ export function mountTimeline(root, { editor, animator }) {
 
   // --- layout and drawing ---------------------------------------------------------------------
   let lanesDirty = true, rulerDirty = true, frameRequested = false;
-  const schedule = () => { if (!frameRequested) { frameRequested = true; requestAnimationFrame(flush); } };
+  const schedule = () => { if (!frameRequested && !life.disposed) { frameRequested = true; requestAnimationFrame(flush); } };
   const redraw = () => { lanesDirty = true; schedule(); };
   const redrawAll = () => { lanesDirty = true; rulerDirty = true; schedule(); };
 
@@ -159,7 +164,7 @@ export function mountTimeline(root, { editor, animator }) {
   let trackSent = null;
   const forceRebuild = () => {
     lastDoc = null; rebuild(); header.sync({ track: true });
-    if (state.selectedTrackId !== trackSent) { trackSent = state.selectedTrackId; root.dispatchEvent(new CustomEvent('tl-track', { detail: { trackId: trackSent } })); }
+    if (state.selectedTrackId !== trackSent) { trackSent = state.selectedTrackId; tell({ track: trackSent }); }
   };
 
   function setGraph(on) {
@@ -170,7 +175,7 @@ export function mountTimeline(root, { editor, animator }) {
     lanes.inert = state.graph;
     root.classList.toggle('graph-on', state.graph);
     header.sync({ graph: true });
-    root.dispatchEvent(new CustomEvent('tl-graph', { detail: { on: state.graph } }));
+    tell({ graph: state.graph });
   }
 
   function toggleOpen(id) {
@@ -238,11 +243,10 @@ export function mountTimeline(root, { editor, animator }) {
   }, { passive: false });
   ruler.addEventListener('dblclick', () => { state.fit = true; state.view = fitted(); redrawAll(); });
   slider.title = 'Time: click or drag to move the playhead (Left / Right: a frame). Wheel here zooms, double-click fits';
-  root.addEventListener('tl-refused', (e) => editor.notify(e.detail, 'error', { key: 'timeline-field' }));
 
   // Keys with the timeline focused. Text fields keep theirs; buttons keep Enter and Space; the
   // rest of the app's shortcuts (Space to play, Ctrl+Z) pass through.
-  root.addEventListener('keydown', (e) => {
+  life.listen(root, 'keydown', (e) => {
     const t = e.target;
     if (isTextField(t)) { e.stopPropagation(); return; }
     const mod = e.ctrlKey || e.metaKey;
@@ -268,7 +272,7 @@ export function mountTimeline(root, { editor, animator }) {
   });
 
   // --- events ---------------------------------------------------------------------------------
-  editor.on((what) => {
+  life.add(editor.on((what) => {
     if (what.doc || what.selection) {
       const durationChanged = lastDoc && editor.doc.animation.duration !== lastDoc.animation.duration;
       rebuild();
@@ -279,23 +283,30 @@ export function mountTimeline(root, { editor, animator }) {
       header.sync({ doc: !!what.doc, selection: !!what.selection });
       schedule();
     }
-  });
-  animator.on((what) => {
+  }));
+  life.add(animator.on((what) => {
     if (what.keys) {
       state.selected = new Set(animator.keySelection.map((r) => `${r.trackId}#${r.index}`));
       redraw();
     }
     header.sync(what);
     if (what.time) schedule();
-  });
+  }));
 
-  new ResizeObserver(() => measure()).observe(body);
-  matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`).addEventListener?.('change', () => measure());
+  const resizes = new ResizeObserver(() => measure());
+  resizes.observe(body);
+  life.add(() => resizes.disconnect());
+  life.listen(matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`), 'change', () => measure());
   rebuild();
   header.sync();
   measure();
   schedule();
-  const api = { redraw: redrawAll, state, graphHost, setGraph };
-  mounted.set(root, api);
-  return api;
+  life.add(() => { changes.clear(); keys.dispose(); root.replaceChildren(); root.classList.remove('tl', 'graph-on'); });
+  return {
+    root, graphHost, setGraph, refuse, redraw: redrawAll,
+    graphShown: () => state.graph,
+    selectedTrackId: () => state.selectedTrackId,
+    onChange(fn) { changes.add(fn); return () => changes.delete(fn); },
+    dispose: life.dispose,
+  };
 }

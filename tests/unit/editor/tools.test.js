@@ -162,7 +162,7 @@ describe('hand: panning', () => {
     const ed = setup();
     ed.select('c1', []);
     const before = ed.doc, camera = ed.camera;
-    ed.spaceHeld = true;
+    ed.holdSpace(true);
     atWorld(ed, 'down', [100, 100]);
     assert.equal(ed.machines.hand.state, 'panning');
     assert.equal(ed.toolPath(), 'select.idle');
