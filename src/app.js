@@ -74,6 +74,7 @@ async function boot() {
 
   // The animator: the playhead and playback beside the document, its gizmo tool and motion path.
   const animator = new Animator(editor);
+  life.add(() => animator.dispose());
   editor.addTool(createTransformTool(animator));
   const trail = createTrail(animator); // the motion path, its dot-keys dragged with any tool
   editor.addGrabber(trail.tool);
@@ -94,7 +95,7 @@ async function boot() {
   // Shape keys (issue 17): the canvas shows and edits curves at the playhead; Key shape, Morph to.
   const shapeKeys = mount(installShapeKeys(editor, animator));
   const morph = mount(installMorph(editor, animator));
-  mount(mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: stageEl, storage }));
+  const layout = mount(mountLayout({ workspace: $('.workspace'), timeline: $('#timeline'), stage: stageEl, storage }));
   mount(mountToolbar(document.body, editor));
   mount(mountDocName($('.toolbar'), editor)); // the document's name, editable (issue 15.16)
   mount(mountInspector($('#inspector'), editor));
@@ -113,6 +114,8 @@ async function boot() {
   // The graph editor lives in the timeline, which hands it its API.
   const timeline = mount(mountTimeline($('#timeline'), { editor, animator }));
   mount(mountGraph(timeline, { editor, animator }));
+  // The splitter keeps the lanes' height and the graph's apart.
+  life.add(timeline.onChange((c) => { if ('graph' in c) layout.splitter?.graphToggled(); }));
   // PNG export draws the scene at the playhead through the renderer's Canvas2D back end.
   const renderPng = (canvas, v, doc) => {
     const b = createBackend('canvas2d', canvas);
@@ -165,7 +168,7 @@ async function boot() {
       return ctx.getImageData(0, 0, w, h).data;
     },
     /** Take the studio down: every panel, listener and subscription goes (the page stays as it is). */
-    dispose: () => { animator.pause(); life.dispose(); window.app.ready = false; },
+    dispose: () => { life.dispose(); window.app.ready = false; },
   };
 }
 

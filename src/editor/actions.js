@@ -4,8 +4,10 @@ import { moveKeys, removeCurve, duplicateCurve, curveById } from '../doc/command
 import { invertAffine, applyLinear } from '../splines/index.js';
 import { multiActions, multiOf } from './multi.js';
 import { installPathActions } from './pathactions.js';
+import { actionsSince } from './lifetime.js';
 
 export function installEditActions(ed) {
+  const before = new Map(ed.actions);
   for (const id of ['select', 'pen', 'delete', 'hand', 'draw']) ed.defineAction(`tool.${id}`, () => ed.setTool(id));
   ed.defineAction('undo', () => ed.undo());
   ed.defineAction('redo', () => ed.redo());
@@ -59,4 +61,5 @@ export function installEditActions(ed) {
   ed.defineAction('toggle.snap', () => ed.setOption('snap', !ed.options.snap));
   installPathActions(ed); // path.break, path.join, path.deleteKeepShape
   ed.defineAction('select.curve', (id) => { if (curveById(ed.doc, id)) ed.select(id, []); });
+  return { dispose: actionsSince(ed, before) };
 }

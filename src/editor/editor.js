@@ -96,7 +96,6 @@ export class Editor {
   dispose() {
     this.offStore();
     this.offStore = () => {};
-    this.listeners.clear();
   }
 
   get history() { return this.store.history; }
@@ -451,6 +450,14 @@ export class Editor {
     const m = createMachine(tool, this);
     this.machines[tool.id] = m; // so interrupt() ends its drag too
     this.grabbers.push(m);
+  }
+
+  /** Take a tool added with addTool away again (the select tool first if it is the one in use). */
+  removeTool(id) {
+    if (!this.tools[id] || Object.hasOwn(TOOLS, id)) return;
+    if (this.tool === id) this.setTool('select');
+    delete this.tools[id];
+    delete this.machines[id];
   }
 
   setTool(id) {

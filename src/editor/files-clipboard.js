@@ -6,8 +6,10 @@ import { appendCurves, moveCurve, removeCurve, placeInView } from '../doc/comman
 import { bounds } from '../splines/index.js';
 import { unionBox } from '../splines/bounds.js';
 import { parseImport } from './files-import.js';
+import { lifetime } from './lifetime.js';
 
 export function installClipboard(ed, { importSvgText }) {
+  const life = lifetime();
   const typing = (e) => e.target instanceof HTMLElement && (e.target.isContentEditable || ['INPUT', 'TEXTAREA', 'SELECT'].includes(e.target.tagName));
   const copySelected = (e, all) => {
     const curves = ed.selectedCurves();
@@ -16,8 +18,8 @@ export function installClipboard(ed, { importSvgText }) {
     e.preventDefault();
     return curves;
   };
-  document.addEventListener('copy', (e) => { if (!typing(e)) copySelected(e, true); });
-  document.addEventListener('cut', (e) => {
+  life.listen(document, 'copy', (e) => { if (!typing(e)) copySelected(e, true); });
+  life.listen(document, 'cut', (e) => {
     if (typing(e)) return;
     const curves = copySelected(e, false);
     if (!curves) return;
@@ -26,7 +28,7 @@ export function installClipboard(ed, { importSvgText }) {
     for (const c of curves) doc = removeCurve(doc, c.id);
     if (ed.apply(doc, curves.length === 1 ? 'Cut curve' : `Cut ${curves.length} curves`)) ed.select(null);
   });
-  document.addEventListener('paste', (e) => {
+  life.listen(document, 'paste', (e) => {
     if (typing(e)) return;
     const text = e.clipboardData?.getData('text/plain');
     if (!text) return;
@@ -58,4 +60,5 @@ export function installClipboard(ed, { importSvgText }) {
       ed.notify(`Could not paste: ${err.message}\nThe current document is unchanged.`, 'error');
     }
   });
+  return { dispose: life.dispose };
 }

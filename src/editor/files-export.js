@@ -45,14 +45,17 @@ export function documentToCanvas(doc, scale = 2, render = null, { transparent = 
   return canvas;
 }
 
-/** Save `blob` as a download named `filename`. */
+/**
+ * Save `blob` as a download named `filename`: the one download of the studio (files, exports of
+ * the animation, kept drawings). The blob's URL lives a minute, long enough for a large video.
+ */
 export function download(blob, filename) {
   const url = URL.createObjectURL(blob);
   const a = Object.assign(document.createElement('a'), { href: url, download: filename });
   document.body.append(a);
   a.click();
   a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
 
 const CHOICES_KEY = 'spline-studio:export';

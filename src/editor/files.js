@@ -9,6 +9,7 @@ import { createExporter } from './files-export.js';
 import { createImporter } from './files-import.js';
 import { installClipboard } from './files-clipboard.js';
 import { documentName } from '../doc/name.js';
+import { lifetime, actionsSince } from './lifetime.js';
 
 export { AREAS, MAX_PNG_SIDE, EXPORT_DEFAULTS, sceneBox, curvesBox, exportPlan, pngSize, baseName, exportFileName, EXPORT_KINDS } from './files-plan.js';
 export { MIME, documentToSvg, documentToCanvas, download } from './files-export.js';
@@ -17,12 +18,13 @@ export { parseImport } from './files-import.js';
 export function installFiles(ed, { fileInput, dropTarget, ask, render = null, storage = null }) {
   // Exports are named after the document's own name (doc.name, files-plan.js exportFileName),
   // which opening a file or an example sets when the document has none.
+  const life = lifetime(), before = new Map(ed.actions);
   const exporter = createExporter(ed, { render, storage });
   const importer = createImporter(ed, { ask });
   const { importFile } = importer;
 
   ed.defineAction('file.import', () => { fileInput.value = ''; fileInput.click(); });
-  fileInput.addEventListener('change', () => { const f = fileInput.files?.[0]; if (f) importFile(f); });
+  life.listen(fileInput, 'change', () => { const f = fileInput.files?.[0]; if (f) importFile(f); });
   ed.defineAction('file.exportJson', exporter.exportJson);
   // The SVG and PNG buttons export at once with the last choices of the options dialog.
   ed.defineAction('file.exportSvg', () => exporter.exportAs('svg', exporter.readChoices()));
@@ -39,21 +41,23 @@ export function installFiles(ed, { fileInput, dropTarget, ask, render = null, st
 
   // Drag and drop onto the canvas.
   let depth = 0;
-  dropTarget.addEventListener('dragenter', (e) => { if (e.dataTransfer?.types.includes('Files')) { depth++; dropTarget.classList.add('dropping'); e.preventDefault(); } });
-  dropTarget.addEventListener('dragover', (e) => { if (e.dataTransfer?.types.includes('Files')) { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; } });
-  dropTarget.addEventListener('dragleave', () => { depth = Math.max(0, depth - 1); if (!depth) dropTarget.classList.remove('dropping'); });
-  dropTarget.addEventListener('drop', (e) => {
+  life.listen(dropTarget, 'dragenter', (e) => { if (e.dataTransfer?.types.includes('Files')) { depth++; dropTarget.classList.add('dropping'); e.preventDefault(); } });
+  life.listen(dropTarget, 'dragover', (e) => { if (e.dataTransfer?.types.includes('Files')) { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; } });
+  life.listen(dropTarget, 'dragleave', () => { depth = Math.max(0, depth - 1); if (!depth) dropTarget.classList.remove('dropping'); });
+  life.listen(dropTarget, 'drop', (e) => {
     e.preventDefault();
     depth = 0; dropTarget.classList.remove('dropping');
     const f = e.dataTransfer?.files?.[0];
     if (f) importFile(f);
   });
 
-  installClipboard(ed, { importSvgText: importer.importSvgText });
+  life.add(installClipboard(ed, { importSvgText: importer.importSvgText }).dispose);
+  life.add(actionsSince(ed, before));
 
   return {
     importText: importer.importText, importFile, exportAs: exporter.exportAs, readChoices: exporter.readChoices, saveChoices: exporter.saveChoices,
     /** The document's name, which exports are named after, e.g. "cat" ("drawing" when it has none). */
     get name() { return documentName(ed.doc); },
+    dispose: life.dispose,
   };
 }

@@ -29,3 +29,18 @@ export function lifetime() {
     },
   };
 }
+
+/**
+ * What an install defined on `editor` since `before` (a copy of editor.actions taken as it began):
+ * returns the function that puts back what each of those names did before. An action that a later
+ * install replaced again is left to that one.
+ */
+export function actionsSince(editor, before) {
+  const mine = [...editor.actions].filter(([name, fn]) => before.get(name) !== fn);
+  return () => {
+    for (const [name, fn] of mine) {
+      if (editor.actions.get(name) !== fn) continue;
+      if (before.has(name)) editor.actions.set(name, before.get(name)); else editor.actions.delete(name);
+    }
+  };
+}

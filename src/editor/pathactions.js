@@ -10,6 +10,7 @@ import { breakAt, joinEnds, deleteKeepingShape } from '../doc/pathops.js';
 import { applyAffine } from '../splines/index.js';
 import { worldToScreen } from './camera.js';
 import { KEY_RADIUS } from './hit.js';
+import { actionsSince } from './lifetime.js';
 
 const ends = (c) => [['start', c.keys[0].p], ['end', c.keys[c.keys.length - 1].p]];
 
@@ -137,9 +138,11 @@ function deleteKeepingShapeSelected(ed) {
 }
 
 export function installPathActions(ed) {
+  const before = new Map(ed.actions);
   ed.defineAction('path.break', () => breakSelected(ed));
   ed.defineAction('path.join', () => joinSelected(ed));
   ed.defineAction('path.deleteKeepShape', () => deleteKeepingShapeSelected(ed));
+  return { dispose: actionsSince(ed, before) };
 }
 
 /**

@@ -96,3 +96,25 @@ test('every example opens from the Examples menu, and Undo returns to the drawin
   assert.deepEqual(await page.evaluate(() => window.app.getDocument()), mine);
   assert.deepEqual(page.errors, []);
 });
+
+test('window.app.dispose() takes the studio down: no listener is left on the editor, its store or the animator, and keys and buttons do nothing', async () => {
+  const page = await env.open();
+  const stage = page.locator('#stage');
+  await stage.focus();
+  await page.keyboard.press('p');
+  assert.equal(await page.evaluate(() => window.app.toolPath()), 'pen.idle', 'before: P picks Add point');
+  await page.keyboard.press('v');
+  const counts = () => page.evaluate(() => ({
+    editor: window.app.editor.listeners.size, store: window.app.editor.store.listeners.size, animator: window.app.animator.listeners.size,
+  }));
+  const mounted = await counts();
+  assert.ok(mounted.editor > 10 && mounted.store >= 2 && mounted.animator >= 3, `the panels listen while mounted (${JSON.stringify(mounted)})`);
+  await page.evaluate(() => window.app.dispose());
+  assert.deepEqual(await counts(), { editor: 0, store: 0, animator: 0 }, 'every mount and install unsubscribed');
+  await stage.focus();
+  await page.keyboard.press('p');
+  await page.getByRole('button', { name: 'Add point' }).click();
+  assert.equal(await page.evaluate(() => window.app.toolPath()), 'select.idle', 'after: neither the key nor the button reaches the editor');
+  assert.equal(await page.locator('#timeline').evaluate((el) => el.childElementCount), 0, 'the timeline is taken out of its element');
+  assert.deepEqual(page.errors, []);
+});

@@ -8,11 +8,13 @@ import { makeNode, nodeById, removeNode, addCurvesToNode, mapCurves } from '../.
 import { invertAffine, multiplyAffine } from '../../splines/index.js';
 import { reparent, movePivot, describeNotes } from './compensate.js';
 import { constantSpeed } from './constantspeed.js';
+import { actionsSince } from '../lifetime.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
 const plural = (n, one, many = `${one}s`) => `${n} ${n === 1 ? one : many}`;
 
 export function installAnimActions(editor, animator) {
+  const before = new Map(editor.actions);
   const worldOf = (nodeId) => editor.pose?.[nodeId]?.matrix ?? IDENTITY;
   const at = () => `${Number(animator.time.toFixed(2))} s`;
   // "2 curves left “Ball”": the nodes that curves of `ids` leave for `target` (null: a new node).
@@ -130,4 +132,5 @@ export function installAnimActions(editor, animator) {
   editor.defineAction('anim.home', () => animator.home());
   editor.defineAction('anim.end', () => animator.end());
   editor.defineAction('anim.autoKey', () => animator.setAutoKey(!animator.autoKey));
+  return { dispose: actionsSince(editor, before) };
 }

@@ -29,7 +29,7 @@ export class Animator {
     this.start = null; // { clock, time } while playing
     this.onion = { on: false, before: 3, after: 3, step: 1 }; // ghost frames around the playhead
     this.lastDoc = null;
-    editor.on((what) => {
+    this.offEditor = editor.on((what) => {
       if (what.loaded) { this.pause(); this.time = 0; this.keySelection = []; this.emit({ time: true, keys: true }); }
       if (what.doc) {
         this.fixKeySelection();
@@ -39,6 +39,9 @@ export class Animator {
     });
     this.updatePose();
   }
+
+  /** Taken down with the studio: playback stops and the editor no longer reaches the animator. */
+  dispose() { this.pause(); this.offEditor(); this.offEditor = () => {}; }
 
   get doc() { return this.editor.doc; }
   get duration() { return this.doc.animation.duration; }

@@ -18,13 +18,16 @@ import { nodeById } from '../../doc/nodes.js';
 import { pathPoint } from '../../anim/index.js';
 import { positionToPath, pathToPosition } from './spatial.js';
 import { createPickCurve } from '../tools/pickcurve.js';
+import { lifetime, actionsSince } from '../lifetime.js';
 
 const fmt = (v) => String(Math.round(v * 100) / 100);
 const secs = (t) => `${fmt(t)} s`;
 
 export function installFollowPath(editor, animator) {
+  const life = lifetime(), before = new Map(editor.actions);
   const pick = createPickCurve();
   editor.addTool(pick.tool);
+  life.add(() => { if (pick.picking) pick.cancel(editor); editor.removeTool(pick.tool.id); });
   const state = { keepOffset: false, pickingNode: null };
   const say = (text, level = 'info') => editor.notify(text, level, { key: 'pick-curve' });
   const nodeNow = () => editor.selectedNode();
@@ -97,7 +100,7 @@ export function installFollowPath(editor, animator) {
     editor.notify(`Click the curve for "${node.name}" to follow${keepOffset ? ' (it keeps its place: the path is moved to start at it)' : ''}. Esc cancels.`, 'info', { key: 'pick-curve', sticky: true, actions: [['Cancel', () => pick.cancel(editor)]] });
   });
   editor.defineAction('node.cancelPick', () => pick.cancel(editor));
-  editor.on((what) => { if (what.loaded && pick.picking) pick.cancel(editor); });
+  life.add(editor.on((what) => { if (what.loaded && pick.picking) pick.cancel(editor); }));
 
   const withPath = (what, fn) => {
     const node = needNode(what);
@@ -133,10 +136,12 @@ export function installFollowPath(editor, animator) {
       : `"${node.name}" has a position key at every frame (${r.count}) instead of the path: keys at the path's ${path.keys.length} key times alone would cut its corners${r.rotated ? '; the orientation became rotation keys too' : ''}.`);
   }));
 
+  life.add(actionsSince(editor, before));
   return {
     get keepOffset() { return state.keepOffset; },
     setKeepOffset(on) { state.keepOffset = !!on; },
     /** The node whose path is being picked, or null. */
     get pickingNode() { return pick.picking ? state.pickingNode : null; },
+    dispose: life.dispose,
   };
 }

@@ -10,12 +10,7 @@
 // an export of minutes is lost with the page.
 
 import { openModal } from '../panels/modal.js';
-
-const el = (tag, props = {}, ...kids) => {
-  const e = Object.assign(document.createElement(tag), props);
-  e.append(...kids);
-  return e;
-};
+import { h as el } from '../dom.js';
 
 /** "about 1 min 5 s left" from milliseconds. */
 export function timeLeft(ms) {

@@ -7,6 +7,7 @@ import { download } from '../files.js';
 import { exportLottie } from '../../anim/export/lottie.js';
 import { exportAnimatedSvg } from '../../anim/export/svganim.js';
 import { exportFileName } from '../files-plan.js';
+import { actionsSince } from '../lifetime.js';
 
 function report(toasts, what, file, notes) {
   if (!notes.length) { toasts.show(`Exported ${file}: every curve, transform and key exactly as ${what} holds them.`); return; }
@@ -15,6 +16,7 @@ function report(toasts, what, file, notes) {
 }
 
 export function installLottieExports(editor, { toasts }) {
+  const before = new Map(editor.actions);
   const run = (what, make, kind, type) => () => {
     const file = exportFileName(editor.doc, kind);
     let out;
@@ -33,4 +35,5 @@ export function installLottieExports(editor, { toasts }) {
     const { svg, notes } = exportAnimatedSvg(doc);
     return { text: svg, notes };
   }, 'animated-svg', 'image/svg+xml'));
+  return { dispose: actionsSince(editor, before) };
 }

@@ -6,6 +6,7 @@ import { webPage, needsParts } from '../../anim/export/webpage.js';
 import { download } from '../files.js';
 import { exportFileName } from '../files-plan.js';
 import { documentName } from '../../doc/name.js';
+import { actionsSince } from '../lifetime.js';
 
 const DIST = new URL('../../../dist/', import.meta.url);
 
@@ -17,6 +18,7 @@ async function text(file) {
 
 export function installWebPageExport(editor, { toasts } = {}) {
   const say = (message, level = 'info') => (toasts ? toasts.show(message, level) : editor.notify(message, level));
+  const before = new Map(editor.actions);
   editor.defineAction('export.webpage', async () => {
     const doc = editor.doc; // immutable: the snapshot exported
     const file = exportFileName(doc, 'webpage');
@@ -30,4 +32,6 @@ export function installWebPageExport(editor, { toasts } = {}) {
       say(`The web page could not be exported: ${err.message}. The document is unchanged.`, 'error');
     }
   });
+  life.add(actionsSince(editor, before));
+  return { dispose: life.dispose };
 }

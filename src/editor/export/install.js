@@ -7,29 +7,24 @@
 // renderer (optional): the stage renderer, whose back end the export uses, so frame k is drawn as
 // the stage draws it after scrubbing to k / fps; without it, Canvas2D.
 import { sharedExportDialog } from './dialog.js';
+import { download } from '../files.js';
 import { frameCount, outputSize } from '../../anim/export/frames.js';
 import { exportFileName } from '../files-plan.js';
 import { encodeVideo, recordVideo, hasVideoEncoder } from '../../anim/export/video.js';
 import { encodeFrames } from '../../anim/export/sequence.js';
+import { lifetime, actionsSince } from '../lifetime.js';
 
 const SCALES = [0.5, 1, 2];
 const MAX_SIDE = 8192;
-
-function download(blob, filename) {
-  const url = URL.createObjectURL(blob);
-  const a = Object.assign(document.createElement('a'), { href: url, download: filename });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 60_000);
-}
 
 const seconds = (s) => `${Number(s.toFixed(2))} s`;
 const mib = (bytes) => (bytes < 1048576 ? `${Math.max(1, Math.round(bytes / 1024))} KB` : `${(bytes / 1048576).toFixed(1)} MB`);
 
 export function installVideoExports(editor, { animator, toasts, renderer = null } = {}) {
   let scale = 1, running = null;
-  const ui = sharedExportDialog(document.body);
+  const life = lifetime(), before = new Map(editor.actions);
+  const ui = sharedExportDialog(document.body); // one per page, shared with the other exports: it stays
+  life.add(() => running?.controller?.abort());
   const say = (text, level = 'info') => (toasts ? toasts.show(text, level) : editor.notify(text, level));
 
   async function run(kind) {
@@ -96,5 +91,6 @@ export function installVideoExports(editor, { animator, toasts, renderer = null 
 
   editor.defineAction('export.video', () => run('video'));
   editor.defineAction('export.frames', () => run('frames'));
-  return { run, get running() { return running; }, dialog: ui.dialog };
+  life.add(actionsSince(editor, before));
+  return { run, get running() { return running; }, dialog: ui.dialog, dispose: life.dispose };
 }

@@ -6,6 +6,7 @@
 // overlay and shows the box's cursors on the canvas.
 import { multiOf } from '../multi.js';
 import { drawMultiBox } from '../multibox.js';
+import { lifetime } from '../lifetime.js';
 
 // Icons: a guide line and two bars placed against it (20 x 20).
 const bars = (a, b) => `<rect x="${a[0]}" y="${a[1]}" width="${a[2]}" height="${a[3]}" rx="1"/><rect x="${b[0]}" y="${b[1]}" width="${b[2]}" height="${b[3]}" rx="1"/>`;
@@ -29,7 +30,9 @@ const BUTTONS = [
 ];
 
 export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
+  const life = lifetime();
   ed.overlays.push(drawMultiBox);
+  life.add(() => { const i = ed.overlays.indexOf(drawMultiBox); if (i >= 0) ed.overlays.splice(i, 1); section.remove(); });
   const section = document.createElement('section');
   section.className = 'arrange';
   section.setAttribute('aria-label', 'Arrange');
@@ -75,10 +78,11 @@ export function mountArrangePanel(panel, ed, { canvas = null } = {}) {
     count.textContent = `${multi.ids.length} curves`;
     for (const b of section.querySelectorAll('button[data-arrange="distribute"]')) b.disabled = multi.ids.length < 3;
   };
-  ed.on((what) => {
+  life.add(ed.on((what) => {
     if (what.selection || what.doc) sync();
     if (what.tool) ed.cursor = null; // another tool: its own cursor (the stylesheet's)
     if ((what.cursor || what.tool) && canvas) canvas.style.cursor = ed.cursor ?? '';
-  });
+  }));
   sync();
+  return { dispose: life.dispose };
 }

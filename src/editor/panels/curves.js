@@ -13,10 +13,12 @@ import { listKeys } from './curves/keys.js';
 import { rowActions } from './curves/actions.js';
 import { renamer } from './curves/rename.js';
 import { styleSection } from './curves/style.js';
+import { lifetime } from '../lifetime.js';
 
 export { splitColour } from './curves/colour.js';
 
 export function mountCurvesPanel(root, ed) {
+  const life = lifetime();
   const list = createCurveList(root, ed);
   const rename = renamer(ed, list.rows);
   list.onRowGone = rename.forget;
@@ -25,16 +27,18 @@ export function mountCurvesPanel(root, ed) {
 
   // Keyboard: Enter and Space belong to the focused control, not to the canvas tools (the app's
   // window handler would otherwise end a pen curve on Enter or start panning on Space).
-  root.addEventListener('keydown', (e) => {
+  life.listen(root, 'keydown', (e) => {
     if ((e.key === 'Enter' || e.key === ' ') && e.target.closest('button, input, select')) e.stopPropagation();
   });
   rowActions(list.list, ed, rename.start);
   listKeys(list.list, ed, list.stop, rename.start);
 
-  ed.on((what) => {
+  life.add(ed.on((what) => {
     if (what.preview) return;
     if (what.doc || what.selection) { list.render(); style.sync(); }
-  });
+  }));
+  life.add(() => root.replaceChildren());
   list.render();
   style.sync();
+  return { dispose: life.dispose };
 }

@@ -2,11 +2,13 @@
 // its one option (the tool draws its own live stroke as its overlay), the tolerance in screen pixels, in a small box beside the tools
 // shown while Draw is the tool. The tolerance is kept in this browser.
 import { DRAW_TOLERANCE } from '../tools/draw.js';
+import { lifetime } from '../lifetime.js';
 
 const KEY = 'spline-studio:draw-tolerance';
 const MIN = 0.25, MAX = 50;
 
 export function mountDrawTool(stage, ed, storage = null) {
+  const life = lifetime();
   let kept = Number(storage?.getItem(KEY));
   if (!(kept >= MIN && kept <= MAX)) kept = DRAW_TOLERANCE;
   ed.setOption('drawTolerance', kept);
@@ -20,6 +22,7 @@ export function mountDrawTool(stage, ed, storage = null) {
   const input = box.querySelector('input');
   input.value = String(kept);
   stage.appendChild(box);
+  life.add(() => box.remove());
 
   input.addEventListener('change', () => {
     const v = Number(input.value);
@@ -35,7 +38,7 @@ export function mountDrawTool(stage, ed, storage = null) {
   input.addEventListener('keydown', (e) => { if (e.key === 'Enter' || e.key === 'Escape') { input.blur(); stage.focus({ preventScroll: true }); } });
 
   const sync = () => { box.hidden = ed.tool !== 'draw'; };
-  ed.on((what) => { if (what.tool) sync(); });
+  life.add(ed.on((what) => { if (what.tool) sync(); }));
   sync();
-  return { box, input };
+  return { box, input, dispose: life.dispose };
 }

@@ -4,15 +4,11 @@
 // are remembered (files.saveChoices), and the SVG and PNG buttons then export with them at once.
 import { openModal } from './modal.js';
 import { exportPlan, pngSize, exportFileName, MAX_PNG_SIDE } from '../files-plan.js';
+import { actionsSince } from '../lifetime.js';
+import { h as el } from '../dom.js';
 
 const PRESETS = [1, 2, 3, 4];
 const fmt = (v) => String(Math.round(v * 100) / 100);
-
-function el(tag, props = {}, ...children) {
-  const e = Object.assign(document.createElement(tag), props);
-  e.append(...children);
-  return e;
-}
 
 function radios(name, items) {
   const box = el('div', { className: 'choices', role: 'radiogroup' });
@@ -118,7 +114,9 @@ export function mountExportDialog(editor, files) {
     update();
     openModal(dialog, { focus: go });
   }
+  const before = new Map(editor.actions);
   editor.defineAction('file.exportOptions', (f) => open(f));
-  editor.on((what) => { if (dialog.open && (what.selection || what.doc)) update(); });
-  return { open, dialog };
+  const off = editor.on((what) => { if (dialog.open && (what.selection || what.doc)) update(); });
+  const undefine = actionsSince(editor, before);
+  return { open, dialog, dispose() { off(); undefine(); if (dialog.open) dialog.close(); dialog.remove(); } };
 }

@@ -9,6 +9,7 @@ import { appendCurves } from '../../doc/commands.js';
 import { makeNode, setNodeProps } from '../../doc/nodes.js';
 import { screenToWorld } from '../camera.js';
 import { openModal } from './modal.js';
+import { actionsSince } from '../lifetime.js';
 
 const MAX_FILE = 32 * 1024 * 1024;
 const MAX_CHARS = 500;
@@ -194,10 +195,12 @@ export function installFontImport(editor, { toasts, host = document.body } = {})
   // Keys typed here are the dialog's, not the editor's shortcuts.
   dialog.addEventListener('keydown', (e) => e.stopPropagation());
 
+  const before = new Map(editor.actions);
   editor.defineAction('file.importFont', () => {
     if (dialog.open) return;
     openModal(dialog, { focus: font ? text : fileLabel });
     preview();
   });
-  return { dialog, open: () => editor.run('file.importFont'), openFile };
+  const undefine = actionsSince(editor, before);
+  return { dialog, open: () => editor.run('file.importFont'), openFile, dispose() { undefine(); if (dialog.open) dialog.close(); dialog.remove(); } };
 }

@@ -12,12 +12,8 @@ import { continuityOptions } from './toolbar.js';
 import { setPaint, parseDash, formatDash, STYLE_DEFAULTS } from '../../doc/style.js';
 import { nodeOpsRow } from '../pathactions.js';
 import { formatFixed, POSITION_DIGITS } from '../numbers.js';
+import { h } from '../dom.js';
 
-const h = (tag, props = {}, ...children) => {
-  const el = Object.assign(document.createElement(tag), props);
-  el.append(...children);
-  return el;
-};
 
 // Positions, handles and rates to 0.01 (numbers.js); the document keeps the full value.
 const fmt = (v) => formatFixed(v, POSITION_DIGITS);
@@ -263,6 +259,7 @@ export function mountInspector(root, ed, { announcer = document.querySelector('#
     ed.apply(doc, 'Edit key');
     ed.select(sel.curveId, sel.keys);
   }
-  ed.on((what) => { if (!what.preview && (what.doc || what.selection)) render(); });
+  const off = ed.on((what) => { if (!what.preview && (what.doc || what.selection)) render(); });
   render();
+  return { dispose() { off(); root.replaceChildren(); } };
 }

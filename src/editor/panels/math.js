@@ -100,6 +100,7 @@ export function mountMathPanel(root, ed) {
     casteljau.update(curve, index, t);
   }
 
-  ed.on(() => update());
+  const off = ed.on(() => update());
   update();
+  return { dispose() { off(); section.remove(); } };
 }

@@ -2,7 +2,10 @@
 // by its data-action (the toolbar's click handler runs data-action buttons; this closes the menu). Keyboard as the ARIA menu pattern: Enter, Space or ArrowDown opens it on the
 // first item, arrows move, Home/End jump, Esc closes back to the button, Tab closes; a click outside
 // closes it. An item whose action is not defined is disabled.
+import { lifetime } from '../lifetime.js';
+
 export function mountMenu(root, ed) {
+  const life = lifetime();
   const button = root.querySelector('.menu-button'), list = root.querySelector('[role="menu"]');
   const items = () => [...list.querySelectorAll('[role="menuitem"]')];
   const place = () => {
@@ -23,16 +26,16 @@ export function mountMenu(root, ed) {
     button.setAttribute('aria-expanded', 'false');
     if (focusButton) button.focus();
   }
-  button.addEventListener('click', () => (list.hidden ? open(false) : close()));
-  button.addEventListener('keydown', (e) => {
+  life.listen(button, 'click', () => (list.hidden ? open(false) : close()));
+  life.listen(button, 'keydown', (e) => {
     if (e.key === 'ArrowDown' || e.key === 'Enter' || e.key === ' ') { e.preventDefault(); e.stopPropagation(); open(true); }
   });
-  list.addEventListener('click', (e) => {
+  life.listen(list, 'click', (e) => {
     const it = e.target.closest('[role="menuitem"]');
     if (!it || it.disabled) return;
     close(false);
   });
-  list.addEventListener('keydown', (e) => {
+  life.listen(list, 'keydown', (e) => {
     const all = items().filter((i) => !i.disabled), i = all.indexOf(document.activeElement);
     const go = (k) => { e.preventDefault(); e.stopPropagation(); all[(k + all.length) % all.length]?.focus(); };
     if (e.key === 'ArrowDown') go(i + 1);
@@ -43,7 +46,8 @@ export function mountMenu(root, ed) {
     else if (e.key === 'Tab') close(false);
     else if (e.key === ' ' || e.key === 'Enter') e.stopPropagation(); // the item's own activation
   });
-  document.addEventListener('pointerdown', (e) => { if (!root.contains(e.target)) close(false); });
-  window.addEventListener('resize', () => close(false));
-  return { open, close };
+  life.listen(document, 'pointerdown', (e) => { if (!root.contains(e.target)) close(false); });
+  life.listen(window, 'resize', () => close(false));
+  life.add(() => close(false));
+  return { open, close, dispose: life.dispose };
 }

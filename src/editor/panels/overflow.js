@@ -12,6 +12,7 @@
 // A group left without controls (all moved) is hidden with them.
 //   mountOverflow(bar, { order: () => [elements, first to move first], maxRows, label, panelLabel })
 //   -> { layout(), open(on), button, panel }
+import { lifetime } from '../lifetime.js';
 
 const CONTROL = 'button, select, input, textarea, .menu';
 const FOCUSABLE = 'button:not([disabled]):not([hidden]), select:not([disabled]), input:not([disabled])';
@@ -19,6 +20,7 @@ const FOCUSABLE = 'button:not([disabled]):not([hidden]), select:not([disabled]),
 let count = 0;
 
 export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLabel = label, groupSelector = '.group, .tl-group' } = {}) {
+  const life = lifetime(), listen = life.listen;
   const id = `overflow-${++count}`;
   const button = document.createElement('button');
   button.type = 'button';
@@ -141,11 +143,11 @@ export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLa
     if (on) { place(); if (focusFirst) focusables()[0]?.focus(); }
     else if (focusButton) button.focus();
   }
-  button.addEventListener('click', () => open(panel.hidden));
-  button.addEventListener('keydown', (e) => {
+  listen(button, 'click', () => open(panel.hidden));
+  listen(button, 'keydown', (e) => {
     if (e.key === 'ArrowDown' || e.key === 'Enter' || e.key === ' ') { e.preventDefault(); e.stopPropagation(); open(true, { focusFirst: true }); }
   });
-  panel.addEventListener('keydown', (e) => {
+  listen(panel, 'keydown', (e) => {
     if (e.key === 'Escape' && !e.defaultPrevented) { e.preventDefault(); e.stopPropagation(); open(false, { focusButton: true }); return; }
     // Up / Down move between the items, a closed select's too (arrowing through the menu must not
     // pick the next example); Space or Alt+Down opens a select's list. A field or a nested menu
@@ -161,7 +163,7 @@ export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLa
     else if (e.key === 'End') go(all.length - 1);
   });
   // Choosing closes the popup; a button with a popup of its own keeps it open for that popup.
-  panel.addEventListener('click', (e) => {
+  listen(panel, 'click', (e) => {
     const b = e.target.closest('button');
     if (!b || b.disabled || b.matches('[aria-haspopup]')) return;
     // A menu item's action takes the focus where it goes (a dialog); a button's gives it back here.
@@ -169,20 +171,22 @@ export function mountOverflow(bar, { order, maxRows = 1, label = 'More', panelLa
   });
   // A new choice in a select closes it too; the focus comes back to More unless the choice sent it
   // elsewhere (an example opened gives the keys to the canvas).
-  panel.addEventListener('change', (e) => { if (e.target.matches('select')) open(false, { focusButton: panel.contains(document.activeElement) }); });
-  panel.addEventListener('focusout', (e) => {
+  listen(panel, 'change', (e) => { if (e.target.matches('select')) open(false, { focusButton: panel.contains(document.activeElement) }); });
+  listen(panel, 'focusout', (e) => {
     const to = e.relatedTarget;
     if (!panel.hidden && to && !panel.contains(to) && to !== button && !to.closest?.('.menu-list')) open(false);
   });
-  document.addEventListener('pointerdown', (e) => {
+  listen(document, 'pointerdown', (e) => {
     if (!panel.hidden && !panel.contains(e.target) && !button.contains(e.target) && !e.target.closest?.('.menu-list')) open(false);
   }, true);
-  window.addEventListener('resize', () => { if (!panel.hidden) place(); });
+  listen(window, 'resize', () => { if (!panel.hidden) place(); });
 
   if (typeof ResizeObserver === 'function') {
     // Again when the width changes, or when what the bar holds grew past its rows (a longer time).
-    new ResizeObserver(() => { if (bar.clientWidth !== lastWidth || !fits()) layout(); }).observe(bar);
+    const resizes = new ResizeObserver(() => { if (bar.clientWidth !== lastWidth || !fits()) layout(); });
+    resizes.observe(bar);
+    life.add(() => resizes.disconnect());
   }
   layout();
-  return { layout, open, button, panel };
+  return { layout, open, button, panel, dispose: life.dispose };
 }

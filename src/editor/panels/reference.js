@@ -10,15 +10,12 @@ import { setReference, updateReference, removeReference, placeReference } from '
 import { LIMITS } from '../../doc/restore.js';
 import { screenToWorld, worldToScreen } from '../camera.js';
 import { referenceTool, drawReferenceFrame } from '../tools/reference.js';
+import { lifetime, actionsSince } from '../lifetime.js';
+import { h } from '../dom.js';
 
 const TYPES = ['image/png', 'image/jpeg', 'image/gif', 'image/webp'];
 const MIB = 1024 * 1024;
 
-const h = (tag, props = {}, ...children) => {
-  const el = Object.assign(document.createElement(tag), props);
-  el.append(...children);
-  return el;
-};
 
 /** The picture under the curves, kept where the document and the camera say. */
 function mountLayer(stage, ed) {
@@ -38,9 +35,9 @@ function mountLayer(stage, ed) {
     img.style.opacity = String(r.opacity);
     img.hidden = false;
   };
-  ed.on((what) => { if (what.doc || what.camera || what.loaded || what.cancelled || what.committed) place(); });
+  const off = ed.on((what) => { if (what.doc || what.camera || what.loaded || what.cancelled || what.committed) place(); });
   place();
-  return img;
+  return { img, dispose() { off(); img.remove(); } };
 }
 
 /** A data URL and the image's natural size, or a message saying why the file is not usable. */
@@ -76,9 +73,17 @@ function downscale(img, type) {
 }
 
 export function mountReferencePanel(root, ed, { stage }) {
+  const life = lifetime(), before = new Map(ed.actions);
   ed.addTool(referenceTool);
   ed.overlays.push(drawReferenceFrame);
-  const layer = mountLayer(stage, ed);
+  const { img: layer, dispose: unplace } = mountLayer(stage, ed);
+  life.add(() => {
+    unplace();
+    const i = ed.overlays.indexOf(drawReferenceFrame);
+    if (i >= 0) ed.overlays.splice(i, 1);
+    ed.removeTool(referenceTool.id);
+    section.remove();
+  });
   const picker = h('input', { type: 'file', accept: TYPES.join(','), hidden: true });
   picker.setAttribute('aria-label', 'Choose a reference image');
 
@@ -192,11 +197,12 @@ export function mountReferencePanel(root, ed, { stage }) {
     adjust.disabled = r.locked || r.hidden;
     adjust.title = r.locked ? 'Locked: unlock to move or scale it' : 'Drag the picture on the canvas to move it, a corner to scale it (Shift: free aspect). Esc ends.';
   }
-  ed.on((what) => {
+  life.add(ed.on((what) => {
     if (what.doc || what.tool || what.loaded || what.cancelled || what.committed) sync();
     // Locking or hiding while moving it ends the Reference tool.
     if (ed.tool === 'reference' && (!ed.doc.reference || ed.doc.reference.locked || ed.doc.reference.hidden) && !ed.inTransaction) ed.setTool('select');
-  });
+  }));
+  life.add(actionsSince(ed, before));
   sync();
-  return { layer, picker };
+  return { layer, picker, dispose: life.dispose };
 }

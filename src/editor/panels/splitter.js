@@ -7,11 +7,13 @@
 // keeps an area's size per editor, kept in this browser with the view ('spline-studio:timeline-
 // height') and restored on reload. The canvas always keeps MIN_CANVAS px; the timeline at least
 // its header and a row.
+import { lifetime } from '../lifetime.js';
 export const SPLIT_KEY = 'spline-studio:timeline-height';
 const MIN_CANVAS = 120, STEP = 16, BIG_STEP = 64;
 const VARS = { lanes: '--timeline-user-h', graph: '--graph-user-h' };
 
 export function mountSplitter({ el, timeline, storage = null }) {
+  const life = lifetime(), listen = life.listen;
   const body = document.body;
   const heights = read(storage);
   const which = () => (timeline.classList.contains('graph-on') ? 'graph' : 'lanes');
@@ -40,7 +42,7 @@ export function mountSplitter({ el, timeline, storage = null }) {
 
   // --- pointer ---------------------------------------------------------------------------------
   let drag = null;
-  el.addEventListener('pointerdown', (e) => {
+  listen(el, 'pointerdown', (e) => {
     if (e.button !== 0) return;
     e.preventDefault();
     el.setPointerCapture(e.pointerId);
@@ -48,19 +50,19 @@ export function mountSplitter({ el, timeline, storage = null }) {
     el.classList.add('dragging');
     el.focus({ preventScroll: true });
   });
-  el.addEventListener('pointermove', (e) => { if (drag && e.pointerId === drag.id) apply(drag.h - (e.clientY - drag.y)); });
+  listen(el, 'pointermove', (e) => { if (drag && e.pointerId === drag.id) apply(drag.h - (e.clientY - drag.y)); });
   const end = (e) => {
     if (!drag || e.pointerId !== drag.id) return;
     drag = null;
     el.classList.remove('dragging');
     write(storage, heights);
   };
-  el.addEventListener('pointerup', end);
-  el.addEventListener('pointercancel', end);
-  el.addEventListener('lostpointercapture', end);
+  listen(el, 'pointerup', end);
+  listen(el, 'pointercancel', end);
+  listen(el, 'lostpointercapture', end);
 
   // --- keyboard --------------------------------------------------------------------------------
-  el.addEventListener('keydown', (e) => {
+  listen(el, 'keydown', (e) => {
     const h = timeline.offsetHeight, { min, max } = limits();
     let to = null;
     if (e.key === 'ArrowUp') to = h + (e.shiftKey ? BIG_STEP : STEP);
@@ -88,10 +90,11 @@ export function mountSplitter({ el, timeline, storage = null }) {
 
   // The numbers follow the timeline's height whatever changes it (the graph, the window, collapse).
   if (typeof ResizeObserver === 'function') new ResizeObserver(() => sync()).observe(timeline);
-  window.addEventListener('resize', () => { if (heights[which()]) apply(heights[which()]); else sync(); });
-  timeline.addEventListener('tl-graph', () => requestAnimationFrame(sync));
+  listen(window, 'resize', () => { if (heights[which()]) apply(heights[which()]); else sync(); });
   sync();
-  return { apply, sync };
+  // The lanes and the graph keep heights apart: the app calls graphToggled() when the Graph button
+  // shows or hides it (the timeline's onChange).
+  return { apply, sync, graphToggled: () => requestAnimationFrame(sync), dispose: life.dispose };
 }
 
 function read(storage) {

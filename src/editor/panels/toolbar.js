@@ -6,6 +6,7 @@ import { BASIS_OF_TYPE } from '../../splines/index.js';
 import { parseGridSize } from '../snap.js';
 import { continuityOptions, curveKind } from '../../splines/kinds.js';
 import { mountOverflow } from './overflow.js';
+import { lifetime, actionsSince } from '../lifetime.js';
 
 // The menu of each curve type's continuities is its kind's (src/splines/kinds.js).
 export { continuityOptions };
@@ -24,12 +25,13 @@ const OVERFLOW_ORDER = [
 ];
 
 export function mountToolbar(root, ed) {
+  const life = lifetime(), before = new Map(ed.actions);
   const $ = (sel) => root.querySelector(sel);
   const typeSelect = $('#curve-type'), contSelect = $('#continuity'), closedBox = $('#closed');
   const paramSelect = $('#parameterization'), paramField = $('#parameterization-field');
   const typeLabel = typeSelect.parentElement.querySelector('span');
 
-  root.addEventListener('click', (e) => {
+  life.listen(root, 'click', (e) => {
     const b = e.target.closest('button');
     if (!b || b.disabled) return;
     if (b.dataset.tool) ed.run(`tool.${b.dataset.tool}`);
@@ -40,7 +42,7 @@ export function mountToolbar(root, ed) {
   // After a choice in a dropdown the keyboard goes back to the canvas (V, P, arrows, Delete...).
   const giveBackKeys = () => document.querySelector('#stage')?.focus({ preventScroll: true });
 
-  typeSelect.addEventListener('change', () => {
+  life.listen(typeSelect, 'change', () => {
     const type = typeSelect.value, c = ed.selectedCurve();
     // The choice is also the type of the next new curve, so what the control shows is what you get.
     ed.setOption('newType', type);
@@ -100,7 +102,7 @@ export function mountToolbar(root, ed) {
   }
 
   // A Catmull-Rom curve's parameterization (issue 16): the same keys, knots spaced by the chords.
-  paramSelect?.addEventListener('change', () => {
+  if (paramSelect) life.listen(paramSelect, 'change', () => {
     const c = ed.selectedCurve();
     giveBackKeys();
     if (!c || c.type !== 'catmull-rom' || (c.parameterization ?? 'uniform') === paramSelect.value) return;
@@ -109,7 +111,7 @@ export function mountToolbar(root, ed) {
     ed.select(sel.curveId, sel.keys);
   });
 
-  contSelect.addEventListener('change', () => {
+  life.listen(contSelect, 'change', () => {
     const c = ed.selectedCurve();
     if (!c || !ed.selection.keys.length || contSelect.value === 'mixed') return;
     const keys = ed.selection.keys;
@@ -128,13 +130,13 @@ export function mountToolbar(root, ed) {
 
   // The grid size (snap.js): the grid's spacing and where grid snaps land; a bad value is refused.
   const gridSize = $('#grid-size');
-  gridSize?.addEventListener('change', () => {
+  if (gridSize) life.listen(gridSize, 'change', () => {
     const r = parseGridSize(gridSize.value);
     if (r.error) { ed.notify(`${r.error}: the grid size stays ${ed.options.gridSize}.`, 'error', { key: 'grid-size' }); gridSize.value = String(ed.options.gridSize); return; }
     ed.setOption('gridSize', r.value);
   });
 
-  closedBox.addEventListener('change', () => {
+  life.listen(closedBox, 'change', () => {
     const c = ed.selectedCurve();
     if (c) ed.apply(setCurveProps(ed.doc, c.id, { closed: closedBox.checked }), closedBox.checked ? 'Close curve' : 'Open curve');
   });
@@ -185,9 +187,11 @@ export function mountToolbar(root, ed) {
     document.querySelector('#stage').dataset.tool = ed.tool;
   }
   // Not on previews, hover or camera moves: only what the controls show can change them.
-  ed.on((what) => { if (!what.preview && (what.doc || what.selection || what.tool || what.options || what.committed || what.cancelled)) sync(); });
+  life.add(ed.on((what) => { if (!what.preview && (what.doc || what.selection || what.tool || what.options || what.committed || what.cancelled)) sync(); }));
+  life.add(actionsSince(ed, before));
   sync();
   const bar = root.querySelector('.toolbar');
   const overflow = bar ? mountOverflow(bar, { order: () => OVERFLOW_ORDER.map((q) => bar.querySelector(q)), label: 'More', panelLabel: 'More tools' }) : null;
-  return { sync, overflow };
+  if (overflow) life.add(overflow.dispose);
+  return { sync, overflow, dispose: life.dispose };
 }

@@ -1,13 +1,9 @@
 // Small DOM helpers shared by the timeline and the Nodes panel: elements, stroked 16 x 16 icons,
 // icon buttons, and running a doc command with its refusal shown as a message.
+import { h } from '../dom.js';
 
+export { h }; // the studio's one element maker (editor/dom.js)
 const SVG_NS = 'http://www.w3.org/2000/svg';
-
-export const h = (tag, props = {}, ...children) => {
-  const el = Object.assign(document.createElement(tag), props);
-  el.append(...children);
-  return el;
-};
 
 /** Static icon geometry (16 x 16, stroked or filled with currentColor). */
 const ICONS = {

@@ -7,11 +7,12 @@ import { setNodeProps, removeNode } from '../../doc/nodes.js';
 import { h, iconButton, applyCommand } from './dom.js';
 import { nodeTree, canParent, indentOf, MAX_INDENT } from './model.js';
 import { buildNodeProps } from './nodeprops.js';
-
-const MAX_NAME = 200;
+import { inlineRename } from '../rename.js';
+import { lifetime } from '../lifetime.js';
 
 /** propsRoot: where the selected node's fields go (the inspector); default, under the list. */
 export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
+  const life = lifetime();
   const count = h('span', { className: 'nodes-count' });
   const make = h('button', { type: 'button', className: 'small nodes-make', textContent: 'Make node', title: 'Make a node of the selected curves (Ctrl+G)' });
   make.setAttribute('aria-label', 'Make node');
@@ -30,12 +31,11 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
 
   make.addEventListener('click', () => editor.run('node.make'));
   // Enter and Space belong to the focused control, not to the canvas or playback.
-  root.addEventListener('keydown', (e) => {
+  life.listen(root, 'keydown', (e) => {
     if ((e.key === 'Enter' || e.key === ' ') && e.target.closest('button, input, select')) e.stopPropagation();
   });
 
   const rows = new Map(); // id -> { li, name, vis, del, sig }
-  let editing = null;
   const nodeOf = (id) => editor.doc.scene.nodes.find((n) => n.id === id) ?? null;
 
   function makeRow(id) {
@@ -97,7 +97,7 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
       else list.insertBefore(r.li, at);
     }
     if (later && !fillFrame) fillFrame = requestAnimationFrame(() => { fillFrame = 0; lastNodes = null; render(); });
-    for (const [id, r] of rows) if (!seen.has(id)) { r.li.remove(); rows.delete(id); if (editing?.id === id) editing = null; }
+    for (const [id, r] of rows) if (!seen.has(id)) { r.li.remove(); rows.delete(id); rename.forget(id); }
     if (focused && !root.contains(document.activeElement)) {
       if (focused.isConnected) focused.focus({ preventScroll: true }); else section.focus({ preventScroll: true });
     }
@@ -143,48 +143,22 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     }
   });
 
-  function startRename(id) {
-    const r = rows.get(id), n = nodeOf(id);
-    if (!r || !n) return;
-    if (editing) { if (editing.id === id) { editing.input.focus(); return; } editing.done(false); }
-    const input = h('input', { type: 'text', className: 'rename', value: n.name, maxLength: MAX_NAME, spellcheck: false });
-    input.setAttribute('aria-label', 'Node name');
-    const st = { id, input, finished: false };
-    st.done = (save) => {
-      if (st.finished) return true;
-      const value = input.value.trim().slice(0, MAX_NAME);
-      if (save && !value) { input.setAttribute('aria-invalid', 'true'); input.title = 'A node needs a name'; return false; }
-      st.finished = true;
-      if (editing === st) editing = null;
-      const hadFocus = document.activeElement === input;
-      input.remove();
-      r.name.hidden = false;
-      if (hadFocus) r.name.focus({ preventScroll: true });
-      const cur = nodeOf(id);
-      if (save && cur && value !== cur.name) applyCommand(editor, (d) => setNodeProps(d, id, { name: value }), 'Rename node');
-      return true;
-    };
-    editing = st;
-    input.addEventListener('keydown', (e) => {
-      e.stopPropagation();
-      if (e.key === 'Enter') { e.preventDefault(); st.done(true); } else if (e.key === 'Escape') { e.preventDefault(); st.done(false); }
-    });
-    input.addEventListener('input', () => { if (input.value.trim()) { input.removeAttribute('aria-invalid'); input.title = ''; } });
-    input.addEventListener('blur', () => { if (!st.done(true)) st.done(false); });
-    r.name.hidden = true;
-    r.name.after(input);
-    input.focus();
-    input.select();
-  }
+  const rename = inlineRename({
+    label: 'Node name', empty: 'A node needs a name',
+    rowOf: (id) => rows.get(id),
+    nameOf: (id) => nodeOf(id)?.name ?? null,
+    commit: (id, name) => applyCommand(editor, (d) => setNodeProps(d, id, { name }), 'Rename node'),
+  });
+  const startRename = rename.start;
 
   // --- parent by dragging a row onto another ---------------------------------------------------
   let drag = null;
   list.addEventListener('pointerdown', (e) => {
     const row = e.target.closest('.node-row');
-    if (!row || e.button !== 0 || editing || e.target.closest('button:not(.name), input')) return;
+    if (!row || e.button !== 0 || rename.editing || e.target.closest('button:not(.name), input')) return;
     drag = { id: row.dataset.id, x: e.clientX, y: e.clientY, pointer: e.pointerId, active: false, target: undefined };
   });
-  window.addEventListener('pointermove', (e) => {
+  life.listen(window, 'pointermove', (e) => {
     if (!drag || e.pointerId !== drag.pointer) return;
     if (!drag.active) {
       if (Math.hypot(e.clientX - drag.x, e.clientY - drag.y) < 5) return;
@@ -195,7 +169,7 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     }
     setTarget(targetAt(e.clientX, e.clientY));
   });
-  window.addEventListener('pointerup', (e) => {
+  life.listen(window, 'pointerup', (e) => {
     if (!drag || e.pointerId !== drag.pointer) return;
     const d = drag;
     endDrag();
@@ -209,8 +183,8 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     // it as it is, so that it moves with its new parent (the Keep place checkbox flips both).
     editor.run('node.parent', d.id, d.target, { keep: animator.parentKeepsPlace !== e.altKey });
   });
-  window.addEventListener('pointercancel', () => endDrag());
-  window.addEventListener('keydown', (e) => { if (drag?.active && e.key === 'Escape') { e.stopPropagation(); endDrag(); } }, true);
+  life.listen(window, 'pointercancel', () => endDrag());
+  life.listen(window, 'keydown', (e) => { if (drag?.active && e.key === 'Escape') { e.stopPropagation(); endDrag(); } }, true);
 
   /** The parent a drop at (x, y) would set: a node id, null (top level), or undefined (none). */
   function targetAt(x, y) {
@@ -236,12 +210,13 @@ export function mountNodesPanel(root, { editor, animator, propsRoot = null }) {
     drag = null;
   }
 
-  editor.on((what) => {
+  life.add(editor.on((what) => {
     if (what.doc || what.selection) render();
     props.sync(what);
-  });
-  animator.on((what) => props.sync(what));
+  }));
+  life.add(animator.on((what) => props.sync(what)));
+  life.add(() => { endDrag(); section.remove(); props.el.remove(); root.classList.remove('nodes-panel'); });
   render();
   props.sync({ doc: true, selection: true });
-  return { render };
+  return { render, dispose: life.dispose };
 }

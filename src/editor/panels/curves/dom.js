@@ -1,12 +1,9 @@
 // DOM building blocks of the Curves panel: an element maker and the row icons (16 x 16, stroked
 // with currentColor, made with createElementNS). Text goes in through textContent only.
-const SVG_NS = 'http://www.w3.org/2000/svg';
+import { h } from '../../dom.js';
 
-export const h = (tag, props = {}, ...children) => {
-  const el = Object.assign(document.createElement(tag), props);
-  el.append(...children);
-  return el;
-};
+export { h }; // the studio's one element maker (editor/dom.js)
+const SVG_NS = 'http://www.w3.org/2000/svg';
 
 // Static icon geometry.
 const ICONS = {
