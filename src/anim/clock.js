@@ -1,6 +1,8 @@
-// The player's clock arithmetic (pure, no DOM), the same as the app's playback (animator.js):
+// The playback clock's arithmetic (pure, no DOM), the one source for the player (player.js), the
+// studio's animator (editor/animator/animator.js) and the exports' frame count (export/frames.js):
 // time is evaluated from the clock, never stepped, and shown quantised to the frame that would
 // play, floor(time * fps) / fps, so that a seek to a frame and playing through it draw the same.
+// Both players re-anchor (position, clock) where a loop wraps, so a long loop adds no rounding.
 //   frameCount(duration, fps): frames i / fps for i = 0 .. frameCount - 1 (the last may be the end).
 //   quantise(t, fps, duration): the time of the frame showing at t (clamped to [0, duration]).
 //   advance(position, elapsed, { speed, duration, loop }) -> { position, wraps, ended }

@@ -6,16 +6,17 @@
 //                pose again, so leaving it out makes a file that loops without a doubled frame;
 //                a video of n frames lasts n / fps = duration.
 //   not looping: every frame the playhead can stop on, 0 .. floor(duration · fps): the end pose
-//                is held as the last frame (the animator's frameCount).
+//                is held as the last frame (the playback clock's frameCount, clock.js).
 // The output is the scene's rectangle at width x height pixels: view = S(width / scene.width,
 // height / scene.height); background = scene.background, none (transparent) for "none".
 import { poseAt } from '../index.js';
 import { frameOf } from '../frame.js';
 import { createBackend } from '../render/backend.js';
+import { frameCount as playheadFrames } from '../clock.js';
 
 export function frameCount({ duration, fps, loop }) {
   if (!(duration > 0) || !(fps > 0)) return 1;
-  return loop === false ? Math.floor(duration * fps + 1e-9) + 1 : Math.max(1, Math.round(duration * fps));
+  return loop === false ? playheadFrames(duration, fps) : Math.max(1, Math.round(duration * fps));
 }
 
 /** The output size at `scale` times the scene (whole pixels, at least 1; `even` for 4:2:0 video). */

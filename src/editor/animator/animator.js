@@ -1,10 +1,14 @@
 // The animator's state beside the document: the playhead, playback, the selected keys, Auto-key.
 // DOM-free: the clock is injected (seconds, monotonic) and the app calls tick() once a frame.
-// Time is evaluated, never stepped: while playing, time = start + (clock - clockStart) * speed,
-// then quantised to the frame that would play (floor(time * fps) / fps), so scrubbing to a frame
-// and playing through it show the same picture. Past the end it wraps when the document loops,
-// else it stops on the last frame.
+// Time is evaluated, never stepped: the clock arithmetic is the player's own (src/anim/clock.js:
+// frameCount, quantise, advance), so the studio and an exported page show the same frame at every
+// moment. While playing, position = start + (clock - clockStart) * speed, quantised to the frame
+// that would play (floor(position * fps) / fps), so scrubbing to a frame and playing through it
+// show the same picture. Reaching the end wraps to 0 when the document loops (re-anchored there,
+// as the player does), else playback stops on the end.
 import { poseAt, trackFor, keyTimes } from '../../anim/index.js';
+import { frameCount, quantise, advance } from '../../anim/clock.js';
+import { SAME_TIME } from '../../doc/tracks.js';
 import { samePose } from '../../anim/pose.js';
 import { writeChannelsPlan, keyChannels, CHANNEL_NAMES } from './keying.js';
 import { movePivot, describeNotes } from './compensate.js';
@@ -48,7 +52,7 @@ export class Animator {
   get fps() { return this.doc.animation.fps; }
   get loop() { return this.doc.animation.loop !== false; }
   get frame() { return Math.round(this.time * this.fps); }
-  get frameCount() { return Math.floor(this.duration * this.fps + 1e-9) + 1; }
+  get frameCount() { return frameCount(this.duration, this.fps); }
 
   /** The time of frame i. */
   timeOfFrame(i) { return Math.max(0, Math.min(this.frameCount - 1, i)) / this.fps; }
@@ -138,13 +142,11 @@ export class Animator {
   /** The frame hook: read the clock once and move the playhead. Returns whether time changed. */
   tick(now = this.clock()) {
     if (!this.playing || !this.start) return false;
-    const d = this.duration, fps = this.fps;
-    let t = this.start.time + (now - this.start.clock) * this.speed;
-    if (t > d) {
-      if (this.loop) t %= d;
-      else { t = d; this.playing = false; this.start = null; this.emit({ playing: true }); }
-    }
-    const time = Math.min(d, Math.floor(t * fps + 1e-9) / fps);
+    const d = this.duration;
+    const r = advance(this.start.time, now - this.start.clock, { speed: this.speed, duration: d, loop: this.loop });
+    if (r.wraps) this.start = { clock: now, time: r.position };
+    if (r.ended) { this.playing = false; this.start = null; this.emit({ playing: true }); }
+    const time = quantise(r.position, this.fps, d);
     if (time === this.time) return false;
     this.time = time;
     this.updatePose();
@@ -287,7 +289,7 @@ export class Animator {
     const refs = [];
     for (const e of this.clipboard.keys) {
       const t = trackFor(this.doc, node?.id ?? e.node, e.channel);
-      const i = t ? t.keys.findIndex((k) => Math.abs(k.time - (this.time + e.dt)) <= 1e-9) : -1;
+      const i = t ? t.keys.findIndex((k) => Math.abs(k.time - (this.time + e.dt)) <= SAME_TIME) : -1;
       if (i >= 0) refs.push({ trackId: t.id, index: i });
     }
     this.selectKeys(refs);

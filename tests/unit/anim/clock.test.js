@@ -1,6 +1,7 @@
-// The player's clock arithmetic, the app's (animator.js): frames i / fps, the time shown is
-// floor(t * fps) / fps, playback is position + elapsed * speed, wrapping when looping and stopping
-// at the end otherwise. The last test runs the app's Animator on the same clock and compares.
+// The playback clock's arithmetic, the player's and the app's (animator.js): frames i / fps, the
+// time shown is floor(t * fps) / fps, playback is position + elapsed * speed, wrapping when looping
+// and stopping at the end otherwise. The last tests run the app's Animator and the player's
+// arithmetic on the same clock and compare them at every frame and at the exact end.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { quantise, advance, frameCount } from '../../../src/anim/clock.js';
@@ -46,22 +47,56 @@ describe('player: advance', () => {
     assert.deepEqual(advance(1.5, 1, { ...o, loop: false }), { position: 2, wraps: 0, ended: true });
     assert.deepEqual(advance(1.5, 0.49, { ...o, loop: false }).ended, false);
   });
-  test('the same frames as the app\'s Animator on the same clock (speed 1.5, looping and not)', () => {
-    for (const loop of [true, false]) {
-      const doc = restore({ format: 'spline-studio', version: 2, curves: [], animation: { duration: 2, fps: 24, loop, tracks: [] } });
-      let now = 10;
-      const animator = new Animator(new Editor({ doc, validate: checkAnimation }), { clock: () => now });
-      animator.setSpeed(1.5);
-      animator.play();
-      const t0 = now;
-      for (let k = 1; k <= 200; k++) {
-        now = t0 + k * 0.0137;
-        animator.tick();
-        const r = advance(0, now - t0, { speed: 1.5, duration: 2, loop });
-        // The animator wraps with % d from its start; ours too (one wrap count from position 0).
-        assert.equal(quantise(r.position, 24, 2), animator.time, `loop ${loop}, clock +${(now - t0).toFixed(4)} s`);
-        if (r.ended) { assert.equal(animator.playing, false); break; }
-      }
-    }
-  });
+});
+
+/**
+ * The player's playback as player.js runs it on rAF timestamps (seconds here): anchored at play,
+ * advance() from the anchor, re-anchored where a loop wraps, the time shown quantise()d, stopped
+ * when advance() says ended.
+ */
+function playerTimes(clocks, { duration, fps, loop, speed }) {
+  let start = { clock: clocks[0], position: 0 }, playing = true;
+  const out = [];
+  for (const ts of clocks) {
+    if (!playing) { out.push({ time: out.at(-1).time, playing }); continue; }
+    const r = advance(start.position, ts - start.clock, { speed, duration, loop });
+    if (r.wraps) start = { clock: ts, position: r.position };
+    if (r.ended) playing = false;
+    out.push({ time: quantise(r.position, fps, duration), playing });
+  }
+  return out;
+}
+
+function animatorTimes(clocks, { duration, fps, loop, speed }) {
+  const doc = restore({ format: 'spline-studio', version: 2, curves: [], animation: { duration, fps, loop, tracks: [] } });
+  let now = clocks[0];
+  const animator = new Animator(new Editor({ doc, validate: checkAnimation }), { clock: () => now });
+  animator.setSpeed(speed);
+  animator.play();
+  return clocks.map((c) => { now = c; animator.tick(); return { time: animator.time, playing: animator.playing }; });
+}
+
+describe('one playback clock: the Animator and the player agree', () => {
+  const cases = [
+    { duration: 2, fps: 24, speed: 1 }, { duration: 2, fps: 24, speed: 2 }, { duration: 1.5, fps: 30, speed: 1.5 },
+    { duration: 1 / 3, fps: 24, speed: 1 }, { duration: 0.1 * 3, fps: 10, speed: 1 },
+  ];
+  for (const c of cases) for (const loop of [true, false]) {
+    test(`at every frame, at the exact end and past it: ${c.duration} s at ${c.fps} fps, speed ${c.speed}, ${loop ? 'looping' : 'not looping'}`, () => {
+      const o = { ...c, loop };
+      const t0 = 1000; // the clock reads from a non-zero start, as performance.now() does
+      // Every frame time of the first three passes, once on the frame and once just after it,
+      // then the end reached exactly (elapsed * speed === duration) and once more past it.
+      const clocks = [t0];
+      for (let i = 1; i <= 3 * frameCount(c.duration, c.fps); i++) clocks.push(t0 + i / c.fps / c.speed, t0 + (i + 0.5) / c.fps / c.speed);
+      const a = animatorTimes(clocks, o), p = playerTimes(clocks, o);
+      assert.deepEqual(a, p);
+      // The exact end: looping shows frame 0 again (the end pose is the start's), else the end, stopped.
+      const end = [0, c.duration / c.speed, c.duration / c.speed + 0.01];
+      assert.equal(end[1] * c.speed, c.duration, 'the clock lands on the end exactly');
+      const ae = animatorTimes(end, o), pe = playerTimes(end, o);
+      assert.deepEqual(ae, pe, 'the same at the exact end');
+      assert.deepEqual(ae[1], loop ? { time: 0, playing: true } : { time: quantise(c.duration, c.fps, c.duration), playing: false });
+    });
+  }
 });
