@@ -1,6 +1,6 @@
 // What the renderer draws for a document at a pose: one item per visible node (its curves, fill
-// rule, world matrix and alpha) and one per free curve, in the document's curve order (a node is
-// drawn where its first curve stands, so the Curves list's order stays the drawing order).
+// rule, world matrix and alpha) and one per free curve, in the paint order (paint-order.js: the
+// document's curve order, a node where its first curve stands, only curves with a segment).
 // Pure: the stage, the exporters and the player build their frames here.
 //   frameOf(doc, pose, view, { background, skip, time }) -> { view, background, items }
 // Every curve is drawn as it is at `time` (shape tracks: shapes.js), by default the time `pose`
@@ -8,30 +8,23 @@
 // `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
 // out (null: the whole curve), and drawn by the overlay instead.
 import { segmentCount } from '../splines/segments.js';
-import { nodesByCurve } from '../doc/lookup.js';
 import { poseTime } from './pose.js';
 import { curveAt } from './shapes.js';
+import { paintOrder } from './paint-order.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
 
 export function frameOf(doc, pose, view, { background = null, skip = null, time = poseTime(pose) } = {}) {
-  const nodeOf = nodesByCurve(doc);
   const at = (c) => curveAt(doc, c, time); // the curve itself where it has no shape track
-  const byId = new Map(doc.curves.map((c) => [c.id, c]));
-  const items = [], placed = new Set();
-  for (const c of doc.curves) {
-    const node = nodeOf.get(c.id);
+  const items = [];
+  for (const entry of paintOrder(doc)) {
+    const node = entry.node, curves = entry.curves.map(at);
     if (!node) {
-      if (c.hidden) continue;
-      items.push(withSkip({ id: c.id, curves: [at(c)], fillRule: null, matrix: IDENTITY, alpha: 1 }, skip));
+      items.push(withSkip({ id: curves[0].id, curves, fillRule: null, matrix: IDENTITY, alpha: 1 }, skip));
       continue;
     }
-    if (placed.has(node.id)) continue;
-    placed.add(node.id);
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
-    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden).map(at);
-    if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY, alpha: p?.alpha ?? 1 }, skip));
   }
   return { view, background, items };

@@ -1,4 +1,4 @@
-// The animator's pure math: track values, poses of the scene and 2-D affine matrices. No DOM.
-export { valueAt, extrapolateTime, bezierParameter } from './tracks.js';
+// The runtime's pure evaluation: track values and poses of the scene. No DOM. (The 2-D affine
+// matrices are matrix.js's own; import them from there.)
+export { valueAt, extrapolateTime } from './tracks.js';
 export { poseAt, motionPath, worldMatrix, trackFor, channelValue, keyTimes, pathPoint, CHANNELS } from './pose.js';
-export { identity, multiply, invert, apply, translate, rotate, scale, compose, cosSin } from './matrix.js';

@@ -15,8 +15,9 @@ import { compile } from '../splines/segments.js';
 import { lengthTable, uAtLength } from '../splines/measure.js';
 import { pointAt, tangentAt } from '../splines/evaluate.js';
 import { curveAt } from './shapes.js';
+import { CHANNELS } from '../doc/scene.js';
 
-export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
+export { CHANNELS }; // the document's list of channels (doc/scene.js), in slot order
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
 const PATH = SLOT.path;
 

@@ -85,3 +85,36 @@ export function quote(v) {
 export function list(values) {
   return values.map((v) => JSON.stringify(v)).join(', ');
 }
+
+/**
+ * The ids of a list of records (curves, nodes, tracks), the one rule of id assignment: explicit
+ * ids are checked first (a non-empty string within the length limit, no duplicate), then every
+ * missing one gets `${prefix}${n}`, the least n not taken, so a generated id never takes an
+ * explicit one. Each id is read once (a getter could answer differently a second time).
+ * `noun` names the records in the duplicate message ("duplicate node id"), '' for curves.
+ */
+export function readIds(items, path, prefix, noun = '') {
+  const n = items.length;
+  const ids = new Set(), given = new Array(n);
+  for (let i = 0; i < n; i++) {
+    const item = items[i];
+    if (!isRecord(item)) fail(`${path}[${i}]`, 'expected an object');
+    const id = given[i] = own(item, 'id');
+    if (id === undefined) continue;
+    if (typeof id !== 'string' || id.length === 0) fail(`${path}[${i}].id`, 'expected a non-empty string');
+    if (id.length > LIMITS.maxIdLength) fail(`${path}[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
+    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun ? `${noun} ` : ''}id ${quote(id)}`);
+    ids.add(id);
+  }
+  const out = new Array(n);
+  let next = 1;
+  for (let i = 0; i < n; i++) {
+    let id = given[i];
+    if (id === undefined) {
+      while (ids.has(`${prefix}${next}`)) next++;
+      ids.add(id = `${prefix}${next}`);
+    }
+    out[i] = id;
+  }
+  return out;
+}

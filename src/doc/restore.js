@@ -9,7 +9,7 @@
 import { CURVE_TYPES, CURVE_CONTINUITY, CURVE_SMOOTH, curveKind } from '../splines/kinds.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import {
-  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean,
+  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean, readIds,
 } from './readers.js';
 import { readStyle } from './readstyle.js';
 import { readReference } from './readreference.js';
@@ -166,27 +166,11 @@ function readCurves(list) {
   if (!Array.isArray(list)) fail('curves', 'expected an array');
   const n = list.length;
   if (n > LIMITS.maxCurves) fail('curves', `${n} curves, more than the limit of ${LIMITS.maxCurves}`);
-  // Ids first: a missing id is generated only once every explicit id is known.
-  // Each id is read once (a getter could answer differently a second time).
-  const ids = new Set(), given = new Array(n);
-  for (let i = 0; i < n; i++) {
-    const c = list[i];
-    if (!isRecord(c)) fail(`curves[${i}]`, 'expected an object');
-    const id = given[i] = own(c, 'id');
-    if (id === undefined) continue;
-    if (typeof id !== 'string' || id.length === 0) fail(`curves[${i}].id`, 'expected a non-empty string');
-    if (id.length > LIMITS.maxIdLength) fail(`curves[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`curves[${i}].id`, `duplicate id ${quote(id)}`);
-    ids.add(id);
-  }
+  // Ids first (readers.js readIds): a missing id is generated only once every explicit id is known.
+  const ids = readIds(list, 'curves', 'c');
   const out = new Array(n);
-  let next = 1;
   for (let i = 0; i < n; i++) {
-    let id = given[i];
-    if (id === undefined) {
-      while (ids.has(`c${next}`)) next++;
-      ids.add(id = `c${next}`);
-    }
+    const id = ids[i];
     try {
       out[i] = readCurve(list[i], id, i);
     } catch (error) {

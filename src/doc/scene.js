@@ -7,7 +7,7 @@
 import { TRACK_TYPES, TRACK_CONTINUITY, TRACK_SMOOTH } from '../splines/kinds.js';
 import {
   LIMITS, fail, within, own, isRecord, list, quote,
-  readName, readBoolean, readPoint, readNumber,
+  readName, readBoolean, readPoint, readNumber, readIds,
 } from './readers.js';
 import { readColourValue } from './readstyle.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
@@ -78,34 +78,6 @@ function readSize(v, path, fallback) {
   if (v === undefined) return fallback;
   if (!Number.isInteger(v) || v < 1 || v > LIMITS.maxSceneSize) fail(path, `expected an integer from 1 to ${LIMITS.maxSceneSize}`);
   return v;
-}
-
-/** Ids of a list of records: explicit ones checked for type, length and duplicates, missing ones generated. */
-function readIds(items, path, prefix, noun) {
-  const n = items.length;
-  // Each id is read once (a getter could answer differently a second time).
-  const ids = new Set(), given = new Array(n);
-  for (let i = 0; i < n; i++) {
-    const item = items[i];
-    if (!isRecord(item)) fail(`${path}[${i}]`, 'expected an object');
-    const id = given[i] = own(item, 'id');
-    if (id === undefined) continue;
-    if (typeof id !== 'string' || id.length === 0) fail(`${path}[${i}].id`, 'expected a non-empty string');
-    if (id.length > LIMITS.maxIdLength) fail(`${path}[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun} id ${quote(id)}`);
-    ids.add(id);
-  }
-  const out = new Array(n);
-  let next = 1;
-  for (let i = 0; i < n; i++) {
-    let id = given[i];
-    if (id === undefined) {
-      while (ids.has(`${prefix}${next}`)) next++;
-      ids.add(id = `${prefix}${next}`);
-    }
-    out[i] = id;
-  }
-  return out;
 }
 
 function readList(v, path, limit, noun) {

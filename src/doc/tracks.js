@@ -11,6 +11,7 @@ import { TIMINGS, TIMED_TYPES, PARAMETERIZED_TYPES, PARAMETERIZATIONS } from './
 import { nodeById, number } from './nodes.js';
 import { keysOver, tracksOver } from './document.js';
 import { renumberShapeKeys, setShapeKey, SHAPE_CHANNEL } from './shapekeys.js';
+import { clampHandles } from './handles.js';
 
 export { setSceneProps } from './nodes.js';
 
@@ -219,13 +220,19 @@ function shapedFor(t) {
   return t;
 }
 
-/** CSS cubic-bezier(x1, y1, x2, y2) of each preset; 'linear' puts the handles at the thirds. */
-export const EASINGS = Object.freeze({
-  linear: Object.freeze([1 / 3, 1 / 3, 2 / 3, 2 / 3]),
-  'ease-in': Object.freeze([0.42, 0, 1, 1]),
-  'ease-out': Object.freeze([0, 0, 0.58, 1]),
-  'ease-in-out': Object.freeze([0.42, 0, 0.58, 1]),
-});
+/**
+ * The easing presets in menu order, the one list for setEasing and the timeline's Easing menu:
+ * { id, label, bezier: CSS cubic-bezier(x1, y1, x2, y2) }; 'linear' puts the handles at the thirds.
+ */
+export const EASING_PRESETS = Object.freeze([
+  { id: 'linear', label: 'Linear', bezier: [1 / 3, 1 / 3, 2 / 3, 2 / 3] },
+  { id: 'ease-in', label: 'Ease in', bezier: [0.42, 0, 1, 1] },
+  { id: 'ease-out', label: 'Ease out', bezier: [0, 0, 0.58, 1] },
+  { id: 'ease-in-out', label: 'Ease in-out', bezier: [0.42, 0, 0.58, 1] },
+].map((e) => Object.freeze({ ...e, bezier: Object.freeze(e.bezier) })));
+
+/** id -> the preset's cubic-bezier(x1, y1, x2, y2). */
+export const EASINGS = Object.freeze(Object.fromEntries(EASING_PRESETS.map((e) => [e.id, e.bezier])));
 
 /**
  * Gives the segment that starts at each key of `indices` (of a bezier track) the easing
@@ -518,35 +525,4 @@ function flatHandles(keys) {
     if (next && !fresh[i + 1] && still(next, next.in)) keys[i + 1] = { ...next, in: [next.time - (next.time - k.time) / 3, next.value] };
   }
   return keys;
-}
-
-/** Every handle within its span (and its value within 1e9), shortened along its direction; unchanged keys shared. */
-function clampHandles(keys) {
-  const n = keys.length, M = LIMITS.maxMagnitude;
-  let out = keys;
-  for (let i = 0; i < n; i++) {
-    const k = keys[i];
-    const a = clampOne(k, k.in, i > 0 ? keys[i - 1].time : -M, k.time);
-    const b = clampOne(k, k.out, k.time, i < n - 1 ? keys[i + 1].time : M);
-    if (a === k.in && b === k.out) continue;
-    if (out === keys) out = keys.slice();
-    out[i] = { ...k, in: a, out: b };
-  }
-  return out;
-}
-
-function clampOne(k, h, lo, hi) {
-  const M = LIMITS.maxMagnitude;
-  if (h[0] >= lo && h[0] <= hi && Math.abs(h[1]) <= M) return h;
-  const dt = h[0] - k.time, dv = h[1] - k.value;
-  let s = 1, t = h[0];
-  if (h[0] > hi) { s = (hi - k.time) / dt; t = hi; } else if (h[0] < lo) { s = (lo - k.time) / dt; t = lo; }
-  let v = k.value + s * dv;
-  if (Math.abs(v) > M) {
-    const limit = Math.sign(v) * M;
-    s = (limit - k.value) / dv;
-    v = limit;
-    t = Math.min(hi, Math.max(lo, k.time + s * dt));
-  }
-  return [t + 0, v + 0];
 }

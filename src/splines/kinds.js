@@ -69,6 +69,9 @@ export const TRACK_SMOOTH = table(TRACK_KINDS, (k) => k.smooth);
 /** Whether keys of a curve or track `type` carry in and out handles. */
 export const hasHandles = (type) => (trackKinds.get(type)?.handles ?? null) !== null;
 
+/** [[type, label], ...] of the track kinds in menu order (the timeline's Track type, the graph's Interpolation). */
+export const TRACK_TYPE_OPTIONS = Object.freeze(TRACK_KINDS.map((k) => Object.freeze([k.type, k.label])));
+
 /** [[id, label], ...] of the continuities of a curve `type` (the toolbar's menu). */
 export const continuityOptions = (type) => (curveKind(type)?.continuities ?? []).map((c) => [c.id, c.label]);
 

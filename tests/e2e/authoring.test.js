@@ -37,7 +37,8 @@ const trackOf = (doc, node, channel) => doc.animation.tracks.find((t) => t.node 
 /** World points of a node's picture at a time: its local box corners through its world matrix. */
 function pictureAt(page, nodeId, time, local) {
   return page.evaluate(async ({ id, t, pts }) => {
-    const { worldMatrix, apply } = await import('/src/anim/index.js');
+    const { worldMatrix } = await import('/src/anim/index.js');
+    const { apply } = await import('/src/anim/matrix.js');
     const m = worldMatrix(window.app.getDocument(), id, t);
     return pts.map((p) => apply(m, p));
   }, { id: nodeId, t: time, pts: local });
@@ -276,7 +277,8 @@ test('Alt-dragging the Ball\'s pivot keeps its motion at every frame, not only n
   const corners = [[-64, 472], [64, 472], [64, 600], [-64, 600]];
   const fps = 30, frameTimes = Array.from({ length: 136 }, (_, i) => i / fps);
   const motion = () => page.evaluate(async ({ pts, times }) => {
-    const { worldMatrix, apply } = await import('/src/anim/index.js');
+    const { worldMatrix } = await import('/src/anim/index.js');
+    const { apply } = await import('/src/anim/matrix.js');
     const d = window.app.getDocument();
     return times.map((t) => { const m = worldMatrix(d, 'ball', t); return pts.map((p) => apply(m, p)); });
   }, { pts: corners, times: frameTimes });

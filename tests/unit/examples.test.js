@@ -6,7 +6,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { restore, VERSION } from '../../src/doc/restore.js';
-import { poseAt, motionPath, valueAt, apply } from '../../src/anim/index.js';
+import { poseAt, motionPath, valueAt } from '../../src/anim/index.js';
+import { apply } from '../../src/anim/matrix.js';
 import { sample, nearest, pointAtLength, length as arcLength } from '../../src/splines/index.js';
 
 const read = (name) => readFileSync(new URL(`../../examples/${name}.json`, import.meta.url), 'utf8');

@@ -6,7 +6,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { restore, CONTINUITY, CURVE_TYPES, VERSION } from '../../src/doc/restore.js';
-import { poseAt, apply } from '../../src/anim/index.js';
+import { poseAt } from '../../src/anim/index.js';
+import { apply } from '../../src/anim/matrix.js';
 import { sample, nearest } from '../../src/splines/index.js';
 import { GALLERY } from '../../examples/make-gallery.js';
 

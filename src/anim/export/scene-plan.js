@@ -12,29 +12,22 @@
 // shape(curve): a curve's shape track (shape-plan.js), null for a curve that does not change.
 import { poseAt } from '../pose.js';
 import { cover } from './timeline-segments.js';
-import { nodesByCurve } from '../../doc/nodes.js';
 import { shapeChannel } from './shape-plan.js';
+import { paintOrder as drawingOrder } from '../paint-order.js';
 
 const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y' };
 
-/** Paint order of the document at any time: [{ kind: 'node', node, curves } | { kind: 'free', curves }]. */
+/**
+ * Paint order of the document at any time (paint-order.js, as frameOf draws it):
+ * [{ kind: 'node', node, curves } | { kind: 'free', curves }], consecutive free curves in one item.
+ */
 function paintOrder(doc) {
-  const nodeOf = nodesByCurve(doc);
-  const byId = new Map(doc.curves.map((c) => [c.id, c]));
-  const items = [], placed = new Set();
-  for (const c of doc.curves) {
-    const node = nodeOf.get(c.id);
-    if (!node) {
-      if (c.hidden || c.keys.length < 2) continue;
-      const last = items[items.length - 1];
-      if (last && last.kind === 'free') last.curves.push(c); // consecutive free curves: one item
-      else items.push({ kind: 'free', curves: [c] });
-      continue;
-    }
-    if (placed.has(node.id)) continue;
-    placed.add(node.id);
-    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden && x.keys.length >= 2);
-    if (curves.length) items.push({ kind: 'node', node, curves });
+  const items = [];
+  for (const { node, curves } of drawingOrder(doc)) {
+    const last = items[items.length - 1];
+    if (node) items.push({ kind: 'node', node, curves });
+    else if (last && last.kind === 'free') last.curves.push(...curves);
+    else items.push({ kind: 'free', curves: [...curves] });
   }
   return items;
 }

@@ -16,7 +16,8 @@
 // Each output channel is a plan: a linear combination of channels plus a constant, or a function
 // of time; plans read the document as it was (resample.js says when that is exact). Pure.
 import { setParent, setNodeProps, nodeById } from '../../doc/nodes.js';
-import { poseAt, trackFor, cosSin, valueAt } from '../../anim/index.js';
+import { poseAt, trackFor, valueAt } from '../../anim/index.js';
+import { cosSin } from '../../anim/matrix.js';
 import { invertAffine, multiplyAffine } from '../../splines/index.js';
 import { sameStructure, combineTracks, resampleTrack, pieceTimes } from './resample.js';
 

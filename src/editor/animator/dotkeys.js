@@ -5,7 +5,8 @@
 // its position from the path, so it shows none.
 import { trackOf, setKey, SAME_TIME } from '../../doc/tracks.js';
 import { nodeById } from '../../doc/nodes.js';
-import { worldMatrix, apply, channelValue } from '../../anim/index.js';
+import { worldMatrix, channelValue } from '../../anim/index.js';
+import { apply } from '../../anim/matrix.js';
 
 const AXES = ['translate.x', 'translate.y'];
 const cache = new WeakMap(); // doc -> Map(nodeId -> dot-keys)

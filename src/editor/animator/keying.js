@@ -7,7 +7,7 @@
 // stored on the node. Offsetting a whole track (every key by the same amount) is an explicit
 // choice (`offset`: the gizmo with Ctrl or ⌘ held), and the caller says so.
 // Only channels whose value changes are written (no stray keys, no flat tracks).
-import { setKey } from '../../doc/tracks.js';
+import { setKey, SAME_TIME } from '../../doc/tracks.js';
 import { setNodeProps } from '../../doc/nodes.js';
 import { trackFor, channelValue } from '../../anim/index.js';
 
@@ -39,8 +39,6 @@ export function offsetTrack(doc, trackId, dv) {
   }));
   return { ...doc, animation: { ...doc.animation, tracks } };
 }
-
-const SAME_TIME = 1e-9;
 
 /**
  * `values` ({ channel: value }) written for node `nodeId` at `time`: { doc, keyed, added, offset,

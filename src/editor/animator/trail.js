@@ -13,6 +13,7 @@ import { invertAffine, applyLinear } from '../../splines/index.js';
 import { screenToWorld, worldToScreen } from '../camera.js';
 import { movedBeyond } from '../snap.js';
 import { dotKeys, movePositionKey } from './dotkeys.js';
+import { SAME_TIME } from '../../doc/tracks.js';
 
 const VIOLET = '#7c3aed';
 const DOT_PX = 7; // grab radius of a dot-key, CSS pixels
@@ -40,7 +41,7 @@ export function createTrail(animator) {
     const now = m ? worldToScreen(ed.camera, [m[0] * node.pivot[0] + m[2] * node.pivot[1] + m[4], m[1] * node.pivot[0] + m[3] * node.pivot[1] + m[5]]) : null;
     let best = null, bestD = DOT_PX;
     for (const k of dotKeys(ed.doc, node.id)) {
-      if (Math.abs(k.time - animator.time) <= 1e-9) continue;
+      if (Math.abs(k.time - animator.time) <= SAME_TIME) continue;
       const [x, y] = worldToScreen(ed.camera, k.world), d = Math.hypot(x - s[0], y - s[1]);
       if (now && Math.hypot(x - now[0], y - now[1]) <= DOT_PX) continue;
       if (d <= bestD) { bestD = d; best = k; }

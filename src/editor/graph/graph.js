@@ -27,12 +27,11 @@
 // (autopan.js).
 import { h } from '../timeline/dom.js';
 import { lifetime } from '../lifetime.js';
-import { TRACK_TYPES } from '../timeline/header.js';
 import { tracksOfNode, CHANNEL_LABELS } from '../timeline/model.js';
 import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../doc/commands.js';
 import { setTrackType, trackById } from '../../doc/tracks.js';
 import { TRACK_CONTINUITY } from '../../doc/scene.js';
-import { continuityShort } from '../../splines/kinds.js';
+import { continuityShort, trackKind, TRACK_TYPE_OPTIONS } from '../../splines/kinds.js';
 import { screenToWorld } from '../camera.js';
 import { conversionMessage } from './conversion.js';
 import { GraphEditor, MARGINS } from './editor.js';
@@ -136,7 +135,7 @@ export function mountGraph(timeline, { editor, animator }) {
   const normBtn = button('Normalize', 'Normalize', 'Normalize: each curve scaled to -1..1, so channels of different units read side by side (as Blender); edits keep the real values', false);
   const interp = selectEl('Interpolation', 'Interpolation of the selected curve’s track');
   interp.append(h('option', { value: '', textContent: 'Interpolation', disabled: true }));
-  for (const [value, text] of TRACK_TYPES) interp.append(h('option', { value, textContent: text }));
+  for (const [value, text] of TRACK_TYPE_OPTIONS) interp.append(h('option', { value, textContent: text }));
   const cont = selectEl('Key continuity', 'What the two sides of the selected keys share');
   const timeField = numberField('Key time', 'Time', 's', 'Time of the selected key, in seconds (select one key)', tl.refuse);
   const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)', tl.refuse);
@@ -337,7 +336,7 @@ export function mountGraph(timeline, { editor, animator }) {
     if (!t || !type) return;
     let next;
     try { next = setTrackType(editor.doc, t.id, type); } catch (err) { editor.notify(`The type was not changed: ${err.message}.`, 'error'); sync(); return; }
-    const label = TRACK_TYPES.find(([v]) => v === type)?.[1] ?? type;
+    const label = trackKind(type)?.label ?? type;
     editor.apply(next, `Track type: ${label}`);
     const after = trackById(editor.doc, t.id);
     if (after && after.type === type) ged.notify(conversionMessage(c.name, t, after, label), 'info', { key: 'graph-type' });

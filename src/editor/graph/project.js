@@ -28,6 +28,7 @@
 import { TRACK_KINDS, TRACK_CONTINUITY, TRACK_SMOOTH } from '../../splines/kinds.js';
 import { valueAt } from '../../anim/tracks.js';
 import { toShown, toValue, sameNorm } from './normalize.js';
+import { clampHandles } from '../../doc/handles.js';
 
 const M = 1e9, MAX_TIME = 3600;
 const FORMAT = 'spline-studio', VERSION = 2;
@@ -114,32 +115,6 @@ const slopeOf = (rate, fallback) => {
   const s = dv / dt;
   return Number.isFinite(s) ? Math.max(-M, Math.min(M, s)) + 0 : fallback;
 };
-
-/** A bezier key's handle within [lo, hi] in time (and 1e9 in value), shortened along itself. */
-function clampHandle(k, h, lo, hi) {
-  if (h[0] >= lo && h[0] <= hi && Math.abs(h[1]) <= M) return h;
-  const dt = h[0] - k.time, dv = h[1] - k.value;
-  let s = 1, t = h[0];
-  if (h[0] > hi) { s = dt > 0 ? (hi - k.time) / dt : 0; t = hi; } else if (h[0] < lo) { s = dt < 0 ? (lo - k.time) / dt : 0; t = lo; }
-  let v = k.value + s * dv;
-  if (Math.abs(v) > M) { const lim = Math.sign(v) * M; s = (lim - k.value) / dv; v = lim; t = Math.min(hi, Math.max(lo, k.time + s * dt)); }
-  return [t + 0, v + 0];
-}
-
-/** Every bezier handle within its span; keys that need nothing are kept (the array too). */
-export function clampHandles(keys) {
-  const n = keys.length;
-  let out = keys;
-  for (let i = 0; i < n; i++) {
-    const k = keys[i];
-    const a = clampHandle(k, k.in, i > 0 ? keys[i - 1].time : -Infinity, k.time);
-    const b = clampHandle(k, k.out, k.time, i < n - 1 ? keys[i + 1].time : Infinity);
-    if (a === k.in && b === k.out) continue;
-    if (out === keys) out = keys.slice();
-    out[i] = { ...k, in: a, out: b };
-  }
-  return out;
-}
 
 const snapTime = (t, fps) => Math.round(t * fps) / fps + 0;
 const clampTime = (t) => Math.max(-MAX_TIME, Math.min(MAX_TIME, t)) + 0;

@@ -1,7 +1,8 @@
 // The speed graph (After Effects' "speed graph"): how fast a node's pivot moves in the world,
 // |d position / d time| in document units per second, from its world matrix at nearby times
 // (central differences; the parents' motion counts too). Pure, no DOM.
-import { worldMatrix, apply, trackFor } from '../../anim/index.js';
+import { worldMatrix, trackFor } from '../../anim/index.js';
+import { apply } from '../../anim/matrix.js';
 
 const H = 1e-4; // seconds either side of each sample
 

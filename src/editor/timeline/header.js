@@ -2,11 +2,11 @@
 // next key, End), Loop, Onion skin,
 // playback speed, the current time, Add key, Auto-key, the duration and fps of the animation,
 // and the type and easing of the selected track. sync(what) updates only what changed.
-import { setAnimationProps, setTrackType, setEasing, setTrackProps } from '../../doc/tracks.js';
+import { setAnimationProps, setTrackType, setEasing, setTrackProps, EASING_PRESETS } from '../../doc/tracks.js';
 import { h, icon, iconButton, setIcon, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { formatTime } from './timemap.js';
 import { durationMessage } from './pastend.js';
-import { TRACK_KINDS } from '../../splines/kinds.js';
+import { TRACK_TYPE_OPTIONS } from '../../splines/kinds.js';
 import { buildOnionSettings } from './onion-settings.js';
 import { mountOverflow } from '../panels/overflow.js';
 
@@ -14,9 +14,8 @@ import { mountOverflow } from '../panels/overflow.js';
 // shortest length worth animating (a file may hold a shorter one: restore() takes any above 0,
 // and the field then shows it in full). Frames per second: whole numbers from 1 to 240.
 export const MIN_DURATION = 0.01, MAX_DURATION = 3600, MIN_FPS = 1, MAX_FPS = 240;
-/** [type, label] of every track kind, in menu order. */
-export const TRACK_TYPES = TRACK_KINDS.map((k) => [k.type, k.label]);
-export const EASINGS = [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']];
+/** [id, label] of the easing presets (doc/tracks.js), in menu order. */
+const EASINGS = EASING_PRESETS.map((e) => [e.id, e.label]);
 /** [value, label] of the track's value before its first key and after its last (Blender's extrapolation, After Effects' loopOut types). */
 export const EXTRAPOLATION_OPTIONS = [['hold', 'Hold'], ['loop', 'Loop'], ['pingpong', 'Ping-pong']];
 // Catmull-Rom and B-spline tracks (issue 16): knots at the key times (smooth in time) or uniform
@@ -60,7 +59,7 @@ export function buildHeader(ctx) {
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
   const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key (N): changes to a node make keys at the playhead' });
   const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
-  const type = select('Track type', [['', 'Track type'], ...TRACK_TYPES], 'Interpolation of the selected track');
+  const type = select('Track type', [['', 'Track type'], ...TRACK_TYPE_OPTIONS], 'Interpolation of the selected track');
   type.options[0].disabled = true;
   const easing = select('Easing', [['', 'Easing…'], ...EASINGS], '');
   easing.options[0].disabled = true;

@@ -2,10 +2,13 @@
 // timeline's rows (a node, then its tracks when open), the key diamonds of a row, hit testing of
 // diamonds and boxes, and key references after a move. No DOM.
 
-/** Keys closer in time than this share a diamond on a node's row (as the doc commands do). */
-export const SAME_TIME = 1e-9;
+import { CHANNELS } from '../../doc/scene.js';
+import { SAME_TIME } from '../../doc/tracks.js';
 
-const CHANNEL_ORDER = ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path'];
+/** Keys closer in time than SAME_TIME share a diamond on a node's row (as the doc commands do). */
+export { SAME_TIME };
+
+/** What the timeline calls each channel of the document (doc/scene.js CHANNELS), in its order. */
 export const CHANNEL_LABELS = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation',
   'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path', shape: 'Shape',
@@ -68,7 +71,7 @@ export function canParent(doc, id, parentId) {
 /** A node's tracks in channel order. */
 export function tracksOfNode(doc, nodeId) {
   const tracks = (doc?.animation?.tracks ?? []).filter((t) => t.node === nodeId);
-  return tracks.sort((a, b) => CHANNEL_ORDER.indexOf(a.channel) - CHANNEL_ORDER.indexOf(b.channel));
+  return tracks.sort((a, b) => CHANNELS.indexOf(a.channel) - CHANNELS.indexOf(b.channel));
 }
 
 /** Curve id -> its shape track (issue 17: a track of a curve's shape names the curve, not a node). */

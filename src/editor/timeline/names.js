@@ -4,9 +4,9 @@
 // id and only touched when what they show changed, so focus survives a re-render. Names via textContent.
 import { h, icon } from './dom.js';
 import { CHANNEL_LABELS, indentOf } from './model.js';
-import { TRACK_TYPES } from './header.js';
+import { TRACK_TYPE_OPTIONS } from '../../splines/kinds.js';
 
-const TYPE_LABEL = Object.fromEntries(TRACK_TYPES);
+const TYPE_LABEL = Object.fromEntries(TRACK_TYPE_OPTIONS);
 
 /**
  * ctx: { onSelectNode(id), onSelectTrack(track), onSelectCurve(row), onKeyShape(curveId), onToggle(nodeId) }.

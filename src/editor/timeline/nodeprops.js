@@ -6,14 +6,13 @@
 // rebuilt or overwritten. Enter or blur commits, Esc restores, arrows step, bad input is refused.
 // Below them, the Path part (pathprops.js): Follow path and its settings.
 import { setNodeProps, subtreeIds } from '../../doc/nodes.js';
-import { setKey, removeKeys } from '../../doc/tracks.js';
+import { setKey, removeKeys, SAME_TIME } from '../../doc/tracks.js';
 import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { nodeTree, indentOf, CHANNEL_LABELS } from './model.js';
 import { buildPathProps } from './pathprops.js';
 import { digitsFor, POSITION_DIGITS } from '../numbers.js';
 
-const SAME_TIME = 1e-9;
 // [label, kind, key, component, step]
 const FIELDS = [
   ['Position x', 'channel', 'translate.x', -1, 1], ['Position y', 'channel', 'translate.y', -1, 1],

@@ -4,6 +4,8 @@ import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { poseAt, motionPath, worldMatrix, trackFor, channelValue, keyTimes, pathPoint, CHANNELS } from '../../../src/anim/pose.js';
 import * as anim from '../../../src/anim/index.js';
+import { apply } from '../../../src/anim/matrix.js';
+import { CHANNELS as DOC_CHANNELS } from '../../../src/doc/scene.js';
 import { segmentLength, length, nearest, tangentAt, segmentCount, locate } from '../../../src/splines/index.js';
 import { approx, deepFreeze, makeCurve } from '../helpers.js';
 
@@ -52,17 +54,17 @@ describe('pose: world matrices of a hierarchy', () => {
   test('transform points as worked by hand', () => {
     const pose = poseAt(hierarchy(), 1);
     // Root at 1 s (rotate 90): (1, 0) -> scale (2, 0) -> turn (x, y) -> (-y, x): (0, 2) -> (100, 52).
-    approx(anim.apply(pose.root.matrix, [1, 0]), [100, 52], 1e-12);
+    approx(apply(pose.root.matrix, [1, 0]), [100, 52], 1e-12);
     // The child's pivot (10, 0) sits at translate + pivot = (15, 0) in root space -> (30, 0) ->
     // (0, 30) -> (100, 80).
-    approx(anim.apply(pose.child.matrix, [10, 0]), [100, 80], 1e-12);
+    approx(apply(pose.child.matrix, [10, 0]), [100, 80], 1e-12);
     // (11, 0) is (1, 0) from the pivot; turned 180: (-1, 0), so (9, 0), plus (5, 0): (14, 0) in
     // root space -> (28, 0) -> (0, 28) -> (100, 78).
-    approx(anim.apply(pose.child.matrix, [11, 0]), [100, 78], 1e-12);
+    approx(apply(pose.child.matrix, [11, 0]), [100, 78], 1e-12);
     // Grandchild (0, 2): (0, 1) from its pivot, mirrored to (0, -1), back at the pivot: (0, 0),
     // plus (0, 3): (0, 3) in the child. There: (-10, 3) from the child's pivot, turned 180:
     // (10, -3), so (20, -3), plus (5, 0): (25, -3) in the root -> (50, -6) -> (6, 50) -> (106, 100).
-    approx(anim.apply(pose.grand.matrix, [0, 2]), [106, 100], 1e-12);
+    approx(apply(pose.grand.matrix, [0, 2]), [106, 100], 1e-12);
   });
   test('channel values are reported as evaluated', () => {
     const pose = poseAt(hierarchy(), 0.5);
@@ -171,7 +173,7 @@ describe('pose: path tracks', () => {
       const pose = poseAt(doc, time);
       // Fraction time / 2 of a length-100 line: the pivot at (50 time, 0); translate = that - pivot.
       approx(pose.n.translate, [50 * time - 5, -5], 1e-9, `translate at ${time}`);
-      approx(anim.apply(pose.n.matrix, [5, 5]), [50 * time, 0], 1e-9, `pivot at ${time}`);
+      approx(apply(pose.n.matrix, [5, 5]), [50 * time, 0], 1e-9, `pivot at ${time}`);
       assert.equal(pose.n.rotate, 10);
     }
   });
@@ -185,13 +187,13 @@ describe('pose: path tracks', () => {
   });
   test('equal times cover equal arc lengths on a curved path (to 1e-9 of the length)', () => {
     const doc = pathDoc(arc), L = length(arc), N = 20;
-    const s = Array.from({ length: N + 1 }, (_, k) => lengthTo(arc, anim.apply(poseAt(doc, (2 * k) / N).n.matrix, [5, 5])));
+    const s = Array.from({ length: N + 1 }, (_, k) => lengthTo(arc, apply(poseAt(doc, (2 * k) / N).n.matrix, [5, 5])));
     for (let k = 0; k <= N; k++) approx(s[k], (L * k) / N, { abs: 1e-9 * L }, `arc length at frame ${k}`);
   });
   test('orient adds the tangent\'s angle (atan2, y down) to rotate', () => {
     const doc = pathDoc(arc, { orient: true });
     for (const time of [0.2, 0.9, 1.5]) {
-      const pose = poseAt(doc, time), q = anim.apply(pose.n.matrix, [5, 5]);
+      const pose = poseAt(doc, time), q = apply(pose.n.matrix, [5, 5]);
       const [dx, dy] = tangentAt(arc, nearest(arc, q).u);
       approx(pose.n.rotate, 10 + (Math.atan2(dy, dx) * 180) / Math.PI, 1e-7, `rotate at ${time}`);
       // The direction of travel, by finite differences of the position.
@@ -235,7 +237,7 @@ describe('pose: path tracks', () => {
     const pose = poseAt(withParent, 1);
     approx(pose.n.translate, [45, -5], 1e-9);
     // The path's point (50, 0) in the parent, turned 90 and moved by (0, 100): (0, 150).
-    approx(anim.apply(pose.n.matrix, [5, 5]), [0, 150], 1e-9);
+    approx(apply(pose.n.matrix, [5, 5]), [0, 150], 1e-9);
   });
 });
 
@@ -248,7 +250,7 @@ describe('pose: motion paths', () => {
     // Frame i at time i / 5: pivot (2, 0) + translate (0, 30 t), then + (10, 0): (12, 6 i), rotation aside.
     path.forEach((p, i) => approx(p, [12, 6 * Math.min(i, 5)], 1e-12, `frame ${i}`));
     const pose = poseAt(doc, 0.6);
-    approx(path[3], anim.apply(pose.n.matrix, [2, 0]), 1e-12);
+    approx(path[3], apply(pose.n.matrix, [2, 0]), 1e-12);
     assert.deepEqual(motionPath(doc, 'nobody'), []);
   });
 });
@@ -284,9 +286,10 @@ describe('pose: channel helpers', () => {
     assert.deepEqual(keyTimes(doc, 'n'), [0, 0.5, 1, 2, 3]);
     assert.deepEqual(keyTimes(doc, 'm'), []);
   });
-  test('index.js exports the contract', () => {
-    for (const name of ['valueAt', 'poseAt', 'motionPath', 'trackFor', 'channelValue', 'keyTimes', 'CHANNELS',
-      'identity', 'multiply', 'invert', 'apply', 'translate', 'rotate', 'scale']) assert.ok(name in anim, name);
+  test('index.js exports the contract: evaluation only (the matrices are matrix.js\'s), the document\'s channels', () => {
+    assert.deepEqual(Object.keys(anim).sort(), ['CHANNELS', 'channelValue', 'extrapolateTime', 'keyTimes', 'motionPath', 'pathPoint', 'poseAt', 'trackFor', 'valueAt', 'worldMatrix']);
+    assert.equal(anim.CHANNELS, DOC_CHANNELS, 'one channel list: the document\'s (doc/scene.js)');
+    assert.equal(CHANNELS, DOC_CHANNELS);
   });
 });
 

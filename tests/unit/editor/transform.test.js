@@ -10,7 +10,8 @@ import { Animator } from '../../../src/editor/animator/animator.js';
 import { createTransformTool, gizmoOf, gizmoHit, dragValues } from '../../../src/editor/tools/transform.js';
 import { checkAnimation } from '../../../src/doc/scene.js';
 import { restore } from '../../../src/doc/restore.js';
-import { poseAt, apply } from '../../../src/anim/index.js';
+import { poseAt } from '../../../src/anim/index.js';
+import { apply } from '../../../src/anim/matrix.js';
 import { approx } from '../helpers.js';
 
 const square = (id, x, y, s) => ({

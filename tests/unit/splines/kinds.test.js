@@ -16,7 +16,7 @@ import { restore, DocumentError, CONTINUITY, DEFAULT_CONTINUITY, CURVE_TYPES as 
 import { TRACK_TYPES as SCENE_TYPES, TRACK_CONTINUITY as SCENE_CONTINUITY, DEFAULT_TRACK_CONTINUITY } from '../../../src/doc/scene.js';
 import { documentKey } from '../../../src/doc/document.js';
 import { continuityOptions as toolbarOptions, CONTINUITY_LABELS } from '../../../src/editor/panels/toolbar.js';
-import { TRACK_TYPES as HEADER_TYPES } from '../../../src/editor/timeline/header.js';
+import { TRACK_TYPE_OPTIONS } from '../../../src/splines/kinds.js';
 import { CURVE_TYPE as GRAPH_CURVE_TYPE } from '../../../src/editor/graph/project.js';
 import { valueAt } from '../../../src/anim/tracks.js';
 
@@ -195,7 +195,7 @@ describe('kinds: the other consumers agree', () => {
     assert.deepEqual(CONTINUITY_LABELS, { C0: 'Corner (C0)', G1: 'Aligned (G1)', C1: 'Matching derivatives (C1)', G2: 'Curvature (G2)' });
   });
   test('the timeline\'s track menu and the graph editor\'s names are the table\'s', () => {
-    assert.deepEqual(HEADER_TYPES, TRACK_KINDS.map((k) => [k.type, k.label]));
+    assert.deepEqual(TRACK_TYPE_OPTIONS, TRACK_KINDS.map((k) => [k.type, k.label]));
     assert.equal(continuityShort('catmull-rom', 'C1'), 'Smooth');
     assert.equal(continuityShort('bspline', 'C2'), 'Smooth');
     assert.equal(continuityShort('bezier', 'C1'), 'Matching derivatives');

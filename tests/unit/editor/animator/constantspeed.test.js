@@ -4,7 +4,8 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { restore } from '../../../../src/doc/restore.js';
-import { poseAt, apply } from '../../../../src/anim/index.js';
+import { poseAt } from '../../../../src/anim/index.js';
+import { apply } from '../../../../src/anim/matrix.js';
 import { nearest } from '../../../../src/splines/index.js';
 import { constantSpeed } from '../../../../src/editor/animator/constantspeed.js';
 import { rng, between } from '../../helpers.js';
