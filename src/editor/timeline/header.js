@@ -53,7 +53,7 @@ export function buildHeader(ctx) {
   const prevKey = iconButton('Previous key', 'prevKey', { title: 'Previous key of the selected node ([)' });
   const nextKey = iconButton('Next key', 'nextKey', { title: 'Next key of the selected node (])' });
   const onion = iconButton('Onion skin', 'onion', { title: 'Onion skin: ghosts of earlier (red) and later (green) frames under the current one (O)' });
-  const onionMore = buildOnionSettings({ animator }); // frames before, after, step
+  const onionMore = buildOnionSettings({ animator, refuse: ctx.refuse }); // frames before, after, step
   const speed = select('Playback speed', [['0.25', '0.25×'], ['0.5', '0.5×'], ['1', '1×'], ['2', '2×']], 'Playback speed');
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });

@@ -49,7 +49,7 @@ function caret() {
  * (default: this browser's localStorage, when there is one). The caller puts button and panel
  * next to the Onion skin toggle.
  */
-export function buildOnionSettings({ animator, storage = browserStorage() }) {
+export function buildOnionSettings({ animator, refuse, storage = browserStorage() }) {
   const button = h('button', { type: 'button', className: 'ui-btn onion-more', title: 'Onion skin settings: frames before and after, and their step' });
   button.setAttribute('aria-label', 'Onion settings');
   button.setAttribute('aria-haspopup', 'dialog');
@@ -79,7 +79,7 @@ export function buildOnionSettings({ animator, storage = browserStorage() }) {
       if (error) {
         if (!final) return; // half typed: wait for the whole value
         input.setAttribute('aria-invalid', 'true');
-        input.dispatchEvent(new CustomEvent('tl-refused', { bubbles: true, detail: `${error}; it stays ${animator.onion[key]}.` }));
+        refuse(`${error}; it stays ${animator.onion[key]}.`);
         input.value = String(animator.onion[key]);
         return;
       }
