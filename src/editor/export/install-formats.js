@@ -11,6 +11,7 @@
 // document. As the video export does, it draws a snapshot of the document taken when it starts,
 // pauses playback meanwhile, and never changes the document.
 //   installFormatExports(editor, { animator, toasts, renderer? })
+import { actionsSince } from '../lifetime.js';
 import { sharedExportDialog } from './dialog.js';
 import { download } from '../files.js';
 import { exportFileName, fileStem } from '../files-plan.js';
@@ -45,6 +46,7 @@ const DITHERS = [
 const stemOf = (doc) => fileStem(documentName(doc));
 
 export function installFormatExports(editor, { animator, toasts, renderer = null } = {}) {
+  const before = new Map(editor.actions);
   const ui = sharedExportDialog(document.body);
   const say = (text, level = 'info', options) => (toasts ? toasts.show(text, level, options) : editor.notify(text, level));
   const remembered = {}; // per format: the last { scale, fps, dither }
@@ -179,5 +181,6 @@ export function installFormatExports(editor, { animator, toasts, renderer = null
   editor.defineAction('export.apng', () => run('apng'));
   editor.defineAction('export.sprites', () => run('sprites'));
   editor.defineAction('export.dotlottie', () => exportLottieZip());
-  return { run, get running() { return running; }, dialog: ui.dialog };
+  const undefine = actionsSince(editor, before);
+  return { run, get running() { return running; }, dialog: ui.dialog, dispose() { running?.controller?.abort(); undefine(); } };
 }

@@ -32,6 +32,5 @@ export function installWebPageExport(editor, { toasts } = {}) {
       say(`The web page could not be exported: ${err.message}. The document is unchanged.`, 'error');
     }
   });
-  life.add(actionsSince(editor, before));
-  return { dispose: life.dispose };
+  return { dispose: actionsSince(editor, before) };
 }

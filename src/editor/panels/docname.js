@@ -73,7 +73,8 @@ export function mountDocName(toolbar, editor) {
     else if (e.key === 'Escape') { e.preventDefault(); end(false); }
   });
   input.addEventListener('blur', () => end(true));
-  editor.on((what) => { if (what.doc) show(); });
+  const off = editor.on((what) => { if (what.doc) show(); });
   show();
-  return { button, input, rename: start };
+  // The name's own elements go with it; the toolbar outlives it.
+  return { button, input, rename: start, dispose() { off(); button.remove(); input.remove(); } };
 }
