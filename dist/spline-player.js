@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 2c0856691bb02f47 */
+/*! Spline Studio player 0.1.0 MIT, sources aa08d081c36f026a */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -38,6 +38,7 @@ var CURVE_CONTINUITY = table(CURVE_KINDS, (k) => k.continuityIds);
 var TRACK_CONTINUITY = table(TRACK_KINDS, (k) => k.continuityIds);
 var CURVE_SMOOTH = table(CURVE_KINDS, (k) => k.smooth);
 var TRACK_SMOOTH = table(TRACK_KINDS, (k) => k.smooth);
+var TRACK_TYPE_OPTIONS = Object.freeze(TRACK_KINDS.map((k) => Object.freeze([k.type, k.label])));
 
 // src/splines/parameterization.js
 var PARAMETERIZATIONS = Object.freeze(["uniform", "centripetal", "chordal"]);
@@ -155,6 +156,31 @@ function quote(v) {
 }
 function list(values) {
   return values.map((v) => JSON.stringify(v)).join(", ");
+}
+function readIds(items, path, prefix, noun = "") {
+  const n = items.length;
+  const ids = /* @__PURE__ */ new Set(), given = new Array(n);
+  for (let i = 0; i < n; i++) {
+    const item = items[i];
+    if (!isRecord(item)) fail(`${path}[${i}]`, "expected an object");
+    const id = given[i] = own(item, "id");
+    if (id === void 0) continue;
+    if (typeof id !== "string" || id.length === 0) fail(`${path}[${i}].id`, "expected a non-empty string");
+    if (id.length > LIMITS.maxIdLength) fail(`${path}[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
+    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun ? `${noun} ` : ""}id ${quote(id)}`);
+    ids.add(id);
+  }
+  const out = new Array(n);
+  let next = 1;
+  for (let i = 0; i < n; i++) {
+    let id = given[i];
+    if (id === void 0) {
+      while (ids.has(`${prefix}${next}`)) next++;
+      ids.add(id = `${prefix}${next}`);
+    }
+    out[i] = id;
+  }
+  return out;
 }
 
 // src/doc/readstyle.js
@@ -313,31 +339,6 @@ function readSize(v, path, fallback) {
   if (v === void 0) return fallback;
   if (!Number.isInteger(v) || v < 1 || v > LIMITS.maxSceneSize) fail(path, `expected an integer from 1 to ${LIMITS.maxSceneSize}`);
   return v;
-}
-function readIds(items, path, prefix, noun) {
-  const n = items.length;
-  const ids = /* @__PURE__ */ new Set(), given = new Array(n);
-  for (let i = 0; i < n; i++) {
-    const item = items[i];
-    if (!isRecord(item)) fail(`${path}[${i}]`, "expected an object");
-    const id = given[i] = own(item, "id");
-    if (id === void 0) continue;
-    if (typeof id !== "string" || id.length === 0) fail(`${path}[${i}].id`, "expected a non-empty string");
-    if (id.length > LIMITS.maxIdLength) fail(`${path}[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`${path}[${i}].id`, `duplicate ${noun} id ${quote(id)}`);
-    ids.add(id);
-  }
-  const out = new Array(n);
-  let next = 1;
-  for (let i = 0; i < n; i++) {
-    let id = given[i];
-    if (id === void 0) {
-      while (ids.has(`${prefix}${next}`)) next++;
-      ids.add(id = `${prefix}${next}`);
-    }
-    out[i] = id;
-  }
-  return out;
 }
 function readList(v, path, limit, noun) {
   if (v === void 0) return [];
@@ -680,25 +681,10 @@ function readCurves(list2) {
   if (!Array.isArray(list2)) fail("curves", "expected an array");
   const n = list2.length;
   if (n > LIMITS.maxCurves) fail("curves", `${n} curves, more than the limit of ${LIMITS.maxCurves}`);
-  const ids = /* @__PURE__ */ new Set(), given = new Array(n);
-  for (let i = 0; i < n; i++) {
-    const c = list2[i];
-    if (!isRecord(c)) fail(`curves[${i}]`, "expected an object");
-    const id = given[i] = own(c, "id");
-    if (id === void 0) continue;
-    if (typeof id !== "string" || id.length === 0) fail(`curves[${i}].id`, "expected a non-empty string");
-    if (id.length > LIMITS.maxIdLength) fail(`curves[${i}].id`, `longer than ${LIMITS.maxIdLength} characters`);
-    if (ids.has(id)) fail(`curves[${i}].id`, `duplicate id ${quote(id)}`);
-    ids.add(id);
-  }
+  const ids = readIds(list2, "curves", "c");
   const out = new Array(n);
-  let next = 1;
   for (let i = 0; i < n; i++) {
-    let id = given[i];
-    if (id === void 0) {
-      while (ids.has(`c${next}`)) next++;
-      ids.add(id = `c${next}`);
-    }
+    const id = ids[i];
     try {
       out[i] = readCurve(list2[i], id, i);
     } catch (error) {
@@ -1210,8 +1196,7 @@ function tangentAt(curve, u, out) {
 var curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;
 
 // src/anim/pose.js
-var CHANNELS2 = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path"]);
-var SLOT = Object.freeze(Object.fromEntries(CHANNELS2.map((c, i) => [c, i])));
+var SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
 var PATH = SLOT.path;
 var sceneCache = /* @__PURE__ */ new WeakMap();
 var trackCache = /* @__PURE__ */ new WeakMap();
@@ -1265,7 +1250,7 @@ function tracksOf(doc) {
     if (slot === void 0) continue;
     let slots = t.get(track.node);
     if (!slots) {
-      slots = new Array(CHANNELS2.length).fill(null);
+      slots = new Array(CHANNELS.length).fill(null);
       t.set(track.node, slots);
     }
     if (!slots[slot]) slots[slot] = track;
@@ -1398,26 +1383,44 @@ function nodesByCurve(doc) {
   return map;
 }
 
-// src/anim/frame.js
-var IDENTITY2 = [1, 0, 0, 1, 0, 0];
-function frameOf(doc, pose, view, { background = null, skip = null, time = poseTime(pose) } = {}) {
+// src/anim/paint-order.js
+var painted = (c) => !c.hidden && c.keys.length >= 2;
+var orders = /* @__PURE__ */ new WeakMap();
+function paintOrder(doc) {
+  let items = orders.get(doc);
+  if (items) return items;
   const nodeOf = nodesByCurve(doc);
-  const at = (c) => curveAt(doc, c, time);
   const byId = new Map(doc.curves.map((c) => [c.id, c]));
-  const items = [], placed = /* @__PURE__ */ new Set();
+  const placed = /* @__PURE__ */ new Set();
+  items = [];
   for (const c of doc.curves) {
     const node = nodeOf.get(c.id);
     if (!node) {
-      if (c.hidden) continue;
-      items.push(withSkip({ id: c.id, curves: [at(c)], fillRule: null, matrix: IDENTITY2, alpha: 1 }, skip));
+      if (painted(c)) items.push({ node: null, curves: [c] });
       continue;
     }
     if (placed.has(node.id)) continue;
     placed.add(node.id);
+    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && painted(x));
+    if (curves.length) items.push({ node, curves });
+  }
+  orders.set(doc, items);
+  return items;
+}
+
+// src/anim/frame.js
+var IDENTITY2 = [1, 0, 0, 1, 0, 0];
+function frameOf(doc, pose, view, { background = null, skip = null, time = poseTime(pose) } = {}) {
+  const at = (c) => curveAt(doc, c, time);
+  const items = [];
+  for (const entry of paintOrder(doc)) {
+    const node = entry.node, curves = entry.curves.map(at);
+    if (!node) {
+      items.push(withSkip({ id: curves[0].id, curves, fillRule: null, matrix: IDENTITY2, alpha: 1 }, skip));
+      continue;
+    }
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
-    const curves = node.shape.curves.map((id) => byId.get(id)).filter((x) => x && !x.hidden).map(at);
-    if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY2, alpha: p?.alpha ?? 1 }, skip));
   }
   return { view, background, items };

@@ -8,6 +8,7 @@
 //   shape.morphTo [{ targetId }]   start the pick (or morph to targetId at once)
 //   shape.morphDone                hide the markers
 //   shape.morphStart (i [, curveId]) start the end outline at its key i
+import { lifetime, actionsSince } from '../lifetime.js';
 import { morphCurve, morphNode } from '../../doc/morph.js';
 import { setShapeKey, shapeTrackFor } from '../../doc/shapekeys.js';
 import { startAt } from '../../splines/restart.js';
@@ -24,6 +25,7 @@ const GRAB_PX = 9; // grab radius of marker 1, CSS pixels
 const SOURCE = '#2563eb', TARGET = '#ea580c';
 
 export function installMorph(editor, animator, { duration = 1 } = {}) {
+  const life = lifetime(), before = new Map(editor.actions);
   const pick = createPickCurve({ id: 'pickMorph' });
   editor.addTool(pick.tool);
   let session = null; // { curves: [{ id, t0, t1, cut }], target: name } while markers show
@@ -127,10 +129,10 @@ export function installMorph(editor, animator, { duration = 1 } = {}) {
     if (!entry) return;
     editor.apply(restarted(editor.doc, entry, i), 'Move morph start');
   });
-  editor.on((what) => {
+  life.add(editor.on((what) => {
     if (what.loaded) { if (pick.picking) pick.cancel(editor); done(); return; }
     if (session && what.doc && !what.preview && session.curves.every((c) => !ends(c))) done();
-  });
+  }));
 
   // --- the markers and the drag of marker 1 -----------------------------------------------------
   const screenOf = (curveId, p) => worldToScreen(editor.camera, applyAffine(matrix(curveId), p));
@@ -232,8 +234,11 @@ export function installMorph(editor, animator, { duration = 1 } = {}) {
   function finish(ed) { dragging = null; setCursor(ed, null); ed.emit({ overlay: true }); return 'idle'; }
   editor.addGrabber(grabber);
   editor.overlays.push(draw);
+  life.add(() => { const i = editor.overlays.indexOf(draw); if (i >= 0) editor.overlays.splice(i, 1); });
+  life.add(actionsSince(editor, before));
 
   return {
+    dispose: life.dispose,
     get session() { return session; },
     get picking() { return pick.picking; },
     on(fn) { listeners.add(fn); return () => listeners.delete(fn); },

@@ -7,6 +7,7 @@
 // Morph to... is morphing.js's. Auto-key does not start shape keys (drawing with it on would key
 // every stroke, as Blender keys no shapes in edit mode); Key shape does, and once a curve has
 // them every edit at the playhead is keyed, with a notice the first time at each new time.
+import { lifetime, actionsSince } from '../lifetime.js';
 import { createShapeView } from './shapeview.js';
 import { setShapeKey, removeShapeTrack, shapeTrackFor } from '../../doc/shapekeys.js';
 import { hasShapeTracks, curveAt } from '../../anim/shapes.js';
@@ -15,12 +16,14 @@ const at = (t) => `${Number(t.toFixed(2))} s`;
 const quote = (s) => `“${String(s).slice(0, 60)}”`;
 
 export function installShapeKeys(editor, animator) {
+  const life = lifetime(), before = new Map(editor.actions);
   const view = createShapeView(() => animator.time);
   editor.setDocView(view);
+  life.add(() => editor.setDocView(null));
   const storeDoc = () => editor.draft ?? editor.history.present;
   // The playhead moved: the keyed curves are shown where they are now.
-  animator.on((what) => { if (what.time && hasShapeTracks(storeDoc())) editor.refreshView(); });
-  editor.on((what) => {
+  life.add(animator.on((what) => { if (what.time && hasShapeTracks(storeDoc())) editor.refreshView(); }));
+  life.add(editor.on((what) => {
     if (what.cancelled) { view.forget(); return; }
     if (!what.doc || what.preview || what.external) return;
     const w = view.takeWrites();
@@ -28,7 +31,7 @@ export function installShapeKeys(editor, animator) {
       const names = w.names.map(quote).join(', ');
       editor.notify(`Shape key added at ${at(w.time)} to ${names}: a curve with shape keys is keyed where it is edited, as any animated channel is. Undo takes it back; Remove shape keys keeps one shape.`, 'info', { key: 'shape-key' });
     }
-  });
+  }));
 
   const target = (curveId) => {
     const id = curveId ?? editor.selection.curveId ?? (editor.selection.curves?.length === 1 ? editor.selection.curves[0] : null);
@@ -67,5 +70,6 @@ export function installShapeKeys(editor, animator) {
 
   editor.defineAction('shape.key', (curveId) => keyShape(curveId));
   editor.defineAction('shape.remove', (curveId) => removeShapeKeys(curveId));
-  return { view, keyShape, removeShapeKeys, trackOf: (id) => shapeTrackFor(editor.doc, id) };
+  life.add(actionsSince(editor, before));
+  return { view, keyShape, removeShapeKeys, trackOf: (id) => shapeTrackFor(editor.doc, id), dispose: life.dispose };
 }

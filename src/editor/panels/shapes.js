@@ -58,7 +58,7 @@ export function mountShapePanel(section, editor, { morph }) {
     markerRow.hidden = !s;
     if (s) markers.textContent = `Numbered markers: blue on the curve at the morph's start, orange on “${s.target}” at its end. Drag orange 1 to start the outline elsewhere.`;
   }
-  editor.on((what) => { if (!what.preview && (what.doc || what.selection || what.node || what.tool || what.picking)) sync(); });
-  morph.on(sync);
+  const offs = [editor.on((what) => { if (!what.preview && (what.doc || what.selection || what.node || what.tool || what.picking)) sync(); }), morph.on(sync)];
   sync();
+  return { dispose() { for (const off of offs) off(); } };
 }
