@@ -15,11 +15,14 @@ import { Animator } from '../../src/editor/animator/animator.js';
 import { Editor } from '../../src/editor/editor.js';
 import { restore } from '../../src/doc/restore.js';
 import { checkAnimation } from '../../src/doc/scene.js';
+import { CURVE_CHANNELS } from '../../src/doc/readshapes.js';
 
 test('the channel list is the document\'s; the timeline names and the graph colours each channel, and nothing else', () => {
   assert.equal(POSE_CHANNELS, CHANNELS);
-  assert.deepEqual(Object.keys(CHANNEL_LABELS).sort(), [...CHANNELS].sort());
-  assert.deepEqual(Object.keys(CHANNEL_COLORS).sort(), [...CHANNELS].sort());
+  // A node's channels and a curve's (shape keys: readshapes.js), each named and coloured once.
+  const all = [...CHANNELS, ...CURVE_CHANNELS].sort();
+  assert.deepEqual(Object.keys(CHANNEL_LABELS).sort(), all);
+  assert.deepEqual(Object.keys(CHANNEL_COLORS).sort(), all);
   // The timeline lists a node's tracks in the channel order.
   const doc = restore({
     format: 'spline-studio', version: 2, curves: [],

@@ -36,7 +36,7 @@ const FORMAT = 'spline-studio', VERSION = 2;
 /** A colour per channel (x red, y green, as in Blender). */
 export const CHANNEL_COLORS = Object.freeze({
   'translate.x': '#dc2626', 'translate.y': '#16a34a', rotate: '#2563eb', 'scale.x': '#ea580c',
-  'scale.y': '#0d9488', opacity: '#7c3aed', path: '#b45309',
+  'scale.y': '#0d9488', opacity: '#7c3aed', path: '#b45309', shape: '#db2777',
 });
 export const SPEED_COLOR = '#db2777';
 
