@@ -58,6 +58,8 @@ export function buildHeader(ctx) {
   const time = h('span', { className: 'tl-time', title: 'Current time' });
   const addKey = iconButton('Add key', 'key', { text: 'Key', title: 'Key the selected node’s animated channels and those away from rest at the playhead (K); Shift+click or Shift+K keys every channel' });
   const autoKey = iconButton('Auto-key', 'record', { className: 'autokey', text: 'Auto-key', title: 'Auto-key (N): changes to a node make keys at the playhead' });
+  const duration = numberField('Duration', 's', `Length of the animation in seconds (${MIN_DURATION} to ${MAX_DURATION})`, ctx.refuse);
+  const fps = numberField('Frames per second', 'fps', `Frames per second (a whole number from ${MIN_FPS} to ${MAX_FPS})`, ctx.refuse);
   const durationText = h('span', { className: 'tl-caption', textContent: 'Duration' });
   const type = select('Track type', [['', 'Track type'], ...TRACK_TYPE_OPTIONS], 'Interpolation of the selected track');
   type.options[0].disabled = true;
