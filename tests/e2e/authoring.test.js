@@ -19,6 +19,8 @@ const square = (id, x, y, s = 60, name = id) => ({
 });
 
 async function openExample(page, name) {
+  // In a small window the Examples menu is in the toolbar's More menu: open it first, as a person does.
+  if (!(await page.locator('#examples').isVisible())) await page.getByRole('button', { name: 'More', exact: true }).click();
   await page.selectOption('#examples', name);
   await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
   await page.evaluate(() => { window.app.pause(); for (const t of document.querySelectorAll('.toast')) t.remove(); });
