@@ -164,7 +164,7 @@ async function checkImport(label, name, text, mime, stats) {
 }
 
 async function sane(label) {
-  const r = await page.evaluate(() => ({ injected: window.__injected ?? null, polluted: ({}).polluted ?? null, nodes: document.querySelectorAll('foreignObject, script:not([type=module]), svg image, svg use').length }));
+  const r = await page.evaluate(() => ({ injected: window.__injected ?? null, polluted: ({}).polluted ?? null, nodes: document.querySelectorAll('foreignObject, body script, svg image, svg use').length // the page's own scripts are in its head }));
   assert.deepEqual(r, { injected: null, polluted: null, nodes: 0 }, `${label}: nothing ran, nothing polluted, no imported markup in the page`);
   const outside = requests.filter((u) => !u.startsWith(env.url) || !/\/(src|examples)\//.test(new URL(u).pathname));
   assert.deepEqual(outside, [], `${label}: requests left the page`);

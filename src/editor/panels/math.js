@@ -71,8 +71,11 @@ export function mountMathPanel(root, ed) {
 
   function update() {
     const show = !!ed.options.math;
+    const opened = show && root.hidden;
     if (root.hidden === show) root.hidden = !show;
     if (!show) return;
+    // Turned on: the panel scrolls to it (below the inspector's rows it may start out of view).
+    if (opened) queueMicrotask(() => root.scrollIntoView({ block: 'nearest' }));
     const seg = mathSegment(ed);
     if (!seg) { setMode('hint'); last = { curve: null, index: -1, t: NaN, basis: null, g: null, head: '' }; return; }
     setMode('segment');
