@@ -164,7 +164,8 @@ async function checkImport(label, name, text, mime, stats) {
 }
 
 async function sane(label) {
-  const r = await page.evaluate(() => ({ injected: window.__injected ?? null, polluted: ({}).polluted ?? null, nodes: document.querySelectorAll('foreignObject, body script, svg image, svg use').length // the page's own scripts are in its head }));
+  // Scripts in the body only: the page's own start guard is a classic script in its head.
+  const r = await page.evaluate(() => ({ injected: window.__injected ?? null, polluted: ({}).polluted ?? null, nodes: document.querySelectorAll('foreignObject, body script, svg image, svg use').length }));
   assert.deepEqual(r, { injected: null, polluted: null, nodes: 0 }, `${label}: nothing ran, nothing polluted, no imported markup in the page`);
   const outside = requests.filter((u) => !u.startsWith(env.url) || !/\/(src|examples)\//.test(new URL(u).pathname));
   assert.deepEqual(outside, [], `${label}: requests left the page`);
