@@ -36,7 +36,11 @@ const ms = (x) => x.toFixed(1).padStart(6);
 // The served folder: both players, every animated example and its Lottie export, the pages.
 async function stage() {
   const root = await mkdtemp(join(tmpdir(), 'player-bench-'));
-  await copyFile(at('../dist/spline-player.min.js'), join(root, 'spline-player.min.js'));
+  // The player and the files it loads from next to itself (extras, WebGL2, the parts that a
+  // document with shape keys or a path track waits for before its first frame).
+  for (const f of ['spline-player.min.js', 'spline-player-extras.min.js', 'spline-player-webgl2.min.js', 'spline-player-parts.min.js']) {
+    await copyFile(at(`../dist/${f}`), join(root, f));
+  }
   await copyFile(LOTTIE, join(root, 'lottie.min.js'));
   const names = [];
   for (const f of (await readdir(at('../examples/'))).filter((f) => f.endsWith('.json')).sort()) {
