@@ -8,6 +8,7 @@
 // Inputs are never mutated; unchanged tracks and keys are shared.
 import { LIMITS } from '../limits.js';
 import { hasHandles } from '../splines/kinds.js';
+import { clampHandles } from './handles.js'; // the one rule of a Bezier track's handles
 
 export const SHAPE_CHANNEL = 'shape';
 /** Keys closer in time than this are at the same time (as in tracks.js). */
@@ -127,27 +128,6 @@ function flatHandles(keys, i) {
   const still = (q, h) => h[0] === q.time && h[1] === q.value;
   if (prev && still(prev, prev.out)) keys[i - 1] = { ...prev, out: [prev.time + (k.time - prev.time) / 3, prev.value] };
   if (next && still(next, next.in)) keys[i + 1] = { ...next, in: [next.time - (next.time - k.time) / 3, next.value] };
-}
-
-/** Every Bezier handle within its segment's time span, shortened along itself (slope kept); unchanged keys shared. */
-function clampHandles(keys) {
-  const n = keys.length;
-  let out = keys;
-  for (let i = 0; i < n; i++) {
-    const k = keys[i];
-    const a = clampOne(k, k.in, i > 0 ? keys[i - 1].time : -Infinity, k.time);
-    const b = clampOne(k, k.out, k.time, i < n - 1 ? keys[i + 1].time : Infinity);
-    if (a === k.in && b === k.out) continue;
-    if (out === keys) out = keys.slice();
-    out[i] = { ...k, in: a, out: b };
-  }
-  return out;
-}
-
-function clampOne(k, h, lo, hi) {
-  if (h[0] >= lo && h[0] <= hi) return h;
-  const dt = h[0] - k.time, edge = h[0] > hi ? hi : lo, s = dt !== 0 ? (edge - k.time) / dt : 0;
-  return [edge + 0, k.value + s * (h[1] - k.value) + 0];
 }
 
 /**
