@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources aa08d081c36f026a */
+/*! Spline Studio player 0.1.0 MIT, sources ac855c673e9cf87c */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -804,13 +804,59 @@ function coefficients(b, g) {
   return out;
 }
 
+// src/splines/derivedcache.js
+var BIG = 1e3;
+function createDerivedCache(budget = 1e6) {
+  const map = /* @__PURE__ */ new WeakMap();
+  const big = /* @__PURE__ */ new Map();
+  let total = 0, clock = 0;
+  function drop(key) {
+    const r = big.get(key);
+    if (r) {
+      big.delete(key);
+      total -= r.size;
+    }
+    map.delete(key);
+  }
+  function evict(keep) {
+    const order = [...big].filter(([k]) => k !== keep).sort((a, b) => a[1].used - b[1].used);
+    for (const [k] of order) {
+      if (total <= budget * 0.75) break;
+      drop(k);
+    }
+  }
+  return {
+    get(key) {
+      const r = map.get(key);
+      if (r === void 0) return void 0;
+      r.used = ++clock;
+      return r.value;
+    },
+    has: (key) => map.has(key),
+    set(key, value2, size = 0) {
+      drop(key);
+      const r = { value: value2, size, used: ++clock };
+      map.set(key, r);
+      if (size >= BIG) {
+        big.set(key, r);
+        total += size;
+        if (total > budget) evict(key);
+      }
+      return value2;
+    },
+    delete: drop,
+    /** The counted size of the big entries held now. */
+    size: () => total
+  };
+}
+
 // src/anim/tracks.js
 var STEP2 = 0;
 var LINEAR2 = 1;
 var CUBIC = 2;
 var BEZIER2 = 3;
 var KIND = new Map(TRACK_KINDS.map((k) => [k.type, k.degree === 0 ? STEP2 : k.degree === 1 ? LINEAR2 : k.handles === "points" ? BEZIER2 : CUBIC]));
-var cache = /* @__PURE__ */ new WeakMap();
+var cache = createDerivedCache();
 var isCorner = (keys, j) => j === 0 || j === keys.length - 1 || keys[j].continuity === "C0";
 function trackShape(track) {
   const timing = (track.type === "catmull-rom" || track.type === "bspline") && track.timing === "uniform" ? "uniform" : "time";
@@ -915,7 +961,7 @@ function compiled(track) {
   let c = cache.get(keys);
   if (!c || c.type !== track.type || c.shape !== shape.key) {
     c = compileKeys(keys, track.type, shape);
-    cache.set(keys, c);
+    cache.set(keys, c, keys.length);
   }
   return c;
 }
@@ -1021,7 +1067,7 @@ function compose(translate, rotate, scale, pivot = [0, 0]) {
 }
 
 // src/splines/segments.js
-var records = /* @__PURE__ */ new WeakMap();
+var records = createDerivedCache();
 var lastCurve = null;
 var lastRecord = null;
 function derived(curve) {
@@ -1029,7 +1075,7 @@ function derived(curve) {
   let r = records.get(curve);
   if (!r) {
     r = { structure: null, compiled: null };
-    records.set(curve, r);
+    records.set(curve, r, curve.keys.length);
   }
   lastCurve = curve;
   lastRecord = r;
@@ -1546,15 +1592,15 @@ function drawSegments(ctx, curve, first, last2) {
 }
 
 // src/anim/render/paths.js
-var paths = /* @__PURE__ */ new WeakMap();
-var skips = /* @__PURE__ */ new WeakMap();
-var compounds = /* @__PURE__ */ new WeakMap();
+var paths = createDerivedCache();
+var skips = createDerivedCache();
+var compounds = createDerivedCache();
 function curvePath(curve) {
   let p = paths.get(curve);
   if (!p) {
     p = new Path2D();
     drawCurve(p, curve);
-    paths.set(curve, p);
+    paths.set(curve, p, curve.keys.length);
   }
   return p;
 }
@@ -1563,7 +1609,7 @@ function skipPath(curve, skip) {
   if (last2 && last2.skip === skip) return last2.path;
   const p = new Path2D(), m = segmentCount(curve);
   for (const [i, j] of runsWithout(m, skip)) drawSegments(p, curve, i, j);
-  skips.set(curve, { skip, path: p });
+  skips.set(curve, { skip, path: p }, curve.keys.length);
   return p;
 }
 function runsWithout(m, skip) {

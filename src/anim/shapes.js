@@ -14,11 +14,12 @@
 // object, which the renderers' caches key on.
 import { valueAt } from './tracks.js';
 import { hasHandles } from '../splines/kinds.js';
+import { createDerivedCache } from '../splines/derivedcache.js';
 
 const EMPTY = Object.freeze([]);
 const indexCache = new WeakMap(); // tracks array -> Map curve id -> shape track
-const compiledCache = new WeakMap(); // keys array -> packed shapes
-const blendCache = new WeakMap(); // keys array -> [{ time, base, result }] (most recent last)
+const compiledCache = createDerivedCache(); // keys array -> packed shapes (bounded: splines/derivedcache.js)
+const blendCache = createDerivedCache(); // keys array -> [{ time, base, result }] (most recent last)
 const CACHED_TIMES = 12;
 
 // Curve id -> its shape track (the first one: restore() allows only one), by tracks array.
@@ -54,7 +55,7 @@ function compiledShapes(track, type) {
     }
   }
   c = { type, S, n, handles, stride, data };
-  compiledCache.set(keys, c);
+  compiledCache.set(keys, c, S * n);
   return c;
 }
 
@@ -98,7 +99,7 @@ export function curveAt(doc, curve, time) {
   const track = shapeTrackOf(doc, curve.id);
   if (!track || curve.keys.length !== track.keys[0].shape.length) return curve;
   let memo = blendCache.get(track.keys);
-  if (!memo) blendCache.set(track.keys, memo = []);
+  if (!memo) blendCache.set(track.keys, memo = [], track.keys.length * (track.keys[0]?.shape.length ?? 0));
   for (let i = memo.length - 1; i >= 0; i--) {
     const e = memo[i];
     if (e.time === time && (e.base === curve || e.result === curve)) return e.result;

@@ -41,13 +41,15 @@
 import { BASES, coefficients } from '../splines/bases.js';
 import { TRACK_KINDS } from '../splines/kinds.js';
 import { alphaOf, interval, tangents } from '../splines/parameterization.js';
+import { createDerivedCache } from '../splines/derivedcache.js';
 
 const STEP = 0, LINEAR = 1, CUBIC = 2, BEZIER = 3;
 // The evaluator of each track kind: by degree, and Bezier apart (its handles are points in time).
 const KIND = new Map(TRACK_KINDS.map((k) => [k.type, k.degree === 0 ? STEP : k.degree === 1 ? LINEAR : k.handles === 'points' ? BEZIER : CUBIC]));
 
-// keys array -> compiled form (for one track type and its settings; a change recompiles).
-const cache = new WeakMap();
+// keys array -> compiled form (for one track type and its settings; a change recompiles). Bounded:
+// the undo history keeps earlier keys arrays alive, and their compiled forms must not follow.
+const cache = createDerivedCache();
 
 const isCorner = (keys, j) => j === 0 || j === keys.length - 1 || keys[j].continuity === 'C0';
 
@@ -159,7 +161,7 @@ function handle(h, time, value, span) {
 export function compiled(track) {
   const keys = track.keys, shape = trackShape(track);
   let c = cache.get(keys);
-  if (!c || c.type !== track.type || c.shape !== shape.key) { c = compileKeys(keys, track.type, shape); cache.set(keys, c); }
+  if (!c || c.type !== track.type || c.shape !== shape.key) { c = compileKeys(keys, track.type, shape); cache.set(keys, c, keys.length); }
   return c;
 }
 

@@ -10,7 +10,8 @@
 // store's document (cached by its identity), begin() returns the view of the transaction's base,
 // and apply(edited) stores put(base, edited), the base being the transaction's or the present
 // document. The graph editor edits animation tracks this way, seen as curves over (time, value).
-import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../doc/history.js';
+import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel, keyCount } from '../doc/history.js';
+import { createDerivedCache } from '../splines/derivedcache.js';
 import { restore, LIMITS, CONTINUITY } from '../doc/restore.js';
 import { Store } from '../doc/store.js';
 import { nodesByCurve } from '../doc/nodes.js';
@@ -66,7 +67,7 @@ export class Editor {
   constructor({ doc, store, width = 800, height = 600, validate = null, docView = null } = {}) {
     this.store = store ?? new Store(doc);
     this.docView = docView;
-    this.views = new WeakMap(); // store document -> docView.get of it
+    this.views = createDerivedCache(); // store document -> docView.get of it (bounded: the history keeps documents)
     this.validateAnimation = validate; // (doc) => throws DocumentError when scene/animation is invalid
     this.pose = null; // { [nodeId]: { matrix, ... } } at the playhead, set by the animator
     this.selectedNodeId = null;
@@ -154,7 +155,7 @@ export class Editor {
   viewOf(doc) {
     if (!this.docView) return doc;
     let v = this.views.get(doc);
-    if (!v) { v = this.docView.get(doc); this.views.set(doc, v); }
+    if (!v) { v = this.docView.get(doc); this.views.set(doc, v, keyCount(v)); }
     return v;
   }
 
@@ -166,7 +167,7 @@ export class Editor {
 
   /** The docView projects differently now (it shows other things): project again and redraw. */
   refreshView() {
-    this.views = new WeakMap();
+    this.views = createDerivedCache();
     this.fixSelection();
     this.emit({ doc: true, selection: true, view: true, external: true });
   }

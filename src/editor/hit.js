@@ -5,6 +5,7 @@
 // (null: none), and positions go local -> world -> screen through `spaceOf`.
 import { nearest, boxOf, handles, handlePositions, HAS_HANDLES, sample, segmentCount, multiplyAffine, invertAffine, applyAffine, affineScale } from '../splines/index.js';
 import { worldToScreen, screenToWorld, cameraMatrix } from './camera.js';
+import { createDerivedCache } from '../splines/derivedcache.js';
 
 export const KEY_RADIUS = 8;
 export const CURVE_TOLERANCE = 6;
@@ -141,13 +142,13 @@ export function keysInBox(curve, [x0, y0, x1, y1], m = null) {
   return out;
 }
 
-const polygons = new WeakMap();
+const polygons = createDerivedCache(); // bounded: earlier curves in the history keep no polygons
 /** Non-zero winding test against a dense polygon of the curve (cached per curve). */
 export function insideCurve(curve, [x, y]) {
   const [x0, y0, x1, y1] = boxOf(curve);
   if (x < x0 || x > x1 || y < y0 || y > y1) return false;
   let poly = polygons.get(curve);
-  if (!poly) polygons.set(curve, poly = sample(curve, Math.min(200_000, segmentCount(curve) * 16 + 1)));
+  if (!poly) polygons.set(curve, poly = sample(curve, Math.min(200_000, segmentCount(curve) * 16 + 1)), curve.keys.length);
   let winding = 0;
   const n = poly.length / 2;
   for (let i = 0; i < n; i++) {

@@ -13,18 +13,19 @@
 // cached by curve identity (documents are immutable, so identity is a safe key).
 import { BASIS_OF_TYPE } from './bases.js';
 import { alphaOf, intervals, tangents, segmentMatrix as catmullRomMatrix, PARAMETERIZATION_LABELS } from './parameterization.js';
+import { createDerivedCache } from './derivedcache.js';
 
 // Everything derived from a curve lives in one record per curve object (structure, coefficients,
 // the nearest-point tree, the arc-length table), found through one WeakMap; the last curve asked
 // about is remembered too, since callers usually ask about the same curve many times in a row.
-const records = new WeakMap();
+const records = createDerivedCache();
 let lastCurve = null, lastRecord = null;
 
 /** The record of derived data of a curve object (modules add their own fields to it). */
 export function derived(curve) {
   if (curve === lastCurve) return lastRecord;
   let r = records.get(curve);
-  if (!r) { r = { structure: null, compiled: null }; records.set(curve, r); }
+  if (!r) { r = { structure: null, compiled: null }; records.set(curve, r, curve.keys.length); }
   lastCurve = curve; lastRecord = r;
   return r;
 }

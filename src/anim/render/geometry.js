@@ -9,8 +9,10 @@ import { runsWithout } from './paths.js';
 import { paints } from './color.js';
 import { capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/paint.js';
 import { unionBox } from '../../splines/bounds.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
-const cache = new WeakMap();
+// Bounded by size (splines/derivedcache.js): the history keeps earlier curves alive, not their triangles.
+const cache = createDerivedCache();
 const KEEP_LEVELS = 3;
 // A dashed stroke of more dashes than this is drawn solid (a pattern far finer than the curve
 // is long: Canvas2D would draw every dash; here it would be millions of triangles).
@@ -34,7 +36,7 @@ export const levelFits = (level, s) => s <= 1.5 * 2 ** level && s >= 2 ** level 
  */
 export function curveGeometry(curve, level, tolPx) {
   let levels = cache.get(curve);
-  if (!levels) cache.set(curve, levels = new Map());
+  if (!levels) cache.set(curve, levels = new Map(), curve.keys.length);
   let g = levels.get(level);
   if (g) return g;
   const tol = tolPx / 2 ** level, flat = flattenCurve(curve, tol);

@@ -2,13 +2,15 @@
 // Compound fills are cached on their first curve, checked against the whole list of curves.
 import { drawCurve, drawSegments } from '../../splines/path.js';
 import { segmentCount } from '../../splines/segments.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
-const paths = new WeakMap(), skips = new WeakMap(), compounds = new WeakMap();
+// Bounded by size (splines/derivedcache.js): the history keeps earlier curves alive, not their paths.
+const paths = createDerivedCache(), skips = createDerivedCache(), compounds = createDerivedCache();
 
 /** The whole curve as a Path2D (closed curves closed). */
 export function curvePath(curve) {
   let p = paths.get(curve);
-  if (!p) { p = new Path2D(); drawCurve(p, curve); paths.set(curve, p); }
+  if (!p) { p = new Path2D(); drawCurve(p, curve); paths.set(curve, p, curve.keys.length); }
   return p;
 }
 
@@ -21,7 +23,7 @@ export function shiftPath(curve, from, [dx, dy]) {
   if (paths.has(curve) || !paths.has(from)) return;
   const p = new Path2D();
   p.addPath(paths.get(from), { a: 1, b: 0, c: 0, d: 1, e: dx, f: dy });
-  paths.set(curve, p);
+  paths.set(curve, p, curve.keys.length);
 }
 
 /** The curve without the segments in `skip` (a Set of indices), as separate open runs. */
@@ -30,7 +32,7 @@ export function skipPath(curve, skip) {
   if (last && last.skip === skip) return last.path;
   const p = new Path2D(), m = segmentCount(curve);
   for (const [i, j] of runsWithout(m, skip)) drawSegments(p, curve, i, j);
-  skips.set(curve, { skip, path: p });
+  skips.set(curve, { skip, path: p }, curve.keys.length);
   return p;
 }
 

@@ -7,14 +7,17 @@ import { trackOf, setKey, SAME_TIME } from '../../doc/tracks.js';
 import { nodeById } from '../../doc/nodes.js';
 import { worldMatrix, channelValue } from '../../anim/index.js';
 import { apply } from '../../anim/matrix.js';
+import { trackKeyCount } from '../../doc/history.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
 const AXES = ['translate.x', 'translate.y'];
-const cache = new WeakMap(); // doc -> Map(nodeId -> dot-keys)
+// doc -> Map(nodeId -> dot-keys), bounded by the document's track keys (the history keeps documents).
+const cache = createDerivedCache();
 
 /** [{ time, world: [x, y] }] of the node's position key times, in time order (cached per document). */
 export function dotKeys(doc, nodeId) {
   let m = cache.get(doc);
-  if (!m) cache.set(doc, m = new Map());
+  if (!m) cache.set(doc, m = new Map(), trackKeyCount(doc));
   let out = m.get(nodeId);
   if (out) return out;
   out = [];

@@ -14,14 +14,16 @@ import { screenToWorld, worldToScreen } from '../camera.js';
 import { movedBeyond } from '../snap.js';
 import { dotKeys, movePositionKey } from './dotkeys.js';
 import { SAME_TIME } from '../../doc/tracks.js';
+import { trackKeyCount } from '../../doc/history.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
 const VIOLET = '#7c3aed';
 const DOT_PX = 7; // grab radius of a dot-key, CSS pixels
-const cache = new WeakMap(); // doc -> Map(nodeId -> points)
+const cache = createDerivedCache(); // doc -> Map(nodeId -> points), bounded as dotkeys.js's
 
 function pathOf(doc, nodeId) {
   let m = cache.get(doc);
-  if (!m) cache.set(doc, m = new Map());
+  if (!m) cache.set(doc, m = new Map(), trackKeyCount(doc));
   let pts = m.get(nodeId);
   if (!pts) m.set(nodeId, pts = motionPath(doc, nodeId));
   return pts;

@@ -29,6 +29,7 @@ import { TRACK_KINDS, TRACK_CONTINUITY, TRACK_SMOOTH } from '../../splines/kinds
 import { valueAt } from '../../anim/tracks.js';
 import { toShown, toValue, sameNorm } from './normalize.js';
 import { clampHandles } from '../../doc/handles.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
 const M = 1e9, MAX_TIME = 3600;
 const FORMAT = 'spline-studio', VERSION = 2;
@@ -45,7 +46,8 @@ export const CURVE_TYPE = Object.freeze(Object.fromEntries(TRACK_KINDS.map((k) =
 
 // track -> its curve (tracks are immutable, so identity is a safe key), plain and normalized
 // apart; curve -> its track and its normalization.
-const curves = new WeakMap(), normCurves = new WeakMap(), tracks = new WeakMap(), norms = new WeakMap();
+// A track's curve, bounded by size (splines/derivedcache.js): the history keeps earlier tracks alive.
+const curves = createDerivedCache(), normCurves = createDerivedCache(), tracks = new WeakMap(), norms = new WeakMap();
 
 /** The track a projected curve came from (null for a curve made elsewhere). */
 export const trackOfCurve = (curve) => tracks.get(curve) ?? null;
@@ -83,7 +85,7 @@ function trackCurve(track, { name = track.channel, color = CHANNEL_COLORS[track.
     keys: track.keys.map((_, i) => curveKey(track.type, track.keys, i, norm)),
     style: { stroke: color, fill: 'none', width: 2 },
   };
-  cache.set(track, c);
+  cache.set(track, c, track.keys.length);
   tracks.set(c, track);
   if (norm) norms.set(c, norm);
   return c;

@@ -122,18 +122,24 @@ export function drawLanes(canvas, s) {
     const all = rowDiamonds(row);
     const tEnd = xToTime(s.view, s.width + r + 1);
     if (row.kind === 'track') drawCycles(ctx, s, row.track, y, r - 1, xToTime(s.view, -r - 1), tEnd);
+    // A diamond on the same device pixel as the one before, in the same state, would paint the
+    // same pixels again: it is skipped (still hit-testable). A 100,000-key track zoomed out drew
+    // every diamond, 2.6 s a redraw; now at most one per pixel column.
+    let lastPx = NaN, lastState = null;
     for (let k = firstAtOrAfter(all, xToTime(s.view, -r - 1)); k < all.length && all[k].time <= tEnd; k++) {
       const d = all[k];
       const x = timeToX(s.view, d.time);
       const state = selectionState(d.refs, s.selected);
       const px = Math.round(x * s.dpr) / s.dpr, py = Math.round(y * s.dpr) / s.dpr;
+      items.push({ x, y: cy, time: d.time, refs: d.refs, row, selected: state });
+      if (px === lastPx && state === lastState) continue;
+      lastPx = px; lastState = state;
       diamond(ctx, px, py, r + 1);
       ctx.fillStyle = C.edge;
       ctx.fill();
       diamond(ctx, px, py, r);
       ctx.fillStyle = state === 'all' ? C.keySel : state === 'some' ? C.keySome : row.kind === 'node' ? C.keyNode : C.key;
       ctx.fill();
-      items.push({ x, y: cy, time: d.time, refs: d.refs, row, selected: state });
     }
   }
   if (s.box) {

@@ -4,6 +4,7 @@
 
 import { CHANNELS } from '../../doc/scene.js';
 import { SAME_TIME } from '../../doc/tracks.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
 /** Keys closer in time than SAME_TIME share a diamond on a node's row (as the doc commands do). */
 export { SAME_TIME };
@@ -124,12 +125,13 @@ export function trackOwner(doc, track) {
  * one per key; a node row one per distinct key time of its tracks, holding every key there.
  * Cached per track (tracks are immutable), so a redraw does not rebuild them.
  */
-const trackCache = new WeakMap(), nodeCache = new WeakMap();
+// Bounded (splines/derivedcache.js): the history keeps earlier tracks alive, not their diamonds.
+const trackCache = createDerivedCache(), nodeCache = createDerivedCache();
 export function rowDiamonds(row) {
   if (row.kind === 'curve') return [];
   if (row.kind === 'track') {
     let d = trackCache.get(row.track);
-    if (!d) { d = row.track.keys.map((k, index) => ({ time: k.time, refs: [{ trackId: row.track.id, index }] })); trackCache.set(row.track, d); }
+    if (!d) { d = row.track.keys.map((k, index) => ({ time: k.time, refs: [{ trackId: row.track.id, index }] })); trackCache.set(row.track, d, d.length); }
     return d;
   }
   if (!row.tracks.length) return [];
@@ -144,7 +146,7 @@ export function rowDiamonds(row) {
     if (last && time - last.time <= SAME_TIME) last.refs.push(ref);
     else out.push({ time, refs: [ref] });
   }
-  nodeCache.set(row.tracks[0], { tracks: row.tracks.slice(), out });
+  nodeCache.set(row.tracks[0], { tracks: row.tracks.slice(), out }, out.length);
   return out;
 }
 
@@ -159,6 +161,7 @@ export const refKey = (r) => `${r.trackId}#${r.index}`;
 
 /** 'all' | 'some' | 'none': how many of a diamond's keys are in the selection (a Set of refKey). */
 export function selectionState(refs, selected) {
+  if (selected.size === 0) return 'none';
   let n = 0;
   for (const r of refs) if (selected.has(refKey(r))) n++;
   return n === 0 ? 'none' : n === refs.length ? 'all' : 'some';

@@ -3,7 +3,7 @@
 // transaction is one entry, undo cancels a transaction in progress).
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel } from '../../../src/doc/history.js';
+import { createHistory, push, undo, redo, canUndo, canRedo, undoLabel, redoLabel, keyCount, trackKeyCount } from '../../../src/doc/history.js';
 import { Editor } from '../../../src/editor/editor.js';
 import { installEditActions } from '../../../src/editor/actions.js';
 import { deepFreeze, makeCurve } from '../helpers.js';
@@ -99,6 +99,39 @@ describe('history: the stack', () => {
     h = push(h, fake('huger', 3_000_000));
     assert.equal(h.past.length, 1);
     assert.equal(undo(h).present.name, 'huge');
+  });
+});
+
+describe('history: what an entry costs', () => {
+  // A document of one huge track (and a small curve), the track's keys an array of `n` slots.
+  const trackDoc = (name, keys) => ({ name, curves: [{ keys: new Array(3) }], animation: { tracks: [{ channel: 'rotate', keys }] } });
+
+  test('track keys count: 600,000-key tracks, each version new, keep two past entries as curves would', () => {
+    let h = createHistory(trackDoc('d0', new Array(600_000)));
+    for (let i = 1; i <= 10; i++) h = push(h, trackDoc(`d${i}`, new Array(600_000)));
+    assert.equal(h.past.length, 2, 'before, track keys were not counted and all 10 were kept');
+    assert.deepEqual(h.past.map((d) => d.name), ['d8', 'd9']);
+  });
+
+  test('shape keys count whole: a shape key holds its curve\'s keys', () => {
+    const shapeKeys = () => Array.from({ length: 4 }, () => ({ shape: new Array(150_000) }));
+    const doc = (name) => ({ name, curves: [], animation: { tracks: [{ channel: 'shape', keys: shapeKeys() }] } });
+    let h = createHistory(doc('d0'));
+    for (let i = 1; i <= 10; i++) h = push(h, doc(`d${i}`));
+    assert.equal(h.past.length, 2);
+  });
+
+  test('what the next entry shares costs nothing: edits of a small curve beside a huge shared track keep every entry', () => {
+    const huge = new Array(1_500_000);
+    let h = createHistory(trackDoc('d0', huge));
+    for (let i = 1; i <= 150; i++) h = push(h, trackDoc(`d${i}`, huge));
+    assert.equal(h.past.length, 150, 'the shared track is counted once, in the present');
+  });
+
+  test('keyCount and trackKeyCount read curves, tracks and shape keys', () => {
+    const d = { curves: [{ keys: new Array(5) }], animation: { tracks: [{ channel: 'x', keys: new Array(7) }, { channel: 'shape', keys: [{ shape: new Array(5) }, { shape: new Array(5) }] }] } };
+    assert.equal(keyCount(d), 5 + 7 + 2 + 10);
+    assert.equal(trackKeyCount(d), 7 + 12);
   });
 });
 
