@@ -20,9 +20,23 @@ function readZip(buf) {
   const end = buf.lastIndexOf(Buffer.from([0x50, 0x4b, 0x05, 0x06]));
   assert.ok(end >= 0, 'an end of central directory record');
   assert.equal(end, buf.length - 22, 'the end record is the last 22 bytes (no comment)');
-  const count = u16(end + 10), dirSize = u32(end + 12), dirAt = u32(end + 16);
+  let count = u16(end + 10), dirSize = u32(end + 12), dirAt = u32(end + 16), dirEnd = end;
   assert.equal(u16(end + 8), count);
-  assert.equal(dirAt + dirSize, end, 'the central directory ends where the end record starts');
+  if (end >= 20 && u32(end - 20) === 0x07064b50) {
+    // zip64: the locator just before the end record points at the zip64 end record.
+    const at = Number(buf.readBigUInt64LE(end - 12));
+    assert.equal(u32(at), 0x06064b50, 'zip64 end of central directory record');
+    assert.equal(at, end - 20 - 56, 'the zip64 end record comes right before its locator');
+    assert.equal(Number(buf.readBigUInt64LE(at + 4)), 44);
+    assert.equal(u16(at + 14), 45, 'zip64 needs version 4.5');
+    count = Number(buf.readBigUInt64LE(at + 32));
+    assert.equal(Number(buf.readBigUInt64LE(at + 24)), count);
+    assert.equal(u16(end + 10), Math.min(count, 0xffff), 'the classic record holds 0xFFFF past 65,535');
+    dirSize = Number(buf.readBigUInt64LE(at + 40));
+    dirAt = Number(buf.readBigUInt64LE(at + 48));
+    dirEnd = at;
+  }
+  assert.equal(dirAt + dirSize, dirEnd, 'the central directory ends where the end records start');
   const entries = [];
   let p = dirAt;
   for (let i = 0; i < count; i++) {
@@ -107,6 +121,37 @@ describe('zip: structure', () => {
   test('MS-DOS date and time', () => {
     assert.deepEqual(dosDateTime(new Date(1980, 0, 1, 0, 0, 0)), { time: 0, date: (1 << 5) | 1 });
     assert.deepEqual(dosDateTime(new Date(2024, 11, 31, 23, 59, 58)), { time: (23 << 11) | (59 << 5) | 29, date: (44 << 9) | (12 << 5) | 31 });
+  });
+  test('70,000 entries: zip64 end records, read back here and by `unzip -t`', { timeout: 120_000 }, () => {
+    // Issue 20, defect 5: the frames export offered 65,760 frames and the writer threw at entry
+    // 65,536 after ~20 minutes. Past 65,535 entries the archive is zip64.
+    const N = 70_000;
+    const w = createZipWriter({ date: new Date(2024, 5, 1, 12, 0, 0) });
+    const chunks = [];
+    for (let i = 0; i < N; i++) chunks.push(...w.add(`f${i}.txt`, bytes(String(i))));
+    chunks.push(...w.finish());
+    const buf = join8(chunks);
+    const entries = readZip(buf);
+    assert.equal(entries.length, N);
+    for (const i of [0, 65_534, 65_535, 65_536, N - 1]) {
+      assert.equal(entries[i].name, `f${i}.txt`);
+      assert.equal(entries[i].data.toString('utf8'), String(i));
+      assert.equal(entries[i].crc, zlib.crc32(bytes(String(i))));
+    }
+    if (!existsSync('/usr/bin/unzip')) return; // .ci/run installs it
+    const dir = mkdtempSync(join(tmpdir(), 'zip64-test-'));
+    try {
+      const file = join(dir, 'many.zip');
+      writeFileSync(file, buf);
+      const out = execFileSync('/usr/bin/unzip', ['-t', file], { encoding: 'utf8', maxBuffer: 64 * 1024 * 1024 });
+      assert.match(out, /No errors detected in compressed data of .*many\.zip/);
+      assert.equal((out.match(/ OK\n/g) ?? []).length, N);
+    } finally { rmSync(dir, { recursive: true, force: true }); }
+  });
+  test('an archive that fits stays classic: no zip64 records, version 2.0', () => {
+    const buf = join8(zipStored([{ name: 'a', bytes: bytes('xyz') }]));
+    assert.equal(buf.indexOf(Buffer.from([0x50, 0x4b, 0x06, 0x06])), -1);
+    assert.equal(buf.readUInt16LE(4), 20);
   });
   test('`unzip -t` accepts the archive (when the system has unzip)', { skip: !existsSync('/usr/bin/unzip') && 'no /usr/bin/unzip' }, () => {
     const dir = mkdtempSync(join(tmpdir(), 'zip-test-'));
