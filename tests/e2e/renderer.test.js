@@ -192,6 +192,49 @@ test('a lost WebGL context falls back to Canvas2D at once (the frame still draws
   assert.equal(r.left, 0, 'dispose removes its canvases');
 });
 
+test('lost, then Canvas2D chosen, then restored: the renderer stays on Canvas2D and no hidden WebGL canvas is left', async () => {
+  // Issue 20, defect 8: the lost context's canvas was kept hidden for the restore, and stayed in
+  // the page for good when the person had chosen Canvas2D meanwhile.
+  const r = await page.evaluate(async (SCENE) => {
+    const R = await import('/src/anim/render/index.js');
+    const frame = new Function(SCENE)();
+    const box = document.createElement('div');
+    box.style.cssText = 'position:relative;width:320px;height:240px';
+    document.body.appendChild(box);
+    const stage = R.createStageRenderer(box, { backend: 'webgl2' });
+    stage.resize(320, 240, 1);
+    stage.draw(frame);
+    const gl = stage.canvas, ext = gl.getContext('webgl2').getExtension('WEBGL_lose_context');
+    const lost = new Promise((ok) => gl.addEventListener('webglcontextlost', ok, { once: true }));
+    ext.loseContext();
+    await lost;
+    const afterLoss = box.querySelectorAll('canvas').length;
+    stage.setBackend('canvas2d');
+    const afterChoice = box.querySelectorAll('canvas').length;
+    await new Promise((ok) => setTimeout(ok, 0)); // past the context-lost dispatch (see above)
+    const restored = new Promise((ok) => gl.addEventListener('webglcontextrestored', ok, { once: true }));
+    ext.restoreContext();
+    await Promise.race([restored, new Promise((ok) => setTimeout(ok, 2000))]);
+    await new Promise((ok) => setTimeout(ok, 0));
+    const out = { afterLoss, afterChoice, end: box.querySelectorAll('canvas').length, backend: stage.backend, glInPage: gl.isConnected, px: Array.from(stage.readPixels(90, 75, 1, 1)) };
+    stage.setBackend('webgl2');
+    out.back = { backend: stage.backend, canvases: box.querySelectorAll('canvas').length, px: Array.from(stage.readPixels(90, 75, 1, 1)) };
+    stage.setBackend('canvas2d');
+    out.manual = box.querySelectorAll('canvas').length;
+    stage.dispose();
+    box.remove();
+    return out;
+  }, SCENE);
+  assert.equal(r.afterLoss, 2, 'while lost: the Canvas2D layer and the hidden WebGL canvas kept for the restore');
+  assert.equal(r.afterChoice, 1, 'Canvas2D chosen: nothing to come back to, the WebGL canvas goes');
+  assert.equal(r.end, 1);
+  assert.equal(r.glInPage, false);
+  assert.equal(r.backend, 'canvas2d', 'a restore does not undo the choice');
+  assert.deepEqual(r.px, [239, 68, 68, 255]);
+  assert.deepEqual(r.back, { backend: 'webgl2', canvases: 1, px: [239, 68, 68, 255] }, 'WebGL2 chosen again: a new canvas');
+  assert.equal(r.manual, 1, 'a manual switch away from WebGL2 leaves no hidden canvas either');
+});
+
 test("'auto' picks WebGL2 only on hardware GL; readPixels is device pixels, top-left origin, in both back ends", async () => {
   const r = await page.evaluate(async () => {
     const R = await import('/src/anim/render/index.js');

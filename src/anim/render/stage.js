@@ -20,15 +20,26 @@ export function createStageRenderer(container, { backend: setting = 'auto' } = {
   function onLost(e) {
     e.preventDefault(); // lets the browser restore the context
     if (current?.backend !== 'webgl2') return;
-    use('canvas2d', 'WebGL context lost: Canvas2D until it is restored');
+    use('canvas2d', 'WebGL context lost: Canvas2D until it is restored', { keepGl: true });
   }
   function onRestored() {
-    if (disposed || chooseBackend(wanted).kind !== 'webgl2') return;
+    if (disposed) return;
+    if (chooseBackend(wanted).kind !== 'webgl2') { dropGl(); return; } // chosen away meanwhile: nothing to come back to
     use('webgl2', 'WebGL context restored');
   }
 
+  // The WebGL canvas out of the page with its listeners (a later WebGL2 makes a new one). Only a
+  // lost context keeps it hidden, to come back to when the browser restores it.
+  function dropGl() {
+    if (!glCanvas || current?.canvas === glCanvas) return;
+    glCanvas.removeEventListener('webglcontextlost', onLost);
+    glCanvas.removeEventListener('webglcontextrestored', onRestored);
+    glCanvas.remove();
+    glCanvas = null;
+  }
+
   // Put back end `kind` in place (falling back to Canvas2D if it cannot start), redraw, tell.
-  function use(kind, reason) {
+  function use(kind, reason, { keepGl = false } = {}) {
     let next = null, canvas = null;
     if (kind === 'webgl2') {
       try {
@@ -50,7 +61,8 @@ export function createStageRenderer(container, { backend: setting = 'auto' } = {
     if (lastFrame) current.draw(lastFrame);
     if (prev) {
       prev.dispose();
-      if (prev.canvas === glCanvas) glCanvas.style.display = 'none'; // kept: it may be restored
+      if (prev.canvas === glCanvas && keepGl) glCanvas.style.display = 'none'; // kept: it may be restored
+      else if (prev.canvas === glCanvas) dropGl();
       else prev.canvas.remove();
     }
     if (prev) for (const fn of listeners) fn({ backend: current.backend, reason });
@@ -70,6 +82,7 @@ export function createStageRenderer(container, { backend: setting = 'auto' } = {
       wanted = name;
       const c = chooseBackend(name);
       if (c.kind !== current.backend) use(c.kind, c.reason);
+      else if (c.kind !== 'webgl2') dropGl(); // chosen while a lost context was waiting to come back
     },
     on(fn) { listeners.add(fn); return () => listeners.delete(fn); },
     dispose() {
