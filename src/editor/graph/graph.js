@@ -25,6 +25,10 @@
 // each track (channels.js), the visible curves are framed when which ones are shown changes, and
 // a drag held past the plot's edge pans the view so the dragged key or handle stays in it
 // (autopan.js).
+// Issue 16, section 3: "Velocity and acceleration" adds two strips under the value plot, each shown
+// track's first and second derivative in time on axes of their own (derivative-plots.js), the
+// jumps at keys marked and named on hover, and each key's class in time measured next to the
+// continuity chosen (the strips' labels, the hover label, and beside Key continuity).
 import { h } from '../timeline/dom.js';
 import { lifetime } from '../lifetime.js';
 import { tracksOfNode, CHANNEL_LABELS } from '../timeline/model.js';
@@ -32,7 +36,7 @@ import { moveKeys, setContinuityOf, setKeyPosition, updateCurve } from '../../do
 import { setTrackType, trackById } from '../../doc/tracks.js';
 import { TRACK_CONTINUITY } from '../../doc/scene.js';
 import { continuityShort, trackKind, TRACK_TYPE_OPTIONS } from '../../splines/kinds.js';
-import { screenToWorld } from '../camera.js';
+import { screenToWorld, worldToScreen } from '../camera.js';
 import { conversionMessage } from './conversion.js';
 import { GraphEditor, MARGINS } from './editor.js';
 import { createDocView, projectTracks, putTracks, CHANNEL_COLORS, SPEED_COLOR, trackOfCurve, normOfCurve } from './project.js';
@@ -43,6 +47,7 @@ import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
 import { digitsFor } from '../numbers.js';
 import { mountOverflow } from '../panels/overflow.js';
+import { drawDerivatives, keyLabel, keyReports, markAt } from './derivative-plots.js';
 
 const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
@@ -98,6 +103,7 @@ export function mountGraph(timeline, { editor, animator }) {
   const tl = timeline, life = lifetime();
   const state = {
     on: false, speed: false, snap: true, nodeId: null, trackId: null, width: 0, height: 0, dpr: 1, framed: false, valueCamera: null, speedCache: null,
+    derivs: false, dwidth: 0, dheight: 0, plots: null, // the derivative strips: shown, their size, what was drawn (for the hover)
     normalize: false, hidden: new Set(), solo: new Set(), norms: new Map(), // track ids hidden / soloed; the normalizations shown
   };
 
@@ -132,6 +138,7 @@ export function mountGraph(timeline, { editor, animator }) {
   const frameSel = button('Frame selected', 'Frame selected', 'Fit the selected keys, or the selected curve (F)');
   const speedBtn = button('Speed', 'Speed', 'Speed graph: how fast the selected node moves, in units per second', false);
   const snapBtn = button('Snap to frames', 'Snap', 'Dragged keys land on whole frames', true);
+  const derivBtn = button('Velocity and acceleration', 'Velocity & acceleration', 'Velocity and acceleration: each shown track\'s first and second derivative in time, under its curve, with the jumps at keys', false);
   const normBtn = button('Normalize', 'Normalize', 'Normalize: each curve scaled to -1..1, so channels of different units read side by side (as Blender); edits keep the real values', false);
   const interp = selectEl('Interpolation', 'Interpolation of the selected curve’s track');
   interp.append(h('option', { value: '', textContent: 'Interpolation', disabled: true }));
@@ -139,9 +146,11 @@ export function mountGraph(timeline, { editor, animator }) {
   const cont = selectEl('Key continuity', 'What the two sides of the selected keys share');
   const timeField = numberField('Key time', 'Time', 's', 'Time of the selected key, in seconds (select one key)', tl.refuse);
   const valueField = numberField('Key value', 'Value', '', 'Value of the selected key (select one key)', tl.refuse);
+  // The selected key's class in time, measured from its one-sided derivatives, beside the chosen one.
+  const measured = h('span', { className: 'gr-measured', hidden: true });
   const sep = () => h('span', { className: 'gr-sep' });
   const bar = h('div', { className: 'gr-bar' },
-    frameAll, frameSel, sep(), normBtn, speedBtn, snapBtn, sep(), interp, cont, sep(), timeField.el, valueField.el);
+    frameAll, frameSel, sep(), normBtn, speedBtn, derivBtn, snapBtn, sep(), interp, cont, measured, sep(), timeField.el, valueField.el);
   const base = h('canvas', { className: 'gr-base' });
   base.setAttribute('aria-hidden', 'true');
   const over = h('canvas', { className: 'gr-over' });
@@ -161,7 +170,16 @@ export function mountGraph(timeline, { editor, animator }) {
   plot.setAttribute('aria-label', 'Graph curves: drag keys and handles, box-select; wheel zooms time, Shift+wheel zooms values, middle-drag pans; Delete, arrows, Ctrl+Z');
   // One row in any width: what does not fit goes into its More menu, from the end (issue 15.17).
   mountOverflow(bar, { label: 'More graph controls', order: () => [...bar.children].filter((el) => !el.matches('.more-button, .more-panel')).reverse() });
-  const region = h('section', { className: 'graph' }, bar, h('div', { className: 'gr-body' }, channels.el, plot));
+  const dcanvas = h('canvas', { className: 'gr-dbase' });
+  dcanvas.setAttribute('aria-hidden', 'true');
+  const dplayhead = h('div', { className: 'gr-dplayhead' });
+  const derivs = h('div', { className: 'gr-derivs', hidden: true }, dcanvas, dplayhead);
+  derivs.setAttribute('role', 'img');
+  derivs.setAttribute('aria-label', 'Velocity and acceleration of the shown tracks in time; hover a key to read its jump');
+  const tip = h('div', { className: 'gr-tip', hidden: true });
+  tip.setAttribute('role', 'tooltip');
+  const plots = h('div', { className: 'gr-plots' }, plot, derivs, tip);
+  const region = h('section', { className: 'graph' }, bar, h('div', { className: 'gr-body' }, channels.el, plots));
   region.setAttribute('role', 'region');
   region.setAttribute('aria-label', 'Graph');
   tl.graphHost.append(region);
@@ -199,10 +217,20 @@ export function mountGraph(timeline, { editor, animator }) {
       drawBase(base, ged, { ...common, fps: fps(), duration: animator.duration, curves: ged.doc.curves, selectedId: ged.selection.curveId, unit: unit() });
     }
     if (overDirty || baseDirty) drawOver(over, ged, { ...common, time: animator.time });
+    if (state.derivs && !state.speed && state.dwidth && state.dheight) {
+      if (baseDirty) {
+        state.plots = drawDerivatives(dcanvas, ged, { width: state.dwidth, height: state.dheight, dpr: state.dpr, duration: animator.duration, curves: ged.doc.curves, selectedId: ged.selection.curveId, unit: unit() });
+      }
+      const px = worldToScreen(ged.camera, [animator.time, 0])[0];
+      dplayhead.hidden = !(px >= MARGINS.left - 1 && px <= state.dwidth + 1);
+      dplayhead.style.transform = `translateX(${Math.round(px)}px)`;
+    }
     baseDirty = overDirty = false;
   }
 
   function measure() {
+    const dr = derivs.getBoundingClientRect();
+    if (Math.round(dr.width) !== state.dwidth || Math.round(dr.height) !== state.dheight) { state.dwidth = Math.round(dr.width); state.dheight = Math.round(dr.height); request(true); }
     const r = plot.getBoundingClientRect();
     const w = Math.round(r.width), hh = Math.round(r.height), dpr = window.devicePixelRatio || 1;
     if (w === state.width && hh === state.height && dpr === state.dpr) return;
@@ -267,6 +295,10 @@ export function mountGraph(timeline, { editor, animator }) {
     speedBtn.setAttribute('aria-pressed', String(state.speed));
     speedBtn.title = motion ? 'Speed graph: how fast the selected node moves, in units per second' : 'Speed graph: select a node that moves (a position or path track)';
     snapBtn.setAttribute('aria-pressed', String(state.snap));
+    derivBtn.setAttribute('aria-pressed', String(state.derivs && !state.speed));
+    derivBtn.disabled = state.speed;
+    derivs.hidden = !state.derivs || state.speed;
+    region.classList.toggle('derivs-on', state.derivs && !state.speed);
     const c = targetCurve(), t = c && trackOfCurve(c);
     interp.disabled = !t;
     interp.value = t ? t.type : '';
@@ -290,6 +322,12 @@ export function mountGraph(timeline, { editor, animator }) {
     // value), to its channel's precision (numbers.js); an unchanged field commits nothing.
     valueField.read = () => { const s = selectedKey(); return s ? fmt(trackOfCurve(s.c)?.keys[s.i]?.value ?? s.k.p[1], digitsFor(trackOfCurve(s.c)?.channel)) : ''; };
     timeField.show(); valueField.show();
+    const mt = one && state.derivs ? trackOfCurve(one.c) : null, mr = mt && keyReports(mt)[one.i];
+    measured.hidden = !mr;
+    if (mr) {
+      measured.textContent = `in time: ${mr.measured === 'jump' ? 'not C0' : mr.measured}`;
+      measured.title = keyLabel(mt, one.i, { unit: UNITS[mt.channel] ?? '', digits: digitsFor(mt.channel) });
+    }
     normBtn.setAttribute('aria-pressed', String(state.normalize));
     normBtn.disabled = state.speed;
     // The channel list and the empty state.
@@ -315,6 +353,16 @@ export function mountGraph(timeline, { editor, animator }) {
     if (state.on && state.width) fit();
     sync();
   }
+  /** Show or hide the velocity and acceleration strips; the value plot is framed again in the room left. */
+  function setDerivatives(on) {
+    if (on === state.derivs) return;
+    state.derivs = on;
+    state.plots = null;
+    hideTip();
+    sync();
+    state.framed = false;
+    if (state.on) requestAnimationFrame(() => { if (life.disposed) return; measure(); if (!state.framed && state.width) { state.framed = true; fit(); } request(true); });
+  }
   function setNormalize(on) {
     if (on === state.normalize || state.speed) return;
     if (ged.inTransaction) ged.interrupt();
@@ -330,6 +378,7 @@ export function mountGraph(timeline, { editor, animator }) {
   speedBtn.addEventListener('click', () => setSpeed(!state.speed));
   snapBtn.addEventListener('click', () => { state.snap = !state.snap; sync(); });
   normBtn.addEventListener('click', () => setNormalize(!state.normalize));
+  derivBtn.addEventListener('click', () => setDerivatives(!state.derivs));
   interp.addEventListener('change', () => {
     const c = targetCurve(), t = c && trackOfCurve(c);
     const type = interp.value;
@@ -401,7 +450,7 @@ export function mountGraph(timeline, { editor, animator }) {
     ged.pointerEvent('down', payload(e));
   });
   over.addEventListener('pointermove', (e) => {
-    if (!drag) { if (!state.speed) ged.pointerEvent('move', payload(e)); return; }
+    if (!drag) { if (!state.speed) { ged.pointerEvent('move', payload(e)); keyTip(); } return; }
     if (e.pointerId !== drag.id) return;
     const [x, y] = local(e);
     if (drag.kind === 'scrub') scrub(x);
@@ -425,21 +474,72 @@ export function mountGraph(timeline, { editor, animator }) {
   over.addEventListener('pointerup', end('up'));
   over.addEventListener('pointercancel', end('cancel'));
   over.addEventListener('lostpointercapture', end('cancel'));
-  over.addEventListener('pointerleave', () => { if (!drag && ged.hover) { ged.hover = null; ged.hoverKey = null; request(false); } });
+  over.addEventListener('pointerleave', () => { hideTip(); if (!drag && ged.hover) { ged.hover = null; ged.hoverKey = null; request(false); } });
   over.addEventListener('contextmenu', (e) => e.preventDefault());
   over.addEventListener('auxclick', (e) => e.preventDefault());
-  over.addEventListener('wheel', (e) => {
+  over.addEventListener('wheel', (e) => wheel(e, local(e)), { passive: false });
+  function wheel(e, at, timeOnly = false) {
     e.preventDefault();
-    const at = local(e);
     const unitPx = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
     const dy = (e.shiftKey ? (e.deltaY || e.deltaX) : e.deltaY) * unitPx;
     const f = Math.exp(-dy * (Math.abs(dy) >= 50 ? 0.0015 : 0.01));
-    if (e.ctrlKey || e.metaKey) ged.zoomAt([f, f], at);
+    if (timeOnly) {
+      // Under the value plot only time zooms and pans: the strips fit their own values.
+      if (Math.abs(e.deltaX) > Math.abs(e.deltaY)) ged.panBy([-e.deltaX * unitPx, 0]);
+      else if (at[0] >= MARGINS.left) ged.zoomAt([f, 1], at);
+    } else if (e.ctrlKey || e.metaKey) ged.zoomAt([f, f], at);
     else if (e.shiftKey || at[0] < MARGINS.left) ged.zoomAt([1, f], at);
     else if (e.altKey) ged.panBy([0, -dy]);
     else if (Math.abs(e.deltaX) > Math.abs(e.deltaY)) ged.panBy([-e.deltaX * unitPx, 0]);
     else ged.zoomAt([f, 1], at);
-  }, { passive: false });
+  }
+
+  // --- the derivative strips: hover labels, scrubbing, wheel -----------------------------------
+  const dlocal = (e) => { const r = dcanvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+  function hideTip() { tip.hidden = true; tip.textContent = ''; }
+  /** Show a label at a point of the plots column (CSS px from its top left), kept inside it. */
+  function showTip(text, x, y) {
+    tip.textContent = text;
+    tip.hidden = false;
+    const pr = plots.getBoundingClientRect(), w = tip.offsetWidth, hh = tip.offsetHeight;
+    tip.style.left = `${Math.max(MARGINS.left, Math.min(pr.width - w - 4, x + 10))}px`;
+    tip.style.top = `${y - hh - 8 >= 0 ? y - hh - 8 : y + 14}px`;
+  }
+  function labelOf(curveId, index, strip) {
+    const c = ged.doc.curves.find((x) => x.id === curveId), t = c && trackOfCurve(c);
+    return t ? keyLabel(t, index, { strip, unit: UNITS[t.channel] ?? '', digits: digitsFor(t.channel) }) : '';
+  }
+  // A key hovered in the value plot: its measured class, while the strips are shown.
+  function keyTip() {
+    const hv = ged.hover;
+    if (!state.derivs || hv?.kind !== 'key') { if (!tip.hidden && !tip.dataset.strip) hideTip(); return; }
+    const c = ged.doc.curves.find((x) => x.id === hv.curveId), k = c?.keys[hv.index];
+    if (!k) return;
+    const [x, y] = worldToScreen(ged.camera, k.p);
+    delete tip.dataset.strip;
+    showTip(labelOf(hv.curveId, hv.index, null), x, y);
+  }
+  let dscrub = null;
+  derivs.addEventListener('pointermove', (e) => {
+    const [x, y] = dlocal(e);
+    if (dscrub === e.pointerId) { scrub(x); return; }
+    const m = markAt(state.plots, [x, y], ged.selection.curveId);
+    if (!m) { hideTip(); return; }
+    tip.dataset.strip = String(m.strip);
+    showTip(labelOf(m.curveId, m.index, m.strip === 0 ? 'velocity' : 'acceleration'), m.x, plot.offsetHeight + Math.min(m.y0, m.y1));
+  });
+  derivs.addEventListener('pointerleave', () => hideTip());
+  derivs.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0) return;
+    e.preventDefault();
+    derivs.setPointerCapture(e.pointerId);
+    dscrub = e.pointerId;
+    scrub(dlocal(e)[0]);
+  });
+  const dend = (e) => { if (dscrub === e.pointerId) dscrub = null; };
+  derivs.addEventListener('pointerup', dend);
+  derivs.addEventListener('pointercancel', dend);
+  derivs.addEventListener('wheel', (e) => { const [x] = dlocal(e); wheel(e, [x, state.height / 2], true); }, { passive: false });
 
   // --- keys -----------------------------------------------------------------------------------
   function nudge(frames, steps) {
@@ -509,6 +609,7 @@ export function mountGraph(timeline, { editor, animator }) {
   }));
   const resizes = new ResizeObserver(() => { if (state.on) measure(); });
   resizes.observe(plot);
+  resizes.observe(derivs);
   life.add(() => resizes.disconnect());
 
   updateShown({ frameNew: false });
@@ -522,7 +623,7 @@ export function mountGraph(timeline, { editor, animator }) {
     region.remove();
     graphs.delete(tl.root);
   });
-  const api = { editor: ged, state, region, plot, frameAll: fit, setSpeed, request, flush: () => { if (frame) cancelAnimationFrame(frame); frame = 0; baseDirty = overDirty = true; flush(); }, dispose: life.dispose };
+  const api = { editor: ged, state, region, plot, derivs, frameAll: fit, setSpeed, setDerivatives, request, flush: () => { if (frame) cancelAnimationFrame(frame); frame = 0; baseDirty = overDirty = true; flush(); }, dispose: life.dispose };
   graphs.set(tl.root, api);
   return api;
 }
