@@ -65,14 +65,17 @@ export function keyLabel(track, index, { strip = null, unit = '', digits = 2, fa
   const r = keyReports(track)[index];
   if (!r) return '';
   const chosen = chosenName(track, index), tail = `${MEASURED[r.measured]} (chosen: ${chosen})`;
-  const u = unit ? `${unit}` : '';
-  const part = (what, [l, rr], per) => {
+  const part = (what, [l, rr], per, jumps) => {
+    if (!jumps) return `${what} ${pair(l * factor, l * factor, digits)[0]} ${unit}${per} on both sides`;
     const [a, b] = pair(l * factor, rr * factor, digits);
-    return a === b && l === rr ? `${what} ${a} ${u}${per} on both sides` : `${what} jumps ${a} -> ${b} ${u}${per}`;
+    return `${what} jumps ${a} -> ${b} ${unit}${per}`;
   };
-  if (r.measured === 'jump') { const [a, b] = pair(r.value[0] * factor, r.value[1] * factor, digits); return `value jumps ${a} -> ${b}${u ? ` ${u}` : ''}: ${tail}`; }
-  const which = strip ?? (r.measured === 'C0' ? 'velocity' : r.measured === 'C1' ? 'acceleration' : 'velocity');
-  return `${part(which, which === 'velocity' ? r.velocity : r.acceleration, which === 'velocity' ? '/s' : '/s²')}: ${tail}`;
+  if (r.measured === 'jump') { const [a, b] = pair(r.value[0] * factor, r.value[1] * factor, digits); return `value jumps ${a} -> ${b}${unit ? ` ${unit}` : ''}: ${tail}`; }
+  const v = part('velocity', r.velocity, '/s', r.measured === 'C0');
+  const a = part('acceleration', r.acceleration, '/s²', r.measured === 'C0' || r.measured === 'C1');
+  // The key itself (hovered in the value plot): both, down to the first that jumps.
+  const text = strip === 'velocity' ? v : strip === 'acceleration' ? a : r.measured === 'C0' ? v : `${v}; ${a}`;
+  return `${text}: ${tail}`;
 }
 
 /** A tick step of 1, 2 or 5 times a power of ten, at least `span / count`. */
