@@ -110,6 +110,7 @@ export function drawDerivatives(canvas, ed, s) {
   if (x0 > g.left) ctx.fillRect(g.left, 0, Math.min(w, x0) - g.left, h);
   if (x1 < w) ctx.fillRect(Math.max(g.left, x1), 0, w - Math.max(g.left, x1), h);
   const ta = screenToWorld(cam, [g.left, 0])[0], tb = screenToWorld(cam, [w, 0])[0];
+  // A sample per pixel column (the keys' two sides come on top, exactly).
   const columns = Math.max(2, Math.ceil(w - g.left));
   // Samples first (the axes fit them), then each strip.
   const data = [];
@@ -149,18 +150,30 @@ export function drawDerivatives(canvas, ed, s) {
       const dim = s.selectedId && c.id !== s.selectedId;
       ctx.globalAlpha = dim ? 0.55 : 1;
       ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.id === s.selectedId ? 2 : 1.5; ctx.lineJoin = 'round';
-      // One path per track: a jump at a key starts a new subpath (moveTo) instead of a line.
+      // One path per track: a jump at a key starts a new subpath (moveTo) instead of a line; a
+      // point in line with its neighbours (to a tenth of a pixel) is left out, so the parts that
+      // are straight in time (every acceleration but a Bezier track's, a linear track's
+      // velocity, a held value's zero) cost a segment, not a point per column.
       ctx.beginPath();
-      let b = 0, pen = false;
+      let b = 0, pen = false, ex = 0, ey = 0, px = 0, py = 0, pending = false;
       const clampY = (v) => Math.max(st.top - 10, Math.min(st.bottom + 10, st.y(v)));
+      const flush = () => { if (pending) { ctx.lineTo(px, py); pending = false; } };
       for (let i = 0; i < a.length; i++) {
         const v = a[i] * factor;
-        if (!Number.isFinite(v)) { pen = false; continue; }
+        if (!Number.isFinite(v)) { flush(); pen = false; continue; }
         const x = (times[i] - cam.x) * cam.zoom, y = clampY(v);
         const jump = b < br.length && br[b] === i && a[i - 1] !== a[i];
         if (b < br.length && br[b] === i) b++;
-        if (!pen || jump) { ctx.moveTo(x, y); pen = true; } else ctx.lineTo(x, y);
+        if (!pen || jump) { flush(); ctx.moveTo(x, y); pen = true; ex = x; ey = y; continue; }
+        if (pending) {
+          // Is the pending point within 0.1 px of the line from the last one drawn to this one?
+          const dx = x - ex, dy = y - ey, cross = (px - ex) * dy - (py - ey) * dx;
+          if (cross * cross <= 0.01 * (dx * dx + dy * dy)) { px = x; py = y; continue; }
+          ctx.lineTo(px, py); ex = px; ey = py;
+        }
+        px = x; py = y; pending = true;
       }
+      flush();
       ctx.stroke();
       // The jumps: a dashed tick from one side's value to the other's, and on the selected curve an
       // open dot at each (on every curve at once they would crowd a bouncing ball's keys).
