@@ -15,6 +15,7 @@ import { trackKind } from '../../splines/kinds.js';
 import { trackOfCurve, normOfCurve } from './project.js';
 import { MARGINS } from './editor.js';
 import { prepare } from '../timeline/draw.js';
+import { createDerivedCache } from '../../splines/derivedcache.js';
 
 const C = { page: '#ffffff', outside: 'rgba(15, 23, 42, 0.04)', grid: '#eef0f3', zero: '#c7cdd6', ruler: '#fbfbfc', rulerLine: '#e5e7eb', text: '#6b7280', strong: '#374151', warn: '#b45309' };
 const FONT = '10.5px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
@@ -29,14 +30,20 @@ export const STRIPS = Object.freeze([
 // called a jump, and a real jump small next to the track's motion elsewhere still is.
 const REL = 1e-6;
 
-const scales = new WeakMap();
-const scaleOf = (track) => { let s = scales.get(track); if (!s) { s = derivativeScale(track); scales.set(track, s); } return s; };
-const reports = new WeakMap();
-/** The measured continuity of every key of a track (keyContinuity), cached per track object. */
-export function keyReports(track) {
-  let r = reports.get(track);
-  if (!r) { const scale = scaleOf(track); r = track.keys.map((_, i) => keyContinuity(track, i, { rel: REL, scale })); reports.set(track, r); }
-  return r;
+// Per track object, bounded (splines/derivedcache.js: the undo history keeps earlier tracks alive,
+// and what was derived from each must not follow them): its derivatives' scale, and each key's
+// report, made when first asked for (only the keys in view are drawn).
+const derived = createDerivedCache();
+function entryOf(track) {
+  let e = derived.get(track);
+  if (!e) { e = { scale: derivativeScale(track), reports: new Array(track.keys.length) }; derived.set(track, e, track.keys.length); }
+  return e;
+}
+/** The measured continuity of key `index` of a track (keyContinuity), cached per track object. */
+export function keyReport(track, index) {
+  if (!(index >= 0 && index < track.keys.length)) return null;
+  const e = entryOf(track);
+  return (e.reports[index] ??= keyContinuity(track, index, { rel: REL, scale: e.scale }));
 }
 
 /** The chosen continuity of a key as the toolbar names it ("Matching derivatives (C1)"). */
@@ -62,7 +69,7 @@ const MEASURED = { jump: 'not continuous in time', C0: 'C0 in time', C1: 'C1 in 
  * scale (a normalized curve's 1 / half).
  */
 export function keyLabel(track, index, { strip = null, unit = '', digits = 2, factor = 1 } = {}) {
-  const r = keyReports(track)[index];
+  const r = keyReport(track, index);
   if (!r) return '';
   const chosen = chosenName(track, index), tail = `${MEASURED[r.measured]} (chosen: ${chosen})`;
   const part = (what, [l, rr], per, jumps) => {
@@ -146,7 +153,7 @@ export function drawDerivatives(canvas, ed, s) {
     const yz = Math.round(st.y(0)) + 0.5;
     ctx.beginPath(); ctx.moveTo(g.left, yz); ctx.lineTo(w, yz); ctx.strokeStyle = C.zero; ctx.stroke();
     for (const { c, d, series, factor, track } of order) {
-      const a = series[k], times = d.times, br = d.breaks, reps = keyReports(track);
+      const a = series[k], times = d.times, br = d.breaks;
       const dim = s.selectedId && c.id !== s.selectedId;
       ctx.globalAlpha = dim ? 0.55 : 1;
       ctx.strokeStyle = c.style.stroke; ctx.lineWidth = c.id === s.selectedId ? 2 : 1.5; ctx.lineJoin = 'round';
@@ -183,7 +190,7 @@ export function drawDerivatives(canvas, ed, s) {
       for (let i = 0; i < track.keys.length; i++) {
         const time = track.keys[i].time, x = (time - cam.x) * cam.zoom;
         if (x < g.left - 4 || x > w + 4) continue;
-        const r = reps[i], [l, rr] = k === 0 ? r.velocity : r.acceleration;
+        const r = keyReport(track, i), [l, rr] = k === 0 ? r.velocity : r.acceleration;
         const jumps = k === 0 ? r.measured === 'C0' : r.measured === 'C0' || r.measured === 'C1';
         const y0 = Number.isFinite(l * factor) ? clampY(l * factor) : st.top, y1 = Number.isFinite(rr * factor) ? clampY(rr * factor) : st.bottom;
         marks.push({ x, strip: k, curveId: c.id, index: i, y0, y1, jumps });
@@ -237,14 +244,14 @@ function drawAxes(ctx, s, strips, w) {
 function drawClasses(ctx, s, st, data, cam, w) {
   const one = data.find((x) => x.c.id === s.selectedId) ?? (data.length === 1 ? data[0] : null);
   if (!one) return;
-  const reps = keyReports(one.track), order = { jump: -1, C0: 0, G1: 0, C1: 1, C2: 2 };
+  const order = { jump: -1, C0: 0, G1: 0, C1: 1, C2: 2 };
   ctx.font = FONT; ctx.textAlign = 'center'; ctx.textBaseline = 'middle';
   let last = -Infinity;
   one.track.keys.forEach((k, i) => {
     const x = (k.time - cam.x) * cam.zoom;
     if (x < st.captionRight + 10 || x > w - 10 || x - last < 26) return;
     last = x;
-    const r = reps[i], chosen = k.continuity ?? trackKind(one.track.type)?.smooth;
+    const r = keyReport(one.track, i), chosen = k.continuity ?? trackKind(one.track.type)?.smooth;
     const text = r.measured === 'jump' ? '—' : r.measured;
     const end = i === 0 || i === one.track.keys.length - 1;
     ctx.fillStyle = !end && order[r.measured] < (order[chosen] ?? 0) ? C.warn : C.text;

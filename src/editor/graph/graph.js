@@ -47,7 +47,7 @@ import { drawBase, drawOver, valueStep } from './draw.js';
 import { hasMotion, speedSamples } from './speed.js';
 import { digitsFor } from '../numbers.js';
 import { mountOverflow } from '../panels/overflow.js';
-import { drawDerivatives, keyLabel, keyReports, markAt } from './derivative-plots.js';
+import { drawDerivatives, keyLabel, keyReport, markAt } from './derivative-plots.js';
 
 const CONTINUITY_NAMES = { C0: 'Corner', G1: 'Aligned', C1: 'Matching derivatives', C2: 'Smooth (C2)' };
 const UNITS = { rotate: 'deg', 'scale.x': '×', 'scale.y': '×', opacity: 'alpha', path: 'of path', 'translate.x': 'units', 'translate.y': 'units' };
@@ -322,7 +322,7 @@ export function mountGraph(timeline, { editor, animator }) {
     // value), to its channel's precision (numbers.js); an unchanged field commits nothing.
     valueField.read = () => { const s = selectedKey(); return s ? fmt(trackOfCurve(s.c)?.keys[s.i]?.value ?? s.k.p[1], digitsFor(trackOfCurve(s.c)?.channel)) : ''; };
     timeField.show(); valueField.show();
-    const mt = one && state.derivs ? trackOfCurve(one.c) : null, mr = mt && keyReports(mt)[one.i];
+    const mt = one && state.derivs ? trackOfCurve(one.c) : null, mr = mt && keyReport(mt, one.i);
     measured.hidden = !mr;
     if (mr) {
       measured.textContent = `in time: ${mr.measured === 'jump' ? 'not C0' : mr.measured}`;
