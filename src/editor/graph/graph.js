@@ -440,6 +440,7 @@ export function mountGraph(timeline, { editor, animator }) {
   const scrub = (x) => animator.scrub(Math.max(0, Math.min(animator.duration, screenToWorld(ged.camera, [x, 0])[0])));
   over.addEventListener('pointerdown', (e) => {
     if (drag) return;
+    hideTip(); // a label would hide what is being dragged
     plot.focus({ preventScroll: true });
     e.preventDefault();
     over.setPointerCapture(e.pointerId);
@@ -480,6 +481,7 @@ export function mountGraph(timeline, { editor, animator }) {
   over.addEventListener('wheel', (e) => wheel(e, local(e)), { passive: false });
   function wheel(e, at, timeOnly = false) {
     e.preventDefault();
+    hideTip(); // the view moves away from the key it named
     const unitPx = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
     const dy = (e.shiftKey ? (e.deltaY || e.deltaX) : e.deltaY) * unitPx;
     const f = Math.exp(-dy * (Math.abs(dy) >= 50 ? 0.0015 : 0.01));
