@@ -27,6 +27,7 @@ import { Animator } from './editor/animator/animator.js';
 import { installAnimActions } from './editor/animator/actions.js';
 import { frameOf } from './anim/frame.js';
 import { createTrail } from './editor/animator/trail.js';
+import { drawMotionComb } from './editor/animator/trailcomb.js';
 import { installFollowPath } from './editor/animator/followpath.js';
 import { createBackend } from './anim/render/index.js';
 import { mountTimeline } from './editor/timeline/timeline.js';
@@ -78,7 +79,7 @@ async function boot() {
   editor.addTool(createTransformTool(animator));
   const trail = createTrail(animator); // the motion path, its dot-keys dragged with any tool
   editor.addGrabber(trail.tool);
-  editor.overlays.push(trail.draw, drawGizmo);
+  editor.overlays.push(trail.draw, drawMotionComb, drawGizmo); // the motion path comb: issue 16
 
   stage = mount(mountStage(editor, animator, {
     canvases: { host: $('#render-host'), scene: $('#scene'), keys: $('#keys'), overlay: $('#overlay'), container: stageEl },
@@ -166,6 +167,11 @@ async function boot() {
       const ctx = c.getContext('2d');
       for (const layer of [$('#scene'), renderer.canvas]) ctx.drawImage(layer, x, y, w, h, 0, 0, w, h);
       return ctx.getImageData(0, 0, w, h).data;
+    },
+    /** RGBA of the overlay layer (handles, the math construction, the comb, the dots), device pixels. */
+    overlayPixels: (x, y, w = 1, h = 1) => {
+      view.renderNow();
+      return $('#overlay').getContext('2d').getImageData(x, y, w, h).data;
     },
     /** Take the studio down: every panel, listener and subscription goes (the page stays as it is). */
     dispose: () => { life.dispose(); window.app.ready = false; },

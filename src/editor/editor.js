@@ -75,7 +75,7 @@ export class Editor {
     this.selection = { curveId: null, keys: [] };
     this.camera = createCamera();
     this.viewport = { width, height };
-    this.options = { grid: true, snap: false, gridSize: 10, polygons: false, math: false, newType: 'bezier' };
+    this.options = { grid: true, snap: false, gridSize: 10, polygons: false, math: false, comb: false, arcDots: false, newType: 'bezier' };
     this.mathT = 0.5; // the t of the "Show math" construction
     this.mathSegment = null; // the segment last clicked, which the math panel explains
     this.hover = null; // what is under the pointer (a hit), and a key to notice when it changes

@@ -5,7 +5,9 @@ export { PARAMETERIZATIONS, PARAMETERIZATION_LABELS } from './parameterization.j
 export { pointAt, tangentAt, curvatureVectorAt, segmentAt, sample } from './evaluate.js';
 export { toBeziers, segmentBezier, deCasteljau, bezierPart } from './bezier.js';
 export { convert, convertSteps } from './convert.js';
+export { curvatureAt, curvatureOf, inflections, bezierInflections, combSamples, combOfSamples, combTips, maxCurvature } from './comb.js';
 export { length, segmentLength, lengthTable, pointAtLength, uAtLength } from './measure.js';
+export { segmentArcLengths, curveArcLengths, equalLengthParameters } from './arclength.js';
 export { nearest, boxOf } from './nearest.js';
 export { bounds, segmentBounds } from './bounds.js';
 export { insertKey, split, setContinuity, reverse, deleteKey, moveKey, moveHandle } from './edit.js';

@@ -6,6 +6,7 @@
 //   equation.js   M, G, the coefficients [a b c d]^T = M · G and the cubics x(t), y(t)
 //   weights.js    the plot of the basis functions (plot.js) with its marker at t, and P(t)
 //   casteljau.js  the de Casteljau points at t on the segment's Bezier form
+//   views.js      the canvas views' toggles (Curvature comb, Arc length dots); curvature.js kappa at t
 //   format.js     numbers, matrices and polynomials as text; dom.js the shared DOM helpers
 // The DOM is built once (and per basis once); an update returns early when the curve, segment
 // and t are the same objects and values, and otherwise writes only text nodes whose value
@@ -18,6 +19,8 @@ import { tSlider } from './math/slider.js';
 import { mathEquation } from './math/equation.js';
 import { mathWeights } from './math/weights.js';
 import { mathCasteljau } from './math/casteljau.js';
+import { mathViews } from './math/views.js';
+import { mathCurvature } from './math/curvature.js';
 
 export { fmt, matrixForm } from './math/format.js';
 export { ROLE_COLORS } from './math/dom.js';
@@ -42,12 +45,13 @@ function sameBasis(b, previous) {
 export function mountMathPanel(root, ed) {
   const hint = h('p', { className: 'hint math-hint', textContent: HINT });
   const body = h('div', { className: 'math-body' });
-  const section = h('section', { className: 'math' }, h('h2', { id: 'math-heading', textContent: 'Math' }), hint, body);
+  const views = mathViews(ed);
+  const section = h('section', { className: 'math' }, h('h2', { id: 'math-heading', textContent: 'Math' }), views.el, hint, body);
   section.setAttribute('aria-labelledby', 'math-heading');
   root.replaceChildren(section);
 
   const heading = mathHeading(), slider = tSlider(ed), equation = mathEquation();
-  const weighted = mathWeights(), casteljau = mathCasteljau();
+  const weighted = mathWeights(), casteljau = mathCasteljau(), kappa = mathCurvature();
   const block = (cls, ...children) => h('div', { className: `math-block ${cls}` }, ...children);
   body.append(
     ...heading.elements,
@@ -55,7 +59,7 @@ export function mountMathPanel(root, ed) {
     block('math-t-block', slider.el),
     block('math-eq', ...equation.matrix),
     block('math-gc', ...equation.values),
-    block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), ...weighted.elements),
+    block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), ...weighted.elements, kappa.el),
     block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), ...casteljau.elements),
   );
 
@@ -74,6 +78,7 @@ export function mountMathPanel(root, ed) {
     const opened = show && root.hidden;
     if (root.hidden === show) root.hidden = !show;
     if (!show) return;
+    views.update();
     // Turned on: the panel scrolls to it (below the inspector's rows it may start out of view).
     if (opened) queueMicrotask(() => root.scrollIntoView({ block: 'nearest' }));
     const seg = mathSegment(ed);
@@ -101,6 +106,7 @@ export function mountMathPanel(root, ed) {
     slider.update(t);
     weighted.plot(basis, t);
     casteljau.update(curve, index, t);
+    kappa.update(curve, index, t);
   }
 
   const off = ed.on(() => update());
