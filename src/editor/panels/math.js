@@ -6,6 +6,7 @@
 //   equation.js   M, G, the coefficients [a b c d]^T = M · G and the cubics x(t), y(t)
 //   weights.js    the plot of the basis functions (plot.js) with its marker at t, and P(t)
 //   casteljau.js  the de Casteljau points at t on the segment's Bezier form
+//   bases.js      the segment's G in all four bases, with M_to^-1 · M_from
 //   views.js      the canvas views' toggles (Curvature comb, Arc length dots); curvature.js kappa at t
 //   format.js     numbers, matrices and polynomials as text; dom.js the shared DOM helpers
 // The DOM is built once (and per basis once); an update returns early when the curve, segment
@@ -21,6 +22,7 @@ import { mathWeights } from './math/weights.js';
 import { mathCasteljau } from './math/casteljau.js';
 import { mathViews } from './math/views.js';
 import { mathCurvature } from './math/curvature.js';
+import { mathBases } from './math/bases.js';
 
 export { fmt, matrixForm } from './math/format.js';
 export { ROLE_COLORS } from './math/dom.js';
@@ -51,7 +53,7 @@ export function mountMathPanel(root, ed) {
   root.replaceChildren(section);
 
   const heading = mathHeading(), slider = tSlider(ed), equation = mathEquation();
-  const weighted = mathWeights(), casteljau = mathCasteljau(), kappa = mathCurvature();
+  const weighted = mathWeights(), casteljau = mathCasteljau(), kappa = mathCurvature(), four = mathBases();
   const block = (cls, ...children) => h('div', { className: `math-block ${cls}` }, ...children);
   body.append(
     ...heading.elements,
@@ -61,6 +63,7 @@ export function mountMathPanel(root, ed) {
     block('math-gc', ...equation.values),
     block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), ...weighted.elements, kappa.el),
     block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), ...casteljau.elements),
+    block('math-four', four.el),
   );
 
   let builtBasis = null; // the basis the per-basis structure was built for
@@ -102,6 +105,7 @@ export function mountMathPanel(root, ed) {
     if (basis !== builtBasis) { builtBasis = basis; equation.build(basis); weighted.build(basis); }
     if (headChanged) heading.render(curve, st, index, basis);
     if (geomChanged) equation.update(basis, G);
+    if (geomChanged || headChanged) four.update(curve, index);
     weighted.update(basis, G, t);
     slider.update(t);
     weighted.plot(basis, t);
