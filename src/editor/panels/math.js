@@ -6,6 +6,7 @@
 //   equation.js   M, G, the coefficients [a b c d]^T = M · G and the cubics x(t), y(t)
 //   weights.js    the plot of the basis functions (plot.js) with its marker at t, and P(t)
 //   casteljau.js  the de Casteljau points at t on the segment's Bezier form
+//   arclength.js  s(t) of the segment and s(u) of the curve
 //   bases.js      the segment's G in all four bases, with M_to^-1 · M_from
 //   views.js      the canvas views' toggles (Curvature comb, Arc length dots); curvature.js kappa at t
 //   format.js     numbers, matrices and polynomials as text; dom.js the shared DOM helpers
@@ -23,6 +24,7 @@ import { mathCasteljau } from './math/casteljau.js';
 import { mathViews } from './math/views.js';
 import { mathCurvature } from './math/curvature.js';
 import { mathBases } from './math/bases.js';
+import { mathArcLength } from './math/arclength.js';
 
 export { fmt, matrixForm } from './math/format.js';
 export { ROLE_COLORS } from './math/dom.js';
@@ -53,7 +55,7 @@ export function mountMathPanel(root, ed) {
   root.replaceChildren(section);
 
   const heading = mathHeading(), slider = tSlider(ed), equation = mathEquation();
-  const weighted = mathWeights(), casteljau = mathCasteljau(), kappa = mathCurvature(), four = mathBases();
+  const weighted = mathWeights(), casteljau = mathCasteljau(), kappa = mathCurvature(), four = mathBases(), arc = mathArcLength();
   const block = (cls, ...children) => h('div', { className: `math-block ${cls}` }, ...children);
   body.append(
     ...heading.elements,
@@ -63,6 +65,7 @@ export function mountMathPanel(root, ed) {
     block('math-gc', ...equation.values),
     block('math-basis', h('p', { className: 'math-caption', textContent: 'Basis functions (the weights of G)' }), ...weighted.elements, kappa.el),
     block('math-construction', h('p', { className: 'math-caption', textContent: 'de Casteljau at t' }), ...casteljau.elements),
+    block('math-arc', h('p', { className: 'math-caption', textContent: 'Arc length and speed' }), ...arc.elements),
     block('math-four', four.el),
   );
 
@@ -111,6 +114,7 @@ export function mountMathPanel(root, ed) {
     weighted.plot(basis, t);
     casteljau.update(curve, index, t);
     kappa.update(curve, index, t);
+    arc.update(curve, index, t);
   }
 
   const off = ed.on(() => update());
