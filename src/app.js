@@ -28,6 +28,7 @@ import { installAnimActions } from './editor/animator/actions.js';
 import { frameOf } from './anim/frame.js';
 import { createTrail } from './editor/animator/trail.js';
 import { drawMotionComb } from './editor/animator/trailcomb.js';
+import { installConstructionClip } from './editor/animator/clipaction.js';
 import { installFollowPath } from './editor/animator/followpath.js';
 import { createBackend } from './anim/render/index.js';
 import { mountTimeline } from './editor/timeline/timeline.js';
@@ -93,6 +94,7 @@ async function boot() {
   mount(mountReferencePanel($('#reference-panel'), editor, { stage: stageEl }));
   mount(installAnimActions(editor, animator));
   mount(installFollowPath(editor, animator)); // Follow path and the Path controls' actions (issue 15)
+  mount(installConstructionClip(editor, animator)); // the de Casteljau construction as a clip (issue 16)
   // Shape keys (issue 17): the canvas shows and edits curves at the playhead; Key shape, Morph to.
   const shapeKeys = mount(installShapeKeys(editor, animator));
   const morph = mount(installMorph(editor, animator));

@@ -37,7 +37,7 @@ export function combScale(comb, viewport) {
   return k > FLAT_PX ? (COMB_FRACTION * Math.min(viewport.width, viewport.height)) / k : 0;
 }
 
-/** Teeth, envelope and inflection marks of a screen-space comb. */
+/** Teeth, envelope and (unless `marks` is null) inflection marks of a screen-space comb. */
 export function drawCombOf(ctx, comb, marks, viewport, dpr) {
   const scale = combScale(comb, viewport);
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -50,6 +50,12 @@ export function drawCombOf(ctx, comb, marks, viewport, dpr) {
     for (let j = 0; j < comb.count; j++) j ? ctx.lineTo(tips[2 * j], tips[2 * j + 1]) : ctx.moveTo(tips[0], tips[1]);
     ctx.strokeStyle = COMB_COLORS.envelope; ctx.lineWidth = 1.5; ctx.lineJoin = 'round'; ctx.stroke();
   }
+  if (marks) drawInflectionMarks(ctx, marks, dpr);
+}
+
+/** Rings at inflection points (screen pixels). */
+export function drawInflectionMarks(ctx, marks, dpr) {
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   for (const [x, y] of marks) {
     ctx.beginPath(); ctx.arc(x, y, 4.5, 0, 2 * Math.PI);
     ctx.fillStyle = '#fff'; ctx.fill();
@@ -57,12 +63,23 @@ export function drawCombOf(ctx, comb, marks, viewport, dpr) {
   }
 }
 
-/** The selected curve's comb (the overlay calls this while Show math and Curvature comb are on). */
-export function drawComb(ctx, ed, curve, dpr) {
-  if (!curve || segmentCount(curve) === 0) return;
+function combOfSelected(ed, curve) {
+  if (!curve || segmentCount(curve) === 0) return null;
   const { matrix } = spaceOf(ed.camera, ed.matrixOf?.(curve.id) ?? null);
   const zy = ed.camera.zoomY ?? ed.camera.zoom;
-  const A = matrix ?? [ed.camera.zoom, 0, 0, zy, -ed.camera.x * ed.camera.zoom, -ed.camera.y * zy];
-  const { comb, marks } = screenComb(curve, A);
-  drawCombOf(ctx, comb, marks, ed.viewport, dpr);
+  return screenComb(curve, matrix ?? [ed.camera.zoom, 0, 0, zy, -ed.camera.x * ed.camera.zoom, -ed.camera.y * zy]);
+}
+
+/**
+ * The selected curve's comb (the overlay calls this while Show math and Curvature comb are on,
+ * under the construction), and its inflection marks (drawCombMarks, over the construction's
+ * highlight of the explained segment, so they stay visible on it).
+ */
+export function drawComb(ctx, ed, curve, dpr) {
+  const c = combOfSelected(ed, curve);
+  if (c) drawCombOf(ctx, c.comb, null, ed.viewport, dpr);
+}
+export function drawCombMarks(ctx, ed, curve, dpr) {
+  const c = combOfSelected(ed, curve);
+  if (c) drawInflectionMarks(ctx, c.marks, dpr);
 }

@@ -11,7 +11,7 @@ import { gridLineStep, drawSnapGuide } from './snap.js';
 import { worldToScreen, cameraMatrix } from './camera.js';
 import { handleKeys, handleSides, spaceOf } from './hit.js';
 import { drawConstruction } from './construction.js';
-import { drawComb } from './comb.js';
+import { drawComb, drawCombMarks } from './comb.js';
 import { drawArcDots } from './arcdots.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../doc/style.js';
 import { nodesByCurve } from '../doc/nodes.js';
@@ -320,6 +320,7 @@ export function drawOverlay(ctx, ed, dpr, { dynamic = null, box = null } = {}) {
     // The math panel's canvas views (issue 16): the comb under the construction, dots over it.
     if (ed.options.math && ed.options.comb) drawComb(ctx, ed, curve, dpr);
     if (ed.options.math) drawConstruction(ctx, ed, dpr);
+    if (ed.options.math && ed.options.comb) drawCombMarks(ctx, ed, curve, dpr);
     if (ed.options.math && ed.options.arcDots) drawArcDots(ctx, ed, dpr);
   }
   if (hover?.kind === 'key' || hover?.kind === 'handle') {

@@ -40,5 +40,8 @@ export function mathCasteljau() {
     setText(red.value, pair(dc.point));
   }
 
-  return { elements: [note, list], update };
+  // Construction clip (issue 16): this construction as nodes and tracks, to play and export.
+  const clip = h('button', { type: 'button', className: 'small math-clip', textContent: 'Construction clip', title: 'Add this construction to the document as an animation: t from 0 to 1 over 3 s (nodes and tracks), to play or export as video, GIF or Lottie' });
+  clip.dataset.action = 'math.constructionClip';
+  return { elements: [note, list, clip], update };
 }
