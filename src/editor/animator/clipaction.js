@@ -14,10 +14,10 @@ export function installConstructionClip(editor, animator) {
     if (!seg) { editor.notify('Select a curve first: Construction clip animates the de Casteljau construction of the segment the Math panel explains.', 'info', { key: 'construction-clip' }); return; }
     const m = editor.matrixOf(seg.curve.id);
     const bez = segmentBezier(seg.curve, seg.index).map((p) => (m ? applyAffine(m, p) : p));
-    // Dots about 1% of the segment's size, so they read at the size the segment is seen.
+    // Dots 0.8% of the segment's size across, so they read at the size the segment is seen.
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
     for (const [x, y] of bez) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
-    const dotRadius = Math.max(1e-3, 0.012 * Math.hypot(x1 - x0, y1 - y0));
+    const dotRadius = Math.max(1e-3, 0.008 * Math.hypot(x1 - x0, y1 - y0));
     let r;
     try { r = constructionClip(editor.doc, bez, { dotRadius }); } catch (err) {
       editor.notify(`Construction clip was not made: ${err.message}.`, 'error', { key: 'construction-clip' });
