@@ -10,13 +10,11 @@ import { mathSegment } from './construction.js';
 export const DOTS = 10;
 export const ARC_DOT_COLORS = Object.freeze({ t: '#d97706', s: '#059669' });
 
-const cache = new WeakMap(); // curve -> Map(segment -> t of the equal-length dots)
+// One slot: the explained segment (a WeakMap by curve would keep every version the history holds).
+let last = { curve: null, index: -1, ts: null };
 function lengthParameters(curve, i) {
-  let m = cache.get(curve);
-  if (!m) cache.set(curve, m = new Map());
-  let ts = m.get(i);
-  if (!ts) m.set(i, ts = equalLengthParameters(curve, i, DOTS));
-  return ts;
+  if (last.curve !== curve || last.index !== i) last = { curve, index: i, ts: equalLengthParameters(curve, i, DOTS) };
+  return last.ts;
 }
 
 /** The dots of the explained segment in the curve's space: { t: [[x, y]...], s: [[x, y]...] }, or null. */

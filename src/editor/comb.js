@@ -13,20 +13,20 @@ export const COMB_FRACTION = 0.12;
 export const COMB_COLORS = Object.freeze({ teeth: 'rgba(13, 148, 136, 0.45)', envelope: '#0d9488', inflection: '#ea580c' });
 const MAX_SAMPLES = 4000; // teeth over the whole curve, however many segments it has
 
-const cache = new WeakMap(); // curve -> { A, comb, marks }
+// One slot: only the selected curve has a comb, and a per-curve WeakMap would keep a comb for every
+// version of it that the undo history holds (splines/derivedcache.js says why that is a leak).
+let last = { curve: null, A: [], comb: null, marks: [] };
 const same = (a, b) => a.length === b.length && a.every((v, k) => v === b[k]);
 
 /** The comb of `curve` in screen pixels under the local-to-screen matrix A, and its inflections there. */
 export function screenComb(curve, A) {
-  const hit = cache.get(curve);
-  if (hit && same(hit.A, A)) return hit;
+  if (last.curve === curve && same(last.A, A)) return last;
   const segs = segmentCount(curve);
   const per = Math.max(2, Math.min(24, Math.floor(MAX_SAMPLES / Math.max(1, segs))));
   const comb = combSamples(curve, per, A);
   const marks = inflections(curve).map(({ point: [x, y] }) => [A[0] * x + A[2] * y + A[4], A[1] * x + A[3] * y + A[5]]);
-  const out = { A: A.slice(), comb, marks };
-  cache.set(curve, out);
-  return out;
+  last = { curve, A: A.slice(), comb, marks };
+  return last;
 }
 
 /** The scale (pixels per unit of curvature) that makes the longest tooth COMB_FRACTION of the view. */

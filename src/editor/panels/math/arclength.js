@@ -27,7 +27,7 @@ export function mathArcLength() {
 
   function update(curve, index, t) {
     if (samples.curve !== curve || samples.index !== index) {
-      samples = { curve, index, seg: segmentArcLengths(curve, index, N), all: curveArcLengths(curve, N * Math.min(segmentCount(curve), 16)) };
+      samples = { curve, index, seg: segmentArcLengths(curve, index, N), all: curveArcLengths(curve, 2 * N) };
     }
     const table = lengthTable(curve), m = segmentCount(curve), L = table[m], Ls = table[index + 1] - table[index];
     const s = segmentLength(curve, index, 0, t), u = (index + t) / m, su = table[index] + s;
