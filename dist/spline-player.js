@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources ac855c673e9cf87c */
+/*! Spline Studio player 0.1.0 MIT, sources 05028402871d1007 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -808,18 +808,18 @@ function coefficients(b, g) {
 var BIG = 1e3;
 function createDerivedCache(budget = 1e6) {
   const map = /* @__PURE__ */ new WeakMap();
-  const big = /* @__PURE__ */ new Map();
+  const big2 = /* @__PURE__ */ new Map();
   let total = 0, clock = 0;
   function drop(key) {
-    const r = big.get(key);
+    const r = big2.get(key);
     if (r) {
-      big.delete(key);
+      big2.delete(key);
       total -= r.size;
     }
     map.delete(key);
   }
   function evict(keep) {
-    const order = [...big].filter(([k]) => k !== keep).sort((a, b) => a[1].used - b[1].used);
+    const order = [...big2].filter(([k]) => k !== keep).sort((a, b) => a[1].used - b[1].used);
     for (const [k] of order) {
       if (total <= budget * 0.75) break;
       drop(k);
@@ -838,7 +838,7 @@ function createDerivedCache(budget = 1e6) {
       const r = { value: value2, size, used: ++clock };
       map.set(key, r);
       if (size >= BIG) {
-        big.set(key, r);
+        big2.set(key, r);
         total += size;
         if (total > budget) evict(key);
       }
@@ -1687,6 +1687,9 @@ function sizeCanvas(canvas, widthCss, heightCss, ratio = 1) {
   return [w, h];
 }
 
+// src/anim/render/canvas2d-far.js
+var farItem = (...a) => globalThis.SplinePlayerParts?.farItem(...a) ?? false;
+
 // src/anim/render/canvas2d.js
 function createCanvas2D(canvas, { reason = "Canvas2D" } = {}) {
   const ctx = canvas.getContext("2d");
@@ -1730,18 +1733,11 @@ function drawFrame(ctx, frame, dpr = 1) {
     const alpha = item.alpha ?? 1;
     if (!(alpha > 0)) continue;
     const m = item.matrix;
-    if (m) {
-      ctx.setTransform(
-        V0 * m[0] + V2 * m[1],
-        V1 * m[0] + V3 * m[1],
-        V0 * m[2] + V2 * m[3],
-        V1 * m[2] + V3 * m[3],
-        V0 * m[4] + V2 * m[5] + V4,
-        V1 * m[4] + V3 * m[5] + V5
-      );
-    } else ctx.setTransform(V0, V1, V2, V3, V4, V5);
+    const M = m ? [V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3], V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5] : [V0, V1, V2, V3, V4, V5];
+    ctx.setTransform(M[0], M[1], M[2], M[3], M[4], M[5]);
     const a = alpha > 1 ? 1 : alpha;
     const skip = item.skip ?? null, curves = item.curves;
+    if (farItem(ctx, item, M, width, height, a, PAINT)) continue;
     if (item.fillRule) {
       const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
       if (by) fillWith(ctx, path, by.style, a, item.fillRule);
@@ -1758,6 +1754,7 @@ function drawFrame(ctx, frame, dpr = 1) {
   ctx.globalAlpha = 1;
   resetPen(ctx);
 }
+var PAINT = { fillWith, strokeCurve, setPen, resetPen };
 function fillWith(ctx, path, style, alpha, rule) {
   const k = alpha * fillAlpha(style);
   if (!(k > 0)) return;
@@ -1950,7 +1947,9 @@ function advance(position, elapsed, { speed = 1, duration, loop }) {
 }
 
 // src/anim/player-parts.js
-var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path");
+var BIG_SCALE = 1e3;
+var big = (v) => Math.abs(v) >= BIG_SCALE;
+var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path" || t.channel?.startsWith("scale") && t.keys.some((k) => big(k.value))) || (doc.scene?.nodes ?? []).some((n) => n.scale && (big(n.scale[0]) || big(n.scale[1])));
 
 // src/anim/player.js
 var EVENTS = Object.freeze(["play", "pause", "seek", "frame", "ended", "loop", "error", "backend"]);

@@ -82,6 +82,13 @@ export const call = (name) => (...args) => {
         loader: 'js',
         contents: `export const curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;`,
       }));
+      // Drawing under extreme transforms (render/canvas2d-far.js and farpath.js, ~5 KB gzipped): in
+      // the parts file, for documents with large scales (player-parts.js); until it is loaded the
+      // back end draws every item as Canvas2D does.
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]render[\\/]canvas2d-far\.js$/ }, () => ({
+        loader: 'js',
+        contents: 'export const farItem = (...a) => globalThis.SplinePlayerParts?.farItem(...a) ?? false;\n',
+      }));
       // The reference image is an editor aid, never drawn by an export or a player: the player's
       // restore() reads a document's `reference` as no image (the studio's reads and checks it).
       // 1.5 KB of source, about 0.6 KB gzipped, that the 20 KB budget keeps for playing.
@@ -116,7 +123,7 @@ const BUILDS = [
       contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
   { ...common, format: 'iife', minify: true, outfile: `dist/${PARTS}`,
     stdin: { resolveDir: anim, sourcefile: 'parts-chunk.js', loader: 'js',
-      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, lengthTable, uAtLength };\n" } },
+      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nimport { farItem } from './render/canvas2d-far.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, lengthTable, uAtLength, farItem };\n" } },
 ];
 
 const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk|parts-chunk)\.js$/.test(k));

@@ -106,6 +106,28 @@ test('a document with shape keys or a path loads the parts file first and draws 
   assert.deepEqual([...ball.errors, ...fish.errors, ...page.errors], []);
 });
 
+test('a node at scale 1e9: the player loads its parts file (the drawing cut to the view) and draws the frame at once', async () => {
+  // Issue 20, defect 3, in the player's own file: the far path comes with the parts (player-parts.js).
+  const ball = JSON.parse(await readFile(new URL('../../examples/ball.json', import.meta.url), 'utf8'));
+  const n = ball.scene.nodes[0];
+  ball.animation.tracks = ball.animation.tracks.filter((t) => t.node !== n.id || !t.channel.startsWith('scale'));
+  n.scale = [1e9, 1e9];
+  const page = await openPage('<spline-player id="a" src="/huge.json" style="width: 400px"></spline-player>', { routes: { 'huge.json': JSON.stringify(ball) } });
+  await loaded(page);
+  await frames(page, 2);
+  const r = await page.evaluate((s) => {
+    const e = document.querySelector(s), t0 = performance.now();
+    e.goToAndStop(500, false);
+    const px = [...e.player.readPixels(10, 10, 1, 1)];
+    return { ms: performance.now() - t0, px, parts: typeof window.SplinePlayerParts?.farItem };
+  }, el);
+  assert.equal(r.parts, 'function', 'the parts file is loaded for a scale of 1e9');
+  assert.equal(r.px.length, 4);
+  const log = await page.evaluate(() => window.log);
+  assert.ok(!log.some((x) => x.startsWith('error')), log.join(', '));
+  assert.deepEqual(page.errors, []);
+});
+
 test('the control bar: Play/Pause and the Time slider with the mouse, then with the keyboard', async () => {
   const page = await openPage('<spline-player id="a" src="/examples/fish.json" controls style="width: 640px"></spline-player>');
   await loaded(page);

@@ -12,10 +12,16 @@
 // group layer: where an item's stroke overlaps its own fill, the fill shows through a translucent
 // stroke (src/doc/style.js says why; the WebGL2 back end and the exports do the same).
 // Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own.
+// Only what can reach the canvas is drawn: a curve whose box (with its pen) misses the canvas is
+// skipped, and a curve under an extreme transform (coordinates past 1e6 px, or a pen wider than
+// twice the canvas's diagonal) is cut to the view first (canvas2d-far.js, farpath.js), so a node at
+// scale 1e9 costs what the screen shows, not seconds of raster. (The player's own file loads those
+// with its parts file, for documents with large scales: player-parts.js.)
 import { curvePath, skipPath, compoundPath, compoundPaint } from './paths.js';
 import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole, MITER_LIMIT } from '../../doc/paint.js';
 import { paints } from './color.js';
 import { sizeCanvas } from './size.js';
+import { farItem } from './canvas2d-far.js';
 
 export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
   const ctx = canvas.getContext('2d');
@@ -53,12 +59,14 @@ export function drawFrame(ctx, frame, dpr = 1) {
     const alpha = item.alpha ?? 1;
     if (!(alpha > 0)) continue;
     const m = item.matrix;
-    if (m) {
-      ctx.setTransform(V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3],
-        V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5);
-    } else ctx.setTransform(V0, V1, V2, V3, V4, V5);
+    const M = m
+      ? [V0 * m[0] + V2 * m[1], V1 * m[0] + V3 * m[1], V0 * m[2] + V2 * m[3], V1 * m[2] + V3 * m[3], V0 * m[4] + V2 * m[5] + V4, V1 * m[4] + V3 * m[5] + V5]
+      : [V0, V1, V2, V3, V4, V5];
+    ctx.setTransform(M[0], M[1], M[2], M[3], M[4], M[5]);
     const a = alpha > 1 ? 1 : alpha;
     const skip = item.skip ?? null, curves = item.curves;
+    // An item with a curve off the canvas or under an extreme transform is drawn cut to the view.
+    if (farItem(ctx, item, M, width, height, a, PAINT)) continue;
     if (item.fillRule) {
       const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
       if (by) fillWith(ctx, path, by.style, a, item.fillRule);
@@ -75,6 +83,9 @@ export function drawFrame(ctx, frame, dpr = 1) {
   ctx.globalAlpha = 1;
   resetPen(ctx);
 }
+
+// What canvas2d-far.js paints with: the same pen state as this module's own strokes.
+const PAINT = { fillWith, strokeCurve, setPen, resetPen };
 
 function fillWith(ctx, path, style, alpha, rule) {
   const k = alpha * fillAlpha(style);

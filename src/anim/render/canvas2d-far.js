@@ -1,0 +1,132 @@
+// The Canvas2D back end's items that are not drawn as they come (canvas2d.js asks first): an item
+// with a curve whose box (with its pen's reach) misses the canvas, or under a transform that puts
+// its coordinates past 1e6 px or makes its pen wider than twice the canvas's diagonal. Such an
+// item is drawn here, in the same paint order (fill then stroke per curve, or the compound fill
+// then every stroke): curves off the canvas skipped, curves near it drawn as always, far ones cut
+// to the view by farpath.js (fills and strokes in its re-centred frame, wide pens as their sweep).
+// In the player's own file this module is a stand-in until the parts file is loaded (render
+// items are drawn as Canvas2D draws them until then); scripts/build.js, player-parts.js.
+import { bounds } from '../../splines/bounds.js';
+import { derived } from '../../splines/segments.js';
+import { farFrame, isFar, WIDE, traceFarFill, framePieces, strokeRuns, traceRun, sweepPolygons, traceSweep, dashRuns } from './farpath.js';
+import { curvePath, compoundPath, compoundPaint } from './paths.js';
+import { strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, MITER_LIMIT } from '../../doc/paint.js';
+import { paints } from './color.js';
+
+const OUT = 0, NEAR = 1, FAR = 2;
+
+function boxOf(curve) {
+  const r = derived(curve);
+  if (!r.box) { const { min, max } = bounds(curve); r.box = [min[0], min[1], max[0], max[1]]; }
+  return r.box;
+}
+
+// How far past its curve a stroke paints, in its own units: half the width, times the miter's
+// reach (miter joins) or the square cap's corner.
+function penReach(style) {
+  const join = joinOf(style), cap = capOf(style);
+  return (style.width / 2) * (join === 'miter' ? MITER_LIMIT : cap === 'square' ? Math.SQRT2 : 1);
+}
+const stroked = (c) => c.style.stroke !== 'none' && c.style.width > 0;
+
+/** Where curve c, with `pad` local units around it, falls under device matrix M on a w x h canvas. */
+function place(c, pad, M, w, h) {
+  const box = boxOf(c), [a, b, cc, d, e, f] = M;
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (const [x, y] of [[box[0] - pad, box[1] - pad], [box[2] + pad, box[1] - pad], [box[0] - pad, box[3] + pad], [box[2] + pad, box[3] + pad]]) {
+    const X = a * x + cc * y + e, Y = b * x + d * y + f;
+    if (X < x0) x0 = X; if (X > x1) x1 = X; if (Y < y0) y0 = Y; if (Y > y1) y1 = Y;
+  }
+  if (!(x0 === x0 && y0 === y0 && x1 === x1 && y1 === y1)) return NEAR; // NaN: leave it to Canvas2D
+  if (!(x1 >= 0 && y1 >= 0 && x0 <= w && y0 <= h)) return OUT;
+  return isFar([x0, y0, x1, y1], w, h) ? FAR : NEAR;
+}
+
+/**
+ * Draw `item` (device matrix M set on ctx, alpha a) if it is one of those; true when drawn here,
+ * false when canvas2d.js draws it as usual. `paint`: canvas2d.js's fillWith, strokeCurve, setPen, resetPen.
+ */
+export function farItem(ctx, item, M, w, h, a, paint) {
+  const curves = item.curves, skip = item.skip ?? null;
+  if (skip) return false; // a drag in progress: the editor's overlay draws the dragged parts
+  const diagonal = Math.hypot(w, h), sMax = Math.hypot(M[0], M[1], M[2], M[3]); // >= the largest stretch
+  const plans = [];
+  let plain = true;
+  for (const c of curves) {
+    if (c.hidden || c.keys.length < 1) { plans.push(null); continue; }
+    const fill = c.keys.length >= 2 && c.style.fill !== 'none' ? place(c, 0, M, w, h) : OUT;
+    const stroke = stroked(c) ? place(c, penReach(c.style), M, w, h) : OUT;
+    const wide = stroke !== OUT && (c.style.width / 2) * sMax > WIDE * diagonal;
+    const p = { fill, stroke: wide ? FAR : stroke };
+    if (p.fill !== NEAR || p.stroke !== NEAR) plain = false;
+    plans.push(p);
+  }
+  if (plain) return false;
+  let frame;
+  const frameOf = () => (frame === undefined ? (frame = farFrame(M, w, h)) : frame);
+  const strokeOf = (c, p) => {
+    if (!p || p.stroke === OUT) return;
+    if (p.stroke === NEAR) paint.strokeCurve(ctx, c, null, a);
+    else strokeFar(ctx, c, a, frameOf(), M, diagonal, sMax, paint);
+  };
+  if (item.fillRule) {
+    const by = compoundPaint(curves);
+    if (by) {
+      const list = curves.filter((c, i) => plans[i] && c.keys.length >= 2);
+      const seen = list.map((c) => place(c, 0, M, w, h));
+      if (seen.some((x) => x === FAR)) fillFar(ctx, list.filter((c, i) => seen[i] !== OUT), frameOf(), by.style, a, item.fillRule, M, paint);
+      else if (seen.some((x) => x === NEAR)) { const path = compoundPath(curves); if (path) paint.fillWith(ctx, path, by.style, a, item.fillRule); }
+    }
+    curves.forEach((c, i) => strokeOf(c, plans[i]));
+  } else {
+    curves.forEach((c, i) => {
+      const p = plans[i];
+      if (!p) return;
+      if (p.fill === NEAR) paint.fillWith(ctx, curvePath(c), c.style, a, 'nonzero');
+      else if (p.fill === FAR) fillFar(ctx, [c], frameOf(), c.style, a, 'nonzero', M, paint);
+      strokeOf(c, p);
+    });
+  }
+  return true;
+}
+
+// A fill cut to the view, drawn in the frame's units (the context's transform set for them, then back).
+function fillFar(ctx, list, frame, style, alpha, rule, M, paint) {
+  if (!frame) return;
+  const p = new Path2D();
+  for (const c of list) traceFarFill(p, c, frame);
+  ctx.setTransform(...frame.transform);
+  paint.fillWith(ctx, p, style, alpha, rule);
+  ctx.setTransform(M[0], M[1], M[2], M[3], M[4], M[5]);
+}
+
+// A stroke cut to the view: runs that Canvas2D strokes, or (a pen wider than the view many times
+// over) the fill of its sweep.
+function strokeFar(ctx, c, alpha, frame, M, diagonal, sMax, paint) {
+  const { style } = c, { stroke } = style;
+  if (!paints(stroke) || !frame || c.keys.length < 2) return;
+  const k = alpha * strokeAlpha(style);
+  if (!(k > 0)) return;
+  const wide = (style.width / 2) * sMax > WIDE * diagonal;
+  const pieces = framePieces(c, frame), reach = penReach(style) + 2 / frame.sMin;
+  const dash = dashOf(style), offset = dash ? dashOffsetOf(style) : 0;
+  ctx.setTransform(...frame.transform);
+  ctx.globalAlpha = k;
+  if (wide) {
+    const r = style.width / 2, p = new Path2D();
+    const runs = dash ? dashRuns(pieces, dash, offset, reach, frame) : [{ pieces, closed: c.closed }];
+    for (const run of runs) traceSweep(p, sweepPolygons(run.pieces, run.closed, r, joinOf(style), capOf(style), frame, MITER_LIMIT), frame);
+    ctx.fillStyle = stroke;
+    ctx.fill(p, 'nonzero');
+  } else {
+    ctx.strokeStyle = stroke; paint.setPen(ctx, style);
+    for (const run of strokeRuns(pieces, c.closed, reach, frame, { measure: !!dash })) {
+      const p = new Path2D();
+      traceRun(p, run);
+      if (dash) ctx.lineDashOffset = offset + run.before;
+      ctx.stroke(p);
+    }
+    if (dash) paint.resetPen(ctx); // the dash offset was changed behind the pen's back
+  }
+  ctx.setTransform(M[0], M[1], M[2], M[3], M[4], M[5]);
+}
