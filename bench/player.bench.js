@@ -43,11 +43,14 @@ async function stage() {
   }
   await copyFile(LOTTIE, join(root, 'lottie.min.js'));
   const names = [];
+  // BENCH_ONLY=word-curves,fish runs those examples alone.
+  const ONLY = process.env.BENCH_ONLY?.split(',').map((x) => x.trim()).filter(Boolean);
   for (const f of (await readdir(at('../examples/'))).filter((f) => f.endsWith('.json')).sort()) {
     const text = await readFile(at(`../examples/${f}`), 'utf8');
     const doc = restore(text);
     if (!doc.animation.tracks.length) continue;
     const name = f.slice(0, -5);
+    if (ONLY && !ONLY.includes(name)) continue;
     names.push(name);
     await writeFile(join(root, `${name}.json`), text);
     await writeFile(join(root, `${name}.lottie.json`), JSON.stringify(exportLottie(doc).json));

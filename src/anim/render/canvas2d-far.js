@@ -1,46 +1,18 @@
 // The Canvas2D back end's items that are not drawn as they come (canvas2d.js asks first): an item
-// with a curve whose box (with its pen's reach) misses the canvas, or under a transform that puts
-// its coordinates past 1e6 px or makes its pen wider than twice the canvas's diagonal. Such an
-// item is drawn here, in the same paint order (fill then stroke per curve, or the compound fill
-// then every stroke): curves off the canvas skipped, curves near it drawn as always, far ones cut
-// to the view by farpath.js (fills and strokes in its re-centred frame, wide pens as their sweep).
+// with a curve under a transform that puts its coordinates past 1e6 px or makes its pen wider than
+// twice the canvas's diagonal (reach.js). Such an item is drawn here, in the same paint order
+// (fill then stroke per curve, or the compound fill then every stroke): curves off the canvas
+// skipped, curves near it drawn as always, far ones cut to the view by farpath.js (fills and
+// strokes in its re-centred frame, wide pens as their sweep).
 // In the player's own file this module is a stand-in until the parts file is loaded (render
 // items are drawn as Canvas2D draws them until then); scripts/build.js, player-parts.js.
-import { bounds } from '../../splines/bounds.js';
-import { derived } from '../../splines/segments.js';
-import { farFrame, isFar, WIDE, traceFarFill, framePieces, strokeRuns, traceRun, sweepPolygons, traceSweep, dashRuns } from './farpath.js';
+import { place, penReach, OUT, NEAR, FAR, WIDE } from './reach.js';
+import { farFrame, traceFarFill, framePieces, strokeRuns, traceRun, sweepPolygons, traceSweep, dashRuns } from './farpath.js';
 import { curvePath, compoundPath, compoundPaint } from './paths.js';
 import { strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, MITER_LIMIT } from '../../doc/paint.js';
 import { paints } from './color.js';
 
-const OUT = 0, NEAR = 1, FAR = 2;
-
-function boxOf(curve) {
-  const r = derived(curve);
-  if (!r.box) { const { min, max } = bounds(curve); r.box = [min[0], min[1], max[0], max[1]]; }
-  return r.box;
-}
-
-// How far past its curve a stroke paints, in its own units: half the width, times the miter's
-// reach (miter joins) or the square cap's corner.
-function penReach(style) {
-  const join = joinOf(style), cap = capOf(style);
-  return (style.width / 2) * (join === 'miter' ? MITER_LIMIT : cap === 'square' ? Math.SQRT2 : 1);
-}
 const stroked = (c) => c.style.stroke !== 'none' && c.style.width > 0;
-
-/** Where curve c, with `pad` local units around it, falls under device matrix M on a w x h canvas. */
-function place(c, pad, M, w, h) {
-  const box = boxOf(c), [a, b, cc, d, e, f] = M;
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  for (const [x, y] of [[box[0] - pad, box[1] - pad], [box[2] + pad, box[1] - pad], [box[0] - pad, box[3] + pad], [box[2] + pad, box[3] + pad]]) {
-    const X = a * x + cc * y + e, Y = b * x + d * y + f;
-    if (X < x0) x0 = X; if (X > x1) x1 = X; if (Y < y0) y0 = Y; if (Y > y1) y1 = Y;
-  }
-  if (!(x0 === x0 && y0 === y0 && x1 === x1 && y1 === y1)) return NEAR; // NaN: leave it to Canvas2D
-  if (!(x1 >= 0 && y1 >= 0 && x0 <= w && y0 <= h)) return OUT;
-  return isFar([x0, y0, x1, y1], w, h) ? FAR : NEAR;
-}
 
 /**
  * Draw `item` (device matrix M set on ctx, alpha a) if it is one of those; true when drawn here,
@@ -58,7 +30,7 @@ export function farItem(ctx, item, M, w, h, a, paint) {
     const stroke = stroked(c) ? place(c, penReach(c.style), M, w, h) : OUT;
     const wide = stroke !== OUT && (c.style.width / 2) * sMax > WIDE * diagonal;
     const p = { fill, stroke: wide ? FAR : stroke };
-    if (p.fill !== NEAR || p.stroke !== NEAR) plain = false;
+    if (p.fill === FAR || p.stroke === FAR) plain = false;
     plans.push(p);
   }
   if (plain) return false;

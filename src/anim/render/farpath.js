@@ -24,10 +24,6 @@
 // Pure: numbers in, path-context calls out (moveTo / lineTo / bezierCurveTo / closePath).
 import { toBeziers } from '../../splines/bezier.js';
 
-/** A device stroke wider than this many view diagonals is drawn as its sweep, not by Canvas2D. */
-export const WIDE = 2;
-/** Device coordinates beyond this many pixels from the canvas go through the far path. */
-export const FAR_PX = 1e6;
 const MARGIN_PX = 2, FLAT_PX = 0.25, MAX_DEPTH = 64;
 
 /**
@@ -56,9 +52,6 @@ export function farFrame(M, w, h) {
 }
 
 const grow = (b, m) => ({ x0: b.x0 - m, y0: b.y0 - m, x1: b.x1 + m, y1: b.y1 + m });
-
-/** Whether a device box [x0, y0, x1, y1] needs the far path on a w x h canvas. */
-export const isFar = (box, w, h) => box[0] < -FAR_PX || box[1] < -FAR_PX || box[2] > w + FAR_PX || box[3] > h + FAR_PX;
 
 /** The curve's Bezier pieces in the frame's units: [[a, b, c, d], ...] of [x, y]. */
 export function framePieces(curve, frame) {
