@@ -3,13 +3,15 @@
 // document's curve order, a node where its first curve stands, only curves with a segment).
 // Pure: the stage, the exporters and the player build their frames here.
 //   frameOf(doc, pose, view, { background, skip, time }) -> { view, background, items }
-// Every curve is drawn as it is at `time` (shape tracks: shapes.js), by default the time `pose`
+// Every curve is drawn as it is at `time` (shape tracks: shapes.js) and as its node's trim paths
+// show it (trims.js), by default the time `pose`
 // was made for (poseAt records it), so a frame of poseAt(doc, t) shows the scene at t.
 // `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
 // out (null: the whole curve), and drawn by the overlay instead.
 import { segmentCount } from '../splines/segments.js';
 import { poseTime } from './pose.js';
 import { curveAt } from './shapes.js';
+import { trimmedCurves } from './trims.js';
 import { paintOrder } from './paint-order.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
@@ -18,13 +20,17 @@ export function frameOf(doc, pose, view, { background = null, skip = null, time 
   const at = (c) => curveAt(doc, c, time); // the curve itself where it has no shape track
   const items = [];
   for (const entry of paintOrder(doc)) {
-    const node = entry.node, curves = entry.curves.map(at);
+    const node = entry.node;
+    let curves = entry.curves.map(at);
     if (!node) {
       items.push(withSkip({ id: curves[0].id, curves, fillRule: null, matrix: IDENTITY, alpha: 1 }, skip));
       continue;
     }
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
+    // Trim paths (trims.js): the pieces of the node's curves that its trim shows.
+    if (p?.trim) curves = trimmedCurves(curves, p.trim);
+    if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY, alpha: p?.alpha ?? 1 }, skip));
   }
   return { view, background, items };

@@ -6,7 +6,8 @@
 // becomes point - pivot + offset (the pivot rides the path, moved by the track's offset) and
 // overrides the translate tracks; with
 // `orient`, the tangent's angle (degrees, atan2 with y down) is added to rotate.
-// Opacity is clamped to [0, 1]; alpha multiplies down the hierarchy; a hidden node hides its
+// A node with trim paths (stored or animated) gets `trim` { start, end, offset, mode } (raw values:
+// splines/trim.js clamps and wraps them). Opacity is clamped to [0, 1]; alpha multiplies down the hierarchy; a hidden node hides its
 // subtree. Nodes may come in any order; a missing parent, or a parent cycle, makes a root.
 // Indexes of the document's arrays (nodes, tracks, curves) are cached by array identity.
 import { valueAt, compiled, evaluateAt } from './tracks.js';
@@ -19,7 +20,7 @@ import { CHANNELS } from '../doc/scene.js';
 
 export { CHANNELS }; // the document's list of channels (doc/scene.js), in slot order
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
-const PATH = SLOT.path;
+const PATH = SLOT.path, TRIM_START = SLOT['trim.start'], TRIM_END = SLOT['trim.end'], TRIM_OFFSET = SLOT['trim.offset'];
 
 const sceneCache = new WeakMap(), trackCache = new WeakMap(), curveCache = new WeakMap(), bindCache = new WeakMap();
 const EMPTY = Object.freeze([]), ORIGIN = Object.freeze([0, 0]);
@@ -109,6 +110,9 @@ const stored = (node, slot) => {
     case 3: return node.scale?.[0] ?? 1;
     case 4: return node.scale?.[1] ?? 1;
     case 5: return node.opacity ?? 1;
+    case TRIM_START: return node.trim?.start ?? 0;
+    case TRIM_END: return node.trim?.end ?? 1;
+    case TRIM_OFFSET: return node.trim?.offset ?? 0;
     default: return null;
   }
 };
@@ -185,7 +189,12 @@ function localPose(doc, node, bound, time) {
     translate[1] = point[1] - pivot[1] + offset[1];
     if (path.track.orient) rotate += angle;
   }
-  return { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };
+  const entry = { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };
+  // Trim paths (doc/trim.js): only on a node that has them, stored or animated.
+  if (node.trim || (bound !== null && (bound[TRIM_START] || bound[TRIM_END] || bound[TRIM_OFFSET]))) {
+    entry.trim = { start: value(node, bound, TRIM_START, time), end: value(node, bound, TRIM_END, time), offset: value(node, bound, TRIM_OFFSET, time), mode: node.trim?.mode ?? 'individually' };
+  }
+  return entry;
 }
 
 function put(out, id, entry) {
@@ -238,6 +247,8 @@ export function samePose(a, b) {
     if (!q || p.alpha !== q.alpha || p.visible !== q.visible || p.opacity !== q.opacity || p.rotate !== q.rotate) return false;
     for (let j = 0; j < 6; j++) if (p.matrix[j] !== q.matrix[j]) return false;
     if (p.translate[0] !== q.translate[0] || p.translate[1] !== q.translate[1] || p.scale[0] !== q.scale[0] || p.scale[1] !== q.scale[1]) return false;
+    const a = p.trim, b = q.trim;
+    if (a || b) if (!a || !b || a.start !== b.start || a.end !== b.end || a.offset !== b.offset || a.mode !== b.mode) return false;
   }
   return true;
 }

@@ -12,8 +12,9 @@ import {
 import { readColourValue } from './readstyle.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import { CURVE_CHANNELS, readCurveTrack } from './readshapes.js';
+import { TRIM_CHANNELS, readTrim, readTrimValue } from './readtrim.js';
 
-export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
+export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', ...TRIM_CHANNELS]);
 /** Channels of a curve rather than a node (a track of one names its `curve`): readshapes.js. */
 export { CURVE_CHANNELS };
 /** Allowed key continuities per track type; the key order is the order of track types. */
@@ -113,6 +114,7 @@ function readNode(n, id, index, known, curveIds, owner) {
   let opacity = own(n, 'opacity');
   if (opacity === undefined) opacity = 1;
   else if (typeof opacity !== 'number' || !(opacity >= 0 && opacity <= 1)) fail('opacity', 'expected a number from 0 to 1');
+  const trim = readTrim(own(n, 'trim'));
   return {
     id,
     name: readName(own(n, 'name'), `Node ${index + 1}`),
@@ -124,6 +126,8 @@ function readNode(n, id, index, known, curveIds, owner) {
     rotate: own(n, 'rotate') === undefined ? 0 : readNumber(own(n, 'rotate'), 'rotate'),
     scale: pointOr(own(n, 'scale'), 'scale', 1),
     opacity: opacity === 0 ? 0 : opacity,
+    // Trim paths (readtrim.js): kept only when the document has them.
+    ...(trim ? { trim } : {}),
   };
 }
 
@@ -250,6 +254,8 @@ function readTrack(t, id, nodeIds, curveIds) {
     track.offset = pointOr(own(t, 'offset'), 'offset', 0);
   }
   track.keys = readTrackKeys(own(t, 'keys'), track.type);
+  // Trim start and end are fractions of the length (0..1); an offset is any number (it wraps).
+  if (TRIM_CHANNELS.includes(channel)) track.keys.forEach((k, i) => readTrimValue(k.value, `keys[${i}].value`, channel));
   return track;
 }
 
