@@ -247,8 +247,8 @@ export function samePose(a, b) {
     if (!q || p.alpha !== q.alpha || p.visible !== q.visible || p.opacity !== q.opacity || p.rotate !== q.rotate) return false;
     for (let j = 0; j < 6; j++) if (p.matrix[j] !== q.matrix[j]) return false;
     if (p.translate[0] !== q.translate[0] || p.translate[1] !== q.translate[1] || p.scale[0] !== q.scale[0] || p.scale[1] !== q.scale[1]) return false;
-    const a = p.trim, b = q.trim;
-    if (a || b) if (!a || !b || a.start !== b.start || a.end !== b.end || a.offset !== b.offset || a.mode !== b.mode) return false;
+    const x = p.trim, y = q.trim;
+    if ((x || y) && (!x || !y || x.start !== y.start || x.end !== y.end || x.offset !== y.offset || x.mode !== y.mode)) return false;
   }
   return true;
 }

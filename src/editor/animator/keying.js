@@ -9,20 +9,26 @@
 // Only channels whose value changes are written (no stray keys, no flat tracks).
 import { setKey, SAME_TIME } from '../../doc/tracks.js';
 import { setNodeProps } from '../../doc/nodes.js';
+import { setTrim, TRIM_FIELD } from '../../doc/trim.js';
 import { trackFor, channelValue } from '../../anim/index.js';
 
 /** The node property behind a channel: [prop, component index or -1]. */
 const CHANNEL_PROP = Object.freeze({
   'translate.x': ['translate', 0], 'translate.y': ['translate', 1], rotate: ['rotate', -1],
   'scale.x': ['scale', 0], 'scale.y': ['scale', 1], opacity: ['opacity', -1],
+  // Trim paths: stored in node.trim (doc/trim.js setTrim).
+  'trim.start': ['trim', 'start'], 'trim.end': ['trim', 'end'], 'trim.offset': ['trim', 'offset'],
 });
 
 /** Each channel's rest value: what a node made by Make node has. */
 export const REST = Object.freeze({ 'translate.x': 0, 'translate.y': 0, rotate: 0, 'scale.x': 1, 'scale.y': 1, opacity: 1 });
+/** The trim channels' rest values (the whole path): keyed by K only when animated or away from them. */
+export const TRIM_REST = Object.freeze({ 'trim.start': 0, 'trim.end': 1, 'trim.offset': 0 });
 
 /** The channels' names in messages. */
 export const CHANNEL_NAMES = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation', 'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path',
+  'trim.start': 'Trim start', 'trim.end': 'Trim end', 'trim.offset': 'Trim offset',
 });
 
 /** Add dv to every value of a track (handles travel with their keys). */
@@ -47,7 +53,7 @@ export function offsetTrack(doc, trackId, dv) {
  */
 export function writeChannelsPlan(doc, nodeId, values, { time, autoKey = false, offset = false, eps = 1e-12 } = {}) {
   let out = doc;
-  const props = {}, keyed = [], added = [], offsetList = [], stored = [];
+  const props = {}, trim = {}, keyed = [], added = [], offsetList = [], stored = [];
   for (const [channel, value] of Object.entries(values)) {
     if (!CHANNEL_PROP[channel] || !Number.isFinite(value)) continue;
     const now = channelValue(doc, nodeId, channel, time);
@@ -62,7 +68,8 @@ export function writeChannelsPlan(doc, nodeId, values, { time, autoKey = false, 
       keyed.push(channel);
     } else {
       const [prop, i] = CHANNEL_PROP[channel];
-      if (i < 0) props[prop] = value;
+      if (prop === 'trim') trim[TRIM_FIELD[channel]] = value;
+      else if (i < 0) props[prop] = value;
       else {
         const node = out.scene.nodes.find((n) => n.id === nodeId);
         const base = props[prop] ?? node[prop].slice();
@@ -73,6 +80,7 @@ export function writeChannelsPlan(doc, nodeId, values, { time, autoKey = false, 
     }
   }
   if (Object.keys(props).length) out = setNodeProps(out, nodeId, props);
+  if (Object.keys(trim).length) out = setTrim(out, nodeId, trim);
   return { doc: out, keyed, added, offset: offsetList, stored };
 }
 
@@ -94,6 +102,10 @@ export function keyChannels(doc, nodeId, time, { all = false } = {}) {
     if (ch === 'path') return false;
     return all || Math.abs(channelValue(doc, nodeId, ch, time) - REST[ch]) > 1e-12;
   });
+  // Trims (not part of Shift+K's transform): keyed when animated or away from the whole path.
+  for (const ch of Object.keys(TRIM_REST)) {
+    if (trackFor(doc, nodeId, ch) || Math.abs(channelValue(doc, nodeId, ch, time) - TRIM_REST[ch]) > 1e-12) channels.push(ch);
+  }
   let out = doc;
   for (const ch of channels) out = setKey(out, nodeId, ch, time, channelValue(doc, nodeId, ch, time));
   return { doc: out, channels };

@@ -38,6 +38,7 @@ const FORMAT = 'spline-studio', VERSION = 2;
 export const CHANNEL_COLORS = Object.freeze({
   'translate.x': '#dc2626', 'translate.y': '#16a34a', rotate: '#2563eb', 'scale.x': '#ea580c',
   'scale.y': '#0d9488', opacity: '#7c3aed', path: '#b45309', shape: '#db2777',
+  'trim.start': '#0891b2', 'trim.end': '#4f46e5', 'trim.offset': '#65a30d',
 });
 export const SPEED_COLOR = '#db2777';
 

@@ -13,6 +13,7 @@ export { SAME_TIME };
 export const CHANNEL_LABELS = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation',
   'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path', shape: 'Shape',
+  'trim.start': 'Trim start', 'trim.end': 'Trim end', 'trim.offset': 'Trim offset',
 });
 
 /**

@@ -262,7 +262,7 @@ describe('pose: channel helpers', () => {
     linear('c', 'n', 'path', [[0.5, 0], [1, 1]], { curve: 'line', orient: false }),
   ], [line]);
   test('CHANNELS lists the channels in order', () => {
-    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path']);
+    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', 'trim.start', 'trim.end', 'trim.offset']);
     assert.ok(Object.isFrozen(CHANNELS));
   });
   test('trackFor finds the track of a channel, or null', () => {
@@ -307,7 +307,7 @@ describe('samePose', () => {
     for (const change of [
       (p) => { p[id].matrix[4] += 1e-12; }, (p) => { p[id].alpha = 0.5; }, (p) => { p[id].visible = !p[id].visible; },
       (p) => { p[id].translate[1] += 1; }, (p) => { p[id].scale[0] = 2; }, (p) => { p[id].rotate += 1; },
-      (p) => { delete p[id]; }, (p) => { p.extra = structuredClone(p[id]); },
+      (p) => { delete p[id]; }, (p) => { p.extra = structuredClone(p[id]); }, (p) => { p[id].trim = { start: 0, end: 0.5, offset: 0, mode: "individually" }; },
     ]) {
       const q = structuredClone(pose);
       change(q);
