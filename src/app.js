@@ -25,6 +25,7 @@ import { Store } from './doc/store.js';
 import { checkAnimation } from './doc/scene.js';
 import { Animator } from './editor/animator/animator.js';
 import { installAnimActions } from './editor/animator/actions.js';
+import { installWriteOn } from './editor/animator/writeon.js';
 import { frameOf } from './anim/frame.js';
 import { createTrail } from './editor/animator/trail.js';
 import { drawMotionComb } from './editor/animator/trailcomb.js';
@@ -93,6 +94,7 @@ async function boot() {
   mount(mountDrawTool(stageEl, editor, storage));
   mount(mountReferencePanel($('#reference-panel'), editor, { stage: stageEl }));
   mount(installAnimActions(editor, animator));
+  mount(installWriteOn(editor, animator));
   mount(installFollowPath(editor, animator)); // Follow path and the Path controls' actions (issue 15)
   mount(installConstructionClip(editor, animator)); // the de Casteljau construction as a clip (issue 16)
   // Shape keys (issue 17): the canvas shows and edits curves at the playhead; Key shape, Morph to.

@@ -11,6 +11,7 @@ import { channelValue } from '../../anim/index.js';
 import { h, applyCommand, parseNumber, formatNumber } from './dom.js';
 import { nodeTree, indentOf, CHANNEL_LABELS } from './model.js';
 import { buildPathProps } from './pathprops.js';
+import { setTrim, DEFAULT_TRIM } from '../../doc/trim.js';
 import { digitsFor, POSITION_DIGITS } from '../numbers.js';
 
 // [label, kind, key, component, step]
@@ -20,8 +21,12 @@ const FIELDS = [
   ['Scale x', 'channel', 'scale.x', -1, 0.05], ['Scale y', 'channel', 'scale.y', -1, 0.05],
   ['Opacity', 'channel', 'opacity', -1, 0.05],
   ['Pivot x', 'pivot', 'pivot', 0, 1], ['Pivot y', 'pivot', 'pivot', 1, 1],
+  // Trim paths (doc/trim.js): fractions of the curves' arc length, keyed like the others.
+  ['Trim start', 'channel', 'trim.start', -1, 0.05], ['Trim end', 'channel', 'trim.end', -1, 0.05], ['Trim offset', 'channel', 'trim.offset', -1, 0.05],
 ];
 const ROWS = [['Position', [0, 1]], ['Rotation', [2]], ['Scale', [3, 4]], ['Opacity', [5]], ['Pivot', [6, 7]]];
+const TRIM_ROWS = [['Trim', [8, 9]], ['Offset', [10]]];
+const TRIM_SHORT = { 'Trim start': 'start', 'Trim end': 'end', 'Trim offset': '' };
 
 export function buildNodeProps({ editor, animator, inspector = false }) {
   const title = h('h2', { textContent: 'Node' });
@@ -45,6 +50,14 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...cells));
   }
   grid.append(h('span', { className: 'np-label', textContent: 'Fill rule' }), h('div', { className: 'np-wide' }, fill));
+  // Trim paths: start and end, then offset beside the mode (After Effects' "Trim Multiple Shapes").
+  const trimMode = h('select', { className: 'np-select', title: 'Trim each of the node’s curves on its own, or all of them in order as one path (After Effects’ Trim Multiple Shapes)' });
+  trimMode.setAttribute('aria-label', 'Trim mode');
+  for (const [v, t] of [['individually', 'Each curve'], ['simultaneously', 'As one path']]) trimMode.append(h('option', { value: v, textContent: t }));
+  for (const [label, idx] of TRIM_ROWS) {
+    grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...idx.map((i) => fields[i].cell)));
+  }
+  grid.append(h('span', { className: 'np-label', textContent: 'Trim by' }), h('div', { className: 'np-wide' }, trimMode));
   // A free curve selected beside the node can join it (a letter's counter, a second part).
   const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curves into this node, where they are on screen' });
   addCurve.setAttribute('aria-label', 'Add selected curve to node');
@@ -54,7 +67,11 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   const speed = h('button', { type: 'button', className: 'small np-add', textContent: 'Constant speed', title: 'Re-time the node’s motion so it travels its motion path at one speed (a position animation becomes a path track along the same path)' });
   speed.setAttribute('aria-label', 'Constant speed');
   speed.addEventListener('click', () => editor.run('node.constantSpeed'));
-  const el = h('section', { className: 'node-props' }, title, none, grid, addCurve, path.el, speed);
+  // Write on (writeon.js): trim end keyed 0 -> 1 over a second from the playhead, staggered per part.
+  const writeOnBtn = h('button', { type: 'button', className: 'small np-add', textContent: 'Write on', title: 'Draw the node on: its trim end keyed from 0 to 1 over a second from the playhead; a node with child nodes (a word of letters) writes them on one after another' });
+  writeOnBtn.setAttribute('aria-label', 'Write on');
+  writeOnBtn.addEventListener('click', () => editor.run('node.writeOn'));
+  const el = h('section', { className: 'node-props' }, title, none, grid, writeOnBtn, addCurve, path.el, speed);
   el.setAttribute('aria-label', 'Selected node');
   if (inspector) el.hidden = !editor.selectedNode();
 
@@ -64,7 +81,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     const input = h('input', { type: 'text', className: 'np-num', inputMode: 'decimal', spellcheck: false, autocomplete: 'off' });
     const name = label.replace(' (°)', '');
     input.setAttribute('aria-label', name);
-    const short = name.endsWith(' x') ? 'x' : name.endsWith(' y') ? 'y' : label.includes('°') ? '°' : '';
+    const short = TRIM_SHORT[name] ?? (name.endsWith(' x') ? 'x' : name.endsWith(' y') ? 'y' : label.includes('°') ? '°' : '');
     const parts = [];
     if (short) parts.push(h('span', { className: 'np-axis', textContent: short }));
     parts.push(input);
@@ -122,7 +139,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       return;
     }
     f.input.removeAttribute('aria-invalid');
-    if (f.key === 'opacity') v = Math.min(1, Math.max(0, v));
+    if (f.key === 'opacity' || f.key === 'trim.start' || f.key === 'trim.end') v = Math.min(1, Math.max(0, v));
     if (f.kind === 'pivot') {
       const pivot = n.pivot.slice();
       pivot[f.component] = v;
@@ -203,6 +220,10 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     editor.run('node.parent', n.id, to, { keep: keepPlace.checked });
     sync({ doc: true });
   });
+  trimMode.addEventListener('change', () => {
+    const n = node();
+    if (n) applyCommand(editor, (d) => setTrim(d, n.id, { mode: trimMode.value }), trimMode.value === 'simultaneously' ? 'Trim as one path' : 'Trim each curve');
+  });
   fill.addEventListener('change', () => {
     const n = node();
     if (n) applyCommand(editor, (d) => setNodeProps(d, n.id, { fillRule: fill.value || null }), 'Set fill rule');
@@ -216,6 +237,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     lastId = n?.id ?? null;
     none.hidden = !!n;
     grid.hidden = !n;
+    writeOnBtn.hidden = !n;
     path.el.hidden = !n;
     // In the inspector the section shows only for a selected node (the Curve section follows it).
     if (inspector) el.hidden = !n;
@@ -234,6 +256,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     if (what.doc || what.selection || changed) {
       fillParents(n);
       fill.value = n.shape.fillRule ?? '';
+      trimMode.value = n.trim?.mode ?? DEFAULT_TRIM.mode;
     }
   }
 
