@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 689e06784b426deb */
+/*! Spline Studio player 0.1.0 MIT, sources 5a6c5ac8f90636b3 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -301,8 +301,32 @@ var call = (name) => (...args) => {
 var readCurveTrack = call("readCurveTrack");
 var CURVE_CHANNELS = ["shape"];
 
+// src/doc/readtrim.js
+var TRIM_MODES = Object.freeze(["individually", "simultaneously"]);
+var TRIM_CHANNELS = Object.freeze(["trim.start", "trim.end", "trim.offset"]);
+var DEFAULT_TRIM = Object.freeze({ start: 0, end: 1, offset: 0, mode: "individually" });
+var TRIM_FIELD = Object.freeze({ "trim.start": "start", "trim.end": "end", "trim.offset": "offset" });
+function readTrimValue(v, path, channel) {
+  const x = readNumber(v, path);
+  if (channel !== "trim.offset" && !(x >= 0 && x <= 1)) fail(path, `expected a fraction from 0 to 1 of the path's length for ${channel}, got ${x}`);
+  return x === 0 ? 0 : x;
+}
+function readTrim(t) {
+  if (t === void 0) return void 0;
+  if (!isRecord(t)) fail("trim", "expected an object { start, end, offset, mode }");
+  const out = {};
+  for (const [channel, field] of Object.entries(TRIM_FIELD)) {
+    const v = own(t, field);
+    out[field] = v === void 0 ? DEFAULT_TRIM[field] : readTrimValue(v, `trim.${field}`, channel);
+  }
+  const mode = own(t, "mode");
+  if (mode !== void 0 && !TRIM_MODES.includes(mode)) fail("trim.mode", `expected "individually" or "simultaneously", got ${JSON.stringify(mode)}`);
+  out.mode = mode ?? DEFAULT_TRIM.mode;
+  return out;
+}
+
 // src/doc/scene.js
-var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path"]);
+var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", ...TRIM_CHANNELS]);
 var DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
 var DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 var DEFAULT_TRACK_TYPE = "bezier";
@@ -371,6 +395,7 @@ function readNode(n, id, index, known, curveIds, owner) {
   let opacity = own(n, "opacity");
   if (opacity === void 0) opacity = 1;
   else if (typeof opacity !== "number" || !(opacity >= 0 && opacity <= 1)) fail("opacity", "expected a number from 0 to 1");
+  const trim = readTrim(own(n, "trim"));
   return {
     id,
     name: readName(own(n, "name"), `Node ${index + 1}`),
@@ -381,7 +406,9 @@ function readNode(n, id, index, known, curveIds, owner) {
     translate: pointOr(own(n, "translate"), "translate", 0),
     rotate: own(n, "rotate") === void 0 ? 0 : readNumber(own(n, "rotate"), "rotate"),
     scale: pointOr(own(n, "scale"), "scale", 1),
-    opacity: opacity === 0 ? 0 : opacity
+    opacity: opacity === 0 ? 0 : opacity,
+    // Trim paths (readtrim.js): kept only when the document has them.
+    ...trim ? { trim } : {}
   };
 }
 var pointOr = (v, path, fill) => v === void 0 ? [fill, fill] : readPoint(v, path);
@@ -493,6 +520,7 @@ function readTrack(t, id, nodeIds, curveIds) {
     track.offset = pointOr(own(t, "offset"), "offset", 0);
   }
   track.keys = readTrackKeys(own(t, "keys"), track.type);
+  if (TRIM_CHANNELS.includes(channel)) track.keys.forEach((k, i) => readTrimValue(k.value, `keys[${i}].value`, channel));
   return track;
 }
 function readTiming(t) {
@@ -1273,6 +1301,9 @@ var curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, c
 // src/anim/pose.js
 var SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
 var PATH = SLOT.path;
+var TRIM_START = SLOT["trim.start"];
+var TRIM_END = SLOT["trim.end"];
+var TRIM_OFFSET = SLOT["trim.offset"];
 var sceneCache = /* @__PURE__ */ new WeakMap();
 var trackCache = /* @__PURE__ */ new WeakMap();
 var curveCache = /* @__PURE__ */ new WeakMap();
@@ -1371,6 +1402,12 @@ var stored = (node, slot) => {
       return node.scale?.[1] ?? 1;
     case 5:
       return node.opacity ?? 1;
+    case TRIM_START:
+      return node.trim?.start ?? 0;
+    case TRIM_END:
+      return node.trim?.end ?? 1;
+    case TRIM_OFFSET:
+      return node.trim?.offset ?? 0;
     default:
       return null;
   }
@@ -1417,7 +1454,11 @@ function localPose(doc, node, bound, time) {
     translate[1] = point[1] - pivot[1] + offset[1];
     if (path.track.orient) rotate += angle;
   }
-  return { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };
+  const entry = { translate, rotate, scale, opacity, matrix: compose(translate, rotate, scale, pivot), alpha: opacity, visible: !node.hidden };
+  if (node.trim || bound !== null && (bound[TRIM_START] || bound[TRIM_END] || bound[TRIM_OFFSET])) {
+    entry.trim = { start: value(node, bound, TRIM_START, time), end: value(node, bound, TRIM_END, time), offset: value(node, bound, TRIM_OFFSET, time), mode: node.trim?.mode ?? "individually" };
+  }
+  return entry;
 }
 function put(out, id, entry) {
   if (id === "__proto__") Object.defineProperty(out, id, { value: entry, enumerable: true, writable: true, configurable: true });
@@ -1443,6 +1484,9 @@ function poseAt(doc, time) {
   Object.defineProperty(out, POSE_TIME, { value: time });
   return out;
 }
+
+// src/anim/trims.js
+var trimmedCurves = (curves, trim) => globalThis.SplinePlayerParts?.trimmedCurves(curves, trim) ?? curves;
 
 // src/doc/lookup.js
 var byCurve = /* @__PURE__ */ new WeakMap();
@@ -1489,13 +1533,16 @@ function frameOf(doc, pose, view, { background = null, skip = null, time = poseT
   const at = (c) => curveAt(doc, c, time);
   const items = [];
   for (const entry of paintOrder(doc)) {
-    const node = entry.node, curves = entry.curves.map(at);
+    const node = entry.node;
+    let curves = entry.curves.map(at);
     if (!node) {
       items.push(withSkip({ id: curves[0].id, curves, fillRule: null, matrix: IDENTITY2, alpha: 1 }, skip));
       continue;
     }
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
+    if (p?.trim) curves = trimmedCurves(curves, p.trim);
+    if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY2, alpha: p?.alpha ?? 1 }, skip));
   }
   return { view, background, items };
@@ -2058,7 +2105,7 @@ function advance(position, elapsed, { speed = 1, duration, loop }) {
 // src/anim/player-parts.js
 var BIG_SCALE = 1e3;
 var big = (v) => Math.abs(v) >= BIG_SCALE;
-var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path" || t.channel?.startsWith("scale") && t.keys.some((k) => big(k.value))) || (doc.scene?.nodes ?? []).some((n) => n.scale && (big(n.scale[0]) || big(n.scale[1])));
+var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path" || t.channel?.startsWith("trim.") || t.channel?.startsWith("scale") && t.keys.some((k) => big(k.value))) || (doc.scene?.nodes ?? []).some((n) => n.trim || n.scale && (big(n.scale[0]) || big(n.scale[1])));
 
 // src/anim/player.js
 var EVENTS = Object.freeze(["play", "pause", "seek", "frame", "ended", "loop", "error", "backend"]);

@@ -9,7 +9,7 @@
 //                                     the player script; a page may also include it itself first.
 //   dist/spline-player-extras.min.js  the control bar, the error message, watching whether the
 //                                     element is seen, the GL question (after the first frame).
-//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys, paths
+//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys, paths, trims
 //                                     (reading and blending them); loaded before such a
 //                                     document is read (below).
 // The files are committed. Each starts with a banner naming a hash of what made it (every
@@ -78,6 +78,12 @@ export const call = (name) => (...args) => {
       // The arc-length measure of a path track (Follow path): 1.6 KB gzipped, for the documents
       // that follow a path; the player waits for the parts before it draws one (player.js).
       b.onLoad({ filter: /[\\/]src[\\/]splines[\\/]measure\.js$/ }, stand("export const lengthTable = call('lengthTable'), uAtLength = call('uAtLength');"));
+      // Trim paths (the curves cut by arc length): the parts file's; a player without it draws a
+      // trimmed node whole, but never does: a document with trims waits for the parts (player.js).
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]trims\.js$/ }, () => ({
+        loader: 'js',
+        contents: `export const trimmedCurves = (curves, trim) => globalThis.SplinePlayerParts?.trimmedCurves(curves, trim) ?? curves;`,
+      }));
       b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]shapes\.js$/ }, () => ({
         loader: 'js',
         contents: `export const curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;`,
@@ -123,7 +129,7 @@ const BUILDS = [
       contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
   { ...common, format: 'iife', minify: true, outfile: `dist/${PARTS}`,
     stdin: { resolveDir: anim, sourcefile: 'parts-chunk.js', loader: 'js',
-      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nimport { farItem } from './render/canvas2d-far.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, lengthTable, uAtLength, farItem };\n" } },
+      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { trimmedCurves } from './trims.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nimport { farItem } from './render/canvas2d-far.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, trimmedCurves, lengthTable, uAtLength, farItem };\n" } },
 ];
 
 const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk|parts-chunk)\.js$/.test(k));

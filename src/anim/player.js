@@ -297,7 +297,7 @@ export function startPlayer(el, source, options, makeTarget, send) {
       if (err?.kind !== 'parts') throw err;
       return loadParts().then(() => accept(restore(source)));
     }
-    // A path track is read without the parts but drawn with them (the arc-length measure).
+    // A path track or a trim is read without the parts but drawn with them (the arc-length measure, the trims).
     return needsParts(doc) && !partsReady() ? loadParts().then(() => accept(doc)) : accept(doc);
   }
 
