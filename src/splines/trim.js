@@ -99,9 +99,19 @@ export function trimCurve(curve, within) {
  * 2) or "simultaneously" (the curves in order as one path, mode 1): an array, per curve, of its
  * pieces (possibly none; the curve itself where it is shown whole).
  */
-export function trimPath(curves, { start = 0, end = 1, offset = 0 } = {}, mode = 'individually') {
+export function trimPath(curves, trim = {}, mode = 'individually') {
+  const local = trimWithin(curves, trim, mode);
+  return curves.map((c, k) => trimCurve(c, local[k]));
+}
+
+/**
+ * The visible intervals of each curve of a path, as fractions of that curve's own length (as
+ * trimIntervals gives them): the same for every curve "individually"; "simultaneously", each
+ * curve's share of the whole path's intervals.
+ */
+export function trimWithin(curves, { start = 0, end = 1, offset = 0 } = {}, mode = 'individually') {
   const within = trimIntervals(start, end, offset);
-  if (mode !== 'simultaneously' || curves.length < 2) return curves.map((c) => trimCurve(c, within));
+  if (mode !== 'simultaneously' || curves.length < 2) return curves.map(() => within);
   const lengths = curves.map(curveLength);
   const total = lengths.reduce((x, y) => x + y, 0);
   if (!(total > 0)) return curves.map(() => []);
@@ -117,6 +127,17 @@ export function trimPath(curves, { start = 0, end = 1, offset = 0 } = {}, mode =
       const x = Math.max(a, lo), y = Math.min(b, hi);
       if (y > x) local.push([(x - lo) / (hi - lo), (y - lo) / (hi - lo)].map(clamp01));
     }
-    return trimCurve(c, local);
+    return local;
   });
+}
+
+/**
+ * Trim values { start, end, offset } that show exactly `within` (trimIntervals' form) on one
+ * path: a wrap [[a, 1], [0, b]] is start 0, end 1 - a + b, offset a.
+ */
+export function trimOfIntervals(within) {
+  if (!within.length) return { start: 0, end: 0, offset: 0 };
+  if (within.length === 1) return { start: within[0][0], end: within[0][1], offset: 0 };
+  const [[a], [, b]] = within;
+  return { start: 0, end: 1 - a + b, offset: a };
 }

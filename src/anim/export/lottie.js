@@ -32,10 +32,15 @@
 // our blend; baked to one keyframe per frame (and listed) where it cannot be. Paint order as the renderer's: a curve's fill, then
 // its stroke; with a fill rule, the compound fill of the closed curves ("r": 1 nonzero, 2 even-odd)
 // and then every stroke. Lottie draws the first item of a list on top, so lists are reversed.
+// Trim paths: a trimmed node's paths each in a group with a trim (tm) item, exact keyframes of its
+// trim channels ("individually", m 2; Lottie clamps start and end and wraps the offset as we do:
+// splines/trim.js), baked per frame and listed for "as one path" over several curves.
 import { toBeziers } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { easingOf, normalisable, splitPieceAtTime } from './timeline-segments.js';
+import { trimWithin, trimOfIntervals } from '../../splines/trim.js';
+import { curveAt } from '../shapes.js';
 
 const round = (x) => (Math.abs(x) < 1e-300 ? 0 : x);
 
@@ -92,8 +97,15 @@ function pathProperty(P, curve) {
 }
 
 /** The shape items of a drawn item, top first. */
-function shapesOf(item, opacity = STILL_OPACITY, P = null) {
-  const shapeOf = (curve) => ({ ty: 'sh', nm: curve.name, ks: pathProperty(P, curve) });
+function shapesOf(item, opacity = STILL_OPACITY, P = null, trimOf = null) {
+  const path = (curve) => ({ ty: 'sh', nm: curve.name, ks: pathProperty(P, curve) });
+  // A trimmed node's path is a group of its own with its trim (tm) after it: the trim acts on
+  // the paths before it in its group, and the fill or stroke of the enclosing group paints the
+  // trimmed path (fill follows the trim, as After Effects and our renderers do).
+  const shapeOf = (curve) => {
+    const tm = trimOf?.(curve);
+    return tm ? { ty: 'gr', nm: `${curve.name} trimmed`, it: [path(curve), tm, TRANSFORM()] } : path(curve);
+  };
   const groups = [];
   for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
     if (paint.fill) {
@@ -225,6 +237,32 @@ export function exportLottie(doc) {
   const layer = (ind, ty, nm, ks, extra = {}) => ({ ddd: 0, ind, ty, nm, sr: 1, ks, ao: 0, ip: 0, op: op + 1, st: 0, bm: 0, ...extra });
   const STILL_KS = () => ({ o: still(100), r: still(0), p: still([0, 0, 0]), a: still([0, 0, 0]), s: still([100, 100, 100]) });
 
+  // Trim paths (tm) of a node's curves: "individually", one exact trim per path (m 2, the node's
+  // trim channels as keyframes: s and e in percent, o in degrees); "as one path" with several
+  // curves, each curve's share of the whole path's trim baked per frame (the shares move with
+  // every curve's length), and said.
+  const trimOfNode = (node, curves) => {
+    if (!P.trimmed(node)) return null;
+    const shown = curves.filter((c) => !c.hidden && toBeziers(c).length);
+    const mode = node.trim?.mode ?? 'individually';
+    if (mode !== 'simultaneously' || shown.length < 2) {
+      const tm = { ty: 'tm', nm: 'Trim Paths', s: property1(P.channel(node, 'ts'), fps, (v) => 100 * v), e: property1(P.channel(node, 'te'), fps, (v) => 100 * v), o: property1(P.channel(node, 'to'), fps, (v) => 360 * v), m: 2 };
+      return () => tm;
+    }
+    notes.push(`${node.name}: trim paths as one path baked to ${P.frames + 1} keyframes per curve (each curve's share of the whole path's trim)`);
+    const per = Array.from({ length: P.frames + 1 }, (_, i) => {
+      const t = i / fps, trim = P.pose(i)[node.id].trim;
+      return trimWithin(shown.map((c) => curveAt(doc, c, t)), trim, 'simultaneously').map(trimOfIntervals);
+    });
+    const byId = new Map(shown.map((c, k) => [c.id, k]));
+    return (curve) => {
+      const k = byId.get(curve.id);
+      if (k === undefined) return null;
+      const baked = (f) => ({ kind: 'baked', samples: per.map((p) => f(p[k])) });
+      return { ty: 'tm', nm: 'Trim Paths', s: property1(baked((x) => x.start), fps, (v) => 100 * v), e: property1(baked((x) => x.end), fps, (v) => 100 * v), o: property1(baked((x) => x.offset), fps, (v) => 360 * v), m: 2 };
+    };
+  };
+
   const drawn = new Set();
   const painted = []; // bottom first
   for (const item of P.items) {
@@ -235,7 +273,7 @@ export function exportLottie(doc) {
     }
     const node = item.node, parent = P.parentOf(node);
     const alpha = P.channel(node, 'alpha');
-    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v), P);
+    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v), P, trimOfNode(node, item.curves));
     drawn.add(node.id);
     painted.push(layer(indOf.get(node.id), 4, node.name, transformOf(node), { shapes, ...(parent ? { parent: indOf.get(parent.id) } : {}) }));
   }

@@ -4,7 +4,8 @@
 // document's time, or samples at every frame (baked). Pure, no DOM.
 //   plan(doc, { holdEnds, maxPieces }) -> { fps, duration, frames, items, nodes, channel(node, ch),
 //     alpha(node), baked(ch of node), notes }
-// Channels of a node: 'x', 'y' (translate, in the parent's space), 'rotate', 'sx', 'sy' and
+// Channels of a node: 'x', 'y' (translate, in the parent's space), 'rotate', 'sx', 'sy', the
+// trim paths' 'ts', 'te', 'to' (start, end, offset: trimmed(node) says whether it has them) and
 // 'alpha' (the product of the node's and its ancestors' clamped opacities: neither Lottie layers
 // nor per-paint SVG opacities inherit opacity, so it is carried by each drawn node itself).
 // A channel is { kind: 'static', value } | { kind: 'pieces', pieces, factor, offset } (value =
@@ -15,7 +16,8 @@ import { cover } from './timeline-segments.js';
 import { shapeChannel } from './shape-plan.js';
 import { paintOrder as drawingOrder } from '../paint-order.js';
 
-const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y' };
+const TRANSLATE = { x: 'translate.x', y: 'translate.y', rotate: 'rotate', sx: 'scale.x', sy: 'scale.y', ts: 'trim.start', te: 'trim.end', to: 'trim.offset' };
+const TRIM_STORED = { ts: ['start', 0], te: ['end', 1], to: ['offset', 0] };
 
 /**
  * Paint order of the document at any time (paint-order.js, as frameOf draws it):
@@ -103,14 +105,15 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
         : bake(node, 'path', (p) => p.translate[k]);
     } else {
       const t = track(node, TRANSLATE[ch]);
-      const stored = { x: node.translate[0], y: node.translate[1], rotate: node.rotate, sx: node.scale[0], sy: node.scale[1] }[ch];
+      const stored = ch in TRIM_STORED ? node.trim?.[TRIM_STORED[ch][0]] ?? TRIM_STORED[ch][1]
+        : { x: node.translate[0], y: node.translate[1], rotate: node.rotate, sx: node.scale[0], sy: node.scale[1] }[ch];
       if (!t) out = { kind: 'static', value: stored };
       else if (t.keys.length === 1) out = { kind: 'static', value: t.keys[0].value };
       else {
         const pieces = piecesOf(t, ch, node, TRANSLATE[ch]);
         if (pieces) out = { kind: 'pieces', pieces, factor: 1, offset: 0, track: t };
         else {
-          out = bake(node, 'extrapolation', (p) => ({ x: p.translate[0], y: p.translate[1], rotate: p.rotate, sx: p.scale[0], sy: p.scale[1] }[ch]));
+          out = bake(node, 'extrapolation', (p) => ({ x: p.translate[0], y: p.translate[1], rotate: p.rotate, sx: p.scale[0], sy: p.scale[1], ts: p.trim?.start, te: p.trim?.end, to: p.trim?.offset }[ch]));
           notes.push(`${node.name}: ${TRANSLATE[ch]} ${t.extrapolate} over ${duration} s baked to ${frames + 1} keyframes (its keys span too short a time to unroll)`);
         }
       }
@@ -166,7 +169,9 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
       notes.push(`${node.name}: path track baked to ${frames + 1} keyframes of position${path.orient ? ' and rotation' : ''}`);
     }
   }
-  return { fps, duration, frames, items, nodes: shownNodes, channel, shape, parentOf, track, notes, pose };
+  // Trim paths: whether a node has them (stored or animated), as pose.js decides.
+  const trimmed = (node) => !!(node.trim || track(node, 'trim.start') || track(node, 'trim.end') || track(node, 'trim.offset'));
+  return { fps, duration, frames, items, nodes: shownNodes, channel, shape, parentOf, track, trimmed, notes, pose };
 }
 
 // Angles sampled from atan2 jump by 360 at the back of the turn: make the samples continuous.
