@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
 import { openComparePage, assertFramesMatch } from './anim-compare.js';
+import { TRIMS } from './trim-doc.js';
 
 let env, page;
 before(async () => {
@@ -19,7 +20,8 @@ after(async () => { await env?.close(); });
 async function check(name, frames) {
   const info = await page.evaluate(async (name) => {
     const { exportAnimatedSvg } = await import('/src/anim/export/svganim.js');
-    const doc = await window.__anim.doc(name);
+    const { restore } = await import('/src/doc/restore.js');
+    const doc = typeof name === 'string' ? await window.__anim.doc(name) : restore(name);
     const { svg, notes } = exportAnimatedSvg(doc);
     const host = document.createElement('div');
     host.id = 'svg-host';
@@ -52,8 +54,8 @@ async function check(name, frames) {
     out.push({ frame: f, ...r });
   }
   await page.evaluate(() => document.querySelector('#svg-host').remove());
-  console.log(name, info.animations, JSON.stringify(out.map((r) => [r.frame, +(100 * r.close).toFixed(3), r.insideWorst, r.insideBad, r.inside])));
-  assertFramesMatch(name, out);
+  console.log(typeof name === 'string' ? name : 'document', info.animations, JSON.stringify(out.map((r) => [r.frame, +(100 * r.close).toFixed(3), r.insideWorst, r.insideBad, r.inside])));
+  assertFramesMatch(typeof name === 'string' ? name : 'document', out);
   assert.deepEqual(page.errors, []);
   return info;
 }
@@ -96,4 +98,14 @@ test('the Export animation menu: Export animated SVG downloads one SVG and lists
   assert.match(text, /Koi: path track baked to 181 keyframes of position and rotation/);
   assert.deepEqual(app.errors, []);
   await app.close();
+});
+
+test('write-on: letters written on by stroke-dasharray and stroke-dashoffset per frame (pathLength 1)', async () => {
+  const info = await check('write-on', [0, 9, 15, 24, 33, 45, 60, 95, 100, 108, 119]);
+  assert.ok(info.notes.some((n) => /S: trim paths baked to 121 keyframes \(stroke-dasharray and stroke-dashoffset per frame\)/.test(n)), info.notes.join('\n'));
+});
+
+test('trims: a filled star under a wrapping trim (its d per frame), three curves as one path, a stored trim', async () => {
+  const info = await check(TRIMS, [0, 7, 15, 22, 30, 38, 45, 52, 59]);
+  assert.ok(info.notes.some((n) => /Star: trim paths baked to 61 keyframes \(a fill follows the trimmed path/.test(n)), info.notes.join('\n'));
 });

@@ -31,11 +31,19 @@
 // curve's opacity and fill or stroke opacity (src/doc/style.js); caps, joins (miter limit 4) and
 // dashes are written as SVG's own attributes. A filled open curve is one <path> left open: SVG
 // closes it for the fill only, as the renderer does.
+//
+// Trim paths. A trimmed stroke is its whole path with pathLength="1" and an animated
+// stroke-dasharray and stroke-dashoffset: the visible part of each frame as dashes (two where the
+// trim wraps past the end), baked per frame from the exact trim (splines/trim.js; linear between
+// frames), and hidden (visibility) at frames where nothing shows, since a zero-length dash with
+// round caps would draw a dot. Where dashes cannot say it (a fill under a trim follows the trimmed
+// path; a dashed stroke's own dashes) the trimmed path's d is baked per frame (discrete). Listed.
 import { curveToPathData } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { monotonePieces, splitPieceAt, easingOf, clip } from './timeline-segments.js';
 import { curveAt } from '../shapes.js';
+import { trimWithin, trimCurve } from '../../splines/trim.js';
 
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const num = (v, digits = 6) => {
@@ -204,9 +212,79 @@ export function exportAnimatedSvg(doc) {
     return { d: d0, child: tl ? `<animate attributeName="d" ${smilAttrs(tl, (v) => v)} ${timing}/>` : '' };
   };
 
+  // Trim paths of a node: per frame, each shown curve's visible intervals (trimWithin) and the
+  // curve at that time; null for a node without trims.
+  const frameTimes = Array.from({ length: P.frames + 1 }, (_, i) => Math.min(i / fps, duration));
+  const trimFrames = (node, curves) => {
+    if (node === null || !P.trimmed(node)) return null;
+    const shown = curves.filter((c) => !c.hidden), index = new Map(shown.map((c, k) => [c.id, k]));
+    const mode = node.trim?.mode ?? 'individually';
+    const frames = frameTimes.map((t, i) => {
+      const at = shown.map((c) => curveAt(doc, c, t));
+      return { at, within: trimWithin(at, P.pose(i)[node.id].trim, mode) };
+    });
+    return { index, frames, said: new Set() };
+  };
+  const keyTimesOf = (n) => frameTimes.slice(0, n).map((t) => num(clamp01(t / duration), 10)).join(';');
+  // One value per frame, from half a frame before it to half a frame after (so that a time at a
+  // frame, rounded either way, shows that frame): a trimmed path's d, whose commands change.
+  const halfway = (n) => frameTimes.slice(0, n).map((t, i) => num(i === 0 ? 0 : clamp01((t - 0.5 / fps) / duration), 10)).join(';');
+  const discrete = (attr, values) => (values.every((v) => v === values[0]) ? ''
+    : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${halfway(values.length)}" calcMode="discrete" ${timing}/>`);
+  const trimmedD = (T, curves) => T.frames.map(({ at, within }) => curves.map((c) => {
+    const k = T.index.get(c.id);
+    return k === undefined ? '' : trimCurve(at[k], within[k]).map((p) => curveToPathData(p)).filter(Boolean).join(' ');
+  }).filter(Boolean).join(' ') || 'M0 0'); // a lone move draws nothing (an empty value would stop the animation)
+  const sayTrim = (T, node, what) => {
+    if (T.said.has(what)) return;
+    T.said.add(what);
+    P.notes.push(`${node.name}: trim paths baked to ${P.frames + 1} keyframes (${what})`);
+  };
+  // A trimmed stroke's dashes at each frame: [dasharray, dashoffset, shown], four dash entries
+  // always (so that frames interpolate), on a path of pathLength 1.
+  const dashesOf = (within) => {
+    if (!within.length) return ['0 2 0 0', '0', false];
+    if (within.length === 1) {
+      const [a, b] = within[0];
+      return b - a >= 1 ? ['2 1 0 0', '0', true] : [`${num(b - a, 9)} 2 0 0`, num(-a, 9), true];
+    }
+    const [[a], [, b]] = within;
+    return [`${num(b, 9)} ${num(a - b, 9)} ${num(1 - a, 9)} 2`, '0', true];
+  };
+
   const pathsOf = (item, alpha) => {
     const out = [];
+    const T = trimFrames(item.kind === 'node' ? item.node : null, item.curves);
     for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
+      if (paint.fill && T) {
+        const ds = trimmedD(T, paint.fill.curves);
+        sayTrim(T, item.node, 'a fill follows the trimmed path: its d per frame');
+        const st = paint.fill.by.style, c = rgba(st.fill), o = opacity(alpha, c[3] * fillAlpha(st), 'fill-opacity');
+        const rule = paint.fill.curves.length > 1 || item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
+        out.push(`<path d="${ds[0]}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${discrete('d', ds)}${o.child}</path>`);
+        continue;
+      }
+      if (paint.stroke && T) {
+        const cv = paint.stroke.curve, k = T.index.get(cv.id), st = cv.style, c = rgba(st.stroke), o = opacity(alpha, c[3] * strokeAlpha(st), 'stroke-opacity');
+        if (k === undefined) continue;
+        const head = `<path fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(st.width)}"`;
+        if (dashOf(st)) {
+          // Its own dashes start at the trimmed path's start (as the renderer dashes each piece).
+          const ds = trimmedD(T, [cv]);
+          sayTrim(T, item.node, 'a dashed stroke: its trimmed d per frame');
+          out.push(`${head} d="${ds[0]}"${penAttrs(st)}>${discrete('d', ds)}${o.child}</path>`);
+          continue;
+        }
+        const { d, child } = shapeOf([cv]);
+        if (!d) continue;
+        const dashes = T.frames.map((f) => dashesOf(f.within[k]));
+        sayTrim(T, item.node, 'stroke-dasharray and stroke-dashoffset per frame');
+        const arrays = dashes.map((x) => x[0]), offsets = dashes.map((x) => x[1]), shown = dashes.map((x) => (x[2] ? 'visible' : 'hidden'));
+        const lin = (attr, values) => (values.every((v) => v === values[0]) ? ''
+          : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${keyTimesOf(values.length)}" calcMode="linear" ${timing}/>`);
+        out.push(`${head} d="${d}" pathLength="1" stroke-dasharray="${arrays[0]}" stroke-dashoffset="${offsets[0]}"${shown[0] === 'hidden' ? ' visibility="hidden"' : ''}${penAttrs(st)}>${child}${o.child}${lin('stroke-dasharray', arrays)}${lin('stroke-dashoffset', offsets)}${discrete('visibility', shown)}</path>`);
+        continue;
+      }
       if (paint.fill) {
         const { d, child } = shapeOf(paint.fill.curves);
         if (!d) continue;
