@@ -44,6 +44,7 @@ import { showStartFailure } from './editor/startfailure.js';
 import { installShapeKeys } from './editor/animator/shapekeys.js';
 import { installMorph } from './editor/animator/morphing.js';
 import { mountShapePanel } from './editor/panels/shapes.js';
+import { mountTrimPanel } from './editor/panels/trimpanel.js';
 import { lifetime } from './editor/lifetime.js';
 import { installAutosave } from './editor/boot/autosave.js';
 import { mountStatus } from './editor/boot/status.js';
@@ -105,6 +106,7 @@ async function boot() {
   mount(mountDocName($('.toolbar'), editor)); // the document's name, editable (issue 15.16)
   mount(mountInspector($('#inspector'), editor));
   mount(mountShapePanel($('.curve-controls'), editor, { morph }));
+  mount(mountTrimPanel($('.curve-controls'), editor));
   mount(mountCurvesPanel($('#curves-panel'), editor));
   mount(mountMathPanel($('#math-panel'), editor));
   mount(mountArrangePanel($('#panel-right'), editor, { canvas: $('#overlay') }));
