@@ -15,7 +15,7 @@
 // mode 1 "simultaneously"): its length is the sum of theirs, and each curve keeps its own pieces.
 // Pure, no DOM; results are new curves (Bezier type, open) or the input curve itself when it is
 // shown whole.
-import { toBeziers, bezierPart } from './bezier.js';
+import { segmentBezier, bezierPart } from './bezier.js';
 import { compile, locate } from './segments.js';
 import { lengthTable, uAtLength } from './measure.js';
 
@@ -51,16 +51,26 @@ function placeAt(curve, count, s) {
   return locate(count, uAtLength(curve, s));
 }
 
+// The Bezier control points of segment i over local [a, b]. A whole segment of a Bezier curve is
+// its keys' own points, not copied (the pieces are drawn, never edited): a trim of a long curve
+// then allocates little beyond its two cut segments.
+function spanOf(curve, i, a, b) {
+  if (a === 0 && b === 1 && curve.type === 'bezier') {
+    const keys = curve.keys, k = keys[i], q = keys[i + 1 === keys.length ? 0 : i + 1];
+    return [k.p, k.out, q.in, q.p];
+  }
+  return bezierPart(segmentBezier(curve, i), a, b);
+}
+
 /** Bezier segments [[p0, p1, p2, p3], ...] of a curve from arc length s0 to s1 (0 <= s0 <= s1 <= L). */
 export function subSegments(curve, s0, s1) {
   const { count } = compile(curve);
   if (!count || !(s1 > s0)) return [];
-  const segs = toBeziers(curve);
   const [i0, t0] = placeAt(curve, count, s0), [i1, t1] = placeAt(curve, count, s1);
   const out = [];
   for (let i = i0; i <= i1; i++) {
     const a = i === i0 ? t0 : 0, b = i === i1 ? t1 : 1;
-    if (b > a) out.push(bezierPart(segs[i], a, b));
+    if (b > a) out.push(spanOf(curve, i, a, b));
   }
   return out;
 }
@@ -71,9 +81,46 @@ export function curveOfSegments(like, segs) {
   for (let j = 0; j <= n; j++) {
     const before = j > 0 ? segs[j - 1] : null, after = j < n ? segs[j] : null;
     const p = after ? after[0] : before[3];
-    keys[j] = { p, in: before ? before[2] : p.slice(), out: after ? after[1] : p.slice(), continuity: 'C0' };
+    keys[j] = { p, in: before ? before[2] : p, out: after ? after[1] : p, continuity: 'C0' };
   }
   return { ...like, type: 'bezier', closed: false, keys };
+}
+
+/** The segments [i, a, b] (local t from a to b) covering arc length s0 to s1, in order. */
+function spansOf(curve, count, s0, s1) {
+  if (!(s1 > s0)) return [];
+  const [i0, t0] = placeAt(curve, count, s0), [i1, t1] = placeAt(curve, count, s1);
+  const out = [];
+  for (let i = i0; i <= i1; i++) {
+    const a = i === i0 ? t0 : 0, b = i === i1 ? t1 : 1;
+    if (b > a) out.push([i, a, b]);
+  }
+  return out;
+}
+
+// An open Bezier curve along consecutive spans of `curve`. On a Bezier curve a key between two
+// whole segments is the curve's own key object (its handles are those segments' own), so a trim
+// of a long curve makes new keys only at its cut ends; other types go through their exact Bezier
+// form segment by segment.
+function pieceOf(curve, spans) {
+  const K = curve.keys, n = K.length, bez = curve.type === 'bezier', m = spans.length;
+  const parts = spans.map(([i, a, b]) => (bez && a === 0 && b === 1 ? null : bezierPart(segmentBezier(curve, i), a, b)));
+  const keys = new Array(m + 1);
+  for (let j = 0; j <= m; j++) {
+    const before = j > 0 ? parts[j - 1] : undefined, after = j < m ? parts[j] : undefined;
+    const idx = j < m ? spans[j][0] : (spans[m - 1][0] + 1) % n;
+    const k = K[idx];
+    // Whole segments on both sides (or the start or end of a whole one): the key as it is.
+    if (before == null && after == null) { keys[j] = k; continue; }
+    const p = before ? before[3] : after ? after[0] : k.p;
+    keys[j] = {
+      p,
+      in: before ? before[2] : j > 0 ? k.in : p,
+      out: after ? after[1] : j < m ? k.out : p,
+      continuity: 'C0',
+    };
+  }
+  return { ...curve, type: 'bezier', closed: false, keys };
 }
 
 /**
@@ -84,14 +131,14 @@ export function curveOfSegments(like, segs) {
 export function trimCurve(curve, within) {
   if (!within.length) return [];
   if (within.length === 1 && within[0][0] <= 0 && within[0][1] >= 1) return [curve];
-  const L = curveLength(curve);
+  const L = curveLength(curve), { count } = compile(curve);
   if (!(L > 0)) return [];
-  const pieces = within.map(([a, b]) => subSegments(curve, a * L, b * L));
+  const spans = within.map(([a, b]) => spansOf(curve, count, a * L, b * L));
   if (curve.closed && within.length === 2 && within[0][1] >= 1 && within[1][0] <= 0) {
-    const joined = [...pieces[0], ...pieces[1]];
-    return joined.length ? [curveOfSegments(curve, joined)] : [];
+    const joined = [...spans[0], ...spans[1]];
+    return joined.length ? [pieceOf(curve, joined)] : [];
   }
-  return pieces.filter((p) => p.length).map((p) => curveOfSegments(curve, p));
+  return spans.filter((s) => s.length).map((s) => pieceOf(curve, s));
 }
 
 /**
