@@ -103,6 +103,10 @@ export function setKey(doc, nodeId, channel, time, value, { type } = {}) {
   checkChannel(channel);
   time = checkTime(time);
   value = number(value, 'value');
+  // A trim's start and end are fractions of the length (doc/readtrim.js); its offset wraps.
+  if ((channel === 'trim.start' || channel === 'trim.end') && !(value >= 0 && value <= 1)) {
+    throw new RangeError(`${channel}: expected a fraction from 0 to 1 of the path's length, got ${value}`);
+  }
   const track = trackOf(doc, nodeId, channel);
   if (!track) {
     if (channel === 'path') throw new RangeError('a path track follows a curve: make it with addPathTrack');
