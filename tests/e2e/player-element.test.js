@@ -128,6 +128,25 @@ test('a node at scale 1e9: the player loads its parts file (the drawing cut to t
   assert.deepEqual(page.errors, []);
 });
 
+test('trim paths: the write-on example loads the parts file and writes its letters on as the studio draws them', async () => {
+  const page = await openPage('<spline-player id="a" src="/examples/write-on.json" style="width: 640px"></spline-player>');
+  await loaded(page);
+  const ink = (ms) => page.evaluate(([s, ms]) => {
+    const e = document.querySelector(s), p = e.player;
+    e.goToAndStop(ms, false);
+    const px = p.readPixels(0, 0, p.canvas.width, p.canvas.height);
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i + 2] > 100 && px[i] < 80 && px[i + 1] < 90) n++;
+    return n;
+  }, [el, ms]);
+  const counts = [await ink(300), await ink(900), await ink(1600), await ink(2600)];
+  assert.equal(counts[0], 0, 'nothing written at 0.3 s');
+  assert.ok(counts[1] > 0 && counts[1] < counts[2] && counts[2] < counts[3], `written on progressively: ${counts}`);
+  assert.equal(await page.evaluate(() => [...performance.getEntriesByType('resource')].filter((r) => r.name.endsWith('/dist/spline-player-parts.min.js')).length), 1, 'the parts file, once');
+  assert.equal(await page.evaluate(() => typeof window.SplinePlayerParts?.trimmedCurves), 'function');
+  assert.deepEqual(page.errors, []);
+});
+
 test('the control bar: Play/Pause and the Time slider with the mouse, then with the keyboard', async () => {
   const page = await openPage('<spline-player id="a" src="/examples/fish.json" controls style="width: 640px"></spline-player>');
   await loaded(page);
