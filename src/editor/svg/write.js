@@ -7,6 +7,7 @@
 // #rrggbbaa, a colour's alpha is written as fill-opacity / stroke-opacity (times the style's own),
 // and the colour as #rrggbb. A cubic piece whose four points coincide (B-spline corners: a tripled
 // key) draws nothing and is left out, so no zero-length `C` is written.
+import { trimmedCurves } from '../../anim/trims.js';
 import { toBeziers } from '../../splines/index.js';
 import { nodesByCurve } from '../../doc/nodes.js';
 
@@ -158,7 +159,8 @@ export function writeSvg(doc, { x, y, w, h }, pose = null, { background = doc.sc
       const inv = invert(box.world);
       if (!inv) continue;
       const local = mul(inv, wm), localAlpha = box.alpha > 0 ? alpha / box.alpha : 0;
-      const curves = curvesOf.get(k.id) ?? [];
+      // Trim paths at the playhead: the pieces the stage draws (anim/trims.js).
+      const own = curvesOf.get(k.id) ?? [], curves = p?.trim ? trimmedCurves(own, p.trim).filter(drawn) : own;
       const body = curves.length ? (k.shape.fillRule ? compoundBody(k, curves) : curves.map((c) => curvePath(c))) : [];
       const pad = '  '.repeat(box.depth + 1);
       const isId = local.every((v, i) => Math.abs(v - IDENTITY[i]) < 1e-12);

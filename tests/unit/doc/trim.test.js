@@ -103,3 +103,12 @@ test('keying: a trim field writes the stored trim (not animated) or a key (anima
   assert.deepEqual(keyChannels(stored, 'n', 0).channels, ['trim.end']);
   assert.deepEqual(keyChannels(doc, 'n', 0, { all: true }).channels.filter((c) => c.startsWith('trim')), []);
 });
+
+test('Export SVG at the playhead writes the trimmed paths (the stage\'s pieces), the document whole in its metadata', async () => {
+  const { writeSvg } = await import('../../../src/editor/svg/write.js');
+  const doc = restore(base(node({ end: 0.5 })));
+  const svg = writeSvg(doc, { x: 0, y: 0, w: 100, h: 100 }, poseAt(doc, 0));
+  const ds = [...svg.matchAll(/<path id="[ab]" d="([^"]+)"/g)].map((m) => m[1]);
+  assert.deepEqual(ds, ['M0 0 C0 0 0 25 0 50', 'M10 0 C10 0 10 25 10 50']);
+  assert.match(svg, /&quot;trim&quot;:\{&quot;start&quot;:0,&quot;end&quot;:0.5/);
+});
