@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 7da694d17b03ef0a */
+/*! Spline Studio player 0.1.0 MIT, sources fc97bc036f12834e */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };

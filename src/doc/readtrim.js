@@ -1,7 +1,8 @@
 // Reading trim paths (docs/format.md, "Trim paths"): a node's stored trim and the values of its
 // trim.* tracks. Start and end are fractions 0..1 of the arc length; offset is any finite number
 // (it wraps: 1 is a whole turn, as Lottie's 360 degrees). Conventions of readers.js. The commands
-// are doc/trim.js; the meaning is src/splines/trim.js.
+// are doc/trim.js (which says how the mode's words relate to After Effects' and Lottie's); the
+// meaning is src/splines/trim.js.
 import { fail, own, isRecord, readNumber } from './readers.js';
 
 export const TRIM_MODES = Object.freeze(['individually', 'simultaneously']);

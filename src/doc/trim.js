@@ -2,8 +2,13 @@
 // `start` to `end` (fractions 0..1 of their arc length), shifted by `offset` (wrapping: 1 is a
 // whole turn), as After Effects' and Lottie's Trim Paths. The three are channels (trim.start,
 // trim.end, trim.offset in doc/scene.js CHANNELS): keyed like any channel, their stored values
-// kept in `node.trim` with the mode: "individually" (each curve trimmed on its own; Lottie's
-// tm m: 2) or "simultaneously" (the node's curves in order as one path; m: 1).
+// kept in `node.trim` with the mode: "individually" (each curve trimmed on its own) or
+// "simultaneously" (the node's curves in order as one path). Mind the words: After Effects' and
+// Lottie's are the other way round. Their "Simultaneously" (Lottie tm m: 1) trims every shape at
+// once, each on its own: our "individually"; their "Individually" (m: 2, lottie-web: "edges ...
+// relative to the whole group") trims the shapes one after another as one path: our
+// "simultaneously". The names here are the ones the issue's brief fixed; the UI says "Each curve"
+// and "As one path".
 // A node's trim applies to its own curves, not to its child nodes' (each node has its own), so a
 // word node's letters are written on one by one by their own trims (writeOn).
 // Pure doc -> doc; restore()'s reader is readtrim.js.

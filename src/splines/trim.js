@@ -12,7 +12,7 @@
 // as After Effects draws it). a = b draws nothing; b - a = 1 draws the whole path.
 //
 // A "path" here is a list of curves in order (a node's curves trimmed "as one path", Lottie's
-// mode 1 "simultaneously"): its length is the sum of theirs, and each curve keeps its own pieces.
+// tm m 2, which After Effects calls Trim Multiple Shapes: Individually): its length is the sum of theirs, and each curve keeps its own pieces.
 // Pure, no DOM; results are new curves (Bezier type, open) or the input curve itself when it is
 // shown whole.
 import { segmentBezier, bezierPart } from './bezier.js';
@@ -142,8 +142,9 @@ export function trimCurve(curve, within) {
 }
 
 /**
- * The pieces of each curve of a path trimmed "individually" (each curve on its own, Lottie's mode
- * 2) or "simultaneously" (the curves in order as one path, mode 1): an array, per curve, of its
+ * The pieces of each curve of a path trimmed "individually" (each curve on its own: Lottie's m 1,
+ * which After Effects calls Simultaneously) or "simultaneously" (the curves in order as one path:
+ * Lottie's m 2, After Effects' Individually; doc/trim.js): an array, per curve, of its
  * pieces (possibly none; the curve itself where it is shown whole).
  */
 export function trimPath(curves, trim = {}, mode = 'individually') {

@@ -167,7 +167,7 @@ test('the write-on example from the Examples menu: its letters are drawn progres
   const tms = [];
   const walk = (items) => { for (const it of items ?? []) { if (it.ty === 'tm') tms.push(it); if (it.it) walk(it.it); } };
   for (const l of json.layers) walk(l.shapes);
-  assert.ok(tms.length >= 9 && tms.every((t) => t.e.a === 1 && t.m === 2), `${tms.length} trim items, animated`);
+  assert.ok(tms.length >= 9 && tms.every((t) => t.e.a === 1 && t.m === 1), `${tms.length} trim items, animated`);
   await page.click('#export-menu .menu-button');
   const [svgFile] = await Promise.all([page.waitForEvent('download'), page.getByRole('menuitem', { name: 'Export animated SVG' }).click()]);
   const svg = await readFile(await svgFile.path(), 'utf8');

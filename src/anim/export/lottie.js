@@ -33,7 +33,8 @@
 // its stroke; with a fill rule, the compound fill of the closed curves ("r": 1 nonzero, 2 even-odd)
 // and then every stroke. Lottie draws the first item of a list on top, so lists are reversed.
 // Trim paths: a trimmed node's paths each in a group with a trim (tm) item, exact keyframes of its
-// trim channels ("individually", m 2; Lottie clamps start and end and wraps the offset as we do:
+// trim channels (each curve on its own: Lottie's m 1, "Simultaneously" in After Effects' words;
+// Lottie clamps start and end and wraps the offset as we do:
 // splines/trim.js), baked per frame and listed for "as one path" over several curves.
 import { toBeziers } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
@@ -237,16 +238,18 @@ export function exportLottie(doc) {
   const layer = (ind, ty, nm, ks, extra = {}) => ({ ddd: 0, ind, ty, nm, sr: 1, ks, ao: 0, ip: 0, op: op + 1, st: 0, bm: 0, ...extra });
   const STILL_KS = () => ({ o: still(100), r: still(0), p: still([0, 0, 0]), a: still([0, 0, 0]), s: still([100, 100, 100]) });
 
-  // Trim paths (tm) of a node's curves: "individually", one exact trim per path (m 2, the node's
-  // trim channels as keyframes: s and e in percent, o in degrees); "as one path" with several
-  // curves, each curve's share of the whole path's trim baked per frame (the shares move with
-  // every curve's length), and said.
+  // Trim paths (tm) of a node's curves: "individually" (each on its own), one exact trim per path
+  // (m 1, After Effects' "Simultaneously"; the node's trim channels as keyframes: s and e in
+  // percent, o in degrees); "as one path" with several curves, each curve's share of the whole
+  // path's trim baked per frame (the shares move with every curve's length), and said. (Lottie's
+  // own "as one path", m 2, would need every path of the node in one group, but a node's fill
+  // and each stroke are groups of their own: doc/paint.js's paint order.)
   const trimOfNode = (node, curves) => {
     if (!P.trimmed(node)) return null;
     const shown = curves.filter((c) => !c.hidden && toBeziers(c).length);
     const mode = node.trim?.mode ?? 'individually';
     if (mode !== 'simultaneously' || shown.length < 2) {
-      const tm = { ty: 'tm', nm: 'Trim Paths', s: property1(P.channel(node, 'ts'), fps, (v) => 100 * v), e: property1(P.channel(node, 'te'), fps, (v) => 100 * v), o: property1(P.channel(node, 'to'), fps, (v) => 360 * v), m: 2 };
+      const tm = { ty: 'tm', nm: 'Trim Paths', s: property1(P.channel(node, 'ts'), fps, (v) => 100 * v), e: property1(P.channel(node, 'te'), fps, (v) => 100 * v), o: property1(P.channel(node, 'to'), fps, (v) => 360 * v), m: 1 };
       return () => tm;
     }
     notes.push(`${node.name}: trim paths as one path baked to ${P.frames + 1} keyframes per curve (each curve's share of the whole path's trim)`);
@@ -259,7 +262,7 @@ export function exportLottie(doc) {
       const k = byId.get(curve.id);
       if (k === undefined) return null;
       const baked = (f) => ({ kind: 'baked', samples: per.map((p) => f(p[k])) });
-      return { ty: 'tm', nm: 'Trim Paths', s: property1(baked((x) => x.start), fps, (v) => 100 * v), e: property1(baked((x) => x.end), fps, (v) => 100 * v), o: property1(baked((x) => x.offset), fps, (v) => 360 * v), m: 2 };
+      return { ty: 'tm', nm: 'Trim Paths', s: property1(baked((x) => x.start), fps, (v) => 100 * v), e: property1(baked((x) => x.end), fps, (v) => 100 * v), o: property1(baked((x) => x.offset), fps, (v) => 360 * v), m: 1 };
     };
   };
 
