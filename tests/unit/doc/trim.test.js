@@ -112,3 +112,50 @@ test('Export SVG at the playhead writes the trimmed paths (the stage\'s pieces),
   assert.deepEqual(ds, ['M0 0 C0 0 0 25 0 50', 'M10 0 C10 0 10 25 10 50']);
   assert.match(svg, /&quot;trim&quot;:\{&quot;start&quot;:0,&quot;end&quot;:0.5/);
 });
+
+describe('exports of trims, read back independently', () => {
+  const doc = () => restore({
+    ...base(node({ mode: 'individually' })),
+    animation: { duration: 2, fps: 30, tracks: [
+      { node: 'n', channel: 'trim.end', type: 'bezier', keys: [{ time: 0, value: 0.1 }, { time: 1.5, value: 0.9 }] },
+      { node: 'n', channel: 'trim.offset', type: 'linear', keys: [{ time: 0, value: -0.5 }, { time: 2, value: 1.25 }] },
+    ] },
+  });
+  test('Lottie: one tm per path, its s, e, o keyframes our trim channels at every time (percent, degrees; lottie-eval.js)', async () => {
+    const { exportLottie } = await import('../../../src/anim/export/lottie.js');
+    const { valueOf } = await import('../anim/lottie-eval.js');
+    const d = doc(), { json } = exportLottie(d);
+    const tms = [];
+    const walk = (items) => { for (const it of items ?? []) { if (it.ty === 'tm') tms.push(it); if (it.it) walk(it.it); } };
+    for (const l of json.layers) walk(l.shapes);
+    assert.equal(tms.length, 2, 'one per stroked path');
+    for (const tm of tms) {
+      assert.equal(tm.m, 1);
+      for (let f = 0; f <= 60; f += 0.5) {
+        const t = f / 30;
+        approx(valueOf(tm.e, f) / 100, channelValue(d, 'n', 'trim.end', t), 1e-9, `end at ${t}`);
+        approx(valueOf(tm.o, f) / 360, channelValue(d, 'n', 'trim.offset', t), 1e-9, `offset at ${t}`);
+        approx(valueOf(tm.s, f) / 100, 0, 1e-12, 'start');
+      }
+    }
+  });
+  test('animated SVG: a trimmed stroke is its whole path (pathLength 1) with dashes per frame that show exactly the trim', async () => {
+    const { exportAnimatedSvg } = await import('../../../src/anim/export/svganim.js');
+    const { trimIntervals } = await import('../../../src/splines/trim.js');
+    const d = doc(), { svg, notes } = exportAnimatedSvg(d);
+    assert.ok(notes.some((n) => /n: trim paths baked to 61 keyframes \(stroke-dasharray and stroke-dashoffset per frame\)/.test(n)), notes.join('\n'));
+    const path = /<path fill="none"[^>]*pathLength="1"[^>]*>(.*?)<\/path>/s.exec(svg);
+    assert.ok(path, 'a trimmed stroke');
+    const arrays = /attributeName="stroke-dasharray" values="([^"]+)"/.exec(path[1])[1].split(';');
+    const offsets = /attributeName="stroke-dashoffset" values="([^"]+)"/.exec(path[1])[1].split(';');
+    assert.equal(arrays.length, 61);
+    // Dashes [d0 g0 d1 g1] shifted by the offset: the covered fractions of the path are the trim's.
+    arrays.forEach((a, i) => {
+      const [d0, g0, d1] = a.split(' ').map(Number), off = -Number(offsets[i]);
+      const shown = [[off, off + d0], [off + d0 + g0, off + d0 + g0 + d1]].filter(([x, y]) => y > x).map(([x, y]) => [x, Math.min(1, y)]);
+      const want = trimIntervals(0, channelValue(d, 'n', 'trim.end', i / 30), channelValue(d, 'n', 'trim.offset', i / 30));
+      const order = (list) => list.slice().sort((p, q) => p[0] - q[0]).flat();
+      approx(order(shown), order(want), 1e-8, `frame ${i}`);
+    });
+  });
+});
