@@ -12,6 +12,12 @@
 import { segmentCount, segmentsOfKey } from '../splines/index.js';
 import { curveKind } from '../splines/kinds.js';
 
+/** Whether curve `id` is in a node with trim paths (stored or animated). */
+function inTrimmedNode(doc, id) {
+  const node = doc.scene?.nodes?.find((n) => n.shape.curves.includes(id));
+  return !!node && (!!node.trim || (doc.animation?.tracks ?? []).some((t) => t.node === node.id && t.channel.startsWith('trim.')));
+}
+
 /** More changed keys than this are drawn per frame only when they move rigidly. */
 export const MAX_MOVING = 2000;
 
@@ -35,6 +41,9 @@ export function dynamicOf(base, draft, tolerance = () => 0) {
   if (!found) return { curveId: null, curve: null, segments: new Set(), keys: new Set(), shift: null };
   const [a, b] = found;
   if (a.style !== b.style || a.hidden !== b.hidden) return null;
+  // A curve of a trimmed node is drawn as its trim's pieces (anim/trims.js), whose segments are
+  // not the curve's: the whole scene is drawn while it moves, so the stage shows the trim.
+  if (inTrimmedNode(draft, b.id)) return null;
   if (a.keys.length !== b.keys.length || a.closed !== b.closed || a.type !== b.type) return null;
   const keys = new Set();
   for (let j = 0; j < b.keys.length; j++) {

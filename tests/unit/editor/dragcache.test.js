@@ -107,3 +107,12 @@ test('covers: a picture of the whole curve covers any shift; one cut off at the 
   assert.equal(covers(region, wide, -257, 0, 800, 600), false);
   assert.ok(covers(region, wide, 0, 1000, 800, 600), 'shifted off screen: nothing to cover');
 });
+
+test('a curve of a trimmed node is not cached: the stage draws its trim pieces while it moves (issue 17)', () => {
+  const a = makeCurve('bezier', keysOf('bezier', 4), { id: 'a' });
+  const node = { id: 'n', name: 'n', shape: { curves: ['a'], fillRule: null } };
+  const moved = (doc) => dynamicOf(doc, withCurve(doc, 0, translateKeys(a, [1], [1, 2])));
+  assert.equal(moved({ ...docOf(a), scene: { nodes: [node] } }).curveId, 'a');
+  assert.equal(moved({ ...docOf(a), scene: { nodes: [{ ...node, trim: { start: 0, end: 0.5, offset: 0, mode: 'individually' } }] } }), null);
+  assert.equal(moved({ ...docOf(a), scene: { nodes: [node] }, animation: { tracks: [{ id: 't', node: 'n', channel: 'trim.end', keys: [] }] } }), null);
+});
