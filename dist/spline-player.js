@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources fc97bc036f12834e */
+/*! Spline Studio player 0.1.0 MIT, sources 6b33ba955357b051 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -1215,35 +1215,6 @@ function catmullRomInto(coef, o, G, alpha, startCorner, endCorner) {
     coef[q + 3] = P1[k];
   }
 }
-function coefficientsOf(curve) {
-  const record = curve === lastCurve ? lastRecord : records.get(curve);
-  if (record?.compiled) return record.compiled;
-  const n = curve.keys.length;
-  if (n > 8 || curve.type !== "bezier" && curve.type !== "hermite") return compile(curve);
-  const count = n < 2 ? 0 : curve.closed ? n : n - 1;
-  const coef = new Float64Array(8 * count);
-  const hermite = curve.type === "hermite";
-  for (let i = 0; i < count; i++) {
-    const a = curve.keys[i], b = curve.keys[(i + 1) % n];
-    for (let k = 0; k < 2; k++) {
-      const o = 8 * i + 4 * k;
-      if (hermite) {
-        const P0 = a.p[k], P1 = b.p[k], R0 = a.out[k], R1 = b.in[k];
-        coef[o] = 2 * P0 - 2 * P1 + R0 + R1;
-        coef[o + 1] = -3 * P0 + 3 * P1 - 2 * R0 - R1;
-        coef[o + 2] = R0;
-        coef[o + 3] = P0;
-      } else {
-        const A = a.p[k], B = a.out[k], C = b.in[k], D = b.p[k];
-        coef[o] = -A + 3 * B - 3 * C + D;
-        coef[o + 1] = 3 * A - 6 * B + 3 * C;
-        coef[o + 2] = -3 * A + 3 * B;
-        coef[o + 3] = A;
-      }
-    }
-  }
-  return { count, coef, first: n ? curve.keys[0].p : [0, 0] };
-}
 
 // src/splines/measure.js
 var lengthTable = call("lengthTable");
@@ -1766,85 +1737,6 @@ function sizeCanvas(canvas, widthCss, heightCss, ratio = 1) {
 // src/anim/render/canvas2d-far.js
 var farItem = (...a) => globalThis.SplinePlayerParts?.farItem(...a) ?? false;
 
-// src/splines/bounds.js
-function quadraticRoots01(A, B, C) {
-  const out = [];
-  const scale = Math.max(Math.abs(A), Math.abs(B), Math.abs(C));
-  if (scale === 0) return out;
-  if (Math.abs(A) <= 1e-14 * scale) {
-    if (B !== 0) {
-      const t = -C / B;
-      if (t > 0 && t < 1) out.push(t);
-    }
-    return out;
-  }
-  const disc = B * B - 4 * A * C;
-  if (disc < 0) return out;
-  const q = -0.5 * (B + Math.sign(B || 1) * Math.sqrt(disc));
-  const r1 = q / A, r2 = q !== 0 ? C / q : r1;
-  if (r1 > 0 && r1 < 1) out.push(r1);
-  if (r2 > 0 && r2 < 1 && r2 !== r1) out.push(r2);
-  return out;
-}
-function extent(coef, o) {
-  const a = coef[o], b = coef[o + 1], c = coef[o + 2], d = coef[o + 3];
-  let lo = Math.min(d, a + b + c + d), hi = Math.max(d, a + b + c + d);
-  for (const t of quadraticRoots01(3 * a, 2 * b, c)) {
-    const v = ((a * t + b) * t + c) * t + d;
-    if (v < lo) lo = v;
-    if (v > hi) hi = v;
-  }
-  return [lo, hi];
-}
-function bounds(curve) {
-  const { count, coef, first } = coefficientsOf(curve);
-  if (count === 0) return { min: [first[0], first[1]], max: [first[0], first[1]] };
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  for (let i = 0; i < count; i++) {
-    const o = 8 * i;
-    const ex = extent(coef, o), ey = extent(coef, o + 4);
-    if (ex[0] < x0) x0 = ex[0];
-    if (ex[1] > x1) x1 = ex[1];
-    if (ey[0] < y0) y0 = ey[0];
-    if (ey[1] > y1) y1 = ey[1];
-  }
-  return { min: [x0, y0], max: [x1, y1] };
-}
-
-// src/anim/render/reach.js
-var OUT = 0;
-var NEAR = 1;
-var FAR = 2;
-var FAR_PX = 1e6;
-function boxOf(curve) {
-  const r = derived(curve);
-  if (!r.box) {
-    const { min, max } = bounds(curve);
-    r.box = [min[0], min[1], max[0], max[1]];
-  }
-  return r.box;
-}
-function penReach(style) {
-  const join = joinOf(style), cap = capOf(style);
-  return style.width / 2 * (join === "miter" ? MITER_LIMIT : cap === "square" ? Math.SQRT2 : 1);
-}
-function place(c, pad, M, w, h) {
-  if (!c.keys.length) return NEAR;
-  const box = boxOf(c), [a, b, cc, d, e, f] = M;
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-  for (let k = 0; k < 4; k++) {
-    const x = k & 1 ? box[2] + pad : box[0] - pad, y = k & 2 ? box[3] + pad : box[1] - pad;
-    const X = a * x + cc * y + e, Y = b * x + d * y + f;
-    if (X < x0) x0 = X;
-    if (X > x1) x1 = X;
-    if (Y < y0) y0 = Y;
-    if (Y > y1) y1 = Y;
-  }
-  if (!(x0 === x0 && y0 === y0 && x1 === x1 && y1 === y1)) return NEAR;
-  if (!(x1 >= 0 && y1 >= 0 && x0 <= w && y0 <= h)) return OUT;
-  return x0 < -FAR_PX || y0 < -FAR_PX || x1 > w + FAR_PX || y1 > h + FAR_PX ? FAR : NEAR;
-}
-
 // src/anim/render/canvas2d.js
 function createCanvas2D(canvas, { reason = "Canvas2D" } = {}) {
   const ctx = canvas.getContext("2d");
@@ -1895,21 +1787,20 @@ function drawFrame(ctx, frame, dpr = 1) {
     if (farItem(ctx, item, M, width, height, a, PAINT)) continue;
     if (item.fillRule) {
       const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
-      if (by && curves.some((c) => !c.hidden && c.keys.length >= 2 && place(c, 0, M, width, height) !== OUT)) fillWith(ctx, path, by.style, a, item.fillRule);
-      for (let i = 0; i < curves.length; i++) if (seen(curves[i], M, width, height)) strokeCurve(ctx, curves[i], skip, a);
+      if (by) fillWith(ctx, path, by.style, a, item.fillRule);
+      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip, a);
     } else {
       for (let i = 0; i < curves.length; i++) {
         const c = curves[i];
         if (c.hidden) continue;
-        if (c.style.fill !== "none" && c.keys.length >= 2 && !skip?.has(c.id) && place(c, 0, M, width, height) !== OUT) fillWith(ctx, curvePath(c), c.style, a, "nonzero");
-        if (seen(c, M, width, height)) strokeCurve(ctx, c, skip, a);
+        if (c.style.fill !== "none" && c.keys.length >= 2 && !skip?.has(c.id)) fillWith(ctx, curvePath(c), c.style, a, "nonzero");
+        strokeCurve(ctx, c, skip, a);
       }
     }
   }
   ctx.globalAlpha = 1;
   resetPen(ctx);
 }
-var seen = (c, M, w, h) => !(c.style.stroke !== "none" && c.style.width > 0) || place(c, penReach(c.style), M, w, h) !== OUT;
 var PAINT = { fillWith, strokeCurve, setPen, resetPen };
 function fillWith(ctx, path, style, alpha, rule) {
   const k = alpha * fillAlpha(style);
@@ -2442,8 +2333,8 @@ var SplinePlayerElement = class extends Base {
   connectedCallback() {
     this.#away = true;
     loadExtras().then((m) => {
-      if (this.isConnected && !this.#unwatch) this.#unwatch = m.watchSight(this, (seen2) => {
-        this.#away = !seen2;
+      if (this.isConnected && !this.#unwatch) this.#unwatch = m.watchSight(this, (seen) => {
+        this.#away = !seen;
         this.#hold();
       });
     }, () => {

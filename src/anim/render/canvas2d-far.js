@@ -1,6 +1,6 @@
 // The Canvas2D back end's items that are not drawn as they come (canvas2d.js asks first): an item
-// with a curve under a transform that puts its coordinates past 1e6 px or makes its pen wider than
-// twice the canvas's diagonal (reach.js). Such an item is drawn here, in the same paint order
+// with a curve whose box (with its pen's reach) misses the canvas, or under a transform that puts
+// its coordinates past 1e6 px or makes its pen wider than twice the canvas's diagonal (reach.js). Such an item is drawn here, in the same paint order
 // (fill then stroke per curve, or the compound fill then every stroke): curves off the canvas
 // skipped, curves near it drawn as always, far ones cut to the view by farpath.js (fills and
 // strokes in its re-centred frame, wide pens as their sweep).
@@ -26,18 +26,19 @@ export function farItem(ctx, item, M, w, h, a, paint) {
   let plain = true;
   for (const c of curves) {
     if (c.hidden || c.keys.length < 1) { plans.push(null); continue; }
-    const fill = c.keys.length >= 2 && c.style.fill !== 'none' ? place(c, 0, M, w, h) : OUT;
-    const stroke = stroked(c) ? place(c, penReach(c.style), M, w, h) : OUT;
-    const wide = stroke !== OUT && (c.style.width / 2) * sMax > WIDE * diagonal;
+    // null: nothing to paint (no fill, no pen), which does not make the item special.
+    const fill = c.keys.length >= 2 && c.style.fill !== 'none' ? place(c, 0, M, w, h) : null;
+    const stroke = stroked(c) ? place(c, penReach(c.style), M, w, h) : null;
+    const wide = stroke !== null && stroke !== OUT && (c.style.width / 2) * sMax > WIDE * diagonal;
     const p = { fill, stroke: wide ? FAR : stroke };
-    if (p.fill === FAR || p.stroke === FAR) plain = false;
+    if ((p.fill !== null && p.fill !== NEAR) || (p.stroke !== null && p.stroke !== NEAR)) plain = false; // off the canvas or far: drawn here
     plans.push(p);
   }
   if (plain) return false;
   let frame;
   const frameOf = () => (frame === undefined ? (frame = farFrame(M, w, h)) : frame);
   const strokeOf = (c, p) => {
-    if (!p || p.stroke === OUT) return;
+    if (!p || p.stroke === null || p.stroke === OUT) return;
     if (p.stroke === NEAR) paint.strokeCurve(ctx, c, null, a);
     else strokeFar(ctx, c, a, frameOf(), M, diagonal, sMax, paint);
   };

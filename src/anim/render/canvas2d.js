@@ -12,8 +12,8 @@
 // group layer: where an item's stroke overlaps its own fill, the fill shows through a translucent
 // stroke (src/doc/style.js says why; the WebGL2 back end and the exports do the same).
 // Caps, joins (miter limit 4, as SVG) and dashes (with their offset) are the curve's own.
-// Only what can reach the canvas is drawn: a curve whose box (with its pen) misses the canvas is
-// skipped, and a curve under an extreme transform (coordinates past 1e6 px, or a pen wider than
+// Only what can reach the canvas is drawn (canvas2d-far.js): a curve whose box (with its pen)
+// misses the canvas is skipped, and a curve under an extreme transform (coordinates past 1e6 px, or a pen wider than
 // twice the canvas's diagonal) is cut to the view first (canvas2d-far.js, farpath.js), so a node at
 // scale 1e9 costs what the screen shows, not seconds of raster. (The player's own file loads those
 // with its parts file, for documents with large scales: player-parts.js.)
@@ -22,7 +22,6 @@ import { fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf, movesWhole
 import { paints } from './color.js';
 import { sizeCanvas } from './size.js';
 import { farItem } from './canvas2d-far.js';
-import { place, penReach, OUT } from './reach.js';
 
 export function createCanvas2D(canvas, { reason = 'Canvas2D' } = {}) {
   const ctx = canvas.getContext('2d');
@@ -66,29 +65,24 @@ export function drawFrame(ctx, frame, dpr = 1) {
     ctx.setTransform(M[0], M[1], M[2], M[3], M[4], M[5]);
     const a = alpha > 1 ? 1 : alpha;
     const skip = item.skip ?? null, curves = item.curves;
-    // An item with a curve under an extreme transform is drawn cut to the view (canvas2d-far.js).
+    // An item with a curve off the canvas or under an extreme transform is drawn by canvas2d-far.js.
     if (farItem(ctx, item, M, width, height, a, PAINT)) continue;
-    // Curves whose box (with the pen's reach) misses the canvas are not drawn: a word whose
-    // letters rise in from below the scene rastered every letter every frame.
     if (item.fillRule) {
       const path = compoundPath(curves, skip), by = path && compoundPaint(curves);
-      if (by && curves.some((c) => !c.hidden && c.keys.length >= 2 && place(c, 0, M, width, height) !== OUT)) fillWith(ctx, path, by.style, a, item.fillRule);
-      for (let i = 0; i < curves.length; i++) if (seen(curves[i], M, width, height)) strokeCurve(ctx, curves[i], skip, a);
+      if (by) fillWith(ctx, path, by.style, a, item.fillRule);
+      for (let i = 0; i < curves.length; i++) strokeCurve(ctx, curves[i], skip, a);
     } else {
       for (let i = 0; i < curves.length; i++) {
         const c = curves[i];
         if (c.hidden) continue;
-        if (c.style.fill !== 'none' && c.keys.length >= 2 && !skip?.has(c.id) && place(c, 0, M, width, height) !== OUT) fillWith(ctx, curvePath(c), c.style, a, 'nonzero');
-        if (seen(c, M, width, height)) strokeCurve(ctx, c, skip, a);
+        if (c.style.fill !== 'none' && c.keys.length >= 2 && !skip?.has(c.id)) fillWith(ctx, curvePath(c), c.style, a, 'nonzero');
+        strokeCurve(ctx, c, skip, a);
       }
     }
   }
   ctx.globalAlpha = 1;
   resetPen(ctx);
 }
-
-// Whether curve c's stroke can reach the canvas (a hidden one or one without a pen is strokeCurve's to skip).
-const seen = (c, M, w, h) => !(c.style.stroke !== 'none' && c.style.width > 0) || place(c, penReach(c.style), M, w, h) !== OUT;
 
 // What canvas2d-far.js paints with: the same pen state as this module's own strokes.
 const PAINT = { fillWith, strokeCurve, setPen, resetPen };
