@@ -193,8 +193,8 @@ function property1(ch, fps, map) {
 
 // ------------------------------------------------------------------ export
 
-export function exportLottie(doc) {
-  const P = plan(doc, { holdEnds: false });
+export function exportLottie(doc, { onProgress = null } = {}) {
+  const P = plan(doc, { holdEnds: false, onProgress });
   const { fps, duration } = P;
   const w = doc.scene?.width ?? 1280, h = doc.scene?.height ?? 720;
   const op = duration * fps;

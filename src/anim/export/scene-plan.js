@@ -36,7 +36,7 @@ function paintOrder(doc) {
 
 const inRange = (pieces) => pieces.every((p) => [p.v0, p.v1, p.y1 ?? p.v0, p.y2 ?? p.v0].every((v) => v >= -1e-12 && v <= 1 + 1e-12));
 
-export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
+export function plan(doc, { holdEnds = true, maxPieces = null, onProgress = null } = {}) {
   const fps = doc.animation?.fps ?? 30, duration = doc.animation?.duration ?? 5;
   const frames = Math.max(1, Math.ceil(duration * fps - 1e-9));
   const limit = maxPieces ?? Math.max(64, 4 * (frames + 1));
@@ -79,7 +79,17 @@ export function plan(doc, { holdEnds = true, maxPieces = null } = {}) {
   const shown = (node) => isShown.get(node) ?? false;
 
   let poses = null;
-  const pose = (i) => { poses ??= []; return (poses[i] ??= poseAt(doc, i / fps)); };
+  // onProgress(frames posed, frames + 1): a long export's baking is mostly these poses (the first
+  // baked channel poses every frame; the others reuse them).
+  let posed = 0;
+  const pose = (i) => {
+    poses ??= [];
+    if (poses[i] === undefined) {
+      poses[i] = poseAt(doc, i / fps);
+      if (onProgress && ++posed % 500 === 0) onProgress(posed, frames + 1);
+    }
+    return poses[i];
+  };
   const sample = (f) => Array.from({ length: frames + 1 }, (_, i) => f(i));
   const bake = (node, reason, f) => ({ kind: 'baked', samples: sample((i) => f(pose(i)[node.id])), reason });
 

@@ -130,8 +130,8 @@ function sameTiming(a, b) {
   });
 }
 
-export function exportAnimatedSvg(doc) {
-  const P = plan(doc, { holdEnds: true });
+export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
+  const P = plan(doc, { holdEnds: true, onProgress });
   const { fps, duration } = P;
   const loop = doc.animation?.loop !== false;
   const w = doc.scene?.width ?? 1280, h = doc.scene?.height ?? 720;

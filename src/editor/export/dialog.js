@@ -34,7 +34,7 @@ export function createExportDialog(host = document.body) {
   const title = (text) => el('h2', { id: 'export-dialog-title', textContent: text });
 
   /**
-   * The settings step. options: { title, scales: [{ scale, width, height }], scale, rows: [[label,
+   * The settings step (or, with no scales, a plain question). options: { title, scales: [{ scale, width, height }], scale, rows: [[label,
    * text]], notes: [{ text, level }], action, choices, update } -> Promise<{ scale, ...choices } |
    * null> (null: cancelled). choices: [{ name, label, options: [{ value, label }], value }], each
    * a select. update(values) -> { rows, notes, disabled: [scale], blocked } is called with the
@@ -59,7 +59,7 @@ export function createExportDialog(host = document.body) {
       const noteBox = el('div', { className: 'notes' });
       const cancel = el('button', { type: 'button', textContent: 'Cancel' });
       const go = el('button', { type: 'submit', className: 'primary', textContent: action });
-      const form = el('form', { method: 'dialog' }, sizes, ...choiceRow, facts, noteBox, el('div', { className: 'buttons' }, cancel, go));
+      const form = el('form', { method: 'dialog' }, ...(scales.length ? [sizes] : []), ...choiceRow, facts, noteBox, el('div', { className: 'buttons' }, cancel, go));
       const values = () => {
         const picked = form.querySelector('input[name="export-scale"]:checked');
         const out = { scale: picked ? Number(picked.value) : scale };
@@ -78,7 +78,7 @@ export function createExportDialog(host = document.body) {
           const free = radios.filter((i) => !i.disabled);
           if (free.length) free[free.length - 1].checked = true;
         }
-        go.disabled = blocked || radios.every((i) => i.disabled);
+        go.disabled = blocked || (radios.length > 0 && radios.every((i) => i.disabled)); // no sizes: a question without them
       };
       const refresh = () => show(update ? update(values()) : {});
       form.addEventListener('change', refresh);
