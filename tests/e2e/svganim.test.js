@@ -17,12 +17,12 @@ before(async () => {
 });
 after(async () => { await env?.close(); });
 
-async function check(name, frames) {
-  const info = await page.evaluate(async (name) => {
+async function check(name, frames, options = {}) {
+  const info = await page.evaluate(async ({ name, options }) => {
     const { exportAnimatedSvg } = await import('/src/anim/export/svganim.js');
     const { restore } = await import('/src/doc/restore.js');
     const doc = typeof name === 'string' ? await window.__anim.doc(name) : restore(name);
-    const { svg, notes } = exportAnimatedSvg(doc);
+    const { svg, notes } = exportAnimatedSvg(doc, options);
     const host = document.createElement('div');
     host.id = 'svg-host';
     host.style.cssText = `position:fixed;left:0;top:0;z-index:10;width:${doc.scene.width}px;height:${doc.scene.height}px;background:#fff`;
@@ -31,8 +31,9 @@ async function check(name, frames) {
     const el = host.querySelector('svg');
     el.pauseAnimations();
     window.__svgDoc = doc;
-    return { notes, w: doc.scene.width, h: doc.scene.height, fps: doc.animation.fps, animations: host.querySelectorAll('animate, animateTransform').length };
-  }, name);
+    const lists = [...host.querySelectorAll('animate, animateTransform')].map((a) => Math.max(...['values', 'keyTimes', 'keySplines'].map((k) => (a.getAttribute(k) ?? '').length)));
+    return { notes, w: doc.scene.width, h: doc.scene.height, fps: doc.animation.fps, animations: lists.length, longest: Math.max(0, ...lists), chained: host.querySelectorAll('[id^=sa]').length };
+  }, { name, options });
   const out = [];
   for (const f of frames) {
     await page.evaluate((t) => {
@@ -108,4 +109,12 @@ test('write-on: letters written on by stroke-dasharray and stroke-dashoffset per
 test('trims: a filled star under a wrapping trim (its d per frame), three curves as one path, a stored trim', async () => {
   const info = await check(TRIMS, [0, 7, 15, 22, 30, 38, 45, 52, 59]);
   assert.ok(info.notes.some((n) => /Star: trim paths baked to 61 keyframes \(a fill follows the trimmed path/.test(n)), info.notes.join('\n'));
+});
+
+test('an attribute list past the limit is split into a chain of elements over slices of time, and plays the same', async () => {
+  // Issue 20, defect 4: one attribute of a long export passed 10 MB (xmllint refuses it without
+  // --huge). The limit is MAX_ATTRIBUTE (8 MB); here 600 bytes, so the fish's lists are chained.
+  const info = await check('fish', [0, 17, 45, 90, 133, 178, 200, 260], { maxAttribute: 600 }); // 200, 260: the second loop, the chain begun again
+  assert.ok(info.chained > 4, `${info.chained} chained elements`);
+  assert.ok(info.longest <= 600 + 200, `the longest list is ${info.longest} bytes`);
 });

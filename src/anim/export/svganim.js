@@ -130,12 +130,47 @@ function sameTiming(a, b) {
   });
 }
 
-export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
+/** The longest list an attribute of the animated SVG holds, in bytes (xmllint's limit is 10 MB). */
+export const MAX_ATTRIBUTE = 8 * 1048576;
+
+export function exportAnimatedSvg(doc, { onProgress = null, maxAttribute = MAX_ATTRIBUTE } = {}) {
   const P = plan(doc, { holdEnds: true, onProgress });
   const { fps, duration } = P;
   const loop = doc.animation?.loop !== false;
   const w = doc.scene?.width ?? 1280, h = doc.scene?.height ?? 720;
   const timing = `begin="0s" dur="${num(duration, 9)}s" ${loop ? 'repeatCount="indefinite"' : 'fill="freeze"'}`;
+  // One <animate>-like element (tag, head: its attributes before the lists), or, when its lists
+  // would pass MAX_ATTRIBUTE bytes (xmllint refuses an attribute over 10 MB without --huge), a
+  // chain of them, each over a slice of the time with its own lists: the first begins at 0 (and,
+  // looping, again when the last ends), each next when the one before ends.
+  let chains = 0;
+  const animate = (tag, head, values, keyTimes, mode, splines = null) => {
+    const kt = keyTimes.map((t) => num(t, 10));
+    let size = 0;
+    for (let i = 0; i < values.length; i++) size += values[i].length + kt[i].length + 2 + (splines && i ? splines[i - 1].length + 1 : 0);
+    const lists = (a, b) => `values="${values.slice(a, b + 1).join(';')}" keyTimes="${keyTimes.slice(a, b + 1).map((t, i, all) => num(i === 0 ? 0 : i === all.length - 1 ? 1 : (t - keyTimes[a]) / (keyTimes[b] - keyTimes[a]), 10)).join(';')}" calcMode="${mode}"${splines ? ` keySplines="${splines.slice(a, b).join(';')}"` : ''}`;
+    if (size <= maxAttribute || values.length < 3) {
+      return `<${tag} ${head} values="${values.join(';')}" keyTimes="${kt.join(';')}" calcMode="${mode}"${splines ? ` keySplines="${splines.join(';')}"` : ''} ${timing}/>`;
+    }
+    // Slices of about MAX_ATTRIBUTE / 2 bytes, cut at keyframes; neighbours share the keyframe at the cut.
+    const cuts = [0];
+    let run = 0;
+    for (let i = 1; i < values.length - 1; i++) {
+      run += values[i].length + kt[i].length + 2 + (splines ? splines[i - 1].length + 1 : 0);
+      if (run > maxAttribute / 2 && keyTimes[i] > keyTimes[cuts[cuts.length - 1]]) { cuts.push(i); run = 0; }
+    }
+    cuts.push(values.length - 1);
+    const id = `sa${++chains}`, name = (k) => `${id}_${k}`, last = cuts.length - 2; // no "-": SMIL reads it as an offset
+    const out = [];
+    for (let k = 0; k <= last; k++) {
+      const a = cuts[k], b = cuts[k + 1];
+      const begin = k === 0 ? (loop ? `0s;${name(last)}.end` : '0s') : `${name(k - 1)}.end`;
+      // Only one link is active at a time (an additive transform would add a frozen one's value
+      // too): each is removed as the next begins; the last holds its end unless the chain loops.
+      out.push(`<${tag} id="${name(k)}" ${head} ${lists(a, b)} begin="${begin}" dur="${num((keyTimes[b] - keyTimes[a]) * duration, 9)}s"${k === last && !loop ? ' fill="freeze"' : ''}/>`);
+    }
+    return out.join('');
+  };
 
   const piecesOf = (ch) => (ch.kind === 'baked' ? bakedPieces(ch.samples, fps, duration) : smilPieces(ch.pieces));
   const timeline = (ch, map) => {
@@ -143,10 +178,8 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
     const f = ch.kind === 'pieces' ? (v) => map(ch.factor * v + ch.offset) : map;
     return smilTimeline(pieces, duration, f);
   };
-  const smilAttrs = (tl, format) => {
-    // calcMode spline needs a keySpline per interval.
-    return `values="${tl.values.map(format).join(';')}" keyTimes="${tl.keyTimes.map((t) => num(t, 10)).join(';')}" calcMode="spline" keySplines="${tl.keySplines.join(';')}"`;
-  };
+  // calcMode spline needs a keySpline per interval.
+  const smil = (tag, head, tl, format) => animate(tag, head, tl.values.map(format), tl.keyTimes, 'spline', tl.keySplines);
 
   // The groups of one node, outermost first, as [open tags]; the caller closes them.
   const groupsOf = (node) => {
@@ -167,7 +200,7 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
         continue;
       }
       const tl = timeline(f.ch, (v) => v);
-      open.push(`<g${prefix.length ? ` transform="${prefix.join(' ')}"` : ''}><animateTransform attributeName="transform" type="${f.type}" additive="sum" ${smilAttrs(tl, f.fmt)} ${timing}/>`);
+      open.push(`<g${prefix.length ? ` transform="${prefix.join(' ')}"` : ''}>${smil('animateTransform', `attributeName="transform" type="${f.type}" additive="sum"`, tl, f.fmt)}`);
       prefix = [];
     }
     if (px !== 0 || py !== 0) prefix.push(`translate(${num(-px)} ${num(-py)})`);
@@ -186,7 +219,7 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
   const opacity = (alpha, a, attr) => {
     if (alpha.kind === 'static') return { attr: a * alpha.value < 1 ? ` ${attr}="${num(a * alpha.value)}"` : '', child: '' };
     const tl = timeline(alpha, (v) => a * v);
-    return { attr: '', child: `<animate attributeName="${attr}" ${smilAttrs(tl, (v) => num(clamp01(v)))} ${timing}/>` };
+    return { attr: '', child: smil('animate', `attributeName="${attr}"`, tl, (v) => num(clamp01(v))) };
   };
 
   // A path's d: static, or its <animate> over the shape tracks of its curves (see the header).
@@ -209,7 +242,7 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
       tl = smilTimeline(bakedPieces(samples, fps, duration), duration, (v) => frame(Math.round(v)));
     }
     const d0 = tl ? tl.values[0] : join(still);
-    return { d: d0, child: tl ? `<animate attributeName="d" ${smilAttrs(tl, (v) => v)} ${timing}/>` : '' };
+    return { d: d0, child: tl ? smil('animate', 'attributeName="d"', tl, (v) => v) : '' };
   };
 
   // Trim paths of a node: per frame, each shown curve's visible intervals (trimWithin) and the
@@ -225,12 +258,12 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
     });
     return { index, frames, said: new Set() };
   };
-  const keyTimesOf = (n) => frameTimes.slice(0, n).map((t) => num(clamp01(t / duration), 10)).join(';');
+  const keyTimesOf = (n) => frameTimes.slice(0, n).map((t) => clamp01(t / duration));
   // One value per frame, from half a frame before it to half a frame after (so that a time at a
   // frame, rounded either way, shows that frame): a trimmed path's d, whose commands change.
-  const halfway = (n) => frameTimes.slice(0, n).map((t, i) => num(i === 0 ? 0 : clamp01((t - 0.5 / fps) / duration), 10)).join(';');
+  const halfway = (n) => frameTimes.slice(0, n).map((t, i) => (i === 0 ? 0 : clamp01((t - 0.5 / fps) / duration)));
   const discrete = (attr, values) => (values.every((v) => v === values[0]) ? ''
-    : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${halfway(values.length)}" calcMode="discrete" ${timing}/>`);
+    : animate('animate', `attributeName="${attr}"`, values, halfway(values.length), 'discrete'));
   const trimmedD = (T, curves) => T.frames.map(({ at, within }) => curves.map((c) => {
     const k = T.index.get(c.id);
     return k === undefined ? '' : trimCurve(at[k], within[k]).map((p) => curveToPathData(p)).filter(Boolean).join(' ');
@@ -281,7 +314,7 @@ export function exportAnimatedSvg(doc, { onProgress = null } = {}) {
         sayTrim(T, item.node, 'stroke-dasharray and stroke-dashoffset per frame');
         const arrays = dashes.map((x) => x[0]), offsets = dashes.map((x) => x[1]), shown = dashes.map((x) => (x[2] ? 'visible' : 'hidden'));
         const lin = (attr, values) => (values.every((v) => v === values[0]) ? ''
-          : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${keyTimesOf(values.length)}" calcMode="linear" ${timing}/>`);
+          : animate('animate', `attributeName="${attr}"`, values, keyTimesOf(values.length), 'linear'));
         out.push(`${head} d="${d}" pathLength="1" stroke-dasharray="${arrays[0]}" stroke-dashoffset="${offsets[0]}"${shown[0] === 'hidden' ? ' visibility="hidden"' : ''}${penAttrs(st)}>${child}${o.child}${lin('stroke-dasharray', arrays)}${lin('stroke-dashoffset', offsets)}${discrete('visibility', shown)}</path>`);
         continue;
       }
