@@ -48,7 +48,8 @@ const RICH = {
   reference: { src: b64, x: 1, y: 2, width: 100, height: 50, opacity: 0.4, locked: true },
 };
 const V1 = { format: 'spline-studio', version: 1, curves: [{ keys: [{ p: [0, 0] }, { p: [1, 1] }] }], scene: { nodes: [{ junk: 1 }] }, animation: { duration: 2, fps: 12, tracks: 'anything' } };
-const EXAMPLES = ['bases.json'].map((f) => JSON.parse(readFileSync(new URL(`../../../examples/${f}`, import.meta.url), 'utf8')));
+// Version 3 too: shape keys and uneven Catmull-Rom timing (morph), trim paths (write-on).
+const EXAMPLES = ['bases.json', 'morph.json', 'write-on.json'].map((f) => JSON.parse(readFileSync(new URL(`../../../examples/${f}`, import.meta.url), 'utf8')));
 const SEEDS = [RICH, V1, ...EXAMPLES];
 
 // ---- hostile values and mutations ----------------------------------------------------------
