@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 6b33ba955357b051 */
+/*! Spline Studio player 0.1.0 MIT, sources 922fd477dba39b13 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -325,8 +325,26 @@ function readTrim(t) {
   return out;
 }
 
+// src/doc/paintchannels.js
+var COLOUR_CHANNELS = Object.freeze(["fill.color", "stroke.color"]);
+var PAINT_NUMBER_CHANNELS = Object.freeze(["stroke.width", "fill.opacity", "stroke.opacity", "dash.offset"]);
+var PAINT_CHANNELS = Object.freeze([...COLOUR_CHANNELS, ...PAINT_NUMBER_CHANNELS]);
+var PAINT_FIELD = Object.freeze({
+  "fill.color": "fill",
+  "stroke.color": "stroke",
+  "stroke.width": "width",
+  "fill.opacity": "fillOpacity",
+  "stroke.opacity": "strokeOpacity",
+  "dash.offset": "dashOffset"
+});
+var COLOUR_SPACES = Object.freeze(["oklab", "srgb"]);
+
+// src/doc/readpaint.js
+var readPaintTrack = call("readPaintTrack");
+var withPlaces = call("withPlaces");
+
 // src/doc/scene.js
-var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", ...TRIM_CHANNELS]);
+var CHANNELS = Object.freeze(["translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", ...TRIM_CHANNELS, ...PAINT_CHANNELS]);
 var DEFAULT_TRACK_CONTINUITY = TRACK_SMOOTH;
 var DEFAULT_ANIMATION = Object.freeze({ duration: 5, fps: 30, loop: true });
 var DEFAULT_TRACK_TYPE = "bezier";
@@ -519,7 +537,9 @@ function readTrack(t, id, nodeIds, curveIds) {
     track.orient = readBoolean(own(t, "orient"), "orient");
     track.offset = pointOr(own(t, "offset"), "offset", 0);
   }
-  track.keys = readTrackKeys(own(t, "keys"), track.type);
+  const colour = COLOUR_CHANNELS.includes(channel);
+  track.keys = readTrackKeys(colour ? withPlaces(own(t, "keys")) : own(t, "keys"), track.type);
+  if (PAINT_CHANNELS.includes(channel)) readPaintTrack(track, colour ? { ...t, keys: withPlaces(own(t, "keys")) } : t);
   if (TRIM_CHANNELS.includes(channel)) track.keys.forEach((k, i) => readTrimValue(k.value, `keys[${i}].value`, channel));
   return track;
 }
@@ -1459,6 +1479,11 @@ function poseAt(doc, time) {
 // src/anim/trims.js
 var trimmedCurves = (curves, trim) => globalThis.SplinePlayerParts?.trimmedCurves(curves, trim) ?? curves;
 
+// src/anim/paints.js
+var P = () => globalThis.SplinePlayerParts;
+var nodePaint = (...a) => P()?.nodePaint(...a) ?? null;
+var paintedCurves = (c, p) => P()?.paintedCurves(c, p) ?? c;
+
 // src/doc/lookup.js
 var byCurve = /* @__PURE__ */ new WeakMap();
 var NO_NODES = [];
@@ -1512,6 +1537,8 @@ function frameOf(doc, pose, view, { background = null, skip = null, time = poseT
     }
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
+    const paint = nodePaint(doc, node.id, time);
+    if (paint) curves = paintedCurves(curves, paint);
     if (p?.trim) curves = trimmedCurves(curves, p.trim);
     if (!curves.length) continue;
     items.push(withSkip({ id: node.id, curves, fillRule: node.shape.fillRule, matrix: p?.matrix ?? IDENTITY2, alpha: p?.alpha ?? 1 }, skip));
@@ -1996,7 +2023,7 @@ function advance(position, elapsed, { speed = 1, duration, loop }) {
 // src/anim/player-parts.js
 var BIG_SCALE = 1e3;
 var big = (v) => Math.abs(v) >= BIG_SCALE;
-var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path" || t.channel?.startsWith("trim.") || t.channel?.startsWith("scale") && t.keys.some((k) => big(k.value))) || (doc.scene?.nodes ?? []).some((n) => n.trim || n.scale && (big(n.scale[0]) || big(n.scale[1])));
+var needsParts = (doc) => doc.animation.tracks.some((t) => t.channel === "shape" || t.channel === "path" || /^(trim|fill|stroke|dash)\./.test(t.channel) || t.channel?.startsWith("scale") && t.keys.some((k) => big(k.value))) || (doc.scene?.nodes ?? []).some((n) => n.trim || n.scale && (big(n.scale[0]) || big(n.scale[1])));
 
 // src/anim/player.js
 var EVENTS = Object.freeze(["play", "pause", "seek", "frame", "ended", "loop", "error", "backend"]);

@@ -9,7 +9,7 @@
 //                                     the player script; a page may also include it itself first.
 //   dist/spline-player-extras.min.js  the control bar, the error message, watching whether the
 //                                     element is seen, the GL question (after the first frame).
-//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys, paths, trims
+//   dist/spline-player-parts.min.js   parts of the format only some documents have: shape keys, paths, trims, animated paint
 //                                     (reading and blending them); loaded before such a
 //                                     document is read (below).
 // The files are committed. Each starts with a banner naming a hash of what made it (every
@@ -84,6 +84,13 @@ export const call = (name) => (...args) => {
         loader: 'js',
         contents: `export const trimmedCurves = (curves, trim) => globalThis.SplinePlayerParts?.trimmedCurves(curves, trim) ?? curves;`,
       }));
+      // Animated paint (reading colour keys, OKLab mixing): the parts file's, for documents with
+      // paint tracks (player-parts.js); reading one without it is refused as needing the parts.
+      b.onLoad({ filter: /[\\/]src[\\/]doc[\\/]readpaint\.js$/ }, stand("export const readPaintTrack = call('readPaintTrack'), withPlaces = call('withPlaces');"));
+      b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]paints\.js$/ }, () => ({
+        loader: 'js',
+        contents: 'const P = () => globalThis.SplinePlayerParts;\nexport const nodePaint = (...a) => P()?.nodePaint(...a) ?? null, paintedCurves = (c, p) => P()?.paintedCurves(c, p) ?? c;\n',
+      }));
       b.onLoad({ filter: /[\\/]src[\\/]anim[\\/]shapes\.js$/ }, () => ({
         loader: 'js',
         contents: `export const curveAt = (doc, curve, time) => globalThis.SplinePlayerParts?.curveAt(doc, curve, time) ?? curve;`,
@@ -129,7 +136,7 @@ const BUILDS = [
       contents: "import { mountControls, showError, watchSight } from './player-controls.js';\nimport { rendererLater, mayUseGPU } from './player-probe.js';\nglobalThis.SplinePlayerExtras = { mountControls, showError, watchSight, rendererLater, mayUseGPU };\n" } },
   { ...common, format: 'iife', minify: true, outfile: `dist/${PARTS}`,
     stdin: { resolveDir: anim, sourcefile: 'parts-chunk.js', loader: 'js',
-      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { trimmedCurves } from './trims.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nimport { farItem } from './render/canvas2d-far.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, trimmedCurves, lengthTable, uAtLength, farItem };\n" } },
+      contents: "import { readCurveTrack } from '../doc/readshapes.js';\nimport { curveAt } from './shapes.js';\nimport { trimmedCurves } from './trims.js';\nimport { lengthTable, uAtLength } from '../splines/measure.js';\nimport { farItem } from './render/canvas2d-far.js';\nimport { readPaintTrack, withPlaces } from '../doc/readpaint.js';\nimport { nodePaint, paintedCurves } from './paints.js';\nglobalThis.SplinePlayerParts = { readCurveTrack, curveAt, trimmedCurves, lengthTable, uAtLength, farItem, readPaintTrack, withPlaces, nodePaint, paintedCurves };\n" } },
 ];
 
 const inputsOf = (r) => Object.keys(r.metafile.inputs).filter((k) => k.startsWith('src/') && !/^src\/anim\/(player-global|webgl2-chunk|extras-chunk|parts-chunk)\.js$/.test(k));

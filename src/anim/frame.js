@@ -4,7 +4,7 @@
 // Pure: the stage, the exporters and the player build their frames here.
 //   frameOf(doc, pose, view, { background, skip, time }) -> { view, background, items }
 // Every curve is drawn as it is at `time` (shape tracks: shapes.js) and as its node's trim paths
-// show it (trims.js), by default the time `pose`
+// show it (trims.js), painted by its node's paint channels (paints.js), by default the time `pose`
 // was made for (poseAt records it), so a frame of poseAt(doc, t) shows the scene at t.
 // `skip` (the editor's drag cache) is { curveId, segments: Set | null }: those segments are left
 // out (null: the whole curve), and drawn by the overlay instead.
@@ -12,6 +12,7 @@ import { segmentCount } from '../splines/segments.js';
 import { poseTime } from './pose.js';
 import { curveAt } from './shapes.js';
 import { trimmedCurves } from './trims.js';
+import { nodePaint, paintedCurves } from './paints.js';
 import { paintOrder } from './paint-order.js';
 
 const IDENTITY = [1, 0, 0, 1, 0, 0];
@@ -28,6 +29,9 @@ export function frameOf(doc, pose, view, { background = null, skip = null, time 
     }
     const p = pose?.[node.id];
     if (p && (!p.visible || p.alpha <= 0)) continue;
+    // Animated paint (paints.js): the node's paint channels paint its own curves.
+    const paint = nodePaint(doc, node.id, time);
+    if (paint) curves = paintedCurves(curves, paint);
     // Trim paths (trims.js): the pieces of the node's curves that its trim shows.
     if (p?.trim) curves = trimmedCurves(curves, p.trim);
     if (!curves.length) continue;

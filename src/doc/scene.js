@@ -13,8 +13,10 @@ import { readColourValue } from './readstyle.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import { CURVE_CHANNELS, readCurveTrack } from './readshapes.js';
 import { TRIM_CHANNELS, readTrim, readTrimValue } from './readtrim.js';
+import { PAINT_CHANNELS, COLOUR_CHANNELS } from './paintchannels.js';
+import { readPaintTrack, withPlaces } from './readpaint.js';
 
-export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', ...TRIM_CHANNELS]);
+export const CHANNELS = Object.freeze(['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', ...TRIM_CHANNELS, ...PAINT_CHANNELS]);
 /** Channels of a curve rather than a node (a track of one names its `curve`): readshapes.js. */
 export { CURVE_CHANNELS };
 /** Allowed key continuities per track type; the key order is the order of track types. */
@@ -253,7 +255,10 @@ function readTrack(t, id, nodeIds, curveIds) {
     track.orient = readBoolean(own(t, 'orient'), 'orient');
     track.offset = pointOr(own(t, 'offset'), 'offset', 0);
   }
-  track.keys = readTrackKeys(own(t, 'keys'), track.type);
+  const colour = COLOUR_CHANNELS.includes(channel);
+  track.keys = readTrackKeys(colour ? withPlaces(own(t, 'keys')) : own(t, 'keys'), track.type);
+  // Animated paint (readpaint.js): colours on colour keys, ranges of the number channels.
+  if (PAINT_CHANNELS.includes(channel)) readPaintTrack(track, colour ? { ...t, keys: withPlaces(own(t, 'keys')) } : t);
   // Trim start and end are fractions of the length (0..1); an offset is any number (it wraps).
   if (TRIM_CHANNELS.includes(channel)) track.keys.forEach((k, i) => readTrimValue(k.value, `keys[${i}].value`, channel));
   return track;

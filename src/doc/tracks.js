@@ -12,6 +12,8 @@ import { nodeById, number } from './nodes.js';
 import { keysOver, tracksOver } from './document.js';
 import { renumberShapeKeys, setShapeKey, SHAPE_CHANNEL } from './shapekeys.js';
 import { clampHandles } from './handles.js';
+import { isColourChannel } from './paintchannels.js';
+import { setColourKey } from './paintkeys.js';
 
 export { setSceneProps } from './nodes.js';
 
@@ -34,7 +36,8 @@ const withTracks = (doc, tracks) => ({ ...doc, animation: { ...doc.animation, tr
 /** Replaces track `id` by `next` (null removes it); `doc` itself when there is no such track. */
 function putTrack(doc, id, next) {
   // A shape track's values are its keys' places (0, 1, 2, ...), also after keys moved or went.
-  if (next && next.channel === SHAPE_CHANNEL) next = renumberShapeKeys(next);
+  // So are a colour track's (paintkeys.js).
+  if (next && (next.channel === SHAPE_CHANNEL || isColourChannel(next.channel))) next = renumberShapeKeys(next);
   const tracks = doc.animation.tracks;
   const i = tracks.findIndex((t) => t.id === id);
   if (i < 0 || tracks[i] === next) return doc;
@@ -102,11 +105,20 @@ export function setKey(doc, nodeId, channel, time, value, { type } = {}) {
   requireNode(doc, nodeId);
   checkChannel(channel);
   time = checkTime(time);
+  // A colour key holds a colour (value: its place): paintkeys.js.
+  if (isColourChannel(channel)) {
+    return setColourKey(doc, nodeId, channel, time, value, { type }, {
+      trackOf, newTrackId, put: putTrack, add: (d, t) => { roomForTrack(d.animation.tracks.length + 1); return withTracks(d, [...d.animation.tracks, t]); },
+    });
+  }
   value = number(value, 'value');
   // A trim's start and end are fractions of the length (doc/readtrim.js); its offset wraps.
   if ((channel === 'trim.start' || channel === 'trim.end') && !(value >= 0 && value <= 1)) {
     throw new RangeError(`${channel}: expected a fraction from 0 to 1 of the path's length, got ${value}`);
   }
+  // Paint: opacities 0..1, widths 0..1000 (doc/readpaint.js).
+  if ((channel === 'fill.opacity' || channel === 'stroke.opacity') && !(value >= 0 && value <= 1)) throw new RangeError(`${channel}: expected an opacity from 0 to 1, got ${value}`);
+  if (channel === 'stroke.width' && !(value >= 0 && value <= LIMITS.maxWidth)) throw new RangeError(`${channel}: expected a width from 0 to ${LIMITS.maxWidth}, got ${value}`);
   const track = trackOf(doc, nodeId, channel);
   if (!track) {
     if (channel === 'path') throw new RangeError('a path track follows a curve: make it with addPathTrack');
@@ -214,7 +226,7 @@ export function setTrackType(doc, trackId, type) {
 }
 
 // A key of a new type keeps what is not its timing: a shape key's shape.
-const carry = (from, key) => (from.shape ? { ...key, shape: from.shape } : key);
+const carry = (from, key) => (from.shape ? { ...key, shape: from.shape } : from.color ? { ...key, color: from.color } : key);
 
 // A track without the settings its type does not have (timing: catmull-rom and bspline;
 // parameterization: catmull-rom), so a type change never leaves one behind.
@@ -338,7 +350,7 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
   const groups = new Map(); // node + channel -> { track, node, channel, type, curve, added }
   const shapes = []; // shape keys: pasted onto their own curve (one of the same key count)
   for (const e of clip.keys) {
-    if (e?.channel === SHAPE_CHANNEL) { shapes.push(e); continue; }
+    if (e?.channel === SHAPE_CHANNEL || isColourChannel(e?.channel)) { shapes.push(e); continue; }
     const nodeId = node ?? e?.node;
     if (!nodeIds.has(nodeId)) throw new RangeError(`unknown node ${JSON.stringify(nodeId)}`);
     checkChannel(e.channel);
@@ -377,6 +389,12 @@ export function pasteKeys(doc, clip, time, { node } = {}) {
     out = withTracks(doc, tracks);
   }
   for (const e of shapes) {
+    // A colour key pastes its colour onto the node's colour track (setKey: paintkeys.js).
+    if (isColourChannel(e.channel)) {
+      const nodeId = node ?? e.node;
+      if (nodeIds.has(nodeId) && typeof e.key?.color === 'string') out = setKey(out, nodeId, e.channel, checkTime(time + number(e.dt, 'dt'), 'time of a pasted key'), e.key.color);
+      continue;
+    }
     const curve = curveIds.has(e.curve) ? doc.curves.find((c) => c.id === e.curve) : null;
     if (!curve || !Array.isArray(e.key?.shape) || e.key.shape.length !== curve.keys.length) continue;
     out = setShapeKey(out, curve.id, checkTime(time + number(e.dt, 'dt'), 'time of a pasted key'), e.key.shape);

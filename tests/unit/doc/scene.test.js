@@ -76,7 +76,7 @@ describe('version 2: defaults and normal form', () => {
 
   test('the continuity tables, every allowed value kept', () => {
     assert.deepEqual(TRACK_TYPES, ['hermite', 'bezier', 'catmull-rom', 'bspline', 'linear', 'step']);
-    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', 'trim.start', 'trim.end', 'trim.offset']);
+    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', 'trim.start', 'trim.end', 'trim.offset', 'fill.color', 'stroke.color', 'stroke.width', 'fill.opacity', 'stroke.opacity', 'dash.offset']);
     assert.deepEqual(EXTRAPOLATIONS, ['hold', 'loop', 'pingpong']);
     assert.deepEqual(DEFAULT_TRACK_CONTINUITY, { hermite: 'C1', bezier: 'C1', 'catmull-rom': 'C1', bspline: 'C2', linear: 'C0', step: 'C0' });
     for (const type of TRACK_TYPES) {
@@ -155,8 +155,8 @@ const BAD = [
   ['track id duplicate', withTracks(track({ id: 'x' }), track({ id: 'x', channel: 'opacity' })), 'animation.tracks[1].id', 'duplicate track id "x"'],
   ['track node missing', withTracks(track({ node: undefined })), `${T}.node`, 'missing; expected a node id'],
   ['track node unknown', withTracks(track({ node: 'zz' })), `${T}.node`, 'unknown node "zz"'],
-  ['track channel missing', withTracks(track({ channel: undefined })), `${T}.channel`, 'missing; expected one of "translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", "trim.start", "trim.end", "trim.offset", "shape"'],
-  ['track channel unknown', withTracks(track({ channel: 'skew' })), `${T}.channel`, 'expected one of "translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", "trim.start", "trim.end", "trim.offset", "shape"'],
+  ['track channel missing', withTracks(track({ channel: undefined })), `${T}.channel`, 'missing; expected one of "translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", "trim.start", "trim.end", "trim.offset", "fill.color", "stroke.color", "stroke.width", "fill.opacity", "stroke.opacity", "dash.offset", "shape"'],
+  ['track channel unknown', withTracks(track({ channel: 'skew' })), `${T}.channel`, 'expected one of "translate.x", "translate.y", "rotate", "scale.x", "scale.y", "opacity", "path", "trim.start", "trim.end", "trim.offset", "fill.color", "stroke.color", "stroke.width", "fill.opacity", "stroke.opacity", "dash.offset", "shape"'],
   ['track type unknown', withTracks(track({ type: 'nurbs' })), `${T}.type`, 'expected one of "hermite", "bezier", "catmull-rom", "bspline", "linear", "step"'],
   ['track extrapolate unknown', withTracks(track({ extrapolate: 'bounce' })), `${T}.extrapolate`, 'expected one of "hold", "loop", "pingpong"'],
   ['two tracks on one channel', withTracks(track(), track({ node: 'b' }), track({ type: 'step' })), 'animation.tracks[2].channel', 'node "a" already has a "rotate" track (animation.tracks[0])'],

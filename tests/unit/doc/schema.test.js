@@ -126,7 +126,7 @@ test('schema: track channels, types, extrapolations and key shapes match scene.j
   assert.deepEqual(tr.required, ['channel', 'keys']);
   // A node's channels need the node; path and shape tracks a curve, a shape track no node.
   const byChannel = tr.allOf.filter((b) => b.if.properties.channel);
-  assert.equal(byChannel.length, 4); // node channels, path, trim start and end (0..1), shape
+  assert.equal(byChannel.length, 7); // node channels, path, trim start and end (0..1), colours, opacities, width, shape
   assert.deepEqual(byChannel[0].if.properties.channel.enum, [...CHANNELS]);
   assert.deepEqual(byChannel[0].then.required, ['node']);
   assert.deepEqual(byChannel.find((b) => b.if.properties.channel.const === 'path').then.required, ['curve']);
