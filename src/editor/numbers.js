@@ -9,6 +9,7 @@ export const POSITION_DIGITS = 2;
 export const CHANNEL_DIGITS = Object.freeze({
   'translate.x': 2, 'translate.y': 2, rotate: 1, 'scale.x': 3, 'scale.y': 3, opacity: 2, path: 3,
   'trim.start': 3, 'trim.end': 3, 'trim.offset': 3,
+  'stroke.width': 2, 'fill.opacity': 2, 'stroke.opacity': 2, 'dash.offset': 2,
 });
 
 /** The decimals of a channel's field (positions' for anything else). */

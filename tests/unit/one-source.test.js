@@ -27,7 +27,7 @@ test('the channel list is the document\'s; the timeline names and the graph colo
   const doc = restore({
     format: 'spline-studio', version: 2, curves: [],
     scene: { nodes: [{ id: 'n', name: 'n' }] },
-    animation: { tracks: [...CHANNELS].filter((c) => c !== 'path').reverse().map((channel) => ({ node: 'n', channel, keys: [{ time: 0, value: 1 }] })) },
+    animation: { tracks: [...CHANNELS].filter((c) => c !== 'path').reverse().map((channel) => ({ node: 'n', channel, keys: [channel.endsWith('.color') ? { time: 0, color: '#ff0000' } : { time: 0, value: 1 }] })) },
   });
   assert.deepEqual(tracksOfNode(doc, 'n').map((t) => t.channel), CHANNELS.filter((c) => c !== 'path'));
 });

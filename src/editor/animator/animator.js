@@ -10,6 +10,7 @@ import { poseAt, trackFor, keyTimes } from '../../anim/index.js';
 import { frameCount, quantise, advance } from '../../anim/clock.js';
 import { SAME_TIME } from '../../doc/tracks.js';
 import { samePose } from '../../anim/pose.js';
+import { hasPaintTracks } from '../../anim/paints.js';
 import { writeChannelsPlan, keyChannels, CHANNEL_NAMES } from './keying.js';
 import { movePivot, describeNotes } from './compensate.js';
 import { removeKeys, shiftKeys, copyKeys, pasteKeys, setAnimationProps } from '../../doc/tracks.js';
@@ -161,7 +162,8 @@ export class Animator {
     const next = poseAt(this.doc, this.time);
     // An edit that moves no node (most curve edits, every drag of a key) keeps the pose: the view
     // then keeps its cached drag layers instead of redrawing everything on every frame.
-    if (samePose(this.editor.pose, next)) return;
+    // Animated paint changes no node's pose but the picture: a document with it takes every pose.
+    if (samePose(this.editor.pose, next) && !hasPaintTracks(this.doc)) return;
     this.editor.setPose(next);
   }
 

@@ -11,6 +11,7 @@ import { setKey, SAME_TIME } from '../../doc/tracks.js';
 import { setNodeProps } from '../../doc/nodes.js';
 import { setTrim, TRIM_FIELD } from '../../doc/trim.js';
 import { trackFor, channelValue } from '../../anim/index.js';
+import { PAINT_CHANNELS, PAINT_FIELD, paintChannelValue, samePaint, storePaint } from './paintvalues.js';
 
 /** The node property behind a channel: [prop, component index or -1]. */
 const CHANNEL_PROP = Object.freeze({
@@ -29,6 +30,8 @@ export const TRIM_REST = Object.freeze({ 'trim.start': 0, 'trim.end': 1, 'trim.o
 export const CHANNEL_NAMES = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation', 'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path',
   'trim.start': 'Trim start', 'trim.end': 'Trim end', 'trim.offset': 'Trim offset',
+  'fill.color': 'Fill colour', 'stroke.color': 'Stroke colour', 'stroke.width': 'Stroke width',
+  'fill.opacity': 'Fill opacity', 'stroke.opacity': 'Stroke opacity', 'dash.offset': 'Dash offset',
 });
 
 /** Add dv to every value of a track (handles travel with their keys). */
@@ -55,6 +58,24 @@ export function writeChannelsPlan(doc, nodeId, values, { time, autoKey = false, 
   let out = doc;
   const props = {}, trim = {}, keyed = [], added = [], offsetList = [], stored = [];
   for (const [channel, value] of Object.entries(values)) {
+    // Animated paint (paintvalues.js): keyed as any channel, stored in the node's own curves.
+    if (PAINT_FIELD[channel]) {
+      const now = paintChannelValue(out, nodeId, channel, time);
+      if (now !== null && samePaint(channel, now, value, eps)) continue;
+      const track = trackFor(out, nodeId, channel);
+      if (track && offset && typeof value === 'number') {
+        out = offsetTrack(out, track.id, value - now);
+        offsetList.push(channel);
+      } else if (track || autoKey) {
+        if (track && !track.keys.some((k) => Math.abs(k.time - time) <= SAME_TIME)) added.push(channel);
+        out = setKey(out, nodeId, channel, time, value);
+        keyed.push(channel);
+      } else {
+        out = storePaint(out, nodeId, channel, value);
+        stored.push(channel);
+      }
+      continue;
+    }
     if (!CHANNEL_PROP[channel] || !Number.isFinite(value)) continue;
     const now = channelValue(doc, nodeId, channel, time);
     if (Math.abs(now - value) <= eps * Math.max(1, Math.abs(value))) continue;
@@ -106,8 +127,10 @@ export function keyChannels(doc, nodeId, time, { all = false } = {}) {
   for (const ch of Object.keys(TRIM_REST)) {
     if (trackFor(doc, nodeId, ch) || Math.abs(channelValue(doc, nodeId, ch, time) - TRIM_REST[ch]) > 1e-12) channels.push(ch);
   }
+  // Animated paint: keyed when animated (a curve's own paint at rest is not a node's channel).
+  for (const ch of PAINT_CHANNELS) if (trackFor(doc, nodeId, ch)) channels.push(ch);
   let out = doc;
-  for (const ch of channels) out = setKey(out, nodeId, ch, time, channelValue(doc, nodeId, ch, time));
+  for (const ch of channels) out = setKey(out, nodeId, ch, time, PAINT_FIELD[ch] ? paintChannelValue(doc, nodeId, ch, time) : channelValue(doc, nodeId, ch, time));
   return { doc: out, channels };
 }
 

@@ -39,6 +39,8 @@ export const CHANNEL_COLORS = Object.freeze({
   'translate.x': '#dc2626', 'translate.y': '#16a34a', rotate: '#2563eb', 'scale.x': '#ea580c',
   'scale.y': '#0d9488', opacity: '#7c3aed', path: '#b45309', shape: '#db2777',
   'trim.start': '#0891b2', 'trim.end': '#4f46e5', 'trim.offset': '#65a30d',
+  'fill.color': '#c026d3', 'stroke.color': '#be123c', 'stroke.width': '#475569',
+  'fill.opacity': '#a16207', 'stroke.opacity': '#0f766e', 'dash.offset': '#1d4ed8',
 });
 export const SPEED_COLOR = '#db2777';
 
@@ -173,8 +175,10 @@ function trackFromCurve(t, c, c0, opts = {}) {
   const same = c.keys.length === c0.keys.length;
   // A shape track's keys hold shapes (issue 17): added with Key shape, and their values are their
   // places (0, 1, 2, ...), so a key moves in time only; its handles still ease the morph.
-  const shape = t.channel === 'shape';
-  if (shape && !same) throw new Error('a shape key holds a shape: add one with Key shape at the playhead, delete one in the timeline');
+  // So do a colour track's (animated paint): each key holds its colour, its value its place.
+  const colour = t.channel === 'fill.color' || t.channel === 'stroke.color';
+  const shape = t.channel === 'shape' || colour;
+  if (shape && !same) throw new Error(colour ? 'a colour key holds a colour: add one with the colour field\'s key button at the playhead, delete one in the timeline' : 'a shape key holds a shape: add one with Key shape at the playhead, delete one in the timeline');
   const order = same ? c.keys.map((_, i) => i) : c.keys.map((_, i) => i).sort((a, b) => c.keys[a].p[0] - c.keys[b].p[0]);
   const ck = order.map((i) => c.keys[i]);
   const times = orderTimes(ck.map((k) => k.p[0]), same ? c0.keys.map((k) => k.p[0]) : null, opts);
@@ -186,7 +190,7 @@ function trackFromCurve(t, c, c0, opts = {}) {
     changed = true;
     const time = times[i], value = shape ? i : real(k.p[1], o?.p[1], old?.value);
     const continuity = allowed.includes(k.continuity) ? k.continuity : TRACK_SMOOTH[t.type];
-    const kept = shape ? { shape: t.keys[i].shape } : null;
+    const kept = colour ? { color: t.keys[i].color } : shape ? { shape: t.keys[i].shape } : null;
     if (t.type === 'bezier') {
       const shift = time - k.p[0], lift = value - k.p[1]; // a snapped, stopped or held key takes its handles along
       const hin = k.in ?? k.p, hout = k.out ?? k.p;

@@ -14,6 +14,8 @@ export const CHANNEL_LABELS = Object.freeze({
   'translate.x': 'Position x', 'translate.y': 'Position y', rotate: 'Rotation',
   'scale.x': 'Scale x', 'scale.y': 'Scale y', opacity: 'Opacity', path: 'Path', shape: 'Shape',
   'trim.start': 'Trim start', 'trim.end': 'Trim end', 'trim.offset': 'Trim offset',
+  'fill.color': 'Fill colour', 'stroke.color': 'Stroke colour', 'stroke.width': 'Stroke width',
+  'fill.opacity': 'Fill opacity', 'stroke.opacity': 'Stroke opacity', 'dash.offset': 'Dash offset',
 });
 
 /**

@@ -13,6 +13,7 @@ import { nodeTree, indentOf, CHANNEL_LABELS } from './model.js';
 import { buildPathProps } from './pathprops.js';
 import { setTrim, DEFAULT_TRIM } from '../../doc/trim.js';
 import { digitsFor, POSITION_DIGITS } from '../numbers.js';
+import { paintChannelValue, PAINT_FIELD } from '../animator/paintvalues.js';
 
 // [label, kind, key, component, step]
 const FIELDS = [
@@ -23,10 +24,17 @@ const FIELDS = [
   ['Pivot x', 'pivot', 'pivot', 0, 1], ['Pivot y', 'pivot', 'pivot', 1, 1],
   // Trim paths (doc/trim.js): fractions of the curves' arc length, keyed like the others.
   ['Trim start', 'channel', 'trim.start', -1, 0.05], ['Trim end', 'channel', 'trim.end', -1, 0.05], ['Trim offset', 'channel', 'trim.offset', -1, 0.05],
+  // Animated paint (animator/paintvalues.js): the node's own curves' paint, keyed like the others.
+  ['Fill opacity', 'channel', 'fill.opacity', -1, 0.05], ['Stroke opacity', 'channel', 'stroke.opacity', -1, 0.05],
+  ['Stroke width', 'channel', 'stroke.width', -1, 0.5], ['Dash offset', 'channel', 'dash.offset', -1, 1],
 ];
+// The colour fields beside them: [label, channel].
+const COLOURS = [['Fill colour', 'fill.color'], ['Stroke colour', 'stroke.color']];
+// Paint rows: a colour (index into COLOURS) and a number field, or number fields only.
+const PAINT_ROWS = [['Fill', 0, [11]], ['Stroke', 1, [12]], ['Width', -1, [13, 14]]];
 const ROWS = [['Position', [0, 1]], ['Rotation', [2]], ['Scale', [3, 4]], ['Opacity', [5]], ['Pivot', [6, 7]]];
 const TRIM_ROWS = [['Trim', [8, 9]], ['Offset', [10]]];
-const TRIM_SHORT = { 'Trim start': 'start', 'Trim end': 'end', 'Trim offset': '' };
+const TRIM_SHORT = { 'Trim start': 'start', 'Trim end': 'end', 'Trim offset': '', 'Fill opacity': 'α', 'Stroke opacity': 'α', 'Stroke width': '', 'Dash offset': 'dash' };
 
 export function buildNodeProps({ editor, animator, inspector = false }) {
   const title = h('h2', { textContent: 'Node' });
@@ -42,6 +50,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
   fill.setAttribute('aria-label', 'Fill rule');
   for (const [v, t] of [['', 'None'], ['nonzero', 'Nonzero'], ['evenodd', 'Even-odd']]) fill.append(h('option', { value: v, textContent: t }));
 
+  const colourFields = [];
   const fields = FIELDS.map(([label, kind, key, component, step]) => makeField(label, kind, key, component, step));
   const grid = h('div', { className: 'np-grid' },
     h('span', { className: 'np-label', textContent: 'Parent' }), h('div', { className: 'np-wide np-parent' }, parent, keepLabel));
@@ -58,6 +67,12 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${idx.length}` }, ...idx.map((i) => fields[i].cell)));
   }
   grid.append(h('span', { className: 'np-label', textContent: 'Trim by' }), h('div', { className: 'np-wide' }, trimMode));
+  // Paint of the node's own curves (After Effects' group Fill and Stroke): colour, opacity, width.
+  const colours = COLOURS.map(([label, key]) => makeColour(label, key));
+  for (const [label, ci, idx] of PAINT_ROWS) {
+    const cells = [...(ci >= 0 ? [colours[ci].cell] : []), ...idx.map((i) => fields[i].cell)];
+    grid.append(h('span', { className: 'np-label', textContent: label }), h('div', { className: `np-cells n${cells.length}` }, ...cells));
+  }
   // A free curve selected beside the node can join it (a letter's counter, a second part).
   const addCurve = h('button', { type: 'button', className: 'small np-add', textContent: 'Add selected curve', title: 'Put the selected curves into this node, where they are on screen' });
   addCurve.setAttribute('aria-label', 'Add selected curve to node');
@@ -122,6 +137,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     if (!n) return NaN;
     if (f.kind === 'pivot') return n.pivot[f.component];
     if (onPath(f, n)) return editor.pose?.[n.id]?.translate[f.key === 'translate.x' ? 0 : 1] ?? NaN;
+    if (PAINT_FIELD[f.key]) return paintChannelValue(editor.doc, n.id, f.key, animator.time) ?? NaN;
     return channelValue(editor.doc, n.id, f.key, animator.time);
   }
 
@@ -139,7 +155,8 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
       return;
     }
     f.input.removeAttribute('aria-invalid');
-    if (f.key === 'opacity' || f.key === 'trim.start' || f.key === 'trim.end') v = Math.min(1, Math.max(0, v));
+    if (f.key === 'opacity' || f.key === 'trim.start' || f.key === 'trim.end' || f.key === 'fill.opacity' || f.key === 'stroke.opacity') v = Math.min(1, Math.max(0, v));
+    if (f.key === 'stroke.width') v = Math.max(0, v);
     if (f.kind === 'pivot') {
       const pivot = n.pivot.slice();
       pivot[f.component] = v;
@@ -167,7 +184,56 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     const track = animator.trackFor(n.id, f.key);
     const at = keyAtPlayhead(track);
     if (at >= 0) applyCommand(editor, (d) => removeKeys(d, [{ trackId: track.id, index: at }]), `Remove ${f.label} key`);
-    else applyCommand(editor, (d) => setKey(d, n.id, f.key, animator.time, channelValue(d, n.id, f.key, animator.time)), `Key ${f.label}`);
+    else applyCommand(editor, (d) => setKey(d, n.id, f.key, animator.time, PAINT_FIELD[f.key] ? paintChannelValue(d, n.id, f.key, animator.time) : channelValue(d, n.id, f.key, animator.time)), `Key ${f.label}`);
+  }
+
+  // A colour field with its key button: the colour at the playhead; a change goes through
+  // animator.setChannels, so an animated colour is keyed where it is edited (as every channel).
+  function makeColour(label, key) {
+    const input = h('input', { type: 'color', className: 'np-colour' });
+    input.setAttribute('aria-label', label);
+    const key$ = h('button', { type: 'button', className: 'np-key' });
+    key$.setAttribute('aria-label', `Key ${label}`);
+    const cell = h('label', { className: 'np-cell' }, input, key$);
+    const f = { label, kind: 'colour', key, input, keyButton: key$, cell };
+    input.addEventListener('change', () => {
+      const n = node();
+      if (!n) return;
+      try { animator.setChannels(n.id, { [key]: input.value }, `Set ${label}`); } catch (err) {
+        editor.notify(`${label} was not set: ${err.message}.`, 'error', { key: 'node-field' });
+      }
+      showColour(f);
+    });
+    key$.addEventListener('click', () => {
+      const n = node();
+      if (!n) return;
+      const now = paintChannelValue(editor.doc, n.id, key, animator.time);
+      if (now === null) { editor.notify(`“${n.name}” has no curves of its own: its ${label.toLowerCase()} paints nothing (Add selected curve puts one in it).`, 'info', { key: 'node-field' }); return; }
+      const track = animator.trackFor(n.id, key), at = keyAtPlayhead(track);
+      if (at >= 0) { applyCommand(editor, (d) => removeKeys(d, [{ trackId: track.id, index: at }]), `Remove ${label} key`); return; }
+      // A colour key holds a colour: "none" (no fill) keys as the field's colour, transparent.
+      const colour = now === 'none' ? `${input.value}00` : now;
+      applyCommand(editor, (d) => setKey(d, n.id, key, animator.time, colour), `Key ${label}`);
+    });
+    colourFields.push(f);
+    return f;
+  }
+
+  function showColour(f) {
+    const n = node();
+    if (!n) return;
+    const v = paintChannelValue(editor.doc, n.id, f.key, animator.time);
+    const hex = typeof v === 'string' && v.startsWith('#') ? v.slice(0, 7) : '#000000';
+    if (document.activeElement !== f.input && f.input.value !== hex) f.input.value = hex;
+    f.input.disabled = v === null;
+    const track = animator.trackFor(n.id, f.key);
+    const animated = !!track && track.keys.length > 0, on = keyAtPlayhead(track) >= 0;
+    f.cell.classList.toggle('animated', animated);
+    f.keyButton.classList.toggle('on', on);
+    f.keyButton.setAttribute('aria-pressed', String(on));
+    f.cell.title = v === 'none' ? `No ${f.label.toLowerCase().replace(' colour', '')}: choosing a colour paints the node's curves with it` : v === null ? 'The node has no curves of its own' : '';
+    f.keyButton.title = on ? `Remove the key of ${f.label} at the playhead`
+      : animated ? `Add a key of ${f.label} at the playhead` : `Animate ${f.label}: add a key at the playhead`;
   }
 
   /** Show a field's value unless it is being typed in (force: also then, after a commit or Esc). */
@@ -253,6 +319,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     if (what.doc || what.selection || what.node || what.tool || what.picking || changed) path.sync(n);
     if (changed) for (const f of fields) f.input.removeAttribute('aria-invalid');
     for (const f of fields) show(f, changed && document.activeElement !== f.input);
+    for (const f of colourFields) showColour(f);
     if (what.doc || what.selection || changed) {
       fillParents(n);
       fill.value = n.shape.fillRule ?? '';
