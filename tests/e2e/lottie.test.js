@@ -83,6 +83,11 @@ test('trims: a filled star trimmed with a wrapping offset, three curves trimmed 
   assert.ok(r.notes.some((n) => /Path: trim paths as one path baked/.test(n)), r.notes.join('\n'));
 });
 
+test('colors: animated fill and stroke colours (OKLab and sRGB tracks), widths, opacities and dash offsets baked to keyframes per frame, and said', async () => {
+  const r = await check('colors', [0, 8, 15, 30, 45, 60, 77, 90, 105, 119]);
+  for (const name of ['OKLab', 'sRGB', 'Ring', 'Fade']) assert.ok(r.notes.some((n) => n.startsWith(`${name}: animated paint`)), `${name}: ${r.notes.join('\n')}`);
+});
+
 test('the Export animation menu: Export Lottie downloads the file and lists what was baked', async () => {
   const app = await env.open();
   await app.evaluate(async () => {

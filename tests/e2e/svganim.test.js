@@ -80,6 +80,11 @@ test('morph: shapes animated by <animate attributeName="d"> (star to heart with 
   assert.deepEqual(info.notes.filter((n) => /shape baked/.test(n)), []);
 });
 
+test('colors: <animate> of fill, stroke, their opacities, stroke-width and stroke-dashoffset, one value per frame (OKLab kept), and said', async () => {
+  const info = await check('colors', [0, 8, 15, 30, 45, 60, 77, 90, 105, 119]);
+  assert.ok(info.notes.some((n) => n.startsWith('OKLab: animated paint (fill colour)')), info.notes.join('\n'));
+});
+
 test('breathing: the cat\'s outline, its stripes and its blink (shape keys) beside the wagging tail', async () => {
   await check('breathing', [0, 24, 48, 80, 86, 100, 150, 191]);
 });

@@ -36,12 +36,22 @@
 // trim channels (each curve on its own: Lottie's m 1, "Simultaneously" in After Effects' words;
 // Lottie clamps start and end and wraps the offset as we do:
 // splines/trim.js), baked per frame and listed for "as one path" over several curves.
+// Animated paint (paints.js): a node with paint tracks gets its fills' and strokes' colour (c),
+// opacity (o), width (w) and dash offset baked to one linear keyframe per frame, and listed:
+// Lottie mixes colours in gamma-encoded sRGB, so a colour eased in OKLab is kept only by
+// sampling it (between two frames the two mixes differ by less than a level of 255 on the
+// examples). Which paints exist comes from the tracks, not from frame 0 (a fill that fades in
+// from opacity 0 is there).
 import { toBeziers } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { easingOf, normalisable, splitPieceAtTime } from './timeline-segments.js';
 import { trimWithin, trimOfIntervals } from '../../splines/trim.js';
 import { curveAt } from '../shapes.js';
+import { nodePaint, paintedCurves } from '../paints.js';
+
+const PAINT_WORDS = { fill: 'fill colour', stroke: 'stroke colour', width: 'stroke width', fillOpacity: 'fill opacity', strokeOpacity: 'stroke opacity', dashOffset: 'dash offset' };
+const paintWords = (paint) => Object.keys(paint).map((k) => PAINT_WORDS[k]).join(', ');
 
 const round = (x) => (Math.abs(x) < 1e-300 ? 0 : x);
 
@@ -73,17 +83,29 @@ const STILL_OPACITY = (a) => still(a * 100);
 // and fill or stroke opacity; caps (lc 1 butt, 2 round, 3 square), joins (lj 1 miter, 2 round,
 // 3 bevel; ml 4, SVG's limit) and dashes (d: dash, gap, ..., offset).
 const CAPS = { butt: 1, round: 2, square: 3 }, JOINS = { miter: 1, round: 2, bevel: 3 };
-function fillOf(style, rule, opacity = STILL_OPACITY) {
-  const [r, g, b, a] = rgba(style.fill);
-  return { ty: 'fl', nm: 'Fill', c: still([r, g, b, 1]), o: opacity(a * fillAlpha(style)), r: rule === 'evenodd' ? 2 : 1 };
+// A property baked to one linear keyframe per frame (frame i at time i): values[i] an array.
+const bakedProp = (values) => ({ a: 1, k: values.map((v, i) => (i + 1 < values.length
+  ? { t: i, s: v, o: { x: v.map(() => 1 / 3), y: v.map(() => 1 / 3) }, i: { x: v.map(() => 2 / 3), y: v.map(() => 2 / 3) } }
+  : { t: i, s: v })) });
+// With animated paint `anim` ({ styles(style) -> the style at every frame, alpha(i) -> the node's
+// alpha }), the colour, opacity, width and dash offset are baked per frame.
+const colourOf = (c) => { const [r, g, b] = rgba(c) ?? [0, 0, 0]; return [r, g, b, 1]; };
+function fillOf(style, rule, opacity = STILL_OPACITY, anim = null) {
+  const at = anim && (anim.has('fill') || anim.has('fillOpacity')) ? anim.styles(style) : null;
+  const [r, g, b, a] = rgba(style.fill) ?? [0, 0, 0, 0];
+  return { ty: 'fl', nm: 'Fill', c: at && anim.has('fill') ? bakedProp(at.map((s) => colourOf(s.fill))) : still([r, g, b, 1]),
+    o: at ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.fill)?.[3] ?? 0) * fillAlpha(s)])) : opacity(a * fillAlpha(style)), r: rule === 'evenodd' ? 2 : 1 };
 }
-function strokeOf(style, opacity = STILL_OPACITY) {
-  const [r, g, b, a] = rgba(style.stroke);
-  const out = { ty: 'st', nm: 'Stroke', c: still([r, g, b, 1]), o: opacity(a * strokeAlpha(style)), w: still(style.width), lc: CAPS[capOf(style)], lj: JOINS[joinOf(style)], ml: 4 };
+function strokeOf(style, opacity = STILL_OPACITY, anim = null) {
+  const at = anim ? anim.styles(style) : null, has = (k) => !!anim?.has(k);
+  const [r, g, b, a] = rgba(style.stroke) ?? [0, 0, 0, 0];
+  const out = { ty: 'st', nm: 'Stroke', c: has('stroke') ? bakedProp(at.map((s) => colourOf(s.stroke))) : still([r, g, b, 1]),
+    o: has('stroke') || has('strokeOpacity') ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.stroke)?.[3] ?? 0) * strokeAlpha(s)])) : opacity(a * strokeAlpha(style)),
+    w: has('width') ? bakedProp(at.map((s) => [s.width])) : still(style.width), lc: CAPS[capOf(style)], lj: JOINS[joinOf(style)], ml: 4 };
   const dash = dashOf(style);
   if (dash) {
     out.d = dash.map((v, i) => (i % 2 ? { n: 'g', nm: 'gap', v: still(v) } : { n: 'd', nm: 'dash', v: still(v) }));
-    out.d.push({ n: 'o', nm: 'offset', v: still(dashOffsetOf(style)) });
+    out.d.push({ n: 'o', nm: 'offset', v: has('dashOffset') ? bakedProp(at.map((s) => [dashOffsetOf(s)])) : still(dashOffsetOf(style)) });
   }
   return out;
 }
@@ -98,7 +120,7 @@ function pathProperty(P, curve) {
 }
 
 /** The shape items of a drawn item, top first. */
-function shapesOf(item, opacity = STILL_OPACITY, P = null, trimOf = null) {
+function shapesOf(item, opacity = STILL_OPACITY, P = null, trimOf = null, anim = null) {
   const path = (curve) => ({ ty: 'sh', nm: curve.name, ks: pathProperty(P, curve) });
   // A trimmed node's path is a group of its own with its trim (tm) after it: the trim acts on
   // the paths before it in its group, and the fill or stroke of the enclosing group paints the
@@ -108,13 +130,17 @@ function shapesOf(item, opacity = STILL_OPACITY, P = null, trimOf = null) {
     return tm ? { ty: 'gr', nm: `${curve.name} trimmed`, it: [path(curve), tm, TRANSFORM()] } : path(curve);
   };
   const groups = [];
-  for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
+  // With animated paint, which paints exist is the tracks' (anim.structure: the curves with an
+  // opaque stand-in for every animated field), their values the frames'.
+  const byId = anim ? new Map(item.curves.map((c) => [c.id, c])) : null;
+  const real = (c) => byId?.get(c.id) ?? c;
+  for (const paint of paintsOfCurves(anim ? anim.structure(item.curves) : item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
     if (paint.fill) {
-      const paths = paint.fill.curves.filter((c) => toBeziers(c).length).map(shapeOf);
-      if (paths.length) groups.push({ ty: 'gr', nm: paint.fill.curves.length > 1 ? 'Compound fill' : `${paint.fill.curves[0].name} fill`, it: [...paths, fillOf(paint.fill.by.style, paint.fill.rule, opacity), TRANSFORM()] });
+      const paths = paint.fill.curves.map(real).filter((c) => toBeziers(c).length).map(shapeOf);
+      if (paths.length) groups.push({ ty: 'gr', nm: paint.fill.curves.length > 1 ? 'Compound fill' : `${paint.fill.curves[0].name} fill`, it: [...paths, fillOf(real(paint.fill.by).style, paint.fill.rule, opacity, anim), TRANSFORM()] });
     } else {
-      const c = paint.stroke.curve;
-      if (toBeziers(c).length) groups.push({ ty: 'gr', nm: `${c.name} stroke`, it: [shapeOf(c), strokeOf(c.style, opacity), TRANSFORM()] });
+      const c = real(paint.stroke.curve);
+      if (toBeziers(c).length) groups.push({ ty: 'gr', nm: `${c.name} stroke`, it: [shapeOf(c), strokeOf(c.style, opacity, anim), TRANSFORM()] });
     }
   }
   return groups.reverse();
@@ -266,6 +292,21 @@ export function exportLottie(doc, { onProgress = null } = {}) {
     };
   };
 
+  // Animated paint: the node's paint at every frame (paints.js), for fillOf and strokeOf.
+  const paintOfNode = (node) => {
+    const first = nodePaint(doc, node.id, 0);
+    if (!first) return null;
+    const per = Array.from({ length: P.frames + 1 }, (_, i) => nodePaint(doc, node.id, i / fps));
+    notes.push(`${node.name}: animated paint (${paintWords(first)}) baked to ${P.frames + 1} keyframes, one per frame${'fill' in first || 'stroke' in first ? ' (colours mixed in OKLab, or by the track\'s own sRGB, at every frame; Lottie mixes in sRGB between frames)' : ''}`);
+    const stand = {};
+    for (const k of Object.keys(first)) stand[k] = k === 'fill' || k === 'stroke' ? '#000000' : k === 'width' ? 1 : k === 'dashOffset' ? 0 : 1;
+    return {
+      has: (k) => k in first,
+      styles: (style) => per.map((p) => ({ ...style, ...p })),
+      alpha: (i) => P.pose(i)[node.id]?.alpha ?? 1,
+      structure: (curves) => paintedCurves(curves, stand),
+    };
+  };
   const drawn = new Set();
   const painted = []; // bottom first
   for (const item of P.items) {
@@ -276,7 +317,7 @@ export function exportLottie(doc, { onProgress = null } = {}) {
     }
     const node = item.node, parent = P.parentOf(node);
     const alpha = P.channel(node, 'alpha');
-    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v), P, trimOfNode(node, item.curves));
+    const shapes = shapesOf(item, (a) => property1(alpha, fps, (v) => 100 * a * v), P, trimOfNode(node, item.curves), paintOfNode(node));
     drawn.add(node.id);
     painted.push(layer(indOf.get(node.id), 4, node.name, transformOf(node), { shapes, ...(parent ? { parent: indOf.get(parent.id) } : {}) }));
   }

@@ -38,12 +38,24 @@
 // frames), and hidden (visibility) at frames where nothing shows, since a zero-length dash with
 // round caps would draw a dot. Where dashes cannot say it (a fill under a trim follows the trimmed
 // path; a dashed stroke's own dashes) the trimmed path's d is baked per frame (discrete). Listed.
+//
+// Animated paint (paints.js). A node's animated fill, stroke, their opacities, the stroke width
+// and the dash offset are <animate>s of fill, fill-opacity, stroke, stroke-opacity, stroke-width
+// and stroke-dashoffset with one value per frame (calcMode linear): SMIL mixes colours in sRGB,
+// so a colour mixed in OKLab is kept by sampling it every frame (between frames the mixes differ
+// by less than a level of 255 on the examples), and so is an sRGB track (it is listed as baked
+// too). Which paints exist is the tracks' (a fill fading in from 0 is there). With trim paths
+// the paint stays the first frame's (said in the notes).
 import { curveToPathData } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
 import { monotonePieces, splitPieceAt, easingOf, clip } from './timeline-segments.js';
 import { curveAt } from '../shapes.js';
 import { trimWithin, trimCurve } from '../../splines/trim.js';
+import { nodePaint, paintedCurves } from '../paints.js';
+
+const PAINT_WORDS = { fill: 'fill colour', stroke: 'stroke colour', width: 'stroke width', fillOpacity: 'fill opacity', strokeOpacity: 'stroke opacity', dashOffset: 'dash offset' };
+const paintWords = (paint) => Object.keys(paint).map((k) => PAINT_WORDS[k]).join(', ');
 
 const xml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 const num = (v, digits = 6) => {
@@ -285,10 +297,60 @@ export function exportAnimatedSvg(doc, { onProgress = null, maxAttribute = MAX_A
     return [`${num(b, 9)} ${num(a - b, 9)} ${num(1 - a, 9)} 2`, '0', true];
   };
 
+  // Animated paint of a node: per-frame values (see the header), or null.
+  const paintOf = (node) => {
+    const first = node && nodePaint(doc, node.id, 0);
+    if (!first) return null;
+    const per = frameTimes.map((t) => nodePaint(doc, node.id, t));
+    P.notes.push(`${node.name}: animated paint (${paintWords(first)}) baked to ${per.length} values, one per frame${'fill' in first || 'stroke' in first ? ' (colours mixed in OKLab, or by the track\'s own sRGB, at every frame; SMIL mixes in sRGB between frames)' : ''}`);
+    const stand = {};
+    for (const k of Object.keys(first)) stand[k] = k === 'fill' || k === 'stroke' ? '#000000' : k === 'width' ? 1 : k === 'dashOffset' ? 0 : 1;
+    return { has: (k) => k in first, at: (style) => per.map((q) => ({ ...style, ...q })), alpha: (i) => P.pose(i)[node.id]?.alpha ?? 1, stand };
+  };
+  const lin = (attr, values) => (values.every((v) => v === values[0]) ? ''
+    : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${keyTimesOf(values.length)}" calcMode="linear" ${timing}/>`);
+  // A paint's colour and opacity attributes and animations: { attr, child } (A: paintOf's).
+  const paintAttrs = (A, style, which, alpha) => {
+    const field = which === 'fill' ? 'fill' : 'stroke', k = which === 'fill' ? fillAlpha : strokeAlpha;
+    const c = rgba(style[field]) ?? [0, 0, 0, 0];
+    if (!A || !(A.has(field) || A.has(`${field}Opacity`) || (which === 'stroke' && (A.has('width') || A.has('dashOffset'))))) {
+      const o = opacity(alpha, c[3] * k(style), `${field}-opacity`);
+      return { attr: ` ${field}="${hex(c)}"${o.attr}${which === 'stroke' ? ` stroke-width="${num(style.width)}"` : ''}`, child: o.child };
+    }
+    const at = A.at(style), cs = at.map((q) => rgba(q[field]) ?? [0, 0, 0, 0]);
+    const colours = cs.map(hex), ops = at.map((q, i) => num(clamp01(A.alpha(i) * cs[i][3] * k(q))));
+    let attr = ` ${field}="${colours[0]}" ${field}-opacity="${ops[0]}"`, child = lin(field, colours) + lin(`${field}-opacity`, ops);
+    if (which === 'stroke') {
+      const ws = at.map((q) => num(q.width));
+      attr += ` stroke-width="${ws[0]}"`;
+      child += lin('stroke-width', ws);
+      if (dashOf(style) && A.has('dashOffset')) child += lin('stroke-dashoffset', at.map((q) => num(dashOffsetOf(q))));
+    }
+    return { attr, child };
+  };
+
   const pathsOf = (item, alpha) => {
     const out = [];
     const T = trimFrames(item.kind === 'node' ? item.node : null, item.curves);
-    for (const paint of paintsOfCurves(item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
+    const A = T ? null : paintOf(item.kind === 'node' ? item.node : null);
+    if (T && item.kind === 'node' && nodePaint(doc, item.node.id, 0)) P.notes.push(`${item.node.name}: animated paint with trim paths kept at its first frame's values`);
+    const byId = A ? new Map(item.curves.map((c) => [c.id, c])) : null, real = (c) => byId?.get(c.id) ?? c;
+    for (const paint of paintsOfCurves(A ? paintedCurves(item.curves, A.stand) : item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
+      if (A) {
+        if (paint.fill) {
+          const curves = paint.fill.curves.map(real), { d, child } = shapeOf(curves);
+          if (!d) continue;
+          const pa = paintAttrs(A, real(paint.fill.by).style, 'fill', alpha);
+          const rule = curves.length > 1 || item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
+          out.push(`<path d="${d}"${pa.attr}${rule} stroke="none">${child}${pa.child}</path>`);
+        } else {
+          const cv = real(paint.stroke.curve), { d, child } = shapeOf([cv]);
+          if (!d) continue;
+          const pa = paintAttrs(A, cv.style, 'stroke', alpha);
+          out.push(`<path d="${d}" fill="none"${pa.attr}${penAttrs(cv.style)}>${child}${pa.child}</path>`);
+        }
+        continue;
+      }
       if (paint.fill && T) {
         const ds = trimmedD(T, paint.fill.curves);
         sayTrim(T, item.node, 'a fill follows the trimmed path: its d per frame');
