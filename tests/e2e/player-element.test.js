@@ -147,6 +147,29 @@ test('trim paths: the write-on example loads the parts file and writes its lette
   assert.deepEqual(page.errors, []);
 });
 
+test('animated paint: the colors example loads the parts file and mixes its discs in OKLab and in sRGB as the studio does', async () => {
+  const page = await openPage('<spline-player id="a" src="/examples/colors.json" style="width: 640px"></spline-player>');
+  await loaded(page);
+  // The disc centres (250, 260) and (580, 260) of the 1280 x 720 scene, at half size.
+  const at = (ms) => page.evaluate(([s, ms]) => {
+    const e = document.querySelector(s), p = e.player, W = p.canvas.width, k = W / 1280;
+    e.goToAndStop(ms, false);
+    const px = p.readPixels(0, 0, W, p.canvas.height);
+    const rgb = (x, y) => { const i = (Math.round(y * k) * W + Math.round(x * k)) * 4; return [px[i], px[i + 1], px[i + 2]]; };
+    return [rgb(250, 260), rgb(580, 260)];
+  }, [el, ms]);
+  const near = (a, b, tol) => a.every((v, i) => Math.abs(v - b[i]) <= tol);
+  const [ok0, rgb0] = await at(0);
+  assert.ok(near(ok0, [255, 0, 0], 2) && near(rgb0, [255, 0, 0], 2), `red at 0 s: ${ok0} ${rgb0}`);
+  // Half-way from red to cyan: OKLab's #d2a993 (tests/unit/anim/oklab.test.js), sRGB's grey.
+  const [ok1, rgb1] = await at(1000);
+  assert.ok(near(ok1, [0xd2, 0xa9, 0x93], 3), `OKLab midpoint at 1 s: ${ok1}`);
+  assert.ok(near(rgb1, [128, 128, 128], 3), `sRGB midpoint at 1 s: ${rgb1}`);
+  assert.equal(await page.evaluate(() => [...performance.getEntriesByType('resource')].filter((r) => r.name.endsWith('/dist/spline-player-parts.min.js')).length), 1, 'the parts file, once');
+  assert.equal(await page.evaluate(() => typeof window.SplinePlayerParts?.nodePaint), 'function');
+  assert.deepEqual(page.errors, []);
+});
+
 test('the control bar: Play/Pause and the Time slider with the mouse, then with the keyboard', async () => {
   const page = await openPage('<spline-player id="a" src="/examples/fish.json" controls style="width: 640px"></spline-player>');
   await loaded(page);
