@@ -262,7 +262,7 @@ describe('pose: channel helpers', () => {
     linear('c', 'n', 'path', [[0.5, 0], [1, 1]], { curve: 'line', orient: false }),
   ], [line]);
   test('CHANNELS lists the channels in order', () => {
-    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', 'trim.start', 'trim.end', 'trim.offset']);
+    assert.deepEqual(CHANNELS, ['translate.x', 'translate.y', 'rotate', 'scale.x', 'scale.y', 'opacity', 'path', 'trim.start', 'trim.end', 'trim.offset', 'fill.color', 'stroke.color', 'stroke.width', 'fill.opacity', 'stroke.opacity', 'dash.offset']);
     assert.ok(Object.isFrozen(CHANNELS));
   });
   test('trackFor finds the track of a channel, or null', () => {
