@@ -308,7 +308,7 @@ export function exportAnimatedSvg(doc, { onProgress = null, maxAttribute = MAX_A
     return { has: (k) => k in first, at: (style) => per.map((q) => ({ ...style, ...q })), alpha: (i) => P.pose(i)[node.id]?.alpha ?? 1, stand };
   };
   const lin = (attr, values) => (values.every((v) => v === values[0]) ? ''
-    : `<animate attributeName="${attr}" values="${values.join(';')}" keyTimes="${keyTimesOf(values.length)}" calcMode="linear" ${timing}/>`);
+    : animate('animate', `attributeName="${attr}"`, values, keyTimesOf(values.length), 'linear'));
   // A paint's colour and opacity attributes and animations: { attr, child } (A: paintOf's).
   const paintAttrs = (A, style, which, alpha) => {
     const field = which === 'fill' ? 'fill' : 'stroke', k = which === 'fill' ? fillAlpha : strokeAlpha;
