@@ -9,6 +9,7 @@ import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
 import { openComparePage, assertFramesMatch } from './anim-compare.js';
 import { TRIMS } from './trim-doc.js';
+import { PAINTED_TRIMS } from './paint-doc.js';
 
 let env, page;
 before(async () => {
@@ -86,6 +87,11 @@ test('trims: a filled star trimmed with a wrapping offset, three curves trimmed 
 test('colors: animated fill and stroke colours (OKLab and sRGB tracks), widths, opacities and dash offsets baked to keyframes per frame, and said', async () => {
   const r = await check('colors', [0, 8, 15, 30, 45, 60, 77, 90, 105, 119]);
   for (const name of ['OKLab', 'sRGB', 'Ring', 'Fade']) assert.ok(r.notes.some((n) => n.startsWith(`${name}: animated paint`)), `${name}: ${r.notes.join('\n')}`);
+});
+
+test('animated paint on trimmed nodes: fill colour, an sRGB stroke colour, stroke width and fill opacity beside the trims', async () => {
+  const r = await check(PAINTED_TRIMS, [0, 7, 20, 31, 44, 60]);
+  assert.ok(r.notes.some((n) => n.startsWith('Path: animated paint (stroke colour, stroke width)')), r.notes.join('\n'));
 });
 
 test('the Export animation menu: Export Lottie downloads the file and lists what was baked', async () => {

@@ -9,6 +9,7 @@ import { readFile } from 'node:fs/promises';
 import { setup } from './harness.js';
 import { openComparePage, assertFramesMatch } from './anim-compare.js';
 import { TRIMS } from './trim-doc.js';
+import { PAINTED_TRIMS } from './paint-doc.js';
 
 let env, page;
 before(async () => {
@@ -83,6 +84,11 @@ test('morph: shapes animated by <animate attributeName="d"> (star to heart with 
 test('colors: <animate> of fill, stroke, their opacities, stroke-width and stroke-dashoffset, one value per frame (OKLab kept), and said', async () => {
   const info = await check('colors', [0, 8, 15, 30, 45, 60, 77, 90, 105, 119]);
   assert.ok(info.notes.some((n) => n.startsWith('OKLab: animated paint (fill colour)')), info.notes.join('\n'));
+});
+
+test('animated paint on trimmed nodes: <animate> of fill, stroke and stroke-width on the trimmed paths and dashes', async () => {
+  const info = await check(PAINTED_TRIMS, [0, 7, 20, 31, 44, 59]); // as the trims test: at 2 s a looping SMIL animation is at its start again
+  assert.ok(info.notes.some((n) => n.startsWith('Star: animated paint (fill colour)')), info.notes.join('\n'));
 });
 
 test('breathing: the cat\'s outline, its stripes and its blink (shape keys) beside the wagging tail', async () => {

@@ -44,8 +44,8 @@
 // and stroke-dashoffset with one value per frame (calcMode linear): SMIL mixes colours in sRGB,
 // so a colour mixed in OKLab is kept by sampling it every frame (between frames the mixes differ
 // by less than a level of 255 on the examples), and so is an sRGB track (it is listed as baked
-// too). Which paints exist is the tracks' (a fill fading in from 0 is there). With trim paths
-// the paint stays the first frame's (said in the notes).
+// too). Which paints exist is the tracks' (a fill fading in from 0 is there). A trimmed node's
+// paint is animated the same way on its trimmed paths.
 import { curveToPathData } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
@@ -332,11 +332,10 @@ export function exportAnimatedSvg(doc, { onProgress = null, maxAttribute = MAX_A
   const pathsOf = (item, alpha) => {
     const out = [];
     const T = trimFrames(item.kind === 'node' ? item.node : null, item.curves);
-    const A = T ? null : paintOf(item.kind === 'node' ? item.node : null);
-    if (T && item.kind === 'node' && nodePaint(doc, item.node.id, 0)) P.notes.push(`${item.node.name}: animated paint with trim paths kept at its first frame's values`);
+    const A = paintOf(item.kind === 'node' ? item.node : null);
     const byId = A ? new Map(item.curves.map((c) => [c.id, c])) : null, real = (c) => byId?.get(c.id) ?? c;
     for (const paint of paintsOfCurves(A ? paintedCurves(item.curves, A.stand) : item.curves, item.kind === 'node' ? item.node.shape.fillRule : null)) {
-      if (A) {
+      if (A && !T) {
         if (paint.fill) {
           const curves = paint.fill.curves.map(real), { d, child } = shapeOf(curves);
           if (!d) continue;
@@ -354,15 +353,15 @@ export function exportAnimatedSvg(doc, { onProgress = null, maxAttribute = MAX_A
       if (paint.fill && T) {
         const ds = trimmedD(T, paint.fill.curves);
         sayTrim(T, item.node, 'a fill follows the trimmed path: its d per frame');
-        const st = paint.fill.by.style, c = rgba(st.fill), o = opacity(alpha, c[3] * fillAlpha(st), 'fill-opacity');
+        const pa = paintAttrs(A, real(paint.fill.by).style, 'fill', alpha);
         const rule = paint.fill.curves.length > 1 || item.node.shape.fillRule ? ` fill-rule="${paint.fill.rule}"` : '';
-        out.push(`<path d="${ds[0]}" fill="${hex(c)}"${o.attr}${rule} stroke="none">${discrete('d', ds)}${o.child}</path>`);
+        out.push(`<path d="${ds[0]}"${pa.attr}${rule} stroke="none">${discrete('d', ds)}${pa.child}</path>`);
         continue;
       }
       if (paint.stroke && T) {
-        const cv = paint.stroke.curve, k = T.index.get(cv.id), st = cv.style, c = rgba(st.stroke), o = opacity(alpha, c[3] * strokeAlpha(st), 'stroke-opacity');
+        const cv = real(paint.stroke.curve), k = T.index.get(cv.id), st = cv.style, o = paintAttrs(A, st, 'stroke', alpha);
         if (k === undefined) continue;
-        const head = `<path fill="none" stroke="${hex(c)}"${o.attr} stroke-width="${num(st.width)}"`;
+        const head = `<path fill="none"${o.attr}`;
         if (dashOf(st)) {
           // Its own dashes start at the trimmed path's start (as the renderer dashes each piece).
           const ds = trimmedD(T, [cv]);
