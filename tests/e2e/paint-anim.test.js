@@ -107,3 +107,18 @@ test('Stroke width typed and keyed with its key button; not animated, typing sto
   assert.deepEqual(page.errors, []);
   await page.close();
 });
+
+test('the Curves panel\'s Fill colour of a curve whose node animates its fill says that the node paints over it', async () => {
+  const page = await open('canvas2d');
+  await page.evaluate(() => window.app.loadDocument({ ...window.app.getDocument(), animation: { ...window.app.getDocument().animation, tracks: [{ node: 'n1', channel: 'fill.color', type: 'linear', keys: [{ time: 0, color: '#ff0000' }, { time: 2, color: '#0000ff' }] }] } }));
+  await nextFrame(page);
+  // Click the square's edge on the stage: the curve is selected.
+  const [x, y] = await page.evaluate(() => window.app.worldToScreen([200, 400]));
+  await page.mouse.click(x, y);
+  await page.waitForFunction(() => window.app.getSelection().curveId === 'sq');
+  await page.locator('.curve-style').getByLabel('Fill colour', { exact: true }).fill('#00ff00');
+  await page.locator('.toast').filter({ hasText: 'The fill colour of “Square” is animated by its node “Square”, which paints over it' }).waitFor();
+  assert.equal((await getDoc(page)).curves[0].style.fill, '#00ff00', 'the curve\'s own colour is still set (it shows without the track)');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});

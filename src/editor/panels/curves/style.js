@@ -4,6 +4,16 @@
 import { setCurveProps, curveById } from '../../../doc/commands.js';
 import { h } from './dom.js';
 import { splitColour } from './colour.js';
+import { trackFor } from '../../../anim/index.js';
+
+// Animated paint (docs/format.md): a node's fill.color, stroke.color and stroke.width tracks paint
+// its curves over their own style; an edit here then shows only where the track is removed, so say so.
+const CHANNEL_OF = { fill: ['fill.color', 'fill colour'], stroke: ['stroke.color', 'stroke colour'], width: ['stroke.width', 'stroke width'] };
+function sayAnimated(ed, c, prop) {
+  const node = ed.nodeOfCurve?.(c.id), [channel, word] = CHANNEL_OF[prop] ?? [];
+  if (!node || !channel || !trackFor(ed.doc, node.id, channel)) return;
+  ed.notify(`The ${word} of “${c.name}” is animated by its node “${node.name}”, which paints over it: change or key it in the Node section (this curve's own ${word} shows without that track).`, 'info', { key: 'paint-animated' });
+}
 
 const MAX_WIDTH = 1000;
 const DEFAULT_STROKE = '#1f2937';
@@ -99,6 +109,7 @@ export function styleSection(ed, onPreview) {
         const unchanged = !c || c.style[prop] === tx.start;
         tx = null;
         if (unchanged) ed.cancel(); else ed.commit();
+        if (c) sayAnimated(ed, c, prop);
         return;
       }
       tx = null;
@@ -106,6 +117,7 @@ export function styleSection(ed, onPreview) {
       if (!c) return;
       const v = value(c);
       if (v !== c.style[prop]) ed.apply(setCurveProps(ed.doc, c.id, { style: { [prop]: v } }), label);
+      sayAnimated(ed, c, prop);
     });
   }
   colourControl(strokeColour, strokeHex, 'stroke', 'Change stroke');
@@ -135,6 +147,7 @@ export function styleSection(ed, onPreview) {
     }
     const w = v === 0 ? 0 : v; // no -0 in documents
     if (w !== c.style.width) ed.apply(setCurveProps(ed.doc, c.id, { style: { width: w } }), 'Change width');
+    sayAnimated(ed, c, 'width');
   });
 
   return { section, sync };
