@@ -8,6 +8,8 @@
 // and the colour as #rrggbb. A cubic piece whose four points coincide (B-spline corners: a tripled
 // key) draws nothing and is left out, so no zero-length `C` is written.
 import { trimmedCurves } from '../../anim/trims.js';
+import { nodePaint, paintedCurves } from '../../anim/paints.js';
+import { poseTime } from '../../anim/pose.js';
 import { toBeziers } from '../../splines/index.js';
 import { nodesByCurve } from '../../doc/nodes.js';
 
@@ -160,7 +162,9 @@ export function writeSvg(doc, { x, y, w, h }, pose = null, { background = doc.sc
       if (!inv) continue;
       const local = mul(inv, wm), localAlpha = box.alpha > 0 ? alpha / box.alpha : 0;
       // Trim paths at the playhead: the pieces the stage draws (anim/trims.js).
-      const own = curvesOf.get(k.id) ?? [], curves = p?.trim ? trimmedCurves(own, p.trim).filter(drawn) : own;
+      // Animated paint at the playhead (anim/paints.js), before the trim, as frameOf does.
+      const paint = pose ? nodePaint(doc, k.id, poseTime(pose)) : null;
+      const own = paintedCurves(curvesOf.get(k.id) ?? [], paint), curves = p?.trim ? trimmedCurves(own, p.trim).filter(drawn) : own;
       const body = curves.length ? (k.shape.fillRule ? compoundBody(k, curves) : curves.map((c) => curvePath(c))) : [];
       const pad = '  '.repeat(box.depth + 1);
       const isId = local.every((v, i) => Math.abs(v - IDENTITY[i]) < 1e-12);

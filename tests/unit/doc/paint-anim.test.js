@@ -94,3 +94,12 @@ test('frameOf paints the node\'s own curves with its channels: OKLab or sRGB mix
   const v = nodePaint(doc, 'n1', 0.5).fillOpacity;
   assert.ok(v >= 0 && v <= 1);
 });
+
+test('Export SVG at the playhead paints a node as the stage does (its colour there)', async () => {
+  const { writeSvg } = await import('../../../src/editor/svg/write.js');
+  const doc = restore(base([colourTrack({ interpolation: 'srgb' })]));
+  const at = (t) => writeSvg(doc, { x: 0, y: 0, w: 200, h: 200 }, poseAt(doc, t), { metadata: false });
+  assert.match(at(0), /fill="#ff0000"/);
+  assert.match(at(1), new RegExp(`fill="${mixColours('#ff0000', '#0000ff', 0.5, 'srgb')}"`));
+  assert.doesNotMatch(at(1), /fill="#ff0000"/);
+});
