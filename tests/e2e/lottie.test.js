@@ -86,12 +86,17 @@ test('trims: a filled star trimmed with a wrapping offset, three curves trimmed 
 
 test('colors: animated fill and stroke colours (OKLab and sRGB tracks), widths, opacities and dash offsets baked to keyframes per frame, and said', async () => {
   const r = await check('colors', [0, 8, 15, 30, 45, 60, 77, 90, 105, 119]);
-  for (const name of ['OKLab', 'sRGB', 'Ring', 'Fade']) assert.ok(r.notes.some((n) => n.startsWith(`${name}: animated paint`)), `${name}: ${r.notes.join('\n')}`);
+  // Baked and said: the OKLab fill, the ring's OKLab stroke colour, the opacities; exact: the sRGB
+  // disc's fill (3 keyframes), the ring's width and dash offset.
+  for (const [name, what] of [['OKLab', 'fill colour'], ['Ring', 'stroke colour'], ['Fade', 'fill opacity, stroke opacity']]) assert.ok(r.notes.some((n) => n.startsWith(`${name}: animated paint (${what}) baked`)), `${name}: ${r.notes.join('\n')}`);
+  assert.ok(!r.notes.some((n) => n.startsWith('sRGB:')), r.notes.join('\n'));
 });
 
 test('animated paint on trimmed nodes: fill colour, an sRGB stroke colour, stroke width and fill opacity beside the trims', async () => {
   const r = await check(PAINTED_TRIMS, [0, 7, 20, 31, 44, 60]);
-  assert.ok(r.notes.some((n) => n.startsWith('Path: animated paint (stroke colour, stroke width)')), r.notes.join('\n'));
+  // The star's OKLab fill and the stored trim's fill opacity are baked; the path's sRGB stroke colour and width are exact.
+  assert.ok(r.notes.some((n) => n.startsWith('Star: animated paint (fill colour) baked')), r.notes.join('\n'));
+  assert.ok(!r.notes.some((n) => n.startsWith('Path: animated paint')), r.notes.join('\n'));
 });
 
 test('the Export animation menu: Export Lottie downloads the file and lists what was baked', async () => {

@@ -36,16 +36,21 @@
 // trim channels (each curve on its own: Lottie's m 1, "Simultaneously" in After Effects' words;
 // Lottie clamps start and end and wraps the offset as we do:
 // splines/trim.js), baked per frame and listed for "as one path" over several curves.
-// Animated paint (paints.js): a node with paint tracks gets its fills' and strokes' colour (c),
-// opacity (o), width (w) and dash offset baked to one linear keyframe per frame, and listed:
-// Lottie mixes colours in gamma-encoded sRGB, so a colour eased in OKLab is kept only by
-// sampling it (between two frames the two mixes differ by less than a level of 255 on the
-// examples). Which paints exist comes from the tracks, not from frame 0 (a fill that fades in
-// from opacity 0 is there).
+// Animated paint (paints.js): a node's fill and stroke colour (c), width (w) and dash offset are
+// exact keyframes where Lottie's interpolation is ours: an sRGB colour track of opaque keys (its
+// pieces cut where the value crosses a key's place, as shape keys are: on each, c is the linear
+// mix of the gamma-encoded components with the piece's easing) and width and dash offset tracks
+// (their pieces; a width eased below 0, which we clamp, is baked). The rest is baked to one linear
+// keyframe per frame, and listed: an OKLab colour (Lottie mixes in gamma-encoded sRGB, so the
+// OKLab mix is kept by sampling it; between two frames the mixes differ by less than a level of
+// 255 on the examples), colour keys with alpha, and the opacities (o is the product of the node's
+// alpha, the colour's alpha and the paint's opacity). Which paints exist comes from the tracks,
+// not from frame 0 (a fill that fades in from opacity 0 is there).
 import { toBeziers } from '../../splines/index.js';
 import { plan, rgba } from './scene-plan.js';
 import { paintsOfCurves, fillAlpha, strokeAlpha, capOf, joinOf, dashOf, dashOffsetOf } from '../../doc/style.js';
-import { easingOf, normalisable, splitPieceAtTime } from './timeline-segments.js';
+import { easingOf, normalisable, splitPieceAtTime, cover } from './timeline-segments.js';
+import { shapePieces } from './shape-plan.js';
 import { trimWithin, trimOfIntervals } from '../../splines/trim.js';
 import { curveAt } from '../shapes.js';
 import { nodePaint, paintedCurves } from '../paints.js';
@@ -91,21 +96,23 @@ const bakedProp = (values) => ({ a: 1, k: values.map((v, i) => (i + 1 < values.l
 // alpha }), the colour, opacity, width and dash offset are baked per frame.
 const colourOf = (c) => { const [r, g, b] = rgba(c) ?? [0, 0, 0]; return [r, g, b, 1]; };
 function fillOf(style, rule, opacity = STILL_OPACITY, anim = null) {
-  const at = anim && (anim.has('fill') || anim.has('fillOpacity')) ? anim.styles(style) : null;
+  const cx = anim?.exact('fill') ?? null, at = anim && (anim.has('fill') || anim.has('fillOpacity')) ? anim.styles(style) : null;
   const [r, g, b, a] = rgba(style.fill) ?? [0, 0, 0, 0];
-  return { ty: 'fl', nm: 'Fill', c: at && anim.has('fill') ? bakedProp(at.map((s) => colourOf(s.fill))) : still([r, g, b, 1]),
-    o: at ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.fill)?.[3] ?? 0) * fillAlpha(s)])) : opacity(a * fillAlpha(style)), r: rule === 'evenodd' ? 2 : 1 };
+  // An exact colour track's keys are opaque: its opacity is the style's (and the node's alpha).
+  return { ty: 'fl', nm: 'Fill', c: cx ?? (at && anim.has('fill') ? bakedProp(at.map((s) => colourOf(s.fill))) : still([r, g, b, 1])),
+    o: at && !(cx && !anim.has('fillOpacity')) ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.fill)?.[3] ?? 0) * fillAlpha(s)])) : opacity((cx ? 1 : a) * fillAlpha(style)), r: rule === 'evenodd' ? 2 : 1 };
 }
 function strokeOf(style, opacity = STILL_OPACITY, anim = null) {
   const at = anim ? anim.styles(style) : null, has = (k) => !!anim?.has(k);
   const [r, g, b, a] = rgba(style.stroke) ?? [0, 0, 0, 0];
-  const out = { ty: 'st', nm: 'Stroke', c: has('stroke') ? bakedProp(at.map((s) => colourOf(s.stroke))) : still([r, g, b, 1]),
-    o: has('stroke') || has('strokeOpacity') ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.stroke)?.[3] ?? 0) * strokeAlpha(s)])) : opacity(a * strokeAlpha(style)),
-    w: has('width') ? bakedProp(at.map((s) => [s.width])) : still(style.width), lc: CAPS[capOf(style)], lj: JOINS[joinOf(style)], ml: 4 };
+  const ex = (k) => anim?.exact(k) ?? null, cx = ex('stroke');
+  const out = { ty: 'st', nm: 'Stroke', c: cx ?? (has('stroke') ? bakedProp(at.map((s) => colourOf(s.stroke))) : still([r, g, b, 1])),
+    o: (has('stroke') && !cx) || has('strokeOpacity') ? bakedProp(at.map((s, i) => [100 * anim.alpha(i) * (rgba(s.stroke)?.[3] ?? 0) * strokeAlpha(s)])) : opacity((cx ? 1 : a) * strokeAlpha(style)),
+    w: ex('width') ?? (has('width') ? bakedProp(at.map((s) => [s.width])) : still(style.width)), lc: CAPS[capOf(style)], lj: JOINS[joinOf(style)], ml: 4 };
   const dash = dashOf(style);
   if (dash) {
     out.d = dash.map((v, i) => (i % 2 ? { n: 'g', nm: 'gap', v: still(v) } : { n: 'd', nm: 'dash', v: still(v) }));
-    out.d.push({ n: 'o', nm: 'offset', v: has('dashOffset') ? bakedProp(at.map((s) => [dashOffsetOf(s)])) : still(dashOffsetOf(style)) });
+    out.d.push({ n: 'o', nm: 'offset', v: ex('dashOffset') ?? (has('dashOffset') ? bakedProp(at.map((s) => [dashOffsetOf(s)])) : still(dashOffsetOf(style))) });
   }
   return out;
 }
@@ -297,11 +304,40 @@ export function exportLottie(doc, { onProgress = null } = {}) {
     const first = nodePaint(doc, node.id, 0);
     if (!first) return null;
     const per = Array.from({ length: P.frames + 1 }, (_, i) => nodePaint(doc, node.id, i / fps));
-    notes.push(`${node.name}: animated paint (${paintWords(first)}) baked to ${P.frames + 1} keyframes, one per frame${'fill' in first || 'stroke' in first ? ' (colours mixed in OKLab, or by the track\'s own sRGB, at every frame; Lottie mixes in sRGB between frames)' : ''}`);
+    const trackOf = (ch) => doc.animation.tracks.find((t) => t.node === node.id && t.channel === ch && t.keys.length) ?? null;
+    const laid = (t) => (t.keys.length > 1 ? cover(t, 0, duration, { holdEnds: false, maxPieces: 4 * (P.frames + 1) }) : null);
+    // Exact where Lottie's own interpolation is ours: an sRGB colour track of opaque keys (c
+    // between keyframes is the linear mix of the gamma-encoded components with the piece's
+    // easing: the track's pieces cut where its value crosses a key's place, as shape keys are),
+    // a width or dash offset track that never goes below 0 / any (their pieces as keyframes).
+    const exactColour = (field) => {
+      const t = trackOf(field === 'fill' ? 'fill.color' : 'stroke.color');
+      if (!t || t.interpolation !== 'srgb' || t.keys.some((k) => k.color.length !== 7)) return null;
+      if (t.keys.length === 1) return still(colourOf(t.keys[0].color));
+      const r = laid(t);
+      if (!r) return null;
+      const S = t.keys.length, cs = t.keys.map((k) => colourOf(k.color));
+      const at = (v) => { const j = v <= 0 ? 0 : v >= S - 1 ? S - 2 : Math.floor(v), w = v - j; return [0, 1, 2].map((i) => Math.min(1, Math.max(0, (1 - w) * cs[j][i] + w * cs[j + 1][i]))).concat(1); };
+      return { a: 1, k: keyframes([shapePieces(r.pieces, S)], fps, (v) => at(v)).map((kf) => ({ ...kf, s: kf.s[0] })) };
+    };
+    const exactNumber = (field) => {
+      const t = trackOf(field === 'width' ? 'stroke.width' : 'dash.offset');
+      if (!t) return null;
+      if (t.keys.length === 1) return still(t.keys[0].value);
+      const r = laid(t);
+      if (!r) return null;
+      const pieces = normalisable(r.pieces);
+      if (field === 'width' && pieces.some((q) => Math.min(q.v0, q.v1, q.y1, q.y2) < 0)) return null; // an overshoot below 0 we clamp
+      return { a: 1, k: keyframes([pieces], fps, (v) => v) };
+    };
+    const exact = { fill: exactColour('fill'), stroke: exactColour('stroke'), width: exactNumber('width'), dashOffset: exactNumber('dashOffset') };
+    const baked = Object.keys(first).filter((k) => !exact[k]);
+    if (baked.length) notes.push(`${node.name}: animated paint (${paintWords(Object.fromEntries(baked.map((k) => [k, 1])))}) baked to ${P.frames + 1} keyframes, one per frame${baked.includes('fill') || baked.includes('stroke') ? ' (colours mixed in OKLab at every frame; Lottie mixes in sRGB between frames)' : ''}`);
     const stand = {};
     for (const k of Object.keys(first)) stand[k] = k === 'fill' || k === 'stroke' ? '#000000' : k === 'width' ? 1 : k === 'dashOffset' ? 0 : 1;
     return {
       has: (k) => k in first,
+      exact: (k) => exact[k] ?? null,
       styles: (style) => per.map((p) => ({ ...style, ...p })),
       alpha: (i) => P.pose(i)[node.id]?.alpha ?? 1,
       structure: (curves) => paintedCurves(curves, stand),
