@@ -226,6 +226,7 @@ export function buildNodeProps({ editor, animator, inspector = false }) {
     const hex = typeof v === 'string' && v.startsWith('#') ? v.slice(0, 7) : '#000000';
     if (document.activeElement !== f.input && f.input.value !== hex) f.input.value = hex;
     f.input.disabled = v === null;
+    f.input.classList.toggle('off', v === 'none' || v === null);
     const track = animator.trackFor(n.id, f.key);
     const animated = !!track && track.keys.length > 0, on = keyAtPlayhead(track) >= 0;
     f.cell.classList.toggle('animated', animated);
