@@ -8,7 +8,7 @@
 //   npm run mutate -- --mutate src/anim/pose.js one module (or a comma list; --files is the same)
 //   npm run mutate -- --folder anim --incremental   reuse the last run's results where nothing changed
 //   options: --concurrency N (default 1), --tests a.test.js,b.test.js (instead of the reaching ones),
-//            --reach (every test of the layer that reaches the module, not only those importing it),
+//            --reach (every test of the layer that reaches the module, not only its own tests),
 //            --dry (print the plan and stop), --no-nice (run at normal priority; default nice 19).
 // `npm run mutate` alone runs the three folders one after the other.
 //
@@ -75,19 +75,23 @@ function reach(file, memo) {
 }
 
 /**
- * The unit test files of a module's layer that import it: directly (the tests written about it),
- * or, with `transitive` or when none does, through other modules too. Direct importers keep a
- * mutant's run short (clock.js: 1 s instead of the 8 s of every export test that reaches it); the
- * transitive set kills more and costs more (`--reach`).
+ * The unit test files a module's mutants run: its own tests (tests/unit/<layer>/<name>.test.js and
+ * <name>-*.test.js, as the test tree mirrors src/), else the tests of its layer that import it,
+ * else those that reach it through other modules. With `reach`, every test of the layer that
+ * reaches it: more mutants killed, at several times the cost (clock.js: 8 s a mutant instead of 1).
  */
-export function testsFor(module, transitive = false) {
+export function testsFor(module, reach_ = false) {
   const memo = new Map(), dir = `tests/unit/${module.split('/')[1]}`;
   if (!existsSync(join(root, dir))) return [];
   const files = jsFiles(dir).filter((t) => t.endsWith('.test.js'));
+  const reaches = files.filter((t) => reach(t, memo).has(module));
+  if (reach_) return reaches;
+  const name = posix.basename(module, '.js');
+  const own = files.filter((t) => posix.dirname(t) === dir && (posix.basename(t) === `${name}.test.js` || posix.basename(t).startsWith(`${name}-`)));
   const direct = (t) => importsOf(readFileSync(join(root, t), 'utf8'))
     .some((spec) => spec.startsWith('.') && posix.normalize(posix.join(posix.dirname(t), spec)) === module);
-  const picked = transitive ? [] : files.filter(direct);
-  return picked.length ? picked : files.filter((t) => reach(t, memo).has(module));
+  const importers = reaches.filter(direct);
+  return own.length ? own : importers.length ? importers : reaches;
 }
 
 function parse(argv) {

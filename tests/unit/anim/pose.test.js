@@ -87,6 +87,31 @@ describe('pose: world matrices of a hierarchy', () => {
     assert.equal(poseAt(faded, 1).a.opacity, 1);
     assert.equal(poseAt(faded, 0).a.alpha, 0.5);
   });
+  test('a Bezier opacity track that dips below 0 shows the node fully transparent there, never negative', () => {
+    // Handles pulled down to -3 overshoot: the track's own value at 0.5 s is -2 (y of the Bezier
+    // (1, -3, -3, 1) at s = 1/2, where x is symmetric); the pose clamps it to 0, its child too.
+    const dip = { id: 't1', node: 'a', channel: 'opacity', type: 'bezier', extrapolate: 'hold', keys: [
+      { time: 0, value: 1, in: [0, 1], out: [0.5, -3], continuity: 'C0' },
+      { time: 1, value: 1, in: [0.5, -3], out: [1, 1], continuity: 'C0' }] };
+    const doc = docOf([node('a'), node('b', { parent: 'a', opacity: 0.5 })], [dip]);
+    approx(channelValue(doc, 'a', 'opacity', 0.5), -2, 1e-12);
+    const pose = poseAt(doc, 0.5);
+    assert.equal(pose.a.opacity, 0);
+    assert.equal(pose.a.alpha, 0);
+    assert.equal(pose.b.alpha, 0);
+  });
+  test('an edit that adds a node before an animated one keeps the animation on its node', () => {
+    // Adding a node makes a new nodes array and shares the tracks array (as the commands do): the
+    // tracks bound to node indexes for the old array must not be reused for the new one.
+    const before = docOf([node('a')], [linear('t1', 'a', 'translate.x', [[0, 0], [1, 100]])]);
+    approx(poseAt(before, 0.5).a.translate[0], 50, 1e-12);
+    const after = { ...before, scene: { ...before.scene, nodes: [node('b'), ...before.scene.nodes] } };
+    assert.equal(after.animation.tracks, before.animation.tracks);
+    const pose = poseAt(after, 0.5);
+    approx(pose.a.translate[0], 50, 1e-12);
+    assert.equal(pose.b.translate[0], 0);
+    approx(worldMatrix(after, 'a', 0.5), T(50, 0), 1e-12);
+  });
   test('a missing parent and a parent cycle make roots, and do not hang', () => {
     const doc = docOf([
       node('a', { parent: 'b', translate: [1, 0] }), node('b', { parent: 'a', translate: [0, 1] }),
@@ -220,6 +245,10 @@ describe('pose: path tracks', () => {
     approx(pathPoint(bend, 1).angle, 90, 1e-12, 'arrives along +y, from (100, 0)');
     const hook = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [30, 40], continuity: 'C0' }, { p: [100, 0], in: [100, 0], out: [100, 0], continuity: 'C0' }], { id: 'hook' });
     approx(pathPoint(hook, 1).angle, (Math.atan2(-40, 70) * 180) / Math.PI, 1e-12, 'arrives along (100, 0) - (30, 40)');
+    // Both handles on the first key: the tangent and the second derivative vanish there, and the
+    // segment leaves along its third derivative, straight towards the end key (100, 50).
+    const dart = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [0, 0], continuity: 'C0' }, { p: [100, 50], in: [0, 0], out: [100, 50], continuity: 'C0' }], { id: 'dart' });
+    approx(pathPoint(dart, 0).angle, (Math.atan2(50, 100) * 180) / Math.PI, 1e-12, 'leaves towards (100, 50)');
   });
   test('fractions outside [0, 1] clamp on an open curve and wrap on a closed one', () => {
     const over = (curve) => pathDoc(curve, { type: 'linear', keys: [{ time: 0, value: 1.25, continuity: 'C0' }, { time: 1, value: -0.25, continuity: 'C0' }] });
@@ -252,6 +281,14 @@ describe('pose: motion paths', () => {
     const pose = poseAt(doc, 0.6);
     approx(path[3], apply(pose.n.matrix, [2, 0]), 1e-12);
     assert.deepEqual(motionPath(doc, 'nobody'), []);
+  });
+  test('a last frame that ends past the middle of a frame gets its dot: the trail reaches the end', () => {
+    // 0.25 s at 10 fps is 2.5 frames: dots at 0, 0.1, 0.2 and 0.3 (round(2.5) = 3), the last one
+    // the end's position (the track holds past its last key), not a trail stopping at 0.2.
+    const doc = docOf([node('n')], [linear('a', 'n', 'translate.x', [[0, 0], [0.25, 25]])], [], { duration: 0.25, fps: 10 });
+    const path = motionPath(doc, 'n');
+    assert.equal(path.length, 4);
+    approx(path[3], [25, 0], 1e-12);
   });
 });
 
