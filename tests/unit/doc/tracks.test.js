@@ -407,3 +407,70 @@ describe('every track command: frozen input unchanged, output valid, untouched t
     });
   }
 });
+
+describe('track commands at their edges', () => {
+  const source = () => withT1([{ time: 1, value: 0, out: [1.5, 2] }, { time: 2, value: 10, in: [1.5, 10] }, { time: 3, value: 5 }]);
+
+  test('a key pasted within 1e-9 s of another, on either side, replaces it', () => {
+    const d = source();
+    const clip = copyKeys(d, [{ trackId: 't1', index: 0 }]);
+    for (const at of [2 + 5e-10, 2 - 5e-10]) {
+      const out = run((x) => pasteKeys(x, clip, at), d);
+      assert.deepEqual(times(out), [1, at, 3], `pasted at 2 ${at > 2 ? '+' : '-'} 0.5 ns`);
+      assert.equal(keysOf(out)[1].value, 0);
+    }
+  });
+
+  test('Bezier keys pasted into a Hermite track keep the slopes of both their handles', () => {
+    const d = withT1([
+      { time: 1, value: 0, in: [1, 0], out: [1.5, 0], continuity: 'C0' },
+      { time: 2, value: 10, in: [1.75, 9], out: [2.5, 11], continuity: 'C0' },
+      { time: 3, value: 5, in: [2.5, 5], out: [3, 5], continuity: 'C0' },
+    ]);
+    const clip = copyKeys(d, [{ trackId: 't1', index: 1 }]);
+    const hermite = run((x) => setTrackType(x, 't1', 'hermite'), d);
+    const pasted = keysOf(run((x) => pasteKeys(x, clip, 5), hermite)).find((k) => k.time === 5);
+    assert.equal(pasted.in, 4, 'in: (10 - 9) / (2 - 1.75)');
+    assert.equal(pasted.out, 2, 'out: (11 - 10) / (2.5 - 2)');
+  });
+
+  test('a pasted key that makes a track makes one that holds its ends, as setKey does', () => {
+    const d = source();
+    const out = run((x) => pasteKeys(x, copyKeys(x, [{ trackId: 't1', index: 0 }, { trackId: 't1', index: 1 }]), 0, { node: 'b' }), d);
+    assert.equal(trackOf(out, 'b', 'rotate').extrapolate, 'hold');
+  });
+
+  test('keys of two nodes pasted onto one node at one time make one key there: the later entry\'s', () => {
+    const d = run((x) => setKey(x, 'b', 'rotate', 1, 7), source());
+    const clip = copyKeys(d, [{ trackId: 't1', index: 0 }, { trackId: trackOf(d, 'b', 'rotate').id, index: 0 }]);
+    assert.deepEqual(clip.keys.map((e) => [e.node, e.dt]), [['a', 0], ['b', 0]]);
+    const keys = trackOf(run((x) => pasteKeys(x, clip, 5, { node: 'c' }), d), 'c', 'rotate').keys;
+    assert.deepEqual(keys.map((k) => [k.time, k.value]), [[5, 7]]);
+  });
+
+  test('following another curve keeps the path track\'s extrapolation: a looping path still loops', () => {
+    const looped = run((x) => setTrackProps(x, 't2', { extrapolate: 'loop' }));
+    const out = run((x) => addPathTrack(x, 'b', 'c5'), looped);
+    const t = trackOf(out, 'b', 'path');
+    assert.deepEqual([t.id, t.curve, t.extrapolate], ['t2', 'c5', 'loop']);
+  });
+
+  test('a key reference past a track\'s last key is ignored, as other stale references are', () => {
+    const d = source();
+    const stale = [{ trackId: 't1', index: 3 }];
+    assert.equal(shiftKeys(d, stale, 1), d);
+    assert.equal(removeKeys(d, stale), d);
+    assert.deepEqual(copyKeys(d, stale), { keys: [] });
+  });
+
+  test('a Bezier key set near the magnitude limit has its handles brought within it along themselves', () => {
+    const d = withT1([
+      { time: 0, value: 0, in: [0, 0], out: [0.5, 4e8], continuity: 'C0' },
+      { time: 1, value: 0, in: [0.5, 0], out: [1, 0], continuity: 'C0' },
+    ]);
+    const k = keysOf(run((x) => setKey(x, 'a', 'rotate', 0, 8e8), d))[0];
+    assert.equal(k.value, 8e8);
+    assert.deepEqual(k.out, [0.25, 1e9], 'the handle (0.5, 1.2e9) shortened to the limit');
+    assert.equal(slope([k.time, k.value], k.out), 8e8, 'its slope kept');
+  });
+});
