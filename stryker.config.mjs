@@ -15,11 +15,12 @@ export default {
   jsonReporter: { fileName: `${report}.json` },
   htmlReporter: { fileName: `${report}.html` },
   clearTextReporter: { allowColor: false, logTests: false, reportMutants: false },
-  // The sandbox needs the sources and the unit tests only (node_modules is linked, not copied).
-  ignorePatterns: ['/tests/e2e', '/bench', '/dist', '/docs', '/reports', '/test-results', '/.stryker-tmp', '/tmp'],
+  // The sandbox needs the sources, the unit tests and what they read (docs/schema.json, fixtures);
+  // node_modules is linked, not copied.
+  ignorePatterns: ['/tests/e2e', '/reports', '/test-results', '/.stryker-tmp', '/tmp'],
   tempDirName: '.stryker-tmp',
   // A loaded machine: a mutant that makes a test loop forever is cut off, not waited for.
-  timeoutMS: 20000,
+  timeoutMS: 10000,
   timeoutFactor: 2,
   disableTypeChecks: false,
   thresholds: { high: 90, low: 85, break: null },

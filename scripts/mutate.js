@@ -9,6 +9,7 @@
 //   npm run mutate -- --folder anim --incremental   reuse the last run's results where nothing changed
 //   options: --concurrency N (default 1), --tests a.test.js,b.test.js (instead of the reaching ones),
 //            --reach (every test of the layer that reaches the module, not only its own tests),
+//            --count (make the mutants and run the tests once, no mutant: how big a run would be),
 //            --dry (print the plan and stop), --no-nice (run at normal priority; default nice 19).
 // `npm run mutate` alone runs the three folders one after the other.
 //
@@ -81,13 +82,18 @@ function reach(file, memo) {
  * reaches it: more mutants killed, at several times the cost (clock.js: 8 s a mutant instead of 1).
  */
 export function testsFor(module, reach_ = false) {
-  const memo = new Map(), dir = `tests/unit/${module.split('/')[1]}`;
-  if (!existsSync(join(root, dir))) return [];
-  const files = jsFiles(dir).filter((t) => t.endsWith('.test.js'));
-  const reaches = files.filter((t) => reach(t, memo).has(module));
+  const memo = new Map(), layer = `tests/unit/${module.split('/')[1]}`;
+  const all = jsFiles('tests/unit').filter((t) => t.endsWith('.test.js'));
+  const inLayer = all.filter((t) => t.startsWith(`${layer}/`));
+  // A module no test of its layer reaches (a splines module only the editor uses) is tested
+  // from wherever its importers' tests are.
+  let reaches = inLayer.filter((t) => reach(t, memo).has(module));
+  const dir = reaches.length ? layer : 'tests/unit';
+  const files = reaches.length ? inLayer : all;
+  if (!reaches.length) reaches = all.filter((t) => reach(t, memo).has(module));
   if (reach_) return reaches;
   const name = posix.basename(module, '.js');
-  const own = files.filter((t) => posix.dirname(t) === dir && (posix.basename(t) === `${name}.test.js` || posix.basename(t).startsWith(`${name}-`)));
+  const own = files.filter((t) => posix.dirname(t) === dir && dir === layer && (posix.basename(t) === `${name}.test.js` || posix.basename(t).startsWith(`${name}-`)));
   const direct = (t) => importsOf(readFileSync(join(root, t), 'utf8'))
     .some((spec) => spec.startsWith('.') && posix.normalize(posix.join(posix.dirname(t), spec)) === module);
   const importers = reaches.filter(direct);
@@ -106,6 +112,7 @@ function parse(argv) {
     else if (flag === '--concurrency') o.concurrency = Number(value());
     else if (flag === '--dry') o.dry = true;
     else if (flag === '--reach') o.reach = true;
+    else if (flag === '--count') o.count = true;
     else if (flag === '--no-nice') o.nice = false;
     else throw new Error(`unknown option ${a} (see the header of scripts/mutate.js)`);
   }
@@ -133,6 +140,7 @@ function run(o) {
   for (const [m, t] of Object.entries(byModule)) console.log(`  ${m}: ${t.map((f) => f.replace(/^tests\/unit\//, '')).join(' ')}`);
   if (o.dry) return Promise.resolve(0);
   const args = ['stryker', 'run', 'stryker.config.mjs', '--concurrency', String(o.concurrency)];
+  if (o.count) args.push('--dryRunOnly'); // instrument and run the tests once: the log says how many mutants
   if (o.incremental) {
     const incrementalFile = join(dir, `${scope}.incremental.json`);
     const hash = createHash('sha256');

@@ -47,6 +47,13 @@ describe('player: advance', () => {
     assert.deepEqual(advance(1.5, 1, { ...o, loop: false }), { position: 2, wraps: 0, ended: true });
     assert.deepEqual(advance(1.5, 0.49, { ...o, loop: false }).ended, false);
   });
+  test('an animation of no duration stays at 0: it has ended unless looping, and never wraps', () => {
+    // Without the guard a loop would divide by the duration: wraps Infinity, position NaN.
+    for (const duration of [0, -1, NaN]) {
+      assert.deepEqual(advance(0, 1, { ...o, duration, loop: true }), { position: 0, wraps: 0, ended: false }, `${duration}, looping`);
+      assert.deepEqual(advance(0, 1, { ...o, duration, loop: false }), { position: 0, wraps: 0, ended: true }, `${duration}, once`);
+    }
+  });
 });
 
 /**
