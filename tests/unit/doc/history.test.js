@@ -135,6 +135,71 @@ describe('history: what an entry costs', () => {
   });
 });
 
+describe('history: bounds and labels at their edges', () => {
+  // Stand-in documents of given key arrays (curves' keys): what two documents share is an array.
+  const doc = (name, ...arrays) => ({ name, curves: arrays.map((keys) => ({ keys })) });
+  const keys = (n) => new Array(n);
+  const undoAll = (h) => { const seen = []; while (canUndo(h)) { h = undo(h); seen.push(h.present.name); } return seen; };
+
+  test('a history made with its own bounds keeps them through pushes, undos and redos', () => {
+    let h = createHistory(fake('d0'), { maxEntries: 3 });
+    for (let i = 1; i <= 5; i++) h = push(h, fake(`d${i}`));
+    assert.deepEqual(h.past.map((d) => d.name), ['d2', 'd3', 'd4']);
+    h = redo(undo(h));
+    h = push(h, fake('d6'));
+    assert.deepEqual(h.past.map((d) => d.name), ['d3', 'd4', 'd5']);
+  });
+
+  test('an edit pushed without a label is called "edit"; a new edit leaves nothing to redo', () => {
+    const [a, b, c] = ['a', 'b', 'c'].map((n) => fake(n));
+    const h = push(undo(push(createHistory(a), b, 'to b')), c);
+    assert.equal(undoLabel(h), 'edit');
+    assert.equal(redoLabel(h), null);
+  });
+
+  test('undo walks the labels back one at a time; redo keeps what it passed undoable', () => {
+    const [a, b, c, d] = ['a', 'b', 'c', 'd'].map((n) => fake(n));
+    let h = push(push(push(createHistory(a), b, 'one'), c, 'two'), d, 'three');
+    h = undo(h);
+    assert.deepEqual([undoLabel(h), redoLabel(h)], ['two', 'three']);
+    h = redo(undo(h));
+    assert.equal(h.present, c);
+    assert.deepEqual(undoAll(h), ['b', 'a'], 'the redone steps undo again');
+  });
+
+  test('a history exactly at its key budget keeps every entry', () => {
+    // Three documents of 5 keys, nothing shared: 15 keys in all, the budget.
+    let h = createHistory(doc('d1', keys(5)), { maxKeys: 15 });
+    h = push(push(h, doc('d2', keys(5))), doc('d3', keys(5)));
+    assert.deepEqual(h.past.map((d) => d.name), ['d1', 'd2']);
+  });
+
+  test('an entry costs what its next entry does not share, not what the present does not', () => {
+    // a and b share their 10 keys; c has 10 others. Held: c 10 + b 10 + a 0 = 20 of 25.
+    const shared = keys(10);
+    let h = createHistory(doc('a', shared), { maxKeys: 25 });
+    h = push(push(h, doc('b', shared)), doc('c', keys(10)));
+    assert.deepEqual(undoAll(h), ['b', 'a']);
+  });
+
+  test('after undo and a different edit, an entry costs what the new next entry does not share', () => {
+    // a's 10 keys: not shared by b (a cost of 10), then shared by c and d (a cost of 0).
+    const mine = keys(10);
+    let h = createHistory(doc('a', mine), { maxKeys: 18 });
+    h = push(h, doc('b', keys(10)));
+    h = push(undo(h), doc('c', mine));
+    h = push(h, doc('d', mine));
+    assert.deepEqual(undoAll(h), ['c', 'a'], 'd 10 + c 0 + a 0 fits in 18');
+  });
+
+  test('documents missing parts count what they have: no curves, no animation, a shape key without its shape', () => {
+    const tracksOnly = { animation: { tracks: [{ channel: 'x', keys: keys(2) }, { channel: 'shape', keys: [{}] }] } };
+    assert.equal(keyCount(tracksOnly), 3);
+    assert.equal(trackKeyCount(tracksOnly), 3);
+    assert.equal(keyCount({ curves: [{ keys: keys(4) }] }), 4);
+  });
+});
+
 describe('history: in the editor', () => {
   const docOf = (...curves) => ({ format: 'spline-studio', version: 1, curves });
   const setup = () => {
