@@ -39,6 +39,12 @@ describe('clampHandles', () => {
     const h = clampHandle(k, k.out, 1, 0.5);
     assert.ok(h.every(Number.isFinite), `finite: ${h}`);
     assert.deepEqual(h, [0.5, 3]);
+    // The same drag with the handle's value far past the limit: brought to the limit in value,
+    // it still lands on the bound in time (along itself it would be at 0.95, outside [1, 0.5]).
+    const steep = key(1, 3, [1, 3], [1.2, 4e9]);
+    const [t, v] = clampHandle(steep, steep.out, 1, 0.5);
+    assert.equal(t, 0.5);
+    assert.equal(Math.abs(v), 1e9);
   });
 
   test('the document commands and the graph editor clamp alike', () => {
