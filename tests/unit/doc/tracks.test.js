@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { restore } from '../../../src/doc/restore.js';
 import {
   setKey, removeKeys, shiftKeys, setTrackType, setEasing, setTrackProps, removeTrack, copyKeys, pasteKeys,
-  addPathTrack, reversePath, setAnimationProps, setSceneProps, trackById, trackOf, newTrackId, EASINGS,
+  addPathTrack, reversePath, setAnimationProps, setSceneProps, trackById, trackOf, newTrackId, EASINGS, EASING_PRESETS,
 } from '../../../src/doc/tracks.js';
 import { fixture, run } from './scene-fixture.js';
 import { approx, deepFreeze } from '../helpers.js';
@@ -472,5 +472,147 @@ describe('track commands at their edges', () => {
     assert.equal(k.value, 8e8);
     assert.deepEqual(k.out, [0.25, 1e9], 'the handle (0.5, 1.2e9) shortened to the limit');
     assert.equal(slope([k.time, k.value], k.out), 8e8, 'its slope kept');
+  });
+});
+
+describe('track commands: every refusal says why, and the bounds are inclusive', () => {
+  const d = () => fixture();
+  const catmull = () => run((x) => setTrackType(x, 't1', 'catmull-rom'));
+
+  test('refused times, values, channels, types and properties name what was wrong', () => {
+    const x = d();
+    assert.throws(() => setKey(x, 'a', 'rotate', NaN, 0), /^RangeError: time: expected seconds from -3600 to 3600, got NaN$/);
+    assert.throws(() => setKey(x, 'a', 'rotate', '1', 0), /time: expected seconds/);
+    assert.throws(() => setKey(x, 'a', 'rotate', 0, NaN), /value: expected a finite number/);
+    assert.throws(() => setKey(x, 'a', 'shape', 0, 0), /make it with setShapeKey/);
+    assert.throws(() => setKey(x, 'a', 'skew', 0, 0), /expected translate\.x, translate\.y, rotate, scale\.x, scale\.y, opacity, path/);
+    assert.throws(() => setKey(x, 'a', 'scale.x', 0, 1, { type: 'nurbs' }), /unknown track type "nurbs"/);
+    assert.throws(() => setTrackType(x, 't1', 'nurbs'), /unknown track type "nurbs" \(expected hermite, bezier, catmull-rom, bspline, linear, step\)/);
+    assert.throws(() => shiftKeys(x, [{ trackId: 't1', index: 0 }], NaN), /dt: expected a finite number/);
+    assert.throws(() => setEasing(x, 't1', [0], 'bounce'), /expected linear, ease-in, ease-out, ease-in-out/);
+    assert.throws(() => setTrackProps(x, 't1', { extrapolate: 'bounce' }), /extrapolate: expected hold, loop, pingpong/);
+    assert.throws(() => setTrackProps(x, 't1', { speed: 2 }), /unknown track property "speed" \(expected extrapolate, orient, timing, parameterization\)/);
+    assert.throws(() => setTrackProps(x, 't1', { timing: 'uniform' }), /timing is a setting of Catmull-Rom and B-spline tracks; this track is bezier/);
+    assert.throws(() => setTrackProps(x, 't1', { parameterization: 'chordal' }), /parameterization is a setting of Catmull-Rom tracks; this track is bezier/);
+    assert.throws(() => setTrackProps(catmull(), 't1', { timing: 'fast' }), /timing: expected time, uniform/);
+    assert.throws(() => setTrackProps(catmull(), 't1', { parameterization: 'x' }), /parameterization: expected uniform, centripetal, chordal/);
+    assert.throws(() => addPathTrack(x, 'a', 'c4', { offset: [NaN, 0] }), /offset: expected a finite number/);
+    assert.throws(() => setAnimationProps(x, { duration: 0 }), /duration: expected seconds above 0 and at most 3600/);
+    assert.throws(() => setAnimationProps(x, { duration: '2' }), /duration: expected/);
+    assert.throws(() => setAnimationProps(x, { fps: 241 }), /fps: expected an integer from 1 to 240/);
+    assert.throws(() => setAnimationProps(x, { speed: 1 }), /unknown animation property "speed" \(expected duration, fps, loop\)/);
+  });
+
+  test('refused clipboards name what was wrong', () => {
+    const x = d();
+    const entry = (more, key) => ({ node: 'a', channel: 'rotate', type: 'linear', dt: 0, key: { time: 0, value: 1, ...key }, ...more });
+    assert.throws(() => pasteKeys(x, null, 0), /not a clipboard of keys \(expected \{ keys: \[\.\.\.\] \}\)/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({ node: 'zz' })] }, 0), /unknown node "zz"/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({}, { value: NaN })] }, 0), /value of a pasted key: expected/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({ dt: NaN })] }, 0), /dt: expected/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({ dt: 3000 })] }, 3000), /time of a pasted key: expected seconds/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({ type: 'bezier' }, { in: null })] }, 0), /handle: expected/);
+    assert.throws(() => pasteKeys(x, { keys: [entry({ type: 'bezier' }, { in: [0, 0], out: null })] }, 0), /handle: expected/);
+  });
+
+  test('the limits themselves are allowed: time ±3600, duration 3600, fps 1 and 240', () => {
+    const x = d();
+    assert.deepEqual(times(run((y) => setKey(y, 'a', 'rotate', 3600, 5), x)), [0, 1, 3600]);
+    assert.deepEqual(times(run((y) => shiftKeys(y, [{ trackId: 't1', index: 0 }], -5000), x)), [-3600, 1], 'a shift stops at -3600');
+    assert.deepEqual(times(run((y) => shiftKeys(y, [{ trackId: 't1', index: 1 }], 5000), x)), [0, 3600], 'and at 3600');
+    assert.equal(run((y) => setAnimationProps(y, { duration: 3600 }), x).animation.duration, 3600);
+    assert.equal(run((y) => setAnimationProps(y, { fps: 1 }), x).animation.fps, 1);
+    assert.equal(run((y) => setAnimationProps(y, { fps: 240 }), x).animation.fps, 240);
+    const same = run((y) => setAnimationProps(y, { duration: undefined, fps: undefined }), x);
+    assert.deepEqual(same.animation, x.animation, 'undefined properties are left alone');
+    assert.deepEqual(setTrackProps(x, 't1', { extrapolate: undefined }).animation.tracks[0], x.animation.tracks[0]);
+    assert.equal(Object.is(keysOf(run((y) => setKey(y, 'a', 'rotate', -0, 3), x))[0].time, 0), true, 'time -0 is 0');
+  });
+
+  test('commands on a track that is not there change nothing', () => {
+    const x = d();
+    assert.equal(setEasing(x, 'nope', [0], 'ease-in'), x);
+    assert.equal(setTrackProps(x, 'nope', { extrapolate: 'loop' }), x);
+    assert.equal(setTrackType(x, 'nope', 'linear'), x);
+  });
+
+  test('timing and parameterization: set on the tracks that have them, the default removes the field, a type change drops what the new type lacks', () => {
+    const c = catmull();
+    const uniform = run((x) => setTrackProps(x, 't1', { timing: 'uniform', parameterization: 'centripetal' }), c);
+    assert.deepEqual([trackById(uniform, 't1').timing, trackById(uniform, 't1').parameterization], ['uniform', 'centripetal']);
+    const back = trackById(run((x) => setTrackProps(x, 't1', { timing: 'time', parameterization: 'uniform' }), uniform), 't1');
+    assert.deepEqual(['timing' in back, 'parameterization' in back], [false, false]);
+    const bs = trackById(run((x) => setTrackType(x, 't1', 'bspline'), uniform), 't1');
+    assert.deepEqual([bs.timing, 'parameterization' in bs], ['uniform', false]);
+    const bz = trackById(run((x) => setTrackType(x, 't1', 'bezier'), uniform), 't1');
+    assert.deepEqual(['timing' in bz, 'parameterization' in bz], [false, false]);
+    const cr = trackById(run((x) => setTrackType(x, 't1', 'catmull-rom'), run((x) => setTrackType(x, 't1', 'bspline'), uniform)), 't1');
+    assert.equal(cr.timing, 'uniform', 'B-spline to Catmull-Rom keeps the timing');
+  });
+
+  test('the easing menu\'s labels', () => {
+    assert.deepEqual(EASING_PRESETS.map((e) => [e.id, e.label]), [['linear', 'Linear'], ['ease-in', 'Ease in'], ['ease-out', 'Ease out'], ['ease-in-out', 'Ease in-out']]);
+  });
+
+  test('setEasing skips indices that start no segment; the ends never become corners', () => {
+    const x = withT1([{ time: 0, value: 0 }, { time: 1, value: 10 }, { time: 2, value: 0 }]);
+    assert.equal(setEasing(x, 't1', [-1, 0.5, 2, 7], 'ease-in'), x);
+    const out = keysOf(run((y) => setEasing(y, 't1', [0, 1], 'ease-in'), x));
+    assert.equal(out[0].continuity, 'C1', 'the first key');
+    assert.equal(out[2].continuity, 'C1', 'the last key');
+    assert.equal(out[1].continuity, 'C0', 'ease-in arrives from its first handle (its own lies on the key) and leaves flat: a corner');
+  });
+
+  test('a new Hermite track from setKey has flat slopes', () => {
+    const k = keysOf(run((x) => setKey(x, 'a', 'scale.x', 0, 2, { type: 'hermite' })), trackOf(run((x) => setKey(x, 'a', 'scale.x', 0, 2, { type: 'hermite' })), 'a', 'scale.x').id);
+    assert.deepEqual(k, [{ time: 0, value: 2, in: 0, out: 0, continuity: 'C1' }]);
+  });
+
+  test('pasted keys take each track\'s kind: linear into Bezier gets flat handles, into Hermite flat slopes; Hermite into Hermite keeps its slopes; a continuity the type has is kept', () => {
+    const x = d();
+    const lin = { keys: [{ node: 'a', channel: 'rotate', type: 'linear', dt: 0, key: { time: 0, value: 4, continuity: 'C0' } }] };
+    const onBezier = keysOf(run((y) => pasteKeys(y, lin, 0.5), x)).find((k) => k.time === 0.5);
+    assert.deepEqual(onBezier, { time: 0.5, value: 4, in: [0.5 - 0.5 / 3, 4], out: [0.5 + 0.5 / 3, 4], continuity: 'C0' });
+    const h = run((y) => setTrackType(y, 't1', 'hermite'), x);
+    assert.deepEqual(keysOf(run((y) => pasteKeys(y, lin, 0.5), h)).find((k) => k.time === 0.5), { time: 0.5, value: 4, in: 0, out: 0, continuity: 'C0' });
+    const her = { keys: [{ node: 'a', channel: 'rotate', type: 'hermite', dt: 0, key: { time: 0, value: 4, in: 3, out: -2, continuity: 'G1' } }] };
+    assert.deepEqual(keysOf(run((y) => pasteKeys(y, her, 0.5), h)).find((k) => k.time === 0.5), { time: 0.5, value: 4, in: 3, out: -2, continuity: 'G1' });
+    const odd = { keys: [{ ...lin.keys[0], key: { ...lin.keys[0].key, continuity: 'C2' } }] };
+    assert.equal(keysOf(run((y) => pasteKeys(y, odd, 0.5), h)).find((k) => k.time === 0.5).continuity, 'C1', 'C2 is not a Hermite continuity: the default');
+  });
+
+  test('a hand-made clipboard out of time order pastes in time order; new tracks take the first free ids', () => {
+    const x = d();
+    const e = (channel, dt, value) => ({ node: 'b', channel, type: 'linear', dt, key: { time: dt, value, continuity: 'C0' } });
+    const out = run((y) => pasteKeys(y, { keys: [e('rotate', 2, 20), e('rotate', 1, 10), e('scale.x', 0, 1)] }, 0), x);
+    assert.deepEqual(trackOf(out, 'b', 'rotate').keys.map((k) => [k.time, k.value]), [[1, 10], [2, 20]]);
+    assert.deepEqual([trackOf(out, 'b', 'rotate').id, trackOf(out, 'b', 'scale.x').id], ['t5', 't6']);
+    const path = run((y) => pasteKeys(y, copyKeys(y, [{ trackId: 't2', index: 1 }]), 0.5, { node: 'a' }), x);
+    const t = trackOf(path, 'a', 'path');
+    assert.deepEqual([t.orient, t.offset], [false, [0, 0]]);
+    assert.equal(addPathTrack(x, 'a', 'c4').animation.tracks.at(-1).orient, false, 'addPathTrack: no orient unless asked');
+  });
+
+  test('a paste that changes nothing gives the same document back (no undo step)', () => {
+    const x = d();
+    const gone = { keys: [{ node: 'a', channel: 'path', type: 'linear', curve: 'c9', dt: 0, key: { time: 0, value: 0, continuity: 'C0' } }] };
+    assert.equal(pasteKeys(x, gone, 0), x);
+  });
+
+  test('reversing a Hermite path with flat slopes keeps them 0, not -0', () => {
+    const her = structuredClone(fixture());
+    her.animation.tracks[1] = { ...her.animation.tracks[1], type: 'hermite', keys: [{ time: 0, value: 0, in: 0, out: 0 }, { time: 1, value: 1, in: 0, out: 0 }] };
+    const turned = run((x) => reversePath(x, 't2'), deepFreeze(restore(her)));
+    for (const k of keysOf(turned, 't2')) assert.ok(Object.is(k.in, 0) && Object.is(k.out, 0), JSON.stringify(k));
+  });
+
+  test('Bezier to Hermite: a handle of no length takes its slope from the next control point of its segment', () => {
+    const x = withT1([
+      { time: 0, value: 0, in: [0, 0], out: [0.5, 1.5], continuity: 'C0' },
+      { time: 1, value: 2, in: [1, 2], out: [1, 2], continuity: 'C0' },
+      { time: 2, value: 0, in: [1.5, 0], out: [2, 0], continuity: 'C0' },
+    ]);
+    const k = keysOf(run((y) => setTrackType(y, 't1', 'hermite'), x))[1];
+    assert.deepEqual([k.in, k.out], [1, -4], 'in: from (0.5, 1.5); out: towards (1.5, 0)');
   });
 });
