@@ -520,6 +520,7 @@ describe('track commands: every refusal says why, and the bounds are inclusive',
     assert.deepEqual(times(run((y) => setKey(y, 'a', 'rotate', 3600, 5), x)), [0, 1, 3600]);
     assert.deepEqual(times(run((y) => shiftKeys(y, [{ trackId: 't1', index: 0 }], -5000), x)), [-3600, 1], 'a shift stops at -3600');
     assert.deepEqual(times(run((y) => shiftKeys(y, [{ trackId: 't1', index: 1 }], 5000), x)), [0, 3600], 'and at 3600');
+    assert.deepEqual(times(run((y) => shiftKeys(y, [{ trackId: 't1', index: 1 }], -5000), x)), [-3600, 0], 'the key at 1 s stops at -3600 too');
     assert.equal(run((y) => setAnimationProps(y, { duration: 3600 }), x).animation.duration, 3600);
     assert.equal(run((y) => setAnimationProps(y, { fps: 1 }), x).animation.fps, 1);
     assert.equal(run((y) => setAnimationProps(y, { fps: 240 }), x).animation.fps, 240);
