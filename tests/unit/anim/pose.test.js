@@ -2,7 +2,7 @@
 // motion paths, purity, and the channel helpers.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { poseAt, motionPath, worldMatrix, trackFor, channelValue, keyTimes, pathPoint, CHANNELS } from '../../../src/anim/pose.js';
+import { poseAt, motionPath, worldMatrix, trackFor, channelValue, keyTimes, pathPoint, poseTime, CHANNELS } from '../../../src/anim/pose.js';
 import * as anim from '../../../src/anim/index.js';
 import { apply } from '../../../src/anim/matrix.js';
 import { CHANNELS as DOC_CHANNELS } from '../../../src/doc/scene.js';
@@ -344,11 +344,53 @@ describe('samePose', () => {
     for (const change of [
       (p) => { p[id].matrix[4] += 1e-12; }, (p) => { p[id].alpha = 0.5; }, (p) => { p[id].visible = !p[id].visible; },
       (p) => { p[id].translate[1] += 1; }, (p) => { p[id].scale[0] = 2; }, (p) => { p[id].rotate += 1; },
+      (p) => { p[id].opacity = 0.25; }, (p) => { p[id].translate[0] += 1; }, (p) => { p[id].scale[1] = 2; },
       (p) => { delete p[id]; }, (p) => { p.extra = structuredClone(p[id]); }, (p) => { p[id].trim = { start: 0, end: 0.5, offset: 0, mode: "individually" }; },
     ]) {
       const q = structuredClone(pose);
       change(q);
       assert.equal(samePose(pose, q), false, String(change));
+    }
+  });
+});
+
+describe('pose: what callers rely on besides the matrices', () => {
+  test('a pose knows its time; the __proto__ node is an ordinary own, enumerable, writable key', () => {
+    const doc = docOf([node('__proto__', { rotate: 30 }), node('b')]);
+    const pose = poseAt(doc, 0.7);
+    assert.equal(poseTime(pose), 0.7);
+    assert.equal(poseTime(undefined), undefined);
+    assert.deepEqual(Object.keys(pose).sort(), ['__proto__', 'b']);
+    const d = Object.getOwnPropertyDescriptor(pose, '__proto__');
+    assert.deepEqual([d.enumerable, d.writable, d.configurable], [true, true, true]);
+  });
+  test('keyTimes lists a time two tracks share once', () => {
+    const doc = docOf([node('n')], [linear('a', 'n', 'rotate', [[0, 0], [1, 90]]), linear('b', 'n', 'translate.x', [[0, 0], [1, 5], [2, 6]])]);
+    assert.deepEqual(keyTimes(doc, 'n'), [0, 1, 2]);
+  });
+  test('the first track of a channel is the one played; a node without tracks shows its own values', () => {
+    const doc = docOf([node('n'), node('m', { rotate: 12 })], [linear('a', 'n', 'rotate', [[0, 10], [1, 10]]), linear('b', 'n', 'rotate', [[0, 99], [1, 99]])]);
+    assert.equal(poseAt(doc, 0.5).n.rotate, 10);
+    assert.equal(channelValue(doc, 'n', 'rotate', 0.5), 10);
+    assert.equal(trackFor(doc, 'n', 'rotate').id, 'a');
+    assert.equal(channelValue(doc, 'm', 'rotate', 0.5), 12);
+    assert.equal(channelValue(doc, 'nobody', 'rotate', 0.5), null);
+  });
+  test('a path track without orient leaves the node\'s rotation alone', () => {
+    const curve = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [30, 40], continuity: 'C0' }, { p: [100, 0], in: [70, 40], out: [100, 0], continuity: 'C0' }], { id: 'arch' });
+    const doc = docOf([node('n', { rotate: 10 })], [linear('p', 'n', 'path', [[0, 0], [2, 1]], { curve: 'arch', orient: false })], [curve]);
+    assert.equal(poseAt(doc, 0.5).n.rotate, 10);
+  });
+  test('pathPoint of a fraction that is not a number is the start; of a one-key curve, the key, facing +x', () => {
+    const curve = makeCurve('bezier', [{ p: [0, 0], in: [0, 0], out: [30, 40], continuity: 'C0' }, { p: [100, 0], in: [70, 40], out: [100, 0], continuity: 'C0' }]);
+    assert.deepEqual(pathPoint(curve, NaN), pathPoint(curve, 0));
+    const dot = makeCurve('bezier', [{ p: [7, 8], in: [7, 8], out: [7, 8], continuity: 'C0' }]);
+    assert.deepEqual(pathPoint(dot, 0.5), { point: [7, 8], angle: 0 });
+  });
+  test('a document with no scene or no animation poses nothing, and does not throw', () => {
+    for (const doc of [undefined, {}, { scene: {} }, { scene: { nodes: [] }, animation: {} }]) {
+      assert.deepEqual(poseAt(doc, 0), {}, JSON.stringify(doc));
+      assert.equal(worldMatrix(doc, 'n', 0), null);
     }
   });
 });
