@@ -186,7 +186,6 @@ async function withCpu(go) {
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b), n = s.length; return n % 2 ? s[(n - 1) >> 1] : (s[n / 2 - 1] + s[n / 2]) / 2; };
 const pct = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
 const ms = (x) => x.toFixed(1).padStart(6);
-const fpsOf = (r) => (1000 * r.count) / r.total;
 
 async function main() {
   const start = Date.now();

@@ -51,8 +51,6 @@ function baselineSource() {
   try { return execSync('git show 661ad38:src/editor/svgimport.js', { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }); } catch { return null; }
 }
 
-const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
-
 async function main() {
   const { server, url } = await startServer(0);
   const browser = await launchBrowser();

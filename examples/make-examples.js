@@ -338,7 +338,7 @@ function letters() {
   }
   // p: stem and round bowl; the counter is a D, cut by the stem (C0 corners there).
   {
-    const xs = 216, Ro = 85, Ri = Ro - bowl, cx = xs + Ro, cy = xh + Ro;
+    const xs = 216, Ro = 85, Ri = Ro - bowl, cy = xh + Ro;
     const yo = Math.sqrt(Ro * Ro - (Ro - stem) ** 2), yi = Math.sqrt(Ri * Ri - (Ro - stem) ** 2);
     curves.push(glyph(`M${P(xs, xh)} H${f(xs + stem)} V${f(cy - yo)} A${Ro} ${Ro} 0 1 1 ${P(xs + stem, cy + yo)} V${desc} H${xs} Z`, 'p', 'p', ink, true));
     curves.push(glyph(`M${P(xs + stem, cy - yi)} A${Ri} ${Ri} 0 1 1 ${P(xs + stem, cy + yi)} Z`, 'p-counter', 'p counter', hole, false));

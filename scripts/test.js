@@ -1,11 +1,13 @@
-// `npm test`: installs dev dependencies if missing, then runs every unit test and every browser
-// test, and ends with the ten slowest test files. Unit test files run several at once (each is a
+// `npm test`: installs dev dependencies if missing, lints (ESLint, `npm run lint`), then runs every
+// unit test and every browser test, and ends with the ten slowest test files. Unit test files run several at once (each is a
 // node process on one core); browser test files run one at a time (each drives its own Chromium,
 // and two cores do not run two of them well). Flags: --unit or --e2e to run one half only;
-// --slowest=N to list N files instead of ten; test file paths to run only those files.
+// --slowest=N to list N files instead of ten; test file paths to run only those files (no checks
+// then); --no-checks to skip the lint step.
 import { readdirSync, statSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
+import { spawnSync } from 'node:child_process';
 import { run } from 'node:test';
 import { spec } from 'node:test/reporters';
 import { fileURLToPath } from 'node:url';
@@ -40,9 +42,16 @@ let parts = given.length ? ['unit', 'e2e'].filter((p) => inPhase(p).length) : wa
 const stray = given.filter((f) => !parts.some((p) => f.startsWith(PHASES[p].dir + '/')));
 if (stray.length) { console.error(`Not a test file under tests/unit or tests/e2e: ${stray.join(', ')}`); process.exit(1); }
 
+// The static checks: quick (seconds), and a failure there is cheaper to read before the tests.
+// Each is its npm script's command, run with this node.
+const CHECKS = [
+  { title: 'lint', args: ['node_modules/eslint/bin/eslint.js', '--cache', '--cache-location', 'node_modules/.cache/eslint/', '.'] },
+];
+const checks = given.length || flag('--no-checks') || !parts.includes('unit') ? [] : CHECKS;
+
 let missingBrowser = null;
+if (checks.length || parts.includes('e2e')) ensureDeps();
 if (parts.includes('e2e')) {
-  ensureDeps();
   // Say once, up front, how to get a browser, instead of failing every browser test file.
   const { findChromium } = await import('../tests/e2e/harness.js');
   try { findChromium(); } catch (err) { missingBrowser = err.message; parts = parts.filter((p) => p !== 'e2e'); }
@@ -69,6 +78,15 @@ async function runPhase({ title, concurrency }, files, durations, failures) {
 }
 
 const durations = [], summary = [], failures = [];
+for (const { title, args: cmd } of checks) {
+  console.log(`\n${title}: node ${cmd.join(' ')}`);
+  const t0 = performance.now();
+  const { status } = spawnSync(process.execPath, cmd, { cwd: root, stdio: 'inherit' });
+  const ms = performance.now() - t0;
+  console.log(`${title}: ${status === 0 ? 'passed' : 'FAILED'} in ${(ms / 1000).toFixed(1)} s`);
+  summary.push(`${title}: ${(ms / 1000).toFixed(1)} s${status === 0 ? '' : ', failed'}`);
+  if (status !== 0) { failures.push(title); process.exitCode = 1; }
+}
 for (const part of parts) {
   const { failed, ms } = await runPhase(PHASES[part], inPhase(part), durations, failures);
   summary.push(`${PHASES[part].title}: ${(ms / 1000).toFixed(1)} s${failed ? `, ${failed} failed` : ''}`);

@@ -9,7 +9,7 @@
 import { CURVE_TYPES, CURVE_CONTINUITY, CURVE_SMOOTH, curveKind } from '../splines/kinds.js';
 import { PARAMETERIZATIONS, DEFAULT_PARAMETERIZATION } from '../splines/parameterization.js';
 import {
-  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, quote, list, readName, readBoolean, readIds,
+  LIMITS, DocumentError, fail, within, hasOwn, own, isRecord, list, readName, readBoolean, readIds,
 } from './readers.js';
 import { readStyle } from './readstyle.js';
 import { readReference } from './readreference.js';

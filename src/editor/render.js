@@ -21,7 +21,7 @@ import { drawMarkers, shapeOf, SHAPE } from './markers.js';
 
 /** The page: background, grid, then the artboard (the scene rectangle: its colour and a thin frame). */
 export function drawGrid(ctx, ed, dpr, doc = ed.doc) {
-  const { width, height } = ed.viewport, cam = ed.camera;
+  const { width, height } = ed.viewport;
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.fillStyle = COLORS.background;
   ctx.fillRect(0, 0, width, height);

@@ -67,7 +67,7 @@ function insertAt(curve, u, force) {
 const SAMPLES = 24;
 
 function insertCatmullRom(curve, i, t) {
-  const n = curve.keys.length, index = i + 1, mOld = segmentCount(curve);
+  const index = i + 1, mOld = segmentCount(curve);
   const keys = curve.keys.slice();
   keys.splice(index, 0, { p: pointAt(curve, (i + t) / mOld), continuity: 'C1' });
   const { basis, count, refs, alpha } = structure(withKeys(curve, keys));

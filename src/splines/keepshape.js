@@ -120,7 +120,7 @@ function measureWindows(curve, out, spans, keptIndex) {
     return set;
   };
   const oldKeys = new Set(), newKeys = new Set();
-  for (const [a, run, b] of spans) {
+  for (const [a, , b] of spans) {
     const bb = b < a ? b + n : b;
     for (const j of near(n, a, bb, curve.closed)) oldKeys.add(j);
     const ia = keptIndex.get(a), ib = keptIndex.get(b);

@@ -85,7 +85,6 @@ function readArgs(s, upper) {
 
 // ---------------------------------------------------------------- geometry
 
-const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 const MAX_NUMBER = 1e15;
 const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
 const reflect = (ctrl, p) => [2 * p[0] - ctrl[0], 2 * p[1] - ctrl[1]];

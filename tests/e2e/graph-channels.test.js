@@ -13,7 +13,7 @@ before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
 const track = (doc, id) => doc.animation.tracks.find((t) => t.id === id);
-const TOP = 22, LEFT = 52; // the graph's rulers (src/editor/graph/editor.js MARGINS)
+const TOP = 22; // the graph's top ruler (src/editor/graph/editor.js MARGINS)
 
 const graphView = (page) => page.evaluate(async () => {
   const { graphOf } = await import('/src/editor/graph/graph.js');

@@ -39,6 +39,7 @@ const frames = (page, n) => page.evaluate((n) => new Promise((ok) => { let k = 0
 
 // requestAnimationFrame under the test's control: window.__step(ms) runs the queued callbacks
 // with that timestamp; document.visibilityState follows window.__hidden.
+/* global __step, __pending, __setHidden -- the page's globals that FAKE_CLOCK defines */
 const FAKE_CLOCK = () => {
   let queue = [], id = 0;
   window.requestAnimationFrame = (fn) => { queue.push([++id, fn]); return id; };

@@ -7,7 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { setup } from './harness.js';
-import { getDoc, clickWorld, dragWorld, toPage, nextFrame } from './util.js';
+import { getDoc, clickWorld, dragWorld, nextFrame } from './util.js';
 
 let env;
 before(async () => { env = await setup(); });

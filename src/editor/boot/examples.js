@@ -15,7 +15,7 @@ export async function exampleDocument() {
   return createDocument();
 }
 
-export function installExamples(select, { editor, animator, files, toasts, stage }) {
+export function installExamples(select, { editor, animator, toasts, stage }) {
   const life = lifetime();
   let exampleFetch = null, exampleSeq = 0;
   life.listen(select, 'change', async () => {

@@ -7,7 +7,7 @@ import { buildHeader } from './header.js';
 import { buildNames } from './names.js';
 import { installKeyInput } from './keyinput.js';
 import { installLaneKeys, viewShowing } from './lanekeys.js';
-import { drawRuler, drawLanes, ROW_H, RULER_H } from './draw.js';
+import { drawRuler, drawLanes, ROW_H } from './draw.js';
 import { timelineRows, trackOwner } from './model.js';
 import { fitView, zoomView, panView, timeToX, xToTime } from './timemap.js';
 import { lastKeyTime } from './pastend.js';

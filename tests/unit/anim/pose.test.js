@@ -23,10 +23,9 @@ const docOf = (nodes, tracks = [], curves = [], { duration = 2, fps = 10 } = {})
   animation: { duration, fps, loop: true, tracks },
 });
 
-// Independent of the code under test: matrices written out, products, points.
+// Independent of the code under test: matrices written out, products.
 const mul = (A, B) => [A[0] * B[0] + A[2] * B[1], A[1] * B[0] + A[3] * B[1], A[0] * B[2] + A[2] * B[3],
   A[1] * B[2] + A[3] * B[3], A[0] * B[4] + A[2] * B[5] + A[4], A[1] * B[4] + A[3] * B[5] + A[5]];
-const map = (m, [x, y]) => [m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5]];
 const T = (x, y) => [1, 0, 0, 1, x, y];
 const S = (x, y) => [x, 0, 0, y, 0, 0];
 const R = (deg) => { const a = (deg * Math.PI) / 180; return [Math.cos(a), Math.sin(a), -Math.sin(a), Math.cos(a), 0, 0]; };

@@ -177,7 +177,6 @@ function objectsOf(v, seen = new Set()) {
 
 const stats = { cases: 0, accepted: 0, refused: 0, slowest: 0, kinds: new Map() };
 after(() => {
-  // eslint-disable-next-line no-console
   console.log(`fuzz: ${stats.cases} cases, ${stats.accepted} accepted, ${stats.refused} refused, slowest ${stats.slowest.toFixed(1)} ms; refusals by kind ${JSON.stringify(Object.fromEntries(stats.kinds))}`);
 });
 

@@ -146,7 +146,7 @@ const BAD = [
   ['coordinate -Infinity in out', oneCurve(bezier({ keys: [{ p: [0, 0], out: [0, -Infinity] }] })), 'curves[0].keys[0].out[1]', 'expected a finite number'],
   ['coordinate a string', oneCurve(bezier({ keys: [{ p: ['1', 0] }] })), 'curves[0].keys[0].p[0]', 'expected a finite number'],
   ['coordinate null', oneCurve(bezier({ keys: [{ p: [0, 0], in: [null, 0] }] })), 'curves[0].keys[0].in[0]', 'expected a finite number'],
-  ['coordinate a hole', oneCurve(bezier({ keys: [{ p: [, 0] }] })), 'curves[0].keys[0].p[0]', 'expected a finite number'], // eslint-disable-line no-sparse-arrays
+  ['coordinate a hole', oneCurve(bezier({ keys: [{ p: [, 0] }] })), 'curves[0].keys[0].p[0]', 'expected a finite number'],
   ['coordinate absurd', oneCurve(bezier({ keys: [{ p: [0, 1e10] }] })), 'curves[0].keys[0].p[1]', 'magnitude above 1e9'],
   ['hermite rate absurd', oneCurve({ type: 'hermite', keys: [{ p: [0, 0], in: [-1.5e9, 0] }] }), 'curves[0].keys[0].in[0]', 'magnitude above 1e9'],
   ['handle not a point', oneCurve(bezier({ keys: [{ p: [0, 0], in: 3 }] })), 'curves[0].keys[0].in', 'expected a point [x, y] (an array of 2 numbers)'],

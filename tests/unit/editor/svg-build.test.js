@@ -3,7 +3,7 @@
 // (write.js), in node without a DOM.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { planImport, shapeCurves, transformCurve } from '../../../src/editor/svg/build.js';
+import { planImport, shapeCurves } from '../../../src/editor/svg/build.js';
 import { parseTransform, viewBoxMatrix, decompose, multiply, applyMatrix, shapeToPath, parseLength } from '../../../src/editor/svg/geometry.js';
 import { precheck, describeXmlError, MAX_SVG_CHARS, runSliced } from '../../../src/editor/svg/read.js';
 import { writeSvg, localMatrix } from '../../../src/editor/svg/write.js';

@@ -7,7 +7,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  compile, pointAt, segmentBezier, toBeziers, structure, convert, length, bounds, nearest, insertKey,
+  compile, pointAt, toBeziers, structure, convert, length, bounds, nearest, insertKey,
   curveToPathData, fromPathData, transformCurve,
 } from '../../../src/splines/index.js';
 import { segmentBasis } from '../../../src/splines/segments.js';
