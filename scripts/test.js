@@ -1,9 +1,10 @@
-// `npm test`: installs dev dependencies if missing, lints (ESLint, `npm run lint`), then runs every
-// unit test and every browser test, and ends with the ten slowest test files. Unit test files run several at once (each is a
-// node process on one core); browser test files run one at a time (each drives its own Chromium,
-// and two cores do not run two of them well). Flags: --unit or --e2e to run one half only;
+// `npm test`: installs dev dependencies if missing, lints (ESLint, `npm run lint`), checks the
+// public surfaces' JSDoc types (TypeScript, `npm run types`), then runs every unit test and every
+// browser test, and ends with the ten slowest test files. Unit test files run several at once
+// (each is a node process on one core); browser test files run one at a time (each drives its own
+// Chromium, and two cores do not run two of them well). Flags: --unit or --e2e to run one half only;
 // --slowest=N to list N files instead of ten; test file paths to run only those files (no checks
-// then); --no-checks to skip the lint step.
+// then); --no-checks to skip the lint and type steps.
 import { readdirSync, statSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
@@ -46,6 +47,7 @@ if (stray.length) { console.error(`Not a test file under tests/unit or tests/e2e
 // Each is its npm script's command, run with this node.
 const CHECKS = [
   { title: 'lint', args: ['node_modules/eslint/bin/eslint.js', '--cache', '--cache-location', 'node_modules/.cache/eslint/', '.'] },
+  { title: 'types', args: ['node_modules/typescript/bin/tsc', '-p', 'jsconfig.json'] },
 ];
 const checks = given.length || flag('--no-checks') || !parts.includes('unit') ? [] : CHECKS;
 

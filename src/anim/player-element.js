@@ -25,7 +25,8 @@ import { loadExtras } from './player-chunks.js';
 import { elementTarget } from './player-targets.js';
 import { frameCount } from './clock.js';
 
-const Base = globalThis.HTMLElement ?? class {}; // so that node can import this module
+// So that node can import this module (the class is only constructed in a browser, as an HTMLElement).
+const Base = /** @type {typeof HTMLElement} */ (globalThis.HTMLElement ?? class {});
 
 const STYLE = ':host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}:host([hidden]){display:none}#s{position:absolute;inset:0}';
 
@@ -75,7 +76,11 @@ export class SplinePlayerElement extends Base {
     }
   }
 
-  /** Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error). */
+  /**
+   * Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error).
+   * @param {object | string | URL} source
+   * @returns {Promise<void>}
+   */
   load(source) {
     this.#given = source;
     this.#open();
@@ -157,18 +162,31 @@ export class SplinePlayerElement extends Base {
   }
 
   // --- the lottie-web-like API ------------------------------------------------------------------
+  /** @returns {void} */
   play() {
     if (!this.#player) return;
     if (this.#away) { if (this.#player.document) { this.#held = true; this.#show(); } else this.#player.play(); return; }
     this.#player.play();
   }
+  /** @returns {void} */
   pause() { this.#held = false; this.#player?.pause(); this.#show(); }
+  /** @returns {void} */
   togglePause() { if (this.isPaused) this.play(); else this.pause(); }
-  /** Pause on the first frame. */
+  /** Pause on the first frame. @returns {void} */
   stop() { this.goToAndStop(0); }
-  /** Show frame `value` (isFrame false: `value` milliseconds, as lottie-web's default) and pause. */
+  /**
+   * Show frame `value` (isFrame false: `value` milliseconds, as lottie-web's default) and pause.
+   * @param {number} value
+   * @param {boolean} [isFrame]
+   * @returns {void}
+   */
   goToAndStop(value, isFrame = true) { this.#goTo(value, isFrame, false); }
-  /** Seek as goToAndStop, then play from there. */
+  /**
+   * Seek as goToAndStop, then play from there.
+   * @param {number} value
+   * @param {boolean} [isFrame]
+   * @returns {void}
+   */
   goToAndPlay(value, isFrame = true) { this.#goTo(value, isFrame, true); }
   #goTo(value, isFrame, play) {
     const p = this.#player;
@@ -178,36 +196,45 @@ export class SplinePlayerElement extends Base {
     if (play) this.play();
     this.#show();
   }
+  /** @param {number} speed @returns {void} */
   setSpeed(speed) { this.speed = speed; }
+  /** @param {boolean} loop @returns {void} */
   setLoop(loop) { this.loop = loop; }
-  /** Stop and take the element out of the page (lottie-web's destroy()). */
+  /** Stop and take the element out of the page (lottie-web's destroy()). @returns {void} */
   destroy() { this.remove(); }
 
+  /** @type {boolean} */
   get loop() { const v = this.getAttribute('loop'); return v === null ? (this.#player?.loop ?? true) : v !== 'false'; }
   set loop(v) { this.setAttribute('loop', v ? '' : 'false'); }
+  /** @type {number} */
   get speed() { const v = Number(this.getAttribute('speed') ?? 1); return v > 0 && Number.isFinite(v) ? v : 1; }
   set speed(v) {
     if (this.#player) this.#player.speed = v; // which refuses what is not a speed, with a RangeError
     this.setAttribute('speed', String(v));
   }
+  /** @type {string} */
   get src() { return this.getAttribute('src') ?? ''; }
   set src(v) { this.setAttribute('src', v); }
-  /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. */
+  /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. @type {number} */
   get currentTime() { return this.#player?.time ?? 0; }
   set currentTime(s) {
     this.#player?.seek(s); // before the document is read: once it is
     this.#show();
   }
-  /** The frame shown: 0 .. totalFrames - 1. */
+  /** The frame shown: 0 .. totalFrames - 1. @type {number} */
   get currentFrame() { return this.#player?.document ? this.#player.frame : 0; }
-  /** Frames 0 .. duration x fps: one more than lottie-web counts, as the last is the end itself. */
+  /** Frames 0 .. duration x fps: one more than lottie-web counts, as the last is the end itself. @type {number} */
   get totalFrames() { const p = this.#player; return p?.document ? frameCount(p.duration, p.fps) : 0; }
+  /** Seconds. @type {number} */
   get duration() { return this.#player?.duration ?? 0; }
+  /** @type {number} */
   get frameRate() { return this.#player?.fps ?? 0; }
+  /** @type {boolean} */
   get isPaused() { return !(this.#player?.playing || this.#held); }
+  /** @type {boolean} */
   get isLoaded() { return !!this.#player?.document; }
-  /** The document as restore() read it (null until it is loaded). */
+  /** The document as restore() read it (null until it is loaded). @type {import('../doc/types.js').SplineDocument | null} */
   get animationData() { return this.#player?.document ?? null; }
-  /** The player underneath (player.js): readPixels, backend, canvas, on(...). */
+  /** The player underneath (player.js): readPixels, backend, canvas, on(...). @type {import('./player.js').Player | null} */
   get player() { return this.#player; }
 }

@@ -22,6 +22,8 @@ const CANVAS2D = { kind: 'canvas2d', reason: 'Canvas2D' };
  * The back end `setting` ('auto' | 'webgl2' | 'canvas2d') means here: Promise of { kind, reason,
  * create, watch } (create(canvas, options) -> back end; watch: player-loss.js's watchLoss, for WebGL2). WebGL2 is loaded for 'webgl2', and for 'auto'
  * where the GL's name is not a software one; its chooseBackend() has the last word.
+ * @param {string} setting
+ * @returns {Promise<{ kind: string, reason: string, create: Function, watch?: Function }>}
  */
 export async function decide(setting) {
   if (setting === 'canvas2d') return { ...CANVAS2D, reason: 'Canvas2D asked for', create: createCanvas2D };

@@ -59,10 +59,61 @@ import { quantise, advance, frameCount } from './clock.js';
 import { loadParts, partsReady } from './player-chunks.js';
 import { needsParts } from './player-parts.js';
 
+/**
+ * @typedef {object} PlayerOptions (see the header)
+ * @property {boolean | 'force'} [autoplay]
+ * @property {boolean} [loop]
+ * @property {number} [speed]
+ * @property {'auto' | 'webgl2' | 'canvas2d'} [backend]
+ * @property {'contain' | 'cover' | 'none'} [fit]
+ * @property {string | null} [background]
+ */
+/**
+ * @typedef {object} PlayerEvent (see the header)
+ * @property {string} type
+ * @property {number} time
+ * @property {number} frame
+ * @property {Player} player
+ * @property {number} [count] 'loop'
+ * @property {Error} [error] 'error'
+ * @property {string} [message] 'error'
+ * @property {string} [backend] 'backend'
+ * @property {string} [reason] 'backend'
+ */
+/**
+ * @typedef {object} Player (see the header)
+ * @property {() => void} play
+ * @property {() => void} pause
+ * @property {(seconds: number) => void} seek
+ * @property {boolean} loop
+ * @property {number} speed
+ * @property {number} time
+ * @property {number} duration
+ * @property {number} fps
+ * @property {number} frame
+ * @property {boolean} playing
+ * @property {Promise<Player>} ready
+ * @property {Error | null} error
+ * @property {import('../doc/types.js').SplineDocument | null} document
+ * @property {HTMLCanvasElement} canvas
+ * @property {string} backend
+ * @property {(x: number, y: number, w: number, h: number) => Uint8ClampedArray} readPixels
+ * @property {(event: string, fn: (e: PlayerEvent) => void) => () => void} on
+ * @property {(event: string, fn: (e: PlayerEvent) => void) => void} off
+ * @property {() => void} destroy
+ */
+
 export const EVENTS = Object.freeze(['play', 'pause', 'seek', 'frame', 'ended', 'loop', 'error', 'backend']);
 const AUTOPLAY = [true, false, 'force'];
 export const BACKENDS = Object.freeze(['auto', 'webgl2', 'canvas2d']);
 
+/**
+ * The player of the header.
+ * @param {Element | string} target a <canvas>, another element, or a CSS selector of one
+ * @param {object | string | URL} source a document, its JSON text, or a URL to fetch it from
+ * @param {PlayerOptions} [options]
+ * @returns {Player}
+ */
 export function createPlayer(target, source, options = {}) {
   const el = typeof target === 'string' ? globalThis.document?.querySelector(target) : target;
   if (!el || typeof el.ownerDocument !== 'object') throw new TypeError(`createPlayer: no element ${typeof target === 'string' ? `matches "${target}"` : 'given'}`);
@@ -100,6 +151,12 @@ export function createPlayer(target, source, options = {}) {
  * ones before startPlayer returns), none after destroy(). The <spline-player> element
  * starts its player this way, so that a bundle of the element alone leaves the canvas target
  * and the listener lists out.
+ * @param {Element} el
+ * @param {object | string | URL} source
+ * @param {PlayerOptions} options
+ * @param {Function} makeTarget elementTarget or canvasTarget (player-targets.js)
+ * @param {(type: string, fields: object) => void} send
+ * @returns {Omit<Player, 'on' | 'off'>} createPlayer adds on() and off()
  */
 export function startPlayer(el, source, options, makeTarget, send) {
   const {
@@ -356,7 +413,10 @@ export function startPlayer(el, source, options, makeTarget, send) {
   return player;
 }
 
-/** The options createPlayer takes, each checked with a message (startPlayer trusts its caller). */
+/**
+ * The options createPlayer takes, each checked with a message (startPlayer trusts its caller).
+ * @param {PlayerOptions} options
+ */
 function checkOptions({ autoplay = true, loop, speed = 1, backend = 'auto', fit = 'contain', background }) {
   if (!AUTOPLAY.includes(autoplay)) throw new TypeError(`autoplay must be true, false or 'force'; got ${JSON.stringify(autoplay)}`);
   if (!FITS.includes(fit)) throw new TypeError(`fit must be 'contain', 'cover' or 'none'; got ${JSON.stringify(fit)}`);

@@ -17,6 +17,17 @@ import { lengthTable, uAtLength } from '../splines/measure.js';
 import { pointAt, tangentAt } from '../splines/evaluate.js';
 import { curveAt } from './shapes.js';
 import { CHANNELS } from '../doc/scene.js';
+/** @import { Affine, Curve, Point } from '../splines/types.js' */
+/**
+ * @typedef {object} NodePose one node's entry in a pose
+ * @property {Point} translate
+ * @property {number} rotate degrees
+ * @property {Point} scale
+ * @property {number} opacity clamped to [0, 1]
+ * @property {Affine} matrix the world matrix
+ * @property {number} alpha the opacity times the ancestors'
+ * @property {boolean} visible
+ */
 
 export { CHANNELS }; // the document's list of channels (doc/scene.js), in slot order
 const SLOT = Object.freeze(Object.fromEntries(CHANNELS.map((c, i) => [c, i])));
@@ -96,7 +107,13 @@ function curveOf(doc, id) {
   return m.get(id);
 }
 
-/** The track of a node's channel, or null. */
+/**
+ * The track of a node's channel, or null.
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {string} nodeId
+ * @param {string} channel
+ * @returns {import('../doc/types.js').Track | null}
+ */
 export function trackFor(doc, nodeId, channel) {
   const slot = SLOT[channel];
   return slot === undefined ? null : tracksOf(doc).get(nodeId)?.[slot] ?? null;
@@ -126,6 +143,11 @@ function value(node, bound, slot, time) {
 /**
  * A channel's value at `time`: its track's value, else the node's stored value (raw: opacity is
  * not clamped here). null for an unknown node or channel, and for `path` without a track.
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {string} nodeId
+ * @param {string} channel
+ * @param {number} time
+ * @returns {number | null}
  */
 export function channelValue(doc, nodeId, channel, time) {
   const slot = SLOT[channel], scene = sceneOf(doc), k = scene.byId.get(nodeId);
@@ -134,7 +156,12 @@ export function channelValue(doc, nodeId, channel, time) {
   return track && track.keys.length ? valueAt(track, time) : stored(scene.nodes[k], slot);
 }
 
-/** Sorted unique times of the keys of all of a node's tracks. */
+/**
+ * Sorted unique times of the keys of all of a node's tracks.
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {string} nodeId
+ * @returns {number[]}
+ */
 export function keyTimes(doc, nodeId) {
   const slots = tracksOf(doc).get(nodeId);
   if (!slots) return [];
@@ -151,6 +178,9 @@ export function keyTimes(doc, nodeId) {
  * the curve arrives), or of the third when that vanishes too. Exact to rounding, where a short
  * chord lost digits (its length is the square of its parameter step: 0.002° off on a straight
  * segment of 400 units).
+ * @param {Curve} curve
+ * @param {number} fraction of the length from the start (a closed curve wraps)
+ * @returns {{ point: Point, angle: number }} angle: the direction of travel, degrees
  */
 export function pathPoint(curve, fraction) {
   const { count, coef } = compile(curve);
@@ -212,6 +242,9 @@ export const poseTime = (pose) => pose?.[POSE_TIME];
 /**
  * Every node at `time`: { [nodeId]: { translate: [x, y], rotate, scale: [sx, sy], opacity,
  * matrix, alpha, visible } }, `matrix` the world matrix [a, b, c, d, e, f]; poseTime(pose) is `time`.
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {number} time
+ * @returns {Record<string, NodePose>}
  */
 export function poseAt(doc, time) {
   const scene = sceneOf(doc), { nodes, parent, order } = scene, bind = bindingsOf(doc, scene);
@@ -253,7 +286,13 @@ export function samePose(a, b) {
   return true;
 }
 
-/** The world matrix of one node at `time` (its ancestors only are evaluated), or null. */
+/**
+ * The world matrix of one node at `time` (its ancestors only are evaluated), or null.
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {string} nodeId
+ * @param {number} time
+ * @returns {Affine | null}
+ */
 export function worldMatrix(doc, nodeId, time) {
   const scene = sceneOf(doc), { nodes, byId, parent } = scene, bind = bindingsOf(doc, scene);
   let k = byId.get(nodeId);
@@ -268,7 +307,12 @@ export function worldMatrix(doc, nodeId, time) {
   return m;
 }
 
-/** World positions [x, y] of a node's pivot at every frame time i / fps, i = 0..round(duration fps). */
+/**
+ * World positions [x, y] of a node's pivot at every frame time i / fps, i = 0..round(duration fps).
+ * @param {import('../doc/types.js').SplineDocument} doc
+ * @param {string} nodeId
+ * @returns {Point[]}
+ */
 export function motionPath(doc, nodeId) {
   const { nodes, byId } = sceneOf(doc), k = byId.get(nodeId);
   if (k === undefined) return [];

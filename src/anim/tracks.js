@@ -165,7 +165,14 @@ export function compiled(track) {
   return c;
 }
 
-/** `time` mapped into [first, last] by an extrapolation mode. */
+/**
+ * `time` mapped into [first, last] by an extrapolation mode.
+ * @param {number} time
+ * @param {number} first
+ * @param {number} last
+ * @param {string} [mode] 'hold' (default), 'loop' or 'pingpong' (doc/scene.js EXTRAPOLATIONS)
+ * @returns {number}
+ */
 export function extrapolateTime(time, first, last, mode = 'hold') {
   if (time >= first && time <= last) return time;
   const period = last - first;
@@ -256,7 +263,12 @@ export function evaluateAt(c, time, mode) {
   return evaluate(c, extrapolateTime(time, times[0], times[n - 1], mode));
 }
 
-/** The track's value at `time` (seconds), extrapolation applied. NaN for a track without keys. */
+/**
+ * The track's value at `time` (seconds), extrapolation applied. NaN for a track without keys.
+ * @param {import('../doc/types.js').Track} track
+ * @param {number} time
+ * @returns {number}
+ */
 export function valueAt(track, time) {
   const keys = track.keys, n = keys.length;
   if (n < 2) return n === 1 ? keys[0].value : NaN;

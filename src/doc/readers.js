@@ -14,7 +14,11 @@ import { LIMITS } from '../limits.js';
 export { LIMITS };
 
 export class DocumentError extends Error {
-  /** kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole. */
+  /**
+   * kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole.
+   * @param {string} reason
+   * @param {{ path?: string, kind?: string, cause?: unknown }} [options]
+   */
   constructor(reason, { path = '', kind = 'invalid', cause } = {}) {
     super(path ? `${path}: ${reason}` : reason, cause === undefined ? undefined : { cause });
     this.name = 'DocumentError';

@@ -81,10 +81,13 @@ function fromVersion2(raw) {
 /**
  * Parses (if given a string), checks format and version, migrates and rebuilds the document.
  * Returns a new document sharing nothing with the input; throws DocumentError.
+ * @param {unknown} input a document object or its JSON text
+ * @returns {import('./types.js').SplineDocument}
  */
 export function restore(input) {
   try {
-    return read(input);
+    // (readDocument builds the document field by field, so its type is named here.)
+    return /** @type {import('./types.js').SplineDocument} */ (read(input));
   } catch (error) {
     // A getter or proxy trap that throws, a structure too deep for the stack: still a DocumentError.
     if (error instanceof DocumentError) throw error;

@@ -248,7 +248,7 @@ function readTrack(t, id, nodeIds, curveIds) {
   if (CURVE_CHANNELS.includes(own(t, 'channel'))) return readCurveTrack(t, id, curveIds, { readRef, readTiming, readTrackKeys });
   const node = readRef(own(t, 'node'), 'node', nodeIds, 'node');
   const channel = oneOf(own(t, 'channel'), 'channel', [...CHANNELS, ...CURVE_CHANNELS]);
-  const track = { id, node, channel, ...readTiming(t) };
+  const track = /** @type {import('./types.js').Track} */ ({ id, node, channel, ...readTiming(t) });
   // Kept only when not the default, and only on the types they shape (dropped on the others).
   if (channel === 'path') {
     track.curve = readRef(own(t, 'curve'), 'curve', curveIds, 'curve', '; a path track needs the id of the curve it follows');

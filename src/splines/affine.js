@@ -1,9 +1,16 @@
 // 2-D affine matrices [a, b, c, d, e, f] in Canvas2D setTransform order:
 //   x' = a x + c y + e,   y' = b x + d y + f.
 // multiplyAffine(A, B) applies B first, then A. Pure: new arrays out.
+/** @import { Affine, Curve, Point } from './types.js' */
 
+/** @type {Readonly<Affine>} */
 export const IDENTITY = Object.freeze([1, 0, 0, 1, 0, 0]);
 
+/**
+ * @param {Affine} A
+ * @param {Affine} B
+ * @returns {Affine} A · B (B applied first)
+ */
 export function multiplyAffine(A, B) {
   return [
     A[0] * B[0] + A[2] * B[1], A[1] * B[0] + A[3] * B[1],
@@ -12,7 +19,11 @@ export function multiplyAffine(A, B) {
   ];
 }
 
-/** The inverse of m, or null when m is singular (a scale of 0). */
+/**
+ * The inverse of m, or null when m is singular (a scale of 0).
+ * @param {Affine} m
+ * @returns {Affine | null}
+ */
 export function invertAffine(m) {
   const det = m[0] * m[3] - m[1] * m[2];
   if (!det || !Number.isFinite(det)) return null;
@@ -20,14 +31,16 @@ export function invertAffine(m) {
   return [a, b, c, d, -(a * m[4] + c * m[5]), -(b * m[4] + d * m[5])];
 }
 
+/** A point mapped by m. @type {(m: Affine, p: Point) => Point} */
 export const applyAffine = (m, [x, y]) => [m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5]];
 
-/** A vector (no translation), e.g. a Hermite rate. */
+/** A vector (no translation), e.g. a Hermite rate. @type {(m: Affine, v: Point) => Point} */
 export const applyLinear = (m, [x, y]) => [m[0] * x + m[2] * y, m[1] * x + m[3] * y];
 
-/** The mean length scale of m: sqrt(|det|), for tolerances given in the other space. */
+/** The mean length scale of m: sqrt(|det|), for tolerances given in the other space. @type {(m: Affine) => number} */
 export const affineScale = (m) => Math.sqrt(Math.abs(m[0] * m[3] - m[1] * m[2]));
 
+/** Whether m is absent or the identity. @type {(m: Affine | null | undefined) => boolean} */
 export const isIdentity = (m) => !m || (m[0] === 1 && m[1] === 0 && m[2] === 0 && m[3] === 1 && m[4] === 0 && m[5] === 0);
 
 /**
@@ -38,6 +51,9 @@ export const isIdentity = (m) => !m || (m[0] === 1 && m[1] === 0 && m[2] === 0 &
  * scale alike, so under a non-uniform scale or a shear its keys map exactly and its shape nearly.
  * (Curvature-continuous "G2" joints are kept by every affine map: G2 is C2 after a change of
  * parameter, which an affine map keeps.)
+ * @param {Curve} curve
+ * @param {Affine} m
+ * @returns {Curve}
  */
 export function transformCurve(curve, m) {
   if (isIdentity(m)) return curve;

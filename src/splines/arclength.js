@@ -5,15 +5,27 @@
 // the parameter spaces apart (t local, u global, s arc length).
 import { segmentLength, lengthTable, uAtLength } from './measure.js';
 import { compile } from './segments.js';
+/** @import { Curve } from './types.js' */
 
-/** s(t) along segment i at t = k / n, k = 0..n: a Float64Array of n + 1 lengths from the segment's start. */
+/**
+ * s(t) along segment i at t = k / n, k = 0..n: a Float64Array of n + 1 lengths from the segment's start.
+ * @param {Curve} curve
+ * @param {number} i
+ * @param {number} n
+ * @returns {Float64Array}
+ */
 export function segmentArcLengths(curve, i, n) {
   const out = new Float64Array(n + 1);
   for (let k = 1; k <= n; k++) out[k] = out[k - 1] + segmentLength(curve, i, (k - 1) / n, k / n);
   return out;
 }
 
-/** s(u) along the whole curve at u = k / n, k = 0..n (each step within one segment or split at joints). */
+/**
+ * s(u) along the whole curve at u = k / n, k = 0..n (each step within one segment or split at joints).
+ * @param {Curve} curve
+ * @param {number} n
+ * @returns {Float64Array}
+ */
 export function curveArcLengths(curve, n) {
   const { count } = compile(curve), table = lengthTable(curve), out = new Float64Array(n + 1);
   for (let k = 1; k <= n; k++) {
@@ -26,6 +38,10 @@ export function curveArcLengths(curve, n) {
 /**
  * The local t on segment i at which the arc length from the segment's start is k / n of the
  * segment's length, k = 0..n (0 and 1 exactly at the ends).
+ * @param {Curve} curve
+ * @param {number} i
+ * @param {number} n
+ * @returns {Float64Array}
  */
 export function equalLengthParameters(curve, i, n) {
   const { count } = compile(curve), table = lengthTable(curve), len = table[i + 1] - table[i];

@@ -10,6 +10,7 @@
 // (The notes misprint the Hermite R0 polynomial, the first row of the B-spline matrix and the
 // sample catmullRom code at t = 1; their Hermite, Bezier and Catmull-Rom matrices are right.)
 import { CURVE_KINDS, CURVE_TYPES } from './kinds.js';
+/** @import { Basis } from './types.js' */
 
 // A basis's type, label, interpolation and key continuities are its curve kind's (kinds.js).
 function basis(spec) {
@@ -32,7 +33,12 @@ function snap(v) {
   return Math.abs(v * 720 - q) < 1e-7 ? q / 720 : v;
 }
 
-/** Inverse of an n x n row-major matrix by Gauss-Jordan elimination with partial pivoting. */
+/**
+ * Inverse of an n x n row-major matrix by Gauss-Jordan elimination with partial pivoting.
+ * @param {readonly number[]} m
+ * @param {number} [n]
+ * @returns {number[]}
+ */
 export function invert(m, n = Math.round(Math.sqrt(m.length))) {
   const a = Array.from({ length: n }, (_, r) => [...m.slice(r * n, r * n + n), ...Array.from({ length: n }, (_, c) => (c === r ? 1 : 0))]);
   for (let col = 0; col < n; col++) {
@@ -51,7 +57,13 @@ export function invert(m, n = Math.round(Math.sqrt(m.length))) {
   return a.flatMap((row) => row.slice(n));
 }
 
-/** Product of two n x n row-major matrices. */
+/**
+ * Product of two n x n row-major matrices.
+ * @param {readonly number[]} x
+ * @param {readonly number[]} y
+ * @param {number} [n]
+ * @returns {number[]}
+ */
 export function multiply(x, y, n = Math.round(Math.sqrt(x.length))) {
   const out = new Array(n * n).fill(0);
   for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) {
@@ -83,13 +95,23 @@ export const BASES = Object.freeze({
 export { CURVE_TYPES };
 export const BASIS_OF_TYPE = Object.freeze(Object.fromEntries(CURVE_KINDS.map((k) => [k.type, BASES[k.basis]])));
 
-/** Change of basis M_to^-1 · M_from: maps a geometry vector of `from` to one of `to` (same degree). */
+/**
+ * Change of basis M_to^-1 · M_from: maps a geometry vector of `from` to one of `to` (same degree).
+ * @param {Basis} from
+ * @param {Basis} to
+ * @returns {number[]} a row-major square matrix
+ */
 export function changeOfBasis(from, to) {
   if (from.degree !== to.degree) throw new Error('change of basis needs bases of the same degree');
   return multiply(to.inverse, from.matrix, from.size).map(snap);
 }
 
-/** Coefficients [a, b, c, d] (highest power first) of one coordinate: M · g. */
+/**
+ * Coefficients [a, b, c, d] (highest power first) of one coordinate: M · g.
+ * @param {Basis} b
+ * @param {number[]} g the geometry of one coordinate
+ * @returns {number[]}
+ */
 export function coefficients(b, g) {
   const n = b.size, m = b.matrix, out = new Array(n).fill(0);
   for (let r = 0; r < n; r++) {
@@ -100,7 +122,12 @@ export function coefficients(b, g) {
   return out;
 }
 
-/** Values of the basis functions (the weights of G) at t: [t^3 t^2 t 1] · M. */
+/**
+ * Values of the basis functions (the weights of G) at t: [t^3 t^2 t 1] · M.
+ * @param {Basis} b
+ * @param {number} t
+ * @returns {number[]}
+ */
 export function weights(b, t) {
   const n = b.size, m = b.matrix, out = new Array(n).fill(0);
   for (let c = 0; c < n; c++) {

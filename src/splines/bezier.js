@@ -3,6 +3,7 @@
 import { BASES, changeOfBasis } from './bases.js';
 import { structure, geometry, segmentIntervals } from './segments.js';
 import { tangents } from './parameterization.js';
+/** @import { Bezier, Curve, Point } from './types.js' */
 
 const toBezierMatrix = new Map();
 function matrixFrom(basis) {
@@ -11,7 +12,12 @@ function matrixFrom(basis) {
   return m;
 }
 
-/** Bezier control points [p0, p1, p2, p3] of segment i. Bezier curves return their keys as they are. */
+/**
+ * Bezier control points [p0, p1, p2, p3] of segment i. Bezier curves return their keys as they are.
+ * @param {Curve} curve
+ * @param {number} i
+ * @returns {Bezier}
+ */
 export function segmentBezier(curve, i) {
   if (curve.type === 'bezier' || curve.type === 'hermite') {
     // Read the keys directly: segment i joins key i to key i + 1 (the first key on a closed curve).
@@ -42,10 +48,14 @@ export function segmentBezier(curve, i) {
     for (let k = 0; k < 4; k++) { x += m[4 * r + k] * G[k][0]; y += m[4 * r + k] * G[k][1]; }
     out.push([x, y]);
   }
-  return out;
+  return /** @type {Bezier} */ (out);
 }
 
-/** The exact cubic Bezier form of every segment, in order: [[p0, p1, p2, p3], ...]. */
+/**
+ * The exact cubic Bezier form of every segment, in order: [[p0, p1, p2, p3], ...].
+ * @param {Curve} curve
+ * @returns {Bezier[]}
+ */
 export function toBeziers(curve) {
   const { count } = structure(curve);
   const out = new Array(count);
@@ -58,6 +68,9 @@ const lerp = (a, b, t) => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t];
 /**
  * de Casteljau at t: the construction of the notes. Returns the points of every level
  * { level1: [P, Q, R], level2: [S, T], point } and the two halves [left, right].
+ * @param {Bezier} bez
+ * @param {number} t
+ * @returns {{ level1: Point[], level2: Point[], point: Point, left: Bezier, right: Bezier }}
  */
 export function deCasteljau([A, B, C, D], t) {
   const P = lerp(A, B, t), Q = lerp(B, C, t), R = lerp(C, D, t);
@@ -66,9 +79,15 @@ export function deCasteljau([A, B, C, D], t) {
   return { level1: [P, Q, R], level2: [S, T], point: X, left: [A.slice(), P, S, X], right: [X.slice(), T, R, D.slice()] };
 }
 
-/** Exact sub-segment of a cubic Bezier over [t0, t1]. */
+/**
+ * Exact sub-segment of a cubic Bezier over [t0, t1].
+ * @param {Bezier} bez
+ * @param {number} t0
+ * @param {number} t1
+ * @returns {Bezier}
+ */
 export function bezierPart(bez, t0, t1) {
-  if (t0 === 0 && t1 === 1) return bez.map((p) => p.slice());
+  if (t0 === 0 && t1 === 1) return /** @type {Bezier} */ (bez.map((p) => p.slice()));
   let b = bez;
   if (t1 < 1) b = deCasteljau(b, t1).left;
   if (t0 > 0) b = deCasteljau(b, t1 > 0 ? t0 / t1 : 0).right;

@@ -1,6 +1,7 @@
 // Exact axis-aligned bounds: on each segment a coordinate a t^3 + b t^2 + c t + d has its extremes
 // at t = 0, t = 1 and the roots of 3a t^2 + 2b t + c in (0, 1).
 import { compile, coefficientsOf } from './segments.js';
+/** @import { Box, Curve } from './types.js' */
 
 /** Roots of A t^2 + B t + C = 0 inside (0, 1), numerically stable form. */
 export function quadraticRoots01(A, B, C) {
@@ -32,14 +33,23 @@ function extent(coef, o) {
   return [lo, hi];
 }
 
-/** Bounds of segment i: { min: [x, y], max: [x, y] }. */
+/**
+ * Bounds of segment i: { min: [x, y], max: [x, y] }.
+ * @param {Curve} curve
+ * @param {number} i
+ * @returns {Box}
+ */
 export function segmentBounds(curve, i) {
   const { coef } = compile(curve);
   const [x0, x1] = extent(coef, 8 * i), [y0, y1] = extent(coef, 8 * i + 4);
   return { min: [x0, y0], max: [x1, y1] };
 }
 
-/** Exact bounds of the whole curve: { min: [x, y], max: [x, y] }. */
+/**
+ * Exact bounds of the whole curve: { min: [x, y], max: [x, y] }.
+ * @param {Curve} curve
+ * @returns {Box}
+ */
 export function bounds(curve) {
   const { count, coef, first } = coefficientsOf(curve);
   if (count === 0) return { min: [first[0], first[1]], max: [first[0], first[1]] };

@@ -16,17 +16,29 @@
 // (D = 0) touches zero without a change of sign: no inflection. A straight segment (the quadratic
 // is identically 0, or within rounding of it: STRAIGHT) has none. Pure: plain numbers and arrays in, new arrays out.
 import { compile } from './segments.js';
+/** @import { Affine, Bezier, Comb, Curve, Point } from './types.js' */
 
 const cross = (ax, ay, bx, by) => ax * by - ay * bx;
 
-/** Signed curvature from the first and second derivatives (any parameter); NaN where B' = 0. */
+/**
+ * Signed curvature from the first and second derivatives (any parameter); NaN where B' = 0.
+ * @param {Point} d1
+ * @param {Point} d2
+ * @returns {number}
+ */
 export function curvatureOf(d1, d2) {
   const s = Math.hypot(d1[0], d1[1]);
   if (!(s > 0)) return NaN;
   return cross(d1[0], d1[1], d2[0], d2[1]) / (s * s * s);
 }
 
-/** Signed curvature of segment i of `curve` at local t. */
+/**
+ * Signed curvature of segment i of `curve` at local t.
+ * @param {Curve} curve
+ * @param {number} i
+ * @param {number} t
+ * @returns {number}
+ */
 export function curvatureAt(curve, i, t) {
   const { coef } = compile(curve), o = 8 * i;
   const d1x = (3 * coef[o] * t + 2 * coef[o + 1]) * t + coef[o + 2], d1y = (3 * coef[o + 4] * t + 2 * coef[o + 5]) * t + coef[o + 6];
@@ -58,7 +70,11 @@ export function signChangeRoots(A, B, C) {
   return out.filter((t) => t > EDGE && t < 1 - EDGE).sort((x, y) => x - y).filter((t, k, all) => k === 0 || t !== all[k - 1]);
 }
 
-/** Inflections of the cubic Bezier [p0, p1, p2, p3]: local t in (0, 1), ascending. */
+/**
+ * Inflections of the cubic Bezier [p0, p1, p2, p3]: local t in (0, 1), ascending.
+ * @param {Bezier} bez
+ * @returns {number[]}
+ */
 export function bezierInflections([p0, p1, p2, p3]) {
   // Power form of the Bezier: a = -p0 + 3p1 - 3p2 + p3, b = 3p0 - 6p1 + 3p2, c = 3(p1 - p0).
   const ax = -p0[0] + 3 * p1[0] - 3 * p2[0] + p3[0], ay = -p0[1] + 3 * p1[1] - 3 * p2[1] + p3[1];
@@ -79,7 +95,11 @@ export function cubicInflections(a, b, c) {
   return signChangeRoots(A, B, C);
 }
 
-/** Every inflection of `curve`: [{ segment, t, point }] in curve order (point in the curve's space). */
+/**
+ * Every inflection of `curve`: [{ segment, t, point }] in curve order (point in the curve's space).
+ * @param {Curve} curve
+ * @returns {{ segment: number, t: number, point: Point }[]}
+ */
 export function inflections(curve) {
   const { count, coef } = compile(curve), out = [];
   for (let i = 0; i < count; i++) {
@@ -98,6 +118,10 @@ export function inflections(curve) {
  * through the affine `matrix` (curvature is taken after the map: a node's scale changes it).
  * { count, x, y, nx, ny, k } (Float64Arrays: point, unit left normal, signed curvature; NaN
  * curvature where the speed is 0), and `segmentStart`: the index of each segment's first sample.
+ * @param {Curve} curve
+ * @param {number} [perSegment]
+ * @param {Affine | null} [matrix]
+ * @returns {Comb}
  */
 export function combSamples(curve, perSegment = 24, matrix = null) {
   const { count: segs, coef } = compile(curve);
@@ -124,6 +148,10 @@ export function combSamples(curve, perSegment = 24, matrix = null) {
 /**
  * The same record from samples of any curve given with its derivatives (a motion path in time):
  * points, d1 and d2 as arrays of [x, y].
+ * @param {Point[]} points
+ * @param {Point[]} d1
+ * @param {Point[]} d2
+ * @returns {Comb}
  */
 export function combOfSamples(points, d1, d2) {
   const n = points.length;
@@ -140,7 +168,11 @@ function put(j, ux, uy, vx, vy, nx, ny, k) {
   if (s > 0) { nx[j] = -uy / s; ny[j] = ux / s; k[j] = cross(ux, uy, vx, vy) / (s * s * s); } else { nx[j] = 0; ny[j] = 0; k[j] = NaN; }
 }
 
-/** The largest |curvature| of a comb's samples (0 when none is finite). */
+/**
+ * The largest |curvature| of a comb's samples (0 when none is finite).
+ * @param {Comb} comb
+ * @returns {number}
+ */
 export function maxCurvature(comb) {
   let m = 0;
   for (let j = 0; j < comb.count; j++) { const v = Math.abs(comb.k[j]); if (v > m) m = v; }
@@ -150,6 +182,9 @@ export function maxCurvature(comb) {
 /**
  * The tips of the teeth for a scale (length per unit of curvature): [x0, y0, x1, y1, ...], each
  * tip = point - kappa * scale * n; a sample without curvature (speed 0) is its own point.
+ * @param {Comb} comb
+ * @param {number} scale
+ * @returns {Float64Array}
  */
 export function combTips(comb, scale) {
   const out = new Float64Array(2 * comb.count);

@@ -11,6 +11,7 @@ import { handles, makeKey, classify, SMOOTH, HAS_HANDLES } from './keys.js';
 import { fitRunSteps } from './fit.js';
 import { extentOfPieces, toleranceOf, roundingOf } from './tolerance.js';
 import { curveKind } from './kinds.js';
+/** @import { Curve, CurveType } from './types.js' */
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const GOOD_FIT = 0.01; // a fit within 1% of the curve's size is good enough to stop adding keys
@@ -28,6 +29,9 @@ const results = new WeakMap(); // source keys -> { [shapeKey]: { [type]: { close
  * Convert `curve` to `type`: { curve, exact } (`exact`: the result traces the same shape). With
  * `restored: true` the keys are those the curve was converted from (see above); `exact` then
  * says whether that conversion was exact.
+ * @param {Curve} curve
+ * @param {CurveType} type
+ * @returns {{ curve: Curve, exact: boolean, restored?: boolean }}
  */
 export function convert(curve, type) {
   const steps = convertSteps(curve, type);
@@ -40,6 +44,9 @@ export function convert(curve, type) {
  * each large solve) and returns what convert() returns. Nothing is kept or changed until it
  * returns, so cancelling is dropping the generator (or calling its return()). Pure, like the
  * rest of the core: the caller decides when the next step runs (e.g. one a frame).
+ * @param {Curve} curve
+ * @param {CurveType} type
+ * @returns {Generator<number, { curve: Curve, exact: boolean, restored?: boolean }>}
  */
 export function* convertSteps(curve, type) {
   if (!Object.hasOwn(SMOOTH, type)) throw new Error(`unknown curve type "${type}"`); // SMOOTH: the curve kinds'
@@ -143,7 +150,9 @@ function* fitCurve(base, type, pieces, joints, closed, from, extent) {
     let direct = null;
     if (natural >= (cyclic ? 3 : 2)) {
       const steps = fitRunSteps(type, chain, natural, cyclic);
-      for (;;) { const st = steps.next(); if (st.done) { direct = st.value; break; } yield progress(s * st.value); }
+      let st; // (a while over the results: TypeScript narrows a result by done there, without strict)
+      while (!(st = steps.next()).done) yield progress(s * st.value);
+      direct = st.value;
       if (direct.deviation <= tol) return direct.points;
     }
     exact = false;

@@ -43,6 +43,10 @@ const CHUNK = 50000; // samples measured between two yields of shapeDistanceStep
  * shapeDistance in steps, for a caller that keeps a page answering (a conversion of a huge
  * curve): a generator yielding the fraction done, in [0, 1), every CHUNK samples; it returns the
  * distance. Pure: dropping it changes nothing.
+ * @param {import('./types.js').Curve} a
+ * @param {import('./types.js').Curve} b
+ * @param {{ samples?: number }} [options]
+ * @returns {Generator<number, number>}
  */
 export function* shapeDistanceSteps(a, b, { samples } = {}) {
   if (samples !== undefined && !(Number.isInteger(samples) && samples >= 1)) throw new Error(`samples must be a whole number of at least 1, not ${samples}`);

@@ -14,6 +14,7 @@ import { extentOfCurve, toleranceOf, roundingOf } from './tolerance.js';
 import { shapeDistance } from './distance.js';
 import { curveKind } from './kinds.js';
 import { makeG2, keepCurvature } from './curvature.js';
+/** @import { Continuity, Curve, Point } from './types.js' */
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
 const withKeys = (curve, keys) => ({ ...curve, keys });
@@ -26,6 +27,10 @@ const withKeys = (curve, keys) => ({ ...curve, keys });
  * with `refused: true` and `index` the key that is already there. With `force`, a u strictly
  * inside a segment inserts even where the new key lands on a joint's point (a shape key of a
  * morph whose segment is shorter there than the shape the person clicked on).
+ * @param {Curve} curve
+ * @param {number} u
+ * @param {{ force?: boolean }} [options]
+ * @returns {{ curve: Curve, exact: boolean, index: number, deviation: number, refused?: boolean }}
  */
 export function insertKey(curve, u, { force = false } = {}) {
   return { deviation: 0, ...insertAt(curve, u, force) };
@@ -293,6 +298,9 @@ function keyAtJoint(curve, m, i, t) {
 /**
  * Split at u into two open curves covering [0, u] and [u, 1]; on a closed curve the second part
  * runs on through the closing segment back to the start. Exact for Bezier and Hermite.
+ * @param {Curve} curve
+ * @param {number} u
+ * @returns {[Curve, Curve]}
  */
 export function split(curve, u) {
   const m = segmentCount(curve);
@@ -333,7 +341,13 @@ function chainKeys(pieces) {
   return keys;
 }
 
-/** Set the continuity of key `index`, moving its handles the way an editor would. */
+/**
+ * Set the continuity of key `index`, moving its handles the way an editor would.
+ * @param {Curve} curve
+ * @param {number} index
+ * @param {Continuity} continuity
+ * @returns {Curve}
+ */
 export function setContinuity(curve, index, continuity) {
   const allowed = structure(curve).basis.keyContinuity; // the curve kind's (kinds.js)
   if (!allowed.includes(continuity)) throw new Error(`continuity "${continuity}" is not one of ${allowed.join(', ')} for a ${curve.type} curve`);
@@ -373,7 +387,11 @@ function smoothHandles(curve, index, hIn, hOut) {
   return [isZero(hIn) ? [-dir[0] * lin, -dir[1] * lin] : hIn, isZero(hOut) ? [dir[0] * lout, dir[1] * lout] : hOut];
 }
 
-/** The same curve traced backwards: P_reversed(u) = P(1 - u). A closed curve keeps its first key. */
+/**
+ * The same curve traced backwards: P_reversed(u) = P(1 - u). A closed curve keeps its first key.
+ * @param {Curve} curve
+ * @returns {Curve}
+ */
 export function reverse(curve) {
   let keys = curve.keys.slice().reverse();
   if (curve.closed && keys.length) keys = [keys[keys.length - 1], ...keys.slice(0, -1)];
@@ -387,6 +405,9 @@ export function reverse(curve) {
 /**
  * Remove key `index`; the neighbours keep their handles and their continuity (a G2 neighbour's
  * lengths are solved again for its new segment).
+ * @param {Curve} curve
+ * @param {number} index
+ * @returns {Curve}
  */
 export function deleteKey(curve, index) {
   const out = withKeys(curve, curve.keys.filter((_, j) => j !== index));
@@ -397,6 +418,10 @@ export function deleteKey(curve, index) {
  * A key of a curve of `type` moved by d = [dx, dy]: the one "move a key with its handles". Handles
  * stored as points (Bezier, kinds.js `handles: 'points'`) travel with it; Hermite rates are
  * relative already, and the other kinds have no handles.
+ * @param {string} type
+ * @param {import('./types.js').Key} key
+ * @param {import('./types.js').Point} d
+ * @returns {import('./types.js').Key}
  */
 export function translateKey(type, key, [dx, dy]) {
   const p = [key.p[0] + dx, key.p[1] + dy];
@@ -411,7 +436,13 @@ export function translateKeys(curve, indices, d) {
   return keepCurvature(withKeys(curve, keys), moved);
 }
 
-/** Move key `index` to p (exactly), its handles by the same step (translateKey). */
+/**
+ * Move key `index` to p (exactly), its handles by the same step (translateKey).
+ * @param {Curve} curve
+ * @param {number} index
+ * @param {Point} p
+ * @returns {Curve}
+ */
 export function moveKey(curve, index, p) {
   const keys = curve.keys.slice(), key = keys[index];
   keys[index] = { ...translateKey(curve.type, key, sub(p, key.p)), p: [p[0], p[1]] };
@@ -423,6 +454,12 @@ export function moveKey(curve, index, p) {
  * the partner follows the joint's continuity (C1 mirrored, G1 collinear, G2 collinear with its
  * length solved for equal curvature, C0 free). With
  * `breakJoint` (Alt-drag) the key becomes a corner first.
+ * @param {Curve} curve
+ * @param {number} index
+ * @param {'in' | 'out'} side
+ * @param {Point} pos
+ * @param {{ breakJoint?: boolean }} [options]
+ * @returns {Curve}
  */
 export function moveHandle(curve, index, side, pos, { breakJoint = false } = {}) {
   const keys = curve.keys.slice();

@@ -1,6 +1,7 @@
 // Evaluation over the global parameter u in [0, 1]: with m segments, segment i covers
 // [i/m, (i+1)/m], and u = 1 is the end of the last segment. Derivatives are d/du = m · d/dt.
 import { compile, locate } from './segments.js';
+/** @import { Curve, Point } from './types.js' */
 
 // The compiled form of the curve asked about last, for the per-point hot paths (callers ask about
 // one curve many times in a row; compile() would find it too, through two more calls). One record
@@ -29,7 +30,13 @@ function seek(curve, u) {
   last.o = 8 * i; last.t = t;
 }
 
-/** P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point. */
+/**
+ * P(u) as [x, y], written into `out` when given (and returned). A one-key curve is that point.
+ * @param {Curve} curve
+ * @param {number} u
+ * @param {Point} [out]
+ * @returns {Point}
+ */
 export function pointAt(curve, u, out) {
   seek(curve, u);
   const coef = last.coef, o = last.o, t = last.t;
@@ -42,6 +49,10 @@ export function pointAt(curve, u, out) {
 /**
  * dP/du as [x, y], written into `out` when given. At a joint u = i/m this is the derivative of
  * the segment that starts there.
+ * @param {Curve} curve
+ * @param {number} u
+ * @param {Point} [out]
+ * @returns {Point}
  */
 export function tangentAt(curve, u, out) {
   seek(curve, u);
@@ -52,7 +63,12 @@ export function tangentAt(curve, u, out) {
   return out;
 }
 
-/** d²P/du² as [x, y]. */
+/**
+ * d²P/du² as [x, y].
+ * @param {Curve} curve
+ * @param {number} u
+ * @returns {Point}
+ */
 export function curvatureVectorAt(curve, u) {
   const { count, coef } = compile(curve);
   if (count === 0) return [0, 0];
@@ -61,7 +77,13 @@ export function curvatureVectorAt(curve, u) {
   return [k * (6 * coef[o] * t + 2 * coef[o + 1]), k * (6 * coef[o + 4] * t + 2 * coef[o + 5])];
 }
 
-/** P and its derivatives on segment i at local t (d/dt): { point, d1, d2 }. */
+/**
+ * P and its derivatives on segment i at local t (d/dt): { point, d1, d2 }.
+ * @param {Curve} curve
+ * @param {number} i
+ * @param {number} t
+ * @returns {{ point: Point, d1: Point, d2: Point }}
+ */
 export function segmentAt(curve, i, t) {
   const { coef } = compile(curve);
   const o = 8 * i;
@@ -76,6 +98,10 @@ export function segmentAt(curve, i, t) {
 /**
  * `count` points at uniform u = k / (count - 1), packed x0, y0, x1, y1, ... in a Float64Array.
  * Segment-major: each segment's points are swept with its coefficients in registers.
+ * @param {Curve} curve
+ * @param {number} count
+ * @param {Float64Array} [out]
+ * @returns {Float64Array}
  */
 export function sample(curve, count, out = new Float64Array(2 * count)) {
   const { count: m, coef, first } = compile(curve);

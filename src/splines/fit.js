@@ -57,7 +57,10 @@ export function fitRun(type, pieces, n, closed) {
 
 const CHUNK = 20000; // quadrature nodes between two yields of fitRunSteps
 
-/** fitRun in steps: yields the fraction done every CHUNK nodes; returns what fitRun returns. */
+/**
+ * fitRun in steps: yields the fraction done every CHUNK nodes; returns what fitRun returns.
+ * @returns {Generator<number, { points: number[][], deviation: number }>}
+ */
 export function* fitRunSteps(type, pieces, n, closed) {
   const keys = Array.from({ length: n }, () => ({ p: [0, 0], continuity: type === 'bspline' ? 'C2' : 'C1' }));
   const proto = { type, closed, keys };

@@ -6,6 +6,7 @@
 // (segments share equal ranges of u, so equal derivatives in t are equal derivatives in u).
 
 import { CURVE_SMOOTH, hasHandles } from './kinds.js';
+/** @import { Continuity, CurveType, Key, Point } from './types.js' */
 
 /** The default (smoothest) continuity of a key of each curve type. */
 export const SMOOTH = CURVE_SMOOTH;
@@ -17,14 +18,27 @@ const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
 const scale = (a, k) => [a[0] * k, a[1] * k];
 const norm = (a) => Math.sqrt(a[0] * a[0] + a[1] * a[1]);
 
-/** The handle vectors [hIn, hOut] of a key of a curve of `type`. */
+/**
+ * The handle vectors [hIn, hOut] of a key of a curve of `type`.
+ * @param {CurveType} type
+ * @param {Key} key
+ * @returns {[Point, Point]} [hIn, hOut]
+ */
 export function handles(type, key) {
   if (type === 'bezier') return [sub(key.in, key.p), sub(key.out, key.p)];
   if (type === 'hermite') return [scale(key.in, -1 / 3), scale(key.out, 1 / 3)];
   return [[0, 0], [0, 0]];
 }
 
-/** A key of `type` at p with handle vectors hIn, hOut and a continuity. */
+/**
+ * A key of `type` at p with handle vectors hIn, hOut and a continuity.
+ * @param {CurveType} type
+ * @param {Point} p
+ * @param {Point} [hIn]
+ * @param {Point} [hOut]
+ * @param {Continuity} [continuity]
+ * @returns {Key}
+ */
 export function makeKey(type, p, hIn = [0, 0], hOut = [0, 0], continuity = SMOOTH[type]) {
   const P = [p[0], p[1]];
   if (type === 'bezier') return { p: P, in: add(P, hIn), out: add(P, hOut), continuity };
@@ -38,7 +52,12 @@ export function withHandles(type, key, hIn, hOut) {
   return makeKey(type, key.p, hIn, hOut, key.continuity);
 }
 
-/** Handle positions in world space (where an editor draws and grabs them). */
+/**
+ * Handle positions in world space (where an editor draws and grabs them).
+ * @param {CurveType} type
+ * @param {Key} key
+ * @returns {[Point, Point]}
+ */
 export function handlePositions(type, key) {
   const [hIn, hOut] = handles(type, key);
   return [add(key.p, hIn), add(key.p, hOut)];
@@ -47,6 +66,11 @@ export function handlePositions(type, key) {
 /**
  * Enforce `continuity` on a pair of handle vectors. `keep` says which side is authoritative
  * ('in' or 'out'); with keep = null, C1 averages the lengths and G1 keeps both lengths.
+ * @param {Continuity} continuity
+ * @param {Point} hIn
+ * @param {Point} hOut
+ * @param {'in' | 'out' | null} [keep]
+ * @returns {[Point, Point]}
  */
 export function enforce(continuity, hIn, hOut, keep = null) {
   if (continuity === 'C0' || continuity === 'C2') return [hIn, hOut];
@@ -72,6 +96,11 @@ export function enforce(continuity, hIn, hOut, keep = null) {
  * How smooth a joint is, from its handle vectors: 'C1', 'G1' or 'C0'. `tol` is relative to the
  * handles' lengths; `abs` is the rounding allowance of their coordinates (tolerance.js roundingOf
  * the key's magnitude: handle vectors near 1e9 carry errors of ~1e-7 whatever their length).
+ * @param {Point} hIn
+ * @param {Point} hOut
+ * @param {number} [tol]
+ * @param {number} [abs]
+ * @returns {'C1' | 'G1' | 'C0'}
  */
 export function classify(hIn, hOut, tol = 1e-9, abs = 0) {
   const li = norm(hIn), lo = norm(hOut), size = Math.max(li, lo);

@@ -6,6 +6,7 @@
 // estimate: so each segment is first split at the local minima of its speed.
 import { compile, coefficientsOf, locate, derived } from './segments.js';
 import { quadraticRoots01 } from './bounds.js';
+/** @import { Curve, Point } from './types.js' */
 
 const XK = [0.991455371120812639, 0.949107912342758525, 0.864864423359769073, 0.741531185599394440,
   0.586087235467691130, 0.405845151377397167, 0.207784955007898468, 0];
@@ -128,7 +129,14 @@ function piecewise(coef, o, t0, t1, tol) {
   return total;
 }
 
-/** Length of segment i over local [t0, t1]. */
+/**
+ * Length of segment i over local [t0, t1].
+ * @param {Curve} curve
+ * @param {number} i
+ * @param {number} [t0]
+ * @param {number} [t1]
+ * @returns {number}
+ */
 export function segmentLength(curve, i, t0 = 0, t1 = 1) {
   const { coef } = compile(curve);
   const o = 8 * i;
@@ -142,6 +150,9 @@ export function segmentLength(curve, i, t0 = 0, t1 = 1) {
  * 6-point Gauss-Legendre rule on each piece between the speed's minima, without error control:
  * its largest relative error over 1,000 random and 1,000 near-cusp segments is 6.9e-4 and 4.9e-4
  * (bench/core.bench.js measures it every run; bezier-js's 24-point rule: 2.5e-3 and 3.7e-3).
+ * @param {Curve} curve
+ * @param {{ tolerance?: number }} [options]
+ * @returns {number}
  */
 export function length(curve, { tolerance = REL_TOL } = {}) {
   if (tolerance >= ROUGH) return roughLength(curve);
@@ -216,7 +227,7 @@ function roughSegment(ax, bx, cx, ay, by, cy) {
   const r0 = g3 > 0 ? (-qb - sq) * inv : 0.5, r1 = g3 > 0 ? (sq - qb) * inv : 0.5;
   const e = r0 < 1 ? r0 : 1, s = r1 > 0 ? r1 : 0, g01 = g3 + g2 + g1 + g0;
   const ge = ((g3 * e + g2) * e + g1) * e + g0, gs = ((g3 * s + g2) * s + g1) * s + g0;
-  const has0 = (r0 > 0) & (g0 < 0) & (ge >= 0), has1 = (r1 < 1) & (g01 > 0) & (gs < 0);
+  const has0 = +(r0 > 0) & +(g0 < 0) & +(ge >= 0), has1 = +(r1 < 1) & +(g01 > 0) & +(gs < 0); // 0 or 1
   // Both iterations side by side (independent: their latencies overlap), until the steps of those
   // with a root to find are below 1e-2 (convergence is cubic: the cut is then good to about 1e-6).
   // Usually two or three steps; a root at or near g's inflection point takes a few more.
@@ -252,7 +263,11 @@ function gl6(dax, dbx, cx, day, dby, cy, a, b) {
   return h * sum;
 }
 
-/** Cumulative length at the end of each segment: table[i] = length of segments 0..i-1. */
+/**
+ * Cumulative length at the end of each segment: table[i] = length of segments 0..i-1.
+ * @param {Curve} curve
+ * @returns {Float64Array}
+ */
 export function lengthTable(curve) {
   const record = derived(curve);
   let table = record.lengths;
@@ -264,7 +279,12 @@ export function lengthTable(curve) {
   return table;
 }
 
-/** The global parameter u at which the arc length from the start equals s (clamped to [0, L]). */
+/**
+ * The global parameter u at which the arc length from the start equals s (clamped to [0, L]).
+ * @param {Curve} curve
+ * @param {number} s
+ * @returns {number}
+ */
 export function uAtLength(curve, s) {
   const { count, coef } = compile(curve);
   if (count === 0) return 0;
@@ -291,7 +311,12 @@ export function uAtLength(curve, s) {
   return (i + t) / count;
 }
 
-/** The point at arc length s from the start. */
+/**
+ * The point at arc length s from the start.
+ * @param {Curve} curve
+ * @param {number} s
+ * @returns {Point}
+ */
 export function pointAtLength(curve, s) {
   const { count, coef, first } = compile(curve);
   if (count === 0) return [first[0], first[1]];

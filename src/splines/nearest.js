@@ -8,6 +8,7 @@
 // the ends are checked.
 import { compile, derived } from './segments.js';
 import { segmentBounds } from './bounds.js';
+/** @import { Curve, Point } from './types.js' */
 
 const LEAF = 4;
 
@@ -155,7 +156,11 @@ function isolate(q, b0, b1, b2, b3, b4, b5, lo, hi, depth) {
   isolate(q, v0, u1, s2, r3, q4, b5, mid, hi, depth + 1);
 }
 
-/** The bounding box [x0, y0, x1, y1] of the whole curve, from its (cached) tree. */
+/**
+ * The bounding box [x0, y0, x1, y1] of the whole curve, from its (cached) tree.
+ * @param {Curve} curve
+ * @returns {number[]}
+ */
 export function boxOf(curve) {
   const { count, first } = compile(curve);
   if (count === 0) return [first[0], first[1], first[0], first[1]];
@@ -163,7 +168,12 @@ export function boxOf(curve) {
   return [box[0], box[1], box[2], box[3]];
 }
 
-/** Closest point of the curve to q: { u, point, distance }. */
+/**
+ * Closest point of the curve to q: { u, point, distance }.
+ * @param {Curve} curve
+ * @param {Point} q
+ * @returns {{ u: number, point: Point, distance: number }}
+ */
 export function nearest(curve, [x, y]) {
   const { count, coef, first } = compile(curve);
   if (count === 0) return { u: 0, point: [first[0], first[1]], distance: Math.hypot(first[0] - x, first[1] - y) };

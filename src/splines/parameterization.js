@@ -76,6 +76,12 @@ export function segmentMatrix(d0, d1, d2) {
 /**
  * The tangents [m1, m2] (local s) of a segment, points of any dimension in, arrays out. Written
  * with differences of the points (translation invariant: no cancellation far from the origin).
+ * @param {number[]} P0
+ * @param {number[]} P1
+ * @param {number[]} P2
+ * @param {number[]} P3
+ * @param {number[]} intervals the knot intervals [d0, d1, d2]
+ * @returns {[number[], number[]]}
  */
 export function tangents(P0, P1, P2, P3, [d0, d1, d2]) {
   const a = d1 / d0, b = d1 / (d0 + d1), c = d1 / (d1 + d2), e = d1 / d2;

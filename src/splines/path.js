@@ -3,8 +3,14 @@
 // recorder below that turns calls into SVG-like text for tests). Every basis arrives as its exact
 // Bezier form.
 import { toBeziers, segmentBezier } from './bezier.js';
+/** @import { Curve, PathSink } from './types.js' */
 
-/** Trace the whole curve into ctx (no beginPath / stroke: the caller owns those). */
+/**
+ * Trace the whole curve into ctx (no beginPath / stroke: the caller owns those).
+ * @param {PathSink} ctx
+ * @param {Curve} curve
+ * @returns {void}
+ */
 export function drawCurve(ctx, curve) {
   const bez = toBeziers(curve);
   if (bez.length === 0) {
@@ -16,7 +22,14 @@ export function drawCurve(ctx, curve) {
   if (curve.closed) ctx.closePath();
 }
 
-/** Trace segments first..last (inclusive) as one run. */
+/**
+ * Trace segments first..last (inclusive) as one run.
+ * @param {PathSink} ctx
+ * @param {Curve} curve
+ * @param {number} first
+ * @param {number} last
+ * @returns {void}
+ */
 export function drawSegments(ctx, curve, first, last) {
   for (let i = first; i <= last; i++) {
     const [a, b, c, d] = segmentBezier(curve, i);

@@ -14,6 +14,7 @@
 import { BASIS_OF_TYPE } from './bases.js';
 import { alphaOf, intervals, tangents, segmentMatrix as catmullRomMatrix, PARAMETERIZATION_LABELS } from './parameterization.js';
 import { createDerivedCache } from './derivedcache.js';
+/** @import { Basis, Compiled, Curve, Point } from './types.js' */
 
 // Everything derived from a curve lives in one record per curve object (structure, coefficients,
 // the nearest-point tree, the arc-length table), found through one WeakMap; the last curve asked
@@ -33,6 +34,8 @@ export function derived(curve) {
 /**
  * Which keys feed which segment. For bspline and catmull-rom, `refs[4i..4i+3]` are the key
  * indices of segment i's geometry; bezier and hermite read fields of keys i and i+1.
+ * @param {Curve} curve
+ * @returns {{ basis: Basis, count: number, closed: boolean, refs: Int32Array | null, alpha: number }}
  */
 export function structure(curve) {
   const record = derived(curve);
@@ -86,6 +89,9 @@ export function structure(curve) {
 /**
  * The knot intervals [d0, d1, d2] of segment i of a non-uniform Catmull-Rom curve (an end or a
  * corner counts its own segment's interval for its missing neighbour), null on any other curve.
+ * @param {Curve} curve
+ * @param {number} i
+ * @returns {number[] | null}
  */
 export function segmentIntervals(curve, i) {
   const { refs, alpha } = structure(curve);
@@ -98,6 +104,9 @@ export function segmentIntervals(curve, i) {
  * The basis of segment i: the curve's basis, or for a non-uniform Catmull-Rom curve one of the
  * same shape (size, matrix, roles, label...) whose matrix is the segment's own
  * (parameterization.js), with its knot intervals. Cached per curve object and segment.
+ * @param {Curve} curve
+ * @param {number} i
+ * @returns {Basis}
  */
 export function segmentBasis(curve, i) {
   const s = structure(curve);
@@ -116,7 +125,11 @@ export function segmentBasis(curve, i) {
   return b;
 }
 
-/** Number of segments. */
+/**
+ * Number of segments.
+ * @param {Curve} curve
+ * @returns {number}
+ */
 export function segmentCount(curve) {
   if (curve.type === 'bezier' || curve.type === 'hermite') {
     const n = curve.keys.length;
@@ -125,7 +138,12 @@ export function segmentCount(curve) {
   return structure(curve).count;
 }
 
-/** The geometry vector of segment i: four [x, y] points (rates for hermite R0, R1). */
+/**
+ * The geometry vector of segment i: four [x, y] points (rates for hermite R0, R1).
+ * @param {Curve} curve
+ * @param {number} i
+ * @returns {Point[]}
+ */
 export function geometry(curve, i) {
   const { refs } = structure(curve);
   const keys = curve.keys, n = keys.length;
@@ -134,7 +152,11 @@ export function geometry(curve, i) {
   return curve.type === 'bezier' ? [a.p, a.out, b.in, b.p] : [a.p, b.p, a.out, b.in];
 }
 
-/** The packed coefficients of every segment (see header); cached per curve object. */
+/**
+ * The packed coefficients of every segment (see header); cached per curve object.
+ * @param {Curve} curve
+ * @returns {Compiled}
+ */
 export function compile(curve) {
   const record = derived(curve);
   let c = record.compiled;
@@ -208,7 +230,12 @@ export function coefficientsOf(curve) {
   return { count, coef, first: n ? curve.keys[0].p : [0, 0] };
 }
 
-/** Segment index and local t for a global u in [0, 1] (u = 1 is t = 1 of the last segment). */
+/**
+ * Segment index and local t for a global u in [0, 1] (u = 1 is t = 1 of the last segment).
+ * @param {number} count the number of segments
+ * @param {number} u
+ * @returns {[number, number]} [segment, t]
+ */
 export function locate(count, u) {
   if (!(u > 0)) return [0, 0];
   if (u >= 1) return [count - 1, 1];
@@ -218,8 +245,11 @@ export function locate(count, u) {
 }
 
 /**
- * The segments whose geometry reads key j: an inclusive range [first, last] of indices, which
- * wraps past the end on closed curves (first > last). Used for local redraw while dragging.
+ * The segments whose geometry reads key j: their indices, ascending (on a closed curve key 0's
+ * are the first and the last). Used for local redraw while dragging.
+ * @param {Curve} curve
+ * @param {number} j
+ * @returns {number[]}
  */
 export function segmentsOfKey(curve, j) {
   const { count, refs, closed } = structure(curve);

@@ -27,6 +27,7 @@
 import { toBeziers } from './bezier.js';
 import { classify } from './keys.js';
 import { roundingOf } from './tolerance.js';
+/** @import { Curve } from './types.js' */
 
 const NUMBER = /[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?/y;
 const COMMAND = /^[MLHVCSQTAZ]$/i;
@@ -215,7 +216,12 @@ function subpathKeys({ segs, closed }) {
 
 // ---------------------------------------------------------------- import
 
-/** { curves, error }: every curve parsed before the first syntax error, and the error or null. */
+/**
+ * { curves, error }: every curve parsed before the first syntax error, and the error or null.
+ * @param {string} d
+ * @param {{ idPrefix?: string, maxCommands?: number }} [options]
+ * @returns {{ curves: Curve[], error: Error | null }}
+ */
 export function parsePathData(d, { idPrefix = 'path-', maxCommands = 1_000_000 } = {}) {
   if (typeof d !== 'string') throw new TypeError('path data must be a string');
   const s = { d, i: 0 };
@@ -254,7 +260,12 @@ function runCommand(st, cmd, args) {
   st.ctrl = reflection ? reflection.ctrl : null;
 }
 
-/** The curves of path data d, one per subpath (see parsePathData for the error). */
+/**
+ * The curves of path data d, one per subpath (see parsePathData for the error).
+ * @param {string} d
+ * @param {{ idPrefix?: string, maxCommands?: number }} [options]
+ * @returns {Curve[]}
+ */
 export function fromPathData(d, options) {
   return parsePathData(d, options).curves;
 }
@@ -269,7 +280,12 @@ export function formatNumber(x, precision = 6) {
   return s === '-0' ? '0' : s;
 }
 
-/** "M x y C ... [Z]" for one curve of any type; "" when it has no segment. */
+/**
+ * "M x y C ... [Z]" for one curve of any type; "" when it has no segment.
+ * @param {Curve} curve
+ * @param {{ precision?: number }} [options]
+ * @returns {string}
+ */
 export function curveToPathData(curve, { precision = 6 } = {}) {
   const beziers = toBeziers(curve);
   if (!beziers.length) return '';
@@ -280,7 +296,12 @@ export function curveToPathData(curve, { precision = 6 } = {}) {
   return parts.join(' ');
 }
 
-/** One path data string for all curves, absolute commands only. */
+/**
+ * One path data string for all curves, absolute commands only.
+ * @param {Curve[]} curves
+ * @param {{ precision?: number }} [options]
+ * @returns {string}
+ */
 export function toPathData(curves, options) {
   return curves.map((c) => curveToPathData(c, options)).filter(Boolean).join(' ');
 }

@@ -8,13 +8,18 @@
 // calls a different shape. ROUNDING is 256 ulps of the magnitude (those steps leave a few ulps:
 // measured 1.3e-15 of the magnitude on 30-key round trips at 1e6 to 1e12).
 // This is the one place where that is decided; the modules ask `toleranceOf(...)`.
+/** @import { Curve, Extent, Point } from './types.js' */
 
 /** The default relative tolerance of "exact": 1e-9 of the size. */
 export const EXACT = 1e-9;
 /** Rounding allowance per unit of coordinate magnitude (2^-44 ≈ 5.7e-14, 256 ulps). */
 export const ROUNDING = 2 ** -44;
 
-/** { size, magnitude } of a list of [x, y] points (size: the diagonal of their box). */
+/**
+ * { size, magnitude } of a list of [x, y] points (size: the diagonal of their box).
+ * @param {Point[]} points
+ * @returns {Extent}
+ */
 export function extentOfPoints(points) {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   for (const [x, y] of points) {
@@ -24,7 +29,11 @@ export function extentOfPoints(points) {
   return { size: Math.hypot(x1 - x0, y1 - y0), magnitude: Math.max(-x0, x1, -y0, y1, 0) };
 }
 
-/** The extent of a curve's control points (keys, and Bezier handles, which bound the curve). */
+/**
+ * The extent of a curve's control points (keys, and Bezier handles, which bound the curve).
+ * @param {Curve} curve
+ * @returns {Extent}
+ */
 export function extentOfCurve(curve) {
   // Without building a list of points: split and insertKey ask this on every call.
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
@@ -43,7 +52,12 @@ export function extentOfCurve(curve) {
 /** The extent of a chain of Bezier pieces [[A, B, C, D], ...]. */
 export const extentOfPieces = (pieces) => extentOfPoints(pieces.flat());
 
-/** The absolute tolerance of "the same" for an extent: rel · size + ROUNDING · magnitude. */
+/**
+ * The absolute tolerance of "the same" for an extent: rel · size + ROUNDING · magnitude.
+ * @param {Extent} extent
+ * @param {number} [rel]
+ * @returns {number}
+ */
 export function toleranceOf({ size, magnitude }, rel = EXACT) {
   return rel * size + ROUNDING * magnitude;
 }

@@ -33,6 +33,10 @@ const TOL_MSAA = 0.25, TOL_ALIASED = 0.5;
 // The thinnest stroke drawn, as a half width in device pixels (see Hairlines above).
 const HAIRLINE_HALF = 0.625;
 
+/**
+ * @param {HTMLCanvasElement | OffscreenCanvas} canvas
+ * @param {{ reason?: string, msaa?: 'auto' | number }} [options]
+ */
 export function createWebGL2(canvas, { reason = 'WebGL2', msaa = 'auto' } = {}) {
   const probed = probeWebGL2();
   const antialias = msaa === 'auto' ? !probed.software : msaa > 0;
