@@ -2,7 +2,7 @@
 // (or shows the example), creates the editor, the animator and the stage, mounts the panels, the
 // timeline and the graph editor, installs the actions, files, exports, keyboard, pointer and
 // cursor behaviour (each a module of src/editor, src/editor/boot for the page-wide jobs), and
-// exposes `window.app` for tests and scripts. Every mount* and install* returns a dispose, kept
+// exposes `window.app` for tests and scripts (editor/boot/facade.js). Every mount* and install* returns a dispose, kept
 // in one lifetime: window.app.dispose() takes the whole studio down.
 import { Editor } from './editor/editor.js';
 import { installEditActions } from './editor/actions.js';
@@ -54,6 +54,7 @@ import { installExamples, exampleDocument } from './editor/boot/examples.js';
 import { installKeyboard } from './editor/boot/keyboard.js';
 import { installDragRelease } from './editor/boot/pointers.js';
 import { installCursors } from './editor/boot/cursors.js';
+import { createAppFacade } from './editor/boot/facade.js';
 
 const $ = (sel) => document.querySelector(sel);
 
@@ -144,44 +145,10 @@ async function boot() {
   mount(installCursors({ editor, stage: stageEl, overlay: $('#overlay') }));
 
   status.update();
-  window.app = {
-    ready: true,
-    editor, view,
-    getDocument: () => structuredClone(editor.draft ?? editor.history.present),
-    /** The document as the editor shows it at the playhead (curves with shape keys at their shape there). */
-    getShownDocument: () => structuredClone(editor.doc),
-    shapeKeys, morph,
-    loadDocument: (doc) => { const d = editor.load(doc, 'Load document'); editor.fitAll(); return structuredClone(d); },
-    worldToScreen: (p) => view.worldToPage(p),
-    screenToWorld: (p) => view.pageToWorld(p),
-    getSelection: () => editor.copySelection(),
-    toolPath: () => editor.toolPath(),
-    flushAutosave: () => saving.flush(),
-    animator, renderer,
-    getTime: () => animator.time,
-    setTime: (seconds) => { animator.setTime(seconds); view.renderNow(); return animator.time; },
-    play: () => animator.play(),
-    pause: () => animator.pause(),
-    isPlaying: () => animator.isPlaying(),
-    getPose: () => structuredClone(editor.pose),
-    rendererBackend: () => renderer.backend,
-    /** RGBA of the stage as seen (the grid layer under the scene), device pixels of the canvas. */
-    stagePixels: (x, y, w = 1, h = 1) => {
-      view.renderNow();
-      const c = document.createElement('canvas');
-      c.width = w; c.height = h;
-      const ctx = c.getContext('2d');
-      for (const layer of [$('#scene'), renderer.canvas]) ctx.drawImage(layer, x, y, w, h, 0, 0, w, h);
-      return ctx.getImageData(0, 0, w, h).data;
-    },
-    /** RGBA of the overlay layer (handles, the math construction, the comb, the dots), device pixels. */
-    overlayPixels: (x, y, w = 1, h = 1) => {
-      view.renderNow();
-      return $('#overlay').getContext('2d').getImageData(x, y, w, h).data;
-    },
-    /** Take the studio down: every panel, listener and subscription goes (the page stays as it is). */
-    dispose: () => { life.dispose(); window.app.ready = false; },
-  };
+  window.app = createAppFacade({
+    editor, view, animator, renderer, saving, shapeKeys, morph,
+    layers: { scene: $('#scene'), overlay: $('#overlay') }, dispose: life.dispose,
+  });
 }
 
 // Every module loaded (index.html's guard shows a failure when this line never runs).
