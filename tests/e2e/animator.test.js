@@ -137,7 +137,7 @@ test('Onion skin shows tinted ghosts of earlier and later frames; [ and ] step b
   await page.keyboard.press('o');
   assert.deepEqual(await tints(), off, 'O turns the ghosts off');
 
-  await page.evaluate(() => window.app.editor.selectNode('ball'));
+  await page.evaluate(() => window.app.selectNode('ball'));
   const times = await page.evaluate(async () => {
     const A = await import('/src/anim/index.js');
     return A.keyTimes(window.app.getDocument(), 'ball');
@@ -158,7 +158,7 @@ test('Ctrl+Z right after committing a field undoes the document (the field shows
   const page = await env.open();
   await page.getByRole('combobox', { name: 'Open an example' }).selectOption('welcome');
   await page.waitForFunction(() => window.app.isPlaying());
-  await page.evaluate(() => { window.app.pause(); window.app.setTime(0); window.app.editor.selectNode('tail'); });
+  await page.evaluate(() => { window.app.pause(); window.app.setTime(0); window.app.selectNode('tail'); });
   const before = await getDoc(page);
   const field = page.locator('#node-inspector').getByRole('textbox', { name: 'Pivot x' });
   await field.fill('300');

@@ -53,7 +53,7 @@ test('window.app maps world to page coordinates and back', async () => {
   const r = await page.evaluate(() => {
     const p = [123.5, -45.25];
     const box = document.querySelector('#overlay').getBoundingClientRect();
-    const cam = window.app.editor.camera;
+    const cam = window.app.getCamera();
     return {
       back: window.app.screenToWorld(window.app.worldToScreen(p)),
       corner: window.app.worldToScreen([cam.x, cam.y]), // the view's top-left world point
@@ -84,7 +84,7 @@ test('every example opens from the Examples menu, and Undo returns to the drawin
   const mine = await page.evaluate(() => window.app.getDocument());
   for (const [value, file] of [['letters', 'letters'], ['bases', 'bases'], ['welcome', 'welcome']]) {
     await page.getByRole('combobox', { name: 'Open an example' }).selectOption(value);
-    await page.waitForFunction((f) => window.app.editor.undoLabel === `Open example "${f}"`, file);
+    await page.waitForFunction((f) => window.app.undoLabel() === `Open example "${f}"`, file);
     const expected = await page.evaluate(async (f) => {
       const { restore } = await import('/src/doc/restore.js');
       return restore(await (await fetch(`/examples/${f}.json`)).text());

@@ -22,7 +22,7 @@ async function openExample(page, name) {
   // In a small window the Examples menu is in the toolbar's More menu: open it first, as a person does.
   if (!(await page.locator('#examples').isVisible())) await page.getByRole('button', { name: 'More', exact: true }).click();
   await page.selectOption('#examples', name);
-  await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+  await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name);
   await page.evaluate(() => { window.app.pause(); for (const t of document.querySelectorAll('.toast')) t.remove(); });
 }
 
@@ -33,7 +33,7 @@ const scrubTo = async (page, seconds) => {
 
 const nodeRow = (page, name) => page.getByRole('list', { name: 'Nodes' }).getByRole('listitem', { name, exact: true });
 const notice = (page, re) => page.locator('.toast').filter({ hasText: re });
-const undoLabel = (page) => page.evaluate(() => window.app.editor.undoLabel);
+const undoLabel = (page) => page.evaluate(() => window.app.undoLabel());
 const trackOf = (doc, node, channel) => doc.animation.tracks.find((t) => t.node === node && t.channel === channel);
 
 /** World points of a node's picture at a time: its local box corners through its world matrix. */
@@ -133,7 +133,7 @@ test('New shows the whole page fitted; Fit all (Shift+1) with no curves fits the
   assert.equal(v.inside, true, 'both corners of the page on screen (issue 15.3: its corner sat at the centre)');
   assert.ok(v.share > 0.5, `the page fills the view's width (${v.share})`);
   // Pan far away, then Shift+1 brings the page back.
-  await page.evaluate(() => window.app.editor.setCamera({ x: 5000, y: 5000, zoom: 3 }));
+  await page.evaluate(() => window.app.setCamera({ x: 5000, y: 5000, zoom: 3 }));
   assert.equal((await pageInView()).inside, false);
   await page.locator('#stage').focus();
   await page.keyboard.press('Shift+1');
@@ -332,7 +332,7 @@ test('at 390 x 844 with a finger, a drag from inside the small ball moves it (no
       return window.app.worldToScreen([m[0] * 0 + m[2] * 536 + m[4], m[1] * 0 + m[3] * 536 + m[5]]);
     });
     await page.touchscreen.tap(centre[0], centre[1]);
-    await page.waitForFunction(() => window.app.editor.selectedNodeId === 'ball-spin');
+    await page.waitForFunction(() => window.app.getSelectedNode() === 'ball-spin');
     await frames(page);
     // The wall's outline (the page's box) is not drawn beside the gizmo: the keys layer is empty.
     const keysInk = await page.evaluate(() => {
@@ -354,7 +354,7 @@ test('at 390 x 844 with a finger, a drag from inside the small ball moves it (no
     assert.ok(right[0] - centre[0] < 30, `the ball is small on screen (radius ${right[0] - centre[0]} px)`);
     const before = await getDoc(page), label0 = await undoLabel(page);
     await touchDrag(press, [press[0] + 40, press[1] + 30]);
-    await page.waitForFunction((l) => window.app.editor.undoLabel !== l, label0);
+    await page.waitForFunction((l) => window.app.undoLabel() !== l, label0);
     assert.equal(await undoLabel(page), 'Move node', 'issue 15.7: the drag moved the node (was: Scale node)');
     const doc = await getDoc(page);
     const spin = doc.scene.nodes.find((n) => n.id === 'ball-spin'), was = before.scene.nodes.find((n) => n.id === 'ball-spin');
@@ -373,7 +373,7 @@ test('at 390 x 844 with a finger, a drag from inside the small ball moves it (no
     assert.equal(corner.inside, false, 'the handle lies outside the box');
     assert.ok(corner.radius >= 22, 'a 44 px target');
     await touchDrag(corner.at, [corner.at[0] + 30, corner.at[1] + 30]);
-    await page.waitForFunction(() => window.app.editor.undoLabel !== 'Move node');
+    await page.waitForFunction(() => window.app.undoLabel() !== 'Move node');
     assert.equal(await undoLabel(page), 'Scale node');
     const scaled = (await getDoc(page)).scene.nodes.find((n) => n.id === 'ball-spin');
     assert.ok(scaled.scale[0] > 1.2, `the corner scales: ${scaled.scale}`);

@@ -278,14 +278,14 @@ test('no false alarm: every example, edited in several ways, reopens in full and
   const page = await env.open();
   for (const name of ['welcome', 'fish', 'ball', 'word', 'letters', 'bases', 'cat']) {
     await page.selectOption('#examples', name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+    await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name);
     await page.evaluate(() => window.app.pause());
     // Edits of several kinds: a nudge of a key, a joint, a duplicate, a node, a key of the animation.
     const c = (await getDoc(page)).curves[0];
-    await page.evaluate((id) => window.app.editor.select(id, [0]), c.id);
+    await page.evaluate((id) => window.app.select(id, [0]), c.id);
     await page.locator('#stage').focus();
     await page.keyboard.press('ArrowRight');
-    await page.evaluate((id) => window.app.editor.select(id, []), c.id);
+    await page.evaluate((id) => window.app.select(id, []), c.id);
     await page.keyboard.press('Control+d');
     await page.keyboard.press('Control+g');
     await page.keyboard.press('k');

@@ -28,7 +28,7 @@ const pixelsFromCurve = (page, id, q) => page.evaluate(async ([cid, pt]) => {
   const S = await import('/src/splines/index.js');
   const c = window.app.getDocument().curves.find((x) => x.id === cid);
   const r = S.nearest(c, window.app.screenToWorld(pt));
-  return { px: r.distance * window.app.editor.camera.zoom, u: r.u };
+  return { px: r.distance * window.app.getCamera().zoom, u: r.u };
 }, [id, q]);
 
 // Two animation frames: what the page draws for the events so far is on screen.
@@ -64,9 +64,9 @@ test('a plain drag on a segment of the selected curve bends it through the relea
   const press = [Math.round(mid[0]), Math.round(mid[1])];
   assert.ok((await pixelsFromCurve(page, 'c1', press)).px <= 0.5, 'the press is on the curve');
   await page.mouse.click(press[0], press[1]); // select the curve
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c1');
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), 'c1');
   assert.deepEqual((await getDoc(page)).curves[0], before, 'a click bends nothing');
-  const depth = await page.evaluate(() => window.app.editor.history.past.length);
+  const depth = await page.evaluate(() => window.app.undoDepth());
 
   const release = [press[0] + 40, press[1] - 50];
   await mouseDrag(page, press, release);
@@ -76,8 +76,8 @@ test('a plain drag on a segment of the selected curve bends it through the relea
   assert.ok(through.u > 0.05 && through.u < 0.45, `and there with segment 0 (u = ${through.u})`);
   assert.deepEqual(after.keys.map((k) => k.p), before.keys.map((k) => k.p), 'the keys did not move');
   assert.notDeepEqual(after.keys[0].out, before.keys[0].out, 'the segment\'s handles did');
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), depth + 1, 'one undo step');
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Bend segment');
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), depth + 1, 'one undo step');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Bend segment');
   assert.deepEqual((await getDoc(page)).curves[1], loaded.curves[1], 'the other curve is untouched');
   // What is drawn: the stroke at the release point, and no longer where the press was.
   assert.equal(await darkAt(page, release), true, 'stroke drawn through the release point');
@@ -93,7 +93,7 @@ test('a plain drag on a segment of the selected curve bends it through the relea
   await page.keyboard.press('Escape');
   await page.mouse.up();
   assert.deepEqual((await getDoc(page)).curves[0], before);
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), depth);
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), depth);
   assert.deepEqual(page.errors, []);
 });
 
@@ -104,14 +104,14 @@ test('a drag on a curve that is not selected still selects it and moves it whole
   // The hump selected: a drag on the line (not selected) moves the line.
   const mid = await toPage(page, [-100, -75]);
   await page.mouse.click(Math.round(mid[0]), Math.round(mid[1]));
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c1');
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), 'c1');
   // Positions read to the view's precision (snap.js roundToView): a thousandth here.
-  const zoom = await page.evaluate(() => window.app.editor.camera.zoom);
+  const zoom = await page.evaluate(() => window.app.getCamera().zoom);
   const on = await toPage(page, [0, 150]);
   await mouseDrag(page, on, [on[0] + 60, on[1] + 30]);
   const doc = await getDoc(page);
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c2', 'the press selected the line');
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Move curve');
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), 'c2', 'the press selected the line');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Move curve');
   doc.curves[1].keys.forEach((k, i) => {
     const was = line.keys[i].p;
     assert.ok(Math.abs(k.p[0] - was[0] - 60 / zoom) < 2e-3 && Math.abs(k.p[1] - was[1] - 30 / zoom) < 2e-3, `key ${i} moved by the drag: ${k.p}`);
@@ -119,7 +119,7 @@ test('a drag on a curve that is not selected still selects it and moves it whole
   assert.deepEqual(doc.curves[0], loaded.curves[0], 'the selected hump is untouched');
   // With nothing selected, a drag on the hump moves it too.
   await page.keyboard.press('Escape');
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), null);
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), null);
   await mouseDrag(page, mid, [mid[0] - 20, mid[1] + 40]);
   const moved = (await getDoc(page)).curves[0];
   moved.keys.forEach((k, i) => {

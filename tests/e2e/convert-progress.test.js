@@ -20,7 +20,7 @@ function hugeDoc(n) {
 
 test('a 100,000-key conversion shows progress with Cancel; Cancel keeps the curve; a finished one is one undo step', async () => {
   const page = await env.open();
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.editor.select('big', []); }, hugeDoc(100_000));
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.select('big', []); }, hugeDoc(100_000));
   const before = await page.evaluate(() => JSON.stringify(window.app.getDocument()));
 
   await page.locator('#curve-type').selectOption('bspline');
@@ -37,7 +37,7 @@ test('a 100,000-key conversion shows progress with Cancel; Cancel keeps the curv
   await page.locator('.toast', { hasText: 'Conversion of "Big" cancelled; nothing was changed.' }).waitFor();
   assert.equal(await page.evaluate(() => JSON.stringify(window.app.getDocument())), before, 'Cancel changed nothing');
 
-  await page.evaluate(() => window.app.editor.select('big', []));
+  await page.evaluate(() => window.app.select('big', []));
   await page.locator('#curve-type').selectOption('bspline');
   await page.waitForFunction(() => window.app.getDocument().curves[0].type === 'bspline', null, { timeout: 120_000 });
   assert.ok(await page.evaluate(() => window.app.getDocument().curves[0].keys.length) > 10);

@@ -47,7 +47,7 @@ test('a 10,000-level node chain from autosave opens, shows, renames, exports SVG
   const box = await deepest.boundingBox(), panel = await page.locator('#nodes-panel').boundingBox();
   assert.ok(box.x + box.width / 2 < panel.x + panel.width, `the deepest row's name is inside the panel (${box.x} in ${panel.x}+${panel.width})`);
   await deepest.click();
-  await page.waitForFunction(() => window.app.editor.selectedNodeId === 'n9999');
+  await page.waitForFunction(() => window.app.getSelectedNode() === 'n9999');
   await page.keyboard.press('F2');
   const field = page.locator('input[aria-label="Node name"]');
   await field.fill('Deepest');

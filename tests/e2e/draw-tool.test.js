@@ -67,7 +67,7 @@ test('F draws: a circle-ish stroke becomes one closed smooth Bezier curve within
   assert.equal(c.closed, true, 'ending where it began closes the curve');
   assert.ok(c.keys.length >= 3 && c.keys.length <= 16, `${c.keys.length} keys`);
   assert.ok(c.keys.every((k) => k.continuity !== 'C0'), `no corner on a circle: ${c.keys.map((k) => k.continuity)}`);
-  const zoom = await page.evaluate(() => window.app.editor.camera.zoom);
+  const zoom = await page.evaluate(() => window.app.getCamera().zoom);
   const worst = await worstDistance(page, pts);
   assert.ok(worst <= 2 / zoom + 1e-9, `every sample within the tolerance (2 px): worst ${worst}`);
   assert.deepEqual(await page.evaluate(() => window.app.getSelection()), { curveId: c.id, keys: [] }, 'the new curve is selected');
@@ -103,7 +103,7 @@ test('Esc mid-stroke adds nothing; a larger tolerance gives fewer keys', async (
   await page.locator('#stage').focus();
   await page.keyboard.press('f');
   const pts = await circlePoints(page, 150);
-  const undos = () => page.evaluate(() => window.app.editor.history.past.length);
+  const undos = () => page.evaluate(() => window.app.undoDepth());
   const before = await undos();
   await stroke(page, pts.slice(0, 40), { release: false });
   await page.keyboard.press('Escape');

@@ -210,7 +210,7 @@ test('continuity modes from the Continuity control, checked numerically at the j
     await page.keyboard.press('Control+a');
     const options = await page.locator('#continuity option').allTextContents();
     assert.deepEqual(options, ['Corner (C0)', `Smooth (${smooth})`]);
-    await page.evaluate(() => window.app.editor.select('b', [2]));
+    await page.evaluate(() => window.app.select('b', [2]));
     await page.getByRole('combobox', { name: 'Continuity' }).selectOption({ label: 'Corner (C0)' });
     const on = await page.evaluate(async () => {
       const S = await import('/src/splines/index.js');
@@ -254,7 +254,7 @@ test('regression: Ctrl+Z works right after choosing a curve type in the dropdown
   await page.keyboard.press('Control+z');
   assert.equal((await getDoc(page)).curves[0].type, 'bezier');
   await page.keyboard.press('v'); // plain shortcuts reach the canvas again too
-  assert.equal(await page.evaluate(() => window.app.editor.tool), 'select');
+  assert.equal(await page.evaluate(() => window.app.getTool()), 'select');
 });
 
 test('Alt-drag on a corner key pulls out mirrored handles', async () => {

@@ -32,17 +32,17 @@ test('Ctrl+X cuts the selected curve, Ctrl+Z restores it, Ctrl+V pastes it back 
   const page = await env.open();
   await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await loadCurves(page, [square('a', 100, 100, 80), square('b', 300, 100, 60)]);
-  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await page.evaluate(() => { window.app.setTool('select'); window.app.fitAll(); });
   await frame(page);
 
   await clickWorld(page, [140, 100]); // the top edge of square a
   assert.equal((await page.evaluate(() => window.app.getSelection())).curveId, 'a');
-  const past = await page.evaluate(() => window.app.editor.history.past.length);
+  const past = await page.evaluate(() => window.app.undoDepth());
   await page.keyboard.press('Control+X');
   await page.waitForFunction(() => !window.app.getDocument().curves.some((c) => c.id === 'a'), null, { timeout: 30000 });
   let doc = await getDoc(page);
   assert.deepEqual(doc.curves.map((c) => c.id), ['b'], 'the cut curve is gone, the other stays');
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), past + 1, 'the cut is one undo step');
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), past + 1, 'the cut is one undo step');
 
   await page.keyboard.press('Control+Z');
   doc = await getDoc(page);
@@ -66,13 +66,13 @@ test('a paste after panning far away lands inside the visible area; a second pas
   const page = await env.open();
   await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await loadCurves(page, [square('a', 100, 100, 80)]);
-  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await page.evaluate(() => { window.app.setTool('select'); window.app.fitAll(); });
   await frame(page);
   await clickWorld(page, [140, 100]);
   await page.keyboard.press('Control+C');
 
   // Pan far away with the hand tool and the real mouse (several drags), so the square is out of view.
-  await page.evaluate(() => window.app.editor.setTool('hand'));
+  await page.evaluate(() => window.app.setTool('hand'));
   const r = await page.evaluate(() => { const b = document.querySelector('#stage').getBoundingClientRect(); return [b.left, b.top, b.right, b.bottom]; });
   for (let i = 0; i < 6; i++) {
     await page.mouse.move(r[2] - 20, r[3] - 20); await page.mouse.down();
@@ -107,7 +107,7 @@ test('Alt + drag inside a filled shape box-selects keys there; a plain drag insi
   const inner = { ...square('k', 100, 100, 40) };
   inner.closed = false;
   await loadCurves(page, [filled, inner]);
-  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await page.evaluate(() => { window.app.setTool('select'); window.app.fitAll(); });
   await frame(page);
   // The press point is inside the fill and on nothing else.
   assert.equal(await page.evaluate(async () => {
@@ -150,7 +150,7 @@ test('a pen click on a curve\'s key or just past its end adds no duplicate key',
   const open = { ...square('o', 100, 100, 200) };
   open.closed = false;
   await loadCurves(page, [open]);
-  await page.evaluate(() => { window.app.editor.fitAll(); window.app.editor.setTool('pen'); });
+  await page.evaluate(() => { window.app.fitAll(); window.app.setTool('pen'); });
   await frame(page);
   const before = await getDoc(page);
   await clickWorld(page, [300, 100]); // on key 1
@@ -160,7 +160,7 @@ test('a pen click on a curve\'s key or just past its end adds no duplicate key',
   await page.keyboard.press('Escape');
   await page.keyboard.press('Escape');
   // Just past the last key (100, 300) along the curve's end, within the hit distance of the curve.
-  const z = await page.evaluate(() => window.app.editor.camera.zoom);
+  const z = await page.evaluate(() => window.app.getCamera().zoom);
   await clickWorld(page, [100, 300 + 2 / z]);
   doc = await getDoc(page);
   assert.equal(doc.curves.length, 1, 'the click was on the curve (no new curve started)');
@@ -180,7 +180,7 @@ test('Shift held before a drag of selected keys constrains it (45° steps) and k
   const open = { ...square('o', 100, 100, 200) };
   open.closed = false;
   await loadCurves(page, [open]);
-  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('o', [0, 1]); });
+  await page.evaluate(() => { const e = window.app; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('o', [0, 1]); });
   await frame(page);
   const [x0, y0] = await page.evaluate(() => window.app.worldToScreen([300, 100]));
   await page.keyboard.down('Shift');
@@ -200,7 +200,7 @@ test('Alt + drag on a key with one collapsed handle pulls out that handle', { ti
   const c = { id: 'b', name: 'b', type: 'bezier', closed: false, hidden: false, style,
     keys: [{ p: [100, 100], in: [100, 100], out: [130, 60], continuity: 'C0' }, { p: [200, 100], in: [170, 60], out: [200, 100], continuity: 'C0' }, { p: [300, 100], in: [270, 140], out: [300, 100], continuity: 'C0' }] };
   await loadCurves(page, [c]);
-  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('b', [1]); });
+  await page.evaluate(() => { const e = window.app; e.setOption('snap', false); e.setTool('select'); e.fitAll(); e.select('b', [1]); });
   await frame(page);
   const [x0, y0] = await page.evaluate(() => window.app.worldToScreen([200, 100]));
   const [x1, y1] = await page.evaluate(() => window.app.worldToScreen([240, 130]));
@@ -217,7 +217,7 @@ test('Alt + drag on a key with one collapsed handle pulls out that handle', { ti
 test('the row buttons of a hidden curve take real clicks', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, [square('a', 0, 0, 50), square('b', 100, 0, 50)]);
-  await page.evaluate(() => window.app.editor.apply({ ...window.app.editor.doc, curves: window.app.editor.doc.curves.map((c) => (c.id === 'a' ? { ...c, hidden: true } : c)) }, 'hide'));
+  await page.evaluate(() => window.app.editor.apply({ ...window.app.getShownDocument(), curves: window.app.getShownDocument().curves.map((c) => (c.id === 'a' ? { ...c, hidden: true } : c)) }, 'hide'));
   await frame(page);
   const row = page.locator('.curve-row.is-hidden').first();
   await row.waitFor();
@@ -239,7 +239,7 @@ test('Ctrl+X on two Shift-selected curves cuts both as one undo step; Ctrl+V bri
   const page = await env.open();
   await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await loadCurves(page, [square('a', 100, 100, 80), square('b', 300, 100, 60), square('c', 100, 300, 40)]);
-  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); });
+  await page.evaluate(() => { window.app.setTool('select'); window.app.fitAll(); });
   await frame(page);
   await clickWorld(page, [140, 100]);
   await clickWorld(page, [330, 100], { modifiers: ['Shift'] });
@@ -266,7 +266,7 @@ test('the Closed checkbox gives an open Hermite curve\'s first key a real rate; 
     { p: [200, 0], in: [10, 0], out: [10, 0], continuity: 'C1' },
   ] };
   await loadCurves(page, [h]);
-  await page.evaluate(() => { window.app.editor.setTool('select'); window.app.editor.fitAll(); window.app.editor.select('h', []); });
+  await page.evaluate(() => { window.app.setTool('select'); window.app.fitAll(); window.app.select('h', []); });
   await frame(page);
   await page.locator('#closed').click();
   let c = (await getDoc(page)).curves[0];
@@ -274,7 +274,7 @@ test('the Closed checkbox gives an open Hermite curve\'s first key a real rate; 
   assert.ok(Math.hypot(...c.keys[0].in) > 1 && Math.hypot(...c.keys[0].out) > 1, `the first key has a rate: ${JSON.stringify(c.keys[0])}`);
   assert.deepEqual(c.keys[0].in, c.keys[0].out, 'smooth (C1): in rate = out rate, no cusp under the marker');
   // Key 1 to C0 through the Continuity dropdown: its rates stay the round numbers they were.
-  await page.evaluate(() => window.app.editor.select('h', [1]));
+  await page.evaluate(() => window.app.select('h', [1]));
   await frame(page);
   await page.locator('#continuity').selectOption('C0');
   c = (await getDoc(page)).curves[0];
@@ -286,7 +286,7 @@ test('the Closed checkbox gives an open Hermite curve\'s first key a real rate; 
 test('pen: a double-click on the first key closes the curve and starts no new one; a double-click on the last key ends it', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, []);
-  await page.evaluate(() => { const e = window.app.editor; e.setOption('snap', false); e.setCamera({ x: -100, y: -100, zoom: 1 }); e.setTool('pen'); });
+  await page.evaluate(() => { const e = window.app; e.setOption('snap', false); e.setCamera({ x: -100, y: -100, zoom: 1 }); e.setTool('pen'); });
   await frame(page);
   for (const p of [[0, 0], [200, 0], [200, 200]]) await clickWorld(page, p);
   const [x, y] = await page.evaluate(() => window.app.worldToScreen([0, 0]));

@@ -105,9 +105,9 @@ test('Export frames: a zip of PNGs that unzip accepts, and frame k is the stage 
     const be = createBackend(window.app.rendererBackend(), new OffscreenCanvas(1280, 720));
     be.resize(1280, 720, 1);
     // The stage at zoom 1 with world (0, 0) at its top-left: it shows the scene's top-left part.
-    const ed = window.app.editor;
-    ed.setCamera({ x: 0, y: 0, zoom: 1 });
-    const sw = Math.min(1280, Math.floor(ed.viewport.width)), sh = Math.min(720, Math.floor(ed.viewport.height));
+    window.app.setCamera({ x: 0, y: 0, zoom: 1 });
+    const view = window.app.getViewport();
+    const sw = Math.min(1280, Math.floor(view.width)), sh = Math.min(720, Math.floor(view.height));
     const out = {};
     for (const [k, b64] of Object.entries(pngs)) {
       const bmp = await createImageBitmap(new Blob([Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))], { type: 'image/png' }));

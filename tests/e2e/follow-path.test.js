@@ -307,7 +307,7 @@ test('a dot-key of a child node moves in its parent\'s space (the parent turned 
       { id: 'y', node: 'c', channel: 'translate.y', type: 'linear', keys: [{ time: 0, value: 150 }, { time: 2, value: 150 }] },
     ] },
   }), [BOX, bird]);
-  await page.evaluate(() => window.app.editor.selectNode('c'));
+  await page.evaluate(() => window.app.selectNode('c'));
   await scrubTo(page, 1);
   // The parent turns 90° about (150, 150): the child's (350, 150) at 2 s is at (150, 350) on screen.
   const start = await page.evaluate(() => { window.app.setTime(2); const m = window.app.getPose().c.matrix; window.app.setTime(1); return [m[4], m[5]]; });
@@ -347,7 +347,7 @@ test('Position to path makes the motion a curve the node follows, timing kept at
   assert.ok(doc.animation.tracks.some((t) => t.channel === 'translate.x') && doc.animation.tracks.some((t) => t.channel === 'translate.y'));
   for (const t of [0, 1, 2]) { await scrubTo(page, t); near(await pivotAt(page), at[t], 0.5, `position keys at ${t} s`); }
   // The same commands by name.
-  assert.equal(await page.evaluate(() => window.app.editor.run('node.positionToPath')), true);
+  assert.equal(await page.evaluate(() => window.app.run('node.positionToPath')), true);
   assert.ok(pathTrack(await getDoc(page)));
   assert.deepEqual(page.errors, []);
 });

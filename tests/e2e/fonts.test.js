@@ -76,7 +76,7 @@ test('the Font button opens the dialog; a TrueType font, typed text and a size i
     assert.equal(c.style.fill, '#000000');
     assert.equal(c.style.stroke, 'none');
   }
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Import text "oA8"');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Import text "oA8"');
   // The text is centred in the view.
   const view = await page.evaluate(() => {
     const r = document.querySelector('#stage').getBoundingClientRect();
@@ -86,7 +86,7 @@ test('the Font button opens the dialog; a TrueType font, typed text and a size i
   assert.ok(Math.abs((Math.min(...xs) + Math.max(...xs)) / 2 - view[0]) < 30, 'centred across');
 
   // The hole of "o": its inner contour's centre is the stage's background; its ring is black.
-  await page.evaluate(() => { window.app.editor.select(null); window.app.editor.selectNode(null); });
+  await page.evaluate(() => { window.app.select(null); window.app.selectNode(null); });
   const o = doc.scene.nodes[0];
   const box = (c) => {
     const x = c.keys.map((k) => k.p[0]), y = c.keys.map((k) => k.p[1]);
@@ -212,7 +212,7 @@ test('the two font words open from the Examples menu, draw in their letters\' co
   const menu = page.getByRole('combobox', { name: 'Open an example' });
   for (const [name, word] of [['word-spline', 'Spline'], ['word-curves', 'Curves']]) {
     await menu.selectOption(name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+    await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name);
     const doc = await getDoc(page);
     assert.deepEqual(doc.scene.nodes.map((n) => n.name).join(''), word);
     for (const n of doc.scene.nodes) assert.equal(n.shape.fillRule, 'nonzero');

@@ -111,7 +111,7 @@ function mutatedPathData(r) {
 
 // ---- the path through the page -----------------------------------------------------------------
 
-const docText = () => page.evaluate(() => JSON.stringify(window.app.editor.doc));
+const docText = () => page.evaluate(() => JSON.stringify(window.app.getShownDocument()));
 
 /** Import one file through the file input; returns { message, ms }. */
 async function importThrough(name, text, mime) {
@@ -155,7 +155,7 @@ async function checkImport(label, name, text, mime, stats) {
     stats.loaded++;
     const valid = await page.evaluate(async () => {
       const { restore } = await import('/src/doc/restore.js');
-      const doc = window.app.editor.doc;
+      const doc = window.app.getShownDocument();
       return JSON.stringify(restore(JSON.parse(JSON.stringify(doc)))) === JSON.stringify(doc);
     });
     assert.ok(valid, `${label}: the imported document passes restore() unchanged`);
@@ -206,12 +206,12 @@ test('60 mutated documents through window.app.loadDocument: loaded, or a Documen
   for (let i = 0; i < 60; i++) {
     const text = mutatedJson(r);
     const res = await page.evaluate((t) => {
-      const before = JSON.stringify(window.app.editor.doc);
+      const before = JSON.stringify(window.app.getShownDocument());
       try {
         window.app.loadDocument(t);
         return { ok: true };
       } catch (err) {
-        return { ok: false, name: err.name, message: err.message, same: JSON.stringify(window.app.editor.doc) === before };
+        return { ok: false, name: err.name, message: err.message, same: JSON.stringify(window.app.getShownDocument()) === before };
       }
     }, text);
     if (res.ok) loaded++;
@@ -245,7 +245,7 @@ test('imports past 10,000 curves: refused with the count (path data) or cut to w
   before = await full();
   const paths = Array.from({ length: 30 }, (_, i) => `<path d="M${i} 0 L${i} 10"/>`).join('');
   const svg = await importThrough('many.svg', `<svg xmlns="http://www.w3.org/2000/svg">${paths}</svg>`, 'image/svg+xml');
-  const count = await page.evaluate(() => window.app.editor.doc.curves.length);
+  const count = await page.evaluate(() => window.app.getShownDocument().curves.length);
   if (svg.message.level === 'error') {
     assert.match(svg.message.text, /10,020 curves|at most 10,000/);
     assert.equal(await docText(), before);
@@ -258,14 +258,14 @@ test('imports past 10,000 curves: refused with the count (path data) or cut to w
   const ten = Array.from({ length: 10 }, (_, i) => `M${i} 0 L${i} 10`).join(' ');
   const ok = await importThrough('ten.txt', ten, 'text/plain');
   assert.notEqual(ok.message.level, 'error', ok.message.text);
-  assert.equal(await page.evaluate(() => window.app.editor.doc.curves.length), 10_000);
+  assert.equal(await page.evaluate(() => window.app.getShownDocument().curves.length), 10_000);
   // And Ctrl+D on the full document is refused with the same kind of message.
-  await page.evaluate(() => window.app.editor.select(window.app.editor.doc.curves[0].id));
+  await page.evaluate(() => window.app.select(window.app.getShownDocument().curves[0].id));
   await page.locator('#overlay').focus();
   const n = await page.evaluate(() => window.__messages.length);
   await page.keyboard.press('Control+d');
   await page.waitForFunction((k) => window.__messages.length > k, n, { timeout: TIME_BOX });
   assert.match((await page.evaluate(() => window.__messages.at(-1))).text, /10,001 curves; a document holds at most 10,000/);
-  assert.equal(await page.evaluate(() => window.app.editor.doc.curves.length), 10_000);
+  assert.equal(await page.evaluate(() => window.app.getShownDocument().curves.length), 10_000);
   assert.deepEqual(page.errors, []);
 });

@@ -43,7 +43,7 @@ test('every animal opens from the Examples menu as its file says, and draws', as
     const option = menu.locator(`option[value="${name}"]`);
     assert.equal(await option.count(), 1, `${name} is in the menu (${labels})`);
     await menu.selectOption(name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+    await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name);
     const expected = await page.evaluate(async (n) => {
       const { restore } = await import('/src/doc/restore.js');
       return restore(await (await fetch(`/examples/${n}.json`)).text());
@@ -67,7 +67,7 @@ test('each animal moves: it plays when opened, and its frames differ from the fi
   const menu = page.getByRole('combobox', { name: 'Open an example' });
   for (const name of ANIMALS.filter((n) => n !== 'fish')) {
     await menu.selectOption(name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name);
+    await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name);
     assert.equal(await page.evaluate(() => window.app.isPlaying()), true, `${name} plays at once`);
     const changed = await page.evaluate(() => {
       window.app.pause();

@@ -44,7 +44,7 @@ test(`Next frame + K on a ${KEYS.toLocaleString('en')}-key track, ${EDITS} times
     t.type = 'bezier';
     t.keys = keys;
     window.app.loadDocument(doc);
-    window.app.editor.selectNode(t.node);
+    window.app.selectNode(t.node);
     window.app.setTime(0);
     return { node: t.node, channel: t.channel };
   }, KEYS);
@@ -59,12 +59,12 @@ test(`Next frame + K on a ${KEYS.toLocaleString('en')}-key track, ${EDITS} times
   assert.equal(await keyCount(), KEYS + EDITS, 'every K added a key at its own frame');
   const heap1 = await heap();
   const growth = heap1 - heap0;
-  console.log(JSON.stringify({ heapBefore: `${(heap0 / 1048576).toFixed(0)} MiB`, heapAfter: `${(heap1 / 1048576).toFixed(0)} MiB`, growth: `${(growth / 1048576).toFixed(0)} MiB`, historyEntries: await page.evaluate(() => window.app.editor.history.past.length) }));
+  console.log(JSON.stringify({ heapBefore: `${(heap0 / 1048576).toFixed(0)} MiB`, heapAfter: `${(heap1 / 1048576).toFixed(0)} MiB`, growth: `${(growth / 1048576).toFixed(0)} MiB`, historyEntries: await page.evaluate(() => window.app.undoDepth()) }));
   assert.ok(growth < HEAP_GROWTH_LIMIT, `the heap grew by ${(growth / 1048576).toFixed(0)} MiB over ${EDITS - 3} edits`);
 
   // The history kept what its budget allows (the track counted: 2,000,000 keys / 199,000), and undo
   // walks back through it key by key.
-  const past = await page.evaluate(() => window.app.editor.history.past.length);
+  const past = await page.evaluate(() => window.app.undoDepth());
   assert.ok(past >= 5 && past <= 11, `${past} entries kept`);
   await page.keyboard.press('Control+z');
   await page.keyboard.press('Control+z');

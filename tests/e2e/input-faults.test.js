@@ -13,7 +13,7 @@ before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
 const S = { id: 's', name: 'S', type: 'bezier', keys: [{ p: [-150, 0], in: [0, 0], out: [40, -60] }, { p: [0, 0], in: [-40, 60], out: [40, -60] }, { p: [150, 0], in: [-40, 60], out: [0, 0] }] };
-const state = (page) => page.evaluate(() => ({ path: window.app.toolPath(), tx: window.app.editor.inTransaction, undo: window.app.editor.undoLabel, pressing: document.querySelector('#stage').dataset.pressing ?? null }));
+const state = (page) => page.evaluate(() => ({ path: window.app.toolPath(), tx: window.app.inTransaction(), undo: window.app.undoLabel(), pressing: document.querySelector('#stage').dataset.pressing ?? null }));
 
 // --- faults, as the browser delivers them ---------------------------------------------------------
 const FAULTS = {
@@ -78,7 +78,7 @@ for (const [name, fault] of Object.entries(FAULTS)) {
     const page = await openS();
     const key = await toPage(page, [0, 0]);
     await page.mouse.click(...key); await page.mouse.click(...key); // the curve, then its key
-    const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+    const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
     const r = await dragWithFault(page, key, [key[0] + 80, key[1] + 50], fault);
     assert.notDeepEqual(r.draft, before, 'the drag had moved the key');
     assertCancelled(r, before, undo);
@@ -91,8 +91,8 @@ test('Select: a handle drag and a box selection cancelled by blur', async () => 
   const page = await openS();
   const key = await toPage(page, [0, 0]);
   await page.mouse.click(...key); await page.mouse.click(...key);
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [1]);
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [1]);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   const h = await toPage(page, [40, -60]);
   let r = await dragWithFault(page, h, [h[0] + 50, h[1] - 20], FAULTS.blur);
   assertCancelled(r, before, undo, 'select', /draggingHandle/);
@@ -107,7 +107,7 @@ test('Select: a handle drag and a box selection cancelled by blur', async () => 
 test('Pen: a tangent pull cancelled by the tab being hidden removes the key it was adding', async () => {
   const page = await openS();
   await page.keyboard.press('p');
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   const at = await toPage(page, [-100, 150]);
   const r = await dragWithFault(page, at, [at[0] + 60, at[1] + 10], FAULTS.hidden);
   assert.equal(r.draft.curves.length, 2, 'a new curve was being drawn');
@@ -129,9 +129,9 @@ test('Hand (middle button) and Space+drag: panning ends on blur; the wheel pans 
   assert.equal(await page.evaluate(() => window.app.editor.machines.hand.state), 'panning');
   await FAULTS.blur(page);
   assert.equal(await page.evaluate(() => window.app.editor.machines.hand.state), 'idle');
-  const cam = await page.evaluate(() => ({ ...window.app.editor.camera }));
+  const cam = await page.evaluate(() => ({ ...window.app.getCamera() }));
   await page.mouse.move(c[0] + 140, c[1] + 140, { steps: 4 });
-  assert.deepEqual(await page.evaluate(() => ({ ...window.app.editor.camera })), cam, 'moving on no longer pans');
+  assert.deepEqual(await page.evaluate(() => ({ ...window.app.getCamera() })), cam, 'moving on no longer pans');
   await page.mouse.up({ button: 'middle' });
   assert.equal(await page.evaluate(() => window.app.toolPath()), 'select.idle');
   await page.context().close();
@@ -140,7 +140,7 @@ test('Hand (middle button) and Space+drag: panning ends on blur; the wheel pans 
 test('pointercancel of a touch drag (CDP touchCancel) cancels a key drag', async () => {
   const page = await openS();
   const key = await toPage(page, [150, 0]);
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   const cdp = await page.context().newCDPSession(page);
   const touch = (type, [x, y]) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchCancel' || type === 'touchEnd' ? [] : [{ x, y, id: 1 }] });
   await touch('touchStart', key);
@@ -167,7 +167,7 @@ const animDoc = () => ({
 });
 async function openAnim() {
   const page = await env.open('', { viewport: { width: 1400, height: 900 } });
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.editor.selectNode('n1'); window.app.pause(); window.app.setTime(0); }, animDoc());
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.selectNode('n1'); window.app.pause(); window.app.setTime(0); }, animDoc());
   await page.locator('#timeline .tl-name.track').first().waitFor();
   await nextFrame(page);
   return page;
@@ -177,7 +177,7 @@ test('Transform: a node drag cancelled by blur', async () => {
   const page = await openAnim();
   await page.locator('#stage').focus();
   await page.keyboard.press('t');
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   const at = await toPage(page, [20, 20]);
   const r = await dragWithFault(page, at, [at[0] + 90, at[1] + 40], FAULTS.blur);
   assertCancelled(r, before, undo, 'transform', /dragging/);
@@ -193,24 +193,24 @@ test('Timeline: a key drag cancelled by blur, by the tab hidden and by lostpoint
   };
   const at = await key(1);
   await page.mouse.click(...at);
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   for (const [name, fault] of Object.entries(FAULTS)) {
     await page.mouse.move(...at);
     await page.mouse.down();
     await page.mouse.move(at[0] + 40, at[1], { steps: 5 });
     await page.mouse.move(at[0] + 90, at[1], { steps: 5 });
-    assert.equal(await page.evaluate(() => window.app.editor.inTransaction), true, `${name}: dragging`);
+    assert.equal(await page.evaluate(() => window.app.inTransaction()), true, `${name}: dragging`);
     assert.notDeepEqual(await getDoc(page), before);
     await fault(page);
     await page.mouse.move(at[0] + 93, at[1]); // a lost capture is delivered with the next pointer event
     await nextFrame(page);
-    assert.equal(await page.evaluate(() => window.app.editor.inTransaction), false, `${name}: no open transaction`);
+    assert.equal(await page.evaluate(() => window.app.inTransaction()), false, `${name}: no open transaction`);
     assert.deepEqual(await getDoc(page), before, `${name}: the key is back`);
     assert.equal(await page.locator('#timeline .tl-lanes.dragging, #timeline .dragging').count(), 0, `${name}: not dragging`);
     await page.mouse.move(at[0] + 150, at[1], { steps: 3 });
     await page.mouse.up();
     assert.deepEqual(await getDoc(page), before, `${name}: releasing changes nothing`);
-    assert.equal(await page.evaluate(() => window.app.editor.undoLabel), undo);
+    assert.equal(await page.evaluate(() => window.app.undoLabel()), undo);
   }
   assert.deepEqual(page.errors, []);
   await page.context().close();
@@ -228,7 +228,7 @@ test('Graph: a key drag cancelled by blur', async () => {
     return { c: gr.editor.camera, left: r.left, top: r.top };
   });
   const at = [g.left + (1 - g.c.x) * g.c.zoom, g.top + (45 - g.c.y) * g.c.zoomY];
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   await page.mouse.move(...at);
   await page.mouse.down();
   await page.mouse.move(at[0] + 30, at[1] + 30, { steps: 5 });
@@ -242,7 +242,7 @@ test('Graph: a key drag cancelled by blur', async () => {
   await page.mouse.move(at[0] + 90, at[1] + 60, { steps: 3 });
   await page.mouse.up();
   assert.deepEqual(await getDoc(page), before);
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), undo);
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), undo);
   await page.context().close();
 });
 
@@ -262,7 +262,7 @@ test('a wheel delta of 1e18 or 1e308 (pan and zoom) returns at once; the camera 
       const o = document.querySelector('#overlay'), r = o.getBoundingClientRect();
       o.dispatchEvent(new WheelEvent('wheel', { ...init, clientX: r.left + r.width / 2, clientY: r.top + r.height / 2, bubbles: true, cancelable: true }));
       window.app.view.renderNow(); // the grid and the scene draw at once
-      return { ...window.app.editor.camera };
+      return { ...window.app.getCamera() };
     }, init);
     for (const v of Object.values(cam)) assert.ok(Number.isFinite(v), `${JSON.stringify(init)}: ${JSON.stringify(cam)}`);
     assert.ok(cam.zoom >= 0.01 && cam.zoom <= 1000, `zoom ${cam.zoom}`);
@@ -279,7 +279,7 @@ test('a wheel delta of 1e18 or 1e308 (pan and zoom) returns at once; the camera 
   // Fit brings the drawing back and the grid is drawn (pixels of the grid layer, not the background only).
   await page.keyboard.press('Shift+1');
   await page.evaluate(() => window.app.view.renderNow());
-  assert.ok(await page.evaluate(() => Math.abs(window.app.editor.camera.x) < 1e4));
+  assert.ok(await page.evaluate(() => Math.abs(window.app.getCamera().x) < 1e4));
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
@@ -312,11 +312,11 @@ for (const dpr of [1, 2]) {
     assert.equal(await page.evaluate(() => window.devicePixelRatio), dpr);
     await loadCurves(page, [S]);
     await centreView(page);
-    await page.evaluate(() => window.app.editor.select('s', []));
+    await page.evaluate(() => window.app.select('s', []));
     for (const [i, p] of [[0, [-150, 0]], [1, [0, 0]], [2, [150, 0]]]) {
       const at = await toPage(page, p);
       await page.mouse.click(at[0] + 3, at[1] - 3); // within the key's marker
-      assert.deepEqual(await page.evaluate(() => window.app.editor.selection), { curveId: 's', keys: [i] });
+      assert.deepEqual(await page.evaluate(() => window.app.getSelection()), { curveId: 's', keys: [i] });
     }
     // The key marker is drawn where it is hit: the keys layer has ink at the key's device pixel.
     const at = await toPage(page, [0, 0]);
@@ -380,7 +380,7 @@ test('Draw (freehand): a stroke cancelled by blur adds nothing', async () => {
   const page = await openS();
   await page.locator('#stage').focus();
   await page.keyboard.press('f');
-  const before = await getDoc(page), undo = await page.evaluate(() => window.app.editor.undoLabel);
+  const before = await getDoc(page), undo = await page.evaluate(() => window.app.undoLabel());
   const at = await toPage(page, [-100, 120]);
   const r = await dragWithFault(page, at, [at[0] + 120, at[1] + 40], FAULTS.blur);
   assertCancelled(r, before, undo, 'draw', /^draw\.(?!idle)/);

@@ -20,16 +20,16 @@ const active = (page) => page.evaluate(() => { const a = document.activeElement;
 test('Space on a focused checkbox or button activates it and does not play; on the canvas it plays', async () => {
   const page = await env.open();
   await loadCurves(page, [S_CURVE]);
-  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.evaluate(() => window.app.select('c1', []));
   await page.getByRole('checkbox', { name: 'Closed' }).focus();
   await page.keyboard.press(' ');
   assert.equal((await getDoc(page)).curves[0].closed, true, 'Space ticks the focused checkbox');
   assert.equal(await page.evaluate(() => window.app.isPlaying()), false);
   const grid = page.getByRole('button', { name: 'Grid', exact: true });
-  const g0 = await page.evaluate(() => window.app.editor.options.grid);
+  const g0 = await page.evaluate(() => window.app.getOptions().grid);
   await grid.focus();
   await page.keyboard.press(' ');
-  assert.equal(await page.evaluate(() => window.app.editor.options.grid), !g0, 'Space presses the focused button');
+  assert.equal(await page.evaluate(() => window.app.getOptions().grid), !g0, 'Space presses the focused button');
   assert.equal(await page.evaluate(() => window.app.isPlaying()), false, 'and does not play');
   await page.locator('#stage').focus();
   await page.keyboard.press(' ');
@@ -44,17 +44,17 @@ test('Enter on a focused button activates it while a curve is being drawn', asyn
   await page.keyboard.press('p');
   await clickWorld(page, [0, 0]);
   await clickWorld(page, [80, 40]);
-  const g0 = await page.evaluate(() => window.app.editor.options.grid);
+  const g0 = await page.evaluate(() => window.app.getOptions().grid);
   await page.getByRole('button', { name: 'Grid', exact: true }).focus();
   await page.keyboard.press('Enter');
-  assert.equal(await page.evaluate(() => window.app.editor.options.grid), !g0, 'Enter pressed the button');
+  assert.equal(await page.evaluate(() => window.app.getOptions().grid), !g0, 'Enter pressed the button');
   assert.deepEqual(page.errors, []);
 });
 
 test('the inspector keeps focus in the field being edited; arrow keys step the field, not the key', async () => {
   const page = await env.open();
   await loadCurves(page, [S_CURVE]);
-  await page.evaluate(() => window.app.editor.select('c1', [1]));
+  await page.evaluate(() => window.app.select('c1', [1]));
   const x = page.getByRole('spinbutton', { name: 'Key x' });
   await x.click();
   await page.keyboard.press('ArrowUp');
@@ -63,7 +63,7 @@ test('the inspector keeps focus in the field being edited; arrow keys step the f
   let k = (await getDoc(page)).curves[0].keys[1];
   assert.deepEqual(k.p, [112, 50], 'x stepped by 1, 1 and 10; y untouched');
   assert.equal(await active(page), 'Key x', 'focus stays in the field');
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [1]);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [1]);
   await page.keyboard.press('ArrowDown');
   assert.deepEqual((await getDoc(page)).curves[0].keys[1].p, [111, 50]);
   // Typing a value and Enter: applied, the field keeps the focus; Tab goes on to y.
@@ -93,9 +93,9 @@ test('a live region announces the selection', async () => {
   await page.waitForFunction(() => /key 2 of 3/i.test(document.querySelector('#announce')?.textContent ?? ''));
   assert.equal(await page.locator('#announce').textContent(), 'Key 2 of 3, Bezier, Aligned');
   assert.equal(await page.locator('#announce').getAttribute('aria-live'), 'polite');
-  await page.evaluate(() => window.app.editor.select('c1', [0, 2]));
+  await page.evaluate(() => window.app.select('c1', [0, 2]));
   await page.waitForFunction(() => /2 keys/.test(document.querySelector('#announce').textContent));
-  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.evaluate(() => window.app.select('c1', []));
   await page.waitForFunction(() => /^Curve "S"/.test(document.querySelector('#announce').textContent));
   assert.deepEqual(page.errors, []);
 });
@@ -117,7 +117,7 @@ test('the Curves list is one tab stop; arrow keys move inside it and select', as
   assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row').dataset.id), 'c3', 'the top row');
   await page.keyboard.press('ArrowDown');
   assert.equal(await page.evaluate(() => document.activeElement.closest('.curve-row').dataset.id), 'c2');
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c2', 'the focused row is selected');
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), 'c2', 'the focused row is selected');
   await page.keyboard.press('ArrowRight');
   assert.equal(await active(page), 'Hide', 'Right goes along the row');
   await page.keyboard.press('End');
@@ -141,7 +141,7 @@ test('the selected curve\'s row is scrolled into view, whichever way it was sele
     return r.top >= l.top - 0.5 && r.bottom <= l.bottom + 0.5;
   }, id);
   for (const id of ['c0', 'c79', 'c40', 'c3']) {
-    await page.evaluate((cid) => window.app.editor.select(cid, []), id);
+    await page.evaluate((cid) => window.app.select(cid, []), id);
     await page.waitForFunction((cid) => document.querySelector(`.curve-row[data-id="${cid}"]`)?.classList.contains('selected'), id);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.ok(await inView(id), `row ${id} is in view`);
@@ -157,7 +157,7 @@ test('the selected curve\'s row is scrolled into view, whichever way it was sele
   assert.ok(await inView('c79'), 'the moved row is in view');
   // Clicking the curve on the canvas selects it: its row comes into view too.
   await clickWorld(page, [100, 50 + 5 * 10]);
-  const sel = await page.evaluate(() => window.app.editor.selection.curveId);
+  const sel = await page.evaluate(() => window.app.getSelection().curveId);
   assert.ok(sel);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   assert.ok(await inView(sel), `row ${sel} is in view`);
@@ -192,9 +192,9 @@ test('the help lists every shortcut of the table and closes on a click on the ba
 test('Tab and Shift+Tab with the canvas focused step through the keys of the selected curve, then leave', async () => {
   const page = await env.open();
   await loadCurves(page, [S_CURVE]);
-  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.evaluate(() => window.app.select('c1', []));
   await page.locator('#stage').focus();
-  const keys = () => page.evaluate(() => window.app.editor.selection.keys);
+  const keys = () => page.evaluate(() => window.app.getSelection().keys);
   await page.keyboard.press('Tab');
   assert.deepEqual(await keys(), [0]);
   await page.keyboard.press('Tab');
@@ -239,7 +239,7 @@ test('keyboard only: create a curve, step through its keys, move them, change a 
   assert.equal(doc.curves.length, 1);
   const made = doc.curves[0];
   assert.equal(made.keys.length, 3);
-  const zoom = await page.evaluate(() => window.app.editor.camera.zoom);
+  const zoom = await page.evaluate(() => window.app.getCamera().zoom);
   const [k0, k1, k2] = made.keys.map((k) => k.p);
   assert.ok(Math.abs(k1[0] - k0[0] - 40 / zoom) < 1e-9 && Math.abs(k1[1] - (k0[1] - 10)) < 1e-9, `the second key: 40 px right, nudged up 10 (${k0} -> ${k1})`);
   assert.ok(Math.abs(k2[0] - k1[0] - 40 / zoom) < 1e-9 && k2[1] === k1[1]);
@@ -275,7 +275,7 @@ test('keyboard only: create a curve, step through its keys, move them, change a 
   const joint = doc.curves[0].keys[2].continuity;
   // Back on the canvas: Delete removes the key, Ctrl+Z brings it back.
   await tabTo(page, /^Drawing canvas$/);
-  const sel = await page.evaluate(() => window.app.editor.selection.keys);
+  const sel = await page.evaluate(() => window.app.getSelection().keys);
   assert.equal(sel.length, 1);
   await page.keyboard.press('Delete');
   assert.equal((await getDoc(page)).curves[0].keys.length, 2);
@@ -303,7 +303,7 @@ test('keyboard only: create a curve, step through its keys, move them, change a 
 test('shortcuts on a non-Latin layout: Ctrl + the key at Z (я on a Russian layout) undoes, Ctrl+Shift+я redoes', async () => {
   const page = await env.open();
   await loadCurves(page, [S_CURVE]);
-  await page.evaluate(() => window.app.editor.select('c1', [1]));
+  await page.evaluate(() => window.app.select('c1', [1]));
   await page.locator('#stage').focus();
   const before = await getDoc(page);
   await page.keyboard.press('ArrowRight');

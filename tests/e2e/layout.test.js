@@ -45,7 +45,7 @@ for (const [w, h] of [[1400, 900], [1024, 768]]) {
   test(`${w} x ${h}: both panels are columns beside the canvas, every control in view`, async () => {
     const { ctx, page } = await openAt(w, h);
     const id = await page.evaluate(() => window.app.getDocument().curves.at(-1).id);
-    await page.evaluate((cid) => window.app.editor.select(cid, []), id);
+    await page.evaluate((cid) => window.app.select(cid, []), id);
     for (const [, get] of PANEL_CONTROLS) assert.ok(await get(page).isVisible(), 'visible without opening anything');
     assert.deepEqual(await offscreenToolbarControls(page), []);
     assert.equal(await page.locator('[data-drawer="left"]').isVisible(), false, 'no drawer toggles in wide windows');
@@ -71,7 +71,7 @@ test('800 x 600: the canvas fills the width, the panels open as drawers and work
   const width = page.getByLabel('Width', { exact: true });
   await width.fill('7');
   await width.press('Enter');
-  const sel = await page.evaluate(() => window.app.editor.selection.curveId);
+  const sel = await page.evaluate(() => window.app.getSelection().curveId);
   assert.equal((await page.evaluate(() => window.app.getDocument())).curves.find((c) => c.id === sel).style.width, 7);
   await page.screenshot({ path: `${SHOTS}/layout-800x600-curves.png` });
   await page.keyboard.press('Escape');
@@ -145,7 +145,7 @@ test('cursors show what a press will do: move over a key, pen, pen over a curve,
   const to = async (w) => { const [x, y] = await page.evaluate((p) => window.app.worldToScreen(p), w); await page.mouse.move(x + 0.5, y + 0.5, { steps: 2 }); await page.mouse.move(x, y); };
   const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.locator('#stage').focus();
-  await page.evaluate(() => window.app.editor.select('c1', []));
+  await page.evaluate(() => window.app.select('c1', []));
   await to([0, 0]); await settle();
   assert.equal(await cursor(), 'move', 'select tool over a key: move');
   await to([100, 120]); await settle();
@@ -177,7 +177,7 @@ test('cursors show what a press will do: move over a key, pen, pen over a curve,
 test('1400 x 900: with Show math on and a key selected, the t slider is in view without scrolling', async () => {
   const { ctx, page } = await openAt(1400, 900);
   const id = await page.evaluate(() => window.app.getDocument().curves.find((c) => c.type === 'bezier').id);
-  await page.evaluate((cid) => window.app.editor.select(cid, [0]), id);
+  await page.evaluate((cid) => window.app.select(cid, [0]), id);
   await page.getByRole('button', { name: 'Show math', exact: true }).click();
   const slider = page.getByRole('slider', { name: 't', exact: true });
   await slider.waitFor();

@@ -13,7 +13,7 @@ test('a 9,990-curve document: the list fills over frames to every row, the selec
   const rowsAfterLoad = await page.evaluate(() => {
     const curves = Array.from({ length: 9990 }, (_, i) => ({ id: `k${i}`, name: `Curve ${i}`, type: 'bezier', keys: [{ p: [i % 100 * 10, Math.floor(i / 100) * 10] }, { p: [i % 100 * 10 + 5, Math.floor(i / 100) * 10 + 5] }] }));
     window.app.loadDocument({ format: 'spline-studio', version: 2, curves });
-    window.app.editor.select('k17', []);
+    window.app.select('k17', []);
     return document.querySelectorAll('#curves-panel .curve-row').length;
   });
   assert.ok(rowsAfterLoad < 9990, `rows are made over several frames (${rowsAfterLoad} at once)`);
@@ -39,7 +39,7 @@ test('2,000 nodes: the Nodes list fills over frames to every row in tree order',
   assert.ok(made < 2000, `rows are made over several frames (${made} at once)`);
   await page.waitForFunction(() => document.querySelectorAll('#nodes-panel .node-row').length === 2000, null, { timeout: 120000 });
   const order = await page.evaluate(() => [...document.querySelectorAll('#nodes-panel .node-row')].map((li) => li.dataset.id));
-  const expected = await page.evaluate(async () => (await import('/src/editor/timeline/model.js')).nodeTree(window.app.editor.doc).map((t) => t.node.id));
+  const expected = await page.evaluate(async () => (await import('/src/editor/timeline/model.js')).nodeTree(window.app.getShownDocument()).map((t) => t.node.id));
   assert.deepEqual(order, expected);
   assert.deepEqual(page.errors.filter((e) => !/too large to be saved/.test(e)), []);
 });

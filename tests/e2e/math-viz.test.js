@@ -89,7 +89,7 @@ test('Curvature comb of the selected node\'s motion path', async () => {
   });
   await page.getByRole('button', { name: 'Show math', exact: true }).click();
   await clickWorld(page, [10, 0]); // the bar at time 0 selects its node
-  await page.waitForFunction(() => window.app.editor.selectedNode()?.id === 'n1');
+  await page.waitForFunction(() => window.app.getSelectedNode() === 'n1');
   assert.equal(await countColour(page, TEAL), 0);
   await page.locator('#math-panel').getByRole('button', { name: 'Curvature comb', exact: true }).click();
   assert.ok(await countColour(page, TEAL) > 100, 'the motion path has its comb');
@@ -182,7 +182,7 @@ test('Construction clip from the Math panel and the Animation menu: nodes and tr
   doc = await getDoc(page);
   assert.equal(doc.scene.nodes.filter((n) => n.name === 'Construction clip').length, 1);
   // Without a selected curve it says what to do and changes nothing.
-  await page.evaluate(() => { window.app.editor.select(null); window.app.editor.selectNode(null); });
+  await page.evaluate(() => { window.app.select(null); window.app.selectNode(null); });
   await page.getByRole('button', { name: 'Export animation' }).click();
   await page.getByRole('menuitem', { name: 'Construction clip' }).click();
   await page.getByText(/Select a curve first: Construction clip/).first().waitFor();

@@ -50,10 +50,10 @@ test('rotate by the corner zone: the box stays turned, its handles drawn there; 
   const page = await env.open();
   await loadCurves(page, curves);
   // A camera that keeps the turned box on the canvas, clear of the tool palette.
-  await page.evaluate(() => { window.app.editor.setCamera({ x: -20, y: 0, zoom: 1.5 }); window.app.editor.setTool('select'); });
+  await page.evaluate(() => { window.app.setCamera({ x: -20, y: 0, zoom: 1.5 }); window.app.setTool('select'); });
   await clickWorld(page, [140, 100]);
   await clickWorld(page, [285, 140], { modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'b']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'b']);
   const s0 = await state(page);
   assert.equal(s0.angle, 0);
   const before = await getDoc(page);
@@ -125,7 +125,7 @@ test('rotate by the corner zone: the box stays turned, its handles drawn there; 
   await page.mouse.click(5, 300); // empty canvas: nothing selected
   await clickWorld(page, onA);
   await clickWorld(page, onB, { modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'b']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'b']);
   assert.equal((await state(page)).angle, 0, 'upright after another selection');
   assert.deepEqual(page.errors, []);
 });
@@ -133,10 +133,10 @@ test('rotate by the corner zone: the box stays turned, its handles drawn there; 
 test('by keyboard: > and < scale by 10%, Alt+] / Alt+[ rotate by 15°, the Rotate and Scale fields apply with Enter', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, curves);
-  await page.evaluate(() => window.app.editor.setTool('select'));
+  await page.evaluate(() => window.app.setTool('select'));
   await page.mouse.click(5, 300); // focus the canvas, nothing selected
   await page.keyboard.press('Control+a');
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'b']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'b']);
   const s0 = await state(page), doc0 = await getDoc(page);
   const c = [(s0.box.min[0] + s0.box.max[0]) / 2, (s0.box.min[1] + s0.box.max[1]) / 2];
   const scaleAbout = (k) => ([x, y]) => [c[0] + k * (x - c[0]), c[1] + k * (y - c[1])];

@@ -35,7 +35,7 @@ const close = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: $
 test('Shift-click two curves, scale by a corner, undo, align left, delete, Ctrl+A', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, curves);
-  await page.evaluate(() => window.app.editor.setTool('select'));
+  await page.evaluate(() => window.app.setTool('select'));
 
   // Shift-click: the square's top edge, then the Hermite curve at one of its keys' positions.
   await clickWorld(page, [140, 100]);
@@ -135,13 +135,13 @@ test('the Curves panel marks every selected curve, and Shift-click on rows adds 
   const row = (id) => page.locator(`#curves-panel .curve-row[data-id="${id}"]`);
   await row('a').locator('button').first().click();
   await row('c').locator('button').first().click({ modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'c']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'c']);
   await page.waitForFunction(() => ['a', 'c'].every((id) => document.querySelector(`.curve-row[data-id="${id}"]`).classList.contains('selected')));
   assert.equal(await row('h').evaluate((li) => li.classList.contains('selected')), false);
   await row('h').locator('button').first().click({ modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'h', 'c']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'h', 'c']);
   await row('a').locator('button').first().click({ modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['h', 'c']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['h', 'c']);
   await page.waitForFunction(() => !document.querySelector('.curve-row[data-id="a"]').classList.contains('selected'));
   assert.deepEqual(page.errors, []);
 });

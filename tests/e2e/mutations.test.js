@@ -15,7 +15,7 @@ const curve = (id, pts) => ({ id, name: id, type: 'bezier', closed: false, keys:
 const selection = (page) => page.evaluate(() => window.app.getSelection());
 const load = (page, curves, camera) => page.evaluate(([cs, cam]) => {
   window.app.loadDocument({ format: 'spline-studio', version: 1, curves: cs });
-  if (cam) window.app.editor.setCamera(cam);
+  if (cam) window.app.setCamera(cam);
   window.app.view.renderNow();
 }, [curves, camera]);
 
@@ -30,15 +30,15 @@ test('a key dragged past the coordinate limit is refused with a message: the doc
   const depth = await page.evaluate(() => {
     window.__messages = [];
     window.app.editor.on((what) => { if (what.message) window.__messages.push(what.message.text); });
-    return window.app.editor.history.past.length;
+    return window.app.undoDepth();
   });
   await dragWorld(page, [1e9 - 60, 0], [1e9 + 1940, 0]);
   await page.waitForFunction(() => window.__messages.some((m) => /That edit was not made: .*1e9/.test(m)));
   assert.match(await page.locator('#toasts').innerText(), /That edit was not made/, 'the message is shown');
   assert.deepEqual(await getDoc(page), before, 'nothing moved');
   assert.deepEqual(await selection(page), { curveId: 'a', keys: [0] }, 'the key is still selected');
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), depth, 'no undo entry was added');
-  assert.equal(await page.evaluate(() => window.app.editor.inTransaction), false);
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), depth, 'no undo entry was added');
+  assert.equal(await page.evaluate(() => window.app.inTransaction()), false);
   assert.deepEqual(page.errors, []);
 });
 
@@ -46,14 +46,14 @@ test('resizing the window keeps the world point at the centre of the canvas wher
   const page = await env.open('', { viewport: { width: 1280, height: 800 } });
   await load(page, [curve('a', [[0, 0], [200, 100]])], { x: -123.5, y: -77.25, zoom: 1.75 });
   const centreOf = () => page.evaluate(() => {
-    const e = window.app.editor, { width, height } = e.viewport;
-    return { size: [width, height], world: [width / 2 / e.camera.zoom + e.camera.x, height / 2 / e.camera.zoom + e.camera.y], zoom: e.camera.zoom };
+    const { width, height } = window.app.getViewport(), cam = window.app.getCamera();
+    return { size: [width, height], world: [width / 2 / cam.zoom + cam.x, height / 2 / cam.zoom + cam.y], zoom: cam.zoom };
   });
   const start = await centreOf();
   for (const [w, h] of [[900, 700], [1400, 620], [1024, 900]]) {
     const was = (await centreOf()).size;
     await page.setViewportSize({ width: w, height: h });
-    await page.waitForFunction(([pw, ph]) => { const v = window.app.editor.viewport; return v.width !== pw || v.height !== ph; }, was);
+    await page.waitForFunction(([pw, ph]) => { const v = window.app.getViewport(); return v.width !== pw || v.height !== ph; }, was);
     const now = await centreOf();
     assert.ok(Math.abs(now.world[0] - start.world[0]) < 1e-9 && Math.abs(now.world[1] - start.world[1]) < 1e-9, `centre ${now.world} after ${w}x${h}, was ${start.world}`);
     assert.equal(now.zoom, start.zoom);
@@ -87,7 +87,7 @@ test('a drag redraws every segment the moving key shapes: no stale piece left on
   await clickWorld(page, [380, 320]); // on the curve: selects it, its control polygon and keys show
   await page.waitForFunction(() => window.app.getSelection().curveId === 'b');
   await dragWorld(page, keys[4].p, [keys[4].p[0] + 10, keys[4].p[1] - 140], { release: false });
-  await page.waitForFunction(() => window.app.editor.inTransaction && window.app.editor.doc.curves[0].keys[4].p[1] < 200);
+  await page.waitForFunction(() => window.app.inTransaction() && window.app.getShownDocument().curves[0].keys[4].p[1] < 200);
   const report = await page.evaluate(async () => {
     const { segmentsOfKey, segmentAt, segmentCount } = await import('/src/splines/index.js');
     const ed = window.app.editor, cam = ed.camera;

@@ -46,7 +46,7 @@ async function openNodes() {
 const panel = (page) => page.locator('#nodes-panel, #node-inspector');
 const rowName = (page, name) => panel(page).locator('.node-row', { has: page.getByRole('button', { name, exact: true }) }).locator('.name');
 const nodeOf = (doc, id) => doc.scene.nodes.find((n) => n.id === id);
-const selected = (page) => page.evaluate(() => window.app.editor.selectedNodeId);
+const selected = (page) => page.evaluate(() => window.app.getSelectedNode());
 
 test('the list shows the hierarchy; a row selects its node; rename by double-click and F2', async () => {
   const page = await openNodes();
@@ -79,7 +79,7 @@ test('the list shows the hierarchy; a row selects its node; rename by double-cli
 
 test('Make node groups the selected curve; hide toggles; delete is undoable', async () => {
   const page = await openNodes();
-  await page.evaluate(() => window.app.editor.select('c5'));
+  await page.evaluate(() => window.app.select('c5'));
   await panel(page).getByRole('button', { name: 'Make node' }).click();
   let doc = await getDoc(page);
   assert.equal(doc.scene.nodes.length, 5);

@@ -27,7 +27,7 @@ const fits = (loc) => loc.evaluate((el) => el.scrollWidth <= el.clientWidth + 1)
 
 test('node fields: channel precision, fit, an unchanged commit keeps the full value, arrows step from it', async () => {
   const page = await env.open('', { viewport: { width: 1400, height: 900 } });
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.pause(); window.app.setTime(0); window.app.editor.selectNode('n'); }, DOC);
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.pause(); window.app.setTime(0); window.app.selectNode('n'); }, DOC);
   const inspector = page.locator('#node-inspector');
   const field = (name) => inspector.getByRole('textbox', { name, exact: true });
   const shown = { 'Position x': '1113.49', 'Position y': '200.12', Rotation: '12.3', 'Scale x': '1.235', 'Scale y': '0.5', Opacity: '0.88', 'Pivot x': '31.28' };
@@ -63,7 +63,7 @@ test('node fields: channel precision, fit, an unchanged commit keeps the full va
 
 test('key fields, the duration and the graph\'s key value: shown to their precision, fit, unchanged commits write nothing', async () => {
   const page = await env.open('', { viewport: { width: 1400, height: 900 } });
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.pause(); window.app.editor.select('c', [0]); }, DOC);
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.pause(); window.app.select('c', [0]); }, DOC);
   const keyX = page.getByRole('spinbutton', { name: 'Key x' }), keyY = page.getByRole('spinbutton', { name: 'Key y' });
   assert.equal(await keyX.inputValue(), '113.49');
   assert.equal(await keyY.inputValue(), '20.99');
@@ -88,7 +88,7 @@ test('key fields, the duration and the graph\'s key value: shown to their precis
   assert.equal((await page.evaluate(() => window.app.getDocument())).animation.duration, 12.3456);
 
   // The graph: the first key of Position x clicked.
-  await page.evaluate(() => window.app.editor.selectNode('n'));
+  await page.evaluate(() => window.app.selectNode('n'));
   await page.getByRole('button', { name: 'Graph', exact: true }).click();
   const plot = page.getByRole('application', { name: /Graph curves/ });
   await plot.waitFor();

@@ -96,7 +96,7 @@ test('a hierarchy\'s ghosts go under all of its current frame (a child\'s too) a
   assert.deepEqual(wall, WALL_RGB);
   // With the spot selected, only it is ghosted (under itself; over the ball, which is drawn
   // before it and is not in the selected hierarchy): none of the ball's.
-  await page.evaluate(() => window.app.editor.selectNode('spot'));
+  await page.evaluate(() => window.app.selectNode('spot'));
   const [nearBall, spotBefore, spotNow] = await seen(page, [[455, 215], [400, 200], [420, 200]]);
   assert.deepEqual(nearBall, WALL_RGB, `no ghost of the ball with the spot selected: ${nearBall}`);
   assert.ok(reddish(spotBefore) || spotBefore[2] < BLUE[2] - 20, `the spot's ghost two frames before shows on the ball: ${spotBefore}`);

@@ -16,15 +16,15 @@ const file = {
 test('Import of a document: fresh history, and Reopen previous brings the old drawing back', async () => {
   const page = await env.open();
   // Some history first: a nudge of a key in the example.
-  await page.evaluate(() => { const c = window.app.getDocument().curves[0]; window.app.editor.select(c.id, [0]); });
+  await page.evaluate(() => { const c = window.app.getDocument().curves[0]; window.app.select(c.id, [0]); });
   await page.locator('#stage').focus();
   await page.keyboard.press('ArrowRight');
   const mine = await page.evaluate(() => JSON.stringify(window.app.getDocument()));
-  assert.equal(await page.evaluate(() => window.app.editor.canUndo), true);
+  assert.equal(await page.evaluate(() => (window.app.undoDepth() > 0)), true);
 
   await page.locator('#file-input').setInputFiles({ name: 'other.spline.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(file)) });
   await page.waitForFunction(() => window.app.getDocument().curves[0]?.name === 'From file');
-  assert.equal(await page.evaluate(() => window.app.editor.canUndo), false, 'the history starts at the opened file');
+  assert.equal(await page.evaluate(() => (window.app.undoDepth() > 0)), false, 'the history starts at the opened file');
   assert.equal(await page.locator('[data-action="undo"]').isDisabled(), true);
 
   await page.locator('.toast', { hasText: 'Opened other.spline.json' }).getByRole('button', { name: 'Reopen previous' }).click();

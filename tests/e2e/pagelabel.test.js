@@ -28,7 +28,7 @@ const labelPixels = (page, box) => page.evaluate(([x0, y0, x1, y1]) => {
 /** Open with the page's top-left corner at (left, top) of the stage, zoom 1, no grid. */
 async function openAt(curves, left, top) {
   const page = await env.open('', { viewport: { width: 1280, height: 800 } });
-  await page.evaluate(({ d, left, top }) => { window.app.loadDocument(d); window.app.editor.setCamera({ x: -left, y: -top, zoom: 1 }); }, { d: DOC(curves), left, top });
+  await page.evaluate(({ d, left, top }) => { window.app.loadDocument(d); window.app.setCamera({ x: -left, y: -top, zoom: 1 }); }, { d: DOC(curves), left, top });
   if (await page.getByRole('button', { name: 'Grid', exact: true }).getAttribute('aria-pressed') === 'true') await page.getByRole('button', { name: 'Grid', exact: true }).click();
   return page;
 }
@@ -49,7 +49,7 @@ test('artwork over the page\'s top edge: the label goes below the bottom-left co
   assert.equal(await labelPixels(page, INSIDE(200, 200)), 0);
   // With the artwork gone, the label is above again.
   await page.evaluate(() => window.app.loadDocument({ format: 'spline-studio', version: 2, curves: [], scene: { width: 400, height: 300, background: '#ffffff', nodes: [] }, animation: { duration: 1, fps: 30, loop: true, tracks: [] } }));
-  await page.evaluate(() => window.app.editor.setCamera({ x: -200, y: -200, zoom: 1 }));
+  await page.evaluate(() => window.app.setCamera({ x: -200, y: -200, zoom: 1 }));
   assert.ok(await labelPixels(page, ABOVE(200, 200)) > 20);
   assert.deepEqual(page.errors, []);
 });

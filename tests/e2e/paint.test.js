@@ -228,12 +228,12 @@ const lumaAt = (page, points) => page.evaluate((pts) => pts.map((p) => {
 for (const renderer of ['canvas2d', 'webgl2']) {
   test(`inspector (${renderer} stage): opacity, cap, join, dash and offset are edited by keyboard and mouse, one undo step each; bad input is refused with a message`, async () => {
     const app = await env.open(`?renderer=${renderer}`, { viewport: { width: 1400, height: 900 } });
-    await app.evaluate((d) => { window.app.loadDocument(d); window.app.editor.fitAll(); }, LINE);
+    await app.evaluate((d) => { window.app.loadDocument(d); window.app.fitAll(); }, LINE);
     assert.equal(await app.evaluate(() => window.app.rendererBackend()), renderer);
     // Select the line by clicking its stroke on the canvas.
     const [x, y] = await app.evaluate(() => window.app.worldToScreen([100, 25]));
     await app.mouse.click(x, y);
-    assert.equal(await app.evaluate(() => window.app.editor.selection.curveId), 'z');
+    assert.equal(await app.evaluate(() => window.app.getSelection().curveId), 'z');
     const paint = app.locator('#inspector .paint');
     assert.ok(await paint.isVisible());
 
@@ -314,7 +314,7 @@ const isDark = ([r, g, b]) => r < 90 && g < 90 && b < 90;
 for (const renderer of ['canvas2d', 'webgl2']) {
   test(`a drag (${renderer} stage): a compound's fill stays while its hole moves, a dashed curve moves whole with its dashes in phase`, async () => {
     const app = await env.open(`?renderer=${renderer}`, { viewport: { width: 1200, height: 800 } });
-    await app.evaluate((d) => { window.app.loadDocument(d); window.app.editor.fitAll(); }, DRAG);
+    await app.evaluate((d) => { window.app.loadDocument(d); window.app.fitAll(); }, DRAG);
     const press = async (from, to) => {
       const a = await app.evaluate((p) => window.app.worldToScreen(p), from), b = await app.evaluate((p) => window.app.worldToScreen(p), to);
       await app.mouse.click(a[0], a[1]);
@@ -324,7 +324,7 @@ for (const renderer of ['canvas2d', 'webgl2']) {
     };
     // The hole's corner (450, 450) dragged to (510, 510), held: the ring is green, the hole light.
     await press([450, 450], [510, 510]);
-    assert.ok(await app.evaluate(() => !!window.app.editor.tx), 'a drag is in progress');
+    assert.ok(await app.evaluate(() => window.app.inTransaction()), 'a drag is in progress');
     // (474, 474) was ring before the drag and is hole now.
     let px = await seen(app, X3([[20, 100], [100, 20], [100, 100], [158, 158]]));
     assert.ok(isGreen(px[0]) && isGreen(px[1]), `the ring keeps its fill during the drag: ${JSON.stringify(px)}`);

@@ -48,7 +48,7 @@ test('style: stroke and fill colours and width, with one undo entry per change',
   const page = await env.open();
   await loadCurves(page, three);
   await page.getByRole('listitem', { name: 'Alpha', exact: true }).click();
-  const before = (await page.evaluate(() => window.app.editor.history.past.length));
+  const before = (await page.evaluate(() => window.app.undoDepth()));
   await page.getByLabel('Stroke colour', { exact: true }).fill('#ff0000');
   await page.getByRole('checkbox', { name: 'Fill', exact: true }).check();
   await page.getByLabel('Fill colour', { exact: true }).fill('#00ff00');
@@ -57,7 +57,7 @@ test('style: stroke and fill colours and width, with one undo entry per change',
   await width.press('Enter');
   const c = (await getDoc(page)).curves[0];
   assert.deepEqual(c.style, { stroke: '#ff0000', fill: '#00ff00', width: 5 });
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length) - before, 4);
+  assert.equal(await page.evaluate(() => window.app.undoDepth()) - before, 4);
   // The canvas shows the new fill inside the triangle.
   const px = await page.evaluate(async () => {
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));

@@ -38,10 +38,10 @@ async function accentAround(page, pts) {
 test('click an end key, Shift-click an end key of another curve, Shift+J joins exactly those ends', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, [a, b]);
-  await page.evaluate(() => { window.app.editor.setCamera({ x: -120, y: -150, zoom: 1.2 }); window.app.editor.setTool('select'); });
+  await page.evaluate(() => { window.app.setCamera({ x: -120, y: -150, zoom: 1.2 }); window.app.setTool('select'); });
   await clickWorld(page, [50, -30]); // a's first segment: a selected
   await clickWorld(page, [0, 0]); // its first key
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection), { curveId: 'a', keys: [0] });
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection()), { curveId: 'a', keys: [0] });
   // Shift+J now: one end alone is not enough, and the message says what to do.
   const before = await getDoc(page);
   await page.keyboard.press('Shift+J');
@@ -49,7 +49,7 @@ test('click an end key, Shift-click an end key of another curve, Shift+J joins e
   assert.deepEqual(await getDoc(page), before);
 
   await clickWorld(page, [420, 200], { modifiers: ['Shift'] }); // b's last key (b unselected)
-  const sel = await page.evaluate(() => window.app.editor.selection);
+  const sel = await page.evaluate(() => window.app.getSelection());
   assert.deepEqual(sel.curves, ['a', 'b']);
   assert.deepEqual(sel.ends, [{ curveId: 'a', end: 'start' }, { curveId: 'b', end: 'end' }]);
   await nextFrame(page);
@@ -61,13 +61,13 @@ test('click an end key, Shift-click an end key of another curve, Shift+J joins e
   mkdirSync('/tmp/pathops-shots', { recursive: true });
   await page.screenshot({ path: '/tmp/pathops-shots/chosen-ends.png' });
 
-  const depth = await page.evaluate(() => window.app.editor.history.past.length);
+  const depth = await page.evaluate(() => window.app.undoDepth());
   await page.keyboard.press('Shift+J');
   const doc = await getDoc(page);
   assert.equal(doc.curves.length, 1);
   // a backwards (its start comes last), then b backwards (its end first): a segment joins them.
   assert.deepEqual(doc.curves[0].keys.map((x) => x.p), [[200, 0], [100, -60], [0, 0], [420, 200], [320, 110], [220, 20]]);
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), depth + 1, 'one undo step');
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), depth + 1, 'one undo step');
   await page.keyboard.press('Control+z');
   assert.deepEqual((await getDoc(page)).curves, before.curves);
   assert.deepEqual(page.errors, []);
@@ -76,7 +76,7 @@ test('click an end key, Shift-click an end key of another curve, Shift+J joins e
 test('a key between the ends: Join says which and changes nothing; two curves with no keys join at their nearest ends', { timeout: 180000 }, async () => {
   const page = await env.open();
   await loadCurves(page, [a, b]);
-  await page.evaluate(() => { window.app.editor.setCamera({ x: -120, y: -150, zoom: 1.2 }); window.app.editor.setTool('select'); });
+  await page.evaluate(() => { window.app.setCamera({ x: -120, y: -150, zoom: 1.2 }); window.app.setTool('select'); });
   await clickWorld(page, [50, -30]);
   await clickWorld(page, [100, -60]); // a's middle key
   const before = await getDoc(page);
@@ -87,7 +87,7 @@ test('a key between the ends: Join says which and changes nothing; two curves wi
   await page.mouse.click(5, 300);
   await clickWorld(page, [50, -30]);
   await clickWorld(page, [270, 65], { modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.curves), ['a', 'b']);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().curves), ['a', 'b']);
   await page.keyboard.press('Shift+J');
   assert.deepEqual((await getDoc(page)).curves[0].keys.map((x) => x.p), [[0, 0], [100, -60], [200, 0], [220, 20], [320, 110], [420, 200]]);
   assert.deepEqual(page.errors, []);

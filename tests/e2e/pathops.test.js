@@ -40,7 +40,7 @@ test('Shift+B breaks a curve at the selected key; Shift+J with both ends joins t
   const original = (await getDoc(page)).curves;
   await clickWorld(page, [0, 0]); // the curve, then its middle key
   await clickWorld(page, [0, 0]);
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [1]);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [1]);
   await page.keyboard.press('Shift+B');
   let doc = await getDoc(page);
   assert.equal(doc.curves.length, 2);
@@ -53,7 +53,7 @@ test('Shift+B breaks a curve at the selected key; Shift+J with both ends joins t
   const onRight = await page.evaluate(async () => { const S = await import('/src/splines/index.js'); return S.pointAt(window.app.getDocument().curves[1], 0.5); });
   await clickWorld(page, onLeft);
   await clickWorld(page, onRight, { modifiers: ['Shift'] });
-  assert.equal((await page.evaluate(() => window.app.editor.selection.curves)).length, 2);
+  assert.equal((await page.evaluate(() => window.app.getSelection().curves)).length, 2);
   await page.keyboard.press('Shift+J');
   doc = await getDoc(page);
   assert.equal(doc.curves.length, 1);
@@ -74,7 +74,7 @@ test('the inspector buttons: Join closes a curve from its two end keys; Break op
   assert.equal(await join.isDisabled(), true);
   await clickWorld(page, [-200, 0]);
   await clickWorld(page, [200, 0], { modifiers: ['Shift'] });
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [0, 2]);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [0, 2]);
   assert.equal(await join.isDisabled(), false);
   assert.equal(await darkAt(page, [150, 0]), false);
   await join.click();
@@ -112,7 +112,7 @@ test('Alt-drag on a segment bends it: the pressed point follows the pointer, end
   const grabbed = await page.evaluate(([x, y]) => window.app.screenToWorld([x, y]), [sx, sy]);
   const nearestU = await page.evaluate(async ([c, q]) => { const S = await import('/src/splines/index.js'); return S.nearest(c, q).u; }, [before, grabbed]);
   const moved = await at(after, nearestU), was = await at(before, nearestU);
-  const zoom = await page.evaluate(() => window.app.editor.camera.zoom);
+  const zoom = await page.evaluate(() => window.app.getCamera().zoom);
   assert.ok(Math.abs(moved[0] - was[0] - 30) < 1.5 / zoom && Math.abs(moved[1] - was[1] - 40) < 1.5 / zoom, `moved by ${moved[0] - was[0]}, ${moved[1] - was[1]}`);
   // The drawing follows: the stroke is at the moved point and gone from where it was.
   assert.equal(await darkAt(page, moved), true);
@@ -144,7 +144,7 @@ test('Ctrl+Delete deletes a key the pen inserted and gives the curve back; undo'
   });
   await clickWorld(page, mid);
   await clickWorld(page, mid);
-  assert.deepEqual(await page.evaluate(() => window.app.editor.selection.keys), [1]);
+  assert.deepEqual(await page.evaluate(() => window.app.getSelection().keys), [1]);
   await page.keyboard.press('Control+Delete');
   const c = (await getDoc(page)).curves[0];
   assert.equal(c.keys.length, 2);

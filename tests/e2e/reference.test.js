@@ -59,12 +59,12 @@ test('a chosen image shows under the curves at its aspect; opacity, move, undo, 
   await page.screenshot({ path: '/tmp/reference-half.png' });
 
   // Opacity: the slider at its right end (a click there) makes it opaque; one undo entry.
-  const past = await page.evaluate(() => window.app.editor.history.past.length);
+  const past = await page.evaluate(() => window.app.undoDepth());
   const slider = page.getByRole('slider', { name: 'Reference image opacity' });
   const box = await slider.boundingBox();
   await page.mouse.click(box.x + box.width - 1, box.y + box.height / 2);
   assert.equal((await getDoc(page)).reference.opacity, 1);
-  assert.equal(await page.evaluate(() => window.app.editor.history.past.length), past + 1);
+  assert.equal(await page.evaluate(() => window.app.undoDepth()), past + 1);
   [a] = await screenPixels(page, [inside]);
   assert.ok(a[0] > 240 && a[1] < 20 && a[2] < 20, `opaque red: ${a}`);
 
@@ -95,10 +95,10 @@ test('a chosen image shows under the curves at its aspect; opacity, move, undo, 
   // Locked: the tool ends, Move / scale and the fields are disabled, and a drag moves nothing.
   await page.getByRole('checkbox', { name: 'Lock the reference image' }).check();
   assert.equal((await getDoc(page)).reference.locked, true);
-  assert.equal(await page.evaluate(() => window.app.editor.tool), 'select');
+  assert.equal(await page.evaluate(() => window.app.getTool()), 'select');
   assert.equal(await page.getByRole('button', { name: 'Move / scale' }).isDisabled(), true);
   assert.equal(await page.getByRole('spinbutton', { name: 'Reference image x' }).isDisabled(), true);
-  await page.evaluate(() => window.app.editor.setTool('reference'));
+  await page.evaluate(() => window.app.setTool('reference'));
   await page.mouse.move(inside[0], inside[1]);
   await page.mouse.down();
   await page.mouse.move(inside[0] + 80, inside[1] + 80, { steps: 4 });

@@ -22,8 +22,7 @@ async function open(curves, { renderer } = {}) {
   const page = await env.open(renderer ? `?renderer=${renderer}` : '', { viewport: { width: 1400, height: 900 } });
   await page.evaluate((cs) => {
     window.app.loadDocument({ format: 'spline-studio', version: 3, curves: cs, animation: { duration: 4, fps: 30 } });
-    const e = window.app.editor;
-    e.setCamera({ x: 100, y: 0, zoom: 1 });
+    window.app.setCamera({ x: 100, y: 0, zoom: 1 });
   }, curves);
   await nextFrame(page);
   return page;
@@ -136,7 +135,7 @@ test('Morph to...: markers on both shapes, marker 1 dragged along the target, un
   doc = await getDoc(page);
   const after = shapeTrack(doc, 'sq').keys[1].shape.map((k) => k.p);
   assert.deepEqual(after, [...before.slice(2), ...before.slice(0, 2)]);
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Move morph start');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Move morph start');
   // Undo: the start back, then no morph (the circle shown again).
   await page.locator('#stage').focus();
   await page.keyboard.press('Control+z');
@@ -155,7 +154,7 @@ test('the morph and breathing examples open from the Examples menu and change sh
   const menu = page.getByRole('combobox', { name: 'Open an example' });
   for (const [name, probe] of [['morph', [420, 230]], ['breathing', [440, 402]]]) {
     await menu.selectOption(name);
-    await page.waitForFunction((n) => window.app.editor.undoLabel === `Open example "${n}"`, name, { timeout: 20000 });
+    await page.waitForFunction((n) => window.app.undoLabel() === `Open example "${n}"`, name, { timeout: 20000 });
     assert.equal(await page.evaluate(() => window.app.isPlaying()), true, `${name} plays at once`);
     await page.evaluate(() => window.app.pause());
     const at = async (time) => { await scrubTo(page, time); return pixelAt(page, probe); };

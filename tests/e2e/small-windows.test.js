@@ -66,11 +66,11 @@ for (const [w, h, touch] of [[390, 844, true], [800, 600, false]]) {
     await menu.waitFor({ state: 'hidden' });
     assert.ok(await more.evaluate((el) => el === document.activeElement), 'Esc gives the focus back to More');
     // An item runs its action: Grid by keyboard.
-    const grid = await page.evaluate(() => window.app.editor.options.grid);
+    const grid = await page.evaluate(() => window.app.getOptions().grid);
     await page.keyboard.press('Enter');
     await menu.getByRole('button', { name: 'Grid', exact: true }).focus();
     await page.keyboard.press('Enter');
-    assert.equal(await page.evaluate(() => window.app.editor.options.grid), !grid, 'Grid toggled from the More menu');
+    assert.equal(await page.evaluate(() => window.app.getOptions().grid), !grid, 'Grid toggled from the More menu');
     await menu.waitFor({ state: 'hidden' });
     // The Export animation menu opens from it.
     await (touch ? more.tap() : more.click());
@@ -109,7 +109,7 @@ test('390 x 844: the timeline header keeps to two rows with its labels, names ar
   assert.ok(await menu.getByText('Duration', { exact: true }).isVisible(), 'with its label');
   await page.keyboard.press('Escape');
   // The names of the rows are not cut ("Po..."), and the key rows show more than two rows.
-  await page.evaluate(() => window.app.editor.selectNode('koi'));
+  await page.evaluate(() => window.app.selectNode('koi'));
   const label = page.locator('#timeline .tl-name.track .tl-label').first();
   await label.waitFor();
   assert.ok(await label.evaluate((el) => el.scrollWidth <= el.clientWidth + 1), `"${await label.innerText()}" is not cut`);
@@ -122,7 +122,7 @@ test('390 x 844: the timeline header keeps to two rows with its labels, names ar
 test('800 x 600: Duration and Key labels and the graph toolbar do not overprint; the graph toolbar is one row with a More menu', async () => {
   const { ctx, page } = await openAt(800, 600);
   await page.getByRole('button', { name: 'Timeline', exact: true }).click();
-  await page.evaluate(() => window.app.editor.selectNode('koi'));
+  await page.evaluate(() => window.app.selectNode('koi'));
   const header = page.locator('#timeline .tl-header');
   assert.ok(await header.getByText('Duration', { exact: true }).isVisible(), 'the Duration label is shown');
   assert.equal(await header.getByRole('button', { name: 'Add key' }).innerText(), 'Key');
@@ -176,7 +176,7 @@ test('the splitter: mouse and keyboard give the timeline and the graph more heig
   await page.keyboard.press('PageUp');
   const lanes = await tlHeight();
   // The graph keeps a height of its own.
-  await page.evaluate(() => window.app.editor.selectNode('koi'));
+  await page.evaluate(() => window.app.selectNode('koi'));
   await page.getByRole('button', { name: 'Graph', exact: true }).click();
   const g0 = await tlHeight();
   await split.focus();
@@ -190,7 +190,7 @@ test('the splitter: mouse and keyboard give the timeline and the graph more heig
   await page.reload();
   await page.waitForFunction(() => window.app?.ready === true);
   assert.equal(await tlHeight(), lanes);
-  await page.evaluate(() => { const n = window.app.getDocument().scene.nodes[0]; if (n) window.app.editor.selectNode(n.id); });
+  await page.evaluate(() => { const n = window.app.getDocument().scene.nodes[0]; if (n) window.app.selectNode(n.id); });
   await page.getByRole('button', { name: 'Graph', exact: true }).click();
   assert.equal(await tlHeight(), g1);
   assert.deepEqual(page.errors, []);

@@ -38,7 +38,7 @@ async function openTwoLines() {
   if ((await snap.getAttribute('aria-pressed')) !== 'true') await snap.click();
   assert.equal(await snap.getAttribute('aria-pressed'), 'true');
   await clickWorld(page, [-100, -50]); // select c1
-  assert.equal(await page.evaluate(() => window.app.editor.selection.curveId), 'c1');
+  assert.equal(await page.evaluate(() => window.app.getSelection().curveId), 'c1');
   return page;
 }
 const keyOf = async (page, ci, ki) => (await getDoc(page)).curves[ci].keys[ki].p;
@@ -91,14 +91,14 @@ test('the grid size field moves grid snaps, refuses bad values, and survives a r
   assert.equal(await field.inputValue(), '10');
   await field.fill('25');
   await field.press('Enter');
-  assert.equal(await page.evaluate(() => window.app.editor.options.gridSize), 25);
+  assert.equal(await page.evaluate(() => window.app.getOptions().gridSize), 25);
   await clickWorld(page, [-100, -50]);
   await dragWorld(page, [-50, -50], [37, -87]);
   assert.deepEqual(await keyOf(page, 0, 1), [25, -75], 'grid of 25');
 
   await field.fill('-5');
   await field.press('Enter');
-  assert.equal(await page.evaluate(() => window.app.editor.options.gridSize), 25, 'a bad size is refused');
+  assert.equal(await page.evaluate(() => window.app.getOptions().gridSize), 25, 'a bad size is refused');
   assert.equal(await field.inputValue(), '25');
   await page.getByText(/Grid size must be between/).first().waitFor();
 
@@ -106,7 +106,7 @@ test('the grid size field moves grid snaps, refuses bad values, and survives a r
   await page.waitForFunction(() => JSON.parse(localStorage.getItem('spline-studio:view') ?? '{}').gridSize === 25);
   await page.reload();
   await page.waitForFunction(() => window.app && window.app.ready === true);
-  assert.equal(await page.evaluate(() => window.app.editor.options.gridSize), 25);
+  assert.equal(await page.evaluate(() => window.app.getOptions().gridSize), 25);
   assert.equal(await page.getByRole('spinbutton', { name: 'Grid size' }).inputValue(), '25');
   assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem('spline-studio:view')).gridSize), 25);
   assert.deepEqual(page.errors, []);

@@ -150,7 +150,7 @@ test('a long session: 10,000 edits, 100 play/pause cycles, 50 imports; bounded h
     for (let k = 1; k <= 4; k++) await page.mouse.move(x + (i % 2 ? -5 : 5) * k, y + 3 * k);
     await page.mouse.up();
   }
-  const moved = await page.evaluate(() => window.app.editor.history.past.length);
+  const moved = await page.evaluate(() => window.app.undoDepth());
   assert.ok(moved >= DRAGS * 0.9, `${moved} drags were undo entries`);
   phase('drags');
 
@@ -186,7 +186,7 @@ test('a long session: 10,000 edits, 100 play/pause cycles, 50 imports; bounded h
   const report = {
     heapBefore: `${(heap0 / 1048576).toFixed(1)} MiB`, heapAfter: `${(heap1 / 1048576).toFixed(1)} MiB`, growth: `${(growth / 1048576).toFixed(2)} MiB`,
     timersBefore: timers0, timersAfter: timers1, listenersBefore: listeners0, listenersAfter: listeners1,
-    history: await page.evaluate(() => window.app.editor.history.past.length), phases, total: `${((Date.now() - t0) / 1000).toFixed(0)} s`,
+    history: await page.evaluate(() => window.app.undoDepth()), phases, total: `${((Date.now() - t0) / 1000).toFixed(0)} s`,
   };
   console.log(`soak: ${JSON.stringify(report, null, 1)}`);
 

@@ -71,7 +71,7 @@ function compare(text, scale) {
     URL.revokeObjectURL(url);
     const ours = document.createElement('canvas');
     ours.width = w; ours.height = h;
-    const doc = window.app.editor.doc;
+    const doc = window.app.getShownDocument();
     const b = createBackend('canvas2d', ours);
     b.resize(w, h, 1);
     b.draw(frameOf(doc, poseAt(doc, 0), [w / vw, 0, 0, h / vh, -vx * (w / vw), -vy * (h / vh)], { background: '#ffffff' }));

@@ -36,7 +36,7 @@ const animDoc = () => ({
 
 async function openAnim(options) {
   const page = await env.open('', options);
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.editor.selectNode('n2'); window.app.setTime(0); }, animDoc());
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.selectNode('n2'); window.app.setTime(0); }, animDoc());
   await page.locator('#timeline .tl-name.track').first().waitFor();
   await frames(page);
   return page;
@@ -48,7 +48,7 @@ const toast = (page, text) => page.locator('.toast', { hasText: text }).first().
 
 test('Ctrl+A in the timeline selects the focused row\'s keys, then every key; never the canvas\'s curves', async () => {
   const page = await openAnim();
-  await page.evaluate(() => window.app.editor.select(null));
+  await page.evaluate(() => window.app.select(null));
   // Focus on a row of the names column (a click on "Body").
   await page.locator('#timeline .tl-label', { hasText: 'Body' }).click();
   await page.keyboard.press('Control+A');

@@ -43,7 +43,7 @@ function animDoc() {
 /** A page with the animation loaded, node Arm selected (its tracks open) and the playhead at 0. */
 async function openAnim(options) {
   const page = await env.open('', options);
-  await page.evaluate((d) => { window.app.loadDocument(d); window.app.editor.selectNode('n2'); window.app.setTime(0); }, animDoc());
+  await page.evaluate((d) => { window.app.loadDocument(d); window.app.selectNode('n2'); window.app.setTime(0); }, animDoc());
   await page.locator('#timeline .tl-name.track').first().waitFor();
   await nextFrame(page);
   return page;
@@ -148,7 +148,7 @@ test('click a key, drag it by whole frames in one undo step; Esc cancels a drag'
   assert.ok(onFrame(moved) && Math.abs(moved - 0.87) <= 1 / 30 + 1e-9, `moved onto a frame near 0.87: ${moved}`);
   assert.deepEqual(times(doc, 't2').filter((_, i) => i !== 1), [0, 2, 3], 'the other keys stay');
   assert.deepEqual(await keySelection(page), ['t2#1'], 'the moved key stays selected');
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Move keys');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Move keys');
 
   // Esc in the middle of a drag puts the key back.
   const x1 = await timeX(page, moved);
@@ -221,7 +221,7 @@ test('Ctrl+C and Ctrl+V paste keys at the playhead', async () => {
 
 test('Ctrl+Left / Right (in the key lanes; plain arrows go between keys there) step frames and Home / End jump, without nudging curves', async () => {
   const page = await openAnim();
-  await page.evaluate(() => window.app.editor.select('c2', [0, 1, 2, 3]));
+  await page.evaluate(() => window.app.select('c2', [0, 1, 2, 3]));
   const before = (await getDoc(page)).curves[1].keys.map((k) => k.p);
   await page.locator('#timeline .tl-lanes').focus();
   await page.keyboard.press('Control+ArrowRight');
@@ -316,7 +316,7 @@ test('Track type and Easing act on the selected track and keys', async () => {
   assert.ok(Math.abs(after[1].out[0] - (0.5 + 0.42 * 1.5)) < 1e-9 && Math.abs(after[1].out[1] - 45) < 1e-9, `out handle ${after[1].out}`);
   assert.ok(Math.abs(after[2].in[0] - 2) < 1e-9 && Math.abs(after[2].in[1] + 30) < 1e-9, `in handle ${after[2].in}`);
   assert.notDeepEqual(after[1].out, before[1].out);
-  assert.equal(await page.evaluate(() => window.app.editor.undoLabel), 'Easing: Ease in');
+  assert.equal(await page.evaluate(() => window.app.undoLabel()), 'Easing: Ease in');
 });
 
 test('duration and fps fields: invalid input is refused with a message, valid input is one undo step', async () => {

@@ -78,6 +78,6 @@ export function shapeGap(page, old) {
 }
 
 /** The camera that puts world (0, 0) at the canvas centre at zoom 1. */
-export const centreView = (page) => page.evaluate(() => { const e = window.app.editor; e.setCamera({ x: -e.viewport.width / 2, y: -e.viewport.height / 2, zoom: 1 }); });
+export const centreView = (page) => page.evaluate(() => { const v = window.app.getViewport(); window.app.setCamera({ x: -v.width / 2, y: -v.height / 2, zoom: 1 }); });
 
 export async function toolPath(page) { return page.evaluate(() => window.app.toolPath()); }

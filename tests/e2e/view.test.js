@@ -8,7 +8,7 @@ let env;
 before(async () => { env = await setup(); });
 after(async () => { await env?.close(); });
 
-const camera = (page) => page.evaluate(() => ({ ...window.app.editor.camera }));
+const camera = (page) => page.evaluate(() => ({ ...window.app.getCamera() }));
 const stageCentre = async (page) => {
   const box = await page.locator('#overlay').boundingBox();
   return [box.x + box.width / 2, box.y + box.height / 2];
@@ -24,7 +24,7 @@ test('Ctrl+wheel zooms around the cursor: the point under it stays put', async (
   await page.keyboard.down('Control');
   await page.mouse.wheel(0, -200);
   await page.keyboard.up('Control');
-  await page.waitForFunction((z) => window.app.editor.camera.zoom > z, z0);
+  await page.waitForFunction((z) => window.app.getCamera().zoom > z, z0);
   const back = await toPage(page, world);
   assert.ok(Math.hypot(back[0] - at[0], back[1] - at[1]) < 1e-6, `the world point stays under the cursor (${back} vs ${at})`);
   assert.equal(await page.evaluate(() => window.visualViewport.scale), 1, 'the page itself did not zoom');
@@ -36,7 +36,7 @@ test('the wheel, Space+drag and a middle-button drag pan the view', async () => 
   let c0 = await camera(page);
   await page.mouse.move(x, y);
   await page.mouse.wheel(0, 100);
-  await page.waitForFunction((cy) => window.app.editor.camera.y !== cy, c0.y);
+  await page.waitForFunction((cy) => window.app.getCamera().y !== cy, c0.y);
   let c1 = await camera(page);
   assert.ok(Math.abs((c1.y - c0.y) * c1.zoom - 100) < 1e-6, 'wheel pans by its delta');
 
@@ -80,7 +80,7 @@ test('+ and - zoom, Shift+1 fits everything, Shift+2 fits the selection', async 
   });
   assert.ok(inView, 'every curve is inside the canvas after Shift+1');
   const id = await page.evaluate(() => window.app.getDocument().curves[0].id);
-  await page.evaluate((cid) => window.app.editor.select(cid, []), id);
+  await page.evaluate((cid) => window.app.select(cid, []), id);
   const zAll = (await camera(page)).zoom;
   await page.keyboard.press('Shift+2');
   assert.ok((await camera(page)).zoom >= zAll, 'fitting one curve zooms in at least as far as fitting all');
@@ -115,7 +115,7 @@ test('canvases are backed at devicePixelRatio and follow the window size', async
   await page.waitForFunction(() => { const c = document.querySelector('#scene'); return c.width === Math.round(c.getBoundingClientRect().width * 2); });
   const [[w, , cw]] = await sizes();
   assert.equal(w, Math.round(cw * 2));
-  assert.equal(await page.evaluate(() => window.app.editor.viewport.width), cw);
+  assert.equal(await page.evaluate(() => window.app.getViewport().width), cw);
   assert.deepEqual(page.errors, []);
 });
 
@@ -131,12 +131,12 @@ test('the view (zoom, pan, grid, snap) survives a reload', async () => {
   await page.getByRole('button', { name: 'Snap to grid', exact: true }).click();
   const centre = await page.evaluate((p) => window.app.screenToWorld(p), [x, y]);
   const c0 = await camera(page);
-  const o0 = await page.evaluate(() => ({ grid: window.app.editor.options.grid, snap: window.app.editor.options.snap }));
+  const o0 = await page.evaluate(() => ({ grid: window.app.getOptions().grid, snap: window.app.getOptions().snap }));
   // The last change is written 150 ms after it (or on pagehide): wait until what is stored is
   // the view as it is now.
   await page.waitForFunction(() => {
-    const v = JSON.parse(localStorage.getItem('spline-studio:view') ?? 'null'), c = window.app.editor.camera, o = window.app.editor.options;
-    return v && v.zoom === c.zoom && v.grid === !!o.grid && v.snap === !!o.snap && Math.abs(v.cx - (c.x + window.app.editor.viewport.width / 2 / c.zoom)) < 1e-9;
+    const v = JSON.parse(localStorage.getItem('spline-studio:view') ?? 'null'), c = window.app.getCamera(), o = window.app.getOptions();
+    return v && v.zoom === c.zoom && v.grid === !!o.grid && v.snap === !!o.snap && Math.abs(v.cx - (c.x + window.app.getViewport().width / 2 / c.zoom)) < 1e-9;
   });
   await page.reload();
   await page.waitForFunction(() => window.app && window.app.ready === true);
@@ -144,7 +144,7 @@ test('the view (zoom, pan, grid, snap) survives a reload', async () => {
   assert.ok(Math.abs(c1.zoom - c0.zoom) < 1e-9, `zoom ${c1.zoom} vs ${c0.zoom}`);
   const back = await page.evaluate((p) => window.app.screenToWorld(p), [x, y]);
   assert.ok(Math.hypot(back[0] - centre[0], back[1] - centre[1]) < 1e-6, 'the same world point at the centre');
-  assert.deepEqual(await page.evaluate(() => ({ grid: window.app.editor.options.grid, snap: window.app.editor.options.snap })), o0);
+  assert.deepEqual(await page.evaluate(() => ({ grid: window.app.getOptions().grid, snap: window.app.getOptions().snap })), o0);
   assert.equal(await page.getByRole('button', { name: 'Snap to grid', exact: true }).getAttribute('aria-pressed'), String(o0.snap));
   assert.deepEqual(page.errors, []);
 });
@@ -173,7 +173,7 @@ test('a two-finger pinch zooms around its midpoint: the world point under the fi
   const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
   // Under load the last move may be handled a frame later: wait for the camera to settle there
   // (the assertions below still decide).
-  await page.waitForFunction((z) => Math.abs(window.app.editor.camera.zoom / z - 2) < 0.02, z0).catch(() => {});
+  await page.waitForFunction((z) => Math.abs(window.app.getCamera().zoom / z - 2) < 0.02, z0).catch(() => {});
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
   const z1 = (await camera(page)).zoom;
   assert.ok(Math.abs(z1 / z0 - 2) < 0.02, `zoom follows the spread (${z1 / z0})`);

@@ -40,6 +40,7 @@ export function createAppFacade({ editor, view, animator, renderer, saving, shap
     // --- the view
     worldToScreen: (p) => view.worldToPage(p),
     screenToWorld: (p) => view.pageToWorld(p),
+    getViewport: () => ({ width: editor.viewport.width, height: editor.viewport.height }),
     getCamera: () => ({ ...editor.camera }),
     setCamera: (camera) => { editor.setCamera({ ...editor.camera, ...camera }); return { ...editor.camera }; },
     fitAll: () => { editor.fitAll(); return { ...editor.camera }; },

@@ -73,6 +73,7 @@ test('selection, tools, options and the camera go through the editor', () => {
   assert.deepEqual(app.fitAll(), { ...editor.camera });
   assert.deepEqual(app.worldToScreen([0, 0]), [1, 2]);
   assert.deepEqual(app.screenToWorld([1, 2]), [0, 0]);
+  assert.deepEqual(app.getViewport(), { width: editor.viewport.width, height: editor.viewport.height });
 });
 
 test('undo label and depth follow an edit; run() runs an action by name and says when there is none', () => {
