@@ -1,6 +1,7 @@
 // The standalone player: plays an exported Spline Studio document in any page, with no editor.
-// It imports only the document gate (restore), the animator's pure math (poseAt), the frame
-// builder (frameOf) and the renderer, so a page needs this folder's modules and nothing else.
+// It imports the document gate (restore, src/doc), the pose (poseAt), the frame builder (frameOf)
+// and the renderer, with the modules of src/splines those use, and nothing of the studio
+// (src/editor; tests/unit/layers.test.js keeps it so). `npm run build` bundles them into dist/.
 //
 //   import { createPlayer } from './src/anim/player.js';
 //   const player = createPlayer(target, source, options);
