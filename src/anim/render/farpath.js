@@ -154,6 +154,7 @@ export function traceFarFill(ctx, curve, frame) {
 // the dash phase of what is left out; exactness to a small fraction of a dash is enough).
 const GL_X = [-0.9894009349916499, -0.9445750230732326, -0.8656312023878318, -0.7554044083550030, -0.6178762444026438, -0.4580167776572274, -0.2816035507792589, -0.0950125098376374];
 const GL_W = [0.0271524594117541, 0.0622535239386479, 0.0951585116824928, 0.1246289712555339, 0.1495959888165767, 0.1691565193950025, 0.1826034150449236, 0.1894506104550685];
+/** @param {number[][]} P the cubic's four control points */
 function glLength([a, b, c, d]) {
   let s = 0;
   for (let i = 0; i < 8; i++) {

@@ -4,7 +4,7 @@
 // points within half its width of a smooth curve), and arc lengths by dense sampling.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { farFrame, clipContour, fillContour, framePieces, sweepPolygons, strokeRuns, dashRuns, cubicLength } from '../../../src/anim/render/farpath.js';
+import { farFrame, clipContour, fillContour, sweepPolygons, strokeRuns, dashRuns, cubicLength } from '../../../src/anim/render/farpath.js';
 import { rng } from '../helpers.js';
 
 // Winding number of point q about a closed polyline pts (brute force, crossing rule).
