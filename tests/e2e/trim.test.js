@@ -28,7 +28,7 @@ async function open(doc, { renderer } = {}) {
   const page = await env.open(renderer ? `?renderer=${renderer}` : '', { viewport: { width: 1400, height: 900 } });
   await page.evaluate((d) => {
     window.app.loadDocument(d);
-    window.app.editor.setCamera({ x: 100, y: 0, zoom: 1 });
+    window.app.setCamera({ x: 100, y: 0, zoom: 1 });
   }, doc);
   await nextFrame(page);
   return page;
@@ -59,7 +59,7 @@ test('Write on: select the node, press Write on, scrub: half-way, half the strok
     assert.ok(await drawnFraction(page) > 0.97, 'untrimmed: the whole line');
     await scrubTo(page, 0.5);
     await nodeRow(page, 'Line').click();
-    assert.equal(await page.evaluate(() => window.app.editor.selectedNodeId), 'n1');
+    assert.equal(await page.evaluate(() => window.app.getSelectedNode()), 'n1');
     await page.locator('#node-inspector').getByRole('button', { name: 'Write on' }).click();
     let doc = await getDoc(page);
     assert.deepEqual(trackOf(doc, 'n1', 'trim.end').keys.map((k) => [k.time, k.value]), [[0.5, 0], [1.5, 1]]);
