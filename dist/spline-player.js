@@ -1,4 +1,4 @@
-/*! Spline Studio player 0.1.0 MIT, sources 922fd477dba39b13 */
+/*! Spline Studio player 0.1.0 MIT, sources 8978379b28c21021 */
 // src/splines/kinds.js
 var C0 = { id: "C0", label: "Corner (C0)", short: "Corner" };
 var G1 = { id: "G1", label: "Aligned (G1)", short: "Aligned" };
@@ -101,7 +101,11 @@ var LIMITS = Object.freeze({
 
 // src/doc/readers.js
 var DocumentError = class extends Error {
-  /** kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole. */
+  /**
+   * kind: 'not-ours' | 'newer' | 'invalid' | 'syntax'; path: '' for the document as a whole.
+   * @param {string} reason
+   * @param {{ path?: string, kind?: string, cause?: unknown }} [options]
+   */
   constructor(reason, { path = "", kind: kind2 = "invalid", cause } = {}) {
     super(path ? `${path}: ${reason}` : reason, cause === void 0 ? void 0 : { cause });
     this.name = "DocumentError";
@@ -531,7 +535,10 @@ function readTrack(t, id, nodeIds, curveIds) {
   if (CURVE_CHANNELS.includes(own(t, "channel"))) return readCurveTrack(t, id, curveIds, { readRef, readTiming, readTrackKeys });
   const node = readRef(own(t, "node"), "node", nodeIds, "node");
   const channel = oneOf(own(t, "channel"), "channel", [...CHANNELS, ...CURVE_CHANNELS]);
-  const track = { id, node, channel, ...readTiming(t) };
+  const track = (
+    /** @type {import('./types.js').Track} */
+    { id, node, channel, ...readTiming(t) }
+  );
   if (channel === "path") {
     track.curve = readRef(own(t, "curve"), "curve", curveIds, "curve", "; a path track needs the id of the curve it follows");
     track.orient = readBoolean(own(t, "orient"), "orient");
@@ -659,7 +666,10 @@ function fromVersion2(raw) {
 }
 function restore(input) {
   try {
-    return read(input);
+    return (
+      /** @type {import('./types.js').SplineDocument} */
+      read(input)
+    );
   } catch (error) {
     if (error instanceof DocumentError) throw error;
     throw new DocumentError(`could not be read (${String(error?.message ?? error).slice(0, 200)})`, { cause: error });
@@ -1634,7 +1644,10 @@ function segmentBezier(curve, i) {
     }
     out.push([x, y]);
   }
-  return out;
+  return (
+    /** @type {Bezier} */
+    out
+  );
 }
 function toBeziers(curve) {
   const { count } = structure(curve);
@@ -2337,8 +2350,11 @@ function checkSpeed(v) {
 }
 
 // src/anim/player-element.js
-var Base = globalThis.HTMLElement ?? class {
-};
+var Base = (
+  /** @type {typeof HTMLElement} */
+  globalThis.HTMLElement ?? class {
+  }
+);
 var STYLE = ":host{display:block;position:relative;aspect-ratio:16/9;overflow:hidden}:host([hidden]){display:none}#s{position:absolute;inset:0}";
 var SplinePlayerElement = class extends Base {
   static observedAttributes = ["src", "loop", "speed", "controls", "renderer", "fit", "background"];
@@ -2394,7 +2410,11 @@ var SplinePlayerElement = class extends Base {
       if (this.isConnected && (this.#player || name === "src")) this.#open();
     }
   }
-  /** Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error). */
+  /**
+   * Play a document: an object, its JSON text or a URL. Resolves when it is shown (rejects with its error).
+   * @param {object | string | URL} source
+   * @returns {Promise<void>}
+   */
   load(source) {
     this.#given = source;
     this.#open();
@@ -2481,6 +2501,7 @@ var SplinePlayerElement = class extends Base {
     }
   }
   // --- the lottie-web-like API ------------------------------------------------------------------
+  /** @returns {void} */
   play() {
     if (!this.#player) return;
     if (this.#away) {
@@ -2492,24 +2513,36 @@ var SplinePlayerElement = class extends Base {
     }
     this.#player.play();
   }
+  /** @returns {void} */
   pause() {
     this.#held = false;
     this.#player?.pause();
     this.#show();
   }
+  /** @returns {void} */
   togglePause() {
     if (this.isPaused) this.play();
     else this.pause();
   }
-  /** Pause on the first frame. */
+  /** Pause on the first frame. @returns {void} */
   stop() {
     this.goToAndStop(0);
   }
-  /** Show frame `value` (isFrame false: `value` milliseconds, as lottie-web's default) and pause. */
+  /**
+   * Show frame `value` (isFrame false: `value` milliseconds, as lottie-web's default) and pause.
+   * @param {number} value
+   * @param {boolean} [isFrame]
+   * @returns {void}
+   */
   goToAndStop(value2, isFrame = true) {
     this.#goTo(value2, isFrame, false);
   }
-  /** Seek as goToAndStop, then play from there. */
+  /**
+   * Seek as goToAndStop, then play from there.
+   * @param {number} value
+   * @param {boolean} [isFrame]
+   * @returns {void}
+   */
   goToAndPlay(value2, isFrame = true) {
     this.#goTo(value2, isFrame, true);
   }
@@ -2525,16 +2558,25 @@ var SplinePlayerElement = class extends Base {
     if (play) this.play();
     this.#show();
   }
+  /**
+   * @param {number} speed
+   * @returns {void}
+   */
   setSpeed(speed) {
     this.speed = speed;
   }
+  /**
+   * @param {boolean} loop
+   * @returns {void}
+   */
   setLoop(loop) {
     this.loop = loop;
   }
-  /** Stop and take the element out of the page (lottie-web's destroy()). */
+  /** Stop and take the element out of the page (lottie-web's destroy()). @returns {void} */
   destroy() {
     this.remove();
   }
+  /** @type {boolean} */
   get loop() {
     const v = this.getAttribute("loop");
     return v === null ? this.#player?.loop ?? true : v !== "false";
@@ -2542,6 +2584,7 @@ var SplinePlayerElement = class extends Base {
   set loop(v) {
     this.setAttribute("loop", v ? "" : "false");
   }
+  /** @type {number} */
   get speed() {
     const v = Number(this.getAttribute("speed") ?? 1);
     return v > 0 && Number.isFinite(v) ? v : 1;
@@ -2550,13 +2593,14 @@ var SplinePlayerElement = class extends Base {
     if (this.#player) this.#player.speed = v;
     this.setAttribute("speed", String(v));
   }
+  /** @type {string} */
   get src() {
     return this.getAttribute("src") ?? "";
   }
   set src(v) {
     this.setAttribute("src", v);
   }
-  /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. */
+  /** The time of the frame shown, in seconds (a whole frame: frame / fps); setting it seeks. @type {number} */
   get currentTime() {
     return this.#player?.time ?? 0;
   }
@@ -2564,32 +2608,36 @@ var SplinePlayerElement = class extends Base {
     this.#player?.seek(s);
     this.#show();
   }
-  /** The frame shown: 0 .. totalFrames - 1. */
+  /** The frame shown: 0 .. totalFrames - 1. @type {number} */
   get currentFrame() {
     return this.#player?.document ? this.#player.frame : 0;
   }
-  /** Frames 0 .. duration x fps: one more than lottie-web counts, as the last is the end itself. */
+  /** Frames 0 .. duration x fps: one more than lottie-web counts, as the last is the end itself. @type {number} */
   get totalFrames() {
     const p = this.#player;
     return p?.document ? frameCount(p.duration, p.fps) : 0;
   }
+  /** Seconds. @type {number} */
   get duration() {
     return this.#player?.duration ?? 0;
   }
+  /** @type {number} */
   get frameRate() {
     return this.#player?.fps ?? 0;
   }
+  /** @type {boolean} */
   get isPaused() {
     return !(this.#player?.playing || this.#held);
   }
+  /** @type {boolean} */
   get isLoaded() {
     return !!this.#player?.document;
   }
-  /** The document as restore() read it (null until it is loaded). */
+  /** The document as restore() read it (null until it is loaded). @type {import('../doc/types.js').SplineDocument | null} */
   get animationData() {
     return this.#player?.document ?? null;
   }
-  /** The player underneath (player.js): readPixels, backend, canvas, on(...). */
+  /** The player underneath (player.js): readPixels, backend, canvas, on(...). @type {import('./player.js').Player | null} */
   get player() {
     return this.#player;
   }

@@ -36,21 +36,29 @@ export const toLinear = (v) => (Math.abs(v) <= 0.04045 ? v / 12.92 : Math.sign(v
 /** Linear light -> sRGB component. */
 export const fromLinear = (v) => (Math.abs(v) <= 0.0031308 ? v * 12.92 : Math.sign(v) * (1.055 * Math.abs(v) ** (1 / 2.4) - 0.055));
 
-/** Linear sRGB [r, g, b] -> OKLab [L, a, b]. */
+/**
+ * Linear sRGB [r, g, b] -> OKLab [L, a, b].
+ * @param {number[]} rgb
+ * @returns {number[]}
+ */
 export function linearToOklab([r, g, b]) {
   const [l, m, s] = mul(M1, r, g, b);
   return mul(M2, Math.cbrt(l), Math.cbrt(m), Math.cbrt(s));
 }
 
-/** OKLab [L, a, b] -> linear sRGB [r, g, b] (not clamped: may lie outside the gamut). */
+/**
+ * OKLab [L, a, b] -> linear sRGB [r, g, b] (not clamped: may lie outside the gamut).
+ * @param {number[]} lab
+ * @returns {number[]}
+ */
 export function oklabToLinear([L, a, b]) {
   const [l, m, s] = mul(M2_INV, L, a, b);
   return mul(M1_INV, l * l * l, m * m * m, s * s * s);
 }
 
-/** sRGB [r, g, b] (0..1) -> OKLab. */
+/** sRGB [r, g, b] (0..1) -> OKLab. @type {(c: number[]) => number[]} */
 export const srgbToOklab = (c) => linearToOklab(c.map(toLinear));
-/** OKLab -> sRGB [r, g, b] (not clamped). */
+/** OKLab -> sRGB [r, g, b] (not clamped). @type {(c: number[]) => number[]} */
 export const oklabToSrgb = (c) => oklabToLinear(c).map(fromLinear);
 
 /** "#rgb", "#rgba", "#rrggbb" or "#rrggbbaa" -> [r, g, b, alpha], each 0..1; null if not one. */
@@ -64,7 +72,7 @@ export function parseHex(hex) {
 }
 
 const byte = (v) => Math.round((v > 1 ? 1 : v > 0 ? v : 0) * 255).toString(16).padStart(2, '0');
-/** [r, g, b, alpha] (0..1, clamped) -> "#rrggbb", or "#rrggbbaa" when alpha is below 1. */
+/** [r, g, b, alpha] (0..1, clamped) -> "#rrggbb", or "#rrggbbaa" when alpha is below 1. @type {(c: number[]) => string} */
 export const toHex = ([r, g, b, a = 1]) => `#${byte(r)}${byte(g)}${byte(b)}${byte(a) === 'ff' ? '' : byte(a)}`;
 
 /**

@@ -196,9 +196,15 @@ export class SplinePlayerElement extends Base {
     if (play) this.play();
     this.#show();
   }
-  /** @param {number} speed @returns {void} */
+  /**
+   * @param {number} speed
+   * @returns {void}
+   */
   setSpeed(speed) { this.speed = speed; }
-  /** @param {boolean} loop @returns {void} */
+  /**
+   * @param {boolean} loop
+   * @returns {void}
+   */
   setLoop(loop) { this.loop = loop; }
   /** Stop and take the element out of the page (lottie-web's destroy()). @returns {void} */
   destroy() { this.remove(); }
