@@ -90,11 +90,20 @@ test('Export video: the menu, the dialog and its progress, then a WebM that play
     const mae = (a, b) => { let s = 0; for (let i = 0; i < a.length; i += 4) s += Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2]); return s / (a.length * 0.75); };
     out.frames = {};
     for (const k of [1, 45, 110, 178]) {
-      v.currentTime = (k + 0.5) / FPS;
-      await new Promise((ok) => { v.onseeked = ok; });
-      ctx.drawImage(v, 0, 0);
-      const px = ctx.getImageData(0, 0, 1280, 720).data;
-      out.frames[k] = [k - 1, k, k + 1].map((j) => mae(px, ref(j)));
+      // On a loaded machine 'seeked' can come before the sought frame is the one drawImage draws
+      // (the element still shows the last one): up to three seeks, the best match kept. A wrong
+      // frame in the file fails all three.
+      let best = null;
+      for (let attempt = 0; attempt < 3 && !(best && best[1] < 2); attempt++) {
+        if (attempt) { v.currentTime = 0; await new Promise((ok) => { v.onseeked = ok; }); }
+        v.currentTime = (k + 0.5) / FPS;
+        await new Promise((ok) => { v.onseeked = ok; });
+        ctx.drawImage(v, 0, 0);
+        const px = ctx.getImageData(0, 0, 1280, 720).data;
+        const errs = [k - 1, k, k + 1].map((j) => mae(px, ref(j)));
+        if (!best || errs[1] < best[1]) best = errs;
+      }
+      out.frames[k] = best;
     }
 
     // Playing at rate 1 from the start to the end, in a fresh element (seeks decode frames too).
