@@ -35,8 +35,9 @@ const PANEL_CONTROLS = [
   ['left', (p) => p.getByRole('button', { name: 'Delete curve' }).first()],
   ['left', (p) => p.getByRole('button', { name: 'Rename' }).first()],
   ['left', (p) => p.getByRole('button', { name: 'Move down' }).first()],
-  ['left', (p) => p.getByLabel('Stroke colour')],
-  ['left', (p) => p.getByLabel('Width', { exact: true })],
+  // The Curves panel's own (the Node inspector has paint fields of the same names for a node's paint).
+  ['left', (p) => p.locator('.curve-style').getByLabel('Stroke colour', { exact: true })],
+  ['left', (p) => p.locator('.curve-style').getByLabel('Width', { exact: true })],
   ['right', (p) => p.getByRole('combobox', { name: 'Curve type' })],
   ['right', (p) => p.getByRole('checkbox', { name: 'Closed' })],
 ];
@@ -68,7 +69,7 @@ test('800 x 600: the canvas fills the width, the panels open as drawers and work
   await page.getByRole('button', { name: 'Curves', exact: true }).click();
   await page.locator('.curve-row .name').first().click();
   for (const [side, get] of PANEL_CONTROLS) if (side === 'left') assert.ok(await get(page).isVisible());
-  const width = page.getByLabel('Width', { exact: true });
+  const width = page.locator('.curve-style').getByLabel('Width', { exact: true });
   await width.fill('7');
   await width.press('Enter');
   const sel = await page.evaluate(() => window.app.getSelection().curveId);
