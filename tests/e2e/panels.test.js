@@ -49,9 +49,9 @@ test('style: stroke and fill colours and width, with one undo entry per change',
   await loadCurves(page, three);
   await page.getByRole('listitem', { name: 'Alpha', exact: true }).click();
   const before = (await page.evaluate(() => window.app.undoDepth()));
-  await page.getByLabel('Stroke colour', { exact: true }).fill('#ff0000');
+  await page.locator('.curve-style').getByLabel('Stroke colour', { exact: true }).fill('#ff0000'); // the Curves panel's (the Node inspector has its own)
   await page.getByRole('checkbox', { name: 'Fill', exact: true }).check();
-  await page.getByLabel('Fill colour', { exact: true }).fill('#00ff00');
+  await page.locator('.curve-style').getByLabel('Fill colour', { exact: true }).fill('#00ff00');
   const width = page.getByRole('spinbutton', { name: 'Width', exact: true });
   await width.fill('5');
   await width.press('Enter');
