@@ -222,7 +222,7 @@ test('fields show the value at the playhead and keep focus while typing; pivot a
   assert.deepEqual(nodeOf(await getDoc(page), 'n2').pivot[0], 7);
   await panel(page).getByRole('combobox', { name: 'Fill rule' }).selectOption({ label: 'Even-odd' });
   assert.equal(nodeOf(await getDoc(page), 'n2').shape.fillRule, 'evenodd');
-  const opacity = panel(page).getByRole('textbox', { name: 'Opacity' });
+  const opacity = panel(page).getByRole('textbox', { name: 'Opacity', exact: true });
   await opacity.fill('0.5');
   await opacity.press('Enter');
   assert.equal(nodeOf(await getDoc(page), 'n2').opacity, 0.5);
